@@ -1,0 +1,11 @@
+# Host stage: scenes, camera, tessellation, lighting, triangle files.
+file(GLOB RS_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/host/*.cpp)
+add_library(rs_host STATIC ${RS_HOST_SOURCES})
+target_include_directories(rs_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rs_host PUBLIC glm::glm)
+
+# The bit-exact C++ mirror of rtl/: one stage per unit, same names.
+file(GLOB RS_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rs_*.cpp)
+add_library(rs_model STATIC ${RS_MODEL_SOURCES})
+target_include_directories(rs_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rs_model PUBLIC rs_formats rs_host)

@@ -1,0 +1,30 @@
+// The clip-space triangle stream that the host stage hands to the hardware:
+// OpenGL conventions (x, y, z in [-w, w] inside the view volume, w > 0),
+// per-vertex RGBA in [0, 1], triangles in draw order.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <string>
+#include <vector>
+
+namespace rs {
+
+struct ClipVertex {
+  glm::vec4 pos{0.0f, 0.0f, 0.0f, 1.0f};   // clip space (x, y, z, w)
+  glm::vec4 rgba{1.0f, 1.0f, 1.0f, 1.0f};  // colour in [0, 1]
+};
+
+struct ClipTriangle {
+  ClipVertex v[3];
+};
+
+// Render state the stream carries with it.
+struct ClipStream {
+  int width = 640;   // viewport in pixels
+  int height = 480;
+  bool cull_back = false;  // drop back faces (front = counter-clockwise in NDC, as GL_CCW)
+  std::vector<ClipTriangle> tris;
+};
+
+}  // namespace rs

@@ -1,0 +1,96 @@
+// Geometry and tessellated parametric surfaces (SEED sections 2 and 9).
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <vector>
+
+namespace rs {
+
+// One vertex of the lecture's vertex array (array of structs).
+struct VertexData {
+  glm::vec3 position{0.0f};
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};  // unit length, pointing outwards
+  glm::vec2 texcoord{0.0f};            // (u, v) in [0, 1]
+};
+
+// The lecture's Geometry: a vertex array drawn as independent triangles
+// (GL_TRIANGLES: vertices 3k, 3k+1, 3k+2 form triangle k).
+class Geometry {
+ public:
+  virtual ~Geometry() = default;
+  const std::vector<VertexData>& vertices() const { return vtx_; }
+  std::size_t triangle_count() const { return vtx_.size() / 3; }
+
+ protected:
+  std::vector<VertexData> vtx_;
+};
+
+// A surface point r(u, v) with its normal.
+struct SurfacePoint {
+  glm::vec3 position{0.0f};
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};  // any positive multiple of the outward normal
+};
+
+// The lecture's ParamSurface: r(u, v) for (u, v) in [0, 1]², tessellated on
+// a regular N × M grid.
+class ParamSurface : public Geometry {
+ public:
+  virtual SurfacePoint eval(float u, float v) const = 0;
+
+  // Replaces the vertex array by N·M·6 vertices: for each cell (i, j), in the
+  // order i = 0..N−1 (outer), j = 0..M−1 (inner), the triangles
+  //   (i,j) (i+1,j) (i,j+1)   and   (i+1,j) (i+1,j+1) (i,j+1),
+  // grid point (i, j) being eval(i/N, j/M).
+  //
+  // Winding: the rasterizer treats counter-clockwise (seen from the side the
+  // normal points to) as front facing, like OpenGL's GL_CCW. The lecture's
+  // order is CCW exactly when ∂r/∂u × ∂r/∂v agrees with the outward normal
+  // (true for Flag, false for Sphere and Torus), so when a triangle's
+  // geometric normal disagrees with its vertex normals, its last two vertices
+  // are swapped. The first vertex and the vertex set stay the lecture's.
+  // Throws std::invalid_argument unless N, M >= 1.
+  void Create(int N, int M);
+};
+
+// Unit-normal sphere: n = (cos 2πu · sin πv, sin 2πu · sin πv, cos πv),
+// position = center + radius · n. The poles are at ±z.
+class Sphere final : public ParamSurface {
+ public:
+  explicit Sphere(glm::vec3 center = glm::vec3(0.0f), float radius = 1.0f, int N = 16, int M = 8);
+  SurfacePoint eval(float u, float v) const override;
+
+  glm::vec3 center;
+  float radius;
+};
+
+// Waving flag: r(u, v) = [u·W, v·H, sin(K·π·u + φ)·D],
+// n = [−K·π·H·cos(K·π·u + φ)·D, 0, W·H] (normalised; +z side is the front).
+class Flag final : public ParamSurface {
+ public:
+  explicit Flag(float W = 1.0f, float H = 0.7f, float D = 0.1f, float K = 3.0f, float phase = 0.0f,
+                int N = 60, int M = 40);
+  SurfacePoint eval(float u, float v) const override;
+
+  float W, H, D, K, phase;
+};
+
+// Torus around the z axis: tube centre circle of radius R, tube radius r.
+// Not in the lecture's list, but a second closed surface of genus 1 is useful
+// for watertightness tests.
+class Torus final : public ParamSurface {
+ public:
+  explicit Torus(float R = 1.0f, float r = 0.35f, int N = 48, int M = 24);
+  SurfacePoint eval(float u, float v) const override;
+
+  float R, r;
+};
+
+// sin(π·x) and cos(π·x), exact at multiples of 1/2 and periodic to the bit,
+// so that closed surfaces close exactly: the seam u = 1 gives the same
+// vertices as u = 0 and the sphere's poles are single points. Exposed for
+// the tests.
+double sin_pi(double x);
+double cos_pi(double x);
+
+}  // namespace rs

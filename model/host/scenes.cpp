@@ -1,0 +1,261 @@
+#include "host/scenes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <numbers>
+#include <stdexcept>
+
+namespace rs {
+namespace {
+
+struct SceneInfo {
+  const char* name;
+  const char* description;
+  ClipStream (*build)(int width, int height);
+};
+
+ClipStream build_sphere(int width, int height) { return sphere_scene(width, height).Render(width, height); }
+ClipStream build_mesh(int width, int height) { return mesh_scene(width, height).Render(width, height); }
+
+// A deterministic colour per index, well away from black so that every
+// triangle is visible: a 32-bit integer hash, one byte per channel.
+glm::vec4 hash_color(std::uint32_t k) {
+  std::uint32_t h = k * 0x9E3779B9u + 0x7F4A7C15u;
+  h ^= h >> 16;
+  h *= 0x85EBCA6Bu;
+  h ^= h >> 13;
+  h *= 0xC2B2AE35u;
+  h ^= h >> 16;
+  auto channel = [&](int shift) { return 0.25f + 0.75f * static_cast<float>((h >> shift) & 0xFFu) / 255.0f; };
+  return {channel(0), channel(8), channel(16), 1.0f};
+}
+
+ClipVertex clip_vertex(float x, float y, float z, float w, const glm::vec4& rgba) {
+  ClipVertex v;
+  v.pos = glm::vec4(x, y, z, w);
+  v.rgba = rgba;
+  return v;
+}
+
+// Fill-rate benchmark: four pairs of half-screen triangles, each pair tiling
+// the whole screen exactly once, so every pixel receives four fragments. Each
+// pair lies in its own slanted depth plane z* = a + b·x* + c·y* (NDC); the
+// planes cross, so the depth test keeps different pairs in different areas.
+// The corners carry different w (powers of two, so x/w and y/w stay exactly
+// ±1) to exercise the homogeneous division.
+ClipStream build_fill(int width, int height) {
+  struct Plane {
+    float a, b, c;
+  };
+  static constexpr Plane kPlanes[4] = {
+      {-0.5f, 0.3f, 0.1f}, {-0.2f, -0.3f, 0.4f}, {0.1f, 0.2f, -0.5f}, {0.4f, -0.1f, 0.3f}};
+  static constexpr float kCornerW[4] = {1.0f, 2.0f, 0.5f, 4.0f};
+  // Screen corners in counter-clockwise order.
+  static constexpr float kCornerX[4] = {-1.0f, 1.0f, 1.0f, -1.0f};
+  static constexpr float kCornerY[4] = {-1.0f, -1.0f, 1.0f, 1.0f};
+
+  ClipStream out;
+  out.width = width;
+  out.height = height;
+  out.cull_back = false;
+  for (int k = 0; k < 4; ++k) {
+    const Plane& pl = kPlanes[k];
+    auto corner = [&](int c, const glm::vec4& rgba) {
+      const float w = kCornerW[(c + k) % 4];
+      const float x = kCornerX[c], y = kCornerY[c];
+      const float z = pl.a + pl.b * x + pl.c * y;
+      return clip_vertex(x * w, y * w, z * w, w, rgba);
+    };
+    // Even pairs split along the diagonal corner 0 - corner 2, odd pairs
+    // along corner 1 - corner 3; both halves counter-clockwise.
+    const int s = k % 2;
+    const int c0 = s, c1 = s + 1, c2 = s + 2, c3 = (s + 3) % 4;
+    const glm::vec4 col1 = hash_color(static_cast<std::uint32_t>(2 * k + 100));
+    const glm::vec4 col2 = hash_color(static_cast<std::uint32_t>(2 * k + 101));
+    out.tris.push_back({{corner(c0, col1), corner(c1, col1), corner(c2, col1)}});
+    out.tris.push_back({{corner(c0, col2), corner(c2, col2), corner(c3, col2)}});
+  }
+  return out;
+}
+
+// Point on the boundary of the NDC square at perimeter distance s in [0, 8),
+// counter-clockwise from the bottom-left corner.
+glm::vec2 square_perimeter(float s) {
+  if (s < 2.0f) return {-1.0f + s, -1.0f};
+  if (s < 4.0f) return {1.0f, -1.0f + (s - 2.0f)};
+  if (s < 6.0f) return {1.0f - (s - 4.0f), 1.0f};
+  return {-1.0f, 1.0f - (s - 6.0f)};
+}
+
+// Screen-filling fan: 64 triangles around an off-centre vertex, the outer
+// vertices evenly spaced along the screen boundary (including the four
+// corners), so the triangles tile the screen exactly once. All coordinates
+// are multiples of 1/16 and the outer w is 2, so every NDC coordinate is
+// exact and neighbours share bit-identical edges.
+ClipStream build_fan(int width, int height) {
+  constexpr int kCount = 64;
+  constexpr float kStep = 8.0f / kCount;
+  constexpr float kOuterW = 2.0f;
+  ClipStream out;
+  out.width = width;
+  out.height = height;
+  out.cull_back = false;
+  for (int k = 0; k < kCount; ++k) {
+    const glm::vec4 col = hash_color(static_cast<std::uint32_t>(k));
+    const glm::vec2 a = square_perimeter(static_cast<float>(k) * kStep);
+    const glm::vec2 b = square_perimeter(static_cast<float>(k + 1) * kStep);
+    const ClipVertex centre = clip_vertex(0.125f, -0.0625f, -0.25f, 1.0f, col);
+    const ClipVertex va = clip_vertex(a.x * kOuterW, a.y * kOuterW, 0.5f * kOuterW, kOuterW, col);
+    const ClipVertex vb = clip_vertex(b.x * kOuterW, b.y * kOuterW, 0.5f * kOuterW, kOuterW, col);
+    out.tris.push_back({{centre, va, vb}});
+  }
+  return out;
+}
+
+constexpr SceneInfo kScenes[] = {
+    {"sphere", "the lecture's sphere, tessellated 16x8, Gouraud-lit Blinn-Phong; back faces culled",
+     build_sphere},
+    {"fill", "fill-rate benchmark: 8 screen-sized triangles in 4 crossing depth planes, depth complexity 4",
+     build_fill},
+    {"fan", "64-triangle fan tiling the screen exactly once, flat random colours",
+     build_fan},
+    {"mesh", "closed meshes for watertightness: a rotated 40x20 sphere and a tilted 48x24 torus, not culled",
+     build_mesh},
+};
+
+const SceneInfo& find_scene(const std::string& name) {
+  for (const SceneInfo& s : kScenes) {
+    if (name == s.name) return s;
+  }
+  std::string valid;
+  for (const SceneInfo& s : kScenes) valid += (valid.empty() ? "" : ", ") + std::string(s.name);
+  throw std::invalid_argument("unknown scene '" + name + "' (valid scenes: " + valid + ")");
+}
+
+void check_viewport(int width, int height) {
+  if (width < 1 || width > 4096 || height < 1 || height > 4096) {
+    throw std::invalid_argument("viewport " + std::to_string(width) + "x" + std::to_string(height) +
+                                " out of range: each side must be in 1..4096");
+  }
+}
+
+// Smallest vertical field of view at which every vertex of the scene is in
+// the central `margin` fraction of the screen in both x and y. NDC x and y
+// scale with 1/tan(fov/2), and the camera-space positions do not depend on
+// the fov, so this is exact.
+float fitting_fov(const Scene& scene, float margin) {
+  const glm::mat4 V = scene.camera.V();
+  float need = 0.0f;  // required tan(fov/2)
+  for (const Object& obj : scene.objects) {
+    const glm::mat4 VM = V * obj.transform.M();
+    for (const VertexData& vtx : obj.geometry->vertices()) {
+      const glm::vec4 c = VM * glm::vec4(vtx.position, 1.0f);
+      const float h = -c.z;
+      need = std::max({need, std::abs(c.y) / h, std::abs(c.x) / (h * scene.camera.asp)});
+    }
+  }
+  return 2.0f * std::atan(need / margin);
+}
+
+}  // namespace
+
+std::vector<std::string> scene_names() {
+  std::vector<std::string> names;
+  for (const SceneInfo& s : kScenes) names.emplace_back(s.name);
+  return names;
+}
+
+std::string default_scene_name() { return kScenes[0].name; }
+
+std::string scene_description(const std::string& name) { return find_scene(name).description; }
+
+ClipStream build_scene(const std::string& name, int width, int height) {
+  const SceneInfo& info = find_scene(name);
+  check_viewport(width, height);
+  return info.build(width, height);
+}
+
+Scene sphere_scene(int width, int height) {
+  check_viewport(width, height);
+  Scene scene;
+  scene.cull_back = true;
+
+  Object sphere;
+  sphere.geometry = std::make_shared<Sphere>(glm::vec3(0.0f), 1.0f, 16, 8);
+  // The lecture's sphere has its poles on z; turn them onto y (up), so that
+  // the camera sees the sphere from the side with the north pole on top.
+  sphere.transform.rotAxis = {1.0f, 0.0f, 0.0f};
+  sphere.transform.rotAngle = -std::numbers::pi_v<float> / 2.0f;
+  sphere.material.kd = {0.85f, 0.35f, 0.15f};
+  sphere.material.ks = {0.6f, 0.6f, 0.6f};
+  sphere.material.ka = sphere.material.kd;
+  sphere.material.shine = 40.0f;
+  scene.objects.push_back(sphere);
+
+  // Slightly above and to the right, looking at the centre.
+  Camera& cam = scene.camera;
+  cam.wEye = {1.2f, 1.5f, 3.5f};
+  cam.wLookat = {0.0f, 0.0f, 0.0f};
+  cam.wVup = {0.0f, 1.0f, 0.0f};
+  cam.asp = static_cast<float>(width) / static_cast<float>(height);
+  cam.fp = 1.0f;
+  cam.bp = 10.0f;
+  // The sphere's silhouette seen from distance d subtends tan θ = r/√(d²−r²)
+  // around the view axis; choose the fov so that the silhouette's diameter is
+  // half of the screen's smaller side.
+  const float d = glm::length(cam.wEye - cam.wLookat);
+  const float tan_theta = 1.0f / std::sqrt(d * d - 1.0f);
+  cam.fov = 2.0f * std::atan(tan_theta / (0.5f * std::min(1.0f, cam.asp)));
+
+  scene.light.La = {0.15f, 0.15f, 0.15f};
+  scene.light.Le = {1.0f, 1.0f, 1.0f};
+  scene.light.wLightPos = {-4.0f, 5.0f, 6.0f, 1.0f};
+  return scene;
+}
+
+Scene mesh_scene(int width, int height) {
+  check_viewport(width, height);
+  Scene scene;
+  scene.cull_back = false;
+
+  Object sphere;
+  sphere.geometry = std::make_shared<Sphere>(glm::vec3(0.0f), 1.0f, 40, 20);
+  sphere.transform.rotAxis = {1.0f, 0.5f, 0.2f};
+  sphere.transform.rotAngle = 0.35f;
+  sphere.transform.pos = {-1.4f, 0.1f, 0.0f};
+  sphere.material.kd = {0.2f, 0.5f, 0.85f};
+  sphere.material.ks = {0.5f, 0.5f, 0.5f};
+  sphere.material.ka = sphere.material.kd;
+  sphere.material.shine = 50.0f;
+  scene.objects.push_back(sphere);
+
+  // Tilted so that the hole is visible and the ring overlaps itself in depth.
+  Object torus;
+  torus.geometry = std::make_shared<Torus>(0.9f, 0.35f, 48, 24);
+  torus.transform.rotAxis = {1.0f, 0.3f, 0.0f};
+  torus.transform.rotAngle = 0.8f;
+  torus.transform.pos = {1.5f, -0.1f, 0.0f};
+  torus.material.kd = {0.85f, 0.75f, 0.2f};
+  torus.material.ks = {0.4f, 0.4f, 0.4f};
+  torus.material.ka = torus.material.kd;
+  torus.material.shine = 30.0f;
+  scene.objects.push_back(torus);
+
+  Camera& cam = scene.camera;
+  cam.wEye = {0.0f, 1.5f, 7.0f};
+  cam.wLookat = {0.0f, 0.0f, 0.0f};
+  cam.wVup = {0.0f, 1.0f, 0.0f};
+  cam.asp = static_cast<float>(width) / static_cast<float>(height);
+  cam.fp = 3.0f;
+  cam.bp = 12.0f;
+  cam.fov = fitting_fov(scene, 0.9f);
+
+  scene.light.La = {0.15f, 0.15f, 0.15f};
+  scene.light.Le = {1.0f, 1.0f, 1.0f};
+  scene.light.wLightPos = {3.0f, 6.0f, 8.0f, 1.0f};
+  return scene;
+}
+
+}  // namespace rs

@@ -1,0 +1,30 @@
+// Named scenes the host stage can send down the pipeline.
+#pragma once
+
+#include "host/clip_stream.hpp"
+#include "host/object.hpp"
+
+#include <string>
+#include <vector>
+
+namespace rs {
+
+// Names of all scenes; the first one ("sphere") is the default.
+std::vector<std::string> scene_names();
+std::string default_scene_name();
+
+// One-line description of a scene. Throws std::invalid_argument for an
+// unknown name (the message lists the valid ones).
+std::string scene_description(const std::string& name);
+
+// The clip-space triangle stream of a scene for a width × height viewport.
+// Throws std::invalid_argument for an unknown name (listing the valid ones)
+// or a viewport side outside 1..4096.
+ClipStream build_scene(const std::string& name, int width, int height);
+
+// The camera-based scenes as objects, for tests and tools that need the
+// world-space setup (build_scene renders these).
+Scene sphere_scene(int width, int height);
+Scene mesh_scene(int width, int height);
+
+}  // namespace rs

@@ -1,0 +1,56 @@
+// Per-vertex (Gouraud) Blinn-Phong lighting, as the lecture's vertex shader
+// (SEED section 6), and the render state it reads (section 9).
+#pragma once
+
+#include "host/clip_stream.hpp"
+#include "host/param_surface.hpp"
+
+#include <glm/glm.hpp>
+
+namespace rs {
+
+struct Material {
+  glm::vec3 kd{0.8f, 0.8f, 0.8f};  // diffuse
+  glm::vec3 ks{0.5f, 0.5f, 0.5f};  // specular
+  glm::vec3 ka{0.2f, 0.2f, 0.2f};  // ambient
+  float shine = 30.0f;             // Blinn-Phong exponent
+};
+
+struct Light {
+  glm::vec3 La{0.1f, 0.1f, 0.1f};  // ambient radiance
+  glm::vec3 Le{1.0f, 1.0f, 1.0f};  // radiance of the light
+  // Homogeneous position: w = 1 is a point light, w = 0 a direction
+  // (pointing towards the light); the shader's formula handles both.
+  glm::vec4 wLightPos{5.0f, 5.0f, 5.0f, 1.0f};
+};
+
+// What Scene::Render puts in the state and Object::Draw completes. Passed by
+// value so objects do not disturb each other.
+struct RenderState {
+  glm::mat4 M{1.0f}, V{1.0f}, P{1.0f}, Minv{1.0f};
+  Material material;
+  Light light;
+  glm::vec3 wEye{0.0f};
+};
+
+// The lecture's GouraudShader: Bind() takes the uniforms from the state,
+// Vertex() runs the vertex shader on one vertex.
+class GouraudShader {
+ public:
+  void Bind(const RenderState& state);
+
+  // gl_Position = P·V·M·[pos, 1], and with wPos = M·[pos, 1]
+  //   L = normalize(wLiPos.xyz·wPos.w − wPos.xyz·wLiPos.w)
+  //   V = normalize(wEye·wPos.w − wPos.xyz)
+  //   N = normalize((Minv·[n, 0]).xyz)   (inverse transpose, see .cpp)
+  //   H = normalize(L + V)                (zero when L = −V, instead of NaN)
+  //   color = ka·La + (kd·max(N·L, 0) + ks·max(N·H, 0)^shine)·Le,
+  // clamped to [0, 1] per channel (what a UNORM colour output does), alpha 1.
+  ClipVertex Vertex(const VertexData& vtx) const;
+
+ private:
+  RenderState state_;
+  glm::mat4 MVP_{1.0f};
+};
+
+}  // namespace rs

@@ -1,0 +1,148 @@
+// Model of rtl/rs_core.sv, and the host's conversion into its input format.
+#include "rs_core.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace rs {
+
+fmt::cfg_t make_cfg(const ClipStream& s) {
+  if (s.width < 1 || s.width > fmt::MAX_FB_DIM || s.height < 1 || s.height > fmt::MAX_FB_DIM)
+    throw InputRangeError("viewport " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+                          " is outside 1.." + std::to_string(fmt::MAX_FB_DIM) + " in width or height");
+  fmt::cfg_t c;
+  c.fb_w = uint64_t(s.width);
+  c.fb_h = uint64_t(s.height);
+  c.cull_back = s.cull_back ? 1 : 0;
+  c.depth_test = 1;
+  c.depth_write = 1;
+  c.clear_color = 0xFF000000u;  // opaque black
+  c.clear_depth = (uint64_t(1) << fmt::DEPTH_BITS) - 1;
+  return c;
+}
+
+namespace {
+
+int64_t to_clip_fixed(float v, size_t tri, int vtx, const char* coord) {
+  const double limit = std::ldexp(1.0, fmt::CLIP_BITS - 1 - fmt::CLIP_FRAC_BITS);
+  if (!std::isfinite(v)) {
+    std::ostringstream m;
+    m << "triangle " << tri << ", vertex " << vtx << ": " << coord << " is " << v;
+    throw InputRangeError(m.str());
+  }
+  const double scaled = std::nearbyint(double(v) * std::ldexp(1.0, fmt::CLIP_FRAC_BITS));
+  if (std::fabs(double(v)) >= limit) {
+    std::ostringstream m;
+    m << "triangle " << tri << ", vertex " << vtx << ": " << coord << " = " << v
+      << " is outside the clip-space input range (-" << limit << ", " << limit << ")";
+    throw InputRangeError(m.str());
+  }
+  return int64_t(scaled);
+}
+
+}  // namespace
+
+std::vector<fmt::clip_tri_t> to_hardware(const ClipStream& s, const fmt::cfg_t& cfg) {
+  std::vector<fmt::clip_tri_t> out;
+  out.reserve(s.tris.size());
+  const double color_scale = double((1 << fmt::COLOR_BITS) - 1) * double(1 << fmt::VTX_COLOR_FRAC_BITS);
+  for (size_t t = 0; t < s.tris.size(); ++t) {
+    fmt::clip_tri_t h;
+    h.tri_id = t;
+    for (int i = 0; i < 3; ++i) {
+      const ClipVertex& v = s.tris[t].v[i];
+      fmt::clip_vtx_t& o = h.v[i];
+      o.x = to_clip_fixed(v.pos.x, t, i, "x");
+      o.y = to_clip_fixed(v.pos.y, t, i, "y");
+      o.z = to_clip_fixed(v.pos.z, t, i, "z");
+      o.w = to_clip_fixed(v.pos.w, t, i, "w");
+      if (o.w <= 0)
+        throw InputRangeError("triangle " + std::to_string(t) + ", vertex " + std::to_string(i) +
+                              ": w <= 0 (behind the eye); clipping is not implemented yet");
+      if (o.z > o.w || o.z < -o.w)
+        throw InputRangeError("triangle " + std::to_string(t) + ", vertex " + std::to_string(i) +
+                              ": outside the depth range (|z| > w); clipping is not implemented yet");
+      for (int c = 0; c < 4; ++c) {
+        float cv = v.rgba[c];
+        if (!std::isfinite(cv))
+          throw InputRangeError("triangle " + std::to_string(t) + ", vertex " + std::to_string(i) +
+                                ": colour is not finite");
+        cv = std::fmin(std::fmax(cv, 0.0f), 1.0f);
+        o.rgba[c] = uint64_t(std::nearbyint(double(cv) * color_scale));
+      }
+    }
+    if (!rs_viewport(cfg, h))
+      throw InputRangeError("triangle " + std::to_string(t) +
+                            ": a vertex projects outside the rasterizer's guard band [-" +
+                            std::to_string(fmt::GUARD_BAND_PIXELS) + ", " + std::to_string(fmt::GUARD_BAND_PIXELS) +
+                            ") pixels; clipping is not implemented yet");
+    out.push_back(h);
+  }
+  return out;
+}
+
+ModelCore::ModelCore(const fmt::cfg_t& cfg) : cfg_(cfg), mon_(int(cfg.fb_w), int(cfg.fb_h)) {}
+
+void ModelCore::clear() { rs_clear(cfg_, fb_); }
+
+void ModelCore::draw(const fmt::clip_tri_t& tri, StageSink* sink) {
+  ++counts_.triangles_in;
+  auto screen = rs_viewport(cfg_, tri);
+  if (!screen) {
+    ++counts_.dropped_range;
+    return;
+  }
+  if (sink) sink->screen(*screen);
+  CullResult why;
+  auto culled = rs_cull(cfg_, *screen, &why);
+  if (!culled) {
+    ++(why == CullResult::ZeroArea ? counts_.culled_zero : counts_.culled_back);
+    return;
+  }
+  if (sink) sink->cull(*culled);
+  auto set = rs_setup(cfg_, *culled);
+  if (!set) {
+    ++counts_.dropped_box;
+    return;
+  }
+  if (sink) sink->setup(*set);
+  ++counts_.triangles_drawn;
+  spans_.clear();
+  counts_.rows += rs_span(*set, spans_);
+  for (const fmt::span_t& s : spans_) {
+    ++counts_.spans;
+    if (sink) sink->span(s);
+    frags_.clear();
+    rs_interp(s, frags_);
+    for (const fmt::frag_t& f : frags_) {
+      ++counts_.fragments;
+      mon_.frag(f);
+      if (sink) sink->frag(f);
+      if (rs_depth(cfg_, f, fb_)) {
+        ++counts_.depth_pass;
+        mon_.pass(f);
+        if (sink) sink->pass(f);
+        rs_color_write(f, fb_);
+      } else {
+        ++counts_.depth_fail;
+      }
+    }
+  }
+}
+
+Frame make_frame(const fmt::cfg_t& cfg, const std::vector<uint32_t>& color, const std::vector<uint32_t>& depth,
+                 const FrameMonitor& mon) {
+  Frame f(int(cfg.fb_w), int(cfg.fb_h));
+  for (int y = 0; y < f.height; ++y)
+    for (int x = 0; x < f.width; ++x) {
+      f.color[f.index(x, y)] = color[FrameBuffer::addr(uint64_t(x), uint64_t(y))];
+      f.depth[f.index(x, y)] = depth[FrameBuffer::addr(uint64_t(x), uint64_t(y))];
+    }
+  f.ids = mon.ids;
+  f.overdraw = mon.overdraw;
+  return f;
+}
+
+Frame ModelCore::frame() const { return make_frame(cfg_, fb_.color, fb_.depth, mon_); }
+
+}  // namespace rs

@@ -1,0 +1,32 @@
+// Model of rtl/rs_interp.sv: the span interpolator (an X counter and one
+// adder per attribute) and its rounding to UNORM.
+#include "rs_model.hpp"
+
+#include <algorithm>
+
+namespace rs {
+
+uint32_t rs_interp_to_unorm(int64_t v, int bits) {
+  const i128 r = (i128(v) + (i128(1) << (fmt::ATTR_FRAC_BITS - 1))) >> fmt::ATTR_FRAC_BITS;
+  const i128 max_v = (i128(1) << bits) - 1;
+  return uint32_t(std::clamp<i128>(r, 0, max_v));
+}
+
+void rs_interp(const fmt::span_t& span, std::vector<fmt::frag_t>& out) {
+  using namespace fmt;
+  std::array<int64_t, NUM_ATTRS> val = span.start;
+  for (uint64_t x = span.x0;; ++x) {
+    frag_t f;
+    f.tri_id = span.tri_id;
+    f.x = x;
+    f.y = span.y;
+    f.z = rs_interp_to_unorm(val[ATTR_Z], DEPTH_BITS);
+    for (int c = 0; c < 4; ++c) f.rgba[c] = rs_interp_to_unorm(val[ATTR_R + c], COLOR_BITS);
+    out.push_back(f);
+    if (x == span.x1) break;
+    for (int k = 0; k < NUM_ATTRS; ++k)
+      val[k] = sign_extend(uint64_t(val[k]) + uint64_t(span.grad[k]), ATTR_BITS);
+  }
+}
+
+}  // namespace rs

@@ -1,0 +1,50 @@
+// Model of rtl/rs_span.sv: span generation by exact integer edge walkers.
+#include "rs_model.hpp"
+
+#include <algorithm>
+
+namespace rs {
+
+uint64_t rs_span(const fmt::setup_tri_t& in, std::vector<fmt::span_t>& out) {
+  using namespace fmt;
+  const int64_t attr_max = (int64_t(1) << (ATTR_BITS - 1)) - 1;
+  setup_tri_t t = in;  // walkers and planes advance row by row, as the RTL's registers
+  uint64_t rows = 0;
+  for (uint64_t y = t.y0;; ++y) {
+    ++rows;
+    int64_t lo = int64_t(t.x0), hi = int64_t(t.x1);
+    bool row_ok = true;
+    for (const edge_t& e : t.edges) {
+      if (e.kind == edge_kind_e::EdgeLo) lo = std::max(lo, -e.q);
+      else if (e.kind == edge_kind_e::EdgeHi) hi = std::min(hi, e.q);
+      else if (e.q < 0) row_ok = false;
+    }
+    if (row_ok && lo <= hi) {
+      span_t s;
+      s.tri_id = t.tri_id;
+      s.y = y;
+      s.x0 = uint64_t(lo);
+      s.x1 = uint64_t(hi);
+      for (int k = 0; k < NUM_ATTRS; ++k) {
+        // 64-bit wrap-around arithmetic, as PLANE_BITS registers.
+        int64_t v = int64_t(uint64_t(t.plane[k].c) + uint64_t(t.plane[k].a) * uint64_t(lo - int64_t(t.x0)));
+        s.start[k] = std::clamp(v, -attr_max, attr_max);
+        s.grad[k] = t.plane[k].a;
+      }
+      out.push_back(s);
+    }
+    if (y == t.y1) break;
+    for (edge_t& e : t.edges) {
+      uint64_t r = e.r + e.dr;
+      bool carry = e.kind != edge_kind_e::EdgeRow && r >= e.div;
+      e.q = int64_t(uint64_t(e.q) + uint64_t(e.dq) + (carry ? 1 : 0));
+      // EDGE_BITS wrap never happens inside the guard band; keep the value as the RTL would.
+      e.q = sign_extend(uint64_t(e.q), EDGE_BITS);
+      e.r = carry ? r - e.div : r;
+    }
+    for (plane_t& p : t.plane) p.c = int64_t(uint64_t(p.c) + uint64_t(p.b));
+  }
+  return rows;
+}
+
+}  // namespace rs

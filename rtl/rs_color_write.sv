@@ -1,0 +1,26 @@
+// rs_color_write: writes the RGBA8 of each passing fragment to the colour buffer.
+//
+// One write per clock into a memory with a free write port, unless stall_i
+// holds it off (the memory port is busy elsewhere; the harness uses it to
+// apply back-pressure to the whole pipeline).
+module rs_color_write
+  import rs_pkg::*;
+(
+  input  logic                    stall_i,
+  input  logic                    valid_i,
+  output logic                    ready_o,
+  input  frag_t                   frag_i,
+  output logic                    wr_en_o,
+  output logic [FB_ADDR_BITS-1:0] wr_addr_o,
+  output logic [31:0]             wr_data_o   // R in bits 7:0, A in bits 31:24
+);
+
+  assign ready_o   = !stall_i;
+  assign wr_en_o   = valid_i && !stall_i;
+  assign wr_addr_o = {frag_i.y, frag_i.x};
+  assign wr_data_o = frag_i.rgba;
+
+  logic unused_frag;
+  assign unused_frag = ^{frag_i.tri_id, frag_i.z};
+
+endmodule

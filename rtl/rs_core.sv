@@ -1,0 +1,228 @@
+// rs_core: the raster core, from clip-space triangles to the frame buffer.
+//
+//   tri_i -> rs_viewport -> rs_cull -> rs_setup -> rs_span -> span FIFO
+//         -> rs_interp -> rs_depth -> rs_color_write
+//
+// Every arrow is a valid/ready stream of a packed struct from rs_pkg. The
+// depth and colour buffers are synchronous memories addressed y * 4096 + x;
+// rs_clear fills them over the viewport, and a read-back port reads them
+// while the pipeline is idle. The mon_* ports copy each stream between two
+// units, for the harness that checks every stage against the model.
+module rs_core
+  import rs_pkg::*;
+(
+  input  logic                    clk_i,
+  input  logic                    rst_ni,
+  input  cfg_t                    cfg_i,           // static while triangles flow
+
+  input  logic                    tri_valid_i,
+  output logic                    tri_ready_o,
+  input  clip_tri_t               tri_i,
+
+  input  logic                    wr_stall_i,      // holds off colour writes (back-pressure)
+
+  input  logic                    clear_valid_i,   // hold high until clear_ready_o
+  output logic                    clear_ready_o,   // the clear is done this clock
+
+  input  logic                    rb_en_i,         // read-back, while idle
+  input  logic [FB_ADDR_BITS-1:0] rb_addr_i,
+  output logic [31:0]             rb_color_o,      // one clock after rb_en_i
+  output logic [DEPTH_BITS-1:0]   rb_depth_o,
+
+  output logic                    idle_o,          // no triangle or fragment in flight
+
+  // Stage boundaries (a beat moves when valid && ready)
+  output logic                    mon_screen_valid_o,
+  output logic                    mon_screen_ready_o,
+  output screen_tri_t             mon_screen_o,
+  output logic                    mon_cull_valid_o,
+  output logic                    mon_cull_ready_o,
+  output cull_tri_t               mon_cull_o,
+  output logic                    mon_setup_valid_o,
+  output logic                    mon_setup_ready_o,
+  output setup_tri_t              mon_setup_o,
+  output logic                    mon_span_valid_o,
+  output logic                    mon_span_ready_o,
+  output span_t                   mon_span_o,
+  output logic                    mon_frag_valid_o,
+  output logic                    mon_frag_ready_o,
+  output frag_t                   mon_frag_o,
+  output logic                    mon_pass_valid_o,
+  output logic                    mon_pass_ready_o,
+  output frag_t                   mon_pass_o,
+  // Events, one clock each
+  output logic                    ev_vp_drop_o,     // outside the accepted range
+  output logic                    ev_cull_zero_o,   // zero area
+  output logic                    ev_cull_back_o,   // back face
+  output logic                    ev_setup_drop_o,  // no pixel centre in the viewport
+  output logic                    ev_depth_fail_o   // fragment failed the depth test
+);
+
+  localparam int unsigned SpanFifoDepth = 4;
+
+  logic        screen_valid, screen_ready;
+  screen_tri_t screen_tri;
+  logic        cull_valid, cull_ready;
+  cull_tri_t   cull_tri;
+  logic        setup_valid, setup_ready;
+  setup_tri_t  setup_tri;
+  logic        span_valid, span_ready;
+  span_t       span;
+  logic        fifo_valid, fifo_ready, fifo_empty;
+  span_t       fifo_span;
+  logic        frag_valid, frag_ready;
+  frag_t       frag;
+  logic        pass_valid, pass_ready;
+  frag_t       pass_frag;
+
+  logic vp_busy, cull_busy, setup_busy, span_busy, interp_busy, depth_busy, clear_busy;
+
+  // ---------------------------------------------------------------------------
+  // Geometry: division, culling, setup
+  // ---------------------------------------------------------------------------
+  rs_viewport u_viewport (
+    .clk_i, .rst_ni, .cfg_i,
+    .valid_i(tri_valid_i), .ready_o(tri_ready_o), .tri_i(tri_i),
+    .valid_o(screen_valid), .ready_i(screen_ready), .tri_o(screen_tri),
+    .drop_o (ev_vp_drop_o), .busy_o(vp_busy)
+  );
+
+  rs_cull u_cull (
+    .clk_i, .rst_ni, .cfg_i,
+    .valid_i(screen_valid), .ready_o(screen_ready), .tri_i(screen_tri),
+    .valid_o(cull_valid), .ready_i(cull_ready), .tri_o(cull_tri),
+    .drop_zero_o(ev_cull_zero_o), .drop_back_o(ev_cull_back_o), .busy_o(cull_busy)
+  );
+
+  rs_setup u_setup (
+    .clk_i, .rst_ni, .cfg_i,
+    .valid_i(cull_valid), .ready_o(cull_ready), .tri_i(cull_tri),
+    .valid_o(setup_valid), .ready_i(setup_ready), .tri_o(setup_tri),
+    .drop_o (ev_setup_drop_o), .busy_o(setup_busy)
+  );
+
+  // ---------------------------------------------------------------------------
+  // Rasterization: spans, interpolation
+  // ---------------------------------------------------------------------------
+  rs_span u_span (
+    .clk_i, .rst_ni,
+    .valid_i(setup_valid), .ready_o(setup_ready), .tri_i(setup_tri),
+    .valid_o(span_valid), .ready_i(span_ready), .span_o(span),
+    .busy_o (span_busy)
+  );
+
+  rs_fifo #(
+    .data_t(span_t),
+    .DEPTH (SpanFifoDepth)
+  ) u_span_fifo (
+    .clk_i, .rst_ni,
+    .valid_i(span_valid), .ready_o(span_ready), .data_i(span),
+    .valid_o(fifo_valid), .ready_i(fifo_ready), .data_o(fifo_span),
+    .empty_o(fifo_empty)
+  );
+
+  rs_interp u_interp (
+    .clk_i, .rst_ni,
+    .valid_i(fifo_valid), .ready_o(fifo_ready), .span_i(fifo_span),
+    .valid_o(frag_valid), .ready_i(frag_ready), .frag_o(frag),
+    .busy_o (interp_busy)
+  );
+
+  // ---------------------------------------------------------------------------
+  // Fragment operations and the frame buffer
+  // ---------------------------------------------------------------------------
+  logic                    z_rd_en, z_wr_en, c_wr_en, clr_wr_en, clr_done;
+  logic [FB_ADDR_BITS-1:0] z_rd_addr, z_wr_addr, c_wr_addr, clr_addr;
+  logic [DEPTH_BITS-1:0]   z_rd_data, z_wr_data, clr_depth;
+  logic [31:0]             c_wr_data, clr_color, c_rd_data;
+  logic                    depth_pass;
+
+  rs_depth u_depth (
+    .clk_i, .rst_ni, .cfg_i,
+    .valid_i(frag_valid), .ready_o(frag_ready), .frag_i(frag),
+    .valid_o(pass_valid), .ready_i(pass_ready), .frag_o(pass_frag),
+    .rd_en_o(z_rd_en), .rd_addr_o(z_rd_addr), .rd_data_i(z_rd_data),
+    .wr_en_o(z_wr_en), .wr_addr_o(z_wr_addr), .wr_data_o(z_wr_data),
+    .flush_i(clear_busy), .pass_o(depth_pass), .fail_o(ev_depth_fail_o),
+    .busy_o (depth_busy)
+  );
+
+  rs_color_write u_color_write (
+    .stall_i(wr_stall_i),
+    .valid_i(pass_valid), .ready_o(pass_ready), .frag_i(pass_frag),
+    .wr_en_o(c_wr_en), .wr_addr_o(c_wr_addr), .wr_data_o(c_wr_data)
+  );
+
+  rs_clear u_clear (
+    .clk_i, .rst_ni, .cfg_i,
+    .valid_i(clear_valid_i), .ready_o(clr_done),
+    .wr_en_o(clr_wr_en), .wr_addr_o(clr_addr), .color_o(clr_color), .depth_o(clr_depth),
+    .busy_o (clear_busy)
+  );
+  assign clear_ready_o = clr_done;
+
+  rs_ram #(
+    .WIDTH    (DEPTH_BITS),
+    .ADDR_BITS(FB_ADDR_BITS)
+  ) u_depth_ram (
+    .clk_i,
+    .rd_en_i  (z_rd_en || rb_en_i),
+    .rd_addr_i(rb_en_i ? rb_addr_i : z_rd_addr),
+    .rd_data_o(z_rd_data),
+    .wr_en_i  (z_wr_en || clr_wr_en),
+    .wr_addr_i(clr_wr_en ? clr_addr : z_wr_addr),
+    .wr_data_i(clr_wr_en ? clr_depth : z_wr_data)
+  );
+
+  rs_ram #(
+    .WIDTH    (32),
+    .ADDR_BITS(FB_ADDR_BITS)
+  ) u_color_ram (
+    .clk_i,
+    .rd_en_i  (rb_en_i),
+    .rd_addr_i(rb_addr_i),
+    .rd_data_o(c_rd_data),
+    .wr_en_i  (c_wr_en || clr_wr_en),
+    .wr_addr_i(clr_wr_en ? clr_addr : c_wr_addr),
+    .wr_data_i(clr_wr_en ? clr_color : c_wr_data)
+  );
+
+  assign rb_color_o = c_rd_data;
+  assign rb_depth_o = z_rd_data;
+
+  assign idle_o = !(tri_valid_i || vp_busy || cull_busy || setup_busy || span_busy || !fifo_empty
+                    || interp_busy || depth_busy || clear_busy);
+
+  // ---------------------------------------------------------------------------
+  // Stage boundaries for the checker
+  // ---------------------------------------------------------------------------
+  assign mon_screen_valid_o = screen_valid;
+  assign mon_screen_ready_o = screen_ready;
+  assign mon_screen_o       = screen_tri;
+  assign mon_cull_valid_o   = cull_valid;
+  assign mon_cull_ready_o   = cull_ready;
+  assign mon_cull_o         = cull_tri;
+  assign mon_setup_valid_o  = setup_valid;
+  assign mon_setup_ready_o  = setup_ready;
+  assign mon_setup_o        = setup_tri;
+  assign mon_span_valid_o   = span_valid;
+  assign mon_span_ready_o   = span_ready;
+  assign mon_span_o         = span;
+  assign mon_frag_valid_o   = frag_valid;
+  assign mon_frag_ready_o   = frag_ready;
+  assign mon_frag_o         = frag;
+  assign mon_pass_valid_o   = pass_valid;
+  assign mon_pass_ready_o   = pass_ready;
+  assign mon_pass_o         = pass_frag;
+
+  logic unused_core;
+  assign unused_core = depth_pass;
+
+  // ---------------------------------------------------------------------------
+  // Assertions
+  // ---------------------------------------------------------------------------
+  // A clear and drawing never overlap: the harness clears only while idle.
+  assert property (@(posedge clk_i) disable iff (!rst_ni) !(clr_wr_en && (z_wr_en || c_wr_en)))
+    else $error("rs_core: clear overlaps a fragment write");
+
+endmodule

@@ -1,0 +1,106 @@
+// rs_interp: the span interpolator, the lecture's Z-interpolation hardware.
+//
+// An X counter and one register per attribute (Z, R, G, B, A); each clock
+// that a fragment leaves, the counter steps and every register adds its
+// gradient: Z(X + 1, Y) = Z(X, Y) + a. Additions are exact in ATTR_BITS, so
+// the only error is the gradient's rounding times the step count. The next
+// span is loaded in the clock the last fragment of the current one leaves:
+// one fragment per clock, no clock lost between spans.
+// Fragments carry each attribute rounded to nearest and clamped to its
+// UNORM range: (v + 2^(ATTR_FRAC_BITS - 1)) >> ATTR_FRAC_BITS.
+module rs_interp
+  import rs_pkg::*;
+(
+  input  logic  clk_i,
+  input  logic  rst_ni,
+  input  logic  valid_i,
+  output logic  ready_o,
+  input  span_t span_i,
+  output logic  valid_o,
+  input  logic  ready_i,
+  output frag_t frag_o,
+  output logic  busy_o
+);
+
+  typedef logic signed [ATTR_BITS-1:0] attr_t;
+
+  logic                   busy_q, busy_d;
+  logic [TRI_ID_BITS-1:0] tri_q, tri_d;
+  logic [FB_DIM_BITS-1:0] y_q, y_d;
+  logic [FB_DIM_BITS-1:0] x_q, x_d;      // the X counter
+  logic [FB_DIM_BITS-1:0] x_end_q, x_end_d;
+  attr_t                  val_q  [NUM_ATTRS];
+  attr_t                  val_d  [NUM_ATTRS];
+  attr_t                  grad_q [NUM_ATTRS];
+  attr_t                  grad_d [NUM_ATTRS];
+
+  logic last, take_out;
+  assign last     = x_q == x_end_q;
+  assign take_out = busy_q && ready_i;
+  assign ready_o  = !busy_q || (ready_i && last);
+
+  always_comb begin
+    busy_d  = busy_q;
+    tri_d   = tri_q;
+    y_d     = y_q;
+    x_d     = x_q;
+    x_end_d = x_end_q;
+    val_d   = val_q;
+    grad_d  = grad_q;
+    if (take_out && !last) begin
+      x_d = x_q + 1'b1;
+      for (int k = 0; k < NUM_ATTRS; k++) val_d[k] = val_q[k] + grad_q[k];
+    end else if (ready_o) begin
+      busy_d = valid_i;
+      if (valid_i) begin
+        tri_d   = span_i.tri_id;
+        y_d     = span_i.y;
+        x_d     = span_i.x0;
+        x_end_d = span_i.x1;
+        for (int k = 0; k < NUM_ATTRS; k++) begin
+          val_d[k]  = span_i.start[k];
+          grad_d[k] = span_i.grad[k];
+        end
+      end
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) busy_q <= 1'b0;
+    else         busy_q <= busy_d;
+  end
+
+  always_ff @(posedge clk_i) begin
+    tri_q   <= tri_d;
+    y_q     <= y_d;
+    x_q     <= x_d;
+    x_end_q <= x_end_d;
+    val_q   <= val_d;
+    grad_q  <= grad_d;
+  end
+
+  // ---------------------------------------------------------------------------
+  // Output: round to nearest, clamp to the UNORM range
+  // ---------------------------------------------------------------------------
+  function automatic logic [DEPTH_BITS-1:0] to_unorm(attr_t v, int unsigned bits);
+    logic signed [ATTR_BITS:0] r;  // one bit more: the rounding add cannot overflow
+    logic signed [ATTR_BITS:0] max_v;
+    r     = ((ATTR_BITS+1)'(v) + (ATTR_BITS+1)'(64'sd1 <<< (ATTR_FRAC_BITS - 1))) >>> ATTR_FRAC_BITS;
+    max_v = ((ATTR_BITS+1)'(1) <<< bits) - 1;
+    if (r < 0) r = '0;
+    if (r > max_v) r = max_v;
+    return DEPTH_BITS'(r);
+  endfunction
+
+  always_comb begin
+    frag_o.tri_id = tri_q;
+    frag_o.x      = x_q;
+    frag_o.y      = y_q;
+    frag_o.z      = to_unorm(val_q[ATTR_Z], DEPTH_BITS);
+    for (int c = 0; c < 4; c++) frag_o.rgba[c] = COLOR_BITS'(to_unorm(val_q[ATTR_R+c], COLOR_BITS));
+  end
+
+  assign valid_o = busy_q;
+  assign busy_o  = busy_q;
+
+endmodule

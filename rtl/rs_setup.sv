@@ -1,0 +1,267 @@
+// rs_setup: triangle setup, everything the span generator and the span
+// interpolator need, from a culled triangle with area2 > 0.
+//
+// * Bounding box of pixel centres, clamped to the viewport (the scissor);
+//   a triangle whose box is empty there is dropped (drop_o).
+// * Edge functions E(x, y) = A x + B y + C at pixel centres for the edges
+//   v0->v1, v1->v2, v2->v0 (positive inside), with the top-left rule as a
+//   bias: a sample exactly on an edge is inside only for top and left edges.
+//   Each edge becomes a scanline walker (edge_t): the bound it puts on x at
+//   row y0 as a floor quotient and remainder, and its per-row step.
+// * Attribute planes (SEED section 5): for Z and for R, G, B, A the gradients
+//   a = dA/dx and b = dA/dy per pixel, correctly rounded with ATTR_FRAC_BITS
+//   fraction bits, and c, the value at the centre of pixel (x0, y0).
+// Sixteen sequential dividers run in parallel (two per edge, two per
+// attribute), so a triangle takes about DIV_QUO_W + 4 clocks.
+module rs_setup
+  import rs_pkg::*;
+(
+  input  logic       clk_i,
+  input  logic       rst_ni,
+  input  cfg_t       cfg_i,
+  input  logic       valid_i,
+  output logic       ready_o,
+  input  cull_tri_t  tri_i,
+  output logic       valid_o,
+  input  logic       ready_i,
+  output setup_tri_t tri_o,
+  output logic       drop_o,   // a triangle with no pixel centre in the viewport box was dropped
+  output logic       busy_o
+);
+
+  localparam int unsigned NumW    = 74;  // 512 numA + area2: 64-bit numerator, 9 more bits
+  localparam int unsigned DenW    = AREA_BITS;
+  localparam int unsigned DivQuoW = ATTR_BITS - 1;
+  localparam int unsigned NumDiv  = 2 * 3 + 2 * NUM_ATTRS;
+  localparam int unsigned WideW   = 80;
+  localparam longint      GradMax = (64'sd1 <<< (ATTR_BITS - 1)) - 1;
+
+  typedef logic signed [NumW-1:0]  num_t;
+  typedef logic signed [WideW-1:0] wide_t;
+  typedef logic signed [SCREEN_BITS:0] box_t;
+
+  typedef enum logic [1:0] {
+    Idle,
+    Start,
+    Busy,
+    Out
+  } state_e;
+
+  state_e     state_q, state_d;
+  cull_tri_t  in_q, in_d;
+  setup_tri_t out_q, out_d;
+
+  // ---------------------------------------------------------------------------
+  // Bounding box of pixel centres: x_lo = ceil((Xmin - 128) / 256), x_hi = floor((Xmax - 128) / 256)
+  // ---------------------------------------------------------------------------
+  box_t xmin, xmax, ymin, ymax, bx_lo, bx_hi, by_lo, by_hi, bx0, bx1, by0, by1;
+  logic box_empty;
+  always_comb begin
+    xmin = box_t'(in_q.v[0].x);
+    xmax = xmin;
+    ymin = box_t'(in_q.v[0].y);
+    ymax = ymin;
+    for (int i = 1; i < 3; i++) begin
+      if (box_t'(in_q.v[i].x) < xmin) xmin = box_t'(in_q.v[i].x);
+      if (box_t'(in_q.v[i].x) > xmax) xmax = box_t'(in_q.v[i].x);
+      if (box_t'(in_q.v[i].y) < ymin) ymin = box_t'(in_q.v[i].y);
+      if (box_t'(in_q.v[i].y) > ymax) ymax = box_t'(in_q.v[i].y);
+    end
+    bx_lo = (xmin + 127) >>> SUBPIX_BITS;
+    bx_hi = (xmax - 128) >>> SUBPIX_BITS;
+    by_lo = (ymin + 127) >>> SUBPIX_BITS;
+    by_hi = (ymax - 128) >>> SUBPIX_BITS;
+    bx0 = bx_lo < 0 ? '0 : bx_lo;
+    by0 = by_lo < 0 ? '0 : by_lo;
+    bx1 = bx_hi >= box_t'(cfg_i.fb_w) ? box_t'(cfg_i.fb_w) - 1 : bx_hi;
+    by1 = by_hi >= box_t'(cfg_i.fb_h) ? box_t'(cfg_i.fb_h) - 1 : by_hi;
+    box_empty = bx0 > bx1 || by0 > by1;
+  end
+
+  // ---------------------------------------------------------------------------
+  // Division jobs: per edge floor(U0 / |A|) and floor(B / |A|); per attribute
+  // round(256 numA / area2) and round(256 numB / area2)
+  // ---------------------------------------------------------------------------
+  num_t                    num [NumDiv];
+  logic [DenW-1:0]         den [NumDiv];
+  logic                    div_valid, div_ready, all_done;
+  logic                    div_in_ready [NumDiv];
+  logic                    div_out_valid[NumDiv];
+  logic signed [DivQuoW:0] div_quo [NumDiv];
+  logic [DenW-1:0]         div_rem [NumDiv];
+  logic                    div_ovf [NumDiv];
+
+  edge_kind_e edge_kind [3];
+  wide_t      edge_b    [3];
+  wide_t      edge_u0   [3];
+  logic [EDGE_COEF_BITS-1:0] edge_div [3];
+
+  always_comb begin
+    for (int e = 0; e < 3; e++) begin
+      automatic int   i  = e;
+      automatic int   j  = (e + 1) % 3;
+      automatic wide_t xi = wide_t'(in_q.v[i].x);
+      automatic wide_t yi = wide_t'(in_q.v[i].y);
+      automatic wide_t ex = wide_t'(in_q.v[j].x) - xi;
+      automatic wide_t ey = wide_t'(in_q.v[j].y) - yi;
+      automatic wide_t a  = -(ey <<< SUBPIX_BITS);
+      automatic wide_t b  = ex <<< SUBPIX_BITS;
+      automatic wide_t c  = ex * (wide_t'(128) - yi) - ey * (wide_t'(128) - xi);
+      automatic logic  top_left = a > 0 || (a == 0 && b > 0);
+      edge_kind[e] = a > 0 ? EdgeLo : a < 0 ? EdgeHi : EdgeRow;
+      edge_b[e]    = b;
+      edge_u0[e]   = b * wide_t'(by0) + c - (top_left ? wide_t'(0) : wide_t'(1));
+      edge_div[e]  = EDGE_COEF_BITS'(a < 0 ? -a : a);
+      num[2*e]     = num_t'(edge_u0[e]);
+      num[2*e+1]   = num_t'(b);
+      den[2*e]     = edge_kind[e] == EdgeRow ? DenW'(1) : DenW'(edge_div[e]);
+      den[2*e+1]   = den[2*e];
+    end
+    for (int k = 0; k < NUM_ATTRS; k++) begin
+      automatic int    shift = k == ATTR_Z ? ATTR_FRAC_BITS - VTX_Z_FRAC_BITS
+                                           : ATTR_FRAC_BITS - VTX_COLOR_FRAC_BITS;
+      automatic wide_t a0  = wide_t'(in_q.v[0].attr[k]) <<< shift;
+      automatic wide_t da1 = (wide_t'(in_q.v[1].attr[k]) <<< shift) - a0;
+      automatic wide_t da2 = (wide_t'(in_q.v[2].attr[k]) <<< shift) - a0;
+      automatic wide_t dx1 = wide_t'(in_q.v[1].x) - wide_t'(in_q.v[0].x);
+      automatic wide_t dy1 = wide_t'(in_q.v[1].y) - wide_t'(in_q.v[0].y);
+      automatic wide_t dx2 = wide_t'(in_q.v[2].x) - wide_t'(in_q.v[0].x);
+      automatic wide_t dy2 = wide_t'(in_q.v[2].y) - wide_t'(in_q.v[0].y);
+      automatic wide_t area2 = wide_t'(in_q.area2);
+      // round(n / d) = floor((2 n + d) / (2 d)), with 2 * 256 = 512.
+      num[6+2*k]   = num_t'(((da1 * dy2 - da2 * dy1) <<< (SUBPIX_BITS + 1)) + area2);
+      num[6+2*k+1] = num_t'(((dx1 * da2 - dx2 * da1) <<< (SUBPIX_BITS + 1)) + area2);
+      den[6+2*k]   = DenW'(area2 <<< 1);
+      den[6+2*k+1] = DenW'(area2 <<< 1);
+    end
+  end
+
+  for (genvar k = 0; k < NumDiv; k++) begin : g_div
+    rs_divider #(
+      .NUM_W(NumW),
+      .DEN_W(DenW),
+      .QUO_W(DivQuoW)
+    ) u_div (
+      .clk_i,
+      .rst_ni,
+      .valid_i(div_valid),
+      .ready_o(div_in_ready[k]),
+      .num_i  (num[k]),
+      .den_i  (den[k]),
+      .valid_o(div_out_valid[k]),
+      .ready_i(div_ready),
+      .quo_o  (div_quo[k]),
+      .rem_o  (div_rem[k]),
+      .ovf_o  (div_ovf[k])
+    );
+  end
+
+  // ---------------------------------------------------------------------------
+  // Results
+  // ---------------------------------------------------------------------------
+  setup_tri_t result;
+  always_comb begin
+    all_done = 1'b1;
+    for (int k = 0; k < NumDiv; k++) all_done = all_done && div_out_valid[k];
+    result        = out_q;
+    result.tri_id = in_q.tri_id;
+    result.x0     = FB_DIM_BITS'(bx0);
+    result.x1     = FB_DIM_BITS'(bx1);
+    result.y0     = FB_DIM_BITS'(by0);
+    result.y1     = FB_DIM_BITS'(by1);
+    for (int e = 0; e < 3; e++) begin
+      result.edges[e].kind = edge_kind[e];
+      if (edge_kind[e] == EdgeRow) begin
+        result.edges[e].div = '0;
+        result.edges[e].q   = EDGE_BITS'(edge_u0[e]);
+        result.edges[e].r   = '0;
+        result.edges[e].dq  = EDGE_COEF_BITS'(edge_b[e]);
+        result.edges[e].dr  = '0;
+      end else begin
+        result.edges[e].div = edge_div[e];
+        result.edges[e].q   = EDGE_BITS'(div_quo[2*e]);
+        result.edges[e].r   = EDGE_COEF_BITS'(div_rem[2*e]);
+        result.edges[e].dq  = EDGE_COEF_BITS'(div_quo[2*e+1]);
+        result.edges[e].dr  = EDGE_COEF_BITS'(div_rem[2*e+1]);
+      end
+    end
+    for (int k = 0; k < NUM_ATTRS; k++) begin
+      automatic int    shift = k == ATTR_Z ? ATTR_FRAC_BITS - VTX_Z_FRAC_BITS
+                                           : ATTR_FRAC_BITS - VTX_COLOR_FRAC_BITS;
+      automatic wide_t ga, gb, cx;
+      // A gradient too steep for ATTR_BITS saturates (documented in the precision notes).
+      ga = div_ovf[6+2*k] ? (num[6+2*k] < 0 ? -wide_t'(GradMax) : wide_t'(GradMax))
+                          : wide_t'(div_quo[6+2*k]);
+      gb = div_ovf[6+2*k+1] ? (num[6+2*k+1] < 0 ? -wide_t'(GradMax) : wide_t'(GradMax))
+                            : wide_t'(div_quo[6+2*k+1]);
+      cx = (ga * ((wide_t'(bx0) <<< SUBPIX_BITS) + 128 - wide_t'(in_q.v[0].x))
+          + gb * ((wide_t'(by0) <<< SUBPIX_BITS) + 128 - wide_t'(in_q.v[0].y)) + 128) >>> SUBPIX_BITS;
+      result.plane[k].a = ATTR_BITS'(ga);
+      result.plane[k].b = ATTR_BITS'(gb);
+      result.plane[k].c = PLANE_BITS'((wide_t'(in_q.v[0].attr[k]) <<< shift) + cx);
+    end
+  end
+
+  // ---------------------------------------------------------------------------
+  // Control
+  // ---------------------------------------------------------------------------
+  always_comb begin
+    state_d   = state_q;
+    in_d      = in_q;
+    out_d     = out_q;
+    div_valid = 1'b0;
+    div_ready = 1'b0;
+    drop_o    = 1'b0;
+    unique case (state_q)
+      Idle: begin
+        if (valid_i) begin
+          in_d    = tri_i;
+          state_d = Start;
+        end
+      end
+      Start: begin
+        if (box_empty) begin
+          drop_o  = 1'b1;
+          state_d = Idle;
+        end else begin
+          div_valid = 1'b1;
+          state_d   = Busy;
+        end
+      end
+      Busy: begin
+        if (all_done) begin
+          div_ready = 1'b1;
+          out_d     = result;
+          state_d   = Out;
+        end
+      end
+      Out: begin
+        if (ready_i) state_d = Idle;
+      end
+      default: state_d = Idle;
+    endcase
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) state_q <= Idle;
+    else         state_q <= state_d;
+  end
+
+  always_ff @(posedge clk_i) begin
+    in_q  <= in_d;
+    out_q <= out_d;
+  end
+
+  assign ready_o = state_q == Idle;
+  assign valid_o = state_q == Out;
+  assign tri_o   = out_q;
+  assign busy_o  = state_q != Idle;
+
+  logic unused_div;
+  always_comb begin
+    unused_div = 1'b0;
+    for (int k = 0; k < NumDiv; k++) unused_div = unused_div ^ div_in_ready[k];
+    for (int k = 6; k < NumDiv; k++) unused_div = unused_div ^ (^div_rem[k]);
+  end
+
+endmodule

@@ -1,0 +1,129 @@
+// rs_span: span generation, one scanline of the bounding box per clock.
+//
+// Each edge walker (edge_t) holds the bound that its edge puts on x at the
+// current row as a floor quotient q and remainder r of U(y) / |A|; moving to
+// the next row adds the precomputed step (dq, dr) and carries when r wraps:
+// exact integer arithmetic, so shared edges agree pixel for pixel
+// (watertight) and the top-left rule set up by rs_setup holds on every row.
+// A row whose three bounds leave pixels [x0, x1] inside the box becomes a
+// span with the attribute values at x0: P(y) + a (x0 - box x0), where P(y),
+// the plane value at the box's left column, steps by b per row. Empty rows
+// still take their clock. A new triangle is loaded in one clock.
+module rs_span
+  import rs_pkg::*;
+(
+  input  logic       clk_i,
+  input  logic       rst_ni,
+  input  logic       valid_i,
+  output logic       ready_o,
+  input  setup_tri_t tri_i,
+  output logic       valid_o,
+  input  logic       ready_i,
+  output span_t      span_o,
+  output logic       busy_o
+);
+
+  typedef logic signed [EDGE_BITS:0]  bound_t;
+  typedef logic signed [PLANE_BITS-1:0] plane_val_t;
+  localparam longint AttrMax = (64'sd1 <<< (ATTR_BITS - 1)) - 1;
+
+  logic                   active_q, active_d;
+  setup_tri_t             tri_q, tri_d;      // edges and planes advance in place, row by row
+  logic [FB_DIM_BITS-1:0] y_q, y_d;
+
+  // ---------------------------------------------------------------------------
+  // This row's span
+  // ---------------------------------------------------------------------------
+  bound_t lo, hi;
+  logic   row_ok, last_row, emit;
+  logic [FB_DIM_BITS-1:0] lo_off;  // x0 of the span relative to the box
+  span_t  span;
+  always_comb begin
+    lo     = bound_t'(tri_q.x0);
+    hi     = bound_t'(tri_q.x1);
+    row_ok = 1'b1;
+    for (int e = 0; e < 3; e++) begin
+      unique case (tri_q.edges[e].kind)
+        EdgeLo:  if (-bound_t'(tri_q.edges[e].q) > lo) lo = -bound_t'(tri_q.edges[e].q);
+        EdgeHi:  if (bound_t'(tri_q.edges[e].q) < hi) hi = bound_t'(tri_q.edges[e].q);
+        EdgeRow: if (tri_q.edges[e].q < 0) row_ok = 1'b0;
+        default: row_ok = 1'b0;
+      endcase
+    end
+    emit     = active_q && row_ok && lo <= hi;
+    lo_off   = FB_DIM_BITS'(lo) - tri_q.x0;
+    last_row = y_q == tri_q.y1;
+
+    span.tri_id = tri_q.tri_id;
+    span.y      = y_q;
+    span.x0     = FB_DIM_BITS'(lo);
+    span.x1     = FB_DIM_BITS'(hi);
+    for (int k = 0; k < NUM_ATTRS; k++) begin
+      automatic plane_val_t s = tri_q.plane[k].c
+          + plane_val_t'(tri_q.plane[k].a) * plane_val_t'(lo_off);
+      // Values inside the triangle fit ATTR_BITS; only saturated gradients reach the clamp.
+      if (s > AttrMax) s = AttrMax;
+      if (s < -AttrMax) s = -AttrMax;
+      span.start[k] = ATTR_BITS'(s);
+      span.grad[k]  = tri_q.plane[k].a;
+    end
+  end
+
+  // ---------------------------------------------------------------------------
+  // Row stepping and triangle loading
+  // ---------------------------------------------------------------------------
+  // Next row's walkers: remainder sum and its carry into the quotient.
+  logic [EDGE_COEF_BITS:0] r_sum [3];
+  logic                    carry [3];
+  always_comb begin
+    for (int e = 0; e < 3; e++) begin
+      r_sum[e] = {1'b0, tri_q.edges[e].r} + {1'b0, tri_q.edges[e].dr};
+      carry[e] = tri_q.edges[e].kind != EdgeRow && r_sum[e] >= {1'b0, tri_q.edges[e].div};
+    end
+  end
+
+  logic advance;
+  assign advance = active_q && (!emit || ready_i);
+  assign ready_o = !active_q;
+
+  always_comb begin
+    active_d = active_q;
+    tri_d    = tri_q;
+    y_d      = y_q;
+    if (!active_q) begin
+      if (valid_i) begin
+        active_d = 1'b1;
+        tri_d    = tri_i;
+        y_d      = tri_i.y0;
+      end
+    end else if (advance) begin
+      if (last_row) begin
+        active_d = 1'b0;
+      end else begin
+        y_d = y_q + 1'b1;
+        for (int e = 0; e < 3; e++) begin
+          tri_d.edges[e].q = tri_q.edges[e].q + EDGE_BITS'(tri_q.edges[e].dq) + EDGE_BITS'(carry[e]);
+          tri_d.edges[e].r = EDGE_COEF_BITS'(carry[e] ? r_sum[e] - {1'b0, tri_q.edges[e].div} : r_sum[e]);
+        end
+        for (int k = 0; k < NUM_ATTRS; k++) begin
+          tri_d.plane[k].c = tri_q.plane[k].c + PLANE_BITS'(tri_q.plane[k].b);
+        end
+      end
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) active_q <= 1'b0;
+    else         active_q <= active_d;
+  end
+
+  always_ff @(posedge clk_i) begin
+    tri_q <= tri_d;
+    y_q   <= y_d;
+  end
+
+  assign valid_o = emit;
+  assign span_o  = span;
+  assign busy_o  = active_q;
+
+endmodule

@@ -1,0 +1,43 @@
+// rs_stream_reg: one register stage on a valid/ready stream, full throughput.
+//
+// A new beat is taken whenever the register is empty or its beat leaves in the
+// same cycle, so a chain of these moves one beat per clock with no bubbles.
+// ready_o depends combinationally on ready_i (it is not a spill register).
+module rs_stream_reg #(
+  parameter type data_t = logic
+) (
+  input  logic  clk_i,
+  input  logic  rst_ni,
+  input  logic  valid_i,   // beat offered; holds with data_i until taken
+  output logic  ready_o,   // beat taken when valid_i && ready_o
+  input  data_t data_i,
+  output logic  valid_o,   // registered beat offered downstream
+  input  logic  ready_i,
+  output data_t data_o
+);
+
+  logic  valid_q, valid_d;
+  data_t data_q, data_d;
+
+  assign ready_o = !valid_q || ready_i;
+
+  always_comb begin
+    valid_d = valid_q;
+    data_d  = data_q;
+    if (ready_o) begin
+      valid_d = valid_i;
+      if (valid_i) data_d = data_i;
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) valid_q <= 1'b0;
+    else         valid_q <= valid_d;
+  end
+
+  always_ff @(posedge clk_i) data_q <= data_d;
+
+  assign valid_o = valid_q;
+  assign data_o  = data_q;
+
+endmodule

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# rastersim set-up and the two jobs of the README, on a fresh Debian 12 machine:
+#   ./run.sh demo   install what is missing, build, render the default scene with RTL and model
+#   ./run.sh test   install what is missing, build, run the whole test suite
+#   ./run.sh bench  install what is missing, build, print the performance figures
+set -euo pipefail
+cd "$(dirname "$0")"
+
+BUILD=${BUILD:-build}
+JOBS=${JOBS:-2}
+PACKAGES=(build-essential cmake ninja-build ccache pkg-config verilator libglm-dev libgtest-dev
+          libopenimageio-dev nlohmann-json3-dev libcli11-dev zlib1g-dev)
+
+install_missing() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ ${#missing[@]} -gt 0 ]; then
+    echo "run.sh: installing ${missing[*]}"
+    local sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo=sudo
+    $sudo apt-get update
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y --no-install-recommends "${missing[@]}"
+  fi
+}
+
+build() {
+  cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release
+  cmake --build "$BUILD" -j "$JOBS" "$@"
+}
+
+case "${1:-}" in
+  demo)
+    install_missing
+    build --target rastersim
+    mkdir -p out waves
+    "$BUILD"/sim/rastersim render --scene sphere --engine both --out out/sphere \
+      --wave waves/sphere_span.fst --wave-span auto
+    echo "open the span waveform with: gtkwave waves/sphere_span.fst waves/span_interp.gtkw"
+    ;;
+  test)
+    install_missing
+    build
+    ctest --test-dir "$BUILD" -j "$JOBS" --output-on-failure
+    ;;
+  bench)
+    install_missing
+    build --target rastersim
+    "$BUILD"/sim/rastersim bench
+    ;;
+  *)
+    echo "usage: ./run.sh demo | test | bench" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,22 @@
+# Output writers: PNG / TIFF images, heat maps, stats.json, all-or-nothing output directories.
+file(GLOB RS_OUTPUT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/output/*.cpp)
+add_library(rs_output STATIC ${RS_OUTPUT_SOURCES})
+target_include_directories(rs_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/model)
+target_link_libraries(rs_output PUBLIC PkgConfig::OIIO nlohmann_json::nlohmann_json)
+
+# The verilated raster core and its harness. FST tracing is compiled in once
+# and switched on at run time for the requested window.
+add_library(rs_vcore STATIC ${CMAKE_CURRENT_SOURCE_DIR}/core_sim.cpp)
+target_include_directories(rs_vcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rs_vcore PUBLIC rs_model)
+verilate(rs_vcore
+  SOURCES ${RS_LINT_WAIVERS} ${RS_RTL_SOURCES}
+  TOP_MODULE rs_core
+  PREFIX Vrs_core
+  TRACE_FST
+  VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wno-fatal --assert)
+
+# The command-line program.
+add_executable(rastersim ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench.cpp)
+target_link_libraries(rastersim PRIVATE rs_vcore rs_output rs_host CLI11::CLI11 Threads::Threads)

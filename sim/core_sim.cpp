@@ -1,0 +1,210 @@
+// CoreSim: drives the verilated rs_core.
+#include "core_sim.hpp"
+
+#include <verilated.h>
+#include <verilated_fst_c.h>
+
+#include "Vrs_core.h"
+
+namespace rs {
+
+namespace {
+
+// A packed struct into a Verilator port: VlWide for more than 64 bits, else an integer.
+template <typename T, std::size_t N>
+void put(VlWide<N>& port, const T& v) {
+  static_assert(T::WORDS == N, "port width differs from the generated layout");
+  uint32_t w[N] = {};
+  v.pack(w);
+  for (std::size_t i = 0; i < N; ++i) port[i] = w[i];
+}
+template <typename T, std::size_t N>
+T get(const VlWide<N>& port) {
+  static_assert(T::WORDS == N, "port width differs from the generated layout");
+  uint32_t w[N];
+  for (std::size_t i = 0; i < N; ++i) w[i] = port[i];
+  return T::unpack(w);
+}
+
+}  // namespace
+
+CoreSim::CoreSim(const fmt::cfg_t& cfg, WaveWindow wave)
+    : cfg_(cfg), wave_(std::move(wave)), mon_(int(cfg.fb_w), int(cfg.fb_h)) {
+  ctx_ = std::make_unique<VerilatedContext>();
+  ctx_->traceEverOn(!wave_.path.empty());
+  top_ = std::make_unique<Vrs_core>(ctx_.get(), "rs_core");
+  if (!wave_.path.empty()) {
+    tfp_ = std::make_unique<VerilatedFstC>();
+    top_->trace(tfp_.get(), 99);
+    tfp_->open(wave_.path.c_str());
+  }
+  put(top_->cfg_i, cfg_);
+  top_->tri_valid_i = 0;
+  top_->clear_valid_i = 0;
+  top_->rb_en_i = 0;
+  top_->wr_stall_i = 0;
+  top_->clk_i = 0;
+  top_->rst_ni = 0;
+  top_->eval();
+  for (int i = 0; i < 4; ++i) tick();
+  top_->rst_ni = 1;
+  top_->eval();
+  cycle_ = 0;
+}
+
+CoreSim::~CoreSim() {
+  if (tfp_) tfp_->close();
+  top_->final();
+}
+
+bool CoreSim::in_wave_window() const {
+  if (!tfp_) return false;
+  if (wave_.first && cycle_ >= *wave_.first && cycle_ <= *wave_.last) return true;
+  return wave_open_;
+}
+
+// One clock: inputs are already driven; settle, sample, rising edge.
+void CoreSim::tick() {
+  top_->clk_i = 0;
+  top_->eval();
+  const uint64_t t = cycle_ * 2;
+  const bool dump = in_wave_window();
+  if (dump) {
+    tfp_->dump(t);
+    wave_dumped_ = true;
+  }
+  top_->clk_i = 1;
+  top_->eval();
+  if (dump) tfp_->dump(t + 1);
+  ++cycle_;
+}
+
+// Records the beats of this clock (before its rising edge).
+void CoreSim::sample(StageSink* sink) {
+  Vrs_core& c = *top_;
+  bool beat = false;
+  if (c.mon_screen_valid_o && c.mon_screen_ready_o) {
+    beat = true;
+    if (sink) sink->screen(get<fmt::screen_tri_t>(c.mon_screen_o));
+  }
+  if (c.mon_cull_valid_o && c.mon_cull_ready_o) {
+    beat = true;
+    if (sink) sink->cull(get<fmt::cull_tri_t>(c.mon_cull_o));
+  }
+  if (c.mon_setup_valid_o && c.mon_setup_ready_o) {
+    beat = true;
+    ++counts_.triangles_drawn;
+    if (sink) sink->setup(get<fmt::setup_tri_t>(c.mon_setup_o));
+  }
+  if (c.mon_span_valid_o && c.mon_span_ready_o) {
+    beat = true;
+    ++counts_.spans;
+    fmt::span_t s = get<fmt::span_t>(c.mon_span_o);
+    if (wave_.span_tri && s.tri_id == *wave_.span_tri && s.y == *wave_.span_y) wave_open_ = true;
+    if (sink) sink->span(s);
+  }
+  if (c.mon_frag_valid_o && c.mon_frag_ready_o) {
+    beat = true;
+    ++counts_.fragments;
+    fmt::frag_t f = get<fmt::frag_t>(c.mon_frag_o);
+    mon_.frag(f);
+    if (wave_open_ && f.tri_id == *wave_.span_tri && f.y == *wave_.span_y) wave_close_at_ = cycle_ + wave_.margin;
+    if (sink) sink->frag(f);
+  }
+  if (c.mon_pass_valid_o && c.mon_pass_ready_o) {
+    beat = true;
+    ++counts_.depth_pass;
+    fmt::frag_t f = get<fmt::frag_t>(c.mon_pass_o);
+    mon_.pass(f);
+    if (sink) sink->pass(f);
+  }
+  if (c.tri_valid_i && c.tri_ready_o) {
+    beat = true;
+    ++counts_.triangles_in;
+    if (sink) sink->input(get<fmt::clip_tri_t>(c.tri_i));
+  }
+  counts_.dropped_range += c.ev_vp_drop_o;
+  counts_.culled_zero += c.ev_cull_zero_o;
+  counts_.culled_back += c.ev_cull_back_o;
+  counts_.dropped_box += c.ev_setup_drop_o;
+  counts_.depth_fail += c.ev_depth_fail_o;
+  if (c.ev_vp_drop_o || c.ev_cull_zero_o || c.ev_cull_back_o || c.ev_setup_drop_o || c.ev_depth_fail_o) beat = true;
+  if (beat) last_beat_ = cycle_;
+  if (wave_open_ && wave_close_at_ && cycle_ >= wave_close_at_) wave_open_ = false;
+}
+
+uint64_t CoreSim::clear() {
+  const uint64_t start = cycle_;
+  top_->clear_valid_i = 1;
+  for (;;) {
+    top_->clk_i = 0;
+    top_->eval();
+    const bool done = top_->clear_ready_o;
+    tick();
+    if (done) break;
+  }
+  top_->clear_valid_i = 0;
+  top_->eval();
+  return cycle_ - start;
+}
+
+uint64_t CoreSim::draw(const std::vector<fmt::clip_tri_t>& tris, StageSink* sink, const StallPlan& stalls,
+                       const std::function<void(uint64_t)>& progress) {
+  std::mt19937 rng(stalls.seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const uint64_t start = cycle_;
+  last_beat_ = cycle_;
+  size_t next = 0;
+  for (;;) {
+    // Drive this clock's inputs.
+    const bool offer = next < tris.size() && !(stalls.input_gap > 0 && u(rng) < stalls.input_gap);
+    top_->tri_valid_i = offer;
+    if (offer) put(top_->tri_i, tris[next]);
+    top_->wr_stall_i = force_stall_ || (stalls.output_stall > 0 && u(rng) < stalls.output_stall);
+    top_->clk_i = 0;
+    top_->eval();
+    if (next == tris.size() && top_->idle_o) break;
+    sample(sink);
+    if (offer && top_->tri_ready_o) ++next;
+    tick();
+    if (cycle_ - last_beat_ > WATCHDOG_CYCLES)
+      throw WatchdogError("watchdog: no stream moved for " + std::to_string(WATCHDOG_CYCLES) +
+                              " cycles (cycle " + std::to_string(cycle_) + ", " + std::to_string(next) + " of " +
+                              std::to_string(tris.size()) + " triangles taken)",
+                          cycle_);
+    if (progress && (cycle_ & 0xFFFF) == 0) progress(counts_.fragments);
+  }
+  top_->tri_valid_i = 0;
+  top_->wr_stall_i = 0;
+  top_->eval();
+  return cycle_ - start;
+}
+
+void CoreSim::readback(std::vector<uint32_t>& color, std::vector<uint32_t>& depth) {
+  const int w = int(cfg_.fb_w), h = int(cfg_.fb_h);
+  color.assign(size_t(1) << fmt::FB_ADDR_BITS, 0);
+  depth.assign(size_t(1) << fmt::FB_ADDR_BITS, 0);
+  const bool was_dumping = wave_.first.has_value();
+  if (was_dumping) wave_.first.reset();  // read-back cycles are not part of the trace
+  top_->rb_en_i = 1;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const uint32_t a = uint32_t(FrameBuffer::addr(uint64_t(x), uint64_t(y)));
+      top_->rb_addr_i = a;
+      tick();
+      top_->clk_i = 0;
+      top_->eval();
+      color[a] = top_->rb_color_o;
+      depth[a] = top_->rb_depth_o;
+    }
+  top_->rb_en_i = 0;
+  top_->eval();
+}
+
+Frame CoreSim::frame() {
+  std::vector<uint32_t> color, depth;
+  readback(color, depth);
+  return make_frame(cfg_, color, depth, mon_);
+}
+
+}  // namespace rs

@@ -1,0 +1,90 @@
+// CoreSim: the verilated raster core (rtl/rs_core.sv) and its driver.
+//
+// Streams triangles in, counts cycles, reads the buffers back, reports every
+// beat of every stream between two units to a StageSink (the checker that
+// compares them with the model), writes FST waveforms for a requested
+// window, and ends a stuck simulation with a watchdog error.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "rs_core.hpp"
+
+class Vrs_core;
+class VerilatedContext;
+class VerilatedFstC;
+
+namespace rs {
+
+// Which cycles go to the FST file.
+struct WaveWindow {
+  std::string path;                 // empty: no waveform
+  std::optional<uint64_t> first, last;  // --wave-cycles A:B (inclusive)
+  std::optional<uint64_t> span_tri;     // --wave-span TRI:Y
+  std::optional<uint64_t> span_y;
+  uint64_t margin = 4;              // cycles kept after the span's last fragment
+};
+
+// Random back-pressure and input gaps, for checking that results do not depend on timing.
+struct StallPlan {
+  double input_gap = 0.0;     // chance per cycle of withholding the next triangle
+  double output_stall = 0.0;  // chance per cycle of holding off the colour write
+  uint32_t seed = 1;
+};
+
+struct WatchdogError : std::runtime_error {
+  uint64_t cycle;
+  WatchdogError(const std::string& m, uint64_t c) : std::runtime_error(m), cycle(c) {}
+};
+
+class CoreSim {
+ public:
+  static constexpr uint64_t WATCHDOG_CYCLES = 20000;  // no beat anywhere for this long: stuck
+
+  explicit CoreSim(const fmt::cfg_t& cfg, WaveWindow wave = {});
+  ~CoreSim();
+
+  // Clears colour and depth; returns the cycles it took.
+  uint64_t clear();
+  // Draws the triangles; returns the cycles from the first triangle entering
+  // to the last fragment written. progress(done) is called now and then.
+  uint64_t draw(const std::vector<fmt::clip_tri_t>& tris, StageSink* sink = nullptr,
+                const StallPlan& stalls = {}, const std::function<void(uint64_t)>& progress = {});
+  // Reads the viewport's colour and depth back (cycles not counted).
+  void readback(std::vector<uint32_t>& color, std::vector<uint32_t>& depth);
+  Frame frame();
+
+  const CoreCounts& counts() const { return counts_; }
+  uint64_t cycle() const { return cycle_; }
+  bool wave_written() const { return wave_dumped_; }
+  // For tests of the watchdog: hold the colour write off for good.
+  void force_stall(bool on) { force_stall_ = on; }
+
+ private:
+  void tick();
+  void sample(StageSink* sink);
+  bool in_wave_window() const;
+
+  fmt::cfg_t cfg_;
+  WaveWindow wave_;
+  std::unique_ptr<VerilatedContext> ctx_;
+  std::unique_ptr<Vrs_core> top_;
+  std::unique_ptr<VerilatedFstC> tfp_;
+  uint64_t cycle_ = 0;
+  uint64_t last_beat_ = 0;
+  bool wave_open_ = false;      // inside a --wave-span window
+  bool wave_dumped_ = false;
+  uint64_t wave_close_at_ = 0;
+  bool force_stall_ = false;
+  CoreCounts counts_;
+  FrameMonitor mon_;
+};
+
+}  // namespace rs

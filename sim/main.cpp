@@ -1,0 +1,115 @@
+// rastersim: command-line front end.
+//
+//   rastersim render --scene NAME --engine rtl|model|both --out DIR [--size WxH] ...
+//   rastersim scenes
+//   rastersim bench
+#include <CLI/CLI.hpp>
+
+#include <charconv>
+#include <iostream>
+#include <string>
+
+#include "host/scenes.hpp"
+#include "render.hpp"
+
+namespace {
+
+// "A:B" into two unsigned integers, or false.
+bool parse_pair(const std::string& s, char sep, uint64_t& a, uint64_t& b) {
+  const auto p = s.find(sep);
+  if (p == std::string::npos) return false;
+  const char* end = s.data() + s.size();
+  auto r1 = std::from_chars(s.data(), s.data() + p, a);
+  auto r2 = std::from_chars(s.data() + p + 1, end, b);
+  return r1.ec == std::errc() && r1.ptr == s.data() + p && r2.ec == std::errc() && r2.ptr == end && p > 0 &&
+         p + 1 < s.size();
+}
+
+}  // namespace
+
+int bench_main(int argc, char** argv);
+
+int main(int argc, char** argv) {
+  CLI::App app{"rastersim: a cycle-accurate simulator of a fixed-function rasterizer"};
+  app.require_subcommand(1);
+
+  rs::RenderOptions opt;
+  std::string size, wave_span, wave_cycles;
+  double stall_in = 0, stall_out = 0;
+  auto* render = app.add_subcommand("render", "render a scene or a triangle file with the RTL, the model or both");
+  render->add_option("--scene", opt.scene, "built-in scene (see `rastersim scenes`)")->default_val("sphere");
+  render->add_option("--triangles", opt.triangles, "render this triangle file instead of a scene")
+      ->check(CLI::ExistingFile);
+  render->add_option("--engine", opt.engine, "rtl, model or both (both compares them bit for bit)")
+      ->default_val("both")
+      ->check(CLI::IsMember({"rtl", "model", "both"}));
+  render->add_option("--out", opt.out_dir, "output directory")->required();
+  render->add_option("--size", size, "viewport WxH, 1..4096 each (default 640x480)");
+  render->add_option("--dump-triangles", opt.dump_triangles, "write the clip-space stream the hardware receives");
+  render->add_option("--wave", opt.wave.path, "write an FST waveform of the window given below");
+  render->add_option("--wave-span", wave_span, "TRI:Y trace the cycles the span interpolator works on triangle TRI at scanline Y (auto: the span at the screen centre)");
+  render->add_option("--wave-cycles", wave_cycles, "A:B trace cycles A to B");
+  render->add_option("--stall-in", stall_in, "chance per cycle of withholding the next triangle (0..1)")
+      ->check(CLI::Range(0.0, 0.99));
+  render->add_option("--stall-out", stall_out, "chance per cycle of back-pressure on the colour write (0..1)")
+      ->check(CLI::Range(0.0, 0.99));
+  render->add_flag("--quiet", opt.quiet, "print nothing but errors");
+
+  auto* scenes = app.add_subcommand("scenes", "list the built-in scenes");
+  auto* bench = app.add_subcommand("bench", "print performance figures (cycles per frame, simulation speed)");
+  bench->allow_extras();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  if (*scenes) {
+    for (const auto& n : rs::scene_names()) std::cout << n << "  " << rs::scene_description(n) << "\n";
+    return 0;
+  }
+  if (*bench) return bench_main(argc, argv);
+
+  if (!size.empty()) {
+    uint64_t w = 0, h = 0;
+    if (!parse_pair(size, 'x', w, h) || w < 1 || h < 1 || w > 4096 || h > 4096) {
+      std::cerr << "rastersim: error: --size " << size << ": want WxH with each of W, H in 1..4096\n";
+      return 2;
+    }
+    opt.width = int(w);
+    opt.height = int(h);
+    opt.size_given = true;
+  }
+  if (wave_span == "auto") {
+    opt.wave_span_auto = true;
+  } else if (!wave_span.empty()) {
+    uint64_t t = 0, y = 0;
+    if (!parse_pair(wave_span, ':', t, y)) {
+      std::cerr << "rastersim: error: --wave-span " << wave_span << ": want TRI:Y (two unsigned integers) or auto\n";
+      return 2;
+    }
+    opt.wave.span_tri = t;
+    opt.wave.span_y = y;
+  }
+  if (!wave_cycles.empty()) {
+    uint64_t a = 0, b = 0;
+    if (!parse_pair(wave_cycles, ':', a, b) || a > b) {
+      std::cerr << "rastersim: error: --wave-cycles " << wave_cycles << ": want A:B with A <= B\n";
+      return 2;
+    }
+    opt.wave.first = a;
+    opt.wave.last = b;
+  }
+  if (opt.wave.path.empty() != (wave_span.empty() && wave_cycles.empty())) {
+    std::cerr << "rastersim: error: --wave FILE goes with --wave-span TRI:Y or --wave-cycles A:B\n";
+    return 2;
+  }
+  if (!opt.wave.path.empty() && opt.engine == "model") {
+    std::cerr << "rastersim: error: --wave needs --engine rtl or both\n";
+    return 2;
+  }
+  opt.stalls.input_gap = stall_in;
+  opt.stalls.output_stall = stall_out;
+  return rs::run_render(opt);
+}

@@ -1,0 +1,210 @@
+// rastersim render: host stage, engines, comparison, outputs.
+#include "render.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "host/scenes.hpp"
+#include "host/triangle_file.hpp"
+#include "output/images.hpp"
+#include "output/output_dir.hpp"
+#include "output/progress.hpp"
+#include "output/stats.hpp"
+#include "stage_checker.hpp"
+
+namespace rs {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+nlohmann::json counts_json(const CoreCounts& c) {
+  return {{"triangles_in", c.triangles_in},     {"triangles_dropped_range", c.dropped_range},
+          {"triangles_culled_zero_area", c.culled_zero}, {"triangles_culled_back", c.culled_back},
+          {"triangles_dropped_offscreen", c.dropped_box}, {"triangles_drawn", c.triangles_drawn},
+          {"rows", c.rows},                      {"spans", c.spans},
+          {"fragments", c.fragments},            {"depth_pass", c.depth_pass},
+          {"depth_fail", c.depth_fail}};
+}
+
+void write_frame(OutputDir& out, const Frame& f) {
+  write_color_png(out.path("color.png"), f);
+  write_depth(out.path("depth.tif"), f);
+  write_u32_image(out.path("ids.tif"), f.width, f.height, f.ids);
+  write_u32_image(out.path("overdraw.tif"), f.width, f.height, f.overdraw);
+  write_heatmap_png(out.path("overdraw.png"), f.width, f.height, f.overdraw);
+}
+
+}  // namespace
+
+int run_render(const RenderOptions& opt) {
+  // ---- Host stage: the clip-space stream the hardware receives.
+  ClipStream stream;
+  try {
+    if (!opt.triangles.empty()) {
+      stream = read_triangle_file(opt.triangles);
+      if (opt.size_given) {
+        stream.width = opt.width;
+        stream.height = opt.height;
+      }
+    } else {
+      stream = build_scene(opt.scene, opt.width, opt.height);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "rastersim: error: " << e.what() << "\n";
+    return 1;
+  }
+  fmt::cfg_t cfg;
+  std::vector<fmt::clip_tri_t> tris;
+  try {
+    cfg = make_cfg(stream);
+    tris = to_hardware(stream, cfg);
+  } catch (const InputRangeError& e) {
+    std::cerr << "rastersim: error: " << (opt.triangles.empty() ? "scene " + opt.scene : opt.triangles) << ": "
+              << e.what() << "\n";
+    return 1;
+  }
+
+  try {
+    OutputDir out(opt.out_dir);
+    if (!opt.dump_triangles.empty()) write_triangle_file(opt.dump_triangles, stream);
+
+    nlohmann::json stats;
+    stats["scene"] = opt.triangles.empty() ? opt.scene : opt.triangles;
+    stats["engine"] = opt.engine;
+    stats["width"] = stream.width;
+    stats["height"] = stream.height;
+    const bool use_model = opt.engine != "rtl";
+    const bool use_rtl = opt.engine != "model";
+
+    // ---- Model
+    Frame model_frame;
+    CoreCounts model_counts;
+    if (use_model) {
+      const auto t0 = Clock::now();
+      ModelCore model(cfg);
+      model.clear();
+      for (const auto& t : tris) model.draw(t);
+      model_frame = model.frame();
+      model_counts = model.counts();
+      const double wall = seconds_since(t0);
+      stats["model"] = counts_json(model_counts);
+      stats["model"]["wall_seconds"] = wall;
+      stats["model"]["fragments_per_second"] = wall > 0 ? double(model_counts.fragments) / wall : 0.0;
+    }
+
+    // ---- RTL (checked stage by stage against the model when both run)
+    Frame rtl_frame;
+    if (use_rtl) {
+      WaveWindow wave = opt.wave;
+      if (opt.wave_span_auto) {
+        // The triangle the model shows at the centre pixel, on the centre scanline.
+        const int cx = stream.width / 2, cy = stream.height / 2;
+        const uint32_t id = use_model ? model_frame.ids[model_frame.index(cx, cy)] : 0;
+        if (id == 0) {
+          std::cerr << "rastersim: error: --wave-span auto: no triangle covers the centre of the screen"
+                    << (use_model ? "" : " (or the model did not run: use --engine both)") << "\n";
+          return 1;
+        }
+        wave.span_tri = id - 1;
+        wave.span_y = uint64_t(cy);
+        stats["wave_span"] = {{"triangle", id - 1}, {"y", cy}};
+      }
+      const auto t0 = Clock::now();
+      CoreSim sim(cfg, wave);
+      const uint64_t clear_cycles = sim.clear();
+      StageChecker checker(cfg, [&sim] { return sim.cycle(); });
+      Progress progress("rtl", use_model ? model_counts.fragments : 0);
+      uint64_t cycles = 0;
+      try {
+        cycles = sim.draw(tris, use_model ? &checker : nullptr, opt.stalls, [&](uint64_t done) {
+          if (!opt.quiet) progress.update(done, sim.cycle());
+        });
+        if (use_model) checker.finish();
+      } catch (const StageMismatch& m) {
+        progress.finish();
+        std::cerr << "rastersim: RTL and model differ at " << m.what() << "\n"
+                  << "  (rerun with --wave FILE --wave-cycles " << (m.cycle > 200 ? m.cycle - 200 : 0) << ":"
+                  << m.cycle + 20 << " to see it)\n";
+        stats["bit_exact"] = false;
+        stats["mismatch"] = {{"stage", m.stage}, {"beat", m.beat}, {"triangle", m.tri_id}, {"cycle", m.cycle}};
+        write_json(out.path("stats.json"), stats);
+        out.commit();
+        return 3;
+      }
+      progress.finish();
+      const double wall = seconds_since(t0);
+      CoreCounts rc = sim.counts();
+      rc.rows = use_model ? checker.model().counts().rows : 0;
+      rtl_frame = sim.frame();
+      stats["cycles"] = cycles;
+      stats["clear_cycles"] = clear_cycles;
+      stats["rtl"] = counts_json(rc);
+      stats["wall_seconds"] = wall;
+      stats["sim_cycles_per_second"] = wall > 0 ? double(cycles + clear_cycles) / wall : 0.0;
+      stats["fragments"] = rc.fragments;
+      stats["triangles_in"] = rc.triangles_in;
+      stats["triangles_drawn"] = rc.triangles_drawn;
+      stats["spans"] = rc.spans;
+      stats["cycles_per_fragment"] = rc.fragments ? double(cycles) / double(rc.fragments) : 0.0;
+      if (use_model) {
+        stats["beats_checked"] = checker.beats_checked();
+        const uint64_t bound = std::max({model_counts.fragments, model_counts.rows, model_counts.triangles_in});
+        stats["structural_bound_cycles"] = bound;
+      }
+    } else {
+      stats["fragments"] = model_counts.fragments;
+      stats["triangles_in"] = model_counts.triangles_in;
+      stats["triangles_drawn"] = model_counts.triangles_drawn;
+      stats["wall_seconds"] = stats["model"]["wall_seconds"];
+    }
+
+    // ---- Compare frames
+    int rc = 0;
+    if (use_model && use_rtl) {
+      const DiffSummary d = diff_frames(model_frame, rtl_frame);
+      stats["bit_exact"] = d.identical();
+      stats["diff"] = d;
+      if (!d.identical()) {
+        write_diff_heatmap_png(out.path("diff.png"), model_frame, rtl_frame);
+        std::cerr << "rastersim: frames differ in " << d.differing_pixels << " pixels; first at (" << d.first_x << ", "
+                  << d.first_y << "): model triangle " << int64_t(d.first_id_a) - 1 << ", rtl triangle "
+                  << int64_t(d.first_id_b) - 1 << "\n";
+        rc = 3;
+      }
+    }
+    write_frame(out, use_rtl ? rtl_frame : model_frame);
+    write_json(out.path("stats.json"), stats);
+    out.commit();
+
+    if (!opt.quiet) {
+      std::cout << "rastersim: " << stats["scene"].get<std::string>() << " " << stream.width << "x" << stream.height
+                << ", engine " << opt.engine << "\n";
+      std::cout << "  triangles in " << stats["triangles_in"] << ", drawn " << stats["triangles_drawn"]
+                << ", fragments " << stats["fragments"] << "\n";
+      if (use_rtl)
+        std::cout << "  cycles " << stats["cycles"] << " (clear " << stats["clear_cycles"] << "), "
+                  << stats["cycles_per_fragment"].get<double>() << " cycles/fragment, "
+                  << stats["sim_cycles_per_second"].get<double>() / 1e6 << " M cycles/s simulated\n";
+      if (use_model && use_rtl)
+        std::cout << "  bit exact: " << (stats["bit_exact"].get<bool>() ? "yes" : "NO") << " ("
+                  << stats["beats_checked"] << " stream beats checked at 6 stage boundaries)\n";
+      if (!opt.wave.path.empty()) std::cout << "  waveform: " << opt.wave.path << "\n";
+      std::cout << "  output: " << out.final_dir().string() << "/\n";
+    }
+    return rc;
+  } catch (const WatchdogError& e) {
+    std::cerr << "rastersim: error: " << e.what() << "\n";
+    return 4;
+  } catch (const std::exception& e) {
+    std::cerr << "rastersim: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace rs

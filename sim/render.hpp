@@ -1,0 +1,30 @@
+// The `rastersim render` job: a scene or a triangle file through the model,
+// the RTL or both, compared stage by stage and frame by frame, with every
+// output written all or nothing.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core_sim.hpp"
+
+namespace rs {
+
+struct RenderOptions {
+  std::string scene = "sphere";
+  std::string triangles;          // --triangles FILE instead of a scene
+  std::string engine = "both";    // rtl | model | both
+  std::string out_dir;
+  int width = 640, height = 480;
+  bool size_given = false;
+  std::string dump_triangles;     // --dump-triangles FILE
+  WaveWindow wave;                // --wave FILE with --wave-span / --wave-cycles
+  bool wave_span_auto = false;    // --wave-span auto: the span at the centre of the screen
+  StallPlan stalls;               // --stall-in P --stall-out P
+  bool quiet = false;
+};
+
+// Runs the job; returns the process exit code (0 ok, 1 bad input, 3 RTL and model differ, 4 watchdog).
+int run_render(const RenderOptions& opt);
+
+}  // namespace rs

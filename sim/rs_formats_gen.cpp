@@ -1,0 +1,539 @@
+// rs_formats_gen: turns rtl/rs_formats.def, the single source of truth for the
+// number formats and packed layouts that the RTL and the model share, into a
+// SystemVerilog package and a C++ header. Any line it does not understand is
+// an error (file:line: message, exit 1), so the two sides cannot drift apart.
+//
+// usage: rs_formats_gen FORMATS.def OUT_PKG.sv OUT_HEADER.hpp
+
+#include <cctype>
+#include <climits>
+#include <cstdint>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Const {
+  std::string name;
+  int64_t value;
+  std::string comment;
+};
+
+struct EnumValue {
+  std::string name;
+  int64_t value;
+  std::string comment;
+};
+
+struct Enum {
+  std::string name;
+  int width;
+  std::vector<EnumValue> values;
+};
+
+enum class Kind { Signed, Unsigned, Enum, Struct };
+
+struct Field {
+  std::string name;
+  Kind kind;
+  int width;             // of one element
+  std::string type_name; // enum or struct name
+  int count;             // 0: scalar, else packed array of count elements
+  std::string comment;
+  int offset = 0;        // LSB position inside the struct
+};
+
+struct Struct {
+  std::string name;
+  std::vector<Field> fields;
+  int width = 0;
+  std::string comment;
+};
+
+struct Defs {
+  std::vector<Const> consts;
+  std::vector<Enum> enums;
+  std::vector<Struct> structs;
+  std::map<std::string, int64_t> values;  // constants and enum values by name
+  std::map<std::string, int> enum_index, struct_index;
+};
+
+std::string trim(const std::string& s) {
+  size_t b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  size_t e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+// Words reserved in SystemVerilog or C++: a name from the .def file must work in both.
+bool is_reserved(const std::string& s) {
+  static const char* const words[] = {
+      "always", "and", "assign", "begin", "bit", "break", "buf", "byte", "case", "cell", "char",
+      "class", "const", "continue", "default", "delete", "design", "do", "double", "edge", "else",
+      "end", "enum", "event", "export", "extern", "final", "float", "for", "force", "function",
+      "generate", "genvar", "if", "import", "initial", "inout", "input", "int", "integer",
+      "interface", "local", "logic", "long", "longint", "module", "new", "not", "null", "or",
+      "output", "package", "parameter", "priority", "property", "protected", "public", "real",
+      "reg", "release", "return", "short", "shortint", "signed", "sizeof", "static", "string",
+      "struct", "super", "switch", "table", "task", "this", "time", "type", "typedef", "union",
+      "unique", "unsigned", "var", "virtual", "void", "wait", "while", "wire", "with", "xor"};
+  for (const char* w : words)
+    if (s == w) return true;
+  return false;
+}
+
+bool is_ident(const std::string& s) {
+  if (is_reserved(s)) return false;
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
+}
+
+// Recursive-descent evaluation of + - * / ( ) over integers and known names.
+class Expr {
+ public:
+  Expr(const std::string& text, const Defs& defs) : s_(text), defs_(defs) {}
+  int64_t eval() {
+    int64_t v = sum();
+    skip();
+    if (pos_ != s_.size()) throw Error("unexpected '" + s_.substr(pos_) + "' in expression");
+    return v;
+  }
+
+ private:
+  void skip() {
+    while (pos_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[pos_]))) ++pos_;
+  }
+  int64_t sum() {
+    int64_t v = product();
+    for (;;) {
+      skip();
+      if (pos_ < s_.size() && s_[pos_] == '+') { ++pos_; v += product(); }
+      else if (pos_ < s_.size() && s_[pos_] == '-') { ++pos_; v -= product(); }
+      else return v;
+    }
+  }
+  int64_t product() {
+    int64_t v = atom();
+    for (;;) {
+      skip();
+      if (pos_ < s_.size() && s_[pos_] == '*') { ++pos_; v *= atom(); }
+      else if (pos_ < s_.size() && s_[pos_] == '/') {
+        ++pos_;
+        int64_t d = atom();
+        if (d == 0) throw Error("division by zero in expression");
+        v /= d;
+      } else return v;
+    }
+  }
+  int64_t atom() {
+    skip();
+    if (pos_ >= s_.size()) throw Error("expression ends early");
+    char c = s_[pos_];
+    if (c == '(') {
+      ++pos_;
+      int64_t v = sum();
+      skip();
+      if (pos_ >= s_.size() || s_[pos_] != ')') throw Error("missing ')' in expression");
+      ++pos_;
+      return v;
+    }
+    if (c == '-') { ++pos_; return -atom(); }
+    if (std::isdigit(static_cast<unsigned char>(c))) {
+      int64_t v = 0;
+      while (pos_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[pos_])))
+        v = v * 10 + (s_[pos_++] - '0');
+      return v;
+    }
+    size_t b = pos_;
+    while (pos_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_'))
+      ++pos_;
+    std::string name = s_.substr(b, pos_ - b);
+    if (name.empty()) throw Error(std::string("unexpected '") + c + "' in expression");
+    auto it = defs_.values.find(name);
+    if (it == defs_.values.end()) throw Error("unknown name '" + name + "' in expression");
+    return it->second;
+  }
+  std::string s_;
+  const Defs& defs_;
+  size_t pos_ = 0;
+};
+
+// Splits "a b c # comment" into words and the comment.
+void split_line(const std::string& line, std::vector<std::string>& words, std::string& comment) {
+  words.clear();
+  comment.clear();
+  std::string body = line;
+  size_t hash = line.find('#');
+  if (hash != std::string::npos) {
+    comment = trim(line.substr(hash + 1));
+    body = line.substr(0, hash);
+  }
+  std::istringstream in(body);
+  std::string w;
+  while (in >> w) words.push_back(w);
+}
+
+std::string join_from(const std::vector<std::string>& w, size_t from) {
+  std::string s;
+  for (size_t i = from; i < w.size(); ++i) s += (i > from ? " " : "") + w[i];
+  return s;
+}
+
+void define_name(Defs& d, const std::string& name, int64_t v) {
+  if (!is_ident(name)) throw Error("'" + name + "' is not a valid name");
+  if (d.values.count(name) || d.enum_index.count(name) || d.struct_index.count(name))
+    throw Error("'" + name + "' is defined twice");
+  d.values[name] = v;
+}
+
+Field parse_field(const std::vector<std::string>& w, const std::string& comment, const Defs& d) {
+  // field NAME TYPE [COUNT]   (TYPE and COUNT may contain spaces inside brackets)
+  if (w.size() < 3) throw Error("a field needs a name and a type: field NAME TYPE [COUNT]");
+  Field f;
+  f.name = w[1];
+  f.comment = comment;
+  if (!is_ident(f.name)) throw Error("'" + f.name + "' is not a valid field name (or is reserved in SystemVerilog or C++)");
+  std::string rest = join_from(w, 2);
+  std::string type = rest, count;
+  size_t br = rest.find('[');
+  if (br != std::string::npos) {
+    size_t close = rest.find(']', br);
+    if (close == std::string::npos || trim(rest.substr(close + 1)) != "")
+      throw Error("malformed array count in '" + rest + "'");
+    type = trim(rest.substr(0, br));
+    count = trim(rest.substr(br + 1, close - br - 1));
+  }
+  if (type.size() > 2 && (type[0] == 's' || type[0] == 'u') && type[1] == ':') {
+    f.kind = type[0] == 's' ? Kind::Signed : Kind::Unsigned;
+    int64_t wv = Expr(type.substr(2), d).eval();
+    if (wv < 1 || wv > 64) throw Error("field width " + std::to_string(wv) + " not in 1..64");
+    f.width = static_cast<int>(wv);
+  } else if (d.enum_index.count(type)) {
+    f.kind = Kind::Enum;
+    f.type_name = type;
+    f.width = d.enums[d.enum_index.at(type)].width;
+  } else if (d.struct_index.count(type)) {
+    f.kind = Kind::Struct;
+    f.type_name = type;
+    f.width = d.structs[d.struct_index.at(type)].width;
+  } else {
+    throw Error("unknown field type '" + type + "' (want s:WIDTH, u:WIDTH, an enum or a struct)");
+  }
+  f.count = 0;
+  if (!count.empty()) {
+    int64_t c = Expr(count, d).eval();
+    if (c < 1 || c > 64) throw Error("array count " + std::to_string(c) + " not in 1..64");
+    f.count = static_cast<int>(c);
+  }
+  return f;
+}
+
+Defs parse(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open");
+  Defs d;
+  std::string line;
+  int lineno = 0;
+  enum { Top, InEnum, InStruct } state = Top;
+  int open_line = 0;
+  std::vector<std::string> w;
+  std::string comment;
+  while (std::getline(in, line)) {
+    ++lineno;
+    try {
+      split_line(line, w, comment);
+      if (w.empty()) continue;
+      const std::string& kw = w[0];
+      if (state == Top) {
+        if (kw == "const") {
+          if (w.size() < 3) throw Error("const needs a name and a value");
+          int64_t v = Expr(join_from(w, 2), d).eval();
+          if (v < INT32_MIN || v > INT32_MAX) throw Error("constant " + w[1] + " does not fit 32 bits");
+          define_name(d, w[1], v);
+          d.consts.push_back({w[1], v, comment});
+        } else if (kw == "enum") {
+          if (w.size() != 3) throw Error("enum needs a name and a width: enum NAME WIDTH");
+          if (!is_ident(w[1]) || d.values.count(w[1]) || d.enum_index.count(w[1]))
+            throw Error("bad or duplicate enum name '" + w[1] + "'");
+          int64_t wd = Expr(w[2], d).eval();
+          if (wd < 1 || wd > 32) throw Error("enum width not in 1..32");
+          d.enum_index[w[1]] = static_cast<int>(d.enums.size());
+          d.enums.push_back({w[1], static_cast<int>(wd), {}});
+          state = InEnum;
+          open_line = lineno;
+        } else if (kw == "struct") {
+          if (w.size() != 2) throw Error("struct needs exactly a name: struct NAME");
+          if (!is_ident(w[1]) || d.struct_index.count(w[1]) || d.values.count(w[1]))
+            throw Error("bad or duplicate struct name '" + w[1] + "'");
+          d.struct_index[w[1]] = static_cast<int>(d.structs.size());
+          d.structs.push_back({w[1], {}, 0, comment});
+          state = InStruct;
+          open_line = lineno;
+        } else {
+          throw Error("unknown keyword '" + kw + "' (want const, enum or struct)");
+        }
+      } else if (state == InEnum) {
+        Enum& e = d.enums.back();
+        if (kw == "end") {
+          if (w.size() != 1) throw Error("'end' takes nothing after it");
+          if (e.values.empty()) throw Error("enum " + e.name + " has no values");
+          state = Top;
+        } else if (kw == "value") {
+          if (w.size() < 3) throw Error("value needs a name and a number");
+          int64_t v = Expr(join_from(w, 2), d).eval();
+          if (v < 0 || v >= (int64_t(1) << e.width))
+            throw Error("value " + std::to_string(v) + " does not fit " + std::to_string(e.width) + " bits");
+          define_name(d, w[1], v);
+          e.values.push_back({w[1], v, comment});
+        } else {
+          throw Error("unknown keyword '" + kw + "' inside enum (want value or end)");
+        }
+      } else {
+        Struct& s = d.structs.back();
+        if (kw == "end") {
+          if (w.size() != 1) throw Error("'end' takes nothing after it");
+          if (s.fields.empty()) throw Error("struct " + s.name + " has no fields");
+          int off = 0;
+          for (auto it = s.fields.rbegin(); it != s.fields.rend(); ++it) {
+            it->offset = off;
+            off += it->width * (it->count ? it->count : 1);
+          }
+          s.width = off;
+          state = Top;
+        } else if (kw == "field") {
+          Field f = parse_field(w, comment, d);
+          for (const Field& o : s.fields)
+            if (o.name == f.name) throw Error("field '" + f.name + "' appears twice");
+          s.fields.push_back(f);
+        } else {
+          throw Error("unknown keyword '" + kw + "' inside struct (want field or end)");
+        }
+      }
+    } catch (const Error& e) {
+      throw Error(path + ":" + std::to_string(lineno) + ": " + e.what());
+    }
+  }
+  if (state != Top)
+    throw Error(path + ":" + std::to_string(open_line) + ": enum or struct is never closed with 'end'");
+  return d;
+}
+
+std::string comment_suffix(const std::string& c) { return c.empty() ? "" : "  // " + c; }
+
+std::string sv_range(int width) { return "[" + std::to_string(width - 1) + ":0]"; }
+
+void write_sv(const Defs& d, const std::string& src, std::ostream& o) {
+  o << "// Generated from " << src << " by rs_formats_gen. Do not edit: change the .def file.\n";
+  o << "// verilator lint_off UNUSEDPARAM\n";
+  o << "package rs_pkg;\n\n";
+  for (const Const& c : d.consts)
+    o << "  localparam int " << c.name << " = " << c.value << ";" << comment_suffix(c.comment) << "\n";
+  o << "\n";
+  for (const Enum& e : d.enums) {
+    o << "  typedef enum logic " << sv_range(e.width) << " {\n";
+    for (size_t i = 0; i < e.values.size(); ++i) {
+      const EnumValue& v = e.values[i];
+      o << "    " << v.name << " = " << e.width << "'d" << v.value << (i + 1 < e.values.size() ? "," : "")
+        << comment_suffix(v.comment) << "\n";
+    }
+    o << "  } " << e.name << ";\n\n";
+  }
+  for (const Struct& s : d.structs) {
+    o << "  typedef struct packed {" << comment_suffix(s.comment) << "\n";
+    for (const Field& f : s.fields) {
+      std::string type;
+      std::string arr = f.count ? sv_range(f.count) : "";
+      if (f.kind == Kind::Signed) type = "logic signed " + arr + sv_range(f.width);
+      else if (f.kind == Kind::Unsigned) type = "logic " + arr + sv_range(f.width);
+      else type = f.type_name + (f.count ? " " + arr : "");
+      o << "    " << type << " " << f.name << ";" << comment_suffix(f.comment) << "\n";
+    }
+    o << "  } " << s.name << ";  // " << s.width << " bits\n\n";
+  }
+  o << "endpackage\n";
+  o << "// verilator lint_on UNUSEDPARAM\n";
+}
+
+std::string cpp_type(const Field& f) {
+  std::string t = f.kind == Kind::Signed ? "int64_t" : f.kind == Kind::Unsigned ? "uint64_t" : f.type_name;
+  return f.count ? "std::array<" + t + ", " + std::to_string(f.count) + ">" : t;
+}
+
+void write_cpp(const Defs& d, const std::string& src, std::ostream& o) {
+  o << "// Generated from " << src << " by rs_formats_gen. Do not edit: change the .def file.\n";
+  o << R"(#pragma once
+
+#include <array>
+#include <climits>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace rs::fmt {
+
+// ---------------------------------------------------------------------------
+// Bit access into a packed vector of 32-bit words, word 0 holding bits 31:0,
+// the layout of a Verilator port wider than 64 bits.
+inline void put_bits(uint32_t* w, int off, int width, uint64_t v) {
+  for (int i = 0; i < width; ++i) {
+    int b = off + i;
+    uint32_t m = uint32_t(1) << (b % 32);
+    if ((v >> i) & 1) w[b / 32] |= m;
+    else w[b / 32] &= ~m;
+  }
+}
+inline uint64_t get_bits(const uint32_t* w, int off, int width) {
+  uint64_t v = 0;
+  for (int i = 0; i < width; ++i) {
+    int b = off + i;
+    v |= uint64_t((w[b / 32] >> (b % 32)) & 1) << i;
+  }
+  return v;
+}
+// The low width bits of v as a signed number (bits above width are ignored).
+inline int64_t sign_extend(uint64_t v, int width) {
+  if (width >= 64) return int64_t(v);
+  v &= (uint64_t(1) << width) - 1;
+  uint64_t m = uint64_t(1) << (width - 1);
+  return int64_t((v ^ m) - m);
+}
+// A value that does not fit its field is a bug upstream, never wrapped silently.
+inline void check_fits(bool ok, const char* where, int64_t v) {
+  if (!ok) throw std::logic_error(std::string("value ") + std::to_string(v) + " does not fit " + where);
+}
+inline uint64_t fit_signed(int64_t v, int width, const char* where) {
+  if (width < 64) check_fits(v >= -(int64_t(1) << (width - 1)) && v < (int64_t(1) << (width - 1)), where, v);
+  return width >= 64 ? uint64_t(v) : uint64_t(v) & ((uint64_t(1) << width) - 1);
+}
+inline uint64_t fit_unsigned(uint64_t v, int width, const char* where) {
+  if (width < 64) check_fits(v < (uint64_t(1) << width), where, int64_t(v));
+  return v;
+}
+
+// ---------------------------------------------------------------------------
+// Constants
+)";
+  for (const Const& c : d.consts)
+    o << "inline constexpr int64_t " << c.name << " = " << c.value << ";" << comment_suffix(c.comment) << "\n";
+  o << "\n// ---------------------------------------------------------------------------\n// Enums\n";
+  for (const Enum& e : d.enums) {
+    o << "enum class " << e.name << " : uint32_t {\n";
+    for (const EnumValue& v : e.values) o << "  " << v.name << " = " << v.value << "," << comment_suffix(v.comment) << "\n";
+    o << "};\n";
+    o << "inline constexpr int " << e.name << "_WIDTH = " << e.width << ";\n";
+    o << "inline const char* to_string(" << e.name << " v) {\n  switch (v) {\n";
+    for (const EnumValue& v : e.values) o << "    case " << e.name << "::" << v.name << ": return \"" << v.name << "\";\n";
+    o << "  }\n  return \"?\";\n}\n\n";
+  }
+  o << "// ---------------------------------------------------------------------------\n// Packed structs\n";
+  for (const Struct& s : d.structs) {
+    o << "struct " << s.name << " {" << comment_suffix(s.comment) << "\n";
+    o << "  static constexpr int WIDTH = " << s.width << ";\n";
+    o << "  static constexpr int WORDS = " << (s.width + 31) / 32 << ";\n";
+    for (const Field& f : s.fields) o << "  " << cpp_type(f) << " " << f.name << "{};" << comment_suffix(f.comment) << "\n";
+    o << "\n  bool operator==(const " << s.name << "&) const = default;\n";
+    // pack
+    o << "  // Writes the struct at bit offset off of w (the RTL's packed layout).\n";
+    o << "  void pack(uint32_t* w_, int off_ = 0) const {\n";
+    for (const Field& f : s.fields) {
+      int n = f.count ? f.count : 1;
+      std::string where = s.name + "." + f.name;
+      for (int i = 0; i < n; ++i) {
+        std::string ref = f.name + (f.count ? "[" + std::to_string(i) + "]" : "");
+        int off = f.offset + i * f.width;
+        if (f.kind == Kind::Struct) {
+          o << "    " << ref << ".pack(w_, off_ + " << off << ");\n";
+        } else if (f.kind == Kind::Enum) {
+          o << "    put_bits(w_, off_ + " << off << ", " << f.width << ", fit_unsigned(uint64_t(" << ref << "), "
+            << f.width << ", \"" << where << "\"));\n";
+        } else if (f.kind == Kind::Signed) {
+          o << "    put_bits(w_, off_ + " << off << ", " << f.width << ", fit_signed(" << ref << ", " << f.width
+            << ", \"" << where << "\"));\n";
+        } else {
+          o << "    put_bits(w_, off_ + " << off << ", " << f.width << ", fit_unsigned(" << ref << ", " << f.width
+            << ", \"" << where << "\"));\n";
+        }
+      }
+    }
+    o << "  }\n";
+    // unpack
+    o << "  // Reads the struct from bit offset off of w.\n";
+    o << "  static " << s.name << " unpack(const uint32_t* w_, int off_ = 0) {\n    " << s.name << " s_;\n";
+    for (const Field& f : s.fields) {
+      int n = f.count ? f.count : 1;
+      for (int i = 0; i < n; ++i) {
+        std::string ref = "s_." + f.name + (f.count ? "[" + std::to_string(i) + "]" : "");
+        int off = f.offset + i * f.width;
+        if (f.kind == Kind::Struct)
+          o << "    " << ref << " = " << f.type_name << "::unpack(w_, off_ + " << off << ");\n";
+        else if (f.kind == Kind::Enum)
+          o << "    " << ref << " = " << f.type_name << "(get_bits(w_, off_ + " << off << ", " << f.width << "));\n";
+        else if (f.kind == Kind::Signed)
+          o << "    " << ref << " = sign_extend(get_bits(w_, off_ + " << off << ", " << f.width << "), " << f.width << ");\n";
+        else
+          o << "    " << ref << " = get_bits(w_, off_ + " << off << ", " << f.width << ");\n";
+      }
+    }
+    o << "    return s_;\n  }\n";
+    // describe
+    o << "  // One line naming every field, for mismatch reports.\n";
+    o << "  std::string describe() const {\n    std::string t_ = \"{\";\n";
+    bool first = true;
+    for (const Field& f : s.fields) {
+      int n = f.count ? f.count : 1;
+      for (int i = 0; i < n; ++i) {
+        std::string ref = f.name + (f.count ? "[" + std::to_string(i) + "]" : "");
+        std::string label = (first ? "" : " ") + ref + "=";
+        first = false;
+        if (f.kind == Kind::Struct) o << "    t_ += \"" << label << "\" + " << ref << ".describe();\n";
+        else if (f.kind == Kind::Enum) o << "    t_ += std::string(\"" << label << "\") + to_string(" << ref << ");\n";
+        else o << "    t_ += \"" << label << "\" + std::to_string(" << ref << ");\n";
+      }
+    }
+    o << "    return t_ + \"}\";\n  }\n";
+    o << "};  // " << s.width << " bits\n\n";
+  }
+  o << "}  // namespace rs::fmt\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 4) {
+    std::cerr << "usage: rs_formats_gen FORMATS.def OUT_PKG.sv OUT_HEADER.hpp\n";
+    return 2;
+  }
+  try {
+    Defs d = parse(argv[1]);
+    std::ostringstream sv, cpp;
+    write_sv(d, "rtl/rs_formats.def", sv);
+    write_cpp(d, "rtl/rs_formats.def", cpp);
+    // Write only when the text changes, so that an unchanged .def rebuilds nothing.
+    for (auto [path, text] : {std::pair<std::string, std::string>{argv[2], sv.str()}, {argv[3], cpp.str()}}) {
+      std::ifstream old(path);
+      std::stringstream oldtext;
+      oldtext << old.rdbuf();
+      if (old && oldtext.str() == text) continue;
+      std::ofstream out(path + ".tmp");
+      out << text;
+      out.close();
+      if (!out || std::rename((path + ".tmp").c_str(), path.c_str()) != 0)
+        throw Error(path + ": cannot write");
+    }
+  } catch (const Error& e) {
+    std::cerr << "rs_formats_gen: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,103 @@
+// StageChecker: compares the RTL's streams with the model's, beat for beat.
+//
+// Attached beside the RTL (CoreSim reports every beat to it), it runs the
+// model on each triangle as the RTL takes it, queues what the model says
+// each stream between two units must carry, and checks each RTL beat against
+// the front of its queue. The first difference stops the run with the
+// stream, the beat number, the triangle, the cycle and both values.
+#pragma once
+
+#include <deque>
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "rs_core.hpp"
+
+namespace rs {
+
+struct StageMismatch : std::runtime_error {
+  std::string stage;
+  uint64_t beat;
+  uint64_t tri_id;
+  uint64_t cycle;
+  StageMismatch(const std::string& m, std::string s, uint64_t b, uint64_t t, uint64_t c)
+      : std::runtime_error(m), stage(std::move(s)), beat(b), tri_id(t), cycle(c) {}
+};
+
+class StageChecker : public StageSink {
+ public:
+  // cycle() tells the current RTL cycle for reports.
+  StageChecker(const fmt::cfg_t& cfg, std::function<uint64_t()> cycle) : model_(cfg), cycle_(std::move(cycle)) {
+    model_.clear();
+  }
+
+  void input(const fmt::clip_tri_t& t) override { model_.draw(t, &expect_); }
+  void screen(const fmt::screen_tri_t& v) override { check("rs_viewport -> rs_cull", expect_.screen_q, n_[0], v); }
+  void cull(const fmt::cull_tri_t& v) override { check("rs_cull -> rs_setup", expect_.cull_q, n_[1], v); }
+  void setup(const fmt::setup_tri_t& v) override { check("rs_setup -> rs_span", expect_.setup_q, n_[2], v); }
+  void span(const fmt::span_t& v) override { check("rs_span -> rs_interp", expect_.span_q, n_[3], v); }
+  void frag(const fmt::frag_t& v) override { check("rs_interp -> rs_depth", expect_.frag_q, n_[4], v); }
+  void pass(const fmt::frag_t& v) override { check("rs_depth -> rs_color_write", expect_.pass_q, n_[5], v); }
+
+  // At the end: every beat the model expects must have come.
+  void finish() const {
+    missing("rs_viewport -> rs_cull", expect_.screen_q, n_[0]);
+    missing("rs_cull -> rs_setup", expect_.cull_q, n_[1]);
+    missing("rs_setup -> rs_span", expect_.setup_q, n_[2]);
+    missing("rs_span -> rs_interp", expect_.span_q, n_[3]);
+    missing("rs_interp -> rs_depth", expect_.frag_q, n_[4]);
+    missing("rs_depth -> rs_color_write", expect_.pass_q, n_[5]);
+  }
+
+  const ModelCore& model() const { return model_; }
+  uint64_t beats_checked() const { return n_[0] + n_[1] + n_[2] + n_[3] + n_[4] + n_[5]; }
+
+ private:
+  struct Expect : StageSink {
+    std::deque<fmt::screen_tri_t> screen_q;
+    std::deque<fmt::cull_tri_t> cull_q;
+    std::deque<fmt::setup_tri_t> setup_q;
+    std::deque<fmt::span_t> span_q;
+    std::deque<fmt::frag_t> frag_q, pass_q;
+    void screen(const fmt::screen_tri_t& v) override { screen_q.push_back(v); }
+    void cull(const fmt::cull_tri_t& v) override { cull_q.push_back(v); }
+    void setup(const fmt::setup_tri_t& v) override { setup_q.push_back(v); }
+    void span(const fmt::span_t& v) override { span_q.push_back(v); }
+    void frag(const fmt::frag_t& v) override { frag_q.push_back(v); }
+    void pass(const fmt::frag_t& v) override { pass_q.push_back(v); }
+  };
+
+
+  template <typename T>
+  void check(const char* stage, std::deque<T>& q, uint64_t& n, const T& got) {
+    const uint64_t beat = n++;
+    if (q.empty())
+      throw StageMismatch(std::string(stage) + ": beat " + std::to_string(beat) + " at cycle " +
+                              std::to_string(cycle_()) + " of triangle " + std::to_string(got.tri_id) +
+                              " is one the model does not produce:\n  rtl   " + got.describe(),
+                          stage, beat, got.tri_id, cycle_());
+    const T want = q.front();
+    q.pop_front();
+    if (!(want == got))
+      throw StageMismatch(std::string(stage) + ": beat " + std::to_string(beat) + " at cycle " +
+                              std::to_string(cycle_()) + " (triangle " + std::to_string(want.tri_id) +
+                              ") differs:\n  model " + want.describe() + "\n  rtl   " + got.describe(),
+                          stage, beat, want.tri_id, cycle_());
+  }
+  template <typename T>
+  void missing(const char* stage, const std::deque<T>& q, uint64_t n) const {
+    if (!q.empty())
+      throw StageMismatch(std::string(stage) + ": the RTL stopped after " + std::to_string(n) +
+                              " beats; the model has " + std::to_string(q.size()) + " more, the next of triangle " +
+                              std::to_string(q.front().tri_id) + ":\n  model " + q.front().describe(),
+                          stage, n, q.front().tri_id, cycle_());
+  }
+
+  ModelCore model_;
+  Expect expect_;
+  std::function<uint64_t()> cycle_;
+  uint64_t n_[6] = {};
+};
+
+}  // namespace rs

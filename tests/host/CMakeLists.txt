@@ -1,0 +1,10 @@
+# Tests of the host stage: camera and transforms, tessellation, lighting,
+# scenes and triangle files.
+rs_add_gtest(host_tests
+  SOURCES
+    test_camera.cpp
+    test_param_surface.cpp
+    test_shading.cpp
+    test_scenes.cpp
+    test_triangle_file.cpp
+  LIBS rs_host)

@@ -1,0 +1,236 @@
+// Triangle files: bit-exact round trips and one test per malformed input.
+#include "host/scenes.hpp"
+#include "host/triangle_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <unistd.h>
+
+namespace rs {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A per-test scratch file name (tests may run in parallel processes).
+std::string scratch(const std::string& tag) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::path(::testing::TempDir()) / "rs_host_tests";
+  fs::create_directories(dir);
+  std::string name = std::string(info->test_suite_name()) + "." + info->name() + "." + tag + "." +
+                     std::to_string(::getpid()) + ".tri";
+  std::replace(name.begin(), name.end(), '/', '_');  // parameterized test names contain '/'
+  return (dir / name).string();
+}
+
+std::string write_text(const std::string& tag, const std::string& text) {
+  const std::string path = scratch(tag);
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+void expect_same_bits(const ClipStream& a, const ClipStream& b) {
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.height, b.height);
+  EXPECT_EQ(a.cull_back, b.cull_back);
+  ASSERT_EQ(a.tris.size(), b.tris.size());
+  EXPECT_EQ(std::memcmp(a.tris.data(), b.tris.data(), a.tris.size() * sizeof(ClipTriangle)), 0);
+}
+
+TEST(TriangleFile, RoundTripsEverySceneBitExactly) {
+  for (const auto& name : scene_names()) {
+    const ClipStream s = build_scene(name, 800, 600);
+    const std::string path = scratch(name);
+    write_triangle_file(path, s);
+    EXPECT_FALSE(fs::exists(path + ".tmp"));
+    expect_same_bits(s, read_triangle_file(path));
+    fs::remove(path);
+  }
+}
+
+TEST(TriangleFile, RoundTripsAwkwardFloats) {
+  ClipStream s;
+  s.width = 1;
+  s.height = 4096;
+  s.cull_back = true;
+  const float lim = std::numeric_limits<float>::max();
+  const float vals[] = {-0.0f, 1e-40f /* subnormal */, std::numeric_limits<float>::min(), 0.1f, 1.0f / 3.0f,
+                        -123456.789f, lim, -lim, 16777217.0f, 3.14159274f};
+  int k = 0;
+  for (int t = 0; t < 4; ++t) {
+    ClipTriangle tri;
+    for (auto& v : tri.v) {
+      v.pos = {vals[k % 10], vals[(k + 1) % 10], vals[(k + 2) % 10], 0.7f + static_cast<float>(k)};
+      v.rgba = {0.0f, 1.0f, 1.0f / 3.0f, std::nextafter(1.0f, 0.0f)};
+      ++k;
+    }
+    s.tris.push_back(tri);
+  }
+  const std::string path = scratch("awkward");
+  write_triangle_file(path, s);
+  const ClipStream r = read_triangle_file(path);
+  expect_same_bits(s, r);
+  EXPECT_TRUE(std::signbit(r.tris[0].v[0].pos.x)) << "-0 keeps its sign";
+  fs::remove(path);
+}
+
+TEST(TriangleFile, EmptyStreamRoundTrips) {
+  ClipStream s;
+  s.width = 32;
+  s.height = 16;
+  const std::string path = scratch("empty");
+  write_triangle_file(path, s);
+  expect_same_bits(s, read_triangle_file(path));
+  fs::remove(path);
+}
+
+TEST(TriangleFile, OverwritesAtomically) {
+  const std::string path = scratch("over");
+  write_triangle_file(path, build_scene("fan", 64, 64));
+  write_triangle_file(path, build_scene("fill", 64, 64));
+  EXPECT_EQ(read_triangle_file(path).tris.size(), 8u);
+  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  fs::remove(path);
+}
+
+TEST(TriangleFile, WriteFailureThrows) {
+  EXPECT_THROW(write_triangle_file("/nonexistent-dir/x/y.tri", ClipStream{}), std::runtime_error);
+}
+
+TEST(TriangleFile, ReadsDefaultsCommentsAndBlanks) {
+  const std::string path = write_text("ok",
+                                      "# a comment\n"
+                                      "\n"
+                                      "   # indented comment\r\n"
+                                      "cull none\n"
+                                      "viewport 320 200\r\n"
+                                      "\t\n"
+                                      "tri -1 -1 0 1  1 -1 0 1  0 1 0.5 2\n"
+                                      "tri +0.5 .25 1e-3 1   1 0 0 1   0 1 0 1   1 0 0 1 0 1 0 1 0 0 1 0.5\r\n");
+  const ClipStream s = read_triangle_file(path);
+  EXPECT_EQ(s.width, 320);
+  EXPECT_EQ(s.height, 200);
+  EXPECT_FALSE(s.cull_back);
+  ASSERT_EQ(s.tris.size(), 2u);
+  EXPECT_EQ(s.tris[0].v[2].pos, glm::vec4(0, 1, 0.5f, 2));
+  for (const auto& v : s.tris[0].v) EXPECT_EQ(v.rgba, glm::vec4(1, 1, 1, 1)) << "default white";
+  EXPECT_EQ(s.tris[1].v[0].pos, glm::vec4(0.5f, 0.25f, 1e-3f, 1));
+  EXPECT_EQ(s.tris[1].v[2].rgba, glm::vec4(0, 0, 1, 0.5f));
+  fs::remove(path);
+}
+
+TEST(TriangleFile, NoTrianglesIsAnEmptyStream) {
+  const std::string path = write_text("none", "viewport 10 20\ncull back\n");
+  const ClipStream s = read_triangle_file(path);
+  fs::remove(path);
+  EXPECT_TRUE(s.tris.empty());
+  EXPECT_TRUE(s.cull_back);
+}
+
+TEST(TriangleFile, MissingFileIsInputError) {
+  EXPECT_THROW(read_triangle_file(scratch("does-not-exist")), InputError);
+}
+
+// One malformed input: the file's text, the line the error must name and a
+// fragment of the expected message.
+struct BadCase {
+  const char* label;
+  const char* text;
+  int line;
+  const char* fragment;
+};
+
+constexpr const char* kTri = "tri 0 0 0 1 1 0 0 1 0 1 0 1";
+
+std::string str(const char* a, const char* b = "", const char* c = "") { return std::string(a) + b + c; }
+
+void PrintTo(const BadCase& bc, std::ostream* os) { *os << bc.label; }
+
+class BadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadInput, NamesFileLineAndProblem) {
+  const BadCase& bc = GetParam();
+  const std::string path = write_text(bc.label, bc.text);
+  try {
+    read_triangle_file(path);
+    FAIL() << "accepted: " << bc.text;
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    const std::string where = path + ":" + std::to_string(bc.line) + ":";
+    EXPECT_EQ(msg.rfind(where, 0), 0u) << "message '" << msg << "' does not start with " << where;
+    EXPECT_NE(msg.find(bc.fragment), std::string::npos) << "message '" << msg << "' lacks '" << bc.fragment << "'";
+  }
+  fs::remove(path);
+}
+
+// The texts are built once and kept alive for the whole run.
+const std::vector<std::string>& texts() {
+  static const std::vector<std::string> t = {
+      str("viewport 8 8\nquad 1 2 3\n"),                                          // 0
+      str("viewport 8 8\n", "tri 0 0 0 1 1 0 0 1 0 1 0\n"),                       // 1
+      str("viewport 8 8\n", kTri, " 1 1 1 1 1 1 1 1 1 1 1\n"),                    // 2
+      str("viewport 8 8\n", kTri, " 1 1 1 1 1 1 1 1 1 1 1 1 7\n"),                // 3
+      str("viewport 8 8\n\n", "tri 0 0 0 1 1.0x 0 0 1 0 1 0 1\n"),                // 4
+      str("viewport 8 8\n", "tri 0 0 0 1 1 0 nan 1 0 1 0 1\n"),                   // 5
+      str("viewport 8 8\n", "tri 0 0 0 1 1 0 0 1 0 -inf 0 1\n"),                  // 6
+      str("viewport 8 8\n", "tri 0 0 0 1 1 0 0 0 0 1 0 1\n"),                     // 7
+      str("viewport 8 8\n", "tri 0 0 0 -2 1 0 0 1 0 1 0 1\n"),                    // 8
+      str("viewport 8 8\n", kTri, " 1 1 1 1 1 1.5 1 1 1 1 1 1\n"),                // 9
+      str("viewport 8 8\n", kTri, " 1 1 1 1 1 1 1 1 1 1 -0.25 1\n"),              // 10
+      str("# only a comment\n", kTri, "\n"),                                      // 11
+      str("# nothing\n\ncull back\n"),                                            // 12
+      str("viewport 8 8\ncull none\nviewport 8 8\n"),                             // 13
+      str("viewport 0 8\n"),                                                      // 14
+      str("viewport 8 4097\n"),                                                   // 15
+      str("viewport 8\n"),                                                        // 16
+      str("viewport 8 8.5\n"),                                                    // 17
+      str("viewport 8 8\n", kTri, "\ncull back\n"),                               // 18
+      str("viewport 8 8\ncull front\n"),                                          // 19
+      str("viewport 8 8\n", "tri 0 0 0 1 1 0 0 1 0 1e39 0 1\n"),                  // 20
+      str("viewport 8 8\n", "tri 0 0 0 1 1 0 0 1 0 1 0 1 extra\n"),               // 21
+      str("viewport 8 8\n", "tri 0 0 0 1 1 0 0 1 0 1 0 1 0 0 0 1 0 0 0 1 0 0 0 abc\n"),  // 22
+      str(""),                                                                    // 23
+      str("viewport 8 8\ncull back\ncull none\n"),                                // 24
+      str("viewport 8 8\n", kTri, " 1 1 1 1 1 1 1 1 1 1 1 1 # comment\n"),      // 25
+  };
+  return t;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    TriangleFile, BadInput,
+    ::testing::Values(BadCase{"unknown_keyword", texts()[0].c_str(), 2, "unknown keyword 'quad'"},
+                      BadCase{"missing_numbers", texts()[1].c_str(), 2, "missing numbers"},
+                      BadCase{"missing_colour_numbers", texts()[2].c_str(), 2, "missing colour numbers"},
+                      BadCase{"extra_numbers", texts()[3].c_str(), 2, "extra numbers"},
+                      BadCase{"trailing_garbage", texts()[4].c_str(), 3, "'1.0x' is not a number"},
+                      BadCase{"nan", texts()[5].c_str(), 2, "vertex 1 z is NaN"},
+                      BadCase{"inf", texts()[6].c_str(), 2, "vertex 2 y is infinite"},
+                      BadCase{"w_zero", texts()[7].c_str(), 2, "vertex 1 has w = 0, must be > 0"},
+                      BadCase{"w_negative", texts()[8].c_str(), 2, "vertex 0 has w = -2"},
+                      BadCase{"colour_above_one", texts()[9].c_str(), 2, "vertex 1 colour g = 1.5 outside [0, 1]"},
+                      BadCase{"colour_below_zero", texts()[10].c_str(), 2, "vertex 2 colour b = -0.25 outside"},
+                      BadCase{"viewport_missing_before_tri", texts()[11].c_str(), 2, "missing 'viewport"},
+                      BadCase{"viewport_missing_at_end", texts()[12].c_str(), 3, "missing 'viewport"},
+                      BadCase{"viewport_duplicate", texts()[13].c_str(), 3, "duplicate 'viewport' line"},
+                      BadCase{"viewport_zero", texts()[14].c_str(), 1, "viewport width 0 not in 1..4096"},
+                      BadCase{"viewport_too_tall", texts()[15].c_str(), 1, "viewport height 4097 not in 1..4096"},
+                      BadCase{"viewport_one_number", texts()[16].c_str(), 1, "'viewport' needs 2 numbers"},
+                      BadCase{"viewport_not_integer", texts()[17].c_str(), 1, "'8.5' is not an integer"},
+                      BadCase{"cull_after_tri", texts()[18].c_str(), 3, "'cull' must come before"},
+                      BadCase{"cull_unknown_mode", texts()[19].c_str(), 2, "unknown cull mode 'front'"},
+                      BadCase{"float_overflow", texts()[20].c_str(), 2, "'1e39' is out of float range"},
+                      BadCase{"extra_token", texts()[21].c_str(), 2, "missing colour numbers"},
+                      BadCase{"colour_not_number", texts()[22].c_str(), 2, "'abc' is not a number"},
+                      BadCase{"empty_file", texts()[23].c_str(), 1, "missing 'viewport"},
+                      BadCase{"cull_duplicate", texts()[24].c_str(), 3, "duplicate 'cull' line"},
+                      BadCase{"trailing_comment", texts()[25].c_str(), 2, "extra numbers"}),
+    [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.label); });
+
+}  // namespace
+}  // namespace rs
