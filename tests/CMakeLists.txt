@@ -10,3 +10,6 @@ endfunction()
 
 add_subdirectory(host)
 add_subdirectory(output)
+add_subdirectory(rtl)
+add_subdirectory(precision)
+add_subdirectory(frames)
