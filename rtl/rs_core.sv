@@ -60,6 +60,10 @@ module rs_core
 
   localparam int unsigned SpanFifoDepth = 4;
 
+  // The render state is registered once here: the units see a register, not a port.
+  cfg_t cfg_q;
+  always_ff @(posedge clk_i) cfg_q <= cfg_i;
+
   logic        screen_valid, screen_ready;
   screen_tri_t screen_tri;
   logic        cull_valid, cull_ready;
@@ -81,21 +85,21 @@ module rs_core
   // Geometry: division, culling, setup
   // ---------------------------------------------------------------------------
   rs_viewport u_viewport (
-    .clk_i, .rst_ni, .cfg_i,
+    .clk_i, .rst_ni, .cfg_i(cfg_q),
     .valid_i(tri_valid_i), .ready_o(tri_ready_o), .tri_i(tri_i),
     .valid_o(screen_valid), .ready_i(screen_ready), .tri_o(screen_tri),
     .drop_o (ev_vp_drop_o), .busy_o(vp_busy)
   );
 
   rs_cull u_cull (
-    .clk_i, .rst_ni, .cfg_i,
+    .clk_i, .rst_ni, .cfg_i(cfg_q),
     .valid_i(screen_valid), .ready_o(screen_ready), .tri_i(screen_tri),
     .valid_o(cull_valid), .ready_i(cull_ready), .tri_o(cull_tri),
     .drop_zero_o(ev_cull_zero_o), .drop_back_o(ev_cull_back_o), .busy_o(cull_busy)
   );
 
   rs_setup u_setup (
-    .clk_i, .rst_ni, .cfg_i,
+    .clk_i, .rst_ni, .cfg_i(cfg_q),
     .valid_i(cull_valid), .ready_o(cull_ready), .tri_i(cull_tri),
     .valid_o(setup_valid), .ready_i(setup_ready), .tri_o(setup_tri),
     .drop_o (ev_setup_drop_o), .busy_o(setup_busy)
@@ -138,7 +142,7 @@ module rs_core
   logic                    depth_pass;
 
   rs_depth u_depth (
-    .clk_i, .rst_ni, .cfg_i,
+    .clk_i, .rst_ni, .cfg_i(cfg_q),
     .valid_i(frag_valid), .ready_o(frag_ready), .frag_i(frag),
     .valid_o(pass_valid), .ready_i(pass_ready), .frag_o(pass_frag),
     .rd_en_o(z_rd_en), .rd_addr_o(z_rd_addr), .rd_data_i(z_rd_data),
@@ -154,7 +158,7 @@ module rs_core
   );
 
   rs_clear u_clear (
-    .clk_i, .rst_ni, .cfg_i,
+    .clk_i, .rst_ni, .cfg_i(cfg_q),
     .valid_i(clear_valid_i), .ready_o(clr_done),
     .wr_en_o(clr_wr_en), .wr_addr_o(clr_addr), .color_o(clr_color), .depth_o(clr_depth),
     .busy_o (clear_busy)

@@ -5,10 +5,14 @@
 // Latency is QUO_W + 1 clocks from taking an operand pair to offering the
 // result; it takes a new pair only when idle. A magnitude quotient of
 // QUO_W bits or more sets ovf_o; quo_o and rem_o then mean nothing.
+//
+// The operand conditioning (|num|, the overflow test) is wide; it sits in the
+// enable branch of the operand registers so that the simulator evaluates it
+// only in the clock an operand pair is taken, not every clock.
 module rs_divider #(
   parameter int unsigned NUM_W = 64,  // dividend bits, signed
   parameter int unsigned DEN_W = 48,  // divisor bits, unsigned, > 0
-  parameter int unsigned QUO_W = 48   // magnitude bits of the quotient
+  parameter int unsigned QUO_W = 48   // magnitude bits of the quotient, < NUM_W
 ) (
   input  logic                    clk_i,
   input  logic                    rst_ni,
@@ -32,85 +36,56 @@ module rs_divider #(
   localparam int unsigned CntW = $clog2(QUO_W + 1);
 
   state_e           state_q, state_d;
-  logic [NUM_W-1:0] mag_q, mag_d;     // |num|, shifted left one bit per step
-  logic [DEN_W-1:0] den_q, den_d;
-  logic [DEN_W-1:0] rem_q, rem_d;     // partial remainder, always < den
-  logic [QUO_W-1:0] quo_q, quo_d;     // magnitude quotient, filled from the LSB
-  logic             neg_q, neg_d;
-  logic             ovf_q, ovf_d;
-  logic [CntW-1:0]  cnt_q, cnt_d;
+  logic [QUO_W-1:0] low_q;       // the dividend's low QUO_W magnitude bits, MSB next
+  logic [DEN_W-1:0] den_q;
+  logic [DEN_W-1:0] rem_q;       // partial remainder, always < den
+  logic [QUO_W-1:0] quo_q;       // magnitude quotient, filled from the LSB
+  logic             neg_q;
+  logic             ovf_q;
+  logic [CntW-1:0]  cnt_q;
+  logic             take, step;
 
-  // Operand conditioning: magnitude of the dividend, and the overflow test on
-  // the bits above the quotient (they must be smaller than the divisor).
-  logic [NUM_W-1:0] num_mag;
-  logic [NUM_W-1:0] num_high;
-  assign num_mag  = num_i[NUM_W-1] ? NUM_W'(-num_i) : NUM_W'(num_i);
-  assign num_high = num_mag >> QUO_W;
+  assign take = state_q == Idle && valid_i;
+  assign step = state_q == Busy;
 
   // One restoring step: shift the next dividend bit into the remainder.
   logic [DEN_W:0] trial;
-  assign trial = {rem_q, mag_q[NUM_W-1]};
+  logic           fits;
+  assign trial = {rem_q, low_q[QUO_W-1]};
+  assign fits  = trial >= {1'b0, den_q};
 
   always_comb begin
     state_d = state_q;
-    mag_d   = mag_q;
-    den_d   = den_q;
-    rem_d   = rem_q;
-    quo_d   = quo_q;
-    neg_d   = neg_q;
-    ovf_d   = ovf_q;
-    cnt_d   = cnt_q;
     unique case (state_q)
-      Idle: begin
-        if (valid_i) begin
-          mag_d   = num_mag << (NUM_W - QUO_W);
-          den_d   = den_i;
-          rem_d   = DEN_W'(num_high);
-          quo_d   = '0;
-          neg_d   = num_i[NUM_W-1];
-          ovf_d   = num_high >= NUM_W'(den_i);
-          cnt_d   = CntW'(QUO_W);
-          state_d = Busy;
-        end
-      end
-      Busy: begin
-        mag_d = mag_q << 1;
-        if (trial >= {1'b0, den_q}) begin
-          rem_d = DEN_W'(trial - {1'b0, den_q});
-          quo_d = {quo_q[QUO_W-2:0], 1'b1};
-        end else begin
-          rem_d = DEN_W'(trial);
-          quo_d = {quo_q[QUO_W-2:0], 1'b0};
-        end
-        cnt_d = cnt_q - 1'b1;
-        if (cnt_q == CntW'(1)) state_d = Done;
-      end
-      Done: begin
-        if (ready_i) state_d = Idle;
-      end
+      Idle:    if (valid_i) state_d = Busy;
+      Busy:    if (cnt_q == CntW'(1)) state_d = Done;
+      Done:    if (ready_i) state_d = Idle;
       default: state_d = Idle;
     endcase
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      state_q <= Idle;
-      mag_q   <= '0;
-      den_q   <= '0;
-      rem_q   <= '0;
-      quo_q   <= '0;
-      neg_q   <= 1'b0;
-      ovf_q   <= 1'b0;
-      cnt_q   <= '0;
-    end else begin
-      state_q <= state_d;
-      mag_q   <= mag_d;
-      den_q   <= den_d;
-      rem_q   <= rem_d;
-      quo_q   <= quo_d;
-      neg_q   <= neg_d;
-      ovf_q   <= ovf_d;
-      cnt_q   <= cnt_d;
+    if (!rst_ni) state_q <= Idle;
+    else         state_q <= state_d;
+  end
+
+  always_ff @(posedge clk_i) begin
+    if (take) begin
+      // The bits above the quotient start the remainder; they must be below the divisor.
+      automatic logic [NUM_W-1:0] mag  = num_i[NUM_W-1] ? NUM_W'(-num_i) : NUM_W'(num_i);
+      automatic logic [NUM_W-1:0] high = mag >> QUO_W;
+      low_q <= mag[QUO_W-1:0];
+      den_q <= den_i;
+      rem_q <= DEN_W'(high);
+      quo_q <= '0;
+      neg_q <= num_i[NUM_W-1];
+      ovf_q <= high >= NUM_W'(den_i);
+      cnt_q <= CntW'(QUO_W);
+    end else if (step) begin
+      low_q <= low_q << 1;
+      rem_q <= fits ? DEN_W'(trial - {1'b0, den_q}) : DEN_W'(trial);
+      quo_q <= {quo_q[QUO_W-2:0], fits};
+      cnt_q <= cnt_q - 1'b1;
     end
   end
 

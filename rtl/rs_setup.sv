@@ -12,7 +12,7 @@
 //   a = dA/dx and b = dA/dy per pixel, correctly rounded with ATTR_FRAC_BITS
 //   fraction bits, and c, the value at the centre of pixel (x0, y0).
 // Sixteen sequential dividers run in parallel (two per edge, two per
-// attribute), so a triangle takes about DIV_QUO_W + 4 clocks.
+// attribute), so a triangle takes about DIV_QUO_W + 5 clocks.
 module rs_setup
   import rs_pkg::*;
 (
@@ -40,16 +40,17 @@ module rs_setup
   typedef logic signed [WideW-1:0] wide_t;
   typedef logic signed [SCREEN_BITS:0] box_t;
 
-  typedef enum logic [1:0] {
+  typedef enum logic [2:0] {
     Idle,
     Start,
+    Div,
     Busy,
     Out
   } state_e;
 
   state_e     state_q, state_d;
   cull_tri_t  in_q, in_d;
-  setup_tri_t out_q, out_d;
+  setup_tri_t out_q;
 
   // ---------------------------------------------------------------------------
   // Bounding box of pixel centres: x_lo = ceil((Xmin - 128) / 256), x_hi = floor((Xmax - 128) / 256)
@@ -80,10 +81,11 @@ module rs_setup
 
   // ---------------------------------------------------------------------------
   // Division jobs: per edge floor(U0 / |A|) and floor(B / |A|); per attribute
-  // round(256 numA / area2) and round(256 numB / area2)
+  // round(256 numA / area2) and round(256 numB / area2). The wide operands are
+  // registered in the Start clock (evaluated only then).
   // ---------------------------------------------------------------------------
-  num_t                    num [NumDiv];
-  logic [DenW-1:0]         den [NumDiv];
+  num_t                    num_q [NumDiv];
+  logic [DenW-1:0]         den_q [NumDiv];
   logic                    div_valid, div_ready, all_done;
   logic                    div_in_ready [NumDiv];
   logic                    div_out_valid[NumDiv];
@@ -91,48 +93,52 @@ module rs_setup
   logic [DenW-1:0]         div_rem [NumDiv];
   logic                    div_ovf [NumDiv];
 
-  edge_kind_e edge_kind [3];
-  wide_t      edge_b    [3];
-  wide_t      edge_u0   [3];
-  logic [EDGE_COEF_BITS-1:0] edge_div [3];
+  edge_kind_e                edge_kind_q [3];
+  logic signed [EDGE_COEF_BITS-1:0] edge_b_q [3];
+  logic signed [EDGE_BITS-1:0]      edge_u0_q [3];
+  logic [EDGE_COEF_BITS-1:0] edge_div_q [3];
 
-  always_comb begin
-    for (int e = 0; e < 3; e++) begin
-      automatic int   i  = e;
-      automatic int   j  = (e + 1) % 3;
-      automatic wide_t xi = wide_t'(in_q.v[i].x);
-      automatic wide_t yi = wide_t'(in_q.v[i].y);
-      automatic wide_t ex = wide_t'(in_q.v[j].x) - xi;
-      automatic wide_t ey = wide_t'(in_q.v[j].y) - yi;
-      automatic wide_t a  = -(ey <<< SUBPIX_BITS);
-      automatic wide_t b  = ex <<< SUBPIX_BITS;
-      automatic wide_t c  = ex * (wide_t'(128) - yi) - ey * (wide_t'(128) - xi);
-      automatic logic  top_left = a > 0 || (a == 0 && b > 0);
-      edge_kind[e] = a > 0 ? EdgeLo : a < 0 ? EdgeHi : EdgeRow;
-      edge_b[e]    = b;
-      edge_u0[e]   = b * wide_t'(by0) + c - (top_left ? wide_t'(0) : wide_t'(1));
-      edge_div[e]  = EDGE_COEF_BITS'(a < 0 ? -a : a);
-      num[2*e]     = num_t'(edge_u0[e]);
-      num[2*e+1]   = num_t'(b);
-      den[2*e]     = edge_kind[e] == EdgeRow ? DenW'(1) : DenW'(edge_div[e]);
-      den[2*e+1]   = den[2*e];
-    end
-    for (int k = 0; k < NUM_ATTRS; k++) begin
-      automatic int    shift = k == ATTR_Z ? ATTR_FRAC_BITS - VTX_Z_FRAC_BITS
-                                           : ATTR_FRAC_BITS - VTX_COLOR_FRAC_BITS;
-      automatic wide_t a0  = wide_t'(in_q.v[0].attr[k]) <<< shift;
-      automatic wide_t da1 = (wide_t'(in_q.v[1].attr[k]) <<< shift) - a0;
-      automatic wide_t da2 = (wide_t'(in_q.v[2].attr[k]) <<< shift) - a0;
-      automatic wide_t dx1 = wide_t'(in_q.v[1].x) - wide_t'(in_q.v[0].x);
-      automatic wide_t dy1 = wide_t'(in_q.v[1].y) - wide_t'(in_q.v[0].y);
-      automatic wide_t dx2 = wide_t'(in_q.v[2].x) - wide_t'(in_q.v[0].x);
-      automatic wide_t dy2 = wide_t'(in_q.v[2].y) - wide_t'(in_q.v[0].y);
-      automatic wide_t area2 = wide_t'(in_q.area2);
-      // round(n / d) = floor((2 n + d) / (2 d)), with 2 * 256 = 512.
-      num[6+2*k]   = num_t'(((da1 * dy2 - da2 * dy1) <<< (SUBPIX_BITS + 1)) + area2);
-      num[6+2*k+1] = num_t'(((dx1 * da2 - dx2 * da1) <<< (SUBPIX_BITS + 1)) + area2);
-      den[6+2*k]   = DenW'(area2 <<< 1);
-      den[6+2*k+1] = DenW'(area2 <<< 1);
+  always_ff @(posedge clk_i) begin
+    if (state_q == Start) begin
+      for (int e = 0; e < 3; e++) begin
+        automatic int    i  = e;
+        automatic int    j  = (e + 1) % 3;
+        automatic wide_t xi = wide_t'(in_q.v[i].x);
+        automatic wide_t yi = wide_t'(in_q.v[i].y);
+        automatic wide_t ex = wide_t'(in_q.v[j].x) - xi;
+        automatic wide_t ey = wide_t'(in_q.v[j].y) - yi;
+        automatic wide_t a  = -(ey <<< SUBPIX_BITS);
+        automatic wide_t b  = ex <<< SUBPIX_BITS;
+        automatic wide_t c  = ex * (wide_t'(128) - yi) - ey * (wide_t'(128) - xi);
+        automatic logic  top_left = a > 0 || (a == 0 && b > 0);
+        automatic num_t  u0 = num_t'(b * wide_t'(by0) + c - (top_left ? wide_t'(0) : wide_t'(1)));
+        automatic logic [EDGE_COEF_BITS-1:0] div = EDGE_COEF_BITS'(a < 0 ? -a : a);
+        edge_kind_q[e] <= a > 0 ? EdgeLo : a < 0 ? EdgeHi : EdgeRow;
+        edge_b_q[e]    <= EDGE_COEF_BITS'(b);
+        edge_u0_q[e]   <= EDGE_BITS'(u0);
+        edge_div_q[e]  <= div;
+        num_q[2*e]     <= u0;
+        num_q[2*e+1]   <= num_t'(b);
+        den_q[2*e]     <= a == 0 ? DenW'(1) : DenW'(div);
+        den_q[2*e+1]   <= a == 0 ? DenW'(1) : DenW'(div);
+      end
+      for (int k = 0; k < NUM_ATTRS; k++) begin
+        automatic int    shift = k == ATTR_Z ? ATTR_FRAC_BITS - VTX_Z_FRAC_BITS
+                                             : ATTR_FRAC_BITS - VTX_COLOR_FRAC_BITS;
+        automatic wide_t a0  = wide_t'(in_q.v[0].attr[k]) <<< shift;
+        automatic wide_t da1 = (wide_t'(in_q.v[1].attr[k]) <<< shift) - a0;
+        automatic wide_t da2 = (wide_t'(in_q.v[2].attr[k]) <<< shift) - a0;
+        automatic wide_t dx1 = wide_t'(in_q.v[1].x) - wide_t'(in_q.v[0].x);
+        automatic wide_t dy1 = wide_t'(in_q.v[1].y) - wide_t'(in_q.v[0].y);
+        automatic wide_t dx2 = wide_t'(in_q.v[2].x) - wide_t'(in_q.v[0].x);
+        automatic wide_t dy2 = wide_t'(in_q.v[2].y) - wide_t'(in_q.v[0].y);
+        automatic wide_t area2 = wide_t'(in_q.area2);
+        // round(n / d) = floor((2 n + d) / (2 d)), with 2 * 256 = 512.
+        num_q[6+2*k]   <= num_t'(((da1 * dy2 - da2 * dy1) <<< (SUBPIX_BITS + 1)) + area2);
+        num_q[6+2*k+1] <= num_t'(((dx1 * da2 - dx2 * da1) <<< (SUBPIX_BITS + 1)) + area2);
+        den_q[6+2*k]   <= DenW'(area2 <<< 1);
+        den_q[6+2*k+1] <= DenW'(area2 <<< 1);
+      end
     end
   end
 
@@ -146,8 +152,8 @@ module rs_setup
       .rst_ni,
       .valid_i(div_valid),
       .ready_o(div_in_ready[k]),
-      .num_i  (num[k]),
-      .den_i  (den[k]),
+      .num_i  (num_q[k]),
+      .den_i  (den_q[k]),
       .valid_o(div_out_valid[k]),
       .ready_i(div_ready),
       .quo_o  (div_quo[k]),
@@ -156,49 +162,51 @@ module rs_setup
     );
   end
 
-  // ---------------------------------------------------------------------------
-  // Results
-  // ---------------------------------------------------------------------------
-  setup_tri_t result;
   always_comb begin
     all_done = 1'b1;
     for (int k = 0; k < NumDiv; k++) all_done = all_done && div_out_valid[k];
-    result        = out_q;
-    result.tri_id = in_q.tri_id;
-    result.x0     = FB_DIM_BITS'(bx0);
-    result.x1     = FB_DIM_BITS'(bx1);
-    result.y0     = FB_DIM_BITS'(by0);
-    result.y1     = FB_DIM_BITS'(by1);
-    for (int e = 0; e < 3; e++) begin
-      result.edges[e].kind = edge_kind[e];
-      if (edge_kind[e] == EdgeRow) begin
-        result.edges[e].div = '0;
-        result.edges[e].q   = EDGE_BITS'(edge_u0[e]);
-        result.edges[e].r   = '0;
-        result.edges[e].dq  = EDGE_COEF_BITS'(edge_b[e]);
-        result.edges[e].dr  = '0;
-      end else begin
-        result.edges[e].div = edge_div[e];
-        result.edges[e].q   = EDGE_BITS'(div_quo[2*e]);
-        result.edges[e].r   = EDGE_COEF_BITS'(div_rem[2*e]);
-        result.edges[e].dq  = EDGE_COEF_BITS'(div_quo[2*e+1]);
-        result.edges[e].dr  = EDGE_COEF_BITS'(div_rem[2*e+1]);
+  end
+
+  // ---------------------------------------------------------------------------
+  // Results, registered in the clock the dividers finish (wide products: evaluated only then)
+  // ---------------------------------------------------------------------------
+  always_ff @(posedge clk_i) begin
+    if (state_q == Busy && all_done) begin
+      out_q.tri_id <= in_q.tri_id;
+      out_q.x0     <= FB_DIM_BITS'(bx0);
+      out_q.x1     <= FB_DIM_BITS'(bx1);
+      out_q.y0     <= FB_DIM_BITS'(by0);
+      out_q.y1     <= FB_DIM_BITS'(by1);
+      for (int e = 0; e < 3; e++) begin
+        out_q.edges[e].kind <= edge_kind_q[e];
+        if (edge_kind_q[e] == EdgeRow) begin
+          out_q.edges[e].div <= '0;
+          out_q.edges[e].q   <= edge_u0_q[e];
+          out_q.edges[e].r   <= '0;
+          out_q.edges[e].dq  <= edge_b_q[e];
+          out_q.edges[e].dr  <= '0;
+        end else begin
+          out_q.edges[e].div <= edge_div_q[e];
+          out_q.edges[e].q   <= EDGE_BITS'(div_quo[2*e]);
+          out_q.edges[e].r   <= EDGE_COEF_BITS'(div_rem[2*e]);
+          out_q.edges[e].dq  <= EDGE_COEF_BITS'(div_quo[2*e+1]);
+          out_q.edges[e].dr  <= EDGE_COEF_BITS'(div_rem[2*e+1]);
+        end
       end
-    end
-    for (int k = 0; k < NUM_ATTRS; k++) begin
-      automatic int    shift = k == ATTR_Z ? ATTR_FRAC_BITS - VTX_Z_FRAC_BITS
-                                           : ATTR_FRAC_BITS - VTX_COLOR_FRAC_BITS;
-      automatic wide_t ga, gb, cx;
-      // A gradient too steep for ATTR_BITS saturates (documented in the precision notes).
-      ga = div_ovf[6+2*k] ? (num[6+2*k] < 0 ? -wide_t'(GradMax) : wide_t'(GradMax))
-                          : wide_t'(div_quo[6+2*k]);
-      gb = div_ovf[6+2*k+1] ? (num[6+2*k+1] < 0 ? -wide_t'(GradMax) : wide_t'(GradMax))
-                            : wide_t'(div_quo[6+2*k+1]);
-      cx = (ga * ((wide_t'(bx0) <<< SUBPIX_BITS) + 128 - wide_t'(in_q.v[0].x))
-          + gb * ((wide_t'(by0) <<< SUBPIX_BITS) + 128 - wide_t'(in_q.v[0].y)) + 128) >>> SUBPIX_BITS;
-      result.plane[k].a = ATTR_BITS'(ga);
-      result.plane[k].b = ATTR_BITS'(gb);
-      result.plane[k].c = PLANE_BITS'((wide_t'(in_q.v[0].attr[k]) <<< shift) + cx);
+      for (int k = 0; k < NUM_ATTRS; k++) begin
+        automatic int    shift = k == ATTR_Z ? ATTR_FRAC_BITS - VTX_Z_FRAC_BITS
+                                             : ATTR_FRAC_BITS - VTX_COLOR_FRAC_BITS;
+        // A gradient too steep for ATTR_BITS saturates (documented in the precision notes).
+        automatic wide_t ga = div_ovf[6+2*k] ? (num_q[6+2*k] < 0 ? -wide_t'(GradMax) : wide_t'(GradMax))
+                                             : wide_t'(div_quo[6+2*k]);
+        automatic wide_t gb = div_ovf[6+2*k+1] ? (num_q[6+2*k+1] < 0 ? -wide_t'(GradMax) : wide_t'(GradMax))
+                                               : wide_t'(div_quo[6+2*k+1]);
+        automatic wide_t cx = (ga * ((wide_t'(bx0) <<< SUBPIX_BITS) + 128 - wide_t'(in_q.v[0].x))
+            + gb * ((wide_t'(by0) <<< SUBPIX_BITS) + 128 - wide_t'(in_q.v[0].y)) + 128) >>> SUBPIX_BITS;
+        out_q.plane[k].a <= ATTR_BITS'(ga);
+        out_q.plane[k].b <= ATTR_BITS'(gb);
+        out_q.plane[k].c <= PLANE_BITS'((wide_t'(in_q.v[0].attr[k]) <<< shift) + cx);
+      end
     end
   end
 
@@ -208,7 +216,6 @@ module rs_setup
   always_comb begin
     state_d   = state_q;
     in_d      = in_q;
-    out_d     = out_q;
     div_valid = 1'b0;
     div_ready = 1'b0;
     drop_o    = 1'b0;
@@ -224,14 +231,16 @@ module rs_setup
           drop_o  = 1'b1;
           state_d = Idle;
         end else begin
-          div_valid = 1'b1;
-          state_d   = Busy;
+          state_d = Div;
         end
+      end
+      Div: begin
+        div_valid = 1'b1;
+        state_d   = Busy;
       end
       Busy: begin
         if (all_done) begin
           div_ready = 1'b1;
-          out_d     = result;
           state_d   = Out;
         end
       end
@@ -247,10 +256,7 @@ module rs_setup
     else         state_q <= state_d;
   end
 
-  always_ff @(posedge clk_i) begin
-    in_q  <= in_d;
-    out_q <= out_d;
-  end
+  always_ff @(posedge clk_i) in_q <= in_d;
 
   assign ready_o = state_q == Idle;
   assign valid_o = state_q == Out;

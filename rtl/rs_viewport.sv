@@ -8,7 +8,7 @@
 // exactly (round half up of the exact rational), so a snapped coordinate is
 // within half a subpixel of the exact projection of the fixed-point input.
 // Nine dividers work in parallel, one per coordinate: a triangle takes
-// DIV_QUO_W + 3 clocks. A triangle with w <= 0 or a vertex outside the
+// DIV_QUO_W + 4 clocks. A triangle with w <= 0 or a vertex outside the
 // guard band or the depth range is dropped (drop_o pulses); the host refuses
 // such input before it gets here, and the clipper will clip it.
 module rs_viewport
@@ -36,6 +36,7 @@ module rs_viewport
   typedef logic signed [NumW-1:0] num_t;
   typedef enum logic [1:0] {
     Idle,
+    Start,
     Busy,
     Out
   } state_e;
@@ -44,11 +45,12 @@ module rs_viewport
   screen_tri_t out_q, out_d;
 
   // ---------------------------------------------------------------------------
-  // Dividends and divisors, 3 coordinates x 3 vertices
+  // Dividends and divisors, 3 coordinates x 3 vertices, registered when a
+  // triangle is taken (wide products: evaluated only then)
   // ---------------------------------------------------------------------------
-  num_t                    num   [9];
-  logic        [DenW-1:0]  den   [9];
-  logic                    w_pos [3];
+  num_t                    num_q [9];
+  logic        [DenW-1:0]  den_q [9];
+  logic                    w_pos;
   logic                    div_valid, div_ready, all_done;
   logic                    div_in_ready [9];
   logic                    div_out_valid[9];
@@ -56,23 +58,21 @@ module rs_viewport
   logic        [DenW-1:0]  div_rem [9];
   logic                    div_ovf [9];
 
-  num_t scale_x, scale_y;
-  assign scale_x = num_t'({cfg_i.fb_w, 8'b0});
-  assign scale_y = num_t'({cfg_i.fb_h, 8'b0});
+  assign w_pos = tri_i.v[0].w > 0 && tri_i.v[1].w > 0 && tri_i.v[2].w > 0;
 
-  for (genvar i = 0; i < 3; i++) begin : g_vtx
-    num_t x, y, z, w;
-    assign x = num_t'(tri_i.v[i].x);
-    assign y = num_t'(tri_i.v[i].y);
-    assign z = num_t'(tri_i.v[i].z);
-    assign w = num_t'(tri_i.v[i].w);
-    assign w_pos[i] = tri_i.v[i].w > 0;
-    // round(n / d) = floor((2 n + d) / (2 d)); the factor 2 is folded into the scales.
-    assign num[3*i+0] = (x + w) * scale_x + w;
-    assign num[3*i+1] = (w - y) * scale_y + w;
-    assign num[3*i+2] = (z + w) * num_t'(DepthMax) + w;
-    for (genvar c = 0; c < 3; c++) begin : g_coord
-      assign den[3*i+c] = DenW'(tri_i.v[i].w) << 1;
+  always_ff @(posedge clk_i) begin
+    if (state_q == Idle && valid_i) begin
+      for (int i = 0; i < 3; i++) begin
+        automatic num_t x = num_t'(tri_i.v[i].x);
+        automatic num_t y = num_t'(tri_i.v[i].y);
+        automatic num_t z = num_t'(tri_i.v[i].z);
+        automatic num_t w = num_t'(tri_i.v[i].w);
+        // round(n / d) = floor((2 n + d) / (2 d)); the factor 2 is folded into the scales.
+        num_q[3*i+0] <= (x + w) * num_t'({cfg_i.fb_w, 8'b0}) + w;
+        num_q[3*i+1] <= (w - y) * num_t'({cfg_i.fb_h, 8'b0}) + w;
+        num_q[3*i+2] <= (z + w) * num_t'(DepthMax) + w;
+        for (int c = 0; c < 3; c++) den_q[3*i+c] <= DenW'(tri_i.v[i].w) << 1;
+      end
     end
   end
 
@@ -86,8 +86,8 @@ module rs_viewport
       .rst_ni,
       .valid_i(div_valid),
       .ready_o(div_in_ready[k]),
-      .num_i  (num[k]),
-      .den_i  (den[k]),
+      .num_i  (num_q[k]),
+      .den_i  (den_q[k]),
       .valid_o(div_out_valid[k]),
       .ready_i(div_ready),
       .quo_o  (div_quo[k]),
@@ -135,13 +135,13 @@ module rs_viewport
           for (int i = 0; i < 3; i++) begin
             for (int c = 0; c < 4; c++) out_d.v[i].attr[1+c] = tri_i.v[i].rgba[c];
           end
-          if (w_pos[0] && w_pos[1] && w_pos[2]) begin
-            div_valid = 1'b1;
-            state_d   = Busy;
-          end else begin
-            drop_o = 1'b1;
-          end
+          if (w_pos) state_d = Start;
+          else       drop_o  = 1'b1;
         end
+      end
+      Start: begin
+        div_valid = 1'b1;
+        state_d   = Busy;
       end
       Busy: begin
         if (all_done) begin

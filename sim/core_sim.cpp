@@ -40,6 +40,7 @@ CoreSim::CoreSim(const fmt::cfg_t& cfg, WaveWindow wave)
   }
   put(top_->cfg_i, cfg_);
   top_->tri_valid_i = 0;
+  top_->tri_i = {};
   top_->clear_valid_i = 0;
   top_->rb_en_i = 0;
   top_->wr_stall_i = 0;
@@ -155,11 +156,15 @@ uint64_t CoreSim::draw(const std::vector<fmt::clip_tri_t>& tris, StageSink* sink
   const uint64_t start = cycle_;
   last_beat_ = cycle_;
   size_t next = 0;
+  size_t driven = SIZE_MAX;  // the triangle on tri_i (packing it is not free)
   for (;;) {
     // Drive this clock's inputs.
     const bool offer = next < tris.size() && !(stalls.input_gap > 0 && u(rng) < stalls.input_gap);
     top_->tri_valid_i = offer;
-    if (offer) put(top_->tri_i, tris[next]);
+    if (offer && driven != next) {
+      put(top_->tri_i, tris[next]);
+      driven = next;
+    }
     top_->wr_stall_i = force_stall_ || (stalls.output_stall > 0 && u(rng) < stalls.output_stall);
     top_->clk_i = 0;
     top_->eval();

@@ -115,8 +115,8 @@ int run_render(const RenderOptions& opt) {
         wave.span_y = uint64_t(cy);
         stats["wave_span"] = {{"triangle", id - 1}, {"y", cy}};
       }
-      const auto t0 = Clock::now();
       CoreSim sim(cfg, wave);
+      const auto t0 = Clock::now();
       const uint64_t clear_cycles = sim.clear();
       StageChecker checker(cfg, [&sim] { return sim.cycle(); });
       Progress progress("rtl", use_model ? model_counts.fragments : 0);
@@ -138,7 +138,7 @@ int run_render(const RenderOptions& opt) {
         return 3;
       }
       progress.finish();
-      const double wall = seconds_since(t0);
+      const double wall = seconds_since(t0);  // clear and draw, with the checker when both run
       CoreCounts rc = sim.counts();
       rc.rows = use_model ? checker.model().counts().rows : 0;
       rtl_frame = sim.frame();
