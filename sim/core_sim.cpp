@@ -68,7 +68,8 @@ bool CoreSim::in_wave_window() const {
 void CoreSim::tick() {
   top_->clk_i = 0;
   top_->eval();
-  const uint64_t t = cycle_ * 2;
+  // 10 ns a clock (100 MHz) in the trace: rising edges at multiples of 10.
+  const uint64_t t = cycle_ * 10 + 5;
   const bool dump = in_wave_window();
   if (dump) {
     tfp_->dump(t);
@@ -76,7 +77,7 @@ void CoreSim::tick() {
   }
   top_->clk_i = 1;
   top_->eval();
-  if (dump) tfp_->dump(t + 1);
+  if (dump) tfp_->dump(t + 5);
   ++cycle_;
 }
 
