@@ -1,8 +1,10 @@
-// rs_divider: a sequential restoring divider, one quotient bit per clock.
+// rs_divider: a sequential restoring divider, STEPS quotient bits per clock.
 //
 // Computes the floor quotient and the non-negative remainder of a signed
 // dividend by a positive divisor: num = quo * den + rem, 0 <= rem < den.
-// Latency is QUO_W + 1 clocks from taking an operand pair to offering the
+// Each clock runs STEPS restoring steps in a chain (STEPS subtract-compare
+// stages in series: a shorter divide for a longer path). Latency is
+// ceil(QUO_W / STEPS) + 1 clocks from taking an operand pair to offering the
 // result; it takes a new pair only when idle. A magnitude quotient of
 // QUO_W bits or more sets ovf_o; quo_o and rem_o then mean nothing.
 //
@@ -12,7 +14,8 @@
 module rs_divider #(
   parameter int unsigned NUM_W = 64,  // dividend bits, signed
   parameter int unsigned DEN_W = 48,  // divisor bits, unsigned, > 0
-  parameter int unsigned QUO_W = 48   // magnitude bits of the quotient, < NUM_W
+  parameter int unsigned QUO_W = 48,  // magnitude bits of the quotient, < NUM_W
+  parameter int unsigned STEPS = 1    // quotient bits per clock
 ) (
   input  logic                    clk_i,
   input  logic                    rst_ni,
@@ -33,13 +36,17 @@ module rs_divider #(
     Done
   } state_e;
 
-  localparam int unsigned CntW = $clog2(QUO_W + 1);
+  // The quotient is computed over QuoP >= QUO_W bits, a whole number of clocks;
+  // its bits above QUO_W are zero unless ovf_o.
+  localparam int unsigned Clocks = (QUO_W + STEPS - 1) / STEPS;
+  localparam int unsigned QuoP   = Clocks * STEPS;
+  localparam int unsigned CntW   = $clog2(Clocks + 1);
 
   state_e           state_q, state_d;
-  logic [QUO_W-1:0] low_q;       // the dividend's low QUO_W magnitude bits, MSB next
+  logic [QuoP-1:0]  low_q;       // the dividend's low QuoP magnitude bits, MSB next
   logic [DEN_W-1:0] den_q;
   logic [DEN_W-1:0] rem_q;       // partial remainder, always < den
-  logic [QUO_W-1:0] quo_q;       // magnitude quotient, filled from the LSB
+  logic [QuoP-1:0]  quo_q;       // magnitude quotient, filled from the LSB
   logic             neg_q;
   logic             ovf_q;
   logic [CntW-1:0]  cnt_q;
@@ -48,11 +55,18 @@ module rs_divider #(
   assign take = state_q == Idle && valid_i;
   assign step = state_q == Busy;
 
-  // One restoring step: shift the next dividend bit into the remainder.
-  logic [DEN_W:0] trial;
-  logic           fits;
-  assign trial = {rem_q, low_q[QUO_W-1]};
-  assign fits  = trial >= {1'b0, den_q};
+  // STEPS restoring steps: each shifts the next dividend bit into the remainder
+  // and subtracts the divisor where it fits.
+  logic [DEN_W-1:0] rem_step [STEPS+1];
+  logic [STEPS-1:0] quo_bits;
+  always_comb begin
+    rem_step[0] = rem_q;
+    for (int s = 0; s < STEPS; s++) begin
+      automatic logic [DEN_W:0] trial = {rem_step[s], low_q[QuoP-1-s]};
+      quo_bits[STEPS-1-s] = trial >= {1'b0, den_q};
+      rem_step[s+1] = quo_bits[STEPS-1-s] ? DEN_W'(trial - {1'b0, den_q}) : DEN_W'(trial);
+    end
+  end
 
   always_comb begin
     state_d = state_q;
@@ -74,17 +88,17 @@ module rs_divider #(
       // The bits above the quotient start the remainder; they must be below the divisor.
       automatic logic [NUM_W-1:0] mag  = num_i[NUM_W-1] ? NUM_W'(-num_i) : NUM_W'(num_i);
       automatic logic [NUM_W-1:0] high = mag >> QUO_W;
-      low_q <= mag[QUO_W-1:0];
+      low_q <= mag[QuoP-1:0];
       den_q <= den_i;
-      rem_q <= DEN_W'(high);
+      rem_q <= DEN_W'(mag >> QuoP);
       quo_q <= '0;
       neg_q <= num_i[NUM_W-1];
       ovf_q <= high >= NUM_W'(den_i);
-      cnt_q <= CntW'(QUO_W);
+      cnt_q <= CntW'(Clocks);
     end else if (step) begin
-      low_q <= low_q << 1;
-      rem_q <= fits ? DEN_W'(trial - {1'b0, den_q}) : DEN_W'(trial);
-      quo_q <= {quo_q[QUO_W-2:0], fits};
+      low_q <= low_q << STEPS;
+      rem_q <= rem_step[STEPS];
+      quo_q <= (quo_q << STEPS) | QuoP'(quo_bits);
       cnt_q <= cnt_q - 1'b1;
     end
   end
@@ -92,19 +106,25 @@ module rs_divider #(
   // Floor fix-up for a negative dividend: -(q, r) is (-q - 1, den - r) unless r = 0.
   always_comb begin
     if (!neg_q) begin
-      quo_o = {1'b0, quo_q};
+      quo_o = {1'b0, quo_q[QUO_W-1:0]};
       rem_o = rem_q;
     end else if (rem_q == '0) begin
-      quo_o = -{1'b0, quo_q};
+      quo_o = -{1'b0, quo_q[QUO_W-1:0]};
       rem_o = '0;
     end else begin
-      quo_o = -{1'b0, quo_q} - 1'b1;
+      quo_o = -{1'b0, quo_q[QUO_W-1:0]} - 1'b1;
       rem_o = den_q - rem_q;
     end
   end
 
   assign ready_o = state_q == Idle;
   assign valid_o = state_q == Done;
+
+  // Bits of the padded quotient above QUO_W are zero whenever ovf_o is low.
+  if (QuoP > QUO_W) begin : g_unused_pad
+    logic unused_pad;
+    assign unused_pad = ^quo_q[QuoP-1:QUO_W];
+  end
   assign ovf_o   = ovf_q;
 
 endmodule

@@ -12,7 +12,8 @@
 //   a = dA/dx and b = dA/dy per pixel, correctly rounded with ATTR_FRAC_BITS
 //   fraction bits, and c, the value at the centre of pixel (x0, y0).
 // Sixteen sequential dividers run in parallel (two per edge, two per
-// attribute), so a triangle takes about DIV_QUO_W + 5 clocks.
+// attribute), each four quotient bits per clock, so a triangle takes
+// ceil(47 / 4) + 5 = 17 clocks.
 module rs_setup
   import rs_pkg::*;
 (
@@ -32,6 +33,7 @@ module rs_setup
   localparam int unsigned NumW    = 74;  // 512 numA + area2: 64-bit numerator, 9 more bits
   localparam int unsigned DenW    = AREA_BITS;
   localparam int unsigned DivQuoW = ATTR_BITS - 1;
+  localparam int unsigned DivSteps = 4;  // quotient bits per clock in each divider
   localparam int unsigned NumDiv  = 2 * 3 + 2 * NUM_ATTRS;
   localparam int unsigned WideW   = 80;
   localparam longint      GradMax = (64'sd1 <<< (ATTR_BITS - 1)) - 1;
@@ -146,7 +148,8 @@ module rs_setup
     rs_divider #(
       .NUM_W(NumW),
       .DEN_W(DenW),
-      .QUO_W(DivQuoW)
+      .QUO_W(DivQuoW),
+      .STEPS(DivSteps)
     ) u_div (
       .clk_i,
       .rst_ni,

@@ -7,10 +7,11 @@
 //   Z = round((z / w + 1) / 2 * (2^DEPTH_BITS - 1))  UNORM24
 // exactly (round half up of the exact rational), so a snapped coordinate is
 // within half a subpixel of the exact projection of the fixed-point input.
-// Nine dividers work in parallel, one per coordinate: a triangle takes
-// DIV_QUO_W + 4 clocks. A triangle with w <= 0 or a vertex outside the
-// guard band or the depth range is dropped (drop_o pulses); the host refuses
-// such input before it gets here, and the clipper will clip it.
+// Nine dividers work in parallel, one per coordinate, four quotient bits per
+// clock: a triangle takes ceil(25 / 4) + 4 = 11 clocks. A triangle with
+// w <= 0 or a vertex outside the guard band or the depth range is dropped
+// (drop_o pulses); the host refuses such input before it gets here, and the
+// clipper will clip it.
 module rs_viewport
   import rs_pkg::*;
 (
@@ -30,6 +31,7 @@ module rs_viewport
   localparam int unsigned NumW      = 2 * CLIP_BITS - 14;  // 66: (z + w) * (2^24 - 1) + w
   localparam int unsigned DenW      = CLIP_BITS + 1;       // 2 w
   localparam int unsigned DivQuoW   = 25;                  // |X|, |Y| < 2^21, Z < 2^24
+  localparam int unsigned DivSteps = 4;  // quotient bits per clock in each divider
   localparam int          XyLimit   = GUARD_BAND_PIXELS << SUBPIX_BITS;
   localparam int          DepthMax  = (1 << DEPTH_BITS) - 1;
 
@@ -80,7 +82,8 @@ module rs_viewport
     rs_divider #(
       .NUM_W(NumW),
       .DEN_W(DenW),
-      .QUO_W(DivQuoW)
+      .QUO_W(DivQuoW),
+      .STEPS(DivSteps)
     ) u_div (
       .clk_i,
       .rst_ni,

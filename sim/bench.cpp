@@ -93,7 +93,7 @@ int bench_main(int argc, char** argv) {
   }
   std::printf(
       "\nbound = max(fragments, rows, triangles). Goal: at most 1.02 cycles per fragment on large triangles (fill);\n"
-      "small triangles are bound by triangle setup (sixteen parallel 47-bit dividers, about 51 clocks a triangle).\n");
+      "small triangles are bound by triangle setup (sixteen parallel dividers, 4 bits a clock: 17 clocks a triangle).\n");
   if (!json_path.empty()) {
     std::ofstream f(json_path);
     f << out.dump(2) << "\n";
