@@ -54,8 +54,14 @@ CoreSim::CoreSim(const fmt::cfg_t& cfg, WaveWindow wave)
 }
 
 CoreSim::~CoreSim() {
+  // Verilator 5.006 unregisters a model's scopes from the thread's current
+  // context, which is the one made last: make it this model's own first, or
+  // a model outliving a later CoreSim would touch a context already gone.
+  Verilated::threadContextp(ctx_.get());
   if (tfp_) tfp_->close();
   top_->final();
+  tfp_.reset();
+  top_.reset();
 }
 
 bool CoreSim::in_wave_window() const {
@@ -166,7 +172,8 @@ uint64_t CoreSim::draw(const std::vector<fmt::clip_tri_t>& tris, StageSink* sink
       put(top_->tri_i, tris[next]);
       driven = next;
     }
-    top_->wr_stall_i = force_stall_ || (stalls.output_stall > 0 && u(rng) < stalls.output_stall);
+    top_->wr_stall_i = force_stall_ || cycle_ - start >= stalls.freeze_after ||
+                       (stalls.output_stall > 0 && u(rng) < stalls.output_stall);
     top_->clk_i = 0;
     top_->eval();
     if (next == tris.size() && top_->idle_o) break;

@@ -37,6 +37,9 @@ struct StallPlan {
   double input_gap = 0.0;     // chance per cycle of withholding the next triangle
   double output_stall = 0.0;  // chance per cycle of holding off the colour write
   uint32_t seed = 1;
+  // Fault injection for the watchdog: from this many cycles into a draw on,
+  // the colour write is held off for good.
+  uint64_t freeze_after = UINT64_MAX;
 };
 
 struct WatchdogError : std::runtime_error {

@@ -53,6 +53,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 0.99));
   render->add_option("--stall-out", stall_out, "chance per cycle of back-pressure on the colour write (0..1)")
       ->check(CLI::Range(0.0, 0.99));
+  render->add_option("--stall-seed", opt.stalls.seed, "seed of the random stalls");
+  render->add_option("--freeze-after", opt.stalls.freeze_after,
+                     "fault injection: hold the colour write off for good after N cycles of drawing "
+                     "(shows the watchdog)");
   render->add_flag("--quiet", opt.quiet, "print nothing but errors");
 
   auto* scenes = app.add_subcommand("scenes", "list the built-in scenes");

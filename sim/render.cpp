@@ -40,6 +40,23 @@ void write_frame(OutputDir& out, const Frame& f) {
   write_heatmap_png(out.path("overdraw.png"), f.width, f.height, f.overdraw);
 }
 
+// Runs the RTL again, without the checker, tracing cycles [first, last] to
+// path: the simulation is deterministic, so the replay shows the same cycles.
+void replay_with_wave(const fmt::cfg_t& cfg, const std::vector<fmt::clip_tri_t>& tris, const StallPlan& stalls,
+                      const std::string& path, uint64_t first, uint64_t last) {
+  WaveWindow w;
+  w.path = path;
+  w.first = first;
+  w.last = last;
+  CoreSim sim(cfg, w);
+  sim.clear();
+  try {
+    sim.draw(tris, nullptr, stalls);
+  } catch (const WatchdogError&) {
+    // the stuck run ends here again, with its last cycles traced
+  }
+}
+
 }  // namespace
 
 int run_render(const RenderOptions& opt) {
@@ -128,14 +145,27 @@ int run_render(const RenderOptions& opt) {
         if (use_model) checker.finish();
       } catch (const StageMismatch& m) {
         progress.finish();
+        const uint64_t first = m.cycle > 200 ? m.cycle - 200 : 0;
+        replay_with_wave(cfg, tris, opt.stalls, out.path("mismatch.fst"), first, m.cycle + 20);
         std::cerr << "rastersim: RTL and model differ at " << m.what() << "\n"
-                  << "  (rerun with --wave FILE --wave-cycles " << (m.cycle > 200 ? m.cycle - 200 : 0) << ":"
-                  << m.cycle + 20 << " to see it)\n";
+                  << "  waveform of cycles " << first << ".." << m.cycle + 20 << ": "
+                  << out.final_dir().string() << "/mismatch.fst\n";
         stats["bit_exact"] = false;
         stats["mismatch"] = {{"stage", m.stage}, {"beat", m.beat}, {"triangle", m.tri_id}, {"cycle", m.cycle}};
         write_json(out.path("stats.json"), stats);
         out.commit();
         return 3;
+      } catch (const WatchdogError& e) {
+        progress.finish();
+        const uint64_t first = e.cycle > 2000 ? e.cycle - 2000 : 0;
+        replay_with_wave(cfg, tris, opt.stalls, out.path("watchdog.fst"), first, e.cycle);
+        std::cerr << "rastersim: error: " << e.what() << "\n"
+                  << "  waveform of the last cycles " << first << ".." << e.cycle << ": "
+                  << out.final_dir().string() << "/watchdog.fst\n";
+        stats["watchdog"] = {{"cycle", e.cycle}, {"message", e.what()}};
+        write_json(out.path("stats.json"), stats);
+        out.commit();
+        return 4;
       }
       progress.finish();
       const double wall = seconds_since(t0);  // clear and draw, with the checker when both run
@@ -198,9 +228,6 @@ int run_render(const RenderOptions& opt) {
       std::cout << "  output: " << out.final_dir().string() << "/\n";
     }
     return rc;
-  } catch (const WatchdogError& e) {
-    std::cerr << "rastersim: error: " << e.what() << "\n";
-    return 4;
   } catch (const std::exception& e) {
     std::cerr << "rastersim: error: " << e.what() << "\n";
     return 1;
