@@ -24,7 +24,8 @@ fmt::cfg_t make_cfg(const ClipStream& s) {
 namespace {
 
 int64_t to_clip_fixed(float v, size_t tri, int vtx, const char* coord) {
-  const double limit = std::ldexp(1.0, fmt::CLIP_BITS - 1 - fmt::CLIP_FRAC_BITS);
+  // Two bits of headroom: the clipper forms x + CLIP_GUARD w and puts x = CLIP_GUARD w.
+  const double limit = CLIP_INPUT_LIMIT;
   if (!std::isfinite(v)) {
     std::ostringstream m;
     m << "triangle " << tri << ", vertex " << vtx << ": " << coord << " is " << v;
@@ -56,12 +57,6 @@ std::vector<fmt::clip_tri_t> to_hardware(const ClipStream& s, const fmt::cfg_t& 
       o.y = to_clip_fixed(v.pos.y, t, i, "y");
       o.z = to_clip_fixed(v.pos.z, t, i, "z");
       o.w = to_clip_fixed(v.pos.w, t, i, "w");
-      if (o.w <= 0)
-        throw InputRangeError("triangle " + std::to_string(t) + ", vertex " + std::to_string(i) +
-                              ": w <= 0 (behind the eye); clipping is not implemented yet");
-      if (o.z > o.w || o.z < -o.w)
-        throw InputRangeError("triangle " + std::to_string(t) + ", vertex " + std::to_string(i) +
-                              ": outside the depth range (|z| > w); clipping is not implemented yet");
       for (int c = 0; c < 4; ++c) {
         float cv = v.rgba[c];
         if (!std::isfinite(cv))
@@ -71,11 +66,6 @@ std::vector<fmt::clip_tri_t> to_hardware(const ClipStream& s, const fmt::cfg_t& 
         o.rgba[c] = uint64_t(std::nearbyint(double(cv) * color_scale));
       }
     }
-    if (!rs_viewport(cfg, h))
-      throw InputRangeError("triangle " + std::to_string(t) +
-                            ": a vertex projects outside the rasterizer's guard band [-" +
-                            std::to_string(fmt::GUARD_BAND_PIXELS) + ", " + std::to_string(fmt::GUARD_BAND_PIXELS) +
-                            ") pixels; clipping is not implemented yet");
     out.push_back(h);
   }
   return out;
@@ -87,6 +77,20 @@ void ModelCore::clear() { rs_clear(cfg_, fb_); }
 
 void ModelCore::draw(const fmt::clip_tri_t& tri, StageSink* sink) {
   ++counts_.triangles_in;
+  const ClipOutcome clipped = rs_clipper(tri);
+  switch (clipped.kind) {
+    case ClipKind::Accepted: ++counts_.clip_accepted; break;
+    case ClipKind::Rejected: ++counts_.clip_rejected; break;
+    case ClipKind::Clipped: ++counts_.clip_clipped; break;
+  }
+  for (const fmt::clip_tri_t& t : clipped.tris) {
+    ++counts_.clip_emitted;
+    if (sink) sink->clip(t);
+    draw_clipped(t, sink);
+  }
+}
+
+void ModelCore::draw_clipped(const fmt::clip_tri_t& tri, StageSink* sink) {
   auto screen = rs_viewport(cfg_, tri);
   if (!screen) {
     ++counts_.dropped_range;

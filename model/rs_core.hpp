@@ -22,15 +22,18 @@ struct InputRangeError : std::runtime_error {
 fmt::cfg_t make_cfg(const ClipStream& s);
 
 // Float clip space to the CLIP_FRAC_BITS fixed point of clip_tri_t, round to
-// nearest; colours to 8.16. Throws InputRangeError for NaN or Inf, w <= 0,
-// |z| > w (depth clipping is not there yet), a coordinate beyond the fixed
-// point range, or a vertex the viewport unit would refuse (outside the guard band).
+// nearest; colours (clamped to [0, 1]) to 8.16. Throws InputRangeError naming
+// the triangle for NaN or Inf, or a coordinate outside the accepted clip-space
+// range (-CLIP_INPUT_LIMIT, CLIP_INPUT_LIMIT); everything else, vertices behind
+// the eye included, is the clipper's.
+inline constexpr double CLIP_INPUT_LIMIT = double(int64_t(1) << (fmt::CLIP_BITS - 2 - fmt::CLIP_FRAC_BITS));
 std::vector<fmt::clip_tri_t> to_hardware(const ClipStream& s, const fmt::cfg_t& cfg);
 
 // Receives every beat of every stream between two units, in order.
 struct StageSink {
   virtual ~StageSink() = default;
   virtual void input(const fmt::clip_tri_t&) {}
+  virtual void clip(const fmt::clip_tri_t&) {}
   virtual void screen(const fmt::screen_tri_t&) {}
   virtual void cull(const fmt::cull_tri_t&) {}
   virtual void setup(const fmt::setup_tri_t&) {}
@@ -42,6 +45,10 @@ struct StageSink {
 // What happened in a render, counted the same way for model and RTL.
 struct CoreCounts {
   uint64_t triangles_in = 0;
+  uint64_t clip_accepted = 0;   // trivially accepted by the clipper
+  uint64_t clip_rejected = 0;   // trivially rejected
+  uint64_t clip_clipped = 0;    // went through the clipping engine
+  uint64_t clip_emitted = 0;    // triangles leaving the clipper
   uint64_t dropped_range = 0;   // refused by the viewport unit
   uint64_t culled_zero = 0;     // zero area
   uint64_t culled_back = 0;     // back faces
@@ -75,6 +82,8 @@ class ModelCore {
   const FrameBuffer& fb() const { return fb_; }
 
  private:
+  void draw_clipped(const fmt::clip_tri_t& tri, StageSink* sink);
+
   fmt::cfg_t cfg_;
   FrameBuffer fb_;
   FrameMonitor mon_;

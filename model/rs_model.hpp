@@ -27,6 +27,26 @@ struct DivResult {
 };
 DivResult rs_divider(i128 num, uint64_t den, int quo_w);
 
+// rs_clipper: homogeneous clipping against near, far and the guard-band planes.
+// A triangle inside every clipping plane passes unchanged (trivial accept); one
+// with all vertices outside one view-volume plane is dropped (trivial reject);
+// the rest is clipped plane by plane (Sutherland-Hodgman) and leaves as a fan
+// keeping the parent's tri_id.
+enum class ClipKind { Accepted, Rejected, Clipped };
+struct ClipOutcome {
+  ClipKind kind = ClipKind::Accepted;
+  std::vector<fmt::clip_tri_t> tris;  // what leaves the clipper, in order
+  int crossings = 0;                  // intersections computed (divider uses)
+};
+ClipOutcome rs_clipper(const fmt::clip_tri_t& tri);
+// Signed distance of v to clipping plane p (0 near, 1 far, 2 left, 3 right,
+// 4 bottom, 5 top; the x, y planes at +-CLIP_GUARD w): inside when >= 0.
+int64_t rs_clip_distance(int p, const fmt::clip_vtx_t& v);
+// The same for the view-volume planes (x, y at +-w), used for trivial reject.
+int64_t rs_view_distance(int p, const fmt::clip_vtx_t& v);
+// The crossing of edge inside -> outside with plane p, exactly as the RTL computes it.
+fmt::clip_vtx_t rs_clip_intersect(int p, const fmt::clip_vtx_t& in, const fmt::clip_vtx_t& out);
+
 // rs_viewport: division, viewport, snapping. nullopt: dropped (w <= 0 or out of range).
 std::optional<fmt::screen_tri_t> rs_viewport(const fmt::cfg_t& cfg, const fmt::clip_tri_t& tri);
 

@@ -36,6 +36,7 @@ set(RS_RTL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_fifo.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_ram.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_divider.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rs_clipper.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_viewport.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_cull.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_setup.sv

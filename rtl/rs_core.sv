@@ -1,6 +1,6 @@
 // rs_core: the raster core, from clip-space triangles to the frame buffer.
 //
-//   tri_i -> rs_viewport -> rs_cull -> rs_setup -> rs_span -> span FIFO
+//   tri_i -> rs_clipper -> rs_viewport -> rs_cull -> rs_setup -> rs_span -> span FIFO
 //         -> rs_interp -> rs_depth -> rs_color_write
 //
 // Every arrow is a valid/ready stream of a packed struct from rs_pkg. The
@@ -32,6 +32,9 @@ module rs_core
   output logic                    idle_o,          // no triangle or fragment in flight
 
   // Stage boundaries (a beat moves when valid && ready)
+  output logic                    mon_clip_valid_o,
+  output logic                    mon_clip_ready_o,
+  output clip_tri_t               mon_clip_o,
   output logic                    mon_screen_valid_o,
   output logic                    mon_screen_ready_o,
   output screen_tri_t             mon_screen_o,
@@ -51,6 +54,10 @@ module rs_core
   output logic                    mon_pass_ready_o,
   output frag_t                   mon_pass_o,
   // Events, one clock each
+  output logic                    ev_clip_accept_o, // trivially accepted
+  output logic                    ev_clip_reject_o, // trivially rejected
+  output logic                    ev_clip_clip_o,   // sent to the clipping engine
+  output logic                    ev_clip_busy_o,   // the clipping engine works (every clock it does)
   output logic                    ev_vp_drop_o,     // outside the accepted range
   output logic                    ev_cull_zero_o,   // zero area
   output logic                    ev_cull_back_o,   // back face
@@ -64,6 +71,8 @@ module rs_core
   cfg_t cfg_q;
   always_ff @(posedge clk_i) cfg_q <= cfg_i;
 
+  logic        clip_valid, clip_ready;
+  clip_tri_t   clip_tri;
   logic        screen_valid, screen_ready;
   screen_tri_t screen_tri;
   logic        cull_valid, cull_ready;
@@ -79,14 +88,22 @@ module rs_core
   logic        pass_valid, pass_ready;
   frag_t       pass_frag;
 
-  logic vp_busy, cull_busy, setup_busy, span_busy, interp_busy, depth_busy, clear_busy;
+  logic clip_busy, vp_busy, cull_busy, setup_busy, span_busy, interp_busy, depth_busy, clear_busy;
 
   // ---------------------------------------------------------------------------
-  // Geometry: division, culling, setup
+  // Geometry: clipping, division, culling, setup
   // ---------------------------------------------------------------------------
+  rs_clipper u_clipper (
+    .clk_i, .rst_ni,
+    .valid_i(tri_valid_i), .ready_o(tri_ready_o), .tri_i(tri_i),
+    .valid_o(clip_valid), .ready_i(clip_ready), .tri_o(clip_tri),
+    .accept_o(ev_clip_accept_o), .reject_o(ev_clip_reject_o), .clip_o(ev_clip_clip_o),
+    .clip_busy_o(ev_clip_busy_o), .busy_o(clip_busy)
+  );
+
   rs_viewport u_viewport (
     .clk_i, .rst_ni, .cfg_i(cfg_q),
-    .valid_i(tri_valid_i), .ready_o(tri_ready_o), .tri_i(tri_i),
+    .valid_i(clip_valid), .ready_o(clip_ready), .tri_i(clip_tri),
     .valid_o(screen_valid), .ready_i(screen_ready), .tri_o(screen_tri),
     .drop_o (ev_vp_drop_o), .busy_o(vp_busy)
   );
@@ -194,12 +211,15 @@ module rs_core
   assign rb_color_o = c_rd_data;
   assign rb_depth_o = z_rd_data;
 
-  assign idle_o = !(tri_valid_i || vp_busy || cull_busy || setup_busy || span_busy || !fifo_empty
+  assign idle_o = !(tri_valid_i || clip_busy || vp_busy || cull_busy || setup_busy || span_busy || !fifo_empty
                     || interp_busy || depth_busy || clear_busy);
 
   // ---------------------------------------------------------------------------
   // Stage boundaries for the checker
   // ---------------------------------------------------------------------------
+  assign mon_clip_valid_o   = clip_valid;
+  assign mon_clip_ready_o   = clip_ready;
+  assign mon_clip_o         = clip_tri;
   assign mon_screen_valid_o = screen_valid;
   assign mon_screen_ready_o = screen_ready;
   assign mon_screen_o       = screen_tri;

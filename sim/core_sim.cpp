@@ -1,6 +1,8 @@
 // CoreSim: drives the verilated rs_core.
 #include "core_sim.hpp"
 
+#include <cstdio>
+
 #include <verilated.h>
 #include <verilated_fst_c.h>
 
@@ -37,6 +39,11 @@ CoreSim::CoreSim(const fmt::cfg_t& cfg, WaveWindow wave)
     tfp_ = std::make_unique<VerilatedFstC>();
     top_->trace(tfp_.get(), 99);
     tfp_->open(wave_.path.c_str());
+    if (!tfp_->isOpen()) {
+      tfp_.reset();
+      top_.reset();
+      throw std::runtime_error("cannot write waveform '" + wave_.path + "'");
+    }
   }
   put(top_->cfg_i, cfg_);
   top_->tri_valid_i = 0;
@@ -51,6 +58,7 @@ CoreSim::CoreSim(const fmt::cfg_t& cfg, WaveWindow wave)
   top_->rst_ni = 1;
   top_->eval();
   cycle_ = 0;
+  trace_paused_ = false;
 }
 
 CoreSim::~CoreSim() {
@@ -59,13 +67,15 @@ CoreSim::~CoreSim() {
   // a model outliving a later CoreSim would touch a context already gone.
   Verilated::threadContextp(ctx_.get());
   if (tfp_) tfp_->close();
+  // A window that never came leaves no file (only an FST header would be in it).
+  if (tfp_ && !wave_dumped_) std::remove(wave_.path.c_str());
   top_->final();
   tfp_.reset();
   top_.reset();
 }
 
 bool CoreSim::in_wave_window() const {
-  if (!tfp_) return false;
+  if (!tfp_ || trace_paused_) return false;
   if (wave_.first && cycle_ >= *wave_.first && cycle_ <= *wave_.last) return true;
   return wave_open_;
 }
@@ -91,6 +101,11 @@ void CoreSim::tick() {
 void CoreSim::sample(StageSink* sink) {
   Vrs_core& c = *top_;
   bool beat = false;
+  if (c.mon_clip_valid_o && c.mon_clip_ready_o) {
+    beat = true;
+    ++counts_.clip_emitted;
+    if (sink) sink->clip(get<fmt::clip_tri_t>(c.mon_clip_o));
+  }
   if (c.mon_screen_valid_o && c.mon_screen_ready_o) {
     beat = true;
     if (sink) sink->screen(get<fmt::screen_tri_t>(c.mon_screen_o));
@@ -131,14 +146,18 @@ void CoreSim::sample(StageSink* sink) {
     ++counts_.triangles_in;
     if (sink) sink->input(get<fmt::clip_tri_t>(c.tri_i));
   }
+  counts_.clip_accepted += c.ev_clip_accept_o;
+  counts_.clip_rejected += c.ev_clip_reject_o;
+  counts_.clip_clipped += c.ev_clip_clip_o;
+  clip_busy_cycles_ += c.ev_clip_busy_o;
   counts_.dropped_range += c.ev_vp_drop_o;
   counts_.culled_zero += c.ev_cull_zero_o;
   counts_.culled_back += c.ev_cull_back_o;
   counts_.dropped_box += c.ev_setup_drop_o;
   counts_.depth_fail += c.ev_depth_fail_o;
-  if (c.ev_vp_drop_o || c.ev_cull_zero_o || c.ev_cull_back_o || c.ev_setup_drop_o || c.ev_depth_fail_o) beat = true;
+  if (c.ev_clip_busy_o || c.ev_clip_reject_o || c.ev_vp_drop_o || c.ev_cull_zero_o || c.ev_cull_back_o || c.ev_setup_drop_o || c.ev_depth_fail_o) beat = true;
   if (beat) last_beat_ = cycle_;
-  if (wave_open_ && wave_close_at_ && cycle_ >= wave_close_at_) wave_open_ = false;
+  if (wave_open_ && wave_close_at_ && cycle_ > wave_close_at_) wave_open_ = false;
 }
 
 uint64_t CoreSim::clear() {
@@ -197,8 +216,7 @@ void CoreSim::readback(std::vector<uint32_t>& color, std::vector<uint32_t>& dept
   const int w = int(cfg_.fb_w), h = int(cfg_.fb_h);
   color.assign(size_t(1) << fmt::FB_ADDR_BITS, 0);
   depth.assign(size_t(1) << fmt::FB_ADDR_BITS, 0);
-  const bool was_dumping = wave_.first.has_value();
-  if (was_dumping) wave_.first.reset();  // read-back cycles are not part of the trace
+  trace_paused_ = true;  // read-back cycles are not part of the trace (nor of any window)
   top_->rb_en_i = 1;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
@@ -212,6 +230,7 @@ void CoreSim::readback(std::vector<uint32_t>& color, std::vector<uint32_t>& dept
     }
   top_->rb_en_i = 0;
   top_->eval();
+  trace_paused_ = false;
 }
 
 Frame CoreSim::frame() {

@@ -65,6 +65,7 @@ class CoreSim {
   Frame frame();
 
   const CoreCounts& counts() const { return counts_; }
+  uint64_t clip_busy_cycles() const { return clip_busy_cycles_; }  // clocks the clipping engine worked
   uint64_t cycle() const { return cycle_; }
   bool wave_written() const { return wave_dumped_; }
   // For tests of the watchdog: hold the colour write off for good.
@@ -84,9 +85,11 @@ class CoreSim {
   uint64_t last_beat_ = 0;
   bool wave_open_ = false;      // inside a --wave-span window
   bool wave_dumped_ = false;
+  bool trace_paused_ = true;    // reset and read-back cycles are never traced
   uint64_t wave_close_at_ = 0;
   bool force_stall_ = false;
   CoreCounts counts_;
+  uint64_t clip_busy_cycles_ = 0;
   FrameMonitor mon_;
 };
 

@@ -24,7 +24,12 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 nlohmann::json counts_json(const CoreCounts& c) {
-  return {{"triangles_in", c.triangles_in},     {"triangles_dropped_range", c.dropped_range},
+  return {{"triangles_in", c.triangles_in},
+          {"triangles_trivially_accepted", c.clip_accepted},
+          {"triangles_trivially_rejected", c.clip_rejected},
+          {"triangles_clipped", c.clip_clipped},
+          {"triangles_emitted_by_clipper", c.clip_emitted},
+          {"triangles_dropped_range", c.dropped_range},
           {"triangles_culled_zero_area", c.culled_zero}, {"triangles_culled_back", c.culled_back},
           {"triangles_dropped_offscreen", c.dropped_box}, {"triangles_drawn", c.triangles_drawn},
           {"rows", c.rows},                      {"spans", c.spans},
@@ -117,6 +122,7 @@ int run_render(const RenderOptions& opt) {
 
     // ---- RTL (checked stage by stage against the model when both run)
     Frame rtl_frame;
+    bool wave_written = false;
     if (use_rtl) {
       WaveWindow wave = opt.wave;
       if (opt.wave_span_auto) {
@@ -172,8 +178,13 @@ int run_render(const RenderOptions& opt) {
       CoreCounts rc = sim.counts();
       rc.rows = use_model ? checker.model().counts().rows : 0;
       rtl_frame = sim.frame();
+      wave_written = sim.wave_written();
+      if (!wave.path.empty() && !wave_written)
+        std::cerr << "rastersim: warning: the " << (wave.first ? "--wave-cycles" : "--wave-span")
+                  << " window never came in this run; no waveform written to " << wave.path << "\n";
       stats["cycles"] = cycles;
       stats["clear_cycles"] = clear_cycles;
+      stats["clipper_busy_cycles"] = sim.clip_busy_cycles();
       stats["rtl"] = counts_json(rc);
       stats["wall_seconds"] = wall;
       stats["sim_cycles_per_second"] = wall > 0 ? double(cycles + clear_cycles) / wall : 0.0;
@@ -224,7 +235,7 @@ int run_render(const RenderOptions& opt) {
       if (use_model && use_rtl)
         std::cout << "  bit exact: " << (stats["bit_exact"].get<bool>() ? "yes" : "NO") << " ("
                   << stats["beats_checked"] << " stream beats checked at 6 stage boundaries)\n";
-      if (!opt.wave.path.empty()) std::cout << "  waveform: " << opt.wave.path << "\n";
+      if (wave_written) std::cout << "  waveform: " << opt.wave.path << "\n";
       std::cout << "  output: " << out.final_dir().string() << "/\n";
     }
     return rc;

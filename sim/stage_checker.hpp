@@ -33,6 +33,7 @@ class StageChecker : public StageSink {
   }
 
   void input(const fmt::clip_tri_t& t) override { model_.draw(t, &expect_); }
+  void clip(const fmt::clip_tri_t& v) override { check("rs_clipper -> rs_viewport", expect_.clip_q, n_[6], v); }
   void screen(const fmt::screen_tri_t& v) override { check("rs_viewport -> rs_cull", expect_.screen_q, n_[0], v); }
   void cull(const fmt::cull_tri_t& v) override { check("rs_cull -> rs_setup", expect_.cull_q, n_[1], v); }
   void setup(const fmt::setup_tri_t& v) override { check("rs_setup -> rs_span", expect_.setup_q, n_[2], v); }
@@ -42,6 +43,7 @@ class StageChecker : public StageSink {
 
   // At the end: every beat the model expects must have come.
   void finish() const {
+    missing("rs_clipper -> rs_viewport", expect_.clip_q, n_[6]);
     missing("rs_viewport -> rs_cull", expect_.screen_q, n_[0]);
     missing("rs_cull -> rs_setup", expect_.cull_q, n_[1]);
     missing("rs_setup -> rs_span", expect_.setup_q, n_[2]);
@@ -51,15 +53,17 @@ class StageChecker : public StageSink {
   }
 
   const ModelCore& model() const { return model_; }
-  uint64_t beats_checked() const { return n_[0] + n_[1] + n_[2] + n_[3] + n_[4] + n_[5]; }
+  uint64_t beats_checked() const { return n_[0] + n_[1] + n_[2] + n_[3] + n_[4] + n_[5] + n_[6]; }
 
  private:
   struct Expect : StageSink {
+    std::deque<fmt::clip_tri_t> clip_q;
     std::deque<fmt::screen_tri_t> screen_q;
     std::deque<fmt::cull_tri_t> cull_q;
     std::deque<fmt::setup_tri_t> setup_q;
     std::deque<fmt::span_t> span_q;
     std::deque<fmt::frag_t> frag_q, pass_q;
+    void clip(const fmt::clip_tri_t& v) override { clip_q.push_back(v); }
     void screen(const fmt::screen_tri_t& v) override { screen_q.push_back(v); }
     void cull(const fmt::cull_tri_t& v) override { cull_q.push_back(v); }
     void setup(const fmt::setup_tri_t& v) override { setup_q.push_back(v); }
@@ -97,7 +101,7 @@ class StageChecker : public StageSink {
   ModelCore model_;
   Expect expect_;
   std::function<uint64_t()> cycle_;
-  uint64_t n_[6] = {};
+  uint64_t n_[7] = {};
 };
 
 }  // namespace rs

@@ -157,9 +157,6 @@ ClipStream read_triangle_file(const std::string& path) {
           const std::string what = "vertex " + std::to_string(v) + " " + kPosName[c];
           tri.v[v].pos[c] = parse_float(tok[1 + 4 * v + c], ctx, what);
         }
-        if (!(tri.v[v].pos.w > 0.0f)) {
-          ctx.fail("vertex " + std::to_string(v) + " has w = " + std::string(tok[4 + 4 * v]) + ", must be > 0");
-        }
       }
       if (nargs == 24) {
         for (int v = 0; v < 3; ++v) {

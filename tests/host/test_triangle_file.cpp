@@ -211,8 +211,6 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"trailing_garbage", texts()[4].c_str(), 3, "'1.0x' is not a number"},
                       BadCase{"nan", texts()[5].c_str(), 2, "vertex 1 z is NaN"},
                       BadCase{"inf", texts()[6].c_str(), 2, "vertex 2 y is infinite"},
-                      BadCase{"w_zero", texts()[7].c_str(), 2, "vertex 1 has w = 0, must be > 0"},
-                      BadCase{"w_negative", texts()[8].c_str(), 2, "vertex 0 has w = -2"},
                       BadCase{"colour_above_one", texts()[9].c_str(), 2, "vertex 1 colour g = 1.5 outside [0, 1]"},
                       BadCase{"colour_below_zero", texts()[10].c_str(), 2, "vertex 2 colour b = -0.25 outside"},
                       BadCase{"viewport_missing_before_tri", texts()[11].c_str(), 2, "missing 'viewport"},
@@ -233,4 +231,19 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.label); });
 
 }  // namespace
+// Vertices behind the eye (w <= 0) are the clipper's business, not the reader's.
+TEST(TriangleFile, AcceptsVerticesBehindTheEye) {
+  for (int k : {7, 8}) {
+    const std::string path = ::testing::TempDir() + "/behind_eye_" + std::to_string(k) + ".tri";
+    {
+      std::ofstream f(path);
+      f << texts()[size_t(k)];
+    }
+    const rs::ClipStream s = rs::read_triangle_file(path);
+    ASSERT_EQ(s.tris.size(), 1u);
+    EXPECT_LE(std::min({s.tris[0].v[0].pos.w, s.tris[0].v[1].pos.w, s.tris[0].v[2].pos.w}), 0.0f);
+  }
+}
+
 }  // namespace rs
+

@@ -1,0 +1,112 @@
+// Model of rtl/rs_clipper.sv: outcodes, trivial accept and reject, and
+// Sutherland-Hodgman clipping with a sequential divider for the crossings.
+#include "rs_model.hpp"
+
+namespace rs {
+
+namespace {
+
+constexpr int DIV_QUO_W = fmt::CLIP_T_BITS + 1;
+
+}  // namespace
+
+int64_t rs_clip_distance(int p, const fmt::clip_vtx_t& v) {
+  const int64_t g = fmt::CLIP_GUARD;
+  switch (p) {
+    case 0: return v.z + v.w;
+    case 1: return v.w - v.z;
+    case 2: return v.x + g * v.w;
+    case 3: return g * v.w - v.x;
+    case 4: return v.y + g * v.w;
+    default: return g * v.w - v.y;
+  }
+}
+
+int64_t rs_view_distance(int p, const fmt::clip_vtx_t& v) {
+  switch (p) {
+    case 0: return v.z + v.w;
+    case 1: return v.w - v.z;
+    case 2: return v.x + v.w;
+    case 3: return v.w - v.x;
+    case 4: return v.y + v.w;
+    default: return v.w - v.y;
+  }
+}
+
+fmt::clip_vtx_t rs_clip_intersect(int p, const fmt::clip_vtx_t& in, const fmt::clip_vtx_t& out) {
+  // t = d_in / (d_in - d_out) in [0, 1), CLIP_T_BITS fraction bits, from the
+  // inside vertex: the same edge gives the same point whichever way it is stored.
+  const int64_t di = rs_clip_distance(p, in), dout = rs_clip_distance(p, out);
+  const DivResult t = rs_divider(i128(di) << fmt::CLIP_T_BITS, uint64_t(di - dout), DIV_QUO_W);
+  auto lerp = [&](int64_t a, int64_t b) {
+    return int64_t(a + ((i128(b - a) * t.quo + (i128(1) << (fmt::CLIP_T_BITS - 1))) >> fmt::CLIP_T_BITS));
+  };
+  fmt::clip_vtx_t r;
+  r.x = lerp(in.x, out.x);
+  r.y = lerp(in.y, out.y);
+  r.z = lerp(in.z, out.z);
+  r.w = lerp(in.w, out.w);
+  for (int c = 0; c < 4; ++c) r.rgba[c] = uint64_t(lerp(int64_t(in.rgba[c]), int64_t(out.rgba[c])));
+  // The new vertex lies on the plane exactly: no drift to the wrong side.
+  const int64_t g = fmt::CLIP_GUARD;
+  switch (p) {
+    case 0: r.z = -r.w; break;
+    case 1: r.z = r.w; break;
+    case 2: r.x = -g * r.w; break;
+    case 3: r.x = g * r.w; break;
+    case 4: r.y = -g * r.w; break;
+    default: r.y = g * r.w; break;
+  }
+  return r;
+}
+
+ClipOutcome rs_clipper(const fmt::clip_tri_t& tri) {
+  ClipOutcome o;
+  bool accept = true;
+  for (int p = 0; p < fmt::CLIP_PLANES; ++p) {
+    bool all_out = true;
+    for (const auto& v : tri.v) {
+      if (rs_clip_distance(p, v) < 0) accept = false;
+      if (rs_view_distance(p, v) >= 0) all_out = false;
+    }
+    if (all_out) {
+      o.kind = ClipKind::Rejected;
+      return o;
+    }
+  }
+  if (accept) {
+    o.kind = ClipKind::Accepted;
+    o.tris.push_back(tri);
+    return o;
+  }
+  o.kind = ClipKind::Clipped;
+  std::vector<fmt::clip_vtx_t> poly(tri.v.begin(), tri.v.end()), next;
+  for (int p = 0; p < fmt::CLIP_PLANES; ++p) {
+    bool any_out = false;
+    for (const auto& v : poly) any_out = any_out || rs_clip_distance(p, v) < 0;
+    if (!any_out) continue;
+    next.clear();
+    const size_t n = poly.size();
+    for (size_t i = 0; i < n; ++i) {
+      const fmt::clip_vtx_t& cur = poly[i];
+      const fmt::clip_vtx_t& nxt = poly[(i + 1) % n];
+      const bool cin = rs_clip_distance(p, cur) >= 0, nin = rs_clip_distance(p, nxt) >= 0;
+      if (cin) next.push_back(cur);
+      if (cin != nin) {
+        next.push_back(cin ? rs_clip_intersect(p, cur, nxt) : rs_clip_intersect(p, nxt, cur));
+        ++o.crossings;
+      }
+    }
+    poly.swap(next);
+    if (poly.size() < 3) return o;  // nothing left inside
+  }
+  for (size_t k = 1; k + 1 < poly.size(); ++k) {
+    fmt::clip_tri_t t;
+    t.tri_id = tri.tri_id;
+    t.v = {poly[0], poly[k], poly[k + 1]};
+    o.tris.push_back(t);
+  }
+  return o;
+}
+
+}  // namespace rs

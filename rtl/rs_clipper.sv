@@ -1,0 +1,320 @@
+// rs_clipper: clipping in homogeneous coordinates, before the division.
+//
+// Inside means -w <= z <= w (near, far) and -G w <= x, y <= G w, G = CLIP_GUARD
+// (the guard band: x and y are clipped only where the rasterizer's range
+// needs it). Outcodes first, work only where needed:
+// * trivial accept: every vertex inside every clipping plane. The triangle
+//   passes through the output register in the clock it is taken: no
+//   clipping cycles, one triangle per clock.
+// * trivial reject: all three vertices outside one plane of the view volume
+//   (x, y at +-w): dropped in the clock it is taken.
+// * otherwise Sutherland-Hodgman, plane by plane, on a polygon of up to
+//   CLIP_MAX_VERTS vertices. A crossing from the inside vertex I to the
+//   outside vertex O has t = d(I) / (d(I) - d(O)) from a sequential divider
+//   (CLIP_T_BITS fraction bits); every coordinate and colour is interpolated
+//   at t and the plane's own coordinate is set on the plane exactly. Taking
+//   I first makes an edge clip to the same point in either triangle that
+//   shares it, whichever way round it is stored, so meshes stay watertight.
+//   The polygon leaves as a fan (v0, vk, vk+1) with the parent's tri_id.
+module rs_clipper
+  import rs_pkg::*;
+(
+  input  logic      clk_i,
+  input  logic      rst_ni,
+  input  logic      valid_i,
+  output logic      ready_o,
+  input  clip_tri_t tri_i,
+  output logic      valid_o,
+  input  logic      ready_i,
+  output clip_tri_t tri_o,
+  output logic      accept_o,    // a triangle was trivially accepted
+  output logic      reject_o,    // a triangle was trivially rejected
+  output logic      clip_o,      // a triangle went to the clipping engine
+  output logic      clip_busy_o, // the clipping engine works this clock
+  output logic      busy_o
+);
+
+  localparam int unsigned DistW    = CLIP_BITS + 2;         // x + G w
+  localparam int unsigned TW       = CLIP_T_BITS;
+  localparam int unsigned NumW     = DistW + TW;
+  localparam int unsigned DivSteps = 4;
+  localparam int unsigned IdxW     = $clog2(CLIP_MAX_VERTS + 1);
+  localparam int unsigned PlaneW   = $clog2(CLIP_PLANES + 1);
+
+  typedef logic signed [DistW-1:0] dist_t;
+  typedef logic signed [NumW+1:0]  prod_t;
+
+  typedef enum logic [2:0] {
+    Idle,
+    PlaneStart,
+    Edge,
+    Cross,
+    PlaneEnd,
+    Emit
+  } state_e;
+
+  // ---------------------------------------------------------------------------
+  // Plane distances, inside when >= 0
+  // ---------------------------------------------------------------------------
+  // The distances read the position only, not the colour (waived in lint_waivers.vlt).
+  function automatic dist_t clip_dist(int unsigned p, clip_vtx_t v);
+    dist_t x = dist_t'(v.x), y = dist_t'(v.y), z = dist_t'(v.z), w = dist_t'(v.w);
+    dist_t gw = w * dist_t'(CLIP_GUARD);
+    unique case (p)
+      0:       return z + w;
+      1:       return w - z;
+      2:       return x + gw;
+      3:       return gw - x;
+      4:       return y + gw;
+      default: return gw - y;
+    endcase
+  endfunction
+
+  function automatic dist_t view_dist(int unsigned p, clip_vtx_t v);
+    dist_t x = dist_t'(v.x), y = dist_t'(v.y), z = dist_t'(v.z), w = dist_t'(v.w);
+    unique case (p)
+      0:       return z + w;
+      1:       return w - z;
+      2:       return x + w;
+      3:       return w - x;
+      4:       return y + w;
+      default: return w - y;
+    endcase
+  endfunction
+
+  // ---------------------------------------------------------------------------
+  // Classification of the offered triangle
+  // ---------------------------------------------------------------------------
+  logic in_accept, in_reject;
+  always_comb begin
+    in_accept = 1'b1;
+    in_reject = 1'b0;
+    for (int p = 0; p < CLIP_PLANES; p++) begin
+      automatic logic all_out = 1'b1;
+      for (int i = 0; i < 3; i++) begin
+        if (clip_dist(p, tri_i.v[i]) < 0) in_accept = 1'b0;
+        if (view_dist(p, tri_i.v[i]) >= 0) all_out = 1'b0;
+      end
+      if (all_out) in_reject = 1'b1;
+    end
+  end
+
+  // ---------------------------------------------------------------------------
+  // State
+  // ---------------------------------------------------------------------------
+  state_e                 state_q, state_d;
+  logic [TRI_ID_BITS-1:0] id_q;
+  clip_vtx_t              poly_q [CLIP_MAX_VERTS];  // the polygon being clipped
+  clip_vtx_t              next_q [CLIP_MAX_VERTS];  // the polygon the plane leaves
+  logic [IdxW-1:0]        n_q, m_q;                  // vertices in poly_q, in next_q
+  logic [IdxW-1:0]        i_q;                       // edge poly_q[i] -> poly_q[i + 1]
+  logic [PlaneW-1:0]      p_q;
+  logic                   out_valid_q;
+  clip_tri_t              out_q;
+
+  logic out_ready;
+  assign out_ready = !out_valid_q || ready_i;
+
+  // The current edge and its crossing
+  clip_vtx_t cur, nxt;
+  logic      cur_in, nxt_in, any_out, last_edge;
+  always_comb begin
+    cur       = poly_q[i_q];
+    nxt       = poly_q[i_q == n_q - 1'b1 ? '0 : i_q + 1'b1];
+    cur_in    = clip_dist(int'(p_q), cur) >= 0;
+    nxt_in    = clip_dist(int'(p_q), nxt) >= 0;
+    last_edge = i_q == n_q - 1'b1;
+    any_out   = 1'b0;
+    for (int k = 0; k < CLIP_MAX_VERTS; k++) begin
+      if (k < n_q && clip_dist(int'(p_q), poly_q[k]) < 0) any_out = 1'b1;
+    end
+  end
+
+  // ---------------------------------------------------------------------------
+  // The divider for t = d(I) / (d(I) - d(O))
+  // ---------------------------------------------------------------------------
+  logic                   div_valid, div_in_ready, div_out_valid, div_ready, div_ovf;
+  logic signed [NumW-1:0] div_num;
+  logic [DistW-1:0]       div_den;
+  logic signed [TW+1:0]   div_quo;
+  logic [DistW-1:0]       div_rem;
+
+  always_ff @(posedge clk_i) begin
+    if (state_q == Edge && cur_in != nxt_in) begin
+      automatic dist_t di = clip_dist(int'(p_q), cur_in ? cur : nxt);
+      automatic dist_t dn = clip_dist(int'(p_q), cur_in ? nxt : cur);
+      div_num <= NumW'(di) <<< TW;
+      div_den <= DistW'(di - dn);
+    end
+  end
+
+  rs_divider #(
+    .NUM_W(NumW),
+    .DEN_W(DistW),
+    .QUO_W(TW + 1),
+    .STEPS(DivSteps)
+  ) u_div (
+    .clk_i,
+    .rst_ni,
+    .valid_i(div_valid),
+    .ready_o(div_in_ready),
+    .num_i  (div_num),
+    .den_i  (div_den),
+    .valid_o(div_out_valid),
+    .ready_i(div_ready),
+    .quo_o  (div_quo),
+    .rem_o  (div_rem),
+    .ovf_o  (div_ovf)
+  );
+
+  // The crossing: I + round((O - I) t), then the plane's coordinate exactly on the plane.
+  function automatic logic signed [CLIP_BITS-1:0] lerp(logic signed [CLIP_BITS:0] a,
+                                                      logic signed [CLIP_BITS:0] b,
+                                                      logic signed [TW+1:0] t);
+    prod_t d = (prod_t'(b) - prod_t'(a)) * prod_t'(t) + (prod_t'(1) <<< (TW - 1));
+    return CLIP_BITS'(prod_t'(a) + (d >>> TW));
+  endfunction
+
+  function automatic clip_vtx_t crossing(int unsigned p, clip_vtx_t i, clip_vtx_t o,
+                                         logic signed [TW+1:0] t);
+    clip_vtx_t r;
+    logic signed [CLIP_BITS+1:0] gw;
+    r.x = lerp((CLIP_BITS+1)'(i.x), (CLIP_BITS+1)'(o.x), t);
+    r.y = lerp((CLIP_BITS+1)'(i.y), (CLIP_BITS+1)'(o.y), t);
+    r.z = lerp((CLIP_BITS+1)'(i.z), (CLIP_BITS+1)'(o.z), t);
+    r.w = lerp((CLIP_BITS+1)'(i.w), (CLIP_BITS+1)'(o.w), t);
+    for (int c = 0; c < 4; c++) begin
+      r.rgba[c] = VTX_ATTR_BITS'(lerp((CLIP_BITS+1)'({1'b0, i.rgba[c]}), (CLIP_BITS+1)'({1'b0, o.rgba[c]}), t));
+    end
+    gw = (CLIP_BITS+2)'(r.w) * (CLIP_BITS+2)'(CLIP_GUARD);
+    unique case (p)
+      0:       r.z = -r.w;
+      1:       r.z = r.w;
+      2:       r.x = CLIP_BITS'(-gw);
+      3:       r.x = CLIP_BITS'(gw);
+      4:       r.y = CLIP_BITS'(-gw);
+      default: r.y = CLIP_BITS'(gw);
+    endcase
+    return r;
+  endfunction
+
+  // ---------------------------------------------------------------------------
+  // Control
+  // ---------------------------------------------------------------------------
+  logic take, pass, emit_last;
+  assign take      = state_q == Idle && valid_i && ready_o;
+  assign pass      = take && in_accept;
+  assign emit_last = {1'b0, i_q} + 2 == {1'b0, n_q};  // fan triangle (v0, v_i, v_i+1), i from 1
+
+  always_comb begin
+    state_d   = state_q;
+    div_valid = 1'b0;
+    div_ready = 1'b0;
+    ready_o   = 1'b0;
+    unique case (state_q)
+      Idle: begin
+        ready_o = in_accept ? out_ready : 1'b1;
+        if (valid_i && !in_accept && !in_reject) state_d = PlaneStart;
+      end
+      PlaneStart: begin
+        if (!any_out) state_d = p_q == PlaneW'(CLIP_PLANES - 1) ? Emit : PlaneStart;
+        else          state_d = Edge;
+      end
+      Edge: begin
+        if (cur_in != nxt_in) state_d = Cross;
+        else if (last_edge)   state_d = PlaneEnd;
+      end
+      Cross: begin
+        div_valid = div_in_ready;
+        if (div_out_valid) begin
+          div_ready = 1'b1;
+          state_d   = last_edge ? PlaneEnd : Edge;
+        end
+      end
+      PlaneEnd: begin
+        if (m_q < 3)                                state_d = Idle;
+        else if (p_q == PlaneW'(CLIP_PLANES - 1))   state_d = Emit;
+        else                                        state_d = PlaneStart;
+      end
+      Emit: begin
+        if (out_ready && emit_last) state_d = Idle;
+      end
+      default: state_d = Idle;
+    endcase
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      state_q     <= Idle;
+      out_valid_q <= 1'b0;
+    end else begin
+      state_q <= state_d;
+      if (out_ready) out_valid_q <= pass || (state_q == Emit);
+    end
+  end
+
+  // Datapath registers (the wide crossing arithmetic is evaluated only when loaded).
+  always_ff @(posedge clk_i) begin
+    unique case (state_q)
+      Idle: begin
+        if (take && !in_accept && !in_reject) begin
+          id_q <= tri_i.tri_id;
+          for (int k = 0; k < 3; k++) poly_q[k] <= tri_i.v[k];
+          n_q <= IdxW'(3);
+          p_q <= '0;
+        end
+      end
+      PlaneStart: begin
+        // Nothing outside this plane: on to the next one, or to the fan after the last.
+        i_q <= !any_out && p_q == PlaneW'(CLIP_PLANES - 1) ? IdxW'(1) : '0;
+        m_q <= '0;
+        if (!any_out) p_q <= p_q + 1'b1;
+      end
+      Edge: begin
+        if (cur_in) begin
+          next_q[m_q] <= cur;
+          m_q         <= m_q + 1'b1;
+        end
+        if (cur_in == nxt_in) i_q <= i_q + 1'b1;
+      end
+      Cross: begin
+        if (div_out_valid) begin
+          next_q[m_q] <= crossing(int'(p_q), cur_in ? cur : nxt, cur_in ? nxt : cur, div_quo);
+          m_q         <= m_q + 1'b1;
+          i_q         <= i_q + 1'b1;
+        end
+      end
+      PlaneEnd: begin
+        poly_q <= next_q;
+        n_q    <= m_q;
+        p_q    <= p_q + 1'b1;
+        i_q    <= IdxW'(1);
+      end
+      Emit: begin
+        if (out_ready) i_q <= i_q + 1'b1;
+      end
+      default: ;
+    endcase
+    if (out_ready) begin
+      if (pass) out_q <= tri_i;
+      else if (state_q == Emit) begin
+        out_q.tri_id <= id_q;
+        out_q.v[0]   <= poly_q[0];
+        out_q.v[1]   <= poly_q[i_q];
+        out_q.v[2]   <= poly_q[i_q + 1'b1];
+      end
+    end
+  end
+
+  assign valid_o     = out_valid_q;
+  assign tri_o       = out_q;
+  assign accept_o    = pass;
+  assign reject_o    = take && in_reject && !in_accept;
+  assign clip_o      = take && !in_accept && !in_reject;
+  assign clip_busy_o = state_q != Idle && !(state_q == Emit && !out_ready);  // not waiting on the output
+  assign busy_o      = state_q != Idle || out_valid_q;
+
+  logic unused_div;
+  assign unused_div = ^{div_rem, div_ovf};
+
+endmodule
