@@ -14,13 +14,13 @@ DivResult rs_divider(i128 num, uint64_t den, int quo_w) {
   uint64_t rem = uint64_t(mag % den);
   if (num < 0) {
     if (rem == 0) {
-      r.quo = -int64_t(q);
+      r.quo = -i128(q);
     } else {
-      r.quo = -int64_t(q) - 1;
+      r.quo = -i128(q) - 1;
       rem = den - rem;
     }
   } else {
-    r.quo = int64_t(q);
+    r.quo = i128(q);
   }
   r.rem = rem;
   return r;

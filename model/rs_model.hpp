@@ -21,7 +21,7 @@ using i128 = __int128;
 // rs_divider: floor quotient and non-negative remainder of num / den (den > 0);
 // ovf when |num| / den >= 2^quo_w (quo and rem then mean nothing).
 struct DivResult {
-  int64_t quo = 0;
+  i128 quo = 0;
   uint64_t rem = 0;
   bool ovf = false;
 };

@@ -7,7 +7,11 @@ namespace rs {
 
 namespace {
 
-constexpr int DIV_QUO_W = fmt::ATTR_BITS - 1;
+constexpr int EDGE_QUO_W = fmt::EDGE_BITS - 1;
+constexpr int ATTR_QUO_W = 72;
+
+// The low ATTR_BITS of v, as a signed number: plane values are modulo 2^ATTR_BITS.
+int64_t wrap_attr(i128 v) { return fmt::sign_extend(uint64_t(v), fmt::ATTR_BITS); }
 
 // Arithmetic shift right: floor(v / 2^s), as the RTL's >>>.
 i128 asr(i128 v, int s) { return v >> s; }
@@ -61,17 +65,17 @@ std::optional<fmt::setup_tri_t> rs_setup(const fmt::cfg_t& cfg, const fmt::cull_
       const uint64_t div = uint64_t(a < 0 ? -a : a);
       ed.kind = a > 0 ? edge_kind_e::EdgeLo : edge_kind_e::EdgeHi;
       ed.div = div;
-      DivResult q0 = rs_divider(u0, div, DIV_QUO_W);
-      DivResult dq = rs_divider(b, div, DIV_QUO_W);
-      ed.q = q0.quo;
+      DivResult q0 = rs_divider(u0, div, EDGE_QUO_W);
+      DivResult dq = rs_divider(b, div, EDGE_QUO_W);
+      ed.q = int64_t(q0.quo);
       ed.r = q0.rem;
-      ed.dq = dq.quo;
+      ed.dq = int64_t(dq.quo);
       ed.dr = dq.rem;
     }
   }
 
-  // Attribute planes: a, b correctly rounded; c at the centre of pixel (x0, y0).
-  const i128 grad_max = (i128(1) << (ATTR_BITS - 1)) - 1;
+  // Attribute planes: a, b correctly rounded; c at the centre of pixel (x0, y0);
+  // each kept modulo 2^ATTR_BITS (exact inside the triangle, however steep the plane).
   const i128 dx1 = i128(v[1].x) - v[0].x, dy1 = i128(v[1].y) - v[0].y;
   const i128 dx2 = i128(v[2].x) - v[0].x, dy2 = i128(v[2].y) - v[0].y;
   const i128 area2 = tri.area2;
@@ -82,16 +86,14 @@ std::optional<fmt::setup_tri_t> rs_setup(const fmt::cfg_t& cfg, const fmt::cull_
     const i128 da2 = (i128(v[2].attr[k]) << s) - a0;
     const i128 na = ((da1 * dy2 - da2 * dy1) << (SUBPIX_BITS + 1)) + area2;
     const i128 nb = ((dx1 * da2 - dx2 * da1) << (SUBPIX_BITS + 1)) + area2;
-    DivResult qa = rs_divider(na, uint64_t(area2 << 1), DIV_QUO_W);
-    DivResult qb = rs_divider(nb, uint64_t(area2 << 1), DIV_QUO_W);
-    const i128 ga = qa.ovf ? (na < 0 ? -grad_max : grad_max) : i128(qa.quo);
-    const i128 gb = qb.ovf ? (nb < 0 ? -grad_max : grad_max) : i128(qb.quo);
+    const i128 ga = rs_divider(na, uint64_t(area2 << 1), ATTR_QUO_W).quo;
+    const i128 gb = rs_divider(nb, uint64_t(area2 << 1), ATTR_QUO_W).quo;
     const i128 cx = asr(ga * ((i128(bx0) << SUBPIX_BITS) + 128 - v[0].x) +
                             gb * ((i128(by0) << SUBPIX_BITS) + 128 - v[0].y) + 128,
                         SUBPIX_BITS);
-    out.plane[k].a = int64_t(ga);
-    out.plane[k].b = int64_t(gb);
-    out.plane[k].c = int64_t(a0 + cx);
+    out.plane[k].a = wrap_attr(ga);
+    out.plane[k].b = wrap_attr(gb);
+    out.plane[k].c = wrap_attr(a0 + cx);
   }
   return out;
 }

@@ -7,7 +7,6 @@ namespace rs {
 
 uint64_t rs_span(const fmt::setup_tri_t& in, std::vector<fmt::span_t>& out) {
   using namespace fmt;
-  const int64_t attr_max = (int64_t(1) << (ATTR_BITS - 1)) - 1;
   setup_tri_t t = in;  // walkers and planes advance row by row, as the RTL's registers
   uint64_t rows = 0;
   for (uint64_t y = t.y0;; ++y) {
@@ -26,9 +25,9 @@ uint64_t rs_span(const fmt::setup_tri_t& in, std::vector<fmt::span_t>& out) {
       s.x0 = uint64_t(lo);
       s.x1 = uint64_t(hi);
       for (int k = 0; k < NUM_ATTRS; ++k) {
-        // 64-bit wrap-around arithmetic, as PLANE_BITS registers.
-        int64_t v = int64_t(uint64_t(t.plane[k].c) + uint64_t(t.plane[k].a) * uint64_t(lo - int64_t(t.x0)));
-        s.start[k] = std::clamp(v, -attr_max, attr_max);
+        // Modulo 2^ATTR_BITS, as the RTL's registers: exact, the value at a pixel of the span fits.
+        s.start[k] = sign_extend(uint64_t(t.plane[k].c) + uint64_t(t.plane[k].a) * uint64_t(lo - int64_t(t.x0)),
+                                 ATTR_BITS);
         s.grad[k] = t.plane[k].a;
       }
       out.push_back(s);
@@ -42,7 +41,7 @@ uint64_t rs_span(const fmt::setup_tri_t& in, std::vector<fmt::span_t>& out) {
       e.q = sign_extend(uint64_t(e.q), EDGE_BITS);
       e.r = carry ? r - e.div : r;
     }
-    for (plane_t& p : t.plane) p.c = int64_t(uint64_t(p.c) + uint64_t(p.b));
+    for (plane_t& p : t.plane) p.c = sign_extend(uint64_t(p.c) + uint64_t(p.b), ATTR_BITS);
   }
   return rows;
 }

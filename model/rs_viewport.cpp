@@ -27,8 +27,8 @@ std::optional<fmt::screen_tri_t> rs_viewport(const fmt::cfg_t& cfg, const fmt::c
     if (dx.quo < -xy_limit || dx.quo >= xy_limit) return std::nullopt;
     if (dy.quo < -xy_limit || dy.quo >= xy_limit) return std::nullopt;
     if (dz.quo < 0 || dz.quo > depth_max) return std::nullopt;
-    out.v[i].x = dx.quo;
-    out.v[i].y = dy.quo;
+    out.v[i].x = int64_t(dx.quo);
+    out.v[i].y = int64_t(dy.quo);
     out.v[i].attr[ATTR_Z] = uint64_t(dz.quo);
     for (int c = 0; c < 4; ++c) out.v[i].attr[ATTR_R + c] = v.rgba[c];
   }

@@ -51,6 +51,8 @@ module rs_divider #(
   logic             ovf_q;
   logic [CntW-1:0]  cnt_q;
   logic             take, step;
+  logic signed [QUO_W:0] res_quo_q;  // the result, fixed up
+  logic [DEN_W-1:0] res_rem_q;
 
   assign take = state_q == Idle && valid_i;
   assign step = state_q == Busy;
@@ -100,22 +102,29 @@ module rs_divider #(
       rem_q <= rem_step[STEPS];
       quo_q <= (quo_q << STEPS) | QuoP'(quo_bits);
       cnt_q <= cnt_q - 1'b1;
+      if (cnt_q == CntW'(1)) begin
+        // Last step: the floor fix-up for a negative dividend, -(q, r) is
+        // (-q - 1, den - r) unless r = 0, registered once for the result.
+        // (The padding bits above QUO_W are zero unless ovf_o.)
+        automatic logic [QUO_W-1:0] q = QUO_W'((quo_q << STEPS) | QuoP'(quo_bits));
+        automatic logic [DEN_W-1:0] r = rem_step[STEPS];
+        automatic logic signed [QUO_W:0] qs = {1'b0, q};
+        if (!neg_q) begin
+          res_quo_q <= qs;
+          res_rem_q <= r;
+        end else if (r == '0) begin
+          res_quo_q <= -qs;
+          res_rem_q <= '0;
+        end else begin
+          res_quo_q <= -qs - 1'b1;
+          res_rem_q <= den_q - r;
+        end
+      end
     end
   end
 
-  // Floor fix-up for a negative dividend: -(q, r) is (-q - 1, den - r) unless r = 0.
-  always_comb begin
-    if (!neg_q) begin
-      quo_o = {1'b0, quo_q[QUO_W-1:0]};
-      rem_o = rem_q;
-    end else if (rem_q == '0) begin
-      quo_o = -{1'b0, quo_q[QUO_W-1:0]};
-      rem_o = '0;
-    end else begin
-      quo_o = -{1'b0, quo_q[QUO_W-1:0]} - 1'b1;
-      rem_o = den_q - rem_q;
-    end
-  end
+  assign quo_o = res_quo_q;
+  assign rem_o = res_rem_q;
 
   assign ready_o = state_q == Idle;
   assign valid_o = state_q == Done;

@@ -12,8 +12,8 @@
 //   a = dA/dx and b = dA/dy per pixel, correctly rounded with ATTR_FRAC_BITS
 //   fraction bits, and c, the value at the centre of pixel (x0, y0).
 // Sixteen sequential dividers run in parallel (two per edge, two per
-// attribute), each four quotient bits per clock, so a triangle takes
-// ceil(47 / 4) + 5 = 17 clocks.
+// attribute; 47-bit quotients four bits per clock, 72-bit quotients six bits
+// per clock), so a triangle takes 12 + 5 = 17 clocks.
 module rs_setup
   import rs_pkg::*;
 (
@@ -30,13 +30,16 @@ module rs_setup
   output logic       busy_o
 );
 
-  localparam int unsigned NumW    = 74;  // 512 numA + area2: 64-bit numerator, 9 more bits
-  localparam int unsigned DenW    = AREA_BITS;
-  localparam int unsigned DivQuoW = ATTR_BITS - 1;
-  localparam int unsigned DivSteps = 4;  // quotient bits per clock in each divider
-  localparam int unsigned NumDiv  = 2 * 3 + 2 * NUM_ATTRS;
-  localparam int unsigned WideW   = 80;
-  localparam longint      GradMax = (64'sd1 <<< (ATTR_BITS - 1)) - 1;
+  localparam int unsigned NumW      = 74;  // 512 numA + area2: 64-bit numerator, 9 more bits
+  localparam int unsigned DenW      = AREA_BITS;
+  localparam int unsigned EdgeQuoW  = EDGE_BITS - 1;  // |U0 / |A|| < 2^39: never overflows
+  localparam int unsigned EdgeSteps = 4;              // quotient bits per clock
+  localparam int unsigned AttrQuoW  = 72;             // |256 numA / area2| < 2^72: never overflows
+  localparam int unsigned AttrSteps = 6;
+  localparam int unsigned NumEdgeDiv = 2 * 3;
+  localparam int unsigned NumAttrDiv = 2 * NUM_ATTRS;
+  localparam int unsigned NumDiv    = NumEdgeDiv + NumAttrDiv;
+  localparam int unsigned WideW     = 104;            // 73-bit gradient x 25-bit offset, summed
 
   typedef logic signed [NumW-1:0]  num_t;
   typedef logic signed [WideW-1:0] wide_t;
@@ -86,14 +89,15 @@ module rs_setup
   // round(256 numA / area2) and round(256 numB / area2). The wide operands are
   // registered in the Start clock (evaluated only then).
   // ---------------------------------------------------------------------------
-  num_t                    num_q [NumDiv];
-  logic [DenW-1:0]         den_q [NumDiv];
-  logic                    div_valid, div_ready, all_done;
-  logic                    div_in_ready [NumDiv];
-  logic                    div_out_valid[NumDiv];
-  logic signed [DivQuoW:0] div_quo [NumDiv];
-  logic [DenW-1:0]         div_rem [NumDiv];
-  logic                    div_ovf [NumDiv];
+  num_t                     num_q [NumDiv];
+  logic [DenW-1:0]          den_q [NumDiv];
+  logic                     div_valid, div_ready, all_done;
+  logic                     div_in_ready [NumDiv];
+  logic                     div_out_valid[NumDiv];
+  logic signed [EdgeQuoW:0] edge_quo [NumEdgeDiv];
+  logic signed [AttrQuoW:0] attr_quo [NumAttrDiv];
+  logic [DenW-1:0]          div_rem [NumDiv];
+  logic                     div_ovf [NumDiv];
 
   edge_kind_e                edge_kind_q [3];
   logic signed [EDGE_COEF_BITS-1:0] edge_b_q [3];
@@ -144,12 +148,12 @@ module rs_setup
     end
   end
 
-  for (genvar k = 0; k < NumDiv; k++) begin : g_div
+  for (genvar k = 0; k < NumEdgeDiv; k++) begin : g_edge_div
     rs_divider #(
       .NUM_W(NumW),
       .DEN_W(DenW),
-      .QUO_W(DivQuoW),
-      .STEPS(DivSteps)
+      .QUO_W(EdgeQuoW),
+      .STEPS(EdgeSteps)
     ) u_div (
       .clk_i,
       .rst_ni,
@@ -159,9 +163,30 @@ module rs_setup
       .den_i  (den_q[k]),
       .valid_o(div_out_valid[k]),
       .ready_i(div_ready),
-      .quo_o  (div_quo[k]),
+      .quo_o  (edge_quo[k]),
       .rem_o  (div_rem[k]),
       .ovf_o  (div_ovf[k])
+    );
+  end
+
+  for (genvar k = 0; k < NumAttrDiv; k++) begin : g_attr_div
+    rs_divider #(
+      .NUM_W(NumW),
+      .DEN_W(DenW),
+      .QUO_W(AttrQuoW),
+      .STEPS(AttrSteps)
+    ) u_div (
+      .clk_i,
+      .rst_ni,
+      .valid_i(div_valid),
+      .ready_o(div_in_ready[NumEdgeDiv+k]),
+      .num_i  (num_q[NumEdgeDiv+k]),
+      .den_i  (den_q[NumEdgeDiv+k]),
+      .valid_o(div_out_valid[NumEdgeDiv+k]),
+      .ready_i(div_ready),
+      .quo_o  (attr_quo[k]),
+      .rem_o  (div_rem[NumEdgeDiv+k]),
+      .ovf_o  (div_ovf[NumEdgeDiv+k])
     );
   end
 
@@ -190,25 +215,24 @@ module rs_setup
           out_q.edges[e].dr  <= '0;
         end else begin
           out_q.edges[e].div <= edge_div_q[e];
-          out_q.edges[e].q   <= EDGE_BITS'(div_quo[2*e]);
+          out_q.edges[e].q   <= EDGE_BITS'(edge_quo[2*e]);
           out_q.edges[e].r   <= EDGE_COEF_BITS'(div_rem[2*e]);
-          out_q.edges[e].dq  <= EDGE_COEF_BITS'(div_quo[2*e+1]);
+          out_q.edges[e].dq  <= EDGE_COEF_BITS'(edge_quo[2*e+1]);
           out_q.edges[e].dr  <= EDGE_COEF_BITS'(div_rem[2*e+1]);
         end
       end
       for (int k = 0; k < NUM_ATTRS; k++) begin
         automatic int    shift = k == ATTR_Z ? ATTR_FRAC_BITS - VTX_Z_FRAC_BITS
                                              : ATTR_FRAC_BITS - VTX_COLOR_FRAC_BITS;
-        // A gradient too steep for ATTR_BITS saturates (documented in the precision notes).
-        automatic wide_t ga = div_ovf[6+2*k] ? (num_q[6+2*k] < 0 ? -wide_t'(GradMax) : wide_t'(GradMax))
-                                             : wide_t'(div_quo[6+2*k]);
-        automatic wide_t gb = div_ovf[6+2*k+1] ? (num_q[6+2*k+1] < 0 ? -wide_t'(GradMax) : wide_t'(GradMax))
-                                               : wide_t'(div_quo[6+2*k+1]);
+        // The whole rounded gradient, however steep; a, b and c keep its low
+        // ATTR_BITS, which are exact wherever the plane's value fits them.
+        automatic wide_t ga = wide_t'(attr_quo[2*k]);
+        automatic wide_t gb = wide_t'(attr_quo[2*k+1]);
         automatic wide_t cx = (ga * ((wide_t'(bx0) <<< SUBPIX_BITS) + 128 - wide_t'(in_q.v[0].x))
             + gb * ((wide_t'(by0) <<< SUBPIX_BITS) + 128 - wide_t'(in_q.v[0].y)) + 128) >>> SUBPIX_BITS;
         out_q.plane[k].a <= ATTR_BITS'(ga);
         out_q.plane[k].b <= ATTR_BITS'(gb);
-        out_q.plane[k].c <= PLANE_BITS'((wide_t'(in_q.v[0].attr[k]) <<< shift) + cx);
+        out_q.plane[k].c <= ATTR_BITS'((wide_t'(in_q.v[0].attr[k]) <<< shift) + cx);
       end
     end
   end
@@ -270,7 +294,8 @@ module rs_setup
   always_comb begin
     unused_div = 1'b0;
     for (int k = 0; k < NumDiv; k++) unused_div = unused_div ^ div_in_ready[k];
-    for (int k = 6; k < NumDiv; k++) unused_div = unused_div ^ (^div_rem[k]);
+    for (int k = 0; k < NumDiv; k++) unused_div = unused_div ^ div_ovf[k];  // cannot overflow
+    for (int k = NumEdgeDiv; k < NumDiv; k++) unused_div = unused_div ^ (^div_rem[k]);
   end
 
 endmodule

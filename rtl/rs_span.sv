@@ -7,7 +7,8 @@
 // (watertight) and the top-left rule set up by rs_setup holds on every row.
 // A row whose three bounds leave pixels [x0, x1] inside the box becomes a
 // span with the attribute values at x0: P(y) + a (x0 - box x0), where P(y),
-// the plane value at the box's left column, steps by b per row. Empty rows
+// the plane value at the box's left column, steps by b per row; all modulo
+// 2^ATTR_BITS, which is exact because values inside the triangle fit. Empty rows
 // still take their clock. A new triangle is loaded in one clock.
 module rs_span
   import rs_pkg::*;
@@ -24,8 +25,7 @@ module rs_span
 );
 
   typedef logic signed [EDGE_BITS:0]  bound_t;
-  typedef logic signed [PLANE_BITS-1:0] plane_val_t;
-  localparam longint AttrMax = (64'sd1 <<< (ATTR_BITS - 1)) - 1;
+  typedef logic signed [ATTR_BITS-1:0] attr_t;
 
   logic                   active_q, active_d;
   setup_tri_t             tri_q, tri_d;      // edges and planes advance in place, row by row
@@ -59,12 +59,8 @@ module rs_span
     span.x0     = FB_DIM_BITS'(lo);
     span.x1     = FB_DIM_BITS'(hi);
     for (int k = 0; k < NUM_ATTRS; k++) begin
-      automatic plane_val_t s = tri_q.plane[k].c
-          + plane_val_t'(tri_q.plane[k].a) * plane_val_t'(lo_off);
-      // Values inside the triangle fit ATTR_BITS; only saturated gradients reach the clamp.
-      if (s > AttrMax) s = AttrMax;
-      if (s < -AttrMax) s = -AttrMax;
-      span.start[k] = ATTR_BITS'(s);
+      // Modulo 2^ATTR_BITS: exact, since the value at a pixel of the span fits.
+      span.start[k] = tri_q.plane[k].c + tri_q.plane[k].a * attr_t'(lo_off);
       span.grad[k]  = tri_q.plane[k].a;
     end
   end
@@ -106,7 +102,7 @@ module rs_span
           tri_d.edges[e].r = EDGE_COEF_BITS'(carry[e] ? r_sum[e] - {1'b0, tri_q.edges[e].div} : r_sum[e]);
         end
         for (int k = 0; k < NUM_ATTRS; k++) begin
-          tri_d.plane[k].c = tri_q.plane[k].c + PLANE_BITS'(tri_q.plane[k].b);
+          tri_d.plane[k].c = tri_q.plane[k].c + tri_q.plane[k].b;
         end
       end
     end

@@ -234,7 +234,7 @@ int run_render(const RenderOptions& opt) {
                   << stats["sim_cycles_per_second"].get<double>() / 1e6 << " M cycles/s simulated\n";
       if (use_model && use_rtl)
         std::cout << "  bit exact: " << (stats["bit_exact"].get<bool>() ? "yes" : "NO") << " ("
-                  << stats["beats_checked"] << " stream beats checked at 6 stage boundaries)\n";
+                  << stats["beats_checked"] << " stream beats checked at 7 stage boundaries)\n";
       if (wave_written) std::cout << "  waveform: " << opt.wave.path << "\n";
       std::cout << "  output: " << out.final_dir().string() << "/\n";
     }

@@ -18,6 +18,8 @@ struct SceneInfo {
 
 ClipStream build_sphere(int width, int height) { return sphere_scene(width, height).Render(width, height); }
 ClipStream build_mesh(int width, int height) { return mesh_scene(width, height).Render(width, height); }
+ClipStream build_clip_stress(int width, int height) { return clip_stress_scene(width, height).Render(width, height); }
+ClipStream build_zfight(int width, int height) { return zfight_scene(width, height).Render(width, height); }
 
 // A deterministic colour per index, well away from black so that every
 // triangle is visible: a 32-bit integer hash, one byte per channel.
@@ -123,6 +125,16 @@ constexpr SceneInfo kScenes[] = {
      build_fan},
     {"mesh", "closed meshes for watertightness: a rotated 40x20 sphere and a tilted 48x24 torus, not culled",
      build_mesh},
+    {"clip-stress",
+     "the clipper's workout: the eye inside a 16x8 dome, beside a torus tube that grazes the eye, over a "
+     "120x120 ground of 10-unit quads running past the far plane and behind the eye, with a tiny sphere "
+     "cut by the near plane; vertices behind the eye, every plane and corner crossed; not culled",
+     build_clip_stress},
+    {"zfight",
+     "the lecture's z-fighting: a blue ground plane 0.005 above a red one, seen from 20 up with fp/bp = "
+     "0.01/1000; near the bottom the blue plane is solid, towards the horizon the 24-bit depth buffer can no "
+     "longer tell them apart and red and blue break into stripes and moire bands; not culled",
+     build_zfight},
 };
 
 const SceneInfo& find_scene(const std::string& name) {
@@ -255,6 +267,140 @@ Scene mesh_scene(int width, int height) {
   scene.light.La = {0.15f, 0.15f, 0.15f};
   scene.light.Le = {1.0f, 1.0f, 1.0f};
   scene.light.wLightPos = {3.0f, 6.0f, 8.0f, 1.0f};
+  return scene;
+}
+
+Scene clip_stress_scene(int width, int height) {
+  check_viewport(width, height);
+  Scene scene;
+  scene.cull_back = false;
+
+  // Slightly rolled and looking a little down and to the right, so that no
+  // plane of the scene lines up with a clipping plane.
+  Camera& cam = scene.camera;
+  cam.wEye = {0.0f, 0.5f, 0.0f};
+  cam.wLookat = {0.3f, 0.35f, -1.0f};
+  cam.wVup = {0.1f, 1.0f, 0.0f};
+  cam.asp = static_cast<float>(width) / static_cast<float>(height);
+  cam.fov = 75.0f * std::numbers::pi_v<float> / 180.0f;
+  cam.fp = 0.05f;
+  cam.bp = 30.0f;
+  // The camera basis (as Camera::V builds it): forward, right, up.
+  const glm::vec3 fwd = glm::normalize(cam.wLookat - cam.wEye);
+  const glm::vec3 right = glm::normalize(glm::cross(cam.wVup, -fwd));
+  const glm::vec3 up = glm::cross(-fwd, right);
+
+  // A coarse dome around the eye (off centre, tilted): its triangles span
+  // tens of degrees, so they cross the guard-band planes at the screen's
+  // edges and the near plane beside the eye, and half of them lie behind it.
+  // Scale -1 turns the normals inwards, so the inside is lit.
+  Object dome;
+  dome.geometry = std::make_shared<Sphere>(glm::vec3(0.0f), 20.0f, 16, 8);
+  dome.transform.scale = {-1.0f, -1.0f, -1.0f};
+  dome.transform.rotAxis = {1.0f, 0.0f, 0.5f};
+  dome.transform.rotAngle = 0.3f;
+  dome.transform.pos = {0.7f, 0.0f, -1.3f};
+  dome.material.kd = {0.35f, 0.55f, 0.85f};
+  dome.material.ks = {0.2f, 0.2f, 0.2f};
+  dome.material.ka = {0.5f, 0.65f, 0.9f};
+  dome.material.shine = 10.0f;
+  scene.objects.push_back(dome);
+
+  // The ground: 12x12 quads of 10 units, from 60 behind the eye to 60 in
+  // front (past the far plane at 30), 1.3 below the eye.
+  Object ground;
+  ground.geometry = std::make_shared<Flag>(120.0f, 120.0f, 0.0f, 1.0f, 0.0f, 12, 12);
+  ground.transform.rotAxis = {1.0f, 0.0f, 0.0f};
+  ground.transform.rotAngle = -std::numbers::pi_v<float> / 2.0f;  // +z normal -> +y
+  ground.transform.pos = {-60.0f, -0.8f, 60.0f};
+  ground.material.kd = {0.45f, 0.6f, 0.25f};
+  ground.material.ks = {0.1f, 0.1f, 0.1f};
+  ground.material.ka = ground.material.kd;
+  ground.material.shine = 5.0f;
+  scene.objects.push_back(ground);
+
+  // A thin torus, axis vertical, whose tube passes 0.01 beside the eye
+  // (inside the near distance): it sweeps across the view from behind the
+  // eye on the right, through the corners of the view volume.
+  Object torus;
+  torus.geometry = std::make_shared<Torus>(1.2f, 0.15f, 36, 12);
+  torus.transform.rotAxis = {1.0f, 0.0f, 0.0f};
+  torus.transform.rotAngle = -std::numbers::pi_v<float> / 2.0f;
+  {
+    // Centre 1.36 from the eye, 60 degrees right of the view axis and 0.05
+    // below: the centre circle passes 0.16 from the eye, the tube 0.01.
+    const float a = 60.0f * std::numbers::pi_v<float> / 180.0f;
+    const glm::vec3 flat_fwd = glm::normalize(glm::vec3(fwd.x, 0.0f, fwd.z));
+    const glm::vec3 flat_right = glm::normalize(glm::vec3(right.x, 0.0f, right.z));
+    torus.transform.pos = cam.wEye + 1.36f * (std::cos(a) * flat_fwd + std::sin(a) * flat_right);
+  }
+  torus.material.kd = {0.85f, 0.55f, 0.2f};
+  torus.material.ks = {0.6f, 0.6f, 0.6f};
+  torus.material.ka = torus.material.kd;
+  torus.material.shine = 30.0f;
+  scene.objects.push_back(torus);
+
+  // A tiny sphere centred on the near plane, low and to the left: the near
+  // plane cuts it in half.
+  Object pebble;
+  pebble.geometry = std::make_shared<Sphere>(glm::vec3(0.0f), 0.012f, 12, 6);
+  pebble.transform.pos = cam.wEye + cam.fp * fwd - 0.02f * right - 0.012f * up;
+  pebble.material.kd = {0.8f, 0.2f, 0.6f};
+  pebble.material.ks = {0.5f, 0.5f, 0.5f};
+  pebble.material.ka = pebble.material.kd;
+  pebble.material.shine = 20.0f;
+  scene.objects.push_back(pebble);
+
+  scene.light.La = {0.25f, 0.25f, 0.25f};
+  scene.light.Le = {1.0f, 1.0f, 1.0f};
+  scene.light.wLightPos = {3.0f, 8.0f, 2.0f, 1.0f};
+  return scene;
+}
+
+Scene zfight_scene(int width, int height) {
+  check_viewport(width, height);
+  Scene scene;
+  scene.cull_back = false;
+
+  // 20 above the ground, looking 15 degrees down; the horizon is in view.
+  Camera& cam = scene.camera;
+  const float down = 15.0f * std::numbers::pi_v<float> / 180.0f;
+  cam.wEye = {0.0f, 20.0f, 0.0f};
+  cam.wLookat = cam.wEye + glm::vec3(0.0f, -std::sin(down), -std::cos(down));
+  cam.wVup = {0.0f, 1.0f, 0.0f};
+  cam.asp = static_cast<float>(width) / static_cast<float>(height);
+  cam.fov = 50.0f * std::numbers::pi_v<float> / 180.0f;
+  // fp/bp = 1e-5: the lecture's warning. Window depth is about 1 - fp/s at
+  // distance s, so one UNORM24 step spans 2^-24 s^2 / fp = 6e-6 s^2 along the
+  // ray (0.06 at s = 100). The planes' separation along a ray at angle t
+  // below the horizon is gap / sin t = gap s / 20: one depth step at s = 42
+  // (28 degrees below the horizon, three quarters down the screen), half a
+  // step at s = 84 (the screen's middle), less further away.
+  cam.fp = 0.01f;
+  cam.bp = 1000.0f;
+
+  // Two ground planes 0.005 apart, 4000 x 4000 (past the far plane), tessellated
+  // differently so that their triangles do not line up. Red (below) first,
+  // then blue (above), which wins wherever the depth test can tell.
+  const float gap = 0.005f;
+  auto ground = [&](float y, int n, const glm::vec3& kd) {
+    Object o;
+    o.geometry = std::make_shared<Flag>(4000.0f, 4000.0f, 0.0f, 1.0f, 0.0f, n, n);
+    o.transform.rotAxis = {1.0f, 0.0f, 0.0f};
+    o.transform.rotAngle = -std::numbers::pi_v<float> / 2.0f;  // +z normal -> +y
+    o.transform.pos = {-2000.0f, y, 100.0f};
+    o.material.kd = kd;
+    o.material.ks = {0.0f, 0.0f, 0.0f};
+    o.material.ka = kd;
+    o.material.shine = 1.0f;
+    return o;
+  };
+  scene.objects.push_back(ground(0.0f, 8, {0.9f, 0.15f, 0.1f}));
+  scene.objects.push_back(ground(gap, 7, {0.1f, 0.25f, 0.95f}));
+
+  scene.light.La = {0.3f, 0.3f, 0.3f};
+  scene.light.Le = {0.8f, 0.8f, 0.8f};
+  scene.light.wLightPos = {0.3f, 1.0f, 0.2f, 0.0f};  // directional, from above
   return scene;
 }
 

@@ -26,5 +26,10 @@ ClipStream build_scene(const std::string& name, int width, int height);
 // world-space setup (build_scene renders these).
 Scene sphere_scene(int width, int height);
 Scene mesh_scene(int width, int height);
+// The eye inside and beside objects: vertices behind the eye, triangles
+// across every clipping plane (the clipper's workout).
+Scene clip_stress_scene(int width, int height);
+// Two nearly coplanar ground planes with fp/bp = 1e-5: z-fighting far away.
+Scene zfight_scene(int width, int height);
 
 }  // namespace rs

@@ -1,1 +1,12 @@
-# (being written)
+# Precision, fill-rule and watertightness tests of the model (pure C++, fast):
+# snapping, span interpolation error, UNORM rounding, the top-left rule,
+# coverage exactness and watertightness, each against an exact reference.
+rs_add_gtest(precision_tests
+  SOURCES
+    test_snapping.cpp
+    test_interp.cpp
+    test_unorm.cpp
+    test_coverage.cpp
+    test_watertight.cpp
+  LIBS rs_model rs_host)
+target_include_directories(precision_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
