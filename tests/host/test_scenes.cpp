@@ -39,7 +39,7 @@ void expect_valid_colours(const ClipStream& s) {
 
 TEST(Scenes, Registry) {
   const auto names = scene_names();
-  EXPECT_EQ(names, (std::vector<std::string>{"sphere", "fill", "fan", "mesh"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"sphere", "fill", "fan", "mesh", "clip-stress", "zfight"}));
   EXPECT_EQ(default_scene_name(), "sphere");
   for (const auto& n : names) {
     EXPECT_FALSE(scene_description(n).empty());
