@@ -97,6 +97,8 @@ module rs_clipper
       end
       if (all_out) in_reject = 1'b1;
     end
+    // Outside the view volume is dropped even where the guard band would take it.
+    if (in_reject) in_accept = 1'b0;
   end
 
   // ---------------------------------------------------------------------------
@@ -309,7 +311,7 @@ module rs_clipper
   assign valid_o     = out_valid_q;
   assign tri_o       = out_q;
   assign accept_o    = pass;
-  assign reject_o    = take && in_reject && !in_accept;
+  assign reject_o    = take && in_reject;
   assign clip_o      = take && !in_accept && !in_reject;
   assign clip_busy_o = state_q != Idle && !(state_q == Emit && !out_ready);  // not waiting on the output
   assign busy_o      = state_q != Idle || out_valid_q;
