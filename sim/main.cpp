@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
       ->default_val("both")
       ->check(CLI::IsMember({"rtl", "model", "both"}));
   render->add_option("--out", opt.out_dir, "output directory")->required();
-  render->add_option("--size", size, "viewport WxH, 1..4096 each (default 640x480)");
+  auto* size_opt = render->add_option("--size", size, "viewport WxH, 1..4096 each (default 640x480)");
   render->add_option("--dump-triangles", opt.dump_triangles, "write the clip-space stream the hardware receives");
   render->add_option("--wave", opt.wave.path, "write an FST waveform of the window given below");
   render->add_option("--wave-span", wave_span, "TRI:Y trace the cycles the span interpolator works on triangle TRI at scanline Y (auto: the span at the screen centre)");
@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
   }
   if (*bench) return bench_main(argc, argv);
 
-  if (!size.empty()) {
+  if (size_opt->count() > 0) {  // given, even as an empty string
     uint64_t w = 0, h = 0;
     if (!parse_pair(size, 'x', w, h) || w < 1 || h < 1 || w > 4096 || h > 4096) {
       std::cerr << "rastersim: error: --size " << size << ": want WxH with each of W, H in 1..4096\n";

@@ -1,1 +1,17 @@
-# (being written)
+# Whole frames, RTL against model, through the verilated core (rs_vcore):
+# every scene beat for beat and pixel for pixel, with and without stalls;
+# the checker's ability to fail; the watchdog; waveform windows.
+rs_add_gtest(frames_tests
+  SOURCES
+    frames_test.cpp
+    checker_test.cpp
+    watchdog_test.cpp
+    wave_test.cpp
+  LIBS rs_vcore rs_host)
+
+# The rastersim program itself, run as a separate process.
+rs_add_gtest(frames_cli_tests
+  SOURCES cli_test.cpp
+  LIBS rs_vcore rs_host rs_output)
+target_compile_definitions(frames_cli_tests PRIVATE RASTERSIM_EXE="$<TARGET_FILE:rastersim>")
+add_dependencies(frames_cli_tests rastersim)

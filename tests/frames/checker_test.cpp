@@ -1,0 +1,184 @@
+// The checker can fail: runs against a model that is told something slightly
+// different from what the RTL receives (another render state, or one
+// triangle changed on the model's side only) must stop with a StageMismatch
+// naming the stream where the two first part, the triangle, the beat and
+// both values. The RTL and its input are never touched.
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <string>
+
+#include "frames_common.hpp"
+
+namespace rs::test {
+namespace {
+
+// Runs the RTL on `in` with `checker` attached; returns the mismatch, if any
+// (finish() included).
+std::optional<StageMismatch> run_against(CoreSim& sim, const Input& in, StageChecker& checker) {
+  try {
+    sim.draw(in.tris, &checker);
+    checker.finish();
+  } catch (const StageMismatch& m) {
+    return m;
+  }
+  return std::nullopt;
+}
+
+void expect_names_stage(const StageMismatch& m, const std::string& stage) {
+  EXPECT_EQ(m.stage, stage);
+  const std::string what = m.what();
+  EXPECT_EQ(what.rfind(stage, 0), 0u) << what;  // the message starts with the stream's name
+  EXPECT_NE(what.find("triangle " + std::to_string(m.tri_id)), std::string::npos) << what;
+  EXPECT_NE(what.find("rtl"), std::string::npos) << what;
+}
+
+// A checker whose model sees triangle `victim` with vertex 0 moved by `dx`
+// (clip-space fixed-point units) and its red XORed with `colour_delta`, and
+// everything else as the RTL sees it.
+class TamperedChecker : public StageChecker {
+ public:
+  TamperedChecker(const fmt::cfg_t& cfg, std::function<uint64_t()> cycle, uint64_t victim, int64_t dx,
+                  uint64_t colour_delta = 0)
+      : StageChecker(cfg, std::move(cycle)), victim_(victim), dx_(dx), colour_delta_(colour_delta) {}
+  void input(const fmt::clip_tri_t& t) override {
+    if (t.tri_id != victim_) return StageChecker::input(t);
+    fmt::clip_tri_t u = t;
+    u.v[0].x += dx_;
+    u.v[0].rgba[0] ^= colour_delta_;
+    StageChecker::input(u);
+  }
+
+ private:
+  uint64_t victim_;
+  int64_t dx_;
+  uint64_t colour_delta_;
+};
+
+// The first triangle of the stream that the model draws (reaches rs_span).
+uint64_t first_drawn(const Input& in) {
+  ModelCore m(in.cfg);
+  m.clear();
+  for (const auto& t : in.tris) {
+    m.draw(t);
+    if (m.counts().triangles_drawn > 0) return t.tri_id;
+  }
+  ADD_FAILURE() << "no triangle drawn";
+  return 0;
+}
+
+TEST(FramesChecker, HonestRunPasses) {
+  const Input in = scene_input("sphere", 160, 120);
+  CoreSim sim(in.cfg);
+  sim.clear();
+  StageChecker checker(in.cfg, [&sim] { return sim.cycle(); });
+  const auto m = run_against(sim, in, checker);
+  EXPECT_FALSE(m.has_value()) << (m ? m->what() : "");
+  EXPECT_GT(checker.beats_checked(), 0u);
+}
+
+// Culling flipped on the model's side only: the first back face the RTL
+// drops is a triangle the model hands on to setup.
+TEST(FramesChecker, CullModeDifferenceStopsAtCull) {
+  const Input in = scene_input("sphere", 160, 120);
+  ASSERT_EQ(in.cfg.cull_back, 1u);
+  fmt::cfg_t other = in.cfg;
+  other.cull_back = 0;
+  CoreSim sim(in.cfg);
+  sim.clear();
+  StageChecker checker(other, [&sim] { return sim.cycle(); });
+  const auto m = run_against(sim, in, checker);
+  ASSERT_TRUE(m.has_value());
+  expect_names_stage(*m, "rs_cull -> rs_setup");
+  EXPECT_NE(std::string(m->what()).find("model"), std::string::npos) << m->what();
+  EXPECT_GT(m->cycle, 0u);
+}
+
+// A different viewport size on the model's side: the projection differs
+// on the very first triangle.
+TEST(FramesChecker, ViewportDifferenceStopsAtViewport) {
+  const Input in = scene_input("fan", 160, 120);
+  fmt::cfg_t other = in.cfg;
+  other.fb_w = 161;
+  CoreSim sim(in.cfg);
+  sim.clear();
+  StageChecker checker(other, [&sim] { return sim.cycle(); });
+  const auto m = run_against(sim, in, checker);
+  ASSERT_TRUE(m.has_value());
+  expect_names_stage(*m, "rs_viewport -> rs_cull");
+  EXPECT_EQ(m->beat, 0u);
+  EXPECT_EQ(m->tri_id, 0u);
+}
+
+// A cleared depth of 0 on the model's side: every fragment fails the model's
+// depth test, so the first fragment the RTL passes is one the model does not
+// produce. Everything before rs_depth agrees.
+TEST(FramesChecker, ClearDepthDifferenceStopsAtDepth) {
+  const Input in = scene_input("fan", 160, 120);
+  fmt::cfg_t other = in.cfg;
+  other.clear_depth = 0;
+  CoreSim sim(in.cfg);
+  sim.clear();
+  StageChecker checker(other, [&sim] { return sim.cycle(); });
+  const auto m = run_against(sim, in, checker);
+  ASSERT_TRUE(m.has_value());
+  expect_names_stage(*m, "rs_depth -> rs_color_write");
+  EXPECT_EQ(m->beat, 0u);
+  EXPECT_NE(std::string(m->what()).find("the model does not produce"), std::string::npos) << m->what();
+}
+
+// One vertex of one triangle moved on the model's side: caught at the first
+// stream between two units (the clipper passes accepted triangles on as
+// they are), on that triangle.
+TEST(FramesChecker, OneTriangleMovedIsCaughtOnThatTriangle) {
+  const Input in = scene_input("sphere", 160, 120);
+  const uint64_t victim = first_drawn(in);
+  CoreSim sim(in.cfg);
+  sim.clear();
+  TamperedChecker checker(in.cfg, [&sim] { return sim.cycle(); }, victim, int64_t(1) << 12);
+  const auto m = run_against(sim, in, checker);
+  ASSERT_TRUE(m.has_value());
+  expect_names_stage(*m, "rs_clipper -> rs_viewport");
+  EXPECT_EQ(m->tri_id, victim);
+  EXPECT_EQ(m->beat, victim);  // the sphere is inside the guard band: one clipper beat a triangle
+}
+
+// One colour LSB (of 8.16) of one vertex changed on the model's side: the
+// colours travel with the vertices, so it differs at the first stream.
+TEST(FramesChecker, OneColourBitIsCaught) {
+  const Input in = scene_input("fan", 160, 120);
+  CoreSim sim(in.cfg);
+  sim.clear();
+  TamperedChecker checker(in.cfg, [&sim] { return sim.cycle(); }, 5, 0, 1);
+  const auto m = run_against(sim, in, checker);
+  ASSERT_TRUE(m.has_value());
+  expect_names_stage(*m, "rs_clipper -> rs_viewport");
+  EXPECT_EQ(m->tri_id, 5u);
+}
+
+// finish() notices beats the model expects that never came.
+TEST(FramesChecker, FinishReportsMissingBeats) {
+  const Input in = scene_input("fan", 160, 120);
+  CoreSim sim(in.cfg);
+  sim.clear();
+  StageChecker checker(in.cfg, [&sim] { return sim.cycle(); });
+  sim.draw(in.tris, &checker);
+  EXPECT_NO_THROW(checker.finish());
+  // The model is told of one more triangle than the RTL got.
+  fmt::clip_tri_t extra = in.tris.front();
+  extra.tri_id = in.tris.size();
+  checker.input(extra);
+  try {
+    checker.finish();
+    FAIL() << "finish() accepted a triangle the RTL never produced";
+  } catch (const StageMismatch& m) {
+    EXPECT_EQ(m.stage, "rs_clipper -> rs_viewport");
+    EXPECT_EQ(std::string(m.what()).rfind(m.stage, 0), 0u) << m.what();
+    EXPECT_EQ(m.tri_id, in.tris.size());
+    EXPECT_EQ(m.beat, in.tris.size());
+    EXPECT_NE(std::string(m.what()).find("stopped"), std::string::npos) << m.what();
+  }
+}
+
+}  // namespace
+}  // namespace rs::test

@@ -1,0 +1,545 @@
+// The rastersim program, run as a user would (popen of the built binary):
+// bad input of every kind is refused with a non-zero exit, a message naming
+// the flag or the file and line, and no files in the --out directory; good
+// runs write every output, with values a reader gets back exactly.
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "frames_common.hpp"
+#include "host/triangle_file.hpp"
+#include "output/images.hpp"
+
+#ifndef RASTERSIM_EXE
+#error "RASTERSIM_EXE (the path of the rastersim binary) must be defined by CMake"
+#endif
+
+namespace rs::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string q(const std::string& s) {
+  std::string r = "'";
+  for (char c : s) r += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return r + "'";
+}
+
+struct Cmd {
+  int code = -1;
+  std::string out;  // stdout and stderr
+};
+
+// Starts rastersim with `args` (stdout and stderr into one pipe).
+FILE* start(const std::string& args) {
+  const std::string cmd = q(RASTERSIM_EXE) + " " + args + " 2>&1";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) ADD_FAILURE() << "popen failed: " << cmd;
+  return p;
+}
+
+Cmd finish(FILE* p) {
+  Cmd r;
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int st = ::pclose(p);
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+  return r;
+}
+
+Cmd rastersim(const std::string& args) { return finish(start(args)); }
+
+// Several runs at once: the program takes most of a second just to start
+// (it links OpenImageIO and its ~250 libraries), which adds up over dozens
+// of bad inputs.
+std::vector<Cmd> rastersim_all(const std::vector<std::string>& args, size_t at_once = 4) {
+  std::vector<Cmd> out;
+  for (size_t i = 0; i < args.size(); i += at_once) {
+    std::vector<FILE*> running;
+    for (size_t j = i; j < std::min(args.size(), i + at_once); ++j) running.push_back(start(args[j]));
+    for (FILE* p : running) out.push_back(finish(p));
+  }
+  return out;
+}
+
+std::string write_text(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+  return path.string();
+}
+
+// Every entry below `dir`, relative, with file contents: "unchanged" means equal.
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> m;
+  if (!fs::exists(dir)) return m;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    std::string content;
+    if (e.is_regular_file()) {
+      std::ifstream in(e.path(), std::ios::binary);
+      std::ostringstream s;
+      s << in.rdbuf();
+      content = s.str();
+    }
+    m[fs::relative(e.path(), dir).string()] = content;
+  }
+  return m;
+}
+
+// A scratch area: inputs in in/, outputs go to work/out (work/ otherwise empty,
+// so a leftover staging directory would show).
+class FramesCli : public ::testing::Test {
+ protected:
+  TempDir tmp;
+  fs::path in = tmp.path() / "in";
+  fs::path work = tmp.path() / "work";
+  fs::path out = work / "out";
+  void SetUp() override {
+    fs::create_directories(in);
+    fs::create_directories(work);
+  }
+
+  // A command that must fail: non-zero exit, each of `names` in the message,
+  // and nothing written (each case has its own --out under work/, and work/
+  // must stay empty). Cases are collected and run together by
+  // run_refusals(), at the latest when the test ends.
+  struct Refusal {
+    std::string args;
+    std::vector<std::string> names;
+    std::string label;
+  };
+  std::vector<Refusal> pending_;
+
+  void expect_refused(const std::string& args, const std::vector<std::string>& names, const std::string& label = "") {
+    pending_.push_back({args, names, label});
+  }
+
+  void run_refusals() {
+    std::vector<std::string> cmds;
+    for (size_t i = 0; i < pending_.size(); ++i)
+      cmds.push_back(pending_[i].args + " --out " + q((work / ("out" + std::to_string(i))).string()));
+    const std::vector<Cmd> res = rastersim_all(cmds);
+    for (size_t i = 0; i < pending_.size(); ++i) {
+      const Refusal& c = pending_[i];
+      const Cmd& r = res[i];
+      SCOPED_TRACE(c.label.empty() ? c.args : c.label + ": " + c.args);
+      EXPECT_NE(r.code, 0) << r.out;
+      EXPECT_LT(r.code, 3) << "bad input is exit code 1 or 2\n" << r.out;
+      for (const auto& n : c.names) EXPECT_NE(r.out.find(n), std::string::npos) << "'" << n << "' not in:\n" << r.out;
+      EXPECT_FALSE(fs::exists(work / ("out" + std::to_string(i))));
+    }
+    for (const auto& e : fs::directory_iterator(work)) ADD_FAILURE() << "a refused run left " << e.path();
+    pending_.clear();
+  }
+
+  void TearDown() override {
+    if (!pending_.empty()) run_refusals();
+  }
+
+  // A triangle file in in/ that must be refused naming file:line and `what`.
+  void expect_bad_file(const std::string& name, const std::string& text, int line, const std::string& what) {
+    const std::string path = write_text(in / (name + ".tri"), text);
+    expect_refused("render --triangles " + q(path), {path + ":" + std::to_string(line) + ":", what}, name);
+  }
+};
+
+json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return json::parse(in);
+}
+
+struct Image {
+  int w = 0, h = 0, channels = 0;
+  OIIO::TypeDesc format;
+  std::vector<uint32_t> u32;  // UINT32 images
+  std::vector<float> f32;     // FLOAT images
+  std::vector<uint8_t> u8;    // UINT8 images
+};
+
+Image read_image(const fs::path& p) {
+  Image img;
+  auto file = OIIO::ImageInput::open(p.string());
+  if (!file) {
+    ADD_FAILURE() << "cannot open " << p << ": " << OIIO::geterror();
+    return img;
+  }
+  const OIIO::ImageSpec& spec = file->spec();
+  img.w = spec.width;
+  img.h = spec.height;
+  img.channels = spec.nchannels;
+  img.format = spec.format;
+  const size_t n = size_t(img.w) * img.h * img.channels;
+  bool ok = true;
+  if (spec.format == OIIO::TypeDesc::UINT32) {
+    img.u32.resize(n);
+    ok = file->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::UINT32, img.u32.data());
+  } else if (spec.format == OIIO::TypeDesc::FLOAT) {
+    img.f32.resize(n);
+    ok = file->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::FLOAT, img.f32.data());
+  } else {
+    img.u8.resize(n);
+    ok = file->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::UINT8, img.u8.data());
+  }
+  EXPECT_TRUE(ok) << p << ": " << file->geterror();
+  file->close();
+  return img;
+}
+
+const std::vector<std::string> kOutputs = {"color.png", "depth.tif", "ids.tif",
+                                           "overdraw.tif", "overdraw.png", "stats.json"};
+
+// The files of an output directory, as the frame they encode.
+void expect_outputs_show(const fs::path& dir, const Frame& want) {
+  for (const auto& f : kOutputs) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  const Image ids = read_image(dir / "ids.tif");
+  EXPECT_EQ(ids.format, OIIO::TypeDesc::UINT32);
+  EXPECT_EQ(ids.channels, 1);
+  EXPECT_EQ(ids.w, want.width);
+  EXPECT_EQ(ids.h, want.height);
+  EXPECT_EQ(ids.u32, want.ids);
+  const Image od = read_image(dir / "overdraw.tif");
+  EXPECT_EQ(od.format, OIIO::TypeDesc::UINT32);
+  EXPECT_EQ(od.u32, want.overdraw);
+  const Image depth = read_image(dir / "depth.tif");
+  EXPECT_EQ(depth.format, OIIO::TypeDesc::FLOAT);
+  EXPECT_EQ(depth.channels, 1);
+  ASSERT_EQ(depth.f32.size(), want.depth.size());
+  size_t depth_bad = 0;
+  for (size_t i = 0; i < want.depth.size(); ++i) depth_bad += depth.f32[i] != depth_to_float(want.depth[i]);
+  EXPECT_EQ(depth_bad, 0u);
+  const Image col = read_image(dir / "color.png");
+  EXPECT_EQ(col.format, OIIO::TypeDesc::UINT8);
+  EXPECT_EQ(col.channels, 4);
+  ASSERT_EQ(col.u8.size(), want.color.size() * 4);
+  size_t col_bad = 0;
+  for (size_t i = 0; i < want.color.size(); ++i)
+    for (int c = 0; c < 4; ++c) col_bad += col.u8[4 * i + c] != ((want.color[i] >> (8 * c)) & 0xFF);
+  EXPECT_EQ(col_bad, 0u);
+}
+
+const char* kTri = "tri -0.5 -0.5 0 1  0.5 -0.5 0 1  0 0.5 0 1\n";
+const std::string kHead = "# a test\nviewport 160 120\n";  // the first triangle is on line 3
+
+TEST_F(FramesCli, UnknownScene) { expect_refused("render --scene bogus", {"unknown scene 'bogus'", "sphere"}); }
+
+TEST_F(FramesCli, BadEngine) { expect_refused("render --scene sphere --engine gpu", {"--engine", "gpu"}); }
+
+TEST_F(FramesCli, BadSizes) {
+  for (const char* s : {"0x5", "5000x10", "10x4097", "abc", "10x", "x10", "10x5x3", "-1x5", ""}) {
+    expect_refused(std::string("render --scene sphere --engine model --size ") + q(s), {"--size"});
+  }
+}
+
+TEST_F(FramesCli, WaveFlagsMustGoTogether) {
+  const std::string wave = (tmp.path() / "w.fst").string();
+  expect_refused("render --scene sphere --size 16x16 --wave " + q(wave), {"--wave"});
+  expect_refused("render --scene sphere --size 16x16 --wave-span 1:2", {"--wave"});
+  expect_refused("render --scene sphere --size 16x16 --wave-cycles 1:2", {"--wave"});
+  expect_refused("render --scene sphere --size 16x16 --engine model --wave " + q(wave) + " --wave-span 1:2",
+                 {"--wave", "--engine"});
+  for (const char* s : {"1:", "12", "a:b", "-1:2"}) {
+    expect_refused("render --scene sphere --size 16x16 --wave " + q(wave) + " --wave-span " + q(s), {"--wave-span"});
+  }
+  expect_refused("render --scene sphere --size 16x16 --wave " + q(wave) + " --wave-cycles 5:3", {"--wave-cycles"});
+  run_refusals();
+  EXPECT_FALSE(fs::exists(wave));
+}
+
+TEST_F(FramesCli, OtherBadFlags) {
+  expect_refused("render --scene sphere --bogus", {"--bogus"});
+  expect_refused("render --scene sphere --stall-in 2", {"--stall-in"});
+  expect_refused("render --scene sphere --stall-out -1", {"--stall-out"});
+  expect_refused("render --triangles " + q((in / "absent.tri").string()), {"absent.tri"});
+  expect_refused("frobnicate", {});
+  expect_refused("render --scene sphere --freeze-after x", {"--freeze-after"});
+  // --out itself missing.
+  const Cmd r = rastersim("render --scene sphere");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("--out"), std::string::npos) << r.out;
+}
+
+// Failures found after the output directory was set up leave nothing either.
+TEST_F(FramesCli, LateFailuresLeaveNoFiles) {
+  expect_refused("render --scene sphere --size 16x16 --dump-triangles " + q((in / "no/dir/d.tri").string()),
+                 {"no/dir/d.tri"});
+  // The centre pixel of the sphere scene needs the model: with --engine rtl, auto cannot pick a span.
+  expect_refused("render --scene sphere --size 16x16 --engine rtl --wave " + q((tmp.path() / "w.fst").string()) +
+                     " --wave-span auto",
+                 {"--wave-span auto"});
+  expect_refused("render --scene sphere --size 16x16 --wave " + q((in / "no/dir/w.fst").string()) +
+                     " --wave-span 0:8",
+                 {"no/dir/w.fst"});
+}
+
+TEST_F(FramesCli, BadInputLeavesExistingOutputUnchanged) {
+  fs::create_directories(out);
+  write_text(out / "color.png", "an older run's file");
+  write_text(out / "keep.txt", "keep me");
+  const auto before = snapshot(work);
+  const std::string bad = write_text(in / "bad.tri", kHead + "tri 1 2 3\n");
+  const Cmd r = rastersim("render --triangles " + q(bad) + " --out " + q(out.string()));
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_EQ(snapshot(work), before);
+  const Cmd r2 = rastersim("render --scene nope --out " + q(out.string()));
+  EXPECT_NE(r2.code, 0) << r2.out;
+  EXPECT_EQ(snapshot(work), before);
+}
+
+TEST_F(FramesCli, MalformedTriangleFiles) {
+  expect_bad_file("missing_numbers", kHead + "tri -0.5 -0.5 0 1  0.5 -0.5 0 1  0 0.5 0\n", 3, "missing numbers");
+  expect_bad_file("missing_colours", kHead + "tri -0.5 -0.5 0 1  0.5 -0.5 0 1  0 0.5 0 1  1\n", 3, "colour");
+  expect_bad_file("extra_numbers", kHead + "tri -0.5 -0.5 0 1  0.5 -0.5 0 1  0 0.5 0 1" + std::string(13 * 2, ' ') +
+                                       " 1 1 1 1 1 1 1 1 1 1 1 1 1\n",
+                  3, "extra numbers");
+  expect_bad_file("nan", kHead + kTri + "tri -0.5 -0.5 0 1  nan -0.5 0 1  0 0.5 0 1\n", 4, "NaN");
+  expect_bad_file("minus_nan", kHead + "tri -0.5 -0.5 0 1  0.5 -0.5 -nan 1  0 0.5 0 1\n", 3, "NaN");
+  expect_bad_file("inf", kHead + "tri -0.5 -0.5 0 1  0.5 -0.5 0 1  0 inf 0 1\n", 3, "infinite");
+  expect_bad_file("minus_inf", kHead + "tri -0.5 -0.5 0 1  0.5 -0.5 0 1  0 0.5 0 -inf\n", 3, "infinite");
+  expect_bad_file("huge", kHead + "tri -0.5 -0.5 0 1  0.5 -0.5 0 1  0 1e39 0 1\n", 3, "1e39");
+  expect_bad_file("garbage", kHead + "tri -0.5 -0.5 0 1  1.0x -0.5 0 1  0 0.5 0 1\n", 3, "'1.0x' is not a number");
+  expect_bad_file("truncated", kHead + kTri + "tri -0.5 -0.5 0 1  0.5 -0.5 0", 4, "missing numbers");
+  expect_bad_file("truncated_colours",
+                  kHead + "tri -0.5 -0.5 0 1  0.5 -0.5 0 1  0 0.5 0 1  1 0 0 1  0 1 0 1  0 0", 3, "colour");
+  expect_bad_file("no_viewport", std::string("# no viewport\n") + kTri, 2, "viewport");
+  expect_bad_file("no_viewport_no_tris", "# nothing\n# at all\n", 2, "viewport");
+  expect_bad_file("empty", "", 1, "viewport");
+  expect_bad_file("viewport_late", std::string(kTri) + "viewport 160 120\n", 1, "viewport");
+  expect_bad_file("viewport_twice", kHead + "viewport 160 120\n", 3, "duplicate");
+  expect_bad_file("viewport_zero", "viewport 0 120\n", 1, "viewport width");
+  expect_bad_file("viewport_huge", "viewport 160 5000\n", 1, "viewport height");
+  expect_bad_file("viewport_float", "viewport 160.5 120\n", 1, "160.5");
+  expect_bad_file("colour_range", kHead + "tri -0.5 -0.5 0 1  0.5 -0.5 0 1  0 0.5 0 1  1 0 0 1  0 1 0 1  0 0 1.5 1\n",
+                  3, "outside [0, 1]");
+  expect_bad_file("cull_bad", kHead + "cull front\n", 3, "front");
+  expect_bad_file("keyword", kHead + "triangle 1 2 3\n", 3, "unknown keyword 'triangle'");
+}
+
+// Refused by the hardware's input range, after parsing: named by triangle
+// index. (w <= 0, |z| > w and vertices beyond the guard band are the
+// clipper's since rs_clipper, and are rendered: see ClippedTrianglesRender.)
+TEST_F(FramesCli, TrianglesOutsideTheInputRange) {
+  const std::string head = "viewport 640 480\n";
+  const std::string path = write_text(in / "range.tri", head + kTri + "tri -0.5 -0.5 0 1  300000 0 0 1  0 0.5 0 1\n");
+  expect_refused("render --triangles " + q(path), {path, "triangle 1", "vertex 1", "range"});
+  const std::string path_w = write_text(in / "range_w.tri", head + "tri -0.5 -0.5 0 1  0.5 -0.5 0 1  0 0.5 0 1e6\n");
+  expect_refused("render --triangles " + q(path_w), {"triangle 0", "vertex 2", "range"});
+  const std::string path_neg = write_text(in / "range_neg.tri", head + kTri + kTri + "tri -0.5 -0.5 0 1  0 -262144 0 1  0 0.5 0 1\n");
+  expect_refused("render --triangles " + q(path_neg), {"triangle 2", "range"});
+}
+
+// What the clipper takes care of renders, bit exact against the model.
+TEST_F(FramesCli, ClippedTrianglesRender) {
+  const std::string path = write_text(in / "clip.tri", "viewport 160 120\ncull none\n"
+                                      "tri -0.5 -0.5 0.5 1  0.5 -0.5 0.5 1  0 0.5 -3 -1\n"   // w < 0
+                                      "tri -0.5 -0.5 0 1  100 0 0 1  0 0.5 0 1\n"            // x = 100 w
+                                      "tri -0.5 0.5 0 1  0.5 0.5 0 1  0 -0.5 3 1\n"          // z > w
+                                      "tri -0.5 0.5 0 0  0.5 0.5 0 1  0 -0.5 0 1\n"          // w = 0
+                                      "tri 2 0 0 1  3 0 0 1  2 1 0 1\n");                    // outside: rejected
+  const Cmd r = rastersim("render --triangles " + q(path) + " --engine both --quiet --out " + q(out.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const json st = read_json(out / "stats.json");
+  EXPECT_EQ(st.value("bit_exact", false), true);
+  EXPECT_EQ(st["triangles_in"], 5);
+  EXPECT_GT(st["fragments"].get<uint64_t>(), 0u);
+  expect_outputs_show(out, run_model(hardware_input(read_triangle_file(path))).frame);
+}
+
+TEST_F(FramesCli, HelpAndScenes) {
+  const Cmd h = rastersim("--help");
+  EXPECT_EQ(h.code, 0) << h.out;
+  EXPECT_NE(h.out.find("render"), std::string::npos) << h.out;
+  const Cmd rh = rastersim("render --help");
+  EXPECT_EQ(rh.code, 0) << rh.out;
+  EXPECT_NE(rh.out.find("--wave-span"), std::string::npos) << rh.out;
+  const Cmd s = rastersim("scenes");
+  EXPECT_EQ(s.code, 0) << s.out;
+  for (const auto& n : scene_names()) EXPECT_NE(s.out.find(n + " "), std::string::npos) << n << " not in\n" << s.out;
+  EXPECT_EQ(s.out.rfind("sphere", 0), 0u) << s.out;
+  const Cmd none = rastersim("");
+  EXPECT_NE(none.code, 0);
+}
+
+// ---- Good runs
+
+TEST_F(FramesCli, RenderBothWritesEveryOutput) {
+  const Cmd r = rastersim("render --scene sphere --engine both --size 160x120 --out " + q(out.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("bit exact: yes"), std::string::npos) << r.out;
+  // Exactly the outputs (no diff.png: the frames agree), and no staging leftovers.
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  std::vector<std::string> want = kOutputs;
+  std::sort(want.begin(), want.end());
+  EXPECT_EQ(names, want);
+  EXPECT_EQ(std::distance(fs::directory_iterator(work), fs::directory_iterator()), 1);
+
+  const json st = read_json(out / "stats.json");
+  for (const char* k : {"cycles", "clear_cycles", "fragments", "triangles_in", "triangles_drawn", "bit_exact",
+                        "wall_seconds", "sim_cycles_per_second"})
+    EXPECT_TRUE(st.contains(k)) << k << " missing from\n" << st.dump(2);
+  EXPECT_EQ(st.value("bit_exact", false), true);
+
+  // The values are those of the model run here.
+  const Input in = scene_input("sphere", 160, 120);
+  const Result model = run_model(in);
+  EXPECT_EQ(st["fragments"].get<uint64_t>(), model.counts.fragments);
+  EXPECT_EQ(st["triangles_in"].get<uint64_t>(), in.tris.size());
+  EXPECT_EQ(st["triangles_drawn"].get<uint64_t>(), model.counts.triangles_drawn);
+  EXPECT_EQ(st["clear_cycles"].get<uint64_t>(), 160u * 120u);
+  EXPECT_GT(st["cycles"].get<uint64_t>(), 0u);
+  EXPECT_GT(st["wall_seconds"].get<double>(), 0.0);
+  EXPECT_GT(st["sim_cycles_per_second"].get<double>(), 0.0);
+  EXPECT_EQ(st["rtl"]["depth_fail"], st["model"]["depth_fail"]);
+  EXPECT_EQ(st["rtl"]["spans"], st["model"]["spans"]);
+  expect_outputs_show(out, model.frame);
+  // Ids are k + 1 of visible triangles: some pixels show triangles, each a drawn one.
+  size_t shown = 0;
+  for (uint32_t id : model.frame.ids) {
+    EXPECT_LE(id, in.tris.size());
+    shown += id != 0;
+  }
+  EXPECT_GT(shown, 0u);
+}
+
+TEST_F(FramesCli, EnginesAgree) {
+  const Input in = scene_input("fan", 97, 61);
+  const Frame want = run_model(in).frame;
+  for (const char* engine : {"rtl", "model"}) {
+    SCOPED_TRACE(engine);
+    const fs::path o = work / engine;
+    const Cmd r = rastersim(std::string("render --scene fan --size 97x61 --quiet --engine ") + engine + " --out " +
+                            q(o.string()));
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(r.out, "") << "--quiet prints nothing";
+    expect_outputs_show(o, want);
+  }
+}
+
+TEST_F(FramesCli, StalledRenderIsBitExact) {
+  const Cmd r = rastersim("render --scene fill --size 64x48 --stall-in 0.3 --stall-out 0.3 --quiet --out " +
+                          q(out.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const json st = read_json(out / "stats.json");
+  EXPECT_EQ(st.value("bit_exact", false), true);
+  expect_outputs_show(out, run_model(scene_input("fill", 64, 48)).frame);
+}
+
+TEST_F(FramesCli, DumpedTrianglesRenderTheSameFrame) {
+  const fs::path dump = in / "sphere.tri", dump2 = in / "again.tri";
+  const fs::path o1 = work / "scene", o2 = work / "file";
+  const Cmd r1 = rastersim("render --scene sphere --size 160x120 --quiet --out " + q(o1.string()) +
+                           " --dump-triangles " + q(dump.string()));
+  ASSERT_EQ(r1.code, 0) << r1.out;
+  ASSERT_TRUE(fs::exists(dump));
+  EXPECT_FALSE(fs::exists(dump.string() + ".tmp"));
+  const Cmd r2 = rastersim("render --triangles " + q(dump.string()) + " --quiet --out " + q(o2.string()) +
+                           " --dump-triangles " + q(dump2.string()));
+  ASSERT_EQ(r2.code, 0) << r2.out;
+  // The dump of the dump is the dump (the file holds the stream exactly).
+  EXPECT_EQ(snapshot(in)["sphere.tri"], snapshot(in)["again.tri"]);
+  // The same frame, the same counts and cycles.
+  const json s1 = read_json(o1 / "stats.json"), s2 = read_json(o2 / "stats.json");
+  json m1 = s1["model"], m2 = s2["model"];
+  for (json* m : {&m1, &m2}) m->erase("wall_seconds"), m->erase("fragments_per_second");
+  EXPECT_EQ(m1, m2);
+  for (const char* k : {"cycles", "clear_cycles", "fragments", "triangles_in", "triangles_drawn", "spans",
+                        "bit_exact", "width", "height", "rtl", "beats_checked", "diff"})
+    EXPECT_EQ(s1[k], s2[k]) << k;
+  for (const char* f : {"color.png", "depth.tif", "ids.tif", "overdraw.tif", "overdraw.png"}) {
+    SCOPED_TRACE(f);
+    const Image a = read_image(o1 / f), b = read_image(o2 / f);
+    EXPECT_EQ(a.w, 160);
+    EXPECT_EQ(a.w, b.w);
+    EXPECT_EQ(a.h, b.h);
+    EXPECT_EQ(a.channels, b.channels);
+    EXPECT_EQ(a.u8, b.u8);
+    EXPECT_EQ(a.u32, b.u32);
+    EXPECT_EQ(a.f32, b.f32);
+  }
+  // The stream read back is the scene's, bit for bit.
+  const ClipStream s = read_triangle_file(dump.string());
+  const ClipStream scene = build_scene("sphere", 160, 120);
+  ASSERT_EQ(s.tris.size(), scene.tris.size());
+  EXPECT_EQ(s.cull_back, scene.cull_back);
+  EXPECT_EQ(std::memcmp(s.tris.data(), scene.tris.data(), s.tris.size() * sizeof(ClipTriangle)), 0);
+}
+
+// A stuck core (the colour write frozen by fault injection) ends with the
+// watchdog's exit code 4, a message, and the evidence: stats.json and a
+// waveform of the last cycles.
+TEST_F(FramesCli, WatchdogEndsAStuckRun) {
+  const Cmd r = rastersim("render --scene sphere --size 160x120 --freeze-after 300 --out " + q(out.string()));
+  EXPECT_EQ(r.code, 4) << r.out;
+  EXPECT_NE(r.out.find("watchdog"), std::string::npos) << r.out;
+  ASSERT_TRUE(fs::exists(out / "stats.json")) << r.out;
+  const json st = read_json(out / "stats.json");
+  EXPECT_TRUE(st.contains("watchdog")) << st.dump(2);
+  ASSERT_TRUE(fs::exists(out / "watchdog.fst"));
+  EXPECT_GT(fs::file_size(out / "watchdog.fst"), 0u);
+  EXPECT_FALSE(fs::exists(out / "color.png")) << "no frame from a stuck run";
+}
+
+TEST_F(FramesCli, WaveSpanAndCycles) {
+  const Input in = scene_input("sphere", 160, 120);
+  const Frame model = run_model(in).frame;
+  const uint32_t id = model.ids[model.index(80, 60)];
+  ASSERT_NE(id, 0u);
+  const std::string span = std::to_string(id - 1) + ":60";
+  {
+    SCOPED_TRACE("span " + span);
+    const fs::path w = tmp.path() / "span.fst";
+    const Cmd r = rastersim("render --scene sphere --size 160x120 --engine rtl --out " + q((work / "a").string()) +
+                            " --wave " + q(w.string()) + " --wave-span " + span);
+    ASSERT_EQ(r.code, 0) << r.out;
+    ASSERT_TRUE(fs::exists(w));
+    EXPECT_GT(fs::file_size(w), 0u);
+    EXPECT_NE(r.out.find("waveform: " + w.string()), std::string::npos) << r.out;
+  }
+  {
+    SCOPED_TRACE("auto");
+    const fs::path w = tmp.path() / "auto.fst";
+    const Cmd r = rastersim("render --scene sphere --size 160x120 --quiet --out " + q((work / "b").string()) +
+                            " --wave " + q(w.string()) + " --wave-span auto");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_GT(fs::file_size(w), 0u);
+    const json st = read_json(work / "b" / "stats.json");
+    EXPECT_EQ(st["wave_span"]["triangle"], id - 1);
+    EXPECT_EQ(st["wave_span"]["y"], 60);
+  }
+  {
+    SCOPED_TRACE("cycles");
+    const fs::path w = tmp.path() / "cycles.fst";
+    const Cmd r = rastersim("render --scene sphere --size 160x120 --engine rtl --quiet --out " +
+                            q((work / "c").string()) + " --wave " + q(w.string()) + " --wave-cycles 19300:19400");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_GT(fs::file_size(w), 0u);
+  }
+  {
+    SCOPED_TRACE("span never hit");
+    const fs::path w = tmp.path() / "never.fst";
+    const Cmd r = rastersim("render --scene sphere --size 160x120 --engine rtl --out " + q((work / "d").string()) +
+                            " --wave " + q(w.string()) + " --wave-span 99999:0");
+    EXPECT_EQ(r.code, 0) << r.out;  // the frame is fine; the window just never came
+    EXPECT_FALSE(fs::exists(w));
+    EXPECT_NE(r.out.find("--wave-span"), std::string::npos) << "no word about the missing waveform:\n" << r.out;
+    EXPECT_EQ(r.out.find("waveform: "), std::string::npos) << r.out;
+  }
+}
+
+}  // namespace
+}  // namespace rs::test

@@ -1,0 +1,138 @@
+// Shared helpers of the frame tests: a scene as hardware input, the model's
+// frame, the RTL's frame checked beat by beat, and readable comparisons.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <stdlib.h>  // mkdtemp
+
+#include "core_sim.hpp"
+#include "host/scenes.hpp"
+#include "rs_core.hpp"
+#include "stage_checker.hpp"
+
+namespace rs::test {
+
+// A scene (or any clip-space stream) in the form the hardware receives.
+struct Input {
+  fmt::cfg_t cfg;
+  std::vector<fmt::clip_tri_t> tris;
+};
+
+inline Input hardware_input(const ClipStream& s) {
+  Input in;
+  in.cfg = make_cfg(s);
+  in.tris = to_hardware(s, in.cfg);
+  return in;
+}
+
+inline Input scene_input(const std::string& name, int w, int h) { return hardware_input(build_scene(name, w, h)); }
+
+// What one engine made of a stream.
+struct Result {
+  Frame frame;
+  CoreCounts counts;
+  uint64_t clear_cycles = 0;  // RTL only
+  uint64_t cycles = 0;        // RTL only
+  uint64_t beats = 0;         // RTL only: stream beats the checker compared
+};
+
+inline Result run_model(const Input& in) {
+  ModelCore m(in.cfg);
+  m.clear();
+  for (const auto& t : in.tris) m.draw(t);
+  Result r;
+  r.frame = m.frame();
+  r.counts = m.counts();
+  return r;
+}
+
+// Runs the RTL with a StageChecker on every beat. A StageMismatch (or a
+// missing beat found by finish()) propagates to the caller.
+inline Result run_rtl_checked(const Input& in, const StallPlan& stalls = {}) {
+  CoreSim sim(in.cfg);
+  Result r;
+  r.clear_cycles = sim.clear();
+  StageChecker checker(in.cfg, [&sim] { return sim.cycle(); });
+  r.cycles = sim.draw(in.tris, &checker, stalls);
+  checker.finish();
+  r.beats = checker.beats_checked();
+  r.counts = sim.counts();
+  r.counts.rows = checker.model().counts().rows;  // the RTL does not count rows
+  r.frame = sim.frame();
+  return r;
+}
+
+// First difference of two planes, for a failure message that is readable
+// (gtest would otherwise print two vectors of 300k entries).
+inline std::string first_plane_diff(const char* plane, const Frame& a, const Frame& b, const std::vector<uint32_t>& pa,
+                                    const std::vector<uint32_t>& pb) {
+  if (pa.size() != pb.size()) return std::string(plane) + ": sizes differ";
+  size_t n = 0, first = 0;
+  for (size_t i = 0; i < pa.size(); ++i)
+    if (pa[i] != pb[i] && n++ == 0) first = i;
+  if (n == 0) return "";
+  std::ostringstream m;
+  m << plane << ": " << n << " pixels differ, first at (" << first % size_t(a.width) << ", "
+    << first / size_t(a.width) << "): 0x" << std::hex << pa[first] << " vs 0x" << pb[first];
+  (void)b;
+  return m.str();
+}
+
+inline void expect_same_frame(const Frame& want, const Frame& got) {
+  ASSERT_EQ(want.width, got.width);
+  ASSERT_EQ(want.height, got.height);
+  EXPECT_EQ(first_plane_diff("colour", want, got, want.color, got.color), "");
+  EXPECT_EQ(first_plane_diff("depth", want, got, want.depth, got.depth), "");
+  EXPECT_EQ(first_plane_diff("ids", want, got, want.ids, got.ids), "");
+  EXPECT_EQ(first_plane_diff("overdraw", want, got, want.overdraw, got.overdraw), "");
+}
+
+inline void expect_same_counts(const CoreCounts& want, const CoreCounts& got) {
+  EXPECT_TRUE(want == got) << "counts differ (see below, or a field added to CoreCounts)";
+  EXPECT_EQ(want.triangles_in, got.triangles_in);
+  EXPECT_EQ(want.clip_accepted, got.clip_accepted);
+  EXPECT_EQ(want.clip_rejected, got.clip_rejected);
+  EXPECT_EQ(want.clip_clipped, got.clip_clipped);
+  EXPECT_EQ(want.clip_emitted, got.clip_emitted);
+  EXPECT_EQ(want.dropped_range, got.dropped_range);
+  EXPECT_EQ(want.culled_zero, got.culled_zero);
+  EXPECT_EQ(want.culled_back, got.culled_back);
+  EXPECT_EQ(want.dropped_box, got.dropped_box);
+  EXPECT_EQ(want.triangles_drawn, got.triangles_drawn);
+  EXPECT_EQ(want.rows, got.rows);
+  EXPECT_EQ(want.spans, got.spans);
+  EXPECT_EQ(want.fragments, got.fragments);
+  EXPECT_EQ(want.depth_pass, got.depth_pass);
+  EXPECT_EQ(want.depth_fail, got.depth_fail);
+}
+
+// A scratch directory per test, removed afterwards.
+class TempDir {
+ public:
+  TempDir() {
+    std::string templ = (std::filesystem::temp_directory_path() / "rs_frames_test-XXXXXX").string();
+    if (::mkdtemp(templ.data()) == nullptr) throw std::runtime_error("mkdtemp failed: " + templ);
+    path_ = templ;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace rs::test

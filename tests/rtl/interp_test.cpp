@@ -1,0 +1,153 @@
+// Unit bench: rs_interp against the model rs_interp(): every fragment of every
+// span (x, y, rounded and clamped Z and RGBA) bit for bit and in order.
+// Inputs: the model's rs_span outputs for random triangles, directed spans
+// (4096 pixels long, single pixels at the far corner, rounding ties, clamping
+// below 0 and above full scale, 48-bit wrap of the accumulators) and random
+// spans with any start and gradient; random input gaps and output stalls.
+// Without stalls, one fragment per clock and no clock lost between spans.
+#include "bench_common.hpp"
+
+namespace rs::bench {
+namespace {
+
+constexpr int64_t kHalf = int64_t(1) << (fmt::ATTR_FRAC_BITS - 1);
+constexpr int64_t kAttrMax = (int64_t(1) << (fmt::ATTR_BITS - 1)) - 1;
+
+StreamIo<fmt::span_t, fmt::frag_t> interp_io() {
+  StreamIo<fmt::span_t, fmt::frag_t> io;
+  io.drive_in = [](Units& u, bool valid, const fmt::span_t* s) {
+    u->interp_valid_i = valid;
+    if (s) put(u->interp_span_i, *s);
+  };
+  io.in_ready = [](Units& u) { return bool(u->interp_ready_o); };
+  io.drive_out_ready = [](Units& u, bool r) { u->interp_ready_i = r; };
+  io.out_valid = [](Units& u) { return bool(u->interp_valid_o); };
+  io.out_beat = [](Units& u) { return get<fmt::frag_t>(u->interp_frag_o); };
+  io.busy = [](Units& u) { return bool(u->interp_busy_o); };
+  return io;
+}
+
+fmt::span_t span(uint64_t id, uint64_t y, uint64_t x0, uint64_t x1, std::array<int64_t, 5> start,
+                 std::array<int64_t, 5> grad) {
+  fmt::span_t s;
+  s.tri_id = id;
+  s.y = y;
+  s.x0 = x0;
+  s.x1 = x1;
+  s.start = start;
+  s.grad = grad;
+  return s;
+}
+
+std::vector<fmt::span_t> directed() {
+  std::vector<fmt::span_t> v;
+  const int64_t zfull = ((int64_t(1) << 24) - 1) << 16, cfull = int64_t(255) << 16;
+  // 4096 pixels, ramps up and down over the full range, and ramps that overshoot both ends.
+  v.push_back(span(1, 0, 0, 4095, {0, 0, cfull, 0, cfull}, {zfull / 4095, cfull / 4095, -cfull / 4095, 17, 0}));
+  v.push_back(span(2, 4095, 0, 4095, {zfull, cfull, 0, cfull / 2, 0},
+                   {-zfull / 4095, -cfull / 4095, cfull / 4095, 0, 1}));
+  v.push_back(span(3, 17, 0, 4095, {-zfull, -cfull, -1, -kHalf - 1, 2 * cfull},
+                   {2 * zfull / 4095, 2 * cfull / 4095, 1, 1, -cfull / 1000}));
+  // Single pixels at the corners and the far corner.
+  v.push_back(span(0xFFFFFFFFu, 4095, 4095, 4095, {zfull, cfull, cfull, cfull, cfull}, {1, 1, 1, 1, 1}));
+  v.push_back(span(5, 0, 0, 0, {0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}));
+  v.push_back(span(6, 4095, 0, 0, {kHalf, kHalf - 1, -kHalf, -kHalf - 1, kHalf}, {0, 0, 0, 0, 0}));
+  // Rounding ties: v = k + 1/2 rounds up, k + 1/2 - 2^-16 down; at and beyond full scale.
+  for (int64_t k : {int64_t(0), int64_t(1), int64_t(254), int64_t(255), int64_t(256)}) {
+    const int64_t tie = (k << 16) + kHalf;
+    v.push_back(span(10 + uint64_t(k), 7, 100, 103, {(k << 24) + kHalf, tie, tie - 1, tie + 1, tie},
+                     {int64_t(1) << 16, -1, 1, 0, -(int64_t(1) << 16)}));
+  }
+  v.push_back(span(20, 9, 10, 12, {zfull + kHalf - 1, cfull + kHalf - 1, cfull + kHalf, 0, 0},
+                   {1, 1, -1, -kHalf, -kHalf + 1}));
+  // The 48-bit accumulators wrap, in the model as in the RTL.
+  v.push_back(span(21, 3, 1000, 1063, {kAttrMax - 5, -kAttrMax, kAttrMax, 0, -kAttrMax},
+                   {1, -1, kAttrMax, -kAttrMax, kAttrMax / 3}));
+  // Back-to-back one-pixel and two-pixel spans (the next span loads as the last fragment leaves).
+  for (uint64_t i = 0; i < 20; ++i)
+    v.push_back(span(30 + i, i, 2 * i, 2 * i + (i % 2), {int64_t(i) << 20, 0, 0, 0, 0}, {1, 2, 3, 4, 5}));
+  return v;
+}
+
+std::vector<fmt::span_t> random_spans(Rng& rng, int n) {
+  std::vector<fmt::span_t> v;
+  auto s48 = [&]() { return fmt::sign_extend(rng(), fmt::ATTR_BITS); };
+  for (int i = 0; i < n; ++i) {
+    fmt::span_t s;
+    s.tri_id = rng() & 0xFFFFFFFFu;
+    s.y = rng() % 4096;
+    s.x0 = rng() % 4096;
+    const uint64_t len = rng() % 8 == 0 ? rng() % 600 : rng() % 24;
+    s.x1 = std::min<uint64_t>(4095, s.x0 + len);
+    for (int k = 0; k < 5; ++k) {
+      switch (rng() % 4) {
+        case 0:  // anything
+          s.start[k] = std::clamp(s48(), -kAttrMax, kAttrMax);
+          s.grad[k] = s48();
+          break;
+        case 1:  // small gradients around the UNORM range
+          s.start[k] = int64_t(rng() % (uint64_t(1) << 41)) - (int64_t(1) << 36);
+          s.grad[k] = int64_t(rng() % (1 << 20)) - (1 << 19);
+          break;
+        default:  // within range, as a triangle gives
+          s.start[k] = int64_t(rng() % (uint64_t(k == 0 ? 1 << 24 : 256) << 16));
+          s.grad[k] = int64_t(rng() % (1 << 16)) - (1 << 15);
+          break;
+      }
+    }
+    v.push_back(s);
+  }
+  return v;
+}
+
+class InterpBench : public ::testing::TestWithParam<StallPlan> {
+ protected:
+  Units u_;  // one model for every run of the test: the units are empty between runs
+  void run(const std::vector<fmt::span_t>& in, const std::string& what) {
+    std::vector<fmt::frag_t> want;
+    for (const fmt::span_t& s : in) rs::rs_interp(s, want);
+    Units& u = u_;
+    RunLog<fmt::frag_t> log = run_stream(u, interp_io(), in, GetParam(), DropOwner::Newest, want.size());
+    expect_same_stream(want, log.out, what, log.ok);
+    ASSERT_TRUE(log.ok);
+    if (GetParam().none() && !log.out_cycle.empty()) {
+      // One fragment per clock from the first to the last: no clock lost between spans.
+      const uint64_t first = log.out_cycle.front();
+      for (size_t i = 0; i < log.out_cycle.size(); ++i)
+        ASSERT_EQ(log.out_cycle[i], first + i) << "fragment " << i << " of " << log.out_cycle.size();
+    }
+  }
+};
+
+TEST_P(InterpBench, Directed) { run(directed(), "rs_interp directed"); }
+
+TEST_P(InterpBench, RandomSpans) {
+  Rng rng(0x1E7E);
+  run(random_spans(rng, 1500), "rs_interp random spans");
+}
+
+TEST_P(InterpBench, TriangleSpans) {
+  // The spans of random triangles in a small viewport, as rs_span gives them.
+  const fmt::cfg_t cfg = make_cfg(96, 80);
+  std::vector<fmt::span_t> spans;
+  for (const fmt::setup_tri_t& t : span_inputs(cfg, 0x1E7F, 150, 150)) rs::rs_span(t, spans);
+  EXPECT_GT(spans.size(), 2000u);
+  run(spans, "rs_interp triangle spans");
+}
+
+// The model's output rounding at hand-computed values.
+TEST(InterpModel, Rounding) {
+  EXPECT_EQ(rs::rs_interp_to_unorm(kHalf, 8), 1u);
+  EXPECT_EQ(rs::rs_interp_to_unorm(kHalf - 1, 8), 0u);
+  EXPECT_EQ(rs::rs_interp_to_unorm(-kHalf, 8), 0u);
+  EXPECT_EQ(rs::rs_interp_to_unorm(-kHalf - 1, 8), 0u);
+  EXPECT_EQ(rs::rs_interp_to_unorm((int64_t(255) << 16) + kHalf - 1, 8), 255u);
+  EXPECT_EQ(rs::rs_interp_to_unorm((int64_t(255) << 16) + kHalf, 8), 255u);  // 256 clamps
+  EXPECT_EQ(rs::rs_interp_to_unorm(kAttrMax, 24), (1u << 24) - 1);
+  EXPECT_EQ(rs::rs_interp_to_unorm(-kAttrMax, 24), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Stalls, InterpBench, ::testing::ValuesIn(stall_plans()), plan_name);
+
+}  // namespace
+}  // namespace rs::bench

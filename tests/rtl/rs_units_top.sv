@@ -1,0 +1,293 @@
+// rs_units_top: every RTL unit side by side, for the unit benches.
+//
+// One verilated model serves all unit benches (tests/rtl/*_test.cpp): each
+// unit has its own ports, named with a prefix per unit, and only clk_i and
+// rst_ni are shared. A bench drives one unit and leaves the others idle.
+//
+//   div74_*   rs_divider as rs_setup's edge walkers have it (NUM_W 74, DEN_W 48, QUO_W 47, STEPS 4)
+//   div72_*   rs_divider as rs_setup's attribute planes have it (NUM_W 74, DEN_W 48, QUO_W 72, STEPS 6)
+//   div66_*   rs_divider as rs_viewport has it (NUM_W 66, DEN_W 41, QUO_W 25, STEPS 4)
+//   clip_*    rs_clipper
+//   vp_*      rs_viewport
+//   cull_*    rs_cull
+//   setup_*   rs_setup
+//   span_*    rs_span
+//   interp_*  rs_interp
+//   depth_*   rs_depth with its depth memory (rs_ram at FB_ADDR_BITS), plus a
+//             back door to that memory: a write port (as rs_clear uses it) and
+//             a read-back port (as rs_core's), muxed in the same way as in rs_core
+//   fifo_*    rs_fifo (32-bit beats, DEPTH 4 as rs_core's span FIFO)
+//   sreg_*    rs_stream_reg (32-bit beats)
+module rs_units_top
+  import rs_pkg::*;
+(
+  input  logic                    clk_i,
+  input  logic                    rst_ni,
+
+  // rs_divider, rs_setup's widths
+  input  logic                    div74_valid_i,
+  output logic                    div74_ready_o,
+  input  logic signed [73:0]      div74_num_i,
+  input  logic        [47:0]      div74_den_i,
+  output logic                    div74_valid_o,
+  input  logic                    div74_ready_i,
+  output logic signed [47:0]      div74_quo_o,
+  output logic        [47:0]      div74_rem_o,
+  output logic                    div74_ovf_o,
+
+  // rs_divider, rs_setup's attribute widths
+  input  logic                    div72_valid_i,
+  output logic                    div72_ready_o,
+  input  logic signed [73:0]      div72_num_i,
+  input  logic        [47:0]      div72_den_i,
+  output logic                    div72_valid_o,
+  input  logic                    div72_ready_i,
+  output logic signed [72:0]      div72_quo_o,
+  output logic        [47:0]      div72_rem_o,
+  output logic                    div72_ovf_o,
+
+  // rs_divider, rs_viewport's widths
+  input  logic                    div66_valid_i,
+  output logic                    div66_ready_o,
+  input  logic signed [65:0]      div66_num_i,
+  input  logic        [40:0]      div66_den_i,
+  output logic                    div66_valid_o,
+  input  logic                    div66_ready_i,
+  output logic signed [25:0]      div66_quo_o,
+  output logic        [40:0]      div66_rem_o,
+  output logic                    div66_ovf_o,
+
+  // rs_clipper
+  input  logic                    clip_valid_i,
+  output logic                    clip_ready_o,
+  input  clip_tri_t               clip_tri_i,
+  output logic                    clip_valid_o,
+  input  logic                    clip_ready_i,
+  output clip_tri_t               clip_tri_o,
+  output logic                    clip_accept_o,
+  output logic                    clip_reject_o,
+  output logic                    clip_clip_o,
+  output logic                    clip_clip_busy_o,
+  output logic                    clip_busy_o,
+
+  // rs_viewport
+  input  cfg_t                    vp_cfg_i,
+  input  logic                    vp_valid_i,
+  output logic                    vp_ready_o,
+  input  clip_tri_t               vp_tri_i,
+  output logic                    vp_valid_o,
+  input  logic                    vp_ready_i,
+  output screen_tri_t             vp_tri_o,
+  output logic                    vp_drop_o,
+  output logic                    vp_busy_o,
+
+  // rs_cull
+  input  cfg_t                    cull_cfg_i,
+  input  logic                    cull_valid_i,
+  output logic                    cull_ready_o,
+  input  screen_tri_t             cull_tri_i,
+  output logic                    cull_valid_o,
+  input  logic                    cull_ready_i,
+  output cull_tri_t               cull_tri_o,
+  output logic                    cull_drop_zero_o,
+  output logic                    cull_drop_back_o,
+  output logic                    cull_busy_o,
+
+  // rs_setup
+  input  cfg_t                    setup_cfg_i,
+  input  logic                    setup_valid_i,
+  output logic                    setup_ready_o,
+  input  cull_tri_t               setup_tri_i,
+  output logic                    setup_valid_o,
+  input  logic                    setup_ready_i,
+  output setup_tri_t              setup_tri_o,
+  output logic                    setup_drop_o,
+  output logic                    setup_busy_o,
+
+  // rs_span
+  input  logic                    span_valid_i,
+  output logic                    span_ready_o,
+  input  setup_tri_t              span_tri_i,
+  output logic                    span_valid_o,
+  input  logic                    span_ready_i,
+  output span_t                   span_span_o,
+  output logic                    span_busy_o,
+
+  // rs_interp
+  input  logic                    interp_valid_i,
+  output logic                    interp_ready_o,
+  input  span_t                   interp_span_i,
+  output logic                    interp_valid_o,
+  input  logic                    interp_ready_i,
+  output frag_t                   interp_frag_o,
+  output logic                    interp_busy_o,
+
+  // rs_depth and its memory
+  input  cfg_t                    depth_cfg_i,
+  input  logic                    depth_valid_i,
+  output logic                    depth_ready_o,
+  input  frag_t                   depth_frag_i,
+  output logic                    depth_valid_o,
+  input  logic                    depth_ready_i,
+  output frag_t                   depth_frag_o,
+  input  logic                    depth_flush_i,
+  output logic                    depth_pass_o,
+  output logic                    depth_fail_o,
+  output logic                    depth_busy_o,
+  input  logic                    depth_mem_wr_en_i,   // back door write (a clear); raise flush_i with it
+  input  logic [FB_ADDR_BITS-1:0] depth_mem_wr_addr_i,
+  input  logic [DEPTH_BITS-1:0]   depth_mem_wr_data_i,
+  input  logic                    depth_rb_en_i,       // read-back, while the unit is idle
+  input  logic [FB_ADDR_BITS-1:0] depth_rb_addr_i,
+  output logic [DEPTH_BITS-1:0]   depth_rb_data_o,     // one clock after depth_rb_en_i
+
+  // rs_fifo
+  input  logic                    fifo_valid_i,
+  output logic                    fifo_ready_o,
+  input  logic [31:0]             fifo_data_i,
+  output logic                    fifo_valid_o,
+  input  logic                    fifo_ready_i,
+  output logic [31:0]             fifo_data_o,
+  output logic                    fifo_empty_o,
+
+  // rs_stream_reg
+  input  logic                    sreg_valid_i,
+  output logic                    sreg_ready_o,
+  input  logic [31:0]             sreg_data_i,
+  output logic                    sreg_valid_o,
+  input  logic                    sreg_ready_i,
+  output logic [31:0]             sreg_data_o
+);
+
+  // The quotient bits per clock of the dividers in rs_setup and rs_viewport.
+  localparam int unsigned DivSteps  = 4;  // rs_viewport, rs_setup's edge walkers
+  localparam int unsigned AttrSteps = 6;  // rs_setup's attribute planes
+
+  rs_divider #(
+    .NUM_W(74),
+    .DEN_W(48),
+    .QUO_W(47),
+    .STEPS(DivSteps)
+  ) u_div74 (
+    .clk_i, .rst_ni,
+    .valid_i(div74_valid_i), .ready_o(div74_ready_o), .num_i(div74_num_i), .den_i(div74_den_i),
+    .valid_o(div74_valid_o), .ready_i(div74_ready_i),
+    .quo_o  (div74_quo_o), .rem_o(div74_rem_o), .ovf_o(div74_ovf_o)
+  );
+
+  rs_divider #(
+    .NUM_W(74),
+    .DEN_W(48),
+    .QUO_W(72),
+    .STEPS(AttrSteps)
+  ) u_div72 (
+    .clk_i, .rst_ni,
+    .valid_i(div72_valid_i), .ready_o(div72_ready_o), .num_i(div72_num_i), .den_i(div72_den_i),
+    .valid_o(div72_valid_o), .ready_i(div72_ready_i),
+    .quo_o  (div72_quo_o), .rem_o(div72_rem_o), .ovf_o(div72_ovf_o)
+  );
+
+  rs_divider #(
+    .NUM_W(66),
+    .DEN_W(41),
+    .QUO_W(25),
+    .STEPS(DivSteps)
+  ) u_div66 (
+    .clk_i, .rst_ni,
+    .valid_i(div66_valid_i), .ready_o(div66_ready_o), .num_i(div66_num_i), .den_i(div66_den_i),
+    .valid_o(div66_valid_o), .ready_i(div66_ready_i),
+    .quo_o  (div66_quo_o), .rem_o(div66_rem_o), .ovf_o(div66_ovf_o)
+  );
+
+  rs_clipper u_clipper (
+    .clk_i, .rst_ni,
+    .valid_i(clip_valid_i), .ready_o(clip_ready_o), .tri_i(clip_tri_i),
+    .valid_o(clip_valid_o), .ready_i(clip_ready_i), .tri_o(clip_tri_o),
+    .accept_o(clip_accept_o), .reject_o(clip_reject_o), .clip_o(clip_clip_o),
+    .clip_busy_o(clip_clip_busy_o), .busy_o(clip_busy_o)
+  );
+
+  rs_viewport u_viewport (
+    .clk_i, .rst_ni, .cfg_i(vp_cfg_i),
+    .valid_i(vp_valid_i), .ready_o(vp_ready_o), .tri_i(vp_tri_i),
+    .valid_o(vp_valid_o), .ready_i(vp_ready_i), .tri_o(vp_tri_o),
+    .drop_o (vp_drop_o), .busy_o(vp_busy_o)
+  );
+
+  rs_cull u_cull (
+    .clk_i, .rst_ni, .cfg_i(cull_cfg_i),
+    .valid_i(cull_valid_i), .ready_o(cull_ready_o), .tri_i(cull_tri_i),
+    .valid_o(cull_valid_o), .ready_i(cull_ready_i), .tri_o(cull_tri_o),
+    .drop_zero_o(cull_drop_zero_o), .drop_back_o(cull_drop_back_o), .busy_o(cull_busy_o)
+  );
+
+  rs_setup u_setup (
+    .clk_i, .rst_ni, .cfg_i(setup_cfg_i),
+    .valid_i(setup_valid_i), .ready_o(setup_ready_o), .tri_i(setup_tri_i),
+    .valid_o(setup_valid_o), .ready_i(setup_ready_i), .tri_o(setup_tri_o),
+    .drop_o (setup_drop_o), .busy_o(setup_busy_o)
+  );
+
+  rs_span u_span (
+    .clk_i, .rst_ni,
+    .valid_i(span_valid_i), .ready_o(span_ready_o), .tri_i(span_tri_i),
+    .valid_o(span_valid_o), .ready_i(span_ready_i), .span_o(span_span_o),
+    .busy_o (span_busy_o)
+  );
+
+  rs_interp u_interp (
+    .clk_i, .rst_ni,
+    .valid_i(interp_valid_i), .ready_o(interp_ready_o), .span_i(interp_span_i),
+    .valid_o(interp_valid_o), .ready_i(interp_ready_i), .frag_o(interp_frag_o),
+    .busy_o (interp_busy_o)
+  );
+
+  // rs_depth around its memory, wired as in rs_core.
+  logic                    z_rd_en, z_wr_en;
+  logic [FB_ADDR_BITS-1:0] z_rd_addr, z_wr_addr;
+  logic [DEPTH_BITS-1:0]   z_rd_data, z_wr_data;
+
+  rs_depth u_depth (
+    .clk_i, .rst_ni, .cfg_i(depth_cfg_i),
+    .valid_i(depth_valid_i), .ready_o(depth_ready_o), .frag_i(depth_frag_i),
+    .valid_o(depth_valid_o), .ready_i(depth_ready_i), .frag_o(depth_frag_o),
+    .rd_en_o(z_rd_en), .rd_addr_o(z_rd_addr), .rd_data_i(z_rd_data),
+    .wr_en_o(z_wr_en), .wr_addr_o(z_wr_addr), .wr_data_o(z_wr_data),
+    .flush_i(depth_flush_i), .pass_o(depth_pass_o), .fail_o(depth_fail_o),
+    .busy_o (depth_busy_o)
+  );
+
+  rs_ram #(
+    .WIDTH    (DEPTH_BITS),
+    .ADDR_BITS(FB_ADDR_BITS)
+  ) u_depth_ram (
+    .clk_i,
+    .rd_en_i  (z_rd_en || depth_rb_en_i),
+    .rd_addr_i(depth_rb_en_i ? depth_rb_addr_i : z_rd_addr),
+    .rd_data_o(z_rd_data),
+    .wr_en_i  (z_wr_en || depth_mem_wr_en_i),
+    .wr_addr_i(depth_mem_wr_en_i ? depth_mem_wr_addr_i : z_wr_addr),
+    .wr_data_i(depth_mem_wr_en_i ? depth_mem_wr_data_i : z_wr_data)
+  );
+
+  assign depth_rb_data_o = z_rd_data;
+
+  rs_fifo #(
+    .data_t(logic [31:0]),
+    .DEPTH (4)
+  ) u_fifo (
+    .clk_i, .rst_ni,
+    .valid_i(fifo_valid_i), .ready_o(fifo_ready_o), .data_i(fifo_data_i),
+    .valid_o(fifo_valid_o), .ready_i(fifo_ready_i), .data_o(fifo_data_o),
+    .empty_o(fifo_empty_o)
+  );
+
+  rs_stream_reg #(
+    .data_t(logic [31:0])
+  ) u_sreg (
+    .clk_i, .rst_ni,
+    .valid_i(sreg_valid_i), .ready_o(sreg_ready_o), .data_i(sreg_data_i),
+    .valid_o(sreg_valid_o), .ready_i(sreg_ready_i), .data_o(sreg_data_o)
+  );
+
+endmodule
