@@ -71,9 +71,12 @@ std::vector<fmt::clip_tri_t> to_hardware(const ClipStream& s, const fmt::cfg_t& 
   return out;
 }
 
-ModelCore::ModelCore(const fmt::cfg_t& cfg) : cfg_(cfg), mon_(int(cfg.fb_w), int(cfg.fb_h)) {}
+ModelCore::ModelCore(const fmt::cfg_t& cfg) : cfg_(cfg), fb_(cfg.fb_h), mon_(int(cfg.fb_w), int(cfg.fb_h)) {}
 
-void ModelCore::clear() { rs_clear(cfg_, fb_); }
+void ModelCore::clear() {
+  rs_clear(cfg_, fb_);
+  mon_ = FrameMonitor(int(cfg_.fb_w), int(cfg_.fb_h));  // the ID and overdraw images belong to the frame
+}
 
 void ModelCore::draw(const fmt::clip_tri_t& tri, StageSink* sink) {
   ++counts_.triangles_in;

@@ -71,7 +71,10 @@ uint32_t rs_interp_to_unorm(int64_t v, int bits);
 struct FrameBuffer {
   std::vector<uint32_t> color;  // RGBA8, R in bits 7:0
   std::vector<uint32_t> depth;  // UNORM24
-  FrameBuffer() : color(size_t(1) << fmt::FB_ADDR_BITS), depth(size_t(1) << fmt::FB_ADDR_BITS) {}
+  FrameBuffer() : FrameBuffer(uint64_t(1) << fmt::FB_DIM_BITS) {}
+  // Only the first rows rows (all a viewport of that height addresses).
+  explicit FrameBuffer(uint64_t rows)
+      : color(size_t(rows) << fmt::FB_DIM_BITS), depth(size_t(rows) << fmt::FB_DIM_BITS) {}
   static size_t addr(uint64_t x, uint64_t y) { return size_t((y << fmt::FB_DIM_BITS) | x); }
 };
 

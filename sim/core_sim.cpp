@@ -161,6 +161,7 @@ void CoreSim::sample(StageSink* sink) {
 }
 
 uint64_t CoreSim::clear() {
+  mon_ = FrameMonitor(int(cfg_.fb_w), int(cfg_.fb_h));  // the ID and overdraw images belong to the frame
   const uint64_t start = cycle_;
   top_->clear_valid_i = 1;
   for (;;) {
@@ -214,8 +215,8 @@ uint64_t CoreSim::draw(const std::vector<fmt::clip_tri_t>& tris, StageSink* sink
 
 void CoreSim::readback(std::vector<uint32_t>& color, std::vector<uint32_t>& depth) {
   const int w = int(cfg_.fb_w), h = int(cfg_.fb_h);
-  color.assign(size_t(1) << fmt::FB_ADDR_BITS, 0);
-  depth.assign(size_t(1) << fmt::FB_ADDR_BITS, 0);
+  color.assign(size_t(h) << fmt::FB_DIM_BITS, 0);
+  depth.assign(size_t(h) << fmt::FB_DIM_BITS, 0);
   trace_paused_ = true;  // read-back cycles are not part of the trace (nor of any window)
   top_->rb_en_i = 1;
   for (int y = 0; y < h; ++y)

@@ -1,5 +1,6 @@
 // The clip-space triangle stream that the host stage hands to the hardware:
-// OpenGL conventions (x, y, z in [-w, w] inside the view volume, w > 0),
+// OpenGL conventions (x, y, z in [-w, w] inside the view volume; the
+// hardware clipper takes the rest, w <= 0 included),
 // per-vertex RGBA in [0, 1], triangles in draw order.
 #pragma once
 

@@ -131,9 +131,10 @@ constexpr SceneInfo kScenes[] = {
      "cut by the near plane; vertices behind the eye, every plane and corner crossed; not culled",
      build_clip_stress},
     {"zfight",
-     "the lecture's z-fighting: a blue ground plane 0.005 above a red one, seen from 20 up with fp/bp = "
-     "0.01/1000; near the bottom the blue plane is solid, towards the horizon the 24-bit depth buffer can no "
-     "longer tell them apart and red and blue break into stripes and moire bands; not culled",
+     "the lecture's z-fighting: a blue ground plane 0.007 above a red one, seen from 20 up with fp/bp = "
+     "0.01/1000: the bottom third of the screen is solid blue; towards the horizon the 24-bit depth buffer can "
+     "no longer tell the planes apart and the red one shows through in slanted stripes, thickening into a red "
+     "band just below the horizon (equal depths keep the plane drawn first); not culled",
      build_zfight},
 };
 
@@ -362,27 +363,30 @@ Scene zfight_scene(int width, int height) {
   Scene scene;
   scene.cull_back = false;
 
-  // 20 above the ground, looking 15 degrees down; the horizon is in view.
+  // 20 above the ground, looking 15 degrees down, rolled a little (so that the
+  // bands run slanted); the horizon is in view.
   Camera& cam = scene.camera;
   const float down = 15.0f * std::numbers::pi_v<float> / 180.0f;
   cam.wEye = {0.0f, 20.0f, 0.0f};
   cam.wLookat = cam.wEye + glm::vec3(0.0f, -std::sin(down), -std::cos(down));
-  cam.wVup = {0.0f, 1.0f, 0.0f};
+  cam.wVup = {0.15f, 1.0f, 0.0f};
   cam.asp = static_cast<float>(width) / static_cast<float>(height);
   cam.fov = 50.0f * std::numbers::pi_v<float> / 180.0f;
   // fp/bp = 1e-5: the lecture's warning. Window depth is about 1 - fp/s at
   // distance s, so one UNORM24 step spans 2^-24 s^2 / fp = 6e-6 s^2 along the
   // ray (0.06 at s = 100). The planes' separation along a ray at angle t
-  // below the horizon is gap / sin t = gap s / 20: one depth step at s = 42
-  // (28 degrees below the horizon, three quarters down the screen), half a
-  // step at s = 84 (the screen's middle), less further away.
+  // below the horizon is gap / sin t = gap s / 20: about one depth step at
+  // s = 60 (a little below the screen's middle), less further away, where
+  // the rounding of the vertex depths (and of the host's float transform,
+  // about as large) decides which plane wins: stripes.
   cam.fp = 0.01f;
   cam.bp = 1000.0f;
 
-  // Two ground planes 0.005 apart, 4000 x 4000 (past the far plane), tessellated
-  // differently so that their triangles do not line up. Red (below) first,
-  // then blue (above), which wins wherever the depth test can tell.
-  const float gap = 0.005f;
+  // Two ground planes 0.007 apart, 4000 x 4000 (past the far plane),
+  // tessellated differently (16x16 and 15x15 quads) so that their triangles
+  // do not line up. Red (below) first, then blue (above), which wins wherever
+  // the depth test can tell them apart.
+  const float gap = 0.007f;
   auto ground = [&](float y, int n, const glm::vec3& kd) {
     Object o;
     o.geometry = std::make_shared<Flag>(4000.0f, 4000.0f, 0.0f, 1.0f, 0.0f, n, n);
@@ -395,8 +399,8 @@ Scene zfight_scene(int width, int height) {
     o.material.shine = 1.0f;
     return o;
   };
-  scene.objects.push_back(ground(0.0f, 8, {0.9f, 0.15f, 0.1f}));
-  scene.objects.push_back(ground(gap, 7, {0.1f, 0.25f, 0.95f}));
+  scene.objects.push_back(ground(0.0f, 16, {0.9f, 0.15f, 0.1f}));
+  scene.objects.push_back(ground(gap, 15, {0.1f, 0.25f, 0.95f}));
 
   scene.light.La = {0.3f, 0.3f, 0.3f};
   scene.light.Le = {0.8f, 0.8f, 0.8f};

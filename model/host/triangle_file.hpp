@@ -5,7 +5,8 @@
 //   viewport W H              exactly once, before any triangle; 1 <= W, H <= 4096
 //   cull back | cull none     optional, at most once, before any triangle
 //   tri x0 y0 z0 w0 x1 y1 z1 w1 x2 y2 z2 w2 [r0 g0 b0 a0 r1 g1 b1 a1 r2 g2 b2 a2]
-// Triangles are in draw order, positions in clip space (w > 0), colours in
+// Triangles are in draw order, positions in clip space (any w: the clipper
+// takes what lies outside the view volume), colours in
 // [0, 1], white when omitted. The writer prints floats with %.9g, enough
 // digits for every float to read back bit-exactly.
 #pragma once

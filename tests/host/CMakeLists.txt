@@ -1,10 +1,11 @@
 # Tests of the host stage: camera and transforms, tessellation, lighting,
-# scenes and triangle files.
+# scenes and triangle files; the clipper and z-fighting scenes reach the model.
 rs_add_gtest(host_tests
   SOURCES
     test_camera.cpp
     test_param_surface.cpp
     test_shading.cpp
     test_scenes.cpp
+    test_clip_scenes.cpp
     test_triangle_file.cpp
-  LIBS rs_host)
+  LIBS rs_host rs_model)
