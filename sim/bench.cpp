@@ -3,10 +3,15 @@
 // For each scene: cycles per frame from the RTL next to the structural bound
 // max(fragments, rows, triangles) — a fragment, a scanline of a bounding box
 // or a triangle each take at least a clock somewhere — the simulation speed
-// of the verilated core, and the model's speed.
+// of the verilated core, and the model's speed. Then what the clipper costs:
+// on every scene and on four streams of one kind of triangle each (all
+// trivially accepted, all trivially rejected, all crossing the near plane,
+// all with a vertex beyond the corner of three planes), cycles per triangle
+// in the clipping engine and the clocks the input waited on it.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <random>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -21,12 +26,50 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// A stream of one kind of triangle for the clipper's figures: small
+// triangles scattered over the view, then moved where the kind wants them.
+rs::ClipStream clipper_stream(const std::string& kind, int width, int height) {
+  rs::ClipStream s;
+  s.width = width;
+  s.height = height;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-0.8f, 0.8f);
+  for (int k = 0; k < 512; ++k) {
+    const float x = u(rng), y = u(rng), z = 0.5f * u(rng);
+    rs::ClipTriangle t;
+    t.v[0].pos = {x, y, z, 1.0f};
+    t.v[1].pos = {x + 0.01f, y, z, 1.0f};
+    t.v[2].pos = {x, y + 0.01f, z, 1.0f};
+    if (kind == "reject") {  // beyond the right plane of the view volume, inside the guard band
+      for (auto& v : t.v) v.pos.x += 1.9f;
+    } else if (kind == "near") {  // one vertex behind the near plane: two crossings
+      t.v[2].pos.z = -1.5f;
+    } else if (kind == "corner") {  // one vertex beyond the left guard band, bottom guard band and near plane
+      t.v[2].pos = {-3.0f, -3.0f, -1.5f, 1.0f};
+    }
+    s.tris.push_back(t);
+  }
+  return s;
+}
+
+nlohmann::json clip_json(const rs::CoreCounts& c, const rs::ClipTiming& t) {
+  return {{"trivially_accepted", c.clip_accepted},
+          {"trivially_rejected", c.clip_rejected},
+          {"clipped", c.clip_clipped},
+          {"emitted", c.clip_emitted},
+          {"engine_cycles", t.engine_cycles},
+          {"engine_cycles_per_clipped", c.clip_clipped ? double(t.engine_cycles) / double(c.clip_clipped) : 0.0},
+          {"engine_max_cycles", t.engine_max},
+          {"input_wait_cycles", t.input_waits},
+          {"input_wait_cycles_on_clipper", t.input_waits_engine}};
+}
+
 }  // namespace
 
 int bench_main(int argc, char** argv) {
   CLI::App app{"rastersim bench: cycles per frame, simulation speed"};
   std::string json_path;
-  std::vector<std::string> scenes = {"sphere", "fill", "fan", "mesh"};
+  std::vector<std::string> scenes = {"sphere", "fill", "fan", "mesh", "clip-stress", "zfight"};
   int width = 640, height = 480;
   app.add_option("--json", json_path, "also write the figures as JSON");
   app.add_option("--scenes", scenes, "scenes to measure");
@@ -40,8 +83,15 @@ int bench_main(int argc, char** argv) {
   }
 
   nlohmann::json out = nlohmann::json::array();
+  struct ClipRow {
+    std::string name;
+    rs::CoreCounts c;
+    rs::ClipTiming t;
+    uint64_t cycles;
+  };
+  std::vector<ClipRow> clip_rows;
   std::printf("rastersim bench, %dx%d (RTL without the checker; model alone)\n\n", width, height);
-  std::printf("%-8s %6s %9s %7s %9s %9s %8s %8s %10s %10s %12s\n", "scene", "tris", "fragments", "rows",
+  std::printf("%-11s %6s %9s %7s %9s %9s %8s %8s %10s %10s %12s\n", "scene", "tris", "fragments", "rows",
               "bound", "cycles", "cyc/frag", "cyc/bnd", "clear cyc", "sim Mc/s", "model Mfrag/s");
   for (const std::string& name : scenes) {
     rs::ClipStream s;
@@ -72,7 +122,8 @@ int bench_main(int argc, char** argv) {
     const double cpb = bound ? double(cycles) / double(bound) : 0.0;
     const double mcs = double(cycles + clear) / sim_s / 1e6;
     const double mfs = double(mc.fragments) / model_s / 1e6;
-    std::printf("%-8s %6llu %9llu %7llu %9llu %9llu %8.4f %8.4f %10llu %10.2f %12.2f\n", name.c_str(),
+    clip_rows.push_back({name, sim.counts(), sim.clip_timing(), cycles});
+    std::printf("%-11s %6llu %9llu %7llu %9llu %9llu %8.4f %8.4f %10llu %10.2f %12.2f\n", name.c_str(),
                 (unsigned long long)mc.triangles_in, (unsigned long long)mc.fragments, (unsigned long long)mc.rows,
                 (unsigned long long)bound, (unsigned long long)cycles, cpf, cpb, (unsigned long long)clear, mcs, mfs);
     out.push_back({{"scene", name},
@@ -89,11 +140,42 @@ int bench_main(int argc, char** argv) {
                    {"cycles_per_fragment", cpf},
                    {"cycles_per_bound", cpb},
                    {"sim_cycles_per_second", mcs * 1e6},
-                   {"model_fragments_per_second", mfs * 1e6}});
+                   {"model_fragments_per_second", mfs * 1e6},
+                   {"clipper", clip_json(clip_rows.back().c, clip_rows.back().t)}});
   }
   std::printf(
       "\nbound = max(fragments, rows, triangles). Goal: at most 1.02 cycles per fragment on large triangles (fill);\n"
       "small triangles are bound by triangle setup (sixteen parallel dividers, 4 bits a clock: 17 clocks a triangle).\n");
+
+  for (const char* kind : {"accept", "reject", "near", "corner"}) {
+    const rs::ClipStream s = clipper_stream(kind, width, height);
+    const rs::fmt::cfg_t cfg = rs::make_cfg(s);
+    rs::CoreSim sim(cfg);
+    sim.clear();
+    const uint64_t cycles = sim.draw(rs::to_hardware(s, cfg));
+    clip_rows.push_back({std::string("[") + kind + "]", sim.counts(), sim.clip_timing(), cycles});
+    out.push_back({{"clipper_stream", kind},
+                   {"cycles", cycles},
+                   {"clipper", clip_json(clip_rows.back().c, clip_rows.back().t)}});
+  }
+  std::printf("\nclipper (RTL)\n%-12s %6s %7s %7s %7s %7s %9s %9s %9s %9s %9s %9s\n", "stream", "tris", "accept",
+              "reject", "clipped", "emitted", "cycles", "cyc/tri", "eng cyc", "eng/clip", "eng max", "in waits");
+  for (const ClipRow& r : clip_rows) {
+    const double per = r.c.triangles_in ? double(r.cycles) / double(r.c.triangles_in) : 0.0;
+    const double eng = r.c.clip_clipped ? double(r.t.engine_cycles) / double(r.c.clip_clipped) : 0.0;
+    std::printf("%-12s %6llu %7llu %7llu %7llu %7llu %9llu %9.2f %9llu %9.2f %9llu %9llu\n", r.name.c_str(),
+                (unsigned long long)r.c.triangles_in, (unsigned long long)r.c.clip_accepted,
+                (unsigned long long)r.c.clip_rejected, (unsigned long long)r.c.clip_clipped,
+                (unsigned long long)r.c.clip_emitted, (unsigned long long)r.cycles, per,
+                (unsigned long long)r.t.engine_cycles, eng, (unsigned long long)r.t.engine_max,
+                (unsigned long long)r.t.input_waits_engine);
+  }
+  std::printf(
+      "\nA triangle trivially accepted or rejected is taken in the clock it arrives and costs the engine\n"
+      "nothing (eng cyc 0); a clipped one holds the input for its engine cycles (in waits: clocks the input\n"
+      "waited on the clipping engine). [accept] is bound by triangle setup (17 clocks a triangle), [reject]\n"
+      "by the input (one a clock); [near] crosses one plane and leaves two triangles, which setup takes as\n"
+      "long to set up as the engine took to make them.\n");
   if (!json_path.empty()) {
     std::ofstream f(json_path);
     f << out.dump(2) << "\n";

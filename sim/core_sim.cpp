@@ -1,6 +1,7 @@
 // CoreSim: drives the verilated rs_core.
 #include "core_sim.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include <verilated.h>
@@ -149,7 +150,17 @@ void CoreSim::sample(StageSink* sink) {
   counts_.clip_accepted += c.ev_clip_accept_o;
   counts_.clip_rejected += c.ev_clip_reject_o;
   counts_.clip_clipped += c.ev_clip_clip_o;
-  clip_busy_cycles_ += c.ev_clip_busy_o;
+  // The engine clips one triangle at a time: its clocks from one clip_o to
+  // the next belong to one triangle.
+  if (c.ev_clip_clip_o) clip_current_ = 0;
+  if (c.ev_clip_busy_o) {
+    ++clip_.engine_cycles;
+    clip_.engine_max = std::max(clip_.engine_max, ++clip_current_);
+  }
+  if (c.tri_valid_i && !c.tri_ready_o) {
+    ++clip_.input_waits;
+    clip_.input_waits_engine += c.ev_clip_busy_o;
+  }
   counts_.dropped_range += c.ev_vp_drop_o;
   counts_.culled_zero += c.ev_cull_zero_o;
   counts_.culled_back += c.ev_cull_back_o;

@@ -42,6 +42,14 @@ struct StallPlan {
   uint64_t freeze_after = UINT64_MAX;
 };
 
+// What the clipper cost, measured on its ports.
+struct ClipTiming {
+  uint64_t engine_cycles = 0;      // clocks the clipping engine worked
+  uint64_t engine_max = 0;         // the most any one clipped triangle took
+  uint64_t input_waits = 0;        // clocks a triangle waited at the core's input
+  uint64_t input_waits_engine = 0; // ... while the clipping engine worked
+};
+
 struct WatchdogError : std::runtime_error {
   uint64_t cycle;
   WatchdogError(const std::string& m, uint64_t c) : std::runtime_error(m), cycle(c) {}
@@ -65,7 +73,8 @@ class CoreSim {
   Frame frame();
 
   const CoreCounts& counts() const { return counts_; }
-  uint64_t clip_busy_cycles() const { return clip_busy_cycles_; }  // clocks the clipping engine worked
+  uint64_t clip_busy_cycles() const { return clip_.engine_cycles; }  // clocks the clipping engine worked
+  const ClipTiming& clip_timing() const { return clip_; }
   uint64_t cycle() const { return cycle_; }
   bool wave_written() const { return wave_dumped_; }
   // For tests of the watchdog: hold the colour write off for good.
@@ -89,7 +98,8 @@ class CoreSim {
   uint64_t wave_close_at_ = 0;
   bool force_stall_ = false;
   CoreCounts counts_;
-  uint64_t clip_busy_cycles_ = 0;
+  ClipTiming clip_;
+  uint64_t clip_current_ = 0;  // engine clocks of the triangle being clipped
   FrameMonitor mon_;
 };
 

@@ -185,6 +185,9 @@ int run_render(const RenderOptions& opt) {
       stats["cycles"] = cycles;
       stats["clear_cycles"] = clear_cycles;
       stats["clipper_busy_cycles"] = sim.clip_busy_cycles();
+      stats["clipper_max_cycles_per_clipped_triangle"] = sim.clip_timing().engine_max;
+      stats["input_wait_cycles"] = sim.clip_timing().input_waits;
+      stats["input_wait_cycles_on_clipper"] = sim.clip_timing().input_waits_engine;
       stats["rtl"] = counts_json(rc);
       stats["wall_seconds"] = wall;
       stats["sim_cycles_per_second"] = wall > 0 ? double(cycles + clear_cycles) / wall : 0.0;

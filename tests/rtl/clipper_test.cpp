@@ -141,7 +141,10 @@ std::vector<fmt::clip_tri_t> vectors(uint64_t seed, int n) {
 class ClipperBench : public ::testing::TestWithParam<StallPlan> {
  protected:
   Units u_;
-  void run(const std::vector<fmt::clip_tri_t>& in, bool check_rate) {
+  size_t clipped_ = 0;  // of the last run, by the model
+  // check_rate: one accepted triangle a clock without stalls. mix: the
+  // random vectors reach every outcome, and often.
+  void run(const std::vector<fmt::clip_tri_t>& in, bool check_rate, bool mix = true) {
     std::vector<fmt::clip_tri_t> want;
     std::vector<Drop> want_events;
     int n[3] = {};
@@ -152,11 +155,12 @@ class ClipperBench : public ::testing::TestWithParam<StallPlan> {
           {i, o.kind == ClipKind::Accepted ? kAccept : o.kind == ClipKind::Rejected ? kReject : kClip});
       want.insert(want.end(), o.tris.begin(), o.tris.end());
     }
-    if (!check_rate) {
+    if (!check_rate && mix) {
       EXPECT_GT(n[int(ClipKind::Accepted)], 100);
       EXPECT_GT(n[int(ClipKind::Rejected)], 100);
       EXPECT_GT(n[int(ClipKind::Clipped)], 300);
     }
+    clipped_ = size_t(n[int(ClipKind::Clipped)]);
     RunLog<fmt::clip_tri_t> log = run_stream(u_, clipper_io(), in, GetParam(), DropOwner::Newest, want.size());
     expect_same_stream(want, log.out, "rs_clipper", log.ok);
     expect_same_drops(want_events, log.drops, "rs_clipper outcomes", log.ok);
@@ -177,6 +181,213 @@ TEST_P(ClipperBench, AcceptedThroughput) {
     if (rs::rs_clipper(t).kind == ClipKind::Accepted) in.push_back(t);
   }
   run(in, true);
+}
+
+// ---------------------------------------------------------------------------
+// The stiff and extreme cases of clipping, each its own bench: the RTL
+// against the model bit for bit (the model's properties in these cases are
+// tested in tests/clip).
+// ---------------------------------------------------------------------------
+
+fmt::clip_vtx_t fx(int64_t x, int64_t y, int64_t z, int64_t w, Rng& rng) {
+  fmt::clip_vtx_t v;
+  v.x = x;
+  v.y = y;
+  v.z = z;
+  v.w = w;
+  for (auto& c : v.rgba) c = rng() % ((uint64_t(255) << 16) + 1);
+  return v;
+}
+// From clip-space units.
+fmt::clip_vtx_t fu(double x, double y, double z, double w, Rng& rng) {
+  return fx(clampc(x * double(kOne)), clampc(y * double(kOne)), clampc(z * double(kOne)), clampc(w * double(kOne)),
+            rng);
+}
+fmt::clip_tri_t mk(std::vector<fmt::clip_tri_t>& v, fmt::clip_vtx_t a, fmt::clip_vtx_t b, fmt::clip_vtx_t c) {
+  fmt::clip_tri_t t;
+  t.tri_id = v.size();
+  t.v = {a, b, c};
+  v.push_back(t);
+  return t;
+}
+// Each triangle in its three rotations and the other way round.
+void mk_all_orders(std::vector<fmt::clip_tri_t>& v, fmt::clip_vtx_t a, fmt::clip_vtx_t b, fmt::clip_vtx_t c) {
+  mk(v, a, b, c);
+  mk(v, b, c, a);
+  mk(v, c, a, b);
+  mk(v, a, c, b);
+  mk(v, c, b, a);
+  mk(v, b, a, c);
+}
+// A camera-space point through the lecture's perspective P (h = -z).
+fmt::clip_vtx_t persp(double x, double y, double z, Rng& rng) {
+  const double fp = 0.1, bp = 100, sy = 1 / std::tan(0.75), sx = sy * 0.75;
+  return fu(x * sx, y * sy, -(fp + bp) / (bp - fp) * z - 2 * fp * bp / (bp - fp), -z, rng);
+}
+
+// Vertices behind the eye (h < 0): a perspective camera, one or two vertices behind it.
+TEST_P(ClipperBench, BehindTheEye) {
+  Rng rng(0xB1D);
+  auto u = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  std::vector<fmt::clip_tri_t> in;
+  for (int k = 0; k < 150; ++k) {
+    const double zb = u(0.05, 5), zf = -u(0.2, 20);
+    const auto behind = persp(u(-8, 8), u(-8, 8), zb, rng);
+    const auto b2 = k % 3 ? persp(u(-8, 8), u(-8, 8), zf, rng) : persp(u(-8, 8), u(-8, 8), u(0.05, 5), rng);
+    mk(in, behind, b2, persp(u(-8, 8), u(-8, 8), zf * u(0.5, 2), rng));
+  }
+  run(in, false, false);
+  EXPECT_GT(clipped_, 100u);
+}
+
+// h at and next to 0, the apex of the clip volume where every plane meets:
+// coordinates of a few LSB, w = 0 on and off the apex, a crossing that rounds onto it.
+TEST_P(ClipperBench, WNearZero) {
+  Rng rng(0xA9E);
+  std::vector<fmt::clip_tri_t> in;
+  const auto a = fu(0.5, 0.5, 0.2, 1, rng), b = fu(-0.5, 0.25, -0.3, 1, rng);
+  for (auto apex : {fx(0, 0, 0, 1, rng), fx(2, 2, -1, 1, rng), fx(3, 0, 0, 1, rng), fx(0, 0, 0, 0, rng),
+                    fx(kOne, 0, 0, 0, rng), fx(0, -kOne, 0, 0, rng), fx(0, 0, kOne, 0, rng), fx(0, 0, -kOne, 0, rng)})
+    mk_all_orders(in, apex, a, b);
+  mk(in, fx(0, 0, 0, 1, rng), fx(0, 0, -1, -3, rng), a);
+  std::uniform_int_distribution<int64_t> d(-4, 4);
+  for (int k = 0; k < 200; ++k)
+    mk(in, fx(d(rng), d(rng), d(rng), d(rng), rng), fx(d(rng), d(rng), d(rng), d(rng), rng),
+       fx(d(rng), d(rng), d(rng), d(rng), rng));
+  run(in, false, false);
+  EXPECT_GT(clipped_, 50u);
+}
+
+// One vertex outside three planes at once (left, bottom, near: a corner of the volume).
+TEST_P(ClipperBench, VertexOutsideThreePlanes) {
+  Rng rng(0x3B1);
+  std::vector<fmt::clip_tri_t> in;
+  for (double w : {1.0, 0.01, 1000.0, 37.5})
+    for (double s : {1.0, 1.5, 4.0})
+      mk_all_orders(in, fu(-3 * s * w, -2.5 * s * w, -1.5 * s * w, w, rng), fu(0.5, 0.25, 0, 1, rng),
+                    fu(0.25, 0.75, 0.5, 1.5, rng));
+  run(in, false, false);
+  EXPECT_EQ(clipped_, in.size());
+}
+
+// Slivers along each plane at a grazing angle: long edges whose ends are
+// within 16 LSB of the plane, on both sides.
+TEST_P(ClipperBench, GrazingSliver) {
+  Rng rng(0x5117);
+  std::uniform_int_distribution<int64_t> off(-16, 16);
+  std::vector<fmt::clip_tri_t> in;
+  mk(in, fx(2 * kOne - 1, 0, 0, kOne, rng), fx(2 * kOne + 1, kOne, kOne / 2, kOne, rng), fx(0, 0, 0, kOne, rng));
+  for (int k = 0; k < 240; ++k) {
+    const int p = k % fmt::CLIP_PLANES;
+    const int64_t span = int64_t(1) << (10 + k % 26);
+    std::uniform_int_distribution<int64_t> W(span / 2, span), A(-span / 4, span / 4);
+    auto on_plane = [&](int64_t w, int64_t a, int64_t b, int64_t o) {
+      const int64_t g = fmt::CLIP_GUARD;
+      switch (p) {
+        case 0: return fx(a, b, -w + o, w, rng);
+        case 1: return fx(a, b, w - o, w, rng);
+        case 2: return fx(-g * w + o, a, b, w, rng);
+        case 3: return fx(g * w - o, a, b, w, rng);
+        case 4: return fx(a, -g * w + o, b, w, rng);
+        default: return fx(a, g * w - o, b, w, rng);
+      }
+    };
+    auto v0 = on_plane(W(rng), A(rng), A(rng), off(rng)), v1 = on_plane(W(rng), A(rng), A(rng), off(rng));
+    auto v2 = k % 2 ? fx(A(rng) / 2, A(rng) / 2, A(rng) / 2, W(rng), rng) : on_plane(W(rng), A(rng), A(rng), off(rng));
+    mk(in, v0, v1, v2);
+  }
+  run(in, false, false);
+  EXPECT_GT(clipped_, 60u);
+}
+
+// Coordinates at +-100000 (the Khronos conformance range) and at the host's
+// limit 2^38 - 1 LSB in every sign combination.
+TEST_P(ClipperBench, LargeCoordinates) {
+  Rng rng(100000);
+  auto u = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  std::vector<fmt::clip_tri_t> in;
+  for (int k = 0; k < 200; ++k) {
+    fmt::clip_vtx_t v[3];
+    for (auto& x : v) {
+      const double w = 100000 * u(-1, 1);
+      auto c = [&](double m) { return std::clamp(m * w * u(-1, 1) + 1000 * u(-1, 1), -100000.0, 100000.0); };
+      x = fu(c(2.5), c(2.5), std::clamp(1.5 * w * u(-1, 1), -100000.0, 100000.0), w, rng);
+    }
+    mk(in, v[0], v[1], v[2]);
+  }
+  for (int mask = 0; mask < (1 << 12); mask += 37) {
+    fmt::clip_vtx_t v[3];
+    for (int i = 0; i < 3; ++i) {
+      auto c = [&](int k) { return (mask >> (4 * i + k)) & 1 ? kMax : -kMax; };
+      v[i] = fx(c(0) / (1 + i), c(1) / (2 - (i & 1)), c(2), c(3) / (1 + (i == 2)), rng);
+    }
+    mk(in, v[0], v[1], v[2]);
+  }
+  run(in, false, false);
+  EXPECT_GT(clipped_, 100u);
+}
+
+// All three vertices exactly on one plane: near, far, the view volume's x and
+// y planes (accepted unchanged) and the guard band's (rejected).
+TEST_P(ClipperBench, TriangleOnAPlane) {
+  Rng rng(0x0A9);
+  std::vector<fmt::clip_tri_t> in;
+  const double ws[3] = {1, 2.5, 0.75}, a[3] = {0.3, -0.6, 0.1}, b[3] = {-0.2, 0.4, 0.7};
+  for (int plane = 0; plane < 6; ++plane) {
+    fmt::clip_vtx_t v[3];
+    for (int i = 0; i < 3; ++i) {
+      const double w = ws[i], p = a[i] * w, q = b[i] * w;
+      switch (plane) {
+        case 0: v[i] = fu(p, q, -w, w, rng); break;
+        case 1: v[i] = fu(p, q, w, w, rng); break;
+        case 2: v[i] = fu(w, p, q / 2, w, rng); break;
+        case 3: v[i] = fu(p, -w, q / 2, w, rng); break;
+        case 4: v[i] = fu(-2 * w, p, q / 2, w, rng); break;
+        default: v[i] = fu(p, 2 * w, q / 2, w, rng); break;
+      }
+    }
+    mk_all_orders(in, v[0], v[1], v[2]);
+  }
+  run(in, false, false);
+}
+
+// Degenerate triangles: equal vertices, collinear ones, across planes and behind the eye.
+TEST_P(ClipperBench, DegenerateTriangles) {
+  Rng rng(0xDE6);
+  std::vector<fmt::clip_tri_t> in;
+  const auto in1 = fu(0.3, 0.2, 0.1, 1, rng), in2 = fu(-0.4, 0.1, -0.5, 1.5, rng);
+  for (auto out : {fu(0.5, -0.2, -3, -1, rng), fu(-5, 1, 0.2, 1, rng), fu(0.2, 0.3, 5, 2, rng)}) {
+    fmt::clip_vtx_t mid = in1;
+    mid.x = (in1.x + out.x) / 2;
+    mid.y = (in1.y + out.y) / 2;
+    mid.z = (in1.z + out.z) / 2;
+    mid.w = (in1.w + out.w) / 2;
+    mk_all_orders(in, out, out, in1);
+    mk_all_orders(in, in1, in1, out);
+    mk(in, out, out, out);
+    mk(in, in1, in1, in1);
+    mk_all_orders(in, in1, mid, out);
+    mk_all_orders(in, in2, in1, in2);
+  }
+  run(in, false, false);
+  EXPECT_GT(clipped_, 20u);
+}
+
+// The largest polygon: nine vertices, seven fan triangles (every plane cuts).
+TEST_P(ClipperBench, NineVerticesSevenTriangles) {
+  Rng rng(0x9);
+  std::vector<fmt::clip_tri_t> in;
+  const double T[3][3] = {{1, -1, 0}, {0, 1, -1}, {-1, 0, 1}};
+  for (double w : {1.0, 3.5, 1000.0, 0.001})
+    for (double s : {1.75, 1.85, 1.95}) {
+      fmt::clip_vtx_t v[3];
+      for (int i = 0; i < 3; ++i) v[i] = fu(2 * s * T[i][0] * w, 2 * s * T[i][1] * w, s * T[i][2] * w, w, rng);
+      mk_all_orders(in, v[0], v[1], v[2]);
+    }
+  size_t nine = 0;
+  for (const auto& t : in) nine += rs::rs_clipper(t).tris.size() == size_t(fmt::CLIP_MAX_VERTS - 2);
+  EXPECT_EQ(nine, in.size()) << "every one reaches the maximum";
+  run(in, false, false);
 }
 
 // The model's outcomes at hand-checked triangles.
