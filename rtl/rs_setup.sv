@@ -54,7 +54,7 @@ module rs_setup
   } state_e;
 
   state_e     state_q, state_d;
-  cull_tri_t  in_q, in_d;
+  cull_tri_t  in_q;
   setup_tri_t out_q;
 
   // ---------------------------------------------------------------------------
@@ -242,16 +242,12 @@ module rs_setup
   // ---------------------------------------------------------------------------
   always_comb begin
     state_d   = state_q;
-    in_d      = in_q;
     div_valid = 1'b0;
     div_ready = 1'b0;
     drop_o    = 1'b0;
     unique case (state_q)
       Idle: begin
-        if (valid_i) begin
-          in_d    = tri_i;
-          state_d = Start;
-        end
+        if (valid_i) state_d = Start;
       end
       Start: begin
         if (box_empty) begin
@@ -283,7 +279,9 @@ module rs_setup
     else         state_q <= state_d;
   end
 
-  always_ff @(posedge clk_i) in_q <= in_d;
+  always_ff @(posedge clk_i) begin
+    if (state_q == Idle && valid_i) in_q <= tri_i;
+  end
 
   assign ready_o = state_q == Idle;
   assign valid_o = state_q == Out;

@@ -28,8 +28,8 @@ module rs_span
   typedef logic signed [ATTR_BITS-1:0] attr_t;
 
   logic                   active_q, active_d;
-  setup_tri_t             tri_q, tri_d;      // edges and planes advance in place, row by row
-  logic [FB_DIM_BITS-1:0] y_q, y_d;
+  setup_tri_t             tri_q;             // edges and planes advance in place, row by row
+  logic [FB_DIM_BITS-1:0] y_q;
 
   // ---------------------------------------------------------------------------
   // This row's span
@@ -84,28 +84,8 @@ module rs_span
 
   always_comb begin
     active_d = active_q;
-    tri_d    = tri_q;
-    y_d      = y_q;
-    if (!active_q) begin
-      if (valid_i) begin
-        active_d = 1'b1;
-        tri_d    = tri_i;
-        y_d      = tri_i.y0;
-      end
-    end else if (advance) begin
-      if (last_row) begin
-        active_d = 1'b0;
-      end else begin
-        y_d = y_q + 1'b1;
-        for (int e = 0; e < 3; e++) begin
-          tri_d.edges[e].q = tri_q.edges[e].q + EDGE_BITS'(tri_q.edges[e].dq) + EDGE_BITS'(carry[e]);
-          tri_d.edges[e].r = EDGE_COEF_BITS'(carry[e] ? r_sum[e] - {1'b0, tri_q.edges[e].div} : r_sum[e]);
-        end
-        for (int k = 0; k < NUM_ATTRS; k++) begin
-          tri_d.plane[k].c = tri_q.plane[k].c + tri_q.plane[k].b;
-        end
-      end
-    end
+    if (!active_q) active_d = valid_i;
+    else if (advance && last_row) active_d = 1'b0;
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -113,10 +93,28 @@ module rs_span
     else         active_q <= active_d;
   end
 
+  // The triangle when taken; its walkers and plane values a row on when advancing.
   always_ff @(posedge clk_i) begin
-    tri_q <= tri_d;
-    y_q   <= y_d;
+    if (!active_q) begin
+      if (valid_i) begin
+        tri_q <= tri_i;
+        y_q   <= tri_i.y0;
+      end
+    end else if (advance && !last_row) begin
+      y_q <= y_q + 1'b1;
+      for (int e = 0; e < 3; e++) begin
+        tri_q.edges[e].q <= tri_q.edges[e].q + EDGE_BITS'(tri_q.edges[e].dq) + EDGE_BITS'(carry[e]);
+        tri_q.edges[e].r <= EDGE_COEF_BITS'(carry[e] ? r_sum[e] - {1'b0, tri_q.edges[e].div} : r_sum[e]);
+      end
+      for (int k = 0; k < NUM_ATTRS; k++) begin
+        tri_q.plane[k].c <= tri_q.plane[k].c + tri_q.plane[k].b;
+      end
+    end
   end
+
+  // The first row is read from tri_i when the triangle is taken; the register keeps it unread.
+  logic unused_y0;
+  assign unused_y0 = ^tri_q.y0;
 
   assign valid_o = emit;
   assign span_o  = span;

@@ -17,25 +17,21 @@ module rs_stream_reg #(
 );
 
   logic  valid_q, valid_d;
-  data_t data_q, data_d;
+  data_t data_q;
 
   assign ready_o = !valid_q || ready_i;
 
-  always_comb begin
-    valid_d = valid_q;
-    data_d  = data_q;
-    if (ready_o) begin
-      valid_d = valid_i;
-      if (valid_i) data_d = data_i;
-    end
-  end
+  assign valid_d = ready_o ? valid_i : valid_q;
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) valid_q <= 1'b0;
     else         valid_q <= valid_d;
   end
 
-  always_ff @(posedge clk_i) data_q <= data_d;
+  // Loaded only with a beat (a data register with an enable).
+  always_ff @(posedge clk_i) begin
+    if (ready_o && valid_i) data_q <= data_i;
+  end
 
   assign valid_o = valid_q;
   assign data_o  = data_q;

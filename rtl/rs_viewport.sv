@@ -44,7 +44,7 @@ module rs_viewport
   } state_e;
 
   state_e      state_q, state_d;
-  screen_tri_t out_q, out_d;
+  screen_tri_t out_q;
 
   // ---------------------------------------------------------------------------
   // Dividends and divisors, 3 coordinates x 3 vertices, registered when a
@@ -127,17 +127,12 @@ module rs_viewport
   // ---------------------------------------------------------------------------
   always_comb begin
     state_d   = state_q;
-    out_d     = out_q;
     div_valid = 1'b0;
     div_ready = 1'b0;
     drop_o    = 1'b0;
     unique case (state_q)
       Idle: begin
         if (valid_i) begin
-          out_d.tri_id = tri_i.tri_id;
-          for (int i = 0; i < 3; i++) begin
-            for (int c = 0; c < 4; c++) out_d.v[i].attr[1+c] = tri_i.v[i].rgba[c];
-          end
           if (w_pos) state_d = Start;
           else       drop_o  = 1'b1;
         end
@@ -150,7 +145,6 @@ module rs_viewport
         if (all_done) begin
           div_ready = 1'b1;
           if (in_range) begin
-            out_d   = result;
             state_d = Out;
           end else begin
             drop_o  = 1'b1;
@@ -170,7 +164,18 @@ module rs_viewport
     else         state_q <= state_d;
   end
 
-  always_ff @(posedge clk_i) out_q <= out_d;
+  // The output triangle: id and colours when a triangle is taken, the
+  // divided positions and depth when they are in range.
+  always_ff @(posedge clk_i) begin
+    if (state_q == Idle && valid_i) begin
+      out_q.tri_id <= tri_i.tri_id;
+      for (int i = 0; i < 3; i++) begin
+        for (int c = 0; c < 4; c++) out_q.v[i].attr[1+c] <= tri_i.v[i].rgba[c];
+      end
+    end else if (state_q == Busy && all_done && in_range) begin
+      out_q <= result;
+    end
+  end
 
   assign ready_o = state_q == Idle;
   assign valid_o = state_q == Out;
