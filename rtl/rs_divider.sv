@@ -57,18 +57,21 @@ module rs_divider #(
   assign take = state_q == Idle && valid_i;
   assign step = state_q == Busy;
 
-  // STEPS restoring steps: each shifts the next dividend bit into the remainder
-  // and subtracts the divisor where it fits.
-  logic [DEN_W-1:0] rem_step [STEPS+1];
-  logic [STEPS-1:0] quo_bits;
-  always_comb begin
-    rem_step[0] = rem_q;
+  // STEPS restoring steps a clock: each shifts the next dividend bit into the
+  // remainder and subtracts the divisor where it fits. The chain is
+  // combinational logic in front of rem_q and quo_q; it is written in the
+  // step branch below so that the simulator evaluates it only in the clocks
+  // the divider works, not in every clock of an idle divider.
+  function automatic logic [DEN_W+STEPS-1:0] steps(logic [DEN_W-1:0] rem, logic [QuoP-1:0] low,
+                                                   logic [DEN_W-1:0] den);
+    logic [STEPS-1:0] bits;
     for (int s = 0; s < STEPS; s++) begin
-      automatic logic [DEN_W:0] trial = {rem_step[s], low_q[QuoP-1-s]};
-      quo_bits[STEPS-1-s] = trial >= {1'b0, den_q};
-      rem_step[s+1] = quo_bits[STEPS-1-s] ? DEN_W'(trial - {1'b0, den_q}) : DEN_W'(trial);
+      automatic logic [DEN_W:0] trial = {rem, low[QuoP-1-s]};
+      bits[STEPS-1-s] = trial >= {1'b0, den};
+      rem = bits[STEPS-1-s] ? DEN_W'(trial - {1'b0, den}) : DEN_W'(trial);
     end
-  end
+    return {rem, bits};
+  endfunction
 
   always_comb begin
     state_d = state_q;
@@ -85,8 +88,38 @@ module rs_divider #(
     else         state_q <= state_d;
   end
 
+  // The step branch comes first and reads every register before any is
+  // written: written so, the simulator needs no shadow copies of them (a
+  // register read after an assignment to it in its block, in text order,
+  // costs a copy every clock). take and step are never high together.
   always_ff @(posedge clk_i) begin
-    if (take) begin
+    if (step) begin
+      automatic logic [DEN_W+STEPS-1:0] st = steps(rem_q, low_q, den_q);
+      automatic logic [STEPS-1:0] quo_bits = st[STEPS-1:0];
+      automatic logic [DEN_W-1:0] rem_next = st[DEN_W+STEPS-1:STEPS];
+      automatic logic [QuoP-1:0] quo_next = (quo_q << STEPS) | QuoP'(quo_bits);
+      automatic logic last = cnt_q == CntW'(1);
+      low_q <= low_q << STEPS;
+      rem_q <= rem_next;
+      quo_q <= quo_next;
+      cnt_q <= cnt_q - 1'b1;
+      if (last) begin
+        // Last step: the floor fix-up for a negative dividend, -(q, r) is
+        // (-q - 1, den - r) unless r = 0, registered once for the result.
+        // (The padding bits above QUO_W are zero unless ovf_o.)
+        automatic logic signed [QUO_W:0] qs = {1'b0, QUO_W'(quo_next)};
+        if (!neg_q) begin
+          res_quo_q <= qs;
+          res_rem_q <= rem_next;
+        end else if (rem_next == '0) begin
+          res_quo_q <= -qs;
+          res_rem_q <= '0;
+        end else begin
+          res_quo_q <= -qs - 1'b1;
+          res_rem_q <= den_q - rem_next;
+        end
+      end
+    end else if (take) begin
       // The bits above the quotient start the remainder; they must be below the divisor.
       automatic logic [NUM_W-1:0] mag  = num_i[NUM_W-1] ? NUM_W'(-num_i) : NUM_W'(num_i);
       automatic logic [NUM_W-1:0] high = mag >> QUO_W;
@@ -97,29 +130,6 @@ module rs_divider #(
       neg_q <= num_i[NUM_W-1];
       ovf_q <= high >= NUM_W'(den_i);
       cnt_q <= CntW'(Clocks);
-    end else if (step) begin
-      low_q <= low_q << STEPS;
-      rem_q <= rem_step[STEPS];
-      quo_q <= (quo_q << STEPS) | QuoP'(quo_bits);
-      cnt_q <= cnt_q - 1'b1;
-      if (cnt_q == CntW'(1)) begin
-        // Last step: the floor fix-up for a negative dividend, -(q, r) is
-        // (-q - 1, den - r) unless r = 0, registered once for the result.
-        // (The padding bits above QUO_W are zero unless ovf_o.)
-        automatic logic [QUO_W-1:0] q = QUO_W'((quo_q << STEPS) | QuoP'(quo_bits));
-        automatic logic [DEN_W-1:0] r = rem_step[STEPS];
-        automatic logic signed [QUO_W:0] qs = {1'b0, q};
-        if (!neg_q) begin
-          res_quo_q <= qs;
-          res_rem_q <= r;
-        end else if (r == '0) begin
-          res_quo_q <= -qs;
-          res_rem_q <= '0;
-        end else begin
-          res_quo_q <= -qs - 1'b1;
-          res_rem_q <= den_q - r;
-        end
-      end
     end
   end
 

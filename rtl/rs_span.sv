@@ -94,21 +94,26 @@ module rs_span
   end
 
   // The triangle when taken; its walkers and plane values a row on when advancing.
+  // (The advancing branch, which reads tri_q, comes first: see rs_divider.)
   always_ff @(posedge clk_i) begin
-    if (!active_q) begin
-      if (valid_i) begin
-        tri_q <= tri_i;
-        y_q   <= tri_i.y0;
+    if (active_q) begin
+      if (advance && !last_row) begin
+        // The next row in full, then one assignment (parts of tri_q written
+        // one by one and read between would each need a shadow copy).
+        automatic setup_tri_t n = tri_q;
+        for (int e = 0; e < 3; e++) begin
+          n.edges[e].q = tri_q.edges[e].q + EDGE_BITS'(tri_q.edges[e].dq) + EDGE_BITS'(carry[e]);
+          n.edges[e].r = EDGE_COEF_BITS'(carry[e] ? r_sum[e] - {1'b0, tri_q.edges[e].div} : r_sum[e]);
+        end
+        for (int k = 0; k < NUM_ATTRS; k++) begin
+          n.plane[k].c = tri_q.plane[k].c + tri_q.plane[k].b;
+        end
+        tri_q <= n;
+        y_q   <= y_q + 1'b1;
       end
-    end else if (advance && !last_row) begin
-      y_q <= y_q + 1'b1;
-      for (int e = 0; e < 3; e++) begin
-        tri_q.edges[e].q <= tri_q.edges[e].q + EDGE_BITS'(tri_q.edges[e].dq) + EDGE_BITS'(carry[e]);
-        tri_q.edges[e].r <= EDGE_COEF_BITS'(carry[e] ? r_sum[e] - {1'b0, tri_q.edges[e].div} : r_sum[e]);
-      end
-      for (int k = 0; k < NUM_ATTRS; k++) begin
-        tri_q.plane[k].c <= tri_q.plane[k].c + tri_q.plane[k].b;
-      end
+    end else if (valid_i) begin
+      tri_q <= tri_i;
+      y_q   <= tri_i.y0;
     end
   end
 

@@ -81,10 +81,15 @@ bool CoreSim::in_wave_window() const {
   return wave_open_;
 }
 
-// One clock: inputs are already driven; settle, sample, rising edge.
+// One clock: inputs are already driven; settle, rising edge.
 void CoreSim::tick() {
   top_->clk_i = 0;
   top_->eval();
+  rise();
+}
+
+// The rising edge, with the clock low and the inputs settled (evaluated) already.
+void CoreSim::rise() {
   // 10 ns a clock (100 MHz) in the trace: rising edges at multiples of 10.
   const uint64_t t = cycle_ * 10 + 5;
   const bool dump = in_wave_window();
@@ -210,7 +215,7 @@ uint64_t CoreSim::draw(const std::vector<fmt::clip_tri_t>& tris, StageSink* sink
     if (next == tris.size() && top_->idle_o) break;
     sample(sink);
     if (offer && top_->tri_ready_o) ++next;
-    tick();
+    rise();  // settled by the eval above
     if (cycle_ - last_beat_ > WATCHDOG_CYCLES)
       throw WatchdogError("watchdog: no stream moved for " + std::to_string(WATCHDOG_CYCLES) +
                               " cycles (cycle " + std::to_string(cycle_) + ", " + std::to_string(next) + " of " +

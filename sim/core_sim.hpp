@@ -82,6 +82,7 @@ class CoreSim {
 
  private:
   void tick();
+  void rise();
   void sample(StageSink* sink);
   bool in_wave_window() const;
 
