@@ -62,6 +62,7 @@ module rs_core
   output logic                    ev_cull_zero_o,   // zero area
   output logic                    ev_cull_back_o,   // back face
   output logic                    ev_setup_drop_o,  // no pixel centre in the viewport
+  output logic                    ev_span_row_o,    // a row walked by the span generator
   output logic                    ev_depth_fail_o   // fragment failed the depth test
 );
 
@@ -129,7 +130,7 @@ module rs_core
     .clk_i, .rst_ni,
     .valid_i(setup_valid), .ready_o(setup_ready), .tri_i(setup_tri),
     .valid_o(span_valid), .ready_i(span_ready), .span_o(span),
-    .busy_o (span_busy)
+    .row_o  (ev_span_row_o), .busy_o(span_busy)
   );
 
   rs_fifo #(

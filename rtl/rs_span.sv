@@ -21,6 +21,7 @@ module rs_span
   output logic       valid_o,
   input  logic       ready_i,
   output span_t      span_o,
+  output logic       row_o,   // a row of the bounding box was walked this clock
   output logic       busy_o
 );
 
@@ -121,6 +122,7 @@ module rs_span
   logic unused_y0;
   assign unused_y0 = ^tri_q.y0;
 
+  assign row_o   = advance;
   assign valid_o = emit;
   assign span_o  = span;
   assign busy_o  = active_q;

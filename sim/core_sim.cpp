@@ -8,6 +8,7 @@
 #include <verilated_fst_c.h>
 
 #include "Vrs_core.h"
+#include "Vrs_core___024root.h"
 
 namespace rs {
 
@@ -137,6 +138,7 @@ void CoreSim::sample(StageSink* sink) {
     ++counts_.fragments;
     fmt::frag_t f = get<fmt::frag_t>(c.mon_frag_o);
     mon_.frag(f);
+    if (fault_tri_ && !fault_done_ && f.tri_id == *fault_tri_ && f.y == fault_y_) fault_now_ = true;
     if (wave_open_ && f.tri_id == *wave_.span_tri && f.y == *wave_.span_y) wave_close_at_ = cycle_ + wave_.margin;
     if (sink) sink->frag(f);
   }
@@ -170,6 +172,7 @@ void CoreSim::sample(StageSink* sink) {
   counts_.culled_zero += c.ev_cull_zero_o;
   counts_.culled_back += c.ev_cull_back_o;
   counts_.dropped_box += c.ev_setup_drop_o;
+  counts_.rows += c.ev_span_row_o;
   counts_.depth_fail += c.ev_depth_fail_o;
   if (c.ev_clip_busy_o || c.ev_clip_reject_o || c.ev_vp_drop_o || c.ev_cull_zero_o || c.ev_cull_back_o || c.ev_setup_drop_o || c.ev_depth_fail_o) beat = true;
   if (beat) last_beat_ = cycle_;
@@ -198,11 +201,15 @@ uint64_t CoreSim::draw(const std::vector<fmt::clip_tri_t>& tris, StageSink* sink
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const uint64_t start = cycle_;
   last_beat_ = cycle_;
+  fault_tri_ = stalls.fault_tri;
+  fault_y_ = stalls.fault_y;
+  fault_now_ = fault_done_ = false;
   size_t next = 0;
   size_t driven = SIZE_MAX;  // the triangle on tri_i (packing it is not free)
+  bool offer = false;        // a triangle offered stays offered until taken (valid/ready)
   for (;;) {
-    // Drive this clock's inputs.
-    const bool offer = next < tris.size() && !(stalls.input_gap > 0 && u(rng) < stalls.input_gap);
+    // Drive this clock's inputs: gaps come only between triangles.
+    if (!offer) offer = next < tris.size() && !(stalls.input_gap > 0 && u(rng) < stalls.input_gap);
     top_->tri_valid_i = offer;
     if (offer && driven != next) {
       put(top_->tri_i, tris[next]);
@@ -214,8 +221,16 @@ uint64_t CoreSim::draw(const std::vector<fmt::clip_tri_t>& tris, StageSink* sink
     top_->eval();
     if (next == tris.size() && top_->idle_o) break;
     sample(sink);
-    if (offer && top_->tri_ready_o) ++next;
+    if (offer && top_->tri_ready_o) {
+      ++next;
+      offer = false;
+    }
     rise();  // settled by the eval above
+    if (fault_now_ && !fault_done_) {
+      // The interpolator has stepped to the next pixel: upset its red register.
+      top_->rootp->rs_core__DOT__u_interp__DOT__val_q[fmt::ATTR_R] ^= uint64_t(1) << StallPlan::FAULT_BIT;
+      fault_done_ = true;
+    }
     if (cycle_ - last_beat_ > WATCHDOG_CYCLES)
       throw WatchdogError("watchdog: no stream moved for " + std::to_string(WATCHDOG_CYCLES) +
                               " cycles (cycle " + std::to_string(cycle_) + ", " + std::to_string(next) + " of " +

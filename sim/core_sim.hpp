@@ -40,6 +40,13 @@ struct StallPlan {
   // Fault injection for the watchdog: from this many cycles into a draw on,
   // the colour write is held off for good.
   uint64_t freeze_after = UINT64_MAX;
+  // Fault injection for the comparison with the model: when the first
+  // fragment of triangle fault_tri on row fault_y leaves rs_interp, bit
+  // FAULT_BIT of its red register is flipped (an upset in one flop), so the
+  // rest of that span comes out wrong.
+  std::optional<uint64_t> fault_tri;
+  uint64_t fault_y = 0;
+  static constexpr int FAULT_BIT = 22;  // 64 UNORM8 steps of red (8.16)
 };
 
 // What the clipper cost, measured on its ports.
@@ -98,6 +105,9 @@ class CoreSim {
   bool trace_paused_ = true;    // reset and read-back cycles are never traced
   uint64_t wave_close_at_ = 0;
   bool force_stall_ = false;
+  std::optional<uint64_t> fault_tri_;  // the StallPlan's fault, for sample()
+  uint64_t fault_y_ = 0;
+  bool fault_now_ = false, fault_done_ = false;
   CoreCounts counts_;
   ClipTiming clip_;
   uint64_t clip_current_ = 0;  // engine clocks of the triangle being clipped

@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   rs::RenderOptions opt;
-  std::string size, wave_span, wave_cycles;
+  std::string size, wave_span, wave_cycles, fault_span;
   double stall_in = 0, stall_out = 0;
   auto* render = app.add_subcommand("render", "render a scene or a triangle file with the RTL, the model or both");
   render->add_option("--scene", opt.scene, "built-in scene (see `rastersim scenes`)")->default_val("sphere");
@@ -57,6 +57,9 @@ int main(int argc, char** argv) {
   render->add_option("--freeze-after", opt.stalls.freeze_after,
                      "fault injection: hold the colour write off for good after N cycles of drawing "
                      "(shows the watchdog)");
+  render->add_option("--fault-span", fault_span,
+                     "TRI:Y fault injection: flip a bit of the span interpolator's red register after the first "
+                     "fragment of triangle TRI at scanline Y (shows the comparison with the model failing)");
   render->add_flag("--quiet", opt.quiet, "print nothing but errors");
 
   auto* scenes = app.add_subcommand("scenes", "list the built-in scenes");
@@ -112,6 +115,19 @@ int main(int argc, char** argv) {
   if (!opt.wave.path.empty() && opt.engine == "model") {
     std::cerr << "rastersim: error: --wave needs --engine rtl or both\n";
     return 2;
+  }
+  if (!fault_span.empty()) {
+    uint64_t t = 0, y = 0;
+    if (!parse_pair(fault_span, ':', t, y)) {
+      std::cerr << "rastersim: error: --fault-span " << fault_span << ": want TRI:Y (two unsigned integers)\n";
+      return 2;
+    }
+    if (opt.engine == "model") {
+      std::cerr << "rastersim: error: --fault-span needs --engine rtl or both\n";
+      return 2;
+    }
+    opt.stalls.fault_tri = t;
+    opt.stalls.fault_y = y;
   }
   opt.stalls.input_gap = stall_in;
   opt.stalls.output_stall = stall_out;

@@ -141,7 +141,9 @@ int run_render(const RenderOptions& opt) {
       CoreSim sim(cfg, wave);
       const auto t0 = Clock::now();
       const uint64_t clear_cycles = sim.clear();
-      StageChecker checker(cfg, [&sim] { return sim.cycle(); });
+      // The first difference is kept and the run goes on, so that the frames
+      // can be compared and the difference shown as a picture too.
+      StageChecker checker(cfg, [&sim] { return sim.cycle(); }, StageChecker::OnMismatch::KeepGoing);
       Progress progress("rtl", use_model ? model_counts.fragments : 0);
       uint64_t cycles = 0;
       try {
@@ -149,18 +151,6 @@ int run_render(const RenderOptions& opt) {
           if (!opt.quiet) progress.update(done, sim.cycle());
         });
         if (use_model) checker.finish();
-      } catch (const StageMismatch& m) {
-        progress.finish();
-        const uint64_t first = m.cycle > 200 ? m.cycle - 200 : 0;
-        replay_with_wave(cfg, tris, opt.stalls, out.path("mismatch.fst"), first, m.cycle + 20);
-        std::cerr << "rastersim: RTL and model differ at " << m.what() << "\n"
-                  << "  waveform of cycles " << first << ".." << m.cycle + 20 << ": "
-                  << out.final_dir().string() << "/mismatch.fst\n";
-        stats["bit_exact"] = false;
-        stats["mismatch"] = {{"stage", m.stage}, {"beat", m.beat}, {"triangle", m.tri_id}, {"cycle", m.cycle}};
-        write_json(out.path("stats.json"), stats);
-        out.commit();
-        return 3;
       } catch (const WatchdogError& e) {
         progress.finish();
         const uint64_t first = e.cycle > 2000 ? e.cycle - 2000 : 0;
@@ -175,8 +165,15 @@ int run_render(const RenderOptions& opt) {
       }
       progress.finish();
       const double wall = seconds_since(t0);  // clear and draw, with the checker when both run
+      if (const auto& m = checker.first_mismatch()) {
+        const uint64_t first = m->cycle > 200 ? m->cycle - 200 : 0;
+        replay_with_wave(cfg, tris, opt.stalls, out.path("mismatch.fst"), first, m->cycle + 20);
+        std::cerr << "rastersim: RTL and model differ at " << m->what() << "\n"
+                  << "  waveform of cycles " << first << ".." << m->cycle + 20 << ": "
+                  << out.final_dir().string() << "/mismatch.fst\n";
+        stats["mismatch"] = {{"stage", m->stage}, {"beat", m->beat}, {"triangle", m->tri_id}, {"cycle", m->cycle}};
+      }
       CoreCounts rc = sim.counts();
-      rc.rows = use_model ? checker.model().counts().rows : 0;
       rtl_frame = sim.frame();
       wave_written = sim.wave_written();
       if (!wave.path.empty() && !wave_written)
@@ -212,7 +209,8 @@ int run_render(const RenderOptions& opt) {
     int rc = 0;
     if (use_model && use_rtl) {
       const DiffSummary d = diff_frames(model_frame, rtl_frame);
-      stats["bit_exact"] = d.identical();
+      stats["bit_exact"] = d.identical() && !stats.contains("mismatch");
+      if (stats.contains("mismatch")) rc = 3;
       stats["diff"] = d;
       if (!d.identical()) {
         write_diff_heatmap_png(out.path("diff.png"), model_frame, rtl_frame);

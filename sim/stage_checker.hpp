@@ -3,12 +3,15 @@
 // Attached beside the RTL (CoreSim reports every beat to it), it runs the
 // model on each triangle as the RTL takes it, queues what the model says
 // each stream between two units must carry, and checks each RTL beat against
-// the front of its queue. The first difference stops the run with the
-// stream, the beat number, the triangle, the cycle and both values.
+// the front of its queue. The first difference is reported with the stream,
+// the beat number, the triangle, the cycle and both values: thrown at once,
+// or, keeping going, kept while the run goes on to the end (the model still
+// draws every triangle, so the two frames can be compared afterwards).
 #pragma once
 
 #include <deque>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -28,7 +31,9 @@ struct StageMismatch : std::runtime_error {
 class StageChecker : public StageSink {
  public:
   // cycle() tells the current RTL cycle for reports.
-  StageChecker(const fmt::cfg_t& cfg, std::function<uint64_t()> cycle) : model_(cfg), cycle_(std::move(cycle)) {
+  enum class OnMismatch { Throw, KeepGoing };
+  StageChecker(const fmt::cfg_t& cfg, std::function<uint64_t()> cycle, OnMismatch on = OnMismatch::Throw)
+      : model_(cfg), cycle_(std::move(cycle)), on_(on) {
     model_.clear();
   }
 
@@ -42,7 +47,7 @@ class StageChecker : public StageSink {
   void pass(const fmt::frag_t& v) override { check("rs_depth -> rs_color_write", expect_.pass_q, n_[5], v); }
 
   // At the end: every beat the model expects must have come.
-  void finish() const {
+  void finish() {
     missing("rs_clipper -> rs_viewport", expect_.clip_q, n_[6]);
     missing("rs_viewport -> rs_cull", expect_.screen_q, n_[0]);
     missing("rs_cull -> rs_setup", expect_.cull_q, n_[1]);
@@ -51,6 +56,10 @@ class StageChecker : public StageSink {
     missing("rs_interp -> rs_depth", expect_.frag_q, n_[4]);
     missing("rs_depth -> rs_color_write", expect_.pass_q, n_[5]);
   }
+
+  // Keeping going: the first difference, if there was one. Beats after it
+  // are not compared (the streams have parted; what follows is its echo).
+  const std::optional<StageMismatch>& first_mismatch() const { return first_; }
 
   const ModelCore& model() const { return model_; }
   uint64_t beats_checked() const { return n_[0] + n_[1] + n_[2] + n_[3] + n_[4] + n_[5] + n_[6]; }
@@ -73,34 +82,45 @@ class StageChecker : public StageSink {
   };
 
 
+  void report(StageMismatch m) {
+    if (on_ == OnMismatch::Throw) throw m;
+    if (!first_) first_ = std::move(m);
+  }
+
   template <typename T>
   void check(const char* stage, std::deque<T>& q, uint64_t& n, const T& got) {
     const uint64_t beat = n++;
+    if (first_) {  // parted already: keep the queues moving, compare no more
+      if (!q.empty()) q.pop_front();
+      return;
+    }
     if (q.empty())
-      throw StageMismatch(std::string(stage) + ": beat " + std::to_string(beat) + " at cycle " +
+      return report(StageMismatch(std::string(stage) + ": beat " + std::to_string(beat) + " at cycle " +
                               std::to_string(cycle_()) + " of triangle " + std::to_string(got.tri_id) +
                               " is one the model does not produce:\n  rtl   " + got.describe(),
-                          stage, beat, got.tri_id, cycle_());
+                          stage, beat, got.tri_id, cycle_()));
     const T want = q.front();
     q.pop_front();
     if (!(want == got))
-      throw StageMismatch(std::string(stage) + ": beat " + std::to_string(beat) + " at cycle " +
+      report(StageMismatch(std::string(stage) + ": beat " + std::to_string(beat) + " at cycle " +
                               std::to_string(cycle_()) + " (triangle " + std::to_string(want.tri_id) +
                               ") differs:\n  model " + want.describe() + "\n  rtl   " + got.describe(),
-                          stage, beat, want.tri_id, cycle_());
+                          stage, beat, want.tri_id, cycle_()));
   }
   template <typename T>
-  void missing(const char* stage, const std::deque<T>& q, uint64_t n) const {
-    if (!q.empty())
-      throw StageMismatch(std::string(stage) + ": the RTL stopped after " + std::to_string(n) +
+  void missing(const char* stage, const std::deque<T>& q, uint64_t n) {
+    if (!q.empty() && !first_)
+      report(StageMismatch(std::string(stage) + ": the RTL stopped after " + std::to_string(n) +
                               " beats; the model has " + std::to_string(q.size()) + " more, the next of triangle " +
                               std::to_string(q.front().tri_id) + ":\n  model " + q.front().describe(),
-                          stage, n, q.front().tri_id, cycle_());
+                          stage, n, q.front().tri_id, cycle_()));
   }
 
   ModelCore model_;
   Expect expect_;
   std::function<uint64_t()> cycle_;
+  OnMismatch on_;
+  std::optional<StageMismatch> first_;
   uint64_t n_[7] = {};
 };
 

@@ -266,6 +266,8 @@ TEST_F(FramesCli, OtherBadFlags) {
   expect_refused("render --triangles " + q((in / "absent.tri").string()), {"absent.tri"});
   expect_refused("frobnicate", {});
   expect_refused("render --scene sphere --freeze-after x", {"--freeze-after"});
+  expect_refused("render --scene sphere --fault-span 3", {"--fault-span"});
+  expect_refused("render --scene sphere --engine model --fault-span 3:4", {"--fault-span"});
   // --out itself missing.
   const Cmd r = rastersim("render --scene sphere");
   EXPECT_NE(r.code, 0);
@@ -492,6 +494,69 @@ TEST_F(FramesCli, WatchdogEndsAStuckRun) {
   ASSERT_TRUE(fs::exists(out / "watchdog.fst"));
   EXPECT_GT(fs::file_size(out / "watchdog.fst"), 0u);
   EXPECT_FALSE(fs::exists(out / "color.png")) << "no frame from a stuck run";
+}
+
+// RTL and model parting (a flop of the span interpolator upset by fault
+// injection): exit code 3, the first differing beat named with its stream,
+// triangle and cycle, the run carried on to the end, and the frames
+// compared: a difference heat map, the first differing pixel with its
+// triangle, and a colour image that differs from the model's exactly where
+// the upset span went on (red only, on that row, in that triangle).
+TEST_F(FramesCli, MismatchShowsTheDifference) {
+  const Input in = scene_input("sphere", 160, 120);
+  const Frame model = run_model(in).frame;
+  const uint32_t id = model.ids[model.index(80, 60)];
+  ASSERT_NE(id, 0u);
+  const uint64_t tri = id - 1;
+  const Cmd r = rastersim("render --scene sphere --size 160x120 --out " + q(out.string()) + " --fault-span " +
+                          std::to_string(tri) + ":60");
+  ASSERT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("RTL and model differ at rs_interp -> rs_depth"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(triangle " + std::to_string(tri) + ") differs"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("mismatch.fst"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("frames differ in"), std::string::npos) << r.out;
+  for (const auto& f : kOutputs) EXPECT_TRUE(fs::exists(out / f)) << f;
+  ASSERT_TRUE(fs::exists(out / "diff.png"));
+  ASSERT_TRUE(fs::exists(out / "mismatch.fst"));
+  EXPECT_GT(fs::file_size(out / "mismatch.fst"), 0u);
+
+  const json st = read_json(out / "stats.json");
+  EXPECT_FALSE(st["bit_exact"].get<bool>());
+  EXPECT_EQ(st["mismatch"]["stage"], "rs_interp -> rs_depth");
+  EXPECT_EQ(st["mismatch"]["triangle"].get<uint64_t>(), tri);
+  const uint64_t differing = st["diff"]["differing_pixels"].get<uint64_t>();
+  EXPECT_EQ(st["diff"]["first"]["y"].get<int>(), 60);
+  EXPECT_EQ(st["diff"]["first"]["id_a"].get<uint32_t>(), id);
+  EXPECT_NE(r.out.find("first at (" + std::to_string(st["diff"]["first"]["x"].get<int>()) + ", 60): model triangle " +
+                       std::to_string(tri)),
+            std::string::npos)
+      << r.out;
+
+  // The RTL's colour image against the model's frame.
+  const Image col = read_image(out / "color.png");
+  ASSERT_EQ(col.u8.size(), model.color.size() * 4);
+  size_t bad = 0;
+  for (int y = 0; y < model.height; ++y)
+    for (int x = 0; x < model.width; ++x) {
+      const size_t i = size_t(model.index(x, y));
+      for (int c = 0; c < 4; ++c) {
+        if (col.u8[4 * i + c] == ((model.color[i] >> (8 * c)) & 0xFF)) continue;
+        ++bad;
+        EXPECT_EQ(c, 0) << "only red was upset, at " << x << "," << y;
+        EXPECT_EQ(y, 60) << "only the upset span";
+        EXPECT_EQ(model.ids[i], id) << "only the upset triangle";
+      }
+    }
+  EXPECT_GT(bad, 0u);
+  EXPECT_EQ(bad, differing);
+  // The heat map shows something where the frames differ.
+  const Image heat = read_image(out / "diff.png");
+  ASSERT_EQ(heat.w, model.width);
+  const int x0 = st["diff"]["first"]["x"].get<int>();
+  bool lit = false;
+  for (int c = 0; c < std::min(heat.channels, 3); ++c)
+    lit |= heat.u8[(size_t(60) * heat.w + x0) * heat.channels + c] != 0;
+  EXPECT_TRUE(lit) << "diff.png is dark at the first differing pixel";
 }
 
 TEST_F(FramesCli, WaveSpanAndCycles) {

@@ -65,7 +65,6 @@ inline Result run_rtl_checked(const Input& in, const StallPlan& stalls = {}) {
   checker.finish();
   r.beats = checker.beats_checked();
   r.counts = sim.counts();
-  r.counts.rows = checker.model().counts().rows;  // the RTL does not count rows
   r.frame = sim.frame();
   return r;
 }

@@ -111,6 +111,7 @@ module rs_units_top
   output logic                    span_valid_o,
   input  logic                    span_ready_i,
   output span_t                   span_span_o,
+  output logic                    span_row_o,
   output logic                    span_busy_o,
 
   // rs_interp
@@ -232,7 +233,7 @@ module rs_units_top
     .clk_i, .rst_ni,
     .valid_i(span_valid_i), .ready_o(span_ready_o), .tri_i(span_tri_i),
     .valid_o(span_valid_o), .ready_i(span_ready_i), .span_o(span_span_o),
-    .busy_o (span_busy_o)
+    .row_o  (span_row_o), .busy_o(span_busy_o)
   );
 
   rs_interp u_interp (

@@ -34,9 +34,16 @@ class SpanBench : public ::testing::TestWithParam<StallPlan> {
     for (const fmt::setup_tri_t& t : in) rows += rs::rs_span(t, want);
     EXPECT_GE(want.size(), min_spans);
     Units& u = u_;
-    RunLog<fmt::span_t> log = run_stream(u, span_io(), in, GetParam(), DropOwner::Newest, want.size());
+    StreamIo<fmt::setup_tri_t, fmt::span_t> io = span_io();
+    uint64_t row_pulses = 0;
+    io.on_clock = [&row_pulses](Units& units, bool, bool) -> std::string {
+      row_pulses += units->span_row_o;
+      return "";
+    };
+    RunLog<fmt::span_t> log = run_stream(u, io, in, GetParam(), DropOwner::Newest, want.size());
     expect_same_stream(want, log.out, "rs_span " + std::to_string(cfg.fb_w) + "x" + std::to_string(cfg.fb_h), log.ok);
     ASSERT_TRUE(log.ok);
+    EXPECT_EQ(row_pulses, rows) << "row_o pulses against the model's rows walked";
     if (GetParam().none()) {
       // One row per clock, plus at most one clock to load each triangle.
       EXPECT_LE(log.cycles, rows + in.size()) << rows << " rows of " << in.size() << " triangles";
@@ -53,6 +60,15 @@ TEST_P(SpanBench, Viewport4096) {
   bool full_row = false;
   for (const auto& s : spans) full_row = full_row || (s.x0 == 0 && s.x1 == 4095);
   EXPECT_TRUE(full_row) << "no 4096-pixel span among the vectors";
+  uint64_t most_rows = 0, rows = 0;
+  for (const auto& t : in) {
+    std::vector<fmt::span_t> scratch;
+    const uint64_t r = rs::rs_span(t, scratch);
+    most_rows = std::max(most_rows, r);
+    rows += r;
+  }
+  EXPECT_EQ(most_rows, 4096u) << "no triangle walks every row";
+  EXPECT_GT(rows, spans.size()) << "no row without a pixel";
   run(cfg, in, 2000);
 }
 
