@@ -145,7 +145,7 @@ int bench_main(int argc, char** argv) {
   }
   std::printf(
       "\nbound = max(fragments, rows, triangles). Goal: at most 1.02 cycles per fragment on large triangles (fill);\n"
-      "small triangles are bound by triangle setup (sixteen parallel dividers, 4 bits a clock: 17 clocks a triangle).\n");
+      "small triangles are bound by triangle setup (sixteen parallel dividers, 4 and 6 bits a clock: 17 clocks a triangle).\n");
 
   for (const char* kind : {"accept", "reject", "near", "corner"}) {
     const rs::ClipStream s = clipper_stream(kind, width, height);

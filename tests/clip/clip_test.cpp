@@ -530,6 +530,8 @@ TEST(Clip, LargeCoordinates) {
   EXPECT_GT(kinds[1], 100u);
   EXPECT_GT(kinds[2], 5000u);
   std::cout << "+-100000: accepted " << kinds[0] << ", rejected " << kinds[1] << ", clipped " << kinds[2] << "\n";
+  EXPECT_EQ(e.clipped, kinds[2]);
+  EXPECT_LE(e.count_mismatch, e.clipped / 1000);
   e.print("end to end, +-100000");
 
   // The extremes of the host's range, every sign combination: no 40-bit overflow
@@ -576,8 +578,8 @@ TEST(Clip, TriangleOnAPlane) {
 }
 
 // Degenerate triangles: two or three equal vertices, collinear vertices,
-// across planes and behind the eye. No crash, the same answer every time,
-// a valid polygon, and nothing (or next to nothing) drawn.
+// across planes and behind the eye. No crash, the same outcome whichever
+// vertex comes first, a valid polygon, and nothing drawn.
 TEST(Clip, DegenerateTriangles) {
   const Vtx in1 = vu(0.3, 0.2, 0.1, 1), in2 = vu(-0.4, 0.1, -0.5, 1.5);
   const Vtx behind = vu(0.5, -0.2, -3, -1), wide = vu(-5, 1, 0.2, 1), deep = vu(0.2, 0.3, 5, 2);
@@ -602,14 +604,16 @@ TEST(Clip, DegenerateTriangles) {
   m.clear();
   for (size_t k = 0; k < cases.size(); ++k) {
     SCOPED_TRACE("case " + std::to_string(k));
-    const ClipOutcome a = clip_checked(cases[k]), b = rs_clipper(cases[k]);
-    EXPECT_EQ(a.kind, b.kind);
-    EXPECT_EQ(a.tris, b.tris);
+    const ClipOutcome a = clip_checked(cases[k]);
+    for (int rot = 1; rot < 3; ++rot) {
+      Tri r = cases[k];
+      std::rotate(r.v.begin(), r.v.begin() + rot, r.v.end());
+      EXPECT_EQ(clip_checked(r).kind, a.kind) << "rotated by " << rot;
+    }
     const uint64_t before = m.counts().fragments;
     m.draw(cases[k]);
-    // Zero area before snapping; after clipping and snapping a collinear
-    // triangle may keep a subpixel of area, never more than a few fragments.
-    EXPECT_LE(m.counts().fragments - before, 4u);
+    // Zero area, and still zero after clipping and snapping: culled.
+    EXPECT_EQ(m.counts().fragments - before, 0u);
   }
   EXPECT_EQ(m.counts().triangles_drawn, 0u) << "a degenerate triangle reached the rasterizer";
 }
@@ -689,10 +693,8 @@ TEST(Clip, TrivialAcceptPassesUnchanged) {
 
 TEST(Clip, TrivialRejectBeyondAViewPlaneInsideTheGuardBand) {
   // All three at 1 < x/w <= 2: inside the guard band, outside the right view
-  // plane. The model rejects (the priority the lead asked for).
-  // NOTE rtl/rs_clipper.sv gives trivial accept priority instead (pass =
-  // take && in_accept), so this triangle leaves the RTL unchanged and the
-  // frame checker stops at "rs_clipper -> rs_viewport".
+  // plane: nothing of it is in view, so reject wins over accept (in the RTL
+  // too: tests/rtl/clipper_test.cpp, RejectWinsInsideTheGuardBand).
   for (int p = 2; p < kPlanes; ++p) {
     Tri t;
     const double q[3][2] = {{1.5, 0}, {1.9, 0.5}, {1.2, -0.8}};
@@ -972,7 +974,12 @@ TEST(Clip, CrossingWithinBoundOfExactIntersection) {
 // the polygon's outline stays put. So the bound is on the distance from
 // each vertex to the exact outline (each crossing is within 1/2 LSB per
 // component, plus the forced coordinate, of the segment between its rounded
-// ends, for at most six planes), and the vertex-to-vertex figure is measured.
+// ends, for at most six planes). Asserted is that distance as the rasterizer
+// sees it, after the projection (kScreenBoundTimesW); the 4D outline and the
+// vertex-to-vertex figures are measured and printed. A polygon may gain or
+// lose a vertex against the exact clip where an edge passes within an LSB
+// of a corner of the clip volume (harmless for coverage): allowed in one
+// polygon of a thousand, seen in none.
 TEST(Clip, PolygonCloseToExactClip) {
   const Persp cam(1.3, 1.25, 0.1, 60);
   std::mt19937_64 rng(44);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -115,9 +116,19 @@ TEST(Formats, SvPackageHasEveryStructWithItsWidth) {
   std::stringstream sv;
   sv << std::ifstream(RS_PKG_SV).rdbuf();
   const std::string t = sv.str();
-  EXPECT_NE(t.find("} frag_t;  // " + std::to_string(rs::fmt::frag_t::WIDTH) + " bits"), std::string::npos);
-  EXPECT_NE(t.find("} span_t;  // " + std::to_string(rs::fmt::span_t::WIDTH) + " bits"), std::string::npos);
-  EXPECT_NE(t.find("} setup_tri_t;  // " + std::to_string(rs::fmt::setup_tri_t::WIDTH) + " bits"), std::string::npos);
+  using namespace rs::fmt;
+  const std::pair<const char*, int> structs[] = {
+      {"clip_vtx_t", clip_vtx_t::WIDTH},   {"clip_tri_t", clip_tri_t::WIDTH}, {"screen_vtx_t", screen_vtx_t::WIDTH},
+      {"screen_tri_t", screen_tri_t::WIDTH}, {"cull_tri_t", cull_tri_t::WIDTH}, {"edge_t", edge_t::WIDTH},
+      {"plane_t", plane_t::WIDTH},         {"setup_tri_t", setup_tri_t::WIDTH}, {"span_t", span_t::WIDTH},
+      {"frag_t", frag_t::WIDTH},           {"cfg_t", cfg_t::WIDTH}};
+  for (const auto& [name, width] : structs)
+    EXPECT_NE(t.find(std::string("} ") + name + ";  // " + std::to_string(width) + " bits"), std::string::npos)
+        << name << " (" << width << " bits) is not in rs_pkg.sv with that width";
+  // Every struct of the package is one of them.
+  const std::regex typedef_end(R"(\} [a-z_0-9]+_t;  // [0-9]+ bits)");
+  const auto n = std::distance(std::sregex_iterator(t.begin(), t.end(), typedef_end), std::sregex_iterator());
+  EXPECT_EQ(size_t(n), std::size(structs));
   EXPECT_NE(t.find("localparam int ATTR_FRAC_BITS = " + std::to_string(rs::fmt::ATTR_FRAC_BITS) + ";"),
             std::string::npos);
 }

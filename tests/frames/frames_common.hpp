@@ -42,6 +42,7 @@ struct Result {
   uint64_t clear_cycles = 0;  // RTL only
   uint64_t cycles = 0;        // RTL only
   uint64_t beats = 0;         // RTL only: stream beats the checker compared
+  ClipTiming clip;            // RTL only: what the clipper cost
 };
 
 inline Result run_model(const Input& in) {
@@ -65,6 +66,7 @@ inline Result run_rtl_checked(const Input& in, const StallPlan& stalls = {}) {
   checker.finish();
   r.beats = checker.beats_checked();
   r.counts = sim.counts();
+  r.clip = sim.clip_timing();
   r.frame = sim.frame();
   return r;
 }

@@ -81,6 +81,18 @@ TEST_P(FramesRtlVsModel, IdenticalFramesAndCounts) {
   if (c.scene == "sphere") {
     EXPECT_GT(model.counts.culled_back, 0u) << "the sphere culls back faces";
   }
+  // Clipping costs cycles only where something is clipped: scenes inside the
+  // guard band never keep the clipping engine busy nor the input waiting on it.
+  if (c.scene == "sphere" || c.scene == "fill" || c.scene == "fan" || c.scene == "mesh") {
+    EXPECT_EQ(rtl.counts.clip_clipped, 0u);
+    EXPECT_EQ(rtl.clip.engine_cycles, 0u);
+    EXPECT_EQ(rtl.clip.input_waits_engine, 0u);
+  }
+  if (c.scene == "clip-stress") {
+    EXPECT_GT(rtl.counts.clip_clipped, 0u);
+    EXPECT_GT(rtl.clip.engine_cycles, rtl.counts.clip_clipped) << "more than a clock a clipped triangle";
+    EXPECT_LE(rtl.clip.input_waits_engine, rtl.clip.engine_cycles);
+  }
   if (c.scene == "fill" && c.w > 1) {
     EXPECT_GT(model.counts.depth_fail, 0u) << "crossing planes fail depth";
   }
@@ -134,7 +146,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, FramesRtlWithStalls, ::testing::ValuesIn(scene_
 
 // Two draws into one frame: the second stream's triangles are depth tested
 // against the first's, in RTL and model alike; a later clear really resets
-// colour and depth (ids and overdraw are per CoreSim, not per frame).
+// every plane of the frame (ids and overdraw too: they belong to the frame).
 TEST(FramesRtlVsModel, TwoDrawsAndARedraw) {
   const Input in = scene_input("fan", 160, 120);
   const Input more = scene_input("fill", 160, 120);
@@ -156,17 +168,18 @@ TEST(FramesRtlVsModel, TwoDrawsAndARedraw) {
   for (const auto& t : in.tris) model.draw(t);
   for (const auto& t : second) model.draw(t);
   expect_same_frame(model.frame(), sim.frame());
-  CoreCounts rc = sim.counts();
-  rc.rows = model.counts().rows;
-  expect_same_counts(model.counts(), rc);
+  expect_same_counts(model.counts(), sim.counts());
   EXPECT_GT(model.counts().depth_fail, 0u);
 
   sim.clear();
-  sim.draw(in.tris);
-  const Frame again = sim.frame();
-  const Frame fan_only = run_model(in).frame;
-  EXPECT_EQ(first_plane_diff("colour", fan_only, again, fan_only.color, again.color), "");
-  EXPECT_EQ(first_plane_diff("depth", fan_only, again, fan_only.depth, again.depth), "");
+  StageChecker again_checker(in.cfg, [&sim] { return sim.cycle(); });
+  try {
+    sim.draw(in.tris, &again_checker);
+    again_checker.finish();
+  } catch (const StageMismatch& m) {
+    FAIL() << "redraw: " << m.what();
+  }
+  expect_same_frame(run_model(in).frame, sim.frame());
 }
 
 // A stream made for the clipper: triangles across the near and far planes,

@@ -99,7 +99,7 @@ struct Stats {
   uint64_t frags = 0, tris = 0, saturated_tris = 0, long_spans = 0, longest_span = 0;
   uint64_t out_not_nearest = 0;  // output differs from round(A(P)) (allowed: V is not A(P))
   void print(const char* name) const {
-    std::printf("[interp %s] %llu triangles (+%llu with saturated gradients, checked apart), %llu fragments, "
+    std::printf("[interp %s] %llu triangles (+%llu with steep gradients, counted apart), %llu fragments, "
                 "longest span %llu px (%llu spans >= 2048 px)\n"
                 "  max |V - exact| before rounding: Z %.6Lf LSB, colour %.6Lf LSB (bound 3/16 = 0.1875)\n"
                 "  max |output - exact|:            Z %.6Lf LSB, colour %.6Lf LSB (bound 1)\n"
@@ -124,8 +124,7 @@ void check_triangle(const cfg_t& cfg, const screen_tri_t& t, Stats& st, bool che
   Raster r = raster_setup(cfg, t);
   if (!r.setup) return;
   if (steep(t)) {
-    ++st.saturated_tris;
-    if (check_bounds) return;  // checked by SteepGradients
+    ++st.saturated_tris;  // counted apart, held to the same bounds
   } else {
     ++st.tris;
   }
@@ -392,10 +391,11 @@ TEST(PrecSpanInterp, WorstCaseFarFromPlaneOrigin) {
   EXPECT_GT(std::max(st.pre[0].err, st.pre[1].err), 0.18L);
 }
 
-// Gradients steeper than 2^31 LSB per pixel saturate (README). Measure what
-// the covered fragments of such triangles get, and test the README's claims:
-// such a triangle covers at most one pixel per row, and every fragment is
-// within 1 LSB of the exact plane (the general interpolation bound).
+// Gradients of 2^31 LSB per pixel or more (slivers seen edge-on): the plane
+// values are kept modulo 2^48, exact wherever the value fits (README). Such
+// a triangle covers at most one pixel per row, and every fragment is held to
+// the general bounds: within 3/16 LSB of the exact plane before rounding,
+// 1 LSB after (check_triangle asserts both).
 TEST(PrecSpanInterp, SteepGradients) {
   TriGen g(test_seed(0x1a7e0006));
   const cfg_t cfg = make_test_cfg(1024, 768);
@@ -419,7 +419,8 @@ TEST(PrecSpanInterp, SteepGradients) {
         if (!multi_pixel_rows++) multi_case = t.describe();
       }
     Stats one;
-    check_triangle(cfg, t, one, false);
+    check_triangle(cfg, t, one, true);
+    if (::testing::Test::HasFatalFailure()) return;
     bad_frags += one.frags_over_1lsb;
     frags += one.frags;
     for (int k = 0; k < fmt::NUM_ATTRS; ++k) {
@@ -480,11 +481,17 @@ TEST(PrecSpanInterp, SteepDepthGradientDirected) {
   // (2 + 100 j, 2 + j), which are therefore covered, one per row.
   screen_tri_t t = stri(svtx(centre(2), centre(2), 0), svtx(centre(1002), centre(12), kDepthMax),
                         svtx(centre(1002), centre(12) - 1, 0));
+  ASSERT_TRUE(steep(t));
   Stats st;
-  check_triangle(cfg, t, st, false);
+  check_triangle(cfg, t, st, true);  // 3/16 LSB before rounding, 1 after
   st.print("steep directed");
-  EXPECT_GT(st.frags + st.saturated_tris, 0u);
-  EXPECT_LE(st.out[0].err, 1.0L) << st.out[0].where;
+  EXPECT_EQ(st.saturated_tris, 1u);
+  // Every covered pixel centre is a fragment, one per row (the exact
+  // reference says which), and there are some: not a vacuous check.
+  const Raster r = raster_setup(cfg, t);
+  EXPECT_EQ(st.frags, ref_coverage(cfg, t).size());
+  EXPECT_GE(st.frags, 5u);
+  EXPECT_EQ(r.spans.size(), st.frags);
 }
 
 }  // namespace

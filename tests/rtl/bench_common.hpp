@@ -127,6 +127,8 @@ struct RunLog {
   std::vector<uint64_t> in_cycle;   // clock each input was taken
   std::vector<Drop> drops;
   uint64_t cycles = 0;              // clocks from the start to the unit being empty
+  uint64_t held_beats = 0;          // clocks an output beat waited on ready_i (the stalls met one)
+  uint64_t input_gaps = 0;          // clocks the source withheld a beat it had
   bool ok = true;                   // false: a handshake violation or the watchdog (already reported)
 };
 
@@ -161,6 +163,7 @@ RunLog<Out> run_stream(Units& u, const StreamIo<In, Out>& io, const std::vector<
         --gap_left;
       } else if (plan.in_gap > 0 && u01(rng) < plan.in_gap) {
         gap_left = burst(rng) - 1;
+        ++log.input_gaps;
       } else {
         offer = true;
       }
@@ -245,6 +248,7 @@ RunLog<Out> run_stream(Units& u, const StreamIo<In, Out>& io, const std::vector<
       active = true;
     }
     prev_wait = v && !ready;
+    log.held_beats += prev_wait;
     prev = d;
     if (active) last_activity = u.cycle();
     const bool empty = next == in.size() && !offer && !v && !io.busy(u);
@@ -268,6 +272,14 @@ RunLog<Out> run_stream(Units& u, const StreamIo<In, Out>& io, const std::vector<
   io.drive_in(u, false, nullptr);
   io.drive_out_ready(u, false);
   u.settle();
+  // The plan did what it says: with enough traffic, stalls met waiting beats
+  // and gaps came between inputs.
+  if (log.ok && plan.out_stall > 0 && log.out.size() >= 50) {
+    EXPECT_GT(log.held_beats, 0u) << plan.name << ": no output beat ever waited on a stall";
+  }
+  if (log.ok && plan.in_gap > 0 && in.size() >= 50) {
+    EXPECT_GT(log.input_gaps, 0u) << plan.name << ": no gap in the input";
+  }
   return log;
 }
 

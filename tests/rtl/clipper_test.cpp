@@ -166,7 +166,7 @@ class ClipperBench : public ::testing::TestWithParam<StallPlan> {
     expect_same_drops(want_events, log.drops, "rs_clipper outcomes", log.ok);
     ASSERT_TRUE(log.ok);
     if (check_rate && GetParam().none()) {
-      for (size_t i = 0; i < log.in_cycle.size(); ++i) ASSERT_EQ(log.in_cycle[i], i) << "one accepted triangle per clock";
+      for (size_t i = 0; i < log.in_cycle.size(); ++i) ASSERT_EQ(log.in_cycle[i], i) << "one triangle a clock";
     }
   }
 };
@@ -388,6 +388,28 @@ TEST_P(ClipperBench, NineVerticesSevenTriangles) {
   for (const auto& t : in) nine += rs::rs_clipper(t).tris.size() == size_t(fmt::CLIP_MAX_VERTS - 2);
   EXPECT_EQ(nine, in.size()) << "every one reaches the maximum";
   run(in, false, false);
+}
+
+// Reject wins over accept: triangles inside the guard band but wholly beyond
+// one view-volume plane are dropped, one a clock, in every vertex order.
+TEST_P(ClipperBench, RejectWinsInsideTheGuardBand) {
+  Rng rng(0x6B);
+  std::vector<fmt::clip_tri_t> in;
+  const double q[3][2] = {{1.5, 0}, {1.9, 0.5}, {1.2, -0.8}};
+  for (int p = 2; p < fmt::CLIP_PLANES; ++p) {
+    fmt::clip_vtx_t v[3];
+    for (int i = 0; i < 3; ++i) {
+      const double e = (p % 2 ? 1 : -1) * q[i][0], o = q[i][1];
+      v[i] = p < 4 ? fu(e, o, 0.1, 1, rng) : fu(o, e, 0.1, 1, rng);
+    }
+    mk_all_orders(in, v[0], v[1], v[2]);
+  }
+  for (const auto& t : in) {
+    for (const auto& v : t.v)
+      for (int p = 0; p < fmt::CLIP_PLANES; ++p) ASSERT_GE(rs::rs_clip_distance(p, v), 0) << "in the guard band";
+    ASSERT_EQ(rs::rs_clipper(t).kind, ClipKind::Rejected);
+  }
+  run(in, true, false);
 }
 
 // The model's outcomes at hand-checked triangles.

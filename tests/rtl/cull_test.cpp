@@ -6,6 +6,8 @@
 // random input gaps and output stalls, and one triangle per clock without them.
 #include "bench_common.hpp"
 
+#include <algorithm>
+
 namespace rs::bench {
 namespace {
 
@@ -95,6 +97,10 @@ class CullBench : public ::testing::TestWithParam<StallPlan> {
       if (auto c = rs::rs_cull(cfg, in[i], &why)) {
         // The model against the definition: area2 > 0, the same vertex set.
         EXPECT_GT(c->area2, 0);
+        EXPECT_EQ(c->tri_id, in[i].tri_id);
+        for (const auto& v : c->v)
+          EXPECT_EQ(std::count(in[i].v.begin(), in[i].v.end(), v), std::count(c->v.begin(), c->v.end(), v))
+              << "vertex set of triangle " << i;
         want.push_back(*c);
       } else {
         want_drops.push_back({i, why == CullResult::ZeroArea ? kZero : kBack});
