@@ -138,7 +138,12 @@ void CoreSim::sample(StageSink* sink) {
     ++counts_.fragments;
     fmt::frag_t f = get<fmt::frag_t>(c.mon_frag_o);
     mon_.frag(f);
-    if (fault_tri_ && !fault_done_ && f.tri_id == *fault_tri_ && f.y == fault_y_) fault_now_ = true;
+    // The fault needs a next fragment in the same span to upset.
+    if (fault_tri_ && !fault_done_ && f.tri_id == *fault_tri_ && f.y == fault_y_ &&
+        f.x < top_->rootp->rs_core__DOT__u_interp__DOT__x_end_q) {
+      fault_now_ = true;
+      fault_x_ = f.x + 1;
+    }
     if (wave_open_ && f.tri_id == *wave_.span_tri && f.y == *wave_.span_y) wave_close_at_ = cycle_ + wave_.margin;
     if (sink) sink->frag(f);
   }
@@ -225,12 +230,14 @@ uint64_t CoreSim::draw(const std::vector<fmt::clip_tri_t>& tris, StageSink* sink
       ++next;
       offer = false;
     }
-    rise();  // settled by the eval above
     if (fault_now_ && !fault_done_) {
-      // The interpolator has stepped to the next pixel: upset its red register.
+      // Before the edge that steps the interpolator to the next pixel: the
+      // upset red register is what it adds the gradient to, so that pixel
+      // and the rest of the span come out wrong.
       top_->rootp->rs_core__DOT__u_interp__DOT__val_q[fmt::ATTR_R] ^= uint64_t(1) << StallPlan::FAULT_BIT;
       fault_done_ = true;
     }
+    rise();  // settled by the eval above
     if (cycle_ - last_beat_ > WATCHDOG_CYCLES)
       throw WatchdogError("watchdog: no stream moved for " + std::to_string(WATCHDOG_CYCLES) +
                               " cycles (cycle " + std::to_string(cycle_) + ", " + std::to_string(next) + " of " +

@@ -41,9 +41,9 @@ struct StallPlan {
   // the colour write is held off for good.
   uint64_t freeze_after = UINT64_MAX;
   // Fault injection for the comparison with the model: when the first
-  // fragment of triangle fault_tri on row fault_y leaves rs_interp, bit
-  // FAULT_BIT of its red register is flipped (an upset in one flop), so the
-  // rest of that span comes out wrong.
+  // fragment of triangle fault_tri on row fault_y that has another after it
+  // in its span leaves rs_interp, bit FAULT_BIT of its red register is
+  // flipped (an upset in one flop), so the rest of that span comes out wrong.
   std::optional<uint64_t> fault_tri;
   uint64_t fault_y = 0;
   static constexpr int FAULT_BIT = 22;  // 64 UNORM8 steps of red (8.16)
@@ -82,6 +82,9 @@ class CoreSim {
   const CoreCounts& counts() const { return counts_; }
   uint64_t clip_busy_cycles() const { return clip_.engine_cycles; }  // clocks the clipping engine worked
   const ClipTiming& clip_timing() const { return clip_; }
+  // The pixel (x on the fault's row) from which the StallPlan's fault upset
+  // the span, or nothing if it never came.
+  std::optional<uint64_t> fault_upset_x() const { return fault_done_ ? std::optional<uint64_t>(fault_x_) : std::nullopt; }
   uint64_t cycle() const { return cycle_; }
   bool wave_written() const { return wave_dumped_; }
   // For tests of the watchdog: hold the colour write off for good.
@@ -106,7 +109,7 @@ class CoreSim {
   uint64_t wave_close_at_ = 0;
   bool force_stall_ = false;
   std::optional<uint64_t> fault_tri_;  // the StallPlan's fault, for sample()
-  uint64_t fault_y_ = 0;
+  uint64_t fault_y_ = 0, fault_x_ = 0;
   bool fault_now_ = false, fault_done_ = false;
   CoreCounts counts_;
   ClipTiming clip_;

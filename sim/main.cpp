@@ -122,8 +122,8 @@ int main(int argc, char** argv) {
       std::cerr << "rastersim: error: --fault-span " << fault_span << ": want TRI:Y (two unsigned integers)\n";
       return 2;
     }
-    if (opt.engine == "model") {
-      std::cerr << "rastersim: error: --fault-span needs --engine rtl or both\n";
+    if (opt.engine != "both") {
+      std::cerr << "rastersim: error: --fault-span needs --engine both (it shows the comparison failing)\n";
       return 2;
     }
     opt.stalls.fault_tri = t;

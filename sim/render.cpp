@@ -146,6 +146,30 @@ int run_render(const RenderOptions& opt) {
       StageChecker checker(cfg, [&sim] { return sim.cycle(); }, StageChecker::OnMismatch::KeepGoing);
       Progress progress("rtl", use_model ? model_counts.fragments : 0);
       uint64_t cycles = 0;
+      // The first difference, with a waveform of the cycles around it.
+      auto report_mismatch = [&] {
+        const auto& m = checker.first_mismatch();
+        if (!m) return;
+        const uint64_t first = m->cycle > 200 ? m->cycle - 200 : 0;
+        replay_with_wave(cfg, tris, opt.stalls, out.path("mismatch.fst"), first, m->cycle + 20);
+        std::cerr << "rastersim: RTL and model differ at " << m->what() << "\n"
+                  << "  waveform of cycles " << first << ".." << m->cycle + 20 << ": "
+                  << out.final_dir().string() << "/mismatch.fst\n";
+        stats["mismatch"] = {{"stage", m->stage}, {"beat", m->beat}, {"triangle", m->tri_id}, {"cycle", m->cycle}};
+      };
+      // Whether --fault-span found something to upset.
+      auto report_fault = [&] {
+        if (!opt.stalls.fault_tri) return;
+        const auto x = sim.fault_upset_x();
+        stats["fault"] = {{"triangle", *opt.stalls.fault_tri}, {"y", opt.stalls.fault_y}, {"applied", x.has_value()}};
+        if (x) {
+          stats["fault"]["x"] = *x;
+        } else {
+          std::cerr << "rastersim: warning: --fault-span " << *opt.stalls.fault_tri << ":" << opt.stalls.fault_y
+                    << ": no fragment of that triangle on that row had another after it in its span; nothing "
+                       "was upset\n";
+        }
+      };
       try {
         cycles = sim.draw(tris, use_model ? &checker : nullptr, opt.stalls, [&](uint64_t done) {
           if (!opt.quiet) progress.update(done, sim.cycle());
@@ -153,6 +177,7 @@ int run_render(const RenderOptions& opt) {
         if (use_model) checker.finish();
       } catch (const WatchdogError& e) {
         progress.finish();
+        report_mismatch();  // a difference before the core got stuck is evidence too
         const uint64_t first = e.cycle > 2000 ? e.cycle - 2000 : 0;
         replay_with_wave(cfg, tris, opt.stalls, out.path("watchdog.fst"), first, e.cycle);
         std::cerr << "rastersim: error: " << e.what() << "\n"
@@ -165,14 +190,8 @@ int run_render(const RenderOptions& opt) {
       }
       progress.finish();
       const double wall = seconds_since(t0);  // clear and draw, with the checker when both run
-      if (const auto& m = checker.first_mismatch()) {
-        const uint64_t first = m->cycle > 200 ? m->cycle - 200 : 0;
-        replay_with_wave(cfg, tris, opt.stalls, out.path("mismatch.fst"), first, m->cycle + 20);
-        std::cerr << "rastersim: RTL and model differ at " << m->what() << "\n"
-                  << "  waveform of cycles " << first << ".." << m->cycle + 20 << ": "
-                  << out.final_dir().string() << "/mismatch.fst\n";
-        stats["mismatch"] = {{"stage", m->stage}, {"beat", m->beat}, {"triangle", m->tri_id}, {"cycle", m->cycle}};
-      }
+      report_mismatch();
+      report_fault();
       CoreCounts rc = sim.counts();
       rtl_frame = sim.frame();
       wave_written = sim.wave_written();

@@ -37,7 +37,9 @@ class StageChecker : public StageSink {
     model_.clear();
   }
 
-  void input(const fmt::clip_tri_t& t) override { model_.draw(t, &expect_); }
+  // After a difference the model still draws (its counts stay whole) but
+  // queues nothing: no beat is compared any more.
+  void input(const fmt::clip_tri_t& t) override { model_.draw(t, first_ ? nullptr : &expect_); }
   void clip(const fmt::clip_tri_t& v) override { check("rs_clipper -> rs_viewport", expect_.clip_q, n_[6], v); }
   void screen(const fmt::screen_tri_t& v) override { check("rs_viewport -> rs_cull", expect_.screen_q, n_[0], v); }
   void cull(const fmt::cull_tri_t& v) override { check("rs_cull -> rs_setup", expect_.cull_q, n_[1], v); }
@@ -62,7 +64,7 @@ class StageChecker : public StageSink {
   const std::optional<StageMismatch>& first_mismatch() const { return first_; }
 
   const ModelCore& model() const { return model_; }
-  uint64_t beats_checked() const { return n_[0] + n_[1] + n_[2] + n_[3] + n_[4] + n_[5] + n_[6]; }
+  uint64_t beats_checked() const { return compared_; }  // beats compared with the model's
 
  private:
   struct Expect : StageSink {
@@ -90,10 +92,8 @@ class StageChecker : public StageSink {
   template <typename T>
   void check(const char* stage, std::deque<T>& q, uint64_t& n, const T& got) {
     const uint64_t beat = n++;
-    if (first_) {  // parted already: keep the queues moving, compare no more
-      if (!q.empty()) q.pop_front();
-      return;
-    }
+    if (first_) return;  // parted already: compare no more
+    ++compared_;
     if (q.empty())
       return report(StageMismatch(std::string(stage) + ": beat " + std::to_string(beat) + " at cycle " +
                               std::to_string(cycle_()) + " of triangle " + std::to_string(got.tri_id) +
@@ -121,6 +121,7 @@ class StageChecker : public StageSink {
   std::function<uint64_t()> cycle_;
   OnMismatch on_;
   std::optional<StageMismatch> first_;
+  uint64_t compared_ = 0;
   uint64_t n_[7] = {};
 };
 

@@ -268,6 +268,7 @@ TEST_F(FramesCli, OtherBadFlags) {
   expect_refused("render --scene sphere --freeze-after x", {"--freeze-after"});
   expect_refused("render --scene sphere --fault-span 3", {"--fault-span"});
   expect_refused("render --scene sphere --engine model --fault-span 3:4", {"--fault-span"});
+  expect_refused("render --scene sphere --engine rtl --fault-span 3:4", {"--fault-span"});
   // --out itself missing.
   const Cmd r = rastersim("render --scene sphere");
   EXPECT_NE(r.code, 0);
@@ -527,6 +528,9 @@ TEST_F(FramesCli, MismatchShowsTheDifference) {
   const uint64_t differing = st["diff"]["differing_pixels"].get<uint64_t>();
   EXPECT_EQ(st["diff"]["first"]["y"].get<int>(), 60);
   EXPECT_EQ(st["diff"]["first"]["id_a"].get<uint32_t>(), id);
+  // The upset shows from the very next fragment of the span.
+  ASSERT_TRUE(st["fault"]["applied"].get<bool>()) << st.dump(2);
+  EXPECT_EQ(st["diff"]["first"]["x"].get<uint64_t>(), st["fault"]["x"].get<uint64_t>());
   EXPECT_NE(r.out.find("first at (" + std::to_string(st["diff"]["first"]["x"].get<int>()) + ", 60): model triangle " +
                        std::to_string(tri)),
             std::string::npos)
@@ -557,6 +561,16 @@ TEST_F(FramesCli, MismatchShowsTheDifference) {
   for (int c = 0; c < std::min(heat.channels, 3); ++c)
     lit |= heat.u8[(size_t(60) * heat.w + x0) * heat.channels + c] != 0;
   EXPECT_TRUE(lit) << "diff.png is dark at the first differing pixel";
+}
+
+// A fault that finds no span to upset says so, and the run is otherwise clean.
+TEST_F(FramesCli, FaultThatFindsNothingSaysSo) {
+  const Cmd r = rastersim("render --scene sphere --size 160x120 --out " + q(out.string()) + " --fault-span 99999:0");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("warning: --fault-span 99999:0"), std::string::npos) << r.out;
+  const json st = read_json(out / "stats.json");
+  EXPECT_FALSE(st["fault"]["applied"].get<bool>());
+  EXPECT_TRUE(st["bit_exact"].get<bool>());
 }
 
 TEST_F(FramesCli, WaveSpanAndCycles) {
