@@ -279,6 +279,48 @@ TEST(PrecSpanInterp, RandomTrianglesInAndAroundTheViewport) {
   EXPECT_GT(st.frags, 1000000u);
 }
 
+// The plane gradients a = dA/dx and b = dA/dy that setup hands on are the
+// correctly rounded exact gradients (units of 2^-16 LSB per pixel), whatever
+// the vertex order: |a - a_exact| <= 1/2, |b - b_exact| <= 1/2. (Steep ones
+// are the same modulo 2^48: checked through their fragments above.)
+TEST(PrecSpanInterp, GradientsAreCorrectlyRounded) {
+  TriGen g(test_seed(0x1a7e0009));
+  const cfg_t cfg = make_test_cfg(640, 480);
+  uint64_t checked = 0, exact = 0;
+  for (int n = 0; n < 20000; ++n) {
+    screen_tri_t t = n % 3 == 0 ? g.guard() : n % 3 == 1 ? g.random(640, 480) : g.sliver(640, 480);
+    t.tri_id = uint64_t(n);
+    if (steep(t)) continue;
+    const Raster r = raster_setup(cfg, t);
+    if (!r.setup) continue;
+    const auto& v = t.v;
+    const i128 dx1 = i128(v[1].x) - v[0].x, dy1 = i128(v[1].y) - v[0].y;
+    const i128 dx2 = i128(v[2].x) - v[0].x, dy2 = i128(v[2].y) - v[0].y;
+    const i128 area2 = dx1 * dy2 - dx2 * dy1;  // signed, subpixels^2
+    ASSERT_NE(area2, 0);
+    const i128 den = area2 < 0 ? -area2 : area2, sgn = area2 < 0 ? -1 : 1;
+    for (int k = 0; k < fmt::NUM_ATTRS; ++k) {
+      const int s = attr_shift(k);
+      const i128 a0 = i128(v[0].attr[k]) << s;
+      const i128 da1 = (i128(v[1].attr[k]) << s) - a0, da2 = (i128(v[2].attr[k]) << s) - a0;
+      // Exact gradients per pixel (256 subpixels): na / area2 and nb / area2.
+      const i128 na = (da1 * dy2 - da2 * dy1) * kSub, nb = (dx1 * da2 - dx2 * da1) * kSub;
+      const i128 ea = 2 * (i128(r.setup->plane[k].a) * den - na * sgn);  // 2 (a - a_exact) den
+      const i128 eb = 2 * (i128(r.setup->plane[k].b) * den - nb * sgn);
+      ASSERT_LE(ea < 0 ? -ea : ea, den) << "a of attribute " << k << " is not the rounded exact gradient: "
+                                        << t.describe();
+      ASSERT_LE(eb < 0 ? -eb : eb, den) << "b of attribute " << k << " is not the rounded exact gradient: "
+                                        << t.describe();
+      exact += ea == 0 && eb == 0;
+      ++checked;
+    }
+  }
+  std::printf("[interp gradients] %llu gradient pairs correctly rounded, %llu of them exact\n",
+              (unsigned long long)checked, (unsigned long long)exact);
+  EXPECT_GT(checked, 50000u);
+  EXPECT_LT(exact, checked) << "every gradient exact: the test would not see a rounding error";
+}
+
 TEST(PrecSpanInterp, LongSpansOn4096WideViewport) {
   TriGen g(test_seed(0x1a7e0002));
   Stats st;
