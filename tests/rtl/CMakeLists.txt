@@ -21,6 +21,7 @@ rs_add_gtest(rtl_span_test     SOURCES span_test.cpp     LIBS rs_vunits rs_model
 rs_add_gtest(rtl_interp_test   SOURCES interp_test.cpp   LIBS rs_vunits rs_model)
 rs_add_gtest(rtl_depth_test    SOURCES depth_test.cpp    LIBS rs_vunits rs_model)
 rs_add_gtest(rtl_stream_test   SOURCES stream_test.cpp   LIBS rs_vunits rs_model)
+rs_add_gtest(rtl_write_test    SOURCES write_test.cpp    LIBS rs_vunits rs_model)
 
 # lint.verilator: the whole design (top rs_core) and the bench top pass
 # `verilator --lint-only -Wall` with the project's waivers and nothing else.

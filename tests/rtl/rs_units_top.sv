@@ -16,6 +16,8 @@
 //   depth_*   rs_depth with its depth memory (rs_ram at FB_ADDR_BITS), plus a
 //             back door to that memory: a write port (as rs_clear uses it) and
 //             a read-back port (as rs_core's), muxed in the same way as in rs_core
+//   cw_*      rs_color_write, its write port brought out (no memory)
+//   clr_*     rs_clear, its write port brought out (no memories)
 //   fifo_*    rs_fifo (32-bit beats, DEPTH 4 as rs_core's span FIFO)
 //   sreg_*    rs_stream_reg (32-bit beats)
 module rs_units_top
@@ -151,6 +153,25 @@ module rs_units_top
   output logic [31:0]             fifo_data_o,
   output logic                    fifo_empty_o,
 
+  // rs_color_write (its write port, without a memory)
+  input  logic                    cw_stall_i,
+  input  logic                    cw_valid_i,
+  output logic                    cw_ready_o,
+  input  frag_t                   cw_frag_i,
+  output logic                    cw_wr_en_o,
+  output logic [FB_ADDR_BITS-1:0] cw_wr_addr_o,
+  output logic [31:0]             cw_wr_data_o,
+
+  // rs_clear (its write port, without memories)
+  input  cfg_t                    clr_cfg_i,
+  input  logic                    clr_valid_i,
+  output logic                    clr_ready_o,
+  output logic                    clr_wr_en_o,
+  output logic [FB_ADDR_BITS-1:0] clr_wr_addr_o,
+  output logic [31:0]             clr_color_o,
+  output logic [DEPTH_BITS-1:0]   clr_depth_o,
+  output logic                    clr_busy_o,
+
   // rs_stream_reg
   input  logic                    sreg_valid_i,
   output logic                    sreg_ready_o,
@@ -234,6 +255,19 @@ module rs_units_top
     .valid_i(span_valid_i), .ready_o(span_ready_o), .tri_i(span_tri_i),
     .valid_o(span_valid_o), .ready_i(span_ready_i), .span_o(span_span_o),
     .row_o  (span_row_o), .busy_o(span_busy_o)
+  );
+
+  rs_color_write u_color_write (
+    .stall_i(cw_stall_i),
+    .valid_i(cw_valid_i), .ready_o(cw_ready_o), .frag_i(cw_frag_i),
+    .wr_en_o(cw_wr_en_o), .wr_addr_o(cw_wr_addr_o), .wr_data_o(cw_wr_data_o)
+  );
+
+  rs_clear u_clear (
+    .clk_i, .rst_ni, .cfg_i(clr_cfg_i),
+    .valid_i(clr_valid_i), .ready_o(clr_ready_o),
+    .wr_en_o(clr_wr_en_o), .wr_addr_o(clr_wr_addr_o), .color_o(clr_color_o), .depth_o(clr_depth_o),
+    .busy_o (clr_busy_o)
   );
 
   rs_interp u_interp (
