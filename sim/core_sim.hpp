@@ -34,7 +34,7 @@ struct WaveWindow {
 
 // Random back-pressure and input gaps, for checking that results do not depend on timing.
 struct StallPlan {
-  double input_gap = 0.0;     // chance per cycle of withholding the next triangle
+  double input_gap = 0.0;     // chance per cycle of a gap before the next triangle is offered
   double output_stall = 0.0;  // chance per cycle of holding off the colour write
   uint32_t seed = 1;
   // Fault injection for the watchdog: from this many cycles into a draw on,

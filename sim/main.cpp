@@ -49,17 +49,18 @@ int main(int argc, char** argv) {
   render->add_option("--wave", opt.wave.path, "write an FST waveform of the window given below");
   render->add_option("--wave-span", wave_span, "TRI:Y trace the cycles the span interpolator works on triangle TRI at scanline Y (auto: the span at the screen centre)");
   render->add_option("--wave-cycles", wave_cycles, "A:B trace cycles A to B");
-  render->add_option("--stall-in", stall_in, "chance per cycle of withholding the next triangle (0..1)")
+  render->add_option("--stall-in", stall_in, "chance per cycle of a gap before the next triangle is offered (0..0.99)")
       ->check(CLI::Range(0.0, 0.99));
-  render->add_option("--stall-out", stall_out, "chance per cycle of back-pressure on the colour write (0..1)")
+  render->add_option("--stall-out", stall_out, "chance per cycle of back-pressure on the colour write (0..0.99)")
       ->check(CLI::Range(0.0, 0.99));
   render->add_option("--stall-seed", opt.stalls.seed, "seed of the random stalls");
   render->add_option("--freeze-after", opt.stalls.freeze_after,
                      "fault injection: hold the colour write off for good after N cycles of drawing "
                      "(shows the watchdog)");
   render->add_option("--fault-span", fault_span,
-                     "TRI:Y fault injection: flip a bit of the span interpolator's red register after the first "
-                     "fragment of triangle TRI at scanline Y (shows the comparison with the model failing)");
+                     "TRI:Y fault injection (with --engine both): flip a bit of the span interpolator's red "
+                     "register in the span of triangle TRI at scanline Y (shows the comparison with the model "
+                     "failing)");
   render->add_flag("--quiet", opt.quiet, "print nothing but errors");
 
   auto* scenes = app.add_subcommand("scenes", "list the built-in scenes");
