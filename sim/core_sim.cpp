@@ -139,11 +139,9 @@ void CoreSim::sample(StageSink* sink) {
     fmt::frag_t f = get<fmt::frag_t>(c.mon_frag_o);
     mon_.frag(f);
     // The fault needs a next fragment in the same span to upset.
-    if (fault_tri_ && !fault_done_ && f.tri_id == *fault_tri_ && f.y == fault_y_ &&
-        f.x < top_->rootp->rs_core__DOT__u_interp__DOT__x_end_q) {
-      fault_now_ = true;
-      fault_x_ = f.x + 1;
-    }
+    if (fault_tri_ && !fault_at_ && f.tri_id == *fault_tri_ && f.y == fault_y_ &&
+        f.x < top_->rootp->rs_core__DOT__u_interp__DOT__x_end_q)
+      fault_at_ = f.x + 1;
     if (wave_open_ && f.tri_id == *wave_.span_tri && f.y == *wave_.span_y) wave_close_at_ = cycle_ + wave_.margin;
     if (sink) sink->frag(f);
   }
@@ -208,7 +206,8 @@ uint64_t CoreSim::draw(const std::vector<fmt::clip_tri_t>& tris, StageSink* sink
   last_beat_ = cycle_;
   fault_tri_ = stalls.fault_tri;
   fault_y_ = stalls.fault_y;
-  fault_now_ = fault_done_ = false;
+  fault_at_.reset();
+  fault_done_ = false;
   size_t next = 0;
   size_t driven = SIZE_MAX;  // the triangle on tri_i (packing it is not free)
   bool offer = false;        // a triangle offered stays offered until taken (valid/ready)
@@ -230,7 +229,7 @@ uint64_t CoreSim::draw(const std::vector<fmt::clip_tri_t>& tris, StageSink* sink
       ++next;
       offer = false;
     }
-    if (fault_now_ && !fault_done_) {
+    if (fault_at_ && !fault_done_) {
       // Before the edge that steps the interpolator to the next pixel: the
       // upset red register is what it adds the gradient to, so that pixel
       // and the rest of the span come out wrong.

@@ -46,7 +46,7 @@ struct StallPlan {
   // flipped (an upset in one flop), so the rest of that span comes out wrong.
   std::optional<uint64_t> fault_tri;
   uint64_t fault_y = 0;
-  static constexpr int FAULT_BIT = 22;  // 64 UNORM8 steps of red (8.16)
+  static constexpr int FAULT_BIT = fmt::ATTR_FRAC_BITS + 6;  // 64 UNORM8 steps of red
 };
 
 // What the clipper cost, measured on its ports.
@@ -80,11 +80,10 @@ class CoreSim {
   Frame frame();
 
   const CoreCounts& counts() const { return counts_; }
-  uint64_t clip_busy_cycles() const { return clip_.engine_cycles; }  // clocks the clipping engine worked
   const ClipTiming& clip_timing() const { return clip_; }
   // The pixel (x on the fault's row) from which the StallPlan's fault upset
   // the span, or nothing if it never came.
-  std::optional<uint64_t> fault_upset_x() const { return fault_done_ ? std::optional<uint64_t>(fault_x_) : std::nullopt; }
+  std::optional<uint64_t> fault_upset_x() const { return fault_at_; }
   uint64_t cycle() const { return cycle_; }
   bool wave_written() const { return wave_dumped_; }
   // For tests of the watchdog: hold the colour write off for good.
@@ -109,8 +108,9 @@ class CoreSim {
   uint64_t wave_close_at_ = 0;
   bool force_stall_ = false;
   std::optional<uint64_t> fault_tri_;  // the StallPlan's fault, for sample()
-  uint64_t fault_y_ = 0, fault_x_ = 0;
-  bool fault_now_ = false, fault_done_ = false;
+  uint64_t fault_y_ = 0;
+  std::optional<uint64_t> fault_at_;  // found in sample(): the pixel the upset strikes from
+  bool fault_done_ = false;           // struck (before this clock's edge)
   CoreCounts counts_;
   ClipTiming clip_;
   uint64_t clip_current_ = 0;  // engine clocks of the triangle being clipped

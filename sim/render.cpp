@@ -200,7 +200,7 @@ int run_render(const RenderOptions& opt) {
                   << " window never came in this run; no waveform written to " << wave.path << "\n";
       stats["cycles"] = cycles;
       stats["clear_cycles"] = clear_cycles;
-      stats["clipper_busy_cycles"] = sim.clip_busy_cycles();
+      stats["clipper_busy_cycles"] = sim.clip_timing().engine_cycles;
       stats["clipper_max_cycles_per_clipped_triangle"] = sim.clip_timing().engine_max;
       stats["input_wait_cycles"] = sim.clip_timing().input_waits;
       stats["input_wait_cycles_on_clipper"] = sim.clip_timing().input_waits_engine;

@@ -38,6 +38,7 @@ constexpr int64_t ONE = int64_t(1) << fmt::CLIP_FRAC_BITS;  // 1.0 in clip space
 constexpr int64_t G = fmt::CLIP_GUARD;
 constexpr int kPlanes = fmt::CLIP_PLANES;
 constexpr int64_t kMaxInput = (int64_t(1) << (fmt::CLIP_BITS - 2)) - 1;  // largest |coordinate| the host sends
+constexpr uint64_t kColorOne = ((uint64_t(1) << fmt::COLOR_BITS) - 1) << fmt::VTX_COLOR_FRAC_BITS;  // 1.0 (8.16)
 const char* const kPlaneName[kPlanes] = {"near", "far", "left", "right", "bottom", "top"};
 
 // How far (LSB) a clipped vertex may lie outside each plane. A crossing made
@@ -763,7 +764,7 @@ std::set<std::pair<std::vector<int64_t>, std::vector<int64_t>>> edges(const Clip
 TEST(Clip, SharedEdgeClipsToIdenticalPoints) {
   std::mt19937_64 rng(21);
   std::uniform_real_distribution<double> U(-1, 1);
-  std::uniform_int_distribution<uint64_t> C(0, 255 << 16);
+  std::uniform_int_distribution<uint64_t> C(0, kColorOne);
   const Persp cam(1.2, 1.5, 0.05, 30);
   size_t checked = 0, cut = 0;
   for (int it = 0; it < 4000; ++it) {
@@ -842,7 +843,7 @@ TEST(Clip, ClippedGridIsWatertight) {
     };
     auto grid = [&](int i, int j) {
       const glm::dvec3 p = pl.o + graded(i, u0, u1) * u + graded(j, v0, v1) * v;
-      return cam.clip(p.x, p.y, p.z, {uint64_t(i) << 18, uint64_t(j) << 18, 0, 255 << 16});
+      return cam.clip(p.x, p.y, p.z, {uint64_t(i) << 18, uint64_t(j) << 18, 0, kColorOne});
     };
     ModelCore m(cfg);
     m.clear();
@@ -1001,7 +1002,7 @@ TEST(Clip, PolygonCloseToExactClip) {
 // over a whole clipped triangle within the range of its three vertices.
 TEST(Clip, ColoursStayBetweenEndpoints) {
   std::mt19937_64 rng(55);
-  std::uniform_int_distribution<uint64_t> C(0, 255u << 16);
+  std::uniform_int_distribution<uint64_t> C(0, kColorOne);
   std::uniform_real_distribution<double> U(-1, 1);
   const Persp cam(1.4, 1.0, 0.2, 30);
   size_t n = 0;
@@ -1009,7 +1010,7 @@ TEST(Clip, ColoursStayBetweenEndpoints) {
     Tri t;
     for (Vtx& v : t.v) {
       v = cam.clip(5 * U(rng), 5 * U(rng), -20 * (U(rng) + 0.9));
-      for (auto& c : v.rgba) c = it % 3 ? C(rng) : (rng() & 1 ? 0 : 255u << 16);  // also the extremes
+      for (auto& c : v.rgba) c = it % 3 ? C(rng) : (rng() & 1 ? 0 : kColorOne);  // also the extremes
     }
     const ClipOutcome o = clip_checked(t);
     for (const Tri& out : o.tris)

@@ -14,6 +14,8 @@ namespace {
 
 constexpr unsigned kAccept = 1, kReject = 2, kClip = 4;  // event bits
 constexpr int64_t kOne = int64_t(1) << fmt::CLIP_FRAC_BITS;
+constexpr uint64_t kColorOne = ((uint64_t(1) << fmt::COLOR_BITS) - 1) << fmt::VTX_COLOR_FRAC_BITS;  // 1.0 (8.16)
+constexpr uint64_t kAttrMask = (uint64_t(1) << fmt::VTX_ATTR_BITS) - 1;  // any vertex attribute bits
 // The host's accepted input range: |coordinate| < 2^18 (two bits of headroom for x + 2 w).
 constexpr int64_t kMax = (int64_t(1) << (fmt::CLIP_BITS - 2)) - 1;
 
@@ -49,7 +51,7 @@ fmt::clip_vtx_t vtx(Rng& rng, double w, double fx, double fy, double fz) {
   v.x = clampc(fx * aw);
   v.y = clampc(fy * aw);
   v.z = clampc(fz * aw);
-  for (auto& c : v.rgba) c = rng() % 8 == 0 ? rng() & 0xFFFFFF : rng() % ((uint64_t(255) << 16) + 1);
+  for (auto& c : v.rgba) c = rng() % 8 == 0 ? rng() & kAttrMask : rng() % (kColorOne + 1);
   return v;
 }
 
@@ -195,7 +197,7 @@ fmt::clip_vtx_t fx(int64_t x, int64_t y, int64_t z, int64_t w, Rng& rng) {
   v.y = y;
   v.z = z;
   v.w = w;
-  for (auto& c : v.rgba) c = rng() % ((uint64_t(255) << 16) + 1);
+  for (auto& c : v.rgba) c = rng() % (kColorOne + 1);
   return v;
 }
 // From clip-space units.

@@ -33,7 +33,7 @@ std::vector<fmt::frag_t> random_frags(Rng& rng, size_t n) {
     }
     f.tri_id = rng() & ((uint64_t(1) << fmt::TRI_ID_BITS) - 1);
     f.z = rng() & ((uint64_t(1) << fmt::DEPTH_BITS) - 1);
-    for (auto& c : f.rgba) c = rng() & 0xFF;
+    for (auto& c : f.rgba) c = rng() & ((uint64_t(1) << fmt::COLOR_BITS) - 1);
     v.push_back(f);
   }
   return v;
@@ -131,7 +131,7 @@ TEST(ClearBench, FillsTheViewportOnePixelAClock) {
   for (auto [w, h] : sizes) {
     SCOPED_TRACE("viewport " + std::to_string(w) + "x" + std::to_string(h));
     fmt::cfg_t cfg = make_cfg(int(w), int(h));
-    cfg.clear_color = rng() & 0xFFFFFFFFu;
+    cfg.clear_color = rng() & ((uint64_t(1) << (4 * fmt::COLOR_BITS)) - 1);  // RGBA
     cfg.clear_depth = rng() & ((uint64_t(1) << fmt::DEPTH_BITS) - 1);
     // Idle clocks first: no clear requested, nothing written.
     put(u->clr_cfg_i, cfg);
