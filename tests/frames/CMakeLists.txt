@@ -1,12 +1,15 @@
 # Whole frames, RTL against model, through the verilated core (rs_vcore):
 # every scene beat for beat and pixel for pixel, with and without stalls;
-# the checker's ability to fail; the watchdog; waveform windows.
+# the checker's ability to fail; the watchdog; waveform windows; directed
+# frames with fixed expectations (LESS on coplanar triangles, back-to-back
+# fragments at one pixel through the depth unit's forwarding).
 rs_add_gtest(frames_tests
   SOURCES
     frames_test.cpp
     checker_test.cpp
     watchdog_test.cpp
     wave_test.cpp
+    directed_test.cpp
   LIBS rs_vcore rs_host)
 
 # The rastersim program itself, run as a separate process.

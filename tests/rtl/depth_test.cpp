@@ -8,6 +8,10 @@
 // streams of overlapping triangles; depth test and depth write on and off;
 // a clear between two batches (flush_i forgets the forwarded write); random
 // input gaps and output stalls, and one fragment per clock without them.
+// And LESS itself against fixed expectations (equal fails, one LSB nearer
+// passes, one farther fails; from the memory and from the forwarded write),
+// which the model must meet as well: RTL == model alone cannot see a bug in both.
+#include <initializer_list>
 #include <set>
 
 #include "bench_common.hpp"
@@ -272,6 +276,113 @@ TEST_P(DepthBench, ClearBetweenBatches) {
     mem_write(u, *fb, clear);
   }
   check_memory(u, *fb, touched, "after the batches");
+}
+
+// LESS, not LEQUAL, against fixed expectations written here, not against the
+// model (a bug in both would agree with itself): a fragment at the stored
+// depth fails, one LSB nearer passes, one LSB farther fails. Each case three
+// ways: against the memory (a pixel no other fragment touched), against the
+// forwarded write (the fragment right behind the one that wrote the pixel),
+// and against a write two clocks old (two pixels in turn: the memory has it).
+// The RTL's passing beats, its fail_o pulses and the depth read back, and the
+// model stage's verdicts and buffer, each against the same fixed list.
+TEST_P(DepthBench, LessIsStrictFixedExpectations) {
+  struct Case {
+    uint64_t x, y, z;
+    bool pass;
+  };
+  std::vector<Case> cases;
+  std::vector<std::pair<uint32_t, uint32_t>> init;  // stored before the batch
+  std::vector<std::pair<uint32_t, uint32_t>> after;  // the depth every touched pixel must end with
+  // Against the memory: three pixels per stored value D, each tested once.
+  const uint32_t stored[] = {0, 1, 2, 1000, 0x800000, kDepthMax - 1, kDepthMax};
+  for (size_t i = 0; i < std::size(stored); ++i) {
+    const uint32_t d = stored[i];
+    const uint64_t x = 10 + i;
+    init.push_back({addr(x, 20), d});
+    init.push_back({addr(x, 21), d});
+    init.push_back({addr(x, 22), d});
+    cases.push_back({x, 20, d, false});  // equal: fails
+    after.push_back({addr(x, 20), d});
+    if (d > 0) {
+      cases.push_back({x, 21, d - 1, true});  // one LSB nearer: passes and writes
+      after.push_back({addr(x, 21), d - 1});
+    }
+    if (d < kDepthMax) {
+      cases.push_back({x, 22, d + 1, false});  // one LSB farther: fails
+      after.push_back({addr(x, 22), d});
+    }
+  }
+  // Against the forwarded write: one pixel, each fragment right behind the last.
+  init.push_back({addr(50, 30), 5000});
+  for (const Case c : std::initializer_list<Case>{{50, 30, 5000, false},   // equal to the memory
+                                                  {50, 30, 4999, true},    // nearer: writes 4999
+                                                  {50, 30, 4999, false},   // equal to the write just made
+                                                  {50, 30, 5000, false},   // farther than it
+                                                  {50, 30, 4998, true},    // nearer: writes 4998
+                                                  {50, 30, 4997, true},    // nearer again: 4997
+                                                  {50, 30, 4997, false},   // equal
+                                                  {50, 30, 4998, false}})  // farther
+    cases.push_back(c);
+  after.push_back({addr(50, 30), 4997});
+  // A write two clocks old: two pixels in turn, each compared with its own last write.
+  init.push_back({addr(60, 30), 7000});
+  init.push_back({addr(61, 30), 7000});
+  for (const Case c : std::initializer_list<Case>{{60, 30, 6999, true},    // A writes 6999
+                                                  {61, 30, 7000, false},   // B equal to the memory
+                                                  {60, 30, 6999, false},   // A equal to its write
+                                                  {61, 30, 6999, true},    // B writes 6999
+                                                  {60, 30, 7000, false},   // A farther
+                                                  {61, 30, 6999, false},   // B equal
+                                                  {60, 30, 6998, true},    // A nearer: 6998
+                                                  {61, 30, 6998, true}})   // B nearer: 6998
+    cases.push_back(c);
+  after.push_back({addr(60, 30), 6998});
+  after.push_back({addr(61, 30), 6998});
+
+  std::vector<fmt::frag_t> in;
+  std::vector<fmt::frag_t> want_pass;
+  std::vector<Drop> want_fail;
+  for (const Case& c : cases) {
+    fmt::frag_t f;
+    f.tri_id = in.size();
+    f.x = c.x;
+    f.y = c.y;
+    f.z = c.z;
+    f.rgba = {uint64_t(in.size() & 0xFF), 0x11, 0x22, 0xFF};
+    if (c.pass) want_pass.push_back(f);
+    else want_fail.push_back({in.size(), 1});
+    in.push_back(f);
+  }
+  const fmt::cfg_t cfg = make_cfg(4096, 4096);
+
+  // The model stage.
+  {
+    auto fb = std::make_unique<FrameBuffer>();
+    for (auto [a, d] : init) fb->depth[a] = d;
+    for (size_t i = 0; i < in.size(); ++i)
+      EXPECT_EQ(rs::rs_depth(cfg, in[i], *fb), cases[i].pass)
+          << "model: fragment " << i << " at x " << cases[i].x << " y " << cases[i].y << " z " << cases[i].z;
+    for (auto [a, d] : after)
+      EXPECT_EQ(fb->depth[a], d) << "model: depth at x " << (a & 0xFFF) << " y " << (a >> 12);
+  }
+
+  // The RTL.
+  auto fb = std::make_unique<FrameBuffer>();
+  Units u;
+  mem_write(u, *fb, init);
+  put(u->depth_cfg_i, cfg);
+  RunLog<fmt::frag_t> log = run_stream(u, depth_io(), in, GetParam(), DropOwner::Oldest, want_pass.size());
+  expect_same_stream(want_pass, log.out, "rtl: passing fragments", log.ok);
+  expect_same_drops(want_fail, log.drops, "rtl: failing fragments", log.ok);
+  ASSERT_TRUE(log.ok);
+  if (GetParam().none()) {
+    // One per clock: the runs at one pixel really met the forwarding path.
+    for (size_t i = 0; i < log.in_cycle.size(); ++i)
+      ASSERT_EQ(log.in_cycle[i], log.in_cycle[0] + i) << "one fragment per clock";
+  }
+  for (auto [a, d] : after)
+    EXPECT_EQ(read_back(u, a), d) << "rtl: depth at x " << (a & 0xFFF) << " y " << (a >> 12);
 }
 
 INSTANTIATE_TEST_SUITE_P(Stalls, DepthBench, ::testing::ValuesIn(stall_plans()), plan_name);
