@@ -1,5 +1,6 @@
 // Model of rtl/rs_clipper.sv: outcodes, trivial accept and reject, and
-// Sutherland-Hodgman clipping with a sequential divider for the crossings.
+// Sutherland-Hodgman clipping with a sequential divider for the crossings,
+// plane by plane in the order of clip_plane_e (the W plane first).
 #include "rs_model.hpp"
 
 namespace rs {
@@ -8,32 +9,42 @@ namespace {
 
 constexpr int DIV_QUO_W = fmt::CLIP_T_BITS + 1;
 
+// The .def syntax has no shift: CLIP_W_MIN is written out, and held to its meaning here.
+static_assert(fmt::CLIP_W_MIN == int64_t(1) << (fmt::CLIP_FRAC_BITS - 12), "CLIP_W_MIN is w = 2^-12");
+static_assert(fmt::CLIP_PLANES == int(fmt::clip_plane_e::PlaneTop) + 1, "the planes are clip_plane_e's values");
+
 }  // namespace
 
-int64_t rs_clip_distance(int p, const fmt::clip_vtx_t& v) {
+int64_t rs_clip_distance(fmt::clip_plane_e p, const fmt::clip_vtx_t& v) {
+  using enum fmt::clip_plane_e;
   const int64_t g = fmt::CLIP_GUARD;
   switch (p) {
-    case 0: return v.z + v.w;
-    case 1: return v.w - v.z;
-    case 2: return v.x + g * v.w;
-    case 3: return g * v.w - v.x;
-    case 4: return v.y + g * v.w;
-    default: return g * v.w - v.y;
+    case PlaneWMin: return v.w - fmt::CLIP_W_MIN;
+    case PlaneNear: return v.z + v.w;
+    case PlaneFar: return v.w - v.z;
+    case PlaneLeft: return v.x + g * v.w;
+    case PlaneRight: return g * v.w - v.x;
+    case PlaneBottom: return v.y + g * v.w;
+    case PlaneTop: return g * v.w - v.y;
   }
+  return 0;  // not a plane (the RTL's default)
 }
 
-int64_t rs_view_distance(int p, const fmt::clip_vtx_t& v) {
+int64_t rs_view_distance(fmt::clip_plane_e p, const fmt::clip_vtx_t& v) {
+  using enum fmt::clip_plane_e;
   switch (p) {
-    case 0: return v.z + v.w;
-    case 1: return v.w - v.z;
-    case 2: return v.x + v.w;
-    case 3: return v.w - v.x;
-    case 4: return v.y + v.w;
-    default: return v.w - v.y;
+    case PlaneWMin: return v.w - fmt::CLIP_W_MIN;  // the same plane: nothing below it is drawn
+    case PlaneNear: return v.z + v.w;
+    case PlaneFar: return v.w - v.z;
+    case PlaneLeft: return v.x + v.w;
+    case PlaneRight: return v.w - v.x;
+    case PlaneBottom: return v.y + v.w;
+    case PlaneTop: return v.w - v.y;
   }
+  return 0;
 }
 
-fmt::clip_vtx_t rs_clip_intersect(int p, const fmt::clip_vtx_t& in, const fmt::clip_vtx_t& out) {
+fmt::clip_vtx_t rs_clip_intersect(fmt::clip_plane_e p, const fmt::clip_vtx_t& in, const fmt::clip_vtx_t& out) {
   // t = d_in / (d_in - d_out) in [0, 1), CLIP_T_BITS fraction bits, from the
   // inside vertex: the same edge gives the same point whichever way it is stored.
   const int64_t di = rs_clip_distance(p, in), dout = rs_clip_distance(p, out);
@@ -48,14 +59,16 @@ fmt::clip_vtx_t rs_clip_intersect(int p, const fmt::clip_vtx_t& in, const fmt::c
   r.w = lerp(in.w, out.w);
   for (int c = 0; c < 4; ++c) r.rgba[c] = uint64_t(lerp(int64_t(in.rgba[c]), int64_t(out.rgba[c])));
   // The new vertex lies on the plane exactly: no drift to the wrong side.
+  using enum fmt::clip_plane_e;
   const int64_t g = fmt::CLIP_GUARD;
   switch (p) {
-    case 0: r.z = -r.w; break;
-    case 1: r.z = r.w; break;
-    case 2: r.x = -g * r.w; break;
-    case 3: r.x = g * r.w; break;
-    case 4: r.y = -g * r.w; break;
-    default: r.y = g * r.w; break;
+    case PlaneWMin: r.w = fmt::CLIP_W_MIN; break;
+    case PlaneNear: r.z = -r.w; break;
+    case PlaneFar: r.z = r.w; break;
+    case PlaneLeft: r.x = -g * r.w; break;
+    case PlaneRight: r.x = g * r.w; break;
+    case PlaneBottom: r.y = -g * r.w; break;
+    case PlaneTop: r.y = g * r.w; break;
   }
   return r;
 }
@@ -63,7 +76,8 @@ fmt::clip_vtx_t rs_clip_intersect(int p, const fmt::clip_vtx_t& in, const fmt::c
 ClipOutcome rs_clipper(const fmt::clip_tri_t& tri) {
   ClipOutcome o;
   bool accept = true;
-  for (int p = 0; p < fmt::CLIP_PLANES; ++p) {
+  for (int pi = 0; pi < fmt::CLIP_PLANES; ++pi) {
+    const auto p = fmt::clip_plane_e(pi);
     bool all_out = true;
     for (const auto& v : tri.v) {
       if (rs_clip_distance(p, v) < 0) accept = false;
@@ -81,7 +95,8 @@ ClipOutcome rs_clipper(const fmt::clip_tri_t& tri) {
   }
   o.kind = ClipKind::Clipped;
   std::vector<fmt::clip_vtx_t> poly(tri.v.begin(), tri.v.end()), next;
-  for (int p = 0; p < fmt::CLIP_PLANES; ++p) {
+  for (int pi = 0; pi < fmt::CLIP_PLANES; ++pi) {
+    const auto p = fmt::clip_plane_e(pi);
     bool any_out = false;
     for (const auto& v : poly) any_out = any_out || rs_clip_distance(p, v) < 0;
     if (!any_out) continue;

@@ -27,11 +27,12 @@ struct DivResult {
 };
 DivResult rs_divider(i128 num, uint64_t den, int quo_w);
 
-// rs_clipper: homogeneous clipping against near, far and the guard-band planes.
-// A triangle inside every clipping plane passes unchanged (trivial accept); one
-// with all vertices outside one view-volume plane is dropped (trivial reject);
-// the rest is clipped plane by plane (Sutherland-Hodgman) and leaves as a fan
-// keeping the parent's tri_id.
+// rs_clipper: homogeneous clipping against w >= CLIP_W_MIN, near, far and the
+// guard-band planes. A triangle inside every clipping plane passes unchanged
+// (trivial accept); one with all vertices outside one view-volume plane is
+// dropped (trivial reject); the rest is clipped plane by plane
+// (Sutherland-Hodgman, in the order of clip_plane_e) and leaves as a fan
+// keeping the parent's tri_id. Every vertex out has w >= CLIP_W_MIN.
 enum class ClipKind { Accepted, Rejected, Clipped };
 struct ClipOutcome {
   ClipKind kind = ClipKind::Accepted;
@@ -39,15 +40,16 @@ struct ClipOutcome {
   int crossings = 0;                  // intersections computed (divider uses)
 };
 ClipOutcome rs_clipper(const fmt::clip_tri_t& tri);
-// Signed distance of v to clipping plane p (0 near, 1 far, 2 left, 3 right,
-// 4 bottom, 5 top; the x, y planes at +-CLIP_GUARD w): inside when >= 0.
-int64_t rs_clip_distance(int p, const fmt::clip_vtx_t& v);
+// Signed distance of v to clipping plane p (w - CLIP_W_MIN for PlaneWMin; the
+// x, y planes at +-CLIP_GUARD w): inside when >= 0.
+int64_t rs_clip_distance(fmt::clip_plane_e p, const fmt::clip_vtx_t& v);
 // The same for the view-volume planes (x, y at +-w), used for trivial reject.
-int64_t rs_view_distance(int p, const fmt::clip_vtx_t& v);
+int64_t rs_view_distance(fmt::clip_plane_e p, const fmt::clip_vtx_t& v);
 // The crossing of edge inside -> outside with plane p, exactly as the RTL computes it.
-fmt::clip_vtx_t rs_clip_intersect(int p, const fmt::clip_vtx_t& in, const fmt::clip_vtx_t& out);
+fmt::clip_vtx_t rs_clip_intersect(fmt::clip_plane_e p, const fmt::clip_vtx_t& in, const fmt::clip_vtx_t& out);
 
-// rs_viewport: division, viewport, snapping. nullopt: dropped (w <= 0 or out of range).
+// rs_viewport: division, viewport, snapping. nullopt: dropped (w <= 0 or out of
+// range); a defensive check, as nothing from rs_clipper is ever dropped.
 std::optional<fmt::screen_tri_t> rs_viewport(const fmt::cfg_t& cfg, const fmt::clip_tri_t& tri);
 
 // rs_cull: nullopt when culled (zero area, or back face with cfg.cull_back).

@@ -13,6 +13,8 @@ std::optional<fmt::screen_tri_t> rs_viewport(const fmt::cfg_t& cfg, const fmt::c
   const int64_t depth_max = (int64_t(1) << DEPTH_BITS) - 1;
   screen_tri_t out;
   out.tri_id = tri.tri_id;
+  // Defensive, as in the RTL: rs_clipper's output always has w >= CLIP_W_MIN,
+  // so this (and the range checks below) drops nothing that came through it.
   for (int i = 0; i < 3; ++i)
     if (tri.v[i].w <= 0) return std::nullopt;
   for (int i = 0; i < 3; ++i) {

@@ -1,21 +1,29 @@
 // rs_clipper: clipping in homogeneous coordinates, before the division.
 //
-// Inside means -w <= z <= w (near, far) and -G w <= x, y <= G w, G = CLIP_GUARD
-// (the guard band: x and y are clipped only where the rasterizer's range
-// needs it). Outcodes first, work only where needed:
+// Inside means w >= CLIP_W_MIN, -w <= z <= w (near, far) and -G w <= x, y <= G w,
+// G = CLIP_GUARD (the guard band: x and y are clipped only where the
+// rasterizer's range needs it). The planes are taken in the order of
+// clip_plane_e, the W plane first. Outcodes first, work only where needed:
 // * trivial accept: every vertex inside every clipping plane. The triangle
 //   passes through the output register in the clock it is taken: no
 //   clipping cycles, one triangle per clock.
 // * trivial reject: all three vertices outside one plane of the view volume
-//   (x, y at +-w): dropped in the clock it is taken.
+//   (w < CLIP_W_MIN, near, far, x, y at +-w): dropped in the clock it is taken.
 // * otherwise Sutherland-Hodgman, plane by plane, on a polygon of up to
 //   CLIP_MAX_VERTS vertices. A crossing from the inside vertex I to the
 //   outside vertex O has t = d(I) / (d(I) - d(O)) from a sequential divider
 //   (CLIP_T_BITS fraction bits); every coordinate and colour is interpolated
-//   at t and the plane's own coordinate is set on the plane exactly. Taking
-//   I first makes an edge clip to the same point in either triangle that
-//   shares it, whichever way round it is stored, so meshes stay watertight.
+//   at t and the plane's own coordinate is set on the plane exactly (w =
+//   CLIP_W_MIN for the W plane). Taking I first makes an edge clip to the
+//   same point in either triangle that shares it, whichever way round it is
+//   stored, so meshes stay watertight.
 //   The polygon leaves as a fan (v0, vk, vk+1) with the parent's tri_id.
+// The W plane is what keeps w > 0 out of the clipper: the clip-space origin
+// (0, 0, 0, 0), the apex where all the other planes meet, lies on every one
+// of them, and a near crossing can round onto it. Taken first, it leaves
+// every later plane two ends with w >= CLIP_W_MIN to interpolate between,
+// and a rounded interpolation of w lies between its ends: every vertex out
+// has w >= CLIP_W_MIN, and rs_viewport never sees w <= 0.
 module rs_clipper
   import rs_pkg::*;
 (
@@ -57,28 +65,36 @@ module rs_clipper
   // Plane distances, inside when >= 0
   // ---------------------------------------------------------------------------
   // The distances read the position only, not the colour (waived in lint_waivers.vlt).
-  function automatic dist_t clip_dist(int unsigned p, clip_vtx_t v);
+  // p is past PlaneTop only once the last plane is done (p_q in Emit and
+  // Idle), where no distance is used: the default is 0.
+  function automatic dist_t clip_dist(clip_plane_e p, clip_vtx_t v);
     dist_t x = dist_t'(v.x), y = dist_t'(v.y), z = dist_t'(v.z), w = dist_t'(v.w);
     dist_t gw = w * dist_t'(CLIP_GUARD);
     unique case (p)
-      0:       return z + w;
-      1:       return w - z;
-      2:       return x + gw;
-      3:       return gw - x;
-      4:       return y + gw;
-      default: return gw - y;
+      PlaneWMin:   return w - dist_t'(CLIP_W_MIN);
+      PlaneNear:   return z + w;
+      PlaneFar:    return w - z;
+      PlaneLeft:   return x + gw;
+      PlaneRight:  return gw - x;
+      PlaneBottom: return y + gw;
+      PlaneTop:    return gw - y;
+      default:     return '0;
     endcase
   endfunction
 
-  function automatic dist_t view_dist(int unsigned p, clip_vtx_t v);
+  // The view volume's planes (x, y at +-w), for trivial reject. The W plane
+  // is the same in both: nothing below it is ever drawn.
+  function automatic dist_t view_dist(clip_plane_e p, clip_vtx_t v);
     dist_t x = dist_t'(v.x), y = dist_t'(v.y), z = dist_t'(v.z), w = dist_t'(v.w);
     unique case (p)
-      0:       return z + w;
-      1:       return w - z;
-      2:       return x + w;
-      3:       return w - x;
-      4:       return y + w;
-      default: return w - y;
+      PlaneWMin:   return w - dist_t'(CLIP_W_MIN);
+      PlaneNear:   return z + w;
+      PlaneFar:    return w - z;
+      PlaneLeft:   return x + w;
+      PlaneRight:  return w - x;
+      PlaneBottom: return y + w;
+      PlaneTop:    return w - y;
+      default:     return '0;
     endcase
   endfunction
 
@@ -92,8 +108,8 @@ module rs_clipper
     for (int p = 0; p < CLIP_PLANES; p++) begin
       automatic logic all_out = 1'b1;
       for (int i = 0; i < 3; i++) begin
-        if (clip_dist(p, tri_i.v[i]) < 0) in_accept = 1'b0;
-        if (view_dist(p, tri_i.v[i]) >= 0) all_out = 1'b0;
+        if (clip_dist(clip_plane_e'(p), tri_i.v[i]) < 0) in_accept = 1'b0;
+        if (view_dist(clip_plane_e'(p), tri_i.v[i]) >= 0) all_out = 1'b0;
       end
       if (all_out) in_reject = 1'b1;
     end
@@ -110,7 +126,7 @@ module rs_clipper
   clip_vtx_t              next_q [CLIP_MAX_VERTS];  // the polygon the plane leaves
   logic [IdxW-1:0]        n_q, m_q;                  // vertices in poly_q, in next_q
   logic [IdxW-1:0]        i_q;                       // edge poly_q[i] -> poly_q[i + 1]
-  logic [PlaneW-1:0]      p_q;
+  logic [PlaneW-1:0]      p_q;                       // the plane being clipped, clip_plane_e order
   logic                   out_valid_q;
   clip_tri_t              out_q;
 
@@ -118,17 +134,19 @@ module rs_clipper
   assign out_ready = !out_valid_q || ready_i;
 
   // The current edge and its crossing
-  clip_vtx_t cur, nxt;
-  logic      cur_in, nxt_in, any_out, last_edge;
+  clip_plane_e plane;
+  clip_vtx_t   cur, nxt;
+  logic        cur_in, nxt_in, any_out, last_edge;
   always_comb begin
+    plane     = clip_plane_e'(p_q);
     cur       = poly_q[i_q];
     nxt       = poly_q[i_q == n_q - 1'b1 ? '0 : i_q + 1'b1];
-    cur_in    = clip_dist(int'(p_q), cur) >= 0;
-    nxt_in    = clip_dist(int'(p_q), nxt) >= 0;
+    cur_in    = clip_dist(plane, cur) >= 0;
+    nxt_in    = clip_dist(plane, nxt) >= 0;
     last_edge = i_q == n_q - 1'b1;
     any_out   = 1'b0;
     for (int k = 0; k < CLIP_MAX_VERTS; k++) begin
-      if (k < n_q && clip_dist(int'(p_q), poly_q[k]) < 0) any_out = 1'b1;
+      if (k < n_q && clip_dist(plane, poly_q[k]) < 0) any_out = 1'b1;
     end
   end
 
@@ -143,8 +161,8 @@ module rs_clipper
 
   always_ff @(posedge clk_i) begin
     if (state_q == Edge && cur_in != nxt_in) begin
-      automatic dist_t di = clip_dist(int'(p_q), cur_in ? cur : nxt);
-      automatic dist_t dn = clip_dist(int'(p_q), cur_in ? nxt : cur);
+      automatic dist_t di = clip_dist(plane, cur_in ? cur : nxt);
+      automatic dist_t dn = clip_dist(plane, cur_in ? nxt : cur);
       div_num <= NumW'(di) <<< TW;
       div_den <= DistW'(di - dn);
     end
@@ -177,7 +195,7 @@ module rs_clipper
     return CLIP_BITS'(prod_t'(a) + (d >>> TW));
   endfunction
 
-  function automatic clip_vtx_t crossing(int unsigned p, clip_vtx_t i, clip_vtx_t o,
+  function automatic clip_vtx_t crossing(clip_plane_e p, clip_vtx_t i, clip_vtx_t o,
                                          logic signed [TW+1:0] t);
     clip_vtx_t r;
     logic signed [CLIP_BITS+1:0] gw;
@@ -190,12 +208,14 @@ module rs_clipper
     end
     gw = (CLIP_BITS+2)'(r.w) * (CLIP_BITS+2)'(CLIP_GUARD);
     unique case (p)
-      0:       r.z = -r.w;
-      1:       r.z = r.w;
-      2:       r.x = CLIP_BITS'(-gw);
-      3:       r.x = CLIP_BITS'(gw);
-      4:       r.y = CLIP_BITS'(-gw);
-      default: r.y = CLIP_BITS'(gw);
+      PlaneWMin:   r.w = CLIP_BITS'(CLIP_W_MIN);
+      PlaneNear:   r.z = -r.w;
+      PlaneFar:    r.z = r.w;
+      PlaneLeft:   r.x = CLIP_BITS'(-gw);
+      PlaneRight:  r.x = CLIP_BITS'(gw);
+      PlaneBottom: r.y = CLIP_BITS'(-gw);
+      PlaneTop:    r.y = CLIP_BITS'(gw);
+      default:     ;
     endcase
     return r;
   endfunction
@@ -281,7 +301,7 @@ module rs_clipper
       end
       Cross: begin
         if (div_out_valid) begin
-          next_q[m_q] <= crossing(int'(p_q), cur_in ? cur : nxt, cur_in ? nxt : cur, div_quo);
+          next_q[m_q] <= crossing(plane, cur_in ? cur : nxt, cur_in ? nxt : cur, div_quo);
           m_q         <= m_q + 1'b1;
           i_q         <= i_q + 1'b1;
         end

@@ -10,8 +10,11 @@
 // Nine dividers work in parallel, one per coordinate, four quotient bits per
 // clock: a triangle takes ceil(25 / 4) + 4 = 11 clocks. A triangle with
 // w <= 0 or a vertex outside the guard band or the depth range is dropped
-// (drop_o pulses); the host refuses such input before it gets here, and the
-// clipper will clip it.
+// (drop_o pulses). That is a defensive check, counted but never met behind
+// rs_clipper: every vertex the clipper passes on has w >= CLIP_W_MIN (its W
+// plane), -w <= z <= w and x, y within the guard band up to a few LSB of
+// rounding, which keeps X, Y inside the accepted range for any viewport up
+// to MAX_FB_DIM.
 module rs_viewport
   import rs_pkg::*;
 (
@@ -60,6 +63,7 @@ module rs_viewport
   logic        [DenW-1:0]  div_rem [9];
   logic                    div_ovf [9];
 
+  // Never false behind rs_clipper (w >= CLIP_W_MIN there); kept for any other source.
   assign w_pos = tri_i.v[0].w > 0 && tri_i.v[1].w > 0 && tri_i.v[2].w > 0;
 
   always_ff @(posedge clk_i) begin

@@ -96,13 +96,13 @@ TEST(ClipStressScene, ExercisesEveryClipperPath) {
     if (o.kind != ClipKind::Clipped) continue;
     for (int p = 0; p < fmt::CLIP_PLANES; ++p) {
       int out = 0;
-      for (const auto& v : hw[k].v) out += rs_clip_distance(p, v) < 0;
+      for (const auto& v : hw[k].v) out += rs_clip_distance(fmt::clip_plane_e(p), v) < 0;
       if (out > 0 && out < 3) ++crossed[size_t(p)];
-      if (in_pebble && p == 0 && out > 0 && out < 3) ++pebble[2];
+      if (in_pebble && fmt::clip_plane_e(p) == fmt::clip_plane_e::PlaneNear && out > 0 && out < 3) ++pebble[2];
     }
     for (const auto& v : hw[k].v) {
       size_t n = 0;
-      for (int p = 0; p < fmt::CLIP_PLANES; ++p) n += rs_clip_distance(p, v) < 0;
+      for (int p = 0; p < fmt::CLIP_PLANES; ++p) n += rs_clip_distance(fmt::clip_plane_e(p), v) < 0;
       max_planes_out = std::max(max_planes_out, n);
     }
     for (const auto& t : o.tris) EXPECT_EQ(t.tri_id, hw[k].tri_id);
@@ -110,17 +110,18 @@ TEST(ClipStressScene, ExercisesEveryClipperPath) {
   EXPECT_GT(kinds[size_t(ClipKind::Accepted)], 100u);
   EXPECT_GT(kinds[size_t(ClipKind::Rejected)], 100u);
   EXPECT_GT(kinds[size_t(ClipKind::Clipped)], 30u);
-  const char* names[] = {"near", "far", "left", "right", "bottom", "top"};
-  for (int p = 0; p < fmt::CLIP_PLANES; ++p) EXPECT_GT(crossed[size_t(p)], 0u) << names[p] << " plane never crossed";
+  for (int p = 0; p < fmt::CLIP_PLANES; ++p)
+    EXPECT_GT(crossed[size_t(p)], 0u) << fmt::to_string(fmt::clip_plane_e(p)) << " never crossed";
   EXPECT_GE(max_planes_out, 3u) << "no vertex outside a corner of the clip volume";
   EXPECT_GE(max_emitted, 3u) << "no polygon of five or more vertices";
   EXPECT_GT(pebble[0], 0u) << "pebble: nothing in front of the near plane";
   EXPECT_GT(pebble[1], 0u) << "pebble: nothing behind the near plane";
   EXPECT_GT(pebble[2], 0u) << "pebble: not cut by the near plane";
   std::cout << "clip-stress 640x480: " << hw.size() << " triangles: accepted " << kinds[0] << ", rejected "
-            << kinds[1] << ", clipped " << kinds[2] << "; emitted " << emitted << "; plane crossings near " << crossed[0]
-            << " far " << crossed[1] << " left " << crossed[2] << " right " << crossed[3] << " bottom " << crossed[4]
-            << " top " << crossed[5] << "\n";
+            << kinds[1] << ", clipped " << kinds[2] << "; emitted " << emitted << "; plane crossings";
+  for (int p = 0; p < fmt::CLIP_PLANES; ++p)
+    std::cout << " " << fmt::to_string(fmt::clip_plane_e(p)) << " " << crossed[size_t(p)];
+  std::cout << "\n";
 }
 
 // Through the whole model: something is drawn, and nothing the clipper

@@ -161,7 +161,10 @@ TEST(PrecWatertight, RandomFansCoverEveryPixelOnce) {
       const auto fan = random_fan(rng, W, H);
       if (!fan) continue;
       ++fans;
-      const int64_t k = std::uniform_int_distribution<int64_t>(1, 8)(rng);  // scales w: same projection
+      // k scales w (the projection stays the same), from the least k that
+      // puts w = 128 W H k LSB on or above the clipper's W plane.
+      const int64_t k0 = (fmt::CLIP_W_MIN + 128 * W * H - 1) / (128 * W * H);
+      const int64_t k = k0 * std::uniform_int_distribution<int64_t>(1, 8)(rng);
       const int m = int(fan->outer.size());
       for (int i = 0; i < m; ++i) {
         fmt::clip_tri_t t;

@@ -5,15 +5,20 @@
 // clip-space triangles: inside the guard band, outside one view-volume plane
 // (also those still inside the guard band), behind the eye, across the far
 // plane, across every plane at once, vertices on the planes, w = 0 and
-// degenerate ones; random input gaps and output stalls; one accepted triangle
-// per clock without them.
+// degenerate ones, vertices below the W plane (w < CLIP_W_MIN) and at the
+// clip-space origin; random input gaps and output stalls; one accepted
+// triangle per clock without them.
 #include "bench_common.hpp"
 
 namespace rs::bench {
 namespace {
 
+using ClipPlane = fmt::clip_plane_e;
+using enum fmt::clip_plane_e;
+
 constexpr unsigned kAccept = 1, kReject = 2, kClip = 4;  // event bits
 constexpr int64_t kOne = int64_t(1) << fmt::CLIP_FRAC_BITS;
+constexpr int64_t kWMin = fmt::CLIP_W_MIN;
 constexpr uint64_t kColorOne = ((uint64_t(1) << fmt::COLOR_BITS) - 1) << fmt::VTX_COLOR_FRAC_BITS;  // 1.0 (8.16)
 constexpr uint64_t kAttrMask = (uint64_t(1) << fmt::VTX_ATTR_BITS) - 1;  // any vertex attribute bits
 // The host's accepted input range: |coordinate| < 2^18 (two bits of headroom for x + 2 w).
@@ -242,8 +247,9 @@ TEST_P(ClipperBench, BehindTheEye) {
   EXPECT_GT(clipped_, 100u);
 }
 
-// h at and next to 0, the apex of the clip volume where every plane meets:
-// coordinates of a few LSB, w = 0 on and off the apex, a crossing that rounds onto it.
+// h at and next to 0, the apex of the clip volume where every other plane
+// meets, all below the W plane: coordinates of a few LSB (rejected), w = 0 on
+// and off the apex, the ends of a near crossing that would round onto it.
 TEST_P(ClipperBench, WNearZero) {
   Rng rng(0xA9E);
   std::vector<fmt::clip_tri_t> in;
@@ -257,7 +263,50 @@ TEST_P(ClipperBench, WNearZero) {
     mk(in, fx(d(rng), d(rng), d(rng), d(rng), rng), fx(d(rng), d(rng), d(rng), d(rng), rng),
        fx(d(rng), d(rng), d(rng), d(rng), rng));
   run(in, false, false);
-  EXPECT_GT(clipped_, 50u);
+  EXPECT_EQ(clipped_, 49u) << "every apex triangle clipped on the W plane, the tiny ones rejected";
+}
+
+// The origin (0, 0, 0, 0), on every plane but the W plane: with two vertices
+// in view, and in the triangle (-0.5, -0.5, 0, 1), (0, 0, 0, 0), (0.5, -0.5, 0, 1)
+// of zero visible area, in every vertex order: clipped on the W plane.
+TEST_P(ClipperBench, OriginVertex) {
+  Rng rng(0x0819);
+  std::vector<fmt::clip_tri_t> in;
+  mk_all_orders(in, fx(0, 0, 0, 0, rng), fu(0.5, 0.5, 0.2, 1, rng), fu(-0.5, 0.25, -0.3, 1, rng));
+  mk_all_orders(in, fu(-0.5, -0.5, 0, 1, rng), fx(0, 0, 0, 0, rng), fu(0.5, -0.5, 0, 1, rng));
+  run(in, false, false);
+  EXPECT_EQ(clipped_, in.size());
+}
+
+// A triangle with visible area and one vertex below the W plane: two at
+// w = 1 in view, the third the point at NDC (1, 1, 1) scaled by 2^-14 (and by
+// 2^-13, 2^-16, 2^-20, the last one LSB), in every vertex order; then random
+// triangles with one vertex within 300 LSB of the origin (w on either side
+// of CLIP_W_MIN) and two in view.
+TEST_P(ClipperBench, VertexBelowWMin) {
+  Rng rng(0xB31);
+  std::vector<fmt::clip_tri_t> in;
+  const auto a = fu(-0.8, -0.6, 0.2, 1, rng), b = fu(0.6, -0.9, -0.3, 1, rng);
+  for (int e : {13, 14, 16, 20}) {
+    const int64_t k = kOne >> e;
+    mk_all_orders(in, a, b, fx(k, k, k, k, rng));
+  }
+  const size_t directed = in.size();
+  auto u = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  std::uniform_int_distribution<int64_t> d(-300, 300);
+  for (int n = 0; n < 200; ++n) {
+    auto in_view = [&] {
+      const double w = u(0.25, 4.25);
+      return fu(w * u(-1, 1), w * u(-1, 1), w * u(-1, 1), w, rng);
+    };
+    mk(in, fx(d(rng), d(rng), d(rng), d(rng), rng), in_view(), in_view());
+  }
+  for (size_t i = 0; i < directed; ++i) ASSERT_EQ(rs::rs_clipper(in[i]).kind, ClipKind::Clipped);
+  for (const auto& t : in)
+    for (const auto& o : rs::rs_clipper(t).tris)
+      for (const auto& v : o.v) ASSERT_GE(v.w, kWMin);
+  run(in, false, false);
+  EXPECT_GT(clipped_, directed + 100);
 }
 
 // One vertex outside three planes at once (left, bottom, near: a corner of the volume).
@@ -280,19 +329,21 @@ TEST_P(ClipperBench, GrazingSliver) {
   std::vector<fmt::clip_tri_t> in;
   mk(in, fx(2 * kOne - 1, 0, 0, kOne, rng), fx(2 * kOne + 1, kOne, kOne / 2, kOne, rng), fx(0, 0, 0, kOne, rng));
   for (int k = 0; k < 240; ++k) {
-    const int p = k % fmt::CLIP_PLANES;
+    const auto p = ClipPlane(k % fmt::CLIP_PLANES);
     const int64_t span = int64_t(1) << (10 + k % 26);
     std::uniform_int_distribution<int64_t> W(span / 2, span), A(-span / 4, span / 4);
     auto on_plane = [&](int64_t w, int64_t a, int64_t b, int64_t o) {
       const int64_t g = fmt::CLIP_GUARD;
       switch (p) {
-        case 0: return fx(a, b, -w + o, w, rng);
-        case 1: return fx(a, b, w - o, w, rng);
-        case 2: return fx(-g * w + o, a, b, w, rng);
-        case 3: return fx(g * w - o, a, b, w, rng);
-        case 4: return fx(a, -g * w + o, b, w, rng);
-        default: return fx(a, g * w - o, b, w, rng);
+        case PlaneWMin: return fx(a % kWMin, b % kWMin, (a - b) % kWMin, kWMin + o, rng);  // short, in view
+        case PlaneNear: return fx(a, b, -w + o, w, rng);
+        case PlaneFar: return fx(a, b, w - o, w, rng);
+        case PlaneLeft: return fx(-g * w + o, a, b, w, rng);
+        case PlaneRight: return fx(g * w - o, a, b, w, rng);
+        case PlaneBottom: return fx(a, -g * w + o, b, w, rng);
+        case PlaneTop: return fx(a, g * w - o, b, w, rng);
       }
+      return fx(0, 0, 0, 0, rng);
     };
     auto v0 = on_plane(W(rng), A(rng), A(rng), off(rng)), v1 = on_plane(W(rng), A(rng), A(rng), off(rng));
     auto v2 = k % 2 ? fx(A(rng) / 2, A(rng) / 2, A(rng) / 2, W(rng), rng) : on_plane(W(rng), A(rng), A(rng), off(rng));
@@ -335,17 +386,20 @@ TEST_P(ClipperBench, TriangleOnAPlane) {
   Rng rng(0x0A9);
   std::vector<fmt::clip_tri_t> in;
   const double ws[3] = {1, 2.5, 0.75}, a[3] = {0.3, -0.6, 0.1}, b[3] = {-0.2, 0.4, 0.7};
-  for (int plane = 0; plane < 6; ++plane) {
+  // Right and bottom on the view volume's plane (x = w, y = -w), left and
+  // top on the guard band's (x = -2w, y = 2w), the W plane at w = CLIP_W_MIN.
+  for (ClipPlane plane : {PlaneWMin, PlaneNear, PlaneFar, PlaneRight, PlaneBottom, PlaneLeft, PlaneTop}) {
     fmt::clip_vtx_t v[3];
     for (int i = 0; i < 3; ++i) {
       const double w = ws[i], p = a[i] * w, q = b[i] * w;
       switch (plane) {
-        case 0: v[i] = fu(p, q, -w, w, rng); break;
-        case 1: v[i] = fu(p, q, w, w, rng); break;
-        case 2: v[i] = fu(w, p, q / 2, w, rng); break;
-        case 3: v[i] = fu(p, -w, q / 2, w, rng); break;
-        case 4: v[i] = fu(-2 * w, p, q / 2, w, rng); break;
-        default: v[i] = fu(p, 2 * w, q / 2, w, rng); break;
+        case PlaneWMin: v[i] = fx(std::llround(a[i] * kWMin), std::llround(b[i] * kWMin), 0, kWMin, rng); break;
+        case PlaneNear: v[i] = fu(p, q, -w, w, rng); break;
+        case PlaneFar: v[i] = fu(p, q, w, w, rng); break;
+        case PlaneRight: v[i] = fu(w, p, q / 2, w, rng); break;
+        case PlaneBottom: v[i] = fu(p, -w, q / 2, w, rng); break;
+        case PlaneLeft: v[i] = fu(-2 * w, p, q / 2, w, rng); break;
+        case PlaneTop: v[i] = fu(p, 2 * w, q / 2, w, rng); break;
       }
     }
     mk_all_orders(in, v[0], v[1], v[2]);
@@ -375,7 +429,8 @@ TEST_P(ClipperBench, DegenerateTriangles) {
   EXPECT_GT(clipped_, 20u);
 }
 
-// The largest polygon: nine vertices, seven fan triangles (every plane cuts).
+// The largest polygon of the six planes of w > 0: nine vertices, seven fan
+// triangles (every plane but the W plane cuts).
 TEST_P(ClipperBench, NineVerticesSevenTriangles) {
   Rng rng(0x9);
   std::vector<fmt::clip_tri_t> in;
@@ -387,8 +442,18 @@ TEST_P(ClipperBench, NineVerticesSevenTriangles) {
       mk_all_orders(in, v[0], v[1], v[2]);
     }
   size_t nine = 0;
-  for (const auto& t : in) nine += rs::rs_clipper(t).tris.size() == size_t(fmt::CLIP_MAX_VERTS - 2);
+  for (const auto& t : in) nine += rs::rs_clipper(t).tris.size() == 7;  // CLIP_MAX_VERTS - 3: W plane not cut
   EXPECT_EQ(nine, in.size()) << "every one reaches the maximum";
+  run(in, false, false);
+}
+
+// The largest polygon with the W plane: ten vertices, eight fan triangles
+// (every one of the seven planes cuts; tests/clip TenVerticesEightTriangles).
+TEST_P(ClipperBench, TenVerticesEightTriangles) {
+  Rng rng(0x10);
+  std::vector<fmt::clip_tri_t> in;
+  mk_all_orders(in, fx(17731, -17731, 0, 5103, rng), fx(0, 21433, -10716, 6168, rng), fx(-530, 0, 265, 152, rng));
+  for (const auto& t : in) ASSERT_EQ(rs::rs_clipper(t).tris.size(), size_t(fmt::CLIP_MAX_VERTS - 2));
   run(in, false, false);
 }
 
@@ -398,17 +463,18 @@ TEST_P(ClipperBench, RejectWinsInsideTheGuardBand) {
   Rng rng(0x6B);
   std::vector<fmt::clip_tri_t> in;
   const double q[3][2] = {{1.5, 0}, {1.9, 0.5}, {1.2, -0.8}};
-  for (int p = 2; p < fmt::CLIP_PLANES; ++p) {
+  for (ClipPlane p : {PlaneLeft, PlaneRight, PlaneBottom, PlaneTop}) {
     fmt::clip_vtx_t v[3];
     for (int i = 0; i < 3; ++i) {
-      const double e = (p % 2 ? 1 : -1) * q[i][0], o = q[i][1];
-      v[i] = p < 4 ? fu(e, o, 0.1, 1, rng) : fu(o, e, 0.1, 1, rng);
+      const double e = (p == PlaneRight || p == PlaneTop ? 1 : -1) * q[i][0], o = q[i][1];
+      v[i] = p == PlaneLeft || p == PlaneRight ? fu(e, o, 0.1, 1, rng) : fu(o, e, 0.1, 1, rng);
     }
     mk_all_orders(in, v[0], v[1], v[2]);
   }
   for (const auto& t : in) {
     for (const auto& v : t.v)
-      for (int p = 0; p < fmt::CLIP_PLANES; ++p) ASSERT_GE(rs::rs_clip_distance(p, v), 0) << "in the guard band";
+      for (int p = 0; p < fmt::CLIP_PLANES; ++p)
+        ASSERT_GE(rs::rs_clip_distance(ClipPlane(p), v), 0) << "in the guard band";
     ASSERT_EQ(rs::rs_clipper(t).kind, ClipKind::Rejected);
   }
   run(in, true, false);
@@ -433,13 +499,19 @@ TEST(ClipperModel, Outcomes) {
   EXPECT_EQ(rs::rs_clipper(tri({{{1.5, 0, 0, 1}, {-1.9, 0, 0, 1}, {0, 2, 0, 1}}})).kind, ClipKind::Accepted);
   // All to the right of x = w, still inside the guard band: rejected (nothing of it is in view).
   EXPECT_EQ(rs::rs_clipper(tri({{{1.5, 0, 0, 1}, {1.9, 0.5, 0, 1}, {1.2, -0.5, 0, 1}}})).kind, ClipKind::Rejected);
-  // One vertex behind the eye: clipped at the near plane into two triangles, z = -w on it.
+  // One vertex behind the eye (outside far, inside near): clipped on the W
+  // plane, then on the far plane, into two triangles, z = w on it.
   const ClipOutcome c = rs::rs_clipper(tri({{{0, 0, 0, 1}, {0.5, 0, 0, 1}, {0, 0.5, 2, -1}}}));
   EXPECT_EQ(c.kind, ClipKind::Clipped);
   ASSERT_EQ(c.tris.size(), 2u);
+  size_t on_far = 0;
   for (const auto& t : c.tris)
-    for (const auto& v : t.v)
-      for (int p = 0; p < fmt::CLIP_PLANES; ++p) EXPECT_GE(rs::rs_clip_distance(p, v), 0) << "plane " << p;
+    for (const auto& v : t.v) {
+      on_far += rs::rs_clip_distance(PlaneFar, v) == 0;
+      for (int p = 0; p < fmt::CLIP_PLANES; ++p)
+        EXPECT_GE(rs::rs_clip_distance(ClipPlane(p), v), 0) << fmt::to_string(ClipPlane(p));
+    }
+  EXPECT_GT(on_far, 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Stalls, ClipperBench, ::testing::ValuesIn(stall_plans()), plan_name);
