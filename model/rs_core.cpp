@@ -23,7 +23,20 @@ fmt::cfg_t make_cfg(const ClipStream& s) {
 
 namespace {
 
-int64_t to_clip_fixed(float v, size_t tri, int vtx, const char* coord) {
+// The nearest multiple of 2^-CLIP_FRAC_BITS, ties rounded up (towards +inf)
+// as every rounding in the pipeline is. Exactly: a = |v| 2^CLIP_FRAC_BITS only
+// shifts the exponent, and a - floor(a) is exact for a >= 0 (floor(a) is
+// within a factor of two of a, or 0). (floor(a + 0.5) is not: it rounds
+// 0.5 - 2^-54 up to 1.)
+int64_t round_to_step(double v) {
+  const double a = std::ldexp(std::fabs(v), fmt::CLIP_FRAC_BITS);
+  const double r = std::floor(a);
+  const double f = a - r;
+  const int64_t k = int64_t(r);
+  return v >= 0 ? k + (f >= 0.5 ? 1 : 0) : -(k + (f > 0.5 ? 1 : 0));
+}
+
+int64_t to_clip_fixed(double v, size_t tri, int vtx, const char* coord) {
   // Two bits of headroom: the clipper forms x + CLIP_GUARD w and puts x = CLIP_GUARD w.
   const double limit = CLIP_INPUT_LIMIT;
   if (!std::isfinite(v)) {
@@ -31,14 +44,17 @@ int64_t to_clip_fixed(float v, size_t tri, int vtx, const char* coord) {
     m << "triangle " << tri << ", vertex " << vtx << ": " << coord << " is " << v;
     throw InputRangeError(m.str());
   }
-  const double scaled = std::nearbyint(double(v) * std::ldexp(1.0, fmt::CLIP_FRAC_BITS));
-  if (std::fabs(double(v)) >= limit) {
+  const int64_t fixed = std::fabs(v) < limit ? round_to_step(v) : 0;
+  const int64_t fixed_limit = int64_t(std::ldexp(limit, fmt::CLIP_FRAC_BITS));
+  if (std::fabs(v) >= limit || fixed >= fixed_limit || fixed <= -fixed_limit) {
     std::ostringstream m;
+    m.precision(17);
     m << "triangle " << tri << ", vertex " << vtx << ": " << coord << " = " << v
-      << " is outside the clip-space input range (-" << limit << ", " << limit << ")";
+      << (std::fabs(v) < limit ? " rounds to the end of" : " is outside") << " the clip-space input range (-"
+      << limit << ", " << limit << ") at its step of 2^-" << fmt::CLIP_FRAC_BITS;
     throw InputRangeError(m.str());
   }
-  return int64_t(scaled);
+  return fixed;
 }
 
 }  // namespace

@@ -21,10 +21,10 @@ struct InputRangeError : std::runtime_error {
 // The render state of a stream: viewport, culling, depth test LESS, clear values.
 fmt::cfg_t make_cfg(const ClipStream& s);
 
-// Float clip space to the CLIP_FRAC_BITS fixed point of clip_tri_t, round to
-// nearest; colours (clamped to [0, 1]) to 8.16. Throws InputRangeError naming
+// Clip space to the CLIP_FRAC_BITS fixed point of clip_tri_t, exactly rounded
+// to the nearest step (ties up); colours (clamped to [0, 1]) to 8.16. Throws InputRangeError naming
 // the triangle for NaN or Inf, or a coordinate outside the accepted clip-space
-// range (-CLIP_INPUT_LIMIT, CLIP_INPUT_LIMIT); everything else, vertices behind
+// range (-CLIP_INPUT_LIMIT, CLIP_INPUT_LIMIT) once rounded; everything else, vertices behind
 // the eye included, is the clipper's.
 inline constexpr double CLIP_INPUT_LIMIT = double(int64_t(1) << (fmt::CLIP_BITS - 2 - fmt::CLIP_FRAC_BITS));
 std::vector<fmt::clip_tri_t> to_hardware(const ClipStream& s, const fmt::cfg_t& cfg);

@@ -9,6 +9,7 @@
 
 #include "Vrs_core.h"
 #include "Vrs_core___024root.h"
+#include "interrupt.hpp"
 
 namespace rs {
 
@@ -91,6 +92,7 @@ void CoreSim::tick() {
 
 // The rising edge, with the clock low and the inputs settled (evaluated) already.
 void CoreSim::rise() {
+  throw_if_interrupted();  // SIGINT / SIGTERM: unwind, so that no output is left half made
   // 10 ns a clock (100 MHz) in the trace: rising edges at multiples of 10.
   const uint64_t t = cycle_ * 10 + 5;
   const bool dump = in_wave_window();

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "host/scenes.hpp"
+#include "interrupt.hpp"
 #include "render.hpp"
 
 namespace {
@@ -37,13 +38,20 @@ int main(int argc, char** argv) {
   std::string size, wave_span, wave_cycles, fault_span;
   double stall_in = 0, stall_out = 0;
   auto* render = app.add_subcommand("render", "render a scene or a triangle file with the RTL, the model or both");
-  render->add_option("--scene", opt.scene, "built-in scene (see `rastersim scenes`)")->default_val("sphere");
+  auto* scene_opt =
+      render->add_option("--scene", opt.scene, "built-in scene (see `rastersim scenes`)")->default_val("sphere");
   render->add_option("--triangles", opt.triangles, "render this triangle file instead of a scene")
-      ->check(CLI::ExistingFile);
+      ->check(CLI::ExistingFile)
+      ->excludes(scene_opt);
   render->add_option("--engine", opt.engine, "rtl, model or both (both compares them bit for bit)")
       ->default_val("both")
       ->check(CLI::IsMember({"rtl", "model", "both"}));
-  render->add_option("--out", opt.out_dir, "output directory")->required();
+  render->add_option("--out", opt.out_dir,
+                     "output folder; replaced as a whole by the run's files when the run ends (a folder "
+                     "holding other files is refused)")
+      ->required();
+  render->add_flag("--overwrite", opt.overwrite,
+                   "replace the --out folder even if it holds files rastersim did not write (they are deleted)");
   auto* size_opt = render->add_option("--size", size, "viewport WxH, 1..4096 each (default 640x480)");
   render->add_option("--dump-triangles", opt.dump_triangles, "write the clip-space stream the hardware receives");
   render->add_option("--wave", opt.wave.path, "write an FST waveform of the window given below");
@@ -78,6 +86,11 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (*bench) return bench_main(argc, argv);
+
+  if (opt.out_dir.empty()) {
+    std::cerr << "rastersim: error: --out: empty path; name the output folder\n";
+    return 2;
+  }
 
   if (size_opt->count() > 0) {  // given, even as an empty string
     uint64_t w = 0, h = 0;
@@ -132,5 +145,12 @@ int main(int argc, char** argv) {
   }
   opt.stalls.input_gap = stall_in;
   opt.stalls.output_stall = stall_out;
-  return rs::run_render(opt);
+  rs::install_stop_handlers();
+  try {
+    return rs::run_render(opt);
+  } catch (const rs::Interrupted& e) {
+    std::cerr << "\nrastersim: stopped by " << (e.signal == SIGINT ? "SIGINT" : e.signal == SIGTERM ? "SIGTERM" : "SIGHUP")
+              << "; no output written\n";
+    rs::die_by_signal(e.signal);
+  }
 }

@@ -2,14 +2,19 @@
 #include "render.hpp"
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <optional>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "host/scenes.hpp"
 #include "host/triangle_file.hpp"
+#include "interrupt.hpp"
 #include "output/images.hpp"
 #include "output/output_dir.hpp"
 #include "output/progress.hpp"
@@ -45,6 +50,15 @@ void write_frame(OutputDir& out, const Frame& f) {
   write_heatmap_png(out.path("overdraw.png"), f.width, f.height, f.overdraw);
 }
 
+// stats.json, last: it lists every file of the folder, itself included.
+void write_stats(OutputDir& out, nlohmann::json& stats) {
+  std::vector<std::string> files = out.staged_names();
+  files.push_back("stats.json");
+  std::sort(files.begin(), files.end());
+  stats["files"] = files;
+  write_json(out.path("stats.json"), stats);
+}
+
 // Runs the RTL again, without the checker, tracing cycles [first, last] to
 // path: the simulation is deterministic, so the replay shows the same cycles.
 void replay_with_wave(const fmt::cfg_t& cfg, const std::vector<fmt::clip_tri_t>& tris, const StallPlan& stalls,
@@ -62,9 +76,110 @@ void replay_with_wave(const fmt::cfg_t& cfg, const std::vector<fmt::clip_tri_t>&
   }
 }
 
+namespace fs = std::filesystem;
+
+// The names a run of `render` may leave in its --out folder.
+const std::set<std::string> kFolderFiles = {"color.png",    "depth.tif",    "ids.tif",     "overdraw.tif",
+                                            "overdraw.png", "diff.png",     "mismatch.fst", "watchdog.fst",
+                                            "stats.json"};
+
+// Whether a file in an existing --out folder is rastersim's: one of the
+// names above, or one that the run which made the folder listed in its
+// stats.json (a --wave or --dump-triangles file put into the folder).
+std::function<bool(const std::string&)> rastersim_files(const fs::path& dir) {
+  std::set<std::string> names = kFolderFiles;
+  try {
+    std::ifstream in(dir / "stats.json");
+    if (in) {
+      const nlohmann::json j = nlohmann::json::parse(in);
+      for (const auto& f : j.at("files")) names.insert(f.get<std::string>());
+    }
+  } catch (const std::exception&) {
+    // an unreadable stats.json lists nothing
+  }
+  return [names](const std::string& n) { return names.count(n) > 0; };
+}
+
+// Every file a run writes, staged until the run commits them together.
+class RunOutputs {
+ public:
+  explicit RunOutputs(const RenderOptions& opt) {
+    try {
+      dir_.emplace(opt.out_dir, rastersim_files(fs::absolute(opt.out_dir).lexically_normal()), opt.overwrite);
+    } catch (const OutputPathError& e) {
+      throw OutputPathError("--out " + opt.out_dir + ": " + e.what());
+    }
+    dump_ = place("--dump-triangles", opt.dump_triangles, dump_file_);
+    wave_ = place("--wave", opt.wave.path, wave_file_);
+  }
+
+  OutputDir& dir() { return *dir_; }
+  const std::string& dump_path() const { return dump_; }  // where to write, empty if not asked for
+  const std::string& wave_path() const { return wave_; }
+
+  // Publishes everything, with the stop signals held off so that a signal
+  // cannot leave half of the set published.
+  void commit() {
+    sigset_t block, old;
+    sigemptyset(&block);
+    for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&block, s);
+    sigprocmask(SIG_BLOCK, &block, &old);
+    try {
+      dir_->commit();
+      if (dump_file_) dump_file_->commit();
+      if (wave_file_) wave_file_->commit();
+    } catch (...) {
+      sigprocmask(SIG_SETMASK, &old, nullptr);
+      throw;
+    }
+    sigprocmask(SIG_SETMASK, &old, nullptr);
+  }
+
+ private:
+  // A file named by its own flag: into the folder if it names a file
+  // directly in it, else beside its final path.
+  std::string place(const char* flag, const std::string& path, std::optional<OutputFile>& file) {
+    if (path.empty()) return {};
+    if (fs::path(path).filename().empty())
+      throw OutputPathError(std::string(flag) + " " + path + ": names a folder, not a file");
+    const fs::path p = fs::absolute(path).lexically_normal();
+    const fs::path& d = dir_->final_dir();
+    if (p == d) throw OutputPathError(std::string(flag) + " " + path + " is the --out folder itself");
+    const auto [a, b] = std::mismatch(d.begin(), d.end(), p.begin(), p.end());
+    if (a == d.end()) {  // inside the --out folder
+      if (p.parent_path() != d)
+        throw OutputPathError(std::string(flag) + " " + path + ": the --out folder is flat; name a file directly in " +
+                              d.string() + " or outside it");
+      const std::string name = p.filename().string();
+      if (kFolderFiles.count(name))
+        throw OutputPathError(std::string(flag) + " " + path + ": rastersim writes " + name + " itself");
+      return dir_->path(name);
+    }
+    try {
+      file.emplace(p);
+    } catch (const OutputPathError& e) {
+      throw OutputPathError(std::string(flag) + " " + path + ": " + e.what());
+    }
+    return file->path();
+  }
+
+  std::optional<OutputDir> dir_;
+  std::optional<OutputFile> dump_file_, wave_file_;
+  std::string dump_, wave_;
+};
+
 }  // namespace
 
 int run_render(const RenderOptions& opt) {
+  // ---- Every output path is checked, and its staging made, before anything runs.
+  std::optional<RunOutputs> outputs;
+  try {
+    outputs.emplace(opt);
+  } catch (const OutputPathError& e) {
+    std::cerr << "rastersim: error: " << e.what() << "\n";
+    return 1;
+  }
+
   // ---- Host stage: the clip-space stream the hardware receives.
   ClipStream stream;
   try {
@@ -93,8 +208,8 @@ int run_render(const RenderOptions& opt) {
   }
 
   try {
-    OutputDir out(opt.out_dir);
-    if (!opt.dump_triangles.empty()) write_triangle_file(opt.dump_triangles, stream);
+    OutputDir& out = outputs->dir();
+    if (!opt.dump_triangles.empty()) write_triangle_file(outputs->dump_path(), stream);
 
     nlohmann::json stats;
     stats["scene"] = opt.triangles.empty() ? opt.scene : opt.triangles;
@@ -111,7 +226,10 @@ int run_render(const RenderOptions& opt) {
       const auto t0 = Clock::now();
       ModelCore model(cfg);
       model.clear();
-      for (const auto& t : tris) model.draw(t);
+      for (const auto& t : tris) {
+        throw_if_interrupted();
+        model.draw(t);
+      }
       model_frame = model.frame();
       model_counts = model.counts();
       const double wall = seconds_since(t0);
@@ -125,6 +243,7 @@ int run_render(const RenderOptions& opt) {
     bool wave_written = false;
     if (use_rtl) {
       WaveWindow wave = opt.wave;
+      wave.path = outputs->wave_path();
       if (opt.wave_span_auto) {
         // The triangle the model shows at the centre pixel, on the centre scanline.
         const int cx = stream.width / 2, cy = stream.height / 2;
@@ -184,8 +303,8 @@ int run_render(const RenderOptions& opt) {
                   << "  waveform of the last cycles " << first << ".." << e.cycle << ": "
                   << out.final_dir().string() << "/watchdog.fst\n";
         stats["watchdog"] = {{"cycle", e.cycle}, {"message", e.what()}};
-        write_json(out.path("stats.json"), stats);
-        out.commit();
+        write_stats(out, stats);
+        outputs->commit();
         return 4;
       }
       progress.finish();
@@ -197,7 +316,7 @@ int run_render(const RenderOptions& opt) {
       wave_written = sim.wave_written();
       if (!wave.path.empty() && !wave_written)
         std::cerr << "rastersim: warning: the " << (wave.first ? "--wave-cycles" : "--wave-span")
-                  << " window never came in this run; no waveform written to " << wave.path << "\n";
+                  << " window never came in this run; no waveform written to " << opt.wave.path << "\n";
       stats["cycles"] = cycles;
       stats["clear_cycles"] = clear_cycles;
       stats["clipper_busy_cycles"] = sim.clip_timing().engine_cycles;
@@ -240,8 +359,8 @@ int run_render(const RenderOptions& opt) {
       }
     }
     write_frame(out, use_rtl ? rtl_frame : model_frame);
-    write_json(out.path("stats.json"), stats);
-    out.commit();
+    write_stats(out, stats);
+    outputs->commit();
 
     if (!opt.quiet) {
       std::cout << "rastersim: " << stats["scene"].get<std::string>() << " " << stream.width << "x" << stream.height
@@ -259,6 +378,8 @@ int run_render(const RenderOptions& opt) {
       std::cout << "  output: " << out.final_dir().string() << "/\n";
     }
     return rc;
+  } catch (const Interrupted&) {
+    throw;  // main() ends the program by the signal, after the outputs are gone
   } catch (const std::exception& e) {
     std::cerr << "rastersim: error: " << e.what() << "\n";
     return 1;

@@ -15,6 +15,7 @@ struct RenderOptions {
   std::string triangles;          // --triangles FILE instead of a scene
   std::string engine = "both";    // rtl | model | both
   std::string out_dir;
+  bool overwrite = false;         // --overwrite: replace an --out folder that holds other files too
   int width = 640, height = 480;
   bool size_given = false;
   std::string dump_triangles;     // --dump-triangles FILE
@@ -25,6 +26,7 @@ struct RenderOptions {
 };
 
 // Runs the job; returns the process exit code (0 ok, 1 bad input, 3 RTL and model differ, 4 watchdog).
+// A stop signal (see interrupt.hpp) throws Interrupted after the outputs are removed.
 int run_render(const RenderOptions& opt);
 
 }  // namespace rs

@@ -12,7 +12,10 @@
 namespace rs {
 
 struct ClipVertex {
-  glm::vec4 pos{0.0f, 0.0f, 0.0f, 1.0f};   // clip space (x, y, z, w)
+  // Clip space (x, y, z, w), in double: a float's step is coarser than the
+  // hardware's 2^-20 input step beyond |x| = 8, and the input range reaches
+  // 2^18, so a float could not carry every input value exactly.
+  glm::dvec4 pos{0.0, 0.0, 0.0, 1.0};
   glm::vec4 rgba{1.0f, 1.0f, 1.0f, 1.0f};  // colour in [0, 1]
 };
 

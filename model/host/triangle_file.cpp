@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <string_view>
 #include <vector>
 
@@ -39,37 +40,78 @@ class LineContext {
   int line_;
 };
 
-// The whole token must be a finite float. A leading '+' is accepted (and
-// std::from_chars alone would not); everything else follows from_chars.
-float parse_float(std::string_view tok, const LineContext& ctx, const std::string& what) {
-  std::string_view digits = tok;
-  if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-' && digits[1] != '+') digits.remove_prefix(1);
-  float value = 0.0f;
+// A token for a message, quoted and escaped.
+std::string quoted(std::string_view tok) {
+  std::string q(1, '\'');
+  q += printable(tok);
+  q += '\'';
+  return q;
+}
+
+// A leading '+', which std::from_chars does not take, before a digit or '.'.
+std::string_view without_plus(std::string_view tok) {
+  if (tok.size() > 1 && tok[0] == '+' && tok[1] != '-' && tok[1] != '+') tok.remove_prefix(1);
+  return tok;
+}
+
+// The whole token must be a finite number; it is read as a double (the
+// nearest double to the decimal). A value too small for a double's range
+// reads as what it rounds to (0 or a subnormal): it is finite, and the
+// hardware's input format holds nothing that small anyway. Too large a
+// value is refused.
+double parse_number(std::string_view tok, const LineContext& ctx, const std::string& what) {
+  const std::string_view digits = without_plus(tok);
+  double value = 0.0;
   const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  // Built by appending: "'" + std::string(tok) trips a false -Wrestrict in GCC 12.
-  std::string quoted(1, '\'');
-  quoted.append(tok);
-  quoted += '\'';
-  if (ec == std::errc::result_out_of_range) ctx.fail(what + " " + quoted + " is out of float range");
-  if (ec != std::errc() || ptr != digits.data() + digits.size()) ctx.fail(what + " " + quoted + " is not a number");
+  if (ec == std::errc::result_out_of_range && ptr == digits.data() + digits.size()) {
+    // from_chars reports underflow and overflow alike; strtod tells them apart.
+    const std::string s(digits);
+    errno = 0;
+    const double v = std::strtod(s.c_str(), nullptr);
+    if (std::fabs(v) <= std::numeric_limits<double>::min()) return v;
+    ctx.fail(what + " " + quoted(tok) + " is too large for a double");
+  }
+  if (ec != std::errc() || ptr != digits.data() + digits.size()) ctx.fail(what + " " + quoted(tok) + " is not a number");
   if (std::isnan(value)) ctx.fail(what + " is NaN");
   if (std::isinf(value)) ctx.fail(what + " is infinite");
   return value;
 }
 
 int parse_int(std::string_view tok, const LineContext& ctx, const std::string& what) {
+  const std::string_view digits = without_plus(tok);
   int value = 0;
-  const auto [ptr, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), value);
-  if (ec != std::errc() || ptr != tok.data() + tok.size()) {
-    ctx.fail(what + " '" + std::string(tok) + "' is not an integer");
+  const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+  if (ec != std::errc() || ptr != digits.data() + digits.size()) {
+    ctx.fail(what + " " + quoted(tok) + " is not an integer");
   }
   return value;
 }
 
 }  // namespace
 
+std::string printable(std::string_view s) {
+  static const char* hex = "0123456789abcdef";
+  std::string r;
+  r.reserve(s.size());
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '\t') {
+      r += "\\t";
+    } else if (c >= 0x20 && c < 0x7f && c != '\\') {
+      r += ch;
+    } else if (c == '\\') {
+      r += "\\\\";
+    } else {
+      r += "\\x";
+      r += hex[c >> 4];
+      r += hex[c & 15];
+    }
+  }
+  return r;
+}
+
 void write_triangle_file(const std::string& path, const ClipStream& stream) {
-  const std::string tmp = path + ".tmp";
+  const std::string& tmp = path;
   std::FILE* f = std::fopen(tmp.c_str(), "w");
   if (!f) throw std::runtime_error("cannot create '" + tmp + "': " + std::strerror(errno));
 
@@ -80,7 +122,7 @@ void write_triangle_file(const std::string& path, const ClipStream& stream) {
     if (!ok) break;
     ok = std::fputs("tri", f) >= 0;
     for (const ClipVertex& v : tri.v) {
-      for (int c = 0; c < 4; ++c) ok = ok && std::fprintf(f, " %.9g", static_cast<double>(v.pos[c])) > 0;
+      for (int c = 0; c < 4; ++c) ok = ok && std::fprintf(f, " %.17g", v.pos[c]) > 0;
     }
     for (const ClipVertex& v : tri.v) {
       for (int c = 0; c < 4; ++c) ok = ok && std::fprintf(f, " %.9g", static_cast<double>(v.rgba[c])) > 0;
@@ -93,11 +135,6 @@ void write_triangle_file(const std::string& path, const ClipStream& stream) {
   if (!ok || !closed) {
     std::remove(tmp.c_str());
     throw std::runtime_error("cannot write '" + tmp + "': " + std::strerror(ok ? errno : saved_errno));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int rename_errno = errno;
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(rename_errno));
   }
 }
 
@@ -114,8 +151,11 @@ ClipStream read_triangle_file(const std::string& path) {
   while (std::getline(in, line)) {
     ++line_no;
     const LineContext ctx(path, line_no);
-    const std::vector<std::string_view> tok = split_blanks(line);
-    if (tok.empty() || tok[0][0] == '#') continue;
+    std::string_view text = line;
+    if (line_no == 1 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 byte-order mark
+    text = text.substr(0, text.find('#'));  // a comment runs to the end of the line
+    const std::vector<std::string_view> tok = split_blanks(text);
+    if (tok.empty()) continue;
     const std::string_view key = tok[0];
     const std::size_t nargs = tok.size() - 1;
 
@@ -139,7 +179,7 @@ ClipStream read_triangle_file(const std::string& path) {
       } else if (tok[1] == "none") {
         stream.cull_back = false;
       } else {
-        ctx.fail("unknown cull mode '" + std::string(tok[1]) + "' (expected back or none)");
+        ctx.fail("unknown cull mode " + quoted(tok[1]) + " (expected back or none)");
       }
       have_cull = true;
     } else if (key == "tri") {
@@ -155,7 +195,7 @@ ClipStream read_triangle_file(const std::string& path) {
       for (int v = 0; v < 3; ++v) {
         for (int c = 0; c < 4; ++c) {
           const std::string what = "vertex " + std::to_string(v) + " " + kPosName[c];
-          tri.v[v].pos[c] = parse_float(tok[1 + 4 * v + c], ctx, what);
+          tri.v[v].pos[c] = parse_number(tok[1 + 4 * v + c], ctx, what);
         }
       }
       if (nargs == 24) {
@@ -163,15 +203,15 @@ ClipStream read_triangle_file(const std::string& path) {
           for (int c = 0; c < 4; ++c) {
             const std::string what = "vertex " + std::to_string(v) + " colour " + kColName[c];
             const std::string_view t = tok[13 + 4 * v + c];
-            const float x = parse_float(t, ctx, what);
-            if (x < 0.0f || x > 1.0f) ctx.fail(what + " = " + std::string(t) + " outside [0, 1]");
-            tri.v[v].rgba[c] = x;
+            const double x = parse_number(t, ctx, what);
+            if (x < 0.0 || x > 1.0) ctx.fail(what + " = " + printable(t) + " outside [0, 1]");
+            tri.v[v].rgba[c] = float(x);
           }
         }
       }
       stream.tris.push_back(tri);
     } else {
-      ctx.fail("unknown keyword '" + std::string(key) + "' (expected viewport, cull or tri)");
+      ctx.fail("unknown keyword " + quoted(key) + " (expected viewport, cull or tri)");
     }
   }
   if (in.bad()) throw InputError(path + ":" + std::to_string(line_no) + ": read error");

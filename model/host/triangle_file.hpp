@@ -1,20 +1,26 @@
 // Text files of clip-space triangle streams.
 //
 // Format, one statement per line, tokens separated by blanks:
-//   # comment                 (a line whose first non-blank is '#'; blank lines too)
+//   # comment                 from a '#' to the end of the line, whole lines or after a statement;
+//                             blank lines too; a UTF-8 byte-order mark at the start is skipped
 //   viewport W H              exactly once, before any triangle; 1 <= W, H <= 4096
 //   cull back | cull none     optional, at most once, before any triangle
 //   tri x0 y0 z0 w0 x1 y1 z1 w1 x2 y2 z2 w2 [r0 g0 b0 a0 r1 g1 b1 a1 r2 g2 b2 a2]
 // Triangles are in draw order, positions in clip space (any w: the clipper
 // takes what lies outside the view volume), colours in
-// [0, 1], white when omitted. The writer prints floats with %.9g, enough
-// digits for every float to read back bit-exactly.
+// [0, 1], white when omitted. Numbers are read as doubles (a leading '+' is
+// allowed; a value too small for a double reads as 0) and positions are kept
+// as doubles, so every value of the hardware's input format reads back
+// exactly. The writer prints positions with %.17g and colours with %.9g,
+// enough digits for each to read back bit-exactly. Bytes that are not
+// printable are shown escaped (\xNN) in messages.
 #pragma once
 
 #include "host/clip_stream.hpp"
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace rs {
 
@@ -24,12 +30,18 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Writes `stream` to `path` atomically (to path + ".tmp", then renamed over
-// path). Throws std::runtime_error on any I/O failure.
+// Writes `stream` to `path`. Throws std::runtime_error on any I/O failure,
+// having removed what it wrote. (Publishing it all or nothing, together with
+// a run's other outputs, is OutputFile's job: write to its staging path.)
 void write_triangle_file(const std::string& path, const ClipStream& stream);
 
 // Reads a triangle file. Throws InputError if it cannot be read or is
 // malformed. A file without triangles gives an empty stream.
 ClipStream read_triangle_file(const std::string& path);
+
+// `s` for a message: printable ASCII as it is, every other byte as \xNN
+// (a tab as \t), so that NUL bytes, control characters and stray binary
+// never reach the terminal raw.
+std::string printable(std::string_view s);
 
 }  // namespace rs

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -275,23 +276,47 @@ TEST_F(FramesCli, OtherBadFlags) {
   EXPECT_NE(r.out.find("--out"), std::string::npos) << r.out;
 }
 
-// Failures found after the output directory was set up leave nothing either.
+// Failures found after the outputs were set up leave nothing either: no
+// file, no staging, and no folder made on the way to an output.
 TEST_F(FramesCli, LateFailuresLeaveNoFiles) {
-  expect_refused("render --scene sphere --size 16x16 --dump-triangles " + q((in / "no/dir/d.tri").string()),
-                 {"no/dir/d.tri"});
   // The centre pixel of the sphere scene needs the model: with --engine rtl, auto cannot pick a span.
-  expect_refused("render --scene sphere --size 16x16 --engine rtl --wave " + q((tmp.path() / "w.fst").string()) +
-                     " --wave-span auto",
+  expect_refused("render --scene sphere --size 16x16 --engine rtl --wave " + q((work / "w.fst").string()) +
+                     " --wave-span auto --dump-triangles " + q((work / "no/dir/d.tri").string()),
                  {"--wave-span auto"});
-  expect_refused("render --scene sphere --size 16x16 --wave " + q((in / "no/dir/w.fst").string()) +
-                     " --wave-span 0:8",
-                 {"no/dir/w.fst"});
+  // A bad triangle file, with outputs whose folders do not exist yet.
+  const std::string bad = write_text(in / "late_bad.tri", kHead + "tri 1 2 3\n");
+  expect_refused("render --triangles " + q(bad) + " --dump-triangles " + q((work / "a/b/d.tri").string()) +
+                     " --wave " + q((work / "c/w.fst").string()) + " --wave-span 0:8",
+                 {bad + ":3:"});
+}
+
+// An output that cannot be written is named before anything is read or
+// simulated: a file in the way of --out is reported even though the
+// triangle file is bad too (which would be found first otherwise).
+TEST_F(FramesCli, OutputPathsAreCheckedFirst) {
+  const fs::path blocker = in / "a_file";
+  write_text(blocker, "x");
+  const std::string bad = write_text(in / "first_bad.tri", kHead + "tri 1 2 3\n");
+  const Cmd r = rastersim("render --triangles " + q(bad) + " --out " + q(blocker.string()) + " --dump-triangles " +
+                          q((work / "d.tri").string()));
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("--out " + blocker.string()), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Not a directory"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("first_bad.tri"), std::string::npos) << "the input was read before the outputs were checked\n"
+                                                             << r.out;
+  EXPECT_TRUE(fs::is_empty(work));
+  // Each output flag names its own path.
+  expect_refused("render --scene fill --size 8x8 --dump-triangles " + q((blocker / "d.tri").string()),
+                 {"--dump-triangles", (blocker / "d.tri").string(), "Not a directory"});
+  expect_refused("render --scene fill --size 8x8 --dump-triangles " + q(in.string()), {"--dump-triangles", "Is a directory"});
+  expect_refused("render --scene fill --size 8x8 --wave " + q((blocker / "w.fst").string()) + " --wave-cycles 0:9",
+                 {"--wave", "Not a directory"});
 }
 
 TEST_F(FramesCli, BadInputLeavesExistingOutputUnchanged) {
   fs::create_directories(out);
   write_text(out / "color.png", "an older run's file");
-  write_text(out / "keep.txt", "keep me");
+  write_text(out / "stats.json", "{}");
   const auto before = snapshot(work);
   const std::string bad = write_text(in / "bad.tri", kHead + "tri 1 2 3\n");
   const Cmd r = rastersim("render --triangles " + q(bad) + " --out " + q(out.string()));
@@ -312,7 +337,7 @@ TEST_F(FramesCli, MalformedTriangleFiles) {
   expect_bad_file("minus_nan", kHead + "tri -0.5 -0.5 0 1  0.5 -0.5 -nan 1  0 0.5 0 1\n", 3, "NaN");
   expect_bad_file("inf", kHead + "tri -0.5 -0.5 0 1  0.5 -0.5 0 1  0 inf 0 1\n", 3, "infinite");
   expect_bad_file("minus_inf", kHead + "tri -0.5 -0.5 0 1  0.5 -0.5 0 1  0 0.5 0 -inf\n", 3, "infinite");
-  expect_bad_file("huge", kHead + "tri -0.5 -0.5 0 1  0.5 -0.5 0 1  0 1e39 0 1\n", 3, "1e39");
+  expect_bad_file("huge", kHead + "tri -0.5 -0.5 0 1  0.5 -0.5 0 1  0 1e400 0 1\n", 3, "'1e400' is too large");
   expect_bad_file("garbage", kHead + "tri -0.5 -0.5 0 1  1.0x -0.5 0 1  0 0.5 0 1\n", 3, "'1.0x' is not a number");
   expect_bad_file("truncated", kHead + kTri + "tri -0.5 -0.5 0 1  0.5 -0.5 0", 4, "missing numbers");
   expect_bad_file("truncated_colours",
@@ -611,6 +636,7 @@ TEST_F(FramesCli, WaveSpanAndCycles) {
   {
     SCOPED_TRACE("span never hit");
     const fs::path w = tmp.path() / "never.fst";
+    write_text(w, "an older run's waveform");  // not this run's: it goes
     const Cmd r = rastersim("render --scene sphere --size 160x120 --engine rtl --out " + q((work / "d").string()) +
                             " --wave " + q(w.string()) + " --wave-span 99999:0");
     EXPECT_EQ(r.code, 0) << r.out;  // the frame is fine; the window just never came
@@ -618,6 +644,153 @@ TEST_F(FramesCli, WaveSpanAndCycles) {
     EXPECT_NE(r.out.find("--wave-span"), std::string::npos) << "no word about the missing waveform:\n" << r.out;
     EXPECT_EQ(r.out.find("waveform: "), std::string::npos) << r.out;
   }
+}
+
+// ---- The output promise: a finished run's folder holds exactly its files
+
+std::set<std::string> names_in(const fs::path& dir) {
+  std::set<std::string> n;
+  for (const auto& e : fs::directory_iterator(dir)) n.insert(e.path().filename().string());
+  return n;
+}
+
+// Exactly `want` in the folder, and stats.json lists exactly what is there.
+void expect_folder(const fs::path& dir, std::set<std::string> want) {
+  EXPECT_EQ(names_in(dir), want);
+  const json st = read_json(dir / "stats.json");
+  std::set<std::string> listed;
+  for (const auto& f : st.at("files")) listed.insert(f.get<std::string>());
+  EXPECT_EQ(listed, want) << "stats.json's files";
+}
+
+// A run into the folder of an earlier one replaces it as a whole: after a
+// failed comparison (diff.png, mismatch.fst), a clean run leaves none of
+// the earlier evidence; after a clean run, a watchdog run leaves only its
+// stats.json and waveform, not the earlier frames.
+TEST_F(FramesCli, AFinishedRunsFolderHoldsExactlyItsFiles) {
+  const std::string tri = write_text(in / "ok.tri", "viewport 64 48\ntri -0.5 -0.5 0 1 0.5 -0.5 0 1 0 0.5 0 1\n");
+  const std::set<std::string> frames(kOutputs.begin(), kOutputs.end());
+  const std::string base = "render --triangles " + q(tri) + " --quiet --out " + q(out.string());
+
+  Cmd r = rastersim(base + " --engine both --fault-span 0:20");
+  ASSERT_EQ(r.code, 3) << r.out;
+  std::set<std::string> want = frames;
+  want.insert({"diff.png", "mismatch.fst"});
+  expect_folder(out, want);
+
+  r = rastersim(base);
+  ASSERT_EQ(r.code, 0) << r.out;
+  expect_folder(out, frames);
+  EXPECT_TRUE(read_json(out / "stats.json").at("bit_exact").get<bool>());
+
+  r = rastersim(base + " --freeze-after 10");
+  ASSERT_EQ(r.code, 4) << r.out;
+  expect_folder(out, {"stats.json", "watchdog.fst"});
+
+  r = rastersim(base + " --engine model");
+  ASSERT_EQ(r.code, 0) << r.out;
+  expect_folder(out, frames);
+  EXPECT_EQ(names_in(work), std::set<std::string>{"out"}) << "no staging left beside it";
+}
+
+// A --wave or --dump-triangles file named directly in the --out folder is
+// one of the run's files: listed in stats.json, and so the next run may
+// replace the folder. One in a folder below it, or one with a name that
+// rastersim writes itself, is refused.
+TEST_F(FramesCli, OutputFilesInsideTheFolderBelongToTheRun) {
+  const std::string base = "render --scene fan --size 32x32 --quiet --out " + q(out.string());
+  Cmd r = rastersim(base + " --wave " + q((out / "span.fst").string()) + " --wave-cycles 0:40 --dump-triangles " +
+                    q((out / "fan.tri").string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::set<std::string> want(kOutputs.begin(), kOutputs.end());
+  want.insert({"span.fst", "fan.tri"});
+  expect_folder(out, want);
+  EXPECT_GT(fs::file_size(out / "span.fst"), 0u);
+  EXPECT_EQ(read_triangle_file((out / "fan.tri").string()).tris.size(), build_scene("fan", 32, 32).tris.size());
+  r = rastersim(base);
+  ASSERT_EQ(r.code, 0) << r.out;
+  expect_folder(out, std::set<std::string>(kOutputs.begin(), kOutputs.end()));
+  const auto before = snapshot(work);
+  r = rastersim(base + " --wave " + q((out / "sub/w.fst").string()) + " --wave-cycles 0:9");
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("--wave " + (out / "sub/w.fst").string() + ": the --out folder is flat"), std::string::npos)
+      << r.out;
+  r = rastersim(base + " --dump-triangles " + q((out / "stats.json").string()));
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("rastersim writes stats.json itself"), std::string::npos) << r.out;
+  EXPECT_EQ(snapshot(work), before);
+}
+
+// A folder holding anything rastersim did not write is refused, naming the
+// file, and left as it was; --overwrite replaces it, with all it held.
+TEST_F(FramesCli, AFolderWithOtherFilesIsRefusedUnlessOverwrite) {
+  fs::create_directories(out / "sub");
+  write_text(out / "notes.txt", "mine");
+  write_text(out / "color.png", "an older run's");
+  const auto before = snapshot(work);
+  const std::string base = "render --scene fan --size 16x16 --quiet --out " + q(out.string());
+  Cmd r = rastersim(base);
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("--out " + out.string()), std::string::npos) << r.out;
+  EXPECT_TRUE(r.out.find("'notes.txt'") != std::string::npos || r.out.find("'sub'") != std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--overwrite"), std::string::npos) << r.out;
+  EXPECT_EQ(snapshot(work), before);
+  r = rastersim(base + " --overwrite");
+  ASSERT_EQ(r.code, 0) << r.out;
+  expect_folder(out, std::set<std::string>(kOutputs.begin(), kOutputs.end()));
+  // The folder a run starts in (or one holding it) is never replaced.
+  const Cmd here = finish(::popen(("cd " + q(out.string()) + " && " + q(RASTERSIM_EXE) +
+                                   " render --scene fan --size 8x8 --overwrite --out .. 2>&1")
+                                      .c_str(),
+                                  "r"));
+  EXPECT_EQ(here.code, 1) << here.out;
+  EXPECT_NE(here.out.find("holds the current directory"), std::string::npos) << here.out;
+}
+
+// SIGTERM or SIGINT stops a run with nothing left behind: no staging, no
+// folder, no --dump-triangles file, and the run ends by that signal (a
+// shell sees 143 or 130). The run is long (a 4096 x 4096 fill), so the
+// signal after two seconds finds it simulating.
+TEST_F(FramesCli, AStopSignalCleansUp) {
+  for (const char* sig : {"TERM", "INT"}) {
+    SCOPED_TRACE(sig);
+    const Cmd r = finish(::popen(("timeout --preserve-status -s " + std::string(sig) + " 2 " + q(RASTERSIM_EXE) +
+                                  " render --scene fill --size 4096x4096 --engine both --out " +
+                                  q((work / "killed").string()) + " --dump-triangles " +
+                                  q((work / "fill.tri").string()) + " 2>&1")
+                                     .c_str(),
+                                 "r"));
+    EXPECT_EQ(r.code, std::string(sig) == "TERM" ? 128 + 15 : 128 + 2) << r.out;
+    EXPECT_NE(r.out.find("stopped by SIG" + std::string(sig) + "; no output written"), std::string::npos) << r.out;
+    for (const auto& e : fs::directory_iterator(work)) ADD_FAILURE() << "a stopped run left " << e.path();
+  }
+}
+
+// Input a user may reasonably write renders; what cannot be used is
+// refused with the flag or the bytes named, escaped.
+TEST_F(FramesCli, InputEdges) {
+  const std::string lenient = write_text(in / "lenient.tri",
+                                         "\xEF\xBB\xBFviewport +64 48  # a byte-order mark, a plus, a comment\n"
+                                         "tri -0.5 -0.5 1e-50 1 0.5 -0.5 0 1 0 0.5 0 1 # trailing comment\n"
+                                         "tri 262143.995 0 0 1 0 0 0 1 0 -262143.995 0 1\n");
+  const Cmd r = rastersim("render --triangles " + q(lenient) + " --quiet --out " + q(out.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const json st = read_json(out / "stats.json");
+  EXPECT_EQ(st["width"], 64);
+  EXPECT_EQ(st["triangles_in"], 2);
+  EXPECT_GT(st["fragments"].get<uint64_t>(), 0u);
+  EXPECT_TRUE(st["bit_exact"].get<bool>());
+
+  const Cmd both = rastersim("render --scene fan --triangles " + q(lenient) + " --out " + q((work / "o2").string()));
+  EXPECT_EQ(both.code, 2) << both.out;
+  EXPECT_NE(both.out.find("--scene excludes --triangles"), std::string::npos) << both.out;
+  const Cmd empty = rastersim("render --scene fan --out ''");
+  EXPECT_EQ(empty.code, 2) << empty.out;
+  EXPECT_NE(empty.out.find("--out: empty path"), std::string::npos) << empty.out;
+  EXPECT_EQ(names_in(work), std::set<std::string>{"out"});
+  fs::remove_all(out);
+  const std::string junk = write_text(in / "junk.tri", std::string("viewport 8 8\ntri 0 0 0 1 1 0 0 1 0 1 0 1\0\x01\xfe\n", 44));
+  expect_refused("render --triangles " + q(junk), {junk + ":2:", "'1\\x00\\x01\\xfe' is not a number"});
 }
 
 }  // namespace

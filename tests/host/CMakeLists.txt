@@ -8,4 +8,5 @@ rs_add_gtest(host_tests
     test_scenes.cpp
     test_clip_scenes.cpp
     test_triangle_file.cpp
+    test_input_fixed.cpp
   LIBS rs_host rs_model)

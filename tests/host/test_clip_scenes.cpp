@@ -43,7 +43,7 @@ TEST(ClipScenes, EveryVertexRepresentable) {
       ASSERT_NO_THROW(hw = to_hardware(s, make_cfg(s)));
       ASSERT_EQ(hw.size(), s.tris.size());
       // Within the accepted range with room to spare (not just by luck).
-      float biggest = 0.0f;
+      double biggest = 0.0;
       for (const ClipTriangle& t : s.tris)
         for (const ClipVertex& v : t.v)
           for (int c = 0; c < 4; ++c) biggest = std::max(biggest, std::abs(v.pos[c]));

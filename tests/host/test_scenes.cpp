@@ -83,7 +83,7 @@ TEST(SphereScene, LectureSphereInsideViewVolume) {
     const ClipStream s = build_scene("sphere", w, h);
     EXPECT_TRUE(s.cull_back);
     EXPECT_EQ(s.tris.size(), 16u * 8u * 2u);
-    float ymin = 1, ymax = -1, xmin = 1, xmax = -1;
+    double ymin = 1, ymax = -1, xmin = 1, xmax = -1;
     for (const ClipTriangle& t : s.tris)
       for (const ClipVertex& v : t.v) {
         ASSERT_TRUE(strictly_inside(v.pos)) << w << "x" << h;

@@ -90,7 +90,7 @@ TEST(TriangleFile, EmptyStreamRoundTrips) {
   fs::remove(path);
 }
 
-TEST(TriangleFile, OverwritesAtomically) {
+TEST(TriangleFile, OverwritesAnOlderFile) {
   const std::string path = scratch("over");
   write_triangle_file(path, build_scene("fan", 64, 64));
   write_triangle_file(path, build_scene("fill", 64, 64));
@@ -118,9 +118,9 @@ TEST(TriangleFile, ReadsDefaultsCommentsAndBlanks) {
   EXPECT_EQ(s.height, 200);
   EXPECT_FALSE(s.cull_back);
   ASSERT_EQ(s.tris.size(), 2u);
-  EXPECT_EQ(s.tris[0].v[2].pos, glm::vec4(0, 1, 0.5f, 2));
+  EXPECT_EQ(s.tris[0].v[2].pos, glm::dvec4(0, 1, 0.5, 2));
   for (const auto& v : s.tris[0].v) EXPECT_EQ(v.rgba, glm::vec4(1, 1, 1, 1)) << "default white";
-  EXPECT_EQ(s.tris[1].v[0].pos, glm::vec4(0.5f, 0.25f, 1e-3f, 1));
+  EXPECT_EQ(s.tris[1].v[0].pos, glm::dvec4(0.5, 0.25, 1e-3, 1));
   EXPECT_EQ(s.tris[1].v[2].rgba, glm::vec4(0, 0, 1, 0.5f));
   fs::remove(path);
 }
@@ -192,12 +192,16 @@ const std::vector<std::string>& texts() {
       str("viewport 8 8.5\n"),                                                    // 17
       str("viewport 8 8\n", kTri, "\ncull back\n"),                               // 18
       str("viewport 8 8\ncull front\n"),                                          // 19
-      str("viewport 8 8\n", "tri 0 0 0 1 1 0 0 1 0 1e39 0 1\n"),                  // 20
+      str("viewport 8 8\n", "tri 0 0 0 1 1 0 0 1 0 1e400 0 1\n"),                 // 20
       str("viewport 8 8\n", "tri 0 0 0 1 1 0 0 1 0 1 0 1 extra\n"),               // 21
       str("viewport 8 8\n", "tri 0 0 0 1 1 0 0 1 0 1 0 1 0 0 0 1 0 0 0 1 0 0 0 abc\n"),  // 22
       str(""),                                                                    // 23
       str("viewport 8 8\ncull back\ncull none\n"),                                // 24
-      str("viewport 8 8\n", kTri, " 1 1 1 1 1 1 1 1 1 1 1 1 # comment\n"),      // 25
+      str("viewport 8 8\n", "tri 0 0 0 1 1 0 0 1 0 1 0 1 1 # one too many\n"),   // 25
+      str("viewport 8 8\n", "tri 0 0 0 1 1 0 0 1 0 1 0 \x01\xff\n"),             // 26
+      str("viewport 8 8\n", "tri 0 0 0 1 1 0 0 1 0 1 0 "),                      // 27: NUL appended below
+      str("viewport 8 8\n\xEF\xBB\xBFtri 0 0 0 1 1 0 0 1 0 1 0 1\n"),           // 28
+      str("viewport 8 8\n", "tri 0 0 0 1 1 0 0 1 0 1 0 1\\\n"),                // 29
   };
   return t;
 }
@@ -222,13 +226,72 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"viewport_not_integer", texts()[17].c_str(), 1, "'8.5' is not an integer"},
                       BadCase{"cull_after_tri", texts()[18].c_str(), 3, "'cull' must come before"},
                       BadCase{"cull_unknown_mode", texts()[19].c_str(), 2, "unknown cull mode 'front'"},
-                      BadCase{"float_overflow", texts()[20].c_str(), 2, "'1e39' is out of float range"},
+                      BadCase{"double_overflow", texts()[20].c_str(), 2, "'1e400' is too large for a double"},
                       BadCase{"extra_token", texts()[21].c_str(), 2, "missing colour numbers"},
                       BadCase{"colour_not_number", texts()[22].c_str(), 2, "'abc' is not a number"},
                       BadCase{"empty_file", texts()[23].c_str(), 1, "missing 'viewport"},
                       BadCase{"cull_duplicate", texts()[24].c_str(), 3, "duplicate 'cull' line"},
-                      BadCase{"trailing_comment", texts()[25].c_str(), 2, "extra numbers"}),
+                      BadCase{"comment_after_too_many", texts()[25].c_str(), 2, "'tri' with colours needs 24 numbers, got 13"},
+                      BadCase{"control_and_binary_bytes_escaped", texts()[26].c_str(), 2, "'\\x01\\xff' is not a number"},
+                      BadCase{"byte_order_mark_inside_escaped", texts()[28].c_str(), 2,
+                              "unknown keyword '\\xef\\xbb\\xbftri'"},
+                      BadCase{"backslash_escaped", texts()[29].c_str(), 2, "'1\\\\' is not a number"}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.label); });
+
+// A NUL byte in a number: the message shows it as \x00 (std::string
+// literals cannot hold it in the table above).
+TEST(TriangleFile, NulByteIsShownEscaped) {
+  const std::string path = scratch("nul");
+  std::ofstream(path, std::ios::binary) << texts()[27] << std::string("1\0002\n", 4);
+  try {
+    read_triangle_file(path);
+    FAIL() << "accepted a NUL byte";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("'1\\x002' is not a number"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\0'), std::string::npos) << "a raw NUL in the message";
+  }
+  fs::remove(path);
+}
+
+// What a user may reasonably write: a comment after a statement, a '+' on
+// an integer, a value below a double's range (it is 0), a byte-order mark
+// from an editor at the start of the file.
+TEST(TriangleFile, AcceptsTrailingCommentsPlusSignsTinyValuesAndAByteOrderMark) {
+  const std::string path = write_text("lenient",
+                                      "\xEF\xBB\xBF# written by an editor that marks UTF-8\n"
+                                      "viewport +64 48   # the size\n"
+                                      "cull none# no blank before the comment\n"
+                                      "tri -0.5 -0.5 0 1 0.5 -0.5 0 1 0 0.5 1e-50 1 # z underflows to 0\n"
+                                      "tri -0.5 -0.5 0 1 0.5 -0.5 0 1 0 0.5 -1e-400 1\n");
+  const ClipStream s = read_triangle_file(path);
+  EXPECT_EQ(s.width, 64);
+  EXPECT_EQ(s.height, 48);
+  ASSERT_EQ(s.tris.size(), 2u);
+  EXPECT_EQ(s.tris[0].v[2].pos, glm::dvec4(0, 0.5, 1e-50, 1));
+  EXPECT_EQ(s.tris[1].v[2].pos.z, 0.0);
+  EXPECT_TRUE(std::signbit(s.tris[1].v[2].pos.z)) << "-1e-400 is -0";
+  fs::remove(path);
+}
+
+// Positions are doubles: values that a float cannot hold (every step of
+// 2^-20 up to the input range's end, 2^18) read and write back exactly.
+TEST(TriangleFile, PositionsKeepEveryInputStep) {
+  ClipStream s;
+  s.width = 8;
+  s.height = 8;
+  const double step = std::ldexp(1.0, -20);
+  const double vals[] = {262144.0 - step, -(262144.0 - step), 262143.995, 8.0 + step, 1.0 / 3.0, 1e-300};
+  ClipTriangle t;
+  for (int k = 0; k < 12; ++k) t.v[k / 4].pos[k % 4] = vals[k % 6];
+  s.tris.push_back(t);
+  const std::string path = scratch("steps");
+  write_triangle_file(path, s);
+  const ClipStream r = read_triangle_file(path);
+  expect_same_bits(s, r);
+  EXPECT_NE(double(float(vals[0])), vals[0]) << "the case a float loses";
+  fs::remove(path);
+}
 
 }  // namespace
 // Vertices behind the eye (w <= 0) are the clipper's business, not the reader's.
@@ -241,7 +304,7 @@ TEST(TriangleFile, AcceptsVerticesBehindTheEye) {
     }
     const rs::ClipStream s = rs::read_triangle_file(path);
     ASSERT_EQ(s.tris.size(), 1u);
-    EXPECT_LE(std::min({s.tris[0].v[0].pos.w, s.tris[0].v[1].pos.w, s.tris[0].v[2].pos.w}), 0.0f);
+    EXPECT_LE(std::min({s.tris[0].v[0].pos.w, s.tris[0].v[1].pos.w, s.tris[0].v[2].pos.w}), 0.0);
   }
 }
 

@@ -1,0 +1,51 @@
+// Stopping a run cleanly on SIGINT, SIGTERM or SIGHUP.
+//
+// A signal handler may do almost nothing safely, so it only records the
+// signal; the loops that take time (every simulated clock, every triangle of
+// the model) look at the record and throw Interrupted. The exception unwinds
+// like any failure: the staging folder and files of the outputs are removed
+// by their destructors, and the program then ends by the same signal (so a
+// shell sees 130 for Ctrl-C, 143 for SIGTERM). A second signal while the
+// first is being handled ends the program at once.
+#pragma once
+
+#include <csignal>
+#include <stdexcept>
+#include <string>
+
+namespace rs {
+
+// The signal that asked the run to stop, 0 while none has.
+inline volatile std::sig_atomic_t stop_signal = 0;
+
+struct Interrupted : std::runtime_error {
+  int signal;
+  explicit Interrupted(int s) : std::runtime_error("stopped by signal " + std::to_string(s)), signal(s) {}
+};
+
+inline void throw_if_interrupted() {
+  if (stop_signal != 0) throw Interrupted(int(stop_signal));
+}
+
+namespace detail {
+inline void record_stop_signal(int sig) {
+  stop_signal = sig;
+  std::signal(sig, SIG_DFL);  // the next one is not caught
+}
+}  // namespace detail
+
+// Installs the handler for SIGINT, SIGTERM and SIGHUP, except where the
+// signal is ignored already (nohup, a shell's background job): that stays so.
+inline void install_stop_handlers() {
+  for (int s : {SIGINT, SIGTERM, SIGHUP})
+    if (std::signal(s, detail::record_stop_signal) == SIG_IGN) std::signal(s, SIG_IGN);
+}
+
+// After an Interrupted has unwound: ends the program by that signal.
+[[noreturn]] inline void die_by_signal(int sig) {
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+  std::_Exit(128 + sig);
+}
+
+}  // namespace rs
