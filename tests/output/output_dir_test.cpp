@@ -1,11 +1,13 @@
-// OutputDir: files appear in the final directory all together on commit()
-// and not at all otherwise.
+// OutputDir and OutputFile: files appear all together on commit() and not
+// at all otherwise; the folder is replaced as a whole, and refused where it
+// holds what rastersim did not write.
 #include "output/output_dir.hpp"
 
 #include <fstream>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -59,13 +61,16 @@ TEST(OutputDir, WithoutCommitLeavesNothingBehind) {
   EXPECT_TRUE(entries(tmp.path()).empty());
 }
 
+// Files rastersim writes, for the tests of an existing final directory.
+bool ours(const std::string& n) { return n == "color.png" || n == "stats.json" || n == "diff.png"; }
+
 TEST(OutputDir, WithoutCommitLeavesAnExistingFinalDirectoryUntouched) {
   test::TempDir tmp;
   const fs::path final_dir = tmp.path() / "run";
   fs::create_directory(final_dir);
   write_text((final_dir / "color.png").string(), "old");
   {
-    OutputDir out(final_dir);
+    OutputDir out(final_dir, ours);
     write_text(out.path("color.png"), "new");
   }
   EXPECT_EQ(read_text(final_dir / "color.png"), "old");
@@ -99,18 +104,135 @@ TEST(OutputDir, CommitMovesFilesAndRemovesStaging) {
   EXPECT_EQ(entries(tmp.path()), std::set<std::string>{"run"});
 }
 
-TEST(OutputDir, CommitKeepsUnrelatedFilesAndReplacesSameNamedOnes) {
+// The folder is replaced as a whole: an older run's file that this run did
+// not write is gone.
+TEST(OutputDir, CommitReplacesTheFolderAsAWhole) {
   test::TempDir tmp;
   const fs::path final_dir = tmp.path() / "run";
   fs::create_directory(final_dir);
-  write_text((final_dir / "notes.txt").string(), "mine");
+  write_text((final_dir / "diff.png").string(), "an older run's evidence");
   write_text((final_dir / "color.png").string(), "old");
-  OutputDir out(final_dir);
+  OutputDir out(final_dir, ours);
   write_text(out.path("color.png"), "new");
+  write_text(out.path("stats.json"), "s");
+  EXPECT_EQ(out.staged_names(), (std::vector<std::string>{"color.png", "stats.json"}));
   out.commit();
-  EXPECT_EQ(entries(final_dir), (std::set<std::string>{"color.png", "notes.txt"}));
-  EXPECT_EQ(read_text(final_dir / "notes.txt"), "mine");
+  EXPECT_EQ(entries(final_dir), (std::set<std::string>{"color.png", "stats.json"}));
   EXPECT_EQ(read_text(final_dir / "color.png"), "new");
+  EXPECT_EQ(entries(tmp.path()), std::set<std::string>{"run"}) << "the old folder is deleted, nothing beside it";
+}
+
+// Anything rastersim does not write is refused at once, naming it, and the
+// folder is left as it was; with overwrite, the folder is replaced whole.
+TEST(OutputDir, AFolderWithOtherThingsIsRefusedUnlessOverwrite) {
+  test::TempDir tmp;
+  const fs::path final_dir = tmp.path() / "run";
+  fs::create_directories(final_dir / "sub");
+  write_text((final_dir / "color.png").string(), "old");
+  try {
+    OutputDir out(final_dir, ours);
+    FAIL() << "a folder with a subfolder was accepted";
+  } catch (const OutputPathError& e) {
+    EXPECT_NE(std::string(e.what()).find("'sub'"), std::string::npos) << e.what();
+  }
+  fs::remove(final_dir / "sub");
+  write_text((final_dir / "notes.txt").string(), "mine");
+  EXPECT_THROW(OutputDir(final_dir, ours), OutputPathError);
+  EXPECT_THROW(OutputDir{final_dir}, OutputPathError) << "without a list of ours, everything is foreign";
+  EXPECT_EQ(entries(final_dir), (std::set<std::string>{"color.png", "notes.txt"}));
+  EXPECT_EQ(entries(tmp.path()), std::set<std::string>{"run"});
+  OutputDir out(final_dir, ours, /*overwrite=*/true);
+  write_text(out.path("stats.json"), "s");
+  out.commit();
+  EXPECT_EQ(entries(final_dir), std::set<std::string>{"stats.json"});
+}
+
+// A file put into the folder while the run went on is not deleted by the commit.
+TEST(OutputDir, CommitChecksTheFolderAgain) {
+  test::TempDir tmp;
+  const fs::path final_dir = tmp.path() / "run";
+  OutputDir out(final_dir, ours);
+  write_text(out.path("color.png"), "new");
+  fs::create_directory(final_dir);
+  write_text((final_dir / "late.txt").string(), "put there meanwhile");
+  EXPECT_THROW(out.commit(), OutputPathError);
+  EXPECT_EQ(read_text(final_dir / "late.txt"), "put there meanwhile");
+}
+
+// No directory is made before the commit: a run that fails creates nothing.
+TEST(OutputDir, NothingIsCreatedOnTheWayBeforeCommit) {
+  test::TempDir tmp;
+  const fs::path final_dir = tmp.path() / "a" / "b" / "run";
+  {
+    OutputDir out(final_dir);
+    EXPECT_EQ(out.staging_dir().parent_path(), tmp.path()) << "staged in the deepest existing directory";
+    write_text(out.path("x.txt"), "x");
+  }
+  EXPECT_TRUE(entries(tmp.path()).empty());
+}
+
+TEST(OutputDir, RefusesALinkAndTheCurrentDirectory) {
+  test::TempDir tmp;
+  fs::create_directory(tmp.path() / "real");
+  fs::create_directory_symlink(tmp.path() / "real", tmp.path() / "link");
+  EXPECT_THROW(OutputDir(tmp.path() / "link"), OutputPathError);
+  EXPECT_THROW(OutputDir("."), OutputPathError);
+  EXPECT_THROW(OutputDir(".."), OutputPathError);
+  EXPECT_THROW(OutputDir(""), OutputPathError);
+}
+
+// ---- OutputFile
+
+TEST(OutputFile, StagedBesideAndRenamedIntoPlace) {
+  test::TempDir tmp;
+  const fs::path dst = tmp.path() / "d.tri";
+  write_text(dst.string(), "old");
+  {
+    OutputFile f(dst);
+    EXPECT_EQ(fs::path(f.path()).parent_path(), tmp.path());
+    EXPECT_EQ(fs::path(f.path()).filename().string().front(), '.');
+    write_text(f.path(), "new");
+    EXPECT_EQ(read_text(dst), "old") << "not before the commit";
+    EXPECT_TRUE(f.commit());
+  }
+  EXPECT_EQ(read_text(dst), "new");
+  EXPECT_EQ(entries(tmp.path()), std::set<std::string>{"d.tri"});
+}
+
+TEST(OutputFile, WithoutCommitLeavesNothing) {
+  test::TempDir tmp;
+  {
+    OutputFile f(tmp.path() / "x" / "y" / "w.fst");
+    write_text(f.path(), "partial");
+  }
+  EXPECT_TRUE(entries(tmp.path()).empty());
+}
+
+TEST(OutputFile, CommitCreatesParentsOrRemovesAStaleFile) {
+  test::TempDir tmp;
+  {
+    OutputFile f(tmp.path() / "x" / "y" / "w.fst");
+    write_text(f.path(), "w");
+    EXPECT_TRUE(f.commit());
+  }
+  EXPECT_EQ(read_text(tmp.path() / "x" / "y" / "w.fst"), "w");
+  // The run had nothing to write (it removed its staging file): the older file goes.
+  OutputFile g(tmp.path() / "x" / "y" / "w.fst");
+  fs::remove(g.path());
+  EXPECT_FALSE(g.commit());
+  EXPECT_FALSE(fs::exists(tmp.path() / "x" / "y" / "w.fst"));
+}
+
+TEST(OutputFile, RefusesADirectoryOrAPathBelowAFile) {
+  test::TempDir tmp;
+  write_text((tmp.path() / "file").string(), "x");
+  EXPECT_THROW(OutputFile(tmp.path()), OutputPathError);
+  try {
+    OutputFile f(tmp.path() / "file" / "w.fst");
+    FAIL() << "a path below a file was accepted";
+  } catch (const OutputPathError& e) {
+    EXPECT_NE(std::string(e.what()).find("Not a directory"), std::string::npos) << e.what();
+  }
 }
 
 TEST(OutputDir, CommitCreatesNestedFinalDirectory) {
@@ -157,21 +279,19 @@ TEST(OutputDir, CommitTwiceAndPathAfterCommitAreLogicErrors) {
   EXPECT_THROW(out.path("x.png"), std::logic_error);
 }
 
-TEST(OutputDir, FinalPathThatIsAFileFailsWithPathAndReason) {
+TEST(OutputDir, FinalPathThatIsAFileFailsAtOnceWithPathAndReason) {
   test::TempDir tmp;
   const fs::path final_dir = tmp.path() / "run";
   write_text(final_dir.string(), "not a directory");
-  OutputDir out(final_dir);
-  write_text(out.path("x.txt"), "x");
   try {
-    out.commit();
-    FAIL() << "commit into a regular file succeeded";
-  } catch (const std::runtime_error& e) {
+    OutputDir out(final_dir);
+    FAIL() << "a regular file was taken as the output folder";
+  } catch (const OutputPathError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find(final_dir.string()), std::string::npos) << msg;
     EXPECT_NE(msg.find("Not a directory"), std::string::npos) << msg;
   }
-  EXPECT_FALSE(out.committed());
+  EXPECT_EQ(entries(tmp.path()), std::set<std::string>{"run"});
 }
 
 TEST(OutputDir, UncreatableParentFailsWithPathAndReason) {
