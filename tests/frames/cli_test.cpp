@@ -793,5 +793,48 @@ TEST_F(FramesCli, InputEdges) {
   expect_refused("render --triangles " + q(junk), {junk + ":2:", "'1\\x00\\x01\\xfe' is not a number"});
 }
 
+// A vertex at the clip-space origin (or one that rounds to it) no longer
+// drops its triangle in the viewport: the clipper's W plane takes it. Such a
+// triangle's plane passes through the eye, so it is seen edge-on and culled
+// as zero-area; a triangle with a vertex below w = 2^-12 and real area is
+// clipped and drawn. Through the whole core, RTL against model.
+TEST_F(FramesCli, VerticesAtAndNearTheOriginAreClippedNotDropped) {
+  const std::string edge_on = write_text(in / "origin.tri",
+                                         "viewport 64 48\n"
+                                         "tri -0.5 -0.5 0 1 0 0 0 0 0.5 -0.5 0 1\n"
+                                         "tri -0.5 -0.5 0 1 4e-7 4e-7 4e-7 4e-7 0.5 -0.5 0 1\n");
+  Cmd r = rastersim("render --triangles " + q(edge_on) + " --quiet --out " + q((work / "a").string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  json st = read_json(work / "a" / "stats.json");
+  EXPECT_TRUE(st["bit_exact"].get<bool>());
+  for (const char* e : {"rtl", "model"}) {
+    EXPECT_EQ(st[e]["triangles_dropped_range"], 0) << e;
+    EXPECT_EQ(st[e]["triangles_clipped"], 2) << e;
+    EXPECT_GE(st[e]["triangles_culled_zero_area"].get<int>(), 2) << e;
+  }
+  EXPECT_EQ(st["fragments"], 0);
+  // (1, 1, 1, 1) 2^-14: the top right corner of the far plane, at a w below
+  // the W plane. The triangle is clipped at w = 2^-12 and drawn.
+  const std::string near_eye = write_text(in / "near_eye.tri",
+                                          "viewport 64 48\n"
+                                          "tri -0.5 -0.5 0 1 0.5 -0.5 0 1 6.103515625e-05 6.103515625e-05 "
+                                          "6.103515625e-05 6.103515625e-05\n");
+  r = rastersim("render --triangles " + q(near_eye) + " --quiet --out " + q((work / "b").string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  st = read_json(work / "b" / "stats.json");
+  EXPECT_TRUE(st["bit_exact"].get<bool>());
+  EXPECT_EQ(st["rtl"]["triangles_dropped_range"], 0);
+  EXPECT_EQ(st["rtl"]["triangles_clipped"], 1);
+  EXPECT_GT(st["fragments"].get<uint64_t>(), 100u) << "its visible part is drawn";
+  // Its pixels are the triangle's: every covered pixel has id 1.
+  const Image ids = read_image(work / "b" / "ids.tif");
+  size_t covered = 0;
+  for (uint32_t id : ids.u32) {
+    EXPECT_LE(id, 1u);
+    covered += id == 1;
+  }
+  EXPECT_EQ(covered, st["fragments"].get<uint64_t>());
+}
+
 }  // namespace
 }  // namespace rs::test
