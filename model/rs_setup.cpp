@@ -17,8 +17,7 @@ int64_t wrap_attr(i128 v) { return fmt::sign_extend(uint64_t(v), fmt::ATTR_BITS)
 i128 asr(i128 v, int s) { return v >> s; }
 
 int attr_shift(int k) {
-  return k == fmt::ATTR_Z ? fmt::ATTR_FRAC_BITS - fmt::VTX_Z_FRAC_BITS
-                          : fmt::ATTR_FRAC_BITS - fmt::VTX_COLOR_FRAC_BITS;
+  return int(fmt::ATTR_FRAC_BITS - fmt::ATTR_VTX_FRAC[size_t(k)]);
 }
 
 }  // namespace

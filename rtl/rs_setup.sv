@@ -129,8 +129,7 @@ module rs_setup
         den_q[2*e+1]   <= a == 0 ? DenW'(1) : DenW'(div);
       end
       for (int k = 0; k < NUM_ATTRS; k++) begin
-        automatic int    shift = k == ATTR_Z ? ATTR_FRAC_BITS - VTX_Z_FRAC_BITS
-                                             : ATTR_FRAC_BITS - VTX_COLOR_FRAC_BITS;
+        automatic int    shift = ATTR_FRAC_BITS - ATTR_VTX_FRAC[k];  // vertex value to plane units
         automatic wide_t a0  = wide_t'(in_q.v[0].attr[k]) <<< shift;
         automatic wide_t da1 = (wide_t'(in_q.v[1].attr[k]) <<< shift) - a0;
         automatic wide_t da2 = (wide_t'(in_q.v[2].attr[k]) <<< shift) - a0;
@@ -222,8 +221,7 @@ module rs_setup
         end
       end
       for (int k = 0; k < NUM_ATTRS; k++) begin
-        automatic int    shift = k == ATTR_Z ? ATTR_FRAC_BITS - VTX_Z_FRAC_BITS
-                                             : ATTR_FRAC_BITS - VTX_COLOR_FRAC_BITS;
+        automatic int    shift = ATTR_FRAC_BITS - ATTR_VTX_FRAC[k];  // vertex value to plane units
         // The whole rounded gradient, however steep; a, b and c keep its low
         // ATTR_BITS, which are exact wherever the plane's value fits them.
         automatic wide_t ga = wide_t'(attr_quo[2*k]);

@@ -59,10 +59,45 @@ struct Struct {
   std::string comment;
 };
 
+// A table: rows with a name and one value per column, each column an
+// integer expression or a value of an enum. It defines COUNT (the number of
+// rows) and PREFIX_ROW (each row's index) as constants, and each column as
+// an array indexed by row (PREFIX_COLUMN in both languages), so that a unit
+// loops over the rows and adding one is one line of the .def.
+struct Column {
+  std::string name;
+  std::string enum_name;  // empty: an integer column
+  std::string comment;
+};
+
+struct Row {
+  std::string name;
+  std::vector<int64_t> values;     // one per column
+  std::vector<std::string> words;  // as written (an enum column's value name)
+  std::string comment;
+};
+
+struct Table {
+  std::string prefix;  // upper case, e.g. ATTR
+  std::string count;   // e.g. NUM_ATTRS
+  std::string comment;
+  std::vector<Column> columns;
+  std::vector<Row> rows;
+};
+
+// What the .def says, in the order it says it: constants, enums, structs
+// and tables may refer to what comes before them.
+struct Item {
+  enum Kind { Const, Enum, Struct, Table } kind;
+  size_t index;
+};
+
 struct Defs {
   std::vector<Const> consts;
   std::vector<Enum> enums;
   std::vector<Struct> structs;
+  std::vector<Table> tables;
+  std::vector<Item> order;
   std::map<std::string, int64_t> values;  // constants and enum values by name
   std::map<std::string, int> enum_index, struct_index;
 };
@@ -99,12 +134,15 @@ bool is_ident(const std::string& s) {
   return true;
 }
 
-// Recursive-descent evaluation of + - * / ( ) over integers and known names.
+// Recursive-descent evaluation over integers and known names, with C's
+// precedence: << >> below + - below * /; ( ); and the functions clog2(x)
+// (the bits an index below x needs, as SystemVerilog's $clog2), max(a, b)
+// and min(a, b).
 class Expr {
  public:
   Expr(const std::string& text, const Defs& defs) : s_(text), defs_(defs) {}
   int64_t eval() {
-    int64_t v = sum();
+    int64_t v = shift();
     skip();
     if (pos_ != s_.size()) throw Error("unexpected '" + s_.substr(pos_) + "' in expression");
     return v;
@@ -113,6 +151,24 @@ class Expr {
  private:
   void skip() {
     while (pos_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[pos_]))) ++pos_;
+  }
+  bool take(const char* op) {
+    skip();
+    const size_t n = std::char_traits<char>::length(op);
+    if (s_.compare(pos_, n, op) != 0) return false;
+    pos_ += n;
+    return true;
+  }
+  int64_t shift() {
+    int64_t v = sum();
+    for (;;) {
+      const bool left = take("<<");
+      if (!left && !take(">>")) return v;
+      const int64_t n = sum();
+      if (n < 0 || n > 62) throw Error("shift by " + std::to_string(n) + " not in 0..62");
+      if (left && (v > (INT64_MAX >> n) || v < (INT64_MIN >> n))) throw Error("shift overflows 64 bits");
+      v = left ? v * (int64_t(1) << n) : v >> n;
+    }
   }
   int64_t sum() {
     int64_t v = product();
@@ -142,7 +198,7 @@ class Expr {
     char c = s_[pos_];
     if (c == '(') {
       ++pos_;
-      int64_t v = sum();
+      int64_t v = shift();
       skip();
       if (pos_ >= s_.size() || s_[pos_] != ')') throw Error("missing ')' in expression");
       ++pos_;
@@ -160,9 +216,26 @@ class Expr {
       ++pos_;
     std::string name = s_.substr(b, pos_ - b);
     if (name.empty()) throw Error(std::string("unexpected '") + c + "' in expression");
+    if (name == "clog2" || name == "max" || name == "min") return call(name);
     auto it = defs_.values.find(name);
     if (it == defs_.values.end()) throw Error("unknown name '" + name + "' in expression");
     return it->second;
+  }
+  int64_t call(const std::string& f) {
+    if (!take("(")) throw Error(f + " needs '(' after it");
+    const int64_t a = shift();
+    int64_t b = 0;
+    if (f != "clog2") {
+      if (!take(",")) throw Error(f + " takes two arguments");
+      b = shift();
+    }
+    if (!take(")")) throw Error("missing ')' after the arguments of " + f);
+    if (f == "max") return a > b ? a : b;
+    if (f == "min") return a < b ? a : b;
+    if (a < 1) throw Error("clog2 of " + std::to_string(a) + " (want 1 or more)");
+    int64_t bits = 0;
+    while ((int64_t(1) << bits) < a) ++bits;
+    return bits;
   }
   std::string s_;
   const Defs& defs_;
@@ -182,6 +255,11 @@ void split_line(const std::string& line, std::vector<std::string>& words, std::s
   std::istringstream in(body);
   std::string w;
   while (in >> w) words.push_back(w);
+}
+
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
 }
 
 std::string join_from(const std::vector<std::string>& w, size_t from) {
@@ -245,7 +323,7 @@ Defs parse(const std::string& path) {
   Defs d;
   std::string line;
   int lineno = 0;
-  enum { Top, InEnum, InStruct } state = Top;
+  enum { Top, InEnum, InStruct, InTable } state = Top;
   int open_line = 0;
   std::vector<std::string> w;
   std::string comment;
@@ -261,6 +339,7 @@ Defs parse(const std::string& path) {
           int64_t v = Expr(join_from(w, 2), d).eval();
           if (v < INT32_MIN || v > INT32_MAX) throw Error("constant " + w[1] + " does not fit 32 bits");
           define_name(d, w[1], v);
+          d.order.push_back({Item::Const, d.consts.size()});
           d.consts.push_back({w[1], v, comment});
         } else if (kw == "enum") {
           if (w.size() != 3) throw Error("enum needs a name and a width: enum NAME WIDTH");
@@ -269,6 +348,7 @@ Defs parse(const std::string& path) {
           int64_t wd = Expr(w[2], d).eval();
           if (wd < 1 || wd > 32) throw Error("enum width not in 1..32");
           d.enum_index[w[1]] = static_cast<int>(d.enums.size());
+          d.order.push_back({Item::Enum, d.enums.size()});
           d.enums.push_back({w[1], static_cast<int>(wd), {}});
           state = InEnum;
           open_line = lineno;
@@ -277,11 +357,75 @@ Defs parse(const std::string& path) {
           if (!is_ident(w[1]) || d.struct_index.count(w[1]) || d.values.count(w[1]))
             throw Error("bad or duplicate struct name '" + w[1] + "'");
           d.struct_index[w[1]] = static_cast<int>(d.structs.size());
+          d.order.push_back({Item::Struct, d.structs.size()});
           d.structs.push_back({w[1], {}, 0, comment});
           state = InStruct;
           open_line = lineno;
+        } else if (kw == "table") {
+          if (w.size() != 3) throw Error("table needs a prefix and a count name: table PREFIX COUNT");
+          if (!is_ident(w[1]) || w[1] != upper(w[1])) throw Error("table prefix '" + w[1] + "' is not an upper-case name");
+          for (const Table& t : d.tables)
+            if (t.prefix == w[1]) throw Error("table " + w[1] + " is defined twice");
+          if (!is_ident(w[2]) || d.values.count(w[2])) throw Error("bad or duplicate count name '" + w[2] + "'");
+          d.tables.push_back({w[1], w[2], comment, {}, {}});
+          state = InTable;
+          open_line = lineno;
         } else {
-          throw Error("unknown keyword '" + kw + "' (want const, enum or struct)");
+          throw Error("unknown keyword '" + kw + "' (want const, enum, struct or table)");
+        }
+      } else if (state == InTable) {
+        Table& t = d.tables.back();
+        if (kw == "end") {
+          if (w.size() != 1) throw Error("'end' takes nothing after it");
+          if (t.rows.empty()) throw Error("table " + t.prefix + " has no rows");
+          // The count and the row indices are constants, usable from here on.
+          define_name(d, t.count, int64_t(t.rows.size()));
+          d.order.push_back({Item::Const, d.consts.size()});
+          d.consts.push_back({t.count, int64_t(t.rows.size()), "rows of table " + t.prefix});
+          for (size_t r = 0; r < t.rows.size(); ++r) {
+            const std::string n = t.prefix + "_" + t.rows[r].name;
+            define_name(d, n, int64_t(r));
+            d.order.push_back({Item::Const, d.consts.size()});
+            d.consts.push_back({n, int64_t(r), t.rows[r].comment});
+          }
+          d.order.push_back({Item::Table, d.tables.size() - 1});
+          state = Top;
+        } else if (kw == "column") {
+          if (!t.rows.empty()) throw Error("columns come before the first row");
+          if (w.size() != 3) throw Error("column needs a name and a type: column NAME int|ENUM");
+          const std::string n = upper(w[1]);
+          if (!is_ident(w[1]) || n == "NAME") throw Error("'" + w[1] + "' is not a valid column name");
+          for (const Column& c : t.columns)
+            if (c.name == n) throw Error("column '" + w[1] + "' appears twice");
+          if (w[2] != "int" && !d.enum_index.count(w[2]))
+            throw Error("unknown column type '" + w[2] + "' (want int or an enum defined above)");
+          t.columns.push_back({n, w[2] == "int" ? "" : w[2], comment});
+        } else if (kw == "row") {
+          if (t.columns.empty()) throw Error("a table needs its columns before its rows");
+          if (w.size() != t.columns.size() + 2)
+            throw Error("row needs a name and " + std::to_string(t.columns.size()) + " values (one word each), got " +
+                        std::to_string(w.size() < 2 ? 0 : w.size() - 2));
+          if (!is_ident(w[1])) throw Error("'" + w[1] + "' is not a valid row name");
+          for (const Row& r : t.rows)
+            if (r.name == w[1]) throw Error("row '" + w[1] + "' appears twice");
+          Row r{w[1], {}, {}, comment};
+          for (size_t c = 0; c < t.columns.size(); ++c) {
+            const Column& col = t.columns[c];
+            const int64_t v = Expr(w[2 + c], d).eval();
+            if (!col.enum_name.empty()) {
+              const Enum& e = d.enums[d.enum_index.at(col.enum_name)];
+              bool found = false;
+              for (const EnumValue& ev : e.values) found = found || ev.name == w[2 + c];
+              if (!found) throw Error("'" + w[2 + c] + "' is not a value of " + col.enum_name);
+            } else if (v < INT32_MIN || v > INT32_MAX) {
+              throw Error("value " + std::to_string(v) + " of column " + col.name + " does not fit 32 bits");
+            }
+            r.values.push_back(v);
+            r.words.push_back(w[2 + c]);
+          }
+          t.rows.push_back(r);
+        } else {
+          throw Error("unknown keyword '" + kw + "' inside table (want column, row or end)");
         }
       } else if (state == InEnum) {
         Enum& e = d.enums.back();
@@ -325,7 +469,7 @@ Defs parse(const std::string& path) {
     }
   }
   if (state != Top)
-    throw Error(path + ":" + std::to_string(open_line) + ": enum or struct is never closed with 'end'");
+    throw Error(path + ":" + std::to_string(open_line) + ": enum, struct or table is never closed with 'end'");
   return d;
 }
 
@@ -348,6 +492,21 @@ void write_sv(const Defs& d, const std::string& src, std::ostream& o) {
         << comment_suffix(v.comment) << "\n";
     }
     o << "  } " << e.name << ";\n\n";
+  }
+  for (const Table& t : d.tables) {
+    o << "  // Table " << t.prefix << ": " << t.comment << "\n";
+    o << "  // rows:";
+    for (const Row& r : t.rows) o << " " << t.prefix << "_" << r.name;
+    o << "\n";
+    for (size_t c = 0; c < t.columns.size(); ++c) {
+      const Column& col = t.columns[c];
+      o << "  localparam " << (col.enum_name.empty() ? "int" : col.enum_name) << " " << t.prefix << "_" << col.name
+        << " [" << t.count << "] = '{";
+      for (size_t r = 0; r < t.rows.size(); ++r)
+        o << (r ? ", " : "") << (col.enum_name.empty() ? std::to_string(t.rows[r].values[c]) : t.rows[r].words[c]);
+      o << "};" << comment_suffix(col.comment) << "\n";
+    }
+    o << "\n";
   }
   for (const Struct& s : d.structs) {
     o << "  typedef struct packed {" << comment_suffix(s.comment) << "\n";
@@ -435,6 +594,23 @@ inline uint64_t fit_unsigned(uint64_t v, int width, const char* where) {
     o << "inline const char* to_string(" << e.name << " v) {\n  switch (v) {\n";
     for (const EnumValue& v : e.values) o << "    case " << e.name << "::" << v.name << ": return \"" << v.name << "\";\n";
     o << "  }\n  return \"?\";\n}\n\n";
+  }
+  o << "// ---------------------------------------------------------------------------\n// Tables: one array per column, indexed by row\n";
+  for (const Table& t : d.tables) {
+    o << "// Table " << t.prefix << ": " << t.comment << "\n";
+    o << "inline constexpr std::array<const char*, " << t.count << "> " << t.prefix << "_NAME = {";
+    for (size_t r = 0; r < t.rows.size(); ++r) o << (r ? ", " : "") << "\"" << t.rows[r].name << "\"";
+    o << "};\n";
+    for (size_t c = 0; c < t.columns.size(); ++c) {
+      const Column& col = t.columns[c];
+      const std::string type = col.enum_name.empty() ? "int64_t" : col.enum_name;
+      o << "inline constexpr std::array<" << type << ", " << t.count << "> " << t.prefix << "_" << col.name << " = {";
+      for (size_t r = 0; r < t.rows.size(); ++r)
+        o << (r ? ", " : "")
+          << (col.enum_name.empty() ? std::to_string(t.rows[r].values[c]) : col.enum_name + "::" + t.rows[r].words[c]);
+      o << "};" << comment_suffix(col.comment) << "\n";
+    }
+    o << "\n";
   }
   o << "// ---------------------------------------------------------------------------\n// Packed structs\n";
   for (const Struct& s : d.structs) {

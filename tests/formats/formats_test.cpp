@@ -20,8 +20,9 @@ struct GenResult {
   std::string err;
 };
 
-// Runs the generator on the given .def text in a scratch directory.
-GenResult run_gen(const std::string& def_text) {
+// Runs the generator on the given .def text in a scratch directory; with
+// `sv_out` and `hpp_out`, hands back what it wrote.
+GenResult run_gen(const std::string& def_text, std::string* sv_out = nullptr, std::string* hpp_out = nullptr) {
   const fs::path dir = fs::temp_directory_path() / ("rs_formats_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path def = dir / "in.def", sv = dir / "out.sv", hpp = dir / "out.hpp", err = dir / "err.txt";
@@ -29,8 +30,12 @@ GenResult run_gen(const std::string& def_text) {
   const std::string cmd = std::string(RS_FORMATS_GEN) + " " + def.string() + " " + sv.string() + " " + hpp.string() +
                           " 2> " + err.string();
   const int rc = std::system(cmd.c_str());
-  std::stringstream e;
+  std::stringstream e, svt, hppt;
   e << std::ifstream(err).rdbuf();
+  svt << std::ifstream(sv).rdbuf();
+  hppt << std::ifstream(hpp).rdbuf();
+  if (sv_out) *sv_out = svt.str();
+  if (hpp_out) *hpp_out = hppt.str();
   fs::remove_all(dir);
   return {rc, e.str()};
 }
@@ -67,6 +72,79 @@ TEST(FormatsGen, RefusesEnumValueTooWide) {
 }
 TEST(FormatsGen, RefusesTrailingGarbageInExpression) {
   expect_refused("const A 3 4\n", "in.def:1:", "unexpected");
+}
+
+// Expressions: C precedence (shifts below sums below products), functions.
+TEST(FormatsGen, ShiftsAndFunctions) {
+  std::string sv, hpp;
+  const GenResult r = run_gen(
+      "const A 1<<4\nconst B clog2(17)\nconst C max(A,B)-min(3,2)\nconst D (A+B)>>1\nconst E 1<<2+1\n"
+      "const F clog2(1)\nconst G clog2(16)\n",
+      &sv, &hpp);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* want : {"A = 16;", "B = 5;", "C = 14;", "D = 10;", "E = 8;", "F = 0;", "G = 4;"}) {
+    EXPECT_NE(sv.find(std::string("localparam int ") + want), std::string::npos) << want << "\n" << sv;
+    EXPECT_NE(hpp.find(std::string("inline constexpr int64_t ") + want), std::string::npos) << want;
+  }
+  expect_refused("const A clog2(0)\n", "in.def:1:", "clog2 of 0");
+  expect_refused("const A max(1)\n", "in.def:1:", "two arguments");
+  expect_refused("const A 1<<63\n", "in.def:1:", "not in 0..62");
+  expect_refused("const A 1<<(2\n", "in.def:1:", "missing ')'");
+}
+
+// A table: the count and row indices become constants, each column an array
+// in both languages, in row order.
+TEST(FormatsGen, TableGivesConstantsAndColumnArrays) {
+  std::string sv, hpp;
+  const GenResult r = run_gen(
+      "const W 8\nenum k_e 2\n  value KA 0\n  value KB 2\nend\n"
+      "table T NUM_T   # things\n  column kind k_e\n  column bits int\n"
+      "  row X KB W*2   # the x\n  row Y KA 3\nend\n"
+      "const AFTER NUM_T+T_Y\nstruct s_t\n  field v u:W [NUM_T]\nend\n",
+      &sv, &hpp);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* want : {"NUM_T = 2;", "T_X = 0;", "T_Y = 1;", "AFTER = 3;"})
+    EXPECT_NE(sv.find(std::string("localparam int ") + want), std::string::npos) << want << "\n" << sv;
+  EXPECT_NE(sv.find("localparam k_e T_KIND [NUM_T] = '{KB, KA};"), std::string::npos) << sv;
+  EXPECT_NE(sv.find("localparam int T_BITS [NUM_T] = '{16, 3};"), std::string::npos) << sv;
+  EXPECT_NE(hpp.find("std::array<const char*, NUM_T> T_NAME = {\"X\", \"Y\"};"), std::string::npos) << hpp;
+  EXPECT_NE(hpp.find("std::array<k_e, NUM_T> T_KIND = {k_e::KB, k_e::KA};"), std::string::npos) << hpp;
+  EXPECT_NE(hpp.find("std::array<int64_t, NUM_T> T_BITS = {16, 3};"), std::string::npos) << hpp;
+  EXPECT_NE(hpp.find("std::array<uint64_t, 2> v{}"), std::string::npos) << hpp;
+}
+
+TEST(FormatsGen, RefusesMalformedTables) {
+  const std::string head = "enum k_e 1\n  value KA 0\nend\n";  // lines 1-3
+  expect_refused(head + "table T N\n  column kind k_e\n  row X KA 1\nend\n", "in.def:6:", "needs a name and 1 values");
+  expect_refused(head + "table T N\n  column kind k_e\n  row X 0\nend\n", "in.def:6:", "'0' is not a value of k_e");
+  expect_refused(head + "table T N\n  column kind q_e\nend\n", "in.def:5:", "unknown column type");
+  expect_refused(head + "table T N\n  column b int\n  row X 1\n  column c int\nend\n", "in.def:7:",
+                 "columns come before the first row");
+  expect_refused(head + "table T N\n  column b int\n  row X 1\n  row X 2\nend\n", "in.def:7:", "appears twice");
+  expect_refused(head + "table T N\n  column b int\nend\n", "in.def:6:", "has no rows");
+  expect_refused(head + "table t N\nend\n", "in.def:4:", "not an upper-case name");
+  expect_refused(head + "table T N\n  column b int\n  row X 1\n", "in.def:4:", "never closed");
+  expect_refused(head + "const T_X 1\ntable T N\n  column b int\n  row X 1\nend\n", "in.def:8:", "defined twice");
+  expect_refused(head + "table T N\n  row X 1\nend\n", "in.def:5:", "columns before its rows");
+}
+
+// The project's attribute table, as the units read it.
+TEST(Formats, AttributeTable) {
+  using namespace rs::fmt;
+  static_assert(ATTR_NAME.size() == NUM_ATTRS && ATTR_VTX_FRAC.size() == NUM_ATTRS);
+  EXPECT_STREQ(ATTR_NAME[ATTR_Z], "Z");
+  EXPECT_EQ(ATTR_GROUP[ATTR_Z], attr_group_e::AttrDepth);
+  EXPECT_EQ(ATTR_OUT_BITS[ATTR_Z], DEPTH_BITS);
+  EXPECT_EQ(ATTR_INTERP[ATTR_Z], attr_interp_e::InterpLinear) << "depth is interpolated linearly in screen space";
+  for (int64_t k = 0; k < NUM_ATTRS; ++k) {
+    EXPECT_LE(ATTR_VTX_FRAC[size_t(k)], ATTR_FRAC_BITS) << ATTR_NAME[size_t(k)];
+    EXPECT_LE(ATTR_OUT_BITS[size_t(k)] + ATTR_VTX_FRAC[size_t(k)], VTX_ATTR_BITS) << ATTR_NAME[size_t(k)];
+  }
+  std::stringstream sv;
+  sv << std::ifstream(RS_PKG_SV).rdbuf();
+  std::string vtx = "localparam int ATTR_VTX_FRAC [NUM_ATTRS] = '{";
+  for (int64_t k = 0; k < NUM_ATTRS; ++k) vtx += (k ? ", " : "") + std::to_string(ATTR_VTX_FRAC[size_t(k)]);
+  EXPECT_NE(sv.str().find(vtx + "};"), std::string::npos) << "the package and the header say the same";
 }
 
 // The packed layout: the first field is the MSB, array element 0 at the LSB side.

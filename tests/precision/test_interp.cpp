@@ -59,9 +59,7 @@ i128 floor_div_round(i128 n, i128 d) {
   return q;
 }
 
-int attr_shift(int k) {
-  return k == fmt::ATTR_Z ? fmt::ATTR_FRAC_BITS - fmt::VTX_Z_FRAC_BITS : fmt::ATTR_FRAC_BITS - fmt::VTX_COLOR_FRAC_BITS;
-}
+int attr_shift(int k) { return int(fmt::ATTR_FRAC_BITS - fmt::ATTR_VTX_FRAC[size_t(k)]); }
 
 int attr_shift(int k);
 
@@ -157,7 +155,7 @@ void check_triangle(const cfg_t& cfg, const screen_tri_t& t, Stats& st, bool che
       bool bad_frag = false;
       for (int k = 0; k < fmt::NUM_ATTRS; ++k) {
         const i128 V = i128(s.start[k]) + i128(n) * s.grad[k];  // the interpolator's register
-        const int bits = k == fmt::ATTR_Z ? int(fmt::DEPTH_BITS) : int(fmt::COLOR_BITS);
+        const int bits = int(fmt::ATTR_OUT_BITS[size_t(k)]);
         const uint32_t out = k == fmt::ATTR_Z ? uint32_t(f.z) : uint32_t(f.rgba[k - 1]);
         ASSERT_EQ(out, ref_round_unorm(V, bits)) << "output is not the correctly rounded register value, "
                                                  << describe_case(cfg, t, int64_t(f.x), int64_t(f.y), k);
@@ -167,7 +165,7 @@ void check_triangle(const cfg_t& cfg, const screen_tri_t& t, Stats& st, bool che
         const i128 d_pre = V * den - N;                     // error * den, in 2^-16 LSB
         const i128 d_out = i128(out) * kOneLsb * den - N;
         const i128 a_pre = d_pre < 0 ? -d_pre : d_pre, a_out = d_out < 0 ? -d_out : d_out;
-        const int c = k == fmt::ATTR_Z ? 0 : 1;
+        const int c = fmt::ATTR_GROUP[size_t(k)] == fmt::attr_group_e::AttrDepth ? 0 : 1;
         const long double e_pre = (long double)a_pre / ((long double)den * kOneLsb);
         const long double e_out = (long double)a_out / ((long double)den * kOneLsb);
         if (e_pre > st.pre[c].err) st.pre[c] = {e_pre, describe_case(cfg, t, int64_t(f.x), int64_t(f.y), k)};
@@ -202,7 +200,7 @@ struct TriGen {
     const int mode = int(uni(0, 5));
     for (auto& vx : t.v) {
       for (int k = 0; k < fmt::NUM_ATTRS; ++k) {
-        const int64_t mx = k == fmt::ATTR_Z ? kDepthMax : kColorOne;
+        const int64_t mx = ((int64_t(1) << fmt::ATTR_OUT_BITS[size_t(k)]) - 1) << fmt::ATTR_VTX_FRAC[size_t(k)];
         int64_t a;
         if (mode == 0) a = uni(0, 1) ? mx : 0;                   // extremes
         else if (mode == 1) a = k == 0 ? uni(0, mx) : t.v[0].attr[k];  // flat colour (first vertex set already)
