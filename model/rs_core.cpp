@@ -73,6 +73,12 @@ std::vector<fmt::clip_tri_t> to_hardware(const ClipStream& s, const fmt::cfg_t& 
 
 ModelCore::ModelCore(const fmt::cfg_t& cfg) : cfg_(cfg), fb_(cfg.fb_h), mon_(int(cfg.fb_w), int(cfg.fb_h)) {}
 
+void ModelCore::set_cfg(const fmt::cfg_t& cfg) {
+  if (cfg.fb_w != cfg_.fb_w || cfg.fb_h != cfg_.fb_h)
+    throw std::invalid_argument("ModelCore::set_cfg: the viewport cannot change");
+  cfg_ = cfg;
+}
+
 void ModelCore::clear() {
   rs_clear(cfg_, fb_);
   mon_ = FrameMonitor(int(cfg_.fb_w), int(cfg_.fb_h));  // the ID and overdraw images belong to the frame
@@ -150,6 +156,18 @@ Frame make_frame(const fmt::cfg_t& cfg, const std::vector<uint32_t>& color, cons
   return f;
 }
 
-Frame ModelCore::frame() const { return make_frame(cfg_, fb_.color, fb_.depth, mon_); }
+// What the read-back port gives: clear values where a pixel was not written since the clear.
+Frame ModelCore::frame() const {
+  Frame f(int(cfg_.fb_w), int(cfg_.fb_h));
+  for (int y = 0; y < f.height; ++y)
+    for (int x = 0; x < f.width; ++x) {
+      const size_t a = FrameBuffer::addr(uint64_t(x), uint64_t(y));
+      f.color[f.index(x, y)] = fb_.color_at(a);
+      f.depth[f.index(x, y)] = fb_.depth_at(a);
+    }
+  f.ids = mon_.ids;
+  f.overdraw = mon_.overdraw;
+  return f;
+}
 
 }  // namespace rs

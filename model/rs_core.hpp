@@ -74,6 +74,11 @@ struct FrameMonitor {
 class ModelCore {
  public:
   explicit ModelCore(const fmt::cfg_t& cfg);
+  // A new render state (clear values, culling, depth test and write) for
+  // what follows, the next clear included; the viewport stays. The frame
+  // buffer keeps its contents and the clear values of its last clear.
+  void set_cfg(const fmt::cfg_t& cfg);
+  const fmt::cfg_t& cfg() const { return cfg_; }
   void clear();
   // Runs one triangle through every unit; beats go to sink if given.
   void draw(const fmt::clip_tri_t& tri, StageSink* sink = nullptr);

@@ -67,15 +67,61 @@ void rs_interp(const fmt::span_t& span, std::vector<fmt::frag_t>& out);
 // The interpolator's output rounding: round to nearest, clamp to [0, 2^bits - 1].
 uint32_t rs_interp_to_unorm(int64_t v, int bits);
 
-// The frame buffer memories, addressed y * MAX_FB_DIM + x as in the RTL.
+// The frame buffer memories, addressed y * MAX_FB_DIM + x as in the RTL, and
+// beside each its flag memory (the fast clear): a "written since the clear"
+// bit per pixel, bit tile_bit(a) of word tile_word(a), a word per tile of
+// CLEAR_TILE_DIM x CLEAR_TILE_DIM pixels (rtl/rs_tile_pkg.sv). A pixel whose
+// flag is 0 holds the clear value of the last clear, whatever its memory
+// word has. A frame buffer never cleared has every flag set: it reads as its
+// memories.
 struct FrameBuffer {
-  std::vector<uint32_t> color;  // RGBA8, R in bits 7:0
-  std::vector<uint32_t> depth;  // UNORM24
+  static_assert(fmt::CLEAR_TILE_DIM == int64_t(1) << fmt::CLEAR_TILE_BITS &&
+                    fmt::CLEAR_WORD_BITS == fmt::CLEAR_TILE_DIM * fmt::CLEAR_TILE_DIM,
+                "rs_formats.def: CLEAR_TILE_DIM is not 2^CLEAR_TILE_BITS");
+  static_assert(fmt::CLEAR_WORD_BITS <= 64, "a flag word is a uint64_t here");
+  static constexpr uint64_t ALL_FLAGS =
+      fmt::CLEAR_WORD_BITS == 64 ? ~uint64_t(0) : (uint64_t(1) << fmt::CLEAR_WORD_BITS) - 1;
+
+  std::vector<uint32_t> color;        // RGBA8, R in bits 7:0
+  std::vector<uint32_t> depth;        // UNORM24
+  std::vector<uint64_t> color_flags;  // one word per tile
+  std::vector<uint64_t> depth_flags;
+  uint32_t clear_color = 0;           // rs_clear's values of the last clear
+  uint32_t clear_depth = 0;
+
   FrameBuffer() : FrameBuffer(uint64_t(1) << fmt::FB_DIM_BITS) {}
-  // Only the first rows rows (all a viewport of that height addresses).
+  // Only the first rows rows (all a viewport of that height addresses), and their tiles.
   explicit FrameBuffer(uint64_t rows)
-      : color(size_t(rows) << fmt::FB_DIM_BITS), depth(size_t(rows) << fmt::FB_DIM_BITS) {}
+      : color(size_t(rows) << fmt::FB_DIM_BITS),
+        depth(size_t(rows) << fmt::FB_DIM_BITS),
+        color_flags(size_t(tile_rows(rows)) << fmt::CLEAR_TILE_DIM_BITS, ALL_FLAGS),
+        depth_flags(size_t(tile_rows(rows)) << fmt::CLEAR_TILE_DIM_BITS, ALL_FLAGS) {}
   static size_t addr(uint64_t x, uint64_t y) { return size_t((y << fmt::FB_DIM_BITS) | x); }
+  // Tiles covering n pixels along x or y: ceil(n / CLEAR_TILE_DIM).
+  static uint64_t tile_rows(uint64_t n) { return (n + fmt::CLEAR_TILE_DIM - 1) >> fmt::CLEAR_TILE_BITS; }
+  // The flag word of pixel address a, {y / DIM, x / DIM}, and the pixel's bit in it, {y % DIM, x % DIM}.
+  static size_t tile_word(size_t a) {
+    const size_t y = a >> fmt::FB_DIM_BITS, x = a & ((size_t(1) << fmt::FB_DIM_BITS) - 1);
+    return ((y >> fmt::CLEAR_TILE_BITS) << fmt::CLEAR_TILE_DIM_BITS) | (x >> fmt::CLEAR_TILE_BITS);
+  }
+  static int tile_bit(size_t a) {
+    const size_t in_tile = (size_t(1) << fmt::CLEAR_TILE_BITS) - 1;
+    return int((((a >> fmt::FB_DIM_BITS) & in_tile) << fmt::CLEAR_TILE_BITS) | (a & in_tile));
+  }
+  bool depth_written(size_t a) const { return (depth_flags[tile_word(a)] >> tile_bit(a)) & 1; }
+  bool color_written(size_t a) const { return (color_flags[tile_word(a)] >> tile_bit(a)) & 1; }
+  // What the pixel holds: its memory word, or the clear value if not written since the clear.
+  uint32_t depth_at(size_t a) const { return depth_written(a) ? depth[a] : clear_depth; }
+  uint32_t color_at(size_t a) const { return color_written(a) ? color[a] : clear_color; }
+  // A write: the memory word, and the pixel's flag with it (a bit-write mask).
+  void write_depth(size_t a, uint32_t d) {
+    depth[a] = d;
+    depth_flags[tile_word(a)] |= uint64_t(1) << tile_bit(a);
+  }
+  void write_color(size_t a, uint32_t c) {
+    color[a] = c;
+    color_flags[tile_word(a)] |= uint64_t(1) << tile_bit(a);
+  }
 };
 
 // rs_depth: the depth test; true when the fragment passes (and its depth is written).
@@ -85,7 +131,9 @@ bool rs_depth(const fmt::cfg_t& cfg, const fmt::frag_t& frag, FrameBuffer& fb);
 void rs_color_write(const fmt::frag_t& frag, FrameBuffer& fb);
 uint32_t pack_rgba8(const fmt::frag_t& frag);
 
-// rs_clear: fills both buffers over the viewport.
-void rs_clear(const fmt::cfg_t& cfg, FrameBuffer& fb);
+// rs_clear: the fast clear. Zeroes both flag words of every tile the viewport
+// touches and keeps cfg's clear values; the memories are not written.
+// Returns the words written: the clocks the RTL spends, ceil(W / DIM) x ceil(H / DIM).
+uint64_t rs_clear(const fmt::cfg_t& cfg, FrameBuffer& fb);
 
 }  // namespace rs

@@ -1,53 +1,82 @@
-// rs_clear: clears the colour and depth buffers over the viewport, one pixel
-// per clock, row by row. Started by a beat on its command stream; the
-// command is taken (ready_o) when the last pixel is written.
+// rs_clear: the fast clear. Rather than filling the colour and depth buffers
+// pixel by pixel, it zeroes the "written since the clear" flags of every
+// tile the viewport touches: one flag word (a tile of CLEAR_TILE_DIM x
+// CLEAR_TILE_DIM pixels) per clock, tile row by tile row, the same word
+// address in the depth and the colour flag memories, ceil(W / DIM) x
+// ceil(H / DIM) clocks in all. It keeps the clear values of the render state
+// it cleared with (color_o, depth_o): what a pixel whose flag is 0 holds, for
+// the depth test and the read-back, until the next clear. Started by a beat
+// on its command stream; the command is taken (ready_o) with the last word.
 module rs_clear
   import rs_pkg::*;
 (
-  input  logic                    clk_i,
-  input  logic                    rst_ni,
-  input  cfg_t                    cfg_i,      // fb_w, fb_h, clear_color, clear_depth
-  input  logic                    valid_i,    // clear requested
-  output logic                    ready_o,    // the clear is done
-  output logic                    wr_en_o,
-  output logic [FB_ADDR_BITS-1:0] wr_addr_o,
-  output logic [31:0]             color_o,
-  output logic [DEPTH_BITS-1:0]   depth_o,
-  output logic                    busy_o
+  input  logic                       clk_i,
+  input  logic                       rst_ni,
+  input  cfg_t                       cfg_i,      // fb_w, fb_h, clear_color, clear_depth
+  input  logic                       valid_i,    // clear requested
+  output logic                       ready_o,    // the clear is done
+  output logic                       wr_en_o,    // zero the flag word at wr_addr_o (both flag memories)
+  output logic [CLEAR_ADDR_BITS-1:0] wr_addr_o,  // {ty, tx}
+  output logic [31:0]                color_o,    // the clear values of the last clear
+  output logic [DEPTH_BITS-1:0]      depth_o,
+  output logic                       busy_o
 );
 
-  logic [FB_DIM_BITS-1:0] x_q, x_d, y_q, y_d;
-  logic                   last_x, last_y;
+  // The tile side in rs_formats.def is stated twice (the generator has no shift): they must agree.
+  if (CLEAR_TILE_DIM != (1 << CLEAR_TILE_BITS) || CLEAR_WORD_BITS != CLEAR_TILE_DIM * CLEAR_TILE_DIM)
+  begin : g_tile_check
+    $error("rs_clear: CLEAR_TILE_DIM is not 2^CLEAR_TILE_BITS");
+  end
 
-  assign last_x    = {1'b0, x_q} == cfg_i.fb_w - 1'b1;
-  assign last_y    = {1'b0, y_q} == cfg_i.fb_h - 1'b1;
+  logic [CLEAR_TILE_DIM_BITS-1:0] tx_q, tx_d, ty_q, ty_d;
+  logic [FB_DIM_BITS:0]           w_last, h_last;  // the last pixel's x, y
+  logic                           last_x, last_y;
+  logic [31:0]                    color_q;
+  logic [DEPTH_BITS-1:0]          depth_q;
+
+  assign w_last    = cfg_i.fb_w - 1'b1;
+  assign h_last    = cfg_i.fb_h - 1'b1;
+  assign last_x    = tx_q == w_last[FB_DIM_BITS-1:CLEAR_TILE_BITS];
+  assign last_y    = ty_q == h_last[FB_DIM_BITS-1:CLEAR_TILE_BITS];
   assign wr_en_o   = valid_i;
-  assign wr_addr_o = {y_q, x_q};
-  assign color_o   = cfg_i.clear_color;
-  assign depth_o   = cfg_i.clear_depth;
+  assign wr_addr_o = {ty_q, tx_q};
+  assign color_o   = color_q;
+  assign depth_o   = depth_q;
   assign ready_o   = valid_i && last_x && last_y;
   assign busy_o    = valid_i;
 
+  logic unused_last;  // fb_w, fb_h <= MAX_FB_DIM: the top bit of the last index is 0; the pixel in the tile is not needed
+  assign unused_last = ^{w_last[FB_DIM_BITS], w_last[CLEAR_TILE_BITS-1:0], h_last[FB_DIM_BITS],
+                         h_last[CLEAR_TILE_BITS-1:0]};
+
   always_comb begin
-    x_d = x_q;
-    y_d = y_q;
+    tx_d = tx_q;
+    ty_d = ty_q;
     if (valid_i) begin
       if (last_x) begin
-        x_d = '0;
-        y_d = last_y ? '0 : y_q + 1'b1;
+        tx_d = '0;
+        ty_d = last_y ? '0 : ty_q + 1'b1;
       end else begin
-        x_d = x_q + 1'b1;
+        tx_d = tx_q + 1'b1;
       end
     end
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      x_q <= '0;
-      y_q <= '0;
+      tx_q <= '0;
+      ty_q <= '0;
     end else begin
-      x_q <= x_d;
-      y_q <= y_d;
+      tx_q <= tx_d;
+      ty_q <= ty_d;
+    end
+  end
+
+  // The clear values, taken while clearing (the render state is static then).
+  always_ff @(posedge clk_i) begin
+    if (valid_i) begin
+      color_q <= cfg_i.clear_color;
+      depth_q <= cfg_i.clear_depth;
     end
   end
 

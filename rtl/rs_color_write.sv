@@ -2,23 +2,28 @@
 //
 // One write per clock into a memory with a free write port, unless stall_i
 // holds it off (the memory port is busy elsewhere; the harness uses it to
-// apply back-pressure to the whole pipeline).
+// apply back-pressure to the whole pipeline). The write sets the pixel's
+// "written since the clear" flag with it: the bit-write mask wr_flags_o in
+// the colour flag word of tile_word(wr_addr_o).
 module rs_color_write
   import rs_pkg::*;
+  import rs_tile_pkg::*;
 (
-  input  logic                    stall_i,
-  input  logic                    valid_i,
-  output logic                    ready_o,
-  input  frag_t                   frag_i,
-  output logic                    wr_en_o,
-  output logic [FB_ADDR_BITS-1:0] wr_addr_o,
-  output logic [31:0]             wr_data_o   // R in bits 7:0, A in bits 31:24
+  input  logic                       stall_i,
+  input  logic                       valid_i,
+  output logic                       ready_o,
+  input  frag_t                      frag_i,
+  output logic                       wr_en_o,
+  output logic [FB_ADDR_BITS-1:0]    wr_addr_o,
+  output logic [31:0]                wr_data_o,   // R in bits 7:0, A in bits 31:24
+  output logic [CLEAR_WORD_BITS-1:0] wr_flags_o
 );
 
-  assign ready_o   = !stall_i;
-  assign wr_en_o   = valid_i && !stall_i;
-  assign wr_addr_o = {frag_i.y, frag_i.x};
-  assign wr_data_o = frag_i.rgba;
+  assign ready_o    = !stall_i;
+  assign wr_en_o    = valid_i && !stall_i;
+  assign wr_addr_o  = {frag_i.y, frag_i.x};
+  assign wr_data_o  = frag_i.rgba;
+  assign wr_flags_o = tile_mask(wr_addr_o);
 
   logic unused_frag;
   assign unused_frag = ^{frag_i.tri_id, frag_i.z};

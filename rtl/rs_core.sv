@@ -4,12 +4,18 @@
 //         -> rs_interp -> rs_depth -> rs_color_write
 //
 // Every arrow is a valid/ready stream of a packed struct from rs_pkg. The
-// depth and colour buffers are synchronous memories addressed y * 4096 + x;
-// rs_clear fills them over the viewport, and a read-back port reads them
-// while the pipeline is idle. The mon_* ports copy each stream between two
-// units, for the harness that checks every stage against the model.
+// depth and colour buffers are synchronous memories addressed y * 4096 + x,
+// each with a flag memory beside it: a "written since the clear" bit per
+// pixel, a word per tile (rs_tile_pkg), with bit-write enables. rs_clear
+// zeroes the flag words of the viewport's tiles (the buffers themselves are
+// not written by a clear); the depth and colour writes set their pixel's
+// flag; the depth test and the read-back port (while the pipeline is idle)
+// see a pixel whose flag is 0 as holding the clear value (rs_clear keeps
+// the values of the last clear). The mon_* ports copy each stream between
+// two units, for the harness that checks every stage against the model.
 module rs_core
   import rs_pkg::*;
+  import rs_tile_pkg::*;
 (
   input  logic                    clk_i,
   input  logic                    rst_ni,
@@ -153,11 +159,14 @@ module rs_core
   // ---------------------------------------------------------------------------
   // Fragment operations and the frame buffer
   // ---------------------------------------------------------------------------
-  logic                    z_rd_en, z_wr_en, c_wr_en, clr_wr_en, clr_done;
-  logic [FB_ADDR_BITS-1:0] z_rd_addr, z_wr_addr, c_wr_addr, clr_addr;
-  logic [DEPTH_BITS-1:0]   z_rd_data, z_wr_data, clr_depth;
-  logic [31:0]             c_wr_data, clr_color, c_rd_data;
-  logic                    depth_pass;
+  logic                       z_rd_en, z_wr_en, c_wr_en, clr_wr_en, clr_done;
+  logic [FB_ADDR_BITS-1:0]    z_rd_addr, z_wr_addr, c_wr_addr, fb_rd_addr;
+  logic [CLEAR_ADDR_BITS-1:0] clr_addr;
+  logic [DEPTH_BITS-1:0]      z_rd_data, z_wr_data, clr_depth;
+  logic [31:0]                c_wr_data, clr_color, c_rd_data;
+  logic [CLEAR_WORD_BITS-1:0] z_rd_flags, z_wr_flags, c_rd_flags, c_wr_flags;
+  logic [CLEAR_PIX_BITS-1:0]  rb_bit_q;  // the read-back pixel's bit in its flag words
+  logic                       depth_pass;
 
   rs_depth u_depth (
     .clk_i, .rst_ni, .cfg_i(cfg_q),
@@ -165,6 +174,7 @@ module rs_core
     .valid_o(pass_valid), .ready_i(pass_ready), .frag_o(pass_frag),
     .rd_en_o(z_rd_en), .rd_addr_o(z_rd_addr), .rd_data_i(z_rd_data),
     .wr_en_o(z_wr_en), .wr_addr_o(z_wr_addr), .wr_data_o(z_wr_data),
+    .rd_flags_i(z_rd_flags), .wr_flags_o(z_wr_flags), .clear_depth_i(clr_depth),
     .flush_i(clear_busy), .pass_o(depth_pass), .fail_o(ev_depth_fail_o),
     .busy_o (depth_busy)
   );
@@ -172,7 +182,7 @@ module rs_core
   rs_color_write u_color_write (
     .stall_i(wr_stall_i),
     .valid_i(pass_valid), .ready_o(pass_ready), .frag_i(pass_frag),
-    .wr_en_o(c_wr_en), .wr_addr_o(c_wr_addr), .wr_data_o(c_wr_data)
+    .wr_en_o(c_wr_en), .wr_addr_o(c_wr_addr), .wr_data_o(c_wr_data), .wr_flags_o(c_wr_flags)
   );
 
   rs_clear u_clear (
@@ -183,19 +193,37 @@ module rs_core
   );
   assign clear_ready_o = clr_done;
 
+  // The depth buffer and its flags: read together, by the depth unit or the read-back.
+  assign fb_rd_addr = rb_en_i ? rb_addr_i : z_rd_addr;
+
   rs_ram #(
     .WIDTH    (DEPTH_BITS),
     .ADDR_BITS(FB_ADDR_BITS)
   ) u_depth_ram (
     .clk_i,
     .rd_en_i  (z_rd_en || rb_en_i),
-    .rd_addr_i(rb_en_i ? rb_addr_i : z_rd_addr),
+    .rd_addr_i(fb_rd_addr),
     .rd_data_o(z_rd_data),
-    .wr_en_i  (z_wr_en || clr_wr_en),
-    .wr_addr_i(clr_wr_en ? clr_addr : z_wr_addr),
-    .wr_data_i(clr_wr_en ? clr_depth : z_wr_data)
+    .wr_en_i  (z_wr_en),
+    .wr_addr_i(z_wr_addr),
+    .wr_data_i(z_wr_data)
   );
 
+  rs_ram_bw #(
+    .WIDTH    (CLEAR_WORD_BITS),
+    .ADDR_BITS(CLEAR_ADDR_BITS)
+  ) u_depth_flags (
+    .clk_i,
+    .rd_en_i  (z_rd_en || rb_en_i),
+    .rd_addr_i(tile_word(fb_rd_addr)),
+    .rd_data_o(z_rd_flags),
+    .wr_en_i  (z_wr_en || clr_wr_en),
+    .wr_addr_i(clr_wr_en ? clr_addr : tile_word(z_wr_addr)),
+    .wr_data_i(clr_wr_en ? '0 : '1),
+    .wr_mask_i(clr_wr_en ? '1 : z_wr_flags)
+  );
+
+  // The colour buffer and its flags: written by the colour write, read by the read-back.
   rs_ram #(
     .WIDTH    (32),
     .ADDR_BITS(FB_ADDR_BITS)
@@ -204,13 +232,31 @@ module rs_core
     .rd_en_i  (rb_en_i),
     .rd_addr_i(rb_addr_i),
     .rd_data_o(c_rd_data),
-    .wr_en_i  (c_wr_en || clr_wr_en),
-    .wr_addr_i(clr_wr_en ? clr_addr : c_wr_addr),
-    .wr_data_i(clr_wr_en ? clr_color : c_wr_data)
+    .wr_en_i  (c_wr_en),
+    .wr_addr_i(c_wr_addr),
+    .wr_data_i(c_wr_data)
   );
 
-  assign rb_color_o = c_rd_data;
-  assign rb_depth_o = z_rd_data;
+  rs_ram_bw #(
+    .WIDTH    (CLEAR_WORD_BITS),
+    .ADDR_BITS(CLEAR_ADDR_BITS)
+  ) u_color_flags (
+    .clk_i,
+    .rd_en_i  (rb_en_i),
+    .rd_addr_i(tile_word(rb_addr_i)),
+    .rd_data_o(c_rd_flags),
+    .wr_en_i  (c_wr_en || clr_wr_en),
+    .wr_addr_i(clr_wr_en ? clr_addr : tile_word(c_wr_addr)),
+    .wr_data_i(clr_wr_en ? '0 : '1),
+    .wr_mask_i(clr_wr_en ? '1 : c_wr_flags)
+  );
+
+  // Read-back: a pixel not written since the clear reads as the clear values.
+  always_ff @(posedge clk_i) begin
+    if (rb_en_i) rb_bit_q <= tile_bit(rb_addr_i);
+  end
+  assign rb_color_o = c_rd_flags[rb_bit_q] ? c_rd_data : clr_color;
+  assign rb_depth_o = z_rd_flags[rb_bit_q] ? z_rd_data : clr_depth;
 
   assign idle_o = !(tri_valid_i || clip_busy || vp_busy || cull_busy || setup_busy || span_busy || !fifo_empty
                     || interp_busy || depth_busy || clear_busy);
@@ -247,7 +293,9 @@ module rs_core
   // Assertions
   // ---------------------------------------------------------------------------
   // A clear and drawing never overlap: the harness clears only while idle.
-  assert property (@(posedge clk_i) disable iff (!rst_ni) !(clr_wr_en && (z_wr_en || c_wr_en)))
-    else $error("rs_core: clear overlaps a fragment write");
+  // (The flag memories' write ports are the clear's or the fragments'; a
+  // depth read during a clear would see half-cleared tiles.)
+  assert property (@(posedge clk_i) disable iff (!rst_ni) !(clr_wr_en && (z_wr_en || c_wr_en || z_rd_en)))
+    else $error("rs_core: clear overlaps a fragment read or write");
 
 endmodule

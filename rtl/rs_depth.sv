@@ -7,29 +7,42 @@
 // memory reads old data when a read and a write of the same address meet in
 // one clock, so the last write is forwarded: back-to-back fragments at one
 // pixel see each other. One fragment per clock sustained.
+//
+// The fast clear: with the depth the unit reads the tile's "written since
+// the clear" flag word (same read, same stage), and a pixel whose flag is 0
+// holds clear_depth_i, whatever the depth memory has. A depth write sets the
+// pixel's flag with it (a bit-write mask, wr_flags_o, on the same write). A
+// forwarded write is a written pixel: the forwarding needs no flag of its own.
 module rs_depth
   import rs_pkg::*;
+  import rs_tile_pkg::*;
 (
-  input  logic                    clk_i,
-  input  logic                    rst_ni,
-  input  cfg_t                    cfg_i,
-  input  logic                    valid_i,
-  output logic                    ready_o,
-  input  frag_t                   frag_i,
-  output logic                    valid_o,   // a fragment that passed
-  input  logic                    ready_i,
-  output frag_t                   frag_o,
+  input  logic                       clk_i,
+  input  logic                       rst_ni,
+  input  cfg_t                       cfg_i,
+  input  logic                       valid_i,
+  output logic                       ready_o,
+  input  frag_t                      frag_i,
+  output logic                       valid_o,    // a fragment that passed
+  input  logic                       ready_i,
+  output frag_t                      frag_o,
   // depth memory port
-  output logic                    rd_en_o,
-  output logic [FB_ADDR_BITS-1:0] rd_addr_o,
-  input  logic [DEPTH_BITS-1:0]   rd_data_i,
-  output logic                    wr_en_o,
-  output logic [FB_ADDR_BITS-1:0] wr_addr_o,
-  output logic [DEPTH_BITS-1:0]   wr_data_o,
-  input  logic                    flush_i,   // the buffer was written elsewhere (clear): forget the last write
-  output logic                    pass_o,    // a fragment passed this clock
-  output logic                    fail_o,    // a fragment failed this clock
-  output logic                    busy_o
+  output logic                       rd_en_o,
+  output logic [FB_ADDR_BITS-1:0]    rd_addr_o,
+  input  logic [DEPTH_BITS-1:0]      rd_data_i,
+  output logic                       wr_en_o,
+  output logic [FB_ADDR_BITS-1:0]    wr_addr_o,
+  output logic [DEPTH_BITS-1:0]      wr_data_o,
+  // flag memory port: the word of tile_word(rd_addr_o), read with the depth, and
+  // the bit-write mask of the pixel's flag, set with the depth write (wr_en_o)
+  // in the word of tile_word(wr_addr_o)
+  input  logic [CLEAR_WORD_BITS-1:0] rd_flags_i,
+  output logic [CLEAR_WORD_BITS-1:0] wr_flags_o,
+  input  logic [DEPTH_BITS-1:0]      clear_depth_i,  // what a pixel whose flag is 0 holds
+  input  logic                       flush_i,    // the buffer was written elsewhere (clear): forget the last write
+  output logic                       pass_o,     // a fragment passed this clock
+  output logic                       fail_o,     // a fragment failed this clock
+  output logic                       busy_o
 );
 
   logic                    b_valid_q, b_valid_d;
@@ -40,20 +53,22 @@ module rs_depth
 
   logic [FB_ADDR_BITS-1:0] b_addr;
   logic [DEPTH_BITS-1:0]   stored;
-  logic                    pass, b_done, take_in;
+  logic                    written, pass, b_done, take_in;
 
   assign b_addr  = {b_frag_q.y, b_frag_q.x};
-  assign stored  = fw_valid_q && fw_addr_q == b_addr ? fw_data_q : rd_data_i;
+  assign written = rd_flags_i[tile_bit(b_addr)];
+  assign stored  = fw_valid_q && fw_addr_q == b_addr ? fw_data_q : written ? rd_data_i : clear_depth_i;
   assign pass    = !cfg_i.depth_test || b_frag_q.z < stored;
   assign b_done  = b_valid_q && (!pass || ready_i);
   assign ready_o = !b_valid_q || b_done;
   assign take_in = valid_i && ready_o;
 
-  assign rd_en_o   = take_in;
-  assign rd_addr_o = {frag_i.y, frag_i.x};
-  assign wr_en_o   = b_done && pass && cfg_i.depth_write;
-  assign wr_addr_o = b_addr;
-  assign wr_data_o = b_frag_q.z;
+  assign rd_en_o    = take_in;
+  assign rd_addr_o  = {frag_i.y, frag_i.x};
+  assign wr_en_o    = b_done && pass && cfg_i.depth_write;
+  assign wr_addr_o  = b_addr;
+  assign wr_data_o  = b_frag_q.z;
+  assign wr_flags_o = tile_mask(b_addr);
 
   always_comb begin
     b_valid_d  = b_valid_q;

@@ -182,6 +182,16 @@ void CoreSim::sample(StageSink* sink) {
   if (wave_open_ && wave_close_at_ && cycle_ > wave_close_at_) wave_open_ = false;
 }
 
+void CoreSim::set_cfg(const fmt::cfg_t& cfg) {
+  if (cfg.fb_w != cfg_.fb_w || cfg.fb_h != cfg_.fb_h)
+    throw std::invalid_argument("CoreSim::set_cfg: the viewport cannot change");
+  cfg_ = cfg;
+  put(top_->cfg_i, cfg_);
+  tick();  // into the core's render-state register
+  top_->clk_i = 0;
+  top_->eval();
+}
+
 uint64_t CoreSim::clear() {
   mon_ = FrameMonitor(int(cfg_.fb_w), int(cfg_.fb_h));  // the ID and overdraw images belong to the frame
   const uint64_t start = cycle_;

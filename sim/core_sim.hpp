@@ -69,7 +69,14 @@ class CoreSim {
   explicit CoreSim(const fmt::cfg_t& cfg, WaveWindow wave = {});
   ~CoreSim();
 
-  // Clears colour and depth; returns the cycles it took.
+  // A new render state (clear values, culling, depth test and write) for
+  // what follows, the next clear included; the viewport stays. Takes one
+  // idle clock (the core registers its render state).
+  void set_cfg(const fmt::cfg_t& cfg);
+  const fmt::cfg_t& cfg() const { return cfg_; }
+  // Clears colour and depth (the fast clear: the "written" flags of every
+  // tile the viewport touches, one tile of CLEAR_TILE_DIM x CLEAR_TILE_DIM
+  // pixels per clock); returns the cycles it took, ceil(W / DIM) x ceil(H / DIM).
   uint64_t clear();
   // Draws the triangles; returns the cycles from the first triangle entering
   // to the last fragment written. progress(done) is called now and then.

@@ -403,7 +403,7 @@ TEST_F(FramesCli, RenderBothWritesEveryOutput) {
   EXPECT_EQ(st["fragments"].get<uint64_t>(), model.counts.fragments);
   EXPECT_EQ(st["triangles_in"].get<uint64_t>(), in.tris.size());
   EXPECT_EQ(st["triangles_drawn"].get<uint64_t>(), model.counts.triangles_drawn);
-  EXPECT_EQ(st["clear_cycles"].get<uint64_t>(), 160u * 120u);
+  EXPECT_EQ(st["clear_cycles"].get<uint64_t>(), fast_clear_cycles(160, 120));
   EXPECT_GT(st["cycles"].get<uint64_t>(), 0u);
   EXPECT_GT(st["wall_seconds"].get<double>(), 0.0);
   EXPECT_GT(st["sim_cycles_per_second"].get<double>(), 0.0);
@@ -603,8 +603,11 @@ TEST_F(FramesCli, WaveSpanAndCycles) {
   {
     SCOPED_TRACE("cycles");
     const fs::path w = tmp.path() / "cycles.fst";
+    // 100 cycles into the draw, after the clear.
+    const uint64_t first = fast_clear_cycles(160, 120) + 100;
     const Cmd r = rastersim("render --scene sphere --size 160x120 --engine rtl --quiet --out " +
-                            q((work / "c").string()) + " --wave " + q(w.string()) + " --wave-cycles 19300:19400");
+                            q((work / "c").string()) + " --wave " + q(w.string()) + " --wave-cycles " +
+                            std::to_string(first) + ":" + std::to_string(first + 100));
     ASSERT_EQ(r.code, 0) << r.out;
     EXPECT_GT(fs::file_size(w), 0u);
   }

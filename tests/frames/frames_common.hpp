@@ -35,6 +35,13 @@ inline Input hardware_input(const ClipStream& s) {
 
 inline Input scene_input(const std::string& name, int w, int h) { return hardware_input(build_scene(name, w, h)); }
 
+// The cycles of the fast clear of a w x h viewport, one per tile of
+// CLEAR_TILE_DIM x CLEAR_TILE_DIM pixels it touches: ceil(w / DIM) x ceil(h / DIM).
+inline uint64_t fast_clear_cycles(uint64_t w, uint64_t h) {
+  const uint64_t dim = uint64_t(fmt::CLEAR_TILE_DIM);
+  return ((w + dim - 1) / dim) * ((h + dim - 1) / dim);
+}
+
 // What one engine made of a stream.
 struct Result {
   Frame frame;

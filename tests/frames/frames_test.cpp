@@ -131,7 +131,7 @@ TEST_P(FramesRtlWithStalls, SameFramesAndBeats) {
       EXPECT_EQ(beats, stalled.beats);
     }
     beats = stalled.beats;
-    EXPECT_EQ(stalled.clear_cycles, uint64_t(160 * 120));
+    EXPECT_EQ(stalled.clear_cycles, fast_clear_cycles(160, 120));
     // The stalls did happen: the same work took longer (mesh is bound by
     // triangle setup, and its FIFOs can absorb the stalls entirely).
     EXPECT_GE(stalled.cycles, plain_cycles);

@@ -166,8 +166,8 @@ TEST(FramesWave, CycleWindowIsTracedExactly) {
   // Cycles count from the end of reset, clear included; put the window in the draw.
   WaveWindow w;
   w.path = dir.file("cycles.fst");
-  w.first = 160 * 120 + 100;
-  w.last = 160 * 120 + 300;
+  w.first = fast_clear_cycles(160, 120) + 100;
+  w.last = fast_clear_cycles(160, 120) + 300;
   const WaveRun r = run_with_wave(in, w);
   ASSERT_LT(*w.last, r.end_cycle);
   EXPECT_GE(*w.first, r.clear_cycles);

@@ -52,6 +52,7 @@ Units::Units() {
   t.depth_ready_i = 0;
   t.depth_flush_i = 0;
   t.depth_mem_wr_en_i = 0;
+  t.depth_clear_valid_i = 0;
   t.depth_rb_en_i = 0;
   t.fifo_valid_i = 0;
   t.fifo_ready_i = 0;

@@ -1,7 +1,9 @@
 // Unit bench: rs_depth with its memory (rs_ram at FB_ADDR_BITS, inside
-// rs_units_top) against the model rs_depth() applied in order to a model
-// frame buffer: the passing fragments bit for bit and in order, the failing
-// ones named by fail_o, and the final depth contents read back. Vectors:
+// rs_units_top), its flag memory and an rs_clear, against the model
+// rs_depth() applied in order to a model frame buffer (rs_clear() for a
+// clear): the passing fragments bit for bit and in order, the failing ones
+// named by fail_o, and the final depth contents read back (the clear depth
+// where a pixel was not written since the clear). Vectors:
 // runs of back-to-back fragments at one pixel (rising, falling and equal
 // depths: the forwarding around the synchronous memory), random fragments
 // over a few pixels and the corners of the address space, the fragment
@@ -44,8 +46,9 @@ StreamIo<fmt::frag_t, fmt::frag_t> depth_io() {
 
 uint32_t addr(uint64_t x, uint64_t y) { return uint32_t(FrameBuffer::addr(x, y)); }
 
-// The back door: writes the depth memory one word per clock, raising flush_i
-// with it as rs_clear does in rs_core; the model's buffer gets the same.
+// The back door: writes the depth memory one word per clock and sets the
+// pixel's flag with it (as a depth write does), raising flush_i (the memory
+// changes behind the unit's back); the model's buffer gets the same.
 void mem_write(Units& u, FrameBuffer& fb, const std::vector<std::pair<uint32_t, uint32_t>>& words) {
   for (auto [a, d] : words) {
     u->depth_mem_wr_en_i = 1;
@@ -53,7 +56,7 @@ void mem_write(Units& u, FrameBuffer& fb, const std::vector<std::pair<uint32_t, 
     u->depth_mem_wr_data_i = d;
     u->depth_flush_i = 1;
     u.tick();
-    fb.depth[a] = d;
+    fb.write_depth(a, d);
   }
   u->depth_mem_wr_en_i = 0;
   u->depth_flush_i = 0;
@@ -106,9 +109,9 @@ class DepthBench : public ::testing::TestWithParam<StallPlan> {
     int bad = 0;
     for (uint32_t a : addrs) {
       const uint32_t got = read_back(u, a);
-      if (got != fb.depth[a] && ++bad <= 5)
+      if (got != fb.depth_at(a) && ++bad <= 5)
         ADD_FAILURE() << what << ": depth at x " << (a & 0xFFF) << " y " << (a >> 12) << " is " << got
-                      << ", the model has " << fb.depth[a];
+                      << ", the model has " << fb.depth_at(a);
     }
     EXPECT_EQ(bad, 0) << what << ": depth words that differ";
   }

@@ -13,15 +13,18 @@
 //   setup_*   rs_setup
 //   span_*    rs_span
 //   interp_*  rs_interp
-//   depth_*   rs_depth with its depth memory (rs_ram at FB_ADDR_BITS), plus a
-//             back door to that memory: a write port (as rs_clear uses it) and
-//             a read-back port (as rs_core's), muxed in the same way as in rs_core
+//   depth_*   rs_depth with its depth memory (rs_ram at FB_ADDR_BITS), its flag
+//             memory (rs_ram_bw, a word per tile) and an rs_clear of them, wired
+//             as in rs_core, plus a back door: a write port (a depth word and
+//             its flag, as a depth write sets them) and a read-back port (as
+//             rs_core's: the clear depth where the flag is 0)
 //   cw_*      rs_color_write, its write port brought out (no memory)
-//   clr_*     rs_clear, its write port brought out (no memories)
+//   clr_*     rs_clear, its flag-word write port brought out (no memories)
 //   fifo_*    rs_fifo (32-bit beats, DEPTH 4 as rs_core's span FIFO)
 //   sreg_*    rs_stream_reg (32-bit beats)
 module rs_units_top
   import rs_pkg::*;
+  import rs_tile_pkg::*;
 (
   input  logic                    clk_i,
   input  logic                    rst_ni,
@@ -137,7 +140,9 @@ module rs_units_top
   output logic                    depth_pass_o,
   output logic                    depth_fail_o,
   output logic                    depth_busy_o,
-  input  logic                    depth_mem_wr_en_i,   // back door write (a clear); raise flush_i with it
+  input  logic                    depth_clear_valid_i, // a clear by rs_clear (depth_cfg_i's viewport and values)
+  output logic                    depth_clear_ready_o,
+  input  logic                    depth_mem_wr_en_i,   // back door write (word and flag); raise flush_i with it
   input  logic [FB_ADDR_BITS-1:0] depth_mem_wr_addr_i,
   input  logic [DEPTH_BITS-1:0]   depth_mem_wr_data_i,
   input  logic                    depth_rb_en_i,       // read-back, while the unit is idle
@@ -161,13 +166,14 @@ module rs_units_top
   output logic                    cw_wr_en_o,
   output logic [FB_ADDR_BITS-1:0] cw_wr_addr_o,
   output logic [31:0]             cw_wr_data_o,
+  output logic [CLEAR_WORD_BITS-1:0] cw_wr_flags_o,
 
   // rs_clear (its write port, without memories)
   input  cfg_t                    clr_cfg_i,
   input  logic                    clr_valid_i,
   output logic                    clr_ready_o,
   output logic                    clr_wr_en_o,
-  output logic [FB_ADDR_BITS-1:0] clr_wr_addr_o,
+  output logic [CLEAR_ADDR_BITS-1:0] clr_wr_addr_o,
   output logic [31:0]             clr_color_o,
   output logic [DEPTH_BITS-1:0]   clr_depth_o,
   output logic                    clr_busy_o,
@@ -260,7 +266,7 @@ module rs_units_top
   rs_color_write u_color_write (
     .stall_i(cw_stall_i),
     .valid_i(cw_valid_i), .ready_o(cw_ready_o), .frag_i(cw_frag_i),
-    .wr_en_o(cw_wr_en_o), .wr_addr_o(cw_wr_addr_o), .wr_data_o(cw_wr_data_o)
+    .wr_en_o(cw_wr_en_o), .wr_addr_o(cw_wr_addr_o), .wr_data_o(cw_wr_data_o), .wr_flags_o(cw_wr_flags_o)
   );
 
   rs_clear u_clear (
@@ -277,10 +283,14 @@ module rs_units_top
     .busy_o (interp_busy_o)
   );
 
-  // rs_depth around its memory, wired as in rs_core.
-  logic                    z_rd_en, z_wr_en;
-  logic [FB_ADDR_BITS-1:0] z_rd_addr, z_wr_addr;
-  logic [DEPTH_BITS-1:0]   z_rd_data, z_wr_data;
+  // rs_depth around its memory, its flag memory and a clear, wired as in rs_core.
+  logic                       z_rd_en, z_wr_en, z_clr_wr_en, z_clr_busy;
+  logic [FB_ADDR_BITS-1:0]    z_rd_addr, z_wr_addr, z_fb_rd_addr;
+  logic [DEPTH_BITS-1:0]      z_rd_data, z_wr_data, z_clr_depth;
+  logic [CLEAR_ADDR_BITS-1:0] z_clr_addr;
+  logic [CLEAR_WORD_BITS-1:0] z_rd_flags, z_wr_flags;
+  logic [CLEAR_PIX_BITS-1:0]  z_rb_bit_q;
+  logic [31:0]                z_clr_color;
 
   rs_depth u_depth (
     .clk_i, .rst_ni, .cfg_i(depth_cfg_i),
@@ -288,9 +298,19 @@ module rs_units_top
     .valid_o(depth_valid_o), .ready_i(depth_ready_i), .frag_o(depth_frag_o),
     .rd_en_o(z_rd_en), .rd_addr_o(z_rd_addr), .rd_data_i(z_rd_data),
     .wr_en_o(z_wr_en), .wr_addr_o(z_wr_addr), .wr_data_o(z_wr_data),
-    .flush_i(depth_flush_i), .pass_o(depth_pass_o), .fail_o(depth_fail_o),
+    .rd_flags_i(z_rd_flags), .wr_flags_o(z_wr_flags), .clear_depth_i(z_clr_depth),
+    .flush_i(depth_flush_i || z_clr_busy), .pass_o(depth_pass_o), .fail_o(depth_fail_o),
     .busy_o (depth_busy_o)
   );
+
+  rs_clear u_depth_clear (
+    .clk_i, .rst_ni, .cfg_i(depth_cfg_i),
+    .valid_i(depth_clear_valid_i), .ready_o(depth_clear_ready_o),
+    .wr_en_o(z_clr_wr_en), .wr_addr_o(z_clr_addr), .color_o(z_clr_color), .depth_o(z_clr_depth),
+    .busy_o (z_clr_busy)
+  );
+
+  assign z_fb_rd_addr = depth_rb_en_i ? depth_rb_addr_i : z_rd_addr;
 
   rs_ram #(
     .WIDTH    (DEPTH_BITS),
@@ -298,14 +318,35 @@ module rs_units_top
   ) u_depth_ram (
     .clk_i,
     .rd_en_i  (z_rd_en || depth_rb_en_i),
-    .rd_addr_i(depth_rb_en_i ? depth_rb_addr_i : z_rd_addr),
+    .rd_addr_i(z_fb_rd_addr),
     .rd_data_o(z_rd_data),
     .wr_en_i  (z_wr_en || depth_mem_wr_en_i),
     .wr_addr_i(depth_mem_wr_en_i ? depth_mem_wr_addr_i : z_wr_addr),
     .wr_data_i(depth_mem_wr_en_i ? depth_mem_wr_data_i : z_wr_data)
   );
 
-  assign depth_rb_data_o = z_rd_data;
+  rs_ram_bw #(
+    .WIDTH    (CLEAR_WORD_BITS),
+    .ADDR_BITS(CLEAR_ADDR_BITS)
+  ) u_depth_flags (
+    .clk_i,
+    .rd_en_i  (z_rd_en || depth_rb_en_i),
+    .rd_addr_i(tile_word(z_fb_rd_addr)),
+    .rd_data_o(z_rd_flags),
+    .wr_en_i  (z_wr_en || depth_mem_wr_en_i || z_clr_wr_en),
+    .wr_addr_i(z_clr_wr_en ? z_clr_addr
+               : tile_word(depth_mem_wr_en_i ? depth_mem_wr_addr_i : z_wr_addr)),
+    .wr_data_i(z_clr_wr_en ? '0 : '1),
+    .wr_mask_i(z_clr_wr_en ? '1 : depth_mem_wr_en_i ? tile_mask(depth_mem_wr_addr_i) : z_wr_flags)
+  );
+
+  always_ff @(posedge clk_i) begin
+    if (depth_rb_en_i) z_rb_bit_q <= tile_bit(depth_rb_addr_i);
+  end
+  assign depth_rb_data_o = z_rd_flags[z_rb_bit_q] ? z_rd_data : z_clr_depth;
+
+  logic unused_depth_clear;  // the depth bench has no colour buffer
+  assign unused_depth_clear = ^z_clr_color;
 
   rs_fifo #(
     .data_t(logic [31:0]),

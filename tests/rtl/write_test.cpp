@@ -5,11 +5,14 @@
 //
 // rs_color_write: random fragments, repeated pixels among them, random gaps
 // on the input and random stalls (stall_i): it takes a fragment exactly when
-// not stalled, writes it in that clock, and never writes otherwise.
-// rs_clear: viewports from 1x1 to 4096 wide: one pixel per clock row by row,
-// done (ready_o) with the last one, exactly W * H clocks, nothing outside
-// the viewport, nothing while no clear is requested, and a second clear
-// right after the first starts again at pixel (0, 0).
+// not stalled, writes it in that clock with its pixel's flag bit as the
+// write mask of the colour flag word, and never writes otherwise.
+// rs_clear: viewports from 1x1 to 4096x4096: one flag word (a tile of
+// CLEAR_TILE_DIM x CLEAR_TILE_DIM pixels) per clock, tile row by tile row,
+// done (ready_o) with the last one, exactly ceil(W / DIM) x ceil(H / DIM)
+// clocks, nothing outside the viewport's tiles, nothing while no clear is
+// requested, a second clear right after the first starts again at tile
+// (0, 0), and the clear values kept until the next clear.
 #include "bench_common.hpp"
 
 #include <map>
@@ -51,7 +54,8 @@ TEST_P(ColorWriteBench, WritesEveryFragmentWhenNotStalled) {
   std::mt19937 stall_rng(plan.seed);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
 
-  std::map<uint64_t, uint32_t> rtl_mem;  // what the writes leave
+  std::map<uint64_t, uint32_t> rtl_mem;    // what the writes leave
+  std::map<uint64_t, uint64_t> rtl_flags;  // and in the colour flag words, from a clear on
   size_t next = 0, stalled_offers = 0;
   bool offer = false;
   uint64_t clocks = 0;
@@ -69,7 +73,10 @@ TEST_P(ColorWriteBench, WritesEveryFragmentWhenNotStalled) {
       const fmt::frag_t& f = in[next];
       ASSERT_EQ(uint64_t(u_->cw_wr_addr_o), FrameBuffer::addr(f.x, f.y)) << "fragment " << next;
       ASSERT_EQ(uint32_t(u_->cw_wr_data_o), pack_rgba8(f)) << "fragment " << next << ": " << f.describe();
+      ASSERT_EQ(uint64_t(u_->cw_wr_flags_o), uint64_t(1) << FrameBuffer::tile_bit(FrameBuffer::addr(f.x, f.y)))
+          << "fragment " << next << ": the pixel's flag bit alone";
       rtl_mem[u_->cw_wr_addr_o] = u_->cw_wr_data_o;
+      rtl_flags[FrameBuffer::tile_word(u_->cw_wr_addr_o)] |= uint64_t(u_->cw_wr_flags_o);
     }
     stalled_offers += offer && stall;
     if (offer && !stall) {
@@ -84,9 +91,18 @@ TEST_P(ColorWriteBench, WritesEveryFragmentWhenNotStalled) {
   EXPECT_FALSE(u_->cw_wr_en_o);
 
   FrameBuffer fb(kRows);
+  rs_clear(make_cfg(int(uint64_t(1) << fmt::FB_DIM_BITS), int(kRows)), fb);
   for (const fmt::frag_t& f : in) rs_color_write(f, fb);
   size_t overwritten = in.size() - rtl_mem.size();
-  for (const auto& [addr, data] : rtl_mem) ASSERT_EQ(data, fb.color[addr]) << "address " << addr;
+  for (const auto& [addr, data] : rtl_mem) {
+    ASSERT_EQ(data, fb.color[addr]) << "address " << addr;
+    ASSERT_EQ(data, fb.color_at(addr)) << "address " << addr;
+  }
+  // The flags the writes set, word by word, against the model's after a clear.
+  for (size_t w = 0; w < fb.color_flags.size(); ++w) {
+    const auto it = rtl_flags.find(w);
+    ASSERT_EQ(it == rtl_flags.end() ? 0 : it->second, fb.color_flags[w]) << "colour flag word " << w;
+  }
   EXPECT_GT(overwritten, 100u) << "pixels written twice: the later write must win";
   if (plan.out_stall > 0) {
     EXPECT_GT(stalled_offers, 100u) << "the stalls met offered fragments";
@@ -98,13 +114,13 @@ TEST_P(ColorWriteBench, WritesEveryFragmentWhenNotStalled) {
 
 INSTANTIATE_TEST_SUITE_P(Stalls, ColorWriteBench, ::testing::ValuesIn(stall_plans()), plan_name);
 
-// One clear of the viewport in cfg: the addresses written in order, and the clocks it took.
+// One clear of the viewport in cfg: the flag words written in order, and the clocks it took.
 struct ClearRun {
-  std::vector<uint64_t> addrs;
+  std::vector<uint64_t> words;
   uint64_t clocks = 0;
 };
 
-ClearRun run_clear(Units& u, const fmt::cfg_t& cfg) {
+ClearRun run_clear(Units& u, const fmt::cfg_t& cfg, uint64_t limit) {
   ClearRun r;
   put(u->clr_cfg_i, cfg);
   u->clr_valid_i = 1;
@@ -113,21 +129,29 @@ ClearRun run_clear(Units& u, const fmt::cfg_t& cfg) {
     ++r.clocks;
     EXPECT_TRUE(u->clr_wr_en_o) << "a clear requested writes every clock";
     EXPECT_TRUE(u->clr_busy_o);
-    EXPECT_EQ(uint32_t(u->clr_color_o), uint32_t(cfg.clear_color));
-    EXPECT_EQ(uint32_t(u->clr_depth_o), uint32_t(cfg.clear_depth));
-    r.addrs.push_back(u->clr_wr_addr_o);
+    r.words.push_back(u->clr_wr_addr_o);
     const bool done = u->clr_ready_o;
     u.edge();
-    if (done || r.clocks > cfg.fb_w * cfg.fb_h + 10) break;
+    if (done || r.clocks > limit) break;
   }
   u->clr_valid_i = 0;
   return r;
 }
 
-TEST(ClearBench, FillsTheViewportOnePixelAClock) {
+uint64_t tiles(uint64_t pixels) { return (pixels + fmt::CLEAR_TILE_DIM - 1) / fmt::CLEAR_TILE_DIM; }
+
+// The fast clear: one flag word (a tile) per clock, tile row by tile row,
+// done (ready_o) with the last one, exactly ceil(W / DIM) x ceil(H / DIM)
+// clocks; the words are exactly those the model's rs_clear zeroes, each
+// once, nothing outside the viewport's tiles; nothing while no clear is
+// requested; a second clear right after the first starts again at tile
+// (0, 0); the clear values of the clear are kept (color_o, depth_o) until
+// the next clear, whatever the render state does meanwhile.
+TEST(ClearBench, ZeroesTheViewportsTilesOneWordAClock) {
   Units u;
   Rng rng(0xC1EA);
-  const std::pair<uint64_t, uint64_t> sizes[] = {{1, 1}, {17, 3}, {160, 120}, {4096, 2}, {3, 300}, {1, 57}};
+  const std::pair<uint64_t, uint64_t> sizes[] = {{1, 1},   {7, 9},    {8, 8},   {9, 7},     {17, 3},   {160, 120},
+                                                 {640, 480}, {4096, 2}, {3, 300}, {1, 57}, {4095, 17}, {4096, 4096}};
   for (auto [w, h] : sizes) {
     SCOPED_TRACE("viewport " + std::to_string(w) + "x" + std::to_string(h));
     fmt::cfg_t cfg = make_cfg(int(w), int(h));
@@ -141,24 +165,39 @@ TEST(ClearBench, FillsTheViewportOnePixelAClock) {
       ASSERT_FALSE(u->clr_busy_o);
       u.edge();
     }
+    const uint64_t want_clocks = tiles(w) * tiles(h);
+    // The model's clear over a frame buffer whose flags are all set: exactly
+    // the words it zeroed, tile row by tile row, each once.
+    FrameBuffer fb(h);
+    const uint64_t model_words = rs_clear(cfg, fb);
+    EXPECT_EQ(model_words, want_clocks);
+    EXPECT_EQ(fb.clear_color, uint32_t(cfg.clear_color));
+    EXPECT_EQ(fb.clear_depth, uint32_t(cfg.clear_depth));
+    std::vector<uint64_t> want;
+    for (uint64_t a = 0; a < fb.depth_flags.size(); ++a) {
+      EXPECT_EQ(fb.depth_flags[a], fb.color_flags[a]);
+      if (fb.depth_flags[a] == 0) want.push_back(a);
+    }
     // Twice in a row: the second starts at (0, 0) again.
     for (int pass = 0; pass < 2; ++pass) {
       SCOPED_TRACE("clear " + std::to_string(pass + 1));
-      const ClearRun r = run_clear(u, cfg);
-      ASSERT_EQ(r.clocks, w * h) << "one pixel a clock, done with the last";
-      // The model's clear over a frame buffer of sentinels: exactly the
-      // addresses it changed, row by row, each once.
-      FrameBuffer fb(h);
-      std::fill(fb.color.begin(), fb.color.end(), ~uint32_t(cfg.clear_color));
-      std::fill(fb.depth.begin(), fb.depth.end(), ~uint32_t(cfg.clear_depth));
-      rs_clear(cfg, fb);
-      std::vector<uint64_t> want;
-      for (uint64_t a = 0; a < fb.color.size(); ++a)
-        if (fb.color[a] == uint32_t(cfg.clear_color)) {
-          EXPECT_EQ(fb.depth[a], uint32_t(cfg.clear_depth));
-          want.push_back(a);
-        }
-      EXPECT_EQ(r.addrs, want);
+      const ClearRun r = run_clear(u, cfg, want_clocks + 10);
+      ASSERT_EQ(r.clocks, want_clocks) << "one tile a clock, done with the last";
+      EXPECT_EQ(r.words, want);
+      u.settle();
+      EXPECT_EQ(uint32_t(u->clr_color_o), uint32_t(cfg.clear_color));
+      EXPECT_EQ(uint32_t(u->clr_depth_o), uint32_t(cfg.clear_depth));
+    }
+    // Another render state without a clear: the kept clear values stay.
+    fmt::cfg_t other = cfg;
+    other.clear_color = ~cfg.clear_color & 0xFFFFFFFFu;
+    other.clear_depth = ~cfg.clear_depth & ((uint64_t(1) << fmt::DEPTH_BITS) - 1);
+    put(u->clr_cfg_i, other);
+    for (int i = 0; i < 3; ++i) {
+      u.settle();
+      EXPECT_EQ(uint32_t(u->clr_color_o), uint32_t(cfg.clear_color));
+      EXPECT_EQ(uint32_t(u->clr_depth_o), uint32_t(cfg.clear_depth));
+      u.edge();
     }
   }
 }
