@@ -2,7 +2,8 @@
 # every scene beat for beat and pixel for pixel, with and without stalls;
 # the checker's ability to fail; the watchdog; waveform windows; directed
 # frames with fixed expectations (LESS on coplanar triangles, back-to-back
-# fragments at one pixel through the depth unit's forwarding).
+# fragments at one pixel through the depth unit's forwarding, the fast clear);
+# the fast clear's cost and redraws with other clear values.
 rs_add_gtest(frames_tests
   SOURCES
     frames_test.cpp
@@ -10,6 +11,7 @@ rs_add_gtest(frames_tests
     watchdog_test.cpp
     wave_test.cpp
     directed_test.cpp
+    clear_test.cpp
   LIBS rs_vcore rs_host)
 
 # The rastersim program itself, run as a separate process.

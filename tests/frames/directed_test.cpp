@@ -6,6 +6,12 @@
 // * LESS, not LEQUAL: identical coplanar triangles drawn one after the other
 //   (the second fails at every pixel, the first's colour stays), and
 //   constant-depth triangles one LSB nearer and farther than the stored depth.
+// * The fast clear: after a frame is drawn and cleared with other clear
+//   values, pixels not written since the clear hold the new clear depth and
+//   colour, whatever the memories kept from before (a fragment at the clear
+//   depth fails, one LSB nearer passes, tile by tile and bit by bit); and the
+//   forwarding right after a clear (the last write before it is forgotten, a
+//   forwarded pixel counts as written).
 // * The depth unit's forwarding: rows of long one-row slivers, each starting
 //   at the pixel where the one before it ends, so that the last fragment of
 //   one triangle and the first of the next reach rs_depth in consecutive
@@ -128,9 +134,9 @@ std::vector<std::pair<int, int>> coverage(const std::array<Vtx, 3>& v) {
 struct Expected {
   Frame frame{kW, kH};
   uint64_t fragments = 0, pass = 0, fail = 0;
-  Expected() {
-    std::fill(frame.color.begin(), frame.color.end(), kClearColor);
-    std::fill(frame.depth.begin(), frame.depth.end(), kDepthMax);
+  explicit Expected(uint32_t clear_color = kClearColor, uint32_t clear_depth = kDepthMax) {
+    std::fill(frame.color.begin(), frame.color.end(), clear_color);
+    std::fill(frame.depth.begin(), frame.depth.end(), clear_depth);
   }
   void draw(const Tri& t, uint64_t id) {
     if (t.v[0].z != t.v[1].z || t.v[0].z != t.v[2].z) throw std::logic_error("Expected: constant depth only");
@@ -150,8 +156,9 @@ struct Expected {
   }
 };
 
-Expected expected_frame(const std::vector<Tri>& tris) {
-  Expected e;
+Expected expected_frame(const std::vector<Tri>& tris, uint32_t clear_color = kClearColor,
+                        uint32_t clear_depth = kDepthMax) {
+  Expected e(clear_color, clear_depth);
   for (size_t i = 0; i < tris.size(); ++i) e.draw(tris[i], i);
   return e;
 }
@@ -427,6 +434,145 @@ TEST(DirectedFrames, ChainedSliversBackToBackSamePixel) {
     EXPECT_GT(stalled.back_to_back, scene.joints.size() / 2);
     EXPECT_GT(stalled.r.cycles, rtl.r.cycles) << "the stalls happened";
   }
+}
+
+// ---------------------------------------------------------------------------
+// The fast clear: a frame drawn, cleared with other clear values, drawn again
+
+// Both engines draw `first` with the default render state, clear with
+// `clear_color` and `clear_depth`, and draw `second`; the RTL with a
+// TimingChecker on the second draw. The second frame of each.
+struct Redraw {
+  Result model;
+  RtlRun rtl;
+};
+
+// Two triangles of one depth and colour covering the whole viewport, their
+// vertices well inside the guard band (no clipping) and off the pixel centres.
+std::vector<Tri> cover_viewport(uint32_t z, uint32_t color) {
+  const Vtx a{-kSub * 20 + 3, -kSub * 20 + 5, z}, b{kSub * 150 + 7, -kSub * 20 + 5, z},
+      c{kSub * 150 + 7, kSub * 80 + 9, z}, d{-kSub * 20 + 3, kSub * 80 + 9, z};
+  return {Tri{{a, b, c}, color}, Tri{{a, c, d}, color}};
+}
+
+Redraw draw_clear_draw(const std::vector<Tri>& first, const std::vector<Tri>& second, uint32_t clear_color,
+                       uint32_t clear_depth) {
+  const Input in1 = make_input(first), in2 = make_input(second);
+  fmt::cfg_t cfg2 = in2.cfg;
+  cfg2.clear_color = clear_color;
+  cfg2.clear_depth = clear_depth;
+  Redraw r;
+  {
+    ModelCore m(in1.cfg);
+    m.clear();
+    for (const auto& t : in1.tris) m.draw(t);
+    m.set_cfg(cfg2);
+    m.clear();
+    const CoreCounts before = m.counts();
+    for (const auto& t : in2.tris) m.draw(t);
+    r.model.frame = m.frame();
+    r.model.counts = m.counts();
+    r.model.counts.fragments -= before.fragments;  // the second draw's alone
+    r.model.counts.depth_pass -= before.depth_pass;
+    r.model.counts.depth_fail -= before.depth_fail;
+  }
+  CoreSim sim(in1.cfg);
+  sim.clear();
+  {
+    TimingChecker checker(in1.cfg, sim);
+    sim.draw(in1.tris, &checker);
+    checker.finish();
+    if (checker.first_mismatch()) ADD_FAILURE() << "first draw: RTL and model differ: " << checker.first_mismatch()->what();
+  }
+  const CoreCounts before = sim.counts();
+  sim.set_cfg(cfg2);
+  r.rtl.r.clear_cycles = sim.clear();
+  TimingChecker checker(cfg2, sim);
+  r.rtl.r.cycles = sim.draw(in2.tris, &checker);
+  checker.finish();
+  if (checker.first_mismatch()) ADD_FAILURE() << "second draw: RTL and model differ: " << checker.first_mismatch()->what();
+  r.rtl.r.counts = sim.counts();
+  r.rtl.r.counts.fragments -= before.fragments;
+  r.rtl.r.counts.depth_pass -= before.depth_pass;
+  r.rtl.r.counts.depth_fail -= before.depth_fail;
+  r.rtl.r.frame = sim.frame();
+  r.rtl.back_to_back = checker.back_to_back();
+  r.rtl.joints = checker.joints();
+  return r;
+}
+
+// A first frame leaves near depths (0x100000) in the depth memory over most
+// of the viewport and red in the colour memory; the clear sets depth D and
+// blue. Then at pixels not written since the clear: a triangle at D fails
+// everywhere (equal to the clear depth), one at D - 1 passes everywhere
+// (against the stale memory it would fail), one at D - 1 again fails (equal
+// to that write); a triangle overlapping the first ones partly, cutting
+// through their tiles, at D - 2 passes where it is over them and where it is
+// not; one at D + 1 fails everywhere. Everything not drawn since the clear
+// reads back blue and D, though the memories hold red and 0x100000 there.
+TEST(DirectedFrames, ClearedPixelsHoldTheNewClearDepth) {
+  const uint32_t D = 0x6789AB, blue = rgba8(0, 0, 255), red = rgba8(255, 0, 0);
+  const std::vector<Tri> first = cover_viewport(0x100000, red);
+  auto at = [](const std::array<Vtx, 3>& v, uint32_t z) {
+    std::array<Vtx, 3> w = v;
+    for (auto& p : w) p.z = z;
+    return w;
+  };
+  const std::array<Vtx, 3> a = big_tri(0, 0, 0);
+  const std::array<Vtx, 3> b = {Vtx{kSub * 60 + 21, kSub * 1 + 45, 0}, Vtx{kSub * 126 + 99, kSub * 50 + 3, 0},
+                                Vtx{kSub * 70 + 13, kSub * 62 + 201, 0}};
+  const std::vector<Tri> second = {
+      {at(a, D), rgba8(0, 255, 0)},        // 0: equal to the clear depth: fails
+      {at(a, D - 1), rgba8(255, 255, 0)},  // 1: one LSB nearer: passes
+      {at(a, D - 1), rgba8(0, 255, 255)},  // 2: equal to that: fails
+      {at(b, D - 2), rgba8(255, 0, 255)},  // 3: nearer than both: passes over 1 and beside it
+      {at(b, D + 1), rgba8(9, 9, 9)},      // 4: farther than the clear depth: fails
+  };
+  const Expected want = expected_frame(second, blue, D);
+  const uint64_t na = coverage(a).size(), nb = coverage(b).size();
+  ASSERT_GT(na, 2000u);
+  ASSERT_GT(nb, 1000u);
+  ASSERT_EQ(want.pass, na + nb);  // the expectation itself: triangles 1 and 3 pass everywhere
+  // Stale memory everywhere the second draw goes: the first frame covered it all.
+  const Expected stale = expected_frame(first);
+  for (const Tri& t : second)
+    for (auto [x, y] : coverage(t.v)) ASSERT_EQ(stale.frame.depth[stale.frame.index(x, y)], 0x100000u);
+  size_t untouched = 0;
+  for (size_t i = 0; i < want.frame.ids.size(); ++i) untouched += want.frame.ids[i] == 0;
+  ASSERT_GT(untouched, 2000u) << "pixels not drawn since the clear";
+
+  const Redraw r = draw_clear_draw(first, second, blue, D);
+  EXPECT_EQ(r.rtl.r.clear_cycles, fast_clear_cycles(kW, kH));
+  expect_frame_is(want, r.model.frame, r.model.counts, "model");
+  expect_frame_is(want, r.rtl.r.frame, r.rtl.r.counts, "rtl");
+  expect_same_frame(r.model.frame, r.rtl.r.frame);
+}
+
+// Right after a clear, at one pixel, back to back: the first frame ends
+// with a one-row sliver whose last fragment writes (1, 2) at a near depth
+// (it stays in the depth unit's forwarding register, and in the memory);
+// after the clear the chained slivers of the forwarding test start on that
+// very pixel. Its first fragment must see the clear depth (the stale write
+// would fail it), and at every joint the second fragment the depth the
+// first just wrote: forwarded, and written though the flag word it read in
+// that clock still says "not written since the clear" (equal and farther
+// joints fail; against the clear depth they would pass). Under the chain,
+// the first frame left near depths everywhere (they would fail it all).
+TEST(DirectedFrames, BackToBackSamePixelRightAfterAClear) {
+  const ChainScene scene = chain_scene();
+  std::vector<Tri> first = cover_viewport(0x000100, rgba8(255, 0, 0));
+  first.push_back(sliver(0, 1, 2, 0x000010, rgba8(1, 2, 3)));
+  ASSERT_EQ(coverage(first.back().v).back(), std::make_pair(1, 2)) << "the first frame's last fragment";
+  ASSERT_EQ(coverage(scene.tris[0].v).front(), std::make_pair(1, 2)) << "the second frame's first fragment";
+  const uint32_t white = rgba8(255, 255, 255);
+  const Expected want = expected_frame(scene.tris, white, kDepthMax);
+  const Redraw r = draw_clear_draw(first, scene.tris, white, kDepthMax);
+  expect_frame_is(want, r.model.frame, r.model.counts, "model");
+  expect_frame_is(want, r.rtl.r.frame, r.rtl.r.counts, "rtl");
+  expect_same_frame(r.model.frame, r.rtl.r.frame);
+  EXPECT_EQ(r.rtl.back_to_back, scene.joints.size()) << "back-to-back same-pixel fragments in the RTL run";
+  EXPECT_EQ(r.rtl.joints, scene.joints);
+  EXPECT_EQ(want.frame.ids[want.frame.index(1, 2)], 1u) << "the chain's first sliver passes at (1, 2)";
 }
 
 }  // namespace

@@ -13,6 +13,13 @@
 // And LESS itself against fixed expectations (equal fails, one LSB nearer
 // passes, one farther fails; from the memory and from the forwarded write),
 // which the model must meet as well: RTL == model alone cannot see a bug in both.
+// The fast clear, against fixed expectations too: a pixel not written since
+// the clear holds the clear depth whatever its memory word has (equal fails,
+// one LSB nearer passes), bit by bit within a tile; back-to-back fragments
+// at one pixel right after a clear (the forwarded write from before it is
+// forgotten, the next one forwarded); and at random, batches with real clears
+// of other viewports and clear depths between them, RTL against model.
+#include <algorithm>
 #include <initializer_list>
 #include <set>
 
@@ -61,6 +68,27 @@ void mem_write(Units& u, FrameBuffer& fb, const std::vector<std::pair<uint32_t, 
   u->depth_mem_wr_en_i = 0;
   u->depth_flush_i = 0;
   u.settle();
+}
+
+uint64_t tiles(uint64_t pixels) { return (pixels + fmt::CLEAR_TILE_DIM - 1) / fmt::CLEAR_TILE_DIM; }
+
+// A clear of cfg's viewport by the bench's rs_clear (its render state is the
+// depth unit's), and the model's rs_clear of the same; it takes one clock per tile.
+void clear(Units& u, FrameBuffer& fb, const fmt::cfg_t& cfg) {
+  put(u->depth_cfg_i, cfg);
+  u->depth_clear_valid_i = 1;
+  uint64_t clocks = 0;
+  for (;;) {
+    u.settle();
+    ++clocks;
+    const bool done = u->depth_clear_ready_o;
+    u.edge();
+    if (done || clocks > tiles(cfg.fb_w) * tiles(cfg.fb_h)) break;
+  }
+  u->depth_clear_valid_i = 0;
+  u.settle();
+  EXPECT_EQ(clocks, tiles(cfg.fb_w) * tiles(cfg.fb_h)) << "a clear: one clock per tile";
+  EXPECT_EQ(rs::rs_clear(cfg, fb), clocks);
 }
 
 uint32_t read_back(Units& u, uint32_t a) {
@@ -386,6 +414,188 @@ TEST_P(DepthBench, LessIsStrictFixedExpectations) {
   }
   for (auto [a, d] : after)
     EXPECT_EQ(read_back(u, a), d) << "rtl: depth at x " << (a & 0xFFF) << " y " << (a >> 12);
+}
+
+// A fixed list of fragments with the verdict each must get, run through the
+// model stage and the RTL from the same start, and the depth every listed
+// pixel must read back with afterwards. `before` runs in both first.
+struct FixedCase {
+  uint64_t x, y, z;
+  bool pass;
+};
+
+fmt::frag_t fixed_frag(uint64_t id, uint64_t x, uint64_t y, uint64_t z) {
+  fmt::frag_t f;
+  f.tri_id = id;
+  f.x = x;
+  f.y = y;
+  f.z = z;
+  f.rgba = {uint64_t(id & 0xFF), 0x33, 0x44, 0xFF};
+  return f;
+}
+
+void expect_fixed(Units& u, FrameBuffer& model_fb, const fmt::cfg_t& cfg, const StallPlan& plan,
+                  const std::vector<FixedCase>& cases, const std::vector<std::pair<uint32_t, uint32_t>>& after,
+                  const std::string& what) {
+  std::vector<fmt::frag_t> in, want_pass;
+  std::vector<Drop> want_fail;
+  for (const FixedCase& c : cases) {
+    const fmt::frag_t f = fixed_frag(in.size(), c.x, c.y, c.z);
+    if (c.pass) want_pass.push_back(f);
+    else want_fail.push_back({in.size(), 1});
+    in.push_back(f);
+  }
+  // The model stage against the list.
+  for (size_t i = 0; i < in.size(); ++i)
+    EXPECT_EQ(rs::rs_depth(cfg, in[i], model_fb), cases[i].pass)
+        << what << ": model: fragment " << i << " at x " << cases[i].x << " y " << cases[i].y << " z " << cases[i].z;
+  for (auto [a, d] : after)
+    EXPECT_EQ(model_fb.depth_at(a), d) << what << ": model: depth at x " << (a & 0xFFF) << " y " << (a >> 12);
+  // The RTL against the list.
+  put(u->depth_cfg_i, cfg);
+  RunLog<fmt::frag_t> log = run_stream(u, depth_io(), in, plan, DropOwner::Oldest, want_pass.size());
+  expect_same_stream(want_pass, log.out, what + ": rtl: passing fragments", log.ok);
+  expect_same_drops(want_fail, log.drops, what + ": rtl: failing fragments", log.ok);
+  ASSERT_TRUE(log.ok);
+  if (plan.none()) {
+    for (size_t i = 0; i < log.in_cycle.size(); ++i)
+      ASSERT_EQ(log.in_cycle[i], log.in_cycle[0] + i) << what << ": one fragment per clock";
+  }
+  for (auto [a, d] : after)
+    EXPECT_EQ(read_back(u, a), d) << what << ": rtl: depth at x " << (a & 0xFFF) << " y " << (a >> 12);
+}
+
+// After a clear, a pixel not written since holds the clear depth, whatever
+// its memory word has from before (here 0, which every fragment would fail
+// against, and the largest depth, which every one would pass): a fragment at
+// the clear depth fails (LESS), one LSB nearer passes, one LSB farther fails.
+// Bit by bit: a pixel written after the clear does not make the other pixels
+// of its tile written (they still compare with the clear depth, and read
+// back as it). The viewport is not a multiple of the tile: its last tiles
+// stick out of it.
+TEST_P(DepthBench, NeverWrittenPixelsOfAClearedTileHoldTheClearDepth) {
+  fmt::cfg_t cfg = make_cfg(37, 21);
+  cfg.clear_depth = 0x345678;
+  const uint32_t D = uint32_t(cfg.clear_depth);
+  auto fb = std::make_unique<FrameBuffer>();
+  Units u;
+  // Before the clear: the memory words hold what would give the wrong verdicts.
+  std::vector<std::pair<uint32_t, uint32_t>> stale;
+  for (uint64_t y = 0; y < cfg.fb_h; ++y)
+    for (uint64_t x = 0; x < cfg.fb_w; ++x) stale.push_back({addr(x, y), (x + y) % 2 ? 0u : kDepthMax});
+  mem_write(u, *fb, stale);
+  // And a batch that writes some of them through the unit (and leaves its last write forwarded).
+  fmt::cfg_t before = cfg;
+  before.depth_test = 0;
+  batch(u, *fb, before, {fixed_frag(0, 3, 3, 7), fixed_frag(1, 36, 20, 9), fixed_frag(2, 12, 4, 11)}, "before");
+  clear(u, *fb, cfg);
+
+  std::vector<FixedCase> cases;
+  std::vector<std::pair<uint32_t, uint32_t>> after;
+  // Pixels never written since the clear, each tested once, on both kinds of stale word.
+  const std::pair<uint64_t, uint64_t> px[] = {{0, 0}, {1, 0}, {3, 3}, {36, 20}, {12, 4}, {35, 20}, {8, 8}, {9, 8}};
+  for (size_t i = 0; i < std::size(px); ++i) {
+    const auto [x, y] = px[i];
+    const uint64_t z = i % 3 == 0 ? D : i % 3 == 1 ? D - 1 : D + 1;
+    cases.push_back({x, y, z, z < D});
+    after.push_back({addr(x, y), z < D ? uint32_t(z) : D});
+  }
+  // One tile (16..23, 8..15): a pixel written after the clear, then its neighbours in the tile.
+  cases.push_back({17, 9, D - 10, true});   // written: D - 10
+  cases.push_back({18, 9, D - 5, true});    // not written: against D, not D - 10
+  cases.push_back({17, 10, D, false});      // not written: equal to D
+  cases.push_back({23, 15, D - 1, true});   // the tile's last pixel
+  cases.push_back({17, 9, D - 10, false});  // the written one: equal to its own write
+  cases.push_back({16, 8, D + 1, false});   // the tile's first pixel: farther than D
+  after.push_back({addr(17, 9), D - 10});
+  after.push_back({addr(18, 9), D - 5});
+  after.push_back({addr(17, 10), D});
+  after.push_back({addr(23, 15), D - 1});
+  after.push_back({addr(16, 8), D});
+  after.push_back({addr(20, 12), D});  // never touched at all
+  expect_fixed(u, *fb, cfg, GetParam(), cases, after, "after the clear");
+  // Everything else in the viewport reads as the model's: the clear depth where untouched.
+  std::set<uint32_t> all;
+  for (uint64_t y = 0; y < cfg.fb_h; ++y)
+    for (uint64_t x = 0; x < cfg.fb_w; ++x) all.insert(addr(x, y));
+  check_memory(u, *fb, all, "after the clear");
+}
+
+// Back-to-back fragments at one pixel right after a clear: the unit's last
+// write before the clear sits in the forwarding register, at the very pixel
+// the next batch starts on, and the memory word has it too; after the clear
+// the first fragment must compare with the clear depth (it passes where the
+// stale write would fail it), and each next one, right behind it, with the
+// write just before it (forwarded, flagged written). The same on a pixel
+// whose stale word would pass what the clear depth fails.
+TEST_P(DepthBench, BackToBackAtOnePixelRightAfterAClear) {
+  fmt::cfg_t cfg = make_cfg(64, 64);
+  cfg.clear_depth = 5000;
+  auto fb = std::make_unique<FrameBuffer>();
+  Units u;
+  mem_write(u, *fb, {{addr(5, 6), 6000}, {addr(40, 41), 9000}});
+  fmt::cfg_t first = cfg;
+  first.clear_depth = 20000;
+  clear(u, *fb, first);
+  // The first batch ends with a write of 100 at (5, 6).
+  batch(u, *fb, first, {fixed_frag(0, 40, 41, 8000), fixed_frag(1, 5, 6, 300), fixed_frag(2, 5, 6, 100)}, "before");
+  clear(u, *fb, cfg);
+  const std::vector<FixedCase> cases = {
+      {5, 6, 5000, false},   // equal to the clear depth
+      {5, 6, 4999, true},    // nearer than it (the stale 100 would fail it): writes 4999
+      {5, 6, 4999, false},   // equal to the write just made (forwarded)
+      {5, 6, 4998, true},    // nearer: 4998
+      {5, 6, 4997, true},    // nearer again: 4997
+      {5, 6, 4998, false},   // farther
+      {40, 41, 5001, false}, // farther than the clear depth (the stale 8000 would pass it)
+      {40, 41, 4000, true},  // writes 4000
+      {40, 41, 4000, false}, // equal to it (forwarded)
+  };
+  expect_fixed(u, *fb, cfg, GetParam(), cases, {{addr(5, 6), 4997}, {addr(40, 41), 4000}, {addr(6, 6), 5000}},
+               "right after the clear");
+}
+
+// At random: batches over a viewport that is not a multiple of the tile,
+// each followed by a clear of another viewport (smaller or larger) with
+// another clear depth, or by none; every pixel of the largest viewport read
+// back against the model's after each batch.
+TEST_P(DepthBench, RandomBatchesWithClears) {
+  Rng rng(0xDE9B);
+  auto fb = std::make_unique<FrameBuffer>();
+  Units u;
+  const uint64_t W = 45, H = 30;
+  std::set<uint32_t> all;
+  for (uint64_t y = 0; y < H; ++y)
+    for (uint64_t x = 0; x < W; ++x) all.insert(addr(x, y));
+  fmt::cfg_t cfg = make_cfg(int(W), int(H));
+  clear(u, *fb, cfg);
+  for (int b = 0; b < 12; ++b) {
+    const std::string what = "batch " + std::to_string(b);
+    // Fragments over the viewport, in runs at one pixel, depths near the clear depth.
+    std::vector<fmt::frag_t> in;
+    while (in.size() < 400) {
+      fmt::frag_t f = fixed_frag(in.size(), rng() % W, rng() % H, 0);
+      const int64_t base = int64_t(cfg.clear_depth);
+      f.z = uint64_t(std::clamp<int64_t>(base - 8 + int64_t(rng() % 12), 0, kDepthMax));
+      const int run = int(rng() % 5) + 1;
+      for (int k = 0; k < run && in.size() < 400; ++k) {
+        f.tri_id = in.size();
+        in.push_back(f);
+        f.z = rng() % 2 ? (f.z > 0 ? f.z - 1 : 0) : std::min<uint64_t>(kDepthMax, f.z + rng() % 2);
+      }
+    }
+    cfg.depth_test = rng() % 4 != 0;
+    cfg.depth_write = rng() % 4 != 0;
+    batch(u, *fb, cfg, in, what);
+    check_memory(u, *fb, all, what);
+    if (rng() % 4 != 0) {
+      fmt::cfg_t next = make_cfg(int(1 + rng() % W), int(1 + rng() % H));
+      next.clear_depth = rng() % 4 == 0 ? kDepthMax : rng() % 3 == 0 ? 0 : 1000 + rng() % 9000;
+      clear(u, *fb, next);
+      check_memory(u, *fb, all, what + ", cleared");
+      cfg.clear_depth = next.clear_depth;  // the next batch's depths near it
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Stalls, DepthBench, ::testing::ValuesIn(stall_plans()), plan_name);
