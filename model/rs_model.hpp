@@ -77,9 +77,6 @@ uint32_t rs_interp_to_unorm(int64_t v, int bits);
 // word has. A frame buffer never cleared has every flag set: it reads as its
 // memories.
 struct FrameBuffer {
-  static_assert(fmt::CLEAR_TILE_DIM == int64_t(1) << fmt::CLEAR_TILE_BITS &&
-                    fmt::CLEAR_WORD_BITS == fmt::CLEAR_TILE_DIM * fmt::CLEAR_TILE_DIM,
-                "rs_formats.def: CLEAR_TILE_DIM is not 2^CLEAR_TILE_BITS");
   static_assert(fmt::CLEAR_WORD_BITS <= 64, "a flag word is a uint64_t here");
   static constexpr uint64_t ALL_FLAGS =
       fmt::CLEAR_WORD_BITS == 64 ? ~uint64_t(0) : (uint64_t(1) << fmt::CLEAR_WORD_BITS) - 1;

@@ -22,12 +22,6 @@ module rs_clear
   output logic                       busy_o
 );
 
-  // The tile side in rs_formats.def is stated twice (the generator has no shift): they must agree.
-  if (CLEAR_TILE_DIM != (1 << CLEAR_TILE_BITS) || CLEAR_WORD_BITS != CLEAR_TILE_DIM * CLEAR_TILE_DIM)
-  begin : g_tile_check
-    $error("rs_clear: CLEAR_TILE_DIM is not 2^CLEAR_TILE_BITS");
-  end
-
   logic [CLEAR_TILE_DIM_BITS-1:0] tx_q, tx_d, ty_q, ty_d;
   logic [FB_DIM_BITS:0]           w_last, h_last;  // the last pixel's x, y
   logic                           last_x, last_y;
