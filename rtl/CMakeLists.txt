@@ -32,6 +32,7 @@ add_executable(rs_formats_gen ${RS_FORMATS_GEN_SRC})
 # RTL sources in package-first order, shared by every verilated model and the lint test.
 set(RS_RTL_SOURCES
   ${RS_PKG_SV}
+  ${CMAKE_CURRENT_SOURCE_DIR}/rs_stream_check.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_stream_reg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_fifo.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_ram.sv
