@@ -246,6 +246,79 @@ module rs_core
   // ---------------------------------------------------------------------------
   // Assertions
   // ---------------------------------------------------------------------------
+  // Every stream between two units, and the core's inputs, keeps the valid/ready
+  // rule: a beat offered stays offered, unchanged, until it is taken.
+
+  // The core's input, into rs_clipper
+  rs_stream_check #(
+    .data_t(clip_tri_t)
+  ) u_check_tri (
+    .clk_i, .rst_ni, .valid_i(tri_valid_i), .ready_i(tri_ready_o), .data_i(tri_i)
+  );
+
+  // The clear request, into rs_clear (a handshake without data)
+  rs_stream_check #(
+    .data_t(logic)
+  ) u_check_clear (
+    .clk_i, .rst_ni, .valid_i(clear_valid_i), .ready_i(clear_ready_o), .data_i(1'b0)
+  );
+
+  // rs_clipper -> rs_viewport
+  rs_stream_check #(
+    .data_t(clip_tri_t)
+  ) u_check_clip (
+    .clk_i, .rst_ni, .valid_i(clip_valid), .ready_i(clip_ready), .data_i(clip_tri)
+  );
+
+  // rs_viewport -> rs_cull
+  rs_stream_check #(
+    .data_t(screen_tri_t)
+  ) u_check_screen (
+    .clk_i, .rst_ni, .valid_i(screen_valid), .ready_i(screen_ready), .data_i(screen_tri)
+  );
+
+  // rs_cull -> rs_setup
+  rs_stream_check #(
+    .data_t(cull_tri_t)
+  ) u_check_cull (
+    .clk_i, .rst_ni, .valid_i(cull_valid), .ready_i(cull_ready), .data_i(cull_tri)
+  );
+
+  // rs_setup -> rs_span
+  rs_stream_check #(
+    .data_t(setup_tri_t)
+  ) u_check_setup (
+    .clk_i, .rst_ni, .valid_i(setup_valid), .ready_i(setup_ready), .data_i(setup_tri)
+  );
+
+  // rs_span -> span FIFO
+  rs_stream_check #(
+    .data_t(span_t)
+  ) u_check_span (
+    .clk_i, .rst_ni, .valid_i(span_valid), .ready_i(span_ready), .data_i(span)
+  );
+
+  // span FIFO -> rs_interp
+  rs_stream_check #(
+    .data_t(span_t)
+  ) u_check_fifo (
+    .clk_i, .rst_ni, .valid_i(fifo_valid), .ready_i(fifo_ready), .data_i(fifo_span)
+  );
+
+  // rs_interp -> rs_depth
+  rs_stream_check #(
+    .data_t(frag_t)
+  ) u_check_frag (
+    .clk_i, .rst_ni, .valid_i(frag_valid), .ready_i(frag_ready), .data_i(frag)
+  );
+
+  // rs_depth -> rs_color_write
+  rs_stream_check #(
+    .data_t(frag_t)
+  ) u_check_pass (
+    .clk_i, .rst_ni, .valid_i(pass_valid), .ready_i(pass_ready), .data_i(pass_frag)
+  );
+
   // A clear and drawing never overlap: the harness clears only while idle.
   assert property (@(posedge clk_i) disable iff (!rst_ni) !(clr_wr_en && (z_wr_en || c_wr_en)))
     else $error("rs_core: clear overlaps a fragment write");

@@ -20,6 +20,10 @@
 //   clr_*     rs_clear, its write port brought out (no memories)
 //   fifo_*    rs_fifo (32-bit beats, DEPTH 4 as rs_core's span FIFO)
 //   sreg_*    rs_stream_reg (32-bit beats)
+//
+// rs_stream_check watches both streams of every unit (u_check_<prefix>_in,
+// u_check_<prefix>_out): a bench that breaks the valid/ready rule on an
+// input, or a unit that breaks it on an output, fails an assertion.
 module rs_units_top
   import rs_pkg::*;
 (
@@ -323,6 +327,169 @@ module rs_units_top
     .clk_i, .rst_ni,
     .valid_i(sreg_valid_i), .ready_o(sreg_ready_o), .data_i(sreg_data_i),
     .valid_o(sreg_valid_o), .ready_i(sreg_ready_i), .data_o(sreg_data_o)
+  );
+
+  // ---------------------------------------------------------------------------
+  // Every stream of every unit keeps the valid/ready rule: the inputs as the
+  // benches drive them, the outputs as the units drive them. (The dividers'
+  // operands and results are checked as one beat each; rs_clear's request
+  // is a handshake without data.)
+  // ---------------------------------------------------------------------------
+
+  rs_stream_check #(
+    .data_t(logic [$bits(div74_num_i) + $bits(div74_den_i) - 1:0])
+  ) u_check_div74_in (
+    .clk_i, .rst_ni, .valid_i(div74_valid_i), .ready_i(div74_ready_o), .data_i({div74_num_i, div74_den_i})
+  );
+
+  rs_stream_check #(
+    .data_t(logic [$bits(div74_quo_o) + $bits(div74_rem_o) + $bits(div74_ovf_o) - 1:0])
+  ) u_check_div74_out (
+    .clk_i, .rst_ni, .valid_i(div74_valid_o), .ready_i(div74_ready_i), .data_i({div74_quo_o, div74_rem_o, div74_ovf_o})
+  );
+
+  rs_stream_check #(
+    .data_t(logic [$bits(div72_num_i) + $bits(div72_den_i) - 1:0])
+  ) u_check_div72_in (
+    .clk_i, .rst_ni, .valid_i(div72_valid_i), .ready_i(div72_ready_o), .data_i({div72_num_i, div72_den_i})
+  );
+
+  rs_stream_check #(
+    .data_t(logic [$bits(div72_quo_o) + $bits(div72_rem_o) + $bits(div72_ovf_o) - 1:0])
+  ) u_check_div72_out (
+    .clk_i, .rst_ni, .valid_i(div72_valid_o), .ready_i(div72_ready_i), .data_i({div72_quo_o, div72_rem_o, div72_ovf_o})
+  );
+
+  rs_stream_check #(
+    .data_t(logic [$bits(div66_num_i) + $bits(div66_den_i) - 1:0])
+  ) u_check_div66_in (
+    .clk_i, .rst_ni, .valid_i(div66_valid_i), .ready_i(div66_ready_o), .data_i({div66_num_i, div66_den_i})
+  );
+
+  rs_stream_check #(
+    .data_t(logic [$bits(div66_quo_o) + $bits(div66_rem_o) + $bits(div66_ovf_o) - 1:0])
+  ) u_check_div66_out (
+    .clk_i, .rst_ni, .valid_i(div66_valid_o), .ready_i(div66_ready_i), .data_i({div66_quo_o, div66_rem_o, div66_ovf_o})
+  );
+
+  rs_stream_check #(
+    .data_t(clip_tri_t)
+  ) u_check_clip_in (
+    .clk_i, .rst_ni, .valid_i(clip_valid_i), .ready_i(clip_ready_o), .data_i(clip_tri_i)
+  );
+
+  rs_stream_check #(
+    .data_t(clip_tri_t)
+  ) u_check_clip_out (
+    .clk_i, .rst_ni, .valid_i(clip_valid_o), .ready_i(clip_ready_i), .data_i(clip_tri_o)
+  );
+
+  rs_stream_check #(
+    .data_t(clip_tri_t)
+  ) u_check_vp_in (
+    .clk_i, .rst_ni, .valid_i(vp_valid_i), .ready_i(vp_ready_o), .data_i(vp_tri_i)
+  );
+
+  rs_stream_check #(
+    .data_t(screen_tri_t)
+  ) u_check_vp_out (
+    .clk_i, .rst_ni, .valid_i(vp_valid_o), .ready_i(vp_ready_i), .data_i(vp_tri_o)
+  );
+
+  rs_stream_check #(
+    .data_t(screen_tri_t)
+  ) u_check_cull_in (
+    .clk_i, .rst_ni, .valid_i(cull_valid_i), .ready_i(cull_ready_o), .data_i(cull_tri_i)
+  );
+
+  rs_stream_check #(
+    .data_t(cull_tri_t)
+  ) u_check_cull_out (
+    .clk_i, .rst_ni, .valid_i(cull_valid_o), .ready_i(cull_ready_i), .data_i(cull_tri_o)
+  );
+
+  rs_stream_check #(
+    .data_t(cull_tri_t)
+  ) u_check_setup_in (
+    .clk_i, .rst_ni, .valid_i(setup_valid_i), .ready_i(setup_ready_o), .data_i(setup_tri_i)
+  );
+
+  rs_stream_check #(
+    .data_t(setup_tri_t)
+  ) u_check_setup_out (
+    .clk_i, .rst_ni, .valid_i(setup_valid_o), .ready_i(setup_ready_i), .data_i(setup_tri_o)
+  );
+
+  rs_stream_check #(
+    .data_t(setup_tri_t)
+  ) u_check_span_in (
+    .clk_i, .rst_ni, .valid_i(span_valid_i), .ready_i(span_ready_o), .data_i(span_tri_i)
+  );
+
+  rs_stream_check #(
+    .data_t(span_t)
+  ) u_check_span_out (
+    .clk_i, .rst_ni, .valid_i(span_valid_o), .ready_i(span_ready_i), .data_i(span_span_o)
+  );
+
+  rs_stream_check #(
+    .data_t(span_t)
+  ) u_check_interp_in (
+    .clk_i, .rst_ni, .valid_i(interp_valid_i), .ready_i(interp_ready_o), .data_i(interp_span_i)
+  );
+
+  rs_stream_check #(
+    .data_t(frag_t)
+  ) u_check_interp_out (
+    .clk_i, .rst_ni, .valid_i(interp_valid_o), .ready_i(interp_ready_i), .data_i(interp_frag_o)
+  );
+
+  rs_stream_check #(
+    .data_t(frag_t)
+  ) u_check_depth_in (
+    .clk_i, .rst_ni, .valid_i(depth_valid_i), .ready_i(depth_ready_o), .data_i(depth_frag_i)
+  );
+
+  rs_stream_check #(
+    .data_t(frag_t)
+  ) u_check_depth_out (
+    .clk_i, .rst_ni, .valid_i(depth_valid_o), .ready_i(depth_ready_i), .data_i(depth_frag_o)
+  );
+
+  rs_stream_check #(
+    .data_t(frag_t)
+  ) u_check_cw_in (
+    .clk_i, .rst_ni, .valid_i(cw_valid_i), .ready_i(cw_ready_o), .data_i(cw_frag_i)
+  );
+
+  rs_stream_check #(
+    .data_t(logic)
+  ) u_check_clr_in (
+    .clk_i, .rst_ni, .valid_i(clr_valid_i), .ready_i(clr_ready_o), .data_i(1'b0)
+  );
+
+  rs_stream_check #(
+    .data_t(logic [31:0])
+  ) u_check_fifo_in (
+    .clk_i, .rst_ni, .valid_i(fifo_valid_i), .ready_i(fifo_ready_o), .data_i(fifo_data_i)
+  );
+
+  rs_stream_check #(
+    .data_t(logic [31:0])
+  ) u_check_fifo_out (
+    .clk_i, .rst_ni, .valid_i(fifo_valid_o), .ready_i(fifo_ready_i), .data_i(fifo_data_o)
+  );
+
+  rs_stream_check #(
+    .data_t(logic [31:0])
+  ) u_check_sreg_in (
+    .clk_i, .rst_ni, .valid_i(sreg_valid_i), .ready_i(sreg_ready_o), .data_i(sreg_data_i)
+  );
+
+  rs_stream_check #(
+    .data_t(logic [31:0])
+  ) u_check_sreg_out (
+    .clk_i, .rst_ni, .valid_i(sreg_valid_o), .ready_i(sreg_ready_i), .data_i(sreg_data_o)
   );
 
 endmodule

@@ -106,7 +106,9 @@ TEST_P(StreamBench, StreamReg) {
 INSTANTIATE_TEST_SUITE_P(Stalls, StreamBench, ::testing::ValuesIn(stall_plans()), plan_name);
 
 // The FIFO holds exactly DEPTH beats against a blocked output, loses none,
-// and drains them in order.
+// and drains them in order. The beat it refuses while full stays offered, as
+// the valid/ready rule wants (withdrawing it fails the input's stream
+// check), and enters in the clock after the first beat leaves.
 TEST(StreamDirected, FifoFillsToDepthAndDrains) {
   Units u;
   u->fifo_ready_i = 0;
@@ -119,13 +121,15 @@ TEST(StreamDirected, FifoFillsToDepthAndDrains) {
     u.edge();
   }
   EXPECT_EQ(taken, kFifoDepth);
-  u->fifo_valid_i = 0;
   u->fifo_ready_i = 1;
-  for (int i = 0; i < kFifoDepth; ++i) {
+  for (int i = 0; i <= kFifoDepth; ++i) {
     u.settle();
     ASSERT_TRUE(u->fifo_valid_o);
     EXPECT_EQ(u->fifo_data_o, uint32_t(100 + i));
+    const bool in = u->fifo_valid_i && u->fifo_ready_o;
+    EXPECT_EQ(in, i == 1) << "clock " << i << " of the drain";
     u.edge();
+    if (in) u->fifo_valid_i = 0;
   }
   u.settle();
   EXPECT_FALSE(u->fifo_valid_o);
