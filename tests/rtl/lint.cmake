@@ -1,13 +1,21 @@
-# Runs `verilator --lint-only -Wall` on the design (top rs_core) and on the
-# unit-bench top (rs_units_top). Fails on a non-zero exit or on any message:
-# the waivers in rtl/lint_waivers.vlt are the only exceptions allowed.
-#   cmake -DVERILATOR=... -DSOURCES=a|b|c -DBENCH_TOP=... -P lint.cmake
+# Runs `verilator --lint-only -Wall` on the design (top rs_core) and on each
+# bench top (a file rs_x_top.sv holding module rs_x_top). Fails on a non-zero
+# exit or on any message: the waivers in rtl/lint_waivers.vlt are the only
+# exceptions allowed.
+#   cmake -DVERILATOR=... -DSOURCES=a|b|c -DBENCH_TOPS=d|e -P lint.cmake
 string(REPLACE "|" ";" sources "${SOURCES}")
+string(REPLACE "|" ";" bench_tops "${BENCH_TOPS}")
 set(failed FALSE)
-foreach(top rs_core rs_units_top)
+set(tops rs_core)
+foreach(file ${bench_tops})
+  get_filename_component(name ${file} NAME_WE)
+  list(APPEND tops ${name})
+  set(file_${name} ${file})
+endforeach()
+foreach(top ${tops})
   set(files ${sources})
-  if(top STREQUAL "rs_units_top")
-    list(APPEND files ${BENCH_TOP})
+  if(DEFINED file_${top})
+    list(APPEND files ${file_${top}})
   endif()
   execute_process(
     COMMAND ${VERILATOR} --lint-only -Wall ${files} --top-module ${top}
