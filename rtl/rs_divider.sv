@@ -13,9 +13,10 @@
 // only in the clock an operand pair is taken, not every clock.
 module rs_divider #(
   parameter int unsigned NUM_W = 64,  // dividend bits, signed
-  parameter int unsigned DEN_W = 48,  // divisor bits, unsigned, > 0
-  parameter int unsigned QUO_W = 48,  // magnitude bits of the quotient, < NUM_W
-  parameter int unsigned STEPS = 1    // quotient bits per clock
+  parameter int unsigned DEN_W = 48,  // divisor bits, unsigned, >= 1, <= NUM_W
+  parameter int unsigned QUO_W = 48,  // magnitude bits of the quotient, >= 1; rounded up to a
+                                      // multiple of STEPS, <= NUM_W
+  parameter int unsigned STEPS = 1    // quotient bits per clock, >= 1
 ) (
   input  logic                    clk_i,
   input  logic                    rst_ni,
@@ -38,9 +39,25 @@ module rs_divider #(
 
   // The quotient is computed over QuoP >= QUO_W bits, a whole number of clocks;
   // its bits above QUO_W are zero unless ovf_o.
-  localparam int unsigned Clocks = (QUO_W + STEPS - 1) / STEPS;
+  localparam int unsigned Clocks = STEPS > 0 ? (QUO_W + STEPS - 1) / STEPS : 1;  // (STEPS 0: refused below)
   localparam int unsigned QuoP   = Clocks * STEPS;
   localparam int unsigned CntW   = $clog2(Clocks + 1);
+
+  // What the widths must meet: the padded quotient's bits are the dividend's
+  // low QuoP bits (mag[QuoP-1:0]), and the overflow test compares the bits
+  // above QUO_W with the divisor widened to NUM_W bits (a wider divisor
+  // would lose its top bits there). STEPS need not divide QUO_W.
+  if (STEPS < 1 || QUO_W < 1 || DEN_W < 1) begin : g_bad_zero_width
+    $fatal(1, "rs_divider: STEPS (%0d), QUO_W (%0d) and DEN_W (%0d) must each be at least 1", STEPS, QUO_W,
+           DEN_W);
+  end
+  if (QuoP > NUM_W) begin : g_bad_quo_w
+    $fatal(1, "rs_divider: QUO_W %0d in steps of %0d pads the quotient to %0d bits, more than NUM_W %0d", QUO_W,
+           STEPS, QuoP, NUM_W);
+  end
+  if (DEN_W > NUM_W) begin : g_bad_den_w
+    $fatal(1, "rs_divider: DEN_W %0d is wider than NUM_W %0d", DEN_W, NUM_W);
+  end
 
   state_e           state_q, state_d;
   logic [QuoP-1:0]  low_q;       // the dividend's low QuoP magnitude bits, MSB next

@@ -5,7 +5,7 @@
 // a span every span-length clocks). Output is read straight from the array.
 module rs_fifo #(
   parameter type         data_t = logic,
-  parameter int unsigned DEPTH  = 4     // beats; a power of two
+  parameter int unsigned DEPTH  = 4     // beats; a power of two, at least 2
 ) (
   input  logic  clk_i,
   input  logic  rst_ni,
@@ -19,6 +19,12 @@ module rs_fifo #(
 );
 
   localparam int unsigned PtrW = $clog2(DEPTH);
+
+  // The pointers wrap at 2^PtrW: with any other depth they would run past the
+  // array. A depth of 1 leaves them no bits.
+  if (DEPTH < 2 || (DEPTH & (DEPTH - 1)) != 0) begin : g_bad_depth
+    $fatal(1, "rs_fifo: DEPTH must be a power of two and at least 2, not %0d", DEPTH);
+  end
 
   data_t          mem_q [DEPTH];
   logic [PtrW-1:0] rd_ptr_q, rd_ptr_d, wr_ptr_q, wr_ptr_d;

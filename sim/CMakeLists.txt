@@ -11,12 +11,14 @@ target_include_directories(rs_vcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rs_vcore PUBLIC rs_model)
 # Verilator's own headers do not build cleanly with -Wextra.
 target_compile_options(rs_vcore PRIVATE -Wno-unused-parameter)
+# -Werror-USERFATAL: a parameter out of its limits (an elaboration-time $fatal in
+# rtl/) stops the build, which -Wno-fatal alone would let through as a warning.
 verilate(rs_vcore
   SOURCES ${RS_LINT_WAIVERS} ${RS_RTL_SOURCES}
   TOP_MODULE rs_core
   PREFIX Vrs_core
   TRACE_FST
-  VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wno-fatal --assert --timescale 1ns/1ns)
+  VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wno-fatal -Werror-USERFATAL --assert --timescale 1ns/1ns)
 
 # The command-line program.
 add_executable(rastersim ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render.cpp
