@@ -236,7 +236,13 @@ uint64_t CoreSim::draw(const std::vector<fmt::clip_tri_t>& tris, StageSink* sink
       top_->rootp->rs_core__DOT__u_interp__DOT__val_q[fmt::ATTR_R] ^= uint64_t(1) << StallPlan::FAULT_BIT;
       fault_done_ = true;
     }
+    const bool pass_waits = top_->mon_pass_valid_o && !top_->mon_pass_ready_o;
     rise();  // settled by the eval above
+    if (upset_pass_ && pass_waits) {
+      // After the edge: the beat has waited a clock and is still waiting.
+      top_->rootp->rs_core__DOT__u_depth__DOT__b_frag_q[0] ^= 1u;
+      upset_pass_ = false;
+    }
     if (cycle_ - last_beat_ > WATCHDOG_CYCLES)
       throw WatchdogError("watchdog: no stream moved for " + std::to_string(WATCHDOG_CYCLES) +
                               " cycles (cycle " + std::to_string(cycle_) + ", " + std::to_string(next) + " of " +

@@ -88,6 +88,11 @@ class CoreSim {
   bool wave_written() const { return wave_dumped_; }
   // For tests of the watchdog: hold the colour write off for good.
   void force_stall(bool on) { force_stall_ = on; }
+  // For tests of the stream assertions: after the next clock in which the
+  // depth unit's beat waits on the colour write, flip one bit of it (red's
+  // LSB, in the unit's output register), once: a beat that changes while it
+  // waits, which rs_core's check of that stream must catch.
+  void upset_waiting_pass_beat() { upset_pass_ = true; }
 
  private:
   void tick();
@@ -107,6 +112,7 @@ class CoreSim {
   bool trace_paused_ = true;    // reset and read-back cycles are never traced
   uint64_t wave_close_at_ = 0;
   bool force_stall_ = false;
+  bool upset_pass_ = false;
   std::optional<uint64_t> fault_tri_;  // the StallPlan's fault, for sample()
   uint64_t fault_y_ = 0;
   std::optional<uint64_t> fault_at_;  // found in sample(): the pixel the upset strikes from

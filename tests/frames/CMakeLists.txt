@@ -2,12 +2,14 @@
 # every scene beat for beat and pixel for pixel, with and without stalls;
 # the checker's ability to fail; the watchdog; waveform windows; directed
 # frames with fixed expectations (LESS on coplanar triangles, back-to-back
-# fragments at one pixel through the depth unit's forwarding).
+# fragments at one pixel through the depth unit's forwarding); a broken
+# handshake inside the core ends the run (its stream assertions are live).
 rs_add_gtest(frames_tests
   SOURCES
     frames_test.cpp
     checker_test.cpp
     watchdog_test.cpp
+    assert_test.cpp
     wave_test.cpp
     directed_test.cpp
   LIBS rs_vcore rs_host)
