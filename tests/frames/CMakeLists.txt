@@ -3,12 +3,14 @@
 # the checker's ability to fail; the watchdog; waveform windows; directed
 # frames with fixed expectations (LESS on coplanar triangles, back-to-back
 # fragments at one pixel through the depth unit's forwarding, the fast clear);
-# the fast clear's cost and redraws with other clear values.
+# the fast clear's cost and redraws with other clear values; a broken
+# handshake inside the core ends the run (its stream assertions are live).
 rs_add_gtest(frames_tests
   SOURCES
     frames_test.cpp
     checker_test.cpp
     watchdog_test.cpp
+    assert_test.cpp
     wave_test.cpp
     directed_test.cpp
     clear_test.cpp
