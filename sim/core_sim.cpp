@@ -37,6 +37,10 @@ CoreSim::CoreSim(const fmt::cfg_t& cfg, WaveWindow wave)
     : cfg_(cfg), wave_(std::move(wave)), mon_(int(cfg.fb_w), int(cfg.fb_h)) {
   ctx_ = std::make_unique<VerilatedContext>();
   ctx_->traceEverOn(!wave_.path.empty());
+  // A firing assertion sets gotError and rise() throws AssertionError, so
+  // that a run ends through the caller (outputs cleaned up or kept as
+  // evidence) rather than by abort().
+  ctx_->fatalOnError(false);
   top_ = std::make_unique<Vrs_core>(ctx_.get(), "rs_core");
   if (!wave_.path.empty()) {
     tfp_ = std::make_unique<VerilatedFstC>();
@@ -104,6 +108,12 @@ void CoreSim::rise() {
   top_->eval();
   if (dump) tfp_->dump(t + 5);
   ++cycle_;
+  if (ctx_->gotError()) {
+    if (tfp_) tfp_->flush();
+    throw AssertionError("an assertion in the RTL fired at cycle " + std::to_string(cycle_ - 1) +
+                             " (its message is above)",
+                         cycle_ - 1);
+  }
 }
 
 // Records the beats of this clock (before its rising edge).

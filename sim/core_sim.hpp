@@ -62,6 +62,14 @@ struct WatchdogError : std::runtime_error {
   WatchdogError(const std::string& m, uint64_t c) : std::runtime_error(m), cycle(c) {}
 };
 
+// An assertion in the RTL fired (Verilator has printed its %Error line on
+// stdout). The simulation stops at the clock edge where it fired, and the
+// caller unwinds like after any failure instead of the process aborting.
+struct AssertionError : std::runtime_error {
+  uint64_t cycle;
+  AssertionError(const std::string& m, uint64_t c) : std::runtime_error(m), cycle(c) {}
+};
+
 class CoreSim {
  public:
   static constexpr uint64_t WATCHDOG_CYCLES = 20000;  // no beat anywhere for this long: stuck

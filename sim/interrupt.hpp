@@ -5,11 +5,16 @@
 // the model) look at the record and throw Interrupted. The exception unwinds
 // like any failure: the staging folder and files of the outputs are removed
 // by their destructors, and the program then ends by the same signal (so a
-// shell sees 130 for Ctrl-C, 143 for SIGTERM). A second signal while the
-// first is being handled ends the program at once.
+// shell sees 130 for Ctrl-C, 143 for SIGTERM). A second signal more than a
+// second after the first ends the program at once (a second within the
+// second is taken as the same request: `timeout` and a terminal send one
+// signal both to the process and to its process group).
 #pragma once
 
 #include <csignal>
+#include <ctime>
+
+#include <unistd.h>
 #include <stdexcept>
 #include <string>
 
@@ -28,9 +33,16 @@ inline void throw_if_interrupted() {
 }
 
 namespace detail {
+inline volatile std::sig_atomic_t stop_seconds = 0;  // CLOCK_MONOTONIC seconds of the first signal
 inline void record_stop_signal(int sig) {
-  stop_signal = sig;
-  std::signal(sig, SIG_DFL);  // the next one is not caught
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);  // async-signal-safe, as are _exit and the assignments
+  if (stop_signal == 0) {
+    stop_signal = sig;
+    stop_seconds = std::sig_atomic_t(now.tv_sec);
+  } else if (now.tv_sec > stop_seconds + 1) {
+    _exit(128 + sig);
+  }
 }
 }  // namespace detail
 

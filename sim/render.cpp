@@ -73,6 +73,8 @@ void replay_with_wave(const fmt::cfg_t& cfg, const std::vector<fmt::clip_tri_t>&
     sim.draw(tris, nullptr, stalls);
   } catch (const WatchdogError&) {
     // the stuck run ends here again, with its last cycles traced
+  } catch (const AssertionError&) {
+    // and so does one in which an assertion fired
   }
 }
 
@@ -81,7 +83,7 @@ namespace fs = std::filesystem;
 // The names a run of `render` may leave in its --out folder.
 const std::set<std::string> kFolderFiles = {"color.png",    "depth.tif",    "ids.tif",     "overdraw.tif",
                                             "overdraw.png", "diff.png",     "mismatch.fst", "watchdog.fst",
-                                            "stats.json"};
+                                            "assertion.fst", "stats.json"};
 
 // Whether a file in an existing --out folder is rastersim's: one of the
 // names above, or one that the run which made the folder listed in its
@@ -306,6 +308,18 @@ int run_render(const RenderOptions& opt) {
         write_stats(out, stats);
         outputs->commit();
         return 4;
+      } catch (const AssertionError& e) {
+        progress.finish();
+        report_mismatch();
+        const uint64_t first = e.cycle > 2000 ? e.cycle - 2000 : 0;
+        replay_with_wave(cfg, tris, opt.stalls, out.path("assertion.fst"), first, e.cycle);
+        std::cerr << "rastersim: error: " << e.what() << "\n"
+                  << "  waveform of the last cycles " << first << ".." << e.cycle << ": "
+                  << out.final_dir().string() << "/assertion.fst\n";
+        stats["assertion"] = {{"cycle", e.cycle}, {"message", e.what()}};
+        write_stats(out, stats);
+        outputs->commit();
+        return 5;
       }
       progress.finish();
       const double wall = seconds_since(t0);  // clear and draw, with the checker when both run

@@ -25,7 +25,8 @@ struct RenderOptions {
   bool quiet = false;
 };
 
-// Runs the job; returns the process exit code (0 ok, 1 bad input, 3 RTL and model differ, 4 watchdog).
+// Runs the job; returns the process exit code (0 ok, 1 bad input, 3 RTL and model differ, 4 watchdog,
+// 5 an RTL assertion fired).
 // A stop signal (see interrupt.hpp) throws Interrupted after the outputs are removed.
 int run_render(const RenderOptions& opt);
 
