@@ -291,35 +291,30 @@ int run_render(const RenderOptions& opt) {
                        "was upset\n";
         }
       };
+      // A run the watchdog or an assertion ended: the evidence, no frames.
+      // `what` names the waveform (what.fst) and the entry in stats.json.
+      auto end_with_evidence = [&](const std::string& what, uint64_t cycle, const std::string& message, int code) {
+        progress.finish();
+        report_mismatch();  // a difference before the run ended is evidence too
+        const uint64_t first = cycle > 2000 ? cycle - 2000 : 0;
+        replay_with_wave(cfg, tris, opt.stalls, out.path(what + ".fst"), first, cycle);
+        std::cerr << "rastersim: error: " << message << "\n"
+                  << "  waveform of the last cycles " << first << ".." << cycle << ": "
+                  << out.final_dir().string() << "/" << what << ".fst\n";
+        stats[what] = {{"cycle", cycle}, {"message", message}};
+        write_stats(out, stats);
+        outputs->commit();
+        return code;
+      };
       try {
         cycles = sim.draw(tris, use_model ? &checker : nullptr, opt.stalls, [&](uint64_t done) {
           if (!opt.quiet) progress.update(done, sim.cycle());
         });
         if (use_model) checker.finish();
       } catch (const WatchdogError& e) {
-        progress.finish();
-        report_mismatch();  // a difference before the core got stuck is evidence too
-        const uint64_t first = e.cycle > 2000 ? e.cycle - 2000 : 0;
-        replay_with_wave(cfg, tris, opt.stalls, out.path("watchdog.fst"), first, e.cycle);
-        std::cerr << "rastersim: error: " << e.what() << "\n"
-                  << "  waveform of the last cycles " << first << ".." << e.cycle << ": "
-                  << out.final_dir().string() << "/watchdog.fst\n";
-        stats["watchdog"] = {{"cycle", e.cycle}, {"message", e.what()}};
-        write_stats(out, stats);
-        outputs->commit();
-        return 4;
+        return end_with_evidence("watchdog", e.cycle, e.what(), 4);
       } catch (const AssertionError& e) {
-        progress.finish();
-        report_mismatch();
-        const uint64_t first = e.cycle > 2000 ? e.cycle - 2000 : 0;
-        replay_with_wave(cfg, tris, opt.stalls, out.path("assertion.fst"), first, e.cycle);
-        std::cerr << "rastersim: error: " << e.what() << "\n"
-                  << "  waveform of the last cycles " << first << ".." << e.cycle << ": "
-                  << out.final_dir().string() << "/assertion.fst\n";
-        stats["assertion"] = {{"cycle", e.cycle}, {"message", e.what()}};
-        write_stats(out, stats);
-        outputs->commit();
-        return 5;
+        return end_with_evidence("assertion", e.cycle, e.what(), 5);
       }
       progress.finish();
       const double wall = seconds_since(t0);  // clear and draw, with the checker when both run
