@@ -111,9 +111,8 @@ std::string printable(std::string_view s) {
 }
 
 void write_triangle_file(const std::string& path, const ClipStream& stream) {
-  const std::string& tmp = path;
-  std::FILE* f = std::fopen(tmp.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot create '" + tmp + "': " + std::strerror(errno));
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot create '" + path + "': " + std::strerror(errno));
 
   bool ok = std::fprintf(f, "# rastersim clip-space triangles: %zu\nviewport %d %d\ncull %s\n",
                          stream.tris.size(), stream.width, stream.height,
@@ -133,8 +132,8 @@ void write_triangle_file(const std::string& path, const ClipStream& stream) {
   const int saved_errno = errno;
   const bool closed = std::fclose(f) == 0;
   if (!ok || !closed) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write '" + tmp + "': " + std::strerror(ok ? errno : saved_errno));
+    std::remove(path.c_str());
+    throw std::runtime_error("cannot write '" + path + "': " + std::strerror(ok ? errno : saved_errno));
   }
 }
 

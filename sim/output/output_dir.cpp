@@ -33,12 +33,13 @@ fs::path normalised(const fs::path& p, const char* what) {
   return a;
 }
 
-// The permissions a directory made by mkdir(2) would get, for the staging
-// folder that becomes the final one (mkdtemp makes it 0700).
-fs::perms default_dir_perms() {
+// The process's umask (read by setting it and setting it back), for the
+// permissions mkdir(2) and creat(2) would give: mkdtemp and mkstemp give 0700
+// and 0600, and the staged folder and files become the final ones.
+mode_t current_umask() {
   const mode_t mask = ::umask(0);
   ::umask(mask);
-  return fs::perms(0777 & ~mask);
+  return mask;
 }
 
 bool exists_no_follow(const fs::path& p) {
@@ -101,7 +102,7 @@ OutputDir::OutputDir(const fs::path& final_dir, std::function<bool(const std::st
   std::string templ = (base / name).string();
   if (::mkdtemp(templ.data()) == nullptr) fail("cannot create a staging folder in", base, errno);
   staging_dir_ = templ;
-  fs::permissions(staging_dir_, default_dir_perms(), ec);
+  fs::permissions(staging_dir_, fs::perms(0777 & ~current_umask()), ec);
 }
 
 OutputDir::~OutputDir() {
@@ -219,10 +220,7 @@ bool OutputFile::commit() {
   }
   fs::create_directories(final_.parent_path(), ec);
   if (ec) fail("cannot create directory", final_.parent_path(), ec.value());
-  // The staging file was made by mkstemp (0600): give it a new file's permissions.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::chmod(staging_.c_str(), 0666 & ~mask);
+  ::chmod(staging_.c_str(), 0666 & ~current_umask());  // a new file's permissions, not mkstemp's 0600
   if (::rename(staging_.c_str(), final_.c_str()) != 0) {
     const int err = errno;
     std::remove(staging_.c_str());

@@ -1090,6 +1090,30 @@ TEST(Clip, SharedEdgeClipsToIdenticalPoints) {
 // drawn by the model with culling off: every pixel is covered at most once,
 // and every pixel whose centre sees the visible part of the plane (more than
 // two pixels from the near-plane cut) exactly once.
+// The pixel at (x, y) and its neighbours two pixels away, seen through
+// hit(px, py, depth, u, v) (the ray through a screen point meets the grid's
+// plane at `depth` along the view axis, at grid coordinates u, v): how many
+// see the grid between fp and bp, how many do not, and how many see it in
+// front of the near plane.
+struct PixelView {
+  int vis = 0, hidden = 0, behind_near = 0;
+};
+template <typename Hit>
+PixelView classify_pixel(const Hit& hit, int x, int y, double fp, double bp, double u0, double u1, double v0,
+                         double v1) {
+  PixelView p;
+  for (int dy = -2; dy <= 2; dy += 2)
+    for (int dx = -2; dx <= 2; dx += 2) {
+      double depth, gu, gv;
+      const bool h = hit(x + 0.5 + dx, y + 0.5 + dy, depth, gu, gv);
+      const bool on_grid = h && depth > 0 && gu > u0 && gu < u1 && gv > v0 && gv < v1;
+      const bool in = on_grid && depth >= fp && depth <= bp;
+      (in ? p.vis : p.hidden)++;
+      p.behind_near += on_grid && depth < fp;
+    }
+  return p;
+}
+
 TEST(Clip, ClippedGridIsWatertight) {
   const int W = 320, H = 240;
   const double fp = 0.5, bp = 400, fov = 1.2, asp = double(W) / H;
@@ -1174,16 +1198,7 @@ TEST(Clip, ClippedGridIsWatertight) {
         covered += od > 0;
         if (od > 1) ++over;
         // Classify by the pixel centre and its neighbours two pixels away.
-        int vis = 0, hidden = 0, behind_near = 0;
-        for (int dy = -2; dy <= 2; dy += 2)
-          for (int dx = -2; dx <= 2; dx += 2) {
-            double s, gu, gv;
-            const bool h = hit(x + 0.5 + dx, y + 0.5 + dy, s, gu, gv);
-            const bool on_grid = h && s > 0 && gu > u0 && gu < u1 && gv > v0 && gv < v1;
-            const bool in = on_grid && s >= fp && s <= bp;
-            (in ? vis : hidden)++;
-            behind_near += on_grid && s < fp;
-          }
+        const auto [vis, hidden, behind_near] = classify_pixel(hit, x, y, fp, bp, u0, u1, v0, v1);
         cut += behind_near == 9;
         if (vis == 9) {
           ++interior;
@@ -1335,16 +1350,7 @@ TEST(Clip, ClippedMeshOppositeEdgesIsWatertight) {
       for (int x = 0; x < W; ++x) {
         const uint32_t od = f.overdraw[f.index(x, y)];
         over += od > 1;
-        int vis = 0, hidden = 0, behind_near = 0;
-        for (int dy = -2; dy <= 2; dy += 2)
-          for (int dx = -2; dx <= 2; dx += 2) {
-            double depth, gu, gv;
-            const bool h = hit(x + 0.5 + dx, y + 0.5 + dy, depth, gu, gv);
-            const bool on_grid = h && depth > 0 && gu > u0 && gu < u1 && gv > v0 && gv < v1;
-            const bool in = on_grid && depth >= fp && depth <= bp;
-            (in ? vis : hidden)++;
-            behind_near += on_grid && depth < fp;
-          }
+        const auto [vis, hidden, behind_near] = classify_pixel(hit, x, y, fp, bp, u0, u1, v0, v1);
         cut_away += behind_near == 9;
         if (vis == 9) {
           ++interior;
