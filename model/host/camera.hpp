@@ -29,6 +29,11 @@ struct Camera {
   // Zh = α·z + β, h = −z; after the division z* = −α − β/z, which maps
   // z = −fp to −1 and z = −bp to +1.
   glm::mat4 P() const;
+
+  // The same two matrices computed in double precision, for the ideal
+  // renderer (model/host/ideal.hpp): one formula, two scalar types.
+  glm::dmat4 Vd() const;
+  glm::dmat4 Pd() const;
 };
 
 }  // namespace rs

@@ -4,6 +4,38 @@
 
 namespace rs {
 
+template <class T>
+glm::vec<3, T> blinn_phong(const glm::vec<3, T>& N, const glm::vec<3, T>& L, const glm::vec<3, T>& V,
+                           const Material& mat, const Light& light) {
+  using V3 = glm::vec<3, T>;
+  // When the light is exactly behind the surface as seen from the eye, L + V
+  // is zero and the half vector undefined (NaN in the lecture's shader); there
+  // is no highlight then, so let H be zero.
+  const V3 LV = L + V;
+  const T lv2 = glm::dot(LV, LV);
+  const V3 H = lv2 > T(0) ? LV / std::sqrt(lv2) : V3(0);
+
+  const T cost = std::max(glm::dot(N, L), T(0));
+  const T cosd = std::max(glm::dot(N, H), T(0));
+  const V3 color = V3(mat.ka) * V3(light.La) +
+                   (V3(mat.kd) * cost + V3(mat.ks) * std::pow(cosd, T(mat.shine))) * V3(light.Le);
+  return glm::clamp(color, V3(0), V3(1));
+}
+
+template <class T>
+glm::vec<3, T> light_direction(const Light& light, const glm::vec<4, T>& wPos) {
+  using V3 = glm::vec<3, T>;
+  const glm::vec<4, T> lp(light.wLightPos);
+  return glm::normalize(V3(lp) * wPos.w - V3(wPos) * lp.w);
+}
+
+template glm::vec3 blinn_phong(const glm::vec3&, const glm::vec3&, const glm::vec3&, const Material&,
+                               const Light&);
+template glm::dvec3 blinn_phong(const glm::dvec3&, const glm::dvec3&, const glm::dvec3&, const Material&,
+                                const Light&);
+template glm::vec3 light_direction(const Light&, const glm::vec4&);
+template glm::dvec3 light_direction(const Light&, const glm::dvec4&);
+
 void GouraudShader::Bind(const RenderState& state) {
   state_ = state;
   MVP_ = state.P * state.V * state.M;
@@ -14,27 +46,18 @@ ClipVertex GouraudShader::Vertex(const VertexData& vtx) const {
   const Light& light = state_.light;
 
   const glm::vec4 wPos = state_.M * glm::vec4(vtx.position, 1.0f);
-  const glm::vec3 L = glm::normalize(glm::vec3(light.wLightPos) * wPos.w - glm::vec3(wPos) * light.wLightPos.w);
+  const glm::vec3 L = light_direction(light, wPos);
   const glm::vec3 V = glm::normalize(state_.wEye * wPos.w - glm::vec3(wPos));
   // The lecture's GLSL writes Minv * vec4(n, 0) with matrices meant for row
   // vectors, which is [n, 0] multiplied by the transpose of its Minv: the
   // inverse transpose that keeps normals perpendicular under non-uniform
   // scaling. With column-vector matrices that is transpose(Minv) * [n, 0].
   const glm::vec3 N = glm::normalize(glm::vec3(glm::transpose(state_.Minv) * glm::vec4(vtx.normal, 0.0f)));
-  // When the light is exactly behind the surface as seen from the eye, L + V
-  // is zero and the half vector undefined (NaN in the lecture's shader); there
-  // is no highlight then, so let H be zero.
-  const glm::vec3 LV = L + V;
-  const float lv2 = glm::dot(LV, LV);
-  const glm::vec3 H = lv2 > 0.0f ? LV / std::sqrt(lv2) : glm::vec3(0.0f);
-
-  const float cost = std::max(glm::dot(N, L), 0.0f);
-  const float cosd = std::max(glm::dot(N, H), 0.0f);
-  const glm::vec3 color = mat.ka * light.La + (mat.kd * cost + mat.ks * std::pow(cosd, mat.shine)) * light.Le;
+  const glm::vec3 color = blinn_phong(N, L, V, mat, light);
 
   ClipVertex out;
   out.pos = MVP_ * glm::vec4(vtx.position, 1.0f);
-  out.rgba = glm::vec4(glm::clamp(color, glm::vec3(0.0f), glm::vec3(1.0f)), 1.0f);
+  out.rgba = glm::vec4(color, 1.0f);
   return out;
 }
 

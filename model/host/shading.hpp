@@ -33,6 +33,22 @@ struct RenderState {
   glm::vec3 wEye{0.0f};
 };
 
+// The lecture's lighting formula at one surface point, with unit vectors N
+// (normal), L (towards the light) and V (towards the eye):
+//   H = normalize(L + V)   (zero when L = -V, instead of NaN)
+//   color = ka·La + (kd·max(N·L, 0) + ks·max(N·H, 0)^shine)·Le,
+// clamped to [0, 1] per channel (what a UNORM colour output does). The
+// Gouraud shader evaluates it per vertex in float, the ideal renderer
+// (host/ideal.hpp) per sample in double.
+template <class T>
+glm::vec<3, T> blinn_phong(const glm::vec<3, T>& N, const glm::vec<3, T>& L, const glm::vec<3, T>& V,
+                           const Material& mat, const Light& light);
+
+// The direction from a world-space point towards the light (point or
+// directional, by wLightPos.w), normalized.
+template <class T>
+glm::vec<3, T> light_direction(const Light& light, const glm::vec<4, T>& wPos);
+
 // The lecture's GouraudShader: Bind() takes the uniforms from the state,
 // Vertex() runs the vertex shader on one vertex.
 class GouraudShader {
@@ -43,9 +59,7 @@ class GouraudShader {
   //   L = normalize(wLiPos.xyz·wPos.w − wPos.xyz·wLiPos.w)
   //   V = normalize(wEye·wPos.w − wPos.xyz)
   //   N = normalize((Minv·[n, 0]).xyz)   (inverse transpose, see .cpp)
-  //   H = normalize(L + V)                (zero when L = −V, instead of NaN)
-  //   color = ka·La + (kd·max(N·L, 0) + ks·max(N·H, 0)^shine)·Le,
-  // clamped to [0, 1] per channel (what a UNORM colour output does), alpha 1.
+  //   color = blinn_phong(N, L, V), alpha 1.
   ClipVertex Vertex(const VertexData& vtx) const;
 
  private:

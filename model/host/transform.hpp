@@ -22,6 +22,11 @@ glm::mat4 scale_matrix(const glm::vec3& s);
 // i.e. counter-clockwise when looking down the axis towards the origin.
 glm::mat4 rotate_matrix(float angle, const glm::vec3& axis);
 
+// The same in double precision, for the ideal renderer (model/host/ideal.hpp).
+glm::dmat4 translate_matrix(const glm::dvec3& t);
+glm::dmat4 scale_matrix(const glm::dvec3& s);
+glm::dmat4 rotate_matrix(double angle, const glm::dvec3& axis);
+
 // An object's placement, as the lecture's Object {scale, pos, rotAxis,
 // rotAngle}. The lecture's T_model = scale · rotate · translate (row
 // vectors): scale first, then rotate, then move into place.
@@ -36,6 +41,9 @@ struct ModelTransform {
   // World -> model, in closed form (the lecture's translate(−p) ·
   // rotate(−angle) · scale(1/s)): S(1/scale) * R(−rotAngle) * T(−pos).
   glm::mat4 Minv() const;
+  // Both in double precision, from the same parameters.
+  glm::dmat4 Md() const;
+  glm::dmat4 Minvd() const;
 };
 
 }  // namespace rs
