@@ -5,7 +5,9 @@
 #include <cstdint>
 #include <memory>
 #include <numbers>
+#include <random>
 #include <stdexcept>
+#include <string>
 
 namespace rs {
 namespace {
@@ -14,9 +16,12 @@ struct SceneInfo {
   const char* name;
   const char* description;
   ClipStream (*build)(int width, int height);
+  // For a scene of one tessellated surface: the scene at N x M ("NAME:NxM").
+  Scene (*tessellated)(int width, int height, int N, int M) = nullptr;
 };
 
 ClipStream build_sphere(int width, int height) { return sphere_scene(width, height).Render(width, height); }
+Scene sphere_tessellated(int width, int height, int N, int M) { return sphere_scene(width, height, N, M); }
 ClipStream build_mesh(int width, int height) { return mesh_scene(width, height).Render(width, height); }
 ClipStream build_clip_stress(int width, int height) { return clip_stress_scene(width, height).Render(width, height); }
 ClipStream build_zfight(int width, int height) { return zfight_scene(width, height).Render(width, height); }
@@ -116,9 +121,37 @@ ClipStream build_fan(int width, int height) {
   return out;
 }
 
+// Sub-pixel triangles: each inside a box of one pixel at a random spot of
+// the screen, at a random depth and w, so that the geometry front end, not
+// the fill, sets the pace. A quarter have a pixel centre in their bounding
+// box, one in thirteen covers one.
+ClipStream build_subpixel(int width, int height) {
+  constexpr int kCount = 50000;
+  ClipStream out;
+  out.width = width;
+  out.height = height;
+  out.cull_back = false;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double px = 2.0 / width, py = 2.0 / height;  // a pixel in NDC
+  for (int k = 0; k < kCount; ++k) {
+    const double cx = -1.0 + px * (0.5 + (width - 1) * u(rng)), cy = -1.0 + py * (0.5 + (height - 1) * u(rng));
+    const double z = 1.6 * u(rng) - 0.8, w = 0.5 + 3.5 * u(rng);
+    const glm::vec4 col = hash_color(static_cast<std::uint32_t>(k));
+    ClipTriangle t;
+    for (ClipVertex& v : t.v) {
+      v.pos = glm::dvec4((cx + px * (u(rng) - 0.5)) * w, (cy + py * (u(rng) - 0.5)) * w, z * w, w);
+      v.rgba = col;
+    }
+    out.tris.push_back(t);
+  }
+  return out;
+}
+
 constexpr SceneInfo kScenes[] = {
-    {"sphere", "the lecture's sphere, tessellated 16x8, Gouraud-lit Blinn-Phong; back faces culled",
-     build_sphere},
+    {"sphere",
+     "the lecture's sphere, tessellated 16x8 (sphere:NxM for N x M), Gouraud-lit Blinn-Phong; back faces culled",
+     build_sphere, sphere_tessellated},
     {"fill", "fill-rate benchmark: 8 screen-sized triangles in 4 crossing depth planes, depth complexity 4",
      build_fill},
     {"fan", "64-triangle fan tiling the screen exactly once, flat random colours",
@@ -130,6 +163,10 @@ constexpr SceneInfo kScenes[] = {
      "120x120 ground of 10-unit quads running past the far plane and behind the eye, with a tiny sphere "
      "cut by the near plane; vertices behind the eye, every plane and corner crossed; not culled",
      build_clip_stress},
+    {"subpixel",
+     "the front end's workout: 50,000 triangles smaller than a pixel scattered over the screen at random depths, "
+     "a quarter with a pixel centre in their bounding box, one in thirteen covering one; not culled",
+     build_subpixel},
     {"zfight",
      "the lecture's z-fighting: a blue ground plane 0.007 above a red one, seen from 20 up with fp/bp = "
      "0.01/1000: the bottom third of the screen is solid blue; towards the horizon the 24-bit depth buffer can "
@@ -138,9 +175,45 @@ constexpr SceneInfo kScenes[] = {
      build_zfight},
 };
 
-const SceneInfo& find_scene(const std::string& name) {
+// A scene name, perhaps with a tessellation level: "sphere" or "sphere:256x128".
+struct SceneName {
+  std::string base;
+  int N = 0, M = 0;  // 0: the scene's own tessellation
+};
+
+SceneName split_scene_name(const std::string& name) {
+  const size_t colon = name.find(':');
+  if (colon == std::string::npos) return {name};
+  SceneName n{name.substr(0, colon)};
+  const std::string level = name.substr(colon + 1);
+  const size_t x = level.find('x');
+  auto number = [&](const std::string& t) {
+    if (t.empty() || t.size() > 4 || t.find_first_not_of("0123456789") != std::string::npos) return 0;
+    return std::stoi(t);
+  };
+  if (x != std::string::npos) {
+    n.N = number(level.substr(0, x));
+    n.M = number(level.substr(x + 1));
+  }
+  if (n.N < 1 || n.M < 1 || n.N > 4096 || n.M > 4096)
+    throw std::invalid_argument("bad tessellation level '" + level + "' in scene '" + name +
+                                "' (want NAME:NxM with N and M in 1..4096, e.g. sphere:64x32)");
+  return n;
+}
+
+const SceneInfo& find_scene(const std::string& full_name) {
+  const SceneName sn = split_scene_name(full_name);
+  const std::string& name = sn.base;
   for (const SceneInfo& s : kScenes) {
-    if (name == s.name) return s;
+    if (name != s.name) continue;
+    if (sn.N && !s.tessellated) {
+      std::string which;
+      for (const SceneInfo& t : kScenes)
+        if (t.tessellated) which += (which.empty() ? "" : ", ") + std::string(t.name);
+      throw std::invalid_argument("scene '" + name + "' has no tessellation level to set (scenes with one: " +
+                                  which + ")");
+    }
+    return s;
   }
   std::string valid;
   for (const SceneInfo& s : kScenes) valid += (valid.empty() ? "" : ", ") + std::string(s.name);
@@ -182,21 +255,27 @@ std::vector<std::string> scene_names() {
 
 std::string default_scene_name() { return kScenes[0].name; }
 
-std::string scene_description(const std::string& name) { return find_scene(name).description; }
+std::string scene_description(const std::string& name) {
+  const SceneName sn = split_scene_name(name);
+  const std::string d = find_scene(name).description;
+  return sn.N ? d + "; here tessellated " + std::to_string(sn.N) + "x" + std::to_string(sn.M) : d;
+}
 
 ClipStream build_scene(const std::string& name, int width, int height) {
   const SceneInfo& info = find_scene(name);
   check_viewport(width, height);
+  const SceneName sn = split_scene_name(name);
+  if (sn.N) return info.tessellated(width, height, sn.N, sn.M).Render(width, height);
   return info.build(width, height);
 }
 
-Scene sphere_scene(int width, int height) {
+Scene sphere_scene(int width, int height, int N, int M) {
   check_viewport(width, height);
   Scene scene;
   scene.cull_back = true;
 
   Object sphere;
-  sphere.geometry = std::make_shared<Sphere>(glm::vec3(0.0f), 1.0f, 16, 8);
+  sphere.geometry = std::make_shared<Sphere>(glm::vec3(0.0f), 1.0f, N, M);
   // The lecture's sphere has its poles on z; turn them onto y (up), so that
   // the camera sees the sphere from the side with the north pole on top.
   sphere.transform.rotAxis = {1.0f, 0.0f, 0.0f};

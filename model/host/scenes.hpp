@@ -18,13 +18,14 @@ std::string default_scene_name();
 std::string scene_description(const std::string& name);
 
 // The clip-space triangle stream of a scene for a width × height viewport.
-// Throws std::invalid_argument for an unknown name (listing the valid ones)
-// or a viewport side outside 1..4096.
+// A scene of one tessellated surface takes a level: "sphere:256x128".
+// Throws std::invalid_argument for an unknown name (listing the valid ones),
+// a bad or unsupported tessellation level, or a viewport side outside 1..4096.
 ClipStream build_scene(const std::string& name, int width, int height);
 
 // The camera-based scenes as objects, for tests and tools that need the
 // world-space setup (build_scene renders these).
-Scene sphere_scene(int width, int height);
+Scene sphere_scene(int width, int height, int N = 16, int M = 8);
 Scene mesh_scene(int width, int height);
 // The eye inside and beside objects: vertices behind the eye, triangles
 // across every clipping plane (the clipper's workout).

@@ -1,5 +1,6 @@
 // The named scenes: registry, view volume, winding, coverage, closedness.
 #include "host/scenes.hpp"
+#include "rs_core.hpp"
 
 #include <gtest/gtest.h>
 
@@ -39,7 +40,8 @@ void expect_valid_colours(const ClipStream& s) {
 
 TEST(Scenes, Registry) {
   const auto names = scene_names();
-  EXPECT_EQ(names, (std::vector<std::string>{"sphere", "fill", "fan", "mesh", "clip-stress", "zfight"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"sphere", "fill", "fan", "mesh", "clip-stress", "subpixel", "zfight"}));
   EXPECT_EQ(default_scene_name(), "sphere");
   for (const auto& n : names) {
     EXPECT_FALSE(scene_description(n).empty());
@@ -62,6 +64,58 @@ TEST(Scenes, UnknownSceneNamesItAndListsValidOnes) {
       for (const auto& n : scene_names()) EXPECT_NE(msg.find(n), std::string::npos) << msg;
     }
   }
+}
+
+TEST(Scenes, TessellationLevelInTheName) {
+  EXPECT_EQ(build_scene("sphere:64x32", kW, kH).tris.size(), 64u * 32u * 2u);
+  EXPECT_EQ(build_scene("sphere:3x2", kW, kH).tris.size(), 12u);
+  // The default level is the lecture's 16 x 8, the same stream as without a level.
+  const ClipStream a = build_scene("sphere", kW, kH), b = build_scene("sphere:16x8", kW, kH);
+  ASSERT_EQ(a.tris.size(), b.tris.size());
+  EXPECT_EQ(std::memcmp(a.tris.data(), b.tris.data(), a.tris.size() * sizeof(ClipTriangle)), 0);
+  EXPECT_NE(scene_description("sphere:256x128").find("256x128"), std::string::npos);
+  for (const char* bad : {"sphere:", "sphere:0x8", "sphere:16", "sphere:16x", "sphere:axb", "sphere:16x8x2",
+                          "sphere:5000x8", "sphere:-1x8"}) {
+    try {
+      build_scene(bad, kW, kH);
+      FAIL() << bad;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("tessellation level"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+    }
+  }
+  try {
+    build_scene("fill:16x8", kW, kH);
+    FAIL() << "fill has no tessellation";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'fill' has no tessellation level"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("sphere"), std::string::npos) << e.what();
+  }
+}
+
+// Every triangle of "subpixel" fits a pixel-sized box, and a minority
+// covers a pixel centre (what the rasterizer draws), measured through the model.
+TEST(Scenes, SubpixelTrianglesAreSmallerThanAPixel) {
+  const ClipStream s = build_scene("subpixel", kW, kH);
+  ASSERT_EQ(s.tris.size(), 50000u);
+  for (const ClipTriangle& t : s.tris) {
+    double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+    for (const ClipVertex& v : t.v) {
+      const double x = (v.pos.x / v.pos.w + 1.0) * 0.5 * kW, y = (1.0 - v.pos.y / v.pos.w) * 0.5 * kH;
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+    ASSERT_LE(x1 - x0, 1.0 + 1e-9);
+    ASSERT_LE(y1 - y0, 1.0 + 1e-9);
+    ASSERT_GE(x0, 0.0);
+    ASSERT_LE(x1, double(kW));
+  }
+  const fmt::cfg_t cfg = make_cfg(s);
+  ModelCore core(cfg);
+  core.clear();
+  for (const fmt::clip_tri_t& t : to_hardware(s, cfg)) core.draw(t);
+  const double drawn = double(core.counts().triangles_drawn) / double(s.tris.size());
+  EXPECT_GT(drawn, 0.05);
+  EXPECT_LT(drawn, 0.4);
 }
 
 TEST(Scenes, RejectsBadViewport) {
