@@ -133,9 +133,10 @@ TEST_P(FramesRtlWithStalls, SameFramesAndBeats) {
     beats = stalled.beats;
     EXPECT_EQ(stalled.clear_cycles, fast_clear_cycles(160, 120));
     // The stalls did happen: the same work took longer (mesh is bound by
-    // triangle setup, and its FIFOs can absorb the stalls entirely).
+    // triangle setup and subpixel by the viewport, 11 clocks a triangle:
+    // their FIFOs and idle clocks can absorb the stalls entirely).
     EXPECT_GE(stalled.cycles, plain_cycles);
-    if (scene != "mesh") {
+    if (scene != "mesh" && scene != "subpixel") {
       EXPECT_GT(stalled.cycles, plain_cycles);
     }
   }
