@@ -9,7 +9,7 @@ cd "$(dirname "$0")"
 BUILD=${BUILD:-build}
 JOBS=${JOBS:-2}
 PACKAGES=(build-essential cmake ninja-build ccache pkg-config verilator libglm-dev libgtest-dev
-          libopenimageio-dev nlohmann-json3-dev libcli11-dev zlib1g-dev)
+          libopenimageio-dev nlohmann-json3-dev libcli11-dev zlib1g-dev libplplot-dev plplot-driver-cairo)
 
 install_missing() {
   local missing=()

@@ -21,6 +21,15 @@ verilate(rs_vcore
   VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wno-fatal -Werror-USERFATAL --assert --timescale 1ns/1ns)
 
 # The command-line program.
+# The reports: sweeps of the pipeline's knobs, measured against the ideal
+# renderer, with plots drawn by PLplot (cairo PNG driver).
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+file(GLOB RS_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
+add_library(rs_report STATIC ${RS_REPORT_SOURCES})
+target_include_directories(rs_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rs_report PUBLIC rs_vcore rs_output rs_host CLI11::CLI11 PkgConfig::PLPLOT)
+target_compile_options(rs_report PRIVATE -Wno-unused-parameter)
+
 add_executable(rastersim ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bench.cpp)
-target_link_libraries(rastersim PRIVATE rs_vcore rs_output rs_host CLI11::CLI11 Threads::Threads)
+target_link_libraries(rastersim PRIVATE rs_report rs_vcore rs_output rs_host CLI11::CLI11 Threads::Threads)

@@ -3,6 +3,7 @@
 //   rastersim render --scene NAME --engine rtl|model|both --out DIR [--size WxH] ...
 //   rastersim scenes
 //   rastersim bench
+//   rastersim report error-vs-runtime --scene NAME --out DIR
 #include <CLI/CLI.hpp>
 
 #include <charconv>
@@ -12,6 +13,7 @@
 #include "host/scenes.hpp"
 #include "interrupt.hpp"
 #include "render.hpp"
+#include "report/report.hpp"
 
 namespace {
 
@@ -74,6 +76,9 @@ int main(int argc, char** argv) {
   auto* scenes = app.add_subcommand("scenes", "list the built-in scenes");
   auto* bench = app.add_subcommand("bench", "print performance figures (cycles per frame, simulation speed)");
   bench->allow_extras();
+  auto* report = app.add_subcommand("report", "write a report: error-vs-runtime (see `rastersim report NAME --help`)");
+  report->allow_extras();
+  report->prefix_command();
 
   try {
     app.parse(argc, argv);
@@ -86,6 +91,15 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (*bench) return bench_main(argc, argv);
+  if (*report) {
+    rs::install_stop_handlers();
+    try {
+      return rs::report::report_main(argc, argv);
+    } catch (const rs::Interrupted& e) {
+      std::cerr << "\nrastersim: stopped by signal " << e.signal << "; no report written\n";
+      rs::die_by_signal(e.signal);
+    }
+  }
 
   if (opt.out_dir.empty()) {
     std::cerr << "rastersim: error: --out: empty path; name the output folder\n";

@@ -1,0 +1,367 @@
+// rastersim report error-vs-runtime: the error against the ideal renderer
+// as the tessellation level trades accuracy for time.
+//
+// For each level N x M of the scene's surface: triangles, fragments, RTL
+// cycles, RTL simulation seconds, model seconds, whether RTL and model made
+// the same frame, and the error at the pixel centres against the ideal
+// frame (model/host/ideal.hpp): coverage, colour RMSE / maximum / PSNR,
+// depth in depth-buffer LSBs. Writes report.md, points.csv, report.json
+// and log-log plots (PLplot) into --out, all or nothing.
+#include "report/report.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core_sim.hpp"
+#include "host/ideal.hpp"
+#include "host/scenes.hpp"
+#include "interrupt.hpp"
+#include "output/images.hpp"
+#include "output/output_dir.hpp"
+#include "output/stats.hpp"
+#include "report/metrics.hpp"
+#include "report/plot.hpp"
+
+namespace rs::report {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+struct Level {
+  int N = 0, M = 0;
+  std::string name() const { return std::to_string(N) + "x" + std::to_string(M); }
+};
+
+struct Point {
+  Level level;
+  uint64_t triangles = 0, drawn = 0, fragments = 0, cycles = 0, bound = 0;
+  double rtl_seconds = 0.0, model_seconds = 0.0;
+  bool bit_exact = false;
+  ImageError error;
+};
+
+// The files a report folder holds besides the per-level frames it lists in report.json.
+const std::set<std::string> kReportFiles = {"report.md",          "report.json",         "points.csv",
+                                            "ideal.png",          "rmse_vs_cycles.png",  "rmse_vs_seconds.png",
+                                            "coverage_vs_cycles.png", "depth_vs_cycles.png", "rmse_vs_level.png"};
+
+std::function<bool(const std::string&)> report_files(const fs::path& dir) {
+  std::set<std::string> names = kReportFiles;
+  try {
+    std::ifstream in(dir / "report.json");
+    if (in) {
+      const nlohmann::json j = nlohmann::json::parse(in);
+      for (const auto& f : j.at("files")) names.insert(f.get<std::string>());
+    }
+  } catch (const std::exception&) {
+    // an unreadable report.json lists nothing
+  }
+  return [names](const std::string& n) { return names.count(n) > 0; };
+}
+
+Frame ideal_as_frame(const IdealFrame& f) {
+  Frame out(f.width, f.height);
+  for (size_t i = 0; i < out.color.size(); ++i) {
+    uint32_t c = 0xFF000000u;
+    for (int k = 0; k < 3; ++k) c |= uint32_t(std::lround(255.0 * std::clamp(f.color[i][k], 0.0, 1.0))) << (8 * k);
+    out.color[i] = c;
+  }
+  return out;
+}
+
+std::vector<Level> parse_levels(const std::vector<std::string>& words) {
+  std::vector<Level> out;
+  for (const std::string& w : words) {
+    Level l;
+    char x = 0;
+    std::istringstream in(w);
+    if (!(in >> l.N >> x >> l.M) || x != 'x' || !in.eof() || l.N < 1 || l.M < 1 || l.N > 4096 || l.M > 4096)
+      throw std::invalid_argument("--levels: '" + w + "' is not NxM with N, M in 1..4096");
+    out.push_back(l);
+  }
+  return out;
+}
+
+std::string fmt_double(double v, int digits = 4) {
+  if (std::isinf(v)) return "inf";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
+  return b;
+}
+
+}  // namespace
+
+int error_vs_runtime(int argc, char** argv) {
+  CLI::App app{"rastersim report error-vs-runtime: error against the ideal renderer as the tessellation varies"};
+  std::string scene = "sphere", out_dir, size = "640x480";
+  std::vector<std::string> level_words = {"4x2", "8x4", "16x8", "32x16", "64x32", "128x64", "256x128"};
+  int samples = 4;
+  bool overwrite = false;
+  app.add_option("--scene", scene, "a scene of one tessellated surface (sphere)");
+  app.add_option("--out", out_dir, "output folder, replaced as a whole when the report is done")->required();
+  app.add_option("--size", size, "viewport WxH");
+  app.add_option("--levels", level_words, "tessellation levels NxM to sweep, comma-separated")->delimiter(',');
+  app.add_option("--samples", samples, "ideal renderer: S x S coverage samples per pixel")->check(CLI::Range(1, 16));
+  app.add_flag("--overwrite", overwrite, "replace --out even if it holds files rastersim did not write");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  int W = 0, H = 0;
+  {
+    char x = 0;
+    std::istringstream in(size);
+    if (!(in >> W >> x >> H) || x != 'x' || !in.eof() || W < 1 || H < 1 || W > 4096 || H > 4096) {
+      std::cerr << "rastersim: error: --size " << size << ": want WxH with each side in 1..4096\n";
+      return 2;
+    }
+  }
+  std::vector<Level> levels;
+  try {
+    levels = parse_levels(level_words);
+    for (const Level& l : levels) (void)scene_description(scene + ":" + l.name());  // the scene takes levels
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "rastersim: error: " << e.what() << "\n";
+    return 2;
+  }
+
+  std::optional<OutputDir> out;
+  try {
+    out.emplace(out_dir, report_files(fs::absolute(out_dir).lexically_normal()), overwrite);
+  } catch (const OutputPathError& e) {
+    std::cerr << "rastersim: error: --out " << out_dir << ": " << e.what() << "\n";
+    return 1;
+  }
+
+  try {
+    // The ideal frame: the same camera, light and material, the analytic surface.
+    const Scene base = sphere_scene(W, H);
+    IdealOptions iopt;
+    iopt.samples_per_axis = samples;
+    auto t0 = Clock::now();
+    const IdealFrame ideal = render_ideal(base, W, H, iopt);
+    const double ideal_seconds = since(t0);
+    write_color_png(out->path("ideal.png"), ideal_as_frame(ideal));
+    std::cerr << "rastersim report: ideal " << W << "x" << H << ", " << samples * samples
+              << " samples per pixel: " << fmt_double(ideal_seconds, 3) << " s\n";
+
+    std::vector<Point> points;
+    nlohmann::json files = nlohmann::json::array();
+    for (const Level& l : levels) {
+      throw_if_interrupted();
+      const std::string name = scene + ":" + l.name();
+      const ClipStream s = build_scene(name, W, H);
+      const fmt::cfg_t cfg = make_cfg(s);
+      const auto tris = to_hardware(s, cfg);
+      Point p;
+      p.level = l;
+
+      t0 = Clock::now();
+      ModelCore model(cfg);
+      model.clear();
+      for (const auto& t : tris) {
+        throw_if_interrupted();
+        model.draw(t);
+      }
+      const Frame mf = model.frame();
+      p.model_seconds = since(t0);
+
+      CoreSim sim(cfg);
+      sim.clear();
+      t0 = Clock::now();
+      p.cycles = sim.draw(tris);
+      p.rtl_seconds = since(t0);
+      const Frame rf = sim.frame();
+      p.bit_exact = rf.color == mf.color && rf.depth == mf.depth && rf.ids == mf.ids && sim.counts() == model.counts();
+
+      const CoreCounts& c = model.counts();
+      p.triangles = c.triangles_in;
+      p.drawn = c.triangles_drawn;
+      p.fragments = c.fragments;
+      p.bound = std::max({c.fragments, c.rows, c.triangles_in});
+      p.error = compare_with_ideal(rf, ideal);
+      const std::string png = "color_" + l.name() + ".png";
+      write_color_png(out->path(png), rf);
+      files.push_back(png);
+      std::cerr << "rastersim report: " << name << ": " << p.triangles << " triangles, " << p.cycles
+                << " cycles, RMSE " << fmt_double(p.error.color_rmse) << " LSB, coverage wrong "
+                << p.error.coverage_wrong << (p.bit_exact ? "" : "  RTL AND MODEL DIFFER") << "\n";
+      points.push_back(p);
+    }
+
+    // ---- Tables
+    std::ofstream csv(out->path("points.csv"));
+    csv << "level,N,M,triangles,drawn,fragments,cycles,bound,rtl_seconds,model_seconds,bit_exact,"
+           "coverage_wrong,coverage_missing,coverage_extra,color_rmse,color_max,psnr_db,depth_pixels,depth_mean,"
+           "depth_max\n";
+    for (const Point& p : points)
+      csv << p.level.name() << "," << p.level.N << "," << p.level.M << "," << p.triangles << "," << p.drawn << ","
+          << p.fragments << "," << p.cycles << "," << p.bound << "," << p.rtl_seconds << "," << p.model_seconds << ","
+          << (p.bit_exact ? 1 : 0) << "," << p.error.coverage_wrong << "," << p.error.coverage_missing << ","
+          << p.error.coverage_extra << "," << p.error.color_rmse << "," << p.error.color_max << ","
+          << fmt_double(p.error.psnr_db, 6) << "," << p.error.depth_pixels << "," << p.error.depth_mean << ","
+          << p.error.depth_max << "\n";
+    csv.close();
+    if (!csv) throw std::runtime_error("cannot write " + out->path("points.csv"));
+
+    // ---- Plots and fits
+    std::vector<double> cyc, sec, rmse, cov, dmax, nn;
+    for (const Point& p : points) {
+      cyc.push_back(double(p.cycles));
+      sec.push_back(p.rtl_seconds);
+      rmse.push_back(p.error.color_rmse);
+      cov.push_back(double(p.error.coverage_wrong));
+      dmax.push_back(p.error.depth_max);
+      nn.push_back(double(p.level.N));
+    }
+    const double slope_n = loglog_slope(nn, rmse), slope_cov_n = loglog_slope(nn, cov);
+    const double slope_cyc = loglog_slope(cyc, rmse);
+    auto front_series = [&](const std::vector<double>& x, const std::vector<double>& y) {
+      Series f;
+      f.label = "Pareto front";
+      f.color = 3;
+      f.dashed = true;
+      for (size_t i : pareto_front(x, y)) f.x.push_back(x[i]), f.y.push_back(y[i]);
+      return f;
+    };
+    // The lecture's ray-casting cost, pixels x objects x (lights + 1), for scale.
+    const double raycast = double(W) * double(H) * double(base.objects.size()) * 2.0;
+    auto plot_vs = [&](const std::string& file, const std::string& title, const std::string& xl,
+                       const std::string& yl, const std::vector<double>& x, const std::vector<double>& y,
+                       std::vector<std::string> notes, bool raycast_line, bool front = true,
+                       std::vector<Series> extra = {}) {
+      Plot pl;
+      pl.title = title;
+      pl.xlabel = xl;
+      pl.ylabel = yl;
+      Series s;
+      s.label = (front ? "" : "colour RMSE, ") + std::string("tessellation levels ") + levels.front().name() +
+                " .. " + levels.back().name();
+      s.x = x;
+      s.y = y;
+      s.color = 2;
+      pl.series.push_back(s);
+      if (front) pl.series.push_back(front_series(x, y));
+      for (Series& e : extra) pl.series.push_back(std::move(e));
+      if (raycast_line) {
+        Series r;
+        r.label = "ray casting: pixels x objects x (lights + 1) = " + fmt_double(raycast, 3) + " steps";
+        double lo = INFINITY, hi = 0.0;
+        for (double v : y)
+          if (v > 0.0) lo = std::min(lo, v), hi = std::max(hi, v);
+        if (hi > 0.0) {
+          r.x = {raycast, raycast};
+          r.y = {lo, hi};
+          r.color = 7;
+          r.points = false;
+          pl.series.push_back(r);
+        }
+      }
+      pl.notes = std::move(notes);
+      write_loglog_png(out->path(file), pl);
+    };
+    plot_vs("rmse_vs_cycles.png", "Colour error against cycles (" + scene + ")", "RTL cycles",
+            "colour RMSE (UNORM8 LSB)", cyc, rmse, {"fitted slope " + fmt_double(slope_cyc, 3)}, true);
+    plot_vs("rmse_vs_seconds.png", "Colour error against simulation time (" + scene + ")", "RTL simulation seconds",
+            "colour RMSE (UNORM8 LSB)", sec, rmse, {}, false);
+    plot_vs("coverage_vs_cycles.png", "Silhouette pixels wrong against cycles (" + scene + ")", "RTL cycles",
+            "pixels whose centre coverage is wrong", cyc, cov, {}, true);
+    plot_vs("depth_vs_cycles.png", "Depth error against cycles (" + scene + ")", "RTL cycles",
+            "largest depth error (UNORM24 LSB)", cyc, dmax, {}, false);
+    plot_vs("rmse_vs_level.png", "Error against the tessellation level N (" + scene + ")", "N (N x N/2 grid)",
+            "colour RMSE (LSB); silhouette pixels wrong", nn, rmse,
+            {"RMSE slope " + fmt_double(slope_n, 3) + ", coverage slope " + fmt_double(slope_cov_n, 3),
+             "(a tessellation error falls as N^-2)"},
+            false, false, {Series{"silhouette pixels wrong", nn, cov, 4}});
+
+    // ---- report.md
+    bool all_exact = true;
+    for (const Point& p : points) all_exact = all_exact && p.bit_exact;
+    std::ofstream md(out->path("report.md"));
+    md << "# Error against run time: " << scene << ", " << W << "x" << H << "\n\n";
+    md << "Each tessellation level of the scene's surface rendered by the RTL and the model, its frame "
+          "compared at the pixel centres with the ideal frame: the analytic surface ray-cast in double "
+          "precision, with the same camera, light and material, shaded per pixel (Blinn-Phong), "
+       << samples * samples << " coverage samples per pixel (`ideal.png`, " << fmt_double(ideal_seconds, 3)
+       << " s). Colour is the RMSE and maximum over R, G, B of every pixel in UNORM8 LSBs; depth in "
+          "UNORM24 LSBs where both frames cover the centre.\n\n";
+    md << "RTL and model frames " << (all_exact ? "identical at every level" : "DIFFER at some level") << ".\n\n";
+    md << "| level | triangles | drawn | fragments | cycles | cycles / bound | RTL s | model s | coverage wrong "
+          "| RMSE | max | PSNR dB | depth mean | depth max |\n";
+    md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+    for (const Point& p : points)
+      md << "| " << p.level.name() << " | " << p.triangles << " | " << p.drawn << " | " << p.fragments << " | "
+         << p.cycles << " | " << fmt_double(double(p.cycles) / double(std::max<uint64_t>(p.bound, 1)), 3) << " | "
+         << fmt_double(p.rtl_seconds, 3) << " | " << fmt_double(p.model_seconds, 3) << " | "
+         << p.error.coverage_wrong << " | " << fmt_double(p.error.color_rmse, 3) << " | "
+         << fmt_double(p.error.color_max, 3) << " | " << fmt_double(p.error.psnr_db, 3) << " | "
+         << fmt_double(p.error.depth_mean, 3) << " | " << fmt_double(p.error.depth_max, 3) << " |\n";
+    md << "\nFitted log-log slopes against N: colour RMSE " << fmt_double(slope_n, 3) << ", silhouette pixels "
+       << fmt_double(slope_cov_n, 3) << " (a tessellation error falls as N^-2 until the pipeline's own "
+       << "rounding and the per-vertex shading dominate); colour RMSE against cycles " << fmt_double(slope_cyc, 3)
+       << ".\n\n";
+    md << "For scale, the lecture's ray-casting cost: pixels x objects x (lights + 1) = " << fmt_double(raycast, 4)
+       << " intersection steps per frame.\n\n";
+    md << "![](rmse_vs_cycles.png)\n![](rmse_vs_seconds.png)\n![](coverage_vs_cycles.png)\n"
+          "![](depth_vs_cycles.png)\n![](rmse_vs_level.png)\n";
+    md.close();
+    if (!md) throw std::runtime_error("cannot write " + out->path("report.md"));
+
+    nlohmann::json j;
+    j["report"] = "error-vs-runtime";
+    j["scene"] = scene;
+    j["width"] = W;
+    j["height"] = H;
+    j["ideal_samples_per_pixel"] = samples * samples;
+    j["bit_exact"] = all_exact;
+    j["slope_rmse_vs_n"] = slope_n;
+    j["slope_coverage_vs_n"] = slope_cov_n;
+    for (const char* f : {"report.md", "report.json", "points.csv", "ideal.png", "rmse_vs_cycles.png",
+                          "rmse_vs_seconds.png", "coverage_vs_cycles.png", "depth_vs_cycles.png", "rmse_vs_level.png"})
+      files.push_back(f);
+    j["files"] = files;
+    write_json(out->path("report.json"), j);
+    out->commit();
+    std::cout << "rastersim report: " << fs::path(out_dir).string() << "/report.md"
+              << (all_exact ? "" : " (RTL and model differ)") << "\n";
+    return all_exact ? 0 : 3;
+  } catch (const Interrupted&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::cerr << "rastersim: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+int report_main(int argc, char** argv) {
+  // argv[1] is "report", argv[2] the report's name.
+  const std::string usage = "usage: rastersim report error-vs-runtime --out DIR [options]  (--help for each)\n";
+  if (argc < 3) {
+    std::cerr << usage;
+    return 2;
+  }
+  const std::string which = argv[2];
+  if (which == "error-vs-runtime") return error_vs_runtime(argc - 2, argv + 2);
+  if (which == "--help" || which == "-h") {
+    std::cout << usage;
+    return 0;
+  }
+  std::cerr << "rastersim: error: unknown report '" << which << "' (reports: error-vs-runtime)\n" << usage;
+  return 2;
+}
+
+}  // namespace rs::report

@@ -1,0 +1,31 @@
+// Plots for the reports, drawn by PLplot (its C++ binding, cairo PNG driver):
+// log-log scatter and line plots of measured series, one PNG each.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace rs::report {
+
+struct Series {
+  std::string label;
+  std::vector<double> x, y;  // points; only positive values can be shown on log axes
+  int color = 1;             // index into the palette: 1 black, 2 blue, 3 red, 4 green, 5 orange, 6 purple
+  bool line = true;          // join the points in order
+  bool points = true;        // mark each point
+  bool dashed = false;
+};
+
+struct Plot {
+  std::string title, xlabel, ylabel;
+  std::vector<Series> series;
+  std::vector<std::string> notes;  // lines of text in the top right corner (a fitted slope, ...)
+  int width = 900, height = 600;   // pixels
+};
+
+// Writes the plot with both axes logarithmic (decades spanning every
+// positive value; points at or below zero are left out and counted in a
+// note). Throws std::runtime_error naming the path if it cannot be written.
+void write_loglog_png(const std::string& path, const Plot& plot);
+
+}  // namespace rs::report

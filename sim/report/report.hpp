@@ -1,0 +1,13 @@
+// rastersim report NAME ...: reports that sweep the pipeline's knobs and
+// write a Markdown report with tables, CSV files and PNG plots.
+#pragma once
+
+namespace rs::report {
+
+// argv[1] is "report", argv[2] the report's name. Returns the exit code.
+int report_main(int argc, char** argv);
+
+// rastersim report error-vs-runtime (argv[0] is the report's name).
+int error_vs_runtime(int argc, char** argv);
+
+}  // namespace rs::report

@@ -1,0 +1,185 @@
+// The reports: their measures against hand-made frames, the plots written,
+// and `rastersim report` run as a user would: the files it leaves, its
+// figures (the tessellation error falls as N^-2), and its refusals.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "../output/temp_dir.hpp"
+#include "report/metrics.hpp"
+#include "report/plot.hpp"
+
+#ifndef RASTERSIM_EXE
+#error "RASTERSIM_EXE (the path of the rastersim binary) must be defined by CMake"
+#endif
+
+namespace rs::test {
+namespace {
+
+namespace fs = std::filesystem;
+using report::compare_with_ideal;
+
+IdealFrame blank_ideal(int w, int h) {
+  IdealFrame f;
+  f.width = w, f.height = h, f.samples_per_axis = 1;
+  const size_t n = size_t(w) * h;
+  f.centre_hit.assign(n, 0);
+  f.centre_depth.assign(n, 0.0);
+  f.centre_color.assign(n, glm::dvec3(0.0));
+  f.centre_object.assign(n, -1);
+  f.coverage.assign(n, 0.0);
+  f.color.assign(n, glm::dvec3(0.0));
+  return f;
+}
+
+TEST(ReportMetrics, CoverageColourAndDepthAgainstHandMadeFrames) {
+  IdealFrame ideal = blank_ideal(4, 2);
+  Frame f(4, 2);
+  for (uint32_t& c : f.color) c = 0xFF000000u;  // opaque black, the ideal's background
+  EXPECT_EQ(compare_with_ideal(f, ideal).color_rmse, 0.0);
+  EXPECT_TRUE(std::isinf(compare_with_ideal(f, ideal).psnr_db));
+  // Pixel 1: covered in both, red 200 against 0.8 * 255 = 204, depth 1000 against 1002.5.
+  ideal.centre_hit[1] = 1;
+  ideal.centre_color[1] = {0.8, 0.0, 0.0};
+  ideal.centre_depth[1] = 1002.5;
+  f.ids[1] = 7;
+  f.color[1] = 0xFF000000u | 200u;
+  f.depth[1] = 1000;
+  // Pixel 2: the ideal covers it, the frame does not; pixel 5 the other way round.
+  ideal.centre_hit[2] = 1;
+  f.ids[5] = 3;
+  const report::ImageError e = compare_with_ideal(f, ideal);
+  EXPECT_EQ(e.pixels, 8u);
+  EXPECT_EQ(e.coverage_missing, 1u);
+  EXPECT_EQ(e.coverage_extra, 1u);
+  EXPECT_EQ(e.coverage_wrong, 2u);
+  EXPECT_DOUBLE_EQ(e.color_max, 4.0);
+  EXPECT_DOUBLE_EQ(e.color_rmse, std::sqrt(16.0 / 24.0));
+  EXPECT_NEAR(e.psnr_db, 20.0 * std::log10(255.0 / std::sqrt(16.0 / 24.0)), 1e-12);
+  EXPECT_EQ(e.depth_pixels, 1u);
+  EXPECT_DOUBLE_EQ(e.depth_max, 2.5);
+  EXPECT_THROW(compare_with_ideal(Frame(3, 2), ideal), std::invalid_argument);
+}
+
+TEST(ReportMetrics, SlopeAndParetoFront) {
+  const std::vector<double> n{4, 8, 16, 32}, e{1.0, 0.25, 0.0625, 0.015625};
+  EXPECT_NEAR(report::loglog_slope(n, e), -2.0, 1e-12);
+  EXPECT_TRUE(std::isnan(report::loglog_slope({1.0}, {1.0})));
+  // Point 2 costs more than point 1 and is no better: off the front.
+  const std::vector<double> cost{10, 20, 30, 40}, err{5, 3, 4, 1};
+  EXPECT_EQ(report::pareto_front(cost, err), (std::vector<size_t>{0, 1, 3}));
+}
+
+TEST(ReportPlot, WritesAPngAndRefusesAPathItCannotWrite) {
+  TempDir dir;
+  report::Plot p;
+  p.title = "t";
+  p.series.push_back({"s", {1, 10, 100}, {3, 0.3, 0.03}});
+  p.series.push_back({"zero", {1, 2}, {0, 1}});  // a point at 0 cannot be shown on a log axis
+  report::write_loglog_png(dir.file("a.png"), p);
+  std::ifstream in(dir.file("a.png"), std::ios::binary);
+  char magic[8] = {};
+  in.read(magic, 8);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+  EXPECT_THROW(report::write_loglog_png(dir.file("no/such/dir/a.png"), p), std::runtime_error);
+}
+
+std::string q(const std::string& s) {
+  std::string r = "'";
+  for (char c : s) r += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return r + "'";
+}
+
+struct Cmd {
+  int code = -1;
+  std::string out;
+};
+
+Cmd rastersim(const std::string& args) {
+  Cmd r;
+  FILE* p = ::popen((q(RASTERSIM_EXE) + " " + args + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int st = ::pclose(p);
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
+  return r;
+}
+
+std::set<std::string> files_in(const fs::path& d) {
+  std::set<std::string> s;
+  for (const auto& e : fs::directory_iterator(d)) s.insert(e.path().filename().string());
+  return s;
+}
+
+TEST(ReportCli, ErrorVsRuntimeWritesItsFilesAndTheErrorFallsAsNMinus2) {
+  TempDir dir;
+  const fs::path out = dir.path() / "rep";
+  const Cmd r = rastersim("report error-vs-runtime --scene sphere --size 320x240 --levels 8x4,16x8,32x16,64x32 "
+                          "--samples 2 --out " + q(out.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::set<std::string> want = {"report.md",          "report.json",        "points.csv",
+                                      "ideal.png",          "rmse_vs_cycles.png", "rmse_vs_seconds.png",
+                                      "coverage_vs_cycles.png", "depth_vs_cycles.png", "rmse_vs_level.png",
+                                      "color_8x4.png",      "color_16x8.png",     "color_32x16.png",
+                                      "color_64x32.png"};
+  EXPECT_EQ(files_in(out), want);
+  std::ifstream in(out / "report.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j.at("bit_exact").get<bool>());
+  // Silhouette pixels wrong: the sagitta of the polygon shrinks as N^-2.
+  EXPECT_LT(j.at("slope_coverage_vs_n").get<double>(), -1.6);
+  EXPECT_GT(j.at("slope_coverage_vs_n").get<double>(), -2.6);
+  EXPECT_LT(j.at("slope_rmse_vs_n").get<double>(), -0.8);
+  std::ifstream csv(out / "points.csv");
+  std::string line;
+  int rows = -1;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 4);
+  // A second run into the same folder replaces it as a whole: fewer levels, fewer files.
+  const Cmd again = rastersim("report error-vs-runtime --size 160x120 --levels 4x2 --samples 1 --out " +
+                              q(out.string()));
+  ASSERT_EQ(again.code, 0) << again.out;
+  EXPECT_EQ(files_in(out).count("color_64x32.png"), 0u);
+  EXPECT_EQ(files_in(out).count("color_4x2.png"), 1u);
+}
+
+TEST(ReportCli, BadArgumentsAreRefusedAndLeaveNothing) {
+  TempDir dir;
+  const std::string out = q((dir.path() / "rep").string());
+  struct Case {
+    std::string args, words;
+    int code;
+  };
+  for (const Case& c : {Case{"report error-vs-runtime --scene fill --out " + out, "'fill' has no tessellation", 2},
+                        Case{"report error-vs-runtime --scene teapot --out " + out, "unknown scene 'teapot'", 2},
+                        Case{"report error-vs-runtime --levels 8y4 --out " + out, "'8y4' is not NxM", 2},
+                        Case{"report error-vs-runtime --size 0x10 --out " + out, "--size 0x10", 2},
+                        Case{"report error-vs-runtime", "--out is required", 2},
+                        Case{"report nonsense --out " + out, "unknown report 'nonsense'", 2},
+                        Case{"report", "usage: rastersim report", 2}}) {
+    const Cmd r = rastersim(c.args);
+    EXPECT_EQ(r.code, c.code) << c.args << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.words), std::string::npos) << c.args << "\n" << r.out;
+    EXPECT_FALSE(fs::exists(dir.path() / "rep")) << c.args;
+  }
+  // A folder holding somebody else's file is refused before anything runs.
+  fs::create_directories(dir.path() / "mine");
+  std::ofstream(dir.path() / "mine" / "notes.txt") << "keep me";
+  const Cmd r = rastersim("report error-vs-runtime --levels 4x2 --out " + q((dir.path() / "mine").string()));
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("notes.txt"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir.path() / "mine" / "notes.txt"));
+}
+
+}  // namespace
+}  // namespace rs::test
