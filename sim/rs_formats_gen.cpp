@@ -57,6 +57,14 @@ struct Struct {
   std::vector<Field> fields;
   int width = 0;
   std::string comment;
+  // A tagged union: a field `kind` of enum tag_enum, then a body as wide as
+  // the widest member, holding the member that kind names in its low bits.
+  // fields are the members (all at offset 0), tags their kind values.
+  bool is_union = false;
+  std::string tag_enum;
+  std::vector<int64_t> tags;
+  std::vector<std::string> tag_words;
+  int body_width = 0;
 };
 
 // A table: rows with a name and one value per column, each column an
@@ -120,7 +128,9 @@ bool is_reserved(const std::string& s) {
       "output", "package", "parameter", "priority", "property", "protected", "public", "real",
       "reg", "release", "return", "short", "shortint", "signed", "sizeof", "static", "string",
       "struct", "super", "switch", "table", "task", "this", "time", "type", "typedef", "union",
-      "unique", "unsigned", "var", "virtual", "void", "wait", "while", "wire", "with", "xor"};
+      "unique", "unsigned", "var", "virtual", "void", "wait", "while", "wire", "with", "xor",
+      "tri", "tri0", "tri1", "triand", "trior", "trireg", "wand", "wor", "uwire", "supply0", "supply1",
+      "bind", "assert", "assume", "cover", "sequence"};
   for (const char* w : words)
     if (s == w) return true;
   return false;
@@ -306,7 +316,7 @@ Field parse_field(const std::vector<std::string>& w, const std::string& comment,
     f.type_name = type;
     f.width = d.structs[d.struct_index.at(type)].width;
   } else {
-    throw Error("unknown field type '" + type + "' (want s:WIDTH, u:WIDTH, an enum or a struct)");
+    throw Error("unknown field type '" + type + "' (want s:WIDTH, u:WIDTH, an enum, a struct or a union)");
   }
   f.count = 0;
   if (!count.empty()) {
@@ -323,7 +333,7 @@ Defs parse(const std::string& path) {
   Defs d;
   std::string line;
   int lineno = 0;
-  enum { Top, InEnum, InStruct, InTable } state = Top;
+  enum { Top, InEnum, InStruct, InUnion, InTable } state = Top;
   int open_line = 0;
   std::vector<std::string> w;
   std::string comment;
@@ -358,8 +368,28 @@ Defs parse(const std::string& path) {
             throw Error("bad or duplicate struct name '" + w[1] + "'");
           d.struct_index[w[1]] = static_cast<int>(d.structs.size());
           d.order.push_back({Item::Struct, d.structs.size()});
-          d.structs.push_back({w[1], {}, 0, comment});
+          Struct st;
+          st.name = w[1];
+          st.comment = comment;
+          d.structs.push_back(st);
           state = InStruct;
+          open_line = lineno;
+        } else if (kw == "union") {
+          if (w.size() != 3) throw Error("union needs a name and its tag enum: union NAME ENUM");
+          if (!is_ident(w[1]) || d.struct_index.count(w[1]) || d.values.count(w[1]) || d.enum_index.count(w[1]))
+            throw Error("bad or duplicate union name '" + w[1] + "'");
+          if (!d.enum_index.count(w[2])) throw Error("union tag '" + w[2] + "' is not an enum defined above");
+          if (w[1].size() < 3 || w[1].substr(w[1].size() - 2) != "_t")
+            throw Error("union name '" + w[1] + "' must end in _t (its accessors drop the _t)");
+          d.struct_index[w[1]] = static_cast<int>(d.structs.size());
+          d.order.push_back({Item::Struct, d.structs.size()});
+          Struct u;
+          u.name = w[1];
+          u.comment = comment;
+          u.is_union = true;
+          u.tag_enum = w[2];
+          d.structs.push_back(u);
+          state = InUnion;
           open_line = lineno;
         } else if (kw == "table") {
           if (w.size() != 3) throw Error("table needs a prefix and a count name: table PREFIX COUNT");
@@ -371,7 +401,7 @@ Defs parse(const std::string& path) {
           state = InTable;
           open_line = lineno;
         } else {
-          throw Error("unknown keyword '" + kw + "' (want const, enum, struct or table)");
+          throw Error("unknown keyword '" + kw + "' (want const, enum, struct, union or table)");
         }
       } else if (state == InTable) {
         Table& t = d.tables.back();
@@ -427,6 +457,36 @@ Defs parse(const std::string& path) {
         } else {
           throw Error("unknown keyword '" + kw + "' inside table (want column, row or end)");
         }
+      } else if (state == InUnion) {
+        Struct& u = d.structs.back();
+        const Enum& tag = d.enums[d.enum_index.at(u.tag_enum)];
+        if (kw == "end") {
+          if (w.size() != 1) throw Error("'end' takes nothing after it");
+          if (u.fields.empty()) throw Error("union " + u.name + " has no members");
+          for (const Field& f : u.fields) u.body_width = std::max(u.body_width, f.width);
+          u.width = tag.width + u.body_width;
+          state = Top;
+        } else if (kw == "member") {
+          // member TAG NAME TYPE
+          if (w.size() < 4) throw Error("a member needs a tag value, a name and a type: member TAG NAME TYPE");
+          bool found = false;
+          for (const EnumValue& ev : tag.values) found = found || ev.name == w[1];
+          if (!found) throw Error("'" + w[1] + "' is not a value of " + u.tag_enum);
+          for (const std::string& t : u.tag_words)
+            if (t == w[1]) throw Error("tag " + w[1] + " has a member already");
+          std::vector<std::string> fw(w.begin() + 1, w.end());
+          fw[0] = "field";
+          Field f = parse_field(fw, comment, d);
+          if (f.name == "kind" || f.name == "body") throw Error("a member cannot be named kind or body");
+          if (f.count) throw Error("a member cannot be an array; wrap it in a struct");
+          for (const Field& o : u.fields)
+            if (o.name == f.name) throw Error("member '" + f.name + "' appears twice");
+          u.fields.push_back(f);
+          u.tags.push_back(d.values.at(w[1]));
+          u.tag_words.push_back(w[1]);
+        } else {
+          throw Error("unknown keyword '" + kw + "' inside union (want member or end)");
+        }
       } else if (state == InEnum) {
         Enum& e = d.enums.back();
         if (kw == "end") {
@@ -469,13 +529,52 @@ Defs parse(const std::string& path) {
     }
   }
   if (state != Top)
-    throw Error(path + ":" + std::to_string(open_line) + ": enum, struct or table is never closed with 'end'");
+    throw Error(path + ":" + std::to_string(open_line) + ": enum, struct, union or table is never closed with 'end'");
   return d;
 }
 
 std::string comment_suffix(const std::string& c) { return c.empty() ? "" : "  // " + c; }
 
 std::string sv_range(int width) { return "[" + std::to_string(width - 1) + ":0]"; }
+
+std::string sv_type(const Field& f) {
+  std::string arr = f.count ? sv_range(f.count) : "";
+  if (f.kind == Kind::Signed) return "logic signed " + arr + sv_range(f.width);
+  if (f.kind == Kind::Unsigned) return "logic " + arr + sv_range(f.width);
+  return f.type_name + (f.count ? " " + arr : "");
+}
+
+// The name of a union without its _t: the prefix of its accessors.
+std::string union_base(const Struct& u) { return u.name.substr(0, u.name.size() - 2); }
+
+// A tagged union as a packed struct of its tag and its body, with a reader
+// and a constructor function per member.
+void write_sv_union(const Struct& u, std::ostream& o) {
+  o << "  typedef struct packed {" << comment_suffix(u.comment) << "\n";
+  o << "    " << u.tag_enum << " kind;  // which member the body holds\n";
+  o << "    logic " << sv_range(u.body_width) << " body;  // that member, in its low bits; the rest zero\n";
+  o << "  } " << u.name << ";  // " << u.width << " bits\n";
+  const std::string base = union_base(u);
+  for (size_t m = 0; m < u.fields.size(); ++m) {
+    const Field& f = u.fields[m];
+    const std::string t = sv_type(f);
+    o << "  // " << u.tag_words[m] << ": " << f.name << (f.comment.empty() ? "" : ", " + f.comment) << "\n";
+    o << "  // verilator lint_off UNUSEDSIGNAL\n";  // the tag and the body above the member are not read
+    o << "  function automatic " << t << " " << base << "_" << f.name << "(" << u.name << " u);\n";
+    o << "    return " << (f.kind == Kind::Signed ? "$signed(" : "") << "u.body" << sv_range(f.width)
+      << (f.kind == Kind::Signed ? ")" : "") << ";\n";
+    o << "  endfunction\n";
+    o << "  // verilator lint_on UNUSEDSIGNAL\n";
+    o << "  function automatic " << u.name << " " << base << "_from_" << f.name << "(" << t << " v);\n";
+    o << "    " << u.name << " u;\n";
+    o << "    u.kind = " << u.tag_words[m] << ";\n";
+    o << "    u.body = '0;\n";
+    o << "    u.body" << sv_range(f.width) << " = v;\n";
+    o << "    return u;\n";
+    o << "  endfunction\n";
+  }
+  o << "\n";
+}
 
 void write_sv(const Defs& d, const std::string& src, std::ostream& o) {
   o << "// Generated from " << src << " by rs_formats_gen. Do not edit: change the .def file.\n";
@@ -509,15 +608,12 @@ void write_sv(const Defs& d, const std::string& src, std::ostream& o) {
     o << "\n";
   }
   for (const Struct& s : d.structs) {
-    o << "  typedef struct packed {" << comment_suffix(s.comment) << "\n";
-    for (const Field& f : s.fields) {
-      std::string type;
-      std::string arr = f.count ? sv_range(f.count) : "";
-      if (f.kind == Kind::Signed) type = "logic signed " + arr + sv_range(f.width);
-      else if (f.kind == Kind::Unsigned) type = "logic " + arr + sv_range(f.width);
-      else type = f.type_name + (f.count ? " " + arr : "");
-      o << "    " << type << " " << f.name << ";" << comment_suffix(f.comment) << "\n";
+    if (s.is_union) {
+      write_sv_union(s, o);
+      continue;
     }
+    o << "  typedef struct packed {" << comment_suffix(s.comment) << "\n";
+    for (const Field& f : s.fields) o << "    " << sv_type(f) << " " << f.name << ";" << comment_suffix(f.comment) << "\n";
     o << "  } " << s.name << ";  // " << s.width << " bits\n\n";
   }
   o << "endpackage\n";
@@ -527,6 +623,94 @@ void write_sv(const Defs& d, const std::string& src, std::ostream& o) {
 std::string cpp_type(const Field& f) {
   std::string t = f.kind == Kind::Signed ? "int64_t" : f.kind == Kind::Unsigned ? "uint64_t" : f.type_name;
   return f.count ? "std::array<" + t + ", " + std::to_string(f.count) + ">" : t;
+}
+
+// One element of a field: `ref` written at bit offset `off` (an expression added to off_).
+void emit_pack(const Field& f, const std::string& ref, const std::string& off, const std::string& where,
+               std::ostream& o) {
+  if (f.kind == Kind::Struct) {
+    o << "    " << ref << ".pack(w_, off_ + " << off << ");\n";
+  } else if (f.kind == Kind::Enum) {
+    o << "    put_bits(w_, off_ + " << off << ", " << f.width << ", fit_unsigned(uint64_t(" << ref << "), "
+      << f.width << ", \"" << where << "\"));\n";
+  } else if (f.kind == Kind::Signed) {
+    o << "    put_bits(w_, off_ + " << off << ", " << f.width << ", fit_signed(" << ref << ", " << f.width
+      << ", \"" << where << "\"));\n";
+  } else {
+    o << "    put_bits(w_, off_ + " << off << ", " << f.width << ", fit_unsigned(" << ref << ", " << f.width
+      << ", \"" << where << "\"));\n";
+  }
+}
+
+void emit_unpack(const Field& f, const std::string& ref, const std::string& off, std::ostream& o) {
+  if (f.kind == Kind::Struct)
+    o << "    " << ref << " = " << f.type_name << "::unpack(w_, off_ + " << off << ");\n";
+  else if (f.kind == Kind::Enum)
+    o << "    " << ref << " = " << f.type_name << "(get_bits(w_, off_ + " << off << ", " << f.width << "));\n";
+  else if (f.kind == Kind::Signed)
+    o << "    " << ref << " = sign_extend(get_bits(w_, off_ + " << off << ", " << f.width << "), " << f.width << ");\n";
+  else
+    o << "    " << ref << " = get_bits(w_, off_ + " << off << ", " << f.width << ");\n";
+}
+
+std::string describe_expr(const Field& f, const std::string& ref) {
+  if (f.kind == Kind::Struct) return ref + ".describe()";
+  if (f.kind == Kind::Enum) return "std::string(to_string(" + ref + "))";
+  return "std::to_string(" + ref + ")";
+}
+
+// A tagged union: its kind and one member per tag value, of which only the
+// one kind names is meaningful (packed, compared and described).
+void write_cpp_union(const Struct& u, std::ostream& o) {
+  const int tw = u.width - u.body_width;
+  o << "struct " << u.name << " {" << comment_suffix(u.comment) << "\n";
+  o << "  static constexpr int WIDTH = " << u.width << ";\n";
+  o << "  static constexpr int WORDS = " << (u.width + 31) / 32 << ";\n";
+  o << "  static constexpr int BODY_WIDTH = " << u.body_width << ";\n";
+  o << "  " << u.tag_enum << " kind{};  // which member is meant\n";
+  for (const Field& f : u.fields) o << "  " << cpp_type(f) << " " << f.name << "{};" << comment_suffix(f.comment) << "\n";
+  o << "\n  // Makes a beat holding one member.\n";
+  for (size_t m = 0; m < u.fields.size(); ++m) {
+    const Field& f = u.fields[m];
+    o << "  static " << u.name << " from_" << f.name << "(const " << cpp_type(f) << "& v_) {\n    " << u.name
+      << " u_;\n    u_.kind = " << u.tag_enum << "::" << u.tag_words[m] << ";\n    u_." << f.name
+      << " = v_;\n    return u_;\n  }\n";
+  }
+  o << "  bool operator==(const " << u.name << "& o_) const {\n    if (kind != o_.kind) return false;\n"
+    << "    switch (kind) {\n";
+  for (size_t m = 0; m < u.fields.size(); ++m)
+    o << "      case " << u.tag_enum << "::" << u.tag_words[m] << ": return " << u.fields[m].name << " == o_."
+      << u.fields[m].name << ";\n";
+  o << "      default: return true;\n    }\n  }\n";
+  o << "  // Writes the union at bit offset off of w: kind above the body, the body zero but for its member.\n";
+  o << "  void pack(uint32_t* w_, int off_ = 0) const {\n";
+  o << "    put_bits(w_, off_ + " << u.body_width << ", " << tw << ", fit_unsigned(uint64_t(kind), " << tw << ", \""
+    << u.name << ".kind\"));\n";
+  o << "    for (int i_ = 0; i_ < " << u.body_width << "; i_ += 64) put_bits(w_, off_ + i_, " << u.body_width
+    << " - i_ < 64 ? " << u.body_width << " - i_ : 64, 0);\n";
+  o << "    switch (kind) {\n";
+  for (size_t m = 0; m < u.fields.size(); ++m) {
+    o << "      case " << u.tag_enum << "::" << u.tag_words[m] << ": {\n";
+    emit_pack(u.fields[m], u.fields[m].name, "0", u.name + "." + u.fields[m].name, o);
+    o << "        break;\n      }\n";
+  }
+  o << "      default: break;\n    }\n  }\n";
+  o << "  // Reads the union from bit offset off of w.\n";
+  o << "  static " << u.name << " unpack(const uint32_t* w_, int off_ = 0) {\n    " << u.name << " s_;\n";
+  o << "    s_.kind = " << u.tag_enum << "(get_bits(w_, off_ + " << u.body_width << ", " << tw << "));\n";
+  o << "    switch (s_.kind) {\n";
+  for (size_t m = 0; m < u.fields.size(); ++m) {
+    o << "      case " << u.tag_enum << "::" << u.tag_words[m] << ": {\n";
+    emit_unpack(u.fields[m], "s_." + u.fields[m].name, "0", o);
+    o << "        break;\n      }\n";
+  }
+  o << "      default: break;\n    }\n    return s_;\n  }\n";
+  o << "  std::string describe() const {\n    switch (kind) {\n";
+  for (size_t m = 0; m < u.fields.size(); ++m)
+    o << "      case " << u.tag_enum << "::" << u.tag_words[m] << ": return \"{" << u.tag_words[m] << " "
+      << u.fields[m].name << "=\" + " << describe_expr(u.fields[m], u.fields[m].name) << " + \"}\";\n";
+  o << "      default: return std::string(\"{\") + to_string(kind) + \"}\";\n    }\n  }\n";
+  o << "};  // " << u.width << " bits\n\n";
 }
 
 void write_cpp(const Defs& d, const std::string& src, std::ostream& o) {
@@ -614,6 +798,10 @@ inline uint64_t fit_unsigned(uint64_t v, int width, const char* where) {
   }
   o << "// ---------------------------------------------------------------------------\n// Packed structs\n";
   for (const Struct& s : d.structs) {
+    if (s.is_union) {
+      write_cpp_union(s, o);
+      continue;
+    }
     o << "struct " << s.name << " {" << comment_suffix(s.comment) << "\n";
     o << "  static constexpr int WIDTH = " << s.width << ";\n";
     o << "  static constexpr int WORDS = " << (s.width + 31) / 32 << ";\n";
@@ -624,23 +812,9 @@ inline uint64_t fit_unsigned(uint64_t v, int width, const char* where) {
     o << "  void pack(uint32_t* w_, int off_ = 0) const {\n";
     for (const Field& f : s.fields) {
       int n = f.count ? f.count : 1;
-      std::string where = s.name + "." + f.name;
-      for (int i = 0; i < n; ++i) {
-        std::string ref = f.name + (f.count ? "[" + std::to_string(i) + "]" : "");
-        int off = f.offset + i * f.width;
-        if (f.kind == Kind::Struct) {
-          o << "    " << ref << ".pack(w_, off_ + " << off << ");\n";
-        } else if (f.kind == Kind::Enum) {
-          o << "    put_bits(w_, off_ + " << off << ", " << f.width << ", fit_unsigned(uint64_t(" << ref << "), "
-            << f.width << ", \"" << where << "\"));\n";
-        } else if (f.kind == Kind::Signed) {
-          o << "    put_bits(w_, off_ + " << off << ", " << f.width << ", fit_signed(" << ref << ", " << f.width
-            << ", \"" << where << "\"));\n";
-        } else {
-          o << "    put_bits(w_, off_ + " << off << ", " << f.width << ", fit_unsigned(" << ref << ", " << f.width
-            << ", \"" << where << "\"));\n";
-        }
-      }
+      for (int i = 0; i < n; ++i)
+        emit_pack(f, f.name + (f.count ? "[" + std::to_string(i) + "]" : ""), std::to_string(f.offset + i * f.width),
+                  s.name + "." + f.name, o);
     }
     o << "  }\n";
     // unpack
@@ -648,18 +822,9 @@ inline uint64_t fit_unsigned(uint64_t v, int width, const char* where) {
     o << "  static " << s.name << " unpack(const uint32_t* w_, int off_ = 0) {\n    " << s.name << " s_;\n";
     for (const Field& f : s.fields) {
       int n = f.count ? f.count : 1;
-      for (int i = 0; i < n; ++i) {
-        std::string ref = "s_." + f.name + (f.count ? "[" + std::to_string(i) + "]" : "");
-        int off = f.offset + i * f.width;
-        if (f.kind == Kind::Struct)
-          o << "    " << ref << " = " << f.type_name << "::unpack(w_, off_ + " << off << ");\n";
-        else if (f.kind == Kind::Enum)
-          o << "    " << ref << " = " << f.type_name << "(get_bits(w_, off_ + " << off << ", " << f.width << "));\n";
-        else if (f.kind == Kind::Signed)
-          o << "    " << ref << " = sign_extend(get_bits(w_, off_ + " << off << ", " << f.width << "), " << f.width << ");\n";
-        else
-          o << "    " << ref << " = get_bits(w_, off_ + " << off << ", " << f.width << ");\n";
-      }
+      for (int i = 0; i < n; ++i)
+        emit_unpack(f, "s_." + f.name + (f.count ? "[" + std::to_string(i) + "]" : ""),
+                    std::to_string(f.offset + i * f.width), o);
     }
     o << "    return s_;\n  }\n";
     // describe

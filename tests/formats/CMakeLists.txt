@@ -6,3 +6,26 @@ target_compile_definitions(formats_tests PRIVATE
   RS_FORMATS_DEF="${CMAKE_SOURCE_DIR}/rtl/rs_formats.def"
   RS_PKG_SV="${RS_PKG_SV}")
 add_dependencies(formats_tests rs_formats_gen)
+
+# Tagged unions: union_test.def through the generator, its C++ used by
+# formats_union_tests, its SystemVerilog linted with a module that calls
+# every accessor.
+set(RS_UNION_DIR ${CMAKE_CURRENT_BINARY_DIR}/union)
+add_custom_command(
+  OUTPUT ${RS_UNION_DIR}/rs_pkg.sv ${RS_UNION_DIR}/union_test_formats.hpp
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${RS_UNION_DIR}
+  COMMAND rs_formats_gen ${CMAKE_CURRENT_SOURCE_DIR}/union_test.def ${RS_UNION_DIR}/rs_pkg.sv
+    ${RS_UNION_DIR}/union_test_formats.hpp
+  DEPENDS rs_formats_gen ${CMAKE_CURRENT_SOURCE_DIR}/union_test.def
+  COMMENT "rs_formats_gen union_test.def")
+add_custom_target(rs_union_formats DEPENDS ${RS_UNION_DIR}/rs_pkg.sv ${RS_UNION_DIR}/union_test_formats.hpp)
+rs_add_gtest(formats_union_tests SOURCES union_test.cpp)
+target_include_directories(formats_union_tests PRIVATE ${RS_UNION_DIR})
+add_dependencies(formats_union_tests rs_union_formats)
+
+find_program(RS_VERILATOR_LINT verilator HINTS ${VERILATOR_ROOT}/bin $ENV{VERILATOR_ROOT}/bin)
+if(RS_VERILATOR_LINT)
+  add_test(NAME formats.union_sv_lint
+    COMMAND ${RS_VERILATOR_LINT} --lint-only -Wall ${RS_UNION_DIR}/rs_pkg.sv
+      ${CMAKE_CURRENT_SOURCE_DIR}/union_lint_top.sv --top-module union_lint_top)
+endif()

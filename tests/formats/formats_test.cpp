@@ -129,6 +129,38 @@ TEST(FormatsGen, RefusesMalformedTables) {
 }
 
 // The project's attribute table, as the units read it.
+TEST(FormatsGen, UnionGivesAccessorsInSystemVerilog) {
+  std::string sv, hpp;
+  const GenResult r = run_gen(
+      "enum k_e 1\n  value KA 0\n  value KB 1\nend\n"
+      "struct a_t\n  field x u:12\nend\n"
+      "union u_t k_e  # a tagged union\n  member KA a a_t\n  member KB b s:5\nend\n",
+      &sv, &hpp);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(sv.find("k_e kind;"), std::string::npos) << sv;
+  EXPECT_NE(sv.find("logic [11:0] body;"), std::string::npos) << sv;
+  EXPECT_NE(sv.find("} u_t;  // 13 bits"), std::string::npos) << sv;
+  EXPECT_NE(sv.find("function automatic a_t u_a(u_t u);"), std::string::npos) << sv;
+  EXPECT_NE(sv.find("return $signed(u.body[4:0]);"), std::string::npos) << sv;
+  EXPECT_NE(sv.find("function automatic u_t u_from_b(logic signed [4:0] v);"), std::string::npos) << sv;
+  EXPECT_NE(hpp.find("static constexpr int BODY_WIDTH = 12;"), std::string::npos) << hpp;
+  EXPECT_NE(hpp.find("static u_t from_b(const int64_t& v_)"), std::string::npos) << hpp;
+}
+
+TEST(FormatsGen, RefusesMalformedUnions) {
+  const std::string e = "enum k_e 1\n  value KA 0\n  value KB 1\nend\nstruct a_t\n  field x u:3\nend\n";
+  expect_refused(e + "union u_t nope_e\n  member KA a a_t\nend\n", "in.def:8:", "not an enum");
+  expect_refused(e + "union u k_e\n  member KA a a_t\nend\n", "in.def:8:", "must end in _t");
+  expect_refused(e + "union u_t k_e\n  member KC a a_t\nend\n", "in.def:9:", "not a value of k_e");
+  expect_refused(e + "union u_t k_e\n  member KA a a_t\n  member KA b a_t\nend\n", "in.def:10:", "has a member already");
+  expect_refused(e + "union u_t k_e\n  member KA a a_t\n  member KB a a_t\nend\n", "in.def:10:", "appears twice");
+  expect_refused(e + "union u_t k_e\n  member KA kind a_t\nend\n", "in.def:9:", "kind or body");
+  expect_refused(e + "union u_t k_e\n  member KA a a_t [2]\nend\n", "in.def:9:", "cannot be an array");
+  expect_refused(e + "union u_t k_e\nend\n", "in.def:9:", "has no members");
+  expect_refused(e + "union u_t k_e\n  field a a_t\nend\n", "in.def:9:", "inside union");
+  expect_refused(e + "union u_t k_e\n  member KA a a_t\n", "in.def:8:", "never closed");
+}
+
 TEST(Formats, AttributeTable) {
   using namespace rs::fmt;
   static_assert(ATTR_NAME.size() == NUM_ATTRS && ATTR_VTX_FRAC.size() == NUM_ATTRS);
