@@ -37,7 +37,7 @@ case "${1:-}" in
     mkdir -p out waves
     "$BUILD"/sim/rastersim render --scene sphere --engine both --out out/sphere \
       --wave waves/sphere_span.fst --wave-span auto
-    echo "open the span waveform with: gtkwave waves/sphere_span.fst waves/span_interp.gtkw"
+    echo "open the span waveform with: gtkwave waves/sphere_span.gtkw"
     ;;
   test)
     install_missing

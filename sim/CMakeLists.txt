@@ -6,7 +6,7 @@ target_link_libraries(rs_output PUBLIC PkgConfig::OIIO nlohmann_json::nlohmann_j
 
 # The verilated raster core and its harness. FST tracing is compiled in once
 # and switched on at run time for the requested window.
-add_library(rs_vcore STATIC ${CMAKE_CURRENT_SOURCE_DIR}/core_sim.cpp)
+add_library(rs_vcore STATIC ${CMAKE_CURRENT_SOURCE_DIR}/core_sim.cpp ${CMAKE_CURRENT_SOURCE_DIR}/wave_view.cpp)
 target_include_directories(rs_vcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rs_vcore PUBLIC rs_model)
 # Verilator's own headers do not build cleanly with -Wextra.
@@ -18,7 +18,8 @@ verilate(rs_vcore
   TOP_MODULE rs_core
   PREFIX Vrs_core
   TRACE_FST
-  VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wno-fatal -Werror-USERFATAL --assert --timescale 1ns/1ns)
+  VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wno-fatal -Werror-USERFATAL --assert --timescale 1ns/1ns
+    --trace-structs)
 
 # The command-line program.
 add_executable(rastersim ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render.cpp

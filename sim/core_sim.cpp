@@ -154,7 +154,11 @@ void CoreSim::sample(StageSink* sink) {
     if (fault_tri_ && !fault_at_ && f.tri_id == *fault_tri_ && f.y == fault_y_ &&
         f.x < top_->rootp->rs_core__DOT__u_interp__DOT__x_end_q)
       fault_at_ = f.x + 1;
-    if (wave_open_ && f.tri_id == *wave_.span_tri && f.y == *wave_.span_y) wave_close_at_ = cycle_ + wave_.margin;
+    if (wave_open_ && f.tri_id == *wave_.span_tri && f.y == *wave_.span_y) {
+      wave_close_at_ = cycle_ + wave_.margin;
+      if (!span_first_frag_) span_first_frag_ = cycle_;
+      span_last_frag_ = cycle_;
+    }
     if (sink) sink->frag(f);
   }
   if (c.mon_pass_valid_o && c.mon_pass_ready_o) {

@@ -101,6 +101,9 @@ class CoreSim {
   std::optional<uint64_t> fault_upset_x() const { return fault_at_; }
   uint64_t cycle() const { return cycle_; }
   bool wave_written() const { return wave_dumped_; }
+  // The cycles of the first and last fragment of the --wave-span span, once traced.
+  std::optional<uint64_t> wave_span_first_fragment() const { return span_first_frag_; }
+  std::optional<uint64_t> wave_span_last_fragment() const { return span_last_frag_; }
   // For tests of the watchdog: hold the colour write off for good.
   void force_stall(bool on) { force_stall_ = on; }
   // For tests of the stream assertions: after the next clock in which the
@@ -126,6 +129,7 @@ class CoreSim {
   bool wave_dumped_ = false;
   bool trace_paused_ = true;    // reset and read-back cycles are never traced
   uint64_t wave_close_at_ = 0;
+  std::optional<uint64_t> span_first_frag_, span_last_frag_;
   bool force_stall_ = false;
   bool upset_pass_ = false;
   std::optional<uint64_t> fault_tri_;  // the StallPlan's fault, for sample()

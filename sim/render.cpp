@@ -1,6 +1,8 @@
 // rastersim render: host stage, engines, comparison, outputs.
 #include "render.hpp"
 
+#include "wave_view.hpp"
+
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -113,7 +115,18 @@ class RunOutputs {
     }
     dump_ = place("--dump-triangles", opt.dump_triangles, dump_file_);
     wave_ = place("--wave", opt.wave.path, wave_file_);
+    // The trace's GTKWave save file beside it: NAME.fst -> NAME.gtkw.
+    if (!opt.wave.path.empty()) {
+      const fs::path w(opt.wave.path);
+      const fs::path g = fs::path(w).replace_extension(".gtkw");
+      if (g == w) throw OutputPathError("--wave " + opt.wave.path + ": its save file would be the trace itself");
+      gtkw_final_ = fs::absolute(g).lexically_normal().string();
+      wave_final_ = fs::absolute(w).lexically_normal().string();
+      gtkw_ = place("--wave", g.string(), gtkw_file_);
+    }
   }
+  const std::string& gtkw_path() const { return gtkw_; }     // staging path of the save file
+  const std::string& wave_final() const { return wave_final_; }  // where the trace will be
 
   OutputDir& dir() { return *dir_; }
   const std::string& dump_path() const { return dump_; }  // where to write, empty if not asked for
@@ -130,6 +143,7 @@ class RunOutputs {
       dir_->commit();
       if (dump_file_) dump_file_->commit();
       if (wave_file_) wave_file_->commit();
+      if (gtkw_file_) gtkw_file_->commit();
     } catch (...) {
       sigprocmask(SIG_SETMASK, &old, nullptr);
       throw;
@@ -166,8 +180,8 @@ class RunOutputs {
   }
 
   std::optional<OutputDir> dir_;
-  std::optional<OutputFile> dump_file_, wave_file_;
-  std::string dump_, wave_;
+  std::optional<OutputFile> dump_file_, wave_file_, gtkw_file_;
+  std::string dump_, wave_, gtkw_, gtkw_final_, wave_final_;
 };
 
 }  // namespace
@@ -243,6 +257,7 @@ int run_render(const RenderOptions& opt) {
     // ---- RTL (checked stage by stage against the model when both run)
     Frame rtl_frame;
     bool wave_written = false;
+    WaveView wave_view;  // the save file's view of the trace
     if (use_rtl) {
       WaveWindow wave = opt.wave;
       wave.path = outputs->wave_path();
@@ -323,6 +338,8 @@ int run_render(const RenderOptions& opt) {
       CoreCounts rc = sim.counts();
       rtl_frame = sim.frame();
       wave_written = sim.wave_written();
+      if (sim.wave_span_first_fragment()) wave_view.first_fragment = wave_time_of_cycle(*sim.wave_span_first_fragment());
+      if (sim.wave_span_last_fragment()) wave_view.last_fragment = wave_time_of_cycle(*sim.wave_span_last_fragment());
       if (!wave.path.empty() && !wave_written)
         std::cerr << "rastersim: warning: the " << (wave.first ? "--wave-cycles" : "--wave-span")
                   << " window never came in this run; no waveform written to " << opt.wave.path << "\n";
@@ -350,6 +367,23 @@ int run_render(const RenderOptions& opt) {
       stats["triangles_in"] = model_counts.triangles_in;
       stats["triangles_drawn"] = model_counts.triangles_drawn;
       stats["wall_seconds"] = stats["model"]["wall_seconds"];
+    }
+
+    // ---- The trace's save file (the CoreSim is gone: the trace is complete)
+    if (!outputs->gtkw_path().empty()) {
+      if (wave_written) {
+        const std::string staged = outputs->wave_path();
+        const auto [t0, t1] = fst_time_range(staged);
+        wave_view.dump_file = outputs->wave_final();
+        wave_view.t_start = t0;
+        wave_view.t_end = t1;
+        std::ofstream g(outputs->gtkw_path(), std::ios::trunc);
+        g << span_save_file(fst_signal_names(staged), wave_view);
+        g.close();
+        if (!g) throw std::runtime_error("cannot write " + outputs->gtkw_path());
+      } else {
+        std::remove(outputs->gtkw_path().c_str());  // no trace, no save file
+      }
     }
 
     // ---- Compare frames
@@ -383,7 +417,9 @@ int run_render(const RenderOptions& opt) {
       if (use_model && use_rtl)
         std::cout << "  bit exact: " << (stats["bit_exact"].get<bool>() ? "yes" : "NO") << " ("
                   << stats["beats_checked"] << " stream beats checked at 7 stage boundaries)\n";
-      if (wave_written) std::cout << "  waveform: " << opt.wave.path << "\n";
+      if (wave_written)
+        std::cout << "  waveform: " << opt.wave.path << " (open with: gtkwave "
+                  << fs::path(opt.wave.path).replace_extension(".gtkw").string() << ")\n";
       std::cout << "  output: " << out.final_dir().string() << "/\n";
     }
     return rc;

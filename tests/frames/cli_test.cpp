@@ -84,6 +84,13 @@ std::string write_text(const fs::path& path, const std::string& text) {
   return path.string();
 }
 
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 // Every entry below `dir`, relative, with file contents: "unchanged" means equal.
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> m;
@@ -613,6 +620,11 @@ TEST_F(FramesCli, WaveSpanAndCycles) {
     ASSERT_TRUE(fs::exists(w));
     EXPECT_GT(fs::file_size(w), 0u);
     EXPECT_NE(r.out.find("waveform: " + w.string()), std::string::npos) << r.out;
+    // Its GTKWave save file beside it, opening that trace.
+    const fs::path g = tmp.path() / "span.gtkw";
+    ASSERT_TRUE(fs::exists(g));
+    EXPECT_NE(read_text(g).find("[dumpfile] \"" + w.string() + "\""), std::string::npos);
+    EXPECT_NE(r.out.find("gtkwave " + g.string()), std::string::npos) << r.out;
   }
   {
     SCOPED_TRACE("auto");
@@ -640,10 +652,12 @@ TEST_F(FramesCli, WaveSpanAndCycles) {
     SCOPED_TRACE("span never hit");
     const fs::path w = tmp.path() / "never.fst";
     write_text(w, "an older run's waveform");  // not this run's: it goes
+    write_text(tmp.path() / "never.gtkw", "an older run's save file");  // and so does its save file
     const Cmd r = rastersim("render --scene sphere --size 160x120 --engine rtl --out " + q((work / "d").string()) +
                             " --wave " + q(w.string()) + " --wave-span 99999:0");
     EXPECT_EQ(r.code, 0) << r.out;  // the frame is fine; the window just never came
     EXPECT_FALSE(fs::exists(w));
+    EXPECT_FALSE(fs::exists(tmp.path() / "never.gtkw"));
     EXPECT_NE(r.out.find("--wave-span"), std::string::npos) << "no word about the missing waveform:\n" << r.out;
     EXPECT_EQ(r.out.find("waveform: "), std::string::npos) << r.out;
   }

@@ -7,10 +7,13 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <sstream>
+#include <set>
 
 #include <gtkwave/fstapi.h>
 
 #include "frames_common.hpp"
+#include "wave_view.hpp"
 
 namespace rs::test {
 namespace {
@@ -111,6 +114,77 @@ TEST(FramesWave, SpanWindowIsTracedAndOnlyIt) {
   // clocks after the span's last fragment.
   EXPECT_EQ(fst->start, t_first(*r.span_cycle));
   EXPECT_EQ(fst->end, t_last(*r.last_frag_cycle + w.margin));
+}
+
+// The save file of a span trace: every signal it names is in the trace; one
+// register row per attribute, named from the attribute table; markers at
+// the span's first and last fragment; the view opens on the trace.
+TEST(FramesWave, SaveFileNamesTheTracesSignalsAndMarksTheSpan) {
+  TempDir dir;
+  const Input in = scene_input("sphere", 160, 120);
+  const Result model = run_model(in);
+  const auto [tri, y] = centre_span(in, model.frame);
+  WaveWindow w;
+  w.path = dir.file("span.fst");
+  w.span_tri = tri;
+  w.span_y = y;
+  std::optional<uint64_t> first, last;
+  {
+    CoreSim sim(in.cfg, w);
+    sim.clear();
+    SpanClock clock(in.cfg, sim, tri, y);
+    sim.draw(in.tris, &clock);
+    first = sim.wave_span_first_fragment();
+    last = sim.wave_span_last_fragment();
+    ASSERT_TRUE(last.has_value());
+    EXPECT_EQ(*last, *clock.last_frag_cycle);
+  }
+  ASSERT_TRUE(first.has_value());
+  const std::vector<std::string> signals = fst_signal_names(w.path);
+  const auto [t0, t1] = fst_time_range(w.path);
+  WaveView view{w.path, t0, t1, wave_time_of_cycle(*first), wave_time_of_cycle(*last)};
+  const std::string text = span_save_file(signals, view);
+  const std::set<std::string> have(signals.begin(), signals.end());
+  std::istringstream lines(text);
+  std::string line;
+  int traced = 0;
+  std::set<std::string> aliases;
+  std::optional<uint64_t> timestart, marker_a, marker_b;
+  while (std::getline(lines, line)) {
+    if (line.empty() || line[0] == '[' || line[0] == '@' || line[0] == '-') {
+      if (line.rfind("[timestart] ", 0) == 0) timestart = std::stoull(line.substr(12));
+      continue;
+    }
+    if (line[0] == '*') {  // zoom, primary marker, named markers A, B, ...
+      std::istringstream f(line.substr(1));
+      double zoom;
+      int64_t primary, a, b;
+      f >> zoom >> primary >> a >> b;
+      marker_a = uint64_t(a), marker_b = uint64_t(b);
+      continue;
+    }
+    std::string sig = line;
+    if (line.rfind("+{", 0) == 0) {
+      const size_t close = line.find("} ");
+      ASSERT_NE(close, std::string::npos) << line;
+      aliases.insert(line.substr(2, close - 2));
+      sig = line.substr(close + 2);
+    }
+    EXPECT_TRUE(have.count(sig)) << "the save file names " << sig << ", which the trace does not have";
+    ++traced;
+  }
+  EXPECT_GT(traced, 20);
+  for (const char* name : fmt::ATTR_NAME) {
+    EXPECT_TRUE(aliases.count(name)) << "no register row named " << name;
+    EXPECT_TRUE(aliases.count(std::string("d") + name + "/dx")) << "no gradient row for " << name;
+  }
+  ASSERT_TRUE(marker_a && marker_b && timestart);
+  EXPECT_EQ(*marker_a, wave_time_of_cycle(*first));
+  EXPECT_EQ(*marker_b, wave_time_of_cycle(*last));
+  EXPECT_LE(*timestart, *marker_a);
+  EXPECT_GE(*marker_a, t0);
+  EXPECT_LE(*marker_b, t1);
+  EXPECT_LE(*marker_a, *marker_b);
 }
 
 // The last span of the frame: the trace must not run on into the read-back.
