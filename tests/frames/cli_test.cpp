@@ -720,7 +720,7 @@ TEST_F(FramesCli, OutputFilesInsideTheFolderBelongToTheRun) {
                     q((out / "fan.tri").string()));
   ASSERT_EQ(r.code, 0) << r.out;
   std::set<std::string> want(kOutputs.begin(), kOutputs.end());
-  want.insert({"span.fst", "fan.tri"});
+  want.insert({"span.fst", "span.gtkw", "fan.tri"});  // the trace's save file comes with it
   expect_folder(out, want);
   EXPECT_GT(fs::file_size(out / "span.fst"), 0u);
   EXPECT_EQ(read_triangle_file((out / "fan.tri").string()).tris.size(), build_scene("fan", 32, 32).tris.size());
@@ -766,17 +766,21 @@ TEST_F(FramesCli, AFolderWithOtherFilesIsRefusedUnlessOverwrite) {
 
 // SIGTERM or SIGINT stops a run with nothing left behind: no staging, no
 // folder, no --dump-triangles file, and the run ends by that signal (a
-// shell sees 143 or 130). The run is long (a 4096 x 4096 fill), so the
-// signal after two seconds finds it simulating.
+// shell sees 143 or 130). The run is long (a 4096 x 4096 fill); the signal
+// comes half a second after its staging folder appears, however long the
+// program took to start on a loaded machine, so it finds the run at work.
 TEST_F(FramesCli, AStopSignalCleansUp) {
   for (const char* sig : {"TERM", "INT"}) {
     SCOPED_TRACE(sig);
-    const Cmd r = finish(::popen(("timeout --preserve-status -s " + std::string(sig) + " 2 " + q(RASTERSIM_EXE) +
-                                  " render --scene fill --size 4096x4096 --engine both --out " +
-                                  q((work / "killed").string()) + " --dump-triangles " +
-                                  q((work / "fill.tri").string()) + " 2>&1")
-                                     .c_str(),
-                                 "r"));
+    // A watcher in the background signals the shell's own pid, which exec
+    // hands to rastersim (a background job of a script would ignore SIGINT).
+    const std::string script =
+        "{ i=0; until ls -a " + q(work.string()) +
+        " | grep -q '^\\.killed\\.staging-'; do i=$((i+1)); [ $i -gt 600 ] && break; sleep 0.05; done; "
+        "sleep 0.5; kill -" + std::string(sig) + " $$; } & exec " + q(RASTERSIM_EXE) +
+        " render --scene fill --size 4096x4096 --engine both --out " + q((work / "killed").string()) +
+        " --dump-triangles " + q((work / "fill.tri").string()) + " 2>&1";
+    const Cmd r = finish(::popen(("sh -c " + q(script) + " 2>&1").c_str(), "r"));
     EXPECT_EQ(r.code, std::string(sig) == "TERM" ? 128 + 15 : 128 + 2) << r.out;
     EXPECT_NE(r.out.find("stopped by SIG" + std::string(sig) + "; no output written"), std::string::npos) << r.out;
     for (const auto& e : fs::directory_iterator(work)) ADD_FAILURE() << "a stopped run left " << e.path();
