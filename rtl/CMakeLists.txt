@@ -33,12 +33,15 @@ add_executable(rs_formats_gen ${RS_FORMATS_GEN_SRC})
 set(RS_RTL_SOURCES
   ${RS_PKG_SV}
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_tile_pkg.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rs_recip_pkg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_stream_check.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_stream_reg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_fifo.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_ram.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_ram_bw.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_divider.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rs_recip.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rs_qdiv.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_clipper.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_viewport.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_cull.sv

@@ -1,0 +1,219 @@
+// rs_qdiv: a pipelined exact floor divider, one division a clock, built on
+// rs_recip.
+//
+// Computes what rs_divider computes, with the same parameters and ports: the
+// floor quotient and the non-negative remainder of a signed dividend by a
+// positive divisor, num = quo * den + rem, 0 <= rem < den, and ovf_o when the
+// magnitude quotient |num| / den is 2^QUO_W or more (quo_o and rem_o then mean
+// nothing). rs_divider takes a pair when idle, ceil(QUO_W / STEPS) + 1 clocks
+// each; this one takes a pair every clock. (Its one port more, busy_o, may be
+// left open where it replaces rs_divider.)
+//
+// Algorithm, after rs_recip has given r and shift, 1/den = r 2^-shift (1 + e)
+// with -2^-(RECIP_BITS-2) < e < 0:
+//   q:   q0 = floor(num r / 2^shift), a signed NUM_W x RECIP_BITS product shifted
+//        right by shift (an arithmetic shift: the floor, for either sign); its low
+//        QUO_W + 1 bits. The overflow test beside it, exact and independent of r,
+//        as rs_divider's: (|num| >> QUO_W) >= den.
+//   rem: rem0 = num - q0 den, modulo 2^(DEN_W+2) (only those bits of the product).
+//   out: one correction step either way: rem0 < 0: quo = q0 - 1, rem = rem0 + den;
+//        rem0 >= den: quo = q0 + 1, rem = rem0 - den; otherwise q0 and rem0.
+//
+// Why one step suffices. With Q = num / den, num r / 2^shift = Q (1 + e), and
+// when there is no overflow |Q| < 2^QUO_W, so |Q e| < 2^QUO_W 2^-(RECIP_BITS-2)
+// <= 1 for RECIP_BITS >= QUO_W + 2 (checked below). As e < 0 the estimate lies
+// in (Q - 1, Q] for Q >= 0 and in [Q, Q + 1) for Q < 0: q0 is floor(Q) - 1 or
+// floor(Q) in the first case, floor(Q) or floor(Q) + 1 in the second. So rem0 is
+// in [-den, 2 den), which DEN_W + 2 signed bits hold exactly, q0 fits QUO_W + 1
+// signed bits, and the step above lands on floor(Q) and 0 <= rem < den.
+//
+// Latency: recip_latency(RECIP_BITS, TABLE_BITS) + 3 clocks from taking a pair
+// to offering its result (11 at the edge walkers' 74 / 48 / 47 bits, 9 at the
+// viewport's 66 / 41 / 25). The dividend and the divisor travel beside the
+// reciprocal as its user bits. Stalls propagate as in rs_recip.
+//
+// Cost beyond rs_recip: a NUM_W x RECIP_BITS multiplier and a NUM_W-bit
+// variable shifter (q0), a (QUO_W + 1) x DEN_W multiplier of which only the low
+// DEN_W + 2 bits are formed (rem0), the |num| and overflow compare, two
+// DEN_W + 2-bit adders and a QUO_W + 1-bit incrementer and decrementer;
+// registers: NUM_W + DEN_W per rs_recip stage (the operands), then
+// QUO_W + 1 + 2 DEN_W + 3 (q), QUO_W + 1 + 2 DEN_W + 3 (rem), QUO_W + 1 + DEN_W + 1 (out).
+module rs_qdiv
+  import rs_recip_pkg::*;
+#(
+  parameter int unsigned NUM_W      = 74,         // dividend bits, signed
+  parameter int unsigned DEN_W      = 48,         // divisor bits, unsigned, >= 1, <= NUM_W, <= 64
+  parameter int unsigned QUO_W      = 47,         // magnitude bits of the quotient, >= 1, <= NUM_W
+  parameter int unsigned RECIP_BITS = QUO_W + 2,  // the reciprocal's bits, >= QUO_W + 2
+  parameter int unsigned TABLE_BITS = recip_default_table_bits(RECIP_BITS)
+) (
+  input  logic                    clk_i,
+  input  logic                    rst_ni,
+  input  logic                    valid_i,  // operands offered; hold until taken
+  output logic                    ready_o,  // operands taken when valid_i && ready_o
+  input  logic signed [NUM_W-1:0] num_i,
+  input  logic        [DEN_W-1:0] den_i,    // must be non-zero (0: ovf_o)
+  output logic                    valid_o,  // result offered; holds until taken
+  input  logic                    ready_i,
+  output logic signed [QUO_W:0]   quo_o,    // floor(num / den)
+  output logic        [DEN_W-1:0] rem_o,    // num - quo * den
+  output logic                    ovf_o,    // |num| / den >= 2^QUO_W
+  output logic                    busy_o    // a division is in the pipeline
+);
+
+  // ---------------------------------------------------------------------------
+  // Parameter limits (rs_recip checks DEN_W, RECIP_BITS and TABLE_BITS itself)
+  // ---------------------------------------------------------------------------
+  if (QUO_W < 1) begin : g_bad_quo_w_0
+    $fatal(1, "rs_qdiv: QUO_W (%0d) must be at least 1", QUO_W);
+  end
+  if (DEN_W > NUM_W) begin : g_bad_den_w
+    $fatal(1, "rs_qdiv: DEN_W %0d is wider than NUM_W %0d", DEN_W, NUM_W);
+  end
+  if (QUO_W > NUM_W) begin : g_bad_quo_w
+    $fatal(1, "rs_qdiv: QUO_W %0d is wider than NUM_W %0d", QUO_W, NUM_W);
+  end
+  if (RECIP_BITS < QUO_W + 2) begin : g_bad_recip_bits
+    $fatal(1, "rs_qdiv: RECIP_BITS %0d is below QUO_W + 2 = %0d: one correction step needs |e| <= 2^-QUO_W",
+           RECIP_BITS, QUO_W + 2);
+  end
+  if (NUM_W + RECIP_BITS > 128) begin : g_bad_product
+    $fatal(1, "rs_qdiv: NUM_W + RECIP_BITS = %0d exceeds 128 (the model's product of num and r)",
+           NUM_W + RECIP_BITS);
+  end
+
+  localparam int unsigned ShiftW = recip_shift_bits(DEN_W, RECIP_BITS);
+  localparam int unsigned PW     = NUM_W + RECIP_BITS + 1;  // num r, signed
+  localparam int unsigned RW     = DEN_W + 2;               // rem0, signed: [-den, 2 den)
+
+  typedef struct packed {
+    logic signed [NUM_W-1:0] num;
+    logic        [DEN_W-1:0] den;
+  } ops_t;
+
+  // ---------------------------------------------------------------------------
+  // The reciprocal, the operands beside it
+  // ---------------------------------------------------------------------------
+  logic                  rcp_valid, rcp_ready, rcp_busy;
+  logic [RECIP_BITS-1:0] rcp_r;
+  logic [ShiftW-1:0]     rcp_shift;
+  ops_t                  ops_in, rcp_ops;
+
+  assign ops_in = '{num: num_i, den: den_i};
+
+  rs_recip #(
+    .DEN_W     (DEN_W),
+    .RECIP_BITS(RECIP_BITS),
+    .TABLE_BITS(TABLE_BITS),
+    .user_t    (ops_t)
+  ) u_recip (
+    .clk_i,
+    .rst_ni,
+    .valid_i,
+    .ready_o,
+    .den_i,
+    .user_i (ops_in),
+    .valid_o(rcp_valid),
+    .ready_i(rcp_ready),
+    .recip_o(rcp_r),
+    .shift_o(rcp_shift),
+    .user_o (rcp_ops),
+    .busy_o (rcp_busy)
+  );
+
+  // ---------------------------------------------------------------------------
+  // Stage control for the three stages after it, as in rs_recip
+  // ---------------------------------------------------------------------------
+  localparam int unsigned Stages = 3;  // q, rem, out
+
+  logic [Stages-1:0] valid_q, offer, adv, load;
+
+  assign offer = {valid_q[Stages-2:0], rcp_valid};
+
+  always_comb begin
+    logic full;
+    full = 1'b1;
+    for (int s = Stages - 1; s >= 0; s--) begin
+      full   = full && valid_q[s];
+      adv[s] = ready_i || !full;
+    end
+  end
+
+  assign load = offer & adv;
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) valid_q <= '0;
+    else         valid_q <= load | (valid_q & ~adv);
+  end
+
+  assign rcp_ready = adv[0];
+  assign valid_o   = valid_q[Stages-1];
+  assign busy_o    = rcp_busy || |valid_q;
+
+  // ---------------------------------------------------------------------------
+  // Stage q: q0 = floor(num r / 2^shift); the overflow test
+  // ---------------------------------------------------------------------------
+  logic signed [QUO_W:0]  q_q0_q;
+  logic        [RW-1:0]   q_num_q;  // num's low DEN_W + 2 bits
+  logic        [DEN_W-1:0] q_den_q;
+  logic                   q_ovf_q;
+
+  always_ff @(posedge clk_i) begin
+    if (load[0]) begin
+      automatic logic signed [PW-1:0]    prod = PW'($signed(rcp_ops.num)) * PW'({1'b0, rcp_r});
+      automatic logic        [NUM_W-1:0] mag  = rcp_ops.num[NUM_W-1] ? NUM_W'(-rcp_ops.num)
+                                                                     : NUM_W'(rcp_ops.num);
+      q_q0_q  <= (QUO_W + 1)'(prod >>> rcp_shift);
+      q_num_q <= RW'(rcp_ops.num);
+      q_den_q <= rcp_ops.den;
+      q_ovf_q <= (mag >> QUO_W) >= NUM_W'(rcp_ops.den);
+    end
+  end
+
+  // ---------------------------------------------------------------------------
+  // Stage rem: rem0 = num - q0 den, modulo 2^(DEN_W + 2)
+  // ---------------------------------------------------------------------------
+  logic signed [QUO_W:0]   r_q0_q;
+  logic signed [RW-1:0]    r_rem_q;
+  logic        [DEN_W-1:0] r_den_q;
+  logic                    r_ovf_q;
+
+  always_ff @(posedge clk_i) begin
+    if (load[1]) begin
+      automatic logic [RW-1:0] qd = RW'(q_q0_q) * RW'(q_den_q);
+      r_rem_q <= q_num_q - qd;
+      r_q0_q  <= q_q0_q;
+      r_den_q <= q_den_q;
+      r_ovf_q <= q_ovf_q;
+    end
+  end
+
+  // ---------------------------------------------------------------------------
+  // Stage out: one correction step
+  // ---------------------------------------------------------------------------
+  logic signed [QUO_W:0]   o_quo_q;
+  logic        [DEN_W-1:0] o_rem_q;
+  logic                    o_ovf_q;
+
+  always_ff @(posedge clk_i) begin
+    if (load[2]) begin
+      automatic logic signed [RW-1:0] den = RW'(r_den_q);
+      if (r_rem_q[RW-1]) begin  // below 0
+        o_quo_q <= r_q0_q - 1'b1;
+        o_rem_q <= DEN_W'(r_rem_q + den);
+      end else if (r_rem_q >= den) begin
+        o_quo_q <= r_q0_q + 1'b1;
+        o_rem_q <= DEN_W'(r_rem_q - den);
+      end else begin
+        o_quo_q <= r_q0_q;
+        o_rem_q <= DEN_W'(r_rem_q);
+      end
+      o_ovf_q <= r_ovf_q;
+    end
+  end
+
+  assign quo_o = o_quo_q;
+  assign rem_o = o_rem_q;
+  assign ovf_o = o_ovf_q;
+
+endmodule
