@@ -1,6 +1,7 @@
 # Precision, fill-rule and watertightness tests of the model (pure C++, fast):
 # snapping, span interpolation error, UNORM rounding, the top-left rule,
-# coverage exactness and watertightness, each against an exact reference.
+# coverage exactness and watertightness, the pipelined reciprocal's bound and
+# divider's exactness (test_recip.cpp), each against an exact reference.
 rs_add_gtest(precision_tests
   SOURCES
     test_snapping.cpp
@@ -8,5 +9,6 @@ rs_add_gtest(precision_tests
     test_unorm.cpp
     test_coverage.cpp
     test_watertight.cpp
+    test_recip.cpp
   LIBS rs_model rs_host)
 target_include_directories(precision_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
