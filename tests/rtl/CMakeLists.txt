@@ -24,6 +24,7 @@ rs_add_gtest(rtl_interp_test   SOURCES interp_test.cpp   LIBS rs_vunits rs_model
 rs_add_gtest(rtl_depth_test    SOURCES depth_test.cpp    LIBS rs_vunits rs_model)
 rs_add_gtest(rtl_stream_test   SOURCES stream_test.cpp   LIBS rs_vunits rs_model)
 rs_add_gtest(rtl_write_test    SOURCES write_test.cpp    LIBS rs_vunits rs_model)
+rs_add_gtest(rtl_recip_test    SOURCES recip_test.cpp    LIBS rs_vunits rs_model)
 
 # rtl_assert_test: rs_stream_check fires on each kind of broken handshake and
 # passes legal traffic. Its own small model (the checker alone, rs_assert_top.sv).
@@ -82,3 +83,55 @@ rs_param_test(divider_padded_quo rs_divider "rs_divider: QUO_W 62 in steps of 5 
   -GNUM_W=64 -GDEN_W=48 -GQUO_W=62 -GSTEPS=5)
 rs_param_test(divider_wide_den   rs_divider "rs_divider: DEN_W 48 is wider than NUM_W 40"
   -GNUM_W=40 -GDEN_W=48 -GQUO_W=30)
+
+# The same for a module that needs more files than its own (a package, a submodule):
+# SOURCES is a list of file names in rtl/, in compile order.
+function(rs_param_test_files name top sources expect)
+  set(files "")
+  foreach(f ${sources})
+    list(APPEND files ${CMAKE_SOURCE_DIR}/rtl/${f})
+  endforeach()
+  string(REPLACE ";" "|" files "${files}")
+  string(REPLACE ";" "|" params "${ARGN}")
+  add_test(NAME lint.params.${name}
+    COMMAND ${CMAKE_COMMAND}
+      -DVERILATOR=${RS_VERILATOR_EXE}
+      "-DSOURCE=${files}"
+      -DTOP=${top}
+      "-DPARAMS=${params}"
+      "-DEXPECT=${expect}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/param_check.cmake)
+  set_tests_properties(lint.params.${name} PROPERTIES TIMEOUT 60)
+endfunction()
+set(rs_recip_files rs_recip_pkg.sv rs_recip.sv)
+set(rs_qdiv_files rs_recip_pkg.sv rs_recip.sv rs_qdiv.sv)
+rs_param_test_files(recip_area        rs_recip "${rs_recip_files}" "" -GDEN_W=48 -GRECIP_BITS=33)
+rs_param_test_files(recip_one_bit_den rs_recip "${rs_recip_files}" "" -GDEN_W=1 -GRECIP_BITS=2 -GTABLE_BITS=2)
+rs_param_test_files(recip_widest      rs_recip "${rs_recip_files}" "" -GDEN_W=64 -GRECIP_BITS=64 -GTABLE_BITS=2)
+rs_param_test_files(recip_big_table   rs_recip "${rs_recip_files}" "" -GDEN_W=4 -GRECIP_BITS=64 -GTABLE_BITS=12)
+rs_param_test_files(recip_den_w_0     rs_recip "${rs_recip_files}" "rs_recip: DEN_W (0) must be 1 to 64" -GDEN_W=0)
+rs_param_test_files(recip_den_w_65    rs_recip "${rs_recip_files}" "rs_recip: DEN_W (65) must be 1 to 64" -GDEN_W=65)
+rs_param_test_files(recip_bits_1      rs_recip "${rs_recip_files}" "rs_recip: RECIP_BITS (1) must be 2 to 64"
+  -GRECIP_BITS=1)
+rs_param_test_files(recip_bits_65     rs_recip "${rs_recip_files}" "rs_recip: RECIP_BITS (65) must be 2 to 64"
+  -GRECIP_BITS=65)
+rs_param_test_files(recip_table_1     rs_recip "${rs_recip_files}" "rs_recip: TABLE_BITS (1) must be 2 to 12"
+  -GTABLE_BITS=1)
+rs_param_test_files(recip_table_13    rs_recip "${rs_recip_files}" "rs_recip: TABLE_BITS (13) must be 2 to 12"
+  -GTABLE_BITS=13)
+rs_param_test_files(qdiv_edge         rs_qdiv  "${rs_qdiv_files}"  "" -GNUM_W=74 -GDEN_W=48 -GQUO_W=47)
+rs_param_test_files(qdiv_viewport     rs_qdiv  "${rs_qdiv_files}"  "" -GNUM_W=66 -GDEN_W=41 -GQUO_W=25)
+rs_param_test_files(qdiv_widest       rs_qdiv  "${rs_qdiv_files}"  "" -GNUM_W=64 -GDEN_W=64 -GQUO_W=62)
+rs_param_test_files(qdiv_recip_short  rs_qdiv  "${rs_qdiv_files}"
+  "rs_qdiv: RECIP_BITS 48 is below QUO_W + 2 = 49: one correction step needs |e| <= 2^-QUO_W"
+  -GNUM_W=74 -GDEN_W=48 -GQUO_W=47 -GRECIP_BITS=48)
+rs_param_test_files(qdiv_quo_w_0      rs_qdiv  "${rs_qdiv_files}"  "rs_qdiv: QUO_W (0) must be at least 1" -GQUO_W=0)
+rs_param_test_files(qdiv_wide_den     rs_qdiv  "${rs_qdiv_files}"  "rs_qdiv: DEN_W 48 is wider than NUM_W 40"
+  -GNUM_W=40 -GDEN_W=48 -GQUO_W=30)
+rs_param_test_files(qdiv_wide_quo     rs_qdiv  "${rs_qdiv_files}"  "rs_qdiv: QUO_W 41 is wider than NUM_W 40"
+  -GNUM_W=40 -GDEN_W=20 -GQUO_W=41)
+rs_param_test_files(qdiv_product      rs_qdiv  "${rs_qdiv_files}"
+  "rs_qdiv: NUM_W + RECIP_BITS = 142 exceeds 128 (the model's product of num and r)"
+  -GNUM_W=100 -GDEN_W=48 -GQUO_W=40)
+rs_param_test_files(qdiv_recip_limit  rs_qdiv  "${rs_qdiv_files}"  "rs_recip: RECIP_BITS (65) must be 2 to 64"
+  -GNUM_W=63 -GDEN_W=48 -GQUO_W=63)

@@ -58,6 +58,12 @@ Units::Units() {
   t.fifo_ready_i = 0;
   t.sreg_valid_i = 0;
   t.sreg_ready_i = 0;
+  t.rcp48_valid_i = 0;
+  t.rcp48_ready_i = 0;
+  t.qd74_valid_i = 0;
+  t.qd74_ready_i = 0;
+  t.qd66_valid_i = 0;
+  t.qd66_ready_i = 0;
   const fmt::cfg_t cfg = make_cfg(64, 64);
   put(t.vp_cfg_i, cfg);
   put(t.cull_cfg_i, cfg);

@@ -4,8 +4,9 @@
 # message, exit 0). Otherwise both must fail (non-zero exit) and print EXPECT
 # (a literal string, the module's own message): the parameters are refused at
 # elaboration, and for the reason the test names.
-#   cmake -DVERILATOR=... -DSOURCE=rtl/x.sv -DTOP=x -DPARAMS=-GA=1|-GB=2 -DEXPECT=... -P param_check.cmake
+#   cmake -DVERILATOR=... -DSOURCE=rtl/x.sv[|rtl/y.sv] -DTOP=x -DPARAMS=-GA=1|-GB=2 -DEXPECT=... -P param_check.cmake
 string(REPLACE "|" ";" params "${PARAMS}")
+string(REPLACE "|" ";" sources "${SOURCE}")  # one file, or several separated by |
 set(failed FALSE)
 foreach(mode lint build)
   if(mode STREQUAL "lint")
@@ -14,7 +15,7 @@ foreach(mode lint build)
     set(flags -Wno-fatal -Werror-USERFATAL)
   endif()
   execute_process(
-    COMMAND ${VERILATOR} --lint-only ${flags} ${SOURCE} --top-module ${TOP} ${params}
+    COMMAND ${VERILATOR} --lint-only ${flags} ${sources} --top-module ${TOP} ${params}
     RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   string(STRIP "${out}${err}" messages)
   if(EXPECT STREQUAL "")

@@ -22,6 +22,10 @@
 //   clr_*     rs_clear, its flag-word write port brought out (no memories)
 //   fifo_*    rs_fifo (32-bit beats, DEPTH 4 as rs_core's span FIFO)
 //   sreg_*    rs_stream_reg (32-bit beats)
+//   rcp48_*   rs_recip for the doubled area (DEN_W AREA_BITS, RECIP_BITS AREA_RECIP_BITS),
+//             a 16-bit tag as its user bits
+//   qd74_*    rs_qdiv as the edge walkers will use it (NUM_W 74, DEN_W 48, QUO_W 47)
+//   qd66_*    rs_qdiv as the viewport will use it (NUM_W 66, DEN_W 41, QUO_W 25)
 //
 // rs_stream_check watches both streams of every unit (u_check_<prefix>_in,
 // u_check_<prefix>_out): a bench that breaks the valid/ready rule on an
@@ -188,7 +192,47 @@ module rs_units_top
   input  logic [31:0]             sreg_data_i,
   output logic                    sreg_valid_o,
   input  logic                    sreg_ready_i,
-  output logic [31:0]             sreg_data_o
+  output logic [31:0]             sreg_data_o,
+
+  // The pipelined arithmetic of a front end at one triangle a clock, at the widths it
+  // will use; the port widths set the instances' parameters.
+  // rs_recip, 1 / area2: DEN_W AREA_BITS, RECIP_BITS AREA_RECIP_BITS (error < 2^-31)
+  input  logic                       rcp48_valid_i,
+  output logic                       rcp48_ready_o,
+  input  logic [AREA_BITS-1:0]       rcp48_den_i,
+  input  logic [15:0]                rcp48_tag_i,    // user bits
+  output logic                       rcp48_valid_o,
+  input  logic                       rcp48_ready_i,
+  output logic [AREA_RECIP_BITS-1:0] rcp48_recip_o,
+  output logic [rs_recip_pkg::recip_shift_bits(AREA_BITS, AREA_RECIP_BITS)-1:0] rcp48_shift_o,
+  output logic [15:0]                rcp48_tag_o,
+  output logic                       rcp48_busy_o,
+
+  // rs_qdiv, the edge walkers' floor quotients: NUM_W 74 (rs_setup's NumW, which has no
+  // rs_pkg constant: 512 numA + area2), DEN_W AREA_BITS, QUO_W EDGE_BITS - 1
+  input  logic                       qd74_valid_i,
+  output logic                       qd74_ready_o,
+  input  logic signed [73:0]         qd74_num_i,
+  input  logic [AREA_BITS-1:0]       qd74_den_i,
+  output logic                       qd74_valid_o,
+  input  logic                       qd74_ready_i,
+  output logic signed [EDGE_BITS-1:0] qd74_quo_o,
+  output logic [AREA_BITS-1:0]       qd74_rem_o,
+  output logic                       qd74_ovf_o,
+  output logic                       qd74_busy_o,
+
+  // rs_qdiv, the viewport's: NUM_W 2 CLIP_BITS - 14 ((z + w) (2^24 - 1) + w), DEN_W
+  // CLIP_BITS + 1 (2 w), QUO_W DEPTH_BITS + 1 (Z < 2^24, |X|, |Y| < 2^21), as rs_viewport's
+  input  logic                       qd66_valid_i,
+  output logic                       qd66_ready_o,
+  input  logic signed [2*CLIP_BITS-15:0] qd66_num_i,
+  input  logic [CLIP_BITS:0]         qd66_den_i,
+  output logic                       qd66_valid_o,
+  input  logic                       qd66_ready_i,
+  output logic signed [DEPTH_BITS+1:0] qd66_quo_o,
+  output logic [CLIP_BITS:0]         qd66_rem_o,
+  output logic                       qd66_ovf_o,
+  output logic                       qd66_busy_o
 );
 
   // The quotient bits per clock of the dividers in rs_setup and rs_viewport.
@@ -531,6 +575,104 @@ module rs_units_top
     .data_t(logic [31:0])
   ) u_check_sreg_out (
     .clk_i, .rst_ni, .valid_i(sreg_valid_o), .ready_i(sreg_ready_i), .data_i(sreg_data_o)
+  );
+
+  // ---------------------------------------------------------------------------
+  // The pipelined reciprocal and divider, and the checks of their streams
+  // ---------------------------------------------------------------------------
+
+  rs_recip #(
+    .DEN_W     ($bits(rcp48_den_i)),
+    .RECIP_BITS($bits(rcp48_recip_o)),
+    .user_t    (logic [15:0])
+  ) u_rcp48 (
+    .clk_i,
+    .rst_ni,
+    .valid_i(rcp48_valid_i),
+    .ready_o(rcp48_ready_o),
+    .den_i  (rcp48_den_i),
+    .user_i (rcp48_tag_i),
+    .valid_o(rcp48_valid_o),
+    .ready_i(rcp48_ready_i),
+    .recip_o(rcp48_recip_o),
+    .shift_o(rcp48_shift_o),
+    .user_o (rcp48_tag_o),
+    .busy_o (rcp48_busy_o)
+  );
+
+  rs_qdiv #(
+    .NUM_W($bits(qd74_num_i)),
+    .DEN_W($bits(qd74_den_i)),
+    .QUO_W($bits(qd74_quo_o) - 1)
+  ) u_qd74 (
+    .clk_i,
+    .rst_ni,
+    .valid_i(qd74_valid_i),
+    .ready_o(qd74_ready_o),
+    .num_i  (qd74_num_i),
+    .den_i  (qd74_den_i),
+    .valid_o(qd74_valid_o),
+    .ready_i(qd74_ready_i),
+    .quo_o  (qd74_quo_o),
+    .rem_o  (qd74_rem_o),
+    .ovf_o  (qd74_ovf_o),
+    .busy_o (qd74_busy_o)
+  );
+
+  rs_qdiv #(
+    .NUM_W($bits(qd66_num_i)),
+    .DEN_W($bits(qd66_den_i)),
+    .QUO_W($bits(qd66_quo_o) - 1)
+  ) u_qd66 (
+    .clk_i,
+    .rst_ni,
+    .valid_i(qd66_valid_i),
+    .ready_o(qd66_ready_o),
+    .num_i  (qd66_num_i),
+    .den_i  (qd66_den_i),
+    .valid_o(qd66_valid_o),
+    .ready_i(qd66_ready_i),
+    .quo_o  (qd66_quo_o),
+    .rem_o  (qd66_rem_o),
+    .ovf_o  (qd66_ovf_o),
+    .busy_o (qd66_busy_o)
+  );
+
+  rs_stream_check #(
+    .data_t(logic [$bits(rcp48_den_i) + $bits(rcp48_tag_i) - 1:0])
+  ) u_check_rcp48_in (
+    .clk_i, .rst_ni, .valid_i(rcp48_valid_i), .ready_i(rcp48_ready_o), .data_i({rcp48_den_i, rcp48_tag_i})
+  );
+
+  rs_stream_check #(
+    .data_t(logic [$bits(rcp48_recip_o) + $bits(rcp48_shift_o) + $bits(rcp48_tag_o) - 1:0])
+  ) u_check_rcp48_out (
+    .clk_i, .rst_ni, .valid_i(rcp48_valid_o), .ready_i(rcp48_ready_i),
+    .data_i({rcp48_recip_o, rcp48_shift_o, rcp48_tag_o})
+  );
+
+  rs_stream_check #(
+    .data_t(logic [$bits(qd74_num_i) + $bits(qd74_den_i) - 1:0])
+  ) u_check_qd74_in (
+    .clk_i, .rst_ni, .valid_i(qd74_valid_i), .ready_i(qd74_ready_o), .data_i({qd74_num_i, qd74_den_i})
+  );
+
+  rs_stream_check #(
+    .data_t(logic [$bits(qd74_quo_o) + $bits(qd74_rem_o) + $bits(qd74_ovf_o) - 1:0])
+  ) u_check_qd74_out (
+    .clk_i, .rst_ni, .valid_i(qd74_valid_o), .ready_i(qd74_ready_i), .data_i({qd74_quo_o, qd74_rem_o, qd74_ovf_o})
+  );
+
+  rs_stream_check #(
+    .data_t(logic [$bits(qd66_num_i) + $bits(qd66_den_i) - 1:0])
+  ) u_check_qd66_in (
+    .clk_i, .rst_ni, .valid_i(qd66_valid_i), .ready_i(qd66_ready_o), .data_i({qd66_num_i, qd66_den_i})
+  );
+
+  rs_stream_check #(
+    .data_t(logic [$bits(qd66_quo_o) + $bits(qd66_rem_o) + $bits(qd66_ovf_o) - 1:0])
+  ) u_check_qd66_out (
+    .clk_i, .rst_ni, .valid_i(qd66_valid_o), .ready_i(qd66_ready_i), .data_i({qd66_quo_o, qd66_rem_o, qd66_ovf_o})
   );
 
 endmodule
