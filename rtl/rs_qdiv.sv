@@ -5,9 +5,9 @@
 // floor quotient and the non-negative remainder of a signed dividend by a
 // positive divisor, num = quo * den + rem, 0 <= rem < den, and ovf_o when the
 // magnitude quotient |num| / den is 2^QUO_W or more (quo_o and rem_o then mean
-// nothing). rs_divider takes a pair when idle, ceil(QUO_W / STEPS) + 1 clocks
-// each; this one takes a pair every clock. (Its one port more, busy_o, may be
-// left open where it replaces rs_divider.)
+// nothing). rs_divider takes a pair only when idle, one per
+// ceil(QUO_W / STEPS) + 2 clocks; this one takes a pair every clock. (Its one
+// port more, busy_o, may be left open where it replaces rs_divider.)
 //
 // Algorithm, after rs_recip has given r and shift, 1/den = r 2^-shift (1 + e)
 // with -2^-(RECIP_BITS-2) < e < 0:
@@ -32,12 +32,13 @@
 // viewport's 66 / 41 / 25). The dividend and the divisor travel beside the
 // reciprocal as its user bits. Stalls propagate as in rs_recip.
 //
-// Cost beyond rs_recip: a NUM_W x RECIP_BITS multiplier and a NUM_W-bit
-// variable shifter (q0), a (QUO_W + 1) x DEN_W multiplier of which only the low
-// DEN_W + 2 bits are formed (rem0), the |num| and overflow compare, two
-// DEN_W + 2-bit adders and a QUO_W + 1-bit incrementer and decrementer;
-// registers: NUM_W + DEN_W per rs_recip stage (the operands), then
-// QUO_W + 1 + 2 DEN_W + 3 (q), QUO_W + 1 + 2 DEN_W + 3 (rem), QUO_W + 1 + DEN_W + 1 (out).
+// Cost beyond rs_recip: a NUM_W x RECIP_BITS multiplier and a shift of its
+// product by RECIP_BITS and 0 to DEN_W - 1 places more, to QUO_W + 1 bits (q0);
+// a (QUO_W + 1) x DEN_W multiplier of which only the low DEN_W + 2 bits are
+// formed (rem0); |num| and the overflow compare; two DEN_W + 2-bit adders and
+// a QUO_W + 1-bit incrementer and decrementer. Registers: NUM_W + DEN_W per
+// rs_recip stage (the operands), then QUO_W + 2 DEN_W + 4 (q), as many (rem)
+// and QUO_W + DEN_W + 2 (out), and a valid bit each.
 module rs_qdiv
   import rs_recip_pkg::*;
 #(
@@ -74,8 +75,8 @@ module rs_qdiv
     $fatal(1, "rs_qdiv: QUO_W %0d is wider than NUM_W %0d", QUO_W, NUM_W);
   end
   if (RECIP_BITS < QUO_W + 2) begin : g_bad_recip_bits
-    $fatal(1, "rs_qdiv: RECIP_BITS %0d is below QUO_W + 2 = %0d: one correction step needs |e| <= 2^-QUO_W",
-           RECIP_BITS, QUO_W + 2);
+    // One correction step needs |e| <= 2^-QUO_W (see above).
+    $fatal(1, "rs_qdiv: RECIP_BITS %0d is below QUO_W + 2 = %0d", RECIP_BITS, QUO_W + 2);
   end
   if (NUM_W + RECIP_BITS > 128) begin : g_bad_product
     $fatal(1, "rs_qdiv: NUM_W + RECIP_BITS = %0d exceeds 128 (the model's product of num and r)",
@@ -130,13 +131,14 @@ module rs_qdiv
 
   assign offer = {valid_q[Stages-2:0], rcp_valid};
 
+  // adv[s] unless every stage from s to the output holds a beat and the output waits:
+  // an empty stage at or after s (the empty bits smeared down, a few word-wide steps
+  // instead of a loop over the stages) or ready_i.
   always_comb begin
-    logic full;
-    full = 1'b1;
-    for (int s = Stages - 1; s >= 0; s--) begin
-      full   = full && valid_q[s];
-      adv[s] = ready_i || !full;
-    end
+    logic [Stages-1:0] hole;
+    hole = ~valid_q;
+    for (int unsigned k = 0; k < $clog2(Stages); k++) hole = hole | (hole >> (1 << k));
+    adv = hole | {Stages{ready_i}};
   end
 
   assign load = offer & adv;

@@ -103,7 +103,7 @@ module rs_recip
   if (RECIP_BITS < 2 || RECIP_BITS > 64) begin : g_bad_recip_bits
     $fatal(1, "rs_recip: RECIP_BITS (%0d) must be 2 to 64", RECIP_BITS);
   end
-  if (TABLE_BITS < RecipMinTableBits || TABLE_BITS > RecipMaxTableBits) begin : g_bad_table_bits
+  if (!recip_table_bits_ok(TABLE_BITS)) begin : g_bad_table_bits
     $fatal(1, "rs_recip: TABLE_BITS (%0d) must be 2 to 12", TABLE_BITS);
   end
 
@@ -130,13 +130,14 @@ module rs_recip
 
   assign offer = {valid_q[Stages-2:0], valid_i};
 
+  // adv[s] unless every stage from s to the output holds a beat and the output waits:
+  // an empty stage at or after s (the empty bits smeared down, a few word-wide steps
+  // instead of a loop over the stages) or ready_i.
   always_comb begin
-    logic full;  // every stage from s to the output holds a beat
-    full = 1'b1;
-    for (int s = Stages - 1; s >= 0; s--) begin
-      full   = full && valid_q[s];
-      adv[s] = ready_i || !full;
-    end
+    logic [Stages-1:0] hole;
+    hole = ~valid_q;
+    for (int unsigned k = 0; k < $clog2(Stages); k++) hole = hole | (hole >> (1 << k));
+    adv = hole | {Stages{ready_i}};
   end
 
   assign load = offer & adv;

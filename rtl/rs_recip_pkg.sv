@@ -12,6 +12,11 @@ package rs_recip_pkg;
   localparam int unsigned RecipMaxTableBits = 12;
   localparam int unsigned RecipDefaultMaxTableBits = 10;
 
+  // TABLE_BITS within its limits.
+  function automatic bit recip_table_bits_ok(int unsigned k);
+    return k >= RecipMinTableBits && k <= RecipMaxTableBits;
+  endfunction
+
   // Fraction bits E of a table entry, x0 = T[i] / 2^E; its top bit is always set.
   function automatic int unsigned recip_entry_bits(int unsigned k);
     return k + 3;

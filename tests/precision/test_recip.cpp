@@ -114,7 +114,8 @@ TEST(Recip, RandomAndExtremeAtFrontEndWidths) {
     }
     for (int i = 0; i < 3000000; ++i) {
       const int bits = 1 + int(rng() % uint64_t(f.den_w));
-      const uint64_t d = (rng() & (bits == 64 ? ~uint64_t(0) : (uint64_t(1) << bits) - 1)) | (uint64_t(1) << (bits - 1));
+      const uint64_t low = bits == 64 ? ~uint64_t(0) : (uint64_t(1) << bits) - 1;
+      const uint64_t d = (rng() & low) | (uint64_t(1) << (bits - 1));
       check(d);
     }
     if (!ok) return;

@@ -123,7 +123,7 @@ rs_param_test_files(qdiv_edge         rs_qdiv  "${rs_qdiv_files}"  "" -GNUM_W=74
 rs_param_test_files(qdiv_viewport     rs_qdiv  "${rs_qdiv_files}"  "" -GNUM_W=66 -GDEN_W=41 -GQUO_W=25)
 rs_param_test_files(qdiv_widest       rs_qdiv  "${rs_qdiv_files}"  "" -GNUM_W=64 -GDEN_W=64 -GQUO_W=62)
 rs_param_test_files(qdiv_recip_short  rs_qdiv  "${rs_qdiv_files}"
-  "rs_qdiv: RECIP_BITS 48 is below QUO_W + 2 = 49: one correction step needs |e| <= 2^-QUO_W"
+  "rs_qdiv: RECIP_BITS 48 is below QUO_W + 2 = 49"
   -GNUM_W=74 -GDEN_W=48 -GQUO_W=47 -GRECIP_BITS=48)
 rs_param_test_files(qdiv_quo_w_0      rs_qdiv  "${rs_qdiv_files}"  "rs_qdiv: QUO_W (0) must be at least 1" -GQUO_W=0)
 rs_param_test_files(qdiv_wide_den     rs_qdiv  "${rs_qdiv_files}"  "rs_qdiv: DEN_W 48 is wider than NUM_W 40"

@@ -641,7 +641,8 @@ module rs_units_top
   rs_stream_check #(
     .data_t(logic [$bits(rcp48_den_i) + $bits(rcp48_tag_i) - 1:0])
   ) u_check_rcp48_in (
-    .clk_i, .rst_ni, .valid_i(rcp48_valid_i), .ready_i(rcp48_ready_o), .data_i({rcp48_den_i, rcp48_tag_i})
+    .clk_i, .rst_ni, .valid_i(rcp48_valid_i), .ready_i(rcp48_ready_o),
+    .data_i({rcp48_den_i, rcp48_tag_i})
   );
 
   rs_stream_check #(
@@ -654,25 +655,29 @@ module rs_units_top
   rs_stream_check #(
     .data_t(logic [$bits(qd74_num_i) + $bits(qd74_den_i) - 1:0])
   ) u_check_qd74_in (
-    .clk_i, .rst_ni, .valid_i(qd74_valid_i), .ready_i(qd74_ready_o), .data_i({qd74_num_i, qd74_den_i})
+    .clk_i, .rst_ni, .valid_i(qd74_valid_i), .ready_i(qd74_ready_o),
+    .data_i({qd74_num_i, qd74_den_i})
   );
 
   rs_stream_check #(
     .data_t(logic [$bits(qd74_quo_o) + $bits(qd74_rem_o) + $bits(qd74_ovf_o) - 1:0])
   ) u_check_qd74_out (
-    .clk_i, .rst_ni, .valid_i(qd74_valid_o), .ready_i(qd74_ready_i), .data_i({qd74_quo_o, qd74_rem_o, qd74_ovf_o})
+    .clk_i, .rst_ni, .valid_i(qd74_valid_o), .ready_i(qd74_ready_i),
+    .data_i({qd74_quo_o, qd74_rem_o, qd74_ovf_o})
   );
 
   rs_stream_check #(
     .data_t(logic [$bits(qd66_num_i) + $bits(qd66_den_i) - 1:0])
   ) u_check_qd66_in (
-    .clk_i, .rst_ni, .valid_i(qd66_valid_i), .ready_i(qd66_ready_o), .data_i({qd66_num_i, qd66_den_i})
+    .clk_i, .rst_ni, .valid_i(qd66_valid_i), .ready_i(qd66_ready_o),
+    .data_i({qd66_num_i, qd66_den_i})
   );
 
   rs_stream_check #(
     .data_t(logic [$bits(qd66_quo_o) + $bits(qd66_rem_o) + $bits(qd66_ovf_o) - 1:0])
   ) u_check_qd66_out (
-    .clk_i, .rst_ni, .valid_i(qd66_valid_o), .ready_i(qd66_ready_i), .data_i({qd66_quo_o, qd66_rem_o, qd66_ovf_o})
+    .clk_i, .rst_ni, .valid_i(qd66_valid_o), .ready_i(qd66_ready_i),
+    .data_i({qd66_quo_o, qd66_rem_o, qd66_ovf_o})
   );
 
 endmodule
