@@ -3,7 +3,8 @@
 // For each scene: cycles per frame from the RTL next to the structural bound
 // max(fragments, rows, triangles) — a fragment, a scanline of a bounding box
 // or a triangle each take at least a clock somewhere — the simulation speed
-// of the verilated core, and the model's speed. Then what the clipper costs:
+// of the verilated core (the draw alone, timed apart from the clear before
+// it, and clear and draw together), and the model's speed. Then what the clipper costs:
 // on every scene and on four streams of one kind of triangle each (all
 // trivially accepted, all trivially rejected, all crossing the near plane,
 // all with a vertex beyond the corner of three planes), cycles per triangle
@@ -91,8 +92,8 @@ int bench_main(int argc, char** argv) {
   };
   std::vector<ClipRow> clip_rows;
   std::printf("rastersim bench, %dx%d (RTL without the checker; model alone)\n\n", width, height);
-  std::printf("%-11s %6s %9s %7s %9s %9s %8s %8s %10s %10s %12s\n", "scene", "tris", "fragments", "rows",
-              "bound", "cycles", "cyc/frag", "cyc/bnd", "clear cyc", "sim Mc/s", "model Mfrag/s");
+  std::printf("%-11s %6s %9s %7s %9s %9s %8s %8s %10s %10s %10s %12s\n", "scene", "tris", "fragments", "rows",
+              "bound", "cycles", "cyc/frag", "cyc/bnd", "clear cyc", "draw Mc/s", "sim Mc/s", "model Mfrag/s");
   for (const std::string& name : scenes) {
     rs::ClipStream s;
     try {
@@ -114,18 +115,23 @@ int bench_main(int argc, char** argv) {
     rs::CoreSim sim(cfg);
     t0 = Clock::now();
     const uint64_t clear = sim.clear();
+    const double clear_s = since(t0);
+    t0 = Clock::now();
     const uint64_t cycles = sim.draw(tris);
-    const double sim_s = since(t0);
+    const double draw_s = since(t0);
+    const double sim_s = clear_s + draw_s;
 
     const uint64_t bound = std::max({mc.fragments, mc.rows, mc.triangles_in});
     const double cpf = mc.fragments ? double(cycles) / double(mc.fragments) : 0.0;
     const double cpb = bound ? double(cycles) / double(bound) : 0.0;
-    const double mcs = double(cycles + clear) / sim_s / 1e6;
+    const double dcs = double(cycles) / draw_s / 1e6;        // the draw alone
+    const double mcs = double(cycles + clear) / sim_s / 1e6;  // clear and draw
     const double mfs = double(mc.fragments) / model_s / 1e6;
     clip_rows.push_back({name, sim.counts(), sim.clip_timing(), cycles});
-    std::printf("%-11s %6llu %9llu %7llu %9llu %9llu %8.4f %8.4f %10llu %10.2f %12.2f\n", name.c_str(),
+    std::printf("%-11s %6llu %9llu %7llu %9llu %9llu %8.4f %8.4f %10llu %10.2f %10.2f %12.2f\n", name.c_str(),
                 (unsigned long long)mc.triangles_in, (unsigned long long)mc.fragments, (unsigned long long)mc.rows,
-                (unsigned long long)bound, (unsigned long long)cycles, cpf, cpb, (unsigned long long)clear, mcs, mfs);
+                (unsigned long long)bound, (unsigned long long)cycles, cpf, cpb, (unsigned long long)clear, dcs, mcs,
+                mfs);
     out.push_back({{"scene", name},
                    {"width", width},
                    {"height", height},
@@ -139,12 +145,16 @@ int bench_main(int argc, char** argv) {
                    {"clear_cycles", clear},
                    {"cycles_per_fragment", cpf},
                    {"cycles_per_bound", cpb},
+                   {"clear_seconds", clear_s},
+                   {"draw_seconds", draw_s},
+                   {"draw_cycles_per_second", dcs * 1e6},
                    {"sim_cycles_per_second", mcs * 1e6},
                    {"model_fragments_per_second", mfs * 1e6},
                    {"clipper", clip_json(clip_rows.back().c, clip_rows.back().t)}});
   }
   std::printf(
-      "\nbound = max(fragments, rows, triangles). Goal: at most 1.02 cycles per fragment on large triangles (fill);\n"
+      "\ncycles: the draw's; draw Mc/s: its cycles over its time; sim Mc/s: clear and draw cycles over their time.\n"
+      "bound = max(fragments, rows, triangles). Goal: at most 1.02 cycles per fragment on large triangles (fill);\n"
       "small triangles are bound by triangle setup (sixteen parallel dividers, 4 and 6 bits a clock: 17 clocks a triangle).\n");
 
   for (const char* kind : {"accept", "reject", "near", "corner"}) {
