@@ -544,19 +544,22 @@ namespace rs::fmt {
 // ---------------------------------------------------------------------------
 // Bit access into a packed vector of 32-bit words, word 0 holding bits 31:0,
 // the layout of a Verilator port wider than 64 bits.
+// A field of up to 64 bits spans up to three words; each is read or written
+// once, under a mask (the harness unpacks every beat that moves).
 inline void put_bits(uint32_t* w, int off, int width, uint64_t v) {
-  for (int i = 0; i < width; ++i) {
-    int b = off + i;
-    uint32_t m = uint32_t(1) << (b % 32);
-    if ((v >> i) & 1) w[b / 32] |= m;
-    else w[b / 32] &= ~m;
+  for (int i = 0; i < width;) {
+    const int b = off + i, sh = b % 32, n = 32 - sh < width - i ? 32 - sh : width - i;
+    const uint32_t m = uint32_t(((uint64_t(1) << n) - 1) << sh);
+    w[b / 32] = (w[b / 32] & ~m) | (uint32_t((v >> i) << sh) & m);
+    i += n;
   }
 }
 inline uint64_t get_bits(const uint32_t* w, int off, int width) {
   uint64_t v = 0;
-  for (int i = 0; i < width; ++i) {
-    int b = off + i;
-    v |= uint64_t((w[b / 32] >> (b % 32)) & 1) << i;
+  for (int i = 0; i < width;) {
+    const int b = off + i, sh = b % 32, n = 32 - sh < width - i ? 32 - sh : width - i;
+    v |= ((uint64_t(w[b / 32]) >> sh) & ((uint64_t(1) << n) - 1)) << i;
+    i += n;
   }
   return v;
 }
