@@ -82,39 +82,40 @@ module rs_clipper
     endcase
   endfunction
 
-  // The view volume's planes (x, y at +-w), for trivial reject. The W plane
-  // is the same in both: nothing below it is ever drawn.
-  function automatic dist_t view_dist(clip_plane_e p, clip_vtx_t v);
-    dist_t x = dist_t'(v.x), y = dist_t'(v.y), z = dist_t'(v.z), w = dist_t'(v.w);
-    unique case (p)
-      PlaneWMin:   return w - dist_t'(CLIP_W_MIN);
-      PlaneNear:   return z + w;
-      PlaneFar:    return w - z;
-      PlaneLeft:   return x + w;
-      PlaneRight:  return w - x;
-      PlaneBottom: return y + w;
-      PlaneTop:    return w - y;
-      default:     return '0;
-    endcase
-  endfunction
-
   // ---------------------------------------------------------------------------
   // Classification of the offered triangle
   // ---------------------------------------------------------------------------
-  logic in_accept, in_reject;
+  // Outcodes: bit p is set where a vertex lies outside plane p (clip_plane_e
+  // order, PlaneWMin in bit 0), against the guard band (clip_dist's sums) for
+  // trivial accept and against the view volume (x, y at +-w) for trivial
+  // reject; the W plane, near and far are the same in both, as nothing below
+  // the W plane is ever drawn. This logic follows the core's input, which the
+  // simulator settles twice a clock, so each outcode is one expression of the
+  // coordinates, and its sums are taken in a machine word: they need DistW
+  // bits (none overflows there), and 64 spare the simulator masking and sign
+  // extension of every 42-bit sum; the signs, and so the outcodes, are the same.
+  typedef logic signed [63:0] sum_t;
+
+  logic [CLIP_PLANES-1:0] clip_out [3], view_out [3];
+  logic                   in_accept, in_reject;
   always_comb begin
-    in_accept = 1'b1;
-    in_reject = 1'b0;
-    for (int p = 0; p < CLIP_PLANES; p++) begin
-      automatic logic all_out = 1'b1;
-      for (int i = 0; i < 3; i++) begin
-        if (clip_dist(clip_plane_e'(p), tri_i.v[i]) < 0) in_accept = 1'b0;
-        if (view_dist(clip_plane_e'(p), tri_i.v[i]) >= 0) all_out = 1'b0;
-      end
-      if (all_out) in_reject = 1'b1;
+    for (int i = 0; i < 3; i++) begin
+      automatic sum_t x  = sum_t'(tri_i.v[i].x), y = sum_t'(tri_i.v[i].y);
+      automatic sum_t z  = sum_t'(tri_i.v[i].z), w = sum_t'(tri_i.v[i].w);
+      automatic sum_t gw = w * sum_t'(CLIP_GUARD);
+      clip_out[i] = {gw - y < 0, y + gw < 0, gw - x < 0, x + gw < 0,
+                     w - z < 0, z + w < 0, w - sum_t'(CLIP_W_MIN) < 0};
+      view_out[i] = {w - y < 0, y + w < 0, w - x < 0, x + w < 0, clip_out[i][PlaneFar:PlaneWMin]};
     end
     // Outside the view volume is dropped even where the guard band would take it.
-    if (in_reject) in_accept = 1'b0;
+    in_reject = |(view_out[0] & view_out[1] & view_out[2]);
+    in_accept = !(|(clip_out[0] | clip_out[1] | clip_out[2])) && !in_reject;
+  end
+
+  // The concatenations above list the planes from PlaneTop down to PlaneWMin.
+  if (PlaneWMin != 0 || PlaneNear != 1 || PlaneFar != 2 || PlaneLeft != 3 || PlaneRight != 4 ||
+      PlaneBottom != 5 || PlaneTop != 6 || CLIP_PLANES != 7) begin : g_bad_plane_order
+    $fatal(1, "rs_clipper: the outcodes expect clip_plane_e in the order W, near, far, left, right, bottom, top");
   end
 
   // ---------------------------------------------------------------------------
@@ -133,20 +134,30 @@ module rs_clipper
   logic out_ready;
   assign out_ready = !out_valid_q || ready_i;
 
-  // The current edge and its crossing
+  // The current edge and its crossing. Only the clipping states read them
+  // (any_out in PlaneStart; the edge in Edge and Cross), and only there are
+  // they evaluated: an idle clipper costs the simulation nothing here.
   clip_plane_e plane;
   clip_vtx_t   cur, nxt;
   logic        cur_in, nxt_in, any_out, last_edge;
   always_comb begin
     plane     = clip_plane_e'(p_q);
-    cur       = poly_q[i_q];
-    nxt       = poly_q[i_q == n_q - 1'b1 ? '0 : i_q + 1'b1];
-    cur_in    = clip_dist(plane, cur) >= 0;
-    nxt_in    = clip_dist(plane, nxt) >= 0;
     last_edge = i_q == n_q - 1'b1;
+    cur       = '0;
+    nxt       = '0;
+    cur_in    = 1'b0;
+    nxt_in    = 1'b0;
     any_out   = 1'b0;
-    for (int k = 0; k < CLIP_MAX_VERTS; k++) begin
-      if (k < n_q && clip_dist(plane, poly_q[k]) < 0) any_out = 1'b1;
+    if (state_q == Edge || state_q == Cross) begin
+      cur    = poly_q[i_q];
+      nxt    = poly_q[last_edge ? '0 : i_q + 1'b1];
+      cur_in = clip_dist(plane, cur) >= 0;
+      nxt_in = clip_dist(plane, nxt) >= 0;
+    end
+    if (state_q == PlaneStart) begin
+      for (int k = 0; k < CLIP_MAX_VERTS; k++) begin
+        if (k < n_q && clip_dist(plane, poly_q[k]) < 0) any_out = 1'b1;
+      end
     end
   end
 
@@ -336,7 +347,10 @@ module rs_clipper
   assign clip_busy_o = state_q != Idle && !(state_q == Emit && !out_ready);  // not waiting on the output
   assign busy_o      = state_q != Idle || out_valid_q;
 
+  // A lint sink, not traced: with neither reader nor trace the simulator drops it.
+  /* verilator tracing_off */
   logic unused_div;
   assign unused_div = ^{div_rem, div_ovf};
+  /* verilator tracing_on */
 
 endmodule
