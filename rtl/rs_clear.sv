@@ -39,9 +39,12 @@ module rs_clear
   assign ready_o   = valid_i && last_x && last_y;
   assign busy_o    = valid_i;
 
+  // A lint sink, not traced: with neither reader nor trace the simulator drops it.
+  /* verilator tracing_off */
   logic unused_last;  // fb_w, fb_h <= MAX_FB_DIM: the top bit of the last index is 0; the pixel in the tile is not needed
   assign unused_last = ^{w_last[FB_DIM_BITS], w_last[CLEAR_TILE_BITS-1:0], h_last[FB_DIM_BITS],
                          h_last[CLEAR_TILE_BITS-1:0]};
+  /* verilator tracing_on */
 
   always_comb begin
     tx_d = tx_q;

@@ -25,7 +25,10 @@ module rs_color_write
   assign wr_data_o  = frag_i.rgba;
   assign wr_flags_o = tile_mask(wr_addr_o);
 
+  // A lint sink, not traced: with neither reader nor trace the simulator drops it.
+  /* verilator tracing_off */
   logic unused_frag;
   assign unused_frag = ^{frag_i.tri_id, frag_i.z};
+  /* verilator tracing_on */
 
 endmodule

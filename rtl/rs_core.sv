@@ -286,8 +286,11 @@ module rs_core
   assign mon_pass_ready_o   = pass_ready;
   assign mon_pass_o         = pass_frag;
 
+  // A lint sink, not traced: with neither reader nor trace the simulator drops it.
+  /* verilator tracing_off */
   logic unused_core;
   assign unused_core = depth_pass;
+  /* verilator tracing_on */
 
   // ---------------------------------------------------------------------------
   // Assertions

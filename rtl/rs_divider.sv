@@ -157,9 +157,12 @@ module rs_divider #(
   assign valid_o = state_q == Done;
 
   // Bits of the padded quotient above QUO_W are zero whenever ovf_o is low.
+  // A lint sink, not traced: with neither reader nor trace the simulator drops it.
   if (QuoP > QUO_W) begin : g_unused_pad
+    /* verilator tracing_off */
     logic unused_pad;
     assign unused_pad = ^quo_q[QuoP-1:QUO_W];
+    /* verilator tracing_on */
   end
   assign ovf_o   = ovf_q;
 

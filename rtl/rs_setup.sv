@@ -286,6 +286,8 @@ module rs_setup
   assign tri_o   = out_q;
   assign busy_o  = state_q != Idle;
 
+  // A lint sink, not traced: with neither reader nor trace the simulator drops it.
+  /* verilator tracing_off */
   logic unused_div;
   always_comb begin
     unused_div = 1'b0;
@@ -293,5 +295,6 @@ module rs_setup
     for (int k = 0; k < NumDiv; k++) unused_div = unused_div ^ div_ovf[k];  // cannot overflow
     for (int k = NumEdgeDiv; k < NumDiv; k++) unused_div = unused_div ^ (^div_rem[k]);
   end
+  /* verilator tracing_on */
 
 endmodule

@@ -119,8 +119,11 @@ module rs_span
   end
 
   // The first row is read from tri_i when the triangle is taken; the register keeps it unread.
+  // A lint sink, not traced: with neither reader nor trace the simulator drops it.
+  /* verilator tracing_off */
   logic unused_y0;
   assign unused_y0 = ^tri_q.y0;
+  /* verilator tracing_on */
 
   assign row_o   = advance;
   assign valid_o = emit;

@@ -187,10 +187,13 @@ module rs_viewport
   assign busy_o  = state_q != Idle;
 
   // The remainders are not needed: rounding is folded into the dividends.
+  // A lint sink, not traced: with neither reader nor trace the simulator drops it.
+  /* verilator tracing_off */
   logic unused_div;
   always_comb begin
     unused_div = 1'b0;
     for (int k = 0; k < 9; k++) unused_div = unused_div ^ (^div_rem[k]) ^ div_in_ready[k];
   end
+  /* verilator tracing_on */
 
 endmodule
