@@ -9,7 +9,8 @@
 # runs `render --engine rtl` with both binaries in turn, RUNS times each
 # (default 5), on every scene and on a file of no triangles, and prints per
 # scene the median draw time, the draw cycles, the draw cycles per second
-# and the ratio new/old.
+# and the ratio new/old; then the ratio of the fastest runs, which a loaded
+# machine disturbs less (load only ever adds time).
 #
 # The measure: the draw alone. stats.json's wall_seconds covers the clear and
 # the draw, and a clear costs one clock per pixel before the fast clear, one
@@ -19,7 +20,7 @@
 # unless --keep is given (then its binaries can be passed to --old, --new).
 set -euo pipefail
 
-usage() { sed -n '3p' "$0" | sed 's/^#  *//' >&2; exit 2; }
+usage() { sed -n '4p' "$0" | sed 's/^#  *//' >&2; exit 2; }
 
 new_bin="" old_bin="" keep=0 jobs=2 scenes="fill sphere fan mesh clip-stress zfight"
 while [[ $# -gt 0 ]]; do
@@ -73,8 +74,9 @@ run() {
   jq -r '"\(.wall_seconds) \(.cycles)"' "$scratch/out-$1/stats.json" >> "$scratch/$1.$2"
 }
 
-# median FILE: the median of the first column.
+# median FILE, fastest FILE: the median and the least of the first column.
 median() { sort -g "$1" | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+fastest() { sort -g "$1" | head -n 1 | awk '{ print $1 }'; }
 
 echo "running $runs x (empty $scenes) on each side, alternately ..." >&2
 for ((i = 0; i < runs; i++)); do
@@ -85,17 +87,21 @@ for ((i = 0; i < runs; i++)); do
 done
 
 e_old=$(median "$scratch/old.empty") e_new=$(median "$scratch/new.empty")
+f_old=$(fastest "$scratch/old.empty") f_new=$(fastest "$scratch/new.empty")
 echo "old: $rev ($old_bin)"
 echo "new: the work tree ($new_bin)"
 echo "median of $runs runs each; draw = wall_seconds - that of an empty frame (old $e_old s, new $e_new s)"
-printf '%-12s %10s %10s %12s %10s %10s %12s %10s\n' scene "old draw s" "old cycles" "old Mcyc/s" \
-  "new draw s" "new cycles" "new Mcyc/s" "new/old"
+printf '%-12s %10s %10s %11s %10s %10s %11s %8s %8s\n' scene "old draw s" "old cycles" "old Mcyc/s" \
+  "new draw s" "new cycles" "new Mcyc/s" "new/old" "fastest"
 for c in $scenes; do
   read -r oc < <(awk 'NR == 1 { print $2 }' "$scratch/old.$c")
   read -r nc < <(awk 'NR == 1 { print $2 }' "$scratch/new.$c")
   awk -v s="$c" -v ow="$(median "$scratch/old.$c")" -v nw="$(median "$scratch/new.$c")" -v oe="$e_old" \
-      -v ne="$e_new" -v oc="$oc" -v nc="$nc" 'BEGIN {
+      -v ne="$e_new" -v ofw="$(fastest "$scratch/old.$c")" -v nfw="$(fastest "$scratch/new.$c")" -v ofe="$f_old" \
+      -v nfe="$f_new" -v oc="$oc" -v nc="$nc" 'BEGIN {
     od = ow - oe; nd = nw - ne; orate = oc / od; nrate = nc / nd
-    printf "%-12s %10.4f %10d %12.3f %10.4f %10d %12.3f %10.3f\n", s, od, oc, orate / 1e6, nd, nc, nrate / 1e6, nrate / orate
+    fastest = (nc / (nfw - nfe)) / (oc / (ofw - ofe))
+    printf "%-12s %10.4f %10d %11.3f %10.4f %10d %11.3f %8.3f %8.3f\n", s, od, oc, orate / 1e6, nd, nc, nrate / 1e6,
+      nrate / orate, fastest
   }'
 done
