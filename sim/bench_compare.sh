@@ -14,10 +14,12 @@
 #
 # The measure: the draw alone. stats.json's wall_seconds covers the clear and
 # the draw, and a clear costs one clock per pixel before the fast clear, one
-# per 8x8 tile after it; the median wall time of the empty frame (a clear,
-# and a draw that ends at once) is subtracted on each side. Any CLI since
-# e7085f0 writes these fields. The scratch folder is removed at the end
-# unless --keep is given (then its binaries can be passed to --old, --new).
+# per 8x8 tile after it; the wall time of the empty frame (a clear, and a
+# draw that ends at once) is subtracted on each side, median from median and
+# least from least. Any CLI since e7085f0 writes these fields. The scratch
+# folder is removed at the end unless --keep is given (then its binaries can
+# be passed to --old, --new). Needs git, cmake, ninja and jq; run it on a
+# quiet machine, as load only adds time.
 set -euo pipefail
 
 usage() { sed -n '4p' "$0" | sed 's/^#  *//' >&2; exit 2; }
