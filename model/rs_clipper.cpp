@@ -9,6 +9,13 @@ namespace {
 
 constexpr int DIV_QUO_W = fmt::CLIP_T_BITS + 1;
 
+// A vertex as the clipper takes it: the slots of SrcViewport attributes are don't-care in, 0 out.
+fmt::clip_vtx_t taken_vtx(fmt::clip_vtx_t v) {
+  for (int k = 0; k < fmt::NUM_ATTRS; ++k)
+    if (fmt::ATTR_SOURCE[size_t(k)] != fmt::attr_source_e::SrcVertex) v.attr[size_t(k)] = 0;
+  return v;
+}
+
 // The .def syntax has no shift: CLIP_W_MIN is written out, and held to its meaning here.
 static_assert(fmt::CLIP_W_MIN == int64_t(1) << (fmt::CLIP_FRAC_BITS - 12), "CLIP_W_MIN is w = 2^-12");
 static_assert(fmt::CLIP_PLANES == int(fmt::clip_plane_e::PlaneTop) + 1, "the planes are clip_plane_e's values");
@@ -57,7 +64,10 @@ fmt::clip_vtx_t rs_clip_intersect(fmt::clip_plane_e p, const fmt::clip_vtx_t& in
   r.y = lerp(in.y, out.y);
   r.z = lerp(in.z, out.z);
   r.w = lerp(in.w, out.w);
-  for (int c = 0; c < 4; ++c) r.rgba[c] = uint64_t(lerp(int64_t(in.rgba[c]), int64_t(out.rgba[c])));
+  for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)
+    r.attr[k] = fmt::ATTR_SOURCE[k] == fmt::attr_source_e::SrcVertex
+                    ? uint64_t(lerp(int64_t(in.attr[k]), int64_t(out.attr[k])))
+                    : 0;
   // The new vertex lies on the plane exactly: no drift to the wrong side.
   using enum fmt::clip_plane_e;
   const int64_t g = fmt::CLIP_GUARD;
@@ -73,8 +83,10 @@ fmt::clip_vtx_t rs_clip_intersect(fmt::clip_plane_e p, const fmt::clip_vtx_t& in
   return r;
 }
 
-ClipOutcome rs_clipper(const fmt::clip_tri_t& tri) {
+ClipOutcome rs_clipper(const fmt::clip_tri_t& in) {
   ClipOutcome o;
+  fmt::clip_tri_t tri = in;
+  for (auto& v : tri.v) v = taken_vtx(v);
   bool accept = true;
   for (int pi = 0; pi < fmt::CLIP_PLANES; ++pi) {
     const auto p = fmt::clip_plane_e(pi);

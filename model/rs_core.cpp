@@ -59,10 +59,45 @@ int64_t to_clip_fixed(double v, size_t tri, int vtx, const char* coord) {
 
 }  // namespace
 
+namespace {
+
+// What the host feeds row k of the attribute table from: its group's value at
+// component ATTR_COMP[k], in [0, 1] (a normal biased to (n + 1) / 2).
+using fmt::attr_group_e;
+constexpr bool host_feeds(size_t k) {
+  const int64_t c = fmt::ATTR_COMP[k];
+  switch (fmt::ATTR_GROUP[k]) {
+    case attr_group_e::AttrColor: return c >= 0 && c < 4;
+    case attr_group_e::AttrTexcoord: return c >= 0 && c < 2;
+    case attr_group_e::AttrNormal: return c >= 0 && c < 3;
+    case attr_group_e::AttrGeneric: return c >= 0 && c < 3;
+    default: return false;
+  }
+}
+constexpr bool host_feeds_every_vertex_row() {
+  for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)
+    if (attr_from_vertex(k) && !host_feeds(k)) return false;
+  return true;
+}
+static_assert(host_feeds_every_vertex_row(),
+              "every SrcVertex row of the attribute table is a colour (comp 0..3), texture coordinate (0..1), "
+              "normal (0..2) or generic (0..2) component");
+
+float host_value(const ClipVertex& v, size_t k, const char*& what) {
+  const auto c = glm::length_t(fmt::ATTR_COMP[k]);
+  switch (fmt::ATTR_GROUP[k]) {
+    case attr_group_e::AttrColor: what = "colour"; return v.rgba[c];
+    case attr_group_e::AttrTexcoord: what = "texture coordinate"; return v.uv[c];
+    case attr_group_e::AttrNormal: what = "normal"; return 0.5f * (v.normal[c] + 1.0f);
+    default: what = "generic value"; return v.generic[c];
+  }
+}
+
+}  // namespace
+
 std::vector<fmt::clip_tri_t> to_hardware(const ClipStream& s, const fmt::cfg_t& cfg) {
   std::vector<fmt::clip_tri_t> out;
   out.reserve(s.tris.size());
-  const double color_scale = double((1 << fmt::COLOR_BITS) - 1) * double(1 << fmt::VTX_COLOR_FRAC_BITS);
   for (size_t t = 0; t < s.tris.size(); ++t) {
     fmt::clip_tri_t h;
     h.tri_id = t;
@@ -73,13 +108,19 @@ std::vector<fmt::clip_tri_t> to_hardware(const ClipStream& s, const fmt::cfg_t& 
       o.y = to_clip_fixed(v.pos.y, t, i, "y");
       o.z = to_clip_fixed(v.pos.z, t, i, "z");
       o.w = to_clip_fixed(v.pos.w, t, i, "w");
-      for (int c = 0; c < 4; ++c) {
-        float cv = v.rgba[c];
-        if (!std::isfinite(cv))
-          throw InputRangeError("triangle " + std::to_string(t) + ", vertex " + std::to_string(i) +
-                                ": colour is not finite");
-        cv = std::fmin(std::fmax(cv, 0.0f), 1.0f);
-        o.rgba[c] = uint64_t(std::nearbyint(double(cv) * color_scale));
+      for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k) {
+        o.attr[k] = 0;  // SrcViewport rows: rs_viewport's
+        if (!attr_from_vertex(k)) continue;
+        const char* what = "";
+        float a = host_value(v, k, what);
+        if (!std::isfinite(a))
+          throw InputRangeError("triangle " + std::to_string(t) + ", vertex " + std::to_string(i) + ": " + what +
+                                " is not finite");
+        a = std::fmin(std::fmax(a, 0.0f), 1.0f);
+        // 1.0 is (2^out_bits - 1) 2^vtx_frac: round to nearest.
+        const double scale = double((int64_t(1) << fmt::ATTR_OUT_BITS[k]) - 1) *
+                             double(int64_t(1) << fmt::ATTR_VTX_FRAC[k]);
+        o.attr[k] = uint64_t(std::nearbyint(double(a) * scale));
       }
     }
     out.push_back(h);

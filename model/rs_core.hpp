@@ -22,7 +22,11 @@ struct InputRangeError : std::runtime_error {
 fmt::cfg_t make_cfg(const ClipStream& s);
 
 // Clip space to the CLIP_FRAC_BITS fixed point of clip_tri_t, exactly rounded
-// to the nearest step (ties up); colours (clamped to [0, 1]) to 8.16. Throws InputRangeError naming
+// to the nearest step (ties up). Every SrcVertex row k of the attribute table
+// gets its group's value at component ATTR_COMP[k] (colour rgba, texture
+// coordinate uv, normal biased to (n + 1) / 2, generic), clamped to [0, 1] and
+// rounded to nearest in its vertex format (1.0 = (2^out_bits - 1) 2^vtx_frac:
+// colours 8.16); SrcViewport rows get 0. Throws InputRangeError naming
 // the triangle for NaN or Inf, or a coordinate outside the accepted clip-space
 // range (-CLIP_INPUT_LIMIT, CLIP_INPUT_LIMIT) once rounded; everything else, vertices behind
 // the eye included, is the clipper's.

@@ -3,15 +3,23 @@
 
 namespace rs {
 
+// As rs_depth.sv and rs_color_write.sv refuse at elaboration.
+static_assert(fmt::ATTR_GROUP[fmt::ATTR_Z] == fmt::attr_group_e::AttrDepth && fmt::ATTR_OUT_BITS[fmt::ATTR_Z] == fmt::DEPTH_BITS,
+              "ATTR_Z is the depth row, DEPTH_BITS out");
+static_assert(4 * fmt::COLOR_BITS == 32, "RGBA8 in a 32-bit word");
+
 bool rs_depth(const fmt::cfg_t& cfg, const fmt::frag_t& f, FrameBuffer& fb) {
   const size_t a = FrameBuffer::addr(f.x, f.y);
-  const bool pass = !cfg.depth_test || f.z < fb.depth_at(a);
-  if (pass && cfg.depth_write) fb.write_depth(a, uint32_t(f.z));
+  const uint32_t z = uint32_t(f.attr[fmt::ATTR_Z]);
+  const bool pass = !cfg.depth_test || z < fb.depth_at(a);
+  if (pass && cfg.depth_write) fb.write_depth(a, z);
   return pass;
 }
 
 uint32_t pack_rgba8(const fmt::frag_t& f) {
-  return uint32_t(f.rgba[0] | (f.rgba[1] << 8) | (f.rgba[2] << 16) | (f.rgba[3] << 24));
+  using namespace fmt;
+  return uint32_t(f.attr[ATTR_R] | (f.attr[ATTR_G] << COLOR_BITS) | (f.attr[ATTR_B] << (2 * COLOR_BITS)) |
+                  (f.attr[ATTR_A] << (3 * COLOR_BITS)));
 }
 
 void rs_color_write(const fmt::frag_t& f, FrameBuffer& fb) { fb.write_color(FrameBuffer::addr(f.x, f.y), pack_rgba8(f)); }

@@ -20,8 +20,7 @@ void rs_interp(const fmt::span_t& span, std::vector<fmt::frag_t>& out) {
     f.tri_id = span.tri_id;
     f.x = x;
     f.y = span.y;
-    f.z = rs_interp_to_unorm(val[ATTR_Z], DEPTH_BITS);
-    for (int c = 0; c < 4; ++c) f.rgba[c] = rs_interp_to_unorm(val[ATTR_R + c], COLOR_BITS);
+    for (size_t k = 0; k < size_t(NUM_ATTRS); ++k) f.attr[k] = rs_interp_to_unorm(val[k], int(ATTR_OUT_BITS[k]));
     out.push_back(f);
     if (x == span.x1) break;
     for (int k = 0; k < NUM_ATTRS; ++k)

@@ -6,6 +6,7 @@
 // when; the RTL harness checks every stream against it in order.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -17,6 +18,27 @@
 namespace rs {
 
 using i128 = __int128;
+
+// ---------------------------------------------------------------------------
+// The attribute table (rtl/rs_formats.def, rows from rtl/attrs/*.def), as the
+// host and the tests look rows up. The units loop over the rows; only the
+// consumers name theirs (rs_depth ATTR_Z, rs_color_write ATTR_R .. ATTR_A).
+//
+// The row of group g and component comp, or -1 if the table has none.
+constexpr int attr_row(fmt::attr_group_e g, int64_t comp) {
+  for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)
+    if (fmt::ATTR_GROUP[k] == g && fmt::ATTR_COMP[k] == comp) return int(k);
+  return -1;
+}
+// Whether row k comes with the clip-space vertex (SrcVertex) or from rs_viewport.
+constexpr bool attr_from_vertex(size_t k) { return fmt::ATTR_SOURCE[k] == fmt::attr_source_e::SrcVertex; }
+// The largest vertex value of row k that is in range: 1.0 = (2^out_bits - 1) 2^vtx_frac.
+constexpr uint64_t attr_vtx_one(size_t k) {
+  return ((uint64_t(1) << fmt::ATTR_OUT_BITS[k]) - 1) << fmt::ATTR_VTX_FRAC[k];
+}
+// The colour rows R, G, B, A: rs_color_write's.
+inline constexpr std::array<size_t, 4> COLOR_ROWS = {size_t(fmt::ATTR_R), size_t(fmt::ATTR_G), size_t(fmt::ATTR_B),
+                                                     size_t(fmt::ATTR_A)};
 
 // rs_divider: floor quotient and non-negative remainder of num / den (den > 0);
 // ovf when |num| / den >= 2^quo_w (quo and rem then mean nothing).
@@ -48,9 +70,14 @@ int64_t rs_view_distance(fmt::clip_plane_e p, const fmt::clip_vtx_t& v);
 // The crossing of edge inside -> outside with plane p, exactly as the RTL computes it.
 fmt::clip_vtx_t rs_clip_intersect(fmt::clip_plane_e p, const fmt::clip_vtx_t& in, const fmt::clip_vtx_t& out);
 
-// rs_viewport: division, viewport, snapping. nullopt: dropped (w <= 0 or out of
-// range); a defensive check, as nothing from rs_clipper is ever dropped.
+// rs_viewport: division, viewport, snapping, rhw = round(2^RHW_FRAC_BITS w_min / w)
+// for the AttrRhw rows, and rs_viewport_persp() for the InterpPersp rows. nullopt:
+// dropped (w <= 0 or out of range); a defensive check, as nothing from rs_clipper
+// is ever dropped.
 std::optional<fmt::screen_tri_t> rs_viewport(const fmt::cfg_t& cfg, const fmt::clip_tri_t& tri);
+// An InterpPersp row's vertex value out of rs_viewport: round(a rhw / 2^RHW_FRAC_BITS),
+// half up, in a's format (a < 2^VTX_ATTR_BITS, rhw <= 2^RHW_FRAC_BITS).
+uint64_t rs_viewport_persp(uint64_t a, uint64_t rhw);
 
 // rs_cull: nullopt when culled (zero area, or back face with cfg.cull_back).
 enum class CullResult { Kept, ZeroArea, BackFace };

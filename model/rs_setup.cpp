@@ -7,8 +7,8 @@ namespace rs {
 
 namespace {
 
-constexpr int EDGE_QUO_W = fmt::EDGE_BITS - 1;
-constexpr int ATTR_QUO_W = 72;
+constexpr int EDGE_QUO_W = fmt::SETUP_EDGE_QUO_BITS;
+constexpr int ATTR_QUO_W = fmt::SETUP_ATTR_QUO_BITS;
 
 // The low ATTR_BITS of v, as a signed number: plane values are modulo 2^ATTR_BITS.
 int64_t wrap_attr(i128 v) { return fmt::sign_extend(uint64_t(v), fmt::ATTR_BITS); }
@@ -29,10 +29,10 @@ std::optional<fmt::setup_tri_t> rs_setup(const fmt::cfg_t& cfg, const fmt::cull_
   // Bounding box of pixel centres, clamped to the viewport.
   int64_t xmin = std::min({v[0].x, v[1].x, v[2].x}), xmax = std::max({v[0].x, v[1].x, v[2].x});
   int64_t ymin = std::min({v[0].y, v[1].y, v[2].y}), ymax = std::max({v[0].y, v[1].y, v[2].y});
-  int64_t bx0 = std::max<int64_t>((xmin + 127) >> SUBPIX_BITS, 0);
-  int64_t by0 = std::max<int64_t>((ymin + 127) >> SUBPIX_BITS, 0);
-  int64_t bx1 = std::min<int64_t>((xmax - 128) >> SUBPIX_BITS, int64_t(cfg.fb_w) - 1);
-  int64_t by1 = std::min<int64_t>((ymax - 128) >> SUBPIX_BITS, int64_t(cfg.fb_h) - 1);
+  int64_t bx0 = std::max<int64_t>((xmin + SUBPIX_CEIL_BIAS) >> SUBPIX_BITS, 0);
+  int64_t by0 = std::max<int64_t>((ymin + SUBPIX_CEIL_BIAS) >> SUBPIX_BITS, 0);
+  int64_t bx1 = std::min<int64_t>((xmax - SUBPIX_HALF) >> SUBPIX_BITS, int64_t(cfg.fb_w) - 1);
+  int64_t by1 = std::min<int64_t>((ymax - SUBPIX_HALF) >> SUBPIX_BITS, int64_t(cfg.fb_h) - 1);
   if (bx0 > bx1 || by0 > by1) return std::nullopt;
 
   setup_tri_t out;
@@ -49,7 +49,7 @@ std::optional<fmt::setup_tri_t> rs_setup(const fmt::cfg_t& cfg, const fmt::cull_
     const i128 ex = i128(v[j].x) - xi, ey = i128(v[j].y) - yi;
     const i128 a = -(ey << SUBPIX_BITS);
     const i128 b = ex << SUBPIX_BITS;
-    const i128 c = ex * (128 - yi) - ey * (128 - xi);
+    const i128 c = ex * (SUBPIX_HALF - yi) - ey * (SUBPIX_HALF - xi);
     const bool top_left = a > 0 || (a == 0 && b > 0);
     const i128 u0 = b * by0 + c - (top_left ? 0 : 1);
     edge_t& ed = out.edges[e];
@@ -87,8 +87,8 @@ std::optional<fmt::setup_tri_t> rs_setup(const fmt::cfg_t& cfg, const fmt::cull_
     const i128 nb = ((dx1 * da2 - dx2 * da1) << (SUBPIX_BITS + 1)) + area2;
     const i128 ga = rs_divider(na, uint64_t(area2 << 1), ATTR_QUO_W).quo;
     const i128 gb = rs_divider(nb, uint64_t(area2 << 1), ATTR_QUO_W).quo;
-    const i128 cx = asr(ga * ((i128(bx0) << SUBPIX_BITS) + 128 - v[0].x) +
-                            gb * ((i128(by0) << SUBPIX_BITS) + 128 - v[0].y) + 128,
+    const i128 cx = asr(ga * ((i128(bx0) << SUBPIX_BITS) + SUBPIX_HALF - v[0].x) +
+                            gb * ((i128(by0) << SUBPIX_BITS) + SUBPIX_HALF - v[0].y) + SUBPIX_HALF,
                         SUBPIX_BITS);
     out.plane[k].a = wrap_attr(ga);
     out.plane[k].b = wrap_attr(gb);

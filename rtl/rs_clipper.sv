@@ -12,8 +12,9 @@
 // * otherwise Sutherland-Hodgman, plane by plane, on a polygon of up to
 //   CLIP_MAX_VERTS vertices. A crossing from the inside vertex I to the
 //   outside vertex O has t = d(I) / (d(I) - d(O)) from a sequential divider
-//   (CLIP_T_BITS fraction bits); every coordinate and colour is interpolated
-//   at t and the plane's own coordinate is set on the plane exactly (w =
+//   (CLIP_T_BITS fraction bits); every coordinate and every attribute of
+//   source SrcVertex is interpolated at t, looping over the attribute table
+//   (rs_pkg's ATTR_*), and the plane's own coordinate is set on the plane exactly (w =
 //   CLIP_W_MIN for the W plane). Taking I first makes an edge clip to the
 //   same point in either triangle that shares it, whichever way round it is
 //   stored, so meshes stay watertight.
@@ -24,9 +25,15 @@
 // every later plane two ends with w >= CLIP_W_MIN to interpolate between,
 // and a rounded interpolation of w lies between its ends: every vertex out
 // has w >= CLIP_W_MIN, and rs_viewport never sees w <= 0.
+// Attributes of source SrcViewport (depth, 1/w: rs_viewport's) are don't-care
+// at the input: every vertex leaves with 0 in their slots.
 module rs_clipper
   import rs_pkg::*;
-(
+#(
+  parameter int unsigned DIST_W = CLIP_DIST_BITS,    // signed plane distance
+  parameter int unsigned NUM_W  = CLIP_DIV_NUM_BITS, // signed dividend d(I) 2^CLIP_T_BITS
+  parameter int unsigned LERP_W = CLIP_LERP_BITS     // signed (O - I) t at a crossing
+) (
   input  logic      clk_i,
   input  logic      rst_ni,
   input  logic      valid_i,
@@ -42,15 +49,34 @@ module rs_clipper
   output logic      busy_o
 );
 
-  localparam int unsigned DistW    = CLIP_BITS + 2;         // x + G w
+  localparam int unsigned DistW    = DIST_W;
   localparam int unsigned TW       = CLIP_T_BITS;
-  localparam int unsigned NumW     = DistW + TW;
-  localparam int unsigned DivSteps = 4;
+  localparam int unsigned NumW     = NUM_W;
+  localparam int unsigned DivSteps = CLIP_DIV_STEPS;
   localparam int unsigned IdxW     = $clog2(CLIP_MAX_VERTS + 1);
   localparam int unsigned PlaneW   = $clog2(CLIP_PLANES + 1);
 
-  typedef logic signed [DistW-1:0] dist_t;
-  typedef logic signed [NumW+1:0]  prod_t;
+  typedef logic signed [DistW-1:0]  dist_t;
+  typedef logic signed [LERP_W-1:0] prod_t;
+
+  // What the widths must meet: |x + G w| < (G + 1) 2^(CLIP_BITS-1) for any input,
+  // the dividend is d(I) 2^CLIP_T_BITS, and a crossing's product (O - I) t and its
+  // rounding half stay below 2^(CLIP_BITS + CLIP_T_BITS + 1). An attribute is
+  // interpolated as a non-negative CLIP_BITS+1-bit value.
+  if (DIST_W < CLIP_BITS + $clog2(CLIP_GUARD + 1)) begin : g_bad_dist_w
+    $fatal(1, "rs_clipper: DIST_W %0d is below CLIP_BITS + clog2(CLIP_GUARD + 1) = %0d", DIST_W,
+           CLIP_BITS + $clog2(CLIP_GUARD + 1));
+  end
+  if (NUM_W < DIST_W + CLIP_T_BITS) begin : g_bad_num_w
+    $fatal(1, "rs_clipper: NUM_W %0d is below DIST_W + CLIP_T_BITS = %0d", NUM_W, DIST_W + CLIP_T_BITS);
+  end
+  if (LERP_W < CLIP_BITS + CLIP_T_BITS + 2) begin : g_bad_lerp_w
+    $fatal(1, "rs_clipper: LERP_W %0d is below CLIP_BITS + CLIP_T_BITS + 2 = %0d", LERP_W,
+           CLIP_BITS + CLIP_T_BITS + 2);
+  end
+  if (VTX_ATTR_BITS > CLIP_BITS) begin : g_bad_attr_bits
+    $fatal(1, "rs_clipper: VTX_ATTR_BITS %0d is wider than CLIP_BITS %0d", VTX_ATTR_BITS, CLIP_BITS);
+  end
 
   typedef enum logic [2:0] {
     Idle,
@@ -64,7 +90,7 @@ module rs_clipper
   // ---------------------------------------------------------------------------
   // Plane distances, inside when >= 0
   // ---------------------------------------------------------------------------
-  // The distances read the position only, not the colour (waived in lint_waivers.vlt).
+  // The distances read the position only, not the attributes (waived in lint_waivers.vlt).
   // p is past PlaneTop only once the last plane is done (p_q in Emit and
   // Idle), where no distance is used: the default is 0.
   function automatic dist_t clip_dist(clip_plane_e p, clip_vtx_t v);
@@ -203,8 +229,13 @@ module rs_clipper
     r.y = lerp((CLIP_BITS+1)'(i.y), (CLIP_BITS+1)'(o.y), t);
     r.z = lerp((CLIP_BITS+1)'(i.z), (CLIP_BITS+1)'(o.z), t);
     r.w = lerp((CLIP_BITS+1)'(i.w), (CLIP_BITS+1)'(o.w), t);
-    for (int c = 0; c < 4; c++) begin
-      r.rgba[c] = VTX_ATTR_BITS'(lerp((CLIP_BITS+1)'({1'b0, i.rgba[c]}), (CLIP_BITS+1)'({1'b0, o.rgba[c]}), t));
+    for (int k = 0; k < NUM_ATTRS; k++) begin
+      if (ATTR_SOURCE[k] == SrcVertex) begin
+        r.attr[k] = VTX_ATTR_BITS'(lerp((CLIP_BITS+1)'({1'b0, i.attr[k]}), (CLIP_BITS+1)'({1'b0, o.attr[k]}),
+                                        t));
+      end else begin
+        r.attr[k] = '0;
+      end
     end
     gw = (CLIP_BITS+2)'(r.w) * (CLIP_BITS+2)'(CLIP_GUARD);
     unique case (p)
@@ -217,6 +248,15 @@ module rs_clipper
       PlaneTop:    r.y = CLIP_BITS'(gw);
       default:     ;
     endcase
+    return r;
+  endfunction
+
+  // A vertex as taken: the slots of SrcViewport attributes are don't-care in, 0 out.
+  function automatic clip_vtx_t taken_vtx(clip_vtx_t v);
+    clip_vtx_t r = v;
+    for (int k = 0; k < NUM_ATTRS; k++) begin
+      if (ATTR_SOURCE[k] != SrcVertex) r.attr[k] = '0;
+    end
     return r;
   endfunction
 
@@ -281,7 +321,7 @@ module rs_clipper
       Idle: begin
         if (take && !in_accept && !in_reject) begin
           id_q <= tri_i.tri_id;
-          for (int k = 0; k < 3; k++) poly_q[k] <= tri_i.v[k];
+          for (int k = 0; k < 3; k++) poly_q[k] <= taken_vtx(tri_i.v[k]);
           n_q <= IdxW'(3);
           p_q <= '0;
         end
@@ -318,8 +358,10 @@ module rs_clipper
       default: ;
     endcase
     if (out_ready) begin
-      if (pass) out_q <= tri_i;
-      else if (state_q == Emit) begin
+      if (pass) begin
+        out_q.tri_id <= tri_i.tri_id;
+        for (int k = 0; k < 3; k++) out_q.v[k] <= taken_vtx(tri_i.v[k]);
+      end else if (state_q == Emit) begin
         out_q.tri_id <= id_q;
         out_q.v[0]   <= poly_q[0];
         out_q.v[1]   <= poly_q[i_q];

@@ -19,13 +19,26 @@ module rs_color_write
   output logic [CLEAR_WORD_BITS-1:0] wr_flags_o
 );
 
+  // The colour rows, by name: RGBA8 in the 32-bit word.
+  if (ATTR_GROUP[ATTR_R] != AttrColor || ATTR_GROUP[ATTR_G] != AttrColor
+      || ATTR_GROUP[ATTR_B] != AttrColor || ATTR_GROUP[ATTR_A] != AttrColor
+      || ATTR_OUT_BITS[ATTR_R] != COLOR_BITS || ATTR_OUT_BITS[ATTR_G] != COLOR_BITS
+      || ATTR_OUT_BITS[ATTR_B] != COLOR_BITS || ATTR_OUT_BITS[ATTR_A] != COLOR_BITS
+      || 4 * COLOR_BITS != 32) begin : g_bad_color
+    $fatal(1, "rs_color_write: ATTR_R, ATTR_G, ATTR_B, ATTR_A must be AttrColor with COLOR_BITS (%0d) %s",
+           COLOR_BITS, "output bits, four in 32");
+  end
+
   assign ready_o    = !stall_i;
   assign wr_en_o    = valid_i && !stall_i;
   assign wr_addr_o  = {frag_i.y, frag_i.x};
-  assign wr_data_o  = frag_i.rgba;
+  assign wr_data_o  = {COLOR_BITS'(frag_i.attr[ATTR_A]), COLOR_BITS'(frag_i.attr[ATTR_B]),
+                       COLOR_BITS'(frag_i.attr[ATTR_G]), COLOR_BITS'(frag_i.attr[ATTR_R])};
   assign wr_flags_o = tile_mask(wr_addr_o);
 
+  // The triangle id and every other attribute are not written; the colour
+  // elements are zero above COLOR_BITS.
   logic unused_frag;
-  assign unused_frag = ^{frag_i.tri_id, frag_i.z};
+  assign unused_frag = ^{frag_i.tri_id, frag_i.attr};
 
 endmodule

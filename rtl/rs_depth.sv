@@ -13,6 +13,7 @@
 // holds clear_depth_i, whatever the depth memory has. A depth write sets the
 // pixel's flag with it (a bit-write mask, wr_flags_o, on the same write). A
 // forwarded write is a written pixel: the forwarding needs no flag of its own.
+// The fragment's depth is its attribute ATTR_Z (the attribute table's depth row).
 module rs_depth
   import rs_pkg::*;
   import rs_tile_pkg::*;
@@ -45,6 +46,10 @@ module rs_depth
   output logic                       busy_o
 );
 
+  if (ATTR_GROUP[ATTR_Z] != AttrDepth || ATTR_OUT_BITS[ATTR_Z] != DEPTH_BITS) begin : g_bad_z
+    $fatal(1, "rs_depth: attribute ATTR_Z must be AttrDepth with DEPTH_BITS (%0d) output bits", DEPTH_BITS);
+  end
+
   logic                    b_valid_q, b_valid_d;
   frag_t                   b_frag_q, b_frag_d;
   logic                    fw_valid_q, fw_valid_d;  // the last write, for forwarding
@@ -53,12 +58,14 @@ module rs_depth
 
   logic [FB_ADDR_BITS-1:0] b_addr;
   logic [DEPTH_BITS-1:0]   stored;
+  logic [DEPTH_BITS-1:0]   b_z;
   logic                    written, pass, b_done, take_in;
 
   assign b_addr  = {b_frag_q.y, b_frag_q.x};
+  assign b_z     = DEPTH_BITS'(b_frag_q.attr[ATTR_Z]);
   assign written = rd_flags_i[tile_bit(b_addr)];
   assign stored  = fw_valid_q && fw_addr_q == b_addr ? fw_data_q : written ? rd_data_i : clear_depth_i;
-  assign pass    = !cfg_i.depth_test || b_frag_q.z < stored;
+  assign pass    = !cfg_i.depth_test || b_z < stored;
   assign b_done  = b_valid_q && (!pass || ready_i);
   assign ready_o = !b_valid_q || b_done;
   assign take_in = valid_i && ready_o;
@@ -67,7 +74,7 @@ module rs_depth
   assign rd_addr_o  = {frag_i.y, frag_i.x};
   assign wr_en_o    = b_done && pass && cfg_i.depth_write;
   assign wr_addr_o  = b_addr;
-  assign wr_data_o  = b_frag_q.z;
+  assign wr_data_o  = b_z;
   assign wr_flags_o = tile_mask(b_addr);
 
   always_comb begin

@@ -1,13 +1,15 @@
 // rs_interp: the span interpolator, the lecture's Z-interpolation hardware.
 //
-// An X counter and one register per attribute (Z, R, G, B, A); each clock
+// An X counter and one register per row of the attribute table; each clock
 // that a fragment leaves, the counter steps and every register adds its
 // gradient: Z(X + 1, Y) = Z(X, Y) + a. Additions are exact in ATTR_BITS, so
 // the only error is the gradient's rounding times the step count. The next
 // span is loaded in the clock the last fragment of the current one leaves:
 // one fragment per clock, no clock lost between spans.
-// Fragments carry each attribute rounded to nearest and clamped to its
-// UNORM range: (v + 2^(ATTR_FRAC_BITS - 1)) >> ATTR_FRAC_BITS.
+// Fragments carry each attribute rounded to nearest and clamped to the UNORM
+// range of its ATTR_OUT_BITS: (v + 2^(ATTR_FRAC_BITS - 1)) >> ATTR_FRAC_BITS,
+// in an element of FRAG_ATTR_BITS (zero above). An InterpPersp row holds a / w
+// scaled by w_min (rs_viewport); its divide by the AttrRhw row is the consumer's.
 module rs_interp
   import rs_pkg::*;
 (
@@ -23,6 +25,15 @@ module rs_interp
 );
 
   typedef logic signed [ATTR_BITS-1:0] attr_t;
+
+  // A rounded value plus its rounding half fits ATTR_BITS + 1 bits; the clamp bound 2^bits - 1 too.
+  for (genvar k = 0; k < NUM_ATTRS; k++) begin : g_check_attr
+    if (ATTR_OUT_BITS[k] > FRAG_ATTR_BITS || ATTR_OUT_BITS[k] + ATTR_FRAC_BITS >= ATTR_BITS)
+    begin : g_bad_out_bits
+      $fatal(1, "rs_interp: attribute row %0d: out_bits %0d is above FRAG_ATTR_BITS %0d or %s", k,
+             ATTR_OUT_BITS[k], FRAG_ATTR_BITS, "leaves no room in ATTR_BITS");
+    end
+  end
 
   logic                   busy_q, busy_d;
   logic [TRI_ID_BITS-1:0] tri_q, tri_d;
@@ -82,22 +93,21 @@ module rs_interp
   // ---------------------------------------------------------------------------
   // Output: round to nearest, clamp to the UNORM range
   // ---------------------------------------------------------------------------
-  function automatic logic [DEPTH_BITS-1:0] to_unorm(attr_t v, int unsigned bits);
+  function automatic logic [FRAG_ATTR_BITS-1:0] to_unorm(attr_t v, int unsigned bits);
     logic signed [ATTR_BITS:0] r;  // one bit more: the rounding add cannot overflow
     logic signed [ATTR_BITS:0] max_v;
     r     = ((ATTR_BITS+1)'(v) + (ATTR_BITS+1)'(64'sd1 <<< (ATTR_FRAC_BITS - 1))) >>> ATTR_FRAC_BITS;
     max_v = ((ATTR_BITS+1)'(1) <<< bits) - 1;
     if (r < 0) r = '0;
     if (r > max_v) r = max_v;
-    return DEPTH_BITS'(r);
+    return FRAG_ATTR_BITS'(r);
   endfunction
 
   always_comb begin
     frag_o.tri_id = tri_q;
     frag_o.x      = x_q;
     frag_o.y      = y_q;
-    frag_o.z      = to_unorm(val_q[ATTR_Z], DEPTH_BITS);
-    for (int c = 0; c < 4; c++) frag_o.rgba[c] = COLOR_BITS'(to_unorm(val_q[ATTR_R+c], COLOR_BITS));
+    for (int k = 0; k < NUM_ATTRS; k++) frag_o.attr[k] = to_unorm(val_q[k], ATTR_OUT_BITS[k]);
   end
 
   assign valid_o = busy_q;

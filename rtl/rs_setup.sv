@@ -8,15 +8,23 @@
 //   bias: a sample exactly on an edge is inside only for top and left edges.
 //   Each edge becomes a scanline walker (edge_t): the bound it puts on x at
 //   row y0 as a floor quotient and remainder, and its per-row step.
-// * Attribute planes (SEED section 5): for Z and for R, G, B, A the gradients
-//   a = dA/dx and b = dA/dy per pixel, correctly rounded with ATTR_FRAC_BITS
-//   fraction bits, and c, the value at the centre of pixel (x0, y0).
-// Sixteen sequential dividers run in parallel (two per edge, two per
-// attribute; 47-bit quotients four bits per clock, 72-bit quotients six bits
-// per clock), so a triangle takes 12 + 5 = 17 clocks.
+// * Attribute planes (SEED section 5): for every row of the attribute table
+//   the gradients a = dA/dx and b = dA/dy per pixel, correctly rounded with
+//   ATTR_FRAC_BITS fraction bits, and c, the value at the centre of pixel
+//   (x0, y0); a vertex value is shifted to plane units by ATTR_FRAC_BITS -
+//   ATTR_VTX_FRAC[k].
+// 6 + 2 NUM_ATTRS sequential dividers run in parallel (two per edge, two per
+// attribute: 18 for the default table's six attributes; SETUP_EDGE_QUO_BITS
+// quotients four bits per clock, SETUP_ATTR_QUO_BITS quotients six bits per
+// clock), so a triangle takes ceil(SETUP_ATTR_QUO_BITS / SETUP_ATTR_DIV_STEPS) + 5 = 17
+// clocks, whatever the table.
 module rs_setup
   import rs_pkg::*;
-(
+#(
+  parameter int unsigned NUM_W      = SETUP_NUM_BITS,       // signed dividend of every divider
+  parameter int unsigned ATTR_QUO_W = SETUP_ATTR_QUO_BITS,  // gradient magnitude bits
+  parameter int unsigned WIDE_W     = SETUP_WIDE_BITS       // signed, every product here
+) (
   input  logic       clk_i,
   input  logic       rst_ni,
   input  cfg_t       cfg_i,
@@ -30,16 +38,48 @@ module rs_setup
   output logic       busy_o
 );
 
-  localparam int unsigned NumW      = 74;  // 512 numA + area2: 64-bit numerator, 9 more bits
-  localparam int unsigned DenW      = AREA_BITS;
-  localparam int unsigned EdgeQuoW  = EDGE_BITS - 1;  // |U0 / |A|| < 2^39: never overflows
-  localparam int unsigned EdgeSteps = 4;              // quotient bits per clock
-  localparam int unsigned AttrQuoW  = 72;             // |256 numA / area2| < 2^72: never overflows
-  localparam int unsigned AttrSteps = 6;
+  localparam int unsigned NumW       = NUM_W;
+  localparam int unsigned DenW       = AREA_BITS;
+  localparam int unsigned EdgeQuoW   = SETUP_EDGE_QUO_BITS;
+  localparam int unsigned EdgeSteps  = SETUP_EDGE_DIV_STEPS;  // quotient bits per clock
+  localparam int unsigned AttrQuoW   = ATTR_QUO_W;
+  localparam int unsigned AttrSteps  = SETUP_ATTR_DIV_STEPS;
   localparam int unsigned NumEdgeDiv = 2 * 3;
   localparam int unsigned NumAttrDiv = 2 * NUM_ATTRS;
-  localparam int unsigned NumDiv    = NumEdgeDiv + NumAttrDiv;
-  localparam int unsigned WideW     = 104;            // 73-bit gradient x 25-bit offset, summed
+  localparam int unsigned NumDiv     = NumEdgeDiv + NumAttrDiv;
+  localparam int unsigned WideW      = WIDE_W;
+
+  // ---------------------------------------------------------------------------
+  // What the widths must meet, row by row: a vertex value in plane units has
+  // VTX_ATTR_BITS + ATTR_FRAC_BITS - vtx_frac bits, numA = da1 dy2 - da2 dy1
+  // one more than it and a coordinate difference (SCREEN_DELTA_BITS); the
+  // gradient 2^SUBPIX_BITS numA / area2, rounded, one more than that; the
+  // dividend 2^(SUBPIX_BITS+1) numA + area2 and its sign two more. The corner
+  // value a dX + b dY needs the gradient's bits and SCREEN_BITS, summed and signed.
+  // ---------------------------------------------------------------------------
+  for (genvar k = 0; k < NUM_ATTRS; k++) begin : g_check_attr
+    localparam int unsigned PlaneBits = VTX_ATTR_BITS + ATTR_FRAC_BITS - ATTR_VTX_FRAC[k];
+    if (ATTR_VTX_FRAC[k] > ATTR_FRAC_BITS) begin : g_bad_vtx_frac
+      $fatal(1, "rs_setup: attribute row %0d: vtx_frac %0d is above ATTR_FRAC_BITS %0d", k, ATTR_VTX_FRAC[k],
+             ATTR_FRAC_BITS);
+    end
+    if (PlaneBits + 1 > ATTR_BITS) begin : g_bad_plane
+      $fatal(1, "rs_setup: attribute row %0d: a vertex value needs %0d plane bits, ATTR_BITS is %0d", k,
+             PlaneBits + 1, ATTR_BITS);
+    end
+    if (NUM_W < PlaneBits + SCREEN_DELTA_BITS + SUBPIX_BITS + 4) begin : g_bad_num_w
+      $fatal(1, "rs_setup: NUM_W %0d is below %0d, the dividend of attribute row %0d", NUM_W,
+             PlaneBits + SCREEN_DELTA_BITS + SUBPIX_BITS + 4, k);
+    end
+    if (ATTR_QUO_W < PlaneBits + SCREEN_DELTA_BITS + SUBPIX_BITS + 2) begin : g_bad_quo_w
+      $fatal(1, "rs_setup: ATTR_QUO_W %0d is below %0d, the gradient of attribute row %0d", ATTR_QUO_W,
+             PlaneBits + SCREEN_DELTA_BITS + SUBPIX_BITS + 2, k);
+    end
+  end
+  if (WIDE_W < ATTR_QUO_W + SCREEN_BITS + 3 || WIDE_W < NUM_W) begin : g_bad_wide_w
+    $fatal(1, "rs_setup: WIDE_W %0d is below ATTR_QUO_W + SCREEN_BITS + 3 = %0d or NUM_W %0d", WIDE_W,
+           ATTR_QUO_W + SCREEN_BITS + 3, NUM_W);
+  end
 
   typedef logic signed [NumW-1:0]  num_t;
   typedef logic signed [WideW-1:0] wide_t;
@@ -58,7 +98,8 @@ module rs_setup
   setup_tri_t out_q;
 
   // ---------------------------------------------------------------------------
-  // Bounding box of pixel centres: x_lo = ceil((Xmin - 128) / 256), x_hi = floor((Xmax - 128) / 256)
+  // Bounding box of pixel centres: x_lo = ceil((Xmin - SUBPIX_HALF) / 2^SUBPIX_BITS),
+  // x_hi = floor((Xmax - SUBPIX_HALF) / 2^SUBPIX_BITS)
   // ---------------------------------------------------------------------------
   box_t xmin, xmax, ymin, ymax, bx_lo, bx_hi, by_lo, by_hi, bx0, bx1, by0, by1;
   logic box_empty;
@@ -73,10 +114,10 @@ module rs_setup
       if (box_t'(in_q.v[i].y) < ymin) ymin = box_t'(in_q.v[i].y);
       if (box_t'(in_q.v[i].y) > ymax) ymax = box_t'(in_q.v[i].y);
     end
-    bx_lo = (xmin + 127) >>> SUBPIX_BITS;
-    bx_hi = (xmax - 128) >>> SUBPIX_BITS;
-    by_lo = (ymin + 127) >>> SUBPIX_BITS;
-    by_hi = (ymax - 128) >>> SUBPIX_BITS;
+    bx_lo = (xmin + box_t'(SUBPIX_CEIL_BIAS)) >>> SUBPIX_BITS;
+    bx_hi = (xmax - box_t'(SUBPIX_HALF)) >>> SUBPIX_BITS;
+    by_lo = (ymin + box_t'(SUBPIX_CEIL_BIAS)) >>> SUBPIX_BITS;
+    by_hi = (ymax - box_t'(SUBPIX_HALF)) >>> SUBPIX_BITS;
     bx0 = bx_lo < 0 ? '0 : bx_lo;
     by0 = by_lo < 0 ? '0 : by_lo;
     bx1 = bx_hi >= box_t'(cfg_i.fb_w) ? box_t'(cfg_i.fb_w) - 1 : bx_hi;
@@ -86,7 +127,7 @@ module rs_setup
 
   // ---------------------------------------------------------------------------
   // Division jobs: per edge floor(U0 / |A|) and floor(B / |A|); per attribute
-  // round(256 numA / area2) and round(256 numB / area2). The wide operands are
+  // round(2^SUBPIX_BITS numA / area2) and round(2^SUBPIX_BITS numB / area2). The wide operands are
   // registered in the Start clock (evaluated only then).
   // ---------------------------------------------------------------------------
   num_t                     num_q [NumDiv];
@@ -115,7 +156,7 @@ module rs_setup
         automatic wide_t ey = wide_t'(in_q.v[j].y) - yi;
         automatic wide_t a  = -(ey <<< SUBPIX_BITS);
         automatic wide_t b  = ex <<< SUBPIX_BITS;
-        automatic wide_t c  = ex * (wide_t'(128) - yi) - ey * (wide_t'(128) - xi);
+        automatic wide_t c  = ex * (wide_t'(SUBPIX_HALF) - yi) - ey * (wide_t'(SUBPIX_HALF) - xi);
         automatic logic  top_left = a > 0 || (a == 0 && b > 0);
         automatic num_t  u0 = num_t'(b * wide_t'(by0) + c - (top_left ? wide_t'(0) : wide_t'(1)));
         automatic logic [EDGE_COEF_BITS-1:0] div = EDGE_COEF_BITS'(a < 0 ? -a : a);
@@ -138,11 +179,11 @@ module rs_setup
         automatic wide_t dx2 = wide_t'(in_q.v[2].x) - wide_t'(in_q.v[0].x);
         automatic wide_t dy2 = wide_t'(in_q.v[2].y) - wide_t'(in_q.v[0].y);
         automatic wide_t area2 = wide_t'(in_q.area2);
-        // round(n / d) = floor((2 n + d) / (2 d)), with 2 * 256 = 512.
-        num_q[6+2*k]   <= num_t'(((da1 * dy2 - da2 * dy1) <<< (SUBPIX_BITS + 1)) + area2);
-        num_q[6+2*k+1] <= num_t'(((dx1 * da2 - dx2 * da1) <<< (SUBPIX_BITS + 1)) + area2);
-        den_q[6+2*k]   <= DenW'(area2 <<< 1);
-        den_q[6+2*k+1] <= DenW'(area2 <<< 1);
+        // round(n / d) = floor((2 n + d) / (2 d)), with 2 2^SUBPIX_BITS = 2^(SUBPIX_BITS + 1).
+        num_q[NumEdgeDiv+2*k]   <= num_t'(((da1 * dy2 - da2 * dy1) <<< (SUBPIX_BITS + 1)) + area2);
+        num_q[NumEdgeDiv+2*k+1] <= num_t'(((dx1 * da2 - dx2 * da1) <<< (SUBPIX_BITS + 1)) + area2);
+        den_q[NumEdgeDiv+2*k]   <= DenW'(area2 <<< 1);
+        den_q[NumEdgeDiv+2*k+1] <= DenW'(area2 <<< 1);
       end
     end
   end
@@ -226,8 +267,9 @@ module rs_setup
         // ATTR_BITS, which are exact wherever the plane's value fits them.
         automatic wide_t ga = wide_t'(attr_quo[2*k]);
         automatic wide_t gb = wide_t'(attr_quo[2*k+1]);
-        automatic wide_t cx = (ga * ((wide_t'(bx0) <<< SUBPIX_BITS) + 128 - wide_t'(in_q.v[0].x))
-            + gb * ((wide_t'(by0) <<< SUBPIX_BITS) + 128 - wide_t'(in_q.v[0].y)) + 128) >>> SUBPIX_BITS;
+        automatic wide_t half = wide_t'(SUBPIX_HALF);
+        automatic wide_t cx = (ga * ((wide_t'(bx0) <<< SUBPIX_BITS) + half - wide_t'(in_q.v[0].x))
+            + gb * ((wide_t'(by0) <<< SUBPIX_BITS) + half - wide_t'(in_q.v[0].y)) + half) >>> SUBPIX_BITS;
         out_q.plane[k].a <= ATTR_BITS'(ga);
         out_q.plane[k].b <= ATTR_BITS'(gb);
         out_q.plane[k].c <= ATTR_BITS'((wide_t'(in_q.v[0].attr[k]) <<< shift) + cx);

@@ -2,13 +2,23 @@
 //
 // For each vertex of a clip-space triangle (fixed point, CLIP_FRAC_BITS
 // fraction bits) it computes, with real sequential dividers,
-//   X = round((x / w + 1) * W / 2 * 2^SUBPIX_BITS)   16.8 snapped, row 0 at the top for Y:
-//   Y = round((1 - y / w) * H / 2 * 2^SUBPIX_BITS)
-//   Z = round((z / w + 1) / 2 * (2^DEPTH_BITS - 1))  UNORM24
+//   X   = round((x / w + 1) * W / 2 * 2^SUBPIX_BITS)   16.8 snapped, row 0 at the top for Y:
+//   Y   = round((1 - y / w) * H / 2 * 2^SUBPIX_BITS)
+//   Z   = round((z / w + 1) / 2 * (2^DEPTH_BITS - 1))  UNORM24
+//   rhw = round(2^RHW_FRAC_BITS * w_min / w)           1.23, w_min the least w of the triangle
 // exactly (round half up of the exact rational), so a snapped coordinate is
-// within half a subpixel of the exact projection of the fixed-point input.
-// Nine dividers work in parallel, one per coordinate, four quotient bits per
-// clock: a triangle takes ceil(25 / 4) + 4 = 11 clocks. A triangle with
+// within half a subpixel of the exact projection of the fixed-point input,
+// and the nearest vertex has rhw = 1.0 exactly. The per-triangle scale w_min
+// cancels in every perspective-correct quotient (a / w) / (1 / w) downstream;
+// it keeps the far vertex's rhw at a relative precision of 2^-23 w_far / w_min.
+// The attribute array is filled by looping over the attribute table:
+// AttrDepth rows get Z, AttrRhw rows rhw (their source is SrcViewport);
+// SrcVertex rows keep the clipper's value a, or, if InterpPersp, become
+// round(a rhw / 2^RHW_FRAC_BITS) in the same format (a / w, scaled by w_min).
+// Twelve dividers work in parallel, four per vertex (X, Y, Z, rhw), four
+// quotient bits per clock: a triangle takes ceil(VP_QUO_BITS / 4) + 4 = 11
+// clocks. The products of InterpPersp rows are formed in the clock the
+// dividers finish. A triangle with
 // w <= 0 or a vertex outside the guard band or the depth range is dropped
 // (drop_o pulses). That is a defensive check, counted but never met behind
 // rs_clipper: every vertex the clipper passes on has w >= CLIP_W_MIN (its W
@@ -17,7 +27,11 @@
 // to MAX_FB_DIM.
 module rs_viewport
   import rs_pkg::*;
-(
+#(
+  parameter int unsigned NUM_W = VP_NUM_BITS,  // signed dividend
+  parameter int unsigned DEN_W = VP_DEN_BITS,  // divisor 2 w
+  parameter int unsigned QUO_W = VP_QUO_BITS   // quotient magnitude bits
+) (
   input  logic        clk_i,
   input  logic        rst_ni,
   input  cfg_t        cfg_i,      // fb_w, fb_h used; static while triangles flow
@@ -31,14 +45,19 @@ module rs_viewport
   output logic        busy_o      // holds a triangle
 );
 
-  localparam int unsigned NumW      = 2 * CLIP_BITS - 14;  // 66: (z + w) * (2^24 - 1) + w
-  localparam int unsigned DenW      = CLIP_BITS + 1;       // 2 w
-  localparam int unsigned DivQuoW   = 25;                  // |X|, |Y| < 2^21, Z < 2^24
-  localparam int unsigned DivSteps = 4;  // quotient bits per clock in each divider
+  localparam int unsigned DivSteps  = VP_DIV_STEPS;  // quotient bits per clock in each divider
   localparam int          XyLimit   = GUARD_BAND_PIXELS << SUBPIX_BITS;
   localparam int          DepthMax  = (1 << DEPTH_BITS) - 1;
+  // The dividers of vertex i are DivPerVtx * i + DivX .. DivRhw.
+  localparam int unsigned DivX      = 0;
+  localparam int unsigned DivY      = 1;
+  localparam int unsigned DivZ      = 2;
+  localparam int unsigned DivRhw    = 3;
+  localparam int unsigned DivPerVtx = 4;
+  localparam int unsigned NumDiv    = 3 * DivPerVtx;
 
-  typedef logic signed [NumW-1:0] num_t;
+  typedef logic signed [NUM_W-1:0]         num_t;
+  typedef logic        [VP_PERSP_BITS-1:0] persp_t;
   typedef enum logic [1:0] {
     Idle,
     Start,
@@ -46,47 +65,109 @@ module rs_viewport
     Out
   } state_e;
 
+  // ---------------------------------------------------------------------------
+  // What the widths and the attribute table must meet
+  // ---------------------------------------------------------------------------
+  function automatic int unsigned rows_of(attr_group_e g);
+    int unsigned n = 0;
+    for (int k = 0; k < NUM_ATTRS; k++) begin
+      if (ATTR_GROUP[k] == g) n++;
+    end
+    return n;
+  endfunction
+  localparam int unsigned RhwRows = rows_of(AttrRhw);
+
+  // The dividends: |x + w| < 2^CLIP_BITS times a scale of up to
+  // FB_DIM_BITS + SUBPIX_BITS, DEPTH_BITS or RHW_FRAC_BITS + 1 bits, plus w.
+  if (NUM_W < CLIP_BITS + 2 + FB_DIM_BITS + SUBPIX_BITS || NUM_W < CLIP_BITS + 2 + DEPTH_BITS
+      || NUM_W < CLIP_BITS + 2 + RHW_FRAC_BITS) begin : g_bad_num_w
+    $fatal(1, "rs_viewport: NUM_W %0d is below CLIP_BITS + 2 + max(%s)", NUM_W,
+           "FB_DIM_BITS + SUBPIX_BITS, DEPTH_BITS, RHW_FRAC_BITS");
+  end
+  if (DEN_W < CLIP_BITS) begin : g_bad_den_w
+    $fatal(1, "rs_viewport: DEN_W %0d is below CLIP_BITS %0d (the divisor 2 w)", DEN_W, CLIP_BITS);
+  end
+  // Every accepted quotient is a quotient, not an overflow; the range checks compare it as an int.
+  if (QUO_W < DEPTH_BITS || QUO_W < RHW_FRAC_BITS + 1 || QUO_W < SCREEN_DELTA_BITS || QUO_W > 31)
+  begin : g_bad_quo_w
+    $fatal(1, "rs_viewport: QUO_W %0d is not in max(DEPTH_BITS, RHW_FRAC_BITS + 1, SCREEN_DELTA_BITS) .. 31",
+           QUO_W);
+  end
+  if (RHW_FRAC_BITS + 1 > VTX_ATTR_BITS) begin : g_bad_rhw_bits
+    $fatal(1, "rs_viewport: rhw = 1.0 needs RHW_FRAC_BITS + 1 = %0d bits, more than VTX_ATTR_BITS %0d",
+           RHW_FRAC_BITS + 1, VTX_ATTR_BITS);
+  end
+  for (genvar k = 0; k < NUM_ATTRS; k++) begin : g_check_attr
+    if ((ATTR_SOURCE[k] == SrcViewport) != (ATTR_GROUP[k] == AttrDepth || ATTR_GROUP[k] == AttrRhw))
+    begin : g_bad_source
+      $fatal(1, "rs_viewport: attribute row %0d: %s", k,
+             "the viewport computes exactly the AttrDepth and AttrRhw rows (source SrcViewport)");
+    end
+    if (ATTR_SOURCE[k] == SrcViewport && ATTR_INTERP[k] != InterpLinear) begin : g_bad_interp
+      $fatal(1, "rs_viewport: attribute row %0d: depth and rhw are interpolated InterpLinear", k);
+    end
+    if (ATTR_GROUP[k] == AttrDepth
+        && (ATTR_VTX_FRAC[k] != VTX_Z_FRAC_BITS || ATTR_OUT_BITS[k] != DEPTH_BITS)) begin : g_bad_depth
+      $fatal(1, "rs_viewport: attribute row %0d: depth is vtx_frac VTX_Z_FRAC_BITS, out_bits DEPTH_BITS", k);
+    end
+    if (ATTR_GROUP[k] == AttrRhw && ATTR_VTX_FRAC[k] + ATTR_OUT_BITS[k] != RHW_FRAC_BITS + 1)
+    begin : g_bad_rhw
+      $fatal(1, "rs_viewport: attribute row %0d: rhw (up to 2^RHW_FRAC_BITS) needs vtx_frac + out_bits = %0d",
+             k, RHW_FRAC_BITS + 1);
+    end
+    if (ATTR_INTERP[k] == InterpPersp && RhwRows == 0) begin : g_bad_persp
+      $fatal(1, "rs_viewport: attribute row %0d is InterpPersp, but no row is AttrRhw (nothing to divide by)",
+             k);
+    end
+  end
+
   state_e      state_q, state_d;
   screen_tri_t out_q;
 
   // ---------------------------------------------------------------------------
-  // Dividends and divisors, 3 coordinates x 3 vertices, registered when a
-  // triangle is taken (wide products: evaluated only then)
+  // Dividends and divisors, 4 per vertex, registered when a triangle is taken
+  // (wide products: evaluated only then)
   // ---------------------------------------------------------------------------
-  num_t                    num_q [9];
-  logic        [DenW-1:0]  den_q [9];
-  logic                    w_pos;
-  logic                    div_valid, div_ready, all_done;
-  logic                    div_in_ready [9];
-  logic                    div_out_valid[9];
-  logic signed [DivQuoW:0] div_quo [9];
-  logic        [DenW-1:0]  div_rem [9];
-  logic                    div_ovf [9];
+  num_t                  num_q [NumDiv];
+  logic        [DEN_W-1:0] den_q [NumDiv];
+  logic                  w_pos;
+  logic                  div_valid, div_ready, all_done;
+  logic                  div_in_ready [NumDiv];
+  logic                  div_out_valid[NumDiv];
+  logic signed [QUO_W:0] div_quo [NumDiv];
+  logic        [DEN_W-1:0] div_rem [NumDiv];
+  logic                  div_ovf [NumDiv];
 
   // Never false behind rs_clipper (w >= CLIP_W_MIN there); kept for any other source.
   assign w_pos = tri_i.v[0].w > 0 && tri_i.v[1].w > 0 && tri_i.v[2].w > 0;
 
   always_ff @(posedge clk_i) begin
     if (state_q == Idle && valid_i) begin
+      // w_min, the scale of rhw: the nearest vertex gets exactly 2^RHW_FRAC_BITS.
+      automatic num_t w_min = num_t'(tri_i.v[0].w);
+      for (int i = 1; i < 3; i++) begin
+        if (num_t'(tri_i.v[i].w) < w_min) w_min = num_t'(tri_i.v[i].w);
+      end
       for (int i = 0; i < 3; i++) begin
         automatic num_t x = num_t'(tri_i.v[i].x);
         automatic num_t y = num_t'(tri_i.v[i].y);
         automatic num_t z = num_t'(tri_i.v[i].z);
         automatic num_t w = num_t'(tri_i.v[i].w);
         // round(n / d) = floor((2 n + d) / (2 d)); the factor 2 is folded into the scales.
-        num_q[3*i+0] <= (x + w) * num_t'({cfg_i.fb_w, 8'b0}) + w;
-        num_q[3*i+1] <= (w - y) * num_t'({cfg_i.fb_h, 8'b0}) + w;
-        num_q[3*i+2] <= (z + w) * num_t'(DepthMax) + w;
-        for (int c = 0; c < 3; c++) den_q[3*i+c] <= DenW'(tri_i.v[i].w) << 1;
+        num_q[DivPerVtx*i+DivX]   <= (x + w) * num_t'({cfg_i.fb_w, SUBPIX_BITS'(0)}) + w;
+        num_q[DivPerVtx*i+DivY]   <= (w - y) * num_t'({cfg_i.fb_h, SUBPIX_BITS'(0)}) + w;
+        num_q[DivPerVtx*i+DivZ]   <= (z + w) * num_t'(DepthMax) + w;
+        num_q[DivPerVtx*i+DivRhw] <= (w_min <<< (RHW_FRAC_BITS + 1)) + w;
+        for (int c = 0; c < DivPerVtx; c++) den_q[DivPerVtx*i+c] <= DEN_W'(tri_i.v[i].w) << 1;
       end
     end
   end
 
-  for (genvar k = 0; k < 9; k++) begin : g_div
+  for (genvar k = 0; k < NumDiv; k++) begin : g_div
     rs_divider #(
-      .NUM_W(NumW),
-      .DEN_W(DenW),
-      .QUO_W(DivQuoW),
+      .NUM_W(NUM_W),
+      .DEN_W(DEN_W),
+      .QUO_W(QUO_W),
       .STEPS(DivSteps)
     ) u_div (
       .clk_i,
@@ -106,23 +187,22 @@ module rs_viewport
   // ---------------------------------------------------------------------------
   // Results: range checks and the screen-space triangle
   // ---------------------------------------------------------------------------
+  // rhw <= 2^RHW_FRAC_BITS always (w_min <= w): it needs no range check.
   logic in_range;
-  screen_tri_t result;
   always_comb begin
     in_range = 1'b1;
     all_done = 1'b1;
-    result   = out_q;
-    for (int k = 0; k < 9; k++) begin
+    for (int k = 0; k < NumDiv; k++) begin
       all_done = all_done && div_out_valid[k];
       if (div_ovf[k]) in_range = 1'b0;
     end
     for (int i = 0; i < 3; i++) begin
-      if (int'(div_quo[3*i+0]) < -XyLimit || int'(div_quo[3*i+0]) >= XyLimit) in_range = 1'b0;
-      if (int'(div_quo[3*i+1]) < -XyLimit || int'(div_quo[3*i+1]) >= XyLimit) in_range = 1'b0;
-      if (int'(div_quo[3*i+2]) < 0 || int'(div_quo[3*i+2]) > DepthMax) in_range = 1'b0;
-      result.v[i].x       = SCREEN_BITS'(div_quo[3*i+0]);
-      result.v[i].y       = SCREEN_BITS'(div_quo[3*i+1]);
-      result.v[i].attr[0] = VTX_ATTR_BITS'(div_quo[3*i+2]);
+      automatic int qx = int'(div_quo[DivPerVtx*i+DivX]);
+      automatic int qy = int'(div_quo[DivPerVtx*i+DivY]);
+      automatic int qz = int'(div_quo[DivPerVtx*i+DivZ]);
+      if (qx < -XyLimit || qx >= XyLimit) in_range = 1'b0;
+      if (qy < -XyLimit || qy >= XyLimit) in_range = 1'b0;
+      if (qz < 0 || qz > DepthMax) in_range = 1'b0;
     end
   end
 
@@ -168,16 +248,37 @@ module rs_viewport
     else         state_q <= state_d;
   end
 
-  // The output triangle: id and colours when a triangle is taken, the
-  // divided positions and depth when they are in range.
+  // The output triangle: id and the clipper's attribute values when a
+  // triangle is taken; the divided positions, depth and rhw, and the
+  // InterpPersp products a rhw, when they are in range (the products are
+  // evaluated only then). The branch that reads out_q comes first (see rs_divider).
   always_ff @(posedge clk_i) begin
-    if (state_q == Idle && valid_i) begin
+    if (state_q == Busy && all_done && in_range) begin
+      automatic screen_tri_t n = out_q;
+      for (int i = 0; i < 3; i++) begin
+        automatic persp_t rhw = persp_t'(div_quo[DivPerVtx*i+DivRhw]);
+        n.v[i].x = SCREEN_BITS'(div_quo[DivPerVtx*i+DivX]);
+        n.v[i].y = SCREEN_BITS'(div_quo[DivPerVtx*i+DivY]);
+        for (int k = 0; k < NUM_ATTRS; k++) begin
+          if (ATTR_GROUP[k] == AttrDepth) begin
+            n.v[i].attr[k] = VTX_ATTR_BITS'(div_quo[DivPerVtx*i+DivZ]);
+          end else if (ATTR_GROUP[k] == AttrRhw) begin
+            n.v[i].attr[k] = VTX_ATTR_BITS'(rhw);
+          end else if (ATTR_INTERP[k] == InterpPersp) begin
+            // round(a rhw / 2^RHW_FRAC_BITS), half up; at most a (rhw <= 1.0).
+            n.v[i].attr[k] = VTX_ATTR_BITS'((persp_t'(out_q.v[i].attr[k]) * rhw
+                                             + (persp_t'(1) << (RHW_FRAC_BITS - 1))) >> RHW_FRAC_BITS);
+          end
+        end
+      end
+      out_q <= n;
+    end else if (state_q == Idle && valid_i) begin
       out_q.tri_id <= tri_i.tri_id;
       for (int i = 0; i < 3; i++) begin
-        for (int c = 0; c < 4; c++) out_q.v[i].attr[1+c] <= tri_i.v[i].rgba[c];
+        for (int k = 0; k < NUM_ATTRS; k++) begin
+          if (ATTR_SOURCE[k] == SrcVertex) out_q.v[i].attr[k] <= tri_i.v[i].attr[k];
+        end
       end
-    end else if (state_q == Busy && all_done && in_range) begin
-      out_q <= result;
     end
   end
 
@@ -190,7 +291,7 @@ module rs_viewport
   logic unused_div;
   always_comb begin
     unused_div = 1'b0;
-    for (int k = 0; k < 9; k++) unused_div = unused_div ^ (^div_rem[k]) ^ div_in_ready[k];
+    for (int k = 0; k < NumDiv; k++) unused_div = unused_div ^ (^div_rem[k]) ^ div_in_ready[k];
   end
 
 endmodule

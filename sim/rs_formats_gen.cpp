@@ -3,14 +3,18 @@
 // SystemVerilog package and a C++ header. Any line it does not understand is
 // an error (file:line: message, exit 1), so the two sides cannot drift apart.
 //
-// usage: rs_formats_gen FORMATS.def OUT_PKG.sv OUT_HEADER.hpp
+// usage: rs_formats_gen [-DNAME=VALUE ...] FORMATS.def OUT_PKG.sv OUT_HEADER.hpp
+//   -DNAME=VALUE  sets the variable ${NAME} of include paths (the build's choice of
+//                 attribute table: -DATTRS=default reads rtl/attrs/default.def)
 
 #include <cctype>
+#include <algorithm>
 #include <climits>
 #include <cstdint>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -100,6 +104,9 @@ struct Defs {
   std::vector<Item> order;
   std::map<std::string, int64_t> values;  // constants and enum values by name
   std::map<std::string, int> enum_index, struct_index;
+  // Each finished table's columns by array name (PREFIX_COLUMN), for max(), min() over a column.
+  std::map<std::string, std::pair<size_t, size_t>> column_index;  // table, column
+  std::vector<std::string> included;  // the files read through include, as written there (expanded)
 };
 
 std::string trim(const std::string& s) {
@@ -223,6 +230,17 @@ class Expr {
   }
   int64_t call(const std::string& f) {
     if (!take("(")) throw Error(f + " needs '(' after it");
+    if (f != "clog2") {
+      // max(PREFIX_COLUMN), min(PREFIX_COLUMN): the largest or least value of a table's int column.
+      const size_t save = pos_;
+      skip();
+      const size_t b = pos_;
+      while (pos_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_')) ++pos_;
+      const std::string name = s_.substr(b, pos_ - b);
+      auto it = defs_.column_index.find(name);
+      if (it != defs_.column_index.end() && take(")")) return aggregate(f, name, it->second);
+      pos_ = save;
+    }
     const int64_t a = shift();
     int64_t b = 0;
     if (f != "clog2") {
@@ -236,6 +254,15 @@ class Expr {
     int64_t bits = 0;
     while ((int64_t(1) << bits) < a) ++bits;
     return bits;
+  }
+  int64_t aggregate(const std::string& f, const std::string& name, std::pair<size_t, size_t> at) const {
+    const Table& t = defs_.tables[at.first];
+    if (!t.columns[at.second].enum_name.empty())
+      throw Error(f + "(" + name + "): " + name + " is a column of " + t.columns[at.second].enum_name +
+                  " values, not of integers");
+    int64_t v = t.rows[0].values[at.second];
+    for (const Row& r : t.rows) v = f == "max" ? std::max(v, r.values[at.second]) : std::min(v, r.values[at.second]);
+    return v;
   }
   std::string s_;
   const Defs& defs_;
@@ -317,22 +344,77 @@ Field parse_field(const std::vector<std::string>& w, const std::string& comment,
   return f;
 }
 
-Defs parse(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open");
+// The directory part of a path, with its slash ("" for a bare name).
+std::string dir_of(const std::string& path) {
+  const size_t slash = path.rfind('/');
+  return slash == std::string::npos ? "" : path.substr(0, slash + 1);
+}
+
+// An include path with every ${NAME} replaced by its -D value.
+std::string expand(const std::string& text, const std::map<std::string, std::string>& vars) {
+  std::string out;
+  size_t i = 0;
+  while (i < text.size()) {
+    const size_t at = text.find("${", i);
+    if (at == std::string::npos) {
+      out += text.substr(i);
+      break;
+    }
+    const size_t close = text.find('}', at);
+    if (close == std::string::npos) throw Error("'${' without '}' in '" + text + "'");
+    const std::string name = text.substr(at + 2, close - at - 2);
+    auto it = vars.find(name);
+    if (it == vars.end())
+      throw Error("unknown variable '" + name + "' in '" + text + "' (give it with -D" + name + "=VALUE)");
+    out += text.substr(i, at - i) + it->second;
+    i = close + 1;
+  }
+  return out;
+}
+
+// `include PATH` reads PATH (relative to the file it stands in) as if its lines
+// stood there, anywhere in the file: at the top level, or inside a table for
+// its rows. Messages name the file and line they come from.
+struct Source {
+  std::string path;
+  std::unique_ptr<std::ifstream> in;
+  int lineno = 0;
+};
+
+Defs parse(const std::string& path, const std::map<std::string, std::string>& vars) {
+  std::vector<Source> files;
+  files.push_back({path, std::make_unique<std::ifstream>(path), 0});
+  if (!*files.back().in) throw Error(path + ": cannot open");
   Defs d;
   std::string line;
-  int lineno = 0;
   enum { Top, InEnum, InStruct, InTable } state = Top;
-  int open_line = 0;
+  std::string open_at;  // file:line of the block being read
   std::vector<std::string> w;
   std::string comment;
-  while (std::getline(in, line)) {
-    ++lineno;
+  for (;;) {
+    if (!std::getline(*files.back().in, line)) {
+      files.pop_back();
+      if (files.empty()) break;
+      continue;
+    }
+    const int lineno = ++files.back().lineno;
+    const std::string where = files.back().path + ":" + std::to_string(lineno);
     try {
       split_line(line, w, comment);
       if (w.empty()) continue;
       const std::string& kw = w[0];
+      if (kw == "include") {
+        if (w.size() != 2) throw Error("include needs exactly one path: include PATH");
+        const std::string name = expand(w[1], vars);
+        const std::string file = name[0] == '/' ? name : dir_of(files.back().path) + name;
+        for (const Source& s : files)
+          if (s.path == file) throw Error("'" + file + "' includes itself");
+        auto in = std::make_unique<std::ifstream>(file);
+        if (!*in) throw Error("cannot open '" + file + "' (include " + w[1] + ")");
+        d.included.push_back(name);
+        files.push_back({file, std::move(in), 0});
+        continue;
+      }
       if (state == Top) {
         if (kw == "const") {
           if (w.size() < 3) throw Error("const needs a name and a value");
@@ -351,7 +433,7 @@ Defs parse(const std::string& path) {
           d.order.push_back({Item::Enum, d.enums.size()});
           d.enums.push_back({w[1], static_cast<int>(wd), {}});
           state = InEnum;
-          open_line = lineno;
+          open_at = where;
         } else if (kw == "struct") {
           if (w.size() != 2) throw Error("struct needs exactly a name: struct NAME");
           if (!is_ident(w[1]) || d.struct_index.count(w[1]) || d.values.count(w[1]))
@@ -360,7 +442,7 @@ Defs parse(const std::string& path) {
           d.order.push_back({Item::Struct, d.structs.size()});
           d.structs.push_back({w[1], {}, 0, comment});
           state = InStruct;
-          open_line = lineno;
+          open_at = where;
         } else if (kw == "table") {
           if (w.size() != 3) throw Error("table needs a prefix and a count name: table PREFIX COUNT");
           if (!is_ident(w[1]) || w[1] != upper(w[1])) throw Error("table prefix '" + w[1] + "' is not an upper-case name");
@@ -369,9 +451,9 @@ Defs parse(const std::string& path) {
           if (!is_ident(w[2]) || d.values.count(w[2])) throw Error("bad or duplicate count name '" + w[2] + "'");
           d.tables.push_back({w[1], w[2], comment, {}, {}});
           state = InTable;
-          open_line = lineno;
+          open_at = where;
         } else {
-          throw Error("unknown keyword '" + kw + "' (want const, enum, struct or table)");
+          throw Error("unknown keyword '" + kw + "' (want const, enum, struct, table or include)");
         }
       } else if (state == InTable) {
         Table& t = d.tables.back();
@@ -388,6 +470,8 @@ Defs parse(const std::string& path) {
             d.order.push_back({Item::Const, d.consts.size()});
             d.consts.push_back({n, int64_t(r), t.rows[r].comment});
           }
+          for (size_t c = 0; c < t.columns.size(); ++c)
+            d.column_index[t.prefix + "_" + t.columns[c].name] = {d.tables.size() - 1, c};
           d.order.push_back({Item::Table, d.tables.size() - 1});
           state = Top;
         } else if (kw == "column") {
@@ -465,11 +549,10 @@ Defs parse(const std::string& path) {
         }
       }
     } catch (const Error& e) {
-      throw Error(path + ":" + std::to_string(lineno) + ": " + e.what());
+      throw Error(where + ": " + e.what());
     }
   }
-  if (state != Top)
-    throw Error(path + ":" + std::to_string(open_line) + ": enum, struct or table is never closed with 'end'");
+  if (state != Top) throw Error(open_at + ": enum, struct or table is never closed with 'end'");
   return d;
 }
 
@@ -534,6 +617,7 @@ void write_cpp(const Defs& d, const std::string& src, std::ostream& o) {
   o << R"(#pragma once
 
 #include <array>
+#include <algorithm>
 #include <climits>
 #include <cstdint>
 #include <stdexcept>
@@ -686,17 +770,34 @@ inline uint64_t fit_unsigned(uint64_t v, int width, const char* where) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::cerr << "usage: rs_formats_gen FORMATS.def OUT_PKG.sv OUT_HEADER.hpp\n";
+  std::map<std::string, std::string> vars;
+  std::vector<std::string> files;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("-D", 0) == 0) {
+      const size_t eq = a.find('=');
+      if (eq == std::string::npos || eq == 2 || !is_ident(a.substr(2, eq - 2))) {
+        std::cerr << "rs_formats_gen: error: '" << a << "': want -DNAME=VALUE\n";
+        return 2;
+      }
+      vars[a.substr(2, eq - 2)] = a.substr(eq + 1);
+    } else {
+      files.push_back(a);
+    }
+  }
+  if (files.size() != 3) {
+    std::cerr << "usage: rs_formats_gen [-DNAME=VALUE ...] FORMATS.def OUT_PKG.sv OUT_HEADER.hpp\n";
     return 2;
   }
   try {
-    Defs d = parse(argv[1]);
+    Defs d = parse(files[0], vars);
+    std::string src = "rtl/rs_formats.def";
+    for (size_t i = 0; i < d.included.size(); ++i) src += (i ? ", rtl/" : " and rtl/") + d.included[i];
     std::ostringstream sv, cpp;
-    write_sv(d, "rtl/rs_formats.def", sv);
-    write_cpp(d, "rtl/rs_formats.def", cpp);
+    write_sv(d, src, sv);
+    write_cpp(d, src, cpp);
     // Write only when the text changes, so that an unchanged .def rebuilds nothing.
-    for (auto [path, text] : {std::pair<std::string, std::string>{argv[2], sv.str()}, {argv[3], cpp.str()}}) {
+    for (auto [path, text] : {std::pair<std::string, std::string>{files[1], sv.str()}, {files[2], cpp.str()}}) {
       std::ifstream old(path);
       std::stringstream oldtext;
       oldtext << old.rdbuf();

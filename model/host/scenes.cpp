@@ -34,10 +34,12 @@ glm::vec4 hash_color(std::uint32_t k) {
   return {channel(0), channel(8), channel(16), 1.0f};
 }
 
+// A vertex of a scene not built from a surface: its other values follow its position.
 ClipVertex clip_vertex(float x, float y, float z, float w, const glm::vec4& rgba) {
   ClipVertex v;
   v.pos = glm::vec4(x, y, z, w);
   v.rgba = rgba;
+  derive_surface_values(v);
   return v;
 }
 

@@ -30,11 +30,15 @@ ClipVertex GouraudShader::Vertex(const VertexData& vtx) const {
 
   const float cost = std::max(glm::dot(N, L), 0.0f);
   const float cosd = std::max(glm::dot(N, H), 0.0f);
-  const glm::vec3 color = mat.ka * light.La + (mat.kd * cost + mat.ks * std::pow(cosd, mat.shine)) * light.Le;
+  const float spec = std::pow(cosd, mat.shine);
+  const glm::vec3 color = mat.ka * light.La + (mat.kd * cost + mat.ks * spec) * light.Le;
 
   ClipVertex out;
   out.pos = MVP_ * glm::vec4(vtx.position, 1.0f);
   out.rgba = glm::vec4(glm::clamp(color, glm::vec3(0.0f), glm::vec3(1.0f)), 1.0f);
+  out.uv = vtx.texcoord;
+  out.normal = N;
+  out.generic = glm::vec3(cost, std::min(spec, 1.0f), 0.0f);
   return out;
 }
 

@@ -46,6 +46,8 @@ class GouraudShader {
   //   H = normalize(L + V)                (zero when L = −V, instead of NaN)
   //   color = ka·La + (kd·max(N·L, 0) + ks·max(N·H, 0)^shine)·Le,
   // clamped to [0, 1] per channel (what a UNORM colour output does), alpha 1.
+  // The vertex's other values: uv = texcoord, normal = N, generic = (the diffuse
+  // factor max(N·L, 0), the specular factor max(N·H, 0)^shine, 0).
   ClipVertex Vertex(const VertexData& vtx) const;
 
  private:

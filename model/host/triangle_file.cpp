@@ -208,6 +208,7 @@ ClipStream read_triangle_file(const std::string& path) {
           }
         }
       }
+      for (ClipVertex& v : tri.v) derive_surface_values(v);  // the file has no columns for them (yet)
       stream.tris.push_back(tri);
     } else {
       ctx.fail("unknown keyword " + quoted(key) + " (expected viewport, cull or tri)");

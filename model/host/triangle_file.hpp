@@ -8,7 +8,10 @@
 //   tri x0 y0 z0 w0 x1 y1 z1 w1 x2 y2 z2 w2 [r0 g0 b0 a0 r1 g1 b1 a1 r2 g2 b2 a2]
 // Triangles are in draw order, positions in clip space (any w: the clipper
 // takes what lies outside the view volume), colours in
-// [0, 1], white when omitted. Numbers are read as doubles (a leading '+' is
+// [0, 1], white when omitted. Texture coordinates, normals and generic values
+// have no columns yet: every vertex read gets those of derive_surface_values(),
+// a fixed function of its position (the writer writes none, so a stream from
+// a surface reads back with these instead). Numbers are read as doubles (a leading '+' is
 // allowed; a value too small for a double reads as 0) and positions are kept
 // as doubles, so every value of the hardware's input format reads back
 // exactly. The writer prints positions with %.17g and colours with %.9g,

@@ -69,7 +69,7 @@ Vtx vtx(int64_t x, int64_t y, int64_t z, int64_t w, std::array<uint64_t, 4> rgba
   v.y = y;
   v.z = z;
   v.w = w;
-  v.rgba = rgba;
+  for (size_t c = 0; c < 4; ++c) v.attr[COLOR_ROWS[c]] = rgba[c];
   return v;
 }
 // From clip-space units.
@@ -137,8 +137,8 @@ struct LVtx {
   long double c[8];  // x y z w r g b a
 };
 LVtx to_l(const Vtx& v) {
-  return {{(long double)v.x, (long double)v.y, (long double)v.z, (long double)v.w, (long double)v.rgba[0],
-           (long double)v.rgba[1], (long double)v.rgba[2], (long double)v.rgba[3]}};
+  return {{(long double)v.x, (long double)v.y, (long double)v.z, (long double)v.w, (long double)v.attr[fmt::ATTR_R],
+           (long double)v.attr[fmt::ATTR_G], (long double)v.attr[fmt::ATTR_B], (long double)v.attr[fmt::ATTR_A]}};
 }
 long double ld(ClipPlane p, const LVtx& v) {
   const long double x = v.c[0], y = v.c[1], z = v.c[2], w = v.c[3];
@@ -298,7 +298,7 @@ CrossingError crossing_error(ClipPlane p, const Vtx& I, const Vtx& O, const Vtx&
   const int64_t di = d(p, I), dout = d(p, O);
   const i128 den = i128(di) - dout;  // > 0
   auto comp = [](const Vtx& v, int k) -> int64_t {
-    return k < 4 ? std::array<int64_t, 4>{v.x, v.y, v.z, v.w}[size_t(k)] : int64_t(v.rgba[size_t(k - 4)]);
+    return k < 4 ? std::array<int64_t, 4>{v.x, v.y, v.z, v.w}[size_t(k)] : int64_t(v.attr[COLOR_ROWS[size_t(k - 4)]]);
   };
   // The coordinate the plane sets from w (z for near and far, x or y for the
   // others), or w itself, which the W plane sets to the exact CLIP_W_MIN.
@@ -326,7 +326,7 @@ struct Persp {
   // Camera-space point to fixed-point clip space.
   Vtx clip(double x, double y, double z, std::array<uint64_t, 4> rgba = {0, 0, 0, 0}) const {
     Vtx v = vu(x * sx, y * sy, alpha * z + beta, -z);
-    v.rgba = rgba;
+    for (size_t c = 0; c < 4; ++c) v.attr[COLOR_ROWS[c]] = rgba[c];
     return v;
   }
 };
@@ -968,7 +968,7 @@ TEST(Clip, NeverMoreThanClipMaxVerts) {
 // Trivial accept, trivial reject and the guard band.
 TEST(Clip, TrivialAcceptPassesUnchanged) {
   Tri t = tri(vu(0.1, 0.2, 0.3, 1), vu(-0.5, 0.4, -0.2, 2), vu(0.3, -0.7, 0.9, 1));
-  t.v[1].rgba = {1, 2, 3, 4};
+  for (size_t c = 0; c < 4; ++c) t.v[1].attr[COLOR_ROWS[c]] = c + 1;
   const ClipOutcome o = clip_checked(t);
   EXPECT_EQ(o.kind, ClipKind::Accepted);
   ASSERT_EQ(o.tris.size(), 1u);
@@ -1031,8 +1031,8 @@ std::optional<std::pair<Vtx, Vtx>> clip_segment(Vtx a, Vtx b, std::array<bool, k
 // The undirected edges of a clipper's output.
 std::set<std::pair<std::vector<int64_t>, std::vector<int64_t>>> edges(const ClipOutcome& o) {
   auto key = [](const Vtx& v) {
-    return std::vector<int64_t>{v.x, v.y, v.z, v.w, int64_t(v.rgba[0]), int64_t(v.rgba[1]), int64_t(v.rgba[2]),
-                                int64_t(v.rgba[3])};
+    return std::vector<int64_t>{v.x, v.y, v.z, v.w, int64_t(v.attr[fmt::ATTR_R]), int64_t(v.attr[fmt::ATTR_G]), int64_t(v.attr[fmt::ATTR_B]),
+                                int64_t(v.attr[fmt::ATTR_A])};
   };
   std::set<std::pair<std::vector<int64_t>, std::vector<int64_t>>> e;
   for (const Tri& t : o.tris)
@@ -1069,8 +1069,8 @@ TEST(Clip, SharedEdgeClipsToIdenticalPoints) {
       }
     if (!seg || same_pos(seg->first, seg->second)) continue;
     auto k = [](const Vtx& v) {
-      return std::vector<int64_t>{v.x, v.y, v.z, v.w, int64_t(v.rgba[0]), int64_t(v.rgba[1]), int64_t(v.rgba[2]),
-                                  int64_t(v.rgba[3])};
+      return std::vector<int64_t>{v.x, v.y, v.z, v.w, int64_t(v.attr[fmt::ATTR_R]), int64_t(v.attr[fmt::ATTR_G]), int64_t(v.attr[fmt::ATTR_B]),
+                                  int64_t(v.attr[fmt::ATTR_A])};
     };
     auto e = std::pair{k(seg->first), k(seg->second)};
     if (e.second < e.first) std::swap(e.first, e.second);
@@ -1318,8 +1318,8 @@ TEST(Clip, ClippedMeshOppositeEdgesIsWatertight) {
       // inside a plane and the other outside, one walks it in to out, the other out to in.
       const bool crossed = std::find(cut.begin(), cut.end(), true) != cut.end();
       auto k = [](const Vtx& x) {
-        return std::vector<int64_t>{x.x, x.y, x.z, x.w, int64_t(x.rgba[0]), int64_t(x.rgba[1]), int64_t(x.rgba[2]),
-                                    int64_t(x.rgba[3])};
+        return std::vector<int64_t>{x.x, x.y, x.z, x.w, int64_t(x.attr[fmt::ATTR_R]), int64_t(x.attr[fmt::ATTR_G]), int64_t(x.attr[fmt::ATTR_B]),
+                                    int64_t(x.attr[fmt::ATTR_A])};
       };
       auto e = std::pair{k(seg->first), k(seg->second)};
       if (e.second < e.first) std::swap(e.first, e.second);
@@ -1464,16 +1464,16 @@ TEST(Clip, ColoursStayBetweenEndpoints) {
     Tri t;
     for (Vtx& v : t.v) {
       v = cam.clip(5 * U(rng), 5 * U(rng), -20 * (U(rng) + 0.9));
-      for (auto& c : v.rgba) c = it % 3 ? C(rng) : (rng() & 1 ? 0 : kColorOne);  // also the extremes
+      for (size_t c : COLOR_ROWS) v.attr[c] = it % 3 ? C(rng) : (rng() & 1 ? 0 : kColorOne);  // also the extremes
     }
     const ClipOutcome o = clip_checked(t);
     for (const Tri& out : o.tris)
       for (const Vtx& v : out.v)
         for (int c = 0; c < 4; ++c) {
-          const uint64_t lo = std::min({t.v[0].rgba[c], t.v[1].rgba[c], t.v[2].rgba[c]});
-          const uint64_t hi = std::max({t.v[0].rgba[c], t.v[1].rgba[c], t.v[2].rgba[c]});
-          ASSERT_GE(v.rgba[c], lo);
-          ASSERT_LE(v.rgba[c], hi);
+          const uint64_t lo = std::min({t.v[0].attr[COLOR_ROWS[size_t(c)]], t.v[1].attr[COLOR_ROWS[size_t(c)]], t.v[2].attr[COLOR_ROWS[size_t(c)]]});
+          const uint64_t hi = std::max({t.v[0].attr[COLOR_ROWS[size_t(c)]], t.v[1].attr[COLOR_ROWS[size_t(c)]], t.v[2].attr[COLOR_ROWS[size_t(c)]]});
+          ASSERT_GE(v.attr[COLOR_ROWS[size_t(c)]], lo);
+          ASSERT_LE(v.attr[COLOR_ROWS[size_t(c)]], hi);
         }
     // Each input edge's own crossings.
     for (ClipPlane p : kAllPlanes)
@@ -1485,8 +1485,8 @@ TEST(Clip, ColoursStayBetweenEndpoints) {
         const Vtx x = rs_clip_intersect(p, I, O);
         ++n;
         for (int c = 0; c < 4; ++c) {
-          ASSERT_GE(x.rgba[c], std::min(I.rgba[c], O.rgba[c]));
-          ASSERT_LE(x.rgba[c], std::max(I.rgba[c], O.rgba[c]));
+          ASSERT_GE(x.attr[COLOR_ROWS[size_t(c)]], std::min(I.attr[COLOR_ROWS[size_t(c)]], O.attr[COLOR_ROWS[size_t(c)]]));
+          ASSERT_LE(x.attr[COLOR_ROWS[size_t(c)]], std::max(I.attr[COLOR_ROWS[size_t(c)]], O.attr[COLOR_ROWS[size_t(c)]]));
         }
       }
   }

@@ -1,6 +1,7 @@
 // Tests of rs_formats_gen and of the generated C++ layouts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +9,8 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "rs_formats.hpp"
 
@@ -20,15 +23,23 @@ struct GenResult {
   std::string err;
 };
 
-// Runs the generator on the given .def text in a scratch directory; with
+// Runs the generator on the given .def text in a scratch directory (with
+// `files`, more files beside it, by name; `args` go before the paths); with
 // `sv_out` and `hpp_out`, hands back what it wrote.
-GenResult run_gen(const std::string& def_text, std::string* sv_out = nullptr, std::string* hpp_out = nullptr) {
+GenResult run_gen(const std::string& def_text, std::string* sv_out = nullptr, std::string* hpp_out = nullptr,
+                  const std::vector<std::pair<std::string, std::string>>& files = {}, const std::string& args = "",
+                  const std::string& def_path = "") {
   const fs::path dir = fs::temp_directory_path() / ("rs_formats_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const fs::path def = dir / "in.def", sv = dir / "out.sv", hpp = dir / "out.hpp", err = dir / "err.txt";
-  std::ofstream(def) << def_text;
-  const std::string cmd = std::string(RS_FORMATS_GEN) + " " + def.string() + " " + sv.string() + " " + hpp.string() +
-                          " 2> " + err.string();
+  const fs::path def = def_path.empty() ? dir / "in.def" : fs::path(def_path);
+  const fs::path sv = dir / "out.sv", hpp = dir / "out.hpp", err = dir / "err.txt";
+  if (def_path.empty()) std::ofstream(def) << def_text;
+  for (const auto& [name, text] : files) {
+    fs::create_directories((dir / name).parent_path());
+    std::ofstream(dir / name) << text;
+  }
+  const std::string cmd = std::string(RS_FORMATS_GEN) + " " + args + " " + def.string() + " " + sv.string() + " " +
+                          hpp.string() + " 2> " + err.string();
   const int rc = std::system(cmd.c_str());
   std::stringstream e, svt, hppt;
   e << std::ifstream(err).rdbuf();
@@ -47,11 +58,64 @@ void expect_refused(const std::string& text, const std::string& line_tag, const 
   EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
 }
 
-TEST(FormatsGen, AcceptsTheProjectDefinitions) {
-  std::stringstream def;
-  def << std::ifstream(RS_FORMATS_DEF).rdbuf();
-  GenResult r = run_gen(def.str());
-  EXPECT_EQ(r.status, 0) << r.err;
+// The project's .def with each attribute set of rtl/attrs/, whichever the build chose.
+TEST(FormatsGen, AcceptsTheProjectDefinitionsWithEveryAttributeSet) {
+  const std::pair<const char*, int> sets[] = {{"default", 6}, {"wide", 12}};
+  for (const auto& [name, rows] : sets) {
+    std::string sv, hpp;
+    GenResult r = run_gen("", &sv, &hpp, {}, std::string("-DATTRS=") + name, RS_FORMATS_DEF);
+    EXPECT_EQ(r.status, 0) << name << ": " << r.err;
+    EXPECT_NE(sv.find("localparam int NUM_ATTRS = " + std::to_string(rows) + ";"), std::string::npos) << name;
+    EXPECT_NE(hpp.find(std::string("and rtl/attrs/") + name + ".def"), std::string::npos) << "the header names it";
+  }
+  // Without the variable, the include cannot be resolved.
+  GenResult r = run_gen("", nullptr, nullptr, {}, "", RS_FORMATS_DEF);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("unknown variable 'ATTRS'"), std::string::npos) << r.err;
+}
+
+// include: a file's lines stand where the include does (at the top or inside
+// a table), relative to the including file, with ${NAME} from -DNAME=VALUE;
+// messages name the included file and its line.
+TEST(FormatsGen, Include) {
+  std::string sv, hpp;
+  GenResult r = run_gen("const A 1\ninclude sub/${WHICH}.def\ntable T NUM_T\n  column v int\n  include rows.def\nend\n"
+                        "const C B+NUM_T\n",
+                        &sv, &hpp, {{"sub/two.def", "const B A+1  # from the file\n"}, {"rows.def", "row X 5\nrow Y 6\n"}},
+                        "-DWHICH=two");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* want : {"B = 2;", "C = 4;", "T_Y = 1;"})
+    EXPECT_NE(sv.find(std::string("localparam int ") + want), std::string::npos) << want << "\n" << sv;
+  EXPECT_NE(sv.find("// from the file"), std::string::npos);
+  EXPECT_NE(hpp.find("and rtl/sub/two.def, rtl/rows.def"), std::string::npos) << hpp.substr(0, 200);
+  // Errors in an included file name that file and line.
+  r = run_gen("const A 1\ninclude bad.def\n", nullptr, nullptr, {{"bad.def", "const B 2\nbogus\n"}});
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("bad.def:2:"), std::string::npos) << r.err;
+  expect_refused("include nowhere.def\n", "in.def:1:", "cannot open");
+  expect_refused("include a b\n", "in.def:1:", "exactly one path");
+  expect_refused("include ${NOPE}.def\n", "in.def:1:", "unknown variable 'NOPE'");
+  r = run_gen("include self.def\n", nullptr, nullptr, {{"self.def", "include self.def\n"}});
+  EXPECT_NE(r.err.find("includes itself"), std::string::npos) << r.err;
+  r = run_gen("table T N\n  column v int\n  include rows.def\n", nullptr, nullptr, {{"rows.def", "row X 1\n"}});
+  EXPECT_NE(r.err.find("in.def:1:"), std::string::npos) << "an unclosed block names where it opened: " << r.err;
+}
+
+// max(T_COL) and min(T_COL): the extremes of a table's int column.
+TEST(FormatsGen, ColumnExtremes) {
+  std::string sv, hpp;
+  const GenResult r = run_gen(
+      "enum k_e 1\n  value KA 0\nend\ntable T N\n  column bits int\n  column kind k_e\n"
+      "  row X 7 KA\n  row Y 24 KA\n  row Z -3 KA\nend\nconst HI max(T_BITS)\nconst LO min(T_BITS)+1\n"
+      "const M max(max(T_BITS),30)\n",
+      &sv, &hpp);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* want : {"HI = 24;", "LO = -2;", "M = 30;"})
+    EXPECT_NE(sv.find(std::string("localparam int ") + want), std::string::npos) << want << "\n" << sv;
+  expect_refused("enum k_e 1\n  value KA 0\nend\ntable T N\n  column kind k_e\n  row X KA\nend\n"
+                 "const A max(T_KIND)\n",
+                 "in.def:8:", "not of integers");
+  expect_refused("const A max(T_BITS)\n", "in.def:1:", "unknown name 'T_BITS'");
 }
 
 TEST(FormatsGen, RefusesUnknownKeyword) { expect_refused("const A 1\nbogus B 2\n", "in.def:2:", "unknown keyword"); }
@@ -128,23 +192,88 @@ TEST(FormatsGen, RefusesMalformedTables) {
   expect_refused(head + "table T N\n  row X 1\nend\n", "in.def:5:", "columns before its rows");
 }
 
-// The project's attribute table, as the units read it.
+// The project's attribute table, as the units read it, in the build's
+// configuration (RASTERSIM_ATTRS): what every unit relies on, and the rows the
+// configuration promises.
 TEST(Formats, AttributeTable) {
   using namespace rs::fmt;
-  static_assert(ATTR_NAME.size() == NUM_ATTRS && ATTR_VTX_FRAC.size() == NUM_ATTRS);
+  static_assert(ATTR_NAME.size() == NUM_ATTRS && ATTR_VTX_FRAC.size() == NUM_ATTRS && ATTR_COMP.size() == NUM_ATTRS);
   EXPECT_STREQ(ATTR_NAME[ATTR_Z], "Z");
   EXPECT_EQ(ATTR_GROUP[ATTR_Z], attr_group_e::AttrDepth);
   EXPECT_EQ(ATTR_OUT_BITS[ATTR_Z], DEPTH_BITS);
   EXPECT_EQ(ATTR_INTERP[ATTR_Z], attr_interp_e::InterpLinear) << "depth is interpolated linearly in screen space";
-  for (int64_t k = 0; k < NUM_ATTRS; ++k) {
-    EXPECT_LE(ATTR_VTX_FRAC[size_t(k)], ATTR_FRAC_BITS) << ATTR_NAME[size_t(k)];
-    EXPECT_LE(ATTR_OUT_BITS[size_t(k)] + ATTR_VTX_FRAC[size_t(k)], VTX_ATTR_BITS) << ATTR_NAME[size_t(k)];
+  EXPECT_EQ(ATTR_GROUP[ATTR_RHW], attr_group_e::AttrRhw);
+  EXPECT_EQ(ATTR_SOURCE[ATTR_RHW], attr_source_e::SrcViewport);
+  EXPECT_EQ(ATTR_INTERP[ATTR_RHW], attr_interp_e::InterpLinear);
+  EXPECT_EQ(ATTR_VTX_FRAC[ATTR_RHW] + ATTR_OUT_BITS[ATTR_RHW], RHW_FRAC_BITS + 1) << "rhw <= 1.0 fits";
+  EXPECT_EQ(RHW_FRAC_BITS, 23);
+  EXPECT_LE(RHW_FRAC_BITS + 1, VTX_ATTR_BITS);
+  for (size_t c = 0; c < 4; ++c) {
+    const int64_t k = std::array<int64_t, 4>{ATTR_R, ATTR_G, ATTR_B, ATTR_A}[c];
+    EXPECT_EQ(ATTR_GROUP[size_t(k)], attr_group_e::AttrColor);
+    EXPECT_EQ(ATTR_COMP[size_t(k)], int64_t(c));
+    EXPECT_EQ(ATTR_OUT_BITS[size_t(k)], COLOR_BITS);
+  }
+  int64_t widest = 0, least_frac = ATTR_FRAC_BITS;
+  for (size_t k = 0; k < size_t(NUM_ATTRS); ++k) {
+    SCOPED_TRACE(ATTR_NAME[k]);
+    EXPECT_LE(ATTR_VTX_FRAC[k], ATTR_FRAC_BITS);
+    EXPECT_LE(ATTR_OUT_BITS[k] + ATTR_VTX_FRAC[k], VTX_ATTR_BITS);
+    const bool computed = ATTR_GROUP[k] == attr_group_e::AttrDepth || ATTR_GROUP[k] == attr_group_e::AttrRhw;
+    EXPECT_EQ(ATTR_SOURCE[k] == attr_source_e::SrcViewport, computed) << "rs_viewport computes depth and 1/w";
+    if (ATTR_INTERP[k] == attr_interp_e::InterpPersp) {
+      EXPECT_EQ(ATTR_SOURCE[k], attr_source_e::SrcVertex);
+    }
+    for (size_t j = 0; j < k; ++j)
+      EXPECT_FALSE(ATTR_GROUP[j] == ATTR_GROUP[k] && ATTR_COMP[j] == ATTR_COMP[k]) << "one row per component";
+    widest = std::max(widest, ATTR_OUT_BITS[k]);
+    least_frac = std::min(least_frac, ATTR_VTX_FRAC[k]);
+  }
+  EXPECT_EQ(FRAG_ATTR_BITS, widest) << "max(ATTR_OUT_BITS)";
+  EXPECT_EQ(SETUP_PLANE_BITS, VTX_ATTR_BITS + ATTR_FRAC_BITS - least_frac) << "min(ATTR_VTX_FRAC)";
+  // The configuration's rows, in its order.
+  const std::string config = RS_ATTRS;
+  std::vector<std::string> names(ATTR_NAME.begin(), ATTR_NAME.end());
+  if (config == "default") {
+    EXPECT_EQ(names, (std::vector<std::string>{"Z", "RHW", "R", "G", "B", "A"}));
+  } else if (config == "wide") {
+    EXPECT_EQ(names, (std::vector<std::string>{"U", "R", "NX", "Z", "G", "V", "RHW", "NY", "B", "AUX", "NZ", "A"}));
+    int persp = 0;
+    for (size_t k = 0; k < size_t(NUM_ATTRS); ++k) persp += ATTR_INTERP[k] == attr_interp_e::InterpPersp;
+    EXPECT_EQ(persp, 5) << "U, V, NX, NY, NZ";
+    const size_t aux = size_t(std::find(names.begin(), names.end(), "AUX") - names.begin());
+    EXPECT_EQ(ATTR_GROUP[aux], attr_group_e::AttrGeneric);
+    EXPECT_EQ(ATTR_INTERP[aux], attr_interp_e::InterpLinear);
+  } else {
+    ADD_FAILURE() << "no expectations for attribute set " << config;
   }
   std::stringstream sv;
   sv << std::ifstream(RS_PKG_SV).rdbuf();
   std::string vtx = "localparam int ATTR_VTX_FRAC [NUM_ATTRS] = '{";
   for (int64_t k = 0; k < NUM_ATTRS; ++k) vtx += (k ? ", " : "") + std::to_string(ATTR_VTX_FRAC[size_t(k)]);
   EXPECT_NE(sv.str().find(vtx + "};"), std::string::npos) << "the package and the header say the same";
+  EXPECT_NE(sv.str().find(std::string("rtl/attrs/") + config + ".def"), std::string::npos) << "the build's rows";
+}
+
+// Every width that the units take from the .def, against its formula's bound
+// computed here from the base constants.
+TEST(Formats, DerivedWidths) {
+  using namespace rs::fmt;
+  EXPECT_EQ(SUBPIX_HALF, int64_t(1) << (SUBPIX_BITS - 1));
+  EXPECT_EQ((int64_t(5) * (1 << SUBPIX_BITS) - 1 + SUBPIX_CEIL_BIAS) >> SUBPIX_BITS, 5) << "ceil";
+  EXPECT_EQ(int64_t(1) << (SCREEN_DELTA_BITS - 1), GUARD_BAND_PIXELS << SUBPIX_BITS);
+  EXPECT_GE(CLIP_DIST_BITS - 1, CLIP_BITS - 1 + 2) << "|x + 2 w| < 3 2^39";
+  EXPECT_EQ(CLIP_DIV_NUM_BITS, CLIP_DIST_BITS + CLIP_T_BITS);
+  // rs_viewport: the Z dividend (z + w)(2^24 - 1) + w, and the rhw one w_min 2^24 + w.
+  EXPECT_GE(VP_NUM_BITS - 1, CLIP_BITS + DEPTH_BITS);
+  EXPECT_GE(VP_NUM_BITS - 1, CLIP_BITS - 1 + RHW_FRAC_BITS + 1 + 1);
+  EXPECT_GE(VP_QUO_BITS, DEPTH_BITS);
+  EXPECT_GE(VP_QUO_BITS, RHW_FRAC_BITS + 1);
+  EXPECT_EQ(VP_PERSP_BITS, VTX_ATTR_BITS + RHW_FRAC_BITS + 1);
+  // rs_setup: |numA| < 2^(plane bits + delta bits + 1), the gradient 2^SUBPIX_BITS times that.
+  EXPECT_GE(SETUP_ATTR_QUO_BITS, SETUP_PLANE_BITS + SCREEN_DELTA_BITS + 1 + SUBPIX_BITS + 1);
+  EXPECT_GE(SETUP_NUM_BITS, SETUP_ATTR_QUO_BITS + 2);
+  EXPECT_GE(SETUP_WIDE_BITS, SETUP_ATTR_QUO_BITS + SCREEN_BITS + 3);
 }
 
 // The packed layout: the first field is the MSB, array element 0 at the LSB side.
@@ -153,14 +282,14 @@ TEST(Formats, LayoutFirstFieldIsMsb) {
   f.tri_id = 0xDEADBEEF;
   uint32_t w[rs::fmt::frag_t::WORDS] = {};
   f.pack(w);
-  // tri_id is the top 32 bits of the 112-bit struct: bits 111..80.
-  EXPECT_EQ(rs::fmt::get_bits(w, 80, 32), 0xDEADBEEFu);
+  // tri_id is the top 32 bits of the struct.
+  EXPECT_EQ(rs::fmt::get_bits(w, rs::fmt::frag_t::WIDTH - 32, 32), 0xDEADBEEFu);
   rs::fmt::frag_t g;
-  g.rgba[0] = 0xAB;  // element 0 of the last field: bits 7..0
+  g.attr[0] = 0xAB;  // element 0 of the last field: bits 7..0
   uint32_t v[rs::fmt::frag_t::WORDS] = {};
   g.pack(v);
   EXPECT_EQ(v[0], 0xABu);
-  EXPECT_EQ(rs::fmt::frag_t::WIDTH, 32 + 12 + 12 + 24 + 4 * 8);
+  EXPECT_EQ(rs::fmt::frag_t::WIDTH, 32 + 12 + 12 + rs::fmt::NUM_ATTRS * rs::fmt::FRAG_ATTR_BITS);
 }
 
 TEST(Formats, PackUnpackRoundTrip) {

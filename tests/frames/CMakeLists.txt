@@ -5,7 +5,7 @@
 # fragments at one pixel through the depth unit's forwarding, the fast clear);
 # the fast clear's cost and redraws with other clear values; a broken
 # handshake inside the core ends the run (its stream assertions are live).
-rs_add_gtest(frames_tests
+rs_add_gtest(frames_tests ATTRS
   SOURCES
     frames_test.cpp
     checker_test.cpp

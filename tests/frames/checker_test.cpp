@@ -45,7 +45,7 @@ class TamperedChecker : public StageChecker {
     if (t.tri_id != victim_) return StageChecker::input(t);
     fmt::clip_tri_t u = t;
     u.v[0].x += dx_;
-    u.v[0].rgba[0] ^= colour_delta_;
+    u.v[0].attr[fmt::ATTR_R] ^= colour_delta_;
     StageChecker::input(u);
   }
 

@@ -499,12 +499,17 @@ TEST_F(FramesCli, DumpedTrianglesRenderTheSameFrame) {
     EXPECT_EQ(a.u32, b.u32);
     EXPECT_EQ(a.f32, b.f32);
   }
-  // The stream read back is the scene's, bit for bit.
+  // The stream read back is the scene's, bit for bit, in what the file holds
+  // (positions and colours; the other vertex values have no columns yet).
   const ClipStream s = read_triangle_file(dump.string());
   const ClipStream scene = build_scene("sphere", 160, 120);
   ASSERT_EQ(s.tris.size(), scene.tris.size());
   EXPECT_EQ(s.cull_back, scene.cull_back);
-  EXPECT_EQ(std::memcmp(s.tris.data(), scene.tris.data(), s.tris.size() * sizeof(ClipTriangle)), 0);
+  for (size_t t = 0; t < s.tris.size(); ++t)
+    for (int i = 0; i < 3; ++i) {
+      ASSERT_EQ(std::memcmp(&s.tris[t].v[i].pos, &scene.tris[t].v[i].pos, sizeof(glm::dvec4)), 0) << t;
+      ASSERT_EQ(std::memcmp(&s.tris[t].v[i].rgba, &scene.tris[t].v[i].rgba, sizeof(glm::vec4)), 0) << t;
+    }
 }
 
 // A stuck core (the colour write frozen by fault injection) ends with the

@@ -87,8 +87,11 @@ fmt::clip_tri_t to_clip_tri(const Tri& t, uint64_t id) {
     c.v[i].y = kWf - t.v[i].y * kClipPerSubY;
     c.v[i].z = clip_z(t.v[i].z);
     c.v[i].w = kWf;
-    for (int k = 0; k < 4; ++k)  // 8.16: exactly the UNORM8 value, so the fragment carries it unrounded
-      c.v[i].rgba[k] = uint64_t((t.color >> (8 * k)) & 0xFF) << fmt::VTX_COLOR_FRAC_BITS;
+    // The other vertex rows, if the attribute set has any: a quarter of full scale per vertex.
+    for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)
+      c.v[i].attr[k] = attr_from_vertex(k) ? attr_vtx_one(k) / 4 * uint64_t(i + 1) : 0;
+    for (size_t k = 0; k < 4; ++k)  // 8.16: exactly the UNORM8 value, so the fragment carries it unrounded
+      c.v[i].attr[COLOR_ROWS[k]] = uint64_t((t.color >> (8 * k)) & 0xFF) << fmt::ATTR_VTX_FRAC[COLOR_ROWS[k]];
   }
   return c;
 }

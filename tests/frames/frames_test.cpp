@@ -195,6 +195,7 @@ ClipStream clipping_stream(int w, int h) {
     ClipTriangle t;
     t.v[0].pos = a, t.v[1].pos = b, t.v[2].pos = c;
     t.v[0].rgba = {1, 0, 0, 1}, t.v[1].rgba = {0, 1, 0, 1}, t.v[2].rgba = {0, 0, 1, 1};
+    for (auto& v : t.v) derive_surface_values(v);  // the other attributes, if the build has them
     s.tris.push_back(t);
   };
   tri({-0.5f, -0.5f, 0.5f, 1}, {0.5f, -0.5f, 0.5f, 1}, {0, 0.5f, -3, -1});     // one vertex behind the eye
@@ -211,6 +212,7 @@ ClipStream clipping_stream(int w, int h) {
     for (auto& v : t.v) {
       v.pos = {xy(rng), xy(rng), xy(rng) * 0.5f, ww(rng)};
       v.rgba = {col(rng), col(rng), col(rng), 1.0f};
+      derive_surface_values(v);
     }
     s.tris.push_back(t);
   }

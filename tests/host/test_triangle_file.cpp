@@ -35,12 +35,22 @@ std::string write_text(const std::string& tag, const std::string& text) {
   return path;
 }
 
+// What the file holds, positions and colours, reads back bit for bit; the
+// vertex's other values (no columns yet) are derive_surface_values() of the position.
 void expect_same_bits(const ClipStream& a, const ClipStream& b) {
   EXPECT_EQ(a.width, b.width);
   EXPECT_EQ(a.height, b.height);
   EXPECT_EQ(a.cull_back, b.cull_back);
   ASSERT_EQ(a.tris.size(), b.tris.size());
-  EXPECT_EQ(std::memcmp(a.tris.data(), b.tris.data(), a.tris.size() * sizeof(ClipTriangle)), 0);
+  for (size_t t = 0; t < a.tris.size(); ++t)
+    for (int i = 0; i < 3; ++i) {
+      const ClipVertex &u = a.tris[t].v[i], &v = b.tris[t].v[i];
+      ASSERT_EQ(std::memcmp(&u.pos, &v.pos, sizeof u.pos), 0) << "triangle " << t << " vertex " << i;
+      ASSERT_EQ(std::memcmp(&u.rgba, &v.rgba, sizeof u.rgba), 0) << "triangle " << t << " vertex " << i;
+      ClipVertex d = v;
+      derive_surface_values(d);
+      ASSERT_TRUE(d.uv == v.uv && d.normal == v.normal && d.generic == v.generic) << "triangle " << t << " vertex " << i;
+    }
 }
 
 TEST(TriangleFile, RoundTripsEverySceneBitExactly) {

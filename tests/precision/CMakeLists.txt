@@ -10,3 +10,12 @@ rs_add_gtest(precision_tests
     test_watertight.cpp
   LIBS rs_model rs_host)
 target_include_directories(precision_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# 1/w and perspective-correct interpolation against exact references: rhw,
+# the InterpPersp product and the perspective-correct quotient at pixel
+# centres. The quotient needs the attribute set's InterpPersp rows, so this
+# binary runs in every attribute set (label attrs).
+rs_add_gtest(precision_persp_tests ATTRS
+  SOURCES
+    test_persp.cpp
+  LIBS rs_model rs_host)
+target_include_directories(precision_persp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -74,13 +74,15 @@ inline cfg_t make_test_cfg(int w, int h, bool cull_back = false) {
 }
 
 // A snapped screen-space vertex with attributes: X, Y in subpixels (16.8),
-// Z in UNORM24 LSBs, colours in 8.16.
+// Z in UNORM24 LSBs, colours in 8.16; every other attribute 0.
 inline fmt::screen_vtx_t svtx(int64_t x, int64_t y, uint64_t z = 0, uint64_t r = 0, uint64_t g = 0,
                               uint64_t b = 0, uint64_t a = 0) {
   fmt::screen_vtx_t v;
   v.x = x;
   v.y = y;
-  v.attr = {z, r, g, b, a};
+  v.attr[fmt::ATTR_Z] = z;
+  const uint64_t rgba[4] = {r, g, b, a};
+  for (size_t c = 0; c < 4; ++c) v.attr[COLOR_ROWS[c]] = rgba[c];
   return v;
 }
 inline screen_tri_t stri(const fmt::screen_vtx_t& a, const fmt::screen_vtx_t& b, const fmt::screen_vtx_t& c,
@@ -218,7 +220,8 @@ inline std::vector<Pixel> model_coverage(const cfg_t& cfg, const screen_tri_t& t
 // viewport: w = 128 W H k (raw fixed point), x = (X - 128 W) H k,
 // y = (128 H - Y) W k, so (x / w + 1) W / 2 * 256 = X exactly and likewise Y.
 // z is given as a fraction zn / zd of w (zd divides nothing in particular:
-// the depth is whatever the viewport unit computes from it).
+// the depth is whatever the viewport unit computes from it); the colour rows
+// get rgba, every other attribute 0.
 inline fmt::clip_vtx_t clip_exact(int64_t X, int64_t Y, int W, int H, int64_t k, int64_t z_num = 0,
                                   int64_t z_den = 1, std::array<uint64_t, 4> rgba = {kColorOne, kColorOne,
                                                                                       kColorOne, kColorOne}) {
@@ -227,7 +230,7 @@ inline fmt::clip_vtx_t clip_exact(int64_t X, int64_t Y, int W, int H, int64_t k,
   v.x = (X - int64_t(128) * W) * H * k;
   v.y = (int64_t(128) * H - Y) * W * k;
   v.z = int64_t(i128(v.w) * z_num / z_den);
-  v.rgba = rgba;
+  for (size_t c = 0; c < 4; ++c) v.attr[COLOR_ROWS[c]] = rgba[c];
   return v;
 }
 

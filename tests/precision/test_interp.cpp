@@ -91,7 +91,7 @@ struct Worst {
 };
 
 struct Stats {
-  Worst pre[2], out[2];  // [0] Z, [1] colour
+  Worst pre[2], out[2];  // [0] Z, [1] every other attribute (colour, 1/w, ...)
   long double attr_out[fmt::NUM_ATTRS] = {};  // max |output - exact| per attribute
   uint64_t frags_over_1lsb = 0;               // fragments with some |output - exact| > 1 LSB
   uint64_t frags = 0, tris = 0, saturated_tris = 0, long_spans = 0, longest_span = 0;
@@ -99,10 +99,10 @@ struct Stats {
   void print(const char* name) const {
     std::printf("[interp %s] %llu triangles (+%llu with steep gradients, counted apart), %llu fragments, "
                 "longest span %llu px (%llu spans >= 2048 px)\n"
-                "  max |V - exact| before rounding: Z %.6Lf LSB, colour %.6Lf LSB (bound 3/16 = 0.1875)\n"
-                "  max |output - exact|:            Z %.6Lf LSB, colour %.6Lf LSB (bound 1)\n"
+                "  max |V - exact| before rounding: Z %.6Lf LSB, others %.6Lf LSB (bound 3/16 = 0.1875)\n"
+                "  max |output - exact|:            Z %.6Lf LSB, others %.6Lf LSB (bound 1)\n"
                 "  outputs that differ from the correctly rounded exact value: %llu\n"
-                "  worst Z case:      %s\n  worst colour case: %s\n",
+                "  worst Z case:      %s\n  worst other case:  %s\n",
                 name, (unsigned long long)tris, (unsigned long long)saturated_tris, (unsigned long long)frags,
                 (unsigned long long)longest_span, (unsigned long long)long_spans, pre[0].err, pre[1].err, out[0].err,
                 out[1].err, (unsigned long long)out_not_nearest, pre[0].where.c_str(), pre[1].where.c_str());
@@ -156,7 +156,7 @@ void check_triangle(const cfg_t& cfg, const screen_tri_t& t, Stats& st, bool che
       for (int k = 0; k < fmt::NUM_ATTRS; ++k) {
         const i128 V = i128(s.start[k]) + i128(n) * s.grad[k];  // the interpolator's register
         const int bits = int(fmt::ATTR_OUT_BITS[size_t(k)]);
-        const uint32_t out = k == fmt::ATTR_Z ? uint32_t(f.z) : uint32_t(f.rgba[k - 1]);
+        const uint32_t out = uint32_t(f.attr[size_t(k)]);
         ASSERT_EQ(out, ref_round_unorm(V, bits)) << "output is not the correctly rounded register value, "
                                                  << describe_case(cfg, t, int64_t(f.x), int64_t(f.y), k);
         const int s_k = attr_shift(k);
@@ -165,7 +165,7 @@ void check_triangle(const cfg_t& cfg, const screen_tri_t& t, Stats& st, bool che
         const i128 d_pre = V * den - N;                     // error * den, in 2^-16 LSB
         const i128 d_out = i128(out) * kOneLsb * den - N;
         const i128 a_pre = d_pre < 0 ? -d_pre : d_pre, a_out = d_out < 0 ? -d_out : d_out;
-        const int c = fmt::ATTR_GROUP[size_t(k)] == fmt::attr_group_e::AttrDepth ? 0 : 1;
+        const int c = k == fmt::ATTR_Z ? 0 : 1;
         const long double e_pre = (long double)a_pre / ((long double)den * kOneLsb);
         const long double e_out = (long double)a_out / ((long double)den * kOneLsb);
         if (e_pre > st.pre[c].err) st.pre[c] = {e_pre, describe_case(cfg, t, int64_t(f.x), int64_t(f.y), k)};
@@ -203,7 +203,7 @@ struct TriGen {
         const int64_t mx = ((int64_t(1) << fmt::ATTR_OUT_BITS[size_t(k)]) - 1) << fmt::ATTR_VTX_FRAC[size_t(k)];
         int64_t a;
         if (mode == 0) a = uni(0, 1) ? mx : 0;                   // extremes
-        else if (mode == 1) a = k == 0 ? uni(0, mx) : t.v[0].attr[k];  // flat colour (first vertex set already)
+        else if (mode == 1) a = k == fmt::ATTR_Z ? uni(0, mx) : t.v[0].attr[k];  // flat (first vertex set already)
         else a = uni(0, mx);
         vx.attr[k] = uint64_t(a);
       }
@@ -396,7 +396,7 @@ TEST(PrecSpanInterp, WorstCaseFarFromPlaneOrigin) {
     t.v[2].x = at(-sx, uni(0, 2000));
     t.v[2].y = at(-sy, uni(0, 255));
     for (auto& vx : t.v)
-      for (int k = 0; k < fmt::NUM_ATTRS; ++k) vx.attr[k] = uint64_t(uni(0, k == 0 ? kDepthMax : kColorOne));
+      for (int k = 0; k < fmt::NUM_ATTRS; ++k) vx.attr[k] = uint64_t(uni(0, int64_t(attr_vtx_one(size_t(k)))));
     auto c = rs_cull(cfg, t);
     if (!c) continue;
     auto s = rs_setup(cfg, *c);

@@ -92,15 +92,16 @@ TEST(PrecUnorm, ZeroAndOneMapExactly) {
       const cfg_t cfg = make_cfg(cs);
       const auto hw = to_hardware(cs, cfg);
       for (int i = 0; i < 3; ++i)
-        for (int c = 0; c < 4; ++c) ASSERT_EQ(hw[0].v[i].rgba[c], col[c] == 1.0f ? uint64_t(kColorOne) : 0u);
+        for (int c = 0; c < 4; ++c)
+          ASSERT_EQ(hw[0].v[i].attr[COLOR_ROWS[size_t(c)]], col[c] == 1.0f ? uint64_t(kColorOne) : 0u);
       if (!core) core.emplace(cfg);
       core->clear();
       Collect sink;
       core->draw(hw[0], &sink);
       ASSERT_GT(sink.frags.size(), 500u);
       for (const frag_t& f : sink.frags) {
-        EXPECT_EQ(f.z, depth_end ? uint64_t(kDepthMax) : 0u);
-        for (int c = 0; c < 4; ++c) EXPECT_EQ(f.rgba[c], col[c] == 1.0f ? 255u : 0u);
+        EXPECT_EQ(f.attr[fmt::ATTR_Z], depth_end ? uint64_t(kDepthMax) : 0u);
+        for (int c = 0; c < 4; ++c) EXPECT_EQ(f.attr[COLOR_ROWS[size_t(c)]], col[c] == 1.0f ? 255u : 0u);
       }
     }
   }
@@ -124,13 +125,13 @@ TEST(PrecUnorm, ZeroAndOneMapExactly) {
     for (const frag_t& f : sink.frags) {
       if (f.x == 4 && f.y == 4) {
         saw_v0 = true;
-        EXPECT_EQ(f.z, 0u);
-        EXPECT_EQ(f.rgba[0], 255u);
-        EXPECT_EQ(f.rgba[1], 0u);
-        EXPECT_EQ(f.rgba[2], 255u);
-        EXPECT_EQ(f.rgba[3], 0u);
+        EXPECT_EQ(f.attr[fmt::ATTR_Z], 0u);
+        EXPECT_EQ(f.attr[fmt::ATTR_R], 255u);
+        EXPECT_EQ(f.attr[fmt::ATTR_G], 0u);
+        EXPECT_EQ(f.attr[fmt::ATTR_B], 255u);
+        EXPECT_EQ(f.attr[fmt::ATTR_A], 0u);
       }
-      EXPECT_EQ(f.rgba[2], 255u);  // constant 1.0 channel
+      EXPECT_EQ(f.attr[fmt::ATTR_B], 255u);  // constant 1.0 channel
     }
     EXPECT_TRUE(saw_v0) << "the top-left vertex's pixel must be covered";
   }
@@ -160,9 +161,9 @@ TEST(PrecUnorm, WrittenColourIsCorrectlyRoundedInterpolant) {
           ASSERT_EQ(f.x, x);
           ASSERT_EQ(f.y, s.y);
           const int64_t n = int64_t(x - s.x0);
-          EXPECT_EQ(f.z, ref_unorm(s.start[0] + n * s.grad[0], int(fmt::DEPTH_BITS)));
-          for (int c = 0; c < 4; ++c)
-            EXPECT_EQ(f.rgba[c], ref_unorm(s.start[1 + c] + n * s.grad[1 + c], int(fmt::COLOR_BITS)));
+          for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)
+            EXPECT_EQ(f.attr[k], ref_unorm(s.start[k] + n * s.grad[k], int(fmt::ATTR_OUT_BITS[k])))
+                << fmt::ATTR_NAME[k];
           ++checked;
         }
       }
@@ -196,7 +197,7 @@ TEST(PrecUnorm, HostColourConversion) {
     const auto hw = to_hardware(cs, cfg);
     const long double cl = std::clamp<long double>(c, 0, 1);
     const long double exact = cl * kColorOne;
-    const int64_t got = int64_t(hw[0].v[0].rgba[0]);
+    const int64_t got = int64_t(hw[0].v[0].attr[fmt::ATTR_R]);
     EXPECT_LE(std::fabs((long double)got - exact), 0.5L) << c;
     if (c <= 0) {
       EXPECT_EQ(got, 0);

@@ -14,20 +14,20 @@ verilate(rs_vunits
   PREFIX Vrs_units
   VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wno-fatal -Werror-USERFATAL --assert)
 
-rs_add_gtest(rtl_divider_test  SOURCES divider_test.cpp  LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_clipper_test  SOURCES clipper_test.cpp  LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_viewport_test SOURCES viewport_test.cpp LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_cull_test     SOURCES cull_test.cpp     LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_setup_test    SOURCES setup_test.cpp    LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_span_test     SOURCES span_test.cpp     LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_interp_test   SOURCES interp_test.cpp   LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_depth_test    SOURCES depth_test.cpp    LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_stream_test   SOURCES stream_test.cpp   LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_write_test    SOURCES write_test.cpp    LIBS rs_vunits rs_model)
+rs_add_gtest(rtl_divider_test  ATTRS SOURCES divider_test.cpp  LIBS rs_vunits rs_model)
+rs_add_gtest(rtl_clipper_test  ATTRS SOURCES clipper_test.cpp  LIBS rs_vunits rs_model)
+rs_add_gtest(rtl_viewport_test ATTRS SOURCES viewport_test.cpp LIBS rs_vunits rs_model)
+rs_add_gtest(rtl_cull_test     ATTRS SOURCES cull_test.cpp     LIBS rs_vunits rs_model)
+rs_add_gtest(rtl_setup_test    ATTRS SOURCES setup_test.cpp    LIBS rs_vunits rs_model)
+rs_add_gtest(rtl_span_test     ATTRS SOURCES span_test.cpp     LIBS rs_vunits rs_model)
+rs_add_gtest(rtl_interp_test   ATTRS SOURCES interp_test.cpp   LIBS rs_vunits rs_model)
+rs_add_gtest(rtl_depth_test    ATTRS SOURCES depth_test.cpp    LIBS rs_vunits rs_model)
+rs_add_gtest(rtl_stream_test   ATTRS SOURCES stream_test.cpp   LIBS rs_vunits rs_model)
+rs_add_gtest(rtl_write_test    ATTRS SOURCES write_test.cpp    LIBS rs_vunits rs_model)
 
 # rtl_assert_test: rs_stream_check fires on each kind of broken handshake and
 # passes legal traffic. Its own small model (the checker alone, rs_assert_top.sv).
-rs_add_gtest(rtl_assert_test SOURCES assert_test.cpp LIBS rs_formats)
+rs_add_gtest(rtl_assert_test ATTRS SOURCES assert_test.cpp LIBS rs_formats)
 # Verilator's own headers do not build cleanly with -Wextra.
 target_compile_options(rtl_assert_test PRIVATE -Wno-unused-parameter)
 verilate(rtl_assert_test
@@ -50,30 +50,49 @@ add_test(NAME lint.verilator
     -DSOURCES=${rs_lint_rtl}
     "-DBENCH_TOPS=${CMAKE_CURRENT_SOURCE_DIR}/rs_units_top.sv|${CMAKE_CURRENT_SOURCE_DIR}/rs_assert_top.sv"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/lint.cmake)
-set_tests_properties(lint.verilator PROPERTIES TIMEOUT 120)
+set_tests_properties(lint.verilator PROPERTIES TIMEOUT 120 LABELS attrs)
 
 # lint.params.*: parameters out of their limits are refused at elaboration,
 # each with its module's own message, both by lint and as the models are
 # built (see param_check.cmake); the same module with good parameters is clean.
+# The widths come from the generated package (rs_formats_value), never restated.
 function(rs_param_test name top expect)
   string(REPLACE ";" "|" params "${ARGN}")
   add_test(NAME lint.params.${name}
     COMMAND ${CMAKE_COMMAND}
       -DVERILATOR=${RS_VERILATOR_EXE}
-      -DSOURCE=${CMAKE_SOURCE_DIR}/rtl/${top}.sv
+      -DSOURCES=${CMAKE_SOURCE_DIR}/rtl/${top}.sv
       -DTOP=${top}
       "-DPARAMS=${params}"
       "-DEXPECT=${expect}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/param_check.cmake)
-  set_tests_properties(lint.params.${name} PROPERTIES TIMEOUT 60)
+  set_tests_properties(lint.params.${name} PROPERTIES TIMEOUT 60 LABELS attrs)
 endfunction()
+# The same for a unit that imports rs_pkg and instantiates rs_divider.
+function(rs_unit_param_test name top expect)
+  string(REPLACE ";" "|" params "${ARGN}")
+  add_test(NAME lint.params.${name}
+    COMMAND ${CMAKE_COMMAND}
+      -DVERILATOR=${RS_VERILATOR_EXE}
+      "-DSOURCES=${RS_LINT_WAIVERS}|${RS_PKG_SV}|${CMAKE_SOURCE_DIR}/rtl/rs_divider.sv|${CMAKE_SOURCE_DIR}/rtl/${top}.sv"
+      -DTOP=${top}
+      "-DPARAMS=${params}"
+      "-DEXPECT=${expect}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/param_check.cmake)
+  set_tests_properties(lint.params.${name} PROPERTIES TIMEOUT 60 LABELS attrs)
+endfunction()
+foreach(c SETUP_NUM_BITS AREA_BITS SETUP_ATTR_QUO_BITS SETUP_ATTR_DIV_STEPS SETUP_WIDE_BITS SCREEN_BITS
+          VP_NUM_BITS VP_DEN_BITS VP_QUO_BITS CLIP_DIST_BITS CLIP_DIV_NUM_BITS CLIP_LERP_BITS CLIP_BITS CLIP_T_BITS)
+  rs_formats_value(${c} ${c})
+endforeach()
 set(rs_fifo_msg "rs_fifo: DEPTH must be a power of two and at least 2")
 rs_param_test(fifo_depth_8       rs_fifo    ""             -GDEPTH=8)
 rs_param_test(fifo_depth_2       rs_fifo    ""             -GDEPTH=2)
 rs_param_test(fifo_depth_3       rs_fifo    "${rs_fifo_msg}, not 3" -GDEPTH=3)
 rs_param_test(fifo_depth_6       rs_fifo    "${rs_fifo_msg}, not 6" -GDEPTH=6)
 rs_param_test(fifo_depth_1       rs_fifo    "${rs_fifo_msg}, not 1" -GDEPTH=1)
-rs_param_test(divider_setup_attr rs_divider "" -GNUM_W=74 -GDEN_W=48 -GQUO_W=72 -GSTEPS=6)
+rs_param_test(divider_setup_attr rs_divider ""
+  -GNUM_W=${SETUP_NUM_BITS} -GDEN_W=${AREA_BITS} -GQUO_W=${SETUP_ATTR_QUO_BITS} -GSTEPS=${SETUP_ATTR_DIV_STEPS})
 rs_param_test(divider_full_width rs_divider "" -GNUM_W=64 -GDEN_W=64 -GQUO_W=64 -GSTEPS=4)
 rs_param_test(divider_steps_0    rs_divider "rs_divider: STEPS (0), QUO_W (48) and DEN_W (48) must each be at least 1"
   -GSTEPS=0)
@@ -82,3 +101,52 @@ rs_param_test(divider_padded_quo rs_divider "rs_divider: QUO_W 62 in steps of 5 
   -GNUM_W=64 -GDEN_W=48 -GQUO_W=62 -GSTEPS=5)
 rs_param_test(divider_wide_den   rs_divider "rs_divider: DEN_W 48 is wider than NUM_W 40"
   -GNUM_W=40 -GDEN_W=48 -GQUO_W=30)
+# The units' widths from rs_formats.def: their own values are clean, one bit less is refused.
+math(EXPR n "${SETUP_NUM_BITS} - 1")
+math(EXPR q "${SETUP_ATTR_QUO_BITS} - 1")
+math(EXPR w "${SETUP_WIDE_BITS} - 1")
+math(EXPR wide_need "${SETUP_ATTR_QUO_BITS} + ${SCREEN_BITS} + 3")
+rs_unit_param_test(setup_widths   rs_setup "")
+rs_unit_param_test(setup_num_w    rs_setup "rs_setup: NUM_W ${n} is below ${SETUP_NUM_BITS}" -GNUM_W=${n})
+rs_unit_param_test(setup_quo_w    rs_setup "rs_setup: ATTR_QUO_W ${q} is below ${SETUP_ATTR_QUO_BITS}" -GATTR_QUO_W=${q})
+rs_unit_param_test(setup_wide_w   rs_setup
+  "rs_setup: WIDE_W ${w} is below ATTR_QUO_W + SCREEN_BITS + 3 = ${wide_need}" -GWIDE_W=${w})
+math(EXPR n "${VP_NUM_BITS} - 1")
+math(EXPR d "${CLIP_BITS} - 1")
+math(EXPR q "${VP_QUO_BITS} - 2")
+rs_unit_param_test(viewport_widths rs_viewport "")
+rs_unit_param_test(viewport_num_w  rs_viewport "rs_viewport: NUM_W ${n} is below CLIP_BITS + 2 + max(" -GNUM_W=${n})
+rs_unit_param_test(viewport_den_w  rs_viewport "rs_viewport: DEN_W ${d} is below CLIP_BITS ${CLIP_BITS}" -GDEN_W=${d})
+rs_unit_param_test(viewport_quo_w  rs_viewport "rs_viewport: QUO_W ${q} is not in" -GQUO_W=${q})
+math(EXPR dist "${CLIP_DIST_BITS} - 1")
+math(EXPR n "${CLIP_DIV_NUM_BITS} - 1")
+math(EXPR l "${CLIP_LERP_BITS} - 1")
+math(EXPR num_need "${CLIP_DIST_BITS} + ${CLIP_T_BITS}")
+rs_unit_param_test(clipper_widths  rs_clipper "")
+rs_unit_param_test(clipper_dist_w  rs_clipper "rs_clipper: DIST_W ${dist} is below CLIP_BITS + clog2(CLIP_GUARD + 1) = ${CLIP_DIST_BITS}"
+  -GDIST_W=${dist})
+rs_unit_param_test(clipper_num_w   rs_clipper "rs_clipper: NUM_W ${n} is below DIST_W + CLIP_T_BITS = ${num_need}" -GNUM_W=${n})
+rs_unit_param_test(clipper_lerp_w  rs_clipper "rs_clipper: LERP_W ${l} is below CLIP_BITS + CLIP_T_BITS + 2 = ${CLIP_LERP_BITS}"
+  -GLERP_W=${l})
+
+# lint.table.*: an attribute table that a unit cannot take is refused when that
+# unit is elaborated, with its own message (table_check.cmake builds the
+# package from rs_formats.def with the rows of bad_attrs/NAME.def).
+function(rs_table_test name top expect)
+  add_test(NAME lint.table.${name}
+    COMMAND ${CMAKE_COMMAND}
+      -DVERILATOR=${RS_VERILATOR_EXE}
+      -DGEN=$<TARGET_FILE:rs_formats_gen>
+      -DFORMATS_DEF=${CMAKE_SOURCE_DIR}/rtl/rs_formats.def
+      -DROWS=${CMAKE_CURRENT_SOURCE_DIR}/bad_attrs/${name}.def
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/table_check/${name}
+      "-DSOURCES=${RS_LINT_WAIVERS}|${CMAKE_SOURCE_DIR}/rtl/rs_tile_pkg.sv|${CMAKE_SOURCE_DIR}/rtl/rs_divider.sv|${CMAKE_SOURCE_DIR}/rtl/${top}.sv"
+      -DTOP=${top}
+      "-DEXPECT=${expect}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/table_check.cmake)
+  set_tests_properties(lint.table.${name} PROPERTIES TIMEOUT 60)
+endfunction()
+rs_table_test(persp_without_rhw rs_viewport "is InterpPersp, but no row is AttrRhw")
+rs_table_test(depth_from_vertex rs_viewport "the viewport computes exactly the AttrDepth and AttrRhw rows")
+rs_table_test(colour_10_bits    rs_color_write "rs_color_write: ATTR_R, ATTR_G, ATTR_B, ATTR_A must be AttrColor")
+rs_table_test(vtx_frac_too_fine rs_setup "rs_setup: attribute row 6: vtx_frac 20 is above ATTR_FRAC_BITS 16")

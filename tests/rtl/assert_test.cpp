@@ -81,8 +81,9 @@ fmt::frag_t frag(uint64_t id) {
   f.tri_id = id;
   f.x = (id * 7) & 0xFFF;
   f.y = (id * 13) & 0xFFF;
-  f.z = (id * 0x9E3779B9u) & 0xFFFFFF;
-  for (int c = 0; c < 4; ++c) f.rgba[c] = (id + 64 * uint64_t(c)) & 0xFF;
+  for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)
+    f.attr[k] = (id + 64 * uint64_t(k)) & ((uint64_t(1) << fmt::ATTR_OUT_BITS[k]) - 1);
+  f.attr[fmt::ATTR_Z] = (id * 0x9E3779B9u) & 0xFFFFFF;
   return f;
 }
 
@@ -173,14 +174,14 @@ TEST(StreamCheck, ValidDroppedWhenReadyRisesFails) {
   EXPECT_NE(out.find(kValidFell), std::string::npos) << out;
 }
 
-// One bit of the beat changes while it waits: the lowest (red) and the highest
+// One bit of the beat changes while it waits: the lowest (attribute row 0's LSB) and the highest
 // (the triangle id's top bit, in the last word of the port).
 TEST(StreamCheck, DataChangedWhileWaitingFails) {
   for (const int bit : {0, fmt::frag_t::WIDTH - 1}) {
     SCOPED_TRACE("bit " + std::to_string(bit));
     Checker c;
     fmt::frag_t other = frag(5);
-    if (bit == 0) other.rgba[0] ^= 1;
+    if (bit == 0) other.attr[0] ^= 1;
     else other.tri_id ^= uint64_t(1) << 31;
     std::string out = printed([&] {
       EXPECT_FALSE(c.clock(true, false, frag(5)));

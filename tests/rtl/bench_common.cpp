@@ -30,12 +30,12 @@ Units::Units() {
   Vrs_units& t = *top_;
   t.clk_i = 0;
   t.rst_ni = 0;
-  t.div74_valid_i = 0;
-  t.div74_ready_i = 0;
-  t.div72_valid_i = 0;
-  t.div72_ready_i = 0;
-  t.div66_valid_i = 0;
-  t.div66_ready_i = 0;
+  t.div_edge_valid_i = 0;
+  t.div_edge_ready_i = 0;
+  t.div_attr_valid_i = 0;
+  t.div_attr_ready_i = 0;
+  t.div_vp_valid_i = 0;
+  t.div_vp_ready_i = 0;
   t.clip_valid_i = 0;
   t.clip_ready_i = 0;
   t.vp_valid_i = 0;
@@ -127,18 +127,43 @@ int64_t uni_i(Rng& rng, int64_t lo, int64_t hi) { return std::uniform_int_distri
 constexpr double kGuard = double(fmt::GUARD_BAND_PIXELS);
 constexpr int64_t kXyLimit = int64_t(fmt::GUARD_BAND_PIXELS) << fmt::SUBPIX_BITS;
 constexpr int64_t kDepthMax = (int64_t(1) << fmt::DEPTH_BITS) - 1;
+constexpr uint64_t kAttrMask = (uint64_t(1) << fmt::VTX_ATTR_BITS) - 1;
 
-uint64_t random_color(Rng& rng) {
-  // Mostly the host's range (UNORM8 in 8.16, at most 255.0), sometimes any 24-bit value.
-  if (uni_i(rng, 0, 15) == 0) return uint64_t(uni_i(rng, 0, (1 << 24) - 1));
+}  // namespace
+
+uint64_t random_attr(Rng& rng, size_t k) {
+  // Mostly the host's range (colours: UNORM8 in 8.16, at most 255.0), sometimes any 24-bit value.
+  const int64_t one = int64_t(attr_vtx_one(k));
+  if (uni_i(rng, 0, 15) == 0) return uint64_t(uni_i(rng, 0, (int64_t(1) << fmt::VTX_ATTR_BITS) - 1));
   switch (uni_i(rng, 0, 7)) {
     case 0: return 0;
-    case 1: return uint64_t(255) << 16;
-    default: return uint64_t(uni_i(rng, 0, int64_t(255) << 16));
+    case 1: return uint64_t(one);
+    default: return uint64_t(uni_i(rng, 0, one));
   }
 }
 
-}  // namespace
+void rhw_rows(fmt::screen_tri_t& t, const std::array<double, 3>& w) {
+  const double w_min = std::min({w[0], w[1], w[2]});
+  for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k) {
+    if (fmt::ATTR_GROUP[k] != fmt::attr_group_e::AttrRhw) continue;
+    for (int i = 0; i < 3; ++i)
+      t.v[i].attr[k] = uint64_t(std::llround(std::ldexp(w_min / w[i], int(fmt::RHW_FRAC_BITS))));
+  }
+}
+
+void set_colour(fmt::frag_t& f, std::array<uint64_t, 4> rgba) {
+  for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k) {
+    const uint64_t mask = (uint64_t(1) << fmt::ATTR_OUT_BITS[k]) - 1;
+    if (k != size_t(fmt::ATTR_Z)) f.attr[k] = (rgba[0] * 0x9E37 + rgba[1] * 0x51 + rgba[2] + k * 0x2F1) & mask;
+  }
+  for (size_t c = 0; c < 4; ++c) f.attr[COLOR_ROWS[c]] = rgba[c];
+}
+
+void set_attrs(fmt::screen_vtx_t& v, uint64_t z, std::array<uint64_t, 4> rgba, uint64_t other) {
+  for (auto& a : v.attr) a = other;
+  v.attr[fmt::ATTR_Z] = z;
+  for (size_t c = 0; c < 4; ++c) v.attr[COLOR_ROWS[c]] = rgba[c];
+}
 
 Shape random_shape(Rng& rng) {
   // Weighted: most triangles are ordinary or small, a few of each stiff kind.
@@ -214,7 +239,8 @@ ScreenTri random_screen_tri(Rng& rng, const fmt::cfg_t& cfg, Shape shape) {
     t.x[i] = std::clamp(t.x[i], -kGuard, kGuard - 1.0 / 256);
     t.y[i] = std::clamp(t.y[i], -kGuard, kGuard - 1.0 / 256);
     t.z[i] = uni_i(rng, 0, 9) == 0 ? double(uni_i(rng, 0, 1)) : uni(rng, 0, 1);
-    for (int c = 0; c < 4; ++c) t.rgba[i][c] = random_color(rng);
+    for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)
+      if (attr_from_vertex(k)) t.attr[i][k] = random_attr(rng, k);
   }
   return t;
 }
@@ -223,11 +249,13 @@ fmt::screen_tri_t to_screen(const ScreenTri& t, uint64_t id) {
   fmt::screen_tri_t s;
   s.tri_id = id;
   for (int i = 0; i < 3; ++i) {
-    s.v[i].x = std::clamp<int64_t>(std::llround(t.x[i] * 256.0), -kXyLimit, kXyLimit - 1);
-    s.v[i].y = std::clamp<int64_t>(std::llround(t.y[i] * 256.0), -kXyLimit, kXyLimit - 1);
+    s.v[i].x = std::clamp<int64_t>(std::llround(std::ldexp(t.x[i], fmt::SUBPIX_BITS)), -kXyLimit, kXyLimit - 1);
+    s.v[i].y = std::clamp<int64_t>(std::llround(std::ldexp(t.y[i], fmt::SUBPIX_BITS)), -kXyLimit, kXyLimit - 1);
+    for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)
+      if (attr_from_vertex(k)) s.v[i].attr[k] = t.attr[i][k];
     s.v[i].attr[fmt::ATTR_Z] = uint64_t(std::clamp<int64_t>(std::llround(t.z[i] * double(kDepthMax)), 0, kDepthMax));
-    for (int c = 0; c < 4; ++c) s.v[i].attr[fmt::ATTR_R + c] = t.rgba[i][c];
   }
+  rhw_rows(s, {1 + 3 * t.z[0], 1 + 3 * t.z[1], 1 + 3 * t.z[2]});
   return s;
 }
 
@@ -248,16 +276,21 @@ fmt::clip_tri_t to_clip(const ScreenTri& t, const fmt::cfg_t& cfg, uint64_t id, 
     c.v[i].x = std::llround(nx * double(wf));
     c.v[i].y = std::llround(ny * double(wf));
     c.v[i].z = std::clamp<int64_t>(std::llround(nz * double(wf)), -wf, wf);
-    for (int k = 0; k < 4; ++k) c.v[i].rgba[k] = t.rgba[i][k];
+    for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)
+      c.v[i].attr[k] = attr_from_vertex(k) ? t.attr[i][k] : uint64_t(wf * int64_t(k + 1)) & kAttrMask;
   }
   return c;
 }
 
 void random_attrs(Rng& rng, fmt::screen_tri_t& t) {
+  std::array<double, 3> w{};
   for (int i = 0; i < 3; ++i) {
     t.v[i].attr[fmt::ATTR_Z] = uint64_t(uni_i(rng, 0, 9) == 0 ? uni_i(rng, 0, 1) * kDepthMax : uni_i(rng, 0, kDepthMax));
-    for (int c = 0; c < 4; ++c) t.v[i].attr[fmt::ATTR_R + c] = random_color(rng);
+    for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)
+      if (attr_from_vertex(k)) t.v[i].attr[k] = random_attr(rng, k);
+    w[i] = 1 + 3 * double(t.v[i].attr[fmt::ATTR_Z]) / double(kDepthMax);
   }
+  rhw_rows(t, w);
 }
 
 fmt::screen_tri_t screen_tri(uint64_t id, std::array<int64_t, 6> xy, Rng& rng) {
@@ -278,7 +311,7 @@ std::optional<fmt::cull_tri_t> model_cull(const fmt::screen_tri_t& t) {
 
 std::vector<fmt::screen_tri_t> directed_screen_tris(const fmt::cfg_t& cfg, Rng& rng) {
   const int64_t W = int64_t(cfg.fb_w), H = int64_t(cfg.fb_h);
-  auto P = [](int64_t k) { return 256 * k + 128; };  // the centre of pixel k, in subpixels
+  auto P = [](int64_t k) { return (k << fmt::SUBPIX_BITS) + fmt::SUBPIX_HALF; };  // the centre of pixel k, in subpixels
   const int64_t G = kXyLimit;                        // the guard band: [-G, G)
   const int64_t mx = std::min<int64_t>(W - 1, 40), my = std::min<int64_t>(H - 1, 40);
   std::vector<std::array<int64_t, 6>> v = {
@@ -328,25 +361,25 @@ std::vector<fmt::screen_tri_t> directed_screen_tris(const fmt::cfg_t& cfg, Rng& 
   // (gradients beyond ATTR_BITS saturate).
   {
     fmt::screen_tri_t t = screen_tri(out.size(), {P(2), P(2), P(2) + 1, P(40), P(2), P(40)}, rng);
-    t.v[0].attr = {0, 0, 0, 0, 0};
-    t.v[1].attr = {uint64_t(kDepthMax), 0xFFFFFF, 0xFF0000, 0, 0xFFFFFF};
-    t.v[2].attr = {0, 0, 0xFF0000, 0xFFFFFF, 0};
+    set_attrs(t.v[0], 0, {0, 0, 0, 0}, 0);
+    set_attrs(t.v[1], uint64_t(kDepthMax), {0xFFFFFF, 0xFF0000, 0, 0xFFFFFF}, kAttrMask);
+    set_attrs(t.v[2], 0, {0, 0xFF0000, 0xFFFFFF, 0}, 0);
     out.push_back(t);
     fmt::screen_tri_t u = screen_tri(out.size(), {P(2), P(2), P(40), P(2) + 1, P(40), P(2)}, rng);
-    u.v[1].attr = {uint64_t(kDepthMax), 0xFFFFFF, 0xFF0000, 0, 0xFFFFFF};
-    u.v[0].attr = {0, 0, 0, 0, 0};
-    u.v[2].attr = {0, 0, 0xFF0000, 0xFFFFFF, 0};
+    set_attrs(u.v[1], uint64_t(kDepthMax), {0xFFFFFF, 0xFF0000, 0, 0xFFFFFF}, kAttrMask);
+    set_attrs(u.v[0], 0, {0, 0, 0, 0}, 0);
+    set_attrs(u.v[2], 0, {0, 0xFF0000, 0xFFFFFF, 0}, kAttrMask);
     out.push_back(u);
   }
   // Constant attributes (zero gradients) and extreme ones.
   {
     fmt::screen_tri_t t = screen_tri(out.size(), {P(1), P(1), P(30), P(2), P(4), P(25)}, rng);
-    for (auto& vx : t.v) vx.attr = {12345, 0x800000, 0x800000, 0x800000, 0x800000};
+    for (auto& vx : t.v) set_attrs(vx, 12345, {0x800000, 0x800000, 0x800000, 0x800000}, 0x800000);
     out.push_back(t);
     fmt::screen_tri_t u = screen_tri(out.size(), {P(1), P(1), P(30), P(2), P(4), P(25)}, rng);
-    u.v[0].attr = {0, 0, 0, 0, 0};
-    u.v[1].attr = {uint64_t(kDepthMax), 0xFFFFFF, 0xFFFFFF, 0xFFFFFF, 0xFFFFFF};
-    u.v[2].attr = {uint64_t(kDepthMax), 0xFFFFFF, 0, 0xFFFFFF, 0};
+    set_attrs(u.v[0], 0, {0, 0, 0, 0}, 0);
+    set_attrs(u.v[1], uint64_t(kDepthMax), {0xFFFFFF, 0xFFFFFF, 0xFFFFFF, 0xFFFFFF}, kAttrMask);
+    set_attrs(u.v[2], uint64_t(kDepthMax), {0xFFFFFF, 0, 0xFFFFFF, 0}, 0);
     out.push_back(u);
   }
   return out;

@@ -311,10 +311,11 @@ void expect_same_drops(const std::vector<Drop>& want, const std::vector<Drop>& g
 fmt::cfg_t make_cfg(int w, int h, bool cull_back = false);
 
 // A triangle in continuous screen space, pixels (row 0 at the top), with
-// vertex depth in [0, 1] and colours in 8.16.
+// vertex depth in [0, 1] and the values of the SrcVertex attributes in their
+// vertex formats (colours 8.16); the other rows' slots are unused.
 struct ScreenTri {
   std::array<double, 3> x{}, y{}, z{};
-  std::array<std::array<uint64_t, 4>, 3> rgba{};
+  std::array<std::array<uint64_t, fmt::NUM_ATTRS>, 3> attr{};
 };
 
 enum class Shape {
@@ -333,15 +334,30 @@ using Rng = std::mt19937_64;
 ScreenTri random_screen_tri(Rng& rng, const fmt::cfg_t& cfg, Shape shape);
 Shape random_shape(Rng& rng);
 
-// Snapped to 16.8 and clamped into the guard band: an rs_cull input.
+// Snapped to 16.8 and clamped into the guard band: an rs_cull input. Its
+// AttrRhw rows get rhw_rows() of w = 1 + 3 z.
 fmt::screen_tri_t to_screen(const ScreenTri& t, uint64_t id);
-// Back to clip space with a random w per vertex: an rs_viewport input.
+// Back to clip space with a random w per vertex: an rs_viewport input. The
+// slots of SrcViewport rows, don't-care there, hold a pattern of the vertex.
 fmt::clip_tri_t to_clip(const ScreenTri& t, const fmt::cfg_t& cfg, uint64_t id, Rng& rng);
+
+// The AttrRhw rows of a screen triangle whose vertices lie at depth w[i]:
+// round(2^RHW_FRAC_BITS min(w) / w[i]), as rs_viewport computes them.
+void rhw_rows(fmt::screen_tri_t& t, const std::array<double, 3>& w);
+// A value of row k for random vertices: mostly in its range [0, 1.0] (0 and
+// 1.0 often), sometimes any VTX_ATTR_BITS value.
+uint64_t random_attr(Rng& rng, size_t k);
+// A fragment's colour rows R, G, B, A; every row but depth and colour gets a
+// pattern of the colour, within its out_bits (rs_depth passes them through).
+void set_colour(fmt::frag_t& f, std::array<uint64_t, 4> rgba);
+// Sets a vertex's Z, its colour rows R, G, B, A and every other row to `other`.
+void set_attrs(fmt::screen_vtx_t& v, uint64_t z, std::array<uint64_t, 4> rgba, uint64_t other);
 
 // A screen triangle from exact 16.8 subpixel coordinates.
 fmt::screen_tri_t screen_tri(uint64_t id, std::array<int64_t, 6> xy, Rng& rng);
 
-// Random attributes: Z in UNORM24, colours in 8.16 (mostly within 0..255).
+// Random attributes: Z in UNORM24, the SrcVertex rows in their formats (mostly
+// in range), the AttrRhw rows from w = 1 + 3 Z / (2^24 - 1).
 void random_attrs(Rng& rng, fmt::screen_tri_t& t);
 
 // The model chain: a screen triangle through rs_cull (cull_back off).

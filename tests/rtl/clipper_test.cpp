@@ -19,7 +19,6 @@ using enum fmt::clip_plane_e;
 constexpr unsigned kAccept = 1, kReject = 2, kClip = 4;  // event bits
 constexpr int64_t kOne = int64_t(1) << fmt::CLIP_FRAC_BITS;
 constexpr int64_t kWMin = fmt::CLIP_W_MIN;
-constexpr uint64_t kColorOne = ((uint64_t(1) << fmt::COLOR_BITS) - 1) << fmt::VTX_COLOR_FRAC_BITS;  // 1.0 (8.16)
 constexpr uint64_t kAttrMask = (uint64_t(1) << fmt::VTX_ATTR_BITS) - 1;  // any vertex attribute bits
 // The host's accepted input range: |coordinate| < 2^18 (two bits of headroom for x + 2 w).
 constexpr int64_t kMax = (int64_t(1) << (fmt::CLIP_BITS - 2)) - 1;
@@ -49,6 +48,21 @@ StreamIo<fmt::clip_tri_t, fmt::clip_tri_t> clipper_io() {
 
 int64_t clampc(double v) { return std::clamp<int64_t>(std::llround(v), -kMax, kMax); }
 
+// Random values for the SrcVertex rows, in range (or, with wild, sometimes any
+// bits); the SrcViewport slots, don't-care in, get a pattern of the vertex
+// that the clipper must drop (it leaves them 0).
+void set_attrs(fmt::clip_vtx_t& v, Rng& rng, bool wild) {
+  for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k) {
+    if (!attr_from_vertex(k)) {
+      v.attr[k] = uint64_t(v.x + 3 * v.w + int64_t(k)) & kAttrMask;
+    } else if (wild) {
+      v.attr[k] = rng() % 8 == 0 ? rng() & kAttrMask : rng() % (attr_vtx_one(k) + 1);
+    } else {
+      v.attr[k] = rng() % (attr_vtx_one(k) + 1);
+    }
+  }
+}
+
 fmt::clip_vtx_t vtx(Rng& rng, double w, double fx, double fy, double fz) {
   fmt::clip_vtx_t v;
   v.w = clampc(w * double(kOne));
@@ -56,7 +70,7 @@ fmt::clip_vtx_t vtx(Rng& rng, double w, double fx, double fy, double fz) {
   v.x = clampc(fx * aw);
   v.y = clampc(fy * aw);
   v.z = clampc(fz * aw);
-  for (auto& c : v.rgba) c = rng() % 8 == 0 ? rng() & kAttrMask : rng() % (kColorOne + 1);
+  set_attrs(v, rng, true);
   return v;
 }
 
@@ -202,7 +216,7 @@ fmt::clip_vtx_t fx(int64_t x, int64_t y, int64_t z, int64_t w, Rng& rng) {
   v.y = y;
   v.z = z;
   v.w = w;
-  for (auto& c : v.rgba) c = rng() % (kColorOne + 1);
+  set_attrs(v, rng, false);
   return v;
 }
 // From clip-space units.

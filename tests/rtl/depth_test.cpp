@@ -175,16 +175,17 @@ std::vector<fmt::frag_t> random_frags(Rng& rng, int n) {
       f.y = 200 + rng() % 4;
     }
     const bool narrow = rng() % 2;
-    f.z = narrow ? 1000 + rng() % 16 : rng() & kDepthMax;
-    for (auto& c : f.rgba) c = rng() & 0xFF;
+    f.attr[fmt::ATTR_Z] = narrow ? 1000 + rng() % 16 : rng() & kDepthMax;
+    set_colour(f, {rng() & 0xFF, rng() & 0xFF, rng() & 0xFF, rng() & 0xFF});
     const int run = int(rng() % 6) + 1;
     const int trend = int(rng() % 3);  // 0 falling, 1 rising, 2 equal
     for (int k = 0; k < run && int(v.size()) < n; ++k) {
       v.push_back(f);
       v.back().tri_id = (f.tri_id + uint64_t(k)) & 0xFFFFFFFFu;
       const uint64_t step = rng() % 4;
-      if (trend == 0) f.z = f.z >= step ? f.z - step : 0;
-      if (trend == 1) f.z = std::min<uint64_t>(kDepthMax, f.z + step);
+      uint64_t& z = f.attr[fmt::ATTR_Z];
+      if (trend == 0) z = z >= step ? z - step : 0;
+      if (trend == 1) z = std::min<uint64_t>(kDepthMax, z + step);
     }
   }
   return v;
@@ -226,17 +227,17 @@ TEST_P(DepthBench, BackToBackSamePixel) {
     fmt::frag_t f;
     f.x = rng() % 3;
     f.y = 7;
-    f.z = 5000 + rng() % 64;
+    f.attr[fmt::ATTR_Z] = 5000 + rng() % 64;
     const int len = int(rng() % 12) + 2;
     for (int k = 0; k < len; ++k) {
       f.tri_id = in.size();
-      f.rgba = {uint64_t(k), uint64_t(r & 0xFF), 0, 255};
+      set_colour(f, {uint64_t(k), uint64_t(r & 0xFF), 0, 255});
       in.push_back(f);
       switch (rng() % 4) {
-        case 0: f.z -= 1; break;           // passes
-        case 1: f.z += 1; break;           // fails
+        case 0: f.attr[fmt::ATTR_Z] -= 1; break;           // passes
+        case 1: f.attr[fmt::ATTR_Z] += 1; break;           // fails
         case 2: break;                     // equal: fails (LESS)
-        default: f.z -= rng() % 5; break;  // passes or equal
+        default: f.attr[fmt::ATTR_Z] -= rng() % 5; break;  // passes or equal
       }
     }
   }
@@ -281,8 +282,8 @@ TEST_P(DepthBench, ClearBetweenBatches) {
     f.tri_id = id;
     f.x = x;
     f.y = y;
-    f.z = z;
-    f.rgba = {1, 2, 3, 4};
+    f.attr[fmt::ATTR_Z] = z;
+    set_colour(f, {1, 2, 3, 4});
     return f;
   };
   const uint32_t p = addr(9, 9);
@@ -379,8 +380,8 @@ TEST_P(DepthBench, LessIsStrictFixedExpectations) {
     f.tri_id = in.size();
     f.x = c.x;
     f.y = c.y;
-    f.z = c.z;
-    f.rgba = {uint64_t(in.size() & 0xFF), 0x11, 0x22, 0xFF};
+    f.attr[fmt::ATTR_Z] = c.z;
+    set_colour(f, {uint64_t(in.size() & 0xFF), 0x11, 0x22, 0xFF});
     if (c.pass) want_pass.push_back(f);
     else want_fail.push_back({in.size(), 1});
     in.push_back(f);
@@ -429,8 +430,8 @@ fmt::frag_t fixed_frag(uint64_t id, uint64_t x, uint64_t y, uint64_t z) {
   f.tri_id = id;
   f.x = x;
   f.y = y;
-  f.z = z;
-  f.rgba = {uint64_t(id & 0xFF), 0x33, 0x44, 0xFF};
+  f.attr[fmt::ATTR_Z] = z;
+  set_colour(f, {uint64_t(id & 0xFF), 0x33, 0x44, 0xFF});
   return f;
 }
 
@@ -576,12 +577,13 @@ TEST_P(DepthBench, RandomBatchesWithClears) {
     while (in.size() < 400) {
       fmt::frag_t f = fixed_frag(in.size(), rng() % W, rng() % H, 0);
       const int64_t base = int64_t(cfg.clear_depth);
-      f.z = uint64_t(std::clamp<int64_t>(base - 8 + int64_t(rng() % 12), 0, kDepthMax));
+      f.attr[fmt::ATTR_Z] = uint64_t(std::clamp<int64_t>(base - 8 + int64_t(rng() % 12), 0, kDepthMax));
       const int run = int(rng() % 5) + 1;
       for (int k = 0; k < run && in.size() < 400; ++k) {
         f.tri_id = in.size();
         in.push_back(f);
-        f.z = rng() % 2 ? (f.z > 0 ? f.z - 1 : 0) : std::min<uint64_t>(kDepthMax, f.z + rng() % 2);
+        uint64_t& z = f.attr[fmt::ATTR_Z];
+        z = rng() % 2 ? (z > 0 ? z - 1 : 0) : std::min<uint64_t>(kDepthMax, z + rng() % 2);
       }
     }
     cfg.depth_test = rng() % 4 != 0;

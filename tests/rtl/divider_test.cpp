@@ -1,6 +1,8 @@
 // Unit bench: rs_divider as rs_setup and rs_viewport instantiate it (NUM_W,
-// DEN_W, QUO_W, STEPS: 74, 48, 47, 4 for the edge walkers; 74, 48, 72, 6 for
-// the attribute planes; 66, 41, 25, 4 in the viewport) against the model
+// DEN_W, QUO_W, STEPS from rs_formats: SETUP_NUM_BITS, AREA_BITS,
+// SETUP_EDGE_QUO_BITS, SETUP_EDGE_DIV_STEPS for the edge walkers; the same
+// with SETUP_ATTR_QUO_BITS, SETUP_ATTR_DIV_STEPS for the attribute planes;
+// VP_NUM_BITS, VP_DEN_BITS, VP_QUO_BITS, VP_DIV_STEPS in the viewport) against the model
 // rs_divider(): ovf always, quotient and remainder when there is no overflow,
 // the model against exact arithmetic, the latency. Directed
 // operands at the edges of the ranges and of the overflow test, random
@@ -51,9 +53,10 @@ struct Widths {
   int clocks() const { return (quo_w + steps - 1) / steps; }  // busy clocks per division
 };
 // As rs_setup and rs_viewport instantiate it (rs_units_top.sv).
-constexpr Widths kSetupEdge{74, 48, 47, 4, "div74"};
-constexpr Widths kSetupAttr{74, 48, 72, 6, "div72"};
-constexpr Widths kViewport{66, 41, 25, 4, "div66"};
+using namespace fmt;
+constexpr Widths kSetupEdge{SETUP_NUM_BITS, AREA_BITS, SETUP_EDGE_QUO_BITS, SETUP_EDGE_DIV_STEPS, "div_edge"};
+constexpr Widths kSetupAttr{SETUP_NUM_BITS, AREA_BITS, SETUP_ATTR_QUO_BITS, SETUP_ATTR_DIV_STEPS, "div_attr"};
+constexpr Widths kViewport{VP_NUM_BITS, VP_DEN_BITS, VP_QUO_BITS, VP_DIV_STEPS, "div_vp"};
 
 // Two's complement of num in NUM_W bits, into a wide port.
 template <std::size_t N>
@@ -206,9 +209,9 @@ class DividerBench : public ::testing::TestWithParam<StallPlan> {
   }
 };
 
-TEST_P(DividerBench, SetupEdgeWidths) { run(kSetupEdge, RS_DIV_IO(div74, kSetupEdge)); }
-TEST_P(DividerBench, SetupAttrWidths) { run(kSetupAttr, RS_DIV_IO(div72, kSetupAttr)); }
-TEST_P(DividerBench, ViewportWidths) { run(kViewport, RS_DIV_IO(div66, kViewport)); }
+TEST_P(DividerBench, SetupEdgeWidths) { run(kSetupEdge, RS_DIV_IO(div_edge, kSetupEdge)); }
+TEST_P(DividerBench, SetupAttrWidths) { run(kSetupAttr, RS_DIV_IO(div_attr, kSetupAttr)); }
+TEST_P(DividerBench, ViewportWidths) { run(kViewport, RS_DIV_IO(div_vp, kViewport)); }
 
 INSTANTIATE_TEST_SUITE_P(Stalls, DividerBench, ::testing::ValuesIn(stall_plans()), plan_name);
 

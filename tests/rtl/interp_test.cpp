@@ -1,5 +1,5 @@
 // Unit bench: rs_interp against the model rs_interp(): every fragment of every
-// span (x, y, rounded and clamped Z and RGBA) bit for bit and in order.
+// span (x, y, every attribute rounded and clamped) bit for bit and in order.
 // Inputs: the model's rs_span outputs for random triangles, directed spans
 // (4096 pixels long, single pixels at the far corner, rounding ties, clamping
 // below 0 and above full scale, 48-bit wrap of the accumulators) and random
@@ -27,6 +27,8 @@ StreamIo<fmt::span_t, fmt::frag_t> interp_io() {
   return io;
 }
 
+// A span with start and gradient {Z, R, G, B, A}; every other row of the
+// attribute table gets the values of R, G, B, A in turn.
 fmt::span_t span(uint64_t id, uint64_t y, uint64_t x0, uint64_t x1, std::array<int64_t, 5> start,
                  std::array<int64_t, 5> grad) {
   fmt::span_t s;
@@ -34,14 +36,23 @@ fmt::span_t span(uint64_t id, uint64_t y, uint64_t x0, uint64_t x1, std::array<i
   s.y = y;
   s.x0 = x0;
   s.x1 = x1;
-  s.start = start;
-  s.grad = grad;
+  for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k) {
+    s.start[k] = start[1 + k % 4];
+    s.grad[k] = grad[1 + k % 4];
+  }
+  s.start[fmt::ATTR_Z] = start[0];
+  s.grad[fmt::ATTR_Z] = grad[0];
+  for (size_t c = 0; c < 4; ++c) {
+    s.start[COLOR_ROWS[c]] = start[1 + c];
+    s.grad[COLOR_ROWS[c]] = grad[1 + c];
+  }
   return s;
 }
 
 std::vector<fmt::span_t> directed() {
   std::vector<fmt::span_t> v;
-  const int64_t zfull = ((int64_t(1) << 24) - 1) << 16, cfull = int64_t(255) << 16;
+  const int64_t zfull = ((int64_t(1) << fmt::DEPTH_BITS) - 1) << fmt::ATTR_FRAC_BITS;
+  const int64_t cfull = ((int64_t(1) << fmt::COLOR_BITS) - 1) << fmt::ATTR_FRAC_BITS;
   // 4096 pixels, ramps up and down over the full range, and ramps that overshoot both ends.
   v.push_back(span(1, 0, 0, 4095, {0, 0, cfull, 0, cfull}, {zfull / 4095, cfull / 4095, -cfull / 4095, 17, 0}));
   v.push_back(span(2, 4095, 0, 4095, {zfull, cfull, 0, cfull / 2, 0},
@@ -79,7 +90,7 @@ std::vector<fmt::span_t> random_spans(Rng& rng, int n) {
     s.x0 = rng() % 4096;
     const uint64_t len = rng() % 8 == 0 ? rng() % 600 : rng() % 24;
     s.x1 = std::min<uint64_t>(4095, s.x0 + len);
-    for (int k = 0; k < 5; ++k) {
+    for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k) {
       switch (rng() % 4) {
         case 0:  // anything
           s.start[k] = std::clamp(s48(), -kAttrMax, kAttrMax);
@@ -90,7 +101,7 @@ std::vector<fmt::span_t> random_spans(Rng& rng, int n) {
           s.grad[k] = int64_t(rng() % (1 << 20)) - (1 << 19);
           break;
         default:  // within range, as a triangle gives
-          s.start[k] = int64_t(rng() % (uint64_t(k == 0 ? 1 << 24 : 256) << 16));
+          s.start[k] = int64_t(rng() % (uint64_t(1) << (fmt::ATTR_OUT_BITS[k] + fmt::ATTR_FRAC_BITS)));
           s.grad[k] = int64_t(rng() % (1 << 16)) - (1 << 15);
           break;
       }

@@ -1,11 +1,13 @@
-# Runs `verilator --lint-only` on one module as the top, with parameters set by
+# Runs `verilator --lint-only` on one module as the top (its sources: the
+# waivers, the package, the module and what it instantiates), with parameters set by
 # -G, twice: as the lint test runs it (-Wall) and as the models are built
 # (-Wno-fatal -Werror-USERFATAL). With EXPECT empty, both must be clean (no
 # message, exit 0). Otherwise both must fail (non-zero exit) and print EXPECT
 # (a literal string, the module's own message): the parameters are refused at
 # elaboration, and for the reason the test names.
-#   cmake -DVERILATOR=... -DSOURCE=rtl/x.sv -DTOP=x -DPARAMS=-GA=1|-GB=2 -DEXPECT=... -P param_check.cmake
+#   cmake -DVERILATOR=... -DSOURCES=a.sv|rtl/x.sv -DTOP=x -DPARAMS=-GA=1|-GB=2 -DEXPECT=... -P param_check.cmake
 string(REPLACE "|" ";" params "${PARAMS}")
+string(REPLACE "|" ";" sources "${SOURCES}")
 set(failed FALSE)
 foreach(mode lint build)
   if(mode STREQUAL "lint")
@@ -14,7 +16,7 @@ foreach(mode lint build)
     set(flags -Wno-fatal -Werror-USERFATAL)
   endif()
   execute_process(
-    COMMAND ${VERILATOR} --lint-only ${flags} ${SOURCE} --top-module ${TOP} ${params}
+    COMMAND ${VERILATOR} --lint-only ${flags} ${sources} --top-module ${TOP} ${params}
     RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   string(STRIP "${out}${err}" messages)
   if(EXPECT STREQUAL "")

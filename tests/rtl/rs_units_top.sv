@@ -4,9 +4,12 @@
 // unit has its own ports, named with a prefix per unit, and only clk_i and
 // rst_ni are shared. A bench drives one unit and leaves the others idle.
 //
-//   div74_*   rs_divider as rs_setup's edge walkers have it (NUM_W 74, DEN_W 48, QUO_W 47, STEPS 4)
-//   div72_*   rs_divider as rs_setup's attribute planes have it (NUM_W 74, DEN_W 48, QUO_W 72, STEPS 6)
-//   div66_*   rs_divider as rs_viewport has it (NUM_W 66, DEN_W 41, QUO_W 25, STEPS 4)
+//   div_edge_*  rs_divider as rs_setup's edge walkers have it (NUM_W SETUP_NUM_BITS, DEN_W AREA_BITS,
+//               QUO_W SETUP_EDGE_QUO_BITS, STEPS SETUP_EDGE_DIV_STEPS)
+//   div_attr_*  rs_divider as rs_setup's attribute planes have it (QUO_W SETUP_ATTR_QUO_BITS,
+//               STEPS SETUP_ATTR_DIV_STEPS)
+//   div_vp_*    rs_divider as rs_viewport has it (NUM_W VP_NUM_BITS, DEN_W VP_DEN_BITS,
+//               QUO_W VP_QUO_BITS, STEPS VP_DIV_STEPS)
 //   clip_*    rs_clipper
 //   vp_*      rs_viewport
 //   cull_*    rs_cull
@@ -33,38 +36,38 @@ module rs_units_top
   input  logic                    clk_i,
   input  logic                    rst_ni,
 
-  // rs_divider, rs_setup's widths
-  input  logic                    div74_valid_i,
-  output logic                    div74_ready_o,
-  input  logic signed [73:0]      div74_num_i,
-  input  logic        [47:0]      div74_den_i,
-  output logic                    div74_valid_o,
-  input  logic                    div74_ready_i,
-  output logic signed [47:0]      div74_quo_o,
-  output logic        [47:0]      div74_rem_o,
-  output logic                    div74_ovf_o,
+  // rs_divider, rs_setup's edge walker widths
+  input  logic                              div_edge_valid_i,
+  output logic                              div_edge_ready_o,
+  input  logic signed [SETUP_NUM_BITS-1:0]  div_edge_num_i,
+  input  logic        [AREA_BITS-1:0]       div_edge_den_i,
+  output logic                              div_edge_valid_o,
+  input  logic                              div_edge_ready_i,
+  output logic signed [SETUP_EDGE_QUO_BITS:0] div_edge_quo_o,
+  output logic        [AREA_BITS-1:0]       div_edge_rem_o,
+  output logic                              div_edge_ovf_o,
 
   // rs_divider, rs_setup's attribute widths
-  input  logic                    div72_valid_i,
-  output logic                    div72_ready_o,
-  input  logic signed [73:0]      div72_num_i,
-  input  logic        [47:0]      div72_den_i,
-  output logic                    div72_valid_o,
-  input  logic                    div72_ready_i,
-  output logic signed [72:0]      div72_quo_o,
-  output logic        [47:0]      div72_rem_o,
-  output logic                    div72_ovf_o,
+  input  logic                              div_attr_valid_i,
+  output logic                              div_attr_ready_o,
+  input  logic signed [SETUP_NUM_BITS-1:0]  div_attr_num_i,
+  input  logic        [AREA_BITS-1:0]       div_attr_den_i,
+  output logic                              div_attr_valid_o,
+  input  logic                              div_attr_ready_i,
+  output logic signed [SETUP_ATTR_QUO_BITS:0] div_attr_quo_o,
+  output logic        [AREA_BITS-1:0]       div_attr_rem_o,
+  output logic                              div_attr_ovf_o,
 
   // rs_divider, rs_viewport's widths
-  input  logic                    div66_valid_i,
-  output logic                    div66_ready_o,
-  input  logic signed [65:0]      div66_num_i,
-  input  logic        [40:0]      div66_den_i,
-  output logic                    div66_valid_o,
-  input  logic                    div66_ready_i,
-  output logic signed [25:0]      div66_quo_o,
-  output logic        [40:0]      div66_rem_o,
-  output logic                    div66_ovf_o,
+  input  logic                              div_vp_valid_i,
+  output logic                              div_vp_ready_o,
+  input  logic signed [VP_NUM_BITS-1:0]     div_vp_num_i,
+  input  logic        [VP_DEN_BITS-1:0]     div_vp_den_i,
+  output logic                              div_vp_valid_o,
+  input  logic                              div_vp_ready_i,
+  output logic signed [VP_QUO_BITS:0]       div_vp_quo_o,
+  output logic        [VP_DEN_BITS-1:0]     div_vp_rem_o,
+  output logic                              div_vp_ovf_o,
 
   // rs_clipper
   input  logic                    clip_valid_i,
@@ -191,44 +194,41 @@ module rs_units_top
   output logic [31:0]             sreg_data_o
 );
 
-  // The quotient bits per clock of the dividers in rs_setup and rs_viewport.
-  localparam int unsigned DivSteps  = 4;  // rs_viewport, rs_setup's edge walkers
-  localparam int unsigned AttrSteps = 6;  // rs_setup's attribute planes
-
+  // The dividers as rs_setup and rs_viewport instantiate them (rs_pkg's widths).
   rs_divider #(
-    .NUM_W(74),
-    .DEN_W(48),
-    .QUO_W(47),
-    .STEPS(DivSteps)
-  ) u_div74 (
+    .NUM_W(SETUP_NUM_BITS),
+    .DEN_W(AREA_BITS),
+    .QUO_W(SETUP_EDGE_QUO_BITS),
+    .STEPS(SETUP_EDGE_DIV_STEPS)
+  ) u_div_edge (
     .clk_i, .rst_ni,
-    .valid_i(div74_valid_i), .ready_o(div74_ready_o), .num_i(div74_num_i), .den_i(div74_den_i),
-    .valid_o(div74_valid_o), .ready_i(div74_ready_i),
-    .quo_o  (div74_quo_o), .rem_o(div74_rem_o), .ovf_o(div74_ovf_o)
+    .valid_i(div_edge_valid_i), .ready_o(div_edge_ready_o), .num_i(div_edge_num_i), .den_i(div_edge_den_i),
+    .valid_o(div_edge_valid_o), .ready_i(div_edge_ready_i),
+    .quo_o  (div_edge_quo_o), .rem_o(div_edge_rem_o), .ovf_o(div_edge_ovf_o)
   );
 
   rs_divider #(
-    .NUM_W(74),
-    .DEN_W(48),
-    .QUO_W(72),
-    .STEPS(AttrSteps)
-  ) u_div72 (
+    .NUM_W(SETUP_NUM_BITS),
+    .DEN_W(AREA_BITS),
+    .QUO_W(SETUP_ATTR_QUO_BITS),
+    .STEPS(SETUP_ATTR_DIV_STEPS)
+  ) u_div_attr (
     .clk_i, .rst_ni,
-    .valid_i(div72_valid_i), .ready_o(div72_ready_o), .num_i(div72_num_i), .den_i(div72_den_i),
-    .valid_o(div72_valid_o), .ready_i(div72_ready_i),
-    .quo_o  (div72_quo_o), .rem_o(div72_rem_o), .ovf_o(div72_ovf_o)
+    .valid_i(div_attr_valid_i), .ready_o(div_attr_ready_o), .num_i(div_attr_num_i), .den_i(div_attr_den_i),
+    .valid_o(div_attr_valid_o), .ready_i(div_attr_ready_i),
+    .quo_o  (div_attr_quo_o), .rem_o(div_attr_rem_o), .ovf_o(div_attr_ovf_o)
   );
 
   rs_divider #(
-    .NUM_W(66),
-    .DEN_W(41),
-    .QUO_W(25),
-    .STEPS(DivSteps)
-  ) u_div66 (
+    .NUM_W(VP_NUM_BITS),
+    .DEN_W(VP_DEN_BITS),
+    .QUO_W(VP_QUO_BITS),
+    .STEPS(VP_DIV_STEPS)
+  ) u_div_vp (
     .clk_i, .rst_ni,
-    .valid_i(div66_valid_i), .ready_o(div66_ready_o), .num_i(div66_num_i), .den_i(div66_den_i),
-    .valid_o(div66_valid_o), .ready_i(div66_ready_i),
-    .quo_o  (div66_quo_o), .rem_o(div66_rem_o), .ovf_o(div66_ovf_o)
+    .valid_i(div_vp_valid_i), .ready_o(div_vp_ready_o), .num_i(div_vp_num_i), .den_i(div_vp_den_i),
+    .valid_o(div_vp_valid_o), .ready_i(div_vp_ready_i),
+    .quo_o  (div_vp_quo_o), .rem_o(div_vp_rem_o), .ovf_o(div_vp_ovf_o)
   );
 
   rs_clipper u_clipper (
@@ -378,39 +378,39 @@ module rs_units_top
   // ---------------------------------------------------------------------------
 
   rs_stream_check #(
-    .data_t(logic [$bits(div74_num_i) + $bits(div74_den_i) - 1:0])
-  ) u_check_div74_in (
-    .clk_i, .rst_ni, .valid_i(div74_valid_i), .ready_i(div74_ready_o), .data_i({div74_num_i, div74_den_i})
+    .data_t(logic [$bits(div_edge_num_i) + $bits(div_edge_den_i) - 1:0])
+  ) u_check_div_edge_in (
+    .clk_i, .rst_ni, .valid_i(div_edge_valid_i), .ready_i(div_edge_ready_o), .data_i({div_edge_num_i, div_edge_den_i})
   );
 
   rs_stream_check #(
-    .data_t(logic [$bits(div74_quo_o) + $bits(div74_rem_o) + $bits(div74_ovf_o) - 1:0])
-  ) u_check_div74_out (
-    .clk_i, .rst_ni, .valid_i(div74_valid_o), .ready_i(div74_ready_i), .data_i({div74_quo_o, div74_rem_o, div74_ovf_o})
+    .data_t(logic [$bits(div_edge_quo_o) + $bits(div_edge_rem_o) + $bits(div_edge_ovf_o) - 1:0])
+  ) u_check_div_edge_out (
+    .clk_i, .rst_ni, .valid_i(div_edge_valid_o), .ready_i(div_edge_ready_i), .data_i({div_edge_quo_o, div_edge_rem_o, div_edge_ovf_o})
   );
 
   rs_stream_check #(
-    .data_t(logic [$bits(div72_num_i) + $bits(div72_den_i) - 1:0])
-  ) u_check_div72_in (
-    .clk_i, .rst_ni, .valid_i(div72_valid_i), .ready_i(div72_ready_o), .data_i({div72_num_i, div72_den_i})
+    .data_t(logic [$bits(div_attr_num_i) + $bits(div_attr_den_i) - 1:0])
+  ) u_check_div_attr_in (
+    .clk_i, .rst_ni, .valid_i(div_attr_valid_i), .ready_i(div_attr_ready_o), .data_i({div_attr_num_i, div_attr_den_i})
   );
 
   rs_stream_check #(
-    .data_t(logic [$bits(div72_quo_o) + $bits(div72_rem_o) + $bits(div72_ovf_o) - 1:0])
-  ) u_check_div72_out (
-    .clk_i, .rst_ni, .valid_i(div72_valid_o), .ready_i(div72_ready_i), .data_i({div72_quo_o, div72_rem_o, div72_ovf_o})
+    .data_t(logic [$bits(div_attr_quo_o) + $bits(div_attr_rem_o) + $bits(div_attr_ovf_o) - 1:0])
+  ) u_check_div_attr_out (
+    .clk_i, .rst_ni, .valid_i(div_attr_valid_o), .ready_i(div_attr_ready_i), .data_i({div_attr_quo_o, div_attr_rem_o, div_attr_ovf_o})
   );
 
   rs_stream_check #(
-    .data_t(logic [$bits(div66_num_i) + $bits(div66_den_i) - 1:0])
-  ) u_check_div66_in (
-    .clk_i, .rst_ni, .valid_i(div66_valid_i), .ready_i(div66_ready_o), .data_i({div66_num_i, div66_den_i})
+    .data_t(logic [$bits(div_vp_num_i) + $bits(div_vp_den_i) - 1:0])
+  ) u_check_div_vp_in (
+    .clk_i, .rst_ni, .valid_i(div_vp_valid_i), .ready_i(div_vp_ready_o), .data_i({div_vp_num_i, div_vp_den_i})
   );
 
   rs_stream_check #(
-    .data_t(logic [$bits(div66_quo_o) + $bits(div66_rem_o) + $bits(div66_ovf_o) - 1:0])
-  ) u_check_div66_out (
-    .clk_i, .rst_ni, .valid_i(div66_valid_o), .ready_i(div66_ready_i), .data_i({div66_quo_o, div66_rem_o, div66_ovf_o})
+    .data_t(logic [$bits(div_vp_quo_o) + $bits(div_vp_rem_o) + $bits(div_vp_ovf_o) - 1:0])
+  ) u_check_div_vp_out (
+    .clk_i, .rst_ni, .valid_i(div_vp_valid_o), .ready_i(div_vp_ready_i), .data_i({div_vp_quo_o, div_vp_rem_o, div_vp_ovf_o})
   );
 
   rs_stream_check #(

@@ -12,7 +12,9 @@
 namespace rs::bench {
 namespace {
 
-constexpr uint64_t kClocksPerTri = 17;  // the rate of rs_setup (README)
+// The rate of rs_setup (README): its slowest dividers' ceil(SETUP_ATTR_QUO_BITS / SETUP_ATTR_DIV_STEPS) + 5 clocks.
+constexpr uint64_t kClocksPerTri = (fmt::SETUP_ATTR_QUO_BITS + fmt::SETUP_ATTR_DIV_STEPS - 1) / fmt::SETUP_ATTR_DIV_STEPS + 5;
+static_assert(kClocksPerTri == 17, "README: 1 triangle / 17 clocks");
 
 StreamIo<fmt::cull_tri_t, fmt::setup_tri_t> setup_io() {
   StreamIo<fmt::cull_tri_t, fmt::setup_tri_t> io;

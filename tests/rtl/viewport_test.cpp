@@ -11,7 +11,9 @@ namespace {
 
 constexpr int64_t kOne = int64_t(1) << fmt::CLIP_FRAC_BITS;  // 1.0 in clip space
 constexpr int64_t kG = int64_t(fmt::GUARD_BAND_PIXELS) << fmt::SUBPIX_BITS;
-constexpr uint64_t kClocksPerTri = 11;  // the rate of rs_viewport (README)
+// The rate of rs_viewport (README): the dividers' ceil(VP_QUO_BITS / VP_DIV_STEPS) + 4 clocks.
+constexpr uint64_t kClocksPerTri = (fmt::VP_QUO_BITS + fmt::VP_DIV_STEPS - 1) / fmt::VP_DIV_STEPS + 4;
+static_assert(kClocksPerTri == 11, "README: 1 triangle / 11 clocks");
 
 StreamIo<fmt::clip_tri_t, fmt::screen_tri_t> viewport_io() {
   StreamIo<fmt::clip_tri_t, fmt::screen_tri_t> io;
@@ -34,7 +36,10 @@ fmt::clip_vtx_t vtx(int64_t x, int64_t y, int64_t z, int64_t w) {
   v.y = y;
   v.z = z;
   v.w = w;
-  v.rgba = {0x123456, 0xFF0000, 0, 0xFFFFFF};
+  // Vertex rows get fixed values (0x123456, 0xFF0000, 0, 0xFFFFFF, ... in turn); the
+  // SrcViewport slots, which rs_viewport must ignore, a pattern.
+  const uint64_t vals[4] = {0x123456, 0xFF0000, 0, 0xFFFFFF};
+  for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k) v.attr[k] = attr_from_vertex(k) ? vals[k % 4] : 0xA5A5A5;
   return v;
 }
 
@@ -105,7 +110,7 @@ fmt::clip_tri_t wild(Rng& rng, uint64_t id) {
     vx.x = s40(int(rng() % 40));
     vx.y = s40(int(rng() % 40));
     vx.z = s40(int(rng() % 40));
-    for (auto& c : vx.rgba) c = rng() & 0xFFFFFF;
+    for (auto& c : vx.attr) c = rng() & 0xFFFFFF;
   }
   return t;
 }
@@ -130,7 +135,7 @@ class ViewportBench : public ::testing::TestWithParam<StallPlan> {
     expect_same_drops(want_drops, log.drops, what, log.ok);
     ASSERT_TRUE(log.ok);
     if (GetParam().none() && want_drops.empty()) {
-      // One triangle per ceil(25 / 4) + 4 = 11 clocks (README).
+      // One triangle per kClocksPerTri clocks (README).
       for (size_t i = 1; i < log.in_cycle.size(); ++i)
         ASSERT_EQ(log.in_cycle[i] - log.in_cycle[i - 1], kClocksPerTri) << "triangle " << i << " taken at " << log.in_cycle[i] << ", previous at " << log.in_cycle[i - 1] << ", out at " << log.out_cycle[i - 1];
     }

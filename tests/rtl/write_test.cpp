@@ -35,8 +35,11 @@ std::vector<fmt::frag_t> random_frags(Rng& rng, size_t n) {
       f.y = Y(rng);
     }
     f.tri_id = rng() & ((uint64_t(1) << fmt::TRI_ID_BITS) - 1);
-    f.z = rng() & ((uint64_t(1) << fmt::DEPTH_BITS) - 1);
-    for (auto& c : f.rgba) c = rng() & ((uint64_t(1) << fmt::COLOR_BITS) - 1);
+    f.attr[fmt::ATTR_Z] = rng() & ((uint64_t(1) << fmt::DEPTH_BITS) - 1);
+    {
+      const uint64_t m = (uint64_t(1) << fmt::COLOR_BITS) - 1;
+      set_colour(f, {rng() & m, rng() & m, rng() & m, rng() & m});
+    }
     v.push_back(f);
   }
   return v;
