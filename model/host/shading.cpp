@@ -6,7 +6,7 @@ namespace rs {
 
 template <class T>
 glm::vec<3, T> blinn_phong(const glm::vec<3, T>& N, const glm::vec<3, T>& L, const glm::vec<3, T>& V,
-                           const Material& mat, const Light& light) {
+                           const Material& mat, const Light& light, BlinnPhongTerms<T>* terms) {
   using V3 = glm::vec<3, T>;
   // When the light is exactly behind the surface as seen from the eye, L + V
   // is zero and the half vector undefined (NaN in the lecture's shader); there
@@ -17,8 +17,9 @@ glm::vec<3, T> blinn_phong(const glm::vec<3, T>& N, const glm::vec<3, T>& L, con
 
   const T cost = std::max(glm::dot(N, L), T(0));
   const T cosd = std::max(glm::dot(N, H), T(0));
-  const V3 color = V3(mat.ka) * V3(light.La) +
-                   (V3(mat.kd) * cost + V3(mat.ks) * std::pow(cosd, T(mat.shine))) * V3(light.Le);
+  const T spec = std::pow(cosd, T(mat.shine));
+  if (terms) *terms = {cost, spec};
+  const V3 color = V3(mat.ka) * V3(light.La) + (V3(mat.kd) * cost + V3(mat.ks) * spec) * V3(light.Le);
   return glm::clamp(color, V3(0), V3(1));
 }
 
@@ -30,9 +31,9 @@ glm::vec<3, T> light_direction(const Light& light, const glm::vec<4, T>& wPos) {
 }
 
 template glm::vec3 blinn_phong(const glm::vec3&, const glm::vec3&, const glm::vec3&, const Material&,
-                               const Light&);
+                               const Light&, BlinnPhongTerms<float>*);
 template glm::dvec3 blinn_phong(const glm::dvec3&, const glm::dvec3&, const glm::dvec3&, const Material&,
-                                const Light&);
+                                const Light&, BlinnPhongTerms<double>*);
 template glm::vec3 light_direction(const Light&, const glm::vec4&);
 template glm::dvec3 light_direction(const Light&, const glm::dvec4&);
 
@@ -53,11 +54,15 @@ ClipVertex GouraudShader::Vertex(const VertexData& vtx) const {
   // inverse transpose that keeps normals perpendicular under non-uniform
   // scaling. With column-vector matrices that is transpose(Minv) * [n, 0].
   const glm::vec3 N = glm::normalize(glm::vec3(glm::transpose(state_.Minv) * glm::vec4(vtx.normal, 0.0f)));
-  const glm::vec3 color = blinn_phong(N, L, V, mat, light);
+  BlinnPhongTerms<float> terms;
+  const glm::vec3 color = blinn_phong(N, L, V, mat, light, &terms);
 
   ClipVertex out;
   out.pos = MVP_ * glm::vec4(vtx.position, 1.0f);
   out.rgba = glm::vec4(color, 1.0f);
+  out.uv = vtx.texcoord;
+  out.normal = N;
+  out.generic = glm::vec3(terms.diffuse, std::min(terms.specular, 1.0f), 0.0f);
   return out;
 }
 

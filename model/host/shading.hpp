@@ -41,8 +41,12 @@ struct RenderState {
 // Gouraud shader evaluates it per vertex in float, the ideal renderer
 // (host/ideal.hpp) per sample in double.
 template <class T>
+struct BlinnPhongTerms {
+  T diffuse = 0, specular = 0;  // max(N·L, 0) and max(N·H, 0)^shine
+};
+template <class T>
 glm::vec<3, T> blinn_phong(const glm::vec<3, T>& N, const glm::vec<3, T>& L, const glm::vec<3, T>& V,
-                           const Material& mat, const Light& light);
+                           const Material& mat, const Light& light, BlinnPhongTerms<T>* terms = nullptr);
 
 // The direction from a world-space point towards the light (point or
 // directional, by wLightPos.w), normalized.
@@ -60,6 +64,8 @@ class GouraudShader {
   //   V = normalize(wEye·wPos.w − wPos.xyz)
   //   N = normalize((Minv·[n, 0]).xyz)   (inverse transpose, see .cpp)
   //   color = blinn_phong(N, L, V), alpha 1.
+  // The vertex's other values: uv = texcoord, normal = N, generic = (the diffuse
+  // factor max(N·L, 0), the specular factor max(N·H, 0)^shine, 0).
   ClipVertex Vertex(const VertexData& vtx) const;
 
  private:
