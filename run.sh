@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # rastersim set-up and the two jobs of the README, on a fresh Debian 12 machine:
 #   ./run.sh demo   install what is missing, build, render the default scene with RTL and model
-#   ./run.sh test   install what is missing, build, run the whole test suite
+#   ./run.sh test   install what is missing, build, run the whole test suite; then build the
+#                   second attribute set (RASTERSIM_ATTRS=wide) in $BUILD-wide and run the
+#                   tests that depend on it there (ctest -L attrs)
 #   ./run.sh bench  install what is missing, build, print the performance figures
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -30,6 +32,16 @@ build() {
   cmake --build "$BUILD" -j "$JOBS" "$@"
 }
 
+# The wide attribute set (rtl/attrs/wide.def): only what depends on the
+# attribute table is built and run (the RTL unit benches, the frames, the
+# formats, the perspective precision, lint); the host-only tests ran above.
+test_wide() {
+  local dir="$BUILD-wide"
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRASTERSIM_ATTRS=wide
+  cmake --build "$dir" -j "$JOBS" --target attrs_tests
+  ctest --test-dir "$dir" -j "$JOBS" -L attrs --output-on-failure
+}
+
 case "${1:-}" in
   demo)
     install_missing
@@ -43,6 +55,7 @@ case "${1:-}" in
     install_missing
     build
     ctest --test-dir "$BUILD" -j "$JOBS" --output-on-failure
+    test_wide
     ;;
   bench)
     install_missing
