@@ -91,17 +91,7 @@ const std::set<std::string> kFolderFiles = {"color.png",    "depth.tif",    "ids
 // names above, or one that the run which made the folder listed in its
 // stats.json (a --wave or --dump-triangles file put into the folder).
 std::function<bool(const std::string&)> rastersim_files(const fs::path& dir) {
-  std::set<std::string> names = kFolderFiles;
-  try {
-    std::ifstream in(dir / "stats.json");
-    if (in) {
-      const nlohmann::json j = nlohmann::json::parse(in);
-      for (const auto& f : j.at("files")) names.insert(f.get<std::string>());
-    }
-  } catch (const std::exception&) {
-    // an unreadable stats.json lists nothing
-  }
-  return [names](const std::string& n) { return names.count(n) > 0; };
+  return files_of_earlier_run(dir, "stats.json", kFolderFiles);
 }
 
 // Every file a run writes, staged until the run commits them together.

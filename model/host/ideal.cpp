@@ -305,17 +305,11 @@ class IdealTracer {
 
 }  // namespace
 
-IdealFrame render_ideal(const Scene& scene, int width, int height, const IdealOptions& options) {
-  if (width < 1 || height < 1 || width > 4096 || height > 4096)
-    throw std::invalid_argument("render_ideal: viewport " + std::to_string(width) + "x" + std::to_string(height) +
-                                " outside 1..4096");
-  if (options.samples_per_axis < 1 || options.samples_per_axis > 64)
-    throw std::invalid_argument("render_ideal: samples per axis must be 1..64");
-  const IdealTracer tracer(scene, width, height, options);
+IdealFrame empty_ideal_frame(int width, int height, int samples_per_axis) {
   IdealFrame f;
   f.width = width;
   f.height = height;
-  f.samples_per_axis = options.samples_per_axis;
+  f.samples_per_axis = samples_per_axis;
   const size_t n = size_t(width) * size_t(height);
   f.centre_hit.assign(n, 0);
   f.centre_depth.assign(n, 0.0);
@@ -323,6 +317,17 @@ IdealFrame render_ideal(const Scene& scene, int width, int height, const IdealOp
   f.centre_object.assign(n, -1);
   f.coverage.assign(n, 0.0);
   f.color.assign(n, glm::dvec3(0.0));
+  return f;
+}
+
+IdealFrame render_ideal(const Scene& scene, int width, int height, const IdealOptions& options) {
+  if (width < 1 || height < 1 || width > 4096 || height > 4096)
+    throw std::invalid_argument("render_ideal: viewport " + std::to_string(width) + "x" + std::to_string(height) +
+                                " outside 1..4096");
+  if (options.samples_per_axis < 1 || options.samples_per_axis > 64)
+    throw std::invalid_argument("render_ideal: samples per axis must be 1..64");
+  const IdealTracer tracer(scene, width, height, options);
+  IdealFrame f = empty_ideal_frame(width, height, options.samples_per_axis);
   int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min(threads, height);
   std::vector<std::thread> pool;

@@ -139,6 +139,9 @@ struct IdealFrame {
   std::vector<glm::dvec3> color;          // supersampled colour in [0, 1]
 };
 
+// A frame of width x height pixels where nothing is hit (background colour 0).
+IdealFrame empty_ideal_frame(int width, int height, int samples_per_axis);
+
 // Renders the scene's objects (every one must have an analytic surface) for
 // a width x height viewport with the scene's camera as it is (its aspect
 // ratio included). Throws std::invalid_argument for a bad viewport, sample

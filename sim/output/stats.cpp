@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <fstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -61,6 +62,21 @@ void to_json(nlohmann::json& j, const DiffSummary& s) {
         {"id_b", s.first_id_b},
     };
   }
+}
+
+std::function<bool(const std::string&)> files_of_earlier_run(const std::filesystem::path& dir,
+                                                              const std::string& manifest,
+                                                              std::set<std::string> names) {
+  try {
+    std::ifstream in(dir / manifest);
+    if (in) {
+      const nlohmann::json j = nlohmann::json::parse(in);
+      for (const auto& f : j.at("files")) names.insert(f.get<std::string>());
+    }
+  } catch (const std::exception&) {
+    // an unreadable manifest lists nothing
+  }
+  return [names](const std::string& n) { return names.count(n) > 0; };
 }
 
 }  // namespace rs

@@ -1,6 +1,9 @@
 // stats.json and other JSON outputs.
 #pragma once
 
+#include <filesystem>
+#include <functional>
+#include <set>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -20,5 +23,14 @@ void write_json(const std::string& path, const nlohmann::json& value, int indent
 // Lets a DiffSummary be put straight into stats.json: `json j = summary;`.
 // Found by argument-dependent lookup, as nlohmann_json expects.
 void to_json(nlohmann::json& j, const DiffSummary& s);
+
+// Whether a file in an existing output folder is rastersim's, for
+// OutputDir: one of `names` (what such a folder always may hold), or one
+// listed in the "files" array of the folder's `manifest` JSON (what the run
+// that made the folder wrote besides, e.g. a --wave file put into it). An
+// unreadable manifest lists nothing.
+std::function<bool(const std::string&)> files_of_earlier_run(const std::filesystem::path& dir,
+                                                              const std::string& manifest,
+                                                              std::set<std::string> names);
 
 }  // namespace rs

@@ -59,17 +59,7 @@ const std::set<std::string> kReportFiles = {"report.md",          "report.json",
                                             "coverage_vs_cycles.png", "depth_vs_cycles.png", "rmse_vs_level.png"};
 
 std::function<bool(const std::string&)> report_files(const fs::path& dir) {
-  std::set<std::string> names = kReportFiles;
-  try {
-    std::ifstream in(dir / "report.json");
-    if (in) {
-      const nlohmann::json j = nlohmann::json::parse(in);
-      for (const auto& f : j.at("files")) names.insert(f.get<std::string>());
-    }
-  } catch (const std::exception&) {
-    // an unreadable report.json lists nothing
-  }
-  return [names](const std::string& n) { return names.count(n) > 0; };
+  return files_of_earlier_run(dir, "report.json", kReportFiles);
 }
 
 Frame ideal_as_frame(const IdealFrame& f) {

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "../cli_run.hpp"
 #include "frames_common.hpp"
 #include "host/triangle_file.hpp"
 #include "output/images.hpp"
@@ -34,34 +35,12 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string q(const std::string& s) {
-  std::string r = "'";
-  for (char c : s) r += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return r + "'";
-}
-
-struct Cmd {
-  int code = -1;
-  std::string out;  // stdout and stderr
-};
-
 // Starts rastersim with `args` (stdout and stderr into one pipe).
 FILE* start(const std::string& args) {
   const std::string cmd = q(RASTERSIM_EXE) + " " + args + " 2>&1";
   FILE* p = ::popen(cmd.c_str(), "r");
   if (!p) ADD_FAILURE() << "popen failed: " << cmd;
   return p;
-}
-
-Cmd finish(FILE* p) {
-  Cmd r;
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = ::pclose(p);
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
-  return r;
 }
 
 Cmd rastersim(const std::string& args) { return finish(start(args)); }

@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "../cli_run.hpp"
 #include "../output/temp_dir.hpp"
 #include "report/metrics.hpp"
 #include "report/plot.hpp"
@@ -27,18 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 using report::compare_with_ideal;
 
-IdealFrame blank_ideal(int w, int h) {
-  IdealFrame f;
-  f.width = w, f.height = h, f.samples_per_axis = 1;
-  const size_t n = size_t(w) * h;
-  f.centre_hit.assign(n, 0);
-  f.centre_depth.assign(n, 0.0);
-  f.centre_color.assign(n, glm::dvec3(0.0));
-  f.centre_object.assign(n, -1);
-  f.coverage.assign(n, 0.0);
-  f.color.assign(n, glm::dvec3(0.0));
-  return f;
-}
+IdealFrame blank_ideal(int w, int h) { return empty_ideal_frame(w, h, 1); }
 
 TEST(ReportMetrics, CoverageColourAndDepthAgainstHandMadeFrames) {
   IdealFrame ideal = blank_ideal(4, 2);
@@ -92,28 +82,7 @@ TEST(ReportPlot, WritesAPngAndRefusesAPathItCannotWrite) {
   EXPECT_THROW(report::write_loglog_png(dir.file("no/such/dir/a.png"), p), std::runtime_error);
 }
 
-std::string q(const std::string& s) {
-  std::string r = "'";
-  for (char c : s) r += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return r + "'";
-}
-
-struct Cmd {
-  int code = -1;
-  std::string out;
-};
-
-Cmd rastersim(const std::string& args) {
-  Cmd r;
-  FILE* p = ::popen((q(RASTERSIM_EXE) + " " + args + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = ::pclose(p);
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
-  return r;
-}
+Cmd rastersim(const std::string& args) { return run_program(RASTERSIM_EXE, args); }
 
 std::set<std::string> files_in(const fs::path& d) {
   std::set<std::string> s;

@@ -1,0 +1,41 @@
+// Running a program as a user does, for the tests of the command line:
+// shell quoting, and the output and exit code of a command run through popen.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <string>
+
+namespace rs::test {
+
+// `s` as one word for /bin/sh.
+inline std::string q(const std::string& s) {
+  std::string r = "'";
+  for (char c : s) r += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return r + "'";
+}
+
+struct Cmd {
+  int code = -1;    // exit status, or 128 + the signal that ended it
+  std::string out;  // stdout and stderr
+};
+
+// Reads a command started with popen to its end.
+inline Cmd finish(FILE* p) {
+  Cmd r;
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int st = ::pclose(p);
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+  return r;
+}
+
+// Runs `exe args` with stdout and stderr into one pipe.
+inline Cmd run_program(const std::string& exe, const std::string& args) {
+  return finish(::popen((q(exe) + " " + args + " 2>&1").c_str(), "r"));
+}
+
+}  // namespace rs::test
