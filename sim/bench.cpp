@@ -70,7 +70,8 @@ nlohmann::json clip_json(const rs::CoreCounts& c, const rs::ClipTiming& t) {
 int bench_main(int argc, char** argv) {
   CLI::App app{"rastersim bench: cycles per frame, simulation speed"};
   std::string json_path;
-  std::vector<std::string> scenes = {"sphere", "fill", "fan", "mesh", "clip-stress", "zfight"};
+  std::vector<std::string> scenes = {"sphere",   "sphere:64x32", "sphere:256x128", "subpixel", "fill",
+                                     "fan",      "mesh",         "clip-stress",    "zfight"};
   int width = 640, height = 480;
   app.add_option("--json", json_path, "also write the figures as JSON");
   app.add_option("--scenes", scenes, "scenes to measure");
@@ -92,7 +93,7 @@ int bench_main(int argc, char** argv) {
   };
   std::vector<ClipRow> clip_rows;
   std::printf("rastersim bench, %dx%d (RTL without the checker; model alone)\n\n", width, height);
-  std::printf("%-11s %6s %9s %7s %9s %9s %8s %8s %10s %10s %10s %12s\n", "scene", "tris", "fragments", "rows",
+  std::printf("%-14s %6s %9s %7s %9s %9s %8s %8s %10s %10s %10s %12s\n", "scene", "tris", "fragments", "rows",
               "bound", "cycles", "cyc/frag", "cyc/bnd", "clear cyc", "draw Mc/s", "sim Mc/s", "model Mfrag/s");
   for (const std::string& name : scenes) {
     rs::ClipStream s;
@@ -128,7 +129,7 @@ int bench_main(int argc, char** argv) {
     const double mcs = double(cycles + clear) / sim_s / 1e6;  // clear and draw
     const double mfs = double(mc.fragments) / model_s / 1e6;
     clip_rows.push_back({name, sim.counts(), sim.clip_timing(), cycles});
-    std::printf("%-11s %6llu %9llu %7llu %9llu %9llu %8.4f %8.4f %10llu %10.2f %10.2f %12.2f\n", name.c_str(),
+    std::printf("%-14s %6llu %9llu %7llu %9llu %9llu %8.4f %8.4f %10llu %10.2f %10.2f %12.2f\n", name.c_str(),
                 (unsigned long long)mc.triangles_in, (unsigned long long)mc.fragments, (unsigned long long)mc.rows,
                 (unsigned long long)bound, (unsigned long long)cycles, cpf, cpb, (unsigned long long)clear, dcs, mcs,
                 mfs);
@@ -155,7 +156,8 @@ int bench_main(int argc, char** argv) {
   std::printf(
       "\ncycles: the draw's; draw Mc/s: its cycles over its time; sim Mc/s: clear and draw cycles over their time.\n"
       "bound = max(fragments, rows, triangles). Goal: at most 1.02 cycles per fragment on large triangles (fill);\n"
-      "small triangles are bound by triangle setup (sixteen parallel dividers, 4 and 6 bits a clock: 17 clocks a triangle).\n");
+      "small triangles are bound by the geometry front end: the viewport takes 11 clocks a triangle and setup 17\n"
+      "(sequential dividers, two per edge and two per attribute); sphere:NxM and subpixel show it.\n");
 
   for (const char* kind : {"accept", "reject", "near", "corner"}) {
     const rs::ClipStream s = clipper_stream(kind, width, height);
@@ -168,12 +170,12 @@ int bench_main(int argc, char** argv) {
                    {"cycles", cycles},
                    {"clipper", clip_json(clip_rows.back().c, clip_rows.back().t)}});
   }
-  std::printf("\nclipper (RTL)\n%-12s %6s %7s %7s %7s %7s %9s %9s %9s %9s %9s %9s\n", "stream", "tris", "accept",
+  std::printf("\nclipper (RTL)\n%-14s %6s %7s %7s %7s %7s %9s %9s %9s %9s %9s %9s\n", "stream", "tris", "accept",
               "reject", "clipped", "emitted", "cycles", "cyc/tri", "eng cyc", "eng/clip", "eng max", "in waits");
   for (const ClipRow& r : clip_rows) {
     const double per = r.c.triangles_in ? double(r.cycles) / double(r.c.triangles_in) : 0.0;
     const double eng = r.c.clip_clipped ? double(r.t.engine_cycles) / double(r.c.clip_clipped) : 0.0;
-    std::printf("%-12s %6llu %7llu %7llu %7llu %7llu %9llu %9.2f %9llu %9.2f %9llu %9llu\n", r.name.c_str(),
+    std::printf("%-14s %6llu %7llu %7llu %7llu %7llu %9llu %9.2f %9llu %9.2f %9llu %9llu\n", r.name.c_str(),
                 (unsigned long long)r.c.triangles_in, (unsigned long long)r.c.clip_accepted,
                 (unsigned long long)r.c.clip_rejected, (unsigned long long)r.c.clip_clipped,
                 (unsigned long long)r.c.clip_emitted, (unsigned long long)r.cycles, per,
