@@ -1,5 +1,6 @@
 // CoreSim: drives the verilated rs_core.
 #include "core_sim.hpp"
+#include "wave_view.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -98,7 +99,7 @@ void CoreSim::tick() {
 void CoreSim::rise() {
   throw_if_interrupted();  // SIGINT / SIGTERM: unwind, so that no output is left half made
   // 10 ns a clock (100 MHz) in the trace: rising edges at multiples of 10.
-  const uint64_t t = cycle_ * 10 + 5;
+  const uint64_t t = wave_time_of_cycle(cycle_);
   const bool dump = in_wave_window();
   if (dump) {
     tfp_->dump(t);

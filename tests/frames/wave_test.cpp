@@ -44,8 +44,8 @@ struct FstInfo {
 
 // CoreSim traces 10 time units a clock: cycle c at 10c + 5 (before its
 // rising edge) and 10c + 10 (after it).
-uint64_t t_first(uint64_t cycle) { return 10 * cycle + 5; }
-uint64_t t_last(uint64_t cycle) { return 10 * cycle + 10; }
+uint64_t t_first(uint64_t cycle) { return wave_time_of_cycle(cycle); }
+uint64_t t_last(uint64_t cycle) { return wave_time_of_cycle(cycle) + 5; }
 
 std::optional<FstInfo> read_fst(const std::string& path) {
   void* ctx = fstReaderOpen(path.c_str());
@@ -60,6 +60,7 @@ struct WaveRun {
   bool written = false;
   uint64_t clear_cycles = 0, end_cycle = 0;
   std::optional<uint64_t> span_cycle, last_frag_cycle;
+  std::optional<uint64_t> first_fragment, last_fragment;  // as CoreSim noted them for the save file
 };
 
 WaveRun run_with_wave(const Input& in, const WaveWindow& w, uint64_t tri = ~0ull, uint64_t y = ~0ull) {
@@ -79,6 +80,8 @@ WaveRun run_with_wave(const Input& in, const WaveWindow& w, uint64_t tri = ~0ull
     r.written = sim.wave_written();
     r.span_cycle = clock.span_cycle;
     r.last_frag_cycle = clock.last_frag_cycle;
+    r.first_fragment = sim.wave_span_first_fragment();
+    r.last_fragment = sim.wave_span_last_fragment();
   }  // the FST file is complete once the CoreSim is gone
   return r;
 }
@@ -128,17 +131,10 @@ TEST(FramesWave, SaveFileNamesTheTracesSignalsAndMarksTheSpan) {
   w.path = dir.file("span.fst");
   w.span_tri = tri;
   w.span_y = y;
-  std::optional<uint64_t> first, last;
-  {
-    CoreSim sim(in.cfg, w);
-    sim.clear();
-    SpanClock clock(in.cfg, sim, tri, y);
-    sim.draw(in.tris, &clock);
-    first = sim.wave_span_first_fragment();
-    last = sim.wave_span_last_fragment();
-    ASSERT_TRUE(last.has_value());
-    EXPECT_EQ(*last, *clock.last_frag_cycle);
-  }
+  const WaveRun run = run_with_wave(in, w, tri, y);
+  const std::optional<uint64_t> first = run.first_fragment, last = run.last_fragment;
+  ASSERT_TRUE(last.has_value());
+  EXPECT_EQ(*last, *run.last_frag_cycle);
   ASSERT_TRUE(first.has_value());
   const std::vector<std::string> signals = fst_signal_names(w.path);
   const auto [t0, t1] = fst_time_range(w.path);

@@ -12,6 +12,7 @@
 #include "host/ideal.hpp"
 #include "host/scenes.hpp"
 #include "rs_core.hpp"
+#include "rs_formats.hpp"
 
 namespace rs {
 namespace {
@@ -221,7 +222,7 @@ TEST(IdealFrame, SphereSceneAgainstItsClosedForm) {
       const double b = glm::dot(eye, ray.d), t = -b - std::sqrt(b * b - (d * d - 1.0));
       const glm::dvec3 p = eye + t * ray.d;
       const glm::dvec4 clip = PV * glm::dvec4(p, 1.0);
-      EXPECT_NEAR(f.centre_depth[i], (clip.z / clip.w + 1.0) / 2.0 * double((1 << 24) - 1), 1e-3);
+      EXPECT_NEAR(f.centre_depth[i], (clip.z / clip.w + 1.0) / 2.0 * double((uint64_t(1) << fmt::DEPTH_BITS) - 1), 1e-3);
       const glm::dvec3 c = blinn_phong(glm::normalize(p), light_direction(scene.light, glm::dvec4(p, 1.0)),
                                        glm::normalize(eye - p), scene.objects[0].material, scene.light);
       EXPECT_NEAR(glm::length(f.centre_color[i] - c), 0.0, 1e-12);
