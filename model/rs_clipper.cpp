@@ -9,10 +9,11 @@ namespace {
 
 constexpr int DIV_QUO_W = fmt::CLIP_T_BITS + 1;
 
-// A vertex as the clipper takes it: the slots of SrcViewport attributes are don't-care in, 0 out.
-fmt::clip_vtx_t taken_vtx(fmt::clip_vtx_t v) {
-  for (int k = 0; k < fmt::NUM_ATTRS; ++k)
-    if (fmt::ATTR_SOURCE[size_t(k)] != fmt::attr_source_e::SrcVertex) v.attr[size_t(k)] = 0;
+// A vertex as the clipper takes it: the slots of SrcViewport attributes and of
+// the rows the draw disables are don't-care in, 0 out.
+fmt::clip_vtx_t taken_vtx(fmt::clip_vtx_t v, const fmt::draw_state_t& st) {
+  for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)
+    if (fmt::ATTR_SOURCE[k] != fmt::attr_source_e::SrcVertex || !attr_enabled(st, k)) v.attr[k] = 0;
   return v;
 }
 
@@ -51,7 +52,8 @@ int64_t rs_view_distance(fmt::clip_plane_e p, const fmt::clip_vtx_t& v) {
   return 0;
 }
 
-fmt::clip_vtx_t rs_clip_intersect(fmt::clip_plane_e p, const fmt::clip_vtx_t& in, const fmt::clip_vtx_t& out) {
+fmt::clip_vtx_t rs_clip_intersect(fmt::clip_plane_e p, const fmt::clip_vtx_t& in, const fmt::clip_vtx_t& out,
+                                  const fmt::draw_state_t& st) {
   // t = d_in / (d_in - d_out) in [0, 1), CLIP_T_BITS fraction bits, from the
   // inside vertex: the same edge gives the same point whichever way it is stored.
   const int64_t di = rs_clip_distance(p, in), dout = rs_clip_distance(p, out);
@@ -64,8 +66,8 @@ fmt::clip_vtx_t rs_clip_intersect(fmt::clip_plane_e p, const fmt::clip_vtx_t& in
   r.y = lerp(in.y, out.y);
   r.z = lerp(in.z, out.z);
   r.w = lerp(in.w, out.w);
-  for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)
-    r.attr[k] = fmt::ATTR_SOURCE[k] == fmt::attr_source_e::SrcVertex
+  for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)  // a disabled row is not interpolated
+    r.attr[k] = fmt::ATTR_SOURCE[k] == fmt::attr_source_e::SrcVertex && attr_enabled(st, k)
                     ? uint64_t(lerp(int64_t(in.attr[k]), int64_t(out.attr[k])))
                     : 0;
   // The new vertex lies on the plane exactly: no drift to the wrong side.
@@ -83,10 +85,10 @@ fmt::clip_vtx_t rs_clip_intersect(fmt::clip_plane_e p, const fmt::clip_vtx_t& in
   return r;
 }
 
-ClipOutcome rs_clipper(const fmt::clip_tri_t& in) {
+ClipOutcome rs_clipper(const fmt::clip_tri_t& in, const fmt::draw_state_t& st) {
   ClipOutcome o;
   fmt::clip_tri_t tri = in;
-  for (auto& v : tri.v) v = taken_vtx(v);
+  for (auto& v : tri.v) v = taken_vtx(v, st);
   bool accept = true;
   for (int pi = 0; pi < fmt::CLIP_PLANES; ++pi) {
     const auto p = fmt::clip_plane_e(pi);
@@ -120,7 +122,7 @@ ClipOutcome rs_clipper(const fmt::clip_tri_t& in) {
       const bool cin = rs_clip_distance(p, cur) >= 0, nin = rs_clip_distance(p, nxt) >= 0;
       if (cin) next.push_back(cur);
       if (cin != nin) {
-        next.push_back(cin ? rs_clip_intersect(p, cur, nxt) : rs_clip_intersect(p, nxt, cur));
+        next.push_back(cin ? rs_clip_intersect(p, cur, nxt, st) : rs_clip_intersect(p, nxt, cur, st));
         ++o.crossings;
       }
     }

@@ -1,6 +1,7 @@
 // Model of rtl/rs_core.sv, and the host's conversion into its input format.
 #include "rs_core.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
@@ -13,9 +14,6 @@ fmt::cfg_t make_cfg(const ClipStream& s) {
   fmt::cfg_t c;
   c.fb_w = uint64_t(s.width);
   c.fb_h = uint64_t(s.height);
-  c.cull_back = s.cull_back ? 1 : 0;
-  c.depth_test = 1;
-  c.depth_write = 1;
   c.clear_color = 0xFF000000u;  // opaque black
   c.clear_depth = (uint64_t(1) << fmt::DEPTH_BITS) - 1;
   return c;
@@ -93,12 +91,61 @@ float host_value(const ClipVertex& v, size_t k, const char*& what) {
   }
 }
 
+// The host's name of a group: AttrDepth -> depth.
+std::string group_name(fmt::attr_group_e g) {
+  std::string n = fmt::to_string(g);
+  n = n.substr(4);  // drop "Attr"
+  for (char& c : n) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return n;
+}
+
 }  // namespace
 
-std::vector<fmt::clip_tri_t> to_hardware(const ClipStream& s, const fmt::cfg_t& cfg) {
-  std::vector<fmt::clip_tri_t> out;
-  out.reserve(s.tris.size());
-  for (size_t t = 0; t < s.tris.size(); ++t) {
+uint64_t attr_rows(const DrawState& s) {
+  if (s.attrs.empty()) return (uint64_t(1) << fmt::NUM_ATTRS) - 1;
+  uint64_t m = 0;
+  for (const std::string& a : s.attrs)
+    for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)
+      if (a == fmt::ATTR_NAME[k] || a == group_name(fmt::ATTR_GROUP[k])) m |= uint64_t(1) << k;
+  return m;
+}
+
+fmt::draw_state_t to_draw_state(const DrawState& s, uint64_t draw_id) {
+  if (draw_id >= (uint64_t(1) << fmt::DRAW_ID_BITS))
+    throw InputRangeError("draw " + std::to_string(draw_id) + ": more draws than " + std::to_string(fmt::DRAW_ID_BITS) +
+                          "-bit draw ids can name");
+  if (s.color_write >= (1u << fmt::COLOR_CHANNELS))
+    throw InputRangeError("draw " + std::to_string(draw_id) + ": colour write mask " + std::to_string(s.color_write) +
+                          " has bits beyond the " + std::to_string(fmt::COLOR_CHANNELS) + " channels");
+  fmt::draw_state_t d;
+  d.draw_id = draw_id;
+  d.cull_mode = s.cull;
+  d.depth_test = s.depth_test ? 1 : 0;
+  d.depth_func = s.depth_func;
+  d.depth_write = s.depth_write ? 1 : 0;
+  d.color_write = s.color_write;
+  d.attr_en = attr_rows(s);
+  return d;
+}
+
+std::vector<fmt::clip_tri_t> triangles_of(const std::vector<fmt::clip_beat_t>& beats) {
+  std::vector<fmt::clip_tri_t> t;
+  for (const auto& b : beats)
+    if (b.kind == fmt::beat_kind_e::BeatPrim) t.push_back(b.prim);
+  return t;
+}
+
+std::vector<fmt::clip_beat_t> as_beats(const std::vector<fmt::clip_tri_t>& tris) {
+  std::vector<fmt::clip_beat_t> b;
+  b.reserve(tris.size());
+  for (const auto& t : tris) b.push_back(fmt::clip_beat_t::from_prim(t));
+  return b;
+}
+
+namespace {
+
+fmt::clip_tri_t to_hardware_tri(const ClipStream& s, size_t t) {
+  {
     fmt::clip_tri_t h;
     h.tri_id = t;
     for (int i = 0; i < 3; ++i) {
@@ -123,7 +170,24 @@ std::vector<fmt::clip_tri_t> to_hardware(const ClipStream& s, const fmt::cfg_t& 
         o.attr[k] = uint64_t(std::nearbyint(double(a) * scale));
       }
     }
-    out.push_back(h);
+    return h;
+  }
+}
+
+}  // namespace
+
+std::vector<fmt::clip_beat_t> to_hardware(const ClipStream& s, const fmt::cfg_t&) {
+  std::vector<fmt::clip_beat_t> out;
+  const std::vector<Draw> draws = s.draw_list();
+  out.reserve(s.tris.size() + draws.size());
+  for (size_t d = 0; d < draws.size(); ++d) {
+    const auto [begin, end] = s.draw_range(draws, d);
+    if (begin > end || end > s.tris.size() || (d == 0 && begin != 0))
+      throw InputRangeError("draw " + std::to_string(d) + ": its triangles [" + std::to_string(begin) + ", " +
+                            std::to_string(end) + ") are not the stream's next (" + std::to_string(s.tris.size()) +
+                            " triangles)");
+    out.push_back(fmt::clip_beat_t::from_state(to_draw_state(draws[d].state, d)));
+    for (size_t t = begin; t < end; ++t) out.push_back(fmt::clip_beat_t::from_prim(to_hardware_tri(s, t)));
   }
   return out;
 }
@@ -141,9 +205,43 @@ void ModelCore::clear() {
   mon_ = FrameMonitor(int(cfg_.fb_w), int(cfg_.fb_h));  // the ID and overdraw images belong to the frame
 }
 
-void ModelCore::draw(const fmt::clip_tri_t& tri, StageSink* sink) {
+void DrawTracker::input(CoreCounts& c, bool token, const fmt::draw_state_t& st) {
+  if (token) {
+    ++tokens_[Input];
+    c.draws.push_back({});
+    c.draws.back().state = st;
+  } else if (c.draws.empty()) {
+    implicit_ = true;  // triangles before any token: the reset state's
+    c.draws.push_back({});
+    c.draws.back().state = draw_state_reset();
+  }
+}
+
+void ModelCore::draw(const fmt::clip_beat_t& beat, StageSink* sink) {
+  using fmt::beat_kind_e;
+  const bool token = beat.kind == beat_kind_e::BeatState;
+  tracker_.input(counts_, token, beat.state);
+  if (sink) sink->input(beat);
+  if (token) {
+    // Every unit latches it as it passes, and passes it on: in order on
+    // every stream, and the state of everything behind it.
+    state_ = beat.state;
+    if (sink) {
+      sink->clip(beat);
+      sink->screen(fmt::screen_beat_t::from_state(state_));
+      sink->cull(fmt::cull_beat_t::from_state(state_));
+      sink->setup(fmt::setup_beat_t::from_state(state_));
+      sink->span(fmt::span_beat_t::from_state(state_));
+      sink->frag(fmt::frag_beat_t::from_state(state_));
+      sink->pass(fmt::frag_beat_t::from_state(state_));
+    }
+    for (int s = DrawTracker::Clip; s < DrawTracker::NUM_STREAMS; ++s) tracker_.token(DrawTracker::Stream(s));
+    return;
+  }
+  DrawCounts& d = tracker_.at(counts_, DrawTracker::Input);
   ++counts_.triangles_in;
-  const ClipOutcome clipped = rs_clipper(tri);
+  ++d.triangles_in;
+  const ClipOutcome clipped = rs_clipper(beat.prim, state_);
   switch (clipped.kind) {
     case ClipKind::Accepted: ++counts_.clip_accepted; break;
     case ClipKind::Rejected: ++counts_.clip_rejected; break;
@@ -151,50 +249,55 @@ void ModelCore::draw(const fmt::clip_tri_t& tri, StageSink* sink) {
   }
   for (const fmt::clip_tri_t& t : clipped.tris) {
     ++counts_.clip_emitted;
-    if (sink) sink->clip(t);
-    draw_clipped(t, sink);
+    if (sink) sink->clip(fmt::clip_beat_t::from_prim(t));
+    draw_clipped(t, sink, d);
   }
 }
 
-void ModelCore::draw_clipped(const fmt::clip_tri_t& tri, StageSink* sink) {
+void ModelCore::draw_clipped(const fmt::clip_tri_t& tri, StageSink* sink, DrawCounts& d) {
   auto screen = rs_viewport(cfg_, tri);
   if (!screen) {
     ++counts_.dropped_range;
     return;
   }
-  if (sink) sink->screen(*screen);
+  if (sink) sink->screen(fmt::screen_beat_t::from_prim(*screen));
   CullResult why;
-  auto culled = rs_cull(cfg_, *screen, &why);
+  auto culled = rs_cull(state_, *screen, &why);
   if (!culled) {
     ++(why == CullResult::ZeroArea ? counts_.culled_zero : counts_.culled_back);
+    ++d.culled;
     return;
   }
-  if (sink) sink->cull(*culled);
+  if (sink) sink->cull(fmt::cull_beat_t::from_prim(*culled));
   auto set = rs_setup(cfg_, *culled);
   if (!set) {
     ++counts_.dropped_box;
     return;
   }
-  if (sink) sink->setup(*set);
+  if (sink) sink->setup(fmt::setup_beat_t::from_prim(*set));
   ++counts_.triangles_drawn;
+  ++d.triangles_drawn;
   spans_.clear();
-  counts_.rows += rs_span(*set, spans_);
+  counts_.rows += rs_span(*set, spans_, state_);
   for (const fmt::span_t& s : spans_) {
     ++counts_.spans;
-    if (sink) sink->span(s);
+    if (sink) sink->span(fmt::span_beat_t::from_prim(s));
     frags_.clear();
-    rs_interp(s, frags_);
+    rs_interp(s, frags_, state_);
     for (const fmt::frag_t& f : frags_) {
       ++counts_.fragments;
+      ++d.fragments;
       mon_.frag(f);
-      if (sink) sink->frag(f);
-      if (rs_depth(cfg_, f, fb_)) {
+      if (sink) sink->frag(fmt::frag_beat_t::from_prim(f));
+      if (rs_depth(state_, f, fb_)) {
         ++counts_.depth_pass;
+        ++d.depth_pass;
         mon_.pass(f);
-        if (sink) sink->pass(f);
-        rs_color_write(f, fb_);
+        if (sink) sink->pass(fmt::frag_beat_t::from_prim(f));
+        rs_color_write(f, fb_, state_);
       } else {
         ++counts_.depth_fail;
+        ++d.depth_fail;
       }
     }
   }

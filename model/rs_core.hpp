@@ -18,8 +18,13 @@ struct InputRangeError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The render state of a stream: viewport, culling, depth test LESS, clear values.
+// The frame state of a stream: viewport and clear values.
 fmt::cfg_t make_cfg(const ClipStream& s);
+// A draw's state token: the host state of draw_id, its attributes resolved
+// against the build's attribute table.
+fmt::draw_state_t to_draw_state(const DrawState& s, uint64_t draw_id);
+// The rows of the attribute table the host state uses, a bit per row.
+uint64_t attr_rows(const DrawState& s);
 
 // Clip space to the CLIP_FRAC_BITS fixed point of clip_tri_t, exactly rounded
 // to the nearest step (ties up). Every SrcVertex row k of the attribute table
@@ -30,20 +35,40 @@ fmt::cfg_t make_cfg(const ClipStream& s);
 // the triangle for NaN or Inf, or a coordinate outside the accepted clip-space
 // range (-CLIP_INPUT_LIMIT, CLIP_INPUT_LIMIT) once rounded; everything else, vertices behind
 // the eye included, is the clipper's.
+// The stream is the hardware's input: each draw (ClipStream::draw_list())
+// as its state token (draw_id = its index), then its triangles; tri_id is
+// the triangle's index in the whole stream.
 inline constexpr double CLIP_INPUT_LIMIT = double(int64_t(1) << (fmt::CLIP_BITS - 2 - fmt::CLIP_FRAC_BITS));
-std::vector<fmt::clip_tri_t> to_hardware(const ClipStream& s, const fmt::cfg_t& cfg);
+std::vector<fmt::clip_beat_t> to_hardware(const ClipStream& s, const fmt::cfg_t& cfg);
+// The triangles of a hardware stream, without its tokens.
+std::vector<fmt::clip_tri_t> triangles_of(const std::vector<fmt::clip_beat_t>& beats);
+// Triangles as a stream of one draw in the reset state (no token).
+std::vector<fmt::clip_beat_t> as_beats(const std::vector<fmt::clip_tri_t>& tris);
 
-// Receives every beat of every stream between two units, in order.
+// Receives every beat of every stream between two units, in order: the
+// primitives and the draws' state tokens.
 struct StageSink {
   virtual ~StageSink() = default;
-  virtual void input(const fmt::clip_tri_t&) {}
-  virtual void clip(const fmt::clip_tri_t&) {}
-  virtual void screen(const fmt::screen_tri_t&) {}
-  virtual void cull(const fmt::cull_tri_t&) {}
-  virtual void setup(const fmt::setup_tri_t&) {}
-  virtual void span(const fmt::span_t&) {}
-  virtual void frag(const fmt::frag_t&) {}
-  virtual void pass(const fmt::frag_t&) {}
+  virtual void input(const fmt::clip_beat_t&) {}
+  virtual void clip(const fmt::clip_beat_t&) {}
+  virtual void screen(const fmt::screen_beat_t&) {}
+  virtual void cull(const fmt::cull_beat_t&) {}
+  virtual void setup(const fmt::setup_beat_t&) {}
+  virtual void span(const fmt::span_beat_t&) {}
+  virtual void frag(const fmt::frag_beat_t&) {}
+  virtual void pass(const fmt::frag_beat_t&) {}
+};
+
+// What one draw did, counted the same way for model and RTL.
+struct DrawCounts {
+  fmt::draw_state_t state;      // its token's (the reset state for triangles before any token)
+  uint64_t triangles_in = 0;
+  uint64_t triangles_drawn = 0; // reached the span generator
+  uint64_t culled = 0;          // zero area, or a face the cull mode drops
+  uint64_t fragments = 0;
+  uint64_t depth_pass = 0;
+  uint64_t depth_fail = 0;
+  bool operator==(const DrawCounts&) const = default;
 };
 
 // What happened in a render, counted the same way for model and RTL.
@@ -55,7 +80,7 @@ struct CoreCounts {
   uint64_t clip_emitted = 0;    // triangles leaving the clipper
   uint64_t dropped_range = 0;   // refused by the viewport unit
   uint64_t culled_zero = 0;     // zero area
-  uint64_t culled_back = 0;     // back faces
+  uint64_t culled_back = 0;     // faces the draw's cull mode drops (back, or front under CullFront)
   uint64_t dropped_box = 0;     // no pixel centre in the viewport
   uint64_t triangles_drawn = 0; // reached the span generator
   uint64_t rows = 0;            // scanlines walked
@@ -63,7 +88,30 @@ struct CoreCounts {
   uint64_t fragments = 0;
   uint64_t depth_pass = 0;
   uint64_t depth_fail = 0;
+  std::vector<DrawCounts> draws;  // per draw, in stream order
   bool operator==(const CoreCounts&) const = default;
+};
+
+// Which draw of CoreCounts::draws each stream is in: a token on a stream
+// opens the next draw there; a stream that starts with a primitive has an
+// implicit first draw in the reset state. Model and RTL harness both count
+// through it.
+class DrawTracker {
+ public:
+  enum Stream { Input, Clip, Screen, Cull, Setup, Span, Frag, Pass, NUM_STREAMS };
+  // A beat on the input stream (a token makes a draw).
+  void input(CoreCounts& c, bool token, const fmt::draw_state_t& st);
+  // A token on another stream.
+  void token(Stream s) { ++tokens_[s]; }
+  // The draw a stream's primitives belong to now.
+  DrawCounts& at(CoreCounts& c, Stream s) {
+    const size_t i = tokens_[s] + (implicit_ ? 1 : 0);
+    return c.draws[i == 0 ? 0 : i - 1];
+  }
+
+ private:
+  size_t tokens_[NUM_STREAMS] = {};
+  bool implicit_ = false;
 };
 
 // Keeps the ID and overdraw images from the fragment streams, identically for both engines.
@@ -78,22 +126,28 @@ struct FrameMonitor {
 class ModelCore {
  public:
   explicit ModelCore(const fmt::cfg_t& cfg);
-  // A new render state (clear values, culling, depth test and write) for
-  // what follows, the next clear included; the viewport stays. The frame
+  // New clear values for the next clear; the viewport stays. The frame
   // buffer keeps its contents and the clear values of its last clear.
   void set_cfg(const fmt::cfg_t& cfg);
   const fmt::cfg_t& cfg() const { return cfg_; }
   void clear();
-  // Runs one triangle through every unit; beats go to sink if given.
-  void draw(const fmt::clip_tri_t& tri, StageSink* sink = nullptr);
+  // Runs one beat through every unit: a triangle, or a state token, which
+  // each unit latches (the draw state of what follows) and passes on; beats
+  // go to sink if given.
+  void draw(const fmt::clip_beat_t& beat, StageSink* sink = nullptr);
+  // A triangle alone, in the draw state of the last token.
+  void draw(const fmt::clip_tri_t& tri, StageSink* sink = nullptr) { draw(fmt::clip_beat_t::from_prim(tri), sink); }
+  const fmt::draw_state_t& state() const { return state_; }
   Frame frame() const;
   const CoreCounts& counts() const { return counts_; }
   const FrameBuffer& fb() const { return fb_; }
 
  private:
-  void draw_clipped(const fmt::clip_tri_t& tri, StageSink* sink);
+  void draw_clipped(const fmt::clip_tri_t& tri, StageSink* sink, DrawCounts& d);
 
   fmt::cfg_t cfg_;
+  fmt::draw_state_t state_ = draw_state_reset();  // every unit's, in a model that passes tokens at once
+  DrawTracker tracker_;
   FrameBuffer fb_;
   FrameMonitor mon_;
   CoreCounts counts_;

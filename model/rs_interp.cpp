@@ -12,19 +12,25 @@ uint32_t rs_interp_to_unorm(int64_t v, int bits) {
   return uint32_t(std::clamp<i128>(r, 0, max_v));
 }
 
-void rs_interp(const fmt::span_t& span, std::vector<fmt::frag_t>& out) {
+void rs_interp(const fmt::span_t& span, std::vector<fmt::frag_t>& out, const fmt::draw_state_t& st) {
   using namespace fmt;
   std::array<int64_t, NUM_ATTRS> val = span.start;
+  // The rows the draw uses: the others are 0 and never evaluated.
+  std::array<size_t, NUM_ATTRS> rows{};
+  size_t n = 0;
+  for (size_t k = 0; k < size_t(NUM_ATTRS); ++k)
+    if (attr_enabled(st, k)) rows[n++] = k;
   for (uint64_t x = span.x0;; ++x) {
     frag_t f;
     f.tri_id = span.tri_id;
     f.x = x;
     f.y = span.y;
-    for (size_t k = 0; k < size_t(NUM_ATTRS); ++k) f.attr[k] = rs_interp_to_unorm(val[k], int(ATTR_OUT_BITS[k]));
+    f.attr = {};
+    for (size_t i = 0; i < n; ++i) f.attr[rows[i]] = rs_interp_to_unorm(val[rows[i]], int(ATTR_OUT_BITS[rows[i]]));
     out.push_back(f);
     if (x == span.x1) break;
-    for (int k = 0; k < NUM_ATTRS; ++k)
-      val[k] = sign_extend(uint64_t(val[k]) + uint64_t(span.grad[k]), ATTR_BITS);
+    for (size_t i = 0; i < n; ++i)
+      val[rows[i]] = sign_extend(uint64_t(val[rows[i]]) + uint64_t(span.grad[rows[i]]), ATTR_BITS);
   }
 }
 

@@ -40,6 +40,22 @@ constexpr uint64_t attr_vtx_one(size_t k) {
 inline constexpr std::array<size_t, 4> COLOR_ROWS = {size_t(fmt::ATTR_R), size_t(fmt::ATTR_G), size_t(fmt::ATTR_B),
                                                      size_t(fmt::ATTR_A)};
 
+// The draw state every unit holds after reset, until the first token
+// (rs_draw_pkg::DRAW_STATE_RESET, from the .def's DRAW_RESET_* constants).
+inline fmt::draw_state_t draw_state_reset() {
+  fmt::draw_state_t s;
+  s.draw_id = 0;
+  s.cull_mode = fmt::cull_mode_e(fmt::DRAW_RESET_CULL_MODE);
+  s.depth_test = uint64_t(fmt::DRAW_RESET_DEPTH_TEST);
+  s.depth_func = fmt::depth_func_e(fmt::DRAW_RESET_DEPTH_FUNC);
+  s.depth_write = uint64_t(fmt::DRAW_RESET_DEPTH_WRITE);
+  s.color_write = uint64_t(fmt::DRAW_RESET_COLOR_WRITE);
+  s.attr_en = uint64_t(fmt::DRAW_RESET_ATTR_EN);
+  return s;
+}
+// Whether the draw uses row k of the attribute table.
+inline bool attr_enabled(const fmt::draw_state_t& s, size_t k) { return (s.attr_en >> k) & 1; }
+
 // rs_divider: floor quotient and non-negative remainder of num / den (den > 0);
 // ovf when |num| / den >= 2^quo_w (quo and rem then mean nothing).
 struct DivResult {
@@ -54,21 +70,23 @@ DivResult rs_divider(i128 num, uint64_t den, int quo_w);
 // (trivial accept); one with all vertices outside one view-volume plane is
 // dropped (trivial reject); the rest is clipped plane by plane
 // (Sutherland-Hodgman, in the order of clip_plane_e) and leaves as a fan
-// keeping the parent's tri_id. Every vertex out has w >= CLIP_W_MIN.
+// keeping the parent's tri_id. Every vertex out has w >= CLIP_W_MIN. The
+// rows the draw st disables leave as 0 and are not interpolated.
 enum class ClipKind { Accepted, Rejected, Clipped };
 struct ClipOutcome {
   ClipKind kind = ClipKind::Accepted;
   std::vector<fmt::clip_tri_t> tris;  // what leaves the clipper, in order
   int crossings = 0;                  // intersections computed (divider uses)
 };
-ClipOutcome rs_clipper(const fmt::clip_tri_t& tri);
+ClipOutcome rs_clipper(const fmt::clip_tri_t& tri, const fmt::draw_state_t& st = draw_state_reset());
 // Signed distance of v to clipping plane p (w - CLIP_W_MIN for PlaneWMin; the
 // x, y planes at +-CLIP_GUARD w): inside when >= 0.
 int64_t rs_clip_distance(fmt::clip_plane_e p, const fmt::clip_vtx_t& v);
 // The same for the view-volume planes (x, y at +-w), used for trivial reject.
 int64_t rs_view_distance(fmt::clip_plane_e p, const fmt::clip_vtx_t& v);
 // The crossing of edge inside -> outside with plane p, exactly as the RTL computes it.
-fmt::clip_vtx_t rs_clip_intersect(fmt::clip_plane_e p, const fmt::clip_vtx_t& in, const fmt::clip_vtx_t& out);
+fmt::clip_vtx_t rs_clip_intersect(fmt::clip_plane_e p, const fmt::clip_vtx_t& in, const fmt::clip_vtx_t& out,
+                                  const fmt::draw_state_t& st = draw_state_reset());
 
 // rs_viewport: division, viewport, snapping, rhw = round(2^RHW_FRAC_BITS w_min / w)
 // for the AttrRhw rows, and rs_viewport_persp() for the InterpPersp rows. nullopt:
@@ -79,20 +97,25 @@ std::optional<fmt::screen_tri_t> rs_viewport(const fmt::cfg_t& cfg, const fmt::c
 // half up, in a's format (a < 2^VTX_ATTR_BITS, rhw <= 2^RHW_FRAC_BITS).
 uint64_t rs_viewport_persp(uint64_t a, uint64_t rhw);
 
-// rs_cull: nullopt when culled (zero area, or back face with cfg.cull_back).
+// rs_cull: nullopt when culled (zero area, or a face the draw's cull_mode
+// drops: BackFace counts back faces under CullBack and front faces under CullFront).
 enum class CullResult { Kept, ZeroArea, BackFace };
-std::optional<fmt::cull_tri_t> rs_cull(const fmt::cfg_t& cfg, const fmt::screen_tri_t& tri,
+std::optional<fmt::cull_tri_t> rs_cull(const fmt::draw_state_t& st, const fmt::screen_tri_t& tri,
                                        CullResult* why = nullptr);
 
 // rs_setup: nullopt when no pixel centre of the box lies in the viewport.
 std::optional<fmt::setup_tri_t> rs_setup(const fmt::cfg_t& cfg, const fmt::cull_tri_t& tri);
 
 // rs_span: the spans of a set-up triangle, top row first; appends to out.
-// Returns the number of rows walked (the clocks the RTL spends).
-uint64_t rs_span(const fmt::setup_tri_t& tri, std::vector<fmt::span_t>& out);
+// Returns the number of rows walked (the clocks the RTL spends). The rows
+// the draw st disables get start and gradient 0 and are not stepped.
+uint64_t rs_span(const fmt::setup_tri_t& tri, std::vector<fmt::span_t>& out,
+                 const fmt::draw_state_t& st = draw_state_reset());
 
-// rs_interp: the fragments of a span, left to right; appends to out.
-void rs_interp(const fmt::span_t& span, std::vector<fmt::frag_t>& out);
+// rs_interp: the fragments of a span, left to right; appends to out. The
+// rows the draw st disables are 0 and are not evaluated.
+void rs_interp(const fmt::span_t& span, std::vector<fmt::frag_t>& out,
+               const fmt::draw_state_t& st = draw_state_reset());
 // The interpolator's output rounding: round to nearest, clamp to [0, 2^bits - 1].
 uint32_t rs_interp_to_unorm(int64_t v, int bits);
 
@@ -102,15 +125,18 @@ uint32_t rs_interp_to_unorm(int64_t v, int bits);
 // CLEAR_TILE_DIM x CLEAR_TILE_DIM pixels (rtl/rs_tile_pkg.sv). A pixel whose
 // flag is 0 holds the clear value of the last clear, whatever its memory
 // word has. A frame buffer never cleared has every flag set: it reads as its
-// memories.
+// memories. The colour buffer has a flag per channel (COLOR_CHANNELS words
+// per tile, channel c's at COLOR_CHANNELS tile_word(a) + c), so that a write
+// of some channels leaves the others as they were.
 struct FrameBuffer {
   static_assert(fmt::CLEAR_WORD_BITS <= 64, "a flag word is a uint64_t here");
+  static constexpr size_t CH = size_t(fmt::COLOR_CHANNELS);
   static constexpr uint64_t ALL_FLAGS =
       fmt::CLEAR_WORD_BITS == 64 ? ~uint64_t(0) : (uint64_t(1) << fmt::CLEAR_WORD_BITS) - 1;
 
   std::vector<uint32_t> color;        // RGBA8, R in bits 7:0
   std::vector<uint32_t> depth;        // UNORM24
-  std::vector<uint64_t> color_flags;  // one word per tile
+  std::vector<uint64_t> color_flags;  // COLOR_CHANNELS words per tile, channel c at CH tile_word + c
   std::vector<uint64_t> depth_flags;
   uint32_t clear_color = 0;           // rs_clear's values of the last clear
   uint32_t clear_depth = 0;
@@ -120,7 +146,7 @@ struct FrameBuffer {
   explicit FrameBuffer(uint64_t rows)
       : color(size_t(rows) << fmt::FB_DIM_BITS),
         depth(size_t(rows) << fmt::FB_DIM_BITS),
-        color_flags(size_t(tile_rows(rows)) << fmt::CLEAR_TILE_DIM_BITS, ALL_FLAGS),
+        color_flags((size_t(tile_rows(rows)) << fmt::CLEAR_TILE_DIM_BITS) * CH, ALL_FLAGS),
         depth_flags(size_t(tile_rows(rows)) << fmt::CLEAR_TILE_DIM_BITS, ALL_FLAGS) {}
   static size_t addr(uint64_t x, uint64_t y) { return size_t((y << fmt::FB_DIM_BITS) | x); }
   // Tiles covering n pixels along x or y: ceil(n / CLEAR_TILE_DIM).
@@ -135,26 +161,41 @@ struct FrameBuffer {
     return int((((a >> fmt::FB_DIM_BITS) & in_tile) << fmt::CLEAR_TILE_BITS) | (a & in_tile));
   }
   bool depth_written(size_t a) const { return (depth_flags[tile_word(a)] >> tile_bit(a)) & 1; }
-  bool color_written(size_t a) const { return (color_flags[tile_word(a)] >> tile_bit(a)) & 1; }
+  bool color_written(size_t a, size_t c) const { return (color_flags[tile_word(a) * CH + c] >> tile_bit(a)) & 1; }
   // What the pixel holds: its memory word, or the clear value if not written since the clear.
   uint32_t depth_at(size_t a) const { return depth_written(a) ? depth[a] : clear_depth; }
-  uint32_t color_at(size_t a) const { return color_written(a) ? color[a] : clear_color; }
+  uint32_t color_at(size_t a) const {
+    uint32_t v = 0;
+    for (size_t c = 0; c < CH; ++c) {
+      const uint32_t byte = uint32_t((1u << fmt::COLOR_BITS) - 1) << (c * fmt::COLOR_BITS);
+      v |= (color_written(a, c) ? color[a] : clear_color) & byte;
+    }
+    return v;
+  }
   // A write: the memory word, and the pixel's flag with it (a bit-write mask).
   void write_depth(size_t a, uint32_t d) {
     depth[a] = d;
     depth_flags[tile_word(a)] |= uint64_t(1) << tile_bit(a);
   }
-  void write_color(size_t a, uint32_t c) {
-    color[a] = c;
-    color_flags[tile_word(a)] |= uint64_t(1) << tile_bit(a);
+  // The channels of mask (bit c: channel c) only, and their flags.
+  void write_color(size_t a, uint32_t v, uint64_t mask = (1u << CH) - 1) {
+    for (size_t c = 0; c < CH; ++c) {
+      if (!((mask >> c) & 1)) continue;
+      const uint32_t byte = uint32_t((1u << fmt::COLOR_BITS) - 1) << (c * fmt::COLOR_BITS);
+      color[a] = (color[a] & ~byte) | (v & byte);
+      color_flags[tile_word(a) * CH + c] |= uint64_t(1) << tile_bit(a);
+    }
   }
 };
 
-// rs_depth: the depth test; true when the fragment passes (and its depth is written).
-bool rs_depth(const fmt::cfg_t& cfg, const fmt::frag_t& frag, FrameBuffer& fb);
+// rs_depth: the draw's depth test (none: every fragment passes, no read);
+// true when the fragment passes (its depth is then written if the draw writes depth).
+bool rs_depth(const fmt::draw_state_t& st, const fmt::frag_t& frag, FrameBuffer& fb);
+// The comparison of depth function f: fragment depth z against stored depth s.
+bool rs_depth_compare(fmt::depth_func_e f, uint32_t z, uint32_t s);
 
-// rs_color_write: writes the fragment's colour.
-void rs_color_write(const fmt::frag_t& frag, FrameBuffer& fb);
+// rs_color_write: writes the fragment's colour, the channels the draw enables.
+void rs_color_write(const fmt::frag_t& frag, FrameBuffer& fb, const fmt::draw_state_t& st = draw_state_reset());
 uint32_t pack_rgba8(const fmt::frag_t& frag);
 
 // rs_clear: the fast clear. Zeroes both flag words of every tile the viewport

@@ -5,7 +5,7 @@
 
 namespace rs {
 
-uint64_t rs_span(const fmt::setup_tri_t& in, std::vector<fmt::span_t>& out) {
+uint64_t rs_span(const fmt::setup_tri_t& in, std::vector<fmt::span_t>& out, const fmt::draw_state_t& st) {
   using namespace fmt;
   setup_tri_t t = in;  // walkers and planes advance row by row, as the RTL's registers
   uint64_t rows = 0;
@@ -24,7 +24,10 @@ uint64_t rs_span(const fmt::setup_tri_t& in, std::vector<fmt::span_t>& out) {
       s.y = y;
       s.x0 = uint64_t(lo);
       s.x1 = uint64_t(hi);
-      for (int k = 0; k < NUM_ATTRS; ++k) {
+      for (size_t k = 0; k < size_t(NUM_ATTRS); ++k) {
+        s.start[k] = 0;  // a disabled row: 0
+        s.grad[k] = 0;
+        if (!attr_enabled(st, k)) continue;
         // Modulo 2^ATTR_BITS, as the RTL's registers: exact, the value at a pixel of the span fits.
         s.start[k] = sign_extend(uint64_t(t.plane[k].c) + uint64_t(t.plane[k].a) * uint64_t(lo - int64_t(t.x0)),
                                  ATTR_BITS);
@@ -41,7 +44,8 @@ uint64_t rs_span(const fmt::setup_tri_t& in, std::vector<fmt::span_t>& out) {
       e.q = sign_extend(uint64_t(e.q), EDGE_BITS);
       e.r = carry ? r - e.div : r;
     }
-    for (plane_t& p : t.plane) p.c = sign_extend(uint64_t(p.c) + uint64_t(p.b), ATTR_BITS);
+    for (size_t k = 0; k < size_t(NUM_ATTRS); ++k)
+      if (attr_enabled(st, k)) t.plane[k].c = sign_extend(uint64_t(t.plane[k].c) + uint64_t(t.plane[k].b), ATTR_BITS);
   }
   return rows;
 }

@@ -47,6 +47,7 @@ add_executable(rs_formats_gen ${RS_FORMATS_GEN_SRC})
 set(RS_RTL_SOURCES
   ${RS_PKG_SV}
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_tile_pkg.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rs_draw_pkg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_recip_pkg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_stream_check.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_stream_reg.sv
@@ -65,6 +66,7 @@ set(RS_RTL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_depth.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_color_write.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_clear.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rs_draw_gate.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_core.sv
   CACHE INTERNAL "RTL sources")
 set(RS_LINT_WAIVERS ${CMAKE_CURRENT_SOURCE_DIR}/lint_waivers.vlt CACHE INTERNAL "lint waivers")

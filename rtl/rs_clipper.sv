@@ -27,8 +27,13 @@
 // has w >= CLIP_W_MIN, and rs_viewport never sees w <= 0.
 // Attributes of source SrcViewport (depth, 1/w: rs_viewport's) are don't-care
 // at the input: every vertex leaves with 0 in their slots.
+// Draws: a state token is taken only while the engine is idle, passes
+// through the output register in order (as an accepted triangle does) and
+// sets the attributes of the triangles behind it: a row the draw disables
+// (attr_en bit 0) leaves as 0 and is not interpolated at a crossing.
 module rs_clipper
   import rs_pkg::*;
+  import rs_draw_pkg::*;
 #(
   parameter int unsigned DIST_W = CLIP_DIST_BITS,    // signed plane distance
   parameter int unsigned NUM_W  = CLIP_DIV_NUM_BITS, // signed dividend d(I) 2^CLIP_T_BITS
@@ -38,10 +43,10 @@ module rs_clipper
   input  logic      rst_ni,
   input  logic      valid_i,
   output logic      ready_o,
-  input  clip_tri_t tri_i,
+  input  clip_beat_t beat_i,
   output logic      valid_o,
   input  logic      ready_i,
-  output clip_tri_t tri_o,
+  output clip_beat_t beat_o,
   output logic      accept_o,    // a triangle was trivially accepted
   output logic      reject_o,    // a triangle was trivially rejected
   output logic      clip_o,      // a triangle went to the clipping engine
@@ -122,6 +127,13 @@ module rs_clipper
   // extension of every 42-bit sum; the signs, and so the outcodes, are the same.
   typedef logic signed [63:0] sum_t;
 
+  clip_tri_t              tri_i;
+  logic                   in_prim;
+  draw_state_t            in_state;
+  assign in_state = clip_beat_state(beat_i);
+  assign tri_i   = clip_beat_prim(beat_i);
+  assign in_prim = beat_i.kind == BeatPrim;
+
   logic [CLIP_PLANES-1:0] clip_out [3], view_out [3];
   logic                   in_accept, in_reject;
   always_comb begin
@@ -134,8 +146,9 @@ module rs_clipper
       view_out[i] = {w - y < 0, y + w < 0, w - x < 0, x + w < 0, clip_out[i][PlaneFar:PlaneWMin]};
     end
     // Outside the view volume is dropped even where the guard band would take it.
-    in_reject = |(view_out[0] & view_out[1] & view_out[2]);
-    in_accept = !(|(clip_out[0] | clip_out[1] | clip_out[2])) && !in_reject;
+    // A token goes the accepted triangles' way, through the output register.
+    in_reject = in_prim && |(view_out[0] & view_out[1] & view_out[2]);
+    in_accept = !in_prim || (!(|(clip_out[0] | clip_out[1] | clip_out[2])) && !in_reject);
   end
 
   // The concatenations above list the planes from PlaneTop down to PlaneWMin.
@@ -155,7 +168,8 @@ module rs_clipper
   logic [IdxW-1:0]        i_q;                       // edge poly_q[i] -> poly_q[i + 1]
   logic [PlaneW-1:0]      p_q;                       // the plane being clipped, clip_plane_e order
   logic                   out_valid_q;
-  clip_tri_t              out_q;
+  clip_beat_t             out_q;
+  logic [NUM_ATTRS-1:0]   attr_en_q;                 // the draw's rows (its token's attr_en)
 
   logic out_ready;
   assign out_ready = !out_valid_q || ready_i;
@@ -241,7 +255,7 @@ module rs_clipper
     r.z = lerp((CLIP_BITS+1)'(i.z), (CLIP_BITS+1)'(o.z), t);
     r.w = lerp((CLIP_BITS+1)'(i.w), (CLIP_BITS+1)'(o.w), t);
     for (int k = 0; k < NUM_ATTRS; k++) begin
-      if (ATTR_SOURCE[k] == SrcVertex) begin
+      if (ATTR_SOURCE[k] == SrcVertex && attr_en_q[k]) begin
         r.attr[k] = VTX_ATTR_BITS'(lerp((CLIP_BITS+1)'({1'b0, i.attr[k]}), (CLIP_BITS+1)'({1'b0, o.attr[k]}),
                                         t));
       end else begin
@@ -262,11 +276,12 @@ module rs_clipper
     return r;
   endfunction
 
-  // A vertex as taken: the slots of SrcViewport attributes are don't-care in, 0 out.
-  function automatic clip_vtx_t taken_vtx(clip_vtx_t v);
+  // A vertex as taken: the slots of SrcViewport attributes and of the rows the
+  // draw disables are don't-care in, 0 out.
+  function automatic clip_vtx_t taken_vtx(clip_vtx_t v, logic [NUM_ATTRS-1:0] en);
     clip_vtx_t r = v;
     for (int k = 0; k < NUM_ATTRS; k++) begin
-      if (ATTR_SOURCE[k] != SrcVertex) r.attr[k] = '0;
+      if (ATTR_SOURCE[k] != SrcVertex || !en[k]) r.attr[k] = '0;
     end
     return r;
   endfunction
@@ -332,7 +347,7 @@ module rs_clipper
       Idle: begin
         if (take && !in_accept && !in_reject) begin
           id_q <= tri_i.tri_id;
-          for (int k = 0; k < 3; k++) poly_q[k] <= taken_vtx(tri_i.v[k]);
+          for (int k = 0; k < 3; k++) poly_q[k] <= taken_vtx(tri_i.v[k], attr_en_q);
           n_q <= IdxW'(3);
           p_q <= '0;
         end
@@ -369,21 +384,34 @@ module rs_clipper
       default: ;
     endcase
     if (out_ready) begin
-      if (pass) begin
-        out_q.tri_id <= tri_i.tri_id;
-        for (int k = 0; k < 3; k++) out_q.v[k] <= taken_vtx(tri_i.v[k]);
+      if (pass && !in_prim) begin
+        out_q <= beat_i;
+      end else if (pass) begin
+        automatic clip_tri_t t;
+        t.tri_id = tri_i.tri_id;
+        for (int k = 0; k < 3; k++) t.v[k] = taken_vtx(tri_i.v[k], attr_en_q);
+        out_q <= clip_beat_from_prim(t);
       end else if (state_q == Emit) begin
-        out_q.tri_id <= id_q;
-        out_q.v[0]   <= poly_q[0];
-        out_q.v[1]   <= poly_q[i_q];
-        out_q.v[2]   <= poly_q[i_q + 1'b1];
+        automatic clip_tri_t t;
+        t.tri_id = id_q;
+        t.v[0]   = poly_q[0];
+        t.v[1]   = poly_q[i_q];
+        t.v[2]   = poly_q[i_q + 1'b1];
+        out_q <= clip_beat_from_prim(t);
       end
     end
   end
 
+  // The draw's rows, from the clock after its token is taken (in Idle: the
+  // triangles before it have left the engine).
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni)               attr_en_q <= DRAW_STATE_RESET.attr_en;
+    else if (pass && !in_prim) attr_en_q <= in_state.attr_en;
+  end
+
   assign valid_o     = out_valid_q;
-  assign tri_o       = out_q;
-  assign accept_o    = pass;
+  assign beat_o      = out_q;
+  assign accept_o    = pass && in_prim;
   assign reject_o    = take && in_reject;
   assign clip_o      = take && !in_accept && !in_reject;
   assign clip_busy_o = state_q != Idle && !(state_q == Emit && !out_ready);  // not waiting on the output
@@ -393,6 +421,13 @@ module rs_clipper
   /* verilator tracing_off */
   logic unused_div;
   assign unused_div = ^{div_rem, div_ovf};
+  /* verilator tracing_on */
+
+  // The token's fields that are other units'. A lint sink, not traced: with
+  // neither reader nor trace the simulator drops it.
+  /* verilator tracing_off */
+  logic unused_state;
+  assign unused_state = ^in_state;
   /* verilator tracing_on */
 
 endmodule

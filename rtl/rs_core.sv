@@ -3,7 +3,10 @@
 //   tri_i -> rs_clipper -> rs_viewport -> rs_cull -> rs_setup -> rs_span -> span FIFO
 //         -> rs_interp -> rs_depth -> rs_color_write
 //
-// Every arrow is a valid/ready stream of a packed struct from rs_pkg. The
+// Every arrow is a valid/ready stream of a tagged union from rs_pkg: a
+// primitive, or the state token that opens a draw, in order. rs_viewport and
+// rs_setup, units with plain primitive ports, sit behind an rs_draw_gate each
+// (a token waits there until the unit is empty). The
 // depth and colour buffers are synchronous memories addressed y * 4096 + x,
 // each with a flag memory beside it: a "written since the clear" bit per
 // pixel, a word per tile (rs_tile_pkg), with bit-write enables. rs_clear
@@ -13,6 +16,9 @@
 // see a pixel whose flag is 0 as holding the clear value (rs_clear keeps
 // the values of the last clear). The mon_* ports copy each stream between
 // two units, for the harness that checks every stage against the model.
+// The colour buffer keeps a "written" flag per channel (its flag word holds
+// COLOR_CHANNELS tile words), so a draw that writes only some channels
+// leaves the others as they were, the clear colour's included.
 module rs_core
   import rs_pkg::*;
   import rs_tile_pkg::*;
@@ -23,7 +29,7 @@ module rs_core
 
   input  logic                    tri_valid_i,
   output logic                    tri_ready_o,
-  input  clip_tri_t               tri_i,
+  input  clip_beat_t              tri_i,           // a triangle or a draw's state token
 
   input  logic                    wr_stall_i,      // holds off colour writes (back-pressure)
 
@@ -40,25 +46,25 @@ module rs_core
   // Stage boundaries (a beat moves when valid && ready)
   output logic                    mon_clip_valid_o,
   output logic                    mon_clip_ready_o,
-  output clip_tri_t               mon_clip_o,
+  output clip_beat_t              mon_clip_o,
   output logic                    mon_screen_valid_o,
   output logic                    mon_screen_ready_o,
-  output screen_tri_t             mon_screen_o,
+  output screen_beat_t            mon_screen_o,
   output logic                    mon_cull_valid_o,
   output logic                    mon_cull_ready_o,
-  output cull_tri_t               mon_cull_o,
+  output cull_beat_t              mon_cull_o,
   output logic                    mon_setup_valid_o,
   output logic                    mon_setup_ready_o,
-  output setup_tri_t              mon_setup_o,
+  output setup_beat_t             mon_setup_o,
   output logic                    mon_span_valid_o,
   output logic                    mon_span_ready_o,
-  output span_t                   mon_span_o,
+  output span_beat_t              mon_span_o,
   output logic                    mon_frag_valid_o,
   output logic                    mon_frag_ready_o,
-  output frag_t                   mon_frag_o,
+  output frag_beat_t              mon_frag_o,
   output logic                    mon_pass_valid_o,
   output logic                    mon_pass_ready_o,
-  output frag_t                   mon_pass_o,
+  output frag_beat_t              mon_pass_o,
   // Events, one clock each
   output logic                    ev_clip_accept_o, // trivially accepted
   output logic                    ev_clip_reject_o, // trivially rejected
@@ -66,7 +72,7 @@ module rs_core
   output logic                    ev_clip_busy_o,   // the clipping engine works (every clock it does)
   output logic                    ev_vp_drop_o,     // outside the accepted range
   output logic                    ev_cull_zero_o,   // zero area
-  output logic                    ev_cull_back_o,   // back face
+  output logic                    ev_cull_back_o,   // a face dropped by the cull mode
   output logic                    ev_setup_drop_o,  // no pixel centre in the viewport
   output logic                    ev_span_row_o,    // a row walked by the span generator
   output logic                    ev_depth_fail_o   // fragment failed the depth test
@@ -78,54 +84,93 @@ module rs_core
   cfg_t cfg_q;
   always_ff @(posedge clk_i) cfg_q <= cfg_i;
 
-  logic        clip_valid, clip_ready;
-  clip_tri_t   clip_tri;
-  logic        screen_valid, screen_ready;
-  screen_tri_t screen_tri;
-  logic        cull_valid, cull_ready;
-  cull_tri_t   cull_tri;
-  logic        setup_valid, setup_ready;
-  setup_tri_t  setup_tri;
-  logic        span_valid, span_ready;
-  span_t       span;
-  logic        fifo_valid, fifo_ready, fifo_empty;
-  span_t       fifo_span;
-  logic        frag_valid, frag_ready;
-  frag_t       frag;
-  logic        pass_valid, pass_ready;
-  frag_t       pass_frag;
+  logic         clip_valid, clip_ready;
+  clip_beat_t   clip_tri;
+  logic         screen_valid, screen_ready;
+  screen_beat_t screen_tri;
+  logic         cull_valid, cull_ready;
+  cull_beat_t   cull_tri;
+  logic         setup_valid, setup_ready;
+  setup_beat_t  setup_tri;
+  logic         span_valid, span_ready;
+  span_beat_t   span;
+  logic         fifo_valid, fifo_ready, fifo_empty;
+  span_beat_t   fifo_span;
+  logic         frag_valid, frag_ready;
+  frag_beat_t   frag;
+  logic         pass_valid, pass_ready;
+  frag_beat_t   pass_frag;
 
   logic clip_busy, vp_busy, cull_busy, setup_busy, span_busy, interp_busy, depth_busy, clear_busy;
+  logic vp_gate_busy, setup_gate_busy;
+
+  // The primitive ports of rs_viewport and rs_setup, inside their gates.
+  logic        vp_in_valid, vp_in_ready, vp_out_valid, vp_out_ready;
+  clip_tri_t   vp_in;
+  screen_tri_t vp_out;
+  logic        setup_in_valid, setup_in_ready, setup_out_valid, setup_out_ready;
+  cull_tri_t   setup_in;
+  setup_tri_t  setup_out;
+  draw_state_t vp_state, setup_state;  // the draw state of each: read by neither yet
 
   // ---------------------------------------------------------------------------
   // Geometry: clipping, division, culling, setup
   // ---------------------------------------------------------------------------
   rs_clipper u_clipper (
     .clk_i, .rst_ni,
-    .valid_i(tri_valid_i), .ready_o(tri_ready_o), .tri_i(tri_i),
-    .valid_o(clip_valid), .ready_i(clip_ready), .tri_o(clip_tri),
+    .valid_i(tri_valid_i), .ready_o(tri_ready_o), .beat_i(tri_i),
+    .valid_o(clip_valid), .ready_i(clip_ready), .beat_o(clip_tri),
     .accept_o(ev_clip_accept_o), .reject_o(ev_clip_reject_o), .clip_o(ev_clip_clip_o),
     .clip_busy_o(ev_clip_busy_o), .busy_o(clip_busy)
   );
 
+  rs_draw_gate #(
+    .in_beat_t (clip_beat_t),
+    .in_prim_t (clip_tri_t),
+    .out_beat_t(screen_beat_t),
+    .out_prim_t(screen_tri_t)
+  ) u_vp_gate (
+    .clk_i, .rst_ni,
+    .valid_i(clip_valid), .ready_o(clip_ready), .beat_i(clip_tri),
+    .unit_valid_o(vp_in_valid), .unit_ready_i(vp_in_ready), .unit_prim_o(vp_in),
+    .unit_valid_i(vp_out_valid), .unit_ready_o(vp_out_ready), .unit_prim_i(vp_out), .unit_busy_i(vp_busy),
+    .valid_o(screen_valid), .ready_i(screen_ready), .beat_o(screen_tri),
+    .state_o(vp_state), .busy_o(vp_gate_busy)
+  );
+
   rs_viewport u_viewport (
     .clk_i, .rst_ni, .cfg_i(cfg_q),
-    .valid_i(clip_valid), .ready_o(clip_ready), .tri_i(clip_tri),
-    .valid_o(screen_valid), .ready_i(screen_ready), .tri_o(screen_tri),
+    .valid_i(vp_in_valid), .ready_o(vp_in_ready), .tri_i(vp_in),
+    .valid_o(vp_out_valid), .ready_i(vp_out_ready), .tri_o(vp_out),
     .drop_o (ev_vp_drop_o), .busy_o(vp_busy)
   );
 
   rs_cull u_cull (
-    .clk_i, .rst_ni, .cfg_i(cfg_q),
-    .valid_i(screen_valid), .ready_o(screen_ready), .tri_i(screen_tri),
-    .valid_o(cull_valid), .ready_i(cull_ready), .tri_o(cull_tri),
+    .clk_i, .rst_ni,
+    .valid_i(screen_valid), .ready_o(screen_ready), .beat_i(screen_tri),
+    .valid_o(cull_valid), .ready_i(cull_ready), .beat_o(cull_tri),
     .drop_zero_o(ev_cull_zero_o), .drop_back_o(ev_cull_back_o), .busy_o(cull_busy)
+  );
+
+  rs_draw_gate #(
+    .in_beat_t (cull_beat_t),
+    .in_prim_t (cull_tri_t),
+    .out_beat_t(setup_beat_t),
+    .out_prim_t(setup_tri_t)
+  ) u_setup_gate (
+    .clk_i, .rst_ni,
+    .valid_i(cull_valid), .ready_o(cull_ready), .beat_i(cull_tri),
+    .unit_valid_o(setup_in_valid), .unit_ready_i(setup_in_ready), .unit_prim_o(setup_in),
+    .unit_valid_i(setup_out_valid), .unit_ready_o(setup_out_ready), .unit_prim_i(setup_out),
+    .unit_busy_i(setup_busy),
+    .valid_o(setup_valid), .ready_i(setup_ready), .beat_o(setup_tri),
+    .state_o(setup_state), .busy_o(setup_gate_busy)
   );
 
   rs_setup u_setup (
     .clk_i, .rst_ni, .cfg_i(cfg_q),
-    .valid_i(cull_valid), .ready_o(cull_ready), .tri_i(cull_tri),
-    .valid_o(setup_valid), .ready_i(setup_ready), .tri_o(setup_tri),
+    .valid_i(setup_in_valid), .ready_o(setup_in_ready), .tri_i(setup_in),
+    .valid_o(setup_out_valid), .ready_i(setup_out_ready), .tri_o(setup_out),
     .drop_o (ev_setup_drop_o), .busy_o(setup_busy)
   );
 
@@ -134,13 +179,13 @@ module rs_core
   // ---------------------------------------------------------------------------
   rs_span u_span (
     .clk_i, .rst_ni,
-    .valid_i(setup_valid), .ready_o(setup_ready), .tri_i(setup_tri),
-    .valid_o(span_valid), .ready_i(span_ready), .span_o(span),
+    .valid_i(setup_valid), .ready_o(setup_ready), .beat_i(setup_tri),
+    .valid_o(span_valid), .ready_i(span_ready), .beat_o(span),
     .row_o  (ev_span_row_o), .busy_o(span_busy)
   );
 
   rs_fifo #(
-    .data_t(span_t),
+    .data_t(span_beat_t),
     .DEPTH (SpanFifoDepth)
   ) u_span_fifo (
     .clk_i, .rst_ni,
@@ -151,8 +196,8 @@ module rs_core
 
   rs_interp u_interp (
     .clk_i, .rst_ni,
-    .valid_i(fifo_valid), .ready_o(fifo_ready), .span_i(fifo_span),
-    .valid_o(frag_valid), .ready_i(frag_ready), .frag_o(frag),
+    .valid_i(fifo_valid), .ready_o(fifo_ready), .beat_i(fifo_span),
+    .valid_o(frag_valid), .ready_i(frag_ready), .beat_o(frag),
     .busy_o (interp_busy)
   );
 
@@ -163,15 +208,16 @@ module rs_core
   logic [FB_ADDR_BITS-1:0]    z_rd_addr, z_wr_addr, c_wr_addr, fb_rd_addr;
   logic [CLEAR_ADDR_BITS-1:0] clr_addr;
   logic [DEPTH_BITS-1:0]      z_rd_data, z_wr_data, clr_depth;
-  logic [31:0]                c_wr_data, clr_color, c_rd_data;
-  logic [CLEAR_WORD_BITS-1:0] z_rd_flags, z_wr_flags, c_rd_flags, c_wr_flags;
+  logic [31:0]                c_wr_data, c_wr_mask, clr_color, c_rd_data;
+  logic [CLEAR_WORD_BITS-1:0] z_rd_flags, z_wr_flags;
+  logic [COLOR_CHANNELS*CLEAR_WORD_BITS-1:0] c_rd_flags, c_wr_flags;  // a tile word per channel
   logic [CLEAR_PIX_BITS-1:0]  rb_bit_q;  // the read-back pixel's bit in its flag words
   logic                       depth_pass;
 
   rs_depth u_depth (
-    .clk_i, .rst_ni, .cfg_i(cfg_q),
-    .valid_i(frag_valid), .ready_o(frag_ready), .frag_i(frag),
-    .valid_o(pass_valid), .ready_i(pass_ready), .frag_o(pass_frag),
+    .clk_i, .rst_ni,
+    .valid_i(frag_valid), .ready_o(frag_ready), .beat_i(frag),
+    .valid_o(pass_valid), .ready_i(pass_ready), .beat_o(pass_frag),
     .rd_en_o(z_rd_en), .rd_addr_o(z_rd_addr), .rd_data_i(z_rd_data),
     .wr_en_o(z_wr_en), .wr_addr_o(z_wr_addr), .wr_data_o(z_wr_data),
     .rd_flags_i(z_rd_flags), .wr_flags_o(z_wr_flags), .clear_depth_i(clr_depth),
@@ -180,9 +226,10 @@ module rs_core
   );
 
   rs_color_write u_color_write (
-    .stall_i(wr_stall_i),
-    .valid_i(pass_valid), .ready_o(pass_ready), .frag_i(pass_frag),
-    .wr_en_o(c_wr_en), .wr_addr_o(c_wr_addr), .wr_data_o(c_wr_data), .wr_flags_o(c_wr_flags)
+    .clk_i, .rst_ni, .stall_i(wr_stall_i),
+    .valid_i(pass_valid), .ready_o(pass_ready), .beat_i(pass_frag),
+    .wr_en_o(c_wr_en), .wr_addr_o(c_wr_addr), .wr_data_o(c_wr_data), .wr_mask_o(c_wr_mask),
+    .wr_flags_o(c_wr_flags)
   );
 
   rs_clear u_clear (
@@ -223,8 +270,9 @@ module rs_core
     .wr_mask_i(clr_wr_en ? '1 : z_wr_flags)
   );
 
-  // The colour buffer and its flags: written by the colour write, read by the read-back.
-  rs_ram #(
+  // The colour buffer (a byte-write enable per channel) and its flags (a
+  // tile word per channel): written by the colour write, read by the read-back.
+  rs_ram_bw #(
     .WIDTH    (32),
     .ADDR_BITS(FB_ADDR_BITS)
   ) u_color_ram (
@@ -234,11 +282,12 @@ module rs_core
     .rd_data_o(c_rd_data),
     .wr_en_i  (c_wr_en),
     .wr_addr_i(c_wr_addr),
-    .wr_data_i(c_wr_data)
+    .wr_data_i(c_wr_data),
+    .wr_mask_i(c_wr_mask)
   );
 
   rs_ram_bw #(
-    .WIDTH    (CLEAR_WORD_BITS),
+    .WIDTH    (COLOR_CHANNELS*CLEAR_WORD_BITS),
     .ADDR_BITS(CLEAR_ADDR_BITS)
   ) u_color_flags (
     .clk_i,
@@ -255,11 +304,17 @@ module rs_core
   always_ff @(posedge clk_i) begin
     if (rb_en_i) rb_bit_q <= tile_bit(rb_addr_i);
   end
-  assign rb_color_o = c_rd_flags[rb_bit_q] ? c_rd_data : clr_color;
+  always_comb begin
+    for (int c = 0; c < COLOR_CHANNELS; c++) begin
+      rb_color_o[c*COLOR_BITS +: COLOR_BITS] = c_rd_flags[c*CLEAR_WORD_BITS + int'(rb_bit_q)]
+                                               ? c_rd_data[c*COLOR_BITS +: COLOR_BITS]
+                                               : clr_color[c*COLOR_BITS +: COLOR_BITS];
+    end
+  end
   assign rb_depth_o = z_rd_flags[rb_bit_q] ? z_rd_data : clr_depth;
 
-  assign idle_o = !(tri_valid_i || clip_busy || vp_busy || cull_busy || setup_busy || span_busy || !fifo_empty
-                    || interp_busy || depth_busy || clear_busy);
+  assign idle_o = !(tri_valid_i || clip_busy || vp_gate_busy || vp_busy || cull_busy || setup_gate_busy
+                    || setup_busy || span_busy || !fifo_empty || interp_busy || depth_busy || clear_busy);
 
   // ---------------------------------------------------------------------------
   // Stage boundaries for the checker
@@ -289,7 +344,7 @@ module rs_core
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.
   /* verilator tracing_off */
   logic unused_core;
-  assign unused_core = depth_pass;
+  assign unused_core = ^{depth_pass, vp_state, setup_state};
   /* verilator tracing_on */
 
   // ---------------------------------------------------------------------------
@@ -300,7 +355,7 @@ module rs_core
 
   // The core's input, into rs_clipper
   rs_stream_check #(
-    .data_t(clip_tri_t)
+    .data_t(clip_beat_t)
   ) u_check_tri (
     .clk_i, .rst_ni, .valid_i(tri_valid_i), .ready_i(tri_ready_o), .data_i(tri_i)
   );
@@ -314,56 +369,56 @@ module rs_core
 
   // rs_clipper -> rs_viewport
   rs_stream_check #(
-    .data_t(clip_tri_t)
+    .data_t(clip_beat_t)
   ) u_check_clip (
     .clk_i, .rst_ni, .valid_i(clip_valid), .ready_i(clip_ready), .data_i(clip_tri)
   );
 
   // rs_viewport -> rs_cull
   rs_stream_check #(
-    .data_t(screen_tri_t)
+    .data_t(screen_beat_t)
   ) u_check_screen (
     .clk_i, .rst_ni, .valid_i(screen_valid), .ready_i(screen_ready), .data_i(screen_tri)
   );
 
   // rs_cull -> rs_setup
   rs_stream_check #(
-    .data_t(cull_tri_t)
+    .data_t(cull_beat_t)
   ) u_check_cull (
     .clk_i, .rst_ni, .valid_i(cull_valid), .ready_i(cull_ready), .data_i(cull_tri)
   );
 
   // rs_setup -> rs_span
   rs_stream_check #(
-    .data_t(setup_tri_t)
+    .data_t(setup_beat_t)
   ) u_check_setup (
     .clk_i, .rst_ni, .valid_i(setup_valid), .ready_i(setup_ready), .data_i(setup_tri)
   );
 
   // rs_span -> span FIFO
   rs_stream_check #(
-    .data_t(span_t)
+    .data_t(span_beat_t)
   ) u_check_span (
     .clk_i, .rst_ni, .valid_i(span_valid), .ready_i(span_ready), .data_i(span)
   );
 
   // span FIFO -> rs_interp
   rs_stream_check #(
-    .data_t(span_t)
+    .data_t(span_beat_t)
   ) u_check_fifo (
     .clk_i, .rst_ni, .valid_i(fifo_valid), .ready_i(fifo_ready), .data_i(fifo_span)
   );
 
   // rs_interp -> rs_depth
   rs_stream_check #(
-    .data_t(frag_t)
+    .data_t(frag_beat_t)
   ) u_check_frag (
     .clk_i, .rst_ni, .valid_i(frag_valid), .ready_i(frag_ready), .data_i(frag)
   );
 
   // rs_depth -> rs_color_write
   rs_stream_check #(
-    .data_t(frag_t)
+    .data_t(frag_beat_t)
   ) u_check_pass (
     .clk_i, .rst_ni, .valid_i(pass_valid), .ready_i(pass_ready), .data_i(pass_frag)
   );

@@ -1,33 +1,44 @@
-// rs_cull: back-face and zero-area culling on snapped screen coordinates.
+// rs_cull: face and zero-area culling on snapped screen coordinates.
 //
 // area2 = (X1 - X0)(Y2 - Y0) - (X2 - X0)(Y1 - Y0), exact in AREA_BITS. With Y
 // pointing down the screen, a triangle that is counter-clockwise in NDC (a
-// front face, as GL_CCW) has area2 < 0. Zero area is always dropped; back
-// faces are dropped when cfg_i.cull_back is set. Survivors leave with area2 > 0:
-// front faces have v1 and v2 swapped, so setup sees one orientation only.
-// One register stage, one triangle per clock.
+// front face, as GL_CCW) has area2 < 0. Zero area is always dropped; the
+// draw's cull_mode drops back faces (CullBack) or front faces (CullFront).
+// Survivors leave with area2 > 0: front faces have v1 and v2 swapped, so
+// setup sees one orientation only. A state token passes through in order
+// and sets the cull mode of the triangles behind it (latched as it is
+// taken: every triangle is judged in the clock it is taken). One register
+// stage, one beat per clock.
 module rs_cull
   import rs_pkg::*;
+  import rs_draw_pkg::*;
 (
-  input  logic        clk_i,
-  input  logic        rst_ni,
-  input  cfg_t        cfg_i,
-  input  logic        valid_i,
-  output logic        ready_o,
-  input  screen_tri_t tri_i,
-  output logic        valid_o,
-  input  logic        ready_i,
-  output cull_tri_t   tri_o,
-  output logic        drop_zero_o,  // a zero-area triangle was dropped
-  output logic        drop_back_o,  // a back face was dropped
-  output logic        busy_o
+  input  logic         clk_i,
+  input  logic         rst_ni,
+  input  logic         valid_i,
+  output logic         ready_o,
+  input  screen_beat_t beat_i,
+  output logic         valid_o,
+  input  logic         ready_i,
+  output cull_beat_t   beat_o,
+  output logic         drop_zero_o,  // a zero-area triangle was dropped
+  output logic         drop_back_o,  // a face was dropped by the cull mode (back, or front under CullFront)
+  output logic         busy_o
 );
 
   typedef logic signed [AREA_BITS-1:0] area_t;
 
-  area_t     dx1, dy1, dx2, dy2, area2;
-  cull_tri_t culled;
-  logic      keep, reg_ready;
+  screen_tri_t tri_i;
+  area_t       dx1, dy1, dx2, dy2, area2;
+  cull_tri_t   culled;
+  cull_beat_t  out;
+  logic        is_prim, keep, drop_face, reg_ready;
+  cull_mode_e  mode_q;
+  draw_state_t in_state;
+  assign in_state = screen_beat_state(beat_i);
+
+  assign is_prim = beat_i.kind == BeatPrim;
+  assign tri_i   = screen_beat_prim(beat_i);
 
   assign dx1   = area_t'(tri_i.v[1].x) - area_t'(tri_i.v[0].x);
   assign dy1   = area_t'(tri_i.v[1].y) - area_t'(tri_i.v[0].y);
@@ -44,27 +55,43 @@ module rs_cull
       culled.v[2]  = tri_i.v[1];
       culled.area2 = -area2;
     end
+    out = is_prim ? cull_beat_from_prim(culled) : cull_beat_from_state(screen_beat_state(beat_i));
   end
 
-  assign keep        = area2 < 0 || (area2 > 0 && !cfg_i.cull_back);
-  assign drop_zero_o = valid_i && ready_o && area2 == 0;
-  assign drop_back_o = valid_i && ready_o && area2 > 0 && cfg_i.cull_back;
+  // area2 > 0: a back face; area2 < 0: a front face.
+  assign drop_face   = (area2 > 0 && mode_q == CullBack) || (area2 < 0 && mode_q == CullFront);
+  assign keep        = !is_prim || (area2 != 0 && !drop_face);
+  assign drop_zero_o = valid_i && ready_o && is_prim && area2 == 0;
+  assign drop_back_o = valid_i && ready_o && is_prim && area2 != 0 && drop_face;
   // A dropped triangle is taken at once, even while the register is full.
   assign ready_o     = keep ? reg_ready : 1'b1;
 
+  // The cull mode of the triangles behind a token, from the clock after it is taken.
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni)                               mode_q <= DRAW_STATE_RESET.cull_mode;
+    else if (valid_i && ready_o && !is_prim)   mode_q <= in_state.cull_mode;
+  end
+
   rs_stream_reg #(
-    .data_t(cull_tri_t)
+    .data_t(cull_beat_t)
   ) u_reg (
     .clk_i,
     .rst_ni,
     .valid_i(valid_i && keep),
     .ready_o(reg_ready),
-    .data_i (culled),
+    .data_i (out),
     .valid_o,
     .ready_i,
-    .data_o (tri_o)
+    .data_o (beat_o)
   );
 
   assign busy_o = valid_o;
+
+  // The token's fields that are other units'. A lint sink, not traced: with
+  // neither reader nor trace the simulator drops it.
+  /* verilator tracing_off */
+  logic unused_state;
+  assign unused_state = ^in_state;
+  /* verilator tracing_on */
 
 endmodule

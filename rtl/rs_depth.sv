@@ -1,4 +1,4 @@
-// rs_depth: the depth test (LESS) against the 24-bit depth buffer.
+// rs_depth: the depth test against the 24-bit depth buffer.
 //
 // Two stages around a synchronous memory: a fragment taken in one clock
 // issues its read; in the next clock its stored depth is there, it is
@@ -14,19 +14,24 @@
 // pixel's flag with it (a bit-write mask, wr_flags_o, on the same write). A
 // forwarded write is a written pixel: the forwarding needs no flag of its own.
 // The fragment's depth is its attribute ATTR_Z (the attribute table's depth row).
+// Draws: the draw's depth_test, depth_func and depth_write are latched as its
+// state token is taken (the fragment ahead of it is judged in that clock
+// with the state before); the token passes through the stage in order. With
+// the test off every fragment passes and no depth is read; with writes off
+// the buffer is left as it is.
 module rs_depth
   import rs_pkg::*;
   import rs_tile_pkg::*;
+  import rs_draw_pkg::*;
 (
   input  logic                       clk_i,
   input  logic                       rst_ni,
-  input  cfg_t                       cfg_i,
   input  logic                       valid_i,
   output logic                       ready_o,
-  input  frag_t                      frag_i,
-  output logic                       valid_o,    // a fragment that passed
+  input  frag_beat_t                 beat_i,
+  output logic                       valid_o,    // a fragment that passed, or a token
   input  logic                       ready_i,
-  output frag_t                      frag_o,
+  output frag_beat_t                 beat_o,
   // depth memory port
   output logic                       rd_en_o,
   output logic [FB_ADDR_BITS-1:0]    rd_addr_o,
@@ -51,7 +56,14 @@ module rs_depth
   end
 
   logic                    b_valid_q, b_valid_d;
-  frag_t                   b_frag_q, b_frag_d;
+  frag_beat_t              b_frag_q, b_frag_d;   // the beat in the second stage
+  draw_state_t             state_q;              // the draw of the fragments taken from now on
+  frag_t                   frag_i, b_frag;
+  logic                    in_prim, b_prim;
+  assign frag_i  = frag_beat_prim(beat_i);
+  assign in_prim = beat_i.kind == BeatPrim;
+  assign b_frag  = frag_beat_prim(b_frag_q);
+  assign b_prim  = b_frag_q.kind == BeatPrim;
   logic                    fw_valid_q, fw_valid_d;  // the last write, for forwarding
   logic [FB_ADDR_BITS-1:0] fw_addr_q, fw_addr_d;
   logic [DEPTH_BITS-1:0]   fw_data_q, fw_data_d;
@@ -59,20 +71,37 @@ module rs_depth
   logic [FB_ADDR_BITS-1:0] b_addr;
   logic [DEPTH_BITS-1:0]   stored;
   logic [DEPTH_BITS-1:0]   b_z;
-  logic                    written, pass, b_done, take_in;
+  logic                    written, cmp, pass, b_done, take_in;
 
-  assign b_addr  = {b_frag_q.y, b_frag_q.x};
-  assign b_z     = DEPTH_BITS'(b_frag_q.attr[ATTR_Z]);
+  // A token is taken only in the clock the fragment ahead of it leaves the
+  // second stage (or while it is empty), and latched at that clock's edge:
+  // the fragment in the second stage always belongs to the draw of state_q.
+  assign b_addr  = {b_frag.y, b_frag.x};
+  assign b_z     = DEPTH_BITS'(b_frag.attr[ATTR_Z]);
   assign written = rd_flags_i[tile_bit(b_addr)];
   assign stored  = fw_valid_q && fw_addr_q == b_addr ? fw_data_q : written ? rd_data_i : clear_depth_i;
-  assign pass    = !cfg_i.depth_test || b_z < stored;
+  always_comb begin
+    unique case (state_q.depth_func)
+      DepthNever:    cmp = 1'b0;
+      DepthLess:     cmp = b_z < stored;
+      DepthEqual:    cmp = b_z == stored;
+      DepthLequal:   cmp = b_z <= stored;
+      DepthGreater:  cmp = b_z > stored;
+      DepthNotequal: cmp = b_z != stored;
+      DepthGequal:   cmp = b_z >= stored;
+      DepthAlways:   cmp = 1'b1;
+      default:       cmp = 1'b1;
+    endcase
+  end
+  assign pass    = !b_prim || !state_q.depth_test || cmp;
   assign b_done  = b_valid_q && (!pass || ready_i);
   assign ready_o = !b_valid_q || b_done;
   assign take_in = valid_i && ready_o;
 
-  assign rd_en_o    = take_in;
+  // No read for a token, nor for a fragment of a draw without the test.
+  assign rd_en_o    = take_in && in_prim && state_q.depth_test;
   assign rd_addr_o  = {frag_i.y, frag_i.x};
-  assign wr_en_o    = b_done && pass && cfg_i.depth_write;
+  assign wr_en_o    = b_done && b_prim && pass && state_q.depth_write;
   assign wr_addr_o  = b_addr;
   assign wr_data_o  = b_z;
   assign wr_flags_o = tile_mask(b_addr);
@@ -85,7 +114,7 @@ module rs_depth
     fw_data_d  = fw_data_q;
     if (ready_o) begin
       b_valid_d = valid_i;
-      if (valid_i) b_frag_d = frag_i;
+      if (valid_i) b_frag_d = beat_i;
     end
     if (wr_en_o) begin
       fw_valid_d = 1'b1;
@@ -99,9 +128,11 @@ module rs_depth
     if (!rst_ni) begin
       b_valid_q  <= 1'b0;
       fw_valid_q <= 1'b0;
+      state_q    <= DRAW_STATE_RESET;
     end else begin
       b_valid_q  <= b_valid_d;
       fw_valid_q <= fw_valid_d;
+      if (take_in && !in_prim) state_q <= frag_beat_state(beat_i);
     end
   end
 
@@ -112,9 +143,16 @@ module rs_depth
   end
 
   assign valid_o = b_valid_q && pass;
-  assign frag_o  = b_frag_q;
-  assign pass_o  = b_done && pass;
-  assign fail_o  = b_done && !pass;
+  assign beat_o  = b_frag_q;
+  assign pass_o  = b_done && b_prim && pass;
+  assign fail_o  = b_done && b_prim && !pass;
   assign busy_o  = b_valid_q;
+
+  // The token's fields that are other units', and what the test does not read of a fragment. A lint sink, not traced: with
+  // neither reader nor trace the simulator drops it.
+  /* verilator tracing_off */
+  logic unused_state;
+  assign unused_state = ^{state_q, frag_i, b_frag.tri_id};
+  /* verilator tracing_on */
 
 endmodule

@@ -10,18 +10,23 @@
 // range of its ATTR_OUT_BITS: (v + 2^(ATTR_FRAC_BITS - 1)) >> ATTR_FRAC_BITS,
 // in an element of FRAG_ATTR_BITS (zero above). An InterpPersp row holds a / w
 // scaled by w_min (rs_viewport); its divide by the AttrRhw row is the consumer's.
+// Draws: a state token is loaded as a span is (when the last fragment of the
+// span before it leaves, or while empty), leaves as the next beat, and sets
+// the rows of the spans behind it: a row the draw disables (attr_en bit 0) is
+// neither loaded nor stepped, and leaves as 0.
 module rs_interp
   import rs_pkg::*;
+  import rs_draw_pkg::*;
 (
-  input  logic  clk_i,
-  input  logic  rst_ni,
-  input  logic  valid_i,
-  output logic  ready_o,
-  input  span_t span_i,
-  output logic  valid_o,
-  input  logic  ready_i,
-  output frag_t frag_o,
-  output logic  busy_o
+  input  logic       clk_i,
+  input  logic       rst_ni,
+  input  logic       valid_i,
+  output logic       ready_o,
+  input  span_beat_t beat_i,
+  output logic       valid_o,
+  input  logic       ready_i,
+  output frag_beat_t beat_o,
+  output logic       busy_o
 );
 
   typedef logic signed [ATTR_BITS-1:0] attr_t;
@@ -36,6 +41,12 @@ module rs_interp
   end
 
   logic                   busy_q, busy_d;
+  logic                   tok_q, tok_d;      // the beat held is a token
+  draw_state_t            state_q, state_d;  // the last token's state: the draw of the span held
+  span_t                  span_i;
+  logic                   in_prim;
+  assign span_i  = span_beat_prim(beat_i);
+  assign in_prim = beat_i.kind == BeatPrim;
   logic [TRI_ID_BITS-1:0] tri_q, tri_d;
   logic [FB_DIM_BITS-1:0] y_q, y_d;
   logic [FB_DIM_BITS-1:0] x_q, x_d;      // the X counter
@@ -46,12 +57,14 @@ module rs_interp
   attr_t                  grad_d [NUM_ATTRS];
 
   logic last, take_out;
-  assign last     = x_q == x_end_q;
+  assign last     = tok_q || x_q == x_end_q;
   assign take_out = busy_q && ready_i;
   assign ready_o  = !busy_q || (ready_i && last);
 
   always_comb begin
     busy_d  = busy_q;
+    tok_d   = tok_q;
+    state_d = state_q;
     tri_d   = tri_q;
     y_d     = y_q;
     x_d     = x_q;
@@ -60,25 +73,39 @@ module rs_interp
     grad_d  = grad_q;
     if (take_out && !last) begin
       x_d = x_q + 1'b1;
-      for (int k = 0; k < NUM_ATTRS; k++) val_d[k] = val_q[k] + grad_q[k];
+      for (int k = 0; k < NUM_ATTRS; k++) begin
+        if (state_q.attr_en[k]) val_d[k] = val_q[k] + grad_q[k];
+      end
     end else if (ready_o) begin
       busy_d = valid_i;
-      if (valid_i) begin
+      tok_d  = valid_i && !in_prim;
+      if (valid_i && !in_prim) begin
+        state_d = span_beat_state(beat_i);
+      end else if (valid_i) begin
         tri_d   = span_i.tri_id;
         y_d     = span_i.y;
         x_d     = span_i.x0;
         x_end_d = span_i.x1;
         for (int k = 0; k < NUM_ATTRS; k++) begin
-          val_d[k]  = span_i.start[k];
-          grad_d[k] = span_i.grad[k];
+          if (state_q.attr_en[k]) begin
+            val_d[k]  = span_i.start[k];
+            grad_d[k] = span_i.grad[k];
+          end
         end
       end
     end
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) busy_q <= 1'b0;
-    else         busy_q <= busy_d;
+    if (!rst_ni) begin
+      busy_q  <= 1'b0;
+      tok_q   <= 1'b0;
+      state_q <= DRAW_STATE_RESET;
+    end else begin
+      busy_q  <= busy_d;
+      tok_q   <= tok_d;
+      state_q <= state_d;
+    end
   end
 
   always_ff @(posedge clk_i) begin
@@ -103,11 +130,16 @@ module rs_interp
     return FRAG_ATTR_BITS'(r);
   endfunction
 
+  frag_t frag;
   always_comb begin
-    frag_o.tri_id = tri_q;
-    frag_o.x      = x_q;
-    frag_o.y      = y_q;
-    for (int k = 0; k < NUM_ATTRS; k++) frag_o.attr[k] = to_unorm(val_q[k], ATTR_OUT_BITS[k]);
+    frag.tri_id = tri_q;
+    frag.x      = x_q;
+    frag.y      = y_q;
+    for (int k = 0; k < NUM_ATTRS; k++) begin
+      frag.attr[k] = '0;
+      if (state_q.attr_en[k]) frag.attr[k] = to_unorm(val_q[k], ATTR_OUT_BITS[k]);
+    end
+    beat_o = tok_q ? frag_beat_from_state(state_q) : frag_beat_from_prim(frag);
   end
 
   assign valid_o = busy_q;

@@ -10,17 +10,22 @@
 // the plane value at the box's left column, steps by b per row; all modulo
 // 2^ATTR_BITS, which is exact because values inside the triangle fit. Empty rows
 // still take their clock. A new triangle is loaded in one clock.
+// Draws: a state token is taken only while no triangle is held, leaves in
+// the next clock (or when ready_i lets it), and sets the rows of the
+// triangles behind it: a row the draw disables (attr_en bit 0) is not
+// stepped, and leaves with start and gradient 0.
 module rs_span
   import rs_pkg::*;
+  import rs_draw_pkg::*;
 (
-  input  logic       clk_i,
-  input  logic       rst_ni,
-  input  logic       valid_i,
-  output logic       ready_o,
-  input  setup_tri_t tri_i,
-  output logic       valid_o,
-  input  logic       ready_i,
-  output span_t      span_o,
+  input  logic        clk_i,
+  input  logic        rst_ni,
+  input  logic        valid_i,
+  output logic        ready_o,
+  input  setup_beat_t beat_i,
+  output logic        valid_o,
+  input  logic        ready_i,
+  output span_beat_t  beat_o,
   output logic       row_o,   // a row of the bounding box was walked this clock
   output logic       busy_o
 );
@@ -31,6 +36,12 @@ module rs_span
   logic                   active_q, active_d;
   setup_tri_t             tri_q;             // edges and planes advance in place, row by row
   logic [FB_DIM_BITS-1:0] y_q;
+  logic                   tok_q;             // a token waits to leave
+  draw_state_t            state_q;           // the last token's state: the draw of tri_q
+  setup_tri_t             tri_i;
+  logic                   in_prim;
+  assign tri_i   = setup_beat_prim(beat_i);
+  assign in_prim = beat_i.kind == BeatPrim;
 
   // ---------------------------------------------------------------------------
   // This row's span
@@ -60,9 +71,13 @@ module rs_span
     span.x0     = FB_DIM_BITS'(lo);
     span.x1     = FB_DIM_BITS'(hi);
     for (int k = 0; k < NUM_ATTRS; k++) begin
-      // Modulo 2^ATTR_BITS: exact, since the value at a pixel of the span fits.
-      span.start[k] = tri_q.plane[k].c + tri_q.plane[k].a * attr_t'(lo_off);
-      span.grad[k]  = tri_q.plane[k].a;
+      span.start[k] = '0;
+      span.grad[k]  = '0;
+      if (state_q.attr_en[k]) begin
+        // Modulo 2^ATTR_BITS: exact, since the value at a pixel of the span fits.
+        span.start[k] = tri_q.plane[k].c + tri_q.plane[k].a * attr_t'(lo_off);
+        span.grad[k]  = tri_q.plane[k].a;
+      end
     end
   end
 
@@ -81,17 +96,28 @@ module rs_span
 
   logic advance;
   assign advance = active_q && (!emit || ready_i);
-  assign ready_o = !active_q;
+  assign ready_o = !active_q && !tok_q;
 
   always_comb begin
     active_d = active_q;
-    if (!active_q) active_d = valid_i;
+    if (!active_q && !tok_q) active_d = valid_i && in_prim;
     else if (advance && last_row) active_d = 1'b0;
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) active_q <= 1'b0;
-    else         active_q <= active_d;
+    if (!rst_ni) begin
+      active_q <= 1'b0;
+      tok_q    <= 1'b0;
+      state_q  <= DRAW_STATE_RESET;
+    end else begin
+      active_q <= active_d;
+      if (ready_o && valid_i && !in_prim) begin
+        tok_q   <= 1'b1;
+        state_q <= setup_beat_state(beat_i);
+      end else if (tok_q && ready_i) begin
+        tok_q <= 1'b0;
+      end
+    end
   end
 
   // The triangle when taken; its walkers and plane values a row on when advancing.
@@ -107,12 +133,12 @@ module rs_span
           n.edges[e].r = EDGE_COEF_BITS'(carry[e] ? r_sum[e] - {1'b0, tri_q.edges[e].div} : r_sum[e]);
         end
         for (int k = 0; k < NUM_ATTRS; k++) begin
-          n.plane[k].c = tri_q.plane[k].c + tri_q.plane[k].b;
+          if (state_q.attr_en[k]) n.plane[k].c = tri_q.plane[k].c + tri_q.plane[k].b;
         end
         tri_q <= n;
         y_q   <= y_q + 1'b1;
       end
-    end else if (valid_i) begin
+    end else if (valid_i && in_prim && !tok_q) begin
       tri_q <= tri_i;
       y_q   <= tri_i.y0;
     end
@@ -126,8 +152,8 @@ module rs_span
   /* verilator tracing_on */
 
   assign row_o   = advance;
-  assign valid_o = emit;
-  assign span_o  = span;
-  assign busy_o  = active_q;
+  assign valid_o = emit || tok_q;
+  assign beat_o  = tok_q ? span_beat_from_state(state_q) : span_beat_from_prim(span);
+  assign busy_o  = active_q || tok_q;
 
 endmodule

@@ -118,61 +118,102 @@ void CoreSim::rise() {
 }
 
 // Records the beats of this clock (before its rising edge).
+// The draw of each event is the draw its unit's input stream is in; the
+// events of a clock are counted before that clock's tokens move on (a token
+// is taken only once the unit is empty, or with the beat ahead of it
+// leaving: what an event counts is always ahead of the token).
 void CoreSim::sample(StageSink* sink) {
+  using fmt::beat_kind_e;
+  using S = DrawTracker::Stream;
   Vrs_core& c = *top_;
   bool beat = false;
+  if (c.ev_cull_zero_o || c.ev_cull_back_o) ++tracker_.at(counts_, S::Screen).culled;
+  if (c.ev_depth_fail_o) ++tracker_.at(counts_, S::Frag).depth_fail;
   if (c.mon_clip_valid_o && c.mon_clip_ready_o) {
     beat = true;
-    ++counts_.clip_emitted;
-    if (sink) sink->clip(get<fmt::clip_tri_t>(c.mon_clip_o));
+    const auto b = get<fmt::clip_beat_t>(c.mon_clip_o);
+    if (b.kind == beat_kind_e::BeatPrim) ++counts_.clip_emitted;
+    else tracker_.token(S::Clip);
+    if (sink) sink->clip(b);
   }
   if (c.mon_screen_valid_o && c.mon_screen_ready_o) {
     beat = true;
-    if (sink) sink->screen(get<fmt::screen_tri_t>(c.mon_screen_o));
+    const auto b = get<fmt::screen_beat_t>(c.mon_screen_o);
+    if (b.kind != beat_kind_e::BeatPrim) tracker_.token(S::Screen);
+    if (sink) sink->screen(b);
   }
   if (c.mon_cull_valid_o && c.mon_cull_ready_o) {
     beat = true;
-    if (sink) sink->cull(get<fmt::cull_tri_t>(c.mon_cull_o));
+    const auto b = get<fmt::cull_beat_t>(c.mon_cull_o);
+    if (b.kind != beat_kind_e::BeatPrim) tracker_.token(S::Cull);
+    if (sink) sink->cull(b);
   }
   if (c.mon_setup_valid_o && c.mon_setup_ready_o) {
     beat = true;
-    ++counts_.triangles_drawn;
-    if (sink) sink->setup(get<fmt::setup_tri_t>(c.mon_setup_o));
+    const auto b = get<fmt::setup_beat_t>(c.mon_setup_o);
+    if (b.kind == beat_kind_e::BeatPrim) {
+      ++counts_.triangles_drawn;
+      ++tracker_.at(counts_, S::Setup).triangles_drawn;
+    } else {
+      tracker_.token(S::Setup);
+    }
+    if (sink) sink->setup(b);
   }
   if (c.mon_span_valid_o && c.mon_span_ready_o) {
     beat = true;
-    ++counts_.spans;
-    fmt::span_t s = get<fmt::span_t>(c.mon_span_o);
-    if (wave_.span_tri && s.tri_id == *wave_.span_tri && s.y == *wave_.span_y) wave_open_ = true;
-    if (sink) sink->span(s);
+    const auto b = get<fmt::span_beat_t>(c.mon_span_o);
+    if (b.kind == beat_kind_e::BeatPrim) {
+      ++counts_.spans;
+      const fmt::span_t& s = b.prim;
+      if (wave_.span_tri && s.tri_id == *wave_.span_tri && s.y == *wave_.span_y) wave_open_ = true;
+    } else {
+      tracker_.token(S::Span);
+    }
+    if (sink) sink->span(b);
   }
   if (c.mon_frag_valid_o && c.mon_frag_ready_o) {
     beat = true;
-    ++counts_.fragments;
-    fmt::frag_t f = get<fmt::frag_t>(c.mon_frag_o);
-    mon_.frag(f);
-    // The fault needs a next fragment in the same span to upset.
-    if (fault_tri_ && !fault_at_ && f.tri_id == *fault_tri_ && f.y == fault_y_ &&
-        f.x < top_->rootp->rs_core__DOT__u_interp__DOT__x_end_q)
-      fault_at_ = f.x + 1;
-    if (wave_open_ && f.tri_id == *wave_.span_tri && f.y == *wave_.span_y) {
-      wave_close_at_ = cycle_ + wave_.margin;
-      if (!span_first_frag_) span_first_frag_ = cycle_;
-      span_last_frag_ = cycle_;
+    const auto b = get<fmt::frag_beat_t>(c.mon_frag_o);
+    if (b.kind == beat_kind_e::BeatPrim) {
+      ++counts_.fragments;
+      ++tracker_.at(counts_, S::Frag).fragments;
+      const fmt::frag_t& f = b.prim;
+      mon_.frag(f);
+      // The fault needs a next fragment in the same span to upset.
+      if (fault_tri_ && !fault_at_ && f.tri_id == *fault_tri_ && f.y == fault_y_ &&
+          f.x < top_->rootp->rs_core__DOT__u_interp__DOT__x_end_q)
+        fault_at_ = f.x + 1;
+      if (wave_open_ && f.tri_id == *wave_.span_tri && f.y == *wave_.span_y) {
+        wave_close_at_ = cycle_ + wave_.margin;
+        if (!span_first_frag_) span_first_frag_ = cycle_;
+        span_last_frag_ = cycle_;
+      }
+    } else {
+      tracker_.token(S::Frag);
     }
-    if (sink) sink->frag(f);
+    if (sink) sink->frag(b);
   }
   if (c.mon_pass_valid_o && c.mon_pass_ready_o) {
     beat = true;
-    ++counts_.depth_pass;
-    fmt::frag_t f = get<fmt::frag_t>(c.mon_pass_o);
-    mon_.pass(f);
-    if (sink) sink->pass(f);
+    const auto b = get<fmt::frag_beat_t>(c.mon_pass_o);
+    if (b.kind == beat_kind_e::BeatPrim) {
+      ++counts_.depth_pass;
+      ++tracker_.at(counts_, S::Pass).depth_pass;
+      mon_.pass(b.prim);
+    } else {
+      tracker_.token(S::Pass);
+    }
+    if (sink) sink->pass(b);
   }
   if (c.tri_valid_i && c.tri_ready_o) {
     beat = true;
-    ++counts_.triangles_in;
-    if (sink) sink->input(get<fmt::clip_tri_t>(c.tri_i));
+    const auto b = get<fmt::clip_beat_t>(c.tri_i);
+    tracker_.input(counts_, b.kind != beat_kind_e::BeatPrim, b.state);
+    if (b.kind == beat_kind_e::BeatPrim) {
+      ++counts_.triangles_in;
+      ++tracker_.at(counts_, S::Input).triangles_in;
+    }
+    if (sink) sink->input(b);
   }
   counts_.clip_accepted += c.ev_clip_accept_o;
   counts_.clip_rejected += c.ev_clip_reject_o;
@@ -225,7 +266,7 @@ uint64_t CoreSim::clear() {
   return cycle_ - start;
 }
 
-uint64_t CoreSim::draw(const std::vector<fmt::clip_tri_t>& tris, StageSink* sink, const StallPlan& stalls,
+uint64_t CoreSim::draw(const std::vector<fmt::clip_beat_t>& tris, StageSink* sink, const StallPlan& stalls,
                        const std::function<void(uint64_t)>& progress) {
   std::mt19937 rng(stalls.seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);

@@ -77,19 +77,25 @@ class CoreSim {
   explicit CoreSim(const fmt::cfg_t& cfg, WaveWindow wave = {});
   ~CoreSim();
 
-  // A new render state (clear values, culling, depth test and write) for
-  // what follows, the next clear included; the viewport stays. Takes one
-  // idle clock (the core registers its render state).
+  // New clear values for the next clear; the viewport stays (the draw
+  // state travels in the stream, as tokens). Takes one idle clock (the core
+  // registers its frame state).
   void set_cfg(const fmt::cfg_t& cfg);
   const fmt::cfg_t& cfg() const { return cfg_; }
   // Clears colour and depth (the fast clear: the "written" flags of every
   // tile the viewport touches, one tile of CLEAR_TILE_DIM x CLEAR_TILE_DIM
   // pixels per clock); returns the cycles it took, ceil(W / DIM) x ceil(H / DIM).
   uint64_t clear();
-  // Draws the triangles; returns the cycles from the first triangle entering
-  // to the last fragment written. progress(done) is called now and then.
-  uint64_t draw(const std::vector<fmt::clip_tri_t>& tris, StageSink* sink = nullptr,
+  // Draws the stream (triangles and the draws' state tokens); returns the
+  // cycles from the first beat entering to the last fragment written.
+  // progress(done) is called now and then.
+  uint64_t draw(const std::vector<fmt::clip_beat_t>& beats, StageSink* sink = nullptr,
                 const StallPlan& stalls = {}, const std::function<void(uint64_t)>& progress = {});
+  // Triangles alone, in the draw state of the last token (or the reset state).
+  uint64_t draw(const std::vector<fmt::clip_tri_t>& tris, StageSink* sink = nullptr,
+                const StallPlan& stalls = {}, const std::function<void(uint64_t)>& progress = {}) {
+    return draw(as_beats(tris), sink, stalls, progress);
+  }
   // Reads the viewport's colour and depth back (cycles not counted).
   void readback(std::vector<uint32_t>& color, std::vector<uint32_t>& depth);
   Frame frame();
@@ -137,6 +143,7 @@ class CoreSim {
   std::optional<uint64_t> fault_at_;  // found in sample(): the pixel the upset strikes from
   bool fault_done_ = false;           // struck (before this clock's edge)
   CoreCounts counts_;
+  DrawTracker tracker_;
   ClipTiming clip_;
   uint64_t clip_current_ = 0;  // engine clocks of the triangle being clipped
   FrameMonitor mon_;

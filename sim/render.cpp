@@ -63,7 +63,7 @@ void write_stats(OutputDir& out, nlohmann::json& stats) {
 
 // Runs the RTL again, without the checker, tracing cycles [first, last] to
 // path: the simulation is deterministic, so the replay shows the same cycles.
-void replay_with_wave(const fmt::cfg_t& cfg, const std::vector<fmt::clip_tri_t>& tris, const StallPlan& stalls,
+void replay_with_wave(const fmt::cfg_t& cfg, const std::vector<fmt::clip_beat_t>& tris, const StallPlan& stalls,
                       const std::string& path, uint64_t first, uint64_t last) {
   WaveWindow w;
   w.path = path;
@@ -203,7 +203,7 @@ int run_render(const RenderOptions& opt) {
     return 1;
   }
   fmt::cfg_t cfg;
-  std::vector<fmt::clip_tri_t> tris;
+  std::vector<fmt::clip_beat_t> tris;
   try {
     cfg = make_cfg(stream);
     tris = to_hardware(stream, cfg);

@@ -2,13 +2,17 @@
 // OpenGL conventions (x, y, z in [-w, w] inside the view volume; the
 // hardware clipper takes the rest, w <= 0 included),
 // per-vertex RGBA in [0, 1] and the other values an attribute set may take
-// (texture coordinates, a normal, generic values), triangles in draw order.
+// (texture coordinates, a normal, generic values), triangles in draw order,
+// grouped into draws that each carry their render state.
 #pragma once
 
 #include <glm/glm.hpp>
 
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "rs_formats.hpp"
 
 namespace rs {
 
@@ -37,12 +41,53 @@ struct ClipTriangle {
   ClipVertex v[3];
 };
 
-// Render state the stream carries with it.
+// A draw's render state on the host side (to_hardware() turns it into the
+// draw_state_t of its token).
+struct DrawState {
+  fmt::cull_mode_e cull = fmt::cull_mode_e::CullNone;  // front = counter-clockwise in NDC, as GL_CCW
+  bool depth_test = true;
+  fmt::depth_func_e depth_func = fmt::depth_func_e::DepthLess;
+  bool depth_write = true;
+  unsigned color_write = (1u << fmt::COLOR_CHANNELS) - 1;  // a bit per channel, bit 0 R .. bit 3 A
+  // The attributes the draw uses, each a group (depth, rhw, color, texcoord,
+  // normal, generic: every row of the group) or a row of the build's table
+  // by name (Z, R, U, ...); empty: every row. Names the build's table does
+  // not have select nothing (a file stays valid under either attribute set).
+  std::vector<std::string> attrs;
+  bool operator==(const DrawState&) const = default;
+};
+
+// A draw: its state, and its triangles, tris[first] up to the next draw's first.
+struct Draw {
+  DrawState state;
+  size_t first = 0;
+  bool operator==(const Draw&) const = default;
+};
+
+// The stream: viewport, triangles in order, and the draws they form.
 struct ClipStream {
   int width = 640;   // viewport in pixels
   int height = 480;
-  bool cull_back = false;  // drop back faces (front = counter-clockwise in NDC, as GL_CCW)
+  // The draws in order, draws[0].first == 0, firsts not decreasing. None: one
+  // draw of every triangle in the default state.
+  std::vector<Draw> draws;
   std::vector<ClipTriangle> tris;
+
+  // The state of the first draw (made if there is none): the whole stream's
+  // state for a stream of one draw.
+  DrawState& first_state() {
+    if (draws.empty()) draws.push_back({});
+    return draws.front().state;
+  }
+  DrawState first_state() const { return draws.empty() ? DrawState{} : draws.front().state; }
+  // Opens a new draw: the triangles added from now on are its.
+  void begin_draw(const DrawState& s) { draws.push_back({s, tris.size()}); }
+  // The draws, one of every triangle if there is none.
+  std::vector<Draw> draw_list() const { return draws.empty() ? std::vector<Draw>{Draw{}} : draws; }
+  // The triangles of draw k of draw_list(): [begin, end).
+  std::pair<size_t, size_t> draw_range(const std::vector<Draw>& list, size_t k) const {
+    return {list[k].first, k + 1 < list.size() ? list[k + 1].first : tris.size()};
+  }
 };
 
 }  // namespace rs

@@ -21,7 +21,7 @@ ClipStream Scene::Render(int width, int height) const {
   ClipStream out;
   out.width = width;
   out.height = height;
-  out.cull_back = cull_back;
+  out.first_state().cull = cull_back ? fmt::cull_mode_e::CullBack : fmt::cull_mode_e::CullNone;
   RenderState state;
   state.wEye = camera.wEye;
   state.V = camera.V();

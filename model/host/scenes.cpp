@@ -68,7 +68,7 @@ ClipStream build_fill(int width, int height) {
   ClipStream out;
   out.width = width;
   out.height = height;
-  out.cull_back = false;
+  out.first_state().cull = fmt::cull_mode_e::CullNone;
   for (int k = 0; k < 4; ++k) {
     const Plane& pl = kPlanes[k];
     auto corner = [&](int c, const glm::vec4& rgba) {
@@ -110,7 +110,7 @@ ClipStream build_fan(int width, int height) {
   ClipStream out;
   out.width = width;
   out.height = height;
-  out.cull_back = false;
+  out.first_state().cull = fmt::cull_mode_e::CullNone;
   for (int k = 0; k < kCount; ++k) {
     const glm::vec4 col = hash_color(static_cast<std::uint32_t>(k));
     const glm::vec2 a = square_perimeter(static_cast<float>(k) * kStep);
@@ -132,7 +132,7 @@ ClipStream build_subpixel(int width, int height) {
   ClipStream out;
   out.width = width;
   out.height = height;
-  out.cull_back = false;
+  out.first_state().cull = fmt::cull_mode_e::CullNone;
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double px = 2.0 / width, py = 2.0 / height;  // a pixel in NDC

@@ -1,6 +1,7 @@
 #include "host/triangle_file.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -87,6 +88,95 @@ int parse_int(std::string_view tok, const LineContext& ctx, const std::string& w
   return value;
 }
 
+// The words of a draw line's values, in the order of their enums.
+constexpr const char* kCullWords[] = {"none", "back", "front"};
+constexpr const char* kDepthWords[] = {"never", "less", "equal", "lequal", "greater", "notequal", "gequal", "always"};
+constexpr const char* kChannelLetters = "rgba";  // bit c of the colour write mask
+
+std::string cull_word(fmt::cull_mode_e m) { return kCullWords[int(m)]; }
+
+// draw [cull=none|back|front] [depth=off|FUNC] [zwrite=0|1] [cwrite=rgba|none|...] [attrs=all|NAME,...]
+DrawState parse_draw(const std::vector<std::string_view>& tok, const LineContext& ctx) {
+  DrawState st;
+  std::vector<std::string> seen;
+  for (size_t i = 1; i < tok.size(); ++i) {
+    const std::string_view t = tok[i];
+    const size_t eq = t.find('=');
+    if (eq == std::string_view::npos || eq == 0 || eq + 1 == t.size())
+      ctx.fail("draw setting " + quoted(t) + " is not KEY=VALUE (keys: cull, depth, zwrite, cwrite, attrs)");
+    const std::string key(t.substr(0, eq));
+    const std::string_view val = t.substr(eq + 1);
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) ctx.fail("draw setting " + quoted(key) + " given twice");
+    seen.push_back(key);
+    if (key == "cull") {
+      int m = -1;
+      for (int k = 0; k < 3; ++k)
+        if (val == kCullWords[k]) m = k;
+      if (m < 0) ctx.fail("unknown cull mode " + quoted(val) + " (expected none, back or front)");
+      st.cull = fmt::cull_mode_e(m);
+    } else if (key == "depth") {
+      if (val == "off") {
+        st.depth_test = false;
+      } else {
+        int f = -1;
+        for (int k = 0; k < 8; ++k)
+          if (val == kDepthWords[k]) f = k;
+        if (f < 0)
+          ctx.fail("unknown depth function " + quoted(val) +
+                   " (expected off, never, less, equal, lequal, greater, notequal, gequal or always)");
+        st.depth_test = true;
+        st.depth_func = fmt::depth_func_e(f);
+      }
+    } else if (key == "zwrite") {
+      if (val != "0" && val != "1") ctx.fail("zwrite " + quoted(val) + " is not 0 or 1");
+      st.depth_write = val == "1";
+    } else if (key == "cwrite") {
+      st.color_write = 0;
+      if (val != "none") {
+        for (const char c : val) {
+          const char* p = std::strchr(kChannelLetters, c);
+          if (c == '\0' || !p) ctx.fail("colour write mask " + quoted(val) + " is not none or letters of rgba");
+          const unsigned bit = 1u << (p - kChannelLetters);
+          if (st.color_write & bit) ctx.fail("colour write mask " + quoted(val) + " names a channel twice");
+          st.color_write |= bit;
+        }
+      }
+    } else if (key == "attrs") {
+      if (val != "all") {
+        size_t start = 0;
+        for (;;) {
+          const size_t comma = val.find(',', start);
+          const std::string_view name = val.substr(start, comma == std::string_view::npos ? val.npos : comma - start);
+          if (name.empty()) ctx.fail("attribute list " + quoted(val) + " has an empty name");
+          for (const char c : name)
+            if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_')
+              ctx.fail("attribute name " + quoted(name) + " is not a word");
+          st.attrs.emplace_back(name);
+          if (comma == std::string_view::npos) break;
+          start = comma + 1;
+        }
+      }
+    } else {
+      ctx.fail("unknown draw setting " + quoted(key) + " (expected cull, depth, zwrite, cwrite or attrs)");
+    }
+  }
+  return st;
+}
+
+// A draw line for a state, every setting written out.
+std::string draw_line(const DrawState& st) {
+  std::string l = "draw cull=" + cull_word(st.cull) + " depth=" +
+                  (st.depth_test ? kDepthWords[int(st.depth_func)] : "off") + " zwrite=" + (st.depth_write ? "1" : "0") +
+                  " cwrite=";
+  if (st.color_write == 0) l += "none";
+  for (int c = 0; c < 4; ++c)
+    if ((st.color_write >> c) & 1) l += kChannelLetters[c];
+  l += " attrs=";
+  if (st.attrs.empty()) l += "all";
+  for (size_t i = 0; i < st.attrs.size(); ++i) l += (i ? "," : "") + st.attrs[i];
+  return l;
+}
+
 }  // namespace
 
 std::string printable(std::string_view s) {
@@ -114,11 +204,16 @@ void write_triangle_file(const std::string& path, const ClipStream& stream) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error("cannot create '" + path + "': " + std::strerror(errno));
 
-  bool ok = std::fprintf(f, "# rastersim clip-space triangles: %zu\nviewport %d %d\ncull %s\n",
-                         stream.tris.size(), stream.width, stream.height,
-                         stream.cull_back ? "back" : "none") > 0;
-  for (const ClipTriangle& tri : stream.tris) {
-    if (!ok) break;
+  bool ok = std::fprintf(f, "# rastersim clip-space triangles: %zu\nviewport %d %d\n", stream.tris.size(), stream.width,
+                         stream.height) > 0;
+  const std::vector<Draw> draws = stream.draw_list();
+  size_t next_draw = 0;
+  for (size_t t = 0; t <= stream.tris.size(); ++t) {
+    // The draws that start here (an empty draw is a line of its own).
+    while (ok && next_draw < draws.size() && draws[next_draw].first == t)
+      ok = std::fprintf(f, "%s\n", draw_line(draws[next_draw++].state).c_str()) > 0;
+    if (!ok || t == stream.tris.size()) break;
+    const ClipTriangle& tri = stream.tris[t];
     ok = std::fputs("tri", f) >= 0;
     for (const ClipVertex& v : tri.v) {
       for (int c = 0; c < 4; ++c) ok = ok && std::fprintf(f, " %.17g", v.pos[c]) > 0;
@@ -145,6 +240,7 @@ ClipStream read_triangle_file(const std::string& path) {
   bool have_viewport = false;
   int viewport_line = 0;
   bool have_cull = false;
+  bool have_draw = false;
   int line_no = 0;
   std::string line;
   while (std::getline(in, line)) {
@@ -172,15 +268,23 @@ ClipStream read_triangle_file(const std::string& path) {
     } else if (key == "cull") {
       if (have_cull) ctx.fail("duplicate 'cull' line");
       if (!stream.tris.empty()) ctx.fail("'cull' must come before the first triangle");
+      if (have_draw) ctx.fail("'cull' cannot follow a 'draw' line (give the draw cull=back or cull=none)");
       if (nargs != 1) ctx.fail("'cull' needs one word (back or none), got " + std::to_string(nargs));
       if (tok[1] == "back") {
-        stream.cull_back = true;
+        stream.first_state().cull = fmt::cull_mode_e::CullBack;
       } else if (tok[1] == "none") {
-        stream.cull_back = false;
+        stream.first_state().cull = fmt::cull_mode_e::CullNone;
       } else {
         ctx.fail("unknown cull mode " + quoted(tok[1]) + " (expected back or none)");
       }
       have_cull = true;
+    } else if (key == "draw") {
+      if (have_cull) ctx.fail("'draw' cannot follow a 'cull' line (put cull=... on the draw lines instead)");
+      const DrawState st = parse_draw(tok, ctx);
+      // Triangles before the first draw line form a draw of the default state.
+      if (!have_draw && !stream.tris.empty()) stream.first_state();
+      stream.begin_draw(st);
+      have_draw = true;
     } else if (key == "tri") {
       if (!have_viewport) ctx.fail("missing 'viewport W H' line before the first triangle");
       if (nargs < 12) ctx.fail("missing numbers: 'tri' needs 12 (or 24 with colours), got " + std::to_string(nargs));
@@ -211,7 +315,7 @@ ClipStream read_triangle_file(const std::string& path) {
       for (ClipVertex& v : tri.v) derive_surface_values(v);  // the file has no columns for them (yet)
       stream.tris.push_back(tri);
     } else {
-      ctx.fail("unknown keyword " + quoted(key) + " (expected viewport, cull or tri)");
+      ctx.fail("unknown keyword " + quoted(key) + " (expected viewport, cull, draw or tri)");
     }
   }
   if (in.bad()) throw InputError(path + ":" + std::to_string(line_no) + ": read error");

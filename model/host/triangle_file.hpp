@@ -4,7 +4,20 @@
 //   # comment                 from a '#' to the end of the line, whole lines or after a statement;
 //                             blank lines too; a UTF-8 byte-order mark at the start is skipped
 //   viewport W H              exactly once, before any triangle; 1 <= W, H <= 4096
-//   cull back | cull none     optional, at most once, before any triangle
+//   cull back | cull none     optional, at most once, before any triangle: the first draw's culling
+//   draw [KEY=VALUE ...]      opens a draw: the triangles after it, up to the next draw line, are
+//                             drawn with its state (keys in any order, each at most once; a key left
+//                             out takes its default):
+//                               cull=none|back|front            default none
+//                               depth=off|never|less|equal|lequal|greater|notequal|gequal|always
+//                                                               default less
+//                               zwrite=0|1                      default 1
+//                               cwrite=none|LETTERS of rgba     default rgba (the channels written)
+//                               attrs=all|NAME,NAME,...         default all: groups (depth, rhw, color,
+//                                                               texcoord, normal, generic) or rows of
+//                                                               the build's attribute table (Z, R, ...)
+//                             Triangles before the first draw line are a draw of the defaults.
+//                             'cull' and 'draw' lines do not mix.
 //   tri x0 y0 z0 w0 x1 y1 z1 w1 x2 y2 z2 w2 [r0 g0 b0 a0 r1 g1 b1 a1 r2 g2 b2 a2]
 // Triangles are in draw order, positions in clip space (any w: the clipper
 // takes what lies outside the view volume), colours in

@@ -384,9 +384,6 @@ fmt::cfg_t core_cfg(int w, int h) {
   fmt::cfg_t cfg;
   cfg.fb_w = uint64_t(w);
   cfg.fb_h = uint64_t(h);
-  cfg.cull_back = 0;
-  cfg.depth_test = 1;
-  cfg.depth_write = 1;
   cfg.clear_depth = (1u << fmt::DEPTH_BITS) - 1;
   return cfg;
 }
@@ -838,8 +835,6 @@ TEST(Clip, DegenerateTriangles) {
   fmt::cfg_t cfg;
   cfg.fb_w = 200;
   cfg.fb_h = 150;
-  cfg.depth_test = 1;
-  cfg.depth_write = 1;
   ModelCore m(cfg);  // one frame buffer for all (each is 2 x 64 MiB)
   m.clear();
   for (size_t k = 0; k < cases.size(); ++k) {
@@ -1121,9 +1116,6 @@ TEST(Clip, ClippedGridIsWatertight) {
   fmt::cfg_t cfg;
   cfg.fb_w = W;
   cfg.fb_h = H;
-  cfg.cull_back = 0;
-  cfg.depth_test = 1;
-  cfg.depth_write = 1;
   cfg.clear_depth = (1u << fmt::DEPTH_BITS) - 1;
   struct Plane {
     glm::dvec3 o, u, v;  // origin and the two grid directions, camera space

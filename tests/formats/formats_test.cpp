@@ -360,7 +360,10 @@ TEST(Formats, SvPackageHasEveryStructWithItsWidth) {
       {"clip_vtx_t", clip_vtx_t::WIDTH},   {"clip_tri_t", clip_tri_t::WIDTH}, {"screen_vtx_t", screen_vtx_t::WIDTH},
       {"screen_tri_t", screen_tri_t::WIDTH}, {"cull_tri_t", cull_tri_t::WIDTH}, {"edge_t", edge_t::WIDTH},
       {"plane_t", plane_t::WIDTH},         {"setup_tri_t", setup_tri_t::WIDTH}, {"span_t", span_t::WIDTH},
-      {"frag_t", frag_t::WIDTH},           {"cfg_t", cfg_t::WIDTH}};
+      {"frag_t", frag_t::WIDTH},           {"cfg_t", cfg_t::WIDTH},           {"draw_state_t", draw_state_t::WIDTH},
+      {"clip_beat_t", clip_beat_t::WIDTH}, {"screen_beat_t", screen_beat_t::WIDTH},
+      {"cull_beat_t", cull_beat_t::WIDTH}, {"setup_beat_t", setup_beat_t::WIDTH},
+      {"span_beat_t", span_beat_t::WIDTH}, {"frag_beat_t", frag_beat_t::WIDTH}};
   for (const auto& [name, width] : structs)
     EXPECT_NE(t.find(std::string("} ") + name + ";  // " + std::to_string(width) + " bits"), std::string::npos)
         << name << " (" << width << " bits) is not in rs_pkg.sv with that width";

@@ -23,7 +23,7 @@ TEST(FramesAssertions, BrokenHandshakeInTheCoreEndsTheRun) {
   ::testing::internal::CaptureStdout();  // Verilator prints the assertion's message on stdout
   uint64_t fired_at = 0;
   try {
-    sim.draw(in.tris);
+    sim.draw(in.beats);
     ADD_FAILURE() << "no assertion fired; the draw finished";
   } catch (const AssertionError& e) {
     fired_at = e.cycle;

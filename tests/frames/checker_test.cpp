@@ -17,7 +17,7 @@ namespace {
 // (finish() included).
 std::optional<StageMismatch> run_against(CoreSim& sim, const Input& in, StageChecker& checker) {
   try {
-    sim.draw(in.tris, &checker);
+    sim.draw(in.beats, &checker);
     checker.finish();
   } catch (const StageMismatch& m) {
     return m;
@@ -25,11 +25,13 @@ std::optional<StageMismatch> run_against(CoreSim& sim, const Input& in, StageChe
   return std::nullopt;
 }
 
-void expect_names_stage(const StageMismatch& m, const std::string& stage) {
+void expect_names_stage(const StageMismatch& m, const std::string& stage, bool token = false) {
   EXPECT_EQ(m.stage, stage);
   const std::string what = m.what();
   EXPECT_EQ(what.rfind(stage, 0), 0u) << what;  // the message starts with the stream's name
-  EXPECT_NE(what.find("triangle " + std::to_string(m.tri_id)), std::string::npos) << what;
+  EXPECT_NE(what.find((token ? "the state token of draw " : "triangle ") + std::to_string(m.tri_id)),
+            std::string::npos)
+      << what;
   EXPECT_NE(what.find("rtl"), std::string::npos) << what;
 }
 
@@ -41,11 +43,11 @@ class TamperedChecker : public StageChecker {
   TamperedChecker(const fmt::cfg_t& cfg, std::function<uint64_t()> cycle, uint64_t victim, int64_t dx,
                   uint64_t colour_delta = 0)
       : StageChecker(cfg, std::move(cycle)), victim_(victim), dx_(dx), colour_delta_(colour_delta) {}
-  void input(const fmt::clip_tri_t& t) override {
-    if (t.tri_id != victim_) return StageChecker::input(t);
-    fmt::clip_tri_t u = t;
-    u.v[0].x += dx_;
-    u.v[0].attr[fmt::ATTR_R] ^= colour_delta_;
+  void input(const fmt::clip_beat_t& t) override {
+    if (t.kind != fmt::beat_kind_e::BeatPrim || t.prim.tri_id != victim_) return StageChecker::input(t);
+    fmt::clip_beat_t u = t;
+    u.prim.v[0].x += dx_;
+    u.prim.v[0].attr[fmt::ATTR_R] ^= colour_delta_;
     StageChecker::input(u);
   }
 
@@ -59,9 +61,9 @@ class TamperedChecker : public StageChecker {
 uint64_t first_drawn(const Input& in) {
   ModelCore m(in.cfg);
   m.clear();
-  for (const auto& t : in.tris) {
+  for (const auto& t : in.beats) {
     m.draw(t);
-    if (m.counts().triangles_drawn > 0) return t.tri_id;
+    if (m.counts().triangles_drawn > 0) return t.prim.tri_id;
   }
   ADD_FAILURE() << "no triangle drawn";
   return 0;
@@ -77,19 +79,24 @@ TEST(FramesChecker, HonestRunPasses) {
   EXPECT_GT(checker.beats_checked(), 0u);
 }
 
-// Culling flipped on the model's side only: the first back face the RTL
-// drops is a triangle the model hands on to setup.
-TEST(FramesChecker, CullModeDifferenceStopsAtCull) {
+// Culling flipped in the model's input only: the draw's token itself
+// differs, at the first boundary it crosses, named as the draw's token.
+TEST(FramesChecker, CullModeDifferenceStopsAtTheToken) {
   const Input in = scene_input("sphere", 160, 120);
-  ASSERT_EQ(in.cfg.cull_back, 1u);
-  fmt::cfg_t other = in.cfg;
-  other.cull_back = 0;
+  ASSERT_EQ(in.beats.front().kind, fmt::beat_kind_e::BeatState);
+  ASSERT_EQ(in.beats.front().state.cull_mode, fmt::cull_mode_e::CullBack);
   CoreSim sim(in.cfg);
   sim.clear();
-  StageChecker checker(other, [&sim] { return sim.cycle(); });
+  StageChecker checker(in.cfg, [&sim] { return sim.cycle(); });
+  checker.set_model_input([](fmt::clip_beat_t b) {
+    if (b.kind == fmt::beat_kind_e::BeatState) b.state.cull_mode = fmt::cull_mode_e::CullNone;
+    return b;
+  });
   const auto m = run_against(sim, in, checker);
   ASSERT_TRUE(m.has_value());
-  expect_names_stage(*m, "rs_cull -> rs_setup");
+  expect_names_stage(*m, "rs_clipper -> rs_viewport", true);
+  EXPECT_EQ(m->tri_id, 0u) << "draw 0";
+  EXPECT_EQ(m->beat, 0u) << "the stream's first beat";
   EXPECT_NE(std::string(m->what()).find("model"), std::string::npos) << m->what();
   EXPECT_GT(m->cycle, 0u);
 }
@@ -106,7 +113,7 @@ TEST(FramesChecker, ViewportDifferenceStopsAtViewport) {
   const auto m = run_against(sim, in, checker);
   ASSERT_TRUE(m.has_value());
   expect_names_stage(*m, "rs_viewport -> rs_cull");
-  EXPECT_EQ(m->beat, 0u);
+  EXPECT_EQ(m->beat, 1u) << "the first triangle, behind the draw's token";
   EXPECT_EQ(m->tri_id, 0u);
 }
 
@@ -123,7 +130,7 @@ TEST(FramesChecker, ClearDepthDifferenceStopsAtDepth) {
   const auto m = run_against(sim, in, checker);
   ASSERT_TRUE(m.has_value());
   expect_names_stage(*m, "rs_depth -> rs_color_write");
-  EXPECT_EQ(m->beat, 0u);
+  EXPECT_EQ(m->beat, 1u) << "the first fragment, behind the draw's token";
   EXPECT_NE(std::string(m->what()).find("the model does not produce"), std::string::npos) << m->what();
 }
 
@@ -140,7 +147,7 @@ TEST(FramesChecker, OneTriangleMovedIsCaughtOnThatTriangle) {
   ASSERT_TRUE(m.has_value());
   expect_names_stage(*m, "rs_clipper -> rs_viewport");
   EXPECT_EQ(m->tri_id, victim);
-  EXPECT_EQ(m->beat, victim);  // the sphere is inside the guard band: one clipper beat a triangle
+  EXPECT_EQ(m->beat, victim + 1);  // the draw's token, then (inside the guard band) one clipper beat a triangle
 }
 
 // One colour LSB (of 8.16) of one vertex changed on the model's side: the
@@ -162,20 +169,20 @@ TEST(FramesChecker, FinishReportsMissingBeats) {
   CoreSim sim(in.cfg);
   sim.clear();
   StageChecker checker(in.cfg, [&sim] { return sim.cycle(); });
-  sim.draw(in.tris, &checker);
+  sim.draw(in.beats, &checker);
   EXPECT_NO_THROW(checker.finish());
   // The model is told of one more triangle than the RTL got.
-  fmt::clip_tri_t extra = in.tris.front();
-  extra.tri_id = in.tris.size();
-  checker.input(extra);
+  fmt::clip_tri_t extra = triangles_of(in.beats).front();
+  extra.tri_id = in.triangles();
+  checker.input(fmt::clip_beat_t::from_prim(extra));
   try {
     checker.finish();
     FAIL() << "finish() accepted a triangle the RTL never produced";
   } catch (const StageMismatch& m) {
     EXPECT_EQ(m.stage, "rs_clipper -> rs_viewport");
     EXPECT_EQ(std::string(m.what()).rfind(m.stage, 0), 0u) << m.what();
-    EXPECT_EQ(m.tri_id, in.tris.size());
-    EXPECT_EQ(m.beat, in.tris.size());
+    EXPECT_EQ(m.tri_id, in.triangles());
+    EXPECT_EQ(m.beat, in.beats.size()) << "the triangles and the draw's token before them";
     EXPECT_NE(std::string(m.what()).find("stopped"), std::string::npos) << m.what();
   }
 }

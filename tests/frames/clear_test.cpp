@@ -53,10 +53,10 @@ TEST(FastClear, CyclesAreOnePerTile) {
 
 // The model's frame of a run: clear, draw `first`, change the render state
 // to `cfg2`, clear, draw `second`.
-Frame model_redraw(const Input& first, const fmt::cfg_t& cfg2, const std::vector<fmt::clip_tri_t>& second) {
+Frame model_redraw(const Input& first, const fmt::cfg_t& cfg2, const std::vector<fmt::clip_beat_t>& second) {
   ModelCore m(first.cfg);
   m.clear();
-  for (const auto& t : first.tris) m.draw(t);
+  for (const auto& t : first.beats) m.draw(t);
   m.set_cfg(cfg2);
   m.clear();
   for (const auto& t : second) m.draw(t);
@@ -64,13 +64,13 @@ Frame model_redraw(const Input& first, const fmt::cfg_t& cfg2, const std::vector
 }
 
 // The RTL's, each draw checked beat for beat against the model.
-Frame rtl_redraw(const Input& first, const fmt::cfg_t& cfg2, const std::vector<fmt::clip_tri_t>& second,
+Frame rtl_redraw(const Input& first, const fmt::cfg_t& cfg2, const std::vector<fmt::clip_beat_t>& second,
                  uint64_t* clear_cycles = nullptr) {
   CoreSim sim(first.cfg);
   sim.clear();
   try {
     StageChecker c1(first.cfg, [&sim] { return sim.cycle(); });
-    sim.draw(first.tris, &c1);
+    sim.draw(first.beats, &c1);
     c1.finish();
     sim.set_cfg(cfg2);
     const uint64_t cc = sim.clear();
@@ -102,9 +102,9 @@ TEST(FastClear, RedrawWithOtherClearValuesMatchesTheModel) {
     ASSERT_GT(depths.size(), 2000u);
     std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
     cfg2.clear_depth = depths[depths.size() / 2];
-    const Frame model = model_redraw(sphere, cfg2, second->tris);
+    const Frame model = model_redraw(sphere, cfg2, second->beats);
     uint64_t clear_cycles = 0;
-    const Frame rtl = rtl_redraw(sphere, cfg2, second->tris, &clear_cycles);
+    const Frame rtl = rtl_redraw(sphere, cfg2, second->beats, &clear_cycles);
     expect_same_frame(model, rtl);
     EXPECT_EQ(clear_cycles, fast_clear_cycles(160, 120));
     size_t clear_coloured = 0, drawn = 0;
@@ -118,7 +118,7 @@ TEST(FastClear, RedrawWithOtherClearValuesMatchesTheModel) {
     EXPECT_NE(model.color, plain.color);
   }
   // And back: the first render state, a clear, the first draw: the first frame.
-  const Frame again = rtl_redraw(fan, sphere.cfg, sphere.tris);
+  const Frame again = rtl_redraw(fan, sphere.cfg, sphere.beats);
   expect_same_frame(run_model(sphere).frame, again);
 }
 
@@ -139,8 +139,8 @@ TEST(FastClear, ClearBetweenDrawsShowsTheNewColourWhereNotDrawn) {
     ASSERT_NE(first.frame.ids[i], 0u) << "fill draws every pixel";
     ASSERT_FALSE(first.frame.color[i] == cfg2.clear_color && first.frame.depth[i] == cfg2.clear_depth);
   }
-  const Frame rtl = rtl_redraw(fill, cfg2, sphere.tris);
-  const Frame model = model_redraw(fill, cfg2, sphere.tris);
+  const Frame rtl = rtl_redraw(fill, cfg2, sphere.beats);
+  const Frame model = model_redraw(fill, cfg2, sphere.beats);
   expect_same_frame(model, rtl);
   size_t untouched = 0, bad = 0;
   for (size_t i = 0; i < rtl.color.size(); ++i) {

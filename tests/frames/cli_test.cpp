@@ -412,7 +412,7 @@ TEST_F(FramesCli, RenderBothWritesEveryOutput) {
   const Input in = scene_input("sphere", 160, 120);
   const Result model = run_model(in);
   EXPECT_EQ(st["fragments"].get<uint64_t>(), model.counts.fragments);
-  EXPECT_EQ(st["triangles_in"].get<uint64_t>(), in.tris.size());
+  EXPECT_EQ(st["triangles_in"].get<uint64_t>(), in.triangles());
   EXPECT_EQ(st["triangles_drawn"].get<uint64_t>(), model.counts.triangles_drawn);
   EXPECT_EQ(st["clear_cycles"].get<uint64_t>(), fast_clear_cycles(160, 120));
   EXPECT_GT(st["cycles"].get<uint64_t>(), 0u);
@@ -424,7 +424,7 @@ TEST_F(FramesCli, RenderBothWritesEveryOutput) {
   // Ids are k + 1 of visible triangles: some pixels show triangles, each a drawn one.
   size_t shown = 0;
   for (uint32_t id : model.frame.ids) {
-    EXPECT_LE(id, in.tris.size());
+    EXPECT_LE(id, in.triangles());
     shown += id != 0;
   }
   EXPECT_GT(shown, 0u);
@@ -490,7 +490,7 @@ TEST_F(FramesCli, DumpedTrianglesRenderTheSameFrame) {
   const ClipStream s = read_triangle_file(dump.string());
   const ClipStream scene = build_scene("sphere", 160, 120);
   ASSERT_EQ(s.tris.size(), scene.tris.size());
-  EXPECT_EQ(s.cull_back, scene.cull_back);
+  EXPECT_EQ(s.draw_list(), scene.draw_list());
   for (size_t t = 0; t < s.tris.size(); ++t)
     for (int i = 0; i < 3; ++i) {
       ASSERT_EQ(std::memcmp(&s.tris[t].v[i].pos, &scene.tris[t].v[i].pos, sizeof(glm::dvec4)), 0) << t;

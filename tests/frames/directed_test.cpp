@@ -100,10 +100,10 @@ Input make_input(const std::vector<Tri>& tris) {
   ClipStream s;
   s.width = kW;
   s.height = kH;
-  s.cull_back = false;
+  s.first_state().cull = fmt::cull_mode_e::CullNone;
   Input in;
   in.cfg = make_cfg(s);
-  for (size_t i = 0; i < tris.size(); ++i) in.tris.push_back(to_clip_tri(tris[i], i));
+  for (size_t i = 0; i < tris.size(); ++i) in.beats.push_back(fmt::clip_beat_t::from_prim(to_clip_tri(tris[i], i)));
   return in;
 }
 
@@ -188,7 +188,9 @@ class TimingChecker : public StageChecker {
  public:
   TimingChecker(const fmt::cfg_t& cfg, const CoreSim& sim)
       : StageChecker(cfg, [&sim] { return sim.cycle(); }, OnMismatch::KeepGoing), sim_(sim) {}
-  void frag(const fmt::frag_t& f) override {
+  void frag(const fmt::frag_beat_t& b) override {
+    if (b.kind != fmt::beat_kind_e::BeatPrim) return StageChecker::frag(b);
+    const fmt::frag_t& f = b.prim;
     const uint64_t now = sim_.cycle();
     if (any_ && now == last_cycle_ + 1 && f.x == last_.x && f.y == last_.y) {
       ++back_to_back_;
@@ -197,7 +199,7 @@ class TimingChecker : public StageChecker {
     any_ = true;
     last_cycle_ = now;
     last_ = f;
-    StageChecker::frag(f);
+    StageChecker::frag(b);
   }
   uint64_t back_to_back() const { return back_to_back_; }
   const std::vector<std::pair<int, int>>& joints() const { return joints_; }
@@ -224,7 +226,7 @@ RtlRun run_rtl(const Input& in, const StallPlan& stalls = {}) {
   RtlRun run;
   run.r.clear_cycles = sim.clear();
   TimingChecker checker(in.cfg, sim);
-  run.r.cycles = sim.draw(in.tris, &checker, stalls);
+  run.r.cycles = sim.draw(in.beats, &checker, stalls);
   checker.finish();
   if (checker.first_mismatch()) ADD_FAILURE() << "RTL and model differ: " << checker.first_mismatch()->what();
   run.r.beats = checker.beats_checked();
@@ -468,11 +470,11 @@ Redraw draw_clear_draw(const std::vector<Tri>& first, const std::vector<Tri>& se
   {
     ModelCore m(in1.cfg);
     m.clear();
-    for (const auto& t : in1.tris) m.draw(t);
+    for (const auto& t : in1.beats) m.draw(t);
     m.set_cfg(cfg2);
     m.clear();
     const CoreCounts before = m.counts();
-    for (const auto& t : in2.tris) m.draw(t);
+    for (const auto& t : in2.beats) m.draw(t);
     r.model.frame = m.frame();
     r.model.counts = m.counts();
     r.model.counts.fragments -= before.fragments;  // the second draw's alone
@@ -483,7 +485,7 @@ Redraw draw_clear_draw(const std::vector<Tri>& first, const std::vector<Tri>& se
   sim.clear();
   {
     TimingChecker checker(in1.cfg, sim);
-    sim.draw(in1.tris, &checker);
+    sim.draw(in1.beats, &checker);
     checker.finish();
     if (checker.first_mismatch()) ADD_FAILURE() << "first draw: RTL and model differ: " << checker.first_mismatch()->what();
   }
@@ -491,7 +493,7 @@ Redraw draw_clear_draw(const std::vector<Tri>& first, const std::vector<Tri>& se
   sim.set_cfg(cfg2);
   r.rtl.r.clear_cycles = sim.clear();
   TimingChecker checker(cfg2, sim);
-  r.rtl.r.cycles = sim.draw(in2.tris, &checker);
+  r.rtl.r.cycles = sim.draw(in2.beats, &checker);
   checker.finish();
   if (checker.first_mismatch()) ADD_FAILURE() << "second draw: RTL and model differ: " << checker.first_mismatch()->what();
   r.rtl.r.counts = sim.counts();

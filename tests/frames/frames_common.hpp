@@ -20,16 +20,22 @@
 
 namespace rs::test {
 
-// A scene (or any clip-space stream) in the form the hardware receives.
+// A scene (or any clip-space stream) in the form the hardware receives:
+// each draw's state token, then its triangles.
 struct Input {
   fmt::cfg_t cfg;
-  std::vector<fmt::clip_tri_t> tris;
+  std::vector<fmt::clip_beat_t> beats;
+  size_t triangles() const {
+    size_t n = 0;
+    for (const auto& b : beats) n += b.kind == fmt::beat_kind_e::BeatPrim;
+    return n;
+  }
 };
 
 inline Input hardware_input(const ClipStream& s) {
   Input in;
   in.cfg = make_cfg(s);
-  in.tris = to_hardware(s, in.cfg);
+  in.beats = to_hardware(s, in.cfg);
   return in;
 }
 
@@ -55,7 +61,7 @@ struct Result {
 inline Result run_model(const Input& in) {
   ModelCore m(in.cfg);
   m.clear();
-  for (const auto& t : in.tris) m.draw(t);
+  for (const auto& t : in.beats) m.draw(t);
   Result r;
   r.frame = m.frame();
   r.counts = m.counts();
@@ -69,7 +75,7 @@ inline Result run_rtl_checked(const Input& in, const StallPlan& stalls = {}) {
   Result r;
   r.clear_cycles = sim.clear();
   StageChecker checker(in.cfg, [&sim] { return sim.cycle(); });
-  r.cycles = sim.draw(in.tris, &checker, stalls);
+  r.cycles = sim.draw(in.beats, &checker, stalls);
   checker.finish();
   r.beats = checker.beats_checked();
   r.counts = sim.counts();

@@ -51,7 +51,7 @@ class FramesRtlVsModel : public ::testing::TestWithParam<FrameCase> {};
 TEST_P(FramesRtlVsModel, IdenticalFramesAndCounts) {
   const FrameCase& c = GetParam();
   const Input in = scene_input(c.scene, c.w, c.h);
-  ASSERT_FALSE(in.tris.empty());
+  ASSERT_GT(in.triangles(), 0u);
   const Result model = run_model(in);
 
   Result rtl;
@@ -65,14 +65,14 @@ TEST_P(FramesRtlVsModel, IdenticalFramesAndCounts) {
 
   // The comparison is not vacuous: the scene drew something, every beat was
   // compared, and the ids name triangles of the stream.
-  EXPECT_EQ(model.counts.triangles_in, in.tris.size());
+  EXPECT_EQ(model.counts.triangles_in, in.triangles());
   EXPECT_GT(model.counts.triangles_drawn, 0u);
   EXPECT_GT(model.counts.fragments, 0u);
   EXPECT_EQ(model.counts.fragments, model.counts.depth_pass + model.counts.depth_fail);
   EXPECT_GE(rtl.beats, model.counts.triangles_drawn + model.counts.spans + model.counts.fragments);
   uint64_t covered = 0, overdraw = 0;
   for (size_t i = 0; i < model.frame.ids.size(); ++i) {
-    EXPECT_LE(model.frame.ids[i], in.tris.size());
+    EXPECT_LE(model.frame.ids[i], in.triangles());
     covered += model.frame.ids[i] != 0;
     overdraw += model.frame.overdraw[i];
   }
@@ -114,7 +114,7 @@ TEST_P(FramesRtlWithStalls, SameFramesAndBeats) {
   {
     CoreSim sim(in.cfg);
     sim.clear();
-    plain_cycles = sim.draw(in.tris);
+    plain_cycles = sim.draw(in.beats);
   }
   uint64_t beats = 0;
   for (uint32_t seed : {1u, 2u}) {
@@ -157,16 +157,17 @@ TEST(FramesRtlVsModel, TwoDrawsAndARedraw) {
   sim.clear();
   StageChecker checker(in.cfg, [&sim] { return sim.cycle(); });
   // Ids continue across the two draws so the monitor tells them apart.
-  std::vector<fmt::clip_tri_t> second = more.tris;
-  for (auto& t : second) t.tri_id += in.tris.size();
+  std::vector<fmt::clip_beat_t> second = more.beats;
+  for (auto& t : second)
+    if (t.kind == fmt::beat_kind_e::BeatPrim) t.prim.tri_id += in.triangles();
   try {
-    sim.draw(in.tris, &checker);
+    sim.draw(in.beats, &checker);
     sim.draw(second, &checker);
     checker.finish();
   } catch (const StageMismatch& m) {
     FAIL() << m.what();
   }
-  for (const auto& t : in.tris) model.draw(t);
+  for (const auto& t : in.beats) model.draw(t);
   for (const auto& t : second) model.draw(t);
   expect_same_frame(model.frame(), sim.frame());
   expect_same_counts(model.counts(), sim.counts());
@@ -175,7 +176,7 @@ TEST(FramesRtlVsModel, TwoDrawsAndARedraw) {
   sim.clear();
   StageChecker again_checker(in.cfg, [&sim] { return sim.cycle(); });
   try {
-    sim.draw(in.tris, &again_checker);
+    sim.draw(in.beats, &again_checker);
     again_checker.finish();
   } catch (const StageMismatch& m) {
     FAIL() << "redraw: " << m.what();
@@ -191,7 +192,7 @@ ClipStream clipping_stream(int w, int h) {
   ClipStream s;
   s.width = w;
   s.height = h;
-  s.cull_back = false;
+  s.first_state().cull = fmt::cull_mode_e::CullNone;
   auto tri = [&](glm::vec4 a, glm::vec4 b, glm::vec4 c) {
     ClipTriangle t;
     t.v[0].pos = a, t.v[1].pos = b, t.v[2].pos = c;
@@ -228,7 +229,7 @@ TEST(FramesRtlVsModel, ClippedStream) {
   EXPECT_GT(model.counts.clip_accepted, 0u);
   EXPECT_GT(model.counts.clip_emitted, model.counts.clip_accepted + model.counts.clip_clipped);
   EXPECT_GT(model.counts.fragments, 1000u);
-  EXPECT_EQ(model.counts.triangles_in, in.tris.size());
+  EXPECT_EQ(model.counts.triangles_in, in.triangles());
   for (const StallPlan& stalls : {StallPlan{}, StallPlan{0.3, 0.3, 11}}) {
     SCOPED_TRACE(stalls.input_gap > 0 ? "with stalls" : "no stalls");
     Result rtl;

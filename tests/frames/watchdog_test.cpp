@@ -18,13 +18,14 @@ struct BeatClock : StageSink {
   uint64_t last = 0, frags = 0, passes = 0, inputs = 0;
   explicit BeatClock(const CoreSim& s) : sim(s) {}
   void beat() { last = sim.cycle(); }
-  void input(const fmt::clip_tri_t&) override { beat(), ++inputs; }
-  void screen(const fmt::screen_tri_t&) override { beat(); }
-  void cull(const fmt::cull_tri_t&) override { beat(); }
-  void setup(const fmt::setup_tri_t&) override { beat(); }
-  void span(const fmt::span_t&) override { beat(); }
-  void frag(const fmt::frag_t&) override { beat(), ++frags; }
-  void pass(const fmt::frag_t&) override { beat(), ++passes; }
+  static bool prim(fmt::beat_kind_e k) { return k == fmt::beat_kind_e::BeatPrim; }
+  void input(const fmt::clip_beat_t& b) override { beat(), inputs += prim(b.kind); }
+  void screen(const fmt::screen_beat_t&) override { beat(); }
+  void cull(const fmt::cull_beat_t&) override { beat(); }
+  void setup(const fmt::setup_beat_t&) override { beat(); }
+  void span(const fmt::span_beat_t&) override { beat(); }
+  void frag(const fmt::frag_beat_t& b) override { beat(), frags += prim(b.kind); }
+  void pass(const fmt::frag_beat_t& b) override { beat(), passes += prim(b.kind); }
 };
 
 struct RanAway : std::runtime_error {
@@ -44,7 +45,7 @@ TEST(FramesWatchdog, StuckColourWriteEndsTheRun) {
   // Far more than a stuck run may take; progress() is called every 65536 cycles.
   const uint64_t give_up = start + 10 * CoreSim::WATCHDOG_CYCLES + 1'000'000;
   try {
-    sim.draw(in.tris, &clock, {}, [&](uint64_t) {
+    sim.draw(in.beats, &clock, {}, [&](uint64_t) {
       if (sim.cycle() > give_up) throw RanAway("no watchdog after " + std::to_string(sim.cycle() - start) + " cycles");
     });
     FAIL() << "draw() returned with the colour write stalled";
@@ -70,22 +71,27 @@ TEST(FramesWatchdog, StuckColourWriteEndsTheRun) {
 TEST(FramesWatchdog, NothingToWriteIsNotStuck) {
   const Input in = scene_input("sphere", 160, 120);
   Input back = in;
-  back.tris.clear();
-  for (const auto& t : in.tris) {
-    const auto screen = rs_viewport(in.cfg, t);
+  back.beats.clear();
+  ASSERT_EQ(in.beats.front().kind, fmt::beat_kind_e::BeatState);
+  const fmt::draw_state_t st = in.beats.front().state;
+  ASSERT_EQ(st.cull_mode, fmt::cull_mode_e::CullBack);
+  back.beats.push_back(in.beats.front());  // the sphere's draw: back faces culled
+  for (const auto& t : in.beats) {
+    if (t.kind != fmt::beat_kind_e::BeatPrim) continue;
+    const auto screen = rs_viewport(in.cfg, t.prim);
     CullResult why = CullResult::Kept;
-    if (screen && !rs_cull(in.cfg, *screen, &why) && why == CullResult::BackFace) back.tris.push_back(t);
-    if (back.tris.size() == 8) break;
+    if (screen && !rs_cull(st, *screen, &why) && why == CullResult::BackFace) back.beats.push_back(t);
+    if (back.triangles() == 8) break;
   }
-  ASSERT_EQ(back.tris.size(), 8u);
+  ASSERT_EQ(back.triangles(), 8u);
   CoreSim sim(in.cfg);
   sim.clear();
   sim.force_stall(true);
   BeatClock clock(sim);
-  EXPECT_NO_THROW(sim.draw(back.tris, &clock));
-  EXPECT_EQ(clock.inputs, back.tris.size());
+  EXPECT_NO_THROW(sim.draw(back.beats, &clock));
+  EXPECT_EQ(clock.inputs, back.triangles());
   EXPECT_EQ(clock.frags, 0u);
-  EXPECT_EQ(sim.counts().culled_back, back.tris.size());
+  EXPECT_EQ(sim.counts().culled_back, back.triangles());
 }
 
 }  // namespace

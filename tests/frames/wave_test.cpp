@@ -28,13 +28,13 @@ struct SpanClock : StageChecker {
   std::optional<uint64_t> span_cycle, last_frag_cycle;
   SpanClock(const fmt::cfg_t& cfg, const CoreSim& s, uint64_t t, uint64_t yy)
       : StageChecker(cfg, [&s] { return s.cycle(); }), sim(s), tri(t), y(yy) {}
-  void span(const fmt::span_t& v) override {
+  void span(const fmt::span_beat_t& v) override {
     StageChecker::span(v);
-    if (v.tri_id == tri && v.y == y) span_cycle = sim.cycle();
+    if (v.kind == fmt::beat_kind_e::BeatPrim && v.prim.tri_id == tri && v.prim.y == y) span_cycle = sim.cycle();
   }
-  void frag(const fmt::frag_t& v) override {
+  void frag(const fmt::frag_beat_t& v) override {
     StageChecker::frag(v);
-    if (v.tri_id == tri && v.y == y) last_frag_cycle = sim.cycle();
+    if (v.kind == fmt::beat_kind_e::BeatPrim && v.prim.tri_id == tri && v.prim.y == y) last_frag_cycle = sim.cycle();
   }
 };
 
@@ -70,7 +70,7 @@ WaveRun run_with_wave(const Input& in, const WaveWindow& w, uint64_t tri = ~0ull
     r.clear_cycles = sim.clear();
     SpanClock clock(in.cfg, sim, tri, y);
     try {
-      sim.draw(in.tris, &clock);
+      sim.draw(in.beats, &clock);
       clock.finish();
     } catch (const StageMismatch& m) {
       ADD_FAILURE() << m.what();
@@ -190,12 +190,14 @@ TEST(FramesWave, SpanWindowAtTheEndStopsWithTheDraw) {
   // Fan triangle 63 is the last one; find its last row from the model's spans.
   struct LastSpan : StageSink {
     fmt::span_t last;
-    void span(const fmt::span_t& s) override { last = s; }
+    void span(const fmt::span_beat_t& s) override {
+      if (s.kind == fmt::beat_kind_e::BeatPrim) last = s.prim;
+    }
   } spy;
   {
     ModelCore m(in.cfg);
     m.clear();
-    for (const auto& t : in.tris) m.draw(t, &spy);
+    for (const auto& t : in.beats) m.draw(t, &spy);
   }
   WaveWindow w;
   w.path = dir.file("end.fst");

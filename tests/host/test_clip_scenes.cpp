@@ -38,9 +38,9 @@ TEST(ClipScenes, EveryVertexRepresentable) {
       SCOPED_TRACE(std::string(name) + " " + std::to_string(w) + "x" + std::to_string(h));
       const ClipStream s = build_scene(name, w, h);
       ASSERT_FALSE(s.tris.empty());
-      EXPECT_FALSE(s.cull_back);
+      EXPECT_EQ(s.first_state().cull, fmt::cull_mode_e::CullNone);
       std::vector<fmt::clip_tri_t> hw;
-      ASSERT_NO_THROW(hw = to_hardware(s, make_cfg(s)));
+      ASSERT_NO_THROW(hw = triangles_of(to_hardware(s, make_cfg(s))));
       ASSERT_EQ(hw.size(), s.tris.size());
       // Within the accepted range with room to spare (not just by luck).
       double biggest = 0.0;
@@ -54,7 +54,7 @@ TEST(ClipScenes, EveryVertexRepresentable) {
 
 TEST(ClipStressScene, VerticesBehindTheEye) {
   const ClipStream s = build_scene("clip-stress", 640, 480);
-  const auto hw = to_hardware(s, make_cfg(s));
+  const auto hw = triangles_of(to_hardware(s, make_cfg(s)));
   size_t behind = 0, zero_or_behind_fixed = 0, total = 0, mixed = 0;
   for (size_t k = 0; k < s.tris.size(); ++k) {
     int neg = 0;
@@ -77,7 +77,7 @@ TEST(ClipStressScene, VerticesBehindTheEye) {
 TEST(ClipStressScene, ExercisesEveryClipperPath) {
   const Scene scene = clip_stress_scene(640, 480);
   const ClipStream s = build_scene("clip-stress", 640, 480);
-  const auto hw = to_hardware(s, make_cfg(s));
+  const auto hw = triangles_of(to_hardware(s, make_cfg(s)));
   const auto ranges = object_ranges(scene);
   ASSERT_EQ(ranges.size(), 4u);
   ASSERT_EQ(ranges.back().second, hw.size());

@@ -250,7 +250,7 @@ TEST(IdealFrame, TessellatedSphereConvergesToTheIdeal) {
     const fmt::cfg_t cfg = make_cfg(s);
     ModelCore core(cfg);
     core.clear();
-    for (const fmt::clip_tri_t& t : to_hardware(s, cfg)) core.draw(t);
+    for (const fmt::clip_beat_t& t : to_hardware(s, cfg)) core.draw(t);
     const Frame fr = core.frame();
     int wrong = 0;
     for (size_t i = 0; i < fr.ids.size(); ++i) wrong += (fr.ids[i] != 0) != bool(ideal.centre_hit[i]);

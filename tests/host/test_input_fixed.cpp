@@ -34,7 +34,7 @@ int64_t converted(double x) {
   t.v[1].pos = {1.0, 0.0, 0.0, 1.0};
   t.v[2].pos = {0.0, 1.0, 0.0, 1.0};
   s.tris.push_back(t);
-  return to_hardware(s, make_cfg(s))[0].v[0].x;
+  return triangles_of(to_hardware(s, make_cfg(s)))[0].v[0].x;
 }
 
 TEST(InputFixed, RandomValuesRoundToTheNearestStep) {

@@ -112,7 +112,7 @@ TEST(Scenes, SubpixelTrianglesAreSmallerThanAPixel) {
   const fmt::cfg_t cfg = make_cfg(s);
   ModelCore core(cfg);
   core.clear();
-  for (const fmt::clip_tri_t& t : to_hardware(s, cfg)) core.draw(t);
+  for (const fmt::clip_beat_t& t : to_hardware(s, cfg)) core.draw(t);
   const double drawn = double(core.counts().triangles_drawn) / double(s.tris.size());
   EXPECT_GT(drawn, 0.05);
   EXPECT_LT(drawn, 0.4);
@@ -135,7 +135,7 @@ TEST(Scenes, Deterministic) {
 TEST(SphereScene, LectureSphereInsideViewVolume) {
   for (auto [w, h] : {std::pair{640, 480}, {480, 640}, {1920, 1080}, {64, 64}}) {
     const ClipStream s = build_scene("sphere", w, h);
-    EXPECT_TRUE(s.cull_back);
+    EXPECT_EQ(s.first_state().cull, fmt::cull_mode_e::CullBack);
     EXPECT_EQ(s.tris.size(), 16u * 8u * 2u);
     double ymin = 1, ymax = -1, xmin = 1, xmax = -1;
     for (const ClipTriangle& t : s.tris)
@@ -218,7 +218,7 @@ TEST(MeshScene, FrontFacesCounterClockwise) {
 TEST(MeshScene, InsideScreenNotCulledAndWatertight) {
   for (auto [w, h] : {std::pair{640, 480}, {300, 900}}) {
     const ClipStream s = build_scene("mesh", w, h);
-    EXPECT_FALSE(s.cull_back);
+    EXPECT_EQ(s.first_state().cull, fmt::cull_mode_e::CullNone);
     EXPECT_EQ(s.tris.size(), 40u * 20u * 2u + 48u * 24u * 2u);
     for (const ClipTriangle& t : s.tris)
       for (const ClipVertex& v : t.v) ASSERT_TRUE(strictly_inside(v.pos));
@@ -246,7 +246,7 @@ TEST(MeshScene, InsideScreenNotCulledAndWatertight) {
 
 TEST(FillScene, FourScreenTilingsInsideViewVolume) {
   const ClipStream s = build_scene("fill", kW, kH);
-  EXPECT_FALSE(s.cull_back);
+  EXPECT_EQ(s.first_state().cull, fmt::cull_mode_e::CullNone);
   ASSERT_EQ(s.tris.size(), 8u);
   std::set<std::tuple<float, float, float>> colours;
   for (std::size_t k = 0; k < s.tris.size(); ++k) {
@@ -274,7 +274,7 @@ TEST(FillScene, FourScreenTilingsInsideViewVolume) {
 
 TEST(FanScene, TilesScreenExactlyOnce) {
   const ClipStream s = build_scene("fan", kW, kH);
-  EXPECT_FALSE(s.cull_back);
+  EXPECT_EQ(s.first_state().cull, fmt::cull_mode_e::CullNone);
   ASSERT_EQ(s.tris.size(), 64u);
   double total = 0;
   for (const ClipTriangle& t : s.tris) {

@@ -40,7 +40,7 @@ std::string write_text(const std::string& tag, const std::string& text) {
 void expect_same_bits(const ClipStream& a, const ClipStream& b) {
   EXPECT_EQ(a.width, b.width);
   EXPECT_EQ(a.height, b.height);
-  EXPECT_EQ(a.cull_back, b.cull_back);
+  EXPECT_EQ(a.draw_list(), b.draw_list()) << "the draws and their states";
   ASSERT_EQ(a.tris.size(), b.tris.size());
   for (size_t t = 0; t < a.tris.size(); ++t)
     for (int i = 0; i < 3; ++i) {
@@ -68,7 +68,7 @@ TEST(TriangleFile, RoundTripsAwkwardFloats) {
   ClipStream s;
   s.width = 1;
   s.height = 4096;
-  s.cull_back = true;
+  s.first_state().cull = fmt::cull_mode_e::CullBack;
   const float lim = std::numeric_limits<float>::max();
   const float vals[] = {-0.0f, 1e-40f /* subnormal */, std::numeric_limits<float>::min(), 0.1f, 1.0f / 3.0f,
                         -123456.789f, lim, -lim, 16777217.0f, 3.14159274f};
@@ -126,7 +126,7 @@ TEST(TriangleFile, ReadsDefaultsCommentsAndBlanks) {
   const ClipStream s = read_triangle_file(path);
   EXPECT_EQ(s.width, 320);
   EXPECT_EQ(s.height, 200);
-  EXPECT_FALSE(s.cull_back);
+  EXPECT_EQ(s.first_state().cull, fmt::cull_mode_e::CullNone);
   ASSERT_EQ(s.tris.size(), 2u);
   EXPECT_EQ(s.tris[0].v[2].pos, glm::dvec4(0, 1, 0.5, 2));
   for (const auto& v : s.tris[0].v) EXPECT_EQ(v.rgba, glm::vec4(1, 1, 1, 1)) << "default white";
@@ -140,7 +140,7 @@ TEST(TriangleFile, NoTrianglesIsAnEmptyStream) {
   const ClipStream s = read_triangle_file(path);
   fs::remove(path);
   EXPECT_TRUE(s.tris.empty());
-  EXPECT_TRUE(s.cull_back);
+  EXPECT_EQ(s.first_state().cull, fmt::cull_mode_e::CullBack);
 }
 
 TEST(TriangleFile, MissingFileIsInputError) {

@@ -32,6 +32,9 @@ using fmt::cfg_t;
 using fmt::frag_t;
 using fmt::screen_tri_t;
 using fmt::span_t;
+using fmt::beat_kind_e;
+using fmt::cull_mode_e;
+using fmt::draw_state_t;
 
 constexpr int64_t kSub = int64_t(1) << fmt::SUBPIX_BITS;                         // subpixels per pixel
 constexpr int64_t kHalf = kSub / 2;                                                // pixel centre offset
@@ -61,16 +64,19 @@ inline uint64_t test_seed(uint64_t dflt) {
   return dflt;
 }
 
-inline cfg_t make_test_cfg(int w, int h, bool cull_back = false) {
+inline cfg_t make_test_cfg(int w, int h) {
   cfg_t c;
   c.fb_w = uint64_t(w);
   c.fb_h = uint64_t(h);
-  c.cull_back = cull_back ? 1 : 0;
-  c.depth_test = 1;
-  c.depth_write = 1;
   c.clear_color = 0xFF000000u;
   c.clear_depth = uint64_t(kDepthMax);
   return c;
+}
+// The reset draw state (no culling, LESS with writes, every row), back faces culled if asked.
+inline draw_state_t make_test_state(bool cull_back = false) {
+  draw_state_t s = draw_state_reset();
+  if (cull_back) s.cull_mode = cull_mode_e::CullBack;
+  return s;
 }
 
 // A snapped screen-space vertex with attributes: X, Y in subpixels (16.8),
@@ -186,9 +192,9 @@ struct Raster {
   std::optional<fmt::setup_tri_t> setup;
   std::vector<span_t> spans;
 };
-inline Raster raster_setup(const cfg_t& cfg, const screen_tri_t& t) {
+inline Raster raster_setup(const cfg_t& cfg, const screen_tri_t& t, const draw_state_t& st = draw_state_reset()) {
   Raster r;
-  r.cull = rs_cull(cfg, t);
+  r.cull = rs_cull(st, t);
   if (!r.cull) return r;
   r.setup = rs_setup(cfg, *r.cull);
   if (!r.setup) return r;
@@ -197,8 +203,9 @@ inline Raster raster_setup(const cfg_t& cfg, const screen_tri_t& t) {
 }
 // Calls fn(span, frags of that span) span by span (memory stays small for big triangles).
 inline Raster raster_each(const cfg_t& cfg, const screen_tri_t& t,
-                          const std::function<void(const span_t&, const std::vector<frag_t>&)>& fn) {
-  Raster r = raster_setup(cfg, t);
+                          const std::function<void(const span_t&, const std::vector<frag_t>&)>& fn,
+                          const draw_state_t& st = draw_state_reset()) {
+  Raster r = raster_setup(cfg, t, st);
   std::vector<frag_t> frags;
   for (const span_t& s : r.spans) {
     frags.clear();
@@ -207,11 +214,12 @@ inline Raster raster_each(const cfg_t& cfg, const screen_tri_t& t,
   }
   return r;
 }
-inline std::vector<Pixel> model_coverage(const cfg_t& cfg, const screen_tri_t& t) {
+inline std::vector<Pixel> model_coverage(const cfg_t& cfg, const screen_tri_t& t,
+                                         const draw_state_t& st = draw_state_reset()) {
   std::vector<Pixel> out;
   raster_each(cfg, t, [&](const span_t&, const std::vector<frag_t>& fr) {
     for (const frag_t& f : fr) out.push_back({int64_t(f.x), int64_t(f.y)});
-  });
+  }, st);
   return out;
 }
 

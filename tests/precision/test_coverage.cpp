@@ -358,7 +358,7 @@ TEST(PrecCoverage, RandomTrianglesMatchExactReference) {
         v.x = std::clamp<int64_t>(v.x, -kGuard, kGuard - 1);
         v.y = std::clamp<int64_t>(v.y, -kGuard, kGuard - 1);
       }
-      const auto c = rs_cull(cfg, t);
+      const auto c = rs_cull(draw_state_reset(), t);
       if (!c) {
         ++dropped;
         EXPECT_TRUE(ref_coverage(cfg, t).empty());
@@ -377,16 +377,22 @@ TEST(PrecCoverage, RandomTrianglesMatchExactReference) {
 // Culling does not change coverage: a back face rendered with culling off
 // covers what the reference says; with culling on it is dropped entirely.
 TEST(PrecCoverage, BackFacesAndCulling) {
-  const cfg_t off = make_test_cfg(32, 32, false), on = make_test_cfg(32, 32, true);
+  const cfg_t cfg = make_test_cfg(32, 32);
+  const draw_state_t off = make_test_state(false), on = make_test_state(true);
   // Counter-clockwise in NDC = clockwise on screen (Y down) = negative screen area2: front.
   const screen_tri_t front = stri(svtx(P(2), P(2)), svtx(P(2), P(20)), svtx(P(25), P(10)));
   const screen_tri_t back = stri(svtx(P(2), P(2)), svtx(P(25), P(10)), svtx(P(2), P(20)));
-  EXPECT_EQ(model_coverage(off, front), ref_coverage(off, front));
-  EXPECT_EQ(model_coverage(off, back), ref_coverage(off, back));
-  EXPECT_EQ(model_coverage(off, back), model_coverage(off, front));
-  EXPECT_EQ(model_coverage(on, front), ref_coverage(on, front));
-  EXPECT_TRUE(model_coverage(on, back).empty());
-  EXPECT_FALSE(model_coverage(on, front).empty());
+  EXPECT_EQ(model_coverage(cfg, front, off), ref_coverage(cfg, front));
+  EXPECT_EQ(model_coverage(cfg, back, off), ref_coverage(cfg, back));
+  EXPECT_EQ(model_coverage(cfg, back, off), model_coverage(cfg, front, off));
+  EXPECT_EQ(model_coverage(cfg, front, on), ref_coverage(cfg, front));
+  EXPECT_TRUE(model_coverage(cfg, back, on).empty());
+  EXPECT_FALSE(model_coverage(cfg, front, on).empty());
+  // Front faces culled: the other way round.
+  draw_state_t front_st = off;
+  front_st.cull_mode = cull_mode_e::CullFront;
+  EXPECT_TRUE(model_coverage(cfg, front, front_st).empty());
+  EXPECT_EQ(model_coverage(cfg, back, front_st), ref_coverage(cfg, back));
 }
 
 }  // namespace

@@ -397,7 +397,7 @@ TEST(PrecSpanInterp, WorstCaseFarFromPlaneOrigin) {
     t.v[2].y = at(-sy, uni(0, 255));
     for (auto& vx : t.v)
       for (int k = 0; k < fmt::NUM_ATTRS; ++k) vx.attr[k] = uint64_t(uni(0, int64_t(attr_vtx_one(size_t(k)))));
-    auto c = rs_cull(cfg, t);
+    auto c = rs_cull(draw_state_reset(), t);
     if (!c) continue;
     auto s = rs_setup(cfg, *c);
     if (!s) continue;
@@ -497,10 +497,15 @@ TEST(PrecSpanInterp, ScenesHaveNoSteepGradients) {
       const ClipStream cs = build_scene(scene, sz[0], sz[1]);
       const cfg_t cfg = make_cfg(cs);
       uint64_t sat = 0, drawn = 0;
-      for (const auto& t : to_hardware(cs, cfg)) {
-        auto s = rs_viewport(cfg, t);
+      draw_state_t st = draw_state_reset();
+      for (const auto& b : to_hardware(cs, cfg)) {
+        if (b.kind == beat_kind_e::BeatState) {
+          st = b.state;
+          continue;
+        }
+        auto s = rs_viewport(cfg, b.prim);
         if (!s) continue;
-        auto c = rs_cull(cfg, *s);
+        auto c = rs_cull(st, *s);
         if (!c) continue;
         auto u = rs_setup(cfg, *c);
         if (!u) continue;

@@ -311,7 +311,7 @@ TEST(PrecSnapping, FromFloatWithinHalfSubpixelPlusInputQuantization) {
       const cfg_t cfg = make_cfg(cs);
       std::vector<fmt::clip_tri_t> hw;
       try {
-        hw = to_hardware(cs, cfg);
+        hw = triangles_of(to_hardware(cs, cfg));
       } catch (const InputRangeError&) {
         ++refused;  // beyond the clip-space input range: refused by the host, never wrapped
         continue;

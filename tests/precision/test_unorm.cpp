@@ -65,9 +65,15 @@ TEST(PrecUnorm, ExhaustiveAroundBoundaries) {
 struct Collect : StageSink {
   std::vector<span_t> spans;
   std::vector<frag_t> frags, passed;
-  void span(const span_t& s) override { spans.push_back(s); }
-  void frag(const frag_t& f) override { frags.push_back(f); }
-  void pass(const frag_t& f) override { passed.push_back(f); }
+  void span(const fmt::span_beat_t& s) override {
+    if (s.kind == fmt::beat_kind_e::BeatPrim) spans.push_back(s.prim);
+  }
+  void frag(const fmt::frag_beat_t& f) override {
+    if (f.kind == fmt::beat_kind_e::BeatPrim) frags.push_back(f.prim);
+  }
+  void pass(const fmt::frag_beat_t& f) override {
+    if (f.kind == fmt::beat_kind_e::BeatPrim) passed.push_back(f.prim);
+  }
 };
 
 // 0.0 -> 0 and 1.0 -> 255 / 2^24 - 1 exactly, end to end from float clip space,
@@ -90,7 +96,7 @@ TEST(PrecUnorm, ZeroAndOneMapExactly) {
       for (auto& v : tri.v) v.rgba = col;
       cs.tris.push_back(tri);
       const cfg_t cfg = make_cfg(cs);
-      const auto hw = to_hardware(cs, cfg);
+      const auto hw = triangles_of(to_hardware(cs, cfg));
       for (int i = 0; i < 3; ++i)
         for (int c = 0; c < 4; ++c)
           ASSERT_EQ(hw[0].v[i].attr[COLOR_ROWS[size_t(c)]], col[c] == 1.0f ? uint64_t(kColorOne) : 0u);
@@ -194,7 +200,7 @@ TEST(PrecUnorm, HostColourConversion) {
     tri.v[2].pos = {0, 0.5f, 0, 1};
     for (auto& v : tri.v) v.rgba = glm::vec4(c);
     cs.tris.push_back(tri);
-    const auto hw = to_hardware(cs, cfg);
+    const auto hw = triangles_of(to_hardware(cs, cfg));
     const long double cl = std::clamp<long double>(c, 0, 1);
     const long double exact = cl * kColorOne;
     const int64_t got = int64_t(hw[0].v[0].attr[fmt::ATTR_R]);

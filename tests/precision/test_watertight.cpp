@@ -27,7 +27,7 @@ namespace {
 
 Frame render(const ClipStream& cs, bool cull_back, StageSink* sink = nullptr) {
   ClipStream s = cs;
-  s.cull_back = cull_back;
+  s.first_state().cull = cull_back ? fmt::cull_mode_e::CullBack : fmt::cull_mode_e::CullNone;
   const cfg_t cfg = make_cfg(s);
   const auto hw = to_hardware(s, cfg);
   ModelCore core(cfg);
@@ -41,7 +41,7 @@ TEST(PrecWatertight, FanSceneCoversEveryPixelOnce) {
                           {2, 2},     {3, 1},     {1023, 767}, {1920, 1080}};
   for (const auto& sz : sizes) {
     const ClipStream cs = build_scene("fan", sz[0], sz[1]);
-    const Frame f = render(cs, cs.cull_back);
+    const Frame f = render(cs, cs.first_state().cull == fmt::cull_mode_e::CullBack);
     ASSERT_EQ(f.width, sz[0]);
     uint64_t bad = 0;
     int bx = -1, by = -1;
@@ -154,7 +154,7 @@ TEST(PrecWatertight, RandomFansCoverEveryPixelOnce) {
   for (const auto& sz : sizes) {
     const int W = sz[0], H = sz[1];
     // One core per size (its memories are 128 MiB): after the j-th fan every pixel has overdraw j.
-    const cfg_t cfg = make_test_cfg(W, H, false);
+    const cfg_t cfg = make_test_cfg(W, H);
     ModelCore core(cfg);
     core.clear();
     for (uint32_t j = 1; j <= 50;) {
@@ -210,11 +210,15 @@ struct FaceCounter : StageSink {
   bool front = false;
   std::vector<uint32_t> nfront, nback;
   FaceCounter(int w, int h) : W(w), H(h), nfront(size_t(w) * h), nback(size_t(w) * h) {}
-  void screen(const fmt::screen_tri_t& t) override {
+  void screen(const fmt::screen_beat_t& b) override {
+    if (b.kind != fmt::beat_kind_e::BeatPrim) return;
+    const fmt::screen_tri_t& t = b.prim;
     const i128 a2 = (i128(t.v[1].x) - t.v[0].x) * (t.v[2].y - t.v[0].y) - (i128(t.v[2].x) - t.v[0].x) * (t.v[1].y - t.v[0].y);
     front = a2 < 0;  // counter-clockwise in NDC (Y up) is clockwise with Y down
   }
-  void frag(const frag_t& f) override { ++(front ? nfront : nback)[size_t(f.y) * W + f.x]; }
+  void frag(const fmt::frag_beat_t& b) override {
+    if (b.kind == fmt::beat_kind_e::BeatPrim) ++(front ? nfront : nback)[size_t(b.prim.y) * W + b.prim.x];
+  }
 };
 
 struct CrackReport {

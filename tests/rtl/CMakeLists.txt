@@ -75,7 +75,7 @@ function(rs_unit_param_test name top expect)
   add_test(NAME lint.params.${name}
     COMMAND ${CMAKE_COMMAND}
       -DVERILATOR=${RS_VERILATOR_EXE}
-      "-DSOURCES=${RS_LINT_WAIVERS}|${RS_PKG_SV}|${CMAKE_SOURCE_DIR}/rtl/rs_divider.sv|${CMAKE_SOURCE_DIR}/rtl/${top}.sv"
+      "-DSOURCES=${RS_LINT_WAIVERS}|${RS_PKG_SV}|${CMAKE_SOURCE_DIR}/rtl/rs_draw_pkg.sv|${CMAKE_SOURCE_DIR}/rtl/rs_divider.sv|${CMAKE_SOURCE_DIR}/rtl/${top}.sv"
       -DTOP=${top}
       "-DPARAMS=${params}"
       "-DEXPECT=${expect}"
@@ -141,7 +141,7 @@ function(rs_table_test name top expect)
       -DFORMATS_DEF=${CMAKE_SOURCE_DIR}/rtl/rs_formats.def
       -DROWS=${CMAKE_CURRENT_SOURCE_DIR}/bad_attrs/${name}.def
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/table_check/${name}
-      "-DSOURCES=${RS_LINT_WAIVERS}|${CMAKE_SOURCE_DIR}/rtl/rs_tile_pkg.sv|${CMAKE_SOURCE_DIR}/rtl/rs_divider.sv|${CMAKE_SOURCE_DIR}/rtl/${top}.sv"
+      "-DSOURCES=${RS_LINT_WAIVERS}|${CMAKE_SOURCE_DIR}/rtl/rs_tile_pkg.sv|${CMAKE_SOURCE_DIR}/rtl/rs_draw_pkg.sv|${CMAKE_SOURCE_DIR}/rtl/rs_divider.sv|${CMAKE_SOURCE_DIR}/rtl/${top}.sv"
       -DTOP=${top}
       "-DEXPECT=${expect}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/table_check.cmake)

@@ -66,7 +66,6 @@ Units::Units() {
   t.qd66_ready_i = 0;
   const fmt::cfg_t cfg = make_cfg(64, 64);
   put(t.vp_cfg_i, cfg);
-  put(t.cull_cfg_i, cfg);
   put(t.setup_cfg_i, cfg);
   put(t.depth_cfg_i, cfg);
   t.eval();
@@ -113,13 +112,10 @@ void expect_same_drops(const std::vector<Drop>& want, const std::vector<Drop>& g
 
 // ---------------------------------------------------------------------------
 // Vectors
-fmt::cfg_t make_cfg(int w, int h, bool cull_back) {
+fmt::cfg_t make_cfg(int w, int h) {
   fmt::cfg_t c;
   c.fb_w = uint64_t(w);
   c.fb_h = uint64_t(h);
-  c.cull_back = cull_back ? 1 : 0;
-  c.depth_test = 1;
-  c.depth_write = 1;
   c.clear_color = 0xFF000000u;
   c.clear_depth = (uint64_t(1) << fmt::DEPTH_BITS) - 1;
   return c;
@@ -311,8 +307,7 @@ fmt::screen_tri_t screen_tri(uint64_t id, std::array<int64_t, 6> xy, Rng& rng) {
 }
 
 std::optional<fmt::cull_tri_t> model_cull(const fmt::screen_tri_t& t) {
-  fmt::cfg_t c = make_cfg(1, 1, false);
-  return rs::rs_cull(c, t);
+  return rs::rs_cull(draw_state_reset(), t);
 }
 
 std::vector<fmt::screen_tri_t> directed_screen_tris(const fmt::cfg_t& cfg, Rng& rng) {
@@ -406,11 +401,9 @@ std::vector<fmt::cull_tri_t> setup_inputs(const fmt::cfg_t& cfg, uint64_t seed, 
     add(model_cull(t));
     add(model_cull(other));
   }
-  fmt::cfg_t vp_cfg = cfg;
-  vp_cfg.cull_back = 0;
   for (int i = 0; i < n_clip; ++i) {
     const fmt::clip_tri_t c = to_clip(random_screen_tri(rng, cfg, random_shape(rng)), cfg, uint64_t(i), rng);
-    if (auto s = rs::rs_viewport(vp_cfg, c)) add(rs::rs_cull(vp_cfg, *s));
+    if (auto s = rs::rs_viewport(cfg, c)) add(rs::rs_cull(draw_state_reset(), *s));
   }
   for (int i = 0; i < n_screen; ++i)
     add(model_cull(to_screen(random_screen_tri(rng, cfg, random_shape(rng)), uint64_t(i))));

@@ -308,7 +308,36 @@ void expect_same_drops(const std::vector<Drop>& want, const std::vector<Drop>& g
 
 // ---------------------------------------------------------------------------
 // Render states and vectors.
-fmt::cfg_t make_cfg(int w, int h, bool cull_back = false);
+fmt::cfg_t make_cfg(int w, int h);
+
+// A unit that latches draw state: the draw state token st sent into its input
+// stream (valid_i and its beat from drive, ready_o from ready) and taken out
+// of its output (ready_i from drive_out, valid_o and the beat from out) before
+// a run: the token must come out unchanged, and the unit must then be empty.
+template <typename InBeat, typename OutBeat>
+void send_state(Units& u, const fmt::draw_state_t& st, const std::function<void(Units&, bool, const InBeat*)>& drive,
+                const std::function<bool(Units&)>& ready, const std::function<void(Units&, bool)>& drive_out,
+                const std::function<bool(Units&)>& out_valid, const std::function<OutBeat(Units&)>& out) {
+  const InBeat tok = InBeat::from_state(st);
+  bool taken = false, out_seen = false;
+  for (int clock = 0; clock < 100 && !out_seen; ++clock) {
+    drive(u, !taken, taken ? nullptr : &tok);
+    drive_out(u, true);
+    u.settle();
+    if (out_valid(u)) {
+      const OutBeat b = out(u);
+      EXPECT_EQ(b.kind, fmt::beat_kind_e::BeatState) << "a primitive out of an empty unit";
+      EXPECT_TRUE(b.state == st) << "the token changed on its way: " << b.describe();
+      out_seen = true;
+    }
+    if (!taken && ready(u)) taken = true;
+    u.edge();
+  }
+  drive(u, false, nullptr);
+  drive_out(u, false);
+  u.settle();
+  ASSERT_TRUE(taken && out_seen) << "the state token did not pass through the unit";
+}
 
 // A triangle in continuous screen space, pixels (row 0 at the top), with
 // vertex depth in [0, 1] and the values of the SrcVertex attributes in their
@@ -360,7 +389,7 @@ fmt::screen_tri_t screen_tri(uint64_t id, std::array<int64_t, 6> xy, Rng& rng);
 // in range), the AttrRhw rows from w = 1 + 3 Z / (2^24 - 1).
 void random_attrs(Rng& rng, fmt::screen_tri_t& t);
 
-// The model chain: a screen triangle through rs_cull (cull_back off).
+// The model chain: a screen triangle through rs_cull (the reset state: no culling).
 std::optional<fmt::cull_tri_t> model_cull(const fmt::screen_tri_t& t);
 
 // Directed screen-space triangles for rs_setup and below, in a viewport of w x h

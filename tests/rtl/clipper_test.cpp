@@ -27,12 +27,12 @@ StreamIo<fmt::clip_tri_t, fmt::clip_tri_t> clipper_io() {
   StreamIo<fmt::clip_tri_t, fmt::clip_tri_t> io;
   io.drive_in = [](Units& u, bool valid, const fmt::clip_tri_t* t) {
     u->clip_valid_i = valid;
-    if (t) put(u->clip_tri_i, *t);
+    if (t) put(u->clip_tri_i, fmt::clip_beat_t::from_prim(*t));
   };
   io.in_ready = [](Units& u) { return bool(u->clip_ready_o); };
   io.drive_out_ready = [](Units& u, bool r) { u->clip_ready_i = r; };
   io.out_valid = [](Units& u) { return bool(u->clip_valid_o); };
-  io.out_beat = [](Units& u) { return get<fmt::clip_tri_t>(u->clip_tri_o); };
+  io.out_beat = [](Units& u) { return get<fmt::clip_beat_t>(u->clip_tri_o).prim; };
   io.busy = [](Units& u) { return bool(u->clip_busy_o); };
   io.events = [](Units& u) {
     return (u->clip_accept_o ? kAccept : 0u) | (u->clip_reject_o ? kReject : 0u) | (u->clip_clip_o ? kClip : 0u);

@@ -18,12 +18,12 @@ StreamIo<fmt::screen_tri_t, fmt::cull_tri_t> cull_io() {
   StreamIo<fmt::screen_tri_t, fmt::cull_tri_t> io;
   io.drive_in = [](Units& u, bool valid, const fmt::screen_tri_t* t) {
     u->cull_valid_i = valid;
-    if (t) put(u->cull_tri_i, *t);
+    if (t) put(u->cull_tri_i, fmt::screen_beat_t::from_prim(*t));
   };
   io.in_ready = [](Units& u) { return bool(u->cull_ready_o); };
   io.drive_out_ready = [](Units& u, bool r) { u->cull_ready_i = r; };
   io.out_valid = [](Units& u) { return bool(u->cull_valid_o); };
-  io.out_beat = [](Units& u) { return get<fmt::cull_tri_t>(u->cull_tri_o); };
+  io.out_beat = [](Units& u) { return get<fmt::cull_beat_t>(u->cull_tri_o).prim; };
   io.busy = [](Units& u) { return bool(u->cull_busy_o); };
   io.events = [](Units& u) { return (u->cull_drop_zero_o ? kZero : 0u) | (u->cull_drop_back_o ? kBack : 0u); };
   io.on_clock = [](Units& u, bool, bool) -> std::string {
@@ -86,15 +86,18 @@ std::vector<fmt::screen_tri_t> vectors(uint64_t seed) {
 
 class CullBench : public ::testing::TestWithParam<StallPlan> {
  protected:
-  void run(bool cull_back) {
-    const fmt::cfg_t cfg = make_cfg(640, 480, cull_back);
-    const std::vector<fmt::screen_tri_t> in = vectors(0xC011 + (cull_back ? 1 : 0));
+  void run(fmt::cull_mode_e mode) {
+    const bool culls = mode != fmt::cull_mode_e::CullNone;
+    fmt::draw_state_t st = draw_state_reset();
+    st.cull_mode = mode;
+    st.draw_id = 7;
+    const std::vector<fmt::screen_tri_t> in = vectors(0xC011 + uint64_t(mode));
     std::vector<fmt::cull_tri_t> want;
     std::vector<Drop> want_drops;
     int n[3] = {};
     for (size_t i = 0; i < in.size(); ++i) {
       CullResult why;
-      if (auto c = rs::rs_cull(cfg, in[i], &why)) {
+      if (auto c = rs::rs_cull(st, in[i], &why)) {
         // The model against the definition: area2 > 0, the same vertex set.
         EXPECT_GT(c->area2, 0);
         EXPECT_EQ(c->tri_id, in[i].tri_id);
@@ -109,14 +112,23 @@ class CullBench : public ::testing::TestWithParam<StallPlan> {
     }
     EXPECT_GT(n[int(CullResult::Kept)], 300);
     EXPECT_GT(n[int(CullResult::ZeroArea)], 500);
-    if (cull_back) EXPECT_GT(n[int(CullResult::BackFace)], 300);
+    if (culls) EXPECT_GT(n[int(CullResult::BackFace)], 300);
     else EXPECT_EQ(n[int(CullResult::BackFace)], 0);
 
     Units u;
-    put(u->cull_cfg_i, cfg);
-    RunLog<fmt::cull_tri_t> log = run_stream(u, cull_io(), in, GetParam(), DropOwner::Newest, want.size());
-    expect_same_stream(want, log.out, cull_back ? "rs_cull (cull_back)" : "rs_cull", log.ok);
-    expect_same_drops(want_drops, log.drops, cull_back ? "rs_cull (cull_back)" : "rs_cull", log.ok);
+    // The draw's state token first: it sets the cull mode and comes out unchanged.
+    const auto io = cull_io();
+    send_state<fmt::screen_beat_t, fmt::cull_beat_t>(
+        u, st,
+        [](Units& v, bool valid, const fmt::screen_beat_t* b) {
+          v->cull_valid_i = valid;
+          if (b) put(v->cull_tri_i, *b);
+        },
+        io.in_ready, io.drive_out_ready, io.out_valid, [](Units& v) { return get<fmt::cull_beat_t>(v->cull_tri_o); });
+    const std::string what = std::string("rs_cull (") + fmt::to_string(mode) + ")";
+    RunLog<fmt::cull_tri_t> log = run_stream(u, io, in, GetParam(), DropOwner::Newest, want.size());
+    expect_same_stream(want, log.out, what, log.ok);
+    expect_same_drops(want_drops, log.drops, what, log.ok);
     ASSERT_TRUE(log.ok);
     if (GetParam().none()) {
       // One triangle per clock, dropped or kept.
@@ -125,8 +137,9 @@ class CullBench : public ::testing::TestWithParam<StallPlan> {
   }
 };
 
-TEST_P(CullBench, CullBackOff) { run(false); }
-TEST_P(CullBench, CullBackOn) { run(true); }
+TEST_P(CullBench, CullBackOff) { run(fmt::cull_mode_e::CullNone); }
+TEST_P(CullBench, CullBackOn) { run(fmt::cull_mode_e::CullBack); }
+TEST_P(CullBench, CullFrontOn) { run(fmt::cull_mode_e::CullFront); }
 
 // The model's orientation rule at a hand-checked triangle. NDC (Y up) has
 // y = -Y of the screen (Y down), so area2 on the screen is minus the NDC area:
@@ -136,15 +149,21 @@ TEST(CullModel, Orientation) {
   // Screen (0,0), (10,0), (0,10) pixels = NDC-like (0,0), (10,0), (0,-10): clockwise, a back face.
   const fmt::screen_tri_t back = screen_tri(0, {0, 0, 2560, 0, 0, 2560}, rng);
   CullResult why;
-  EXPECT_FALSE(rs::rs_cull(make_cfg(64, 64, true), back, &why));
+  fmt::draw_state_t cull_back = draw_state_reset(), cull_front = draw_state_reset();
+  cull_back.cull_mode = fmt::cull_mode_e::CullBack;
+  cull_front.cull_mode = fmt::cull_mode_e::CullFront;
+  EXPECT_FALSE(rs::rs_cull(cull_back, back, &why));
   EXPECT_EQ(why, CullResult::BackFace);
-  auto kept = rs::rs_cull(make_cfg(64, 64, false), back, &why);
+  EXPECT_TRUE(rs::rs_cull(cull_front, back, &why)) << "a back face under CullFront";
+  auto kept = rs::rs_cull(draw_state_reset(), back, &why);
   ASSERT_TRUE(kept);
   EXPECT_EQ(why, CullResult::Kept);
   EXPECT_EQ(kept->area2, 2560 * 2560);
   EXPECT_EQ(kept->v[1], back.v[1]);  // kept as it is
   const fmt::screen_tri_t front = swapped(back);
-  auto f = rs::rs_cull(make_cfg(64, 64, true), front, &why);
+  EXPECT_FALSE(rs::rs_cull(cull_front, front, &why));
+  EXPECT_EQ(why, CullResult::BackFace) << "counted with the faces the mode drops";
+  auto f = rs::rs_cull(cull_back, front, &why);
   ASSERT_TRUE(f);
   EXPECT_EQ(why, CullResult::Kept);
   EXPECT_EQ(f->area2, 2560 * 2560);

@@ -34,12 +34,12 @@ StreamIo<fmt::frag_t, fmt::frag_t> depth_io() {
   StreamIo<fmt::frag_t, fmt::frag_t> io;
   io.drive_in = [](Units& u, bool valid, const fmt::frag_t* f) {
     u->depth_valid_i = valid;
-    if (f) put(u->depth_frag_i, *f);
+    if (f) put(u->depth_frag_i, fmt::frag_beat_t::from_prim(*f));
   };
   io.in_ready = [](Units& u) { return bool(u->depth_ready_o); };
   io.drive_out_ready = [](Units& u, bool r) { u->depth_ready_i = r; };
   io.out_valid = [](Units& u) { return bool(u->depth_valid_o); };
-  io.out_beat = [](Units& u) { return get<fmt::frag_t>(u->depth_frag_o); };
+  io.out_beat = [](Units& u) { return get<fmt::frag_beat_t>(u->depth_frag_o).prim; };
   io.busy = [](Units& u) { return bool(u->depth_busy_o); };
   io.events = [](Units& u) { return unsigned(u->depth_fail_o); };
   io.on_clock = [](Units& u, bool, bool ready) -> std::string {
@@ -52,6 +52,19 @@ StreamIo<fmt::frag_t, fmt::frag_t> depth_io() {
 }
 
 uint32_t addr(uint64_t x, uint64_t y) { return uint32_t(FrameBuffer::addr(x, y)); }
+
+// The draw state of the fragments that follow: a token through the unit.
+void set_state(Units& u, const fmt::draw_state_t& st) {
+  send_state<fmt::frag_beat_t, fmt::frag_beat_t>(
+      u, st,
+      [](Units& v, bool valid, const fmt::frag_beat_t* b) {
+        v->depth_valid_i = valid;
+        if (b) put(v->depth_frag_i, *b);
+      },
+      [](Units& v) { return bool(v->depth_ready_o); }, [](Units& v, bool r) { v->depth_ready_i = r; },
+      [](Units& v) { return bool(v->depth_valid_o); },
+      [](Units& v) { return get<fmt::frag_beat_t>(v->depth_frag_o); });
+}
 
 // The back door: writes the depth memory one word per clock and sets the
 // pixel's flag with it (as a depth write does), raising flush_i (the memory
@@ -107,10 +120,10 @@ struct DepthRun {
 };
 
 // The model: rs_depth in order.
-DepthRun model_run(const fmt::cfg_t& cfg, const std::vector<fmt::frag_t>& in, FrameBuffer& fb) {
+DepthRun model_run(const fmt::draw_state_t& st, const std::vector<fmt::frag_t>& in, FrameBuffer& fb) {
   DepthRun r;
   for (size_t i = 0; i < in.size(); ++i) {
-    if (rs::rs_depth(cfg, in[i], fb)) r.pass.push_back(in[i]);
+    if (rs::rs_depth(st, in[i], fb)) r.pass.push_back(in[i]);
     else r.fails.push_back({i, 1});
   }
   return r;
@@ -121,9 +134,10 @@ class DepthBench : public ::testing::TestWithParam<StallPlan> {
   // One batch through the RTL beside the model; then every address in `check`
   // is read back and compared.
   void batch(Units& u, FrameBuffer& fb, const fmt::cfg_t& cfg, const std::vector<fmt::frag_t>& in,
-             const std::string& what) {
+             const std::string& what, const fmt::draw_state_t& st = draw_state_reset()) {
     put(u->depth_cfg_i, cfg);
-    const DepthRun want = model_run(cfg, in, fb);
+    set_state(u, st);
+    const DepthRun want = model_run(st, in, fb);
     RunLog<fmt::frag_t> log = run_stream(u, depth_io(), in, GetParam(), DropOwner::Oldest, want.pass.size());
     expect_same_stream(want.pass, log.out, what + ": passing fragments", log.ok);
     expect_same_drops(want.fails, log.drops, what + ": failing fragments", log.ok);
@@ -206,14 +220,15 @@ TEST_P(DepthBench, RandomFragmentsAllModes) {
     Rng rng(seed++);
     const std::set<uint32_t> touched = frag_addresses();
     const std::vector<fmt::frag_t> in = random_frags(rng, 6000);
-    fmt::cfg_t cfg = make_cfg(4096, 4096);
-    cfg.depth_test = m.test;
-    cfg.depth_write = m.write;
+    const fmt::cfg_t cfg = make_cfg(4096, 4096);
+    fmt::draw_state_t st = draw_state_reset();
+    st.depth_test = m.test;
+    st.depth_write = m.write;
     // Initial contents: around the fragments' depths, so that tests go both ways.
     std::vector<std::pair<uint32_t, uint32_t>> init;
     for (uint32_t a : touched) init.push_back({a, uint32_t(rng() % 2 ? 1000 + rng() % 16 : rng() & kDepthMax)});
     mem_write(u, *fb, init);
-    batch(u, *fb, cfg, in, what);
+    batch(u, *fb, cfg, in, what, st);
     check_memory(u, *fb, touched, what);
   }
 }
@@ -393,7 +408,7 @@ TEST_P(DepthBench, LessIsStrictFixedExpectations) {
     auto fb = std::make_unique<FrameBuffer>();
     for (auto [a, d] : init) fb->depth[a] = d;
     for (size_t i = 0; i < in.size(); ++i)
-      EXPECT_EQ(rs::rs_depth(cfg, in[i], *fb), cases[i].pass)
+      EXPECT_EQ(rs::rs_depth(draw_state_reset(), in[i], *fb), cases[i].pass)
           << "model: fragment " << i << " at x " << cases[i].x << " y " << cases[i].y << " z " << cases[i].z;
     for (auto [a, d] : after)
       EXPECT_EQ(fb->depth[a], d) << "model: depth at x " << (a & 0xFFF) << " y " << (a >> 12);
@@ -404,6 +419,7 @@ TEST_P(DepthBench, LessIsStrictFixedExpectations) {
   Units u;
   mem_write(u, *fb, init);
   put(u->depth_cfg_i, cfg);
+  set_state(u, draw_state_reset());
   RunLog<fmt::frag_t> log = run_stream(u, depth_io(), in, GetParam(), DropOwner::Oldest, want_pass.size());
   expect_same_stream(want_pass, log.out, "rtl: passing fragments", log.ok);
   expect_same_drops(want_fail, log.drops, "rtl: failing fragments", log.ok);
@@ -437,7 +453,7 @@ fmt::frag_t fixed_frag(uint64_t id, uint64_t x, uint64_t y, uint64_t z) {
 
 void expect_fixed(Units& u, FrameBuffer& model_fb, const fmt::cfg_t& cfg, const StallPlan& plan,
                   const std::vector<FixedCase>& cases, const std::vector<std::pair<uint32_t, uint32_t>>& after,
-                  const std::string& what) {
+                  const std::string& what, const fmt::draw_state_t& st = draw_state_reset()) {
   std::vector<fmt::frag_t> in, want_pass;
   std::vector<Drop> want_fail;
   for (const FixedCase& c : cases) {
@@ -448,12 +464,13 @@ void expect_fixed(Units& u, FrameBuffer& model_fb, const fmt::cfg_t& cfg, const 
   }
   // The model stage against the list.
   for (size_t i = 0; i < in.size(); ++i)
-    EXPECT_EQ(rs::rs_depth(cfg, in[i], model_fb), cases[i].pass)
+    EXPECT_EQ(rs::rs_depth(st, in[i], model_fb), cases[i].pass)
         << what << ": model: fragment " << i << " at x " << cases[i].x << " y " << cases[i].y << " z " << cases[i].z;
   for (auto [a, d] : after)
     EXPECT_EQ(model_fb.depth_at(a), d) << what << ": model: depth at x " << (a & 0xFFF) << " y " << (a >> 12);
   // The RTL against the list.
   put(u->depth_cfg_i, cfg);
+  set_state(u, st);
   RunLog<fmt::frag_t> log = run_stream(u, depth_io(), in, plan, DropOwner::Oldest, want_pass.size());
   expect_same_stream(want_pass, log.out, what + ": rtl: passing fragments", log.ok);
   expect_same_drops(want_fail, log.drops, what + ": rtl: failing fragments", log.ok);
@@ -486,9 +503,9 @@ TEST_P(DepthBench, NeverWrittenPixelsOfAClearedTileHoldTheClearDepth) {
     for (uint64_t x = 0; x < cfg.fb_w; ++x) stale.push_back({addr(x, y), (x + y) % 2 ? 0u : kDepthMax});
   mem_write(u, *fb, stale);
   // And a batch that writes some of them through the unit (and leaves its last write forwarded).
-  fmt::cfg_t before = cfg;
-  before.depth_test = 0;
-  batch(u, *fb, before, {fixed_frag(0, 3, 3, 7), fixed_frag(1, 36, 20, 9), fixed_frag(2, 12, 4, 11)}, "before");
+  fmt::draw_state_t no_test = draw_state_reset();
+  no_test.depth_test = 0;
+  batch(u, *fb, cfg, {fixed_frag(0, 3, 3, 7), fixed_frag(1, 36, 20, 9), fixed_frag(2, 12, 4, 11)}, "before", no_test);
   clear(u, *fb, cfg);
 
   std::vector<FixedCase> cases;
@@ -586,9 +603,12 @@ TEST_P(DepthBench, RandomBatchesWithClears) {
         z = rng() % 2 ? (z > 0 ? z - 1 : 0) : std::min<uint64_t>(kDepthMax, z + rng() % 2);
       }
     }
-    cfg.depth_test = rng() % 4 != 0;
-    cfg.depth_write = rng() % 4 != 0;
-    batch(u, *fb, cfg, in, what);
+    // A draw state per batch: test, function and write at random.
+    fmt::draw_state_t st = draw_state_reset();
+    st.depth_test = rng() % 4 != 0;
+    st.depth_func = fmt::depth_func_e(rng() % 8);
+    st.depth_write = rng() % 4 != 0;
+    batch(u, *fb, cfg, in, what + " " + fmt::to_string(st.depth_func), st);
     check_memory(u, *fb, all, what);
     if (rng() % 4 != 0) {
       fmt::cfg_t next = make_cfg(int(1 + rng() % W), int(1 + rng() % H));

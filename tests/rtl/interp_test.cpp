@@ -17,12 +17,12 @@ StreamIo<fmt::span_t, fmt::frag_t> interp_io() {
   StreamIo<fmt::span_t, fmt::frag_t> io;
   io.drive_in = [](Units& u, bool valid, const fmt::span_t* s) {
     u->interp_valid_i = valid;
-    if (s) put(u->interp_span_i, *s);
+    if (s) put(u->interp_span_i, fmt::span_beat_t::from_prim(*s));
   };
   io.in_ready = [](Units& u) { return bool(u->interp_ready_o); };
   io.drive_out_ready = [](Units& u, bool r) { u->interp_ready_i = r; };
   io.out_valid = [](Units& u) { return bool(u->interp_valid_o); };
-  io.out_beat = [](Units& u) { return get<fmt::frag_t>(u->interp_frag_o); };
+  io.out_beat = [](Units& u) { return get<fmt::frag_beat_t>(u->interp_frag_o).prim; };
   io.busy = [](Units& u) { return bool(u->interp_busy_o); };
   return io;
 }

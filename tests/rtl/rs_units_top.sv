@@ -76,10 +76,10 @@ module rs_units_top
   // rs_clipper
   input  logic                    clip_valid_i,
   output logic                    clip_ready_o,
-  input  clip_tri_t               clip_tri_i,
+  input  clip_beat_t              clip_tri_i,
   output logic                    clip_valid_o,
   input  logic                    clip_ready_i,
-  output clip_tri_t               clip_tri_o,
+  output clip_beat_t              clip_tri_o,
   output logic                    clip_accept_o,
   output logic                    clip_reject_o,
   output logic                    clip_clip_o,
@@ -98,13 +98,12 @@ module rs_units_top
   output logic                    vp_busy_o,
 
   // rs_cull
-  input  cfg_t                    cull_cfg_i,
   input  logic                    cull_valid_i,
   output logic                    cull_ready_o,
-  input  screen_tri_t             cull_tri_i,
+  input  screen_beat_t            cull_tri_i,
   output logic                    cull_valid_o,
   input  logic                    cull_ready_i,
-  output cull_tri_t               cull_tri_o,
+  output cull_beat_t              cull_tri_o,
   output logic                    cull_drop_zero_o,
   output logic                    cull_drop_back_o,
   output logic                    cull_busy_o,
@@ -123,30 +122,30 @@ module rs_units_top
   // rs_span
   input  logic                    span_valid_i,
   output logic                    span_ready_o,
-  input  setup_tri_t              span_tri_i,
+  input  setup_beat_t             span_tri_i,
   output logic                    span_valid_o,
   input  logic                    span_ready_i,
-  output span_t                   span_span_o,
+  output span_beat_t              span_span_o,
   output logic                    span_row_o,
   output logic                    span_busy_o,
 
   // rs_interp
   input  logic                    interp_valid_i,
   output logic                    interp_ready_o,
-  input  span_t                   interp_span_i,
+  input  span_beat_t              interp_span_i,
   output logic                    interp_valid_o,
   input  logic                    interp_ready_i,
-  output frag_t                   interp_frag_o,
+  output frag_beat_t              interp_frag_o,
   output logic                    interp_busy_o,
 
   // rs_depth and its memory
   input  cfg_t                    depth_cfg_i,
   input  logic                    depth_valid_i,
   output logic                    depth_ready_o,
-  input  frag_t                   depth_frag_i,
+  input  frag_beat_t              depth_frag_i,
   output logic                    depth_valid_o,
   input  logic                    depth_ready_i,
-  output frag_t                   depth_frag_o,
+  output frag_beat_t              depth_frag_o,
   input  logic                    depth_flush_i,
   output logic                    depth_pass_o,
   output logic                    depth_fail_o,
@@ -173,11 +172,12 @@ module rs_units_top
   input  logic                    cw_stall_i,
   input  logic                    cw_valid_i,
   output logic                    cw_ready_o,
-  input  frag_t                   cw_frag_i,
+  input  frag_beat_t              cw_frag_i,
   output logic                    cw_wr_en_o,
   output logic [FB_ADDR_BITS-1:0] cw_wr_addr_o,
   output logic [31:0]             cw_wr_data_o,
-  output logic [CLEAR_WORD_BITS-1:0] cw_wr_flags_o,
+  output logic [31:0]             cw_wr_mask_o,
+  output logic [COLOR_CHANNELS*CLEAR_WORD_BITS-1:0] cw_wr_flags_o,
 
   // rs_clear (its write port, without memories)
   input  cfg_t                    clr_cfg_i,
@@ -277,8 +277,8 @@ module rs_units_top
 
   rs_clipper u_clipper (
     .clk_i, .rst_ni,
-    .valid_i(clip_valid_i), .ready_o(clip_ready_o), .tri_i(clip_tri_i),
-    .valid_o(clip_valid_o), .ready_i(clip_ready_i), .tri_o(clip_tri_o),
+    .valid_i(clip_valid_i), .ready_o(clip_ready_o), .beat_i(clip_tri_i),
+    .valid_o(clip_valid_o), .ready_i(clip_ready_i), .beat_o(clip_tri_o),
     .accept_o(clip_accept_o), .reject_o(clip_reject_o), .clip_o(clip_clip_o),
     .clip_busy_o(clip_clip_busy_o), .busy_o(clip_busy_o)
   );
@@ -291,9 +291,9 @@ module rs_units_top
   );
 
   rs_cull u_cull (
-    .clk_i, .rst_ni, .cfg_i(cull_cfg_i),
-    .valid_i(cull_valid_i), .ready_o(cull_ready_o), .tri_i(cull_tri_i),
-    .valid_o(cull_valid_o), .ready_i(cull_ready_i), .tri_o(cull_tri_o),
+    .clk_i, .rst_ni,
+    .valid_i(cull_valid_i), .ready_o(cull_ready_o), .beat_i(cull_tri_i),
+    .valid_o(cull_valid_o), .ready_i(cull_ready_i), .beat_o(cull_tri_o),
     .drop_zero_o(cull_drop_zero_o), .drop_back_o(cull_drop_back_o), .busy_o(cull_busy_o)
   );
 
@@ -306,15 +306,16 @@ module rs_units_top
 
   rs_span u_span (
     .clk_i, .rst_ni,
-    .valid_i(span_valid_i), .ready_o(span_ready_o), .tri_i(span_tri_i),
-    .valid_o(span_valid_o), .ready_i(span_ready_i), .span_o(span_span_o),
+    .valid_i(span_valid_i), .ready_o(span_ready_o), .beat_i(span_tri_i),
+    .valid_o(span_valid_o), .ready_i(span_ready_i), .beat_o(span_span_o),
     .row_o  (span_row_o), .busy_o(span_busy_o)
   );
 
   rs_color_write u_color_write (
-    .stall_i(cw_stall_i),
-    .valid_i(cw_valid_i), .ready_o(cw_ready_o), .frag_i(cw_frag_i),
-    .wr_en_o(cw_wr_en_o), .wr_addr_o(cw_wr_addr_o), .wr_data_o(cw_wr_data_o), .wr_flags_o(cw_wr_flags_o)
+    .clk_i, .rst_ni, .stall_i(cw_stall_i),
+    .valid_i(cw_valid_i), .ready_o(cw_ready_o), .beat_i(cw_frag_i),
+    .wr_en_o(cw_wr_en_o), .wr_addr_o(cw_wr_addr_o), .wr_data_o(cw_wr_data_o), .wr_mask_o(cw_wr_mask_o),
+    .wr_flags_o(cw_wr_flags_o)
   );
 
   rs_clear u_clear (
@@ -326,8 +327,8 @@ module rs_units_top
 
   rs_interp u_interp (
     .clk_i, .rst_ni,
-    .valid_i(interp_valid_i), .ready_o(interp_ready_o), .span_i(interp_span_i),
-    .valid_o(interp_valid_o), .ready_i(interp_ready_i), .frag_o(interp_frag_o),
+    .valid_i(interp_valid_i), .ready_o(interp_ready_o), .beat_i(interp_span_i),
+    .valid_o(interp_valid_o), .ready_i(interp_ready_i), .beat_o(interp_frag_o),
     .busy_o (interp_busy_o)
   );
 
@@ -341,9 +342,9 @@ module rs_units_top
   logic [31:0]                z_clr_color;
 
   rs_depth u_depth (
-    .clk_i, .rst_ni, .cfg_i(depth_cfg_i),
-    .valid_i(depth_valid_i), .ready_o(depth_ready_o), .frag_i(depth_frag_i),
-    .valid_o(depth_valid_o), .ready_i(depth_ready_i), .frag_o(depth_frag_o),
+    .clk_i, .rst_ni,
+    .valid_i(depth_valid_i), .ready_o(depth_ready_o), .beat_i(depth_frag_i),
+    .valid_o(depth_valid_o), .ready_i(depth_ready_i), .beat_o(depth_frag_o),
     .rd_en_o(z_rd_en), .rd_addr_o(z_rd_addr), .rd_data_i(z_rd_data),
     .wr_en_o(z_wr_en), .wr_addr_o(z_wr_addr), .wr_data_o(z_wr_data),
     .rd_flags_i(z_rd_flags), .wr_flags_o(z_wr_flags), .clear_depth_i(z_clr_depth),
@@ -458,13 +459,13 @@ module rs_units_top
   );
 
   rs_stream_check #(
-    .data_t(clip_tri_t)
+    .data_t(clip_beat_t)
   ) u_check_clip_in (
     .clk_i, .rst_ni, .valid_i(clip_valid_i), .ready_i(clip_ready_o), .data_i(clip_tri_i)
   );
 
   rs_stream_check #(
-    .data_t(clip_tri_t)
+    .data_t(clip_beat_t)
   ) u_check_clip_out (
     .clk_i, .rst_ni, .valid_i(clip_valid_o), .ready_i(clip_ready_i), .data_i(clip_tri_o)
   );
@@ -482,13 +483,13 @@ module rs_units_top
   );
 
   rs_stream_check #(
-    .data_t(screen_tri_t)
+    .data_t(screen_beat_t)
   ) u_check_cull_in (
     .clk_i, .rst_ni, .valid_i(cull_valid_i), .ready_i(cull_ready_o), .data_i(cull_tri_i)
   );
 
   rs_stream_check #(
-    .data_t(cull_tri_t)
+    .data_t(cull_beat_t)
   ) u_check_cull_out (
     .clk_i, .rst_ni, .valid_i(cull_valid_o), .ready_i(cull_ready_i), .data_i(cull_tri_o)
   );
@@ -506,43 +507,43 @@ module rs_units_top
   );
 
   rs_stream_check #(
-    .data_t(setup_tri_t)
+    .data_t(setup_beat_t)
   ) u_check_span_in (
     .clk_i, .rst_ni, .valid_i(span_valid_i), .ready_i(span_ready_o), .data_i(span_tri_i)
   );
 
   rs_stream_check #(
-    .data_t(span_t)
+    .data_t(span_beat_t)
   ) u_check_span_out (
     .clk_i, .rst_ni, .valid_i(span_valid_o), .ready_i(span_ready_i), .data_i(span_span_o)
   );
 
   rs_stream_check #(
-    .data_t(span_t)
+    .data_t(span_beat_t)
   ) u_check_interp_in (
     .clk_i, .rst_ni, .valid_i(interp_valid_i), .ready_i(interp_ready_o), .data_i(interp_span_i)
   );
 
   rs_stream_check #(
-    .data_t(frag_t)
+    .data_t(frag_beat_t)
   ) u_check_interp_out (
     .clk_i, .rst_ni, .valid_i(interp_valid_o), .ready_i(interp_ready_i), .data_i(interp_frag_o)
   );
 
   rs_stream_check #(
-    .data_t(frag_t)
+    .data_t(frag_beat_t)
   ) u_check_depth_in (
     .clk_i, .rst_ni, .valid_i(depth_valid_i), .ready_i(depth_ready_o), .data_i(depth_frag_i)
   );
 
   rs_stream_check #(
-    .data_t(frag_t)
+    .data_t(frag_beat_t)
   ) u_check_depth_out (
     .clk_i, .rst_ni, .valid_i(depth_valid_o), .ready_i(depth_ready_i), .data_i(depth_frag_o)
   );
 
   rs_stream_check #(
-    .data_t(frag_t)
+    .data_t(frag_beat_t)
   ) u_check_cw_in (
     .clk_i, .rst_ni, .valid_i(cw_valid_i), .ready_i(cw_ready_o), .data_i(cw_frag_i)
   );

@@ -15,12 +15,12 @@ StreamIo<fmt::setup_tri_t, fmt::span_t> span_io() {
   StreamIo<fmt::setup_tri_t, fmt::span_t> io;
   io.drive_in = [](Units& u, bool valid, const fmt::setup_tri_t* t) {
     u->span_valid_i = valid;
-    if (t) put(u->span_tri_i, *t);
+    if (t) put(u->span_tri_i, fmt::setup_beat_t::from_prim(*t));
   };
   io.in_ready = [](Units& u) { return bool(u->span_ready_o); };
   io.drive_out_ready = [](Units& u, bool r) { u->span_ready_i = r; };
   io.out_valid = [](Units& u) { return bool(u->span_valid_o); };
-  io.out_beat = [](Units& u) { return get<fmt::span_t>(u->span_span_o); };
+  io.out_beat = [](Units& u) { return get<fmt::span_beat_t>(u->span_span_o).prim; };
   io.busy = [](Units& u) { return bool(u->span_busy_o); };
   return io;
 }

@@ -53,12 +53,27 @@ class ColorWriteBench : public ::testing::TestWithParam<StallPlan> {
 TEST_P(ColorWriteBench, WritesEveryFragmentWhenNotStalled) {
   const StallPlan& plan = GetParam();
   Rng rng(0xC0102);
-  const std::vector<fmt::frag_t> in = random_frags(rng, 3000);
+  const std::vector<fmt::frag_t> frags = random_frags(rng, 3000);
+  // Draws with other colour write masks every few hundred fragments (every
+  // mask once at least, none and all among them), as state tokens.
+  std::vector<fmt::frag_beat_t> in;
+  std::vector<fmt::draw_state_t> state_of;  // the draw of each beat
+  fmt::draw_state_t st = draw_state_reset();
+  for (size_t i = 0; i < frags.size(); ++i) {
+    if (i % 150 == 0 && i > 0) {
+      st.draw_id = st.draw_id + 1;
+      st.color_write = (st.draw_id * 7) % (1u << fmt::COLOR_CHANNELS);
+      in.push_back(fmt::frag_beat_t::from_state(st));
+      state_of.push_back(st);
+    }
+    in.push_back(fmt::frag_beat_t::from_prim(frags[i]));
+    state_of.push_back(st);
+  }
   std::mt19937 stall_rng(plan.seed);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
 
   std::map<uint64_t, uint32_t> rtl_mem;    // what the writes leave
-  std::map<uint64_t, uint64_t> rtl_flags;  // and in the colour flag words, from a clear on
+  std::map<uint64_t, uint64_t> rtl_flags;  // and in the colour flag words (word * channels + channel), from a clear on
   size_t next = 0, stalled_offers = 0;
   bool offer = false;
   uint64_t clocks = 0;
@@ -70,19 +85,33 @@ TEST_P(ColorWriteBench, WritesEveryFragmentWhenNotStalled) {
     u_->cw_stall_i = stall;
     put(u_->cw_frag_i, in[next]);
     u_.settle();
-    ASSERT_EQ(bool(u_->cw_ready_o), !stall) << "clock " << u_.cycle();
-    ASSERT_EQ(bool(u_->cw_wr_en_o), offer && !stall) << "clock " << u_.cycle();
+    const bool token = in[next].kind == fmt::beat_kind_e::BeatState;
+    const uint64_t mask = state_of[next].color_write;
+    ASSERT_EQ(bool(u_->cw_ready_o), token || !stall) << "clock " << u_.cycle() << ": a token needs no memory port";
+    ASSERT_EQ(bool(u_->cw_wr_en_o), offer && !token && !stall && mask != 0) << "clock " << u_.cycle();
     if (u_->cw_wr_en_o) {
-      const fmt::frag_t& f = in[next];
-      ASSERT_EQ(uint64_t(u_->cw_wr_addr_o), FrameBuffer::addr(f.x, f.y)) << "fragment " << next;
-      ASSERT_EQ(uint32_t(u_->cw_wr_data_o), pack_rgba8(f)) << "fragment " << next << ": " << f.describe();
-      ASSERT_EQ(uint64_t(u_->cw_wr_flags_o), uint64_t(1) << FrameBuffer::tile_bit(FrameBuffer::addr(f.x, f.y)))
-          << "fragment " << next << ": the pixel's flag bit alone";
-      rtl_mem[u_->cw_wr_addr_o] = u_->cw_wr_data_o;
-      rtl_flags[FrameBuffer::tile_word(u_->cw_wr_addr_o)] |= uint64_t(u_->cw_wr_flags_o);
+      const fmt::frag_t& f = in[next].prim;
+      const size_t a = FrameBuffer::addr(f.x, f.y);
+      ASSERT_EQ(uint64_t(u_->cw_wr_addr_o), a) << "beat " << next;
+      ASSERT_EQ(uint32_t(u_->cw_wr_data_o), pack_rgba8(f)) << "beat " << next << ": " << f.describe();
+      for (size_t c = 0; c < FrameBuffer::CH; ++c) {
+        const uint32_t byte = ((mask >> c) & 1) ? (1u << fmt::COLOR_BITS) - 1 : 0;
+        ASSERT_EQ((uint32_t(u_->cw_wr_mask_o) >> (c * fmt::COLOR_BITS)) & ((1u << fmt::COLOR_BITS) - 1), byte)
+            << "beat " << next << ": channel " << c << "'s byte enable";
+        static_assert(fmt::CLEAR_WORD_BITS == 64, "a channel's flag word is two 32-bit words of the port");
+        const uint64_t flags = uint64_t(u_->cw_wr_flags_o[2 * c]) | uint64_t(u_->cw_wr_flags_o[2 * c + 1]) << 32;
+        ASSERT_EQ(flags, ((mask >> c) & 1) ? uint64_t(1) << FrameBuffer::tile_bit(a) : 0u)
+            << "beat " << next << ": channel " << c << ": the pixel's flag bit alone, if enabled";
+        if ((mask >> c) & 1) {
+          const uint32_t keep = ~(uint32_t((1u << fmt::COLOR_BITS) - 1) << (c * fmt::COLOR_BITS));
+          uint32_t& m = rtl_mem[a];
+          m = (m & keep) | (uint32_t(u_->cw_wr_data_o) & ~keep);
+        }
+        rtl_flags[FrameBuffer::tile_word(a) * FrameBuffer::CH + c] |= flags;
+      }
     }
-    stalled_offers += offer && stall;
-    if (offer && !stall) {
+    stalled_offers += offer && stall && !token;
+    if (offer && (token || !stall)) {
       ++next;
       offer = false;
     }
@@ -95,11 +124,12 @@ TEST_P(ColorWriteBench, WritesEveryFragmentWhenNotStalled) {
 
   FrameBuffer fb(kRows);
   rs_clear(make_cfg(int(uint64_t(1) << fmt::FB_DIM_BITS), int(kRows)), fb);
-  for (const fmt::frag_t& f : in) rs_color_write(f, fb);
-  size_t overwritten = in.size() - rtl_mem.size();
+  for (size_t i = 0; i < in.size(); ++i)
+    if (in[i].kind == fmt::beat_kind_e::BeatPrim) rs_color_write(in[i].prim, fb, state_of[i]);
+  size_t overwritten = frags.size() - rtl_mem.size();
   for (const auto& [addr, data] : rtl_mem) {
+    // The enabled channels of the writes (the others were never written: the model's word has 0 there too).
     ASSERT_EQ(data, fb.color[addr]) << "address " << addr;
-    ASSERT_EQ(data, fb.color_at(addr)) << "address " << addr;
   }
   // The flags the writes set, word by word, against the model's after a clear.
   for (size_t w = 0; w < fb.color_flags.size(); ++w) {
@@ -111,7 +141,7 @@ TEST_P(ColorWriteBench, WritesEveryFragmentWhenNotStalled) {
     EXPECT_GT(stalled_offers, 100u) << "the stalls met offered fragments";
   }
   if (plan.none()) {
-    EXPECT_EQ(clocks, in.size()) << "one fragment a clock";
+    EXPECT_EQ(clocks, in.size()) << "one beat a clock";
   }
 }
 
@@ -178,7 +208,7 @@ TEST(ClearBench, ZeroesTheViewportsTilesOneWordAClock) {
     EXPECT_EQ(fb.clear_depth, uint32_t(cfg.clear_depth));
     std::vector<uint64_t> want;
     for (uint64_t a = 0; a < fb.depth_flags.size(); ++a) {
-      EXPECT_EQ(fb.depth_flags[a], fb.color_flags[a]);
+      for (size_t c = 0; c < FrameBuffer::CH; ++c) EXPECT_EQ(fb.depth_flags[a], fb.color_flags[a * FrameBuffer::CH + c]);
       if (fb.depth_flags[a] == 0) want.push_back(a);
     }
     // Twice in a row: the second starts at (0, 0) again.
