@@ -14,6 +14,7 @@ rs_add_gtest(frames_tests ATTRS
     wave_test.cpp
     directed_test.cpp
     clear_test.cpp
+    draws_test.cpp
   LIBS rs_vcore rs_host)
 
 # The rastersim program itself, run as a separate process.
