@@ -6,10 +6,19 @@
 
 namespace rs {
 
+namespace {
+// Round to nearest (half up) in output LSBs, before the clamp.
+i128 round_to_lsb(int64_t v) { return (i128(v) + (i128(1) << (fmt::ATTR_FRAC_BITS - 1))) >> fmt::ATTR_FRAC_BITS; }
+i128 unorm_max(int bits) { return (i128(1) << bits) - 1; }
+}  // namespace
+
 uint32_t rs_interp_to_unorm(int64_t v, int bits) {
-  const i128 r = (i128(v) + (i128(1) << (fmt::ATTR_FRAC_BITS - 1))) >> fmt::ATTR_FRAC_BITS;
-  const i128 max_v = (i128(1) << bits) - 1;
-  return uint32_t(std::clamp<i128>(r, 0, max_v));
+  return uint32_t(std::clamp<i128>(round_to_lsb(v), 0, unorm_max(bits)));
+}
+
+bool rs_interp_saturates(int64_t v, int bits) {
+  const i128 r = round_to_lsb(v);
+  return r < 0 || r > unorm_max(bits);
 }
 
 void rs_interp(const fmt::span_t& span, std::vector<fmt::frag_t>& out) {

@@ -95,6 +95,8 @@ uint64_t rs_span(const fmt::setup_tri_t& tri, std::vector<fmt::span_t>& out);
 void rs_interp(const fmt::span_t& span, std::vector<fmt::frag_t>& out);
 // The interpolator's output rounding: round to nearest, clamp to [0, 2^bits - 1].
 uint32_t rs_interp_to_unorm(int64_t v, int bits);
+// Whether rs_interp_to_unorm(v, bits) clamps: the rounded value lies outside [0, 2^bits - 1].
+bool rs_interp_saturates(int64_t v, int bits);
 
 // The frame buffer memories, addressed y * MAX_FB_DIM + x as in the RTL, and
 // beside each its flag memory (the fast clear): a "written since the clear"

@@ -38,7 +38,8 @@ Progress::Progress(std::string label, uint64_t total, std::string unit)
 Progress::~Progress() { finish(); }
 
 std::string Progress::format_line(const std::string& label, uint64_t done, uint64_t total,
-                                  const std::string& unit, double rate, const std::string& rate_unit) {
+                                  const std::string& unit, double rate, const std::string& rate_unit,
+                                  double seconds_left) {
   // Built by appending, which is also what keeps GCC 12's false -Wrestrict
   // warning for chained operator+ on strings away.
   std::string line = "[";
@@ -65,8 +66,23 @@ std::string Progress::format_line(const std::string& label, uint64_t done, uint6
     line += rate_unit;
     line += "/s";
   }
+  if (seconds_left >= 0.0) {
+    // "42 s left", "3:07 left", "1:02:03 left"
+    const uint64_t t = uint64_t(seconds_left + 0.5);
+    char buf[48];
+    if (t < 60)
+      std::snprintf(buf, sizeof buf, "  %llu s left", (unsigned long long)t);
+    else if (t < 3600)
+      std::snprintf(buf, sizeof buf, "  %llu:%02llu left", (unsigned long long)(t / 60), (unsigned long long)(t % 60));
+    else
+      std::snprintf(buf, sizeof buf, "  %llu:%02llu:%02llu left", (unsigned long long)(t / 3600),
+                    (unsigned long long)(t / 60 % 60), (unsigned long long)(t % 60));
+    line += buf;
+  }
   return line;
 }
+
+void Progress::set_label(std::string label) { label_ = std::move(label); }
 
 void Progress::update(uint64_t done, uint64_t cycles) {
   if (!enabled_ || finished_) return;
@@ -83,7 +99,11 @@ void Progress::print() {
   const bool by_cycles = cycles_ != 0;
   const double count = double(by_cycles ? cycles_ : done_);
   const double rate = seconds > 0.0 ? count / seconds : -1.0;
-  std::string line = format_line(label_, done_, total_, unit_, rate, by_cycles ? "cycles" : unit_);
+  // Time left, from the pace so far, once something is done and something is left.
+  const double left = total_ != 0 && done_ > 0 && done_ < total_
+                          ? seconds * double(total_ - done_) / double(done_)
+                          : -1.0;
+  std::string line = format_line(label_, done_, total_, unit_, rate, by_cycles ? "cycles" : unit_, left);
   const size_t len = line.size();
   if (len < last_len_) line.append(last_len_ - len, ' ');
   last_len_ = len;

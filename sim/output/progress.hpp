@@ -8,7 +8,7 @@
 namespace rs {
 
 // Rewrites a status line on stderr such as
-//   [rtl] 12345/67890 fragments  18%  1.2 Mcycles/s
+//   [rtl] 12345/67890 fragments  18%  1.2 Mcycles/s  42 s left
 // It stays silent when stderr is not a terminal (logs and CI output should
 // not fill with carriage returns) and prints at most five times a second, so
 // update() can be called from a hot loop: when nothing is due it is a clock
@@ -28,6 +28,9 @@ class Progress {
   // speed across scenes; without it, units/s.
   void update(uint64_t done, uint64_t cycles = 0);
 
+  // Names what is being run now (a sweep's point), from the next line on.
+  void set_label(std::string label);
+
   // Prints the final state and ends the line, if anything was printed.
   // Later updates are ignored. Called by the destructor.
   void finish();
@@ -35,9 +38,11 @@ class Progress {
   bool enabled() const { return enabled_; }
 
   // The status text for the given state, without the leading '\r'.
-  // `rate` is per second, in `rate_unit`s; negative leaves the rate out.
+  // `rate` is per second, in `rate_unit`s; negative leaves the rate out, as
+  // a negative `seconds_left` leaves out the time left.
   static std::string format_line(const std::string& label, uint64_t done, uint64_t total,
-                                 const std::string& unit, double rate, const std::string& rate_unit);
+                                 const std::string& unit, double rate, const std::string& rate_unit,
+                                 double seconds_left = -1.0);
 
  private:
   using Clock = std::chrono::steady_clock;

@@ -10,4 +10,8 @@ int report_main(int argc, char** argv);
 // rastersim report error-vs-runtime (argv[0] is the report's name).
 int error_vs_runtime(int argc, char** argv);
 
+// rastersim report stability (argv[0] is the report's name): exits 0 when
+// every case passes, 3 when RTL and model differ, 6 when a case fails its bound.
+int stability(int argc, char** argv);
+
 }  // namespace rs::report

@@ -19,6 +19,12 @@ TEST(Progress, ClampsPercentAndOmitsUnknowns) {
   EXPECT_EQ(Progress::format_line("x", 1, 3, "f", 25e3, "f"), "[x] 1/3 f  33%  25.0 kf/s");
 }
 
+TEST(Progress, FormatsTimeLeft) {
+  EXPECT_EQ(Progress::format_line("case sliver", 3, 30, "cases", -1.0, "cases", 41.6), "[case sliver] 3/30 cases  10%  42 s left");
+  EXPECT_EQ(Progress::format_line("x", 1, 2, "f", -1.0, "f", 187.0), "[x] 1/2 f  50%  3:07 left");
+  EXPECT_EQ(Progress::format_line("x", 1, 2, "f", -1.0, "f", 3723.0), "[x] 1/2 f  50%  1:02:03 left");
+}
+
 TEST(Progress, SilentWhenNotATerminal) {
   testing::internal::CaptureStderr();
   {

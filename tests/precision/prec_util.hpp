@@ -1,6 +1,6 @@
 // Shared helpers of the precision tests: an independent exact reference
-// (integer edge functions with the Direct3D 11 top-left rule, exact rational
-// plane values), the model pipeline driven from snapped screen-space
+// (integer edge functions with the Direct3D 11 top-left rule, from
+// host/exact_raster.hpp; exact rational plane values), the model pipeline driven from snapped screen-space
 // triangles, and clip-space inputs that project exactly onto chosen snapped
 // coordinates.
 //
@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "host/exact_raster.hpp"
 #include "rs_core.hpp"
 #include "rs_model.hpp"
 
@@ -33,8 +34,8 @@ using fmt::frag_t;
 using fmt::screen_tri_t;
 using fmt::span_t;
 
-constexpr int64_t kSub = int64_t(1) << fmt::SUBPIX_BITS;                         // subpixels per pixel
-constexpr int64_t kHalf = kSub / 2;                                                // pixel centre offset
+using exact::kSub;   // subpixels per pixel
+using exact::kHalf;  // pixel centre offset
 constexpr int64_t kGuard = int64_t(fmt::GUARD_BAND_PIXELS) << fmt::SUBPIX_BITS;    // |X| bound, subpixels
 constexpr int64_t kDepthMax = (int64_t(1) << fmt::DEPTH_BITS) - 1;
 constexpr int64_t kColorMax = (int64_t(1) << fmt::COLOR_BITS) - 1;                 // 255
@@ -92,91 +93,15 @@ inline screen_tri_t stri(const fmt::screen_vtx_t& a, const fmt::screen_vtx_t& b,
   t.v = {a, b, c};
   return t;
 }
-// Pixel centre of pixel index p, in subpixels.
-constexpr int64_t centre(int64_t p) { return p * kSub + kHalf; }
+using exact::centre;
 
 // ---------------------------------------------------------------------------
-// Independent reference: exact coverage with the Direct3D 11 top-left rule.
-//
-// Written from the rule's wording, not from the model's bias trick: a sample
-// is inside when, for every edge, it lies strictly on the side of the third
-// vertex, or exactly on the edge's line and the edge is a top edge (exactly
-// horizontal, third vertex below it: larger Y, row 0 at the top) or a left
-// edge (not horizontal, third vertex to its right at the third vertex's
-// height). Zero-area triangles cover nothing. Vertex order does not matter.
-struct RefTri {
-  int64_t x[3], y[3];
-  bool degenerate = false;
-  bool top_left[3] = {false, false, false};  // edge k: vertex k -> vertex k+1
-  int side[3] = {0, 0, 0};                    // sign of the third vertex for edge k
-
-  static i128 cross(i128 ax, i128 ay, i128 bx, i128 by) { return ax * by - ay * bx; }
-  // Side of point p relative to the line through vertex i -> vertex j (exact).
-  i128 edge_fn(int k, i128 px, i128 py) const {
-    const int i = k, j = (k + 1) % 3;
-    return cross(i128(x[j]) - x[i], i128(y[j]) - y[i], px - x[i], py - y[i]);
-  }
-
-  explicit RefTri(const screen_tri_t& t) {
-    for (int i = 0; i < 3; ++i) {
-      x[i] = t.v[i].x;
-      y[i] = t.v[i].y;
-    }
-    const i128 a2 = cross(i128(x[1]) - x[0], i128(y[1]) - y[0], i128(x[2]) - x[0], i128(y[2]) - y[0]);
-    if (a2 == 0) {
-      degenerate = true;
-      return;
-    }
-    for (int k = 0; k < 3; ++k) {
-      const int i = k, j = (k + 1) % 3, o = (k + 2) % 3;
-      const i128 s = edge_fn(k, x[o], y[o]);
-      side[k] = s > 0 ? 1 : -1;
-      if (y[i] == y[j]) {
-        top_left[k] = y[o] > y[i];  // horizontal, and the triangle lies below: a top edge
-      } else {
-        // Is the third vertex to the right of the edge's line at its own height?
-        // x_line(y_o) = x_i + (y_o - y_i) (x_j - x_i) / (y_j - y_i); compare x_o with it.
-        const i128 dy = i128(y[j]) - y[i];
-        const i128 lhs = (i128(x[o]) - x[i]) * dy - (i128(y[o]) - y[i]) * (i128(x[j]) - x[i]);
-        top_left[k] = dy > 0 ? lhs > 0 : lhs < 0;
-      }
-    }
-  }
-  // Coverage of the sample at (sx, sy) in subpixels.
-  bool covers_sample(int64_t sx, int64_t sy) const {
-    if (degenerate) return false;
-    for (int k = 0; k < 3; ++k) {
-      const i128 e = edge_fn(k, sx, sy) * side[k];
-      if (e < 0) return false;
-      if (e == 0 && !top_left[k]) return false;
-    }
-    return true;
-  }
-  bool covers_pixel(int64_t px, int64_t py) const { return covers_sample(centre(px), centre(py)); }
-};
-
-// Coverage of the triangle over the viewport, row-major list of (x, y).
-struct Pixel {
-  int64_t x, y;
-  bool operator==(const Pixel&) const = default;
-  bool operator<(const Pixel& o) const { return y != o.y ? y < o.y : x < o.x; }
-};
+// Independent reference: exact coverage with the Direct3D 11 top-left rule
+// (model/host/exact_raster.hpp, shared with `rastersim report stability`).
+using exact::Pixel;
+using exact::RefTri;
 inline std::vector<Pixel> ref_coverage(const cfg_t& cfg, const screen_tri_t& t) {
-  std::vector<Pixel> out;
-  RefTri r(t);
-  if (r.degenerate) return out;
-  // Pixel range that can contain samples: computed with floor division, independently of rs_setup.
-  auto fdiv = [](int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); };
-  const int64_t xmin = std::min({r.x[0], r.x[1], r.x[2]}), xmax = std::max({r.x[0], r.x[1], r.x[2]});
-  const int64_t ymin = std::min({r.y[0], r.y[1], r.y[2]}), ymax = std::max({r.y[0], r.y[1], r.y[2]});
-  const int64_t px0 = std::max<int64_t>(0, fdiv(xmin, kSub) - 1);
-  const int64_t px1 = std::min<int64_t>(int64_t(cfg.fb_w) - 1, fdiv(xmax, kSub) + 1);
-  const int64_t py0 = std::max<int64_t>(0, fdiv(ymin, kSub) - 1);
-  const int64_t py1 = std::min<int64_t>(int64_t(cfg.fb_h) - 1, fdiv(ymax, kSub) + 1);
-  for (int64_t py = py0; py <= py1; ++py)
-    for (int64_t px = px0; px <= px1; ++px)
-      if (r.covers_pixel(px, py)) out.push_back({px, py});
-  return out;
+  return exact::coverage(int64_t(cfg.fb_w), int64_t(cfg.fb_h), t);
 }
 
 // ---------------------------------------------------------------------------

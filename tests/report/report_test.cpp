@@ -5,6 +5,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "../output/temp_dir.hpp"
 #include "report/metrics.hpp"
 #include "report/plot.hpp"
+#include "report/stability.hpp"
 
 #ifndef RASTERSIM_EXE
 #error "RASTERSIM_EXE (the path of the rastersim binary) must be defined by CMake"
@@ -148,6 +150,83 @@ TEST(ReportCli, BadArgumentsAreRefusedAndLeaveNothing) {
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.out.find("notes.txt"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(dir.path() / "mine" / "notes.txt"));
+}
+
+TEST(ReportStability, CommonChecksFailOnAnyCoverageErrorAndOnMoreThanOneLsb) {
+  const std::vector<report::Check> checks = report::common_checks();
+  ASSERT_EQ(checks.size(), 2u);
+  report::CaseRun r;
+  r.max_error.assign(size_t(fmt::attr_group_e::AttrGeneric) + 1, -1.0);
+  r.max_error[size_t(fmt::attr_group_e::AttrDepth)] = 0.5;
+  r.max_error[size_t(fmt::attr_group_e::AttrColor)] = 1.0;
+  EXPECT_TRUE(checks[0].judge(r).pass);
+  EXPECT_TRUE(checks[1].judge(r).pass) << checks[1].judge(r).measured;
+  r.max_error[size_t(fmt::attr_group_e::AttrColor)] = 1.0001;
+  EXPECT_FALSE(checks[1].judge(r).pass);
+  EXPECT_NE(checks[1].judge(r).measured.find("colour 1"), std::string::npos) << checks[1].judge(r).measured;
+  r.coverage_extra = 1;
+  EXPECT_FALSE(checks[0].judge(r).pass);
+  r.coverage_extra = 0;
+  r.coverage_missing = 1;
+  EXPECT_FALSE(checks[0].judge(r).pass);
+}
+
+TEST(ReportStability, TheLecturesZfightFormula) {
+  // One step of 2 / (2^24 - 1) in z* = -alpha - beta / s: delta = step / (dz*/ds), dz*/ds = 2 fp bp / ((bp - fp) s^2).
+  const double fp = 0.01, bp = 1000.0, s = 60.0;
+  const double dzds = 2.0 * fp * bp / ((bp - fp) * s * s);
+  EXPECT_NEAR(report::zfight_formula(s, fp, bp), 2.0 / double((1u << 24) - 1) / dzds, 1e-15);
+  EXPECT_GT(report::zfight_input_step(s, fp, bp), 0.0);
+}
+
+TEST(ReportCli, StabilityRunsEveryCaseThroughRtlAndModelAndPasses) {
+  TempDir dir;
+  const fs::path out = dir.path() / "stab";
+  const Cmd list = rastersim("report stability --list");
+  ASSERT_EQ(list.code, 0) << list.out;
+  const size_t cases = size_t(std::count(list.out.begin(), list.out.end(), '\n'));
+  EXPECT_GE(cases, 20u) << list.out;
+  const Cmd r = rastersim("report stability --zfight-distances 3 --zfight-phases 2 --out " + q(out.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(files_in(out), (std::set<std::string>{"report.md", "report.json", "cases.csv", "zfight.csv", "zfight.png"}));
+  std::ifstream in(out / "report.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j.at("pass").get<bool>());
+  EXPECT_TRUE(j.at("bit_exact").get<bool>());
+  ASSERT_EQ(j.at("cases").size(), cases);
+  for (const auto& c : j.at("cases")) {
+    EXPECT_TRUE(c.at("bit_exact").get<bool>()) << c.at("name");
+    EXPECT_TRUE(c.at("pass").get<bool>()) << c.at("name");
+    if (c.at("group") == "zfight") {
+      EXPECT_EQ(c.at("points").size(), 3u);
+      // The measured separation is the lecture's step, within the stated bound, not far below it.
+      for (const auto& p : c.at("points")) {
+        ASSERT_FALSE(p.at("resolved").is_null()) << c.at("name");
+        const double resolved = p.at("resolved").get<double>(), delta = p.at("formula").get<double>();
+        EXPECT_LE(resolved, 2.0 * (delta + p.at("input_step").get<double>())) << c.at("name");
+        EXPECT_GE(resolved, 0.25 * delta) << c.at("name");
+      }
+    } else {
+      EXPECT_GT(c.at("values").get<uint64_t>() + (c.at("fragments").get<uint64_t>() == 0 ? 1u : 0u), 0u) << c.at("name");
+    }
+  }
+}
+
+TEST(ReportCli, StabilityFailsWhenRtlAndModelDifferAndRefusesUnknownCases) {
+  TempDir dir;
+  const fs::path out = dir.path() / "stab";
+  // An upset flop in the RTL of one case: RTL and model differ, the report says so and exits 3.
+  const Cmd r = rastersim("report stability --cases colors-0-1 --upset colors-0-1:0:10 --out " + q(out.string()));
+  EXPECT_EQ(r.code, 3) << r.out;
+  std::ifstream in(out / "report.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_FALSE(j.at("bit_exact").get<bool>());
+  EXPECT_FALSE(j.at("pass").get<bool>());
+  ASSERT_EQ(j.at("cases").size(), 1u);
+  const Cmd bad = rastersim("report stability --cases nonesuch --out " + q((dir.path() / "x").string()));
+  EXPECT_EQ(bad.code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("no case or group 'nonesuch'"), std::string::npos) << bad.out;
+  EXPECT_FALSE(fs::exists(dir.path() / "x"));
 }
 
 }  // namespace
