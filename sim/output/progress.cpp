@@ -84,6 +84,17 @@ std::string Progress::format_line(const std::string& label, uint64_t done, uint6
 
 void Progress::set_label(std::string label) { label_ = std::move(label); }
 
+void Progress::note(const std::string& line) {
+  if (enabled_ && printed_ && !finished_) {
+    std::fprintf(stderr, "\r%-*s\r%s\n", int(last_len_), "", line.c_str());
+    last_len_ = 0;
+    print();
+  } else {
+    std::fprintf(stderr, "%s\n", line.c_str());
+  }
+  std::fflush(stderr);
+}
+
 void Progress::update(uint64_t done, uint64_t cycles) {
   if (!enabled_ || finished_) return;
   done_ = done;

@@ -31,6 +31,10 @@ class Progress {
   // Names what is being run now (a sweep's point), from the next line on.
   void set_label(std::string label);
 
+  // Prints a line of its own on stderr (a finished point's figures) above
+  // the status line, which is then redrawn; on a non-terminal, just the line.
+  void note(const std::string& line);
+
   // Prints the final state and ends the line, if anything was printed.
   // Later updates are ignored. Called by the destructor.
   void finish();

@@ -28,6 +28,7 @@
 #include "interrupt.hpp"
 #include "output/images.hpp"
 #include "output/output_dir.hpp"
+#include "output/progress.hpp"
 #include "output/stats.hpp"
 #include "report/metrics.hpp"
 #include "report/plot.hpp"
@@ -151,10 +152,21 @@ int error_vs_runtime(int argc, char** argv) {
 
     std::vector<Point> points;
     nlohmann::json files = nlohmann::json::array();
+    // Progress in triangles (model and RTL each), over the whole sweep.
+    std::vector<ClipStream> streams;
+    uint64_t total = 0, done = 0;
     for (const Level& l : levels) {
+      streams.push_back(build_scene(scene + ":" + l.name(), W, H));
+      total += 2 * streams.back().tris.size();
+    }
+    Progress progress("error-vs-runtime", total, "triangles");
+    for (size_t li = 0; li < levels.size(); ++li) {
       throw_if_interrupted();
+      const Level& l = levels[li];
       const std::string name = scene + ":" + l.name();
-      const ClipStream s = build_scene(name, W, H);
+      progress.set_label("error-vs-runtime " + name + " (" + std::to_string(li + 1) + "/" +
+                         std::to_string(levels.size()) + ")");
+      const ClipStream& s = streams[li];
       const fmt::cfg_t cfg = make_cfg(s);
       const auto tris = to_hardware(s, cfg);
       Point p;
@@ -163,17 +175,20 @@ int error_vs_runtime(int argc, char** argv) {
       t0 = Clock::now();
       ModelCore model(cfg);
       model.clear();
-      for (const auto& t : tris) {
+      for (size_t i = 0; i < tris.size(); ++i) {
         throw_if_interrupted();
-        model.draw(t);
+        model.draw(tris[i]);
+        progress.update(done + i);
       }
+      done += tris.size();
       const Frame mf = model.frame();
       p.model_seconds = since(t0);
 
       CoreSim sim(cfg);
       sim.clear();
       t0 = Clock::now();
-      p.cycles = sim.draw(tris);
+      p.cycles = sim.draw(tris, nullptr, {}, [&](uint64_t) { progress.update(done + sim.counts().triangles_in); });
+      done += tris.size();
       p.rtl_seconds = since(t0);
       const Frame rf = sim.frame();
       p.bit_exact = rf.color == mf.color && rf.depth == mf.depth && rf.ids == mf.ids && sim.counts() == model.counts();
@@ -187,11 +202,14 @@ int error_vs_runtime(int argc, char** argv) {
       const std::string png = "color_" + l.name() + ".png";
       write_color_png(out->path(png), rf);
       files.push_back(png);
-      std::cerr << "rastersim report: " << name << ": " << p.triangles << " triangles, " << p.cycles
-                << " cycles, RMSE " << fmt_double(p.error.color_rmse) << " LSB, coverage wrong "
-                << p.error.coverage_wrong << (p.bit_exact ? "" : "  RTL AND MODEL DIFFER") << "\n";
+      progress.note("rastersim report: " + name + ": " + std::to_string(p.triangles) + " triangles, " +
+                    std::to_string(p.cycles) + " cycles, RMSE " + fmt_double(p.error.color_rmse) +
+                    " LSB, coverage wrong " + std::to_string(p.error.coverage_wrong) +
+                    (p.bit_exact ? "" : "  RTL AND MODEL DIFFER"));
+      progress.update(done);
       points.push_back(p);
     }
+    progress.finish();
 
     // ---- Tables
     std::ofstream csv(out->path("points.csv"));

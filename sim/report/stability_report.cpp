@@ -417,10 +417,7 @@ int stability(int argc, char** argv) {
       }
       results.push_back(cr);
       progress.update(++done);
-      if (!cr.pass) {
-        progress.finish();
-        std::cerr << "rastersim report: " << c->name << " FAILED" << (r.bit_exact ? "" : ": " + r.mismatch) << "\n";
-      }
+      if (!cr.pass) progress.note("rastersim report: " + c->name + " FAILED" + (r.bit_exact ? "" : ": " + r.mismatch));
     }
     std::vector<ZResult> zres;
     for (const ZfightCase* zc : zcases) {
