@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -193,13 +195,107 @@ std::vector<SurfaceHit> AnalyticTorus::intersect(const Ray& ray, double t_min, d
   return out;
 }
 
+AnalyticFlag::AnalyticFlag(double W, double H, double D, double K, double phase)
+    : W_(W), H_(H), D_(D), K_(K), phase_(phase) {
+  if (!(W > 0.0 && H > 0.0)) throw std::invalid_argument("AnalyticFlag: need W, H > 0");
+}
+
+std::vector<SurfaceHit> AnalyticFlag::intersect(const Ray& ray, double t_min, double t_max) const {
+  const double pi = std::numbers::pi;
+  // Clip t to the slab box [0, W] x [0, H] x [-|D|, |D|] (a little wider in z: a ray along a crest).
+  double lo = t_min, hi = t_max;
+  const double zb = std::abs(D_) * (1.0 + 1e-12) + 1e-300;
+  const double box_lo[3] = {0.0, 0.0, -zb}, box_hi[3] = {W_, H_, zb};
+  for (int a = 0; a < 3; ++a) {
+    if (ray.d[a] == 0.0) {
+      if (ray.o[a] < box_lo[a] || ray.o[a] > box_hi[a]) return {};
+      continue;
+    }
+    double t0 = (box_lo[a] - ray.o[a]) / ray.d[a], t1 = (box_hi[a] - ray.o[a]) / ray.d[a];
+    if (t0 > t1) std::swap(t0, t1);
+    lo = std::max(lo, t0);
+    hi = std::min(hi, t1);
+  }
+  if (!(lo <= hi)) return {};
+  const double a0 = K_ * pi * ray.o.x / W_ + phase_, a1 = K_ * pi * ray.d.x / W_;  // theta(t) = a0 + a1 t
+  auto f = [&](double t) { return ray.o.z + t * ray.d.z - D_ * std::sin(a0 + a1 * t); };
+  auto df = [&](double t) { return ray.d.z - D_ * a1 * std::cos(a0 + a1 * t); };
+  // The root of g in [l, r] where g(l), g(r) differ in sign: Newton steps kept inside the bracket, else bisection.
+  auto solve = [](const auto& g, const auto& dg, double l, double r) {
+    double gl = g(l);
+    double t = 0.5 * (l + r);
+    for (int it = 0; it < 200 && l < r; ++it) {
+      const double gt = g(t);
+      if (gt == 0.0) return t;
+      if ((gt < 0.0) == (gl < 0.0)) {
+        l = t;
+        gl = gt;
+      } else {
+        r = t;
+      }
+      const double d = dg(t);
+      double next = d != 0.0 ? t - gt / d : 0.5 * (l + r);
+      if (!(next > l && next < r)) next = 0.5 * (l + r);
+      if (next == t || (r - l) <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(l), std::abs(r)))
+        return next;
+      t = next;
+    }
+    return 0.5 * (l + r);
+  };
+  // Split [lo, hi] where sin(theta) = 0: theta = k pi.
+  std::vector<double> cuts = {lo};
+  if (a1 != 0.0 && D_ != 0.0) {
+    const double th_lo = a0 + a1 * lo, th_hi = a0 + a1 * hi;
+    const double k0 = std::ceil(std::min(th_lo, th_hi) / pi), k1 = std::floor(std::max(th_lo, th_hi) / pi);
+    for (double k = k0; k <= k1; k += 1.0) {
+      const double t = (k * pi - a0) / a1;
+      if (t > lo && t < hi) cuts.push_back(t);
+    }
+    std::sort(cuts.begin(), cuts.end());
+  }
+  cuts.push_back(hi);
+  std::vector<double> roots;
+  auto add_root = [&](double t) {
+    if (roots.empty() || t > roots.back()) roots.push_back(t);
+  };
+  for (size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const double l = cuts[i], r = cuts[i + 1];
+    // f' is monotone on [l, r]: its sign change, if any, is f's extremum m.
+    std::vector<double> pieces = {l};
+    const double dl = df(l), dr = df(r);
+    if ((dl < 0.0) != (dr < 0.0) && dl != 0.0 && dr != 0.0) {
+      const double m = solve(df, [&](double t) { return D_ * a1 * a1 * std::sin(a0 + a1 * t); }, l, r);
+      pieces.push_back(m);
+      if (f(m) == 0.0) add_root(m);  // tangent
+    }
+    pieces.push_back(r);
+    for (size_t j = 0; j + 1 < pieces.size(); ++j) {
+      const double pl = pieces[j], pr = pieces[j + 1];
+      const double fl = f(pl), fr = f(pr);
+      if (fl == 0.0) add_root(pl);
+      if ((fl < 0.0) != (fr < 0.0) && fl != 0.0 && fr != 0.0) add_root(solve(f, df, pl, pr));
+      if (fr == 0.0 && j + 2 == pieces.size() && i + 2 == cuts.size()) add_root(pr);
+    }
+  }
+  std::vector<SurfaceHit> out;
+  for (double t : roots) {
+    const glm::dvec3 p = ray.o + t * ray.d;
+    if (p.x < 0.0 || p.x > W_ || p.y < 0.0 || p.y > H_) continue;
+    // The flag's normal, d r/du x d r/dv with u = x / W: (-K pi H cos(theta) D, 0, W H).
+    const double th = K_ * pi * p.x / W_ + phase_;
+    out.push_back({t, glm::normalize(glm::dvec3(-K_ * pi * H_ * std::cos(th) * D_, 0.0, W_ * H_))});
+  }
+  return out;
+}
+
 std::unique_ptr<AnalyticSurface> analytic_surface(const Geometry& geometry) {
   if (const auto* s = dynamic_cast<const Sphere*>(&geometry))
     return std::make_unique<AnalyticSphere>(glm::dvec3(s->center), double(s->radius));
   if (const auto* t = dynamic_cast<const Torus*>(&geometry))
     return std::make_unique<AnalyticTorus>(double(t->R), double(t->r));
-  const char* what = dynamic_cast<const Flag*>(&geometry) ? "Flag" : typeid(geometry).name();
-  throw std::invalid_argument(std::string("ideal renderer: no closed form for geometry ") + what);
+  if (const auto* f = dynamic_cast<const Flag*>(&geometry))
+    return std::make_unique<AnalyticFlag>(double(f->W), double(f->H), double(f->D), double(f->K), double(f->phase));
+  throw std::invalid_argument(std::string("ideal renderer: no analytic form for geometry ") + typeid(geometry).name());
 }
 
 // ---------------------------------------------------------------------------

@@ -112,9 +112,28 @@ class AnalyticTorus final : public AnalyticSurface {
   double R_, r_;
 };
 
-// The analytic surface a tessellated geometry stands for: Sphere and Torus
-// of host/param_surface.hpp. Throws std::invalid_argument, naming the
-// geometry, for one without a closed form here (the flag, polygon meshes).
+// The lecture's waving flag of host/param_surface.hpp's Flag, a surface
+// without a closed-form intersection: the height field
+//   z = D sin(K pi x / W + phase),  0 <= x <= W, 0 <= y <= H.
+// Along the ray, f(t) = o_z + t d_z - D sin(theta(t)) with theta linear in
+// t; between consecutive zeros of sin(theta), f'' = D theta'^2 sin(theta)
+// keeps its sign, so f' is monotone there and f has at most two roots,
+// one on each side of f's extremum: the extremum is bracketed and bisected
+// (as a root of f'), each root then by safeguarded Newton-bisection to the
+// last bits of a double. Every root is found, tangent ones included when f
+// is exactly 0 at the extremum. With D = 0 it is the rectangle z = 0.
+class AnalyticFlag final : public AnalyticSurface {
+ public:
+  AnalyticFlag(double W, double H, double D, double K, double phase);
+  std::vector<SurfaceHit> intersect(const Ray& ray, double t_min, double t_max) const override;
+
+ private:
+  double W_, H_, D_, K_, phase_;
+};
+
+// The analytic surface a tessellated geometry stands for: Sphere, Torus
+// and Flag of host/param_surface.hpp. Throws std::invalid_argument, naming
+// the geometry, for one without an analytic form here (polygon meshes).
 std::unique_ptr<AnalyticSurface> analytic_surface(const Geometry& geometry);
 
 // ---------------------------------------------------------------------------

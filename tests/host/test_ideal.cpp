@@ -182,15 +182,68 @@ TEST(IdealSurfaces, TorusAlongItsAxesAndAgainstASignScan) {
   EXPECT_GT(total, 100);
 }
 
-TEST(IdealSurfaces, GeometryMapsToItsClosedForm) {
+// The flag has no closed-form intersection: every crossing found by the
+// root finder lies on the surface, its normal is the flag's, and there are
+// as many as the height difference changes sign along the ray on a fine grid
+// (rays at grazing angles along the waves included).
+TEST(IdealSurfaces, FlagHitsEveryCrossingOnTheSurface) {
+  const double W = 1.0, H = 0.7, D = 0.1, K = 3.0, phase = 0.4;
+  const AnalyticFlag flag(W, H, D, K, phase);
+  const double pi = std::numbers::pi;
+  auto height = [&](const glm::dvec3& p) { return p.z - D * std::sin(K * pi * p.x / W + phase); };
+  auto inside = [&](const glm::dvec3& p) { return p.x >= 0.0 && p.x <= W && p.y >= 0.0 && p.y <= H; };
+  // Straight down through x = 0.3: one hit at the height of the wave there.
+  const auto down = flag.intersect({{0.3, 0.2, 5.0}, {0.0, 0.0, -1.0}}, 0.0, 100.0);
+  ASSERT_EQ(down.size(), 1u);
+  EXPECT_NEAR(down[0].t, 5.0 - D * std::sin(K * pi * 0.3 + phase), 1e-14);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int total = 0, several = 0;
+  for (int k = 0; k < 400; ++k) {
+    // From above or below the flag, mostly shallow, so that a ray crosses several waves.
+    const glm::dvec3 o(-0.2 + 1.4 * u(rng), -0.1 + 0.9 * u(rng), (u(rng) < 0.5 ? -1.0 : 1.0) * (0.02 + 0.3 * u(rng)));
+    const glm::dvec3 target(u(rng) * W, u(rng) * H, D * (2.0 * u(rng) - 1.0));
+    const Ray ray{o, target - o};
+    const double t_max = 3.0;
+    const auto hits = flag.intersect(ray, 0.0, t_max);
+    for (const SurfaceHit& h : hits) {
+      const glm::dvec3 p = ray.o + h.t * ray.d;
+      EXPECT_NEAR(height(p), 0.0, 1e-13) << "ray " << k;
+      EXPECT_TRUE(inside(p)) << "ray " << k;
+      const glm::dvec3 n(-K * pi * H * std::cos(K * pi * p.x / W + phase) * D, 0.0, W * H);
+      EXPECT_NEAR(glm::length(h.n - glm::normalize(n)), 0.0, 1e-12) << "ray " << k;
+    }
+    int changes = 0;
+    const int steps = 200000;
+    glm::dvec3 prev_p = ray.o;
+    double prev = height(prev_p);
+    for (int i = 1; i <= steps; ++i) {
+      const glm::dvec3 p = ray.o + (t_max * i / steps) * ray.d;
+      const double v = height(p);
+      changes += (v < 0.0) != (prev < 0.0) && inside(p) && inside(prev_p);
+      prev = v;
+      prev_p = p;
+    }
+    EXPECT_EQ(int(hits.size()), changes) << "ray " << k;
+    total += changes;
+    several += changes > 1;
+  }
+  EXPECT_GT(total, 200);
+  EXPECT_GT(several, 20);  // rays that cross the waves more than once
+  // Flat (D = 0): the rectangle z = 0.
+  const AnalyticFlag flat(2.0, 1.0, 0.0, 3.0, 0.0);
+  const auto h = flat.intersect({{0.5, 0.5, 1.0}, {0.1, 0.0, -1.0}}, 0.0, 10.0);
+  ASSERT_EQ(h.size(), 1u);
+  EXPECT_NEAR(h[0].t, 1.0, 1e-15);
+  EXPECT_TRUE(flat.intersect({{2.5, 0.5, 1.0}, {0.0, 0.0, -1.0}}, 0.0, 10.0).empty());  // off the rectangle
+}
+
+TEST(IdealSurfaces, GeometryMapsToItsAnalyticForm) {
   EXPECT_NO_THROW(analytic_surface(Sphere()));
   EXPECT_NO_THROW(analytic_surface(Torus(1.0f, 0.3f, 8, 4)));
-  try {
-    analytic_surface(Flag());
-    FAIL() << "the flag has no closed form";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("Flag"), std::string::npos) << e.what();
-  }
+  EXPECT_NO_THROW(analytic_surface(Flag()));
+  struct Soup final : Geometry {};  // a polygon soup has no analytic form
+  EXPECT_THROW(analytic_surface(Soup()), std::invalid_argument);
 }
 
 // The sphere scene's silhouette in closed form: the centre ray of a pixel
