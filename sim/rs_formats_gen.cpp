@@ -3,9 +3,10 @@
 // SystemVerilog package and a C++ header. Any line it does not understand is
 // an error (file:line: message, exit 1), so the two sides cannot drift apart.
 //
-// usage: rs_formats_gen [-DNAME=VALUE ...] FORMATS.def OUT_PKG.sv OUT_HEADER.hpp
+// usage: rs_formats_gen [-DNAME=VALUE ...] [--taps OUT_TAPS.sv] FORMATS.def OUT_PKG.sv OUT_HEADER.hpp
 //   -DNAME=VALUE  sets the variable ${NAME} of include paths (the build's choice of
 //                 attribute table: -DATTRS=default reads rtl/attrs/default.def)
+//   --taps FILE   also writes rs_core_taps, the stream monitor of the tap lines
 
 #include <cctype>
 #include <algorithm>
@@ -104,7 +105,24 @@ struct Item {
   size_t index;
 };
 
+// A stream boundary the harness taps (tap lines): the beat type that crosses
+// it, the unit producing it and the one consuming it. rs_core names the
+// stream's signals NAME_valid, NAME_ready and NAME_beat; the generated
+// monitor (rs_core_taps, bound into rs_core) reports every beat through the
+// DPI function rs_tap_NAME and counts the clocks a beat moved, waited and
+// nothing was offered. A tap_unit line names a unit's busy signal in rs_core,
+// for its busy and stalled clocks (stalled: busy while its output waits).
+struct Tap {
+  std::string name, type, producer, consumer, comment;
+};
+struct TapUnit {
+  std::string name, busy, comment;
+  int in = -1, out = -1;  // the taps it consumes and produces, -1 where none
+};
+
 struct Defs {
+  std::vector<Tap> taps;
+  std::vector<TapUnit> tap_units;
   std::vector<Const> consts;
   std::vector<Enum> enums;
   std::vector<Struct> structs;
@@ -482,8 +500,28 @@ Defs parse(const std::string& path, const std::map<std::string, std::string>& va
           d.tables.push_back({w[1], w[2], comment, {}, {}});
           state = InTable;
           open_at = where;
+        } else if (kw == "tap") {
+          if (w.size() != 5) throw Error("tap needs a name, a beat type, a producer and a consumer: tap NAME TYPE FROM TO");
+          if (!is_ident(w[1]) || is_reserved(w[1])) throw Error("bad tap name '" + w[1] + "'");
+          for (const Tap& t : d.taps)
+            if (t.name == w[1]) throw Error("tap '" + w[1] + "' is defined twice");
+          if (!d.struct_index.count(w[2])) throw Error("tap type '" + w[2] + "' is not a struct or union defined above");
+          if (!is_ident(w[3]) || !is_ident(w[4])) throw Error("tap producer and consumer must be unit names");
+          d.taps.push_back({w[1], w[2], w[3], w[4], comment});
+        } else if (kw == "tap_unit") {
+          if (w.size() != 3) throw Error("tap_unit needs a unit and its busy signal: tap_unit UNIT BUSY");
+          if (!is_ident(w[1]) || !is_ident(w[2])) throw Error("bad tap_unit '" + join_from(w, 1) + "'");
+          TapUnit u{w[1], w[2], comment};
+          for (size_t i = 0; i < d.taps.size(); ++i) {
+            if (d.taps[i].consumer == u.name) u.in = int(i);
+            if (d.taps[i].producer == u.name) u.out = int(i);
+          }
+          if (u.in < 0 && u.out < 0) throw Error("tap_unit '" + u.name + "' neither produces nor consumes a tap above");
+          for (const TapUnit& o : d.tap_units)
+            if (o.name == u.name) throw Error("tap_unit '" + u.name + "' is defined twice");
+          d.tap_units.push_back(u);
         } else {
-          throw Error("unknown keyword '" + kw + "' (want const, enum, struct, union, table or include)");
+          throw Error("unknown keyword '" + kw + "' (want const, enum, struct, union, table, tap, tap_unit or include)");
         }
       } else if (state == InTable) {
         Table& t = d.tables.back();
@@ -796,6 +834,95 @@ void write_cpp_union(const Struct& u, std::ostream& o) {
   o << "};  // " << u.width << " bits\n\n";
 }
 
+// The tap list as an X-macro, X(NAME, TYPE, PRODUCER, CONSUMER) in order,
+// and as arrays, for the harness, the checker and the sinks.
+void write_cpp_taps(const Defs& d, std::ostream& o) {
+  if (d.taps.empty()) return;
+  o << "// ---------------------------------------------------------------------------\n"
+       "// Stream taps: X(NAME, TYPE, PRODUCER, CONSUMER), in stream order\n";
+  o << "#define RS_TAPS(X)";
+  for (const Tap& t : d.taps) o << " \\\n  X(" << t.name << ", " << t.type << ", " << t.producer << ", " << t.consumer << ")";
+  o << "\n";
+  o << "enum class Tap : int {";
+  for (size_t i = 0; i < d.taps.size(); ++i) o << (i ? ", " : " ") << d.taps[i].name << " = " << i;
+  o << " };\n";
+  o << "inline constexpr int NUM_TAPS = " << d.taps.size() << ";\n";
+  o << "struct TapInfo {\n  const char* name;\n  const char* type;\n  const char* producer;\n  const char* consumer;\n"
+       "  const char* comment;\n};\n";
+  o << "inline constexpr std::array<TapInfo, " << d.taps.size() << "> TAPS = {{\n";
+  for (const Tap& t : d.taps)
+    o << "  {\"" << t.name << "\", \"" << t.type << "\", \"" << t.producer << "\", \"" << t.consumer << "\", \""
+      << t.comment << "\"},\n";
+  o << "}};\n";
+  o << "struct TapUnitInfo {\n  const char* name;\n  const char* busy;\n  int in;   // the tap it consumes, -1 if none\n"
+       "  int out;  // the tap it produces, -1 if none\n};\n";
+  o << "inline constexpr int NUM_TAP_UNITS = " << d.tap_units.size() << ";\n";
+  o << "inline constexpr std::array<TapUnitInfo, " << d.tap_units.size() << "> TAP_UNITS = {{\n";
+  for (const TapUnit& u : d.tap_units)
+    o << "  {\"" << u.name << "\", \"" << u.busy << "\", " << u.in << ", " << u.out << "},\n";
+  o << "}};\n\n";
+}
+
+// rs_core_taps: the monitor bound into rs_core beside its functional ports.
+void write_sv_taps(const Defs& d, const std::string& src, std::ostream& o) {
+  o << "// Generated from " << src << " by rs_formats_gen. Do not edit: change the tap lines of the .def file.\n";
+  o << "//\n// rs_core_taps: bound into rs_core (the bind at the end), it watches every stream\n"
+       "// boundary of the tap list beside the core's functional ports: each beat that\n"
+       "// moves goes to the harness through the DPI function rs_tap_NAME, and counters\n"
+       "// keep, per stream, the clocks a beat moved, waited (valid, not ready) and\n"
+       "// nothing was offered, and per tap_unit the clocks it was busy and stalled\n"
+       "// (busy while its output waits). rs_tap_count(what, index) reads them.\n";
+  o << "/* verilator tracing_off */\n";
+  o << "module rs_core_taps\n  import rs_pkg::*;\n(\n  input logic clk_i,\n  input logic rst_ni";
+  for (const Tap& t : d.taps)
+    o << ",\n  input logic " << t.name << "_valid,\n  input logic " << t.name << "_ready,\n  input " << t.type << " "
+      << t.name << "_beat";
+  for (const TapUnit& u : d.tap_units) o << ",\n  input logic " << u.busy;
+  o << "\n);\n\n";
+  for (const Tap& t : d.taps)
+    o << "  import \"DPI-C\" function void rs_tap_" << t.name << "(input bit [$bits(" << t.type
+      << ")-1:0] beat);  // " << t.producer << " -> " << t.consumer << "\n";
+  const size_t nt = d.taps.size(), nu = std::max<size_t>(d.tap_units.size(), 1);
+  o << "\n  localparam int NumTaps = " << nt << ";\n  localparam int NumUnits = " << nu << ";\n";
+  o << "  longint unsigned moved_q [NumTaps];   // a beat moved\n"
+       "  longint unsigned waited_q [NumTaps];  // valid, not ready\n"
+       "  longint unsigned empty_q [NumTaps];   // nothing offered\n"
+       "  longint unsigned busy_q [NumUnits];   // the unit holds work\n"
+       "  longint unsigned stall_q [NumUnits];  // ... and its output waits\n";
+  o << "  logic [NumTaps-1:0] valid, ready;\n  logic [NumUnits-1:0] busy;\n";
+  for (size_t i = 0; i < nt; ++i)
+    o << "  assign valid[" << i << "] = " << d.taps[i].name << "_valid;\n  assign ready[" << i << "] = " << d.taps[i].name
+      << "_ready;\n";
+  if (d.tap_units.empty()) o << "  assign busy = '0;\n";
+  for (size_t i = 0; i < d.tap_units.size(); ++i) o << "  assign busy[" << i << "] = " << d.tap_units[i].busy << ";\n";
+  o << "\n  always_ff @(posedge clk_i) begin\n    if (!rst_ni) begin\n"
+       "      for (int i = 0; i < NumTaps; i++) begin\n        moved_q[i] <= 0;\n        waited_q[i] <= 0;\n"
+       "        empty_q[i] <= 0;\n      end\n      for (int i = 0; i < NumUnits; i++) begin\n        busy_q[i] <= 0;\n"
+       "        stall_q[i] <= 0;\n      end\n    end else begin\n";
+  for (const Tap& t : d.taps)
+    o << "      if (" << t.name << "_valid && " << t.name << "_ready) rs_tap_" << t.name << "(" << t.name << "_beat);\n";
+  o << "      for (int i = 0; i < NumTaps; i++) begin\n"
+       "        moved_q[i] <= moved_q[i] + longint'(valid[i] && ready[i]);\n"
+       "        waited_q[i] <= waited_q[i] + longint'(valid[i] && !ready[i]);\n"
+       "        empty_q[i] <= empty_q[i] + longint'(!valid[i]);\n      end\n";
+  for (size_t i = 0; i < d.tap_units.size(); ++i) {
+    const TapUnit& u = d.tap_units[i];
+    o << "      busy_q[" << i << "] <= busy_q[" << i << "] + longint'(busy[" << i << "]);\n";
+    if (u.out >= 0)
+      o << "      stall_q[" << i << "] <= stall_q[" << i << "] + longint'(busy[" << i << "] && valid[" << u.out
+        << "] && !ready[" << u.out << "]);\n";
+  }
+  o << "    end\n  end\n\n";
+  o << "  // what: 0 moved, 1 waited, 2 empty (index: a tap); 3 busy, 4 stalled (index: a tap_unit)\n";
+  o << "  export \"DPI-C\" function rs_tap_count;\n";
+  o << "  function automatic longint unsigned rs_tap_count(input int what, input int index);\n"
+       "    case (what)\n      0: return moved_q[index];\n      1: return waited_q[index];\n"
+       "      2: return empty_q[index];\n      3: return busy_q[index];\n      4: return stall_q[index];\n"
+       "      default: return 0;\n    endcase\n  endfunction\n\n";
+  o << "endmodule\n/* verilator tracing_on */\n\n";
+  o << "bind rs_core rs_core_taps u_taps (.*);\n";
+}
+
 void write_cpp(const Defs& d, const std::string& src, std::ostream& o) {
   o << "// Generated from " << src << " by rs_formats_gen. Do not edit: change the .def file.\n";
   o << R"(#pragma once
@@ -932,6 +1059,7 @@ inline uint64_t fit_unsigned(uint64_t v, int width, const char* where) {
     o << "    return t_ + \"}\";\n  }\n";
     o << "};  // " << s.width << " bits\n\n";
   }
+  write_cpp_taps(d, o);
   o << "}  // namespace rs::fmt\n";
 }
 
@@ -940,9 +1068,12 @@ inline uint64_t fit_unsigned(uint64_t v, int width, const char* where) {
 int main(int argc, char** argv) {
   std::map<std::string, std::string> vars;
   std::vector<std::string> files;
+  std::string taps_path;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a.rfind("-D", 0) == 0) {
+    if (a == "--taps" && i + 1 < argc) {
+      taps_path = argv[++i];
+    } else if (a.rfind("-D", 0) == 0) {
       const size_t eq = a.find('=');
       if (eq == std::string::npos || eq == 2 || !is_ident(a.substr(2, eq - 2))) {
         std::cerr << "rs_formats_gen: error: '" << a << "': want -DNAME=VALUE\n";
@@ -954,18 +1085,24 @@ int main(int argc, char** argv) {
     }
   }
   if (files.size() != 3) {
-    std::cerr << "usage: rs_formats_gen [-DNAME=VALUE ...] FORMATS.def OUT_PKG.sv OUT_HEADER.hpp\n";
+    std::cerr << "usage: rs_formats_gen [-DNAME=VALUE ...] [--taps OUT_TAPS.sv] FORMATS.def OUT_PKG.sv OUT_HEADER.hpp\n";
     return 2;
   }
   try {
     Defs d = parse(files[0], vars);
     std::string src = "rtl/rs_formats.def";
     for (size_t i = 0; i < d.included.size(); ++i) src += (i ? ", rtl/" : " and rtl/") + d.included[i];
-    std::ostringstream sv, cpp;
+    std::ostringstream sv, cpp, taps;
     write_sv(d, src, sv);
     write_cpp(d, src, cpp);
+    std::vector<std::pair<std::string, std::string>> outs = {{files[1], sv.str()}, {files[2], cpp.str()}};
+    if (!taps_path.empty()) {
+      if (d.taps.empty()) throw Error("--taps " + taps_path + ": the .def has no tap lines");
+      write_sv_taps(d, src, taps);
+      outs.push_back({taps_path, taps.str()});
+    }
     // Write only when the text changes, so that an unchanged .def rebuilds nothing.
-    for (auto [path, text] : {std::pair<std::string, std::string>{files[1], sv.str()}, {files[2], cpp.str()}}) {
+    for (const auto& [path, text] : outs) {
       std::ifstream old(path);
       std::stringstream oldtext;
       oldtext << old.rdbuf();

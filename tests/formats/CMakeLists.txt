@@ -30,3 +30,26 @@ if(RS_VERILATOR_LINT)
     COMMAND ${RS_VERILATOR_LINT} --lint-only -Wall ${RS_UNION_DIR}/rs_pkg.sv
       ${CMAKE_CURRENT_SOURCE_DIR}/union_lint_top.sv --top-module union_lint_top)
 endif()
+
+# Stream taps: taps_test.def's tap lines through the generator; the monitor
+# it writes, bound into a stand-in rs_core (taps_core.sv), reports every beat
+# and counts the clocks (formats_taps_tests). Generated at configure time, as
+# rs_pkg.sv is (rtl/CMakeLists.txt), because verilate() reads its sources then.
+set(RS_TAPS_DIR ${CMAKE_CURRENT_BINARY_DIR}/taps)
+file(MAKE_DIRECTORY ${RS_TAPS_DIR})
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/taps_test.def)
+execute_process(
+  COMMAND ${CMAKE_BINARY_DIR}/gen/rs_formats_gen --taps ${RS_TAPS_DIR}/rs_taps.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/taps_test.def ${RS_TAPS_DIR}/rs_pkg.sv ${RS_TAPS_DIR}/taps_test_formats.hpp
+  RESULT_VARIABLE taps_gen_result ERROR_VARIABLE taps_gen_err)
+if(NOT taps_gen_result EQUAL 0)
+  message(FATAL_ERROR "rs_formats_gen taps_test.def: ${taps_gen_err}")
+endif()
+rs_add_gtest(formats_taps_tests SOURCES taps_test.cpp)
+target_include_directories(formats_taps_tests PRIVATE ${RS_TAPS_DIR})
+target_compile_options(formats_taps_tests PRIVATE -Wno-unused-parameter)
+verilate(formats_taps_tests
+  SOURCES ${RS_TAPS_DIR}/rs_pkg.sv ${CMAKE_CURRENT_SOURCE_DIR}/taps_core.sv ${RS_TAPS_DIR}/rs_taps.sv
+  TOP_MODULE rs_core
+  PREFIX Vtaps_core
+  VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wno-fatal)

@@ -224,6 +224,26 @@ TEST(FormatsGen, RefusesMalformedUnions) {
   expect_refused(e + "union u_t k_e\n  member KA a a_t\n", "in.def:8:", "never closed");
 }
 
+TEST(FormatsGen, RefusesMalformedTaps) {
+  const std::string s = "struct a_t\n  field x u:3\nend\n";
+  expect_refused(s + "tap one b_t p c\n", "in.def:4:", "not a struct or union");
+  expect_refused(s + "tap one a_t p\n", "in.def:4:", "tap needs a name");
+  expect_refused(s + "tap one a_t p c\ntap one a_t c d\n", "in.def:5:", "defined twice");
+  expect_refused(s + "tap module a_t p c\n", "in.def:4:", "bad tap name");
+  expect_refused(s + "tap one a_t p c\ntap_unit q q_busy\n", "in.def:5:", "neither produces nor consumes");
+  expect_refused(s + "tap one a_t p c\ntap_unit c c_busy\ntap_unit c c_busy\n", "in.def:6:", "defined twice");
+  // The C++ side of a good list: the X-macro and the arrays.
+  std::string hpp;
+  const GenResult r = run_gen(s + "tap one a_t p c  # p -> c\ntap_unit c c_busy\n", nullptr, &hpp);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(hpp.find("X(one, a_t, p, c)"), std::string::npos) << hpp;
+  EXPECT_NE(hpp.find("{\"c\", \"c_busy\", 0, -1}"), std::string::npos) << hpp;
+  // A monitor asked of a .def without taps.
+  const GenResult none = run_gen(s, nullptr, nullptr, {}, "--taps " + (fs::temp_directory_path() / "rs_no_taps.sv").string());
+  EXPECT_NE(none.status, 0);
+  EXPECT_NE(none.err.find("has no tap lines"), std::string::npos) << none.err;
+}
+
 // The project's attribute table, as the units read it, in the build's
 // configuration (RASTERSIM_ATTRS): what every unit relies on, and the rows the
 // configuration promises.

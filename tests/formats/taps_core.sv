@@ -1,0 +1,45 @@
+// A stand-in rs_core for the taps test: one register stage between two
+// streams, whose output waits on ready_i. The generated rs_core_taps binds
+// to it by the signal names of the tap list (first_valid, first_ready,
+// first_beat, second_*, stage_busy).
+module rs_core
+  import rs_pkg::*;
+(
+  input  logic  clk_i,
+  input  logic  rst_ni,
+  input  logic  valid_i,
+  output logic  ready_o,
+  input  item_t item_i,
+  output logic  valid_o,
+  input  logic  ready_i,
+  output item_t item_o
+);
+  logic  first_valid, first_ready, second_valid, second_ready, stage_busy;
+  item_t first_beat, second_beat;
+
+  assign first_valid = valid_i;
+  assign first_beat  = item_i;
+  assign ready_o     = first_ready;
+
+  logic  full_q;
+  item_t held_q;
+  always_ff @(posedge clk_i) begin
+    if (!rst_ni) begin
+      full_q <= 1'b0;
+      held_q <= '0;
+    end else begin
+      if (second_valid && second_ready) full_q <= 1'b0;
+      if (first_valid && first_ready) begin
+        full_q <= 1'b1;
+        held_q <= '{tag: first_beat.tag, value: first_beat.value + 1};
+      end
+    end
+  end
+  assign first_ready  = !full_q || second_ready;
+  assign second_valid = full_q;
+  assign second_beat  = held_q;
+  assign second_ready = ready_i;
+  assign stage_busy   = full_q;
+  assign valid_o      = second_valid;
+  assign item_o       = second_beat;
+endmodule
