@@ -23,6 +23,22 @@ struct Plot {
   int width = 900, height = 600;   // pixels
 };
 
+// A stacked bar chart: one horizontal bar per category (a unit), split into
+// segments (busy, stalled, idle, ...) with a colour and a legend entry each.
+struct BarChart {
+  std::string title, xlabel;
+  std::vector<std::string> categories;          // one bar each, top to bottom
+  std::vector<std::string> segments;            // the legend, in stacking order
+  std::vector<int> colors;                      // palette index per segment
+  std::vector<std::vector<double>> values;      // values[category][segment], >= 0
+  int width = 900, height = 600;
+};
+
+// Writes the chart, bars from 0 to the largest total. Throws
+// std::runtime_error naming the path if it cannot be written, and
+// std::invalid_argument if the values do not match the categories and segments.
+void write_stacked_bars_png(const std::string& path, const BarChart& chart);
+
 // Writes the plot with both axes logarithmic (decades spanning every
 // positive value; points at or below zero are left out and counted in a
 // note). Throws std::runtime_error naming the path if it cannot be written.

@@ -84,6 +84,29 @@ TEST(ReportPlot, WritesAPngAndRefusesAPathItCannotWrite) {
   EXPECT_THROW(report::write_loglog_png(dir.file("no/such/dir/a.png"), p), std::runtime_error);
 }
 
+TEST(ReportPlot, StackedBarsWriteAPngAndRefuseMismatchedData) {
+  TempDir dir;
+  report::BarChart c;
+  c.title = "where the cycles go";
+  c.xlabel = "cycles";
+  c.categories = {"rs_clipper", "rs_setup"};
+  c.segments = {"busy", "stalled", "idle"};
+  c.colors = {2, 3, 7};
+  c.values = {{10, 2, 88}, {60, 30, 10}};
+  report::write_stacked_bars_png(dir.file("bars.png"), c);
+  std::ifstream in(dir.file("bars.png"), std::ios::binary);
+  char magic[8] = {};
+  in.read(magic, 8);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+  report::BarChart bad = c;
+  bad.values[1].pop_back();
+  EXPECT_THROW(report::write_stacked_bars_png(dir.file("bad.png"), bad), std::invalid_argument);
+  bad = c;
+  bad.values[0][0] = -1.0;
+  EXPECT_THROW(report::write_stacked_bars_png(dir.file("bad.png"), bad), std::invalid_argument);
+  EXPECT_THROW(report::write_stacked_bars_png(dir.file("no/such/dir/b.png"), c), std::runtime_error);
+}
+
 Cmd rastersim(const std::string& args) { return run_program(RASTERSIM_EXE, args); }
 
 std::set<std::string> files_in(const fs::path& d) {
