@@ -118,6 +118,8 @@ void rs_interp(const fmt::span_t& span, std::vector<fmt::frag_t>& out,
                const fmt::draw_state_t& st = draw_state_reset());
 // The interpolator's output rounding: round to nearest, clamp to [0, 2^bits - 1].
 uint32_t rs_interp_to_unorm(int64_t v, int bits);
+// Whether rs_interp_to_unorm(v, bits) clamps: the rounded value lies outside [0, 2^bits - 1].
+bool rs_interp_saturates(int64_t v, int bits);
 
 // The frame buffer memories, addressed y * MAX_FB_DIM + x as in the RTL, and
 // beside each its flag memory (the fast clear): a "written since the clear"
