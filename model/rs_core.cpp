@@ -207,7 +207,7 @@ void ModelCore::clear() {
 
 void DrawTracker::input(CoreCounts& c, bool token, const fmt::draw_state_t& st) {
   if (token) {
-    ++tokens_[Input];
+    ++tokens_[size_t(fmt::Tap::input)];
     c.draws.push_back({});
     c.draws.back().state = st;
   } else if (c.draws.empty()) {
@@ -227,18 +227,16 @@ void ModelCore::draw(const fmt::clip_beat_t& beat, StageSink* sink) {
     // every stream, and the state of everything behind it.
     state_ = beat.state;
     if (sink) {
-      sink->clip(beat);
-      sink->screen(fmt::screen_beat_t::from_state(state_));
-      sink->cull(fmt::cull_beat_t::from_state(state_));
-      sink->setup(fmt::setup_beat_t::from_state(state_));
-      sink->span(fmt::span_beat_t::from_state(state_));
-      sink->frag(fmt::frag_beat_t::from_state(state_));
-      sink->pass(fmt::frag_beat_t::from_state(state_));
+#define RS_TOKEN_ON(name, type, from, to) \
+  if (fmt::Tap::name != fmt::Tap::input) sink->name(fmt::type::from_state(state_));
+      RS_TAPS(RS_TOKEN_ON)
+#undef RS_TOKEN_ON
     }
-    for (int s = DrawTracker::Clip; s < DrawTracker::NUM_STREAMS; ++s) tracker_.token(DrawTracker::Stream(s));
+    for (int s = 0; s < fmt::NUM_TAPS; ++s)
+      if (fmt::Tap(s) != fmt::Tap::input) tracker_.token(fmt::Tap(s));
     return;
   }
-  DrawCounts& d = tracker_.at(counts_, DrawTracker::Input);
+  DrawCounts& d = tracker_.at(counts_, fmt::Tap::input);
   ++counts_.triangles_in;
   ++d.triangles_in;
   const ClipOutcome clipped = rs_clipper(beat.prim, state_);
@@ -281,7 +279,10 @@ void ModelCore::draw_clipped(const fmt::clip_tri_t& tri, StageSink* sink, DrawCo
   counts_.rows += rs_span(*set, spans_, state_);
   for (const fmt::span_t& s : spans_) {
     ++counts_.spans;
-    if (sink) sink->span(fmt::span_beat_t::from_prim(s));
+    if (sink) {
+      sink->span(fmt::span_beat_t::from_prim(s));
+      sink->fifo(fmt::span_beat_t::from_prim(s));  // the span FIFO passes every span unchanged
+    }
     frags_.clear();
     rs_interp(s, frags_, state_);
     for (const fmt::frag_t& f : frags_) {

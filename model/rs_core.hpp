@@ -47,16 +47,14 @@ std::vector<fmt::clip_beat_t> as_beats(const std::vector<fmt::clip_tri_t>& tris)
 
 // Receives every beat of every stream between two units, in order: the
 // primitives and the draws' state tokens.
+// A method per tap line of rs_formats.def (RS_TAPS): input, clip, screen,
+// cull, setup, span, fifo, frag, pass.
 struct StageSink {
   virtual ~StageSink() = default;
-  virtual void input(const fmt::clip_beat_t&) {}
-  virtual void clip(const fmt::clip_beat_t&) {}
-  virtual void screen(const fmt::screen_beat_t&) {}
-  virtual void cull(const fmt::cull_beat_t&) {}
-  virtual void setup(const fmt::setup_beat_t&) {}
-  virtual void span(const fmt::span_beat_t&) {}
-  virtual void frag(const fmt::frag_beat_t&) {}
-  virtual void pass(const fmt::frag_beat_t&) {}
+#define RS_SINK_METHOD(name, type, from, to) \
+  virtual void name(const fmt::type&) {}
+  RS_TAPS(RS_SINK_METHOD)
+#undef RS_SINK_METHOD
 };
 
 // What one draw did, counted the same way for model and RTL.
@@ -98,19 +96,19 @@ struct CoreCounts {
 // through it.
 class DrawTracker {
  public:
-  enum Stream { Input, Clip, Screen, Cull, Setup, Span, Frag, Pass, NUM_STREAMS };
+  // The streams are the taps (fmt::Tap, the tap lines of rs_formats.def).
   // A beat on the input stream (a token makes a draw).
   void input(CoreCounts& c, bool token, const fmt::draw_state_t& st);
   // A token on another stream.
-  void token(Stream s) { ++tokens_[s]; }
+  void token(fmt::Tap s) { ++tokens_[size_t(s)]; }
   // The draw a stream's primitives belong to now.
-  DrawCounts& at(CoreCounts& c, Stream s) {
-    const size_t i = tokens_[s] + (implicit_ ? 1 : 0);
+  DrawCounts& at(CoreCounts& c, fmt::Tap s) {
+    const size_t i = tokens_[size_t(s)] + (implicit_ ? 1 : 0);
     return c.draws[i == 0 ? 0 : i - 1];
   }
 
  private:
-  size_t tokens_[NUM_STREAMS] = {};
+  size_t tokens_[fmt::NUM_TAPS] = {};
   bool implicit_ = false;
 };
 

@@ -31,7 +31,8 @@ if(NOT gen_build_result EQUAL 0)
   message(FATAL_ERROR "building rs_formats_gen failed:\n${gen_build_err}")
 endif()
 execute_process(
-  COMMAND ${RS_GEN_DIR}/rs_formats_gen -DATTRS=${RASTERSIM_ATTRS} ${RS_FORMATS_DEF} ${RS_PKG_SV} ${RS_FORMATS_HPP}
+  COMMAND ${RS_GEN_DIR}/rs_formats_gen -DATTRS=${RASTERSIM_ATTRS} --taps ${RS_GEN_DIR}/rs_core_taps.sv ${RS_FORMATS_DEF}
+    ${RS_PKG_SV} ${RS_FORMATS_HPP}
   RESULT_VARIABLE gen_result ERROR_VARIABLE gen_err)
 if(NOT gen_result EQUAL 0)
   message(FATAL_ERROR "${gen_err}")
@@ -68,6 +69,7 @@ set(RS_RTL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_clear.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_draw_gate.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_core.sv
+  ${RS_GEN_DIR}/rs_core_taps.sv  # rs_core_taps, generated from the tap lines, bound into rs_core
   CACHE INTERNAL "RTL sources")
 set(RS_LINT_WAIVERS ${CMAKE_CURRENT_SOURCE_DIR}/lint_waivers.vlt CACHE INTERNAL "lint waivers")
 

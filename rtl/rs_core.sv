@@ -1,6 +1,6 @@
 // rs_core: the raster core, from clip-space triangles to the frame buffer.
 //
-//   tri_i -> rs_clipper -> rs_viewport -> rs_cull -> rs_setup -> rs_span -> span FIFO
+//   tri_i (input) -> rs_clipper -> rs_viewport -> rs_cull -> rs_setup -> rs_span -> span FIFO
 //         -> rs_interp -> rs_depth -> rs_color_write
 //
 // Every arrow is a valid/ready stream of a tagged union from rs_pkg: a
@@ -14,8 +14,11 @@
 // not written by a clear); the depth and colour writes set their pixel's
 // flag; the depth test and the read-back port (while the pipeline is idle)
 // see a pixel whose flag is 0 as holding the clear value (rs_clear keeps
-// the values of the last clear). The mon_* ports copy each stream between
-// two units, for the harness that checks every stage against the model.
+// the values of the last clear). The streams between two units are named
+// after the tap lines of rs_formats.def (NAME_valid, NAME_ready, NAME_beat):
+// rs_core_taps, generated from them and bound into this module, hands every
+// beat to the harness that checks each stage against the model, and counts
+// each stream's and each unit's clocks; no port of the core serves it.
 // The colour buffer keeps a "written" flag per channel (its flag word holds
 // COLOR_CHANNELS tile words), so a draw that writes only some channels
 // leaves the others as they were, the clear colour's included.
@@ -43,28 +46,6 @@ module rs_core
 
   output logic                    idle_o,          // no triangle or fragment in flight
 
-  // Stage boundaries (a beat moves when valid && ready)
-  output logic                    mon_clip_valid_o,
-  output logic                    mon_clip_ready_o,
-  output clip_beat_t              mon_clip_o,
-  output logic                    mon_screen_valid_o,
-  output logic                    mon_screen_ready_o,
-  output screen_beat_t            mon_screen_o,
-  output logic                    mon_cull_valid_o,
-  output logic                    mon_cull_ready_o,
-  output cull_beat_t              mon_cull_o,
-  output logic                    mon_setup_valid_o,
-  output logic                    mon_setup_ready_o,
-  output setup_beat_t             mon_setup_o,
-  output logic                    mon_span_valid_o,
-  output logic                    mon_span_ready_o,
-  output span_beat_t              mon_span_o,
-  output logic                    mon_frag_valid_o,
-  output logic                    mon_frag_ready_o,
-  output frag_beat_t              mon_frag_o,
-  output logic                    mon_pass_valid_o,
-  output logic                    mon_pass_ready_o,
-  output frag_beat_t              mon_pass_o,
   // Events, one clock each
   output logic                    ev_clip_accept_o, // trivially accepted
   output logic                    ev_clip_reject_o, // trivially rejected
@@ -84,25 +65,32 @@ module rs_core
   cfg_t cfg_q;
   always_ff @(posedge clk_i) cfg_q <= cfg_i;
 
+  // The streams, named as their tap lines in rs_formats.def (rs_core_taps binds to these names).
+  logic         input_valid, input_ready;
+  clip_beat_t   input_beat;
   logic         clip_valid, clip_ready;
-  clip_beat_t   clip_tri;
+  clip_beat_t   clip_beat;
   logic         screen_valid, screen_ready;
-  screen_beat_t screen_tri;
+  screen_beat_t screen_beat;
   logic         cull_valid, cull_ready;
-  cull_beat_t   cull_tri;
+  cull_beat_t   cull_beat;
   logic         setup_valid, setup_ready;
-  setup_beat_t  setup_tri;
-  logic         span_valid, span_ready;
-  span_beat_t   span;
+  setup_beat_t  setup_beat;
+  // The harness opens a --wave-span window on this stream's beat before its clock edge (readable by name).
+  logic         span_valid /*verilator public_flat_rd*/, span_ready /*verilator public_flat_rd*/;
+  span_beat_t   span_beat /*verilator public_flat_rd*/;
   logic         fifo_valid, fifo_ready, fifo_empty;
-  span_beat_t   fifo_span;
-  logic         frag_valid, frag_ready;
-  frag_beat_t   frag;
-  logic         pass_valid, pass_ready;
-  frag_beat_t   pass_frag;
+  span_beat_t   fifo_beat;
+  // The harness's fault injection reads these two handshakes before a clock edge (readable by name).
+  logic         frag_valid /*verilator public_flat_rd*/, frag_ready /*verilator public_flat_rd*/;
+  frag_beat_t   frag_beat;
+  logic         pass_valid /*verilator public_flat_rd*/, pass_ready /*verilator public_flat_rd*/;
+  frag_beat_t   pass_beat;
 
   logic clip_busy, vp_busy, cull_busy, setup_busy, span_busy, interp_busy, depth_busy, clear_busy;
   logic vp_gate_busy, setup_gate_busy;
+  // The units' busy signals of the tap_unit lines (for rs_core_taps' counts).
+  logic vp_unit_busy, setup_unit_busy, fifo_busy, cw_busy;
 
   // The primitive ports of rs_viewport and rs_setup, inside their gates.
   logic        vp_in_valid, vp_in_ready, vp_out_valid, vp_out_ready;
@@ -118,8 +106,8 @@ module rs_core
   // ---------------------------------------------------------------------------
   rs_clipper u_clipper (
     .clk_i, .rst_ni,
-    .valid_i(tri_valid_i), .ready_o(tri_ready_o), .beat_i(tri_i),
-    .valid_o(clip_valid), .ready_i(clip_ready), .beat_o(clip_tri),
+    .valid_i(input_valid), .ready_o(input_ready), .beat_i(input_beat),
+    .valid_o(clip_valid), .ready_i(clip_ready), .beat_o(clip_beat),
     .accept_o(ev_clip_accept_o), .reject_o(ev_clip_reject_o), .clip_o(ev_clip_clip_o),
     .clip_busy_o(ev_clip_busy_o), .busy_o(clip_busy)
   );
@@ -131,10 +119,10 @@ module rs_core
     .out_prim_t(screen_tri_t)
   ) u_vp_gate (
     .clk_i, .rst_ni,
-    .valid_i(clip_valid), .ready_o(clip_ready), .beat_i(clip_tri),
+    .valid_i(clip_valid), .ready_o(clip_ready), .beat_i(clip_beat),
     .unit_valid_o(vp_in_valid), .unit_ready_i(vp_in_ready), .unit_prim_o(vp_in),
     .unit_valid_i(vp_out_valid), .unit_ready_o(vp_out_ready), .unit_prim_i(vp_out), .unit_busy_i(vp_busy),
-    .valid_o(screen_valid), .ready_i(screen_ready), .beat_o(screen_tri),
+    .valid_o(screen_valid), .ready_i(screen_ready), .beat_o(screen_beat),
     .state_o(vp_state), .busy_o(vp_gate_busy)
   );
 
@@ -147,8 +135,8 @@ module rs_core
 
   rs_cull u_cull (
     .clk_i, .rst_ni,
-    .valid_i(screen_valid), .ready_o(screen_ready), .beat_i(screen_tri),
-    .valid_o(cull_valid), .ready_i(cull_ready), .beat_o(cull_tri),
+    .valid_i(screen_valid), .ready_o(screen_ready), .beat_i(screen_beat),
+    .valid_o(cull_valid), .ready_i(cull_ready), .beat_o(cull_beat),
     .drop_zero_o(ev_cull_zero_o), .drop_back_o(ev_cull_back_o), .busy_o(cull_busy)
   );
 
@@ -159,11 +147,11 @@ module rs_core
     .out_prim_t(setup_tri_t)
   ) u_setup_gate (
     .clk_i, .rst_ni,
-    .valid_i(cull_valid), .ready_o(cull_ready), .beat_i(cull_tri),
+    .valid_i(cull_valid), .ready_o(cull_ready), .beat_i(cull_beat),
     .unit_valid_o(setup_in_valid), .unit_ready_i(setup_in_ready), .unit_prim_o(setup_in),
     .unit_valid_i(setup_out_valid), .unit_ready_o(setup_out_ready), .unit_prim_i(setup_out),
     .unit_busy_i(setup_busy),
-    .valid_o(setup_valid), .ready_i(setup_ready), .beat_o(setup_tri),
+    .valid_o(setup_valid), .ready_i(setup_ready), .beat_o(setup_beat),
     .state_o(setup_state), .busy_o(setup_gate_busy)
   );
 
@@ -179,8 +167,8 @@ module rs_core
   // ---------------------------------------------------------------------------
   rs_span u_span (
     .clk_i, .rst_ni,
-    .valid_i(setup_valid), .ready_o(setup_ready), .beat_i(setup_tri),
-    .valid_o(span_valid), .ready_i(span_ready), .beat_o(span),
+    .valid_i(setup_valid), .ready_o(setup_ready), .beat_i(setup_beat),
+    .valid_o(span_valid), .ready_i(span_ready), .beat_o(span_beat),
     .row_o  (ev_span_row_o), .busy_o(span_busy)
   );
 
@@ -189,15 +177,15 @@ module rs_core
     .DEPTH (SpanFifoDepth)
   ) u_span_fifo (
     .clk_i, .rst_ni,
-    .valid_i(span_valid), .ready_o(span_ready), .data_i(span),
-    .valid_o(fifo_valid), .ready_i(fifo_ready), .data_o(fifo_span),
+    .valid_i(span_valid), .ready_o(span_ready), .data_i(span_beat),
+    .valid_o(fifo_valid), .ready_i(fifo_ready), .data_o(fifo_beat),
     .empty_o(fifo_empty)
   );
 
   rs_interp u_interp (
     .clk_i, .rst_ni,
-    .valid_i(fifo_valid), .ready_o(fifo_ready), .beat_i(fifo_span),
-    .valid_o(frag_valid), .ready_i(frag_ready), .beat_o(frag),
+    .valid_i(fifo_valid), .ready_o(fifo_ready), .beat_i(fifo_beat),
+    .valid_o(frag_valid), .ready_i(frag_ready), .beat_o(frag_beat),
     .busy_o (interp_busy)
   );
 
@@ -216,8 +204,8 @@ module rs_core
 
   rs_depth u_depth (
     .clk_i, .rst_ni,
-    .valid_i(frag_valid), .ready_o(frag_ready), .beat_i(frag),
-    .valid_o(pass_valid), .ready_i(pass_ready), .beat_o(pass_frag),
+    .valid_i(frag_valid), .ready_o(frag_ready), .beat_i(frag_beat),
+    .valid_o(pass_valid), .ready_i(pass_ready), .beat_o(pass_beat),
     .rd_en_o(z_rd_en), .rd_addr_o(z_rd_addr), .rd_data_i(z_rd_data),
     .wr_en_o(z_wr_en), .wr_addr_o(z_wr_addr), .wr_data_o(z_wr_data),
     .rd_flags_i(z_rd_flags), .wr_flags_o(z_wr_flags), .clear_depth_i(clr_depth),
@@ -227,7 +215,7 @@ module rs_core
 
   rs_color_write u_color_write (
     .clk_i, .rst_ni, .stall_i(wr_stall_i),
-    .valid_i(pass_valid), .ready_o(pass_ready), .beat_i(pass_frag),
+    .valid_i(pass_valid), .ready_o(pass_ready), .beat_i(pass_beat),
     .wr_en_o(c_wr_en), .wr_addr_o(c_wr_addr), .wr_data_o(c_wr_data), .wr_mask_o(c_wr_mask),
     .wr_flags_o(c_wr_flags)
   );
@@ -313,33 +301,20 @@ module rs_core
   end
   assign rb_depth_o = z_rd_flags[rb_bit_q] ? z_rd_data : clr_depth;
 
-  assign idle_o = !(tri_valid_i || clip_busy || vp_gate_busy || vp_busy || cull_busy || setup_gate_busy
+  assign idle_o = !(input_valid || clip_busy || vp_gate_busy || vp_busy || cull_busy || setup_gate_busy
                     || setup_busy || span_busy || !fifo_empty || interp_busy || depth_busy || clear_busy);
 
   // ---------------------------------------------------------------------------
-  // Stage boundaries for the checker
+  // What rs_core_taps watches besides the streams: the core's input under its
+  // tap name, and the busy signals of the tap_unit lines
   // ---------------------------------------------------------------------------
-  assign mon_clip_valid_o   = clip_valid;
-  assign mon_clip_ready_o   = clip_ready;
-  assign mon_clip_o         = clip_tri;
-  assign mon_screen_valid_o = screen_valid;
-  assign mon_screen_ready_o = screen_ready;
-  assign mon_screen_o       = screen_tri;
-  assign mon_cull_valid_o   = cull_valid;
-  assign mon_cull_ready_o   = cull_ready;
-  assign mon_cull_o         = cull_tri;
-  assign mon_setup_valid_o  = setup_valid;
-  assign mon_setup_ready_o  = setup_ready;
-  assign mon_setup_o        = setup_tri;
-  assign mon_span_valid_o   = span_valid;
-  assign mon_span_ready_o   = span_ready;
-  assign mon_span_o         = span;
-  assign mon_frag_valid_o   = frag_valid;
-  assign mon_frag_ready_o   = frag_ready;
-  assign mon_frag_o         = frag;
-  assign mon_pass_valid_o   = pass_valid;
-  assign mon_pass_ready_o   = pass_ready;
-  assign mon_pass_o         = pass_frag;
+  assign input_valid     = tri_valid_i;
+  assign input_beat      = tri_i;
+  assign tri_ready_o     = input_ready;
+  assign vp_unit_busy    = vp_busy || vp_gate_busy;
+  assign setup_unit_busy = setup_busy || setup_gate_busy;
+  assign fifo_busy       = !fifo_empty;
+  assign cw_busy         = pass_valid;
 
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.
   /* verilator tracing_off */
@@ -350,77 +325,13 @@ module rs_core
   // ---------------------------------------------------------------------------
   // Assertions
   // ---------------------------------------------------------------------------
-  // Every stream between two units, and the core's inputs, keeps the valid/ready
-  // rule: a beat offered stays offered, unchanged, until it is taken.
-
-  // The core's input, into rs_clipper
-  rs_stream_check #(
-    .data_t(clip_beat_t)
-  ) u_check_tri (
-    .clk_i, .rst_ni, .valid_i(tri_valid_i), .ready_i(tri_ready_o), .data_i(tri_i)
-  );
-
-  // The clear request, into rs_clear (a handshake without data)
+  // Every stream of the tap list keeps the valid/ready rule (a beat offered
+  // stays offered, unchanged, until it is taken): rs_core_taps checks each one
+  // (u_taps.u_check_NAME). The clear request, a handshake without data, here:
   rs_stream_check #(
     .data_t(logic)
   ) u_check_clear (
     .clk_i, .rst_ni, .valid_i(clear_valid_i), .ready_i(clear_ready_o), .data_i(1'b0)
-  );
-
-  // rs_clipper -> rs_viewport
-  rs_stream_check #(
-    .data_t(clip_beat_t)
-  ) u_check_clip (
-    .clk_i, .rst_ni, .valid_i(clip_valid), .ready_i(clip_ready), .data_i(clip_tri)
-  );
-
-  // rs_viewport -> rs_cull
-  rs_stream_check #(
-    .data_t(screen_beat_t)
-  ) u_check_screen (
-    .clk_i, .rst_ni, .valid_i(screen_valid), .ready_i(screen_ready), .data_i(screen_tri)
-  );
-
-  // rs_cull -> rs_setup
-  rs_stream_check #(
-    .data_t(cull_beat_t)
-  ) u_check_cull (
-    .clk_i, .rst_ni, .valid_i(cull_valid), .ready_i(cull_ready), .data_i(cull_tri)
-  );
-
-  // rs_setup -> rs_span
-  rs_stream_check #(
-    .data_t(setup_beat_t)
-  ) u_check_setup (
-    .clk_i, .rst_ni, .valid_i(setup_valid), .ready_i(setup_ready), .data_i(setup_tri)
-  );
-
-  // rs_span -> span FIFO
-  rs_stream_check #(
-    .data_t(span_beat_t)
-  ) u_check_span (
-    .clk_i, .rst_ni, .valid_i(span_valid), .ready_i(span_ready), .data_i(span)
-  );
-
-  // span FIFO -> rs_interp
-  rs_stream_check #(
-    .data_t(span_beat_t)
-  ) u_check_fifo (
-    .clk_i, .rst_ni, .valid_i(fifo_valid), .ready_i(fifo_ready), .data_i(fifo_span)
-  );
-
-  // rs_interp -> rs_depth
-  rs_stream_check #(
-    .data_t(frag_beat_t)
-  ) u_check_frag (
-    .clk_i, .rst_ni, .valid_i(frag_valid), .ready_i(frag_ready), .data_i(frag)
-  );
-
-  // rs_depth -> rs_color_write
-  rs_stream_check #(
-    .data_t(frag_beat_t)
-  ) u_check_pass (
-    .clk_i, .rst_ni, .valid_i(pass_valid), .ready_i(pass_ready), .data_i(pass_frag)
   );
 
   // A clear and drawing never overlap: the harness clears only while idle.

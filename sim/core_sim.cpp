@@ -9,8 +9,34 @@
 #include <verilated_fst_c.h>
 
 #include "Vrs_core.h"
+#include "Vrs_core__Dpi.h"
 #include "Vrs_core___024root.h"
 #include "interrupt.hpp"
+
+namespace rs {
+
+namespace {
+
+// The model whose rising edge is being evaluated: rs_core_taps' DPI calls are its.
+thread_local CoreSim* t_tapping = nullptr;
+
+// The widest beat of the tap list fits a PendingBeat.
+#define RS_TAP_WORDS(name, type, from, to) fmt::type::WORDS,
+constexpr int kTapWords = std::max({RS_TAPS(RS_TAP_WORDS) 0});
+#undef RS_TAP_WORDS
+static_assert(kTapWords <= int(std::tuple_size_v<decltype(CoreSim::PendingBeat::words)>));
+
+}  // namespace
+
+}  // namespace rs
+
+// rs_core_taps' DPI imports, one per tap line: each queues its beat with the model being evaluated.
+#define RS_TAP_DPI(name, type, from, to)                                              \
+  void rs_tap_##name(const svBitVecVal* beat) {                                       \
+    rs::t_tapping->queue_tap(rs::fmt::Tap::name, beat, rs::fmt::type::WORDS);          \
+  }
+RS_TAPS(RS_TAP_DPI)
+#undef RS_TAP_DPI
 
 namespace rs {
 
@@ -106,8 +132,11 @@ void CoreSim::rise() {
     wave_dumped_ = true;
   }
   top_->clk_i = 1;
+  t_tapping = this;
   top_->eval();
+  t_tapping = nullptr;
   if (dump) tfp_->dump(t + 5);
+  if (npending_) drain_taps();  // the beats of this clock, at this clock's cycle number
   ++cycle_;
   if (ctx_->gotError()) {
     if (tfp_) tfp_->flush();
@@ -122,99 +151,115 @@ void CoreSim::rise() {
 // events of a clock are counted before that clock's tokens move on (a token
 // is taken only once the unit is empty, or with the beat ahead of it
 // leaving: what an event counts is always ahead of the token).
-void CoreSim::sample(StageSink* sink) {
-  using fmt::beat_kind_e;
-  using S = DrawTracker::Stream;
-  Vrs_core& c = *top_;
-  bool beat = false;
-  if (c.ev_cull_zero_o || c.ev_cull_back_o) ++tracker_.at(counts_, S::Screen).culled;
-  if (c.ev_depth_fail_o) ++tracker_.at(counts_, S::Frag).depth_fail;
-  if (c.mon_clip_valid_o && c.mon_clip_ready_o) {
-    beat = true;
-    const auto b = get<fmt::clip_beat_t>(c.mon_clip_o);
-    if (b.kind == beat_kind_e::BeatPrim) ++counts_.clip_emitted;
-    else tracker_.token(S::Clip);
-    if (sink) sink->clip(b);
+void CoreSim::queue_tap(fmt::Tap tap, const uint32_t* words, int n) {
+  if (npending_ == pending_.size()) pending_.emplace_back();
+  PendingBeat& p = pending_[npending_++];
+  p.tap = tap;
+  std::copy(words, words + n, p.words.begin());
+}
+
+void CoreSim::drain_taps() {
+  for (size_t i = 0; i < npending_; ++i) {
+    const PendingBeat& p = pending_[i];
+    switch (p.tap) {
+#define RS_TAP_CASE(name, type, from, to)                \
+  case fmt::Tap::name: {                                  \
+    const auto b = fmt::type::unpack(p.words.data());     \
+    on_tap<fmt::Tap::name>(b);                            \
+    if (sink_) sink_->name(b);                            \
+    break;                                                \
   }
-  if (c.mon_screen_valid_o && c.mon_screen_ready_o) {
-    beat = true;
-    const auto b = get<fmt::screen_beat_t>(c.mon_screen_o);
-    if (b.kind != beat_kind_e::BeatPrim) tracker_.token(S::Screen);
-    if (sink) sink->screen(b);
-  }
-  if (c.mon_cull_valid_o && c.mon_cull_ready_o) {
-    beat = true;
-    const auto b = get<fmt::cull_beat_t>(c.mon_cull_o);
-    if (b.kind != beat_kind_e::BeatPrim) tracker_.token(S::Cull);
-    if (sink) sink->cull(b);
-  }
-  if (c.mon_setup_valid_o && c.mon_setup_ready_o) {
-    beat = true;
-    const auto b = get<fmt::setup_beat_t>(c.mon_setup_o);
-    if (b.kind == beat_kind_e::BeatPrim) {
-      ++counts_.triangles_drawn;
-      ++tracker_.at(counts_, S::Setup).triangles_drawn;
-    } else {
-      tracker_.token(S::Setup);
+      RS_TAPS(RS_TAP_CASE)
+#undef RS_TAP_CASE
     }
-    if (sink) sink->setup(b);
   }
-  if (c.mon_span_valid_o && c.mon_span_ready_o) {
-    beat = true;
-    const auto b = get<fmt::span_beat_t>(c.mon_span_o);
-    if (b.kind == beat_kind_e::BeatPrim) {
-      ++counts_.spans;
-      const fmt::span_t& s = b.prim;
-      if (wave_.span_tri && s.tri_id == *wave_.span_tri && s.y == *wave_.span_y) wave_open_ = true;
-    } else {
-      tracker_.token(S::Span);
-    }
-    if (sink) sink->span(b);
-  }
-  if (c.mon_frag_valid_o && c.mon_frag_ready_o) {
-    beat = true;
-    const auto b = get<fmt::frag_beat_t>(c.mon_frag_o);
-    if (b.kind == beat_kind_e::BeatPrim) {
-      ++counts_.fragments;
-      ++tracker_.at(counts_, S::Frag).fragments;
-      const fmt::frag_t& f = b.prim;
-      mon_.frag(f);
-      // The fault needs a next fragment in the same span to upset.
-      if (fault_tri_ && !fault_at_ && f.tri_id == *fault_tri_ && f.y == fault_y_ &&
-          f.x < top_->rootp->rs_core__DOT__u_interp__DOT__x_end_q)
-        fault_at_ = f.x + 1;
-      if (wave_open_ && f.tri_id == *wave_.span_tri && f.y == *wave_.span_y) {
-        wave_close_at_ = cycle_ + wave_.margin;
-        if (!span_first_frag_) span_first_frag_ = cycle_;
-        span_last_frag_ = cycle_;
-      }
-    } else {
-      tracker_.token(S::Frag);
-    }
-    if (sink) sink->frag(b);
-  }
-  if (c.mon_pass_valid_o && c.mon_pass_ready_o) {
-    beat = true;
-    const auto b = get<fmt::frag_beat_t>(c.mon_pass_o);
-    if (b.kind == beat_kind_e::BeatPrim) {
-      ++counts_.depth_pass;
-      ++tracker_.at(counts_, S::Pass).depth_pass;
-      mon_.pass(b.prim);
-    } else {
-      tracker_.token(S::Pass);
-    }
-    if (sink) sink->pass(b);
-  }
-  if (c.tri_valid_i && c.tri_ready_o) {
-    beat = true;
-    const auto b = get<fmt::clip_beat_t>(c.tri_i);
-    tracker_.input(counts_, b.kind != beat_kind_e::BeatPrim, b.state);
-    if (b.kind == beat_kind_e::BeatPrim) {
+  npending_ = 0;
+}
+
+// A beat that moved on tap T in this clock: the counts, the draws, the
+// waveform window and the fault of the StallPlan follow from it.
+template <fmt::Tap T, typename B>
+void CoreSim::on_tap(const B& b) {
+  using fmt::Tap;
+  last_beat_ = cycle_;
+  const bool prim = b.kind == fmt::beat_kind_e::BeatPrim;
+  if constexpr (T == Tap::input) {
+    tracker_.input(counts_, !prim, b.state);
+    if (prim) {
       ++counts_.triangles_in;
-      ++tracker_.at(counts_, S::Input).triangles_in;
+      ++tracker_.at(counts_, T).triangles_in;
     }
-    if (sink) sink->input(b);
+    return;
+  } else {
+    if (!prim) {
+      tracker_.token(T);
+      return;
+    }
   }
+  if constexpr (T == Tap::clip) {
+    ++counts_.clip_emitted;
+  } else if constexpr (T == Tap::setup) {
+    ++counts_.triangles_drawn;
+    ++tracker_.at(counts_, T).triangles_drawn;
+  } else if constexpr (T == Tap::span) {
+    ++counts_.spans;
+  } else if constexpr (T == Tap::frag) {
+    ++counts_.fragments;
+    ++tracker_.at(counts_, T).fragments;
+    const fmt::frag_t& f = b.prim;
+    mon_.frag(f);
+    if (wave_open_ && f.tri_id == *wave_.span_tri && f.y == *wave_.span_y) {
+      wave_close_at_ = cycle_ + wave_.margin;
+      if (!span_first_frag_) span_first_frag_ = cycle_;
+      span_last_frag_ = cycle_;
+    }
+  } else if constexpr (T == Tap::pass) {
+    ++counts_.depth_pass;
+    ++tracker_.at(counts_, T).depth_pass;
+    mon_.pass(b.prim);
+  }
+}
+
+CoreSim::TapCounts CoreSim::TapCounts::operator-(const TapCounts& o) const {
+  TapCounts d;
+  for (int i = 0; i < fmt::NUM_TAPS; ++i) {
+    d.moved[i] = moved[i] - o.moved[i];
+    d.waited[i] = waited[i] - o.waited[i];
+    d.empty[i] = empty[i] - o.empty[i];
+  }
+  for (int i = 0; i < fmt::NUM_TAP_UNITS; ++i) {
+    d.busy[i] = busy[i] - o.busy[i];
+    d.stalled[i] = stalled[i] - o.stalled[i];
+  }
+  return d;
+}
+
+CoreSim::TapCounts CoreSim::tap_counts() const {
+  // rs_core_taps' counters, inside the model (its instance u_taps).
+  const auto& r = *top_->rootp;
+  TapCounts c;
+  for (int i = 0; i < fmt::NUM_TAPS; ++i) {
+    c.moved[i] = r.rs_core__DOT__u_taps__DOT__moved_q[i];
+    c.waited[i] = r.rs_core__DOT__u_taps__DOT__waited_q[i];
+    c.empty[i] = r.rs_core__DOT__u_taps__DOT__empty_q[i];
+  }
+  for (int i = 0; i < fmt::NUM_TAP_UNITS; ++i) {
+    c.busy[i] = r.rs_core__DOT__u_taps__DOT__busy_q[i];
+    c.stalled[i] = r.rs_core__DOT__u_taps__DOT__stall_q[i];
+  }
+  return c;
+}
+
+// The events of this clock (before its rising edge). The draw of each
+// event is the draw its unit's input stream is in; the events of a clock are
+// counted before that clock's tokens move on (a token is taken only once the
+// unit is empty, or with the beat ahead of it leaving: what an event counts
+// is always ahead of the token).
+void CoreSim::sample() {
+  using fmt::Tap;
+  Vrs_core& c = *top_;
+  if (c.ev_cull_zero_o || c.ev_cull_back_o) ++tracker_.at(counts_, Tap::screen).culled;
+  if (c.ev_depth_fail_o) ++tracker_.at(counts_, Tap::frag).depth_fail;
   counts_.clip_accepted += c.ev_clip_accept_o;
   counts_.clip_rejected += c.ev_clip_reject_o;
   counts_.clip_clipped += c.ev_clip_clip_o;
@@ -235,8 +280,17 @@ void CoreSim::sample(StageSink* sink) {
   counts_.dropped_box += c.ev_setup_drop_o;
   counts_.rows += c.ev_span_row_o;
   counts_.depth_fail += c.ev_depth_fail_o;
-  if (c.ev_clip_busy_o || c.ev_clip_reject_o || c.ev_vp_drop_o || c.ev_cull_zero_o || c.ev_cull_back_o || c.ev_setup_drop_o || c.ev_depth_fail_o) beat = true;
-  if (beat) last_beat_ = cycle_;
+  if (c.ev_clip_busy_o || c.ev_clip_reject_o || c.ev_vp_drop_o || c.ev_cull_zero_o || c.ev_cull_back_o ||
+      c.ev_setup_drop_o || c.ev_depth_fail_o)
+    last_beat_ = cycle_;
+  // A --wave-span window opens with the clock in which its span leaves rs_span
+  // (decided before that clock's edge, so that the clock is traced).
+  if (wave_.span_tri && !wave_open_ && !span_first_frag_ && c.rootp->rs_core__DOT__span_valid &&
+      c.rootp->rs_core__DOT__span_ready) {
+    const auto b = get<fmt::span_beat_t>(c.rootp->rs_core__DOT__span_beat);
+    if (b.kind == fmt::beat_kind_e::BeatPrim && b.prim.tri_id == *wave_.span_tri && b.prim.y == *wave_.span_y)
+      wave_open_ = true;
+  }
   if (wave_open_ && wave_close_at_ && cycle_ > wave_close_at_) wave_open_ = false;
 }
 
@@ -276,6 +330,11 @@ uint64_t CoreSim::draw(const std::vector<fmt::clip_beat_t>& tris, StageSink* sin
   fault_y_ = stalls.fault_y;
   fault_at_.reset();
   fault_done_ = false;
+  sink_ = sink;
+  struct ClearSink {  // the draw's sink only while it runs, whichever way it ends
+    StageSink*& s;
+    ~ClearSink() { s = nullptr; }
+  } clear_sink{sink_};
   size_t next = 0;
   size_t driven = SIZE_MAX;  // the triangle on tri_i (packing it is not free)
   bool offer = false;        // a triangle offered stays offered until taken (valid/ready)
@@ -292,20 +351,26 @@ uint64_t CoreSim::draw(const std::vector<fmt::clip_beat_t>& tris, StageSink* sin
     top_->clk_i = 0;
     top_->eval();
     if (next == tris.size() && top_->idle_o) break;
-    sample(sink);
+    sample();
     if (offer && top_->tri_ready_o) {
       ++next;
       offer = false;
     }
-    if (fault_at_ && !fault_done_) {
-      // Before the edge that steps the interpolator to the next pixel: the
-      // upset red register is what it adds the gradient to, so that pixel
-      // and the rest of the span come out wrong.
-      top_->rootp->rs_core__DOT__u_interp__DOT__val_q[fmt::ATTR_R] ^= uint64_t(1) << StallPlan::FAULT_BIT;
+    auto& r = *top_->rootp;
+    if (fault_tri_ && !fault_done_ && r.rs_core__DOT__frag_valid && r.rs_core__DOT__frag_ready &&
+        !r.rs_core__DOT__u_interp__DOT__tok_q && r.rs_core__DOT__u_interp__DOT__tri_q == *fault_tri_ &&
+        r.rs_core__DOT__u_interp__DOT__y_q == fault_y_ &&
+        r.rs_core__DOT__u_interp__DOT__x_q < r.rs_core__DOT__u_interp__DOT__x_end_q) {
+      // A fragment of the fault's span leaves rs_interp in this clock with
+      // another after it. Before the edge that steps the interpolator to the
+      // next pixel: the upset red register is what it adds the gradient to, so
+      // that pixel and the rest of the span come out wrong.
+      fault_at_ = uint64_t(r.rs_core__DOT__u_interp__DOT__x_q) + 1;
+      r.rs_core__DOT__u_interp__DOT__val_q[fmt::ATTR_R] ^= uint64_t(1) << StallPlan::FAULT_BIT;
       fault_done_ = true;
     }
-    const bool pass_waits = top_->mon_pass_valid_o && !top_->mon_pass_ready_o;
-    rise();  // settled by the eval above
+    const bool pass_waits = r.rs_core__DOT__pass_valid && !r.rs_core__DOT__pass_ready;
+    rise();  // settled by the eval above; the taps of this clock go to the sink
     if (upset_pass_ && pass_waits) {
       // After the edge: the beat has waited a clock and is still waiting.
       top_->rootp->rs_core__DOT__u_depth__DOT__b_frag_q[0] ^= 1u;

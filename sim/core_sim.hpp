@@ -6,6 +6,7 @@
 // window, and ends a stuck simulation with a watchdog error.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -102,6 +103,14 @@ class CoreSim {
 
   const CoreCounts& counts() const { return counts_; }
   const ClipTiming& clip_timing() const { return clip_; }
+  // The clocks rs_core_taps counted since reset, per tap and per tap_unit
+  // (rs_formats.def): subtract two readings for a draw's own.
+  struct TapCounts {
+    std::array<uint64_t, fmt::NUM_TAPS> moved{}, waited{}, empty{};  // a beat moved, waited, none offered
+    std::array<uint64_t, fmt::NUM_TAP_UNITS> busy{}, stalled{};       // busy, and busy with its output waiting
+    TapCounts operator-(const TapCounts& o) const;
+  };
+  TapCounts tap_counts() const;
   // The pixel (x on the fault's row) from which the StallPlan's fault upset
   // the span, or nothing if it never came.
   std::optional<uint64_t> fault_upset_x() const { return fault_at_; }
@@ -121,8 +130,25 @@ class CoreSim {
  private:
   void tick();
   void rise();
-  void sample(StageSink* sink);
+  void sample();
   bool in_wave_window() const;
+  // The beats rs_core_taps reported in the last rising edge, handed on in order.
+  void drain_taps();
+  template <fmt::Tap T, typename B>
+  void on_tap(const B& beat);
+
+ public:
+  // rs_core_taps' DPI functions queue a beat here (the model whose edge is evaluated).
+  struct PendingBeat {
+    fmt::Tap tap;
+    std::array<uint32_t, 64> words;
+  };
+  void queue_tap(fmt::Tap tap, const uint32_t* words, int n);
+
+ private:
+  std::vector<PendingBeat> pending_;
+  size_t npending_ = 0;
+  StageSink* sink_ = nullptr;  // the draw's, while it runs
 
   fmt::cfg_t cfg_;
   WaveWindow wave_;

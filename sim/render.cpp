@@ -406,7 +406,8 @@ int run_render(const RenderOptions& opt) {
                   << stats["sim_cycles_per_second"].get<double>() / 1e6 << " M cycles/s simulated\n";
       if (use_model && use_rtl)
         std::cout << "  bit exact: " << (stats["bit_exact"].get<bool>() ? "yes" : "NO") << " ("
-                  << stats["beats_checked"] << " stream beats checked at 7 stage boundaries)\n";
+                  << stats["beats_checked"] << " stream beats checked at " << fmt::NUM_TAPS - 1
+                  << " stream boundaries)\n";
       if (wave_written)
         std::cout << "  waveform: " << opt.wave.path << " (open with: gtkwave "
                   << fs::path(opt.wave.path).replace_extension(".gtkw").string() << ")\n";

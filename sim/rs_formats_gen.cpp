@@ -161,8 +161,29 @@ bool is_reserved(const std::string& s) {
   return false;
 }
 
+// Words reserved in C++ alone matter for a tap name (a sink method's name there).
+bool is_cpp_keyword(const std::string& s) {
+  static const char* const words[] = {
+      "and", "auto", "bool", "break", "case", "catch", "char", "class", "const", "continue", "default",
+      "delete", "do", "double", "else", "enum", "explicit", "export", "extern", "false", "float", "for",
+      "friend", "goto", "if", "inline", "int", "long", "namespace", "new", "not", "operator", "or",
+      "private", "protected", "public", "return", "short", "signed", "sizeof", "static", "struct",
+      "switch", "template", "this", "throw", "true", "try", "typedef", "union", "unsigned", "using",
+      "virtual", "void", "volatile", "while", "xor"};
+  for (const char* w : words)
+    if (s == w) return true;
+  return false;
+}
+
+bool is_word(const std::string& s);
+
 bool is_ident(const std::string& s) {
   if (is_reserved(s)) return false;
+  return is_word(s);
+}
+
+// Letters, digits and '_', not starting with a digit.
+bool is_word(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
   for (char c : s)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
@@ -502,7 +523,9 @@ Defs parse(const std::string& path, const std::map<std::string, std::string>& va
           open_at = where;
         } else if (kw == "tap") {
           if (w.size() != 5) throw Error("tap needs a name, a beat type, a producer and a consumer: tap NAME TYPE FROM TO");
-          if (!is_ident(w[1]) || is_reserved(w[1])) throw Error("bad tap name '" + w[1] + "'");
+          // Every name made from it has a suffix or a prefix (NAME_valid, rs_tap_NAME), so even a
+          // SystemVerilog keyword is a good tap name (input: the core's input).
+          if (!is_word(w[1]) || is_cpp_keyword(w[1])) throw Error("bad tap name '" + w[1] + "'");
           for (const Tap& t : d.taps)
             if (t.name == w[1]) throw Error("tap '" + w[1] + "' is defined twice");
           if (!d.struct_index.count(w[2])) throw Error("tap type '" + w[2] + "' is not a struct or union defined above");
@@ -871,7 +894,8 @@ void write_sv_taps(const Defs& d, const std::string& src, std::ostream& o) {
        "// moves goes to the harness through the DPI function rs_tap_NAME, and counters\n"
        "// keep, per stream, the clocks a beat moved, waited (valid, not ready) and\n"
        "// nothing was offered, and per tap_unit the clocks it was busy and stalled\n"
-       "// (busy while its output waits). rs_tap_count(what, index) reads them.\n";
+       "// (busy while its output waits). rs_tap_count(what, index) reads them. Each\n"
+       "// stream's valid/ready rule is asserted here too (u_check_NAME, rs_stream_check).\n";
   o << "/* verilator tracing_off */\n";
   o << "module rs_core_taps\n  import rs_pkg::*;\n(\n  input logic clk_i,\n  input logic rst_ni";
   for (const Tap& t : d.taps)
@@ -895,7 +919,11 @@ void write_sv_taps(const Defs& d, const std::string& src, std::ostream& o) {
       << "_ready;\n";
   if (d.tap_units.empty()) o << "  assign busy = '0;\n";
   for (size_t i = 0; i < d.tap_units.size(); ++i) o << "  assign busy[" << i << "] = " << d.tap_units[i].busy << ";\n";
-  o << "\n  always_ff @(posedge clk_i) begin\n    if (!rst_ni) begin\n"
+  o << "\n  // The valid/ready rule on every tapped stream (rs_stream_check's assertions).\n";
+  for (const Tap& t : d.taps)
+    o << "  rs_stream_check #(\n    .data_t(" << t.type << ")\n  ) u_check_" << t.name << " (\n    .clk_i, .rst_ni, .valid_i("
+      << t.name << "_valid), .ready_i(" << t.name << "_ready), .data_i(" << t.name << "_beat)\n  );\n";
+  o << "\n  always_ff @(posedge clk_i or negedge rst_ni) begin\n    if (!rst_ni) begin\n"
        "      for (int i = 0; i < NumTaps; i++) begin\n        moved_q[i] <= 0;\n        waited_q[i] <= 0;\n"
        "        empty_q[i] <= 0;\n      end\n      for (int i = 0; i < NumUnits; i++) begin\n        busy_q[i] <= 0;\n"
        "        stall_q[i] <= 0;\n      end\n    end else begin\n";

@@ -1,6 +1,7 @@
 // StageChecker: compares the RTL's streams with the model's, beat for beat.
 //
-// Attached beside the RTL (CoreSim reports every beat to it), it runs the
+// Attached beside the RTL (CoreSim hands it every beat that rs_core_taps,
+// the monitor bound into rs_core, reports: a method per tap line), it runs the
 // model on each triangle as the RTL takes it, queues what the model says
 // each stream between two units must carry, and checks each RTL beat against
 // the front of its queue. The first difference is reported with the stream,
@@ -50,30 +51,28 @@ class StageChecker : public StageSink {
     model_.clear();
   }
 
-  // After a difference the model still draws (its counts stay whole) but
-  // queues nothing: no beat is compared any more.
-  void input(const fmt::clip_beat_t& t) override {
-    model_.draw(model_input_ ? model_input_(t) : t, first_ ? nullptr : &expect_);
-  }
+  // A method per tap (RS_TAPS): the input goes to the model (after a
+  // difference the model still draws, so that its counts stay whole, but
+  // queues nothing: no beat is compared any more); every other stream's beat
+  // is checked against the front of the model's queue for that stream.
+#define RS_CHECK_TAP(name, type, from, to) \
+  void name(const fmt::type& v) override { on_beat<fmt::Tap::name>(v, expect_.name##_q); }
+  RS_TAPS(RS_CHECK_TAP)
+#undef RS_CHECK_TAP
   // For tests of the checker: the model gets f(beat) instead of the RTL's input beat.
   void set_model_input(std::function<fmt::clip_beat_t(fmt::clip_beat_t)> f) { model_input_ = std::move(f); }
-  void clip(const fmt::clip_beat_t& v) override { check("rs_clipper -> rs_viewport", expect_.clip_q, n_[6], v); }
-  void screen(const fmt::screen_beat_t& v) override { check("rs_viewport -> rs_cull", expect_.screen_q, n_[0], v); }
-  void cull(const fmt::cull_beat_t& v) override { check("rs_cull -> rs_setup", expect_.cull_q, n_[1], v); }
-  void setup(const fmt::setup_beat_t& v) override { check("rs_setup -> rs_span", expect_.setup_q, n_[2], v); }
-  void span(const fmt::span_beat_t& v) override { check("rs_span -> rs_interp", expect_.span_q, n_[3], v); }
-  void frag(const fmt::frag_beat_t& v) override { check("rs_interp -> rs_depth", expect_.frag_q, n_[4], v); }
-  void pass(const fmt::frag_beat_t& v) override { check("rs_depth -> rs_color_write", expect_.pass_q, n_[5], v); }
 
   // At the end: every beat the model expects must have come.
   void finish() {
-    missing("rs_clipper -> rs_viewport", expect_.clip_q, n_[6]);
-    missing("rs_viewport -> rs_cull", expect_.screen_q, n_[0]);
-    missing("rs_cull -> rs_setup", expect_.cull_q, n_[1]);
-    missing("rs_setup -> rs_span", expect_.setup_q, n_[2]);
-    missing("rs_span -> rs_interp", expect_.span_q, n_[3]);
-    missing("rs_interp -> rs_depth", expect_.frag_q, n_[4]);
-    missing("rs_depth -> rs_color_write", expect_.pass_q, n_[5]);
+#define RS_FINISH_TAP(name, type, from, to) missing(stage_name(fmt::Tap::name), expect_.name##_q, n_[size_t(fmt::Tap::name)]);
+    RS_TAPS(RS_FINISH_TAP)
+#undef RS_FINISH_TAP
+  }
+
+  // A stream's name in reports: "producer -> consumer" of its tap line.
+  static std::string stage_name(fmt::Tap t) {
+    const fmt::TapInfo& i = fmt::TAPS[size_t(t)];
+    return std::string(i.producer) + " -> " + i.consumer;
   }
 
   // Keeping going: the first difference, if there was one. Beats after it
@@ -84,22 +83,24 @@ class StageChecker : public StageSink {
   uint64_t beats_checked() const { return compared_; }  // beats compared with the model's
 
  private:
+  // What the model says each stream carries, a queue per tap (the input's stays empty).
   struct Expect : StageSink {
-    std::deque<fmt::clip_beat_t> clip_q;
-    std::deque<fmt::screen_beat_t> screen_q;
-    std::deque<fmt::cull_beat_t> cull_q;
-    std::deque<fmt::setup_beat_t> setup_q;
-    std::deque<fmt::span_beat_t> span_q;
-    std::deque<fmt::frag_beat_t> frag_q, pass_q;
-    void clip(const fmt::clip_beat_t& v) override { clip_q.push_back(v); }
-    void screen(const fmt::screen_beat_t& v) override { screen_q.push_back(v); }
-    void cull(const fmt::cull_beat_t& v) override { cull_q.push_back(v); }
-    void setup(const fmt::setup_beat_t& v) override { setup_q.push_back(v); }
-    void span(const fmt::span_beat_t& v) override { span_q.push_back(v); }
-    void frag(const fmt::frag_beat_t& v) override { frag_q.push_back(v); }
-    void pass(const fmt::frag_beat_t& v) override { pass_q.push_back(v); }
+#define RS_EXPECT_TAP(name, type, from, to)  \
+  std::deque<fmt::type> name##_q;            \
+  void name(const fmt::type& v) override {   \
+    if (fmt::Tap::name != fmt::Tap::input) name##_q.push_back(v); \
+  }
+    RS_TAPS(RS_EXPECT_TAP)
+#undef RS_EXPECT_TAP
   };
 
+  template <fmt::Tap T, typename B>
+  void on_beat(const B& v, std::deque<B>& q) {
+    if constexpr (T == fmt::Tap::input)
+      model_.draw(model_input_ ? model_input_(v) : v, first_ ? nullptr : &expect_);
+    else
+      check(stage_name(T), q, n_[size_t(T)], v);
+  }
 
   void report(StageMismatch m) {
     if (on_ == OnMismatch::Throw) throw m;
@@ -107,7 +108,7 @@ class StageChecker : public StageSink {
   }
 
   template <typename T>
-  void check(const char* stage, std::deque<T>& q, uint64_t& n, const T& got) {
+  void check(const std::string& stage, std::deque<T>& q, uint64_t& n, const T& got) {
     const uint64_t beat = n++;
     if (first_) return;  // parted already: compare no more
     ++compared_;
@@ -125,7 +126,7 @@ class StageChecker : public StageSink {
                           stage, beat, beat_tri_id(want), cycle_()));
   }
   template <typename T>
-  void missing(const char* stage, const std::deque<T>& q, uint64_t n) {
+  void missing(const std::string& stage, const std::deque<T>& q, uint64_t n) {
     if (!q.empty() && !first_)
       report(StageMismatch(std::string(stage) + ": the RTL stopped after " + std::to_string(n) +
                               " beats; the model has " + std::to_string(q.size()) + " more, the next of " +
@@ -140,7 +141,7 @@ class StageChecker : public StageSink {
   OnMismatch on_;
   std::optional<StageMismatch> first_;
   uint64_t compared_ = 0;
-  uint64_t n_[7] = {};
+  uint64_t n_[fmt::NUM_TAPS] = {};  // beats seen per tap
 };
 
 }  // namespace rs

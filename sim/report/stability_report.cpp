@@ -15,6 +15,7 @@
 #include <iostream>
 #include <set>
 #include <tuple>
+#include <type_traits>
 
 #include <nlohmann/json.hpp>
 
@@ -57,31 +58,36 @@ struct Recorder : StageSink {
   std::vector<fmt::cull_tri_t> culls;
   std::vector<fmt::frag_t> frags;
   uint64_t saturated = 0, longest_span = 0;
-  void input(const fmt::clip_tri_t& v) override { checker->input(v); }
-  void clip(const fmt::clip_tri_t& v) override { checker->clip(v); }
-  void screen(const fmt::screen_tri_t& v) override { checker->screen(v); }
-  void cull(const fmt::cull_tri_t& v) override {
-    checker->cull(v);
-    culls.push_back(v);
+#define RS_FORWARD_TAP(name, type, from, to) \
+  void name(const fmt::type& v) override {   \
+    checker->name(v);                        \
+    keep(v, fmt::Tap::name);                 \
   }
-  void setup(const fmt::setup_tri_t& v) override { checker->setup(v); }
-  void span(const fmt::span_t& v) override {
-    checker->span(v);
-    longest_span = std::max<uint64_t>(longest_span, v.x1 - v.x0 + 1);
-    // The interpolator's registers along the span, as rs_interp steps them.
-    std::array<int64_t, fmt::NUM_ATTRS> val = v.start;
-    for (uint64_t x = v.x0;; ++x) {
-      for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k) saturated += rs_interp_saturates(val[k], int(fmt::ATTR_OUT_BITS[k]));
-      if (x == v.x1) break;
-      for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)
-        val[k] = fmt::sign_extend(uint64_t(val[k]) + uint64_t(v.grad[k]), fmt::ATTR_BITS);
+  RS_TAPS(RS_FORWARD_TAP)
+#undef RS_FORWARD_TAP
+
+  template <typename B>
+  void keep(const B& b, fmt::Tap t) {
+    if (b.kind != fmt::beat_kind_e::BeatPrim) return;
+    if constexpr (std::is_same_v<B, fmt::cull_beat_t>) {
+      culls.push_back(b.prim);
+    } else if constexpr (std::is_same_v<B, fmt::frag_beat_t>) {
+      if (t == fmt::Tap::frag) frags.push_back(b.prim);
+    } else if constexpr (std::is_same_v<B, fmt::span_beat_t>) {
+      if (t != fmt::Tap::span) return;
+      const fmt::span_t& v = b.prim;
+      longest_span = std::max<uint64_t>(longest_span, v.x1 - v.x0 + 1);
+      // The interpolator's registers along the span, as rs_interp steps them.
+      std::array<int64_t, fmt::NUM_ATTRS> val = v.start;
+      for (uint64_t x = v.x0;; ++x) {
+        for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)
+          saturated += rs_interp_saturates(val[k], int(fmt::ATTR_OUT_BITS[k]));
+        if (x == v.x1) break;
+        for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)
+          val[k] = fmt::sign_extend(uint64_t(val[k]) + uint64_t(v.grad[k]), fmt::ATTR_BITS);
+      }
     }
   }
-  void frag(const fmt::frag_t& v) override {
-    checker->frag(v);
-    frags.push_back(v);
-  }
-  void pass(const fmt::frag_t& v) override { checker->pass(v); }
 };
 
 // Coverage and values of the fragments against the exact reference of the triangles rs_cull passed.

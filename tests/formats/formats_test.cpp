@@ -229,7 +229,7 @@ TEST(FormatsGen, RefusesMalformedTaps) {
   expect_refused(s + "tap one b_t p c\n", "in.def:4:", "not a struct or union");
   expect_refused(s + "tap one a_t p\n", "in.def:4:", "tap needs a name");
   expect_refused(s + "tap one a_t p c\ntap one a_t c d\n", "in.def:5:", "defined twice");
-  expect_refused(s + "tap module a_t p c\n", "in.def:4:", "bad tap name");
+  expect_refused(s + "tap 9lives a_t p c\n", "in.def:4:", "bad tap name");
   expect_refused(s + "tap one a_t p c\ntap_unit q q_busy\n", "in.def:5:", "neither produces nor consumes");
   expect_refused(s + "tap one a_t p c\ntap_unit c c_busy\ntap_unit c c_busy\n", "in.def:6:", "defined twice");
   // The C++ side of a good list: the X-macro and the arrays.

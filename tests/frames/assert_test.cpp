@@ -33,7 +33,7 @@ TEST(FramesAssertions, BrokenHandshakeInTheCoreEndsTheRun) {
   const std::string out = ::testing::internal::GetCapturedStdout();
   EXPECT_GT(fired_at, 0u);
   EXPECT_LT(fired_at, CoreSim::WATCHDOG_CYCLES) << "it fires when the beat changes, long before the watchdog";
-  EXPECT_NE(out.find("Assertion failed in rs_core.rs_core.u_check_pass: data changed while its beat waited for ready"),
+  EXPECT_NE(out.find("Assertion failed in rs_core.rs_core.u_taps.u_check_pass: data changed while its beat waited for ready"),
             std::string::npos)
       << out;
 }
