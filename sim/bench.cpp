@@ -92,6 +92,12 @@ int bench_main(int argc, char** argv) {
     uint64_t cycles;
   };
   std::vector<ClipRow> clip_rows;
+  struct UnitRow {
+    std::string name;
+    uint64_t cycles;
+    rs::CoreSim::TapCounts taps;  // the draw's own
+  };
+  std::vector<UnitRow> unit_rows;
   std::printf("rastersim bench, %dx%d (RTL without the checker; model alone)\n\n", width, height);
   std::printf("%-14s %6s %9s %7s %9s %9s %8s %8s %10s %10s %10s %12s\n", "scene", "tris", "fragments", "rows",
               "bound", "cycles", "cyc/frag", "cyc/bnd", "clear cyc", "draw Mc/s", "sim Mc/s", "model Mfrag/s");
@@ -118,7 +124,9 @@ int bench_main(int argc, char** argv) {
     const uint64_t clear = sim.clear();
     const double clear_s = since(t0);
     t0 = Clock::now();
+    const rs::CoreSim::TapCounts taps_before = sim.tap_counts();
     const uint64_t cycles = sim.draw(tris);
+    unit_rows.push_back({name, cycles, sim.tap_counts() - taps_before});
     const double draw_s = since(t0);
     const double sim_s = clear_s + draw_s;
 
@@ -158,6 +166,30 @@ int bench_main(int argc, char** argv) {
       "bound = max(fragments, rows, triangles). Goal: at most 1.02 cycles per fragment on large triangles (fill);\n"
       "small triangles are bound by the geometry front end: the viewport takes 11 clocks a triangle and setup 17\n"
       "(sequential dividers, two per edge and two per attribute); sphere:NxM and subpixel show it.\n");
+
+  // Where the cycles go: each unit of the tap list (rs_formats.def), the
+  // share of the draw's clocks it was busy, and stalled (busy while its
+  // output waits), from rs_core_taps' counters.
+  std::printf("\nunits (RTL): busy%% / stalled%% of the draw's cycles\n%-14s", "scene");
+  for (const auto& u : rs::fmt::TAP_UNITS) std::printf(" %15s", u.name);
+  std::printf("\n");
+  for (const UnitRow& r : unit_rows) {
+    std::printf("%-14s", r.name.c_str());
+    nlohmann::json units = nlohmann::json::object();
+    for (int i = 0; i < rs::fmt::NUM_TAP_UNITS; ++i) {
+      const double busy = 100.0 * double(r.taps.busy[i]) / double(std::max<uint64_t>(r.cycles, 1));
+      const double stall = 100.0 * double(r.taps.stalled[i]) / double(std::max<uint64_t>(r.cycles, 1));
+      std::printf("     %5.1f / %4.1f", busy, stall);
+      units[rs::fmt::TAP_UNITS[i].name] = {{"busy_cycles", r.taps.busy[i]}, {"stalled_cycles", r.taps.stalled[i]}};
+    }
+    std::printf("\n");
+    for (auto& e : out)
+      if (e.contains("scene") && e["scene"] == r.name) e["units"] = units;
+  }
+  std::printf(
+      "\nbusy: the unit holds work (for rs_viewport and rs_setup: a triangle inside, or a token waiting at\n"
+      "their gate); stalled: busy while its output waits on the next unit. A unit busy near 100%% and not\n"
+      "stalled is the bound; a stalled one waits on a later unit.\n");
 
   for (const char* kind : {"accept", "reject", "near", "corner"}) {
     const rs::ClipStream s = clipper_stream(kind, width, height);
