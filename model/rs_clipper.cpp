@@ -85,7 +85,7 @@ fmt::clip_vtx_t rs_clip_intersect(fmt::clip_plane_e p, const fmt::clip_vtx_t& in
   return r;
 }
 
-ClipOutcome rs_clipper(const fmt::clip_tri_t& in, const fmt::draw_state_t& st) {
+ClipOutcome rs_clipper(const fmt::clip_tri_t& in, const fmt::draw_state_t& st, bool trivial) {
   ClipOutcome o;
   fmt::clip_tri_t tri = in;
   for (auto& v : tri.v) v = taken_vtx(v, st);
@@ -97,12 +97,12 @@ ClipOutcome rs_clipper(const fmt::clip_tri_t& in, const fmt::draw_state_t& st) {
       if (rs_clip_distance(p, v) < 0) accept = false;
       if (rs_view_distance(p, v) >= 0) all_out = false;
     }
-    if (all_out) {
+    if (all_out && trivial) {
       o.kind = ClipKind::Rejected;
       return o;
     }
   }
-  if (accept) {
+  if (accept && trivial) {
     o.kind = ClipKind::Accepted;
     o.tris.push_back(tri);
     return o;

@@ -239,7 +239,7 @@ void ModelCore::draw(const fmt::clip_beat_t& beat, StageSink* sink) {
   DrawCounts& d = tracker_.at(counts_, fmt::Tap::input);
   ++counts_.triangles_in;
   ++d.triangles_in;
-  const ClipOutcome clipped = rs_clipper(beat.prim, state_);
+  const ClipOutcome clipped = rs_clipper(beat.prim, state_, !cfg_.no_trivial);
   switch (clipped.kind) {
     case ClipKind::Accepted: ++counts_.clip_accepted; break;
     case ClipKind::Rejected: ++counts_.clip_rejected; break;

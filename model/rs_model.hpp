@@ -78,7 +78,9 @@ struct ClipOutcome {
   std::vector<fmt::clip_tri_t> tris;  // what leaves the clipper, in order
   int crossings = 0;                  // intersections computed (divider uses)
 };
-ClipOutcome rs_clipper(const fmt::clip_tri_t& tri, const fmt::draw_state_t& st = draw_state_reset());
+// With trivial false (cfg_t.no_trivial) every triangle goes through the engine.
+ClipOutcome rs_clipper(const fmt::clip_tri_t& tri, const fmt::draw_state_t& st = draw_state_reset(),
+                       bool trivial = true);
 // Signed distance of v to clipping plane p (w - CLIP_W_MIN for PlaneWMin; the
 // x, y planes at +-CLIP_GUARD w): inside when >= 0.
 int64_t rs_clip_distance(fmt::clip_plane_e p, const fmt::clip_vtx_t& v);

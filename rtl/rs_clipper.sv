@@ -44,6 +44,7 @@ module rs_clipper
   input  logic      valid_i,
   output logic      ready_o,
   input  clip_beat_t beat_i,
+  input  logic      trivial_i,   // trivial accept and reject (0: every triangle through the engine, to measure them)
   output logic      valid_o,
   input  logic      ready_i,
   output clip_beat_t beat_o,
@@ -147,8 +148,8 @@ module rs_clipper
     end
     // Outside the view volume is dropped even where the guard band would take it.
     // A token goes the accepted triangles' way, through the output register.
-    in_reject = in_prim && |(view_out[0] & view_out[1] & view_out[2]);
-    in_accept = !in_prim || (!(|(clip_out[0] | clip_out[1] | clip_out[2])) && !in_reject);
+    in_reject = in_prim && trivial_i && |(view_out[0] & view_out[1] & view_out[2]);
+    in_accept = !in_prim || (trivial_i && !(|(clip_out[0] | clip_out[1] | clip_out[2])) && !in_reject);
   end
 
   // The concatenations above list the planes from PlaneTop down to PlaneWMin.

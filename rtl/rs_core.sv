@@ -106,7 +106,7 @@ module rs_core
   // ---------------------------------------------------------------------------
   rs_clipper u_clipper (
     .clk_i, .rst_ni,
-    .valid_i(input_valid), .ready_o(input_ready), .beat_i(input_beat),
+    .valid_i(input_valid), .ready_o(input_ready), .beat_i(input_beat), .trivial_i(!cfg_q.no_trivial),
     .valid_o(clip_valid), .ready_i(clip_ready), .beat_o(clip_beat),
     .accept_o(ev_clip_accept_o), .reject_o(ev_clip_reject_o), .clip_o(ev_clip_clip_o),
     .clip_busy_o(ev_clip_busy_o), .busy_o(clip_busy)

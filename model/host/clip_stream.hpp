@@ -72,6 +72,9 @@ struct ClipStream {
   // draw of every triangle in the default state.
   std::vector<Draw> draws;
   std::vector<ClipTriangle> tris;
+  // What the host left out, not sent (Scene::leave_out_unseen): objects wholly outside the view.
+  size_t objects_left_out = 0;
+  size_t triangles_left_out = 0;
 
   // The state of the first draw (made if there is none): the whole stream's
   // state for a stream of one draw.

@@ -1,5 +1,8 @@
 #include "host/object.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace rs {
 
 void Object::Draw(RenderState state, ClipStream& out) const {
@@ -17,6 +20,19 @@ void Object::Draw(RenderState state, ClipStream& out) const {
   }
 }
 
+bool sphere_outside_view(const glm::dmat4& PV, const glm::dvec3& centre, double radius) {
+  // The planes w + x >= 0, w - x >= 0, ... as rows of PV (Gribb and Hartmann's extraction).
+  const glm::dmat4 T = glm::transpose(PV);  // T[i] is row i of PV
+  const glm::dvec4 c(centre, 1.0);
+  for (int axis = 0; axis < 3; ++axis)
+    for (double sign : {1.0, -1.0}) {
+      const glm::dvec4 plane = T[3] + sign * T[axis];
+      const double len = glm::length(glm::dvec3(plane));
+      if (len > 0.0 && glm::dot(plane, c) / len < -radius) return true;
+    }
+  return false;
+}
+
 ClipStream Scene::Render(int width, int height) const {
   ClipStream out;
   out.width = width;
@@ -27,7 +43,29 @@ ClipStream Scene::Render(int width, int height) const {
   state.V = camera.V();
   state.P = camera.P();
   state.light = light;
-  for (const Object& obj : objects) obj.Draw(state, out);
+  const glm::dmat4 PV = camera.Pd() * camera.Vd();
+  for (const Object& obj : objects) {
+    if (leave_out_unseen && obj.geometry && !obj.geometry->vertices().empty()) {
+      // The bounding sphere of the object's vertices in world space: the box's centre, the farthest vertex.
+      const glm::dmat4 M = obj.transform.Md();
+      glm::dvec3 lo(INFINITY), hi(-INFINITY);
+      std::vector<glm::dvec3> world;
+      for (const VertexData& v : obj.geometry->vertices()) {
+        world.push_back(glm::dvec3(M * glm::dvec4(glm::dvec3(v.position), 1.0)));
+        lo = glm::min(lo, world.back());
+        hi = glm::max(hi, world.back());
+      }
+      const glm::dvec3 c = 0.5 * (lo + hi);
+      double r = 0.0;
+      for (const glm::dvec3& p : world) r = std::max(r, glm::length(p - c));
+      if (sphere_outside_view(PV, c, r)) {
+        ++out.objects_left_out;
+        out.triangles_left_out += obj.geometry->triangle_count();
+        continue;
+      }
+    }
+    obj.Draw(state, out);
+  }
   return out;
 }
 

@@ -29,11 +29,21 @@ struct Scene {
   Light light;
   std::vector<Object> objects;
   bool cull_back = true;
+  // Leave out what the view does not need: an object whose bounding sphere
+  // (of its vertices, in world space) lies wholly outside one plane of the
+  // view volume is not sent to the hardware (ClipStream counts it). Off by
+  // default: the stress scenes send such objects on purpose, for the clipper.
+  bool leave_out_unseen = false;
 
   // Fills the render state (wEye, V, P, light) and draws every object, in
   // order, into a stream for a width × height viewport. The camera's aspect
   // ratio is taken as it is; set camera.asp = width / height beforehand.
   ClipStream Render(int width, int height) const;
 };
+
+// Whether the sphere (centre, radius, world space) lies wholly outside one
+// plane of the view volume of the projection-view matrix PV (x, y, z in
+// [-w, w]), the planes' normals taken to unit length.
+bool sphere_outside_view(const glm::dmat4& PV, const glm::dvec3& centre, double radius);
 
 }  // namespace rs

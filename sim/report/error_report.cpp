@@ -359,7 +359,8 @@ int report_main(int argc, char** argv) {
   // argv[1] is "report", argv[2] the report's name.
   const std::string usage =
       "usage: rastersim report error-vs-runtime --out DIR [options]\n"
-      "       rastersim report stability --out DIR [options]  (--help for each)\n";
+      "       rastersim report stability --out DIR [options]\n"
+      "       rastersim report cycles --scene NAME --out DIR [options]  (--help for each)\n";
   if (argc < 3) {
     std::cerr << usage;
     return 2;
@@ -367,11 +368,12 @@ int report_main(int argc, char** argv) {
   const std::string which = argv[2];
   if (which == "error-vs-runtime") return error_vs_runtime(argc - 2, argv + 2);
   if (which == "stability") return stability(argc - 2, argv + 2);
+  if (which == "cycles") return cycles(argc - 2, argv + 2);
   if (which == "--help" || which == "-h") {
     std::cout << usage;
     return 0;
   }
-  std::cerr << "rastersim: error: unknown report '" << which << "' (reports: error-vs-runtime, stability)\n" << usage;
+  std::cerr << "rastersim: error: unknown report '" << which << "' (reports: error-vs-runtime, stability, cycles)\n" << usage;
   return 2;
 }
 

@@ -67,11 +67,12 @@ void write_stacked_bars_png(const std::string& path, const BarChart& chart) {
   plstream& p = *stream;
   // Room on the left for the category names.
   p.adv(0);
-  p.vpor(0.22, 0.95, 0.12, 0.80);
+  p.vpor(0.25, 0.95, 0.12, 0.80);
   p.wind(0.0, top * 1.02, 0.0, double(std::max<size_t>(nc, 1)));
   p.col0(1);
   p.box("bcnstg", 0.0, 0, "bc", 1.0, 0);
-  p.lab(chart.xlabel.c_str(), "", chart.title.c_str());
+  p.lab(chart.xlabel.c_str(), "", "");
+  p.mtex("t", 3.2, 0.5, 0.5, chart.title.c_str());
   for (size_t c = 0; c < nc; ++c) {
     const double y1 = double(nc - c) - 0.15, y0 = double(nc - c - 1) + 0.15;
     double x = 0.0;
@@ -85,12 +86,13 @@ void write_stacked_bars_png(const std::string& path, const BarChart& chart) {
       x += w;
     }
     p.col0(1);
-    p.ptex(-0.01 * top, 0.5 * (y0 + y1), 1.0, 0.0, 1.0, chart.categories[c].c_str());
+    // The name left of its bar, right-aligned against the axis.
+    p.mtex("lv", 0.8, (double(nc - c) - 0.5) / double(nc), 1.0, chart.categories[c].c_str());
   }
   // The legend above the bars, one entry per segment, left to right.
   for (size_t k = 0; k < ns; ++k) {
     p.col0(std::clamp(chart.colors[k], 1, kColors - 1));
-    p.mtex("t", 1.2, double(k) / double(std::max<size_t>(ns, 1)), 0.0, chart.segments[k].c_str());
+    p.mtex("t", 1.0, double(k) / double(std::max<size_t>(ns, 1)), 0.0, chart.segments[k].c_str());
   }
   close_png(stream, path);
 }

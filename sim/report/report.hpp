@@ -14,4 +14,8 @@ int error_vs_runtime(int argc, char** argv);
 // every case passes, 3 when RTL and model differ, 6 when a case fails its bound.
 int stability(int argc, char** argv);
 
+// rastersim report cycles (argv[0] is the report's name): exits 0, 3 when
+// RTL and model differ, 6 when a saving costs cycles or changes the frame.
+int cycles(int argc, char** argv);
+
 }  // namespace rs::report

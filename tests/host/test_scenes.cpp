@@ -1,4 +1,5 @@
 // The named scenes: registry, view volume, winding, coverage, closedness.
+#include "host/object.hpp"
 #include "host/scenes.hpp"
 #include "rs_core.hpp"
 
@@ -116,6 +117,42 @@ TEST(Scenes, SubpixelTrianglesAreSmallerThanAPixel) {
   const double drawn = double(core.counts().triangles_drawn) / double(s.tris.size());
   EXPECT_GT(drawn, 0.05);
   EXPECT_LT(drawn, 0.4);
+}
+
+// Leaving out what the view does not need: copies of the sphere behind the
+// camera, beside the view and beyond the back plane are not sent, one that
+// only touches the view is, and the stream is otherwise the same.
+TEST(Scenes, ObjectsOutsideTheViewAreLeftOut) {
+  Scene scene = sphere_scene(160, 120);
+  const ClipStream plain = scene.Render(160, 120);
+  const Object base = scene.objects.front();
+  const glm::vec3 eye = scene.camera.wEye;
+  for (const glm::vec3 off : {glm::vec3(0.0f, 0.0f, 10.0f) + eye,  // behind the camera
+                              glm::vec3(40.0f, 0.0f, 0.0f),          // far beside the view
+                              glm::vec3(0.0f, 0.0f, -500.0f)}) {     // beyond the back plane
+    Object o = base;
+    o.transform.pos = off;
+    scene.objects.push_back(o);
+  }
+  Object edge = base;
+  edge.transform.pos = {2.6f, 0.0f, 0.0f};  // partly in the view
+  scene.objects.push_back(edge);
+  const ClipStream all = scene.Render(160, 120);
+  EXPECT_EQ(all.objects_left_out, 0u);
+  EXPECT_EQ(all.tris.size(), 5 * plain.tris.size());
+  scene.leave_out_unseen = true;
+  const ClipStream some = scene.Render(160, 120);
+  EXPECT_EQ(some.objects_left_out, 3u);
+  EXPECT_EQ(some.triangles_left_out, 3 * plain.tris.size());
+  ASSERT_EQ(some.tris.size(), 2 * plain.tris.size());
+  EXPECT_EQ(std::memcmp(some.tris.data(), all.tris.data(), plain.tris.size() * sizeof(ClipTriangle)), 0);
+  EXPECT_EQ(std::memcmp(some.tris.data() + plain.tris.size(), all.tris.data() + 4 * plain.tris.size(),
+                        plain.tris.size() * sizeof(ClipTriangle)),
+            0);
+  // The test itself: a unit sphere at the origin is in view of the scene's camera; one far behind is not.
+  const glm::dmat4 PV = scene.camera.Pd() * scene.camera.Vd();
+  EXPECT_FALSE(sphere_outside_view(PV, glm::dvec3(0.0), 1.0));
+  EXPECT_TRUE(sphere_outside_view(PV, glm::dvec3(eye) + glm::dvec3(0.0, 0.0, 10.0), 1.0));
 }
 
 TEST(Scenes, RejectsBadViewport) {

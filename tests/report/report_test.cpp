@@ -235,6 +235,33 @@ TEST(ReportCli, StabilityRunsEveryCaseThroughRtlAndModelAndPasses) {
   }
 }
 
+TEST(ReportCli, CyclesShowsTheUnitsAndWhatEachSavingSaves) {
+  TempDir dir;
+  const fs::path out = dir.path() / "cyc";
+  const Cmd r = rastersim("report cycles --scene sphere --size 160x120 --out " + q(out.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(files_in(out), (std::set<std::string>{"report.md", "report.json", "units.csv", "savings.csv", "units.png",
+                                                  "savings.png"}));
+  std::ifstream in(out / "report.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j.at("bit_exact").get<bool>());
+  const uint64_t cycles = j.at("cycles").get<uint64_t>();
+  EXPECT_GE(cycles, j.at("bound").get<uint64_t>());
+  ASSERT_EQ(j.at("units").size(), size_t(fmt::NUM_TAP_UNITS));
+  for (const auto& u : j.at("units"))
+    EXPECT_EQ(u.at("busy").get<uint64_t>() + u.at("stalled").get<uint64_t>() + u.at("idle").get<uint64_t>(), cycles)
+        << u.at("unit");
+  ASSERT_EQ(j.at("savings").size(), 5u);
+  for (const auto& v : j.at("savings")) {
+    EXPECT_GE(v.at("saved_cycles").get<int64_t>(), 0) << v.at("saving");
+    if (v.at("frame_must_match").get<bool>()) EXPECT_TRUE(v.at("same_frame").get<bool>()) << v.at("saving");
+  }
+  // The savings the sphere takes do save cycles: culling its back half, never sending what is out of view.
+  EXPECT_GT(j.at("savings")[1].at("saved_cycles").get<int64_t>(), 0);
+  EXPECT_GT(j.at("savings")[4].at("saved_cycles").get<int64_t>(), 0);
+  EXPECT_GT(j.at("savings")[0].at("saved_cycles").get<int64_t>(), 0);  // the clipping engine costs clocks
+}
+
 TEST(ReportCli, StabilityFailsWhenRtlAndModelDifferAndRefusesUnknownCases) {
   TempDir dir;
   const fs::path out = dir.path() / "stab";

@@ -277,7 +277,7 @@ module rs_units_top
 
   rs_clipper u_clipper (
     .clk_i, .rst_ni,
-    .valid_i(clip_valid_i), .ready_o(clip_ready_o), .beat_i(clip_tri_i),
+    .valid_i(clip_valid_i), .ready_o(clip_ready_o), .beat_i(clip_tri_i), .trivial_i(1'b1),
     .valid_o(clip_valid_o), .ready_i(clip_ready_i), .beat_o(clip_tri_o),
     .accept_o(clip_accept_o), .reject_o(clip_reject_o), .clip_o(clip_clip_o),
     .clip_busy_o(clip_clip_busy_o), .busy_o(clip_busy_o)
