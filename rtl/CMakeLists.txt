@@ -59,6 +59,9 @@ set(RS_RTL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_clipper.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_viewport.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_cull.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rs_setup_box.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rs_setup_edges.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rs_setup_planes.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_setup.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_span.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_interp.sv

@@ -30,7 +30,10 @@
 // Latency: recip_latency(RECIP_BITS, TABLE_BITS) + 3 clocks from taking a pair
 // to offering its result (11 at the edge walkers' 74 / 48 / 47 bits, 9 at the
 // viewport's 66 / 41 / 25). The dividend and the divisor travel beside the
-// reciprocal as its user bits. Stalls propagate as in rs_recip.
+// reciprocal as its user bits, and with them user_i (a unit's other fields of the
+// same beat), which comes out as user_o with its quotient. Stalls propagate as in
+// rs_recip: instances of equal parameters fed the same valid_i and ready_i move in
+// lockstep.
 //
 // Cost beyond rs_recip: a NUM_W x RECIP_BITS multiplier and a shift of its
 // product by RECIP_BITS and 0 to DEN_W - 1 places more, to QUO_W + 1 bits (q0);
@@ -38,7 +41,7 @@
 // formed (rem0); |num| and the overflow compare; two DEN_W + 2-bit adders and
 // a QUO_W + 1-bit incrementer and decrementer. Registers: NUM_W + DEN_W per
 // rs_recip stage (the operands), then QUO_W + 2 DEN_W + 4 (q), as many (rem)
-// and QUO_W + DEN_W + 2 (out), and a valid bit each.
+// and QUO_W + DEN_W + 2 (out), and a valid bit each; $bits(user_t) per stage.
 module rs_qdiv
   import rs_recip_pkg::*;
 #(
@@ -46,7 +49,8 @@ module rs_qdiv
   parameter int unsigned DEN_W      = 48,         // divisor bits, unsigned, >= 1, <= NUM_W, <= 64
   parameter int unsigned QUO_W      = 47,         // magnitude bits of the quotient, >= 1, <= NUM_W
   parameter int unsigned RECIP_BITS = QUO_W + 2,  // the reciprocal's bits, >= QUO_W + 2
-  parameter int unsigned TABLE_BITS = recip_default_table_bits(RECIP_BITS)
+  parameter int unsigned TABLE_BITS = recip_default_table_bits(RECIP_BITS),
+  parameter type         user_t     = logic      // carried beside the pair, unchanged
 ) (
   input  logic                    clk_i,
   input  logic                    rst_ni,
@@ -54,11 +58,13 @@ module rs_qdiv
   output logic                    ready_o,  // operands taken when valid_i && ready_o
   input  logic signed [NUM_W-1:0] num_i,
   input  logic        [DEN_W-1:0] den_i,    // must be non-zero (0: ovf_o)
+  input  user_t                   user_i,
   output logic                    valid_o,  // result offered; holds until taken
   input  logic                    ready_i,
   output logic signed [QUO_W:0]   quo_o,    // floor(num / den)
   output logic        [DEN_W-1:0] rem_o,    // num - quo * den
   output logic                    ovf_o,    // |num| / den >= 2^QUO_W
+  output user_t                   user_o,   // user_i of that pair
   output logic                    busy_o    // a division is in the pipeline
 );
 
@@ -90,6 +96,7 @@ module rs_qdiv
   typedef struct packed {
     logic signed [NUM_W-1:0] num;
     logic        [DEN_W-1:0] den;
+    user_t                   user;
   } ops_t;
 
   // ---------------------------------------------------------------------------
@@ -100,7 +107,7 @@ module rs_qdiv
   logic [ShiftW-1:0]     rcp_shift;
   ops_t                  ops_in, rcp_ops;
 
-  assign ops_in = '{num: num_i, den: den_i};
+  assign ops_in = '{num: num_i, den: den_i, user: user_i};
 
   rs_recip #(
     .DEN_W     (DEN_W),
@@ -159,6 +166,7 @@ module rs_qdiv
   logic        [RW-1:0]   q_num_q;  // num's low DEN_W + 2 bits
   logic        [DEN_W-1:0] q_den_q;
   logic                   q_ovf_q;
+  user_t                  q_user_q;
 
   always_ff @(posedge clk_i) begin
     if (load[0]) begin
@@ -169,6 +177,7 @@ module rs_qdiv
       q_num_q <= RW'(rcp_ops.num);
       q_den_q <= rcp_ops.den;
       q_ovf_q <= (mag >> QUO_W) >= NUM_W'(rcp_ops.den);
+      q_user_q <= rcp_ops.user;
     end
   end
 
@@ -179,6 +188,7 @@ module rs_qdiv
   logic signed [RW-1:0]    r_rem_q;
   logic        [DEN_W-1:0] r_den_q;
   logic                    r_ovf_q;
+  user_t                   r_user_q;
 
   always_ff @(posedge clk_i) begin
     if (load[1]) begin
@@ -187,6 +197,7 @@ module rs_qdiv
       r_q0_q  <= q_q0_q;
       r_den_q <= q_den_q;
       r_ovf_q <= q_ovf_q;
+      r_user_q <= q_user_q;
     end
   end
 
@@ -196,6 +207,7 @@ module rs_qdiv
   logic signed [QUO_W:0]   o_quo_q;
   logic        [DEN_W-1:0] o_rem_q;
   logic                    o_ovf_q;
+  user_t                   o_user_q;
 
   always_ff @(posedge clk_i) begin
     if (load[2]) begin
@@ -211,11 +223,13 @@ module rs_qdiv
         o_rem_q <= DEN_W'(r_rem_q);
       end
       o_ovf_q <= r_ovf_q;
+      o_user_q <= r_user_q;
     end
   end
 
   assign quo_o = o_quo_q;
   assign rem_o = o_rem_q;
   assign ovf_o = o_ovf_q;
+  assign user_o = o_user_q;
 
 endmodule

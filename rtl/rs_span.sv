@@ -9,7 +9,9 @@
 // span with the attribute values at x0: P(y) + a (x0 - box x0), where P(y),
 // the plane value at the box's left column, steps by b per row; all modulo
 // 2^ATTR_BITS, which is exact because values inside the triangle fit. Empty rows
-// still take their clock. A new triangle is loaded in one clock.
+// still take their clock. The next triangle is loaded in the clock the last
+// row of the current one is walked (ready_o then follows ready_i), so a
+// triangle costs its rows and nothing more: one clock for a triangle of one row.
 module rs_span
   import rs_pkg::*;
 (
@@ -79,14 +81,14 @@ module rs_span
     end
   end
 
-  logic advance;
+  logic advance, free;
   assign advance = active_q && (!emit || ready_i);
-  assign ready_o = !active_q;
+  assign free    = !active_q || (advance && last_row);  // the triangle register is free for the next
+  assign ready_o = free;
 
   always_comb begin
     active_d = active_q;
-    if (!active_q) active_d = valid_i;
-    else if (advance && last_row) active_d = 1'b0;
+    if (free) active_d = valid_i;
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -97,8 +99,8 @@ module rs_span
   // The triangle when taken; its walkers and plane values a row on when advancing.
   // (The advancing branch, which reads tri_q, comes first: see rs_divider.)
   always_ff @(posedge clk_i) begin
-    if (active_q) begin
-      if (advance && !last_row) begin
+    if (active_q && !free) begin
+      if (advance) begin
         // The next row in full, then one assignment (parts of tri_q written
         // one by one and read between would each need a shadow copy).
         automatic setup_tri_t n = tri_q;
@@ -112,7 +114,7 @@ module rs_span
         tri_q <= n;
         y_q   <= y_q + 1'b1;
       end
-    end else if (valid_i) begin
+    end else if (free && valid_i) begin
       tri_q <= tri_i;
       y_q   <= tri_i.y0;
     end

@@ -1,7 +1,7 @@
 // rs_viewport: homogeneous division and viewport transform with snapping.
 //
 // For each vertex of a clip-space triangle (fixed point, CLIP_FRAC_BITS
-// fraction bits) it computes, with real sequential dividers,
+// fraction bits) it computes, with pipelined exact dividers,
 //   X   = round((x / w + 1) * W / 2 * 2^SUBPIX_BITS)   16.8 snapped, row 0 at the top for Y:
 //   Y   = round((1 - y / w) * H / 2 * 2^SUBPIX_BITS)
 //   Z   = round((z / w + 1) / 2 * (2^DEPTH_BITS - 1))  UNORM24
@@ -15,16 +15,36 @@
 // AttrDepth rows get Z, AttrRhw rows rhw (their source is SrcViewport);
 // SrcVertex rows keep the clipper's value a, or, if InterpPersp, become
 // round(a rhw / 2^RHW_FRAC_BITS) in the same format (a / w, scaled by w_min).
-// Twelve dividers work in parallel, four per vertex (X, Y, Z, rhw), four
-// quotient bits per clock: a triangle takes ceil(VP_QUO_BITS / 4) + 4 = 11
-// clocks. The products of InterpPersp rows are formed in the clock the
-// dividers finish. A triangle with
+// Pipelined at one triangle a clock: an operand stage forms the twelve
+// dividends (four per vertex: X, Y, Z, rhw) and the divisors 2 w; twelve
+// pipelined exact dividers (rs_qdiv, 9 clocks at
+// VP_NUM_BITS / VP_DEN_BITS / VP_QUO_BITS) divide them, their floor quotients
+// the same as rs_divider's, so every result is what the sequential version
+// gave; the output stage checks the ranges, forms the products of the
+// InterpPersp rows and holds the triangle. Latency 1 + 9 + 1 = 11 clocks from
+// taking a triangle to offering it. A stalled output stops the pipeline stage
+// by stage (each stage loads when it is empty or its beat moves on), so no
+// beat is lost or repeated; the tri_id and the clipper's values travel as the
+// user bits of divider 0. busy_o is high while any stage holds a triangle.
+// A triangle with
 // w <= 0 or a vertex outside the guard band or the depth range is dropped
-// (drop_o pulses). That is a defensive check, counted but never met behind
+// (drop_o pulses, in the clock it would enter the output stage: drops and
+// triangles kept leave in input order). That is a defensive check, counted but never met behind
 // rs_clipper: every vertex the clipper passes on has w >= CLIP_W_MIN (its W
 // plane), -w <= z <= w and x, y within the guard band up to a few LSB of
 // rounding, which keeps X, Y inside the accepted range for any viewport up
 // to MAX_FB_DIM.
+//
+// Cost (the sequential version before it: twelve rs_divider, 4 quotient bits
+// a clock, one triangle per 11 clocks, 6,854 flop bits): twelve rs_qdiv, each
+// an rs_recip of 27 bits (VP_QUO_BITS + 2) from a 2^7-entry table with two
+// Newton-Raphson iterations (20 x 10, 10 x 19, 32 x 18, 18 x 31), a 66 x 27
+// multiplier (q0) and the low 43 bits of a 26 x 41 one (rem0); the nine
+// operand products and the 3 per InterpPersp row (VTX_ATTR_BITS x
+// RHW_FRAC_BITS + 1) as before. Registers (21,619 flop bits in the default
+// set): the operand stage 12 VP_NUM_BITS + 3 VP_DEN_BITS + the side bits
+// (1 + TRI_ID_BITS + 3 NUM_ATTRS VTX_ATTR_BITS), 1,249 per divider, the side
+// bits through divider 0's nine stages, and the output triangle.
 module rs_viewport
   import rs_pkg::*;
 #(
@@ -45,7 +65,6 @@ module rs_viewport
   output logic        busy_o      // holds a triangle
 );
 
-  localparam int unsigned DivSteps  = VP_DIV_STEPS;  // quotient bits per clock in each divider
   localparam int          XyLimit   = GUARD_BAND_PIXELS << SUBPIX_BITS;
   localparam int          DepthMax  = (1 << DEPTH_BITS) - 1;
   // The dividers of vertex i are DivPerVtx * i + DivX .. DivRhw.
@@ -58,12 +77,6 @@ module rs_viewport
 
   typedef logic signed [NUM_W-1:0]         num_t;
   typedef logic        [VP_PERSP_BITS-1:0] persp_t;
-  typedef enum logic [1:0] {
-    Idle,
-    Start,
-    Busy,
-    Out
-  } state_e;
 
   // ---------------------------------------------------------------------------
   // What the widths and the attribute table must meet
@@ -121,28 +134,43 @@ module rs_viewport
     end
   end
 
-  state_e      state_q, state_d;
-  screen_tri_t out_q;
+  // ---------------------------------------------------------------------------
+  // The pipeline: an operand stage, the dividers (rs_qdiv, QdivLatency clocks),
+  // an output stage. A stage loads when it is empty or its beat moves on.
+  // ---------------------------------------------------------------------------
+  // What travels beside the quotients, as the user bits of divider 0.
+  typedef struct packed {
+    logic                                       w_pos;   // w > 0 at every vertex
+    logic [TRI_ID_BITS-1:0]                     tri_id;
+    logic [2:0][NUM_ATTRS-1:0][VTX_ATTR_BITS-1:0] attr;  // the clipper's values, vertex i, row k
+  } side_t;
 
-  // ---------------------------------------------------------------------------
-  // Dividends and divisors, 4 per vertex, registered when a triangle is taken
-  // (wide products: evaluated only then)
-  // ---------------------------------------------------------------------------
-  num_t                  num_q [NumDiv];
-  logic        [DEN_W-1:0] den_q [NumDiv];
-  logic                  w_pos;
-  logic                  div_valid, div_ready, all_done;
-  logic                  div_in_ready [NumDiv];
-  logic                  div_out_valid[NumDiv];
-  logic signed [QUO_W:0] div_quo [NumDiv];
+  logic                    op_valid_q;                 // the operand stage holds a triangle
+  num_t                    num_q [NumDiv];
+  logic        [DEN_W-1:0] den_q [3];                  // 2 w of vertex i, for its four dividers
+  side_t                   side_q, div_side;
+  logic                    div_ready;                  // the output stage takes a quotient set
+  logic                    div_in_ready [NumDiv];
+  logic                    div_out_valid[NumDiv];
+  logic                    div_busy     [NumDiv];
+  logic signed [QUO_W:0]   div_quo [NumDiv];
   logic        [DEN_W-1:0] div_rem [NumDiv];
-  logic                  div_ovf [NumDiv];
+  logic                    div_ovf [NumDiv];
+  logic                    take, op_adv, out_take, in_range, keep;
+  logic                    out_valid_q;
+  screen_tri_t             out_q;
 
-  // Never false behind rs_clipper (w >= CLIP_W_MIN there); kept for any other source.
-  assign w_pos = tri_i.v[0].w > 0 && tri_i.v[1].w > 0 && tri_i.v[2].w > 0;
+  assign op_adv = !op_valid_q || div_in_ready[0];
+  assign take   = valid_i && op_adv;
 
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni)     op_valid_q <= 1'b0;
+    else if (op_adv) op_valid_q <= valid_i;
+  end
+
+  // The operands, registered when a triangle is taken (wide products: evaluated only then).
   always_ff @(posedge clk_i) begin
-    if (state_q == Idle && valid_i) begin
+    if (take) begin
       // w_min, the scale of rhw: the nearest vertex gets exactly 2^RHW_FRAC_BITS.
       automatic num_t w_min = num_t'(tri_i.v[0].w);
       for (int i = 1; i < 3; i++) begin
@@ -158,42 +186,72 @@ module rs_viewport
         num_q[DivPerVtx*i+DivY]   <= (w - y) * num_t'({cfg_i.fb_h, SUBPIX_BITS'(0)}) + w;
         num_q[DivPerVtx*i+DivZ]   <= (z + w) * num_t'(DepthMax) + w;
         num_q[DivPerVtx*i+DivRhw] <= (w_min <<< (RHW_FRAC_BITS + 1)) + w;
-        for (int c = 0; c < DivPerVtx; c++) den_q[DivPerVtx*i+c] <= DEN_W'(tri_i.v[i].w) << 1;
+        den_q[i] <= DEN_W'(tri_i.v[i].w) << 1;
+        for (int k = 0; k < NUM_ATTRS; k++) side_q.attr[i][k] <= tri_i.v[i].attr[k];
       end
+      // Never false behind rs_clipper (w >= CLIP_W_MIN there); kept for any other source.
+      side_q.w_pos  <= tri_i.v[0].w > 0 && tri_i.v[1].w > 0 && tri_i.v[2].w > 0;
+      side_q.tri_id <= tri_i.tri_id;
     end
   end
 
+  // Twelve dividers of equal parameters, fed the same valid and ready: they move in
+  // lockstep (asserted below), so divider 0's handshake stands for all.
   for (genvar k = 0; k < NumDiv; k++) begin : g_div
-    rs_divider #(
-      .NUM_W(NUM_W),
-      .DEN_W(DEN_W),
-      .QUO_W(QUO_W),
-      .STEPS(DivSteps)
-    ) u_div (
-      .clk_i,
-      .rst_ni,
-      .valid_i(div_valid),
-      .ready_o(div_in_ready[k]),
-      .num_i  (num_q[k]),
-      .den_i  (den_q[k]),
-      .valid_o(div_out_valid[k]),
-      .ready_i(div_ready),
-      .quo_o  (div_quo[k]),
-      .rem_o  (div_rem[k]),
-      .ovf_o  (div_ovf[k])
-    );
+    if (k == 0) begin : g_side
+      rs_qdiv #(
+        .NUM_W (NUM_W),
+        .DEN_W (DEN_W),
+        .QUO_W (QUO_W),
+        .user_t(side_t)
+      ) u_div (
+        .clk_i,
+        .rst_ni,
+        .valid_i(op_valid_q),
+        .ready_o(div_in_ready[k]),
+        .num_i  (num_q[k]),
+        .den_i  (den_q[k/DivPerVtx]),
+        .user_i (side_q),
+        .valid_o(div_out_valid[k]),
+        .ready_i(div_ready),
+        .quo_o  (div_quo[k]),
+        .rem_o  (div_rem[k]),
+        .ovf_o  (div_ovf[k]),
+        .user_o (div_side),
+        .busy_o (div_busy[k])
+      );
+    end else begin : g_plain
+      logic unused_user;
+      rs_qdiv #(
+        .NUM_W(NUM_W),
+        .DEN_W(DEN_W),
+        .QUO_W(QUO_W)
+      ) u_div (
+        .clk_i,
+        .rst_ni,
+        .valid_i(op_valid_q),
+        .ready_o(div_in_ready[k]),
+        .num_i  (num_q[k]),
+        .den_i  (den_q[k/DivPerVtx]),
+        .user_i (1'b0),
+        .valid_o(div_out_valid[k]),
+        .ready_i(div_ready),
+        .quo_o  (div_quo[k]),
+        .rem_o  (div_rem[k]),
+        .ovf_o  (div_ovf[k]),
+        .user_o (unused_user),
+        .busy_o (div_busy[k])
+      );
+    end
   end
 
   // ---------------------------------------------------------------------------
   // Results: range checks and the screen-space triangle
   // ---------------------------------------------------------------------------
   // rhw <= 2^RHW_FRAC_BITS always (w_min <= w): it needs no range check.
-  logic in_range;
   always_comb begin
-    in_range = 1'b1;
-    all_done = 1'b1;
+    in_range = div_side.w_pos;
     for (int k = 0; k < NumDiv; k++) begin
-      all_done = all_done && div_out_valid[k];
       if (div_ovf[k]) in_range = 1'b0;
     end
     for (int i = 0; i < 3; i++) begin
@@ -206,55 +264,25 @@ module rs_viewport
     end
   end
 
-  // ---------------------------------------------------------------------------
-  // Control
-  // ---------------------------------------------------------------------------
-  always_comb begin
-    state_d   = state_q;
-    div_valid = 1'b0;
-    div_ready = 1'b0;
-    drop_o    = 1'b0;
-    unique case (state_q)
-      Idle: begin
-        if (valid_i) begin
-          if (w_pos) state_d = Start;
-          else       drop_o  = 1'b1;
-        end
-      end
-      Start: begin
-        div_valid = 1'b1;
-        state_d   = Busy;
-      end
-      Busy: begin
-        if (all_done) begin
-          div_ready = 1'b1;
-          if (in_range) begin
-            state_d = Out;
-          end else begin
-            drop_o  = 1'b1;
-            state_d = Idle;
-          end
-        end
-      end
-      Out: begin
-        if (ready_i) state_d = Idle;
-      end
-      default: state_d = Idle;
-    endcase
-  end
+  // The output stage takes the dividers' beat when it is empty or its own beat is taken;
+  // a beat out of range is dropped there (drop_o), in order with the triangles kept.
+  assign div_ready = !out_valid_q || ready_i;
+  assign out_take  = div_out_valid[0] && div_ready;
+  assign keep      = out_take && in_range;
+  assign drop_o    = out_take && !in_range;
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) state_q <= Idle;
-    else         state_q <= state_d;
+    if (!rst_ni)        out_valid_q <= 1'b0;
+    else if (div_ready) out_valid_q <= keep;
   end
 
-  // The output triangle: id and the clipper's attribute values when a
-  // triangle is taken; the divided positions, depth and rhw, and the
-  // InterpPersp products a rhw, when they are in range (the products are
-  // evaluated only then). The branch that reads out_q comes first (see rs_divider).
+  // The output triangle: the divided positions, depth and rhw, the clipper's
+  // values, and the InterpPersp products a rhw (evaluated only for a kept triangle).
   always_ff @(posedge clk_i) begin
-    if (state_q == Busy && all_done && in_range) begin
-      automatic screen_tri_t n = out_q;
+    if (keep) begin
+      automatic screen_tri_t n;
+      n = '0;
+      n.tri_id = div_side.tri_id;
       for (int i = 0; i < 3; i++) begin
         automatic persp_t rhw = persp_t'(div_quo[DivPerVtx*i+DivRhw]);
         n.v[i].x = SCREEN_BITS'(div_quo[DivPerVtx*i+DivX]);
@@ -266,26 +294,39 @@ module rs_viewport
             n.v[i].attr[k] = VTX_ATTR_BITS'(rhw);
           end else if (ATTR_INTERP[k] == InterpPersp) begin
             // round(a rhw / 2^RHW_FRAC_BITS), half up; at most a (rhw <= 1.0).
-            n.v[i].attr[k] = VTX_ATTR_BITS'((persp_t'(out_q.v[i].attr[k]) * rhw
+            n.v[i].attr[k] = VTX_ATTR_BITS'((persp_t'(div_side.attr[i][k]) * rhw
                                              + (persp_t'(1) << (RHW_FRAC_BITS - 1))) >> RHW_FRAC_BITS);
+          end else begin
+            n.v[i].attr[k] = div_side.attr[i][k];
           end
         end
       end
       out_q <= n;
-    end else if (state_q == Idle && valid_i) begin
-      out_q.tri_id <= tri_i.tri_id;
-      for (int i = 0; i < 3; i++) begin
-        for (int k = 0; k < NUM_ATTRS; k++) begin
-          if (ATTR_SOURCE[k] == SrcVertex) out_q.v[i].attr[k] <= tri_i.v[i].attr[k];
-        end
-      end
     end
   end
 
-  assign ready_o = state_q == Idle;
-  assign valid_o = state_q == Out;
+  assign ready_o = op_adv;
+  assign valid_o = out_valid_q;
   assign tri_o   = out_q;
-  assign busy_o  = state_q != Idle;
+  assign busy_o  = op_valid_q || div_busy[0] || out_valid_q;
+
+  // ---------------------------------------------------------------------------
+  // Assertions
+  // ---------------------------------------------------------------------------
+  // The dividers move in lockstep: any one's handshake differing from divider 0's would
+  // lose or repeat a quotient.
+  logic div_apart;
+  always_comb begin
+    div_apart = 1'b0;
+    for (int k = 1; k < NumDiv; k++) begin
+      div_apart = div_apart || div_in_ready[k] != div_in_ready[0] || div_out_valid[k] != div_out_valid[0];
+    end
+  end
+  always_ff @(posedge clk_i) begin
+    if (rst_ni) begin
+      assert (!div_apart) else $error("rs_viewport: the dividers are out of step");
+    end
+  end
 
   // The remainders are not needed: rounding is folded into the dividends.
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.
@@ -293,7 +334,8 @@ module rs_viewport
   logic unused_div;
   always_comb begin
     unused_div = 1'b0;
-    for (int k = 0; k < NumDiv; k++) unused_div = unused_div ^ (^div_rem[k]) ^ div_in_ready[k];
+    for (int k = 0; k < NumDiv; k++) unused_div = unused_div ^ (^div_rem[k]);
+    for (int k = 1; k < NumDiv; k++) unused_div = unused_div ^ div_busy[k];
   end
   /* verilator tracing_on */
 

@@ -8,14 +8,20 @@
 // its span: V = start + n * grad (n = x - x0); the fragment's output is
 // checked to be the correctly rounded V, so V is what rs_interp really held.
 //
-// Checked at every generated fragment, for Z (UNORM24) and R, G, B, A (UNORM8):
-//   * |V - A(P)| <= 3/16 LSB (the README's bound, before rounding): V is
-//     a0 + a (X - x0) + b (Y - y0) with a, b correctly rounded (error <= 1/2
-//     unit of 2^-16 LSB per pixel each), |X - x0|, |Y - y0| <= 12287.5 px
-//     (vertex 0 anywhere in the guard band [-8192, 8192), the pixel in
-//     [0, 4096)), plus 1/2 unit from rounding the plane value at the box
-//     corner: (12287.5 + 12287.5 + 1) / 2 units = 12288 / 65536 LSB = 3/16;
-//   * |output - A(P)| <= 1 LSB (so at most 3/16 + 1/2 in fact).
+// Checked at every generated fragment, for every row of the attribute table:
+//   * |V - A(P)| <= 3/16 LSB + 2^-AREA_RECIP_ERR_BITS |A(P) - A_0| (the README's bound,
+//     before rounding). rs_setup_planes forms a = round(a_exact (1 - e)) and b likewise
+//     from one reciprocal of area2 with 0 < e < 2^-AREA_RECIP_ERR_BITS (error <= 1/2
+//     unit of 2^-16 LSB per pixel each, beside the shared factor), so V is
+//     A_0 + (1 - e) (A(P) - A_0) plus the roundings: |X - x0|, |Y - y0| <= 12287.5 px
+//     (vertex 0 anywhere in the guard band [-8192, 8192), the pixel in [0, 4096))
+//     times 1/2 unit each, plus 1/2 unit from rounding the plane value at the box
+//     corner: (12287.5 + 12287.5 + 1) / 2 units = 12288 / 65536 LSB = 3/16; and the
+//     shared e times the plane's rise from vertex 0, below the row's range
+//     2^(VTX_ATTR_BITS - vtx_frac) LSB: at most 2^-SETUP_RECIP_ERR_FRAC_BITS = 1/128 LSB.
+//     With exactly rounded gradients (two dividers per attribute, before the
+//     reciprocal) the bound was 3/16;
+//   * |output - A(P)| <= 1 LSB (so at most 3/16 + 1/128 + 1/2 in fact).
 // Errors are exact rationals; the printed maxima are those rationals in long double.
 //
 // Triangles with a gradient of 2^31 LSB per pixel or more, whose plane values
@@ -99,7 +105,7 @@ struct Stats {
   void print(const char* name) const {
     std::printf("[interp %s] %llu triangles (+%llu with steep gradients, counted apart), %llu fragments, "
                 "longest span %llu px (%llu spans >= 2048 px)\n"
-                "  max |V - exact| before rounding: Z %.6Lf LSB, others %.6Lf LSB (bound 3/16 = 0.1875)\n"
+                "  max |V - exact| before rounding: Z %.6Lf LSB, others %.6Lf LSB (bound 3/16 + 1/128 = 0.1953)\n"
                 "  max |output - exact|:            Z %.6Lf LSB, others %.6Lf LSB (bound 1)\n"
                 "  outputs that differ from the correctly rounded exact value: %llu\n"
                 "  worst Z case:      %s\n  worst other case:  %s\n",
@@ -174,11 +180,20 @@ void check_triangle(const cfg_t& cfg, const screen_tri_t& t, Stats& st, bool che
         bad_frag |= a_out > kOneLsb * den;
         if (out != ref_round_unorm(floor_div_round(N, den), bits)) ++st.out_not_nearest;
         if (check_bounds) {
-          // The derived bound: |a - a_exact|, |b - b_exact| <= 1/2 unit, at most 12287.5 px
-          // from vertex 0 in x and in y, 1/2 unit from rounding c: 12288 units = 3/16 LSB.
-          ASSERT_LE(16 * a_pre, 3 * kOneLsb * den)
-              << "|V - exact| = " << double(e_pre) << " LSB > 3/16 (derived bound), "
-              << describe_case(cfg, t, int64_t(f.x), int64_t(f.y), k);
+          // The derived bound: |a - a_exact (1 - e)|, |b - b_exact (1 - e)| <= 1/2 unit, at
+          // most 12287.5 px from vertex 0 in x and in y, 1/2 unit from rounding c: 12288
+          // units = 3/16 LSB; and e |A(P) - A_0| from the one reciprocal, e < 2^-AREA_RECIP_ERR_BITS.
+          // In units of den / (16 2^AREA_RECIP_ERR_BITS): 16 2^E a_pre <= 3 2^E 2^16 den + 16 |N - A_0 den|.
+          const i128 rise = N - (i128(v[0].attr[k]) << s_k) * den;  // (A(P) - A_0) den, 2^-16 LSB
+          const i128 e_bits = i128(1) << fmt::AREA_RECIP_ERR_BITS;
+          ASSERT_LE(16 * e_bits * a_pre, 3 * e_bits * kOneLsb * den + 16 * (rise < 0 ? -rise : rise))
+              << "|V - exact| = " << double(e_pre) << " LSB > 3/16 + 2^-" << fmt::AREA_RECIP_ERR_BITS
+              << " |A(P) - A_0| (derived bound), " << describe_case(cfg, t, int64_t(f.x), int64_t(f.y), k);
+          // The bound for every row: 3/16 + 2^-SETUP_RECIP_ERR_FRAC_BITS (rs_formats.def).
+          ASSERT_LE(16 * (i128(1) << fmt::SETUP_RECIP_ERR_FRAC_BITS) * a_pre,
+                    (3 * (i128(1) << fmt::SETUP_RECIP_ERR_FRAC_BITS) + 16) * kOneLsb * den)
+              << "|V - exact| = " << double(e_pre) << " LSB > 3/16 + 2^-" << fmt::SETUP_RECIP_ERR_FRAC_BITS
+              << ", " << describe_case(cfg, t, int64_t(f.x), int64_t(f.y), k);
           ASSERT_LE(a_out, kOneLsb * den) << "|output - exact| = " << double(e_out) << " LSB > 1, "
                                           << describe_case(cfg, t, int64_t(f.x), int64_t(f.y), k);
         }
@@ -278,13 +293,18 @@ TEST(PrecSpanInterp, RandomTrianglesInAndAroundTheViewport) {
 }
 
 // The plane gradients a = dA/dx and b = dA/dy that setup hands on are the
-// correctly rounded exact gradients (units of 2^-16 LSB per pixel), whatever
-// the vertex order: |a - a_exact| <= 1/2, |b - b_exact| <= 1/2. (Steep ones
-// are the same modulo 2^48: checked through their fragments above.)
-TEST(PrecSpanInterp, GradientsAreCorrectlyRounded) {
+// exact gradients times (1 - e), one e in (0, 2^-AREA_RECIP_ERR_BITS) for the
+// whole triangle (the one reciprocal of area2), rounded (units of 2^-16 LSB per
+// pixel), whatever the vertex order: |a - a_exact| <= 1/2 + e |a_exact|, b
+// likewise. With exactly rounded gradients (before the reciprocal) the test
+// asked |a - a_exact| <= 1/2; it counts how many gradients the reciprocal moved
+// off the correctly rounded value. (Steep ones are the same modulo 2^48: checked
+// through their fragments above.)
+TEST(PrecSpanInterp, GradientsAreNumeratorTimesOneReciprocal) {
   TriGen g(test_seed(0x1a7e0009));
   const cfg_t cfg = make_test_cfg(640, 480);
-  uint64_t checked = 0, exact = 0;
+  uint64_t checked = 0, exact = 0, off_nearest = 0;
+  const i128 e_bits = i128(1) << fmt::AREA_RECIP_ERR_BITS;
   for (int n = 0; n < 20000; ++n) {
     screen_tri_t t = n % 3 == 0 ? g.guard() : n % 3 == 1 ? g.random(640, 480) : g.sliver(640, 480);
     t.tri_id = uint64_t(n);
@@ -302,19 +322,23 @@ TEST(PrecSpanInterp, GradientsAreCorrectlyRounded) {
       const i128 a0 = i128(v[0].attr[k]) << s;
       const i128 da1 = (i128(v[1].attr[k]) << s) - a0, da2 = (i128(v[2].attr[k]) << s) - a0;
       // Exact gradients per pixel (256 subpixels): na / area2 and nb / area2.
-      const i128 na = (da1 * dy2 - da2 * dy1) * kSub, nb = (dx1 * da2 - dx2 * da1) * kSub;
-      const i128 ea = 2 * (i128(r.setup->plane[k].a) * den - na * sgn);  // 2 (a - a_exact) den
-      const i128 eb = 2 * (i128(r.setup->plane[k].b) * den - nb * sgn);
-      ASSERT_LE(ea < 0 ? -ea : ea, den) << "a of attribute " << k << " is not the rounded exact gradient: "
-                                        << t.describe();
-      ASSERT_LE(eb < 0 ? -eb : eb, den) << "b of attribute " << k << " is not the rounded exact gradient: "
-                                        << t.describe();
+      const i128 na = (da1 * dy2 - da2 * dy1) * kSub * sgn, nb = (dx1 * da2 - dx2 * da1) * kSub * sgn;
+      const i128 ea = 2 * (i128(r.setup->plane[k].a) * den - na);  // 2 (a - a_exact) den
+      const i128 eb = 2 * (i128(r.setup->plane[k].b) * den - nb);
+      const i128 ma = na < 0 ? -na : na, mb = nb < 0 ? -nb : nb;  // |a_exact| den, |b_exact| den
+      // 2^E |2 (a - a_exact) den| <= 2^E den + 2 |a_exact| den
+      ASSERT_LE(e_bits * (ea < 0 ? -ea : ea), e_bits * den + 2 * ma)
+          << "a of attribute " << k << " is not round(a_exact (1 - e)): " << t.describe();
+      ASSERT_LE(e_bits * (eb < 0 ? -eb : eb), e_bits * den + 2 * mb)
+          << "b of attribute " << k << " is not round(b_exact (1 - e)): " << t.describe();
+      off_nearest += (ea < 0 ? -ea : ea) > den || (eb < 0 ? -eb : eb) > den;
       exact += ea == 0 && eb == 0;
       ++checked;
     }
   }
-  std::printf("[interp gradients] %llu gradient pairs correctly rounded, %llu of them exact\n",
-              (unsigned long long)checked, (unsigned long long)exact);
+  std::printf("[interp gradients] %llu gradient pairs within 1/2 + e |exact| of the exact ones, %llu of them "
+              "exact, %llu pairs off the correctly rounded value (by the reciprocal's e)\n",
+              (unsigned long long)checked, (unsigned long long)exact, (unsigned long long)off_nearest);
   EXPECT_GT(checked, 50000u);
   EXPECT_LT(exact, checked) << "every gradient exact: the test would not see a rounding error";
 }
@@ -427,15 +451,17 @@ TEST(PrecSpanInterp, WorstCaseFarFromPlaneOrigin) {
     if (::testing::Test::HasFatalFailure()) return;
   }
   st.print("worst case search");
-  // check_triangle asserted the derived bound 3/16 LSB exactly; the search must come close to it.
+  // check_triangle asserted the derived bound (3/16 LSB and the reciprocal's part); the search must come close to 3/16.
   EXPECT_GT(std::max(st.pre[0].err, st.pre[1].err), 0.18L);
 }
 
 // Gradients of 2^31 LSB per pixel or more (slivers seen edge-on): the plane
 // values are kept modulo 2^48, exact wherever the value fits (README). Such
 // a triangle covers at most one pixel per row, and every fragment is held to
-// the general bounds: within 3/16 LSB of the exact plane before rounding,
-// 1 LSB after (check_triangle asserts both).
+// the general bounds: within 3/16 LSB (and the reciprocal's part) of the exact
+// plane before rounding, 1 LSB after (check_triangle asserts both). The shared
+// reciprocal scales a and b alike, so however steep they are the error it adds
+// at a fragment is e times the plane's rise from vertex 0, which is small there.
 TEST(PrecSpanInterp, SteepGradients) {
   TriGen g(test_seed(0x1a7e0006));
   const cfg_t cfg = make_test_cfg(1024, 768);
@@ -523,7 +549,7 @@ TEST(PrecSpanInterp, SteepDepthGradientDirected) {
                         svtx(centre(1002), centre(12) - 1, 0));
   ASSERT_TRUE(steep(t));
   Stats st;
-  check_triangle(cfg, t, st, true);  // 3/16 LSB before rounding, 1 after
+  check_triangle(cfg, t, st, true);  // 3/16 LSB + the reciprocal's part before rounding, 1 after
   st.print("steep directed");
   EXPECT_EQ(st.saturated_tris, 1u);
   // Every covered pixel centre is a fragment, one per row (the exact

@@ -15,15 +15,18 @@
 //   l_i the barycentric coordinates of the pixel centre in the snapped
 //   triangle, a_i and w_i the vertex's input value and exact w. The bound,
 //   in the row's vertex LSBs (f = its vtx_frac; R' = R / 2^16, rhw units):
-//     |Q - A| <= 2^23 (15/8 + (3/16) 2^f) / R'
+//     |Q - A| <= 2^23 (15/8 + 3/128 + (3/16) 2^f) / R'
 //   With s_i = 2^23 w_min / w_i exact, rhw_i = s_i + e_i (|e_i| <= 1/2) and
 //   p_i = a_i rhw_i / 2^23 + d_i (|d_i| <= 1/2), the registers are
 //   P' = sum l_i p_i + n_p and R' = sum l_i rhw_i + n_r, with the
-//   interpolator's |n_p| <= 3/16 output LSB = (3/16) 2^f vertex LSB and
-//   |n_r| <= 3/16 (test_interp.cpp's bound); A = sum l_i a_i s_i / sum l_i s_i,
+//   interpolator's |n_p| <= 3/16 output LSB + 2^-31 2^(24-f) (test_interp.cpp's
+//   bound: the reciprocal of area2 adds 2^-AREA_RECIP_ERR_BITS times the plane's
+//   rise, below 2^(24-f) output LSB) = (3/16) 2^f + 1/128 vertex LSB and
+//   |n_r| <= 3/16 + 1/128; A = sum l_i a_i s_i / sum l_i s_i,
 //   and 2^23 P' / R' - A = 2^23 (sum l_i (a_i - A) e_i / 2^23 + sum l_i d_i +
 //   n_p - A n_r / 2^23) / R', whose terms are below 1 (|a_i - A| < 2^24, l_i
-//   >= 0 summing to 1), 1/2, (3/16) 2^f and 3/8. 2^23 / R' is w / w_min at
+//   >= 0 summing to 1), 1/2, (3/16) 2^f + 1/128 and 3/8 + 1/64 (exactly rounded
+//   gradients, before the reciprocal: 15/8 in all). 2^23 / R' is w / w_min at
 //   the pixel: the error in output LSBs is about (3/16 + (15/8) 2^-f) w / w_min,
 //   one LSB of rhw's 1.23 relative to the far vertex's value 2^-23 w_far / w_min.
 // The default attribute set has no InterpPersp row: the quotient is checked
@@ -212,9 +215,10 @@ TEST(PrecPersp, PerspectiveCorrectQuotientAtPixelCentres) {
           const i128 P = fmt::sign_extend(uint64_t(sp.start[row.k] + int64_t(m) * sp.grad[row.k]), fmt::ATTR_BITS);
           const BigInt num = E[0] * W[0] * BigInt(row.a[0]) + E[1] * W[1] * BigInt(row.a[1]) +
                              E[2] * W[2] * BigInt(row.a[2]);
-          // |2^(23+f) P den - num R| <= 2^35 (30 + 3 2^f) den, the bound times R den.
+          // |2^(23+f) P den - num R| <= 2^32 (243 + 24 2^f) den, the bound times R den.
+          static_assert(fmt::RHW_FRAC_BITS + fmt::ATTR_FRAC_BITS == 39, "the bound's 2^32 is 2^39 / 128");
           const BigInt lhs = (BigInt(P) * BigInt(i128(1) << (kRhwBits + f)) * den - num * BigInt(R)).abs();
-          const BigInt rhs = BigInt(i128(1) << 35) * BigInt(30 + 3 * (i128(1) << f)) * den;
+          const BigInt rhs = BigInt(i128(1) << 32) * BigInt(243 + 24 * (i128(1) << f)) * den;
           const long double err = lhs.to_ld() / (den.to_ld() * (long double)R);  // |Q - A| in vertex LSB
           const long double out = err / std::ldexp(1.0L, f);
           if (out > worst_out) {

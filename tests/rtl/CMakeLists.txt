@@ -69,13 +69,21 @@ function(rs_param_test name top expect)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/param_check.cmake)
   set_tests_properties(lint.params.${name} PROPERTIES TIMEOUT 60 LABELS attrs)
 endfunction()
-# The same for a unit that imports rs_pkg and instantiates rs_divider.
+# The same for a unit that imports rs_pkg and instantiates rs_divider, rs_qdiv or rs_recip
+# (and its own submodules, rtl/rs_setup_*.sv).
+set(rs_unit_support "")
+foreach(f rs_recip_pkg.sv rs_stream_reg.sv rs_fifo.sv rs_divider.sv rs_recip.sv rs_qdiv.sv rs_setup_box.sv rs_setup_edges.sv rs_setup_planes.sv)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/rtl/${f})
+    list(APPEND rs_unit_support ${CMAKE_SOURCE_DIR}/rtl/${f})
+  endif()
+endforeach()
+string(REPLACE ";" "|" rs_unit_support "${rs_unit_support}")
 function(rs_unit_param_test name top expect)
   string(REPLACE ";" "|" params "${ARGN}")
   add_test(NAME lint.params.${name}
     COMMAND ${CMAKE_COMMAND}
       -DVERILATOR=${RS_VERILATOR_EXE}
-      "-DSOURCES=${RS_LINT_WAIVERS}|${RS_PKG_SV}|${CMAKE_SOURCE_DIR}/rtl/rs_divider.sv|${CMAKE_SOURCE_DIR}/rtl/${top}.sv"
+      "-DSOURCES=${RS_LINT_WAIVERS}|${RS_PKG_SV}|${rs_unit_support}|${CMAKE_SOURCE_DIR}/rtl/${top}.sv"
       -DTOP=${top}
       "-DPARAMS=${params}"
       "-DEXPECT=${expect}"
@@ -83,6 +91,7 @@ function(rs_unit_param_test name top expect)
   set_tests_properties(lint.params.${name} PROPERTIES TIMEOUT 60 LABELS attrs)
 endfunction()
 foreach(c SETUP_NUM_BITS AREA_BITS SETUP_ATTR_QUO_BITS SETUP_ATTR_DIV_STEPS SETUP_WIDE_BITS SCREEN_BITS
+          SETUP_EDGE_NUM_BITS SETUP_GRAD_NUM_BITS SETUP_GRAD_PROD_BITS SCREEN_DELTA_BITS
           VP_NUM_BITS VP_DEN_BITS VP_QUO_BITS CLIP_DIST_BITS CLIP_DIV_NUM_BITS CLIP_LERP_BITS CLIP_BITS CLIP_T_BITS)
   rs_formats_value(${c} ${c})
 endforeach()
@@ -103,15 +112,17 @@ rs_param_test(divider_padded_quo rs_divider "rs_divider: QUO_W 62 in steps of 5 
 rs_param_test(divider_wide_den   rs_divider "rs_divider: DEN_W 48 is wider than NUM_W 40"
   -GNUM_W=40 -GDEN_W=48 -GQUO_W=30)
 # The units' widths from rs_formats.def: their own values are clean, one bit less is refused.
-math(EXPR n "${SETUP_NUM_BITS} - 1")
-math(EXPR q "${SETUP_ATTR_QUO_BITS} - 1")
-math(EXPR w "${SETUP_WIDE_BITS} - 1")
-math(EXPR wide_need "${SETUP_ATTR_QUO_BITS} + ${SCREEN_BITS} + 3")
-rs_unit_param_test(setup_widths   rs_setup "")
-rs_unit_param_test(setup_num_w    rs_setup "rs_setup: NUM_W ${n} is below ${SETUP_NUM_BITS}" -GNUM_W=${n})
-rs_unit_param_test(setup_quo_w    rs_setup "rs_setup: ATTR_QUO_W ${q} is below ${SETUP_ATTR_QUO_BITS}" -GATTR_QUO_W=${q})
-rs_unit_param_test(setup_wide_w   rs_setup
-  "rs_setup: WIDE_W ${w} is below ATTR_QUO_W + SCREEN_BITS + 3 = ${wide_need}" -GWIDE_W=${w})
+math(EXPR n "${SETUP_EDGE_NUM_BITS} - 1")
+math(EXPR g "${SETUP_GRAD_NUM_BITS} - 1")
+math(EXPR p "${SETUP_GRAD_PROD_BITS} - 1")
+math(EXPR edge_need "2 * ${SCREEN_DELTA_BITS} + 3")
+rs_unit_param_test(setup_widths    rs_setup "")
+rs_unit_param_test(setup_edge_w    rs_setup
+  "rs_setup_edges: NUM_W ${n} is not in 2 SCREEN_DELTA_BITS + 3 = ${edge_need} .. EDGE_BITS" -GEDGE_NUM_W=${n})
+rs_unit_param_test(setup_grad_w    rs_setup
+  "rs_setup_planes: NUM_W ${g} is below ${SETUP_GRAD_NUM_BITS}, the numerator of attribute row" -GGRAD_NUM_W=${g})
+rs_unit_param_test(setup_prod_w    rs_setup
+  "rs_setup_planes: PROD_W ${p} is below NUM_W + AREA_RECIP_BITS + 1 = ${SETUP_GRAD_PROD_BITS}" -GGRAD_PROD_W=${p})
 math(EXPR n "${VP_NUM_BITS} - 1")
 math(EXPR d "${CLIP_BITS} - 1")
 math(EXPR q "${VP_QUO_BITS} - 2")
@@ -141,7 +152,7 @@ function(rs_table_test name top expect)
       -DFORMATS_DEF=${CMAKE_SOURCE_DIR}/rtl/rs_formats.def
       -DROWS=${CMAKE_CURRENT_SOURCE_DIR}/bad_attrs/${name}.def
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/table_check/${name}
-      "-DSOURCES=${RS_LINT_WAIVERS}|${CMAKE_SOURCE_DIR}/rtl/rs_tile_pkg.sv|${CMAKE_SOURCE_DIR}/rtl/rs_divider.sv|${CMAKE_SOURCE_DIR}/rtl/${top}.sv"
+      "-DSOURCES=${RS_LINT_WAIVERS}|${CMAKE_SOURCE_DIR}/rtl/rs_tile_pkg.sv|${rs_unit_support}|${CMAKE_SOURCE_DIR}/rtl/${top}.sv"
       -DTOP=${top}
       "-DEXPECT=${expect}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/table_check.cmake)

@@ -600,6 +600,10 @@ module rs_units_top
     .busy_o (rcp48_busy_o)
   );
 
+  // The user bits of rs_qdiv are exercised by rs_viewport and rs_setup, which carry their
+  // beats' other fields in them; here they are left at 0.
+  logic unused_qd74_user, unused_qd66_user;
+
   rs_qdiv #(
     .NUM_W($bits(qd74_num_i)),
     .DEN_W($bits(qd74_den_i)),
@@ -611,11 +615,13 @@ module rs_units_top
     .ready_o(qd74_ready_o),
     .num_i  (qd74_num_i),
     .den_i  (qd74_den_i),
+    .user_i (1'b0),
     .valid_o(qd74_valid_o),
     .ready_i(qd74_ready_i),
     .quo_o  (qd74_quo_o),
     .rem_o  (qd74_rem_o),
     .ovf_o  (qd74_ovf_o),
+    .user_o (unused_qd74_user),
     .busy_o (qd74_busy_o)
   );
 
@@ -630,11 +636,13 @@ module rs_units_top
     .ready_o(qd66_ready_o),
     .num_i  (qd66_num_i),
     .den_i  (qd66_den_i),
+    .user_i (1'b0),
     .valid_o(qd66_valid_o),
     .ready_i(qd66_ready_i),
     .quo_o  (qd66_quo_o),
     .rem_o  (qd66_rem_o),
     .ovf_o  (qd66_ovf_o),
+    .user_o (unused_qd66_user),
     .busy_o (qd66_busy_o)
   );
 

@@ -8,13 +8,16 @@
 // viewport, saturating gradients), both windings; several viewports; random
 // input gaps and output stalls.
 #include "bench_common.hpp"
+#include "rs_recip.hpp"
 
 namespace rs::bench {
 namespace {
 
-// The rate of rs_setup (README): its slowest dividers' ceil(SETUP_ATTR_QUO_BITS / SETUP_ATTR_DIV_STEPS) + 5 clocks.
-constexpr uint64_t kClocksPerTri = (fmt::SETUP_ATTR_QUO_BITS + fmt::SETUP_ATTR_DIV_STEPS - 1) / fmt::SETUP_ATTR_DIV_STEPS + 5;
-static_assert(kClocksPerTri == 17, "README: 1 triangle / 17 clocks");
+// rs_setup is pipelined (README): one triangle a clock; latency the input register, the
+// edge walkers' operand stage and dividers (rs_qdiv at SETUP_EDGE_QUO_BITS), the output register.
+constexpr int kEdgeRecipBits = qdiv_default_recip_bits(fmt::SETUP_EDGE_QUO_BITS);
+constexpr uint64_t kLatency = 1 + 1 + uint64_t(qdiv_latency(kEdgeRecipBits, recip_default_table_bits(kEdgeRecipBits))) + 1;
+static_assert(kLatency == 14, "README: 14 clocks from taking a triangle to offering it");
 
 StreamIo<fmt::cull_tri_t, fmt::setup_tri_t> setup_io() {
   StreamIo<fmt::cull_tri_t, fmt::setup_tri_t> io;
@@ -46,15 +49,20 @@ class SetupBench : public ::testing::TestWithParam<StallPlan> {
     EXPECT_GE(want_drops.size(), min_drops) << "the directed triangles outside the viewport";
     Units& u = u_;
     put(u->setup_cfg_i, cfg);
-    RunLog<fmt::setup_tri_t> log = run_stream(u, setup_io(), in, GetParam(), DropOwner::Newest, want.size());
+    RunLog<fmt::setup_tri_t> log = run_stream(u, setup_io(), in, GetParam(), DropOwner::Oldest, want.size());
     const std::string what = "rs_setup " + std::to_string(cfg.fb_w) + "x" + std::to_string(cfg.fb_h);
     expect_same_stream(want, log.out, what, log.ok);
     expect_same_drops(want_drops, log.drops, what, log.ok);
     ASSERT_TRUE(log.ok);
+    if (GetParam().none()) {
+      // One triangle a clock in, whatever is dropped.
+      for (size_t i = 0; i < log.in_cycle.size(); ++i)
+        ASSERT_EQ(log.in_cycle[i], log.in_cycle[0] + i) << "triangle " << i << " was not taken in its clock";
+    }
     if (check_rate && GetParam().none()) {
       ASSERT_TRUE(want_drops.empty());
-      for (size_t i = 1; i < log.in_cycle.size(); ++i)
-        ASSERT_EQ(log.in_cycle[i] - log.in_cycle[i - 1], kClocksPerTri) << "triangle " << i;
+      for (size_t i = 0; i < log.out_cycle.size(); ++i)
+        ASSERT_EQ(log.out_cycle[i] - log.in_cycle[i], kLatency) << "latency of triangle " << i;
     }
   }
 };
@@ -80,7 +88,7 @@ TEST_P(SetupBench, OddViewports) {
 }
 
 TEST_P(SetupBench, Throughput) {
-  // Triangles that all survive setup: one per 17 clocks without stalls.
+  // Triangles that all survive setup: one a clock without stalls, each out kLatency clocks after it went in.
   const fmt::cfg_t cfg = make_cfg(640, 480);
   std::vector<fmt::cull_tri_t> in;
   for (const fmt::cull_tri_t& t : setup_inputs(cfg, 0x5E7D, 0, 300))

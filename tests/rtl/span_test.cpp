@@ -5,7 +5,8 @@
 // 4096 viewport give 4096 rows and spans of 4096 pixels; slivers give rows
 // with no pixel; horizontal and vertical edges and vertices on pixel centres
 // test the top-left rule through the walkers); random input gaps and output
-// stalls. Without stalls it walks at least one row per clock.
+// stalls. Without stalls it walks one row per clock, loading a triangle in the
+// clock of the last row of the one before.
 #include "bench_common.hpp"
 
 namespace rs::bench {
@@ -45,8 +46,9 @@ class SpanBench : public ::testing::TestWithParam<StallPlan> {
     ASSERT_TRUE(log.ok);
     EXPECT_EQ(row_pulses, rows) << "row_o pulses against the model's rows walked";
     if (GetParam().none()) {
-      // One row per clock, plus at most one clock to load each triangle.
-      EXPECT_LE(log.cycles, rows + in.size()) << rows << " rows of " << in.size() << " triangles";
+      // One row per clock: the next triangle is loaded in the clock of the last row of the one
+      // before, so only the first load and the end of the run add a clock each.
+      EXPECT_LE(log.cycles, rows + 2) << rows << " rows of " << in.size() << " triangles";
     }
   }
 };

@@ -5,15 +5,18 @@
 // several viewports, directed cases at the range limits and at rounding
 // ties, random bit patterns; random input gaps and output stalls.
 #include "bench_common.hpp"
+#include "rs_recip.hpp"
 
 namespace rs::bench {
 namespace {
 
 constexpr int64_t kOne = int64_t(1) << fmt::CLIP_FRAC_BITS;  // 1.0 in clip space
 constexpr int64_t kG = int64_t(fmt::GUARD_BAND_PIXELS) << fmt::SUBPIX_BITS;
-// The rate of rs_viewport (README): the dividers' ceil(VP_QUO_BITS / VP_DIV_STEPS) + 4 clocks.
-constexpr uint64_t kClocksPerTri = (fmt::VP_QUO_BITS + fmt::VP_DIV_STEPS - 1) / fmt::VP_DIV_STEPS + 4;
-static_assert(kClocksPerTri == 11, "README: 1 triangle / 11 clocks");
+// rs_viewport is pipelined (README): one triangle a clock, and a latency of the
+// operand stage, the dividers (rs_qdiv at VP_QUO_BITS) and the output stage.
+constexpr int kVpRecipBits = qdiv_default_recip_bits(fmt::VP_QUO_BITS);
+constexpr uint64_t kLatency = 1 + uint64_t(qdiv_latency(kVpRecipBits, recip_default_table_bits(kVpRecipBits))) + 1;
+static_assert(kLatency == 11, "README: 11 clocks from taking a triangle to offering it");
 
 StreamIo<fmt::clip_tri_t, fmt::screen_tri_t> viewport_io() {
   StreamIo<fmt::clip_tri_t, fmt::screen_tri_t> io;
@@ -129,15 +132,19 @@ class ViewportBench : public ::testing::TestWithParam<StallPlan> {
     EXPECT_GE(int(want_drops.size()), min_dropped);
     Units& u = u_;
     put(u->vp_cfg_i, cfg);
-    RunLog<fmt::screen_tri_t> log = run_stream(u, viewport_io(), in, GetParam(), DropOwner::Newest, want.size());
+    RunLog<fmt::screen_tri_t> log = run_stream(u, viewport_io(), in, GetParam(), DropOwner::Oldest, want.size());
     const std::string what = "rs_viewport " + std::to_string(cfg.fb_w) + "x" + std::to_string(cfg.fb_h);
     expect_same_stream(want, log.out, what, log.ok);
     expect_same_drops(want_drops, log.drops, what, log.ok);
     ASSERT_TRUE(log.ok);
-    if (GetParam().none() && want_drops.empty()) {
-      // One triangle per kClocksPerTri clocks (README).
-      for (size_t i = 1; i < log.in_cycle.size(); ++i)
-        ASSERT_EQ(log.in_cycle[i] - log.in_cycle[i - 1], kClocksPerTri) << "triangle " << i << " taken at " << log.in_cycle[i] << ", previous at " << log.in_cycle[i - 1] << ", out at " << log.out_cycle[i - 1];
+    if (GetParam().none()) {
+      // One triangle a clock in, whatever is dropped (README).
+      for (size_t i = 0; i < log.in_cycle.size(); ++i)
+        ASSERT_EQ(log.in_cycle[i], log.in_cycle[0] + i) << "triangle " << i << " was not taken in its clock";
+      if (want_drops.empty()) {
+        for (size_t i = 0; i < log.out_cycle.size(); ++i)
+          ASSERT_EQ(log.out_cycle[i] - log.in_cycle[i], kLatency) << "latency of triangle " << i;
+      }
     }
   }
 };
