@@ -27,6 +27,9 @@
 // in [-den, 2 den), which DEN_W + 2 signed bits hold exactly, q0 fits QUO_W + 1
 // signed bits, and the step above lands on floor(Q) and 0 <= rem < den.
 //
+// NUMS dividends may share one divisor: one reciprocal, and stages q, rem and
+// out for each (the results are each those of a one-dividend instance).
+//
 // Latency: recip_latency(RECIP_BITS, TABLE_BITS) + 3 clocks from taking a pair
 // to offering its result (11 at the edge walkers' 74 / 48 / 47 bits, 9 at the
 // viewport's 66 / 41 / 25). The dividend and the divisor travel beside the
@@ -39,9 +42,10 @@
 // product by RECIP_BITS and 0 to DEN_W - 1 places more, to QUO_W + 1 bits (q0);
 // a (QUO_W + 1) x DEN_W multiplier of which only the low DEN_W + 2 bits are
 // formed (rem0); |num| and the overflow compare; two DEN_W + 2-bit adders and
-// a QUO_W + 1-bit incrementer and decrementer. Registers: NUM_W + DEN_W per
-// rs_recip stage (the operands), then QUO_W + 2 DEN_W + 4 (q), as many (rem)
-// and QUO_W + DEN_W + 2 (out), and a valid bit each; $bits(user_t) per stage.
+// a QUO_W + 1-bit incrementer and decrementer; all but the reciprocal once per
+// dividend. Registers: NUMS NUM_W + DEN_W per rs_recip stage (the operands),
+// then per dividend QUO_W + DEN_W + 4 (q), as many (rem) and QUO_W + DEN_W + 2
+// (out), DEN_W (q, rem) once, a valid bit each, and $bits(user_t) per stage.
 module rs_qdiv
   import rs_recip_pkg::*;
 #(
@@ -50,20 +54,21 @@ module rs_qdiv
   parameter int unsigned QUO_W      = 47,         // magnitude bits of the quotient, >= 1, <= NUM_W
   parameter int unsigned RECIP_BITS = QUO_W + 2,  // the reciprocal's bits, >= QUO_W + 2
   parameter int unsigned TABLE_BITS = recip_default_table_bits(RECIP_BITS),
-  parameter type         user_t     = logic      // carried beside the pair, unchanged
+  parameter type         user_t     = logic,     // carried beside the pair, unchanged
+  parameter int unsigned NUMS       = 1          // dividends sharing the divisor (and its reciprocal)
 ) (
   input  logic                    clk_i,
   input  logic                    rst_ni,
   input  logic                    valid_i,  // operands offered; hold until taken
   output logic                    ready_o,  // operands taken when valid_i && ready_o
-  input  logic signed [NUM_W-1:0] num_i,
+  input  logic [NUMS-1:0][NUM_W-1:0] num_i,  // signed, each
   input  logic        [DEN_W-1:0] den_i,    // must be non-zero (0: ovf_o)
   input  user_t                   user_i,
   output logic                    valid_o,  // result offered; holds until taken
   input  logic                    ready_i,
-  output logic signed [QUO_W:0]   quo_o,    // floor(num / den)
-  output logic        [DEN_W-1:0] rem_o,    // num - quo * den
-  output logic                    ovf_o,    // |num| / den >= 2^QUO_W
+  output logic [NUMS-1:0][QUO_W:0]   quo_o,  // floor(num / den), signed, each
+  output logic [NUMS-1:0][DEN_W-1:0] rem_o,  // num - quo * den
+  output logic [NUMS-1:0]            ovf_o,  // |num| / den >= 2^QUO_W
   output user_t                   user_o,   // user_i of that pair
   output logic                    busy_o    // a division is in the pipeline
 );
@@ -73,6 +78,9 @@ module rs_qdiv
   // ---------------------------------------------------------------------------
   if (QUO_W < 1) begin : g_bad_quo_w_0
     $fatal(1, "rs_qdiv: QUO_W (%0d) must be at least 1", QUO_W);
+  end
+  if (NUMS < 1) begin : g_bad_nums
+    $fatal(1, "rs_qdiv: NUMS (%0d) must be at least 1", NUMS);
   end
   if (DEN_W > NUM_W) begin : g_bad_den_w
     $fatal(1, "rs_qdiv: DEN_W %0d is wider than NUM_W %0d", DEN_W, NUM_W);
@@ -94,8 +102,8 @@ module rs_qdiv
   localparam int unsigned RW     = DEN_W + 2;               // rem0, signed: [-den, 2 den)
 
   typedef struct packed {
-    logic signed [NUM_W-1:0] num;
-    logic        [DEN_W-1:0] den;
+    logic [NUMS-1:0][NUM_W-1:0] num;
+    logic        [DEN_W-1:0]    den;
     user_t                   user;
   } ops_t;
 
@@ -160,76 +168,90 @@ module rs_qdiv
   assign busy_o    = rcp_busy || |valid_q;
 
   // ---------------------------------------------------------------------------
-  // Stage q: q0 = floor(num r / 2^shift); the overflow test
+  // The divisor and the user bits beside the three stages
   // ---------------------------------------------------------------------------
-  logic signed [QUO_W:0]  q_q0_q;
-  logic        [RW-1:0]   q_num_q;  // num's low DEN_W + 2 bits
-  logic        [DEN_W-1:0] q_den_q;
-  logic                   q_ovf_q;
-  user_t                  q_user_q;
+  logic [DEN_W-1:0] q_den_q, r_den_q;
+  user_t            q_user_q, r_user_q, o_user_q;
 
   always_ff @(posedge clk_i) begin
     if (load[0]) begin
-      automatic logic signed [PW-1:0]    prod = PW'($signed(rcp_ops.num)) * PW'({1'b0, rcp_r});
-      automatic logic        [NUM_W-1:0] mag  = rcp_ops.num[NUM_W-1] ? NUM_W'(-rcp_ops.num)
-                                                                     : NUM_W'(rcp_ops.num);
-      q_q0_q  <= (QUO_W + 1)'(prod >>> rcp_shift);
-      q_num_q <= RW'(rcp_ops.num);
-      q_den_q <= rcp_ops.den;
-      q_ovf_q <= (mag >> QUO_W) >= NUM_W'(rcp_ops.den);
+      q_den_q  <= rcp_ops.den;
       q_user_q <= rcp_ops.user;
     end
   end
 
-  // ---------------------------------------------------------------------------
-  // Stage rem: rem0 = num - q0 den, modulo 2^(DEN_W + 2)
-  // ---------------------------------------------------------------------------
-  logic signed [QUO_W:0]   r_q0_q;
-  logic signed [RW-1:0]    r_rem_q;
-  logic        [DEN_W-1:0] r_den_q;
-  logic                    r_ovf_q;
-  user_t                   r_user_q;
-
   always_ff @(posedge clk_i) begin
     if (load[1]) begin
-      automatic logic [RW-1:0] qd = RW'(q_q0_q) * RW'(q_den_q);
-      r_rem_q <= q_num_q - qd;
-      r_q0_q  <= q_q0_q;
-      r_den_q <= q_den_q;
-      r_ovf_q <= q_ovf_q;
+      r_den_q  <= q_den_q;
       r_user_q <= q_user_q;
     end
   end
 
-  // ---------------------------------------------------------------------------
-  // Stage out: one correction step
-  // ---------------------------------------------------------------------------
-  logic signed [QUO_W:0]   o_quo_q;
-  logic        [DEN_W-1:0] o_rem_q;
-  logic                    o_ovf_q;
-  user_t                   o_user_q;
-
   always_ff @(posedge clk_i) begin
-    if (load[2]) begin
-      automatic logic signed [RW-1:0] den = RW'(r_den_q);
-      if (r_rem_q[RW-1]) begin  // below 0
-        o_quo_q <= r_q0_q - 1'b1;
-        o_rem_q <= DEN_W'(r_rem_q + den);
-      end else if (r_rem_q >= den) begin
-        o_quo_q <= r_q0_q + 1'b1;
-        o_rem_q <= DEN_W'(r_rem_q - den);
-      end else begin
-        o_quo_q <= r_q0_q;
-        o_rem_q <= DEN_W'(r_rem_q);
-      end
-      o_ovf_q <= r_ovf_q;
-      o_user_q <= r_user_q;
-    end
+    if (load[2]) o_user_q <= r_user_q;
   end
 
-  assign quo_o = o_quo_q;
-  assign rem_o = o_rem_q;
-  assign ovf_o = o_ovf_q;
   assign user_o = o_user_q;
+
+  // ---------------------------------------------------------------------------
+  // Each dividend: stages q, rem and out
+  // ---------------------------------------------------------------------------
+  for (genvar n = 0; n < NUMS; n++) begin : g_num
+    // Stage q: q0 = floor(num r / 2^shift); the overflow test
+    logic signed [QUO_W:0] q_q0_q;
+    logic        [RW-1:0]  q_num_q;  // num's low DEN_W + 2 bits
+    logic                  q_ovf_q;
+
+    always_ff @(posedge clk_i) begin
+      if (load[0]) begin
+        automatic logic signed [NUM_W-1:0] num  = $signed(rcp_ops.num[n]);
+        automatic logic signed [PW-1:0]    prod = PW'(num) * PW'({1'b0, rcp_r});
+        automatic logic        [NUM_W-1:0] mag  = num[NUM_W-1] ? NUM_W'(-num) : NUM_W'(num);
+        q_q0_q  <= (QUO_W + 1)'(prod >>> rcp_shift);
+        q_num_q <= RW'(num);
+        q_ovf_q <= (mag >> QUO_W) >= NUM_W'(rcp_ops.den);
+      end
+    end
+
+    // Stage rem: rem0 = num - q0 den, modulo 2^(DEN_W + 2)
+    logic signed [QUO_W:0] r_q0_q;
+    logic signed [RW-1:0]  r_rem_q;
+    logic                  r_ovf_q;
+
+    always_ff @(posedge clk_i) begin
+      if (load[1]) begin
+        automatic logic [RW-1:0] qd = RW'(q_q0_q) * RW'(q_den_q);
+        r_rem_q <= q_num_q - qd;
+        r_q0_q  <= q_q0_q;
+        r_ovf_q <= q_ovf_q;
+      end
+    end
+
+    // Stage out: one correction step
+    logic signed [QUO_W:0]   o_quo_q;
+    logic        [DEN_W-1:0] o_rem_q;
+    logic                    o_ovf_q;
+
+    always_ff @(posedge clk_i) begin
+      if (load[2]) begin
+        automatic logic signed [RW-1:0] den = RW'(r_den_q);
+        if (r_rem_q[RW-1]) begin  // below 0
+          o_quo_q <= r_q0_q - 1'b1;
+          o_rem_q <= DEN_W'(r_rem_q + den);
+        end else if (r_rem_q >= den) begin
+          o_quo_q <= r_q0_q + 1'b1;
+          o_rem_q <= DEN_W'(r_rem_q - den);
+        end else begin
+          o_quo_q <= r_q0_q;
+          o_rem_q <= DEN_W'(r_rem_q);
+        end
+        o_ovf_q <= r_ovf_q;
+      end
+    end
+
+    assign quo_o[n] = o_quo_q;
+    assign rem_o[n] = o_rem_q;
+    assign ovf_o[n] = o_ovf_q;
+  end
 
 endmodule

@@ -24,9 +24,10 @@
 // stage holds a triangle.
 //
 // Cost, beside the sequential version before it (18 rs_divider in the default
-// table, 6 + 2 NUM_ATTRS: 30 in wide; one triangle per 17 clocks): six
-// pipelined exact dividers (rs_qdiv) for the edge walkers and one pipelined
-// reciprocal (rs_recip) for all attribute gradients, whatever the table; the
+// table, 6 + 2 NUM_ATTRS: 30 in wide; one triangle per 17 clocks; 19,271
+// flop bits): three pipelined exact dividers (rs_qdiv, two dividends each) for
+// the edge walkers and one pipelined reciprocal (rs_recip) for all attribute
+// gradients, whatever the table (26,913 flop bits in the default set); the
 // multipliers and registers of each submodule in its header, the sums in the
 // README.
 module rs_setup

@@ -11,22 +11,24 @@
 // decided exactly as by the sequential version before it.
 //
 // Pipelined at one triangle a clock: an operand stage (the products of A, B,
-// C and U0, in the enable branch), then six pipelined exact dividers (rs_qdiv,
-// two per edge; 11 clocks at NUM_W / DEN_W / QUO_W = SETUP_EDGE_NUM_BITS /
-// SETUP_EDGE_DEN_BITS / SETUP_EDGE_QUO_BITS = 47 / 32 / 47), 12 clocks in all.
-// The six move in lockstep (asserted); divider 0 carries beside its operands
+// C and U0, in the enable branch), then three pipelined exact dividers
+// (rs_qdiv, one per edge, U0 and B sharing one reciprocal of |A|; 11 clocks at
+// NUM_W / DEN_W / QUO_W = SETUP_EDGE_NUM_BITS / SETUP_EDGE_DEN_BITS /
+// SETUP_EDGE_QUO_BITS = 47 / 32 / 47), 12 clocks in all. The three move in
+// lockstep (asserted); divider 0 carries beside its operands
 // the walkers' other fields and side_i, which leaves as side_o with its
 // triangle. A stage loads when it is empty or its beat moves on, so a stall at
 // the output stops the pipeline stage by stage and nothing is lost or repeated.
 //
 // Cost: per edge two 23 x 23 multipliers and a 31 x 13 one (C and B y0), as
-// in the sequential version, and two rs_qdiv where it had two rs_divider: each
-// an rs_recip of 49 bits from a 2^7-entry table (three Newton-Raphson
-// iterations: 19 x 10, 10 x 18, 31 x 17, 17 x 30, 32 x 29, 29 x 53), a 47 x 49
-// multiplier (q0) and the low 34 bits of a 48 x 32 one (rem0). Registers: the
-// operand stage 6 NUM_W + 3 DEN_W + the walkers' other fields (3 (2 + 2
-// EDGE_COEF_BITS + EDGE_BITS)) + $bits(side_t), each divider's stages, and those
-// fields and the side bits through divider 0's eleven stages.
+// in the sequential version, and one rs_qdiv where it had two rs_divider: an
+// rs_recip of 49 bits from a 2^7-entry table (three Newton-Raphson
+// iterations: 19 x 10, 10 x 18, 31 x 17, 17 x 30, 32 x 29, 29 x 53) and, per
+// dividend, a 47 x 49 multiplier (q0) and the low 34 bits of a 48 x 32 one
+// (rem0). Registers: the operand stage 6 NUM_W + 3 DEN_W + the walkers' other
+// fields (3 (2 + 2 EDGE_COEF_BITS + EDGE_BITS)) + $bits(side_t), 2,098 per
+// divider, and those fields and the side bits through divider 0's eleven
+// stages (12,161 flop bits in all).
 module rs_setup_edges
   import rs_pkg::*;
 #(
@@ -85,9 +87,9 @@ module rs_setup_edges
   num_t             num_q [NumDiv];
   logic [DEN_W-1:0] den_q [3];
   meta_t            meta_q, div_meta;
-  logic             div_in_ready [NumDiv];
-  logic             div_out_valid[NumDiv];
-  logic             div_busy     [NumDiv];
+  logic             div_in_ready [3];  // the divider of edge e
+  logic             div_out_valid[3];
+  logic             div_busy     [3];
   logic signed [QUO_W:0] div_quo [NumDiv];
   logic [DEN_W-1:0] div_rem [NumDiv];
   logic             div_ovf [NumDiv];
@@ -130,50 +132,63 @@ module rs_setup_edges
   // ---------------------------------------------------------------------------
   // The dividers
   // ---------------------------------------------------------------------------
-  for (genvar k = 0; k < NumDiv; k++) begin : g_div
-    if (k == 0) begin : g_meta
+  // One divider per edge, its two dividends (U0, B) sharing |A| and its reciprocal.
+  for (genvar e = 0; e < 3; e++) begin : g_div
+    logic [1:0][NUM_W-1:0] num;
+    logic [1:0][QUO_W:0]   quo;
+    logic [1:0][DEN_W-1:0] rem;
+    logic [1:0]            ovf;
+    for (genvar c = 0; c < 2; c++) begin : g_c
+      assign num[c]           = num_q[2*e+c];
+      assign div_quo[2*e+c]   = $signed(quo[c]);
+      assign div_rem[2*e+c]   = rem[c];
+      assign div_ovf[2*e+c]   = ovf[c];
+    end
+    if (e == 0) begin : g_meta
       rs_qdiv #(
         .NUM_W (NUM_W),
         .DEN_W (DEN_W),
         .QUO_W (QUO_W),
-        .user_t(meta_t)
+        .user_t(meta_t),
+        .NUMS  (2)
       ) u_div (
         .clk_i,
         .rst_ni,
         .valid_i(op_valid_q),
-        .ready_o(div_in_ready[k]),
-        .num_i  (num_q[k]),
-        .den_i  (den_q[k/2]),
+        .ready_o(div_in_ready[e]),
+        .num_i  (num),
+        .den_i  (den_q[e]),
         .user_i (meta_q),
-        .valid_o(div_out_valid[k]),
+        .valid_o(div_out_valid[e]),
         .ready_i,
-        .quo_o  (div_quo[k]),
-        .rem_o  (div_rem[k]),
-        .ovf_o  (div_ovf[k]),
+        .quo_o  (quo),
+        .rem_o  (rem),
+        .ovf_o  (ovf),
         .user_o (div_meta),
-        .busy_o (div_busy[k])
+        .busy_o (div_busy[e])
       );
     end else begin : g_plain
       logic unused_user;
       rs_qdiv #(
         .NUM_W(NUM_W),
         .DEN_W(DEN_W),
-        .QUO_W(QUO_W)
+        .QUO_W(QUO_W),
+        .NUMS (2)
       ) u_div (
         .clk_i,
         .rst_ni,
         .valid_i(op_valid_q),
-        .ready_o(div_in_ready[k]),
-        .num_i  (num_q[k]),
-        .den_i  (den_q[k/2]),
+        .ready_o(div_in_ready[e]),
+        .num_i  (num),
+        .den_i  (den_q[e]),
         .user_i (1'b0),
-        .valid_o(div_out_valid[k]),
+        .valid_o(div_out_valid[e]),
         .ready_i,
-        .quo_o  (div_quo[k]),
-        .rem_o  (div_rem[k]),
-        .ovf_o  (div_ovf[k]),
+        .quo_o  (quo),
+        .rem_o  (rem),
+        .ovf_o  (ovf),
         .user_o (unused_user),
-        .busy_o (div_busy[k])
+        .busy_o (div_busy[e])
       );
     end
   end
@@ -212,8 +227,8 @@ module rs_setup_edges
   logic div_apart;
   always_comb begin
     div_apart = 1'b0;
-    for (int k = 1; k < NumDiv; k++) begin
-      div_apart = div_apart || div_in_ready[k] != div_in_ready[0] || div_out_valid[k] != div_out_valid[0];
+    for (int e = 1; e < 3; e++) begin
+      div_apart = div_apart || div_in_ready[e] != div_in_ready[0] || div_out_valid[e] != div_out_valid[0];
     end
   end
   always_ff @(posedge clk_i) begin
@@ -228,7 +243,7 @@ module rs_setup_edges
   always_comb begin
     unused_div = 1'b0;
     for (int k = 0; k < NumDiv; k++) unused_div = unused_div ^ div_ovf[k];  // never overflows
-    for (int k = 1; k < NumDiv; k++) unused_div = unused_div ^ div_busy[k];
+    for (int e = 1; e < 3; e++) unused_div = unused_div ^ div_busy[e];
   end
   /* verilator tracing_on */
 

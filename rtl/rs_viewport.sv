@@ -16,16 +16,17 @@
 // SrcVertex rows keep the clipper's value a, or, if InterpPersp, become
 // round(a rhw / 2^RHW_FRAC_BITS) in the same format (a / w, scaled by w_min).
 // Pipelined at one triangle a clock: an operand stage forms the twelve
-// dividends (four per vertex: X, Y, Z, rhw) and the divisors 2 w; twelve
-// pipelined exact dividers (rs_qdiv, 9 clocks at
-// VP_NUM_BITS / VP_DEN_BITS / VP_QUO_BITS) divide them, their floor quotients
-// the same as rs_divider's, so every result is what the sequential version
-// gave; the output stage checks the ranges, forms the products of the
-// InterpPersp rows and holds the triangle. Latency 1 + 9 + 1 = 11 clocks from
-// taking a triangle to offering it. A stalled output stops the pipeline stage
-// by stage (each stage loads when it is empty or its beat moves on), so no
-// beat is lost or repeated; the tri_id and the clipper's values travel as the
-// user bits of divider 0. busy_o is high while any stage holds a triangle.
+// dividends (four per vertex: X, Y, Z, rhw) and the divisors 2 w; three
+// pipelined exact dividers (rs_qdiv, one per vertex, its four dividends
+// sharing one reciprocal of 2 w; 9 clocks at VP_NUM_BITS / VP_DEN_BITS /
+// VP_QUO_BITS) divide them, their floor quotients the same as rs_divider's, so
+// every result is what the sequential version gave; the output stage checks
+// the ranges, forms the products of the InterpPersp rows and holds the
+// triangle. Latency 1 + 9 + 1 = 11 clocks from taking a triangle to offering
+// it. A stalled output stops the pipeline stage by stage (each stage loads
+// when it is empty or its beat moves on), so no beat is lost or repeated; the
+// tri_id and the clipper's values travel as the user bits of divider 0.
+// busy_o is high while any stage holds a triangle.
 // A triangle with
 // w <= 0 or a vertex outside the guard band or the depth range is dropped
 // (drop_o pulses, in the clock it would enter the output stage: drops and
@@ -36,15 +37,16 @@
 // to MAX_FB_DIM.
 //
 // Cost (the sequential version before it: twelve rs_divider, 4 quotient bits
-// a clock, one triangle per 11 clocks, 6,854 flop bits): twelve rs_qdiv, each
+// a clock, one triangle per 11 clocks, 6,854 flop bits): three rs_qdiv, each
 // an rs_recip of 27 bits (VP_QUO_BITS + 2) from a 2^7-entry table with two
-// Newton-Raphson iterations (20 x 10, 10 x 19, 32 x 18, 18 x 31), a 66 x 27
-// multiplier (q0) and the low 43 bits of a 26 x 41 one (rem0); the nine
-// operand products and the 3 per InterpPersp row (VTX_ATTR_BITS x
-// RHW_FRAC_BITS + 1) as before. Registers (21,619 flop bits in the default
-// set): the operand stage 12 VP_NUM_BITS + 3 VP_DEN_BITS + the side bits
-// (1 + TRI_ID_BITS + 3 NUM_ATTRS VTX_ATTR_BITS), 1,249 per divider, the side
-// bits through divider 0's nine stages, and the output triangle.
+// Newton-Raphson iterations (20 x 10, 10 x 19, 32 x 18, 18 x 31) and, per
+// dividend, a 66 x 27 multiplier (q0) and the low 43 bits of a 26 x 41 one
+// (rem0): 36 multipliers; the nine operand products and the 3 per InterpPersp
+// row (VTX_ATTR_BITS x RHW_FRAC_BITS + 1) as before. Registers (15,814 flop
+// bits in the default set): the operand stage 12 VP_NUM_BITS + 3 VP_DEN_BITS +
+// the side bits (1 + TRI_ID_BITS + 3 NUM_ATTRS VTX_ATTR_BITS), 3,061 per
+// divider (most of them its four dividends carried beside the reciprocal), the
+// side bits through divider 0's nine stages, and the output triangle.
 module rs_viewport
   import rs_pkg::*;
 #(
@@ -150,9 +152,9 @@ module rs_viewport
   logic        [DEN_W-1:0] den_q [3];                  // 2 w of vertex i, for its four dividers
   side_t                   side_q, div_side;
   logic                    div_ready;                  // the output stage takes a quotient set
-  logic                    div_in_ready [NumDiv];
-  logic                    div_out_valid[NumDiv];
-  logic                    div_busy     [NumDiv];
+  logic                    div_in_ready [3];          // the divider of vertex i
+  logic                    div_out_valid[3];
+  logic                    div_busy     [3];
   logic signed [QUO_W:0]   div_quo [NumDiv];
   logic        [DEN_W-1:0] div_rem [NumDiv];
   logic                    div_ovf [NumDiv];
@@ -195,52 +197,65 @@ module rs_viewport
     end
   end
 
-  // Twelve dividers of equal parameters, fed the same valid and ready: they move in
+  // Three dividers, one per vertex, each dividing its four dividends by the vertex's 2 w
+  // (one reciprocal). Of equal parameters and fed the same valid and ready, they move in
   // lockstep (asserted below), so divider 0's handshake stands for all.
-  for (genvar k = 0; k < NumDiv; k++) begin : g_div
-    if (k == 0) begin : g_side
+  for (genvar i = 0; i < 3; i++) begin : g_div
+    logic [DivPerVtx-1:0][NUM_W-1:0] num;
+    logic [DivPerVtx-1:0][QUO_W:0]   quo;
+    logic [DivPerVtx-1:0][DEN_W-1:0] rem;
+    logic [DivPerVtx-1:0]            ovf;
+    for (genvar c = 0; c < DivPerVtx; c++) begin : g_c
+      assign num[c]                    = num_q[DivPerVtx*i+c];
+      assign div_quo[DivPerVtx*i+c]    = $signed(quo[c]);
+      assign div_rem[DivPerVtx*i+c]    = rem[c];
+      assign div_ovf[DivPerVtx*i+c]    = ovf[c];
+    end
+    if (i == 0) begin : g_side
       rs_qdiv #(
         .NUM_W (NUM_W),
         .DEN_W (DEN_W),
         .QUO_W (QUO_W),
-        .user_t(side_t)
+        .user_t(side_t),
+        .NUMS  (DivPerVtx)
       ) u_div (
         .clk_i,
         .rst_ni,
         .valid_i(op_valid_q),
-        .ready_o(div_in_ready[k]),
-        .num_i  (num_q[k]),
-        .den_i  (den_q[k/DivPerVtx]),
+        .ready_o(div_in_ready[i]),
+        .num_i  (num),
+        .den_i  (den_q[i]),
         .user_i (side_q),
-        .valid_o(div_out_valid[k]),
+        .valid_o(div_out_valid[i]),
         .ready_i(div_ready),
-        .quo_o  (div_quo[k]),
-        .rem_o  (div_rem[k]),
-        .ovf_o  (div_ovf[k]),
+        .quo_o  (quo),
+        .rem_o  (rem),
+        .ovf_o  (ovf),
         .user_o (div_side),
-        .busy_o (div_busy[k])
+        .busy_o (div_busy[i])
       );
     end else begin : g_plain
       logic unused_user;
       rs_qdiv #(
         .NUM_W(NUM_W),
         .DEN_W(DEN_W),
-        .QUO_W(QUO_W)
+        .QUO_W(QUO_W),
+        .NUMS (DivPerVtx)
       ) u_div (
         .clk_i,
         .rst_ni,
         .valid_i(op_valid_q),
-        .ready_o(div_in_ready[k]),
-        .num_i  (num_q[k]),
-        .den_i  (den_q[k/DivPerVtx]),
+        .ready_o(div_in_ready[i]),
+        .num_i  (num),
+        .den_i  (den_q[i]),
         .user_i (1'b0),
-        .valid_o(div_out_valid[k]),
+        .valid_o(div_out_valid[i]),
         .ready_i(div_ready),
-        .quo_o  (div_quo[k]),
-        .rem_o  (div_rem[k]),
-        .ovf_o  (div_ovf[k]),
+        .quo_o  (quo),
+        .rem_o  (rem),
+        .ovf_o  (ovf),
         .user_o (unused_user),
-        .busy_o (div_busy[k])
+        .busy_o (div_busy[i])
       );
     end
   end
@@ -318,8 +333,8 @@ module rs_viewport
   logic div_apart;
   always_comb begin
     div_apart = 1'b0;
-    for (int k = 1; k < NumDiv; k++) begin
-      div_apart = div_apart || div_in_ready[k] != div_in_ready[0] || div_out_valid[k] != div_out_valid[0];
+    for (int i = 1; i < 3; i++) begin
+      div_apart = div_apart || div_in_ready[i] != div_in_ready[0] || div_out_valid[i] != div_out_valid[0];
     end
   end
   always_ff @(posedge clk_i) begin
@@ -335,7 +350,7 @@ module rs_viewport
   always_comb begin
     unused_div = 1'b0;
     for (int k = 0; k < NumDiv; k++) unused_div = unused_div ^ (^div_rem[k]);
-    for (int k = 1; k < NumDiv; k++) unused_div = unused_div ^ div_busy[k];
+    for (int i = 1; i < 3; i++) unused_div = unused_div ^ div_busy[i];
   end
   /* verilator tracing_on */
 

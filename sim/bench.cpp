@@ -156,8 +156,9 @@ int bench_main(int argc, char** argv) {
   std::printf(
       "\ncycles: the draw's; draw Mc/s: its cycles over its time; sim Mc/s: clear and draw cycles over their time.\n"
       "bound = max(fragments, rows, triangles). Goal: at most 1.02 cycles per fragment on large triangles (fill);\n"
-      "small triangles are bound by the geometry front end: the viewport takes 11 clocks a triangle and setup 17\n"
-      "(sequential dividers, two per edge and two per attribute); sphere:NxM and subpixel show it.\n");
+      "the geometry front end (viewport, cull, setup) takes one triangle a clock: subpixel is bound by its input;\n"
+      "sphere:256x128 by the rows and fragments of each ring's front faces (the span generator's row a clock,\n"
+      "the fragment units' fragment a clock), which no whole-stream bound sees.\n");
 
   for (const char* kind : {"accept", "reject", "near", "corner"}) {
     const rs::ClipStream s = clipper_stream(kind, width, height);
@@ -185,9 +186,9 @@ int bench_main(int argc, char** argv) {
   std::printf(
       "\nA triangle trivially accepted or rejected is taken in the clock it arrives and costs the engine\n"
       "nothing (eng cyc 0); a clipped one holds the input for its engine cycles (in waits: clocks the input\n"
-      "waited on the clipping engine). [accept] is bound by triangle setup (17 clocks a triangle), [reject]\n"
-      "by the input (one a clock); [near] crosses one plane and leaves two triangles, which setup takes as\n"
-      "long to set up as the engine took to make them.\n");
+      "waited on the clipping engine). [accept] is no longer bound by triangle setup (17 clocks a triangle\n"
+      "before it was pipelined), [reject] by the input (one a clock); [near] crosses one plane and leaves two\n"
+      "triangles, and the engine's clocks bound it.\n");
   if (!json_path.empty()) {
     std::ofstream f(json_path);
     f << out.dump(2) << "\n";

@@ -306,6 +306,23 @@ TEST(Formats, DerivedWidths) {
   EXPECT_GE(SETUP_ATTR_QUO_BITS, SETUP_PLANE_BITS + SCREEN_DELTA_BITS + 1 + SUBPIX_BITS + 1);
   EXPECT_GE(SETUP_NUM_BITS, SETUP_ATTR_QUO_BITS + 2);
   EXPECT_GE(SETUP_WIDE_BITS, SETUP_ATTR_QUO_BITS + SCREEN_BITS + 3);
+  // rs_setup_edges: |U0| < 2^(2 SCREEN_DELTA_BITS + 2), held in an edge_t's q; |A| = |dY| 2^SUBPIX_BITS.
+  EXPECT_GE(SETUP_EDGE_NUM_BITS - 1, 2 * SCREEN_DELTA_BITS + 2);
+  EXPECT_LE(SETUP_EDGE_NUM_BITS, EDGE_BITS);
+  EXPECT_GE(SETUP_EDGE_DEN_BITS, SCREEN_DELTA_BITS + SUBPIX_BITS);
+  EXPECT_LE(SETUP_EDGE_DEN_BITS, EDGE_COEF_BITS);
+  // rs_setup_planes: numA signed, times the reciprocal, the model's __int128 holds it; c from the low bits.
+  EXPECT_EQ(SETUP_GRAD_NUM_BITS, SETUP_PLANE_BITS + SCREEN_DELTA_BITS + 2);
+  EXPECT_EQ(SETUP_GRAD_PROD_BITS, SETUP_GRAD_NUM_BITS + AREA_RECIP_BITS + 1);
+  EXPECT_LE(SETUP_GRAD_PROD_BITS, 127);
+  EXPECT_EQ(SETUP_GRAD_KEEP_BITS, ATTR_BITS + SUBPIX_BITS);
+  EXPECT_EQ(AREA_RECIP_BITS, AREA_RECIP_ERR_BITS + 2);
+  // The reciprocal's share of the gradient bound, below 2^-SETUP_RECIP_ERR_FRAC_BITS LSB for every
+  // row (its value range 2^(VTX_ATTR_BITS - vtx_frac) LSB times 2^-AREA_RECIP_ERR_BITS), and
+  // 3/16 + that below 1/2 LSB, so the written UNORM is within 1 LSB of the exact plane.
+  for (size_t k = 0; k < size_t(NUM_ATTRS); ++k)
+    EXPECT_GE(AREA_RECIP_ERR_BITS - (VTX_ATTR_BITS - ATTR_VTX_FRAC[k]), SETUP_RECIP_ERR_FRAC_BITS) << "row " << k;
+  EXPECT_GE(SETUP_RECIP_ERR_FRAC_BITS, 3);
 }
 
 // The packed layout: the first field is the MSB, array element 0 at the LSB side.

@@ -339,11 +339,12 @@ struct ChainScene {
 // stepping across each joint by one of `steps` in turn: nearer (the later
 // fragment passes against the forwarded depth), equal and farther (it fails:
 // without forwarding it would compare with the cleared memory and pass).
-// Slivers are 20 to 30 pixels long: longer than triangle setup takes for a
-// triangle (17 clocks), so the span FIFO always holds the next sliver's span
+// Slivers are 20 to 30 pixels long: longer than the front end takes for a
+// triangle (one a clock), so the span FIFO always holds the next sliver's span
 // when one ends, and rs_interp sends its first fragment in the next clock.
-// Then a few one-pixel triangles at two pixels, rising and falling, far
-// apart in time (setup-bound): the memory's own read-after-write.
+// Then a few one-pixel triangles at two pixels, rising and falling, each pixel
+// every second triangle: its fragments reach rs_depth two clocks apart, not
+// back to back.
 ChainScene chain_scene() {
   static const int kLengths[] = {24, 20, 27, 22, 30, 21, 25, 23, 28, 20, 26};
   static const int64_t kSteps[] = {-1, 0, +1, -1000, +77, 0, -3, +1, -1, +5000, 0, -2};
@@ -418,8 +419,8 @@ TEST(DirectedFrames, ChainedSliversBackToBackSamePixel) {
   expect_same_frame(model.frame, rtl.r.frame);
   expect_same_counts(model.counts, rtl.r.counts);
   // Not thin: at every joint, and only there, the second fragment entered
-  // rs_depth in the clock right after the first (the one-pixel triangles
-  // come 17 clocks apart: setup-bound).
+  // rs_depth in the clock right after the first (a one-pixel triangle's pixel
+  // comes again two triangles later).
   EXPECT_EQ(rtl.back_to_back, scene.joints.size()) << "back-to-back same-pixel fragments in the RTL run";
   EXPECT_EQ(rtl.joints, scene.joints) << "the pixels where they happened";
 

@@ -132,9 +132,9 @@ TEST_P(FramesRtlWithStalls, SameFramesAndBeats) {
     }
     beats = stalled.beats;
     EXPECT_EQ(stalled.clear_cycles, fast_clear_cycles(160, 120));
-    // The stalls did happen: the same work took longer (mesh is bound by
-    // triangle setup and subpixel by the viewport, 11 clocks a triangle:
-    // their FIFOs and idle clocks can absorb the stalls entirely).
+    // The stalls did happen: the same work took longer (mesh and subpixel
+    // are only held to not getting faster: their idle clocks in the units
+    // behind the front end can absorb the stalls).
     EXPECT_GE(stalled.cycles, plain_cycles);
     if (scene != "mesh" && scene != "subpixel") {
       EXPECT_GT(stalled.cycles, plain_cycles);

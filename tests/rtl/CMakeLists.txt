@@ -205,6 +205,8 @@ rs_param_test_files(qdiv_recip_short  rs_qdiv  "${rs_qdiv_files}"
   "rs_qdiv: RECIP_BITS 48 is below QUO_W + 2 = 49"
   -GNUM_W=74 -GDEN_W=48 -GQUO_W=47 -GRECIP_BITS=48)
 rs_param_test_files(qdiv_quo_w_0      rs_qdiv  "${rs_qdiv_files}"  "rs_qdiv: QUO_W (0) must be at least 1" -GQUO_W=0)
+rs_param_test_files(qdiv_shared_den   rs_qdiv  "${rs_qdiv_files}"  "" -GNUM_W=66 -GDEN_W=41 -GQUO_W=25 -GNUMS=4)
+rs_param_test_files(qdiv_nums_0       rs_qdiv  "${rs_qdiv_files}"  "rs_qdiv: NUMS (0) must be at least 1" -GNUMS=0)
 rs_param_test_files(qdiv_wide_den     rs_qdiv  "${rs_qdiv_files}"  "rs_qdiv: DEN_W 48 is wider than NUM_W 40"
   -GNUM_W=40 -GDEN_W=48 -GQUO_W=30)
 rs_param_test_files(qdiv_wide_quo     rs_qdiv  "${rs_qdiv_files}"  "rs_qdiv: QUO_W 41 is wider than NUM_W 40"
