@@ -267,7 +267,7 @@ void ModelCore::draw_clipped(const fmt::clip_tri_t& tri, StageSink* sink, DrawCo
     return;
   }
   if (sink) sink->cull(fmt::cull_beat_t::from_prim(*culled));
-  auto set = rs_setup(cfg_, *culled);
+  auto set = rs_setup(cfg_, *culled, uint64_t(state_.attr_en));
   if (!set) {
     ++counts_.dropped_box;
     return;

@@ -106,7 +106,9 @@ std::optional<fmt::cull_tri_t> rs_cull(const fmt::draw_state_t& st, const fmt::s
                                        CullResult* why = nullptr);
 
 // rs_setup: nullopt when no pixel centre of the box lies in the viewport.
-std::optional<fmt::setup_tri_t> rs_setup(const fmt::cfg_t& cfg, const fmt::cull_tri_t& tri);
+// Rows whose bit in attr_en is 0 (the draw's attr_en) get no plane work and leave as 0.
+std::optional<fmt::setup_tri_t> rs_setup(const fmt::cfg_t& cfg, const fmt::cull_tri_t& tri,
+                                         uint64_t attr_en = ~uint64_t(0));
 // Its submodules. rs_setup_box: the box of pixel centres clamped to the viewport.
 struct SetupBox {
   int64_t x0 = 0, x1 = 0, y0 = 0, y1 = 0;
@@ -118,7 +120,7 @@ std::array<fmt::edge_t, 3> rs_setup_edges(const std::array<fmt::screen_vtx_t, 3>
 // rs_setup_planes: every row's plane, gradients from one reciprocal of area2 (> 0),
 // c at the centre of pixel (x0, y0).
 std::array<fmt::plane_t, fmt::NUM_ATTRS> rs_setup_planes(const std::array<fmt::screen_vtx_t, 3>& v, int64_t area2,
-                                                        int64_t x0, int64_t y0);
+                                                        int64_t x0, int64_t y0, uint64_t attr_en = ~uint64_t(0));
 
 // rs_span: the spans of a set-up triangle, top row first; appends to out.
 // Returns the number of rows walked (the clocks the RTL spends). The rows

@@ -90,7 +90,7 @@ static i128 rs_setup_gradient(i128 num, const RecipResult& rcp) {
 // centre of pixel (x0, y0); each kept modulo 2^ATTR_BITS (exact arithmetic on
 // the rounded gradients, however steep the plane).
 std::array<fmt::plane_t, fmt::NUM_ATTRS> rs_setup_planes(const std::array<fmt::screen_vtx_t, 3>& v, int64_t area2,
-                                                        int64_t x0, int64_t y0) {
+                                                        int64_t x0, int64_t y0, uint64_t attr_en) {
   using namespace fmt;
   static_assert(SETUP_GRAD_PROD_BITS <= 127, "numA r is an __int128 here");
   const RecipResult rcp = rs_setup_area_recip(uint64_t(area2));
@@ -100,6 +100,7 @@ std::array<fmt::plane_t, fmt::NUM_ATTRS> rs_setup_planes(const std::array<fmt::s
   const i128 cy = (i128(y0) << SUBPIX_BITS) + SUBPIX_HALF - v[0].y;
   std::array<plane_t, NUM_ATTRS> out{};
   for (int k = 0; k < NUM_ATTRS; ++k) {
+    if (!((attr_en >> k) & 1)) continue;  // a row the draw does not use: 0, not computed
     const int s = attr_shift(k);
     const i128 a0 = i128(v[0].attr[k]) << s;
     const i128 da1 = (i128(v[1].attr[k]) << s) - a0;
@@ -113,7 +114,7 @@ std::array<fmt::plane_t, fmt::NUM_ATTRS> rs_setup_planes(const std::array<fmt::s
   return out;
 }
 
-std::optional<fmt::setup_tri_t> rs_setup(const fmt::cfg_t& cfg, const fmt::cull_tri_t& tri) {
+std::optional<fmt::setup_tri_t> rs_setup(const fmt::cfg_t& cfg, const fmt::cull_tri_t& tri, uint64_t attr_en) {
   using namespace fmt;
   const SetupBox box = rs_setup_box(cfg, tri.v);
   if (box.empty) return std::nullopt;
@@ -125,7 +126,7 @@ std::optional<fmt::setup_tri_t> rs_setup(const fmt::cfg_t& cfg, const fmt::cull_
   out.y1 = uint64_t(box.y1);
   const auto edges = rs_setup_edges(tri.v, box.y0);
   for (size_t e = 0; e < 3; ++e) out.edges[e] = edges[e];
-  const auto planes = rs_setup_planes(tri.v, tri.area2, box.x0, box.y0);
+  const auto planes = rs_setup_planes(tri.v, tri.area2, box.x0, box.y0, attr_en);
   for (size_t k = 0; k < size_t(NUM_ATTRS); ++k) out.plane[k] = planes[k];
   return out;
 }

@@ -156,7 +156,7 @@ module rs_core
   );
 
   rs_setup u_setup (
-    .clk_i, .rst_ni, .cfg_i(cfg_q),
+    .clk_i, .rst_ni, .cfg_i(cfg_q), .attr_en_i(setup_state.attr_en),
     .valid_i(setup_in_valid), .ready_o(setup_in_ready), .tri_i(setup_in),
     .valid_o(setup_out_valid), .ready_i(setup_out_ready), .tri_o(setup_out),
     .drop_o (ev_setup_drop_o), .busy_o(setup_busy)
@@ -319,7 +319,8 @@ module rs_core
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.
   /* verilator tracing_off */
   logic unused_core;
-  assign unused_core = ^{depth_pass, vp_state, setup_state};
+  assign unused_core = ^{depth_pass, vp_state, setup_state.draw_id, setup_state.cull_mode, setup_state.depth_test,
+                         setup_state.depth_func, setup_state.depth_write, setup_state.color_write};
   /* verilator tracing_on */
 
   // ---------------------------------------------------------------------------

@@ -41,6 +41,7 @@ module rs_setup
   input  logic       clk_i,
   input  logic       rst_ni,
   input  cfg_t       cfg_i,
+  input  logic [NUM_ATTRS-1:0] attr_en_i,  // the rows the draw uses: the others get no plane work and leave as 0
   input  logic       valid_i,
   output logic       ready_o,
   input  cull_tri_t  tri_i,
@@ -152,6 +153,7 @@ module rs_setup
     .area2_i(in_q.area2),
     .x0_i   (bx0),
     .y0_i   (by0),
+    .attr_en_i,
     .valid_o(planes_valid_o),
     .ready_i(planes_ready_i),
     .plane_o(planes),

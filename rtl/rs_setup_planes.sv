@@ -59,6 +59,7 @@ module rs_setup_planes
   input  logic signed [AREA_BITS-1:0] area2_i,  // twice the signed area, > 0
   input  logic signed [SCREEN_BITS:0] x0_i,     // the box corner: pixel (x0, y0)
   input  logic signed [SCREEN_BITS:0] y0_i,
+  input  logic [NUM_ATTRS-1:0]        attr_en_i, // the rows the draw uses (static while a triangle is inside)
   output logic                        valid_o,  // its planes offered; hold until taken
   input  logic                        ready_i,
   output plane_t [NUM_ATTRS-1:0]      plane_o,
@@ -222,8 +223,11 @@ module rs_setup_planes
     plane_t               plane_q;
 
     // numA, numB and A_0 (products evaluated only when a triangle is taken).
+    // A row the draw does not use is not computed (its registers load 0) and leaves as 0.
     always_ff @(posedge clk_i) begin
-      if (take) begin
+      if (take && !attr_en_i[k]) begin
+        op_q <= '0;
+      end else if (take) begin
         automatic num_t a0  = num_t'(v_i[0].attr[k]) <<< Shift;
         automatic num_t da1 = (num_t'(v_i[1].attr[k]) <<< Shift) - a0;
         automatic num_t da2 = (num_t'(v_i[2].attr[k]) <<< Shift) - a0;
@@ -241,7 +245,11 @@ module rs_setup_planes
 
     // a, b = round(num r / 2^(shift - SUBPIX_BITS)), half up; their low KEEP_W bits.
     always_ff @(posedge clk_i) begin
-      if (g_load) begin
+      if (g_load && !attr_en_i[k]) begin
+        ga_q  <= '0;
+        gb_q  <= '0;
+        ga0_q <= '0;
+      end else if (g_load) begin
         automatic int unsigned sh   = int'(rcp_shift) - SUBPIX_BITS;
         automatic prod_t       half = prod_t'(1) <<< (sh - 1);
         automatic prod_t       pa   = prod_t'(rcp_ops.row[k].na) * prod_t'({1'b0, rcp_r}) + half;
@@ -254,7 +262,9 @@ module rs_setup_planes
 
     // c = A_0 + ((a dX + b dY + SUBPIX_HALF) >> SUBPIX_BITS), modulo 2^ATTR_BITS.
     always_ff @(posedge clk_i) begin
-      if (c_load) begin
+      if (c_load && !attr_en_i[k]) begin
+        plane_q <= '0;
+      end else if (c_load) begin
         // Signed, modulo 2^KEEP_W: the low bits of a dX + b dY + SUBPIX_HALF, exact.
         automatic skeep_t s = skeep_t'(ga_q) * skeep_t'(g_dx_q) + skeep_t'(gb_q) * skeep_t'(g_dy_q)
                               + skeep_t'(SUBPIX_HALF);

@@ -298,7 +298,7 @@ module rs_units_top
   );
 
   rs_setup u_setup (
-    .clk_i, .rst_ni, .cfg_i(setup_cfg_i),
+    .clk_i, .rst_ni, .cfg_i(setup_cfg_i), .attr_en_i('1),
     .valid_i(setup_valid_i), .ready_o(setup_ready_o), .tri_i(setup_tri_i),
     .valid_o(setup_valid_o), .ready_i(setup_ready_i), .tri_o(setup_tri_o),
     .drop_o (setup_drop_o), .busy_o(setup_busy_o)
