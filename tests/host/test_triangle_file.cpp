@@ -212,6 +212,18 @@ const std::vector<std::string>& texts() {
       str("viewport 8 8\n", "tri 0 0 0 1 1 0 0 1 0 1 0 "),                      // 27: NUL appended below
       str("viewport 8 8\n\xEF\xBB\xBFtri 0 0 0 1 1 0 0 1 0 1 0 1\n"),           // 28
       str("viewport 8 8\n", "tri 0 0 0 1 1 0 0 1 0 1 0 1\\\n"),                // 29
+      str("viewport 8 8\ndraw cull=sideways\n"),                                  // 30
+      str("viewport 8 8\ndraw depth=lessish\n"),                                  // 31
+      str("viewport 8 8\n", kTri, "\ndraw zwrite=2\n"),                           // 32
+      str("viewport 8 8\ndraw cwrite=rgbx\n"),                                    // 33
+      str("viewport 8 8\ndraw cwrite=rr\n"),                                      // 34
+      str("viewport 8 8\ndraw cull\n"),                                           // 35
+      str("viewport 8 8\ndraw shading=flat\n"),                                   // 36
+      str("viewport 8 8\ndraw cull=back cull=none\n"),                            // 37
+      str("viewport 8 8\ndraw attrs=Z,,R\n"),                                     // 38
+      str("viewport 8 8\ncull back\ndraw cull=none\n"),                           // 39
+      str("viewport 8 8\ndraw cull=none\ncull back\n"),                           // 40
+      str("viewport 8 8\ndraw attrs=Z;R\n"),                                      // 41
   };
   return t;
 }
@@ -245,7 +257,20 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"control_and_binary_bytes_escaped", texts()[26].c_str(), 2, "'\\x01\\xff' is not a number"},
                       BadCase{"byte_order_mark_inside_escaped", texts()[28].c_str(), 2,
                               "unknown keyword '\\xef\\xbb\\xbftri'"},
-                      BadCase{"backslash_escaped", texts()[29].c_str(), 2, "'1\\\\' is not a number"}),
+                      BadCase{"backslash_escaped", texts()[29].c_str(), 2, "'1\\\\' is not a number"},
+                      BadCase{"draw_cull_unknown", texts()[30].c_str(), 2,
+                              "unknown cull mode 'sideways' (expected none, back or front)"},
+                      BadCase{"draw_depth_unknown", texts()[31].c_str(), 2, "unknown depth function 'lessish'"},
+                      BadCase{"draw_zwrite_not_bit", texts()[32].c_str(), 3, "zwrite '2' is not 0 or 1"},
+                      BadCase{"draw_cwrite_letter", texts()[33].c_str(), 2, "colour write mask 'rgbx' is not none"},
+                      BadCase{"draw_cwrite_twice", texts()[34].c_str(), 2, "colour write mask 'rr' names a channel twice"},
+                      BadCase{"draw_not_key_value", texts()[35].c_str(), 2, "draw setting 'cull' is not KEY=VALUE"},
+                      BadCase{"draw_unknown_key", texts()[36].c_str(), 2, "unknown draw setting 'shading'"},
+                      BadCase{"draw_key_twice", texts()[37].c_str(), 2, "draw setting 'cull' given twice"},
+                      BadCase{"draw_attrs_empty_name", texts()[38].c_str(), 2, "attribute list 'Z,,R' has an empty name"},
+                      BadCase{"draw_after_cull", texts()[39].c_str(), 3, "'draw' cannot follow a 'cull' line"},
+                      BadCase{"cull_after_draw", texts()[40].c_str(), 3, "'cull' cannot follow a 'draw' line"},
+                      BadCase{"draw_attrs_not_word", texts()[41].c_str(), 2, "attribute name 'Z;R' is not a word"}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.label); });
 
 // A NUL byte in a number: the message shows it as \x00 (std::string
@@ -282,6 +307,70 @@ TEST(TriangleFile, AcceptsTrailingCommentsPlusSignsTinyValuesAndAByteOrderMark) 
   EXPECT_EQ(s.tris[1].v[2].pos.z, 0.0);
   EXPECT_TRUE(std::signbit(s.tris[1].v[2].pos.z)) << "-1e-400 is -0";
   fs::remove(path);
+}
+
+// Draw lines: each opens a draw of the triangles after it, with its state;
+// keys left out take their defaults; triangles before the first draw line
+// are a draw of the defaults; an empty draw is kept.
+TEST(TriangleFile, DrawLinesOpenDrawsWithTheirState) {
+  const std::string path = write_text("draws",
+                                      "viewport 64 48\n"
+                                      "tri -1 -1 0 1  1 -1 0 1  0 1 0 1\n"
+                                      "draw cull=front depth=gequal zwrite=0 cwrite=rb attrs=depth,R\n"
+                                      "tri -1 -1 0 1  1 -1 0 1  0 1 0 1\n"
+                                      "tri -1 -1 0 1  1 -1 0 1  0 1 0 1\n"
+                                      "draw   # every default\n"
+                                      "draw depth=off cwrite=none\n"
+                                      "tri -1 -1 0 1  1 -1 0 1  0 1 0 1\n");
+  const ClipStream s = read_triangle_file(path);
+  fs::remove(path);
+  ASSERT_EQ(s.tris.size(), 4u);
+  ASSERT_EQ(s.draws.size(), 4u);
+  EXPECT_EQ(s.draws[0].first, 0u);
+  EXPECT_EQ(s.draws[0].state, DrawState{});
+  EXPECT_EQ(s.draws[1].first, 1u);
+  const DrawState& d = s.draws[1].state;
+  EXPECT_EQ(d.cull, fmt::cull_mode_e::CullFront);
+  EXPECT_TRUE(d.depth_test);
+  EXPECT_EQ(d.depth_func, fmt::depth_func_e::DepthGequal);
+  EXPECT_FALSE(d.depth_write);
+  EXPECT_EQ(d.color_write, 0x5u) << "r and b";
+  EXPECT_EQ(d.attrs, (std::vector<std::string>{"depth", "R"}));
+  EXPECT_EQ(s.draws[2].first, 3u);
+  EXPECT_EQ(s.draws[2].state, DrawState{});
+  EXPECT_EQ(s.draws[3].first, 3u) << "the draw before it is empty";
+  EXPECT_FALSE(s.draws[3].state.depth_test);
+  EXPECT_EQ(s.draws[3].state.color_write, 0u);
+}
+
+// Every setting of a draw line writes and reads back: each depth function,
+// cull mode and colour mask, the attribute lists, empty draws, and the
+// triangles in their draws.
+TEST(TriangleFile, DrawsRoundTrip) {
+  ClipStream s = build_scene("fan", 64, 64);
+  const std::vector<ClipTriangle> tris = s.tris;
+  s.tris.clear();
+  s.draws.clear();
+  size_t next = 0;
+  for (int k = 0; k < 16; ++k) {
+    DrawState st;
+    st.cull = fmt::cull_mode_e(k % 3);
+    st.depth_test = k % 5 != 4;
+    // depth=off carries no function (it means nothing then): the default's.
+    st.depth_func = st.depth_test ? fmt::depth_func_e(k % 8) : DrawState{}.depth_func;
+    st.depth_write = k % 2 == 0;
+    st.color_write = unsigned(k) % 16;
+    if (k % 4 == 1) st.attrs = {"color"};
+    if (k % 4 == 2) st.attrs = {"Z", "rhw", "texcoord", "G"};
+    s.begin_draw(st);
+    for (int t = 0; t < k % 3 && next < tris.size(); ++t) s.tris.push_back(tris[next++]);  // some draws empty
+  }
+  const std::string path = scratch("draws_round_trip");
+  write_triangle_file(path, s);
+  const ClipStream r = read_triangle_file(path);
+  fs::remove(path);
+  expect_same_bits(s, r);
+  EXPECT_EQ(r.draws, s.draws);
 }
 
 // Positions are doubles: values that a float cannot hold (every step of
