@@ -30,8 +30,45 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// One draw: its state, the attributes and units it used, what it drew.
+nlohmann::json draw_json(const DrawCounts& d) {
+  const fmt::draw_state_t& s = d.state;
+  nlohmann::json attrs = nlohmann::json::array();
+  for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)
+    if (attr_enabled(s, k)) attrs.push_back(fmt::ATTR_NAME[k]);
+  std::string cwrite;
+  for (int c = 0; c < 4; ++c)
+    if ((s.color_write >> c) & 1) cwrite += "rgba"[c];
+  nlohmann::json units = nlohmann::json::array();
+  if (s.depth_test) units.push_back("depth_test");
+  if (s.depth_write) units.push_back("depth_write");
+  if (s.color_write) units.push_back("color_write");
+  return {{"draw_id", s.draw_id},
+          {"state",
+           {{"cull", fmt::to_string(s.cull_mode)},
+            {"depth_test", bool(s.depth_test)},
+            {"depth_func", fmt::to_string(s.depth_func)},
+            {"depth_write", bool(s.depth_write)},
+            {"color_write", cwrite.empty() ? "none" : cwrite}}},
+          {"attributes", attrs},
+          {"units", units},
+          {"triangles_in", d.triangles_in},
+          {"triangles_culled", d.culled},
+          {"triangles_drawn", d.triangles_drawn},
+          {"fragments", d.fragments},
+          {"depth_pass", d.depth_pass},
+          {"depth_fail", d.depth_fail}};
+}
+
+nlohmann::json draws_json(const CoreCounts& c) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const DrawCounts& d : c.draws) a.push_back(draw_json(d));
+  return a;
+}
+
 nlohmann::json counts_json(const CoreCounts& c) {
-  return {{"triangles_in", c.triangles_in},
+  return {{"draws", draws_json(c)},
+          {"triangles_in", c.triangles_in},
           {"triangles_trivially_accepted", c.clip_accepted},
           {"triangles_trivially_rejected", c.clip_rejected},
           {"triangles_clipped", c.clip_clipped},
@@ -345,6 +382,7 @@ int run_render(const RenderOptions& opt) {
       stats["fragments"] = rc.fragments;
       stats["triangles_in"] = rc.triangles_in;
       stats["triangles_drawn"] = rc.triangles_drawn;
+      stats["draws"] = draws_json(rc);
       stats["spans"] = rc.spans;
       stats["cycles_per_fragment"] = rc.fragments ? double(cycles) / double(rc.fragments) : 0.0;
       if (use_model) {
@@ -356,6 +394,7 @@ int run_render(const RenderOptions& opt) {
       stats["fragments"] = model_counts.fragments;
       stats["triangles_in"] = model_counts.triangles_in;
       stats["triangles_drawn"] = model_counts.triangles_drawn;
+      stats["draws"] = draws_json(model_counts);
       stats["wall_seconds"] = stats["model"]["wall_seconds"];
     }
 

@@ -372,6 +372,46 @@ TEST_F(FramesCli, ClippedTrianglesRender) {
   expect_outputs_show(out, run_model(hardware_input(read_triangle_file(path))).frame);
 }
 
+// A file of draws renders bit exact; stats.json names each draw with its
+// state, the attributes and units it used and what it drew, the same for
+// the RTL and the model, and the draws add up to the whole.
+TEST_F(FramesCli, DrawsInStats) {
+  const std::string path = write_text(in / "draws.tri", "viewport 64 48\n"
+                                      "draw cull=back depth=less\n"
+                                      "tri -0.9 -0.9 0.5 1  0.9 -0.9 0.5 1  0 0.9 0.5 1\n"
+                                      "tri -0.9 -0.9 0 1  0 0.9 0 1  0.9 -0.9 0 1\n"  // a back face
+                                      "draw depth=off zwrite=0 cwrite=rg attrs=color\n"
+                                      "tri -0.5 -0.5 0 1  0.5 -0.5 0 1  0 0.5 0 1\n");
+  const Cmd r = rastersim("render --triangles " + q(path) + " --engine both --quiet --out " + q(out.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const json st = read_json(out / "stats.json");
+  EXPECT_EQ(st.value("bit_exact", false), true);
+  ASSERT_TRUE(st.contains("draws")) << st.dump(2);
+  const json& d = st["draws"];
+  ASSERT_EQ(d.size(), 2u) << d.dump(2);
+  EXPECT_EQ(st["rtl"]["draws"], st["model"]["draws"]);
+  EXPECT_EQ(d, st["rtl"]["draws"]);
+  EXPECT_EQ(d[0]["draw_id"], 0);
+  EXPECT_EQ(d[0]["state"]["cull"], "CullBack");
+  EXPECT_EQ(d[0]["state"]["depth_func"], "DepthLess");
+  EXPECT_EQ(d[0]["triangles_in"], 2);
+  EXPECT_EQ(d[0]["triangles_culled"], 1);
+  EXPECT_EQ(d[0]["triangles_drawn"], 1);
+  EXPECT_EQ(d[0]["units"], json::array({"depth_test", "depth_write", "color_write"}));
+  EXPECT_EQ(d[0]["attributes"].size(), size_t(fmt::NUM_ATTRS));
+  EXPECT_EQ(d[1]["draw_id"], 1);
+  EXPECT_EQ(d[1]["state"]["depth_test"], false);
+  EXPECT_EQ(d[1]["state"]["color_write"], "rg");
+  EXPECT_EQ(d[1]["units"], json::array({"color_write"}));
+  json colour_rows = json::array();  // attrs=color: the table's colour rows, in its order
+  for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)
+    if (fmt::ATTR_GROUP[k] == fmt::attr_group_e::AttrColor) colour_rows.push_back(fmt::ATTR_NAME[k]);
+  EXPECT_EQ(d[1]["attributes"], colour_rows);
+  EXPECT_EQ(d[1]["depth_fail"], 0);
+  EXPECT_EQ(d[0]["fragments"].get<uint64_t>() + d[1]["fragments"].get<uint64_t>(), st["fragments"].get<uint64_t>());
+  EXPECT_GT(d[1]["fragments"].get<uint64_t>(), 0u);
+}
+
 TEST_F(FramesCli, HelpAndScenes) {
   const Cmd h = rastersim("--help");
   EXPECT_EQ(h.code, 0) << h.out;
