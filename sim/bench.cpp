@@ -8,9 +8,13 @@
 // on every scene and on four streams of one kind of triangle each (all
 // trivially accepted, all trivially rejected, all crossing the near plane,
 // all with a vertex beyond the corner of three planes), cycles per triangle
-// in the clipping engine and the clocks the input waited on it.
+// in the clipping engine and the clocks the input waited on it. Last, a draw
+// that uses only depth against one that uses every attribute of the table
+// (the sphere): the same cycles, simulated faster (disabled rows are neither
+// loaded nor stepped, in the RTL and the model).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <random>
 #include <cstdio>
@@ -188,6 +192,44 @@ int bench_main(int argc, char** argv) {
       "waited on the clipping engine). [accept] is bound by triangle setup (17 clocks a triangle), [reject]\n"
       "by the input (one a clock); [near] crosses one plane and leaves two triangles, which setup takes as\n"
       "long to set up as the engine took to make them.\n");
+
+  // The sphere with only depth enabled against every attribute: the fastest of a few draws each.
+  std::printf("\nattributes (sphere, the fastest of 3 draws each)\n%-12s %6s %9s %9s %10s %12s\n", "attributes", "rows",
+              "fragments", "cycles", "draw Mc/s", "model Mfrag/s");
+  double all_mcs = 0.0;
+  for (const bool only_z : {false, true}) {
+    rs::ClipStream s = rs::build_scene("sphere", width, height);
+    if (only_z) s.first_state().attrs = {"depth"};
+    const rs::fmt::cfg_t cfg = rs::make_cfg(s);
+    const auto beats = rs::to_hardware(s, cfg);
+    double best_draw = 1e30, best_model = 1e30;
+    uint64_t cycles = 0, frags = 0;
+    for (int k = 0; k < 3; ++k) {
+      rs::CoreSim sim(cfg);
+      sim.clear();
+      auto t0 = Clock::now();
+      cycles = sim.draw(beats);
+      best_draw = std::min(best_draw, since(t0));
+      rs::ModelCore model(cfg);
+      model.clear();
+      t0 = Clock::now();
+      for (const auto& b : beats) model.draw(b);
+      best_model = std::min(best_model, since(t0));
+      frags = model.counts().fragments;
+    }
+    const double mcs = double(cycles) / best_draw / 1e6;
+    if (!only_z) all_mcs = mcs;
+    const int rows = only_z ? int(__builtin_popcountll(rs::attr_rows(s.first_state()))) : int(rs::fmt::NUM_ATTRS);
+    std::printf("%-12s %6d %9llu %9llu %10.2f %12.2f%s\n", only_z ? "depth only" : "all", rows,
+                (unsigned long long)frags, (unsigned long long)cycles, mcs, double(frags) / best_model / 1e6,
+                only_z && all_mcs > 0 ? ("   (" + std::to_string(mcs / all_mcs).substr(0, 4) + "x)").c_str() : "");
+    out.push_back({{"attributes_stream", only_z ? "depth only" : "all"},
+                   {"rows", rows},
+                   {"fragments", frags},
+                   {"cycles", cycles},
+                   {"draw_cycles_per_second", mcs * 1e6},
+                   {"model_fragments_per_second", double(frags) / best_model}});
+  }
   if (!json_path.empty()) {
     std::ofstream f(json_path);
     f << out.dump(2) << "\n";
