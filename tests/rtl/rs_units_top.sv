@@ -30,6 +30,11 @@
 //   qd74_*    rs_qdiv as the edge walkers will use it (NUM_W 74, DEN_W 48, QUO_W 47)
 //   qd66_*    rs_qdiv as the viewport will use it (NUM_W 66, DEN_W 41, QUO_W 25)
 //
+// The units that take draws' state tokens (rs_clipper, rs_cull, rs_span,
+// rs_interp, rs_depth, rs_color_write) have their union streams here
+// (clip_beat_t .. frag_beat_t): a bench sends a token to set a unit's draw
+// state and takes it back out.
+//
 // rs_stream_check watches both streams of every unit (u_check_<prefix>_in,
 // u_check_<prefix>_out): a bench that breaks the valid/ready rule on an
 // input, or a unit that breaks it on an output, fails an assertion.
