@@ -306,6 +306,20 @@ fmt::screen_tri_t screen_tri(uint64_t id, std::array<int64_t, 6> xy, Rng& rng) {
   return s;
 }
 
+fmt::draw_state_t random_draw_state(Rng& rng, uint64_t id) {
+  fmt::draw_state_t s;
+  s.draw_id = id & ((uint64_t(1) << fmt::DRAW_ID_BITS) - 1);
+  s.cull_mode = fmt::cull_mode_e(rng() % 3);
+  s.depth_test = rng() % 2;
+  s.depth_func = fmt::depth_func_e(rng() % 8);
+  s.depth_write = rng() % 2;
+  s.color_write = rng() % (uint64_t(1) << fmt::COLOR_CHANNELS);
+  const uint64_t all = (uint64_t(1) << fmt::NUM_ATTRS) - 1;
+  const uint64_t r = rng() % 8;
+  s.attr_en = r < 2 ? all : r == 2 ? 0 : rng() & all;
+  return s;
+}
+
 std::optional<fmt::cull_tri_t> model_cull(const fmt::screen_tri_t& t) {
   return rs::rs_cull(draw_state_reset(), t);
 }

@@ -389,6 +389,29 @@ fmt::screen_tri_t screen_tri(uint64_t id, std::array<int64_t, 6> xy, Rng& rng);
 // in range), the AttrRhw rows from w = 1 + 3 Z / (2^24 - 1).
 void random_attrs(Rng& rng, fmt::screen_tri_t& t);
 
+// A random draw state of id: any cull mode, depth test, function and write,
+// colour mask; attr_en every row (a quarter of the time), none (an eighth) or
+// any mix.
+fmt::draw_state_t random_draw_state(Rng& rng, uint64_t id);
+
+// prims with a state token (random_draw_state) before the first and then
+// after every 1..2 every primitives, as beats of union Beat.
+template <typename Beat, typename Prim>
+std::vector<Beat> with_tokens(const std::vector<Prim>& prims, Rng& rng, int every) {
+  std::vector<Beat> out;
+  uint64_t id = 0;
+  int left = 0;
+  for (const Prim& p : prims) {
+    if (left-- <= 0) {
+      out.push_back(Beat::from_state(random_draw_state(rng, id++)));
+      left = 1 + int(rng() % uint64_t(2 * every));
+    }
+    out.push_back(Beat::from_prim(p));
+  }
+  out.push_back(Beat::from_state(random_draw_state(rng, id++)));  // a token last, behind the last primitive
+  return out;
+}
+
 // The model chain: a screen triangle through rs_cull (the reset state: no culling).
 std::optional<fmt::cull_tri_t> model_cull(const fmt::screen_tri_t& t);
 

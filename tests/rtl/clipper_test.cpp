@@ -194,6 +194,48 @@ class ClipperBench : public ::testing::TestWithParam<StallPlan> {
 
 TEST_P(ClipperBench, RandomTriangles) { run(vectors(0xC119, 1500), false); }
 
+// Draws: state tokens between the triangles, each with its rows. A token
+// waits while the engine clips the triangle before it, leaves in order,
+// unchanged, after that triangle's fan; the triangles behind it get its rows
+// (0 for a disabled row, no interpolation at a crossing), bit for bit
+// against the model. Outcome pulses are the triangles' alone.
+TEST_P(ClipperBench, StateTokensBetweenTriangles) {
+  Rng rng(0xC11A);
+  const std::vector<fmt::clip_beat_t> in = with_tokens<fmt::clip_beat_t>(vectors(0xC11B, 400), rng, 3);
+  std::vector<fmt::clip_beat_t> want;
+  std::vector<Drop> want_events;
+  fmt::draw_state_t st = draw_state_reset();
+  size_t clipped = 0;
+  for (size_t i = 0; i < in.size(); ++i) {
+    if (in[i].kind == fmt::beat_kind_e::BeatState) {
+      st = in[i].state;
+      want.push_back(in[i]);
+      continue;
+    }
+    const ClipOutcome o = rs::rs_clipper(in[i].prim, st);
+    clipped += o.kind == ClipKind::Clipped;
+    want_events.push_back({i, o.kind == ClipKind::Accepted ? kAccept : o.kind == ClipKind::Rejected ? kReject : kClip});
+    for (const auto& t : o.tris) want.push_back(fmt::clip_beat_t::from_prim(t));
+  }
+  EXPECT_GT(clipped, 100u);
+  const StreamIo<fmt::clip_tri_t, fmt::clip_tri_t> prim_io = clipper_io();
+  StreamIo<fmt::clip_beat_t, fmt::clip_beat_t> io;
+  io.drive_in = [](Units& u, bool valid, const fmt::clip_beat_t* b) {
+    u->clip_valid_i = valid;
+    if (b) put(u->clip_tri_i, *b);
+  };
+  io.in_ready = prim_io.in_ready;
+  io.drive_out_ready = prim_io.drive_out_ready;
+  io.out_valid = prim_io.out_valid;
+  io.out_beat = [](Units& u) { return get<fmt::clip_beat_t>(u->clip_tri_o); };
+  io.busy = prim_io.busy;
+  io.events = prim_io.events;
+  RunLog<fmt::clip_beat_t> log = run_stream(u_, io, in, GetParam(), DropOwner::Newest, want.size());
+  expect_same_stream(want, log.out, "rs_clipper with tokens", log.ok);
+  expect_same_drops(want_events, log.drops, "rs_clipper outcomes", log.ok);
+  ASSERT_TRUE(log.ok);
+}
+
 TEST_P(ClipperBench, AcceptedThroughput) {
   Rng rng(0xC11A);
   std::vector<fmt::clip_tri_t> in;

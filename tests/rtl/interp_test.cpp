@@ -132,6 +132,51 @@ class InterpBench : public ::testing::TestWithParam<StallPlan> {
 
 TEST_P(InterpBench, Directed) { run(directed(), "rs_interp directed"); }
 
+// Draws: state tokens between the spans, each with its rows. A token is
+// taken as the last fragment of the span before it leaves and leaves in
+// order, unchanged; the spans behind it get its rows (0 for a disabled row,
+// the others unchanged), bit for bit against the model.
+TEST_P(InterpBench, StateTokensBetweenSpans) {
+  Rng rng(0x1A7E);
+  std::vector<fmt::span_t> spans = directed();
+  const std::vector<fmt::span_t> more = random_spans(rng, 300);
+  spans.insert(spans.end(), more.begin(), more.end());
+  const std::vector<fmt::span_beat_t> in = with_tokens<fmt::span_beat_t>(spans, rng, 4);
+  std::vector<fmt::frag_beat_t> want;
+  fmt::draw_state_t st = draw_state_reset();
+  std::vector<fmt::frag_t> frags;
+  for (const auto& b : in) {
+    if (b.kind == fmt::beat_kind_e::BeatState) {
+      st = b.state;
+      want.push_back(fmt::frag_beat_t::from_state(st));
+      continue;
+    }
+    frags.clear();
+    rs::rs_interp(b.prim, frags, st);
+    for (const auto& f : frags) want.push_back(fmt::frag_beat_t::from_prim(f));
+  }
+  StreamIo<fmt::span_beat_t, fmt::frag_beat_t> io;
+  io.drive_in = [](Units& u, bool valid, const fmt::span_beat_t* b) {
+    u->interp_valid_i = valid;
+    if (b) put(u->interp_span_i, *b);
+  };
+  io.in_ready = [](Units& u) { return bool(u->interp_ready_o); };
+  io.drive_out_ready = [](Units& u, bool r) { u->interp_ready_i = r; };
+  io.out_valid = [](Units& u) { return bool(u->interp_valid_o); };
+  io.out_beat = [](Units& u) { return get<fmt::frag_beat_t>(u->interp_frag_o); };
+  io.busy = [](Units& u) { return bool(u->interp_busy_o); };
+  Units u;
+  RunLog<fmt::frag_beat_t> log = run_stream(u, io, in, GetParam(), DropOwner::Newest, want.size());
+  expect_same_stream(want, log.out, "rs_interp with tokens", log.ok);
+  ASSERT_TRUE(log.ok);
+  if (GetParam().none()) {
+    // One beat a clock from the first to the last, a token's included: no clock lost around a token.
+    ASSERT_EQ(log.out_cycle.size(), want.size());
+    for (size_t i = 0; i < log.out_cycle.size(); ++i)
+      ASSERT_EQ(log.out_cycle[i], log.out_cycle.front() + i) << "beat " << i << " of " << log.out_cycle.size();
+  }
+}
+
 TEST_P(InterpBench, RandomSpans) {
   Rng rng(0x1E7E);
   run(random_spans(rng, 1500), "rs_interp random spans");

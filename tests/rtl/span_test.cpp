@@ -87,6 +87,42 @@ TEST_P(SpanBench, SmallViewports) {
   }
 }
 
+// Draws: state tokens between the triangles, each with its rows. A token
+// leaves in order, unchanged, after every span of the triangle before it;
+// the triangles behind it get its rows (start and gradient 0 for a disabled
+// row, the others unchanged), bit for bit against the model.
+TEST_P(SpanBench, StateTokensBetweenTriangles) {
+  const fmt::cfg_t cfg = make_cfg(640, 480);
+  Rng rng(0x5BA3);
+  const std::vector<fmt::setup_beat_t> in = with_tokens<fmt::setup_beat_t>(span_inputs(cfg, 0x5BA4, 60, 60), rng, 3);
+  std::vector<fmt::span_beat_t> want;
+  fmt::draw_state_t st = draw_state_reset();
+  std::vector<fmt::span_t> spans;
+  for (const auto& b : in) {
+    if (b.kind == fmt::beat_kind_e::BeatState) {
+      st = b.state;
+      want.push_back(fmt::span_beat_t::from_state(st));
+      continue;
+    }
+    spans.clear();
+    rs::rs_span(b.prim, spans, st);
+    for (const auto& s : spans) want.push_back(fmt::span_beat_t::from_prim(s));
+  }
+  StreamIo<fmt::setup_beat_t, fmt::span_beat_t> io;
+  io.drive_in = [](Units& u, bool valid, const fmt::setup_beat_t* b) {
+    u->span_valid_i = valid;
+    if (b) put(u->span_tri_i, *b);
+  };
+  io.in_ready = [](Units& u) { return bool(u->span_ready_o); };
+  io.drive_out_ready = [](Units& u, bool r) { u->span_ready_i = r; };
+  io.out_valid = [](Units& u) { return bool(u->span_valid_o); };
+  io.out_beat = [](Units& u) { return get<fmt::span_beat_t>(u->span_span_o); };
+  io.busy = [](Units& u) { return bool(u->span_busy_o); };
+  RunLog<fmt::span_beat_t> log = run_stream(u_, io, in, GetParam(), DropOwner::Newest, want.size());
+  expect_same_stream(want, log.out, "rs_span with tokens", log.ok);
+  ASSERT_TRUE(log.ok);
+}
+
 INSTANTIATE_TEST_SUITE_P(Stalls, SpanBench, ::testing::ValuesIn(stall_plans()), plan_name);
 
 }  // namespace
