@@ -374,6 +374,29 @@ module rs_core
     .clk_i, .rst_ni, .valid_i(clip_valid), .ready_i(clip_ready), .data_i(clip_tri)
   );
 
+  // The gates' links to the units inside them: gate -> rs_viewport -> gate,
+  // gate -> rs_setup -> gate (primitives only)
+  rs_stream_check #(
+    .data_t(clip_tri_t)
+  ) u_check_vp_in (
+    .clk_i, .rst_ni, .valid_i(vp_in_valid), .ready_i(vp_in_ready), .data_i(vp_in)
+  );
+  rs_stream_check #(
+    .data_t(screen_tri_t)
+  ) u_check_vp_out (
+    .clk_i, .rst_ni, .valid_i(vp_out_valid), .ready_i(vp_out_ready), .data_i(vp_out)
+  );
+  rs_stream_check #(
+    .data_t(cull_tri_t)
+  ) u_check_setup_in (
+    .clk_i, .rst_ni, .valid_i(setup_in_valid), .ready_i(setup_in_ready), .data_i(setup_in)
+  );
+  rs_stream_check #(
+    .data_t(setup_tri_t)
+  ) u_check_setup_out (
+    .clk_i, .rst_ni, .valid_i(setup_out_valid), .ready_i(setup_out_ready), .data_i(setup_out)
+  );
+
   // rs_viewport -> rs_cull
   rs_stream_check #(
     .data_t(screen_beat_t)
