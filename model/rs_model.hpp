@@ -179,6 +179,11 @@ struct FrameBuffer {
   }
   // The channels of mask (bit c: channel c) only, and their flags.
   void write_color(size_t a, uint32_t v, uint64_t mask = (1u << CH) - 1) {
+    if (mask == (1u << CH) - 1) {  // every channel: the word and each channel's flag
+      color[a] = v;
+      for (size_t c = 0; c < CH; ++c) color_flags[tile_word(a) * CH + c] |= uint64_t(1) << tile_bit(a);
+      return;
+    }
     for (size_t c = 0; c < CH; ++c) {
       if (!((mask >> c) & 1)) continue;
       const uint32_t byte = uint32_t((1u << fmt::COLOR_BITS) - 1) << (c * fmt::COLOR_BITS);

@@ -130,8 +130,8 @@ module rs_clipper
   clip_tri_t              tri_i;
   logic                   in_prim;
   draw_state_t            in_state;
-  assign in_state = clip_beat_state(beat_i);
-  assign tri_i   = clip_beat_prim(beat_i);
+  assign in_state = draw_state_t'(beat_i.body[$bits(draw_state_t)-1:0]);
+  assign tri_i   = clip_tri_t'(beat_i.body[$bits(clip_tri_t)-1:0]);
   assign in_prim = beat_i.kind == BeatPrim;
 
   logic [CLIP_PLANES-1:0] clip_out [3], view_out [3];
@@ -390,14 +390,16 @@ module rs_clipper
         automatic clip_tri_t t;
         t.tri_id = tri_i.tri_id;
         for (int k = 0; k < 3; k++) t.v[k] = taken_vtx(tri_i.v[k], attr_en_q);
-        out_q <= clip_beat_from_prim(t);
+        out_q.kind <= BeatPrim;
+        out_q.body <= $bits(out_q.body)'(t);
       end else if (state_q == Emit) begin
         automatic clip_tri_t t;
         t.tri_id = id_q;
         t.v[0]   = poly_q[0];
         t.v[1]   = poly_q[i_q];
         t.v[2]   = poly_q[i_q + 1'b1];
-        out_q <= clip_beat_from_prim(t);
+        out_q.kind <= BeatPrim;
+        out_q.body <= $bits(out_q.body)'(t);
       end
     end
   end

@@ -42,8 +42,8 @@ module rs_color_write
   frag_t                     frag_i;
   logic                      in_prim;
   draw_state_t               in_state;
-  assign in_state = frag_beat_state(beat_i);
-  assign frag_i  = frag_beat_prim(beat_i);
+  assign in_state = draw_state_t'(beat_i.body[$bits(draw_state_t)-1:0]);
+  assign frag_i  = frag_t'(beat_i.body[$bits(frag_t)-1:0]);
   assign in_prim = beat_i.kind == BeatPrim;
 
   always_ff @(posedge clk_i or negedge rst_ni) begin

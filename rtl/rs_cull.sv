@@ -35,10 +35,10 @@ module rs_cull
   logic        is_prim, keep, drop_face, reg_ready;
   cull_mode_e  mode_q;
   draw_state_t in_state;
-  assign in_state = screen_beat_state(beat_i);
+  assign in_state = draw_state_t'(beat_i.body[$bits(draw_state_t)-1:0]);
 
   assign is_prim = beat_i.kind == BeatPrim;
-  assign tri_i   = screen_beat_prim(beat_i);
+  assign tri_i   = screen_tri_t'(beat_i.body[$bits(screen_tri_t)-1:0]);
 
   assign dx1   = area_t'(tri_i.v[1].x) - area_t'(tri_i.v[0].x);
   assign dy1   = area_t'(tri_i.v[1].y) - area_t'(tri_i.v[0].y);
@@ -55,7 +55,10 @@ module rs_cull
       culled.v[2]  = tri_i.v[1];
       culled.area2 = -area2;
     end
-    out = is_prim ? cull_beat_from_prim(culled) : cull_beat_from_state(screen_beat_state(beat_i));
+    // (if, not ?:, so that the simulator builds only the beat it sends; see rs_formats.def)
+    out.kind = beat_i.kind;
+    if (is_prim) out.body = $bits(out.body)'(culled);
+    else         out.body = $bits(out.body)'(in_state);
   end
 
   // area2 > 0: a back face; area2 < 0: a front face.

@@ -60,9 +60,9 @@ module rs_depth
   draw_state_t             state_q;              // the draw of the fragments taken from now on
   frag_t                   frag_i, b_frag;
   logic                    in_prim, b_prim;
-  assign frag_i  = frag_beat_prim(beat_i);
+  assign frag_i  = frag_t'(beat_i.body[$bits(frag_t)-1:0]);
   assign in_prim = beat_i.kind == BeatPrim;
-  assign b_frag  = frag_beat_prim(b_frag_q);
+  assign b_frag  = frag_t'(b_frag_q.body[$bits(frag_t)-1:0]);
   assign b_prim  = b_frag_q.kind == BeatPrim;
   logic                    fw_valid_q, fw_valid_d;  // the last write, for forwarding
   logic [FB_ADDR_BITS-1:0] fw_addr_q, fw_addr_d;
@@ -132,7 +132,7 @@ module rs_depth
     end else begin
       b_valid_q  <= b_valid_d;
       fw_valid_q <= fw_valid_d;
-      if (take_in && !in_prim) state_q <= frag_beat_state(beat_i);
+      if (take_in && !in_prim) state_q <= draw_state_t'(beat_i.body[$bits(draw_state_t)-1:0]);
     end
   end
 

@@ -65,14 +65,16 @@ module rs_draw_gate
     else if (take_token) tok_q <= draw_state_t'(beat_i.body[$bits(draw_state_t)-1:0]);
   end
 
+  // The body above a member is zero; a primitive of the body's width fills
+  // it (each branch writes the whole beat once: the simulator builds only one).
+  localparam int unsigned BodyW = $bits(beat_o.body);
   always_comb begin
-    beat_o = '0;
     if (tok_valid_q) begin
-      beat_o.kind                          = BeatState;
-      beat_o.body[$bits(draw_state_t)-1:0] = tok_q;
+      beat_o.kind = BeatState;
+      beat_o.body = BodyW'(tok_q);
     end else begin
-      beat_o.kind                        = BeatPrim;
-      beat_o.body[$bits(out_prim_t)-1:0] = unit_prim_i;
+      beat_o.kind = BeatPrim;
+      beat_o.body = BodyW'(unit_prim_i);
     end
   end
 

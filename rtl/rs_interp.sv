@@ -43,9 +43,7 @@ module rs_interp
   logic                   busy_q, busy_d;
   logic                   tok_q, tok_d;      // the beat held is a token
   draw_state_t            state_q, state_d;  // the last token's state: the draw of the span held
-  span_t                  span_i;
   logic                   in_prim;
-  assign span_i  = span_beat_prim(beat_i);
   assign in_prim = beat_i.kind == BeatPrim;
   logic [TRI_ID_BITS-1:0] tri_q, tri_d;
   logic [FB_DIM_BITS-1:0] y_q, y_d;
@@ -80,8 +78,10 @@ module rs_interp
       busy_d = valid_i;
       tok_d  = valid_i && !in_prim;
       if (valid_i && !in_prim) begin
-        state_d = span_beat_state(beat_i);
+        state_d = draw_state_t'(beat_i.body[$bits(draw_state_t)-1:0]);
       end else if (valid_i) begin
+        // The span is read out of the beat only as it is loaded.
+        automatic span_t span_i = span_t'(beat_i.body[$bits(span_t)-1:0]);
         tri_d   = span_i.tri_id;
         y_d     = span_i.y;
         x_d     = span_i.x0;
@@ -139,7 +139,10 @@ module rs_interp
       frag.attr[k] = '0;
       if (state_q.attr_en[k]) frag.attr[k] = to_unorm(val_q[k], ATTR_OUT_BITS[k]);
     end
-    beat_o = tok_q ? frag_beat_from_state(state_q) : frag_beat_from_prim(frag);
+    // (if, not ?:, so that the simulator builds only the beat it sends; see rs_formats.def)
+    beat_o.kind = tok_q ? BeatState : BeatPrim;
+    if (tok_q) beat_o.body = $bits(beat_o.body)'(state_q);
+    else       beat_o.body = $bits(beat_o.body)'(frag);
   end
 
   assign valid_o = busy_q;

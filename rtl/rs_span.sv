@@ -40,7 +40,7 @@ module rs_span
   draw_state_t            state_q;           // the last token's state: the draw of tri_q
   setup_tri_t             tri_i;
   logic                   in_prim;
-  assign tri_i   = setup_beat_prim(beat_i);
+  assign tri_i   = setup_tri_t'(beat_i.body[$bits(setup_tri_t)-1:0]);
   assign in_prim = beat_i.kind == BeatPrim;
 
   // ---------------------------------------------------------------------------
@@ -113,7 +113,7 @@ module rs_span
       active_q <= active_d;
       if (ready_o && valid_i && !in_prim) begin
         tok_q   <= 1'b1;
-        state_q <= setup_beat_state(beat_i);
+        state_q <= draw_state_t'(beat_i.body[$bits(draw_state_t)-1:0]);
       end else if (tok_q && ready_i) begin
         tok_q <= 1'b0;
       end
@@ -153,7 +153,12 @@ module rs_span
 
   assign row_o   = advance;
   assign valid_o = emit || tok_q;
-  assign beat_o  = tok_q ? span_beat_from_state(state_q) : span_beat_from_prim(span);
+  // (if, not ?:, so that the simulator builds only the beat it sends; see rs_formats.def)
+  always_comb begin
+    beat_o.kind = tok_q ? BeatState : BeatPrim;
+    if (tok_q) beat_o.body = $bits(beat_o.body)'(state_q);
+    else       beat_o.body = $bits(beat_o.body)'(span);
+  end
   assign busy_o  = active_q || tok_q;
 
 endmodule

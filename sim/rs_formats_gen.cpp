@@ -651,8 +651,13 @@ void write_sv_union(const Struct& u, std::ostream& o) {
     o << "  function automatic " << u.name << " " << base << "_from_" << f.name << "(" << t << " v);\n";
     o << "    " << u.name << " u;\n";
     o << "    u.kind = " << u.tag_words[m] << ";\n";
-    o << "    u.body = '0;\n";
-    o << "    u.body" << sv_range(f.width) << " = v;\n";
+    // A member as wide as the body fills it: no zeroing first (the simulator would write the body twice).
+    if (f.width < u.body_width) {
+      o << "    u.body = '0;\n";
+      o << "    u.body" << sv_range(f.width) << " = v;\n";
+    } else {
+      o << "    u.body = v;\n";
+    }
     o << "    return u;\n";
     o << "  endfunction\n";
   }
