@@ -335,6 +335,29 @@ module rs_core
     .clk_i, .rst_ni, .valid_i(clear_valid_i), .ready_i(clear_ready_o), .data_i(1'b0)
   );
 
+  // The gates' links to the units inside them (not streams of the tap list):
+  // gate -> rs_viewport -> gate, gate -> rs_setup -> gate (primitives only)
+  rs_stream_check #(
+    .data_t(clip_tri_t)
+  ) u_check_vp_in (
+    .clk_i, .rst_ni, .valid_i(vp_in_valid), .ready_i(vp_in_ready), .data_i(vp_in)
+  );
+  rs_stream_check #(
+    .data_t(screen_tri_t)
+  ) u_check_vp_out (
+    .clk_i, .rst_ni, .valid_i(vp_out_valid), .ready_i(vp_out_ready), .data_i(vp_out)
+  );
+  rs_stream_check #(
+    .data_t(cull_tri_t)
+  ) u_check_setup_in (
+    .clk_i, .rst_ni, .valid_i(setup_in_valid), .ready_i(setup_in_ready), .data_i(setup_in)
+  );
+  rs_stream_check #(
+    .data_t(setup_tri_t)
+  ) u_check_setup_out (
+    .clk_i, .rst_ni, .valid_i(setup_out_valid), .ready_i(setup_out_ready), .data_i(setup_out)
+  );
+
   // A clear and drawing never overlap: the harness clears only while idle.
   // (The flag memories' write ports are the clear's or the fragments'; a
   // depth read during a clear would see half-cleared tiles.)
