@@ -20,12 +20,6 @@ namespace {
 // The model whose rising edge is being evaluated: rs_core_taps' DPI calls are its.
 thread_local CoreSim* t_tapping = nullptr;
 
-// The widest beat of the tap list fits a PendingBeat.
-#define RS_TAP_WORDS(name, type, from, to) fmt::type::WORDS,
-constexpr int kTapWords = std::max({RS_TAPS(RS_TAP_WORDS) 0});
-#undef RS_TAP_WORDS
-static_assert(kTapWords <= int(std::tuple_size_v<decltype(CoreSim::PendingBeat::words)>));
-
 }  // namespace
 
 }  // namespace rs

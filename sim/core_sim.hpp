@@ -6,6 +6,7 @@
 // window, and ends a stuck simulation with a watchdog error.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -138,10 +139,14 @@ class CoreSim {
   void on_tap(const B& beat);
 
  public:
-  // rs_core_taps' DPI functions queue a beat here (the model whose edge is evaluated).
+  // rs_core_taps' DPI functions queue a beat here (the model whose edge is evaluated),
+  // in words enough for the widest beat of the tap list.
+#define RS_TAP_WORDS(name, type, from, to) fmt::type::WORDS,
+  static constexpr int TAP_WORDS = std::max({RS_TAPS(RS_TAP_WORDS) 0});
+#undef RS_TAP_WORDS
   struct PendingBeat {
     fmt::Tap tap;
-    std::array<uint32_t, 64> words;
+    std::array<uint32_t, TAP_WORDS> words;
   };
   void queue_tap(fmt::Tap tap, const uint32_t* words, int n);
 
