@@ -33,6 +33,7 @@
 #include "output/output_dir.hpp"
 #include "output/progress.hpp"
 #include "output/stats.hpp"
+#include "report/common.hpp"
 #include "report/plot.hpp"
 #include "report/report.hpp"
 #include "stage_checker.hpp"
@@ -48,12 +49,6 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 const std::set<std::string> kFiles = {"report.md", "report.json", "units.csv", "savings.csv", "units.png",
                                       "savings.png"};
 
-std::string num(double v, int digits = 4) {
-  if (std::isinf(v)) return "inf";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", digits, v);
-  return b;
-}
 
 // One RTL run of a stream from a cleared frame.
 struct Run {
@@ -122,6 +117,22 @@ struct Saving {
   int64_t saved_cycles() const { return int64_t(cycles_off) - int64_t(cycles_on); }
 };
 
+// A saving from its two runs: with it (on) and switched off.
+Saving compare(std::string name, std::string label, std::string how, std::string off_how, const Run& on,
+               const Run& off) {
+  Saving v;
+  v.name = std::move(name);
+  v.label = std::move(label);
+  v.how = std::move(how);
+  v.off_how = std::move(off_how);
+  v.cycles_on = on.cycles;
+  v.cycles_off = off.cycles;
+  v.rtl_on = on.seconds;
+  v.rtl_off = off.seconds;
+  v.same_frame = same_image(on.frame, off.frame);
+  return v;
+}
+
 }  // namespace
 
 int cycles(int argc, char** argv) {
@@ -139,14 +150,7 @@ int cycles(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   int W = 0, H = 0;
-  {
-    char x = 0;
-    std::istringstream in(size);
-    if (!(in >> W >> x >> H) || x != 'x' || !in.eof() || W < 1 || H < 1 || W > 4096 || H > 4096) {
-      std::cerr << "rastersim: error: --size " << size << ": want WxH with each side in 1..4096\n";
-      return 2;
-    }
-  }
+  if (!parse_viewport(size, W, H)) return 2;
   ClipStream s;
   try {
     s = build_scene(scene, W, H);
@@ -155,13 +159,7 @@ int cycles(int argc, char** argv) {
     return 2;
   }
   std::optional<OutputDir> out;
-  try {
-    out.emplace(out_dir, files_of_earlier_run(fs::absolute(out_dir).lexically_normal(), "report.json", kFiles),
-                overwrite);
-  } catch (const OutputPathError& e) {
-    std::cerr << "rastersim: error: --out " << out_dir << ": " << e.what() << "\n";
-    return 1;
-  }
+  if (!open_report_dir(out, out_dir, kFiles, overwrite)) return 1;
 
   try {
     const fmt::cfg_t cfg = make_cfg(s);
@@ -204,18 +202,11 @@ int cycles(int argc, char** argv) {
       fmt::cfg_t all = cfg;
       all.no_trivial = 1;
       const Run off = run_rtl(s, all);
-      Saving v;
-      v.name = "trivial accept and reject";
-      v.label = "trivial accept/reject";
-      v.how = "outcodes in the clipper's first clock";
-      v.off_how = "every triangle through the clipping engine (cfg_t.no_trivial)";
-      v.cycles_on = base.cycles;
-      v.cycles_off = off.cycles;
-      v.rtl_on = base.seconds;
-      v.rtl_off = off.seconds;
+      Saving v = compare("trivial accept and reject", "trivial accept/reject",
+                         "outcodes in the clipper's first clock",
+                         "every triangle through the clipping engine (cfg_t.no_trivial)", base, off);
       v.what_on = std::to_string(base.counts.clip_clipped) + " clipped";
       v.what_off = std::to_string(off.counts.clip_clipped) + " clipped";
-      v.same_frame = same_image(base.frame, off.frame);
       savings.push_back(v);
     }
     {
@@ -223,22 +214,15 @@ int cycles(int argc, char** argv) {
       const ClipStream on_s = with_states(s, [](DrawState& d) { d.cull = fmt::cull_mode_e::CullBack; });
       const ClipStream off_s = with_states(s, [](DrawState& d) { d.cull = fmt::cull_mode_e::CullNone; });
       const Run on = run_rtl(on_s, cfg), off = run_rtl(off_s, cfg);
-      Saving v;
-      v.name = "back-face culling";
-      v.label = "back-face culling";
-      v.how = "cull mode back: rs_cull drops back faces";
-      v.off_how = "cull mode none";
-      v.cycles_on = on.cycles;
-      v.cycles_off = off.cycles;
-      v.rtl_on = on.seconds;
-      v.rtl_off = off.seconds;
+      Saving v = compare("back-face culling", "back-face culling",
+                         "cull mode back: rs_cull drops back faces",
+                         "cull mode none", on, off);
       v.model_on = model_seconds(on_s, cfg);
       v.model_off = model_seconds(off_s, cfg);
       v.what_on = std::to_string(on.counts.triangles_drawn) + " triangles set up, " +
                   std::to_string(on.counts.fragments) + " fragments";
       v.what_off = std::to_string(off.counts.triangles_drawn) + " triangles set up, " +
                    std::to_string(off.counts.fragments) + " fragments";
-      v.same_frame = same_image(on.frame, off.frame);
       savings.push_back(v);
     }
     {
@@ -248,18 +232,11 @@ int cycles(int argc, char** argv) {
         d.depth_func = fmt::depth_func_e::DepthAlways;
       });
       const Run off = run_rtl(off_s, cfg);
-      Saving v;
-      v.name = "the depth test rejecting fragments";
-      v.label = "depth test";
-      v.how = "the scene's depth test, before the colour write";
-      v.off_how = "depth function ALWAYS: every fragment written";
-      v.cycles_on = base.cycles;
-      v.cycles_off = off.cycles;
-      v.rtl_on = base.seconds;
-      v.rtl_off = off.seconds;
+      Saving v = compare("the depth test rejecting fragments", "depth test",
+                         "the scene's depth test, before the colour write",
+                         "depth function ALWAYS: every fragment written", base, off);
       v.what_on = std::to_string(base.counts.depth_pass) + " colour writes";
       v.what_off = std::to_string(off.counts.depth_pass) + " colour writes";
-      v.same_frame = same_image(base.frame, off.frame);
       v.frame_matters = false;
       savings.push_back(v);
     }
@@ -269,22 +246,15 @@ int cycles(int argc, char** argv) {
       const ClipStream on_s = with_states(s, [](DrawState& d) { d.attrs = {"depth", "color"}; });
       const ClipStream off_s = with_states(s, [](DrawState& d) { d.attrs.clear(); });
       const Run on = run_rtl(on_s, cfg), off = run_rtl(off_s, cfg);
-      Saving v;
-      v.name = "attributes a draw does not use";
-      v.label = "unused attributes";
-      v.how = "only depth and colour enabled";
-      v.off_how = "every row of the attribute table enabled";
-      v.cycles_on = on.cycles;
-      v.cycles_off = off.cycles;
-      v.rtl_on = on.seconds;
-      v.rtl_off = off.seconds;
+      Saving v = compare("attributes a draw does not use", "unused attributes",
+                         "only depth and colour enabled",
+                         "every row of the attribute table enabled", on, off);
       v.model_on = model_seconds(on_s, cfg);
       v.model_off = model_seconds(off_s, cfg);
       uint64_t en = 0;
       for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k) en += (attr_rows(on_s.first_state()) >> k) & 1;
       v.what_on = std::to_string(en) + " of " + std::to_string(fmt::NUM_ATTRS) + " rows interpolated";
       v.what_off = std::to_string(fmt::NUM_ATTRS) + " of " + std::to_string(fmt::NUM_ATTRS) + " rows interpolated";
-      v.same_frame = same_image(on.frame, off.frame);
       savings.push_back(v);
     }
     {
@@ -304,21 +274,14 @@ int cycles(int argc, char** argv) {
       sc.leave_out_unseen = false;
       const ClipStream off_s = sc.Render(W, H);
       const Run on = run_rtl(on_s, make_cfg(on_s)), off = run_rtl(off_s, make_cfg(off_s));
-      Saving v;
-      v.name = "objects outside the view never sent";
-      v.label = "objects out of view";
-      v.how = "the host's bounding-sphere test (Scene::leave_out_unseen), on the sphere with three copies out of view";
-      v.off_how = "every object sent: the clipper rejects them triangle by triangle";
-      v.cycles_on = on.cycles;
-      v.cycles_off = off.cycles;
-      v.rtl_on = on.seconds;
-      v.rtl_off = off.seconds;
+      Saving v = compare("objects outside the view never sent", "objects out of view",
+                         "the host's bounding-sphere test (Scene::leave_out_unseen), on the sphere with three copies out of view",
+                         "every object sent: the clipper rejects them triangle by triangle", on, off);
       v.model_on = model_seconds(on_s, make_cfg(on_s));
       v.model_off = model_seconds(off_s, make_cfg(off_s));
       v.what_on = std::to_string(on.counts.triangles_in) + " triangles sent, " +
                   std::to_string(on_s.objects_left_out) + " objects left out";
       v.what_off = std::to_string(off.counts.triangles_in) + " triangles sent";
-      v.same_frame = same_image(on.frame, off.frame);
       savings.push_back(v);
     }
     progress.update(uint64_t(step));
@@ -379,29 +342,29 @@ int cycles(int argc, char** argv) {
     md << "| draw | " << base.cycles << " |\n";
     md << "| structural bound max(triangles " << base.counts.triangles_in << ", rows " << base.counts.rows
        << ", fragments " << base.counts.fragments << ") | " << bound << " |\n";
-    md << "| draw / bound | " << num(double(base.cycles) / double(std::max<uint64_t>(bound, 1)), 4) << " |\n\n";
+    md << "| draw / bound | " << fmt_num(double(base.cycles) / double(std::max<uint64_t>(bound, 1)), 4) << " |\n\n";
     md << "## Units\n\nEach unit of the tap list: *busy* it holds work, *stalled* busy while its output waits on the "
           "next unit, *idle* nothing to do (rs_core_taps' counters). A unit busy nearly all the draw and not stalled "
           "is what bounds it.\n\n";
     md << "| unit | busy | stalled | idle |\n| --- | --- | --- | --- |\n";
     for (int i = 0; i < fmt::NUM_TAP_UNITS; ++i) {
       const uint64_t busy = base.taps.busy[i], stall = base.taps.stalled[i];
-      auto pct = [&](uint64_t v) { return num(100.0 * double(v) / double(std::max<uint64_t>(base.cycles, 1)), 3) + " %"; };
+      auto pct = [&](uint64_t v) { return fmt_num(100.0 * double(v) / double(std::max<uint64_t>(base.cycles, 1)), 3) + " %"; };
       md << "| " << fmt::TAP_UNITS[i].name << " | " << pct(busy - stall) << " | " << pct(stall) << " | "
          << pct(base.cycles - std::min(busy, base.cycles)) << " |\n";
     }
     md << "\n![](units.png)\n\n## Simulation speed\n\n| run | seconds | Mcycles/s | against the RTL alone |\n"
           "| --- | --- | --- | --- |\n";
-    md << "| RTL alone | " << num(base.seconds) << " | " << num(mcs) << " | 1 |\n";
+    md << "| RTL alone | " << fmt_num(base.seconds) << " | " << fmt_num(mcs) << " | 1 |\n";
     md << "| RTL with the stage checker (RTL = model: " << (checked.bit_exact ? "yes" : "**no**") << ") | "
-       << num(checked.seconds) << " | " << num(double(checked.cycles) / checked.seconds / 1e6) << " | "
-       << num(base.seconds / checked.seconds, 3) << " |\n";
+       << fmt_num(checked.seconds) << " | " << fmt_num(double(checked.cycles) / checked.seconds / 1e6) << " | "
+       << fmt_num(base.seconds / checked.seconds, 3) << " |\n";
     if (wave_seconds >= 0.0)
-      md << "| RTL with a waveform of the whole draw (" << num(double(wave_bytes) / 1e6, 3) << " MB FST) | "
-         << num(wave_seconds) << " | " << num(double(base.cycles) / wave_seconds / 1e6) << " | "
-         << num(base.seconds / wave_seconds, 3) << " |\n";
-    md << "| model alone (" << num(double(mc.fragments) / model_s / 1e6, 3) << " M fragments/s) | " << num(model_s)
-       << " | - | " << num(base.seconds / model_s, 3) << " |\n\n";
+      md << "| RTL with a waveform of the whole draw (" << fmt_num(double(wave_bytes) / 1e6, 3) << " MB FST) | "
+         << fmt_num(wave_seconds) << " | " << fmt_num(double(base.cycles) / wave_seconds / 1e6) << " | "
+         << fmt_num(base.seconds / wave_seconds, 3) << " |\n";
+    md << "| model alone (" << fmt_num(double(mc.fragments) / model_s / 1e6, 3) << " M fragments/s) | " << fmt_num(model_s)
+       << " | - | " << fmt_num(base.seconds / model_s, 3) << " |\n\n";
     md << "Absolute speeds differ between machines; the ratios in the last column hold on one.\n\n";
     md << "## What each leave-out saves\n\nEach saving against a run with it switched off (the same scene, the same "
           "frame unless said).\n\n";
@@ -410,8 +373,8 @@ int cycles(int argc, char** argv) {
     md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const Saving& v : savings)
       md << "| " << v.name << " | " << v.how << " | " << v.off_how << " | " << v.cycles_on << " | " << v.cycles_off
-         << " | " << v.saved_cycles() << " | " << num(v.rtl_on, 3) << " | " << num(v.rtl_off, 3) << " | "
-         << (v.model_on > 0 ? num(v.model_on, 3) : "-") << " | " << (v.model_off > 0 ? num(v.model_off, 3) : "-")
+         << " | " << v.saved_cycles() << " | " << fmt_num(v.rtl_on, 3) << " | " << fmt_num(v.rtl_off, 3) << " | "
+         << (v.model_on > 0 ? fmt_num(v.model_on, 3) : "-") << " | " << (v.model_off > 0 ? fmt_num(v.model_off, 3) : "-")
          << " | " << v.what_on << " | " << v.what_off << " | "
          << (v.same_frame ? "yes" : v.frame_matters ? "**no**" : "no (expected: every fragment written)") << " |\n";
     md << "\nNothing after the depth test costs a clock yet (the colour write takes a fragment a clock), so the "

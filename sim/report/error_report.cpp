@@ -30,6 +30,7 @@
 #include "output/output_dir.hpp"
 #include "output/progress.hpp"
 #include "output/stats.hpp"
+#include "report/common.hpp"
 #include "report/metrics.hpp"
 #include "report/plot.hpp"
 
@@ -59,10 +60,6 @@ const std::set<std::string> kReportFiles = {"report.md",          "report.json",
                                             "ideal.png",          "rmse_vs_cycles.png",  "rmse_vs_seconds.png",
                                             "coverage_vs_cycles.png", "depth_vs_cycles.png", "rmse_vs_level.png"};
 
-std::function<bool(const std::string&)> report_files(const fs::path& dir) {
-  return files_of_earlier_run(dir, "report.json", kReportFiles);
-}
-
 Frame ideal_as_frame(const IdealFrame& f) {
   Frame out(f.width, f.height);
   for (size_t i = 0; i < out.color.size(); ++i) {
@@ -86,13 +83,6 @@ std::vector<Level> parse_levels(const std::vector<std::string>& words) {
   return out;
 }
 
-std::string fmt_double(double v, int digits = 4) {
-  if (std::isinf(v)) return "inf";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", digits, v);
-  return b;
-}
-
 }  // namespace
 
 int error_vs_runtime(int argc, char** argv) {
@@ -113,14 +103,7 @@ int error_vs_runtime(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   int W = 0, H = 0;
-  {
-    char x = 0;
-    std::istringstream in(size);
-    if (!(in >> W >> x >> H) || x != 'x' || !in.eof() || W < 1 || H < 1 || W > 4096 || H > 4096) {
-      std::cerr << "rastersim: error: --size " << size << ": want WxH with each side in 1..4096\n";
-      return 2;
-    }
-  }
+  if (!parse_viewport(size, W, H)) return 2;
   std::vector<Level> levels;
   try {
     levels = parse_levels(level_words);
@@ -131,12 +114,7 @@ int error_vs_runtime(int argc, char** argv) {
   }
 
   std::optional<OutputDir> out;
-  try {
-    out.emplace(out_dir, report_files(fs::absolute(out_dir).lexically_normal()), overwrite);
-  } catch (const OutputPathError& e) {
-    std::cerr << "rastersim: error: --out " << out_dir << ": " << e.what() << "\n";
-    return 1;
-  }
+  if (!open_report_dir(out, out_dir, kReportFiles, overwrite)) return 1;
 
   try {
     // The ideal frame: the same camera, light and material, the analytic surface.
@@ -148,7 +126,7 @@ int error_vs_runtime(int argc, char** argv) {
     const double ideal_seconds = since(t0);
     write_color_png(out->path("ideal.png"), ideal_as_frame(ideal));
     std::cerr << "rastersim report: ideal " << W << "x" << H << ", " << samples * samples
-              << " samples per pixel: " << fmt_double(ideal_seconds, 3) << " s\n";
+              << " samples per pixel: " << fmt_num(ideal_seconds, 3) << " s\n";
 
     std::vector<Point> points;
     nlohmann::json files = nlohmann::json::array();
@@ -203,7 +181,7 @@ int error_vs_runtime(int argc, char** argv) {
       write_color_png(out->path(png), rf);
       files.push_back(png);
       progress.note("rastersim report: " + name + ": " + std::to_string(p.triangles) + " triangles, " +
-                    std::to_string(p.cycles) + " cycles, RMSE " + fmt_double(p.error.color_rmse) +
+                    std::to_string(p.cycles) + " cycles, RMSE " + fmt_num(p.error.color_rmse) +
                     " LSB, coverage wrong " + std::to_string(p.error.coverage_wrong) +
                     (p.bit_exact ? "" : "  RTL AND MODEL DIFFER"));
       progress.update(done);
@@ -221,7 +199,7 @@ int error_vs_runtime(int argc, char** argv) {
           << p.fragments << "," << p.cycles << "," << p.bound << "," << p.rtl_seconds << "," << p.model_seconds << ","
           << (p.bit_exact ? 1 : 0) << "," << p.error.coverage_wrong << "," << p.error.coverage_missing << ","
           << p.error.coverage_extra << "," << p.error.color_rmse << "," << p.error.color_max << ","
-          << fmt_double(p.error.psnr_db, 6) << "," << p.error.depth_pixels << "," << p.error.depth_mean << ","
+          << fmt_num(p.error.psnr_db, 6) << "," << p.error.depth_pixels << "," << p.error.depth_mean << ","
           << p.error.depth_max << "\n";
     csv.close();
     if (!csv) throw std::runtime_error("cannot write " + out->path("points.csv"));
@@ -267,7 +245,7 @@ int error_vs_runtime(int argc, char** argv) {
       for (Series& e : extra) pl.series.push_back(std::move(e));
       if (raycast_line) {
         Series r;
-        r.label = "ray casting: pixels x objects x (lights + 1) = " + fmt_double(raycast, 3) + " steps";
+        r.label = "ray casting: pixels x objects x (lights + 1) = " + fmt_num(raycast, 3) + " steps";
         double lo = INFINITY, hi = 0.0;
         for (double v : y)
           if (v > 0.0) lo = std::min(lo, v), hi = std::max(hi, v);
@@ -283,7 +261,7 @@ int error_vs_runtime(int argc, char** argv) {
       write_loglog_png(out->path(file), pl);
     };
     plot_vs("rmse_vs_cycles.png", "Colour error against cycles (" + scene + ")", "RTL cycles",
-            "colour RMSE (UNORM8 LSB)", cyc, rmse, {"fitted slope " + fmt_double(slope_cyc, 3)}, true);
+            "colour RMSE (UNORM8 LSB)", cyc, rmse, {"fitted slope " + fmt_num(slope_cyc, 3)}, true);
     plot_vs("rmse_vs_seconds.png", "Colour error against simulation time (" + scene + ")", "RTL simulation seconds",
             "colour RMSE (UNORM8 LSB)", sec, rmse, {}, false);
     plot_vs("coverage_vs_cycles.png", "Silhouette pixels wrong against cycles (" + scene + ")", "RTL cycles",
@@ -292,7 +270,7 @@ int error_vs_runtime(int argc, char** argv) {
             "largest depth error (UNORM24 LSB)", cyc, dmax, {}, false);
     plot_vs("rmse_vs_level.png", "Error against the tessellation level N (" + scene + ")", "N (N x N/2 grid)",
             "colour RMSE (LSB); silhouette pixels wrong", nn, rmse,
-            {"RMSE slope " + fmt_double(slope_n, 3) + ", coverage slope " + fmt_double(slope_cov_n, 3),
+            {"RMSE slope " + fmt_num(slope_n, 3) + ", coverage slope " + fmt_num(slope_cov_n, 3),
              "(a tessellation error falls as N^-2)"},
             false, false, {Series{"silhouette pixels wrong", nn, cov, 4}});
 
@@ -304,7 +282,7 @@ int error_vs_runtime(int argc, char** argv) {
     md << "Each tessellation level of the scene's surface rendered by the RTL and the model, its frame "
           "compared at the pixel centres with the ideal frame: the analytic surface ray-cast in double "
           "precision, with the same camera, light and material, shaded per pixel (Blinn-Phong), "
-       << samples * samples << " coverage samples per pixel (`ideal.png`, " << fmt_double(ideal_seconds, 3)
+       << samples * samples << " coverage samples per pixel (`ideal.png`, " << fmt_num(ideal_seconds, 3)
        << " s). Colour is the RMSE and maximum over R, G, B of every pixel in UNORM8 LSBs; depth in "
           "UNORM24 LSBs where both frames cover the centre.\n\n";
     md << "RTL and model frames " << (all_exact ? "identical at every level" : "DIFFER at some level") << ".\n\n";
@@ -313,16 +291,16 @@ int error_vs_runtime(int argc, char** argv) {
     md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const Point& p : points)
       md << "| " << p.level.name() << " | " << p.triangles << " | " << p.drawn << " | " << p.fragments << " | "
-         << p.cycles << " | " << fmt_double(double(p.cycles) / double(std::max<uint64_t>(p.bound, 1)), 3) << " | "
-         << fmt_double(p.rtl_seconds, 3) << " | " << fmt_double(p.model_seconds, 3) << " | "
-         << p.error.coverage_wrong << " | " << fmt_double(p.error.color_rmse, 3) << " | "
-         << fmt_double(p.error.color_max, 3) << " | " << fmt_double(p.error.psnr_db, 3) << " | "
-         << fmt_double(p.error.depth_mean, 3) << " | " << fmt_double(p.error.depth_max, 3) << " |\n";
-    md << "\nFitted log-log slopes against N: colour RMSE " << fmt_double(slope_n, 3) << ", silhouette pixels "
-       << fmt_double(slope_cov_n, 3) << " (a tessellation error falls as N^-2 until the pipeline's own "
-       << "rounding and the per-vertex shading dominate); colour RMSE against cycles " << fmt_double(slope_cyc, 3)
+         << p.cycles << " | " << fmt_num(double(p.cycles) / double(std::max<uint64_t>(p.bound, 1)), 3) << " | "
+         << fmt_num(p.rtl_seconds, 3) << " | " << fmt_num(p.model_seconds, 3) << " | "
+         << p.error.coverage_wrong << " | " << fmt_num(p.error.color_rmse, 3) << " | "
+         << fmt_num(p.error.color_max, 3) << " | " << fmt_num(p.error.psnr_db, 3) << " | "
+         << fmt_num(p.error.depth_mean, 3) << " | " << fmt_num(p.error.depth_max, 3) << " |\n";
+    md << "\nFitted log-log slopes against N: colour RMSE " << fmt_num(slope_n, 3) << ", silhouette pixels "
+       << fmt_num(slope_cov_n, 3) << " (a tessellation error falls as N^-2 until the pipeline's own "
+       << "rounding and the per-vertex shading dominate); colour RMSE against cycles " << fmt_num(slope_cyc, 3)
        << ".\n\n";
-    md << "For scale, the lecture's ray-casting cost: pixels x objects x (lights + 1) = " << fmt_double(raycast, 4)
+    md << "For scale, the lecture's ray-casting cost: pixels x objects x (lights + 1) = " << fmt_num(raycast, 4)
        << " intersection steps per frame.\n\n";
     md << "![](rmse_vs_cycles.png)\n![](rmse_vs_seconds.png)\n![](coverage_vs_cycles.png)\n"
           "![](depth_vs_cycles.png)\n![](rmse_vs_level.png)\n";

@@ -2,6 +2,8 @@
 // order: what each is, the stream it draws and the checks of its own.
 #include "report/stability.hpp"
 
+#include "report/common.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -50,12 +52,6 @@ void quad(std::vector<ClipTriangle>& out, const ClipVertex& a, const ClipVertex&
 }
 
 vec4 grey(double t) { return vec4(float(t), float(1.0 - t), float(0.5 * t + 0.25), 1.0f); }
-
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
-}
 
 // ---- Checks of a case's own
 Check no_fragments() {
@@ -110,7 +106,7 @@ Check no_holes(int x0, int y0, int x1, int y1) {
 Check exact_values(fmt::attr_group_e g, const std::string& name) {
   return {name + " exact (0 LSB)", [g, name](const CaseRun& r) {
             const double e = r.max_error[size_t(g)];
-            return Verdict{name + " " + num(e) + " LSB", e == 0.0};
+            return Verdict{name + " " + fmt_num(e) + " LSB", e == 0.0};
           }};
 }
 Check no_overflow() {

@@ -25,6 +25,7 @@
 #include "output/output_dir.hpp"
 #include "output/progress.hpp"
 #include "output/stats.hpp"
+#include "report/common.hpp"
 #include "report/plot.hpp"
 #include "report/report.hpp"
 #include "report/stability.hpp"
@@ -45,12 +46,6 @@ const char* const kGroupNames[] = {"depth", "1/w", "colour", "texcoord", "normal
 constexpr size_t kGroups = sizeof kGroupNames / sizeof kGroupNames[0];
 static_assert(kGroups == size_t(fmt::attr_group_e::AttrGeneric) + 1, "a name for every attr_group_e");
 
-std::string num(double v, int digits = 4) {
-  if (std::isinf(v)) return "inf";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", digits, v);
-  return b;
-}
 
 // Every beat of every stream to the checker, and the ones the measures need kept.
 struct Recorder : StageSink {
@@ -171,7 +166,7 @@ std::vector<Check> common_checks() {
                  bool ok = true;
                  for (size_t g = 0; g < kGroups; ++g) {
                    if (r.max_error[g] < 0.0) continue;
-                   m += (m.empty() ? "" : ", ") + std::string(kGroupNames[g]) + " " + num(r.max_error[g], 3);
+                   m += (m.empty() ? "" : ", ") + std::string(kGroupNames[g]) + " " + fmt_num(r.max_error[g], 3);
                    ok = ok && r.max_error[g] <= 1.0;
                  }
                  return Verdict{m.empty() ? "no fragment" : "max " + m + " LSB", ok};
@@ -336,7 +331,7 @@ int stability(int argc, char** argv) {
   const std::vector<ZfightCase> zall = zfight_cases();
   if (list) {
     for (const StabilityCase& c : all) std::cout << c.name << "  [" << c.group << "]  " << c.what << "\n";
-    for (const ZfightCase& z : zall) std::cout << z.name << "  [zfight]  fp/bp = " << num(z.ratio) << "\n";
+    for (const ZfightCase& z : zall) std::cout << z.name << "  [zfight]  fp/bp = " << fmt_num(z.ratio) << "\n";
     return 0;
   }
   if (out_dir.empty()) {
@@ -378,13 +373,7 @@ int stability(int argc, char** argv) {
     if (chosen(z.name, "zfight")) zcases.push_back(&z);
 
   std::optional<OutputDir> out;
-  try {
-    out.emplace(out_dir, files_of_earlier_run(fs::absolute(out_dir).lexically_normal(), "report.json", kFiles),
-                overwrite);
-  } catch (const OutputPathError& e) {
-    std::cerr << "rastersim: error: --out " << out_dir << ": " << e.what() << "\n";
-    return 1;
-  }
+  if (!open_report_dir(out, out_dir, kFiles, overwrite)) return 1;
 
   try {
     const uint64_t steps = cases.size() + zcases.size() * uint64_t(distances);
@@ -470,7 +459,7 @@ int stability(int argc, char** argv) {
       pl.ylabel = "smallest separation the depth test resolves";
       int colour = 2;
       for (const ZResult& z : zres) {
-        Series m{"measured, fp/bp = " + num(z.zc.ratio, 2), {}, {}, colour};
+        Series m{"measured, fp/bp = " + fmt_num(z.zc.ratio, 2), {}, {}, colour};
         Series f{"formula s^2 (bp - fp) / (fp bp (2^24 - 1))", {}, {}, colour, true, false, true};
         for (const ZPoint& p : z.points) {
           if (std::isfinite(p.resolved)) m.x.push_back(p.s), m.y.push_back(p.resolved);
@@ -509,10 +498,10 @@ int stability(int argc, char** argv) {
     for (const ZResult& z : zres) {
       double worst = 0;
       for (const ZPoint& p : z.points) worst = std::max(worst, p.resolved / (2.0 * (p.delta + p.step)));
-      md << "| " << z.zc.name << " | fp/bp = " << num(z.zc.ratio, 2) << " (fp " << num(z.fp) << ", bp "
-         << num(z.zc.bp) << "): two face-on planes, the nearer drawn second, at " << z.points.size()
+      md << "| " << z.zc.name << " | fp/bp = " << fmt_num(z.zc.ratio, 2) << " (fp " << fmt_num(z.fp) << ", bp "
+         << fmt_num(z.zc.bp) << "): two face-on planes, the nearer drawn second, at " << z.points.size()
          << " distances | resolvable separation <= 2 (delta(s) + q(s)) at every distance | worst "
-         << num(worst, 3) << " of the bound, " << z.probes << " probes | " << (z.bit_exact ? "yes" : "**no**")
+         << fmt_num(worst, 3) << " of the bound, " << z.probes << " probes | " << (z.bit_exact ? "yes" : "**no**")
          << " | - | - | " << (z.pass ? "pass" : "**FAIL**") << " |\n";
     }
     md << "\n## Z-fighting: the resolvable depth difference against distance\n\n"
@@ -528,8 +517,8 @@ int stability(int argc, char** argv) {
     md << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const ZResult& z : zres)
       for (const ZPoint& p : z.points)
-        md << "| " << z.zc.name << " | " << num(p.s) << " | " << num(p.delta) << " | " << num(p.step) << " | "
-           << num(p.resolved) << " | " << num(p.resolved / p.delta, 3) << " | " << num(p.resolved_min) << " | "
+        md << "| " << z.zc.name << " | " << fmt_num(p.s) << " | " << fmt_num(p.delta) << " | " << fmt_num(p.step) << " | "
+           << fmt_num(p.resolved) << " | " << fmt_num(p.resolved / p.delta, 3) << " | " << fmt_num(p.resolved_min) << " | "
            << (p.pass ? "yes" : "**no**") << " |\n";
     if (!zres.empty()) md << "\n![](zfight.png)\n";
     for (const CaseResult& r : results)
