@@ -221,6 +221,16 @@ void write_triangle_file(const std::string& path, const ClipStream& stream) {
     for (const ClipVertex& v : tri.v) {
       for (int c = 0; c < 4; ++c) ok = ok && std::fprintf(f, " %.9g", static_cast<double>(v.rgba[c])) > 0;
     }
+    // The other per-vertex values, each group after its word (a float reads back exactly from %.9g).
+    ok = ok && std::fputs(" uv", f) >= 0;
+    for (const ClipVertex& v : tri.v)
+      for (int c = 0; c < 2; ++c) ok = ok && std::fprintf(f, " %.9g", static_cast<double>(v.uv[c])) > 0;
+    ok = ok && std::fputs(" normal", f) >= 0;
+    for (const ClipVertex& v : tri.v)
+      for (int c = 0; c < 3; ++c) ok = ok && std::fprintf(f, " %.9g", static_cast<double>(v.normal[c])) > 0;
+    ok = ok && std::fputs(" generic", f) >= 0;
+    for (const ClipVertex& v : tri.v)
+      for (int c = 0; c < 3; ++c) ok = ok && std::fprintf(f, " %.9g", static_cast<double>(v.generic[c])) > 0;
     ok = ok && std::fputc('\n', f) != EOF;
   }
   ok = ok && std::fflush(f) == 0 && !std::ferror(f);
@@ -231,6 +241,11 @@ void write_triangle_file(const std::string& path, const ClipStream& stream) {
     throw std::runtime_error("cannot write '" + path + "': " + std::strerror(ok ? errno : saved_errno));
   }
 }
+
+namespace {
+// The words that open a 'tri' line's attribute groups.
+bool is_group_word(std::string_view t) { return t == "uv" || t == "normal" || t == "generic"; }
+}  // namespace
 
 ClipStream read_triangle_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -287,11 +302,14 @@ ClipStream read_triangle_file(const std::string& path) {
       have_draw = true;
     } else if (key == "tri") {
       if (!have_viewport) ctx.fail("missing 'viewport W H' line before the first triangle");
-      if (nargs < 12) ctx.fail("missing numbers: 'tri' needs 12 (or 24 with colours), got " + std::to_string(nargs));
-      if (nargs > 12 && nargs < 24) {
-        ctx.fail("missing colour numbers: 'tri' with colours needs 24 numbers, got " + std::to_string(nargs));
+      // The numbers before the first attribute group (uv, normal, generic): 12 or 24.
+      std::size_t nnum = 0;
+      while (nnum < nargs && !is_group_word(tok[1 + nnum])) ++nnum;
+      if (nnum < 12) ctx.fail("missing numbers: 'tri' needs 12 (or 24 with colours), got " + std::to_string(nnum));
+      if (nnum > 12 && nnum < 24) {
+        ctx.fail("missing colour numbers: 'tri' with colours needs 24 numbers, got " + std::to_string(nnum));
       }
-      if (nargs > 24) ctx.fail("extra numbers: 'tri' takes 12 or 24, got " + std::to_string(nargs));
+      if (nnum > 24) ctx.fail("extra numbers: 'tri' takes 12 or 24, got " + std::to_string(nnum));
       ClipTriangle tri;
       static const char* kPosName[4] = {"x", "y", "z", "w"};
       static const char* kColName[4] = {"r", "g", "b", "a"};
@@ -301,7 +319,7 @@ ClipStream read_triangle_file(const std::string& path) {
           tri.v[v].pos[c] = parse_number(tok[1 + 4 * v + c], ctx, what);
         }
       }
-      if (nargs == 24) {
+      if (nnum == 24) {
         for (int v = 0; v < 3; ++v) {
           for (int c = 0; c < 4; ++c) {
             const std::string what = "vertex " + std::to_string(v) + " colour " + kColName[c];
@@ -312,7 +330,37 @@ ClipStream read_triangle_file(const std::string& path) {
           }
         }
       }
-      for (ClipVertex& v : tri.v) derive_surface_values(v);  // the file has no columns for them (yet)
+      // Values a group does not give are a fixed function of the position, as before the groups.
+      for (ClipVertex& v : tri.v) derive_surface_values(v);
+      bool seen[3] = {false, false, false};
+      for (std::size_t i = 1 + nnum; i < tok.size();) {
+        const std::string_view word = tok[i];
+        const int g = word == "uv" ? 0 : word == "normal" ? 1 : word == "generic" ? 2 : -1;
+        if (g < 0) ctx.fail("unknown word " + quoted(word) + " after the numbers (expected uv, normal or generic)");
+        if (seen[g]) ctx.fail("'" + std::string(word) + "' appears twice");
+        seen[g] = true;
+        const int per = g == 0 ? 2 : 3;  // components per vertex
+        std::size_t n = 0;
+        while (i + 1 + n < tok.size() && !is_group_word(tok[i + 1 + n])) ++n;
+        if (n != std::size_t(3 * per)) {
+          ctx.fail("'" + std::string(word) + "' needs " + std::to_string(3 * per) + " numbers (" + std::to_string(per) +
+                   " per vertex), got " + std::to_string(n));
+        }
+        const double lo = g == 1 ? -1.0 : 0.0;
+        for (int v = 0; v < 3; ++v)
+          for (int c = 0; c < per; ++c) {
+            const std::string what = "vertex " + std::to_string(v) + " " + std::string(word) + " " + std::to_string(c);
+            const std::string_view t = tok[i + 1 + std::size_t(per * v + c)];
+            const double x = parse_number(t, ctx, what);
+            if (x < lo || x > 1.0) {
+              ctx.fail(what + " = " + printable(t) + " outside [" + (g == 1 ? "-1" : "0") + ", 1]");
+            }
+            if (g == 0) tri.v[v].uv[c] = float(x);
+            if (g == 1) tri.v[v].normal[c] = float(x);
+            if (g == 2) tri.v[v].generic[c] = float(x);
+          }
+        i += 1 + n;
+      }
       stream.tris.push_back(tri);
     } else {
       ctx.fail("unknown keyword " + quoted(key) + " (expected viewport, cull, draw or tri)");

@@ -35,8 +35,8 @@ std::string write_text(const std::string& tag, const std::string& text) {
   return path;
 }
 
-// What the file holds, positions and colours, reads back bit for bit; the
-// vertex's other values (no columns yet) are derive_surface_values() of the position.
+// What the file holds reads back bit for bit: positions, colours and the
+// other per-vertex values (the uv, normal and generic groups the writer adds).
 void expect_same_bits(const ClipStream& a, const ClipStream& b) {
   EXPECT_EQ(a.width, b.width);
   EXPECT_EQ(a.height, b.height);
@@ -47,9 +47,7 @@ void expect_same_bits(const ClipStream& a, const ClipStream& b) {
       const ClipVertex &u = a.tris[t].v[i], &v = b.tris[t].v[i];
       ASSERT_EQ(std::memcmp(&u.pos, &v.pos, sizeof u.pos), 0) << "triangle " << t << " vertex " << i;
       ASSERT_EQ(std::memcmp(&u.rgba, &v.rgba, sizeof u.rgba), 0) << "triangle " << t << " vertex " << i;
-      ClipVertex d = v;
-      derive_surface_values(d);
-      ASSERT_TRUE(d.uv == v.uv && d.normal == v.normal && d.generic == v.generic) << "triangle " << t << " vertex " << i;
+      ASSERT_TRUE(u.uv == v.uv && u.normal == v.normal && u.generic == v.generic) << "triangle " << t << " vertex " << i;
     }
 }
 
@@ -61,6 +59,52 @@ TEST(TriangleFile, RoundTripsEverySceneBitExactly) {
     EXPECT_FALSE(fs::exists(path + ".tmp"));
     expect_same_bits(s, read_triangle_file(path));
     fs::remove(path);
+  }
+}
+
+// The attribute groups of a 'tri' line: each after its word, in any order,
+// each at most once; a group left out is derive_surface_values() of the
+// position, as in a file without groups; bad groups name what is wrong.
+TEST(TriangleFile, AttributeGroupsGiveTheOtherPerVertexValues) {
+  const std::string path = write_text("groups", "viewport 8 8\n"
+      "tri 0 0 0 1 1 0 0 1 0 1 0 1 normal 0 0 1 -1 0 0 0 0.6 -0.8 uv 0.25 0.5 1 0 0 1\n"
+      "tri 0 0 0 1 1 0 0 1 0 1 0 1 1 0 0 1 0 1 0 1 0 0 1 1 generic 0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.8 0.9\n");
+  const ClipStream s = read_triangle_file(path);
+  ASSERT_EQ(s.tris.size(), 2u);
+  EXPECT_EQ(s.tris[0].v[0].uv, glm::vec2(0.25f, 0.5f));
+  EXPECT_EQ(s.tris[0].v[2].uv, glm::vec2(0.0f, 1.0f));
+  EXPECT_EQ(s.tris[0].v[1].normal, glm::vec3(-1.0f, 0.0f, 0.0f));
+  EXPECT_EQ(s.tris[0].v[2].normal, glm::vec3(0.0f, 0.6f, -0.8f));
+  ClipVertex d = s.tris[0].v[1];
+  derive_surface_values(d);
+  EXPECT_EQ(s.tris[0].v[1].generic, d.generic);  // not given: derived from the position
+  EXPECT_EQ(s.tris[1].v[2].generic, glm::vec3(0.7f, 0.8f, 0.9f));
+  EXPECT_EQ(s.tris[1].v[0].rgba, glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));
+  // What the writer writes reads back the same.
+  const std::string again = scratch("groups_again");
+  write_triangle_file(again, s);
+  expect_same_bits(s, read_triangle_file(again));
+  fs::remove(path);
+  fs::remove(again);
+  struct Bad {
+    std::string line, words;
+  };
+  const std::string p12 = "tri 0 0 0 1 1 0 0 1 0 1 0 1";
+  for (const Bad& b : {Bad{p12 + " uv 0 0 0 0 0", "'uv' needs 6 numbers (2 per vertex), got 5"},
+                       Bad{p12 + " normal 0 0 1 0 0 1 0 0 1 0", "'normal' needs 9 numbers (3 per vertex), got 10"},
+                       Bad{p12 + " uv 0 0 0 0 0 0 uv 0 0 0 0 0 0", "'uv' appears twice"},
+                       Bad{p12 + " uv 0 0 0 0 0 1.5", "vertex 2 uv 1 = 1.5 outside [0, 1]"},
+                       Bad{p12 + " normal 0 0 -1.5 0 0 1 0 0 1", "vertex 0 normal 2 = -1.5 outside [-1, 1]"},
+                       Bad{p12 + " 1 0 0 1 uv 0 0 0 0 0 0", "missing colour numbers"}}) {
+    const std::string bad = write_text("badgroup", "viewport 8 8\n" + b.line + "\n");
+    try {
+      read_triangle_file(bad);
+      ADD_FAILURE() << b.line << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(":2: "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(b.words), std::string::npos) << e.what();
+    }
+    fs::remove(bad);
   }
 }
 
