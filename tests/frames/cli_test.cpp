@@ -525,8 +525,8 @@ TEST_F(FramesCli, DumpedTrianglesRenderTheSameFrame) {
     EXPECT_EQ(a.u32, b.u32);
     EXPECT_EQ(a.f32, b.f32);
   }
-  // The stream read back is the scene's, bit for bit, in what the file holds
-  // (positions and colours; the other vertex values have no columns yet).
+  // The stream read back is the scene's, bit for bit: positions, colours and
+  // the other vertex values (the uv, normal and generic groups).
   const ClipStream s = read_triangle_file(dump.string());
   const ClipStream scene = build_scene("sphere", 160, 120);
   ASSERT_EQ(s.tris.size(), scene.tris.size());
@@ -535,6 +535,7 @@ TEST_F(FramesCli, DumpedTrianglesRenderTheSameFrame) {
     for (int i = 0; i < 3; ++i) {
       ASSERT_EQ(std::memcmp(&s.tris[t].v[i].pos, &scene.tris[t].v[i].pos, sizeof(glm::dvec4)), 0) << t;
       ASSERT_EQ(std::memcmp(&s.tris[t].v[i].rgba, &scene.tris[t].v[i].rgba, sizeof(glm::vec4)), 0) << t;
+      ASSERT_EQ(std::memcmp(&s.tris[t].v[i], &scene.tris[t].v[i], sizeof(ClipVertex)), 0) << t;
     }
 }
 
