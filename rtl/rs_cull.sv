@@ -30,8 +30,6 @@ module rs_cull
 
   screen_tri_t tri_i;
   area_t       dx1, dy1, dx2, dy2, area2;
-  cull_tri_t   culled;
-  cull_beat_t  out;
   logic        is_prim, keep, drop_face, reg_ready;
   cull_mode_e  mode_q;
   draw_state_t in_state;
@@ -45,21 +43,6 @@ module rs_cull
   assign dx2   = area_t'(tri_i.v[2].x) - area_t'(tri_i.v[0].x);
   assign dy2   = area_t'(tri_i.v[2].y) - area_t'(tri_i.v[0].y);
   assign area2 = dx1 * dy2 - dx2 * dy1;
-
-  always_comb begin
-    culled.tri_id = tri_i.tri_id;
-    culled.v      = tri_i.v;
-    culled.area2  = area2;
-    if (area2 < 0) begin
-      culled.v[1]  = tri_i.v[2];
-      culled.v[2]  = tri_i.v[1];
-      culled.area2 = -area2;
-    end
-    // (if, not ?:, so that the simulator builds only the beat it sends; see rs_formats.def)
-    out.kind = beat_i.kind;
-    if (is_prim) out.body = $bits(out.body)'(culled);
-    else         out.body = $bits(out.body)'(in_state);
-  end
 
   // area2 > 0: a back face; area2 < 0: a front face.
   assign drop_face   = (area2 > 0 && mode_q == CullBack) || (area2 < 0 && mode_q == CullFront);
@@ -75,19 +58,38 @@ module rs_cull
     else if (valid_i && ready_o && !is_prim)   mode_q <= in_state.cull_mode;
   end
 
-  rs_stream_reg #(
-    .data_t(cull_beat_t)
-  ) u_reg (
-    .clk_i,
-    .rst_ni,
-    .valid_i(valid_i && keep),
-    .ready_o(reg_ready),
-    .data_i (out),
-    .valid_o,
-    .ready_i,
-    .data_o (beat_o)
-  );
+  // The output register. The beat it takes is formed in its enable branch
+  // (the vertices reordered for a front face): a simulator builds it only in
+  // the clock a beat is taken, not in every clock one waits (README).
+  logic valid_q;
+  cull_beat_t beat_q;
+  assign reg_ready = !valid_q || ready_i;
 
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni)        valid_q <= 1'b0;
+    else if (reg_ready) valid_q <= valid_i && keep;
+  end
+
+  always_ff @(posedge clk_i) begin
+    if (reg_ready && valid_i && keep) begin
+      automatic cull_tri_t culled;
+      culled.tri_id = tri_i.tri_id;
+      culled.v      = tri_i.v;
+      culled.area2  = area2;
+      if (area2 < 0) begin
+        culled.v[1]  = tri_i.v[2];
+        culled.v[2]  = tri_i.v[1];
+        culled.area2 = -area2;
+      end
+      beat_q.kind <= beat_i.kind;
+      // (if, not ?:, so that the simulator builds only the beat it sends; see rs_formats.def)
+      if (is_prim) beat_q.body <= $bits(beat_q.body)'(culled);
+      else         beat_q.body <= $bits(beat_q.body)'(in_state);
+    end
+  end
+
+  assign valid_o = valid_q;
+  assign beat_o  = beat_q;
   assign busy_o = valid_o;
 
   // The token's fields that are other units'. A lint sink, not traced: with

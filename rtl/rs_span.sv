@@ -40,69 +40,39 @@ module rs_span
   setup_tri_t             tri_q;             // edges and planes advance in place, row by row
   logic [FB_DIM_BITS-1:0] y_q;
   logic                   tok_q;             // a token waits to leave
-  draw_state_t            state_q;           // the last token's state: the draw of tri_q
+  logic [NUM_ATTRS-1:0]   attr_en_q;         // the last token's rows: the draw of tri_q
   setup_tri_t             tri_i;
   logic                   in_prim;
   assign tri_i   = setup_tri_t'(beat_i.body[$bits(setup_tri_t)-1:0]);
   assign in_prim = beat_i.kind == BeatPrim;
+  draw_state_t            in_state;          // the token offered
+  assign in_state = draw_state_t'(beat_i.body[$bits(draw_state_t)-1:0]);
 
   // ---------------------------------------------------------------------------
-  // This row's span
+  // The current row's span, computed when the row is loaded or stepped to
   // ---------------------------------------------------------------------------
-  bound_t lo, hi;
-  logic   row_ok, last_row, emit;
-  logic [FB_DIM_BITS-1:0] lo_off;  // x0 of the span relative to the box
-  span_t  span;
-  always_comb begin
-    lo     = bound_t'(tri_q.x0);
-    hi     = bound_t'(tri_q.x1);
-    row_ok = 1'b1;
-    for (int e = 0; e < 3; e++) begin
-      unique case (tri_q.edges[e].kind)
-        EdgeLo:  if (-bound_t'(tri_q.edges[e].q) > lo) lo = -bound_t'(tri_q.edges[e].q);
-        EdgeHi:  if (bound_t'(tri_q.edges[e].q) < hi) hi = bound_t'(tri_q.edges[e].q);
-        EdgeRow: if (tri_q.edges[e].q < 0) row_ok = 1'b0;
-        default: row_ok = 1'b0;
-      endcase
-    end
-    emit     = active_q && row_ok && lo <= hi;
-    lo_off   = FB_DIM_BITS'(lo) - tri_q.x0;
-    last_row = y_q == tri_q.y1;
-
-    span.tri_id = tri_q.tri_id;
-    span.y      = y_q;
-    span.x0     = FB_DIM_BITS'(lo);
-    span.x1     = FB_DIM_BITS'(hi);
-    for (int k = 0; k < NUM_ATTRS; k++) begin
-      span.start[k] = '0;
-      span.grad[k]  = '0;
-      if (state_q.attr_en[k]) begin
-        // Modulo 2^ATTR_BITS: exact, since the value at a pixel of the span fits.
-        span.start[k] = tri_q.plane[k].c + tri_q.plane[k].a * attr_t'(lo_off);
-        span.grad[k]  = tri_q.plane[k].a;
-      end
-    end
-  end
+  // Registers, not logic after tri_q: a simulator evaluates them only in the
+  // clock a triangle is taken or a row advances, not in every clock a span
+  // waits (the same flops and adders, in front of their enable; README).
+  logic       emit_q;      // this row has pixels: its span is in beat_q
+  logic       last_row_q;  // this row is the triangle's last
+  span_beat_t beat_q;      // the span of this row, or the token waiting to leave
+  logic       emit, last_row;
+  assign emit     = active_q && emit_q;
+  assign last_row = last_row_q;
 
   // ---------------------------------------------------------------------------
   // Row stepping and triangle loading
   // ---------------------------------------------------------------------------
-  // Next row's walkers: remainder sum and its carry into the quotient.
-  logic [EDGE_COEF_BITS:0] r_sum [3];
-  logic                    carry [3];
-  always_comb begin
-    for (int e = 0; e < 3; e++) begin
-      r_sum[e] = {1'b0, tri_q.edges[e].r} + {1'b0, tri_q.edges[e].dr};
-      carry[e] = tri_q.edges[e].kind != EdgeRow && r_sum[e] >= {1'b0, tri_q.edges[e].div};
-    end
-  end
-
-  logic advance, free;
-  assign advance = active_q && (!emit || ready_i);
+  logic advance, free, step_row, take_tri, take_tok;
+  assign advance  = active_q && (!emit || ready_i);
   // The triangle register is free for the next beat: empty, or its last row walked this clock;
   // not while a token waits to leave.
-  assign free    = (!active_q || (advance && last_row)) && !tok_q;
-  assign ready_o = free;
+  assign free     = (!active_q || (advance && last_row)) && !tok_q;
+  assign ready_o  = free;
+  assign step_row = active_q && !free && advance;
+  assign take_tri = free && valid_i && in_prim;
+  assign take_tok = free && valid_i && !in_prim;
 
   always_comb begin
     active_d = active_q;
@@ -111,59 +81,92 @@ module rs_span
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      active_q <= 1'b0;
-      tok_q    <= 1'b0;
-      state_q  <= DRAW_STATE_RESET;
+      active_q  <= 1'b0;
+      tok_q     <= 1'b0;
+      attr_en_q <= DRAW_STATE_RESET.attr_en;
     end else begin
       active_q <= active_d;
-      if (ready_o && valid_i && !in_prim) begin
-        tok_q   <= 1'b1;
-        state_q <= draw_state_t'(beat_i.body[$bits(draw_state_t)-1:0]);
+      if (take_tok) begin
+        tok_q     <= 1'b1;
+        attr_en_q <= in_state.attr_en;
       end else if (tok_q && ready_i) begin
         tok_q <= 1'b0;
       end
     end
   end
 
-  // The triangle when taken; its walkers and plane values a row on when advancing.
-  // (The advancing branch, which reads tri_q, comes first: see rs_divider.)
+  // The triangle when taken, or its walkers and plane values a row on when
+  // advancing; then that row's bounds and span. Each walker holds the bound
+  // its edge puts on x at the row; the row's pixels are [lo, hi] within the box.
   always_ff @(posedge clk_i) begin
-    if (active_q && !free) begin
-      if (advance) begin
-        // The next row in full, then one assignment (parts of tri_q written
-        // one by one and read between would each need a shadow copy).
-        automatic setup_tri_t n = tri_q;
+    if (step_row || take_tri) begin
+      // The row in full, then one assignment each (parts of tri_q written one
+      // by one and read between would each need a shadow copy).
+      automatic setup_tri_t             n;
+      automatic logic [FB_DIM_BITS-1:0] ny;
+      automatic bound_t                 lo, hi;
+      automatic logic                   row_ok;
+      automatic logic [FB_DIM_BITS-1:0] lo_off;  // x0 of the span relative to the box
+      automatic span_t                  span;
+      if (take_tri) begin
+        n  = tri_i;
+        ny = tri_i.y0;
+      end else begin
+        n  = tri_q;
+        ny = y_q + 1'b1;
         for (int e = 0; e < 3; e++) begin
-          n.edges[e].q = tri_q.edges[e].q + EDGE_BITS'(tri_q.edges[e].dq) + EDGE_BITS'(carry[e]);
-          n.edges[e].r = EDGE_COEF_BITS'(carry[e] ? r_sum[e] - {1'b0, tri_q.edges[e].div} : r_sum[e]);
+          // Next row's walker: remainder sum and its carry into the quotient.
+          automatic logic [EDGE_COEF_BITS:0] r_sum =
+              {1'b0, tri_q.edges[e].r} + {1'b0, tri_q.edges[e].dr};
+          automatic logic carry =
+              tri_q.edges[e].kind != EdgeRow && r_sum >= {1'b0, tri_q.edges[e].div};
+          n.edges[e].q = tri_q.edges[e].q + EDGE_BITS'(tri_q.edges[e].dq) + EDGE_BITS'(carry);
+          n.edges[e].r = EDGE_COEF_BITS'(carry ? r_sum - {1'b0, tri_q.edges[e].div} : r_sum);
         end
         for (int k = 0; k < NUM_ATTRS; k++) begin
-          if (state_q.attr_en[k]) n.plane[k].c = tri_q.plane[k].c + tri_q.plane[k].b;
+          if (attr_en_q[k]) n.plane[k].c = tri_q.plane[k].c + tri_q.plane[k].b;
         end
-        tri_q <= n;
-        y_q   <= y_q + 1'b1;
       end
-    end else if (free && valid_i && in_prim) begin
-      tri_q <= tri_i;
-      y_q   <= tri_i.y0;
+      lo     = bound_t'(n.x0);
+      hi     = bound_t'(n.x1);
+      row_ok = 1'b1;
+      for (int e = 0; e < 3; e++) begin
+        unique case (n.edges[e].kind)
+          EdgeLo:  if (-bound_t'(n.edges[e].q) > lo) lo = -bound_t'(n.edges[e].q);
+          EdgeHi:  if (bound_t'(n.edges[e].q) < hi) hi = bound_t'(n.edges[e].q);
+          EdgeRow: if (n.edges[e].q < 0) row_ok = 1'b0;
+          default: row_ok = 1'b0;
+        endcase
+      end
+      lo_off      = FB_DIM_BITS'(lo) - n.x0;
+      span.tri_id = n.tri_id;
+      span.y      = ny;
+      span.x0     = FB_DIM_BITS'(lo);
+      span.x1     = FB_DIM_BITS'(hi);
+      for (int k = 0; k < NUM_ATTRS; k++) begin
+        span.start[k] = '0;
+        span.grad[k]  = '0;
+        if (attr_en_q[k]) begin
+          // Modulo 2^ATTR_BITS: exact, since the value at a pixel of the span fits.
+          span.start[k] = n.plane[k].c + n.plane[k].a * attr_t'(lo_off);
+          span.grad[k]  = n.plane[k].a;
+        end
+      end
+      tri_q       <= n;
+      y_q         <= ny;
+      emit_q      <= row_ok && lo <= hi;
+      last_row_q  <= ny == n.y1;
+      beat_q.kind <= BeatPrim;
+      beat_q.body <= $bits(beat_q.body)'(span);
+    end else if (take_tok) begin
+      beat_q.kind <= BeatState;
+      beat_q.body <= $bits(beat_q.body)'(in_state);
     end
   end
 
-  // The first row is read from tri_i when the triangle is taken; the register keeps it unread.
-  // A lint sink, not traced: with neither reader nor trace the simulator drops it.
-  /* verilator tracing_off */
-  logic unused_y0;
-  assign unused_y0 = ^tri_q.y0;
-  /* verilator tracing_on */
-
   assign row_o   = advance;
   assign valid_o = emit || tok_q;
-  // (if, not ?:, so that the simulator builds only the beat it sends; see rs_formats.def)
-  always_comb begin
-    beat_o.kind = tok_q ? BeatState : BeatPrim;
-    if (tok_q) beat_o.body = $bits(beat_o.body)'(state_q);
-    else       beat_o.body = $bits(beat_o.body)'(span);
-  end
+  assign beat_o  = beat_q;
   assign busy_o  = active_q || tok_q;
 
 endmodule
