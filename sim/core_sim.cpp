@@ -232,14 +232,17 @@ CoreSim::TapCounts CoreSim::tap_counts() const {
   // rs_core_taps' counters, inside the model (its instance u_taps).
   const auto& r = *top_->rootp;
   TapCounts c;
+  // Packed arrays of 64-bit counters: element i in words 2 i (low) and 2 i + 1.
+  const auto at = [](const auto& v, int i) { return uint64_t(v[2 * i]) | uint64_t(v[2 * i + 1]) << 32; };
+  const uint64_t clocks = r.rs_core__DOT__u_taps__DOT__clocks_q;
   for (int i = 0; i < fmt::NUM_TAPS; ++i) {
-    c.moved[i] = r.rs_core__DOT__u_taps__DOT__moved_q[i];
-    c.waited[i] = r.rs_core__DOT__u_taps__DOT__waited_q[i];
-    c.empty[i] = r.rs_core__DOT__u_taps__DOT__empty_q[i];
+    c.moved[i] = at(r.rs_core__DOT__u_taps__DOT__moved_q, i);
+    c.waited[i] = at(r.rs_core__DOT__u_taps__DOT__waited_q, i);
+    c.empty[i] = clocks - c.moved[i] - c.waited[i];
   }
   for (int i = 0; i < fmt::NUM_TAP_UNITS; ++i) {
-    c.busy[i] = r.rs_core__DOT__u_taps__DOT__busy_q[i];
-    c.stalled[i] = r.rs_core__DOT__u_taps__DOT__stall_q[i];
+    c.busy[i] = at(r.rs_core__DOT__u_taps__DOT__busy_q, i);
+    c.stalled[i] = at(r.rs_core__DOT__u_taps__DOT__stall_q, i);
   }
   return c;
 }

@@ -913,11 +913,15 @@ void write_sv_taps(const Defs& d, const std::string& src, std::ostream& o) {
       << ")-1:0] beat);  // " << t.producer << " -> " << t.consumer << "\n";
   const size_t nt = d.taps.size(), nu = std::max<size_t>(d.tap_units.size(), 1);
   o << "\n  localparam int NumTaps = " << nt << ";\n  localparam int NumUnits = " << nu << ";\n";
-  o << "  longint unsigned moved_q [NumTaps];   // a beat moved\n"
-       "  longint unsigned waited_q [NumTaps];  // valid, not ready\n"
-       "  longint unsigned empty_q [NumTaps];   // nothing offered\n"
-       "  longint unsigned busy_q [NumUnits];   // the unit holds work\n"
-       "  longint unsigned stall_q [NumUnits];  // ... and its output waits\n";
+  // Packed, each counter stepped only when its event happens: a simulator
+  // writes an unpacked array element by element through delayed copies that it
+  // clears every clock. The clocks nothing was offered on a stream are the
+  // clocks since reset less those a beat moved or waited.
+  o << "  logic [NumTaps-1:0][63:0]  moved_q;   // a beat moved\n"
+       "  logic [NumTaps-1:0][63:0]  waited_q;  // valid, not ready\n"
+       "  logic [NumUnits-1:0][63:0] busy_q;    // the unit holds work\n"
+       "  logic [NumUnits-1:0][63:0] stall_q;   // ... and its output waits\n"
+       "  logic [63:0]               clocks_q;  // clocks since reset\n";
   o << "  logic [NumTaps-1:0] valid, ready;\n  logic [NumUnits-1:0] busy;\n";
   for (size_t i = 0; i < nt; ++i)
     o << "  assign valid[" << i << "] = " << d.taps[i].name << "_valid;\n  assign ready[" << i << "] = " << d.taps[i].name
@@ -929,28 +933,29 @@ void write_sv_taps(const Defs& d, const std::string& src, std::ostream& o) {
     o << "  rs_stream_check #(\n    .data_t(" << t.type << ")\n  ) u_check_" << t.name << " (\n    .clk_i, .rst_ni, .valid_i("
       << t.name << "_valid), .ready_i(" << t.name << "_ready), .data_i(" << t.name << "_beat)\n  );\n";
   o << "\n  always_ff @(posedge clk_i or negedge rst_ni) begin\n    if (!rst_ni) begin\n"
-       "      for (int i = 0; i < NumTaps; i++) begin\n        moved_q[i] <= 0;\n        waited_q[i] <= 0;\n"
-       "        empty_q[i] <= 0;\n      end\n      for (int i = 0; i < NumUnits; i++) begin\n        busy_q[i] <= 0;\n"
-       "        stall_q[i] <= 0;\n      end\n    end else begin\n";
+       "      moved_q  <= '0;\n      waited_q <= '0;\n      busy_q   <= '0;\n      stall_q  <= '0;\n"
+       "      clocks_q <= '0;\n    end else begin\n";
   for (const Tap& t : d.taps)
     o << "      if (" << t.name << "_valid && " << t.name << "_ready) rs_tap_" << t.name << "(" << t.name << "_beat);\n";
-  o << "      for (int i = 0; i < NumTaps; i++) begin\n"
-       "        moved_q[i] <= moved_q[i] + longint'(valid[i] && ready[i]);\n"
-       "        waited_q[i] <= waited_q[i] + longint'(valid[i] && !ready[i]);\n"
-       "        empty_q[i] <= empty_q[i] + longint'(!valid[i]);\n      end\n";
+  o << "      clocks_q <= clocks_q + 1'b1;\n";
+  for (size_t i = 0; i < nt; ++i) {
+    o << "      if (valid[" << i << "] && ready[" << i << "])  moved_q[" << i << "]  <= moved_q[" << i << "] + 1'b1;\n";
+    o << "      if (valid[" << i << "] && !ready[" << i << "]) waited_q[" << i << "] <= waited_q[" << i << "] + 1'b1;\n";
+  }
   for (size_t i = 0; i < d.tap_units.size(); ++i) {
     const TapUnit& u = d.tap_units[i];
-    o << "      busy_q[" << i << "] <= busy_q[" << i << "] + longint'(busy[" << i << "]);\n";
+    o << "      if (busy[" << i << "]) busy_q[" << i << "] <= busy_q[" << i << "] + 1'b1;\n";
     if (u.out >= 0)
-      o << "      stall_q[" << i << "] <= stall_q[" << i << "] + longint'(busy[" << i << "] && valid[" << u.out
-        << "] && !ready[" << u.out << "]);\n";
+      o << "      if (busy[" << i << "] && valid[" << u.out << "] && !ready[" << u.out << "]) stall_q[" << i
+        << "] <= stall_q[" << i << "] + 1'b1;\n";
   }
   o << "    end\n  end\n\n";
   o << "  // what: 0 moved, 1 waited, 2 empty (index: a tap); 3 busy, 4 stalled (index: a tap_unit)\n";
   o << "  export \"DPI-C\" function rs_tap_count;\n";
   o << "  function automatic longint unsigned rs_tap_count(input int what, input int index);\n"
        "    case (what)\n      0: return moved_q[index];\n      1: return waited_q[index];\n"
-       "      2: return empty_q[index];\n      3: return busy_q[index];\n      4: return stall_q[index];\n"
+       "      2: return clocks_q - moved_q[index] - waited_q[index];\n      3: return busy_q[index];\n"
+       "      4: return stall_q[index];\n"
        "      default: return 0;\n    endcase\n  endfunction\n\n";
   o << "endmodule\n/* verilator tracing_on */\n\n";
   o << "bind rs_core rs_core_taps u_taps (.*);\n";
