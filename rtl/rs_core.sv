@@ -1,6 +1,6 @@
 // rs_core: the raster core, from clip-space triangles to the frame buffer.
 //
-//   tri_i (input) -> rs_clipper -> rs_viewport -> rs_cull -> rs_setup -> rs_span -> span FIFO
+//   tri_i (input) -> input register -> rs_clipper -> rs_viewport -> rs_cull -> rs_setup -> rs_span -> span FIFO
 //         -> rs_interp -> rs_depth -> rs_color_write
 //
 // Every arrow is a valid/ready stream of a tagged union from rs_pkg: a
@@ -104,9 +104,29 @@ module rs_core
   // ---------------------------------------------------------------------------
   // Geometry: clipping, division, culling, setup
   // ---------------------------------------------------------------------------
+  // The input register: the host's triangle or token, and its back-pressure
+  // input, are registered before any unit sees them (one clock of latency, a
+  // beat a clock). A simulator evaluates the logic after a top-level input in
+  // every evaluation, twice a clock; the logic after a register once.
+  logic       clip_in_valid, clip_in_ready;
+  clip_beat_t clip_in_beat;
+  rs_stream_reg #(
+    .data_t(clip_beat_t)
+  ) u_in_reg (
+    .clk_i, .rst_ni,
+    .valid_i(input_valid), .ready_o(input_ready), .data_i(input_beat),
+    .valid_o(clip_in_valid), .ready_i(clip_in_ready), .data_o(clip_in_beat)
+  );
+
+  logic wr_stall_q;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) wr_stall_q <= 1'b0;
+    else         wr_stall_q <= wr_stall_i;
+  end
+
   rs_clipper u_clipper (
     .clk_i, .rst_ni,
-    .valid_i(input_valid), .ready_o(input_ready), .beat_i(input_beat), .trivial_i(!cfg_q.no_trivial),
+    .valid_i(clip_in_valid), .ready_o(clip_in_ready), .beat_i(clip_in_beat), .trivial_i(!cfg_q.no_trivial),
     .valid_o(clip_valid), .ready_i(clip_ready), .beat_o(clip_beat),
     .accept_o(ev_clip_accept_o), .reject_o(ev_clip_reject_o), .clip_o(ev_clip_clip_o),
     .clip_busy_o(ev_clip_busy_o), .busy_o(clip_busy)
@@ -214,7 +234,7 @@ module rs_core
   );
 
   rs_color_write u_color_write (
-    .clk_i, .rst_ni, .stall_i(wr_stall_i),
+    .clk_i, .rst_ni, .stall_i(wr_stall_q),
     .valid_i(pass_valid), .ready_o(pass_ready), .beat_i(pass_beat),
     .wr_en_o(c_wr_en), .wr_addr_o(c_wr_addr), .wr_data_o(c_wr_data), .wr_mask_o(c_wr_mask),
     .wr_flags_o(c_wr_flags)
@@ -301,7 +321,7 @@ module rs_core
   end
   assign rb_depth_o = z_rd_flags[rb_bit_q] ? z_rd_data : clr_depth;
 
-  assign idle_o = !(input_valid || clip_busy || vp_gate_busy || vp_busy || cull_busy || setup_gate_busy
+  assign idle_o = !(input_valid || clip_in_valid || clip_busy || vp_gate_busy || vp_busy || cull_busy || setup_gate_busy
                     || setup_busy || span_busy || !fifo_empty || interp_busy || depth_busy || clear_busy);
 
   // ---------------------------------------------------------------------------
@@ -333,6 +353,14 @@ module rs_core
     .data_t(logic)
   ) u_check_clear (
     .clk_i, .rst_ni, .valid_i(clear_valid_i), .ready_i(clear_ready_o), .data_i(1'b0)
+  );
+
+  // The input register's link to rs_clipper (not a stream of the tap list:
+  // the tap "input" is the host's side of the register).
+  rs_stream_check #(
+    .data_t(clip_beat_t)
+  ) u_check_clip_in (
+    .clk_i, .rst_ni, .valid_i(clip_in_valid), .ready_i(clip_in_ready), .data_i(clip_in_beat)
   );
 
   // The gates' links to the units inside them (not streams of the tap list):

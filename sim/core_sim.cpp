@@ -360,10 +360,12 @@ uint64_t CoreSim::draw(const std::vector<fmt::clip_beat_t>& tris, StageSink* sin
         r.rs_core__DOT__u_interp__DOT__x_q < r.rs_core__DOT__u_interp__DOT__x_end_q) {
       // A fragment of the fault's span leaves rs_interp in this clock with
       // another after it. Before the edge that steps the interpolator to the
-      // next pixel: the upset red register is what it adds the gradient to, so
-      // that pixel and the rest of the span come out wrong.
+      // next pixel, the red register's next value is upset (what the edge
+      // loads: the logic in front of it is settled already and is not
+      // evaluated again before the edge), so that pixel and the rest of the
+      // span come out wrong.
       fault_at_ = uint64_t(r.rs_core__DOT__u_interp__DOT__x_q) + 1;
-      r.rs_core__DOT__u_interp__DOT__val_q[fmt::ATTR_R] ^= uint64_t(1) << StallPlan::FAULT_BIT;
+      r.rs_core__DOT__u_interp__DOT__val_d[fmt::ATTR_R] ^= uint64_t(1) << StallPlan::FAULT_BIT;
       fault_done_ = true;
     }
     const bool pass_waits = r.rs_core__DOT__pass_valid && !r.rs_core__DOT__pass_ready;
