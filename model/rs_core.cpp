@@ -101,6 +101,14 @@ std::string group_name(fmt::attr_group_e g) {
 
 }  // namespace
 
+uint64_t texcoord_to_vertex(double u) {
+  static_assert(fmt::TEXCOORD_BITS == fmt::TEX_COORD_INT_BITS + fmt::TEX_COORD_FRAC_BITS,
+                "a texture coordinate row holds u + 16 in TEX_COORD_INT_BITS.TEX_COORD_FRAC_BITS");
+  const double top = double((int64_t(1) << fmt::TEXCOORD_BITS) - 1);
+  const double v = std::nearbyint(std::ldexp(u, int(fmt::TEX_COORD_FRAC_BITS))) + double(fmt::TEX_COORD_BIAS);
+  return uint64_t(std::fmin(std::fmax(v, 0.0), top));
+}
+
 uint64_t attr_rows(const DrawState& s) {
   if (s.attrs.empty()) return (uint64_t(1) << fmt::NUM_ATTRS) - 1;
   uint64_t m = 0;
@@ -163,6 +171,10 @@ fmt::clip_tri_t to_hardware_tri(const ClipStream& s, size_t t) {
         if (!std::isfinite(a))
           throw InputRangeError("triangle " + std::to_string(t) + ", vertex " + std::to_string(i) + ": " + what +
                                 " is not finite");
+        if (fmt::ATTR_GROUP[k] == attr_group_e::AttrTexcoord) {
+          o.attr[k] = texcoord_to_vertex(a);
+          continue;
+        }
         a = std::fmin(std::fmax(a, 0.0f), 1.0f);
         // 1.0 is (2^out_bits - 1) 2^vtx_frac: round to nearest.
         const double scale = double((int64_t(1) << fmt::ATTR_OUT_BITS[k]) - 1) *

@@ -26,12 +26,18 @@ fmt::draw_state_t to_draw_state(const DrawState& s, uint64_t draw_id);
 // The rows of the attribute table the host state uses, a bit per row.
 uint64_t attr_rows(const DrawState& s);
 
+// A texture coordinate u as a texture coordinate row's vertex value: u + 16 in
+// unsigned 5.19 (TEX_COORD_BIAS + u 2^TEX_COORD_FRAC_BITS rounded to nearest),
+// saturated to [0, 2^TEXCOORD_BITS - 1], i.e. u clamped to [-16, 16 - 2^-19].
+uint64_t texcoord_to_vertex(double u);
+
 // Clip space to the CLIP_FRAC_BITS fixed point of clip_tri_t, exactly rounded
 // to the nearest step (ties up). Every SrcVertex row k of the attribute table
 // gets its group's value at component ATTR_COMP[k] (colour rgba, texture
 // coordinate uv, normal biased to (n + 1) / 2, generic), clamped to [0, 1] and
 // rounded to nearest in its vertex format (1.0 = (2^out_bits - 1) 2^vtx_frac:
-// colours 8.16); SrcViewport rows get 0. Throws InputRangeError naming
+// colours 8.16); texture coordinates instead by texcoord_to_vertex() (u in
+// [-16, 16)); SrcViewport rows get 0. Throws InputRangeError naming
 // the triangle for NaN or Inf, or a coordinate outside the accepted clip-space
 // range (-CLIP_INPUT_LIMIT, CLIP_INPUT_LIMIT) once rounded; everything else, vertices behind
 // the eye included, is the clipper's.

@@ -346,14 +346,16 @@ ClipStream read_triangle_file(const std::string& path) {
           ctx.fail("'" + std::string(word) + "' needs " + std::to_string(3 * per) + " numbers (" + std::to_string(per) +
                    " per vertex), got " + std::to_string(n));
         }
-        const double lo = g == 1 ? -1.0 : 0.0;
+        // Texture coordinates in [-16, 16) (the rows' range), normals in [-1, 1], generic values in [0, 1].
+        const double lo = g == 0 ? -16.0 : g == 1 ? -1.0 : 0.0;
+        const double hi = g == 0 ? 16.0 : 1.0;
         for (int v = 0; v < 3; ++v)
           for (int c = 0; c < per; ++c) {
             const std::string what = "vertex " + std::to_string(v) + " " + std::string(word) + " " + std::to_string(c);
             const std::string_view t = tok[i + 1 + std::size_t(per * v + c)];
             const double x = parse_number(t, ctx, what);
-            if (x < lo || x > 1.0) {
-              ctx.fail(what + " = " + printable(t) + " outside [" + (g == 1 ? "-1" : "0") + ", 1]");
+            if (x < lo || (g == 0 ? x >= hi : x > hi)) {
+              ctx.fail(what + " = " + printable(t) + (g == 0 ? " outside [-16, 16)" : g == 1 ? " outside [-1, 1]" : " outside [0, 1]"));
             }
             if (g == 0) tri.v[v].uv[c] = float(x);
             if (g == 1) tri.v[v].normal[c] = float(x);

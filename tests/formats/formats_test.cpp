@@ -60,7 +60,7 @@ void expect_refused(const std::string& text, const std::string& line_tag, const 
 
 // The project's .def with each attribute set of rtl/attrs/, whichever the build chose.
 TEST(FormatsGen, AcceptsTheProjectDefinitionsWithEveryAttributeSet) {
-  const std::pair<const char*, int> sets[] = {{"default", 6}, {"wide", 12}};
+  const std::pair<const char*, int> sets[] = {{"default", 8}, {"wide", 12}};
   for (const auto& [name, rows] : sets) {
     std::string sv, hpp;
     GenResult r = run_gen("", &sv, &hpp, {}, std::string("-DATTRS=") + name, RS_FORMATS_DEF);
@@ -283,11 +283,24 @@ TEST(Formats, AttributeTable) {
   }
   EXPECT_EQ(FRAG_ATTR_BITS, widest) << "max(ATTR_OUT_BITS)";
   EXPECT_EQ(SETUP_PLANE_BITS, VTX_ATTR_BITS + ATTR_FRAC_BITS - least_frac) << "min(ATTR_VTX_FRAC)";
+  // The texture coordinate rows: u + 16 in 5.19, the whole vertex value, perspective-correct.
+  EXPECT_EQ(TEXCOORD_BITS, TEX_COORD_INT_BITS + TEX_COORD_FRAC_BITS);
+  EXPECT_EQ(TEXCOORD_BITS, VTX_ATTR_BITS) << "5.19 fits the vertex value exactly";
+  EXPECT_EQ(TEX_COORD_BIAS, 16 * (int64_t(1) << TEX_COORD_FRAC_BITS)) << "16.0";
+  for (size_t k = 0; k < size_t(NUM_ATTRS); ++k) {
+    if (ATTR_GROUP[k] != attr_group_e::AttrTexcoord) continue;
+    EXPECT_EQ(ATTR_VTX_FRAC[k], 0) << ATTR_NAME[k];
+    EXPECT_EQ(ATTR_OUT_BITS[k], TEXCOORD_BITS) << ATTR_NAME[k];
+    EXPECT_EQ(ATTR_INTERP[k], attr_interp_e::InterpPersp) << ATTR_NAME[k];
+  }
   // The configuration's rows, in its order.
   const std::string config = RS_ATTRS;
   std::vector<std::string> names(ATTR_NAME.begin(), ATTR_NAME.end());
   if (config == "default") {
-    EXPECT_EQ(names, (std::vector<std::string>{"Z", "RHW", "R", "G", "B", "A"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"Z", "RHW", "R", "G", "B", "A", "U", "V"}));
+    int persp = 0;
+    for (size_t k = 0; k < size_t(NUM_ATTRS); ++k) persp += ATTR_INTERP[k] == attr_interp_e::InterpPersp;
+    EXPECT_EQ(persp, 2) << "U, V";
   } else if (config == "wide") {
     EXPECT_EQ(names, (std::vector<std::string>{"U", "R", "NX", "Z", "G", "V", "RHW", "NY", "B", "AUX", "NZ", "A"}));
     int persp = 0;
@@ -400,7 +413,8 @@ TEST(Formats, SvPackageHasEveryStructWithItsWidth) {
       {"frag_t", frag_t::WIDTH},           {"cfg_t", cfg_t::WIDTH},           {"draw_state_t", draw_state_t::WIDTH},
       {"clip_beat_t", clip_beat_t::WIDTH}, {"screen_beat_t", screen_beat_t::WIDTH},
       {"cull_beat_t", cull_beat_t::WIDTH}, {"setup_beat_t", setup_beat_t::WIDTH},
-      {"span_beat_t", span_beat_t::WIDTH}, {"frag_beat_t", frag_beat_t::WIDTH}};
+      {"span_beat_t", span_beat_t::WIDTH}, {"frag_beat_t", frag_beat_t::WIDTH},
+      {"tex_coord_t", tex_coord_t::WIDTH}, {"tex_frag_t", tex_frag_t::WIDTH}, {"tex_state_t", tex_state_t::WIDTH}};
   for (const auto& [name, width] : structs)
     EXPECT_NE(t.find(std::string("} ") + name + ";  // " + std::to_string(width) + " bits"), std::string::npos)
         << name << " (" << width << " bits) is not in rs_pkg.sv with that width";

@@ -93,7 +93,8 @@ TEST(TriangleFile, AttributeGroupsGiveTheOtherPerVertexValues) {
   for (const Bad& b : {Bad{p12 + " uv 0 0 0 0 0", "'uv' needs 6 numbers (2 per vertex), got 5"},
                        Bad{p12 + " normal 0 0 1 0 0 1 0 0 1 0", "'normal' needs 9 numbers (3 per vertex), got 10"},
                        Bad{p12 + " uv 0 0 0 0 0 0 uv 0 0 0 0 0 0", "'uv' appears twice"},
-                       Bad{p12 + " uv 0 0 0 0 0 1.5", "vertex 2 uv 1 = 1.5 outside [0, 1]"},
+                       Bad{p12 + " uv 0 0 0 0 0 16", "vertex 2 uv 1 = 16 outside [-16, 16)"},
+                       Bad{p12 + " uv 0 0 0 0 -16.5 0", "vertex 2 uv 0 = -16.5 outside [-16, 16)"},
                        Bad{p12 + " normal 0 0 -1.5 0 0 1 0 0 1", "vertex 0 normal 2 = -1.5 outside [-1, 1]"},
                        Bad{p12 + " 1 0 0 1 uv 0 0 0 0 0 0", "missing colour numbers"}}) {
     const std::string bad = write_text("badgroup", "viewport 8 8\n" + b.line + "\n");

@@ -29,10 +29,10 @@
 //   gradients, before the reciprocal: 15/8 in all). 2^23 / R' is w / w_min at
 //   the pixel: the error in output LSBs is about (3/16 + (15/8) 2^-f) w / w_min,
 //   one LSB of rhw's 1.23 relative to the far vertex's value 2^-23 w_far / w_min.
-// The default attribute set has no InterpPersp row: the quotient is checked
-// on its red row made perspective as rs_viewport would (rs_viewport_persp on
-// the screen triangle), and, in a set that has them (wide), on every
-// InterpPersp row straight from rs_viewport.
+// The quotient is checked on every InterpPersp row of the build's set straight
+// from rs_viewport (U, V in default; U, V, NX, NY, NZ in wide) and on the red
+// row made perspective as rs_viewport would (rs_viewport_persp on the screen
+// triangle), a row with vtx_frac 16.
 #include "big_int.hpp"
 #include "prec_util.hpp"
 

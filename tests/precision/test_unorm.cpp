@@ -214,5 +214,37 @@ TEST(PrecUnorm, HostColourConversion) {
   }
 }
 
+// The host's texture coordinate conversion: u + 16 in unsigned 5.19, round to
+// nearest, saturated to [-16, 16 - 2^-19]; a step of 2^-19 is one LSB.
+TEST(PrecUnorm, HostTexcoordConversion) {
+  const long double step = std::ldexp(1.0L, -19), top = (1 << 24) - 1;
+  const double vals[] = {-16.0, -15.0, -1.0, -step, 0.0, step, 0.25, 0.5, 1.0, 3.3, 15.0, 16.0 - step,
+                         16.0, 17.0, -16.5, -100.0, 1e-9, 0.1234567};
+  for (double u : vals) {
+    const long double want = std::clamp<long double>(std::nearbyint((u + 16.0L) / step), 0, top);
+    EXPECT_EQ((long double)texcoord_to_vertex(u), want) << u;
+  }
+  EXPECT_EQ(texcoord_to_vertex(0.0), uint64_t(1) << 23) << "u = 0 is the bias, 16.0";
+  EXPECT_EQ(texcoord_to_vertex(-16.0), 0u);
+  EXPECT_EQ(texcoord_to_vertex(16.0), (uint64_t(1) << 24) - 1) << "saturated below 16";
+  EXPECT_EQ(texcoord_to_vertex(1.0) - texcoord_to_vertex(0.0), uint64_t(1) << 19) << "1.0 is 2^19 LSB";
+  // Through the host: a triangle's uv reaches the U and V rows so.
+  const cfg_t cfg = make_test_cfg(16, 16);
+  ClipStream cs;
+  cs.width = cs.height = 16;
+  ClipTriangle tri;
+  tri.v[0].pos = {-0.5f, -0.5f, 0, 1};
+  tri.v[1].pos = {0.5f, -0.5f, 0, 1};
+  tri.v[2].pos = {0, 0.5f, 0, 1};
+  tri.v[0].uv = {-3.5f, 12.25f};
+  cs.tris.push_back(tri);
+  const auto hw = triangles_of(to_hardware(cs, cfg));
+  for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k) {
+    if (fmt::ATTR_GROUP[k] != fmt::attr_group_e::AttrTexcoord) continue;
+    const double u = fmt::ATTR_COMP[k] == 0 ? -3.5 : 12.25;
+    EXPECT_EQ(hw[0].v[0].attr[k], uint64_t((u + 16.0) * 524288.0)) << fmt::ATTR_NAME[k];
+  }
+}
+
 }  // namespace
 }  // namespace rs::prec
