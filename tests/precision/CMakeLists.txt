@@ -14,10 +14,11 @@ rs_add_gtest(precision_tests
 target_include_directories(precision_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # 1/w and perspective-correct interpolation against exact references: rhw,
 # the InterpPersp product and the perspective-correct quotient at pixel
-# centres. The quotient needs the attribute set's InterpPersp rows, so this
+# centres; the texture coordinate unit (test_tex_coord.cpp) on projected quads. The quotient needs the attribute set's InterpPersp rows, so this
 # binary runs in every attribute set (label attrs).
 rs_add_gtest(precision_persp_tests ATTRS
   SOURCES
     test_persp.cpp
+    test_tex_coord.cpp
   LIBS rs_model rs_host)
 target_include_directories(precision_persp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
