@@ -29,6 +29,7 @@
 //             a 16-bit tag as its user bits
 //   qd74_*    rs_qdiv as the edge walkers will use it (NUM_W 74, DEN_W 48, QUO_W 47)
 //   qd66_*    rs_qdiv as the viewport will use it (NUM_W 66, DEN_W 41, QUO_W 25)
+//   tc_*      rs_tex_coord, a 16-bit tag as its user bits
 //
 // The units that take draws' state tokens (rs_clipper, rs_cull, rs_span,
 // rs_interp, rs_depth, rs_color_write) have their union streams here
@@ -240,7 +241,19 @@ module rs_units_top
   output logic signed [DEPTH_BITS+1:0] qd66_quo_o,
   output logic [CLIP_BITS:0]         qd66_rem_o,
   output logic                       qd66_ovf_o,
-  output logic                       qd66_busy_o
+  output logic                       qd66_busy_o,
+
+  // rs_tex_coord
+  input  tex_state_t                 tc_state_i,
+  input  logic                       tc_valid_i,
+  output logic                       tc_ready_o,
+  input  tex_frag_t                  tc_frag_i,
+  input  logic [15:0]                tc_tag_i,       // user bits
+  output logic                       tc_valid_o,
+  input  logic                       tc_ready_i,
+  output tex_coord_t                 tc_tex_o,
+  output logic [15:0]                tc_tag_o,
+  output logic                       tc_busy_o
 );
 
   // The dividers as rs_setup and rs_viewport instantiate them (rs_pkg's widths).
@@ -692,6 +705,39 @@ module rs_units_top
   ) u_check_qd66_out (
     .clk_i, .rst_ni, .valid_i(qd66_valid_o), .ready_i(qd66_ready_i),
     .data_i({qd66_quo_o, qd66_rem_o, qd66_ovf_o})
+  );
+
+  // ---------------------------------------------------------------------------
+  // The texture coordinate unit and the checks of its streams
+  // ---------------------------------------------------------------------------
+
+  rs_tex_coord #(
+    .user_t(logic [15:0])
+  ) u_tc (
+    .clk_i,
+    .rst_ni,
+    .state_i(tc_state_i),
+    .valid_i(tc_valid_i),
+    .ready_o(tc_ready_o),
+    .frag_i (tc_frag_i),
+    .user_i (tc_tag_i),
+    .valid_o(tc_valid_o),
+    .ready_i(tc_ready_i),
+    .tex_o  (tc_tex_o),
+    .user_o (tc_tag_o),
+    .busy_o (tc_busy_o)
+  );
+
+  rs_stream_check #(
+    .data_t(logic [$bits(tc_frag_i) + $bits(tc_tag_i) - 1:0])
+  ) u_check_tc_in (
+    .clk_i, .rst_ni, .valid_i(tc_valid_i), .ready_i(tc_ready_o), .data_i({tc_frag_i, tc_tag_i})
+  );
+
+  rs_stream_check #(
+    .data_t(logic [$bits(tc_tex_o) + $bits(tc_tag_o) - 1:0])
+  ) u_check_tc_out (
+    .clk_i, .rst_ni, .valid_i(tc_valid_o), .ready_i(tc_ready_i), .data_i({tc_tex_o, tc_tag_o})
   );
 
 endmodule
