@@ -27,8 +27,9 @@
 //     same of log2 of the unit's own formula on the exact derivatives. On a
 //     floor (dv/dy large, du/dx not) and a wall (du/dx large, dv/dy not), both
 //     axes must count: the scenes have many pixels where one axis alone would
-//     pick a level more than one too fine. Isotropic quads facing the eye,
-//     straight and rotated; constant coordinates (rho = 0) give lod_min.
+//     pick a level more than one too fine; likewise quads facing the eye with
+//     the texture stretched along one axis only. Isotropic quads facing the
+//     eye, straight and rotated; constant coordinates (rho = 0) give lod_min.
 #include "prec_util.hpp"
 
 #include <sstream>
@@ -379,6 +380,25 @@ TEST(PrecTexCoord, IsotropicQuadsFacingTheEye) {
   }
   print("isotropic", s);
   EXPECT_GT(s.pixels, 10000u);
+}
+
+// A quad facing the eye with its texture stretched along one axis only: v runs 16 times
+// as fast as u, so dv/dy sets the level and du/dx (the x axis alone) would pick one four
+// levels too fine; and the same with the stretch along u (du/dx sets it).
+TEST(PrecTexCoord, StretchedQuadsFacingTheEye) {
+  QuadStats sv, su;
+  const std::array<QuadVertex, 4> along_v = {QuadVertex{-1, -1, -2, 0, 0}, QuadVertex{1, -1, -2, 0.25L, 0},
+                                             QuadVertex{1, 1, -2, 0.25L, 4}, QuadVertex{-1, 1, -2, 0, 4}};
+  check_quad(along_v, 9, 9, sv, false);
+  if (HasFatalFailure()) return;
+  const std::array<QuadVertex, 4> along_u = {QuadVertex{-1, -1, -2, 0, 0}, QuadVertex{1, -1, -2, 4, 0},
+                                             QuadVertex{1, 1, -2, 4, 0.25L}, QuadVertex{-1, 1, -2, 0, 0.25L}};
+  check_quad(along_u, 9, 9, su, false);
+  if (HasFatalFailure()) return;
+  print("stretched v", sv);
+  print("stretched u", su);
+  EXPECT_EQ(sv.aniso_x, sv.pixels) << "x alone is too fine everywhere when v is stretched along y";
+  EXPECT_EQ(su.aniso_y, su.pixels) << "y alone is too fine everywhere when u is stretched along x";
 }
 
 // Constant texture coordinates on a triangle facing the eye: every plane gradient is 0
