@@ -38,6 +38,7 @@ ClipStream Scene::Render(int width, int height) const {
   out.width = width;
   out.height = height;
   out.first_state().cull = cull_back ? fmt::cull_mode_e::CullBack : fmt::cull_mode_e::CullNone;
+  out.first_state().attrs = attrs;
   RenderState state;
   state.wEye = camera.wEye;
   state.V = camera.V();

@@ -10,6 +10,7 @@
 #include "host/transform.hpp"
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace rs {
@@ -24,6 +25,9 @@ struct Object {
   void Draw(RenderState state, ClipStream& out) const;
 };
 
+// What a Gouraud-shaded draw uses: depth and the interpolated colour.
+inline std::vector<std::string> gouraud_attrs() { return {"depth", "color"}; }
+
 struct Scene {
   Camera camera;
   Light light;
@@ -34,6 +38,11 @@ struct Scene {
   // view volume is not sent to the hardware (ClipStream counts it). Off by
   // default: the stress scenes send such objects on purpose, for the clipper.
   bool leave_out_unseen = false;
+  // The attributes the scene's draw uses (DrawState::attrs): the depth and
+  // the Gouraud colour its shading gives. The rows it does not use (1/w,
+  // texture coordinates, normals, ...) get no work in the hardware and none
+  // in the simulation. Empty: every row of the build's table.
+  std::vector<std::string> attrs = gouraud_attrs();
 
   // Fills the render state (wEye, V, P, light) and draws every object, in
   // order, into a stream for a width × height viewport. The camera's aspect

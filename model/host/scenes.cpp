@@ -68,6 +68,7 @@ ClipStream build_fill(int width, int height) {
   ClipStream out;
   out.width = width;
   out.height = height;
+  out.first_state().attrs = gouraud_attrs();
   out.first_state().cull = fmt::cull_mode_e::CullNone;
   for (int k = 0; k < 4; ++k) {
     const Plane& pl = kPlanes[k];
@@ -110,6 +111,7 @@ ClipStream build_fan(int width, int height) {
   ClipStream out;
   out.width = width;
   out.height = height;
+  out.first_state().attrs = gouraud_attrs();
   out.first_state().cull = fmt::cull_mode_e::CullNone;
   for (int k = 0; k < kCount; ++k) {
     const glm::vec4 col = hash_color(static_cast<std::uint32_t>(k));
@@ -132,6 +134,7 @@ ClipStream build_subpixel(int width, int height) {
   ClipStream out;
   out.width = width;
   out.height = height;
+  out.first_state().attrs = gouraud_attrs();
   out.first_state().cull = fmt::cull_mode_e::CullNone;
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
