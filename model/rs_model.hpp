@@ -14,6 +14,7 @@
 
 #include "frame.hpp"
 #include "rs_formats.hpp"
+#include "tex_memory.hpp"
 
 namespace rs {
 
@@ -225,5 +226,44 @@ uint32_t pack_rgba8(const fmt::frag_t& frag);
 // touches and keeps cfg's clear values; the memories are not written.
 // Returns the words written: the clocks the RTL spends, ceil(W / DIM) x ceil(H / DIM).
 uint64_t rs_clear(const fmt::cfg_t& cfg, FrameBuffer& fb);
+
+// ---------------------------------------------------------------------------
+// rs_tex_sample: the texture sampler (rtl/rs_tex_sample.sv, whose header states
+// the arithmetic). Its steps, as the RTL's stages compute them:
+//
+// rs_tex_wrap: texel index i wrapped to [0, 2^log2_side) (Vulkan's repeat,
+// clamp to edge, mirrored repeat).
+int64_t rs_tex_wrap(fmt::tex_wrap_e mode, int64_t i, int log2_side);
+// One level's footprint: texels (x[i], y[j]), weights a (of x[1]) and b (of y[1]).
+struct TexFootprint {
+  int level = 0;
+  std::array<int64_t, 2> x{}, y{};
+  uint32_t a = 0, b = 0;
+};
+// rs_tex_addr: the level(s) and footprint(s) of a request. levels = 2 for a
+// trilinear sample with a non-zero mip weight f (level fp[1] weighted f, fp[0]
+// 256 - f); otherwise fp[0] alone.
+struct TexAddr {
+  std::array<TexFootprint, 2> fp{};
+  int levels = 1;
+  uint32_t f = 0;
+};
+TexAddr rs_tex_addr(const fmt::tex_desc_t& d, const fmt::tex_req_t& req);
+// The banks a footprint reads (bit b: bank b): each bank once, whatever the footprint.
+unsigned rs_tex_banks_read(const TexFootprint& fp);
+// rs_tex_filter: a channel's exact bilinear sum S = sum of t_ij wx_i wy_j
+// (t[i + 2 j]: t[0] = (x0, y0), t[1] = (x1, y0), t[2] = (x0, y1), t[3] = (x1, y1)).
+uint32_t rs_tex_bilinear_sum(const std::array<uint32_t, 4>& t, uint32_t a, uint32_t b);
+// The channel out of one level's sum (s1 unused) or two: (T + 2^23) >> 24 with
+// T = 256 s0, or (256 - f) s0 + f s1.
+uint32_t rs_tex_blend(uint32_t s0, uint32_t s1, uint32_t f, bool two);
+// The whole sample: the filtered RGBA8 (R in bits 7:0), the texels read out of
+// the banks and the clocks the request holds the address stage (1 or 2).
+struct TexSample {
+  uint32_t rgba = 0;
+  uint32_t texels = 0;
+  uint32_t clocks = 1;
+};
+TexSample rs_tex_sample(const TexMemory& mem, const fmt::tex_req_t& req);
 
 }  // namespace rs

@@ -29,6 +29,8 @@
 //             a 16-bit tag as its user bits
 //   qd74_*    rs_qdiv as the edge walkers will use it (NUM_W 74, DEN_W 48, QUO_W 47)
 //   qd66_*    rs_qdiv as the viewport will use it (NUM_W 66, DEN_W 41, QUO_W 25)
+//   tex_*     rs_tex_sample with its texel memory and descriptor table (the host's write
+//             ports brought out), a 16-bit tag as its user bits
 //
 // The units that take draws' state tokens (rs_clipper, rs_cull, rs_span,
 // rs_interp, rs_depth, rs_color_write) have their union streams here
@@ -240,7 +242,26 @@ module rs_units_top
   output logic signed [DEPTH_BITS+1:0] qd66_quo_o,
   output logic [CLIP_BITS:0]         qd66_rem_o,
   output logic                       qd66_ovf_o,
-  output logic                       qd66_busy_o
+  output logic                       qd66_busy_o,
+
+  // rs_tex_sample
+  input  logic                         tex_desc_wr_en_i,
+  input  logic [TEX_DESC_IDX_BITS-1:0] tex_desc_wr_idx_i,
+  input  tex_desc_t                    tex_desc_wr_i,
+  input  logic                         tex_mem_wr_en_i,
+  input  logic [TEX_MEM_ADDR_BITS-1:0] tex_mem_wr_addr_i,
+  input  rgba8_t                       tex_mem_wr_data_i,
+  input  logic                         tex_valid_i,
+  output logic                         tex_ready_o,
+  input  tex_req_t                     tex_req_i,
+  input  logic [15:0]                  tex_tag_i,      // user bits
+  output logic                         tex_valid_o,
+  input  logic                         tex_ready_i,
+  output rgba8_t                       tex_texel_o,
+  output logic [15:0]                  tex_tag_o,
+  output logic                         tex_busy_o,
+  output logic [TEX_COUNT_BITS-1:0]    tex_texels_o,
+  output logic [TEX_COUNT_BITS-1:0]    tex_stalls_o
 );
 
   // The dividers as rs_setup and rs_viewport instantiate them (rs_pkg's widths).
@@ -692,6 +713,46 @@ module rs_units_top
   ) u_check_qd66_out (
     .clk_i, .rst_ni, .valid_i(qd66_valid_o), .ready_i(qd66_ready_i),
     .data_i({qd66_quo_o, qd66_rem_o, qd66_ovf_o})
+  );
+
+  // ---------------------------------------------------------------------------
+  // The texture sampler and the checks of its streams
+  // ---------------------------------------------------------------------------
+
+  rs_tex_sample #(
+    .user_t(logic [15:0])
+  ) u_tex_sample (
+    .clk_i,
+    .rst_ni,
+    .desc_wr_en_i (tex_desc_wr_en_i),
+    .desc_wr_idx_i(tex_desc_wr_idx_i),
+    .desc_wr_i    (tex_desc_wr_i),
+    .mem_wr_en_i  (tex_mem_wr_en_i),
+    .mem_wr_addr_i(tex_mem_wr_addr_i),
+    .mem_wr_data_i(tex_mem_wr_data_i),
+    .valid_i      (tex_valid_i),
+    .ready_o      (tex_ready_o),
+    .req_i        (tex_req_i),
+    .user_i       (tex_tag_i),
+    .valid_o      (tex_valid_o),
+    .ready_i      (tex_ready_i),
+    .texel_o      (tex_texel_o),
+    .user_o       (tex_tag_o),
+    .busy_o       (tex_busy_o),
+    .texels_o     (tex_texels_o),
+    .stalls_o     (tex_stalls_o)
+  );
+
+  rs_stream_check #(
+    .data_t(logic [$bits(tex_req_i) + $bits(tex_tag_i) - 1:0])
+  ) u_check_tex_in (
+    .clk_i, .rst_ni, .valid_i(tex_valid_i), .ready_i(tex_ready_o), .data_i({tex_req_i, tex_tag_i})
+  );
+
+  rs_stream_check #(
+    .data_t(logic [$bits(tex_texel_o) + $bits(tex_tag_o) - 1:0])
+  ) u_check_tex_out (
+    .clk_i, .rst_ni, .valid_i(tex_valid_o), .ready_i(tex_ready_i), .data_i({tex_texel_o, tex_tag_o})
   );
 
 endmodule

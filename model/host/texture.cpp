@@ -1,0 +1,151 @@
+// Textures on the host (texture.hpp): pyramids, files, procedural images and
+// the packing into texel memory.
+#include "host/texture.hpp"
+
+#include <OpenImageIO/imageio.h>
+
+#include <memory>
+
+namespace rs::host {
+namespace {
+
+bool is_pow2(int64_t n) { return n > 0 && (n & (n - 1)) == 0; }
+int log2_of(int64_t n) {
+  int k = 0;
+  while ((int64_t(1) << k) < n) ++k;
+  return k;
+}
+
+}  // namespace
+
+TexLevel box_filter_level(const TexLevel& above) {
+  TexLevel l;
+  l.w = std::max(1, above.w / 2);
+  l.h = std::max(1, above.h / 2);
+  const int fx = above.w > 1 ? 2 : 1, fy = above.h > 1 ? 2 : 1, n = fx * fy;
+  l.texels.resize(size_t(l.w) * size_t(l.h));
+  for (int y = 0; y < l.h; ++y) {
+    for (int x = 0; x < l.w; ++x) {
+      uint32_t out = 0;
+      for (int c = 0; c < 4; ++c) {
+        uint32_t sum = 0;
+        for (int j = 0; j < fy; ++j)
+          for (int i = 0; i < fx; ++i) sum += (above.at(x * fx + i, y * fy + j) >> (8 * c)) & 0xFFu;
+        out |= ((sum + uint32_t(n / 2)) / uint32_t(n)) << (8 * c);  // round to nearest, ties up
+      }
+      l.texels[size_t(y) * size_t(l.w) + size_t(x)] = out;
+    }
+  }
+  return l;
+}
+
+Texture make_texture(TexLevel level0, int levels) {
+  if (!is_pow2(level0.w) || !is_pow2(level0.h) || level0.w > (1 << fmt::TEX_LOG2_MAX) ||
+      level0.h > (1 << fmt::TEX_LOG2_MAX))
+    throw TextureError("texture of " + std::to_string(level0.w) + " x " + std::to_string(level0.h) +
+                       ": each side must be a power of two up to " + std::to_string(1 << fmt::TEX_LOG2_MAX));
+  if (level0.texels.size() != size_t(level0.w) * size_t(level0.h))
+    throw TextureError("texture of " + std::to_string(level0.w) + " x " + std::to_string(level0.h) + " has " +
+                       std::to_string(level0.texels.size()) + " texels");
+  Texture t;
+  t.log2_w = log2_of(level0.w);
+  t.log2_h = log2_of(level0.h);
+  const int full = std::max(t.log2_w, t.log2_h) + 1;
+  if (levels <= 0 || levels > full) levels = full;
+  t.levels.push_back(std::move(level0));
+  while (int(t.levels.size()) < levels) t.levels.push_back(box_filter_level(t.levels.back()));
+  return t;
+}
+
+Texture load_texture(const std::string& path, int levels) {
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);  // the stored values, not premultiplied ones
+  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path, &config);
+  if (!in) {
+    std::string why = OIIO::geterror();
+    throw TextureError("cannot read texture " + path + ": " + (why.empty() ? "cannot open it" : why));
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  const int w = spec.width, h = spec.height, ch = spec.nchannels;
+  if (!is_pow2(w) || !is_pow2(h) || w > (1 << fmt::TEX_LOG2_MAX) || h > (1 << fmt::TEX_LOG2_MAX))
+    throw TextureError("texture " + path + " is " + std::to_string(w) + " x " + std::to_string(h) +
+                       ": each side must be a power of two up to " + std::to_string(1 << fmt::TEX_LOG2_MAX));
+  if (ch < 1 || ch > 4)
+    throw TextureError("texture " + path + " has " + std::to_string(ch) + " channels (1 to 4 are read)");
+  std::vector<uint8_t> px(size_t(w) * size_t(h) * size_t(ch));
+  if (!in->read_image(0, 0, 0, ch, OIIO::TypeDesc::UINT8, px.data())) {
+    throw TextureError("cannot read texture " + path + ": " + in->geterror());
+  }
+  in->close();
+  TexLevel l0;
+  l0.w = w;
+  l0.h = h;
+  l0.texels.resize(size_t(w) * size_t(h));
+  for (size_t i = 0; i < l0.texels.size(); ++i) {
+    const uint8_t* p = &px[i * size_t(ch)];
+    uint32_t r = p[0], g = p[0], b = p[0], a = 255;
+    if (ch == 2) a = p[1];
+    if (ch >= 3) {
+      g = p[1];
+      b = p[2];
+    }
+    if (ch == 4) a = p[3];
+    l0.texels[i] = r | (g << 8) | (b << 16) | (a << 24);
+  }
+  return make_texture(std::move(l0), levels);
+}
+
+Texture procedural_texture(int log2_w, int log2_h, const TexelGenerator& gen, int levels) {
+  if (log2_w < 0 || log2_h < 0 || log2_w > fmt::TEX_LOG2_MAX || log2_h > fmt::TEX_LOG2_MAX)
+    throw TextureError("procedural texture of 2^" + std::to_string(log2_w) + " x 2^" + std::to_string(log2_h) +
+                       ": sides up to 2^" + std::to_string(fmt::TEX_LOG2_MAX));
+  TexLevel l0;
+  l0.w = 1 << log2_w;
+  l0.h = 1 << log2_h;
+  l0.texels = gen(l0.w, l0.h);
+  return make_texture(std::move(l0), levels);
+}
+
+TexelGenerator checkerboard(int cell, uint32_t c0, uint32_t c1) {
+  return [=](int w, int h) {
+    std::vector<uint32_t> t(size_t(w) * size_t(h));
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) t[size_t(y) * size_t(w) + size_t(x)] = ((x / cell + y / cell) & 1) ? c1 : c0;
+    return t;
+  };
+}
+
+TexPacking pack_textures(const std::vector<Texture>& textures, uint64_t first_word) {
+  if (textures.size() > size_t(fmt::TEX_DESCS))
+    throw TextureError(std::to_string(textures.size()) + " textures: the descriptor table holds " +
+                       std::to_string(fmt::TEX_DESCS));
+  TexPacking p;
+  uint64_t next = first_word;
+  for (const Texture& t : textures) {
+    if (next + t.bank_words() > TexMemory::BANK_WORDS)
+      throw TextureError("textures need more than the " + std::to_string(TexMemory::BANK_WORDS) +
+                         " words of a texel memory bank");
+    fmt::tex_desc_t d;
+    d.base = next;
+    d.log2_w = uint64_t(t.log2_w);
+    d.log2_h = uint64_t(t.log2_h);
+    d.levels = uint64_t(t.levels.size());
+    for (size_t k = 0; k < t.levels.size(); ++k) {
+      const TexLevel& l = t.levels[k];
+      for (int y = 0; y < l.h; ++y)
+        for (int x = 0; x < l.w; ++x)
+          p.writes.push_back({TexMemory::mem_addr(d, int(k), uint64_t(x), uint64_t(y)), l.at(x, y)});
+    }
+    p.desc.push_back(d);
+    next += t.bank_words();
+  }
+  p.words = next;
+  return p;
+}
+
+void load_textures(TexMemory& mem, const TexPacking& p) {
+  for (size_t i = 0; i < p.desc.size(); ++i) mem.desc[i] = p.desc[i];
+  for (const TexWrite& w : p.writes) mem.write(w.addr, w.texel);
+}
+
+}  // namespace rs::host
