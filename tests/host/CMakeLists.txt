@@ -1,5 +1,5 @@
 # Tests of the host stage: camera and transforms, tessellation, lighting,
-# scenes and triangle files; the ideal renderer; the clipper and z-fighting scenes reach the model.
+# scenes and triangle files; the ideal renderer; textures (pyramids, files, packing); the clipper and z-fighting scenes reach the model.
 rs_add_gtest(host_tests
   SOURCES
     test_camera.cpp
@@ -10,4 +10,5 @@ rs_add_gtest(host_tests
     test_triangle_file.cpp
     test_input_fixed.cpp
     test_ideal.cpp
-  LIBS rs_host rs_model)
+    test_texture.cpp
+  LIBS rs_host rs_model PkgConfig::OIIO)
