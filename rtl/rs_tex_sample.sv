@@ -121,6 +121,18 @@ module rs_tex_sample
     if (desc_wr_en_i) desc_q[desc_wr_idx_i] <= desc_wr_i;
   end
 
+  // A descriptor the addressing can follow: sides up to 2^TEX_LOG2_MAX, levels no more
+  // than the pyramid has (the host's packing writes no other).
+  always_ff @(posedge clk_i) begin
+    if (desc_wr_en_i) begin
+      assert (32'(desc_wr_i.log2_w) <= TEX_LOG2_MAX && 32'(desc_wr_i.log2_h) <= TEX_LOG2_MAX
+              && desc_wr_i.levels <= TEX_LEVEL_BITS'(desc_wr_i.log2_w > desc_wr_i.log2_h
+                                                     ? desc_wr_i.log2_w : desc_wr_i.log2_h) + 1'b1)
+        else $error("rs_tex_sample: descriptor %0d: log2 sides %0d x %0d, %0d levels",
+                    desc_wr_idx_i, desc_wr_i.log2_w, desc_wr_i.log2_h, desc_wr_i.levels);
+    end
+  end
+
   // ---------------------------------------------------------------------------
   // Addressing functions (narrow results)
   // ---------------------------------------------------------------------------
