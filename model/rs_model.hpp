@@ -229,7 +229,10 @@ uint64_t rs_clear(const fmt::cfg_t& cfg, FrameBuffer& fb);
 
 // ---------------------------------------------------------------------------
 // rs_tex_sample: the texture sampler (rtl/rs_tex_sample.sv, whose header states
-// the arithmetic). Its steps, as the RTL's stages compute them:
+// the arithmetic). Its steps, as its submodules compute them: rs_tex_addr
+// (rtl/rs_tex_addr.sv: level, texel-space coordinate, wraps, banks),
+// rs_tex_mem (the banks: TexMemory, model/tex_memory.hpp) and rs_tex_filter
+// (rtl/rs_tex_filter.sv: the bilinear sums, the blend, the rounding).
 //
 // rs_tex_wrap: texel index i wrapped to [0, 2^log2_side) (Vulkan's repeat,
 // clamp to edge, mirrored repeat).
@@ -257,6 +260,9 @@ uint32_t rs_tex_bilinear_sum(const std::array<uint32_t, 4>& t, uint32_t a, uint3
 // The channel out of one level's sum (s1 unused) or two: (T + 2^23) >> 24 with
 // T = 256 s0, or (256 - f) s0 + f s1.
 uint32_t rs_tex_blend(uint32_t s0, uint32_t s1, uint32_t f, bool two);
+// rs_tex_filter: the RGBA8 of the footprints' texels (texels[level][q], q as
+// above) with the weights of ad, every channel through the two above.
+uint32_t rs_tex_filter(const std::array<std::array<uint32_t, 4>, 2>& texels, const TexAddr& ad);
 // The whole sample: the filtered RGBA8 (R in bits 7:0), the texels read out of
 // the banks and the clocks the request holds the address stage (1 or 2).
 struct TexSample {

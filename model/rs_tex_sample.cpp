@@ -91,26 +91,33 @@ uint32_t rs_tex_blend(uint32_t s0, uint32_t s1, uint32_t f, bool two) {
   return uint32_t((t + (uint64_t(1) << (fmt::TEX_SHIFT - 1))) >> fmt::TEX_SHIFT);
 }
 
+uint32_t rs_tex_filter(const std::array<std::array<uint32_t, 4>, 2>& texels, const TexAddr& ad) {
+  uint32_t rgba = 0;
+  for (size_t c = 0; c < 4; ++c) {
+    std::array<uint32_t, 2> sum{};  // per level
+    for (size_t p = 0; p < size_t(ad.levels); ++p) {
+      std::array<uint32_t, 4> t{};
+      for (size_t q = 0; q < 4; ++q) t[q] = (texels[p][q] >> (c * fmt::COLOR_BITS)) & ((1u << fmt::COLOR_BITS) - 1);
+      sum[p] = rs_tex_bilinear_sum(t, ad.fp[p].a, ad.fp[p].b);
+    }
+    rgba |= rs_tex_blend(sum[0], sum[1], ad.f, ad.levels == 2) << (c * fmt::COLOR_BITS);
+  }
+  return rgba;
+}
+
 TexSample rs_tex_sample(const TexMemory& mem, const fmt::tex_req_t& req) {
   const fmt::tex_desc_t& d = mem.desc[size_t(req.sampler.tex)];
   const TexAddr ad = rs_tex_addr(d, req);
   TexSample out;
   out.clocks = uint32_t(ad.levels);
-  std::array<std::array<uint32_t, 4>, 2> sum{};  // [level][channel]
-  for (int p = 0; p < ad.levels; ++p) {
-    const TexFootprint& fp = ad.fp[size_t(p)];
+  std::array<std::array<uint32_t, 4>, 2> texels{};  // [level][position]
+  for (size_t p = 0; p < size_t(ad.levels); ++p) {
+    const TexFootprint& fp = ad.fp[p];
     out.texels += uint32_t(__builtin_popcount(rs_tex_banks_read(fp)));
-    std::array<uint32_t, 4> texel{};
     for (size_t q = 0; q < 4; ++q)
-      texel[q] = mem.texel(d, fp.level, uint64_t(fp.x[q & 1]), uint64_t(fp.y[q >> 1]));
-    for (size_t c = 0; c < 4; ++c) {
-      std::array<uint32_t, 4> t{};
-      for (size_t q = 0; q < 4; ++q) t[q] = (texel[q] >> (c * fmt::COLOR_BITS)) & ((1u << fmt::COLOR_BITS) - 1);
-      sum[size_t(p)][c] = rs_tex_bilinear_sum(t, fp.a, fp.b);
-    }
+      texels[p][q] = mem.texel(d, fp.level, uint64_t(fp.x[q & 1]), uint64_t(fp.y[q >> 1]));
   }
-  for (size_t c = 0; c < 4; ++c)
-    out.rgba |= rs_tex_blend(sum[0][c], sum[1][c], ad.f, ad.levels == 2) << (c * fmt::COLOR_BITS);
+  out.rgba = rs_tex_filter(texels, ad);
   return out;
 }
 
