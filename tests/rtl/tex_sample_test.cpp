@@ -7,7 +7,9 @@
 // and wraps; directed: each wrap mode far outside [0, 1] (+-15.9) and at the
 // seams, every level down to 1 x 1. The counters: texels fetched equal the
 // model's, stalled clocks the bench's held beats. Without stalls: one
-// bilinear sample a clock, a two-level trilinear sample every two clocks.
+// bilinear sample a clock, a two-level trilinear sample every two clocks
+// (every run, sample by sample; TexRate on streams of one filter, with the
+// run's clocks and texels counted).
 #include <map>
 
 #include "bench_common.hpp"
@@ -79,6 +81,27 @@ std::vector<host::Texture> bench_textures() {
   return t;
 }
 
+// The host's writes into the RTL: descriptors, then every texel, one a clock.
+void load_units(Units& u, const host::TexPacking& pk) {
+  for (size_t i = 0; i < pk.desc.size(); ++i) {
+    uint32_t w[2] = {};
+    pk.desc[i].pack(w);
+    u->tex_desc_wr_en_i = 1;
+    u->tex_desc_wr_idx_i = uint32_t(i);
+    u->tex_desc_wr_i = uint64_t(w[0]) | (uint64_t(w[1]) << 32);
+    u.tick();
+  }
+  u->tex_desc_wr_en_i = 0;
+  for (const host::TexWrite& w : pk.writes) {
+    u->tex_mem_wr_en_i = 1;
+    u->tex_mem_wr_addr_i = uint32_t(w.addr);
+    u->tex_mem_wr_data_i = w.texel;
+    u.tick();
+  }
+  u->tex_mem_wr_en_i = 0;
+  u.tick();
+}
+
 class TexBench : public ::testing::TestWithParam<StallPlan> {
  protected:
   static void SetUpTestSuite() {
@@ -90,26 +113,7 @@ class TexBench : public ::testing::TestWithParam<StallPlan> {
     delete packing_;
     delete mem_;
   }
-  // The host's writes into the RTL: descriptors, then every texel, one a clock.
-  void load(Units& u) {
-    for (size_t i = 0; i < packing_->desc.size(); ++i) {
-      uint32_t w[2] = {};
-      packing_->desc[i].pack(w);
-      u->tex_desc_wr_en_i = 1;
-      u->tex_desc_wr_idx_i = uint32_t(i);
-      u->tex_desc_wr_i = uint64_t(w[0]) | (uint64_t(w[1]) << 32);
-      u.tick();
-    }
-    u->tex_desc_wr_en_i = 0;
-    for (const host::TexWrite& w : packing_->writes) {
-      u->tex_mem_wr_en_i = 1;
-      u->tex_mem_wr_addr_i = uint32_t(w.addr);
-      u->tex_mem_wr_data_i = w.texel;
-      u.tick();
-    }
-    u->tex_mem_wr_en_i = 0;
-    u.tick();
-  }
+  void load(Units& u) { load_units(u, *packing_); }
 
   void run(const std::vector<TexIn>& in, const std::string& what) {
     std::vector<TexOut> want;
@@ -245,6 +249,40 @@ TEST_P(TexBench, BoundariesAndSmallLevels) {
     }
   }
   run(in, "rs_tex_sample boundaries");
+}
+
+// The rates, without stalls: n bilinear samples (and nearest, MipNearest) leave
+// one a clock, n + 3 clocks in all; n trilinear samples between two levels (f
+// != 0) one per two clocks, 2 n + 3; each takes its texels: 4 a bilinear level
+// away from edges, 1 a nearest sample.
+TEST(TexRate, OneBilinearAClockOneTrilinearPerTwo) {
+  const host::TexPacking pk = host::pack_textures(bench_textures());
+  TexMemory mem;
+  host::load_textures(mem, pk);
+  struct Case {
+    fmt::tex_filter_e f;
+    uint64_t clocks_per_sample, texels_per_sample;
+  };
+  for (const Case c : {Case{fmt::tex_filter_e::TexBilinear, 1, 4}, Case{fmt::tex_filter_e::TexNearest, 1, 1},
+                       Case{fmt::tex_filter_e::TexBilinearMipNearest, 1, 4},
+                       Case{fmt::tex_filter_e::TexTrilinear, 2, 8}}) {
+    const int n = 500;
+    std::vector<TexIn> in;
+    for (int i = 0; i < n; ++i)  // the 64 x 64 texture, inside it at every level used, lambda 1 + (1..255)/256
+      in.push_back({req(c.f, fmt::tex_wrap_e::WrapClampToEdge, fmt::tex_wrap_e::WrapClampToEdge, 0,
+                        kOneU / 4 + i * 97, kOneU / 2 - i * 89, 256 + 1 + i % 255),
+                    uint16_t(i)});
+    Units u;
+    load_units(u, pk);
+    const uint64_t texels0 = u->tex_texels_o;
+    RunLog<TexOut> log = run_stream(u, tex_io(), in, stall_plans()[0], DropOwner::Newest, size_t(n));
+    ASSERT_TRUE(log.ok);
+    ASSERT_EQ(log.out.size(), size_t(n));
+    for (int i = 0; i < n; ++i) ASSERT_EQ(log.out[size_t(i)].rgba, rs_tex_sample(mem, in[size_t(i)].req).rgba);
+    EXPECT_EQ(log.cycles, c.clocks_per_sample * uint64_t(n) + 3) << fmt::to_string(c.f);
+    EXPECT_EQ(uint64_t(u->tex_texels_o) - texels0, c.texels_per_sample * uint64_t(n)) << fmt::to_string(c.f);
+    EXPECT_EQ(uint64_t(u->tex_stalls_o), 0u);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Stalls, TexBench, ::testing::ValuesIn(stall_plans()), plan_name);
