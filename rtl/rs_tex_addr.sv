@@ -187,7 +187,9 @@ module rs_tex_addr
       a_two_q  <= flt == TexTrilinear && f != '0;
       a_f_q    <= f;
       a_user_q <= user_i;
-      for (int unsigned p = 0; p < 2; p++) begin
+      // The second level only for a two-level request (hardware computes both side by
+      // side; the simulator skips the one not used).
+      for (int unsigned p = 0; p < 2; p++) if (p == 0 || (flt == TexTrilinear && f != '0)) begin
         automatic logic [TEX_LEVEL_BITS-1:0] k   = k0 + TEX_LEVEL_BITS'(p);
         automatic log2_t  lwk = d.log2_w > log2_t'(k) ? d.log2_w - log2_t'(k) : '0;
         automatic log2_t  lhk = d.log2_h > log2_t'(k) ? d.log2_h - log2_t'(k) : '0;
@@ -224,7 +226,7 @@ module rs_tex_addr
           automatic word_t      w  = base + (word_t'(yj) >> 1 << row_sh) + (word_t'(xi) >> 1);
           // Two positions in one bank are one texel (module header): one read serves both.
           assert (!en[bk] || wd[bk] == w)
-            else $error("rs_tex_sample: two texels of one footprint in bank %0d", bk);
+            else $error("rs_tex_addr: two texels of one footprint in bank %0d", bk);
           en[bk]        = 1'b1;
           wd[bk]        = w;
           a_sel_q[p][q] <= bk;

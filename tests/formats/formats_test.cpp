@@ -400,7 +400,10 @@ TEST(Formats, SvPackageHasEveryStructWithItsWidth) {
       {"frag_t", frag_t::WIDTH},           {"cfg_t", cfg_t::WIDTH},           {"draw_state_t", draw_state_t::WIDTH},
       {"clip_beat_t", clip_beat_t::WIDTH}, {"screen_beat_t", screen_beat_t::WIDTH},
       {"cull_beat_t", cull_beat_t::WIDTH}, {"setup_beat_t", setup_beat_t::WIDTH},
-      {"span_beat_t", span_beat_t::WIDTH}, {"frag_beat_t", frag_beat_t::WIDTH}};
+      {"span_beat_t", span_beat_t::WIDTH}, {"frag_beat_t", frag_beat_t::WIDTH},
+      {"tex_coord_t", tex_coord_t::WIDTH}, {"tex_desc_t", tex_desc_t::WIDTH},
+      {"tex_sampler_t", tex_sampler_t::WIDTH}, {"rgba8_t", rgba8_t::WIDTH},
+      {"tex_req_t", tex_req_t::WIDTH}};
   for (const auto& [name, width] : structs)
     EXPECT_NE(t.find(std::string("} ") + name + ";  // " + std::to_string(width) + " bits"), std::string::npos)
         << name << " (" << width << " bits) is not in rs_pkg.sv with that width";
