@@ -25,14 +25,15 @@ struct TexMemory {
 
   std::array<std::vector<uint32_t>, BANKS> bank;
   std::array<fmt::tex_desc_t, fmt::TEX_DESCS> desc{};
+  uint64_t words = BANK_WORDS;  // words per bank; fewer (a bench's) take every word modulo it
 
-  TexMemory() {
-    for (auto& b : bank) b.assign(size_t(BANK_WORDS), 0u);
+  explicit TexMemory(int bank_addr_bits = fmt::TEX_BANK_ADDR_BITS) : words(uint64_t(1) << bank_addr_bits) {
+    for (auto& b : bank) b.assign(size_t(words), 0u);
   }
 
   // The write port: address {bank word, bank}.
   void write(uint64_t addr, uint32_t texel) {
-    bank[addr & (BANKS - 1)][size_t(addr >> fmt::TEX_BANK_SEL_BITS)] = texel;
+    bank[addr & (BANKS - 1)][size_t((addr >> fmt::TEX_BANK_SEL_BITS) & (words - 1))] = texel;
   }
 
   // log2 of a level's side: max(log2_side - k, 0).
@@ -59,7 +60,7 @@ struct TexMemory {
     return (word_of(d, k, x, y) << fmt::TEX_BANK_SEL_BITS) | bank_of(x, y);
   }
   uint32_t texel(const fmt::tex_desc_t& d, int k, uint64_t x, uint64_t y) const {
-    return bank[bank_of(x, y)][size_t(word_of(d, k, x, y))];
+    return bank[bank_of(x, y)][size_t(word_of(d, k, x, y) & (words - 1))];
   }
 };
 

@@ -56,7 +56,8 @@
 module rs_tex_sample
   import rs_pkg::*;
 #(
-  parameter type user_t = logic  // carried beside each request, unchanged
+  parameter type         user_t         = logic,  // carried beside each request, unchanged
+  parameter int unsigned BANK_ADDR_BITS = TEX_BANK_ADDR_BITS  // words per bank (a bench's fewer)
 ) (
   input  logic                         clk_i,
   input  logic                         rst_ni,
@@ -133,7 +134,9 @@ module rs_tex_sample
   assign a_move = a_valid && b_adv;
   assign rd_en  = a_move ? a_en : '0;
 
-  rs_tex_mem u_mem (
+  rs_tex_mem #(
+    .BANK_ADDR_BITS(BANK_ADDR_BITS)
+  ) u_mem (
     .clk_i,
     .wr_en_i  (mem_wr_en_i),
     .wr_addr_i(mem_wr_addr_i),

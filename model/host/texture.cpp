@@ -115,15 +115,15 @@ TexelGenerator checkerboard(int cell, uint32_t c0, uint32_t c1) {
   };
 }
 
-TexPacking pack_textures(const std::vector<Texture>& textures, uint64_t first_word) {
+TexPacking pack_textures(const std::vector<Texture>& textures, uint64_t first_word, uint64_t bank_words) {
   if (textures.size() > size_t(fmt::TEX_DESCS))
     throw TextureError(std::to_string(textures.size()) + " textures: the descriptor table holds " +
                        std::to_string(fmt::TEX_DESCS));
   TexPacking p;
   uint64_t next = first_word;
   for (const Texture& t : textures) {
-    if (next + t.bank_words() > TexMemory::BANK_WORDS)
-      throw TextureError("textures need more than the " + std::to_string(TexMemory::BANK_WORDS) +
+    if (next + t.bank_words() > bank_words)
+      throw TextureError("textures need more than the " + std::to_string(bank_words) +
                          " words of a texel memory bank");
     fmt::tex_desc_t d;
     d.base = next;

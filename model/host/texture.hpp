@@ -69,8 +69,9 @@ struct TexPacking {
   std::vector<TexWrite> writes;       // every texel of every level
   uint64_t words = 0;                 // words used in each bank
 };
-// Refuses more than TEX_DESCS textures or more than the banks hold.
-TexPacking pack_textures(const std::vector<Texture>& textures, uint64_t first_word = 0);
+// Refuses more than TEX_DESCS textures or more than banks of bank_words hold.
+TexPacking pack_textures(const std::vector<Texture>& textures, uint64_t first_word = 0,
+                         uint64_t bank_words = TexMemory::BANK_WORDS);
 // The packing applied to a memory image (descriptors and texels).
 void load_textures(TexMemory& mem, const TexPacking& p);
 

@@ -73,7 +73,8 @@ endfunction()
 # The same for a unit that imports rs_pkg and instantiates rs_divider, rs_qdiv or rs_recip
 # (and its own submodules, rtl/rs_setup_*.sv).
 set(rs_unit_support "")
-foreach(f rs_draw_pkg.sv rs_recip_pkg.sv rs_stream_reg.sv rs_fifo.sv rs_divider.sv rs_recip.sv rs_qdiv.sv rs_setup_box.sv rs_setup_edges.sv rs_setup_planes.sv)
+foreach(f rs_draw_pkg.sv rs_recip_pkg.sv rs_stream_reg.sv rs_fifo.sv rs_divider.sv rs_recip.sv rs_qdiv.sv rs_setup_box.sv rs_setup_edges.sv rs_setup_planes.sv
+          rs_ram.sv rs_tex_addr.sv rs_tex_mem.sv rs_tex_filter.sv)
   if(EXISTS ${CMAKE_SOURCE_DIR}/rtl/${f})
     list(APPEND rs_unit_support ${CMAKE_SOURCE_DIR}/rtl/${f})
   endif()
@@ -91,7 +92,7 @@ function(rs_unit_param_test name top expect)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/param_check.cmake)
   set_tests_properties(lint.params.${name} PROPERTIES TIMEOUT 60 LABELS attrs)
 endfunction()
-foreach(c SETUP_NUM_BITS AREA_BITS SETUP_ATTR_QUO_BITS SETUP_ATTR_DIV_STEPS SETUP_WIDE_BITS SCREEN_BITS
+foreach(c TEX_BANK_ADDR_BITS SETUP_NUM_BITS AREA_BITS SETUP_ATTR_QUO_BITS SETUP_ATTR_DIV_STEPS SETUP_WIDE_BITS SCREEN_BITS
           SETUP_EDGE_NUM_BITS SETUP_GRAD_NUM_BITS SETUP_GRAD_PROD_BITS SCREEN_DELTA_BITS
           VP_NUM_BITS VP_DEN_BITS VP_QUO_BITS CLIP_DIST_BITS CLIP_DIV_NUM_BITS CLIP_LERP_BITS CLIP_BITS CLIP_T_BITS)
   rs_formats_value(${c} ${c})
@@ -141,6 +142,13 @@ rs_unit_param_test(clipper_dist_w  rs_clipper "rs_clipper: DIST_W ${dist} is bel
 rs_unit_param_test(clipper_num_w   rs_clipper "rs_clipper: NUM_W ${n} is below DIST_W + CLIP_T_BITS = ${num_need}" -GNUM_W=${n})
 rs_unit_param_test(clipper_lerp_w  rs_clipper "rs_clipper: LERP_W ${l} is below CLIP_BITS + CLIP_T_BITS + 2 = ${CLIP_LERP_BITS}"
   -GLERP_W=${l})
+
+# rs_tex_sample: its full-size banks elaborate cleanly (the bench top has smaller ones);
+# banks wider than the descriptors' words are refused.
+math(EXPR tb "${TEX_BANK_ADDR_BITS} + 1")
+rs_unit_param_test(tex_sample_full rs_tex_sample "")
+rs_unit_param_test(tex_sample_bank_bits rs_tex_sample
+  "rs_tex_mem: BANK_ADDR_BITS (${tb}) must be 1 to TEX_BANK_ADDR_BITS (${TEX_BANK_ADDR_BITS})" -GBANK_ADDR_BITS=${tb})
 
 # lint.table.*: an attribute table that a unit cannot take is refused when that
 # unit is elaborated, with its own message (table_check.cmake builds the

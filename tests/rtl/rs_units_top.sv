@@ -30,7 +30,9 @@
 //   qd74_*    rs_qdiv as the edge walkers will use it (NUM_W 74, DEN_W 48, QUO_W 47)
 //   qd66_*    rs_qdiv as the viewport will use it (NUM_W 66, DEN_W 41, QUO_W 25)
 //   tex_*     rs_tex_sample with its texel memory and descriptor table (the host's write
-//             ports brought out), a 16-bit tag as its user bits
+//             ports brought out), a 16-bit tag as its user bits, banks of
+//             2^TEX_BENCH_BANK_ADDR_BITS words (the full 2^TEX_BANK_ADDR_BITS would
+//             add 32 MiB to reset to every bench's model)
 //
 // The units that take draws' state tokens (rs_clipper, rs_cull, rs_span,
 // rs_interp, rs_depth, rs_color_write) have their union streams here
@@ -720,7 +722,8 @@ module rs_units_top
   // ---------------------------------------------------------------------------
 
   rs_tex_sample #(
-    .user_t(logic [15:0])
+    .user_t        (logic [15:0]),
+    .BANK_ADDR_BITS(TEX_BENCH_BANK_ADDR_BITS)
   ) u_tex_sample (
     .clk_i,
     .rst_ni,

@@ -105,8 +105,10 @@ void load_units(Units& u, const host::TexPacking& pk) {
 class TexBench : public ::testing::TestWithParam<StallPlan> {
  protected:
   static void SetUpTestSuite() {
-    packing_ = new host::TexPacking(host::pack_textures(bench_textures()));
-    mem_ = new TexMemory();
+    // The bench top's banks: 2^TEX_BENCH_BANK_ADDR_BITS words (the packing refuses more).
+    packing_ = new host::TexPacking(
+        host::pack_textures(bench_textures(), 0, uint64_t(1) << fmt::TEX_BENCH_BANK_ADDR_BITS));
+    mem_ = new TexMemory(fmt::TEX_BENCH_BANK_ADDR_BITS);
     host::load_textures(*mem_, *packing_);
   }
   static void TearDownTestSuite() {
@@ -256,8 +258,9 @@ TEST_P(TexBench, BoundariesAndSmallLevels) {
 // != 0) one per two clocks, 2 n + 3; each takes its texels: 4 a bilinear level
 // away from edges, 1 a nearest sample.
 TEST(TexRate, OneBilinearAClockOneTrilinearPerTwo) {
-  const host::TexPacking pk = host::pack_textures(bench_textures());
-  TexMemory mem;
+  const host::TexPacking pk =
+      host::pack_textures(bench_textures(), 0, uint64_t(1) << fmt::TEX_BENCH_BANK_ADDR_BITS);
+  TexMemory mem(fmt::TEX_BENCH_BANK_ADDR_BITS);
   host::load_textures(mem, pk);
   struct Case {
     fmt::tex_filter_e f;
