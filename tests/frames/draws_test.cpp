@@ -267,6 +267,7 @@ TEST(FramesDraws, DisabledRowsAreZeroAndTheOthersUnchanged) {
   for (const char* scene : {"sphere", "clip-stress"}) {
     SCOPED_TRACE(scene);
     ClipStream s = build_scene(scene, 160, 120);
+    s.first_state().attrs.clear();  // every row (a scene enables only those its shading uses)
     const std::vector<fmt::frag_t> all = model_frags(s);
     ASSERT_GT(all.size(), 1000u);
     for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k) {
@@ -278,6 +279,7 @@ TEST(FramesDraws, DisabledRowsAreZeroAndTheOthersUnchanged) {
     }
   }
   ClipStream s = build_scene("sphere", 160, 120);
+  s.first_state().attrs.clear();
   const std::vector<fmt::frag_t> all = model_frags(s);
   std::vector<std::string> rows;
   for (size_t j = 0; j < size_t(fmt::NUM_ATTRS); j += 2) rows.push_back(fmt::ATTR_NAME[j]);
