@@ -188,22 +188,26 @@ TEST(PrecUnorm, WrittenColourIsCorrectlyRoundedInterpolant) {
 
 // The host's float -> 8.16 colour conversion: 0 -> 0, 1 -> 255 << 16 exactly,
 // clamped outside [0, 1], round to nearest in between.
+// One triangle in a 16 x 16 viewport, as the hardware receives it.
+fmt::clip_tri_t one_triangle_to_hardware(ClipTriangle tri) {
+  tri.v[0].pos = {-0.5f, -0.5f, 0, 1};
+  tri.v[1].pos = {0.5f, -0.5f, 0, 1};
+  tri.v[2].pos = {0, 0.5f, 0, 1};
+  ClipStream cs;
+  cs.width = cs.height = 16;
+  cs.tris.push_back(tri);
+  return triangles_of(to_hardware(cs, make_test_cfg(16, 16)))[0];
+}
+
 TEST(PrecUnorm, HostColourConversion) {
-  const cfg_t cfg = make_test_cfg(16, 16);
   const float vals[] = {0.0f, 1.0f, -0.5f, 2.0f, 0.5f, 1.0f / 255.0f, 0.999999f, 1e-9f};
   for (float c : vals) {
-    ClipStream cs;
-    cs.width = cs.height = 16;
     ClipTriangle tri;
-    tri.v[0].pos = {-0.5f, -0.5f, 0, 1};
-    tri.v[1].pos = {0.5f, -0.5f, 0, 1};
-    tri.v[2].pos = {0, 0.5f, 0, 1};
     for (auto& v : tri.v) v.rgba = glm::vec4(c);
-    cs.tris.push_back(tri);
-    const auto hw = triangles_of(to_hardware(cs, cfg));
+    const fmt::clip_tri_t hw = one_triangle_to_hardware(tri);
     const long double cl = std::clamp<long double>(c, 0, 1);
     const long double exact = cl * kColorOne;
-    const int64_t got = int64_t(hw[0].v[0].attr[fmt::ATTR_R]);
+    const int64_t got = int64_t(hw.v[0].attr[fmt::ATTR_R]);
     EXPECT_LE(std::fabs((long double)got - exact), 0.5L) << c;
     if (c <= 0) {
       EXPECT_EQ(got, 0);
@@ -229,20 +233,13 @@ TEST(PrecUnorm, HostTexcoordConversion) {
   EXPECT_EQ(texcoord_to_vertex(16.0), (uint64_t(1) << 24) - 1) << "saturated below 16";
   EXPECT_EQ(texcoord_to_vertex(1.0) - texcoord_to_vertex(0.0), uint64_t(1) << 19) << "1.0 is 2^19 LSB";
   // Through the host: a triangle's uv reaches the U and V rows so.
-  const cfg_t cfg = make_test_cfg(16, 16);
-  ClipStream cs;
-  cs.width = cs.height = 16;
   ClipTriangle tri;
-  tri.v[0].pos = {-0.5f, -0.5f, 0, 1};
-  tri.v[1].pos = {0.5f, -0.5f, 0, 1};
-  tri.v[2].pos = {0, 0.5f, 0, 1};
   tri.v[0].uv = {-3.5f, 12.25f};
-  cs.tris.push_back(tri);
-  const auto hw = triangles_of(to_hardware(cs, cfg));
+  const fmt::clip_tri_t hw = one_triangle_to_hardware(tri);
   for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k) {
     if (fmt::ATTR_GROUP[k] != fmt::attr_group_e::AttrTexcoord) continue;
     const double u = fmt::ATTR_COMP[k] == 0 ? -3.5 : 12.25;
-    EXPECT_EQ(hw[0].v[0].attr[k], uint64_t((u + 16.0) * 524288.0)) << fmt::ATTR_NAME[k];
+    EXPECT_EQ(hw.v[0].attr[k], uint64_t((u + 16.0) * 524288.0)) << fmt::ATTR_NAME[k];
   }
 }
 
