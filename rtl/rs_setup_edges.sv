@@ -224,18 +224,15 @@ module rs_setup_edges
   // Assertions
   // ---------------------------------------------------------------------------
   // The dividers move in lockstep: one differing from divider 0 would lose or repeat a quotient.
-  logic div_apart;
-  always_comb begin
-    div_apart = 1'b0;
-    for (int e = 1; e < 3; e++) begin
-      div_apart = div_apart || div_in_ready[e] != div_in_ready[0] || div_out_valid[e] != div_out_valid[0];
-    end
-  end
-  always_ff @(posedge clk_i) begin
-    if (rst_ni) begin
-      assert (!div_apart) else $error("rs_setup_edges: the dividers are out of step");
-    end
-  end
+  rs_lockstep_check #(
+    .N   (3),
+    .UNIT("rs_setup_edges")
+  ) u_lockstep (
+    .clk_i,
+    .rst_ni,
+    .in_ready_i ({div_in_ready[2], div_in_ready[1], div_in_ready[0]}),
+    .out_valid_i({div_out_valid[2], div_out_valid[1], div_out_valid[0]})
+  );
 
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.
   /* verilator tracing_off */

@@ -330,18 +330,15 @@ module rs_viewport
   // ---------------------------------------------------------------------------
   // The dividers move in lockstep: any one's handshake differing from divider 0's would
   // lose or repeat a quotient.
-  logic div_apart;
-  always_comb begin
-    div_apart = 1'b0;
-    for (int i = 1; i < 3; i++) begin
-      div_apart = div_apart || div_in_ready[i] != div_in_ready[0] || div_out_valid[i] != div_out_valid[0];
-    end
-  end
-  always_ff @(posedge clk_i) begin
-    if (rst_ni) begin
-      assert (!div_apart) else $error("rs_viewport: the dividers are out of step");
-    end
-  end
+  rs_lockstep_check #(
+    .N   (3),
+    .UNIT("rs_viewport")
+  ) u_lockstep (
+    .clk_i,
+    .rst_ni,
+    .in_ready_i ({div_in_ready[2], div_in_ready[1], div_in_ready[0]}),
+    .out_valid_i({div_out_valid[2], div_out_valid[1], div_out_valid[0]})
+  );
 
   // The remainders are not needed: rounding is folded into the dividends.
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.

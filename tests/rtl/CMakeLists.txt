@@ -71,10 +71,10 @@ function(rs_param_test name top expect)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/param_check.cmake)
   set_tests_properties(lint.params.${name} PROPERTIES TIMEOUT 60 LABELS attrs)
 endfunction()
-# The same for a unit that imports rs_pkg and instantiates rs_divider, rs_qdiv or rs_recip
+# The same for a unit that imports rs_pkg and instantiates rs_divider, rs_qdiv, rs_recip or rs_lockstep_check
 # (and its own submodules, rtl/rs_setup_*.sv).
 set(rs_unit_support "")
-foreach(f rs_draw_pkg.sv rs_recip_pkg.sv rs_stream_reg.sv rs_fifo.sv rs_divider.sv rs_recip.sv rs_qdiv.sv rs_setup_box.sv rs_setup_edges.sv rs_setup_planes.sv
+foreach(f rs_draw_pkg.sv rs_recip_pkg.sv rs_stream_reg.sv rs_lockstep_check.sv rs_fifo.sv rs_divider.sv rs_recip.sv rs_qdiv.sv rs_setup_box.sv rs_setup_edges.sv rs_setup_planes.sv
           rs_ram.sv rs_tex_addr.sv rs_tex_mem.sv rs_tex_filter.sv)
   if(EXISTS ${CMAKE_SOURCE_DIR}/rtl/${f})
     list(APPEND rs_unit_support ${CMAKE_SOURCE_DIR}/rtl/${f})
