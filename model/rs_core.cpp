@@ -217,6 +217,11 @@ void ModelCore::clear() {
   mon_ = FrameMonitor(int(cfg_.fb_w), int(cfg_.fb_h));  // the ID and overdraw images belong to the frame
 }
 
+void ModelCore::load_textures(const host::TexPacking& p) {
+  if (!tex_) tex_ = std::make_unique<TexMemory>();
+  host::load_textures(*tex_, p);
+}
+
 void DrawTracker::input(CoreCounts& c, bool token, const fmt::draw_state_t& st) {
   if (token) {
     ++tokens_[size_t(fmt::Tap::input)];
@@ -265,7 +270,7 @@ void ModelCore::draw(const fmt::clip_beat_t& beat, StageSink* sink) {
 }
 
 void ModelCore::draw_clipped(const fmt::clip_tri_t& tri, StageSink* sink, DrawCounts& d) {
-  auto screen = rs_viewport(cfg_, tri);
+  auto screen = rs_viewport(cfg_, tri, state_.tex.proj == fmt::tex_proj_e::TexAffine);
   if (!screen) {
     ++counts_.dropped_range;
     return;
@@ -297,7 +302,17 @@ void ModelCore::draw_clipped(const fmt::clip_tri_t& tri, StageSink* sink, DrawCo
     }
     frags_.clear();
     rs_interp(s, frags_, state_);
-    for (const fmt::frag_t& f : frags_) {
+    const bool textured = state_.tex_combine != fmt::tex_combine_e::TexOff;
+    if (textured && !tex_) tex_ = std::make_unique<TexMemory>();
+    for (const fmt::interp_frag_t& in : frags_) {
+      if (sink) sink->interp(fmt::interp_beat_t::from_prim(in));
+      TexSample ts;
+      const fmt::frag_t f = textured ? rs_texture(state_, in, *tex_, &ts) : in.frag;
+      if (textured) {
+        ++counts_.textured;
+        ++d.textured;
+        counts_.texels += ts.texels;
+      }
       ++counts_.fragments;
       ++d.fragments;
       mon_.frag(f);

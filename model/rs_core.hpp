@@ -4,11 +4,13 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "host/clip_stream.hpp"
+#include "host/texture.hpp"
 #include "rs_model.hpp"
 
 namespace rs {
@@ -70,6 +72,7 @@ struct DrawCounts {
   uint64_t triangles_drawn = 0; // reached the span generator
   uint64_t culled = 0;          // zero area, or a face the cull mode drops
   uint64_t fragments = 0;
+  uint64_t textured = 0;        // fragments through rs_texture's pipeline (the draw textures)
   uint64_t depth_pass = 0;
   uint64_t depth_fail = 0;
   bool operator==(const DrawCounts&) const = default;
@@ -90,6 +93,8 @@ struct CoreCounts {
   uint64_t rows = 0;            // scanlines walked
   uint64_t spans = 0;
   uint64_t fragments = 0;
+  uint64_t textured = 0;        // fragments textured
+  uint64_t texels = 0;          // texels read out of the texel memory's banks
   uint64_t depth_pass = 0;
   uint64_t depth_fail = 0;
   std::vector<DrawCounts> draws;  // per draw, in stream order
@@ -135,6 +140,8 @@ class ModelCore {
   void set_cfg(const fmt::cfg_t& cfg);
   const fmt::cfg_t& cfg() const { return cfg_; }
   void clear();
+  // Loads the descriptor table and the texel memory, as CoreSim::load_textures().
+  void load_textures(const host::TexPacking& p);
   // Runs one beat through every unit: a triangle, or a state token, which
   // each unit latches (the draw state of what follows) and passes on; beats
   // go to sink if given.
@@ -156,7 +163,8 @@ class ModelCore {
   FrameMonitor mon_;
   CoreCounts counts_;
   std::vector<fmt::span_t> spans_;
-  std::vector<fmt::frag_t> frags_;
+  std::vector<fmt::interp_frag_t> frags_;
+  std::unique_ptr<TexMemory> tex_;  // rs_texture's memory, made by the first load or textured draw (all 0)
 };
 
 // Reads a frame out of frame-buffer memories (colour, depth) plus the monitor's images.

@@ -52,6 +52,7 @@ inline fmt::draw_state_t draw_state_reset() {
   s.depth_write = uint64_t(fmt::DRAW_RESET_DEPTH_WRITE);
   s.color_write = uint64_t(fmt::DRAW_RESET_COLOR_WRITE);
   s.attr_en = uint64_t(fmt::DRAW_RESET_ATTR_EN);
+  s.tex_combine = fmt::tex_combine_e(fmt::DRAW_RESET_TEX_COMBINE);  // tex, sampler: every field 0
   return s;
 }
 // Whether the draw uses row k of the attribute table.
@@ -94,8 +95,9 @@ fmt::clip_vtx_t rs_clip_intersect(fmt::clip_plane_e p, const fmt::clip_vtx_t& in
 // rs_viewport: division, viewport, snapping, rhw = round(2^RHW_FRAC_BITS w_min / w)
 // for the AttrRhw rows, and rs_viewport_persp() for the InterpPersp rows. nullopt:
 // dropped (w <= 0 or out of range); a defensive check, as nothing from rs_clipper
-// is ever dropped.
-std::optional<fmt::screen_tri_t> rs_viewport(const fmt::cfg_t& cfg, const fmt::clip_tri_t& tri);
+// is ever dropped. affine (a draw whose tex.proj is TexAffine): the InterpPersp
+// rows keep their vertex values, interpolated screen-linearly.
+std::optional<fmt::screen_tri_t> rs_viewport(const fmt::cfg_t& cfg, const fmt::clip_tri_t& tri, bool affine = false);
 // An InterpPersp row's vertex value out of rs_viewport: round(a rhw / 2^RHW_FRAC_BITS),
 // half up, in a's format (a < 2^VTX_ATTR_BITS, rhw <= 2^RHW_FRAC_BITS).
 uint64_t rs_viewport_persp(uint64_t a, uint64_t rhw);
@@ -130,7 +132,13 @@ uint64_t rs_span(const fmt::setup_tri_t& tri, std::vector<fmt::span_t>& out,
                  const fmt::draw_state_t& st = draw_state_reset());
 
 // rs_interp: the fragments of a span, left to right; appends to out. The
-// rows the draw st disables are 0 and are not evaluated.
+// rows the draw st disables are 0 and are not evaluated. A draw that
+// textures gives each fragment rs_texture's planes (interp_frag_t.tex:
+// rs_tex_frag_value() of rows TEX_ROW_U, _V, _Q, the span's grad and tex_b
+// of them); otherwise tex is 0.
+void rs_interp(const fmt::span_t& span, std::vector<fmt::interp_frag_t>& out,
+               const fmt::draw_state_t& st = draw_state_reset());
+// The fragments alone (interp_frag_t.frag).
 void rs_interp(const fmt::span_t& span, std::vector<fmt::frag_t>& out,
                const fmt::draw_state_t& st = draw_state_reset());
 // The interpolator's output rounding: round to nearest, clamp to [0, 2^bits - 1].
@@ -293,5 +301,16 @@ struct TexSample {
   uint32_t clocks = 1;
 };
 TexSample rs_tex_sample(const TexMemory& mem, const fmt::tex_req_t& req);
+
+// rs_texture (rtl/rs_texture.sv): a draw that textures (tex_combine != TexOff)
+// gets u, v and lambda from rs_tex_coord with its tex state, the texel from
+// rs_tex_sample with its sampler, and its colour rows from the combine
+// (TexReplace: the texel; TexModulate: rs_tex_modulate() per channel); the
+// other rows pass unchanged. A draw that does not: the fragment as it came
+// (sample untouched).
+fmt::frag_t rs_texture(const fmt::draw_state_t& st, const fmt::interp_frag_t& in, const TexMemory& mem,
+                       TexSample* sample = nullptr);
+// round(t c / 255) of two UNORM8 channels, exactly: x = t c + 128, (x + (x >> 8)) >> 8.
+uint32_t rs_tex_modulate(uint32_t t, uint32_t c);
 
 }  // namespace rs

@@ -33,6 +33,9 @@ uint64_t rs_span(const fmt::setup_tri_t& in, std::vector<fmt::span_t>& out, cons
                                  ATTR_BITS);
         s.grad[k] = t.plane[k].a;
       }
+      const std::array<size_t, TEX_PLANES> tex_rows = {size_t(TEX_ROW_U), size_t(TEX_ROW_V), size_t(TEX_ROW_Q)};
+      for (size_t i = 0; i < size_t(TEX_PLANES); ++i)
+        s.tex_b[i] = attr_enabled(st, tex_rows[i]) ? t.plane[tex_rows[i]].b : 0;
       out.push_back(s);
     }
     if (y == t.y1) break;

@@ -12,7 +12,7 @@ uint64_t rs_viewport_persp(uint64_t a, uint64_t rhw) {
   return (a * rhw + (uint64_t(1) << (fmt::RHW_FRAC_BITS - 1))) >> fmt::RHW_FRAC_BITS;
 }
 
-std::optional<fmt::screen_tri_t> rs_viewport(const fmt::cfg_t& cfg, const fmt::clip_tri_t& tri) {
+std::optional<fmt::screen_tri_t> rs_viewport(const fmt::cfg_t& cfg, const fmt::clip_tri_t& tri, bool affine) {
   using namespace fmt;
   const int64_t xy_limit = int64_t(GUARD_BAND_PIXELS) << SUBPIX_BITS;
   const int64_t depth_max = (int64_t(1) << DEPTH_BITS) - 1;
@@ -45,7 +45,7 @@ std::optional<fmt::screen_tri_t> rs_viewport(const fmt::cfg_t& cfg, const fmt::c
         out.v[i].attr[k] = uint64_t(dz.quo);
       } else if (ATTR_GROUP[k] == attr_group_e::AttrRhw) {
         out.v[i].attr[k] = rhw;
-      } else if (ATTR_INTERP[k] == attr_interp_e::InterpPersp) {
+      } else if (ATTR_INTERP[k] == attr_interp_e::InterpPersp && !affine) {
         out.v[i].attr[k] = rs_viewport_persp(v.attr[k], rhw);
       } else {
         out.v[i].attr[k] = v.attr[k];

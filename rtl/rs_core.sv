@@ -1,7 +1,7 @@
 // rs_core: the raster core, from clip-space triangles to the frame buffer.
 //
 //   tri_i (input) -> input register -> rs_clipper -> rs_viewport -> rs_cull -> rs_setup -> rs_span -> span FIFO
-//         -> rs_interp -> rs_depth -> rs_color_write
+//         -> rs_interp -> rs_texture -> rs_depth -> rs_color_write
 //
 // Every arrow is a valid/ready stream of a tagged union from rs_pkg: a
 // primitive, or the state token that opens a draw, in order. rs_viewport and
@@ -22,6 +22,8 @@
 // The colour buffer keeps a "written" flag per channel (its flag word holds
 // COLOR_CHANNELS tile words), so a draw that writes only some channels
 // leaves the others as they were, the clear colour's included.
+// rs_texture holds the texel memory and its descriptor table, which the host
+// writes through the tex_* ports while the core is idle.
 module rs_core
   import rs_pkg::*;
   import rs_tile_pkg::*;
@@ -43,6 +45,15 @@ module rs_core
   input  logic [FB_ADDR_BITS-1:0] rb_addr_i,
   output logic [31:0]             rb_color_o,      // one clock after rb_en_i
   output logic [DEPTH_BITS-1:0]   rb_depth_o,
+
+  input  logic                         tex_desc_wr_en_i,  // texture descriptor table and texel memory, while idle
+  input  logic [TEX_DESC_IDX_BITS-1:0] tex_desc_wr_idx_i,
+  input  tex_desc_t                    tex_desc_wr_i,
+  input  logic                         tex_mem_wr_en_i,
+  input  logic [TEX_MEM_ADDR_BITS-1:0] tex_mem_wr_addr_i,
+  input  rgba8_t                       tex_mem_wr_data_i,
+  output logic [TEX_COUNT_BITS-1:0]    tex_texels_o,      // texels read since reset
+  output logic [TEX_COUNT_BITS-1:0]    tex_stalls_o,      // clocks the sampler's result waited since reset
 
   output logic                    idle_o,          // no triangle or fragment in flight
 
@@ -82,12 +93,14 @@ module rs_core
   logic         fifo_valid, fifo_ready, fifo_empty;
   span_beat_t   fifo_beat;
   // The harness's fault injection reads these two handshakes before a clock edge (readable by name).
-  logic         frag_valid /*verilator public_flat_rd*/, frag_ready /*verilator public_flat_rd*/;
+  logic         interp_valid /*verilator public_flat_rd*/, interp_ready /*verilator public_flat_rd*/;
+  interp_beat_t interp_beat;
+  logic         frag_valid, frag_ready;
   frag_beat_t   frag_beat;
   logic         pass_valid /*verilator public_flat_rd*/, pass_ready /*verilator public_flat_rd*/;
   frag_beat_t   pass_beat;
 
-  logic clip_busy, vp_busy, cull_busy, setup_busy, span_busy, interp_busy, depth_busy, clear_busy;
+  logic clip_busy, vp_busy, cull_busy, setup_busy, span_busy, interp_busy, tex_busy, depth_busy, clear_busy;
   logic vp_gate_busy, setup_gate_busy;
   // The units' busy signals of the tap_unit lines (for rs_core_taps' counts).
   logic vp_unit_busy, setup_unit_busy, fifo_busy, cw_busy;
@@ -99,7 +112,7 @@ module rs_core
   logic        setup_in_valid, setup_in_ready, setup_out_valid, setup_out_ready;
   cull_tri_t   setup_in;
   setup_tri_t  setup_out;
-  draw_state_t vp_state, setup_state;  // the draw state of each: read by neither yet
+  draw_state_t vp_state, setup_state;  // the draw state of each (rs_viewport: tex.proj; rs_setup: attr_en)
 
   // ---------------------------------------------------------------------------
   // Geometry: clipping, division, culling, setup
@@ -147,7 +160,7 @@ module rs_core
   );
 
   rs_viewport u_viewport (
-    .clk_i, .rst_ni, .cfg_i(cfg_q),
+    .clk_i, .rst_ni, .cfg_i(cfg_q), .affine_i(vp_state.tex.proj == TexAffine),
     .valid_i(vp_in_valid), .ready_o(vp_in_ready), .tri_i(vp_in),
     .valid_o(vp_out_valid), .ready_i(vp_out_ready), .tri_o(vp_out),
     .drop_o (ev_vp_drop_o), .busy_o(vp_busy)
@@ -205,8 +218,17 @@ module rs_core
   rs_interp u_interp (
     .clk_i, .rst_ni,
     .valid_i(fifo_valid), .ready_o(fifo_ready), .beat_i(fifo_beat),
-    .valid_o(frag_valid), .ready_i(frag_ready), .beat_o(frag_beat),
+    .valid_o(interp_valid), .ready_i(interp_ready), .beat_o(interp_beat),
     .busy_o (interp_busy)
+  );
+
+  rs_texture u_texture (
+    .clk_i, .rst_ni,
+    .desc_wr_en_i(tex_desc_wr_en_i), .desc_wr_idx_i(tex_desc_wr_idx_i), .desc_wr_i(tex_desc_wr_i),
+    .mem_wr_en_i (tex_mem_wr_en_i), .mem_wr_addr_i(tex_mem_wr_addr_i), .mem_wr_data_i(tex_mem_wr_data_i),
+    .valid_i(interp_valid), .ready_o(interp_ready), .beat_i(interp_beat),
+    .valid_o(frag_valid), .ready_i(frag_ready), .beat_o(frag_beat),
+    .busy_o (tex_busy), .texels_o(tex_texels_o), .stalls_o(tex_stalls_o)
   );
 
   // ---------------------------------------------------------------------------
@@ -322,7 +344,7 @@ module rs_core
   assign rb_depth_o = z_rd_flags[rb_bit_q] ? z_rd_data : clr_depth;
 
   assign idle_o = !(input_valid || clip_in_valid || clip_busy || vp_gate_busy || vp_busy || cull_busy || setup_gate_busy
-                    || setup_busy || span_busy || !fifo_empty || interp_busy || depth_busy || clear_busy);
+                    || setup_busy || span_busy || !fifo_empty || interp_busy || tex_busy || depth_busy || clear_busy);
 
   // ---------------------------------------------------------------------------
   // What rs_core_taps watches besides the streams: the core's input under its
@@ -339,8 +361,12 @@ module rs_core
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.
   /* verilator tracing_off */
   logic unused_core;
-  assign unused_core = ^{depth_pass, vp_state, setup_state.draw_id, setup_state.cull_mode, setup_state.depth_test,
-                         setup_state.depth_func, setup_state.depth_write, setup_state.color_write};
+  assign unused_core = ^{depth_pass, vp_state.draw_id, vp_state.cull_mode, vp_state.depth_test, vp_state.depth_func,
+                         vp_state.depth_write, vp_state.color_write, vp_state.attr_en, vp_state.tex_combine,
+                         vp_state.tex.log2_w, vp_state.tex.log2_h, vp_state.tex.lod_bias, vp_state.tex.lod_min,
+                         vp_state.tex.lod_max, vp_state.sampler, setup_state.draw_id, setup_state.cull_mode,
+                         setup_state.depth_test, setup_state.depth_func, setup_state.depth_write,
+                         setup_state.color_write, setup_state.tex_combine, setup_state.tex, setup_state.sampler};
   /* verilator tracing_on */
 
   // ---------------------------------------------------------------------------

@@ -11,6 +11,9 @@ package rs_draw_pkg;
     s.depth_write = 1'(DRAW_RESET_DEPTH_WRITE);
     s.color_write = COLOR_CHANNELS'(DRAW_RESET_COLOR_WRITE);
     s.attr_en     = NUM_ATTRS'(DRAW_RESET_ATTR_EN);
+    s.tex_combine = tex_combine_e'(DRAW_RESET_TEX_COMBINE);
+    s.tex         = '0;
+    s.sampler     = '0;
     return s;
   endfunction
 

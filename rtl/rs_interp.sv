@@ -10,6 +10,12 @@
 // range of its ATTR_OUT_BITS: (v + 2^(ATTR_FRAC_BITS - 1)) >> ATTR_FRAC_BITS,
 // in an element of FRAG_ATTR_BITS (zero above). An InterpPersp row holds a / w
 // scaled by w_min (rs_viewport); its divide by the AttrRhw row is the consumer's.
+// In a draw that textures (tex_combine != TexOff), each fragment also carries
+// rs_texture's planes (interp_frag_t.tex): the rows TEX_ROW_U, _V, _Q rounded
+// to TEX_IN_FRAC_BITS more fraction bits, clamp(round(v / 2^(ATTR_FRAC_BITS -
+// TEX_IN_FRAC_BITS)), 0, 2^TEX_IN_BITS - 1), their x gradients (the span's
+// grad) and y gradients (the span's tex_b); 0 otherwise (and for a row the
+// draw disables), and not computed.
 // Draws: a state token is loaded as a span is (when the last fragment of the
 // span before it leaves, or while empty), leaves as the next beat, and sets
 // the rows of the spans behind it: a row the draw disables (attr_en bit 0) is
@@ -25,11 +31,15 @@ module rs_interp
   input  span_beat_t beat_i,
   output logic       valid_o,
   input  logic       ready_i,
-  output frag_beat_t beat_o,
+  output interp_beat_t beat_o,
   output logic       busy_o
 );
 
   typedef logic signed [ATTR_BITS-1:0] attr_t;
+
+  if (TEX_ROW_U < 0 || TEX_ROW_V < 0 || TEX_ROW_Q < 0) begin : g_no_tex_rows
+    $fatal(1, "rs_interp: the attribute table has no rows U, V and RHW (TEX_ROW_U, _V, _Q) for rs_texture");
+  end
 
   // A rounded value plus its rounding half fits ATTR_BITS + 1 bits; the clamp bound 2^bits - 1 too.
   for (genvar k = 0; k < NUM_ATTRS; k++) begin : g_check_attr
@@ -53,6 +63,8 @@ module rs_interp
   attr_t                  val_d  [NUM_ATTRS];
   attr_t                  grad_q [NUM_ATTRS];
   attr_t                  grad_d [NUM_ATTRS];
+  attr_t                  tex_b_q [TEX_PLANES];  // the span's tex_b: y gradients of rs_texture's planes
+  attr_t                  tex_b_d [TEX_PLANES];
 
   logic last, take_out;
   assign last     = tok_q || x_q == x_end_q;
@@ -69,6 +81,7 @@ module rs_interp
     x_end_d = x_end_q;
     val_d   = val_q;
     grad_d  = grad_q;
+    tex_b_d = tex_b_q;
     if (take_out && !last) begin
       x_d = x_q + 1'b1;
       for (int k = 0; k < NUM_ATTRS; k++) begin
@@ -91,6 +104,9 @@ module rs_interp
             val_d[k]  = span_i.start[k];
             grad_d[k] = span_i.grad[k];
           end
+        end
+        if (state_q.tex_combine != TexOff) begin
+          for (int i = 0; i < TEX_PLANES; i++) tex_b_d[i] = span_i.tex_b[i];
         end
       end
     end
@@ -115,6 +131,7 @@ module rs_interp
     x_end_q <= x_end_d;
     val_q   <= val_d;
     grad_q  <= grad_d;
+    tex_b_q <= tex_b_d;
   end
 
   // ---------------------------------------------------------------------------
@@ -130,7 +147,18 @@ module rs_interp
     return FRAG_ATTR_BITS'(r);
   endfunction
 
-  frag_t frag;
+  // A texture plane's value with TEX_IN_FRAC_BITS fraction bits below its vertex LSB.
+  localparam int unsigned TexSh = ATTR_FRAC_BITS - TEX_IN_FRAC_BITS;
+  function automatic logic [TEX_IN_BITS-1:0] to_tex_in(attr_t v);
+    logic signed [ATTR_BITS:0] r;
+    r = ((ATTR_BITS+1)'(v) + (ATTR_BITS+1)'(64'sd1 <<< (TexSh - 1))) >>> TexSh;
+    if (r < 0) r = '0;
+    if (r > (ATTR_BITS+1)'({TEX_IN_BITS{1'b1}})) r = (ATTR_BITS+1)'({TEX_IN_BITS{1'b1}});
+    return TEX_IN_BITS'(r);
+  endfunction
+
+  frag_t     frag;
+  tex_frag_t tex;
   always_comb begin
     frag.tri_id = tri_q;
     frag.x      = x_q;
@@ -139,10 +167,27 @@ module rs_interp
       frag.attr[k] = '0;
       if (state_q.attr_en[k]) frag.attr[k] = to_unorm(val_q[k], ATTR_OUT_BITS[k]);
     end
+    tex = '0;
+    // (a row the draw disables gives 0, as it does in frag.attr)
+    if (state_q.tex_combine != TexOff && state_q.attr_en[TEX_ROW_U]) begin
+      tex.u    = to_tex_in(val_q[TEX_ROW_U]);
+      tex.u_dx = grad_q[TEX_ROW_U];
+      tex.u_dy = tex_b_q[0];
+    end
+    if (state_q.tex_combine != TexOff && state_q.attr_en[TEX_ROW_V]) begin
+      tex.v    = to_tex_in(val_q[TEX_ROW_V]);
+      tex.v_dx = grad_q[TEX_ROW_V];
+      tex.v_dy = tex_b_q[1];
+    end
+    if (state_q.tex_combine != TexOff && state_q.attr_en[TEX_ROW_Q]) begin
+      tex.q    = to_tex_in(val_q[TEX_ROW_Q]);
+      tex.q_dx = grad_q[TEX_ROW_Q];
+      tex.q_dy = tex_b_q[2];
+    end
     // (if, not ?:, so that the simulator builds only the beat it sends; see rs_formats.def)
     beat_o.kind = tok_q ? BeatState : BeatPrim;
     if (tok_q) beat_o.body = $bits(beat_o.body)'(state_q);
-    else       beat_o.body = $bits(beat_o.body)'(frag);
+    else       beat_o.body = $bits(beat_o.body)'({frag, tex});  // interp_frag_t
   end
 
   assign valid_o = busy_q;

@@ -16,7 +16,9 @@
 // clock (as a triangle is, in the clock of the last row), leaves in the next
 // clock (or when ready_i lets it), and sets the rows of the triangles behind
 // it: a row the draw disables (attr_en bit 0) is not stepped, and leaves with
-// start and gradient 0.
+// start and gradient 0. Each span also carries the y gradients (plane b) of
+// the rows rs_texture reads (TEX_ROW_U, _V, _Q; 0 where disabled), which
+// its level of detail needs (span_t.tex_b).
 module rs_span
   import rs_pkg::*;
   import rs_draw_pkg::*;
@@ -35,6 +37,11 @@ module rs_span
 
   typedef logic signed [EDGE_BITS:0]  bound_t;
   typedef logic signed [ATTR_BITS-1:0] attr_t;
+
+  if (TEX_ROW_U < 0 || TEX_ROW_V < 0 || TEX_ROW_Q < 0) begin : g_no_tex_rows
+    $fatal(1, "rs_span: the attribute table has no rows U, V and RHW (TEX_ROW_U, _V, _Q) for rs_texture");
+  end
+  localparam int unsigned TexRow [TEX_PLANES] = '{TEX_ROW_U, TEX_ROW_V, TEX_ROW_Q};
 
   logic                   active_q, active_d;
   setup_tri_t             tri_q;             // edges and planes advance in place, row by row
@@ -151,6 +158,11 @@ module rs_span
           span.start[k] = n.plane[k].c + n.plane[k].a * attr_t'(lo_off);
           span.grad[k]  = n.plane[k].a;
         end
+      end
+      // The y gradients of rs_texture's planes, for its level of detail (constant over the triangle).
+      for (int i = 0; i < TEX_PLANES; i++) begin
+        span.tex_b[i] = '0;
+        if (attr_en_q[TexRow[i]]) span.tex_b[i] = n.plane[TexRow[i]].b;
       end
       tri_q       <= n;
       y_q         <= ny;

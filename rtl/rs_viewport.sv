@@ -14,7 +14,9 @@
 // The attribute array is filled by looping over the attribute table:
 // AttrDepth rows get Z, AttrRhw rows rhw (their source is SrcViewport);
 // SrcVertex rows keep the clipper's value a, or, if InterpPersp, become
-// round(a rhw / 2^RHW_FRAC_BITS) in the same format (a / w, scaled by w_min).
+// round(a rhw / 2^RHW_FRAC_BITS) in the same format (a / w, scaled by w_min),
+// unless the draw interpolates screen-linearly (affine_i: a draw whose
+// tex.proj is TexAffine), when they keep a as well.
 // Pipelined at one triangle a clock: an operand stage forms the twelve
 // dividends (four per vertex: X, Y, Z, rhw) and the divisors 2 w; three
 // pipelined exact dividers (rs_qdiv, one per vertex, its four dividends
@@ -57,6 +59,7 @@ module rs_viewport
   input  logic        clk_i,
   input  logic        rst_ni,
   input  cfg_t        cfg_i,      // fb_w, fb_h used; static while triangles flow
+  input  logic        affine_i,   // the draw's InterpPersp rows screen-linear (static while busy_o)
   input  logic        valid_i,
   output logic        ready_o,
   input  clip_tri_t   tri_i,
@@ -307,7 +310,7 @@ module rs_viewport
             n.v[i].attr[k] = VTX_ATTR_BITS'(div_quo[DivPerVtx*i+DivZ]);
           end else if (ATTR_GROUP[k] == AttrRhw) begin
             n.v[i].attr[k] = VTX_ATTR_BITS'(rhw);
-          end else if (ATTR_INTERP[k] == InterpPersp) begin
+          end else if (ATTR_INTERP[k] == InterpPersp && !affine_i) begin
             // round(a rhw / 2^RHW_FRAC_BITS), half up; at most a (rhw <= 1.0).
             n.v[i].attr[k] = VTX_ATTR_BITS'((persp_t'(div_side.attr[i][k]) * rhw
                                              + (persp_t'(1) << (RHW_FRAC_BITS - 1))) >> RHW_FRAC_BITS);

@@ -44,6 +44,20 @@ void put(VlWide<N>& port, const T& v) {
   v.pack(w);
   for (std::size_t i = 0; i < N; ++i) port[i] = w[i];
 }
+template <typename T>
+void put(QData& port, const T& v) {
+  static_assert(T::WORDS <= 2, "port width differs from the generated layout");
+  uint32_t w[2] = {};
+  v.pack(w);
+  port = QData(w[0]) | QData(w[1]) << 32;
+}
+template <typename T>
+void put(IData& port, const T& v) {
+  static_assert(T::WORDS == 1, "port width differs from the generated layout");
+  uint32_t w[1] = {};
+  v.pack(w);
+  port = w[0];
+}
 template <typename T, std::size_t N>
 T get(const VlWide<N>& port) {
   static_assert(T::WORDS == N, "port width differs from the generated layout");
@@ -78,6 +92,8 @@ CoreSim::CoreSim(const fmt::cfg_t& cfg, WaveWindow wave)
   top_->tri_i = {};
   top_->clear_valid_i = 0;
   top_->rb_en_i = 0;
+  top_->tex_desc_wr_en_i = 0;
+  top_->tex_mem_wr_en_i = 0;
   top_->wr_stall_i = 0;
   top_->clk_i = 0;
   top_->rst_ni = 0;
@@ -197,6 +213,12 @@ void CoreSim::on_tap(const B& b) {
     ++tracker_.at(counts_, T).triangles_drawn;
   } else if constexpr (T == Tap::span) {
     ++counts_.spans;
+  } else if constexpr (T == Tap::interp) {
+    DrawCounts& d = tracker_.at(counts_, T);
+    if (d.state.tex_combine != fmt::tex_combine_e::TexOff) {
+      ++counts_.textured;
+      ++d.textured;
+    }
   } else if constexpr (T == Tap::frag) {
     ++counts_.fragments;
     ++tracker_.at(counts_, T).fragments;
@@ -322,6 +344,7 @@ uint64_t CoreSim::draw(const std::vector<fmt::clip_beat_t>& tris, StageSink* sin
   std::mt19937 rng(stalls.seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const uint64_t start = cycle_;
+  const uint64_t texels0 = top_->tex_texels_o;
   last_beat_ = cycle_;
   fault_tri_ = stalls.fault_tri;
   fault_y_ = stalls.fault_y;
@@ -354,7 +377,7 @@ uint64_t CoreSim::draw(const std::vector<fmt::clip_beat_t>& tris, StageSink* sin
       offer = false;
     }
     auto& r = *top_->rootp;
-    if (fault_tri_ && !fault_done_ && r.rs_core__DOT__frag_valid && r.rs_core__DOT__frag_ready &&
+    if (fault_tri_ && !fault_done_ && r.rs_core__DOT__interp_valid && r.rs_core__DOT__interp_ready &&
         !r.rs_core__DOT__u_interp__DOT__tok_q && r.rs_core__DOT__u_interp__DOT__tri_q == *fault_tri_ &&
         r.rs_core__DOT__u_interp__DOT__y_q == fault_y_ &&
         r.rs_core__DOT__u_interp__DOT__x_q < r.rs_core__DOT__u_interp__DOT__x_end_q) {
@@ -385,8 +408,35 @@ uint64_t CoreSim::draw(const std::vector<fmt::clip_beat_t>& tris, StageSink* sin
   top_->tri_valid_i = 0;
   top_->wr_stall_i = 0;
   top_->eval();
+  counts_.texels += uint32_t(top_->tex_texels_o - uint32_t(texels0));  // modulo the counter's 32 bits
   return cycle_ - start;
 }
+
+uint64_t CoreSim::load_textures(const host::TexPacking& p) {
+  if (!top_->idle_o) throw std::logic_error("CoreSim::load_textures: the core is not idle");
+  const uint64_t start = cycle_;
+  trace_paused_ = true;  // a load is not part of a draw's trace
+  for (size_t i = 0; i < p.desc.size(); ++i) {
+    top_->tex_desc_wr_en_i = 1;
+    top_->tex_desc_wr_idx_i = uint32_t(i);
+    put(top_->tex_desc_wr_i, p.desc[i]);
+    tick();
+  }
+  top_->tex_desc_wr_en_i = 0;
+  top_->tex_mem_wr_en_i = 1;
+  for (const host::TexWrite& w : p.writes) {
+    top_->tex_mem_wr_addr_i = uint32_t(w.addr);
+    top_->tex_mem_wr_data_i = w.texel;
+    tick();
+  }
+  top_->tex_mem_wr_en_i = 0;
+  top_->clk_i = 0;
+  top_->eval();
+  trace_paused_ = false;
+  return cycle_ - start;
+}
+
+uint64_t CoreSim::tex_stalls() const { return top_->tex_stalls_o; }
 
 void CoreSim::readback(std::vector<uint32_t>& color, std::vector<uint32_t>& depth) {
   const int w = int(cfg_.fb_w), h = int(cfg_.fb_h);

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "host/texture.hpp"
 #include "rs_core.hpp"
 
 class Vrs_core;
@@ -98,6 +99,12 @@ class CoreSim {
                 const StallPlan& stalls = {}, const std::function<void(uint64_t)>& progress = {}) {
     return draw(as_beats(tris), sink, stalls, progress);
   }
+  // Writes the descriptor table and the texel memory through the core's ports,
+  // one entry or texel a clock, while idle; returns the clocks it took (not a
+  // draw's). The model's ModelCore::load_textures() takes the same packing.
+  uint64_t load_textures(const host::TexPacking& p);
+  // Clocks the sampler's result waited since reset (rs_tex_sample's counter).
+  uint64_t tex_stalls() const;
   // Reads the viewport's colour and depth back (cycles not counted).
   void readback(std::vector<uint32_t>& color, std::vector<uint32_t>& depth);
   Frame frame();

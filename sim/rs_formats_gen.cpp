@@ -192,8 +192,8 @@ bool is_word(const std::string& s) {
 
 // Recursive-descent evaluation over integers and known names, with C's
 // precedence: << >> below + - below * /; ( ); and the functions clog2(x)
-// (the bits an index below x needs, as SystemVerilog's $clog2), max(a, b)
-// and min(a, b).
+// (the bits an index below x needs, as SystemVerilog's $clog2), max(a, b),
+// min(a, b) and value_or(NAME, x) (NAME's value if defined, else x).
 class Expr {
  public:
   Expr(const std::string& text, const Defs& defs) : s_(text), defs_(defs) {}
@@ -273,6 +273,7 @@ class Expr {
     std::string name = s_.substr(b, pos_ - b);
     if (name.empty()) throw Error(std::string("unexpected '") + c + "' in expression");
     if (name == "clog2" || name == "max" || name == "min") return call(name);
+    if (name == "value_or") return value_or();
     auto it = defs_.values.find(name);
     if (it == defs_.values.end()) throw Error("unknown name '" + name + "' in expression");
     return it->second;
@@ -303,6 +304,20 @@ class Expr {
     int64_t bits = 0;
     while ((int64_t(1) << bits) < a) ++bits;
     return bits;
+  }
+  // value_or(NAME, EXPR): the constant NAME if it is defined (a table row's index, say), else EXPR.
+  int64_t value_or() {
+    if (!take("(")) throw Error("value_or needs '(' after it");
+    skip();
+    const size_t b = pos_;
+    while (pos_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_')) ++pos_;
+    const std::string name = s_.substr(b, pos_ - b);
+    if (!is_word(name)) throw Error("value_or takes a name first");
+    if (!take(",")) throw Error("value_or takes two arguments");
+    const int64_t fallback = shift();
+    if (!take(")")) throw Error("missing ')' after the arguments of value_or");
+    auto it = defs_.values.find(name);
+    return it == defs_.values.end() ? fallback : it->second;
   }
   int64_t aggregate(const std::string& f, const std::string& name, std::pair<size_t, size_t> at) const {
     const Table& t = defs_.tables[at.first];

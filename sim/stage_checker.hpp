@@ -22,14 +22,20 @@
 
 namespace rs {
 
+// The triangle of a primitive (a fragment inside interp_frag_t).
+template <typename P>
+uint64_t prim_tri_id(const P& p) {
+  if constexpr (requires { p.tri_id; }) return uint64_t(p.tri_id);
+  else return uint64_t(p.frag.tri_id);
+}
 // The triangle of a beat, or, for a state token, its draw's id.
 template <typename B>
 uint64_t beat_tri_id(const B& b) {
-  return b.kind == fmt::beat_kind_e::BeatPrim ? uint64_t(b.prim.tri_id) : uint64_t(b.state.draw_id);
+  return b.kind == fmt::beat_kind_e::BeatPrim ? prim_tri_id(b.prim) : uint64_t(b.state.draw_id);
 }
 template <typename B>
 std::string beat_what(const B& b) {
-  return b.kind == fmt::beat_kind_e::BeatPrim ? "triangle " + std::to_string(b.prim.tri_id)
+  return b.kind == fmt::beat_kind_e::BeatPrim ? "triangle " + std::to_string(prim_tri_id(b.prim))
                                               : "the state token of draw " + std::to_string(b.state.draw_id);
 }
 

@@ -569,7 +569,7 @@ TEST_F(FramesCli, MismatchShowsTheDifference) {
   const Cmd r = rastersim("render --scene sphere --size 160x120 --out " + q(out.string()) + " --fault-span " +
                           std::to_string(tri) + ":60");
   ASSERT_EQ(r.code, 3) << r.out;
-  EXPECT_NE(r.out.find("RTL and model differ at rs_interp -> rs_depth"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("RTL and model differ at rs_interp -> rs_texture"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(triangle " + std::to_string(tri) + ") differs"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("mismatch.fst"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("frames differ in"), std::string::npos) << r.out;
@@ -580,7 +580,7 @@ TEST_F(FramesCli, MismatchShowsTheDifference) {
 
   const json st = read_json(out / "stats.json");
   EXPECT_FALSE(st["bit_exact"].get<bool>());
-  EXPECT_EQ(st["mismatch"]["stage"], "rs_interp -> rs_depth");
+  EXPECT_EQ(st["mismatch"]["stage"], "rs_interp -> rs_texture");
   EXPECT_EQ(st["mismatch"]["triangle"].get<uint64_t>(), tri);
   const uint64_t differing = st["diff"]["differing_pixels"].get<uint64_t>();
   EXPECT_EQ(st["diff"]["first"]["y"].get<int>(), 60);

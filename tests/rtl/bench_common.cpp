@@ -317,6 +317,17 @@ fmt::draw_state_t random_draw_state(Rng& rng, uint64_t id) {
   const uint64_t all = (uint64_t(1) << fmt::NUM_ATTRS) - 1;
   const uint64_t r = rng() % 8;
   s.attr_en = r < 2 ? all : r == 2 ? 0 : rng() & all;
+  s.tex_combine = fmt::tex_combine_e(rng() % 3);
+  s.tex.proj = fmt::tex_proj_e(rng() % 2);
+  s.tex.log2_w = rng() % (fmt::TEX_LOG2_MAX + 1);
+  s.tex.log2_h = rng() % (fmt::TEX_LOG2_MAX + 1);
+  s.tex.lod_bias = int64_t(rng() % 1024) - 512;
+  s.tex.lod_min = int64_t(rng() % 1024) - 512;
+  s.tex.lod_max = int64_t(rng() % 4096);
+  s.sampler.filter = fmt::tex_filter_e(rng() % 5);
+  s.sampler.wrap_u = fmt::tex_wrap_e(rng() % 3);
+  s.sampler.wrap_v = fmt::tex_wrap_e(rng() % 3);
+  s.sampler.tex = rng() % fmt::TEX_DESCS;
   return s;
 }
 

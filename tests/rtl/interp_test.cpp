@@ -22,7 +22,7 @@ StreamIo<fmt::span_t, fmt::frag_t> interp_io() {
   io.in_ready = [](Units& u) { return bool(u->interp_ready_o); };
   io.drive_out_ready = [](Units& u, bool r) { u->interp_ready_i = r; };
   io.out_valid = [](Units& u) { return bool(u->interp_valid_o); };
-  io.out_beat = [](Units& u) { return get<fmt::frag_beat_t>(u->interp_frag_o).prim; };
+  io.out_beat = [](Units& u) { return get<fmt::interp_beat_t>(u->interp_frag_o).prim.frag; };
   io.busy = [](Units& u) { return bool(u->interp_busy_o); };
   return io;
 }
@@ -90,6 +90,7 @@ std::vector<fmt::span_t> random_spans(Rng& rng, int n) {
     s.x0 = rng() % 4096;
     const uint64_t len = rng() % 8 == 0 ? rng() % 600 : rng() % 24;
     s.x1 = std::min<uint64_t>(4095, s.x0 + len);
+    for (auto& b : s.tex_b) b = s48();  // passed on, in a draw that textures
     for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k) {
       switch (rng() % 4) {
         case 0:  // anything
@@ -142,20 +143,20 @@ TEST_P(InterpBench, StateTokensBetweenSpans) {
   const std::vector<fmt::span_t> more = random_spans(rng, 300);
   spans.insert(spans.end(), more.begin(), more.end());
   const std::vector<fmt::span_beat_t> in = with_tokens<fmt::span_beat_t>(spans, rng, 4);
-  std::vector<fmt::frag_beat_t> want;
+  std::vector<fmt::interp_beat_t> want;
   fmt::draw_state_t st = draw_state_reset();
-  std::vector<fmt::frag_t> frags;
+  std::vector<fmt::interp_frag_t> frags;
   for (const auto& b : in) {
     if (b.kind == fmt::beat_kind_e::BeatState) {
       st = b.state;
-      want.push_back(fmt::frag_beat_t::from_state(st));
+      want.push_back(fmt::interp_beat_t::from_state(st));
       continue;
     }
     frags.clear();
-    rs::rs_interp(b.prim, frags, st);
-    for (const auto& f : frags) want.push_back(fmt::frag_beat_t::from_prim(f));
+    rs::rs_interp(b.prim, frags, st);  // with the texture planes where the draw textures
+    for (const auto& f : frags) want.push_back(fmt::interp_beat_t::from_prim(f));
   }
-  StreamIo<fmt::span_beat_t, fmt::frag_beat_t> io;
+  StreamIo<fmt::span_beat_t, fmt::interp_beat_t> io;
   io.drive_in = [](Units& u, bool valid, const fmt::span_beat_t* b) {
     u->interp_valid_i = valid;
     if (b) put(u->interp_span_i, *b);
@@ -163,10 +164,10 @@ TEST_P(InterpBench, StateTokensBetweenSpans) {
   io.in_ready = [](Units& u) { return bool(u->interp_ready_o); };
   io.drive_out_ready = [](Units& u, bool r) { u->interp_ready_i = r; };
   io.out_valid = [](Units& u) { return bool(u->interp_valid_o); };
-  io.out_beat = [](Units& u) { return get<fmt::frag_beat_t>(u->interp_frag_o); };
+  io.out_beat = [](Units& u) { return get<fmt::interp_beat_t>(u->interp_frag_o); };
   io.busy = [](Units& u) { return bool(u->interp_busy_o); };
   Units u;
-  RunLog<fmt::frag_beat_t> log = run_stream(u, io, in, GetParam(), DropOwner::Newest, want.size());
+  RunLog<fmt::interp_beat_t> log = run_stream(u, io, in, GetParam(), DropOwner::Newest, want.size());
   expect_same_stream(want, log.out, "rs_interp with tokens", log.ok);
   ASSERT_TRUE(log.ok);
   if (GetParam().none()) {

@@ -145,7 +145,7 @@ module rs_units_top
   input  span_beat_t              interp_span_i,
   output logic                    interp_valid_o,
   input  logic                    interp_ready_i,
-  output frag_beat_t              interp_frag_o,
+  output interp_beat_t            interp_frag_o,
   output logic                    interp_busy_o,
 
   // rs_depth and its memory
@@ -324,7 +324,7 @@ module rs_units_top
   );
 
   rs_viewport u_viewport (
-    .clk_i, .rst_ni, .cfg_i(vp_cfg_i),
+    .clk_i, .rst_ni, .cfg_i(vp_cfg_i), .affine_i(1'b0),  // the affine path: the frame tests
     .valid_i(vp_valid_i), .ready_o(vp_ready_o), .tri_i(vp_tri_i),
     .valid_o(vp_valid_o), .ready_i(vp_ready_i), .tri_o(vp_tri_o),
     .drop_o (vp_drop_o), .busy_o(vp_busy_o)
@@ -565,7 +565,7 @@ module rs_units_top
   );
 
   rs_stream_check #(
-    .data_t(frag_beat_t)
+    .data_t(interp_beat_t)
   ) u_check_interp_out (
     .clk_i, .rst_ni, .valid_i(interp_valid_o), .ready_i(interp_ready_i), .data_i(interp_frag_o)
   );
