@@ -118,7 +118,26 @@ uint64_t attr_rows(const DrawState& s) {
   return m;
 }
 
-fmt::draw_state_t to_draw_state(const DrawState& s, uint64_t draw_id) {
+namespace {
+
+// A level-of-detail value in levels as the draw state's signed 8.8.
+int64_t lod_fixed(double v, uint64_t draw_id, const char* what) {
+  const double lim = double(int64_t(1) << (fmt::LOD_BITS - 1 - fmt::LOD_FRAC_BITS));
+  const double f = std::nearbyint(std::ldexp(v, int(fmt::LOD_FRAC_BITS)));
+  const double top = double((int64_t(1) << (fmt::LOD_BITS - 1)) - 1);
+  if (!std::isfinite(v) || f < -double(int64_t(1) << (fmt::LOD_BITS - 1)) || f > top) {
+    std::ostringstream m;
+    m << "draw " << draw_id << ": " << what << " " << v << " is outside the 8.8 range [-" << lim << ", "
+      << std::ldexp(top, -int(fmt::LOD_FRAC_BITS)) << "]";
+    throw InputRangeError(m.str());
+  }
+  return int64_t(f);
+}
+
+}  // namespace
+
+fmt::draw_state_t to_draw_state(const DrawState& s, uint64_t draw_id,
+                                const std::vector<std::shared_ptr<const host::Texture>>& textures) {
   if (draw_id >= (uint64_t(1) << fmt::DRAW_ID_BITS))
     throw InputRangeError("draw " + std::to_string(draw_id) + ": more draws than " + std::to_string(fmt::DRAW_ID_BITS) +
                           "-bit draw ids can name");
@@ -133,7 +152,44 @@ fmt::draw_state_t to_draw_state(const DrawState& s, uint64_t draw_id) {
   d.depth_write = s.depth_write ? 1 : 0;
   d.color_write = s.color_write;
   d.attr_en = attr_rows(s);
+  d.tex_combine = s.tex.combine;
+  if (s.tex.combine != fmt::tex_combine_e::TexOff) {
+    if (fmt::TEX_ROW_U < 0 || fmt::TEX_ROW_V < 0 || fmt::TEX_ROW_Q < 0)
+      throw InputRangeError("draw " + std::to_string(draw_id) +
+                            ": textures, but the build's attribute table has no rows U, V and RHW");
+    if (s.tex.texture >= textures.size() || !textures[s.tex.texture])
+      throw InputRangeError("draw " + std::to_string(draw_id) + ": texture " + std::to_string(s.tex.texture) +
+                            ", but the stream has " + std::to_string(textures.size()) + " textures");
+    // The rows rs_texture reads.
+    d.attr_en |= uint64_t(1) << fmt::TEX_ROW_U | uint64_t(1) << fmt::TEX_ROW_V | uint64_t(1) << fmt::TEX_ROW_Q;
+    const host::Texture& t = *textures[s.tex.texture];
+    d.tex.log2_w = uint64_t(t.log2_w);
+    d.tex.log2_h = uint64_t(t.log2_h);
+    d.sampler.tex = s.tex.texture;
+  }
+  // The projection applies to every perspective-correct row, textured or not.
+  d.tex.proj = s.tex.affine ? fmt::tex_proj_e::TexAffine : fmt::tex_proj_e::TexPersp;
+  d.tex.lod_bias = lod_fixed(s.tex.lod_bias, draw_id, "LOD bias");
+  d.tex.lod_min = lod_fixed(s.tex.lod_min, draw_id, "LOD minimum");
+  d.tex.lod_max = lod_fixed(s.tex.lod_max, draw_id, "LOD maximum");
+  d.sampler.filter = s.tex.filter;
+  d.sampler.wrap_u = s.tex.wrap_u;
+  d.sampler.wrap_v = s.tex.wrap_v;
   return d;
+}
+
+host::TexPacking texture_packing(const ClipStream& s) {
+  std::vector<host::Texture> t;
+  t.reserve(s.textures.size());
+  for (size_t i = 0; i < s.textures.size(); ++i) {
+    if (!s.textures[i]) throw InputRangeError("texture " + std::to_string(i) + " is missing");
+    t.push_back(*s.textures[i]);
+  }
+  try {
+    return host::pack_textures(t);
+  } catch (const std::exception& e) {
+    throw InputRangeError(std::string("textures: ") + e.what());
+  }
 }
 
 std::vector<fmt::clip_tri_t> triangles_of(const std::vector<fmt::clip_beat_t>& beats) {
@@ -198,7 +254,7 @@ std::vector<fmt::clip_beat_t> to_hardware(const ClipStream& s, const fmt::cfg_t&
       throw InputRangeError("draw " + std::to_string(d) + ": its triangles [" + std::to_string(begin) + ", " +
                             std::to_string(end) + ") are not the stream's next (" + std::to_string(s.tris.size()) +
                             " triangles)");
-    out.push_back(fmt::clip_beat_t::from_state(to_draw_state(draws[d].state, d)));
+    out.push_back(fmt::clip_beat_t::from_state(to_draw_state(draws[d].state, d, s.textures)));
     for (size_t t = begin; t < end; ++t) out.push_back(fmt::clip_beat_t::from_prim(to_hardware_tri(s, t)));
   }
   return out;

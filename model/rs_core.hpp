@@ -23,8 +23,16 @@ struct InputRangeError : std::runtime_error {
 // The frame state of a stream: viewport and clear values.
 fmt::cfg_t make_cfg(const ClipStream& s);
 // A draw's state token: the host state of draw_id, its attributes resolved
-// against the build's attribute table.
-fmt::draw_state_t to_draw_state(const DrawState& s, uint64_t draw_id);
+// against the build's attribute table; a draw that textures gets the rows
+// U, V, RHW as well, and the sides of its texture (one of textures).
+// Throws InputRangeError for a texture the stream does not have or an LOD
+// value outside 8.8.
+fmt::draw_state_t to_draw_state(const DrawState& s, uint64_t draw_id,
+                                const std::vector<std::shared_ptr<const host::Texture>>& textures = {});
+// The stream's textures packed into texel memory (host::pack_textures):
+// what CoreSim::load_textures and ModelCore::load_textures take. Empty
+// without textures; InputRangeError if they do not fit.
+host::TexPacking texture_packing(const ClipStream& s);
 // The rows of the attribute table the host state uses, a bit per row.
 uint64_t attr_rows(const DrawState& s);
 

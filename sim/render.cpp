@@ -43,19 +43,32 @@ nlohmann::json draw_json(const DrawCounts& d) {
   if (s.depth_test) units.push_back("depth_test");
   if (s.depth_write) units.push_back("depth_write");
   if (s.color_write) units.push_back("color_write");
+  const bool tex = s.tex_combine != fmt::tex_combine_e::TexOff;
+  if (tex) units.push_back("texture");
+  nlohmann::json texture = nullptr;
+  if (tex)
+    texture = {{"combine", fmt::to_string(s.tex_combine)},
+               {"texture", s.sampler.tex},
+               {"filter", fmt::to_string(s.sampler.filter)},
+               {"wrap_u", fmt::to_string(s.sampler.wrap_u)},
+               {"wrap_v", fmt::to_string(s.sampler.wrap_v)},
+               {"size", std::to_string(1u << s.tex.log2_w) + "x" + std::to_string(1u << s.tex.log2_h)}};
   return {{"draw_id", s.draw_id},
           {"state",
            {{"cull", fmt::to_string(s.cull_mode)},
             {"depth_test", bool(s.depth_test)},
             {"depth_func", fmt::to_string(s.depth_func)},
             {"depth_write", bool(s.depth_write)},
-            {"color_write", cwrite.empty() ? "none" : cwrite}}},
+            {"color_write", cwrite.empty() ? "none" : cwrite},
+            {"projection", fmt::to_string(s.tex.proj)},
+            {"texture", texture}}},
           {"attributes", attrs},
           {"units", units},
           {"triangles_in", d.triangles_in},
           {"triangles_culled", d.culled},
           {"triangles_drawn", d.triangles_drawn},
           {"fragments", d.fragments},
+          {"fragments_textured", d.textured},
           {"depth_pass", d.depth_pass},
           {"depth_fail", d.depth_fail}};
 }
@@ -78,6 +91,7 @@ nlohmann::json counts_json(const CoreCounts& c) {
           {"triangles_dropped_offscreen", c.dropped_box}, {"triangles_drawn", c.triangles_drawn},
           {"rows", c.rows},                      {"spans", c.spans},
           {"fragments", c.fragments},            {"depth_pass", c.depth_pass},
+          {"fragments_textured", c.textured},     {"texels_fetched", c.texels},
           {"depth_fail", c.depth_fail}};
 }
 
@@ -100,13 +114,15 @@ void write_stats(OutputDir& out, nlohmann::json& stats) {
 
 // Runs the RTL again, without the checker, tracing cycles [first, last] to
 // path: the simulation is deterministic, so the replay shows the same cycles.
-void replay_with_wave(const fmt::cfg_t& cfg, const std::vector<fmt::clip_beat_t>& tris, const StallPlan& stalls,
-                      const std::string& path, uint64_t first, uint64_t last) {
+void replay_with_wave(const fmt::cfg_t& cfg, const std::vector<fmt::clip_beat_t>& tris,
+                      const host::TexPacking& tex, const StallPlan& stalls, const std::string& path, uint64_t first,
+                      uint64_t last) {
   WaveWindow w;
   w.path = path;
   w.first = first;
   w.last = last;
   CoreSim sim(cfg, w);
+  if (!tex.writes.empty()) sim.load_textures(tex);
   sim.clear();
   try {
     sim.draw(tris, nullptr, stalls);
@@ -241,9 +257,11 @@ int run_render(const RenderOptions& opt) {
   }
   fmt::cfg_t cfg;
   std::vector<fmt::clip_beat_t> tris;
+  host::TexPacking tex;
   try {
     cfg = make_cfg(stream);
     tris = to_hardware(stream, cfg);
+    tex = texture_packing(stream);
   } catch (const InputRangeError& e) {
     std::cerr << "rastersim: error: " << (opt.triangles.empty() ? "scene " + opt.scene : opt.triangles) << ": "
               << e.what() << "\n";
@@ -268,6 +286,7 @@ int run_render(const RenderOptions& opt) {
     if (use_model) {
       const auto t0 = Clock::now();
       ModelCore model(cfg);
+      if (!tex.writes.empty()) model.load_textures(tex);
       model.clear();
       for (const auto& t : tris) {
         throw_if_interrupted();
@@ -302,11 +321,13 @@ int run_render(const RenderOptions& opt) {
         stats["wave_span"] = {{"triangle", id - 1}, {"y", cy}};
       }
       CoreSim sim(cfg, wave);
+      const uint64_t tex_load_cycles = tex.writes.empty() ? 0 : sim.load_textures(tex);
       const auto t0 = Clock::now();
       const uint64_t clear_cycles = sim.clear();
       // The first difference is kept and the run goes on, so that the frames
       // can be compared and the difference shown as a picture too.
       StageChecker checker(cfg, [&sim] { return sim.cycle(); }, StageChecker::OnMismatch::KeepGoing);
+      if (!tex.writes.empty()) checker.load_textures(tex);
       Progress progress("rtl", use_model ? model_counts.fragments : 0);
       uint64_t cycles = 0;
       // The first difference, with a waveform of the cycles around it.
@@ -314,7 +335,7 @@ int run_render(const RenderOptions& opt) {
         const auto& m = checker.first_mismatch();
         if (!m) return;
         const uint64_t first = m->cycle > 200 ? m->cycle - 200 : 0;
-        replay_with_wave(cfg, tris, opt.stalls, out.path("mismatch.fst"), first, m->cycle + 20);
+        replay_with_wave(cfg, tris, tex, opt.stalls, out.path("mismatch.fst"), first, m->cycle + 20);
         std::cerr << "rastersim: RTL and model differ at " << m->what() << "\n"
                   << "  waveform of cycles " << first << ".." << m->cycle + 20 << ": "
                   << out.final_dir().string() << "/mismatch.fst\n";
@@ -339,7 +360,7 @@ int run_render(const RenderOptions& opt) {
         progress.finish();
         report_mismatch();  // a difference before the run ended is evidence too
         const uint64_t first = cycle > 2000 ? cycle - 2000 : 0;
-        replay_with_wave(cfg, tris, opt.stalls, out.path(what + ".fst"), first, cycle);
+        replay_with_wave(cfg, tris, tex, opt.stalls, out.path(what + ".fst"), first, cycle);
         std::cerr << "rastersim: error: " << message << "\n"
                   << "  waveform of the last cycles " << first << ".." << cycle << ": "
                   << out.final_dir().string() << "/" << what << ".fst\n";
@@ -372,6 +393,8 @@ int run_render(const RenderOptions& opt) {
                   << " window never came in this run; no waveform written to " << opt.wave.path << "\n";
       stats["cycles"] = cycles;
       stats["clear_cycles"] = clear_cycles;
+      stats["texture_load_cycles"] = tex_load_cycles;  // the host's writes into texel memory, before the clear
+      stats["texture_stall_cycles"] = sim.tex_stalls();   // clocks the sampler's result waited on rs_depth
       stats["clipper_busy_cycles"] = sim.clip_timing().engine_cycles;
       stats["clipper_max_cycles_per_clipped_triangle"] = sim.clip_timing().engine_max;
       stats["input_wait_cycles"] = sim.clip_timing().input_waits;

@@ -66,6 +66,8 @@ class StageChecker : public StageSink {
   RS_TAPS(RS_CHECK_TAP)
 #undef RS_CHECK_TAP
   // For tests of the checker: the model gets f(beat) instead of the RTL's input beat.
+  // The textures of the stream, into the checker's model (as into the RTL's texel memory).
+  void load_textures(const host::TexPacking& p) { model_.load_textures(p); }
   void set_model_input(std::function<fmt::clip_beat_t(fmt::clip_beat_t)> f) { model_input_ = std::move(f); }
 
   // At the end: every beat the model expects must have come.

@@ -8,10 +8,12 @@
 
 #include <glm/glm.hpp>
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "host/texture.hpp"
 #include "rs_formats.hpp"
 
 namespace rs {
@@ -41,6 +43,22 @@ struct ClipTriangle {
   ClipVertex v[3];
 };
 
+// A draw's texturing on the host side: rs_texture's combine, the texture (an
+// index into ClipStream::textures) and its sampler, the level-of-detail bias
+// and clamp in levels (to_hardware() rounds them to 8.8), and the projection.
+struct TexDraw {
+  fmt::tex_combine_e combine = fmt::tex_combine_e::TexOff;  // off: no texturing
+  size_t texture = 0;
+  fmt::tex_filter_e filter = fmt::tex_filter_e::TexTrilinear;
+  fmt::tex_wrap_e wrap_u = fmt::tex_wrap_e::WrapRepeat;
+  fmt::tex_wrap_e wrap_v = fmt::tex_wrap_e::WrapRepeat;
+  bool affine = false;    // u, v (and every perspective-correct row) interpolated screen-linearly
+  double lod_bias = 0.0;  // added to lambda, in levels
+  double lod_min = -128.0;  // lambda clamped to [lod_min, lod_max], in levels (8.8: -128 .. 127.99609375)
+  double lod_max = 127.99609375;
+  bool operator==(const TexDraw&) const = default;
+};
+
 // A draw's render state on the host side (to_hardware() turns it into the
 // draw_state_t of its token).
 struct DrawState {
@@ -54,6 +72,8 @@ struct DrawState {
   // by name (Z, R, U, ...); empty: every row. Names the build's table does
   // not have select nothing (a file stays valid under either attribute set).
   std::vector<std::string> attrs;
+  // Texturing: a draw that textures also uses the rows U, V and RHW, whatever attrs says.
+  TexDraw tex;
   bool operator==(const DrawState&) const = default;
 };
 
@@ -72,6 +92,9 @@ struct ClipStream {
   // draw of every triangle in the default state.
   std::vector<Draw> draws;
   std::vector<ClipTriangle> tris;
+  // The textures the draws name (TexDraw::texture), at most TEX_DESCS: loaded
+  // into texel memory before the stream is drawn, texture i as descriptor i.
+  std::vector<std::shared_ptr<const host::Texture>> textures;
   // What the host left out, not sent (Scene::leave_out_unseen): objects wholly outside the view.
   size_t objects_left_out = 0;
   size_t triangles_left_out = 0;

@@ -15,7 +15,10 @@ void Object::Draw(RenderState state, ClipStream& out) const {
   const std::vector<VertexData>& vtx = geometry->vertices();
   for (std::size_t k = 0; k + 2 < vtx.size(); k += 3) {
     ClipTriangle tri;
-    for (int c = 0; c < 3; ++c) tri.v[c] = shader.Vertex(vtx[k + c]);
+    for (int c = 0; c < 3; ++c) {
+      tri.v[c] = shader.Vertex(vtx[k + c]);
+      tri.v[c].uv *= uv_scale;
+    }
     out.tris.push_back(tri);
   }
 }
@@ -39,6 +42,8 @@ ClipStream Scene::Render(int width, int height) const {
   out.height = height;
   out.first_state().cull = cull_back ? fmt::cull_mode_e::CullBack : fmt::cull_mode_e::CullNone;
   out.first_state().attrs = attrs;
+  out.textures = textures;
+  const DrawState base = out.first_state();
   RenderState state;
   state.wEye = camera.wEye;
   state.V = camera.V();
@@ -64,6 +69,14 @@ ClipStream Scene::Render(int width, int height) const {
         out.triangles_left_out += obj.geometry->triangle_count();
         continue;
       }
+    }
+    // The object's draw: the one open if its state is the same, else a new one
+    // (or the open one, re-stated, if nothing is in it yet).
+    DrawState ds = base;
+    ds.tex = obj.texture;
+    if (!(out.draws.back().state == ds)) {
+      if (out.draws.back().first == out.tris.size()) out.draws.back().state = ds;
+      else out.begin_draw(ds);
     }
     obj.Draw(state, out);
   }

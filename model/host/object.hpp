@@ -19,6 +19,10 @@ struct Object {
   std::shared_ptr<const Geometry> geometry;
   Material material;
   ModelTransform transform;  // scale, pos, rotAxis, rotAngle
+  // Texturing (TexDraw::texture indexes Scene::textures); off by default. An
+  // object whose texturing differs from the object before it opens a new draw.
+  TexDraw texture;
+  glm::vec2 uv_scale{1.0f, 1.0f};  // the surface's (u, v) in [0, 1] times this: repeats of the texture
 
   // Computes M and Minv, puts the material in the (copied) state, binds the
   // shader and appends the geometry's triangles, lit and projected, to `out`.
@@ -43,6 +47,8 @@ struct Scene {
   // texture coordinates, normals, ...) get no work in the hardware and none
   // in the simulation. Empty: every row of the build's table.
   std::vector<std::string> attrs = gouraud_attrs();
+  // The textures the objects name, as the stream's (ClipStream::textures).
+  std::vector<std::shared_ptr<const host::Texture>> textures;
 
   // Fills the render state (wEye, V, P, light) and draws every object, in
   // order, into a stream for a width × height viewport. The camera's aspect

@@ -153,6 +153,12 @@ ClipStream build_subpixel(int width, int height) {
   return out;
 }
 
+ClipStream build_textured(int width, int height) { return textured_scene(width, height).Render(width, height); }
+Scene textured_tessellated(int width, int height, int N, int M) { return textured_scene(width, height, N, M); }
+ClipStream build_mipmap_plane(int width, int height) {
+  return mipmap_plane_scene(width, height).Render(width, height);
+}
+
 constexpr SceneInfo kScenes[] = {
     {"sphere",
      "the lecture's sphere, tessellated 16x8 (sphere:NxM for N x M), Gouraud-lit Blinn-Phong; back faces culled",
@@ -178,6 +184,14 @@ constexpr SceneInfo kScenes[] = {
      "no longer tell the planes apart and the red one shows through in slanted stripes, thickening into a red "
      "band just below the horizon (equal depths keep the plane drawn first); not culled",
      build_zfight},
+    {"textured",
+     "the lecture's textured sphere, tessellated 32x16 (textured:NxM): a 512x256 checkerboard of 16x8 squares "
+     "wrapped once around it, trilinear, modulated by the Gouraud colour, perspective-correct; back faces culled",
+     build_textured, textured_tessellated},
+    {"mipmap-plane",
+     "a checkerboard ground plane running to the horizon under a low camera: its 256x256 texture of 8x8 squares "
+     "repeated 15 times each way, trilinear, so that minification and the mip levels show; not culled",
+     build_mipmap_plane},
 };
 
 // A scene name, perhaps with a tessellation level: "sphere" or "sphere:256x128".
@@ -489,6 +503,60 @@ Scene zfight_scene(int width, int height) {
   scene.light.La = {0.3f, 0.3f, 0.3f};
   scene.light.Le = {0.8f, 0.8f, 0.8f};
   scene.light.wLightPos = {0.3f, 1.0f, 0.2f, 0.0f};  // directional, from above
+  return scene;
+}
+
+Scene textured_scene(int width, int height, int N, int M) {
+  Scene scene = sphere_scene(width, height, N, M);
+  Object& sphere = scene.objects.front();
+  // A light surface, so that the modulation shows the texture lit as the sphere is.
+  sphere.material.kd = {0.9f, 0.9f, 0.9f};
+  sphere.material.ka = sphere.material.kd;
+  sphere.material.ks = {0.3f, 0.3f, 0.3f};
+  // 16 squares around (u), 8 from pole to pole (v): square texels on the equator.
+  scene.textures.push_back(std::make_shared<const host::Texture>(
+      host::procedural_texture(9, 8, host::checkerboard(32, 0xFF2060E0u, 0xFFF0F0F0u))));
+  sphere.texture.combine = fmt::tex_combine_e::TexModulate;
+  sphere.texture.texture = 0;
+  sphere.texture.filter = fmt::tex_filter_e::TexTrilinear;
+  sphere.texture.wrap_u = fmt::tex_wrap_e::WrapRepeat;
+  sphere.texture.wrap_v = fmt::tex_wrap_e::WrapClampToEdge;
+  return scene;
+}
+
+Scene mipmap_plane_scene(int width, int height, fmt::tex_filter_e filter, bool affine) {
+  check_viewport(width, height);
+  Scene scene;
+  scene.cull_back = false;
+  scene.attrs = {"depth"};  // TexReplace: the texel is the colour
+  Camera& cam = scene.camera;
+  cam.wEye = {0.0f, 1.0f, 0.0f};
+  cam.wLookat = {0.0f, 0.75f, -4.0f};  // a few degrees down: the horizon near the top
+  cam.wVup = {0.0f, 1.0f, 0.0f};
+  cam.asp = static_cast<float>(width) / static_cast<float>(height);
+  cam.fov = 60.0f * std::numbers::pi_v<float> / 180.0f;
+  cam.fp = 0.1f;
+  cam.bp = 400.0f;
+
+  // 300 x 300 in front of the eye (from 2 behind it), 8x8 quads (the clipper takes the far ones).
+  Object ground;
+  ground.geometry = std::make_shared<Flag>(300.0f, 300.0f, 0.0f, 1.0f, 0.0f, 8, 8);
+  ground.transform.rotAxis = {1.0f, 0.0f, 0.0f};
+  ground.transform.rotAngle = -std::numbers::pi_v<float> / 2.0f;  // +z normal -> +y
+  ground.transform.pos = {-150.0f, 0.0f, 2.0f};
+  ground.material.kd = {1.0f, 1.0f, 1.0f};
+  ground.material.ka = ground.material.kd;
+  ground.material.ks = {0.0f, 0.0f, 0.0f};
+  ground.uv_scale = {15.0f, 15.0f};
+  ground.texture.combine = fmt::tex_combine_e::TexReplace;
+  ground.texture.texture = 0;
+  ground.texture.filter = filter;
+  ground.texture.affine = affine;
+  scene.objects.push_back(ground);
+  scene.textures.push_back(std::make_shared<const host::Texture>(
+      host::procedural_texture(8, 8, host::checkerboard(8, 0xFF202020u, 0xFFE8E8E8u))));
+  scene.light.La = {1.0f, 1.0f, 1.0f};
+  scene.light.Le = {0.0f, 0.0f, 0.0f};
   return scene;
 }
 

@@ -32,5 +32,10 @@ Scene mesh_scene(int width, int height);
 Scene clip_stress_scene(int width, int height);
 // Two nearly coplanar ground planes with fp/bp = 1e-5: z-fighting far away.
 Scene zfight_scene(int width, int height);
+// The lecture's textured sphere: sphere_scene with a checkerboard, modulated.
+Scene textured_scene(int width, int height, int N = 32, int M = 16);
+// A checkerboard ground plane to the horizon (minification), with the given filter.
+Scene mipmap_plane_scene(int width, int height, fmt::tex_filter_e filter = fmt::tex_filter_e::TexTrilinear,
+                         bool affine = false);
 
 }  // namespace rs

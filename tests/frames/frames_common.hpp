@@ -25,6 +25,7 @@ namespace rs::test {
 struct Input {
   fmt::cfg_t cfg;
   std::vector<fmt::clip_beat_t> beats;
+  host::TexPacking tex;  // the stream's textures, loaded into both engines before the clear
   size_t triangles() const {
     size_t n = 0;
     for (const auto& b : beats) n += b.kind == fmt::beat_kind_e::BeatPrim;
@@ -36,6 +37,7 @@ inline Input hardware_input(const ClipStream& s) {
   Input in;
   in.cfg = make_cfg(s);
   in.beats = to_hardware(s, in.cfg);
+  in.tex = texture_packing(s);
   return in;
 }
 
@@ -60,6 +62,7 @@ struct Result {
 
 inline Result run_model(const Input& in) {
   ModelCore m(in.cfg);
+  if (!in.tex.writes.empty()) m.load_textures(in.tex);
   m.clear();
   for (const auto& t : in.beats) m.draw(t);
   Result r;
@@ -72,9 +75,11 @@ inline Result run_model(const Input& in) {
 // missing beat found by finish()) propagates to the caller.
 inline Result run_rtl_checked(const Input& in, const StallPlan& stalls = {}) {
   CoreSim sim(in.cfg);
+  if (!in.tex.writes.empty()) sim.load_textures(in.tex);
   Result r;
   r.clear_cycles = sim.clear();
   StageChecker checker(in.cfg, [&sim] { return sim.cycle(); });
+  if (!in.tex.writes.empty()) checker.load_textures(in.tex);
   r.cycles = sim.draw(in.beats, &checker, stalls);
   checker.finish();
   r.beats = checker.beats_checked();

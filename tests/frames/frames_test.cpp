@@ -113,6 +113,7 @@ TEST_P(FramesRtlWithStalls, SameFramesAndBeats) {
   uint64_t plain_cycles = 0;
   {
     CoreSim sim(in.cfg);
+    if (!in.tex.writes.empty()) sim.load_textures(in.tex);
     sim.clear();
     plain_cycles = sim.draw(in.beats);
   }

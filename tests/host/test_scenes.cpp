@@ -42,7 +42,8 @@ void expect_valid_colours(const ClipStream& s) {
 TEST(Scenes, Registry) {
   const auto names = scene_names();
   EXPECT_EQ(names,
-            (std::vector<std::string>{"sphere", "fill", "fan", "mesh", "clip-stress", "subpixel", "zfight"}));
+            (std::vector<std::string>{"sphere", "fill", "fan", "mesh", "clip-stress", "subpixel", "zfight", "textured",
+                                      "mipmap-plane"}));
   EXPECT_EQ(default_scene_name(), "sphere");
   for (const auto& n : names) {
     EXPECT_FALSE(scene_description(n).empty());
