@@ -15,6 +15,7 @@ rs_add_gtest(frames_tests ATTRS
     directed_test.cpp
     clear_test.cpp
     draws_test.cpp
+    texture_test.cpp
   LIBS rs_vcore rs_host)
 
 # The rastersim program itself, run as a separate process.

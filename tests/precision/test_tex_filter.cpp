@@ -282,5 +282,20 @@ TEST(TexFilter, NoSeamAtTheWrap) {
   EXPECT_GT(checked, 1000);
 }
 
+// rs_texture's TexModulate: round(t c / 255) exactly, for every pair of
+// channels, against exact integer arithmetic (t c / 255 is never a tie: 255
+// is odd), and its ends: 255 keeps the other, 0 gives 0.
+TEST(TexFilter, ModulateEveryPairIsCorrectlyRounded) {
+  for (uint32_t t = 0; t < 256; ++t)
+    for (uint32_t c = 0; c < 256; ++c) {
+      const uint32_t exact = (2 * t * c + 255) / 510;  // floor(t c / 255 + 1/2)
+      ASSERT_EQ(rs_tex_modulate(t, c), exact) << t << " x " << c;
+    }
+  for (uint32_t c = 0; c < 256; ++c) {
+    EXPECT_EQ(rs_tex_modulate(255, c), c);
+    EXPECT_EQ(rs_tex_modulate(0, c), 0u);
+  }
+}
+
 }  // namespace
 }  // namespace rs
