@@ -435,4 +435,84 @@ IdealFrame render_ideal(const Scene& scene, int width, int height, const IdealOp
   return f;
 }
 
+namespace {
+
+int64_t wrap_texel(fmt::tex_wrap_e mode, int64_t i, int64_t side) {
+  switch (mode) {
+    case fmt::tex_wrap_e::WrapClampToEdge: return std::clamp<int64_t>(i, 0, side - 1);
+    case fmt::tex_wrap_e::WrapMirroredRepeat: {
+      const int64_t m = ((i % (2 * side)) + 2 * side) % (2 * side);
+      return m < side ? m : 2 * side - 1 - m;
+    }
+    default: return ((i % side) + side) % side;
+  }
+}
+
+}  // namespace
+
+std::vector<glm::dvec3> render_ideal_textured_planes(const Scene& scene, int width, int height, int samples_per_axis,
+                                                     glm::dvec3 background) {
+  if (width < 1 || height < 1 || width > 4096 || height > 4096 || samples_per_axis < 1 || samples_per_axis > 64)
+    throw std::invalid_argument("render_ideal_textured_planes: bad viewport or sample count");
+  struct Plane {
+    glm::dmat4 Minv;
+    double W, H;
+    glm::dvec2 scale;
+    const host::Texture* tex;
+    TexDraw draw;
+  };
+  std::vector<Plane> planes;
+  for (const Object& o : scene.objects) {
+    const auto* flag = dynamic_cast<const Flag*>(o.geometry.get());
+    if (!flag || flag->D != 0.0f || o.texture.combine != fmt::tex_combine_e::TexReplace ||
+        o.texture.texture >= scene.textures.size() || !scene.textures[o.texture.texture])
+      throw std::invalid_argument("render_ideal_textured_planes: every object must be a flat Flag drawn with "
+                                  "TexReplace and a texture of the scene");
+    planes.push_back({o.transform.Minvd(), double(flag->W), double(flag->H), glm::dvec2(o.uv_scale),
+                      scene.textures[o.texture.texture].get(), o.texture});
+  }
+  const glm::dmat4 PV = scene.camera.Pd() * scene.camera.Vd();
+  const glm::dvec3 eye(scene.camera.wEye);
+  auto sample = [&](double px, double py) {
+    const Ray ray = camera_ray(scene.camera, width, height, px, py);
+    double best_t = INFINITY;
+    glm::dvec3 c = background;
+    for (const Plane& p : planes) {
+      const glm::dvec3 o(p.Minv * glm::dvec4(ray.o, 1.0)), d(p.Minv * glm::dvec4(ray.d, 0.0));
+      if (d.z == 0.0) continue;
+      const double t = -o.z / d.z;
+      if (!(t > 0.0 && t < best_t)) continue;
+      const glm::dvec3 q = o + t * d;
+      const double u = q.x / p.W, v = q.y / p.H;
+      if (u < 0.0 || u > 1.0 || v < 0.0 || v > 1.0) continue;
+      const glm::dvec4 clip = PV * glm::dvec4(eye + t * ray.d, 1.0);
+      const double zn = clip.z / clip.w;
+      if (!(clip.w > 0.0 && zn >= -1.0 && zn <= 1.0)) continue;
+      const host::TexLevel& l0 = p.tex->levels.at(0);
+      const int64_t x = wrap_texel(p.draw.wrap_u, int64_t(std::floor(u * p.scale.x * l0.w)), l0.w);
+      const int64_t y = wrap_texel(p.draw.wrap_v, int64_t(std::floor(v * p.scale.y * l0.h)), l0.h);
+      const uint32_t texel = l0.at(int(x), int(y));
+      best_t = t;
+      for (int k = 0; k < 3; ++k) c[k] = double((texel >> (8 * k)) & 0xFFu) / 255.0;
+    }
+    return c;
+  };
+  std::vector<glm::dvec3> out(size_t(width) * size_t(height));
+  const int S = samples_per_axis;
+  const int threads = int(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (int th = 0; th < threads; ++th)
+    pool.emplace_back([&, th] {
+      for (int y = th; y < height; y += threads)
+        for (int x = 0; x < width; ++x) {
+          glm::dvec3 sum(0.0);
+          for (int sy = 0; sy < S; ++sy)
+            for (int sx = 0; sx < S; ++sx) sum += sample(x + (sx + 0.5) / S, y + (sy + 0.5) / S);
+          out[size_t(y) * size_t(width) + size_t(x)] = sum / double(S * S);
+        }
+    });
+  for (std::thread& t : pool) t.join();
+  return out;
+}
+
 }  // namespace rs

@@ -167,6 +167,18 @@ IdealFrame empty_ideal_frame(int width, int height, int samples_per_axis);
 // count, or geometry without a closed form.
 IdealFrame render_ideal(const Scene& scene, int width, int height, const IdealOptions& options = {});
 
+// The ideal picture of a textured scene of planes: each object a Flag with
+// D = 0 (a planar W x H rectangle) drawn with TexReplace. Per pixel, the mean
+// over an S x S grid of samples of the level-0 texel each sample's ray
+// hits (the exact (u, v) of the hit times the object's uv_scale, the texel
+// floor(u 2^log2_w) wrapped as the draw's wrap modes say, likewise v), the
+// nearest hit between the near and the far plane; background where none.
+// Colours in [0, 1], RGB, row-major. This is the box-filtered texture the
+// sampler's filters approximate, for the error-against-run-time report.
+// Throws std::invalid_argument for any other kind of object.
+std::vector<glm::dvec3> render_ideal_textured_planes(const Scene& scene, int width, int height, int samples_per_axis,
+                                                     glm::dvec3 background = glm::dvec3(0.0));
+
 // The world-space ray through the point (px, py) of the viewport (pixel
 // units, row 0 at the top; the centre of pixel (x, y) is (x + 1/2, y + 1/2)):
 // from the eye through that point of the near plane, d of unit length.

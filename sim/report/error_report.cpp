@@ -83,6 +83,173 @@ std::vector<Level> parse_levels(const std::vector<std::string>& words) {
   return out;
 }
 
+// The error-against-run-time report of a textured scene of planes
+// (mipmap-plane): the sampler's filters in turn, and the trilinear filter
+// with affine coordinates, each frame against the supersampled texture
+// (render_ideal_textured_planes), next to its cycles and texels.
+struct FilterPoint {
+  std::string name;
+  fmt::tex_filter_e filter{};
+  bool affine = false;
+  uint64_t fragments = 0, cycles = 0, texels = 0, bound = 0;
+  double rtl_seconds = 0.0, model_seconds = 0.0;
+  bool bit_exact = false;
+  double rmse = 0.0, max = 0.0, psnr = 0.0;
+  double rmse_far = 0.0, rmse_near = 0.0;  // rows above the screen's middle (the distance: minified) and below
+};
+
+int filter_sweep(OutputDir& out, const std::string& out_dir, int W, int H, int samples) {
+  using fmt::tex_filter_e;
+  std::vector<FilterPoint> points;
+  for (tex_filter_e f : {tex_filter_e::TexNearest, tex_filter_e::TexBilinear, tex_filter_e::TexNearestMipNearest,
+                         tex_filter_e::TexBilinearMipNearest, tex_filter_e::TexTrilinear})
+    points.push_back({fmt::to_string(f), f, false});
+  points.push_back({"TexTrilinear, affine", tex_filter_e::TexTrilinear, true});
+
+  const int S = std::max(samples, 8);  // a texel pattern needs more samples than a silhouette
+  auto t0 = Clock::now();
+  const std::vector<glm::dvec3> ideal = render_ideal_textured_planes(mipmap_plane_scene(W, H), W, H, S);
+  const double ideal_seconds = since(t0);
+  {
+    IdealFrame f = empty_ideal_frame(W, H, S);
+    f.color = ideal;
+    write_color_png(out.path("ideal.png"), ideal_as_frame(f));
+  }
+  std::cerr << "rastersim report: ideal " << W << "x" << H << ", " << S * S
+            << " samples per pixel of the level-0 texture: " << fmt_num(ideal_seconds, 3) << " s\n";
+  nlohmann::json files = nlohmann::json::array();
+  Progress progress("error-vs-runtime mipmap-plane", points.size(), "filters");
+  for (size_t i = 0; i < points.size(); ++i) {
+    throw_if_interrupted();
+    FilterPoint& p = points[i];
+    const ClipStream s = mipmap_plane_scene(W, H, p.filter, p.affine).Render(W, H);
+    const fmt::cfg_t cfg = make_cfg(s);
+    const auto beats = to_hardware(s, cfg);
+    const host::TexPacking tex = texture_packing(s);
+    t0 = Clock::now();
+    ModelCore model(cfg);
+    model.load_textures(tex);
+    model.clear();
+    for (const auto& b : beats) model.draw(b);
+    const Frame mf = model.frame();
+    p.model_seconds = since(t0);
+    CoreSim sim(cfg);
+    sim.load_textures(tex);
+    sim.clear();
+    t0 = Clock::now();
+    p.cycles = sim.draw(beats);
+    p.rtl_seconds = since(t0);
+    const Frame rf = sim.frame();
+    p.bit_exact = rf.color == mf.color && rf.depth == mf.depth && rf.ids == mf.ids && sim.counts() == model.counts();
+    const CoreCounts& c = model.counts();
+    p.fragments = c.fragments;
+    p.texels = c.texels;
+    p.bound = std::max({c.fragments, c.rows, c.triangles_in});
+    double se = 0.0, se_far = 0.0;
+    size_t n_far = 0;
+    for (size_t k = 0; k < rf.color.size(); ++k) {
+      const bool far = k / size_t(W) < size_t(H / 2);
+      n_far += far;
+      for (int ch = 0; ch < 3; ++ch) {
+        const double e = double((rf.color[k] >> (8 * ch)) & 0xFFu) - 255.0 * ideal[k][ch];
+        se += e * e;
+        if (far) se_far += e * e;
+        p.max = std::max(p.max, std::fabs(e));
+      }
+    }
+    p.rmse = std::sqrt(se / double(3 * rf.color.size()));
+    p.rmse_far = std::sqrt(se_far / double(3 * std::max<size_t>(n_far, 1)));
+    p.rmse_near = std::sqrt((se - se_far) / double(3 * std::max<size_t>(rf.color.size() - n_far, 1)));
+    p.psnr = p.rmse > 0 ? 20.0 * std::log10(255.0 / p.rmse) : INFINITY;
+    std::string png = "color_" + p.name + ".png";
+    for (char& ch : png)
+      if (ch == ' ' || ch == ',') ch = '_';
+    write_color_png(out.path(png), rf);
+    files.push_back(png);
+    progress.note("rastersim report: mipmap-plane " + p.name + ": " + std::to_string(p.cycles) + " cycles, RMSE " +
+                  fmt_num(p.rmse) + " LSB" + (p.bit_exact ? "" : "  RTL AND MODEL DIFFER"));
+    progress.update(i + 1);
+  }
+  progress.finish();
+
+  std::ofstream csv(out.path("points.csv"));
+  csv << "filter,affine,fragments,cycles,bound,texels,rtl_seconds,model_seconds,bit_exact,color_rmse,color_max,"
+         "psnr_db,rmse_far,rmse_near\n";
+  for (const FilterPoint& p : points)
+    csv << fmt::to_string(p.filter) << "," << (p.affine ? 1 : 0) << "," << p.fragments << "," << p.cycles << ","
+        << p.bound << "," << p.texels << "," << p.rtl_seconds << "," << p.model_seconds << ","
+        << (p.bit_exact ? 1 : 0) << "," << p.rmse << "," << p.max << "," << fmt_num(p.psnr, 6) << ","
+        << p.rmse_far << "," << p.rmse_near << "\n";
+  csv.close();
+  if (!csv) throw std::runtime_error("cannot write " + out.path("points.csv"));
+
+  Plot pl;
+  pl.title = "Colour error against cycles, by filter (mipmap-plane)";
+  pl.xlabel = "RTL cycles";
+  pl.ylabel = "colour RMSE (UNORM8 LSB)";
+  pl.notes = {"against the supersampled level-0 texture"};
+  const int colors[] = {2, 3, 4, 5, 6, 1};
+  for (size_t i = 0; i < points.size(); ++i) {
+    Series se;
+    se.label = points[i].name;
+    se.x = {double(points[i].cycles)};
+    se.y = {points[i].rmse};
+    se.color = colors[i % 6];
+    se.line = false;
+    pl.series.push_back(se);
+  }
+  write_loglog_png(out.path("rmse_vs_cycles.png"), pl);
+
+  bool all_exact = true;
+  for (const FilterPoint& p : points) all_exact = all_exact && p.bit_exact;
+  std::ofstream md(out.path("report.md"));
+  md << "# Error against run time: mipmap-plane, " << W << "x" << H << ", by filter\n\n";
+  md << "The checkerboard ground plane drawn with each of the sampler's filters (and the trilinear filter with "
+        "affine, screen-linear coordinates), its frame compared with the ideal: the level-0 texture point-sampled "
+        "at the exact (u, v) of "
+     << S * S << " rays per pixel and averaged (`ideal.png`, " << fmt_num(ideal_seconds, 3)
+     << " s), the box-filtered picture the filters approximate. Colour RMSE and maximum over R, G, B of every "
+        "pixel in UNORM8 LSBs. Cycles against the bound max(triangles, rows, fragments): a trilinear sample "
+        "between two levels takes a second clock. RMSE far: the rows above the screen's middle (the plane "
+        "towards the horizon, minified: where the mip-maps matter); near: the rows below (magnified and mildly "
+        "minified; there the ideal is the texels themselves, which the nearest filter reproduces exactly where "
+        "it magnifies, and the bilinear filters blur).\n\n";
+  md << "RTL and model frames " << (all_exact ? "identical for every filter" : "DIFFER for some filter") << ".\n\n";
+  md << "| filter | fragments | texels | cycles | cycles / bound | RTL s | model s | RMSE | max | PSNR dB | RMSE "
+        "far | RMSE near |\n";
+  md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const FilterPoint& p : points)
+    md << "| " << p.name << " | " << p.fragments << " | " << p.texels << " | " << p.cycles << " | "
+       << fmt_num(double(p.cycles) / double(std::max<uint64_t>(p.bound, 1)), 3) << " | " << fmt_num(p.rtl_seconds, 3)
+       << " | " << fmt_num(p.model_seconds, 3) << " | " << fmt_num(p.rmse, 3) << " | " << fmt_num(p.max, 3) << " | "
+       << fmt_num(p.psnr, 3) << " | " << fmt_num(p.rmse_far, 3) << " | " << fmt_num(p.rmse_near, 3) << " |\n";
+  md << "\n![](rmse_vs_cycles.png)\n";
+  md.close();
+  if (!md) throw std::runtime_error("cannot write " + out.path("report.md"));
+
+  nlohmann::json j;
+  j["report"] = "error-vs-runtime";
+  j["scene"] = "mipmap-plane";
+  j["sweep"] = "filter";
+  j["width"] = W;
+  j["height"] = H;
+  j["ideal_samples_per_pixel"] = S * S;
+  j["bit_exact"] = all_exact;
+  nlohmann::json pts = nlohmann::json::array();
+  for (const FilterPoint& p : points)
+    pts.push_back({{"filter", fmt::to_string(p.filter)}, {"affine", p.affine}, {"cycles", p.cycles},
+                   {"texels", p.texels}, {"color_rmse", p.rmse}, {"color_max", p.max}, {"rmse_far", p.rmse_far},
+                   {"rmse_near", p.rmse_near}, {"bit_exact", p.bit_exact}});
+  j["points"] = pts;
+  for (const char* f : {"report.md", "report.json", "points.csv", "ideal.png", "rmse_vs_cycles.png"}) files.push_back(f);
+  j["files"] = files;
+  write_json(out.path("report.json"), j);
+  out.commit();
+  std::cout << "rastersim report: " << fs::path(out_dir).string() << "/report.md"
+            << (all_exact ? "" : " (RTL and model differ)") << "\n";
+  return all_exact ? 0 : 3;
+}
+
 }  // namespace
 
 int error_vs_runtime(int argc, char** argv) {
@@ -91,7 +258,8 @@ int error_vs_runtime(int argc, char** argv) {
   std::vector<std::string> level_words = {"4x2", "8x4", "16x8", "32x16", "64x32", "128x64", "256x128"};
   int samples = 4;
   bool overwrite = false;
-  app.add_option("--scene", scene, "a scene of one tessellated surface (sphere)");
+  app.add_option("--scene", scene,
+                 "a scene of one tessellated surface (sphere, textured), or mipmap-plane (a sweep of the filters)");
   app.add_option("--out", out_dir, "output folder, replaced as a whole when the report is done")->required();
   app.add_option("--size", size, "viewport WxH");
   app.add_option("--levels", level_words, "tessellation levels NxM to sweep, comma-separated")->delimiter(',');
@@ -104,6 +272,18 @@ int error_vs_runtime(int argc, char** argv) {
   }
   int W = 0, H = 0;
   if (!parse_viewport(size, W, H)) return 2;
+  if (scene == "mipmap-plane") {
+    std::optional<OutputDir> out;
+    if (!open_report_dir(out, out_dir, kReportFiles, overwrite)) return 1;
+    try {
+      return filter_sweep(*out, out_dir, W, H, samples);
+    } catch (const Interrupted&) {
+      throw;
+    } catch (const std::exception& e) {
+      std::cerr << "rastersim: error: " << e.what() << "\n";
+      return 1;
+    }
+  }
   std::vector<Level> levels;
   try {
     levels = parse_levels(level_words);
