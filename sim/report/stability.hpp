@@ -40,6 +40,13 @@ struct CaseRun {
   uint64_t saturated = 0;         // values rs_interp clamped to [0, 2^bits - 1]
   uint64_t overflowed = 0;        // triangles refused by the viewport as out of range,
                                   // plus plane registers off the exact value by 2^(ATTR_BITS-2) or more
+  // A draw that textures: rs_tex_coord's u, v of each fragment (the model on the
+  // fragment's planes out of rs_interp) against the exact quotient of the exact
+  // planes of U, V and Q through the snapped vertices, in LSBs of 2^-19, and that
+  // error over its bound (w / w_min) 2.2 + 0.6 LSB (README); -1 without texturing.
+  double tex_coord_error = -1.0;
+  double tex_coord_rel = -1.0;
+  uint64_t tex_values = 0;
 };
 
 // A check's verdict, in words for the report.

@@ -4,9 +4,13 @@
 
 #include "report/common.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <random>
+
+#include "host/texture.hpp"
 
 namespace rs::report {
 
@@ -112,6 +116,65 @@ Check exact_values(fmt::attr_group_e g, const std::string& name) {
 Check no_overflow() {
   return {"nothing out of range", [](const CaseRun& r) {
             return Verdict{std::to_string(r.overflowed) + " overflowed", r.overflowed == 0};
+          }};
+}
+
+// ---- Texturing
+// A stream of one draw with texture t and state d (TexReplace unless d says otherwise).
+ClipStream textured(ClipStream s, host::Texture t, TexDraw d) {
+  s.textures = {std::make_shared<const host::Texture>(std::move(t))};
+  if (d.combine == fmt::tex_combine_e::TexOff) d.combine = fmt::tex_combine_e::TexReplace;
+  d.texture = 0;
+  DrawState st;
+  st.tex = d;
+  s.draws = {Draw{st, 0}};
+  return s;
+}
+// A screen-aligned quad [X0, X1] x [Y0, Y1] at w = 1, u from u0 to u1 along x, v from v0 to v1 along y.
+void uv_quad(std::vector<ClipTriangle>& t, int W, int H, double X0, double Y0, double X1, double Y1, double u0,
+             double v0, double u1, double v1) {
+  auto v = [&](double X, double Y, double u, double vv) {
+    ClipVertex c = at(W, H, X, Y);
+    c.uv = {float(u), float(vv)};
+    return c;
+  };
+  quad(t, v(X0, Y0, u0, v0), v(X1, Y0, u1, v0), v(X1, Y1, u1, v1), v(X0, Y1, u0, v1));
+}
+// The exact u at the centre of pixel column x of such a quad.
+double quad_u(double X0, double X1, double u0, double u1, int x) { return u0 + (x + 0.5 - X0) / (X1 - X0) * (u1 - u0); }
+// A texture whose texel (x, y) has red 16 x + 8 and green 16 y + 8 (16 x 16 at most), blue 0.
+host::Texture index_texture(int log2_w, int log2_h, int levels = 0) {
+  return host::procedural_texture(
+      log2_w, log2_h,
+      [](int w, int h) {
+        std::vector<uint32_t> t(size_t(w) * size_t(h));
+        for (int y = 0; y < h; ++y)
+          for (int x = 0; x < w; ++x) t[size_t(y) * size_t(w) + size_t(x)] = 0xFF000000u | uint32_t(16 * y + 8) << 8 | uint32_t(16 * x + 8);
+        return t;
+      },
+      levels);
+}
+uint32_t red(uint32_t c) { return c & 0xFFu; }
+Check tex_coords_within_bound() {
+  return {"perspective-correct u, v within (w / w_min) 2.2 + 0.6 LSB of 2^-19 of the exact quotient of the planes",
+          [](const CaseRun& r) {
+            return Verdict{r.tex_values == 0 ? "no texture coordinate"
+                                             : "max " + fmt_num(r.tex_coord_error, 3) + " LSB, " +
+                                                   fmt_num(r.tex_coord_rel, 3) + " of the bound, " +
+                                                   std::to_string(r.tex_values) + " values",
+                           r.tex_values > 0 && r.tex_coord_rel <= 1.0};
+          }};
+}
+// Every pixel the frame covers has exactly colour c (RGB).
+Check every_covered_pixel(uint32_t c, const std::string& what) {
+  return {"every covered pixel is " + what, [c](const CaseRun& r) {
+            uint64_t bad = 0, n = 0;
+            for (size_t i = 0; i < r.frame.color.size(); ++i) {
+              if (r.frame.ids[i] == 0) continue;
+              ++n;
+              bad += (r.frame.color[i] & 0xFFFFFFu) != (c & 0xFFFFFFu);
+            }
+            return Verdict{std::to_string(bad) + " of " + std::to_string(n) + " pixels differ", n > 0 && bad == 0};
           }};
 }
 
@@ -431,6 +494,116 @@ std::vector<StabilityCase> stability_cases() {
                  return stream(W, H, t);
                },
                {fragments_at_least(5000)}});
+
+  // ---- Texturing
+  {
+    // 20 texels a pixel of a 16 x 16 texture, and a bias of 20 levels: lambda far past the top level (4),
+    // clamped there; the top level is the pyramid's box average of the black and white checkerboard.
+    const host::Texture t = host::procedural_texture(4, 4, host::checkerboard(1, 0xFF000000u, 0xFFFFFFFFu));
+    const uint32_t top = t.levels.back().at(0, 0);
+    c.push_back({"tex-minify-past-last-level", "texture",
+                 "a 12 x 12-pixel quad showing a 16 x 16 checkerboard 15 times each way (20 texels a pixel), LOD "
+                 "bias +20: trilinear far past the 1 x 1 level",
+                 32, 32,
+                 [t](int W, int H) {
+                   std::vector<ClipTriangle> q;
+                   uv_quad(q, W, H, 10, 10, 22, 22, 0.0, 0.0, 15.0, 15.0);
+                   TexDraw d;
+                   d.filter = fmt::tex_filter_e::TexTrilinear;
+                   d.lod_bias = 20.0;
+                   return textured(stream(W, H, q), t, d);
+                 },
+                 {every_covered_pixel(top, "the 1 x 1 level's texel"), fragments_at_least(100)}});
+  }
+  {
+    // Two texels across 60 pixels (lambda -5.9): red ramps linearly from texel 0's 8 to texel 1's 24.
+    const double X0 = 2, X1 = 62, u0 = 0.125, u1 = 0.375;  // the centres of texels 0 and 1 of 4
+    c.push_back({"tex-magnify-extreme", "texture",
+                 "a 60 x 60-pixel quad showing 1 x 1 texels of a 4 x 4 texture (lambda -5.9), bilinear: red "
+                 "ramps from texel 0 to texel 1",
+                 64, 64,
+                 [=](int W, int H) {
+                   std::vector<ClipTriangle> q;
+                   uv_quad(q, W, H, X0, X0, X1, X1, u0, u0, u1, u1);
+                   TexDraw d;
+                   d.filter = fmt::tex_filter_e::TexTrilinear;
+                   return textured(stream(W, H, q), index_texture(2, 2), d);
+                 },
+                 {{"red within 1 LSB of the exact ramp between the two texels; every value of the ramp reached",
+                   [=](const CaseRun& r) {
+                     double worst = 0.0;
+                     std::vector<bool> seen(256);
+                     uint64_t n = 0;
+                     for (int y = 0; y < r.frame.height; ++y)
+                       for (int x = 0; x < r.frame.width; ++x) {
+                         const size_t i = r.frame.index(x, y);
+                         if (r.frame.ids[i] == 0) continue;
+                         const double sx = quad_u(X0, X1, u0, u1, x) * 4.0 - 0.5;  // texel space
+                         const double want = 8.0 + 16.0 * std::clamp(sx, 0.0, 1.0);
+                         worst = std::max(worst, std::fabs(double(red(r.frame.color[i])) - want));
+                         seen[red(r.frame.color[i])] = true;
+                         ++n;
+                       }
+                     int distinct = 0;
+                     for (int v = 8; v <= 24; ++v) distinct += seen[size_t(v)];
+                     return Verdict{"max " + fmt_num(worst, 3) + " LSB over " + std::to_string(n) + " pixels, " +
+                                        std::to_string(distinct) + " of 17 values",
+                                    n > 0 && worst <= 1.0 && distinct == 17};
+                   }}}});
+  }
+  for (fmt::tex_wrap_e wrap :
+       {fmt::tex_wrap_e::WrapRepeat, fmt::tex_wrap_e::WrapClampToEdge, fmt::tex_wrap_e::WrapMirroredRepeat}) {
+    // u from -15.5 to 15.5 over 256 pixels: 31 widths of a 16-texel texture; the nearest texel of each pixel,
+    // its column wrapped, against the exact u (pixels within 1/64 texel of a texel edge not judged).
+    const double X0 = 0, X1 = 256, u0 = -15.5, u1 = 15.5;
+    const std::string name = fmt::to_string(wrap);
+    c.push_back({"tex-wrap-" + name.substr(4), "texture",
+                 "u from -15.5 to 15.5 across the screen, a 16 x 16 texture, nearest, " + name, 256, 8,
+                 [=](int W, int H) {
+                   std::vector<ClipTriangle> q;
+                   uv_quad(q, W, H, X0, 0, X1, 8, u0, 0.25, u1, 0.75);
+                   TexDraw d;
+                   d.filter = fmt::tex_filter_e::TexNearest;
+                   d.wrap_u = wrap;
+                   return textured(stream(W, H, q), index_texture(4, 4), d);
+                 },
+                 {{"every pixel shows the texel column " + name + " gives for the exact u",
+                   [=](const CaseRun& r) {
+                     uint64_t bad = 0, judged = 0;
+                     for (int y = 0; y < r.frame.height; ++y)
+                       for (int x = 0; x < r.frame.width; ++x) {
+                         const size_t i = r.frame.index(x, y);
+                         if (r.frame.ids[i] == 0) continue;
+                         const double s = quad_u(X0, X1, u0, u1, x) * 16.0;
+                         if (std::fabs(s - std::round(s)) < 1.0 / 64) continue;
+                         const int64_t col = rs_tex_wrap(wrap, int64_t(std::floor(s)), 4);
+                         bad += red(r.frame.color[i]) != uint32_t(16 * col + 8);
+                         ++judged;
+                       }
+                     return Verdict{std::to_string(bad) + " of " + std::to_string(judged) + " pixels wrong",
+                                    judged > 1000 && bad == 0};
+                   }}}});
+  }
+  // 1/w near its limits: w from 2^-10 on the left to 2^10 on the right (w / w_min up to 2^20: the far
+  // vertex's rhw is 8 LSB of 1.23), u from 0 to 1 along it, perspective-correct.
+  c.push_back({"tex-rhw-limits", "texture",
+               "a quad whose w runs from 2^-10 to 2^10 across the screen (rhw down to 8 LSB), textured "
+               "perspective-correctly",
+               128, 32,
+               [](int W, int H) {
+                 auto v = [&](double X, double Y, double w, double u, double vv) {
+                   ClipVertex cv = at(W, H, X, Y, 0.0, w);
+                   cv.uv = {float(u), float(vv)};
+                   return cv;
+                 };
+                 const double a = std::ldexp(1.0, -10), b = std::ldexp(1.0, 10);
+                 std::vector<ClipTriangle> q;
+                 quad(q, v(2, 2, a, 0.0, 0.0), v(126, 2, b, 1.0, 0.0), v(126, 30, b, 1.0, 1.0), v(2, 30, a, 0.0, 1.0));
+                 TexDraw d;
+                 d.filter = fmt::tex_filter_e::TexTrilinear;
+                 return textured(stream(W, H, q), index_texture(4, 4), d);
+               },
+               {tex_coords_within_bound(), fragments_at_least(3000)}});
   return c;
 }
 

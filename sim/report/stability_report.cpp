@@ -51,7 +51,8 @@ static_assert(kGroups == size_t(fmt::attr_group_e::AttrGeneric) + 1, "a name for
 struct Recorder : StageSink {
   StageChecker* checker = nullptr;
   std::vector<fmt::cull_tri_t> culls;
-  std::vector<fmt::frag_t> frags;
+  std::vector<fmt::interp_frag_t> frags;  // out of rs_interp: the planes' values, before rs_texture
+  fmt::draw_state_t state = draw_state_reset();  // the last token's (the cases are single draws)
   uint64_t saturated = 0, longest_span = 0;
 #define RS_FORWARD_TAP(name, type, from, to) \
   void name(const fmt::type& v) override {   \
@@ -63,11 +64,14 @@ struct Recorder : StageSink {
 
   template <typename B>
   void keep(const B& b, fmt::Tap t) {
+    if constexpr (std::is_same_v<B, fmt::interp_beat_t>) {
+      if (b.kind == fmt::beat_kind_e::BeatState) state = b.state;
+    }
     if (b.kind != fmt::beat_kind_e::BeatPrim) return;
     if constexpr (std::is_same_v<B, fmt::cull_beat_t>) {
       culls.push_back(b.prim);
-    } else if constexpr (std::is_same_v<B, fmt::frag_beat_t>) {
-      if (t == fmt::Tap::frag) frags.push_back(b.prim);
+    } else if constexpr (std::is_same_v<B, fmt::interp_beat_t>) {
+      frags.push_back(b.prim);
     } else if constexpr (std::is_same_v<B, fmt::span_beat_t>) {
       if (t != fmt::Tap::span) return;
       const fmt::span_t& v = b.prim;
@@ -96,7 +100,11 @@ void measure(const Recorder& rec, int W, int H, CaseRun& r) {
   for (size_t i = 0; i < rec.culls.size(); ++i)
     for (const exact::Pixel& p : exact::coverage(W, H, rec.culls[i]))
       want.push_back({rec.culls[i].tri_id, uint64_t(p.y), uint64_t(p.x), i});
-  for (size_t i = 0; i < rec.frags.size(); ++i) got.push_back({rec.frags[i].tri_id, rec.frags[i].y, rec.frags[i].x, i});
+  for (size_t i = 0; i < rec.frags.size(); ++i) {
+    const fmt::frag_t& f = rec.frags[i].frag;
+    got.push_back({f.tri_id, f.y, f.x, i});
+  }
+  const bool tex = rec.state.tex_combine != fmt::tex_combine_e::TexOff;
   std::stable_sort(want.begin(), want.end());
   std::stable_sort(got.begin(), got.end());
   r.max_error.assign(kGroups, -1.0);
@@ -110,7 +118,27 @@ void measure(const Recorder& rec, int W, int H, CaseRun& r) {
       ++b;
     } else {
       const fmt::cull_tri_t& t = rec.culls[want[a].idx];
-      const fmt::frag_t& f = rec.frags[got[b].idx];
+      const fmt::frag_t& f = rec.frags[got[b].idx].frag;
+      if (tex && rec.state.tex.proj == fmt::tex_proj_e::TexPersp) {
+        // u + 16 = 2^23 U / Q of the exact planes, against rs_tex_coord's (s5.19 LSBs).
+        const fmt::tex_coord_t tc = rs_tex_coord(rec.state.tex, rec.frags[got[b].idx].tex);
+        const exact::Rational pq = exact::plane_value(t, size_t(fmt::TEX_ROW_Q), int64_t(f.x), int64_t(f.y));
+        // (plane values come with ATTR_FRAC_BITS fraction bits below the output LSB)
+        const long double q = (long double)pq.num / (long double)pq.den / (long double)(int64_t(1) << fmt::ATTR_FRAC_BITS);
+        const long double bias = (long double)(int64_t(1) << (fmt::TEX_COORD_INT_BITS - 1 + fmt::TEX_COORD_FRAC_BITS));
+        const long double ratio = (long double)(int64_t(1) << fmt::RHW_FRAC_BITS) / q;
+        const long double bound = ratio * 2.2L + 0.6L;
+        for (int a = 0; a < 2; ++a) {
+          const exact::Rational pu =
+              exact::plane_value(t, size_t(a ? fmt::TEX_ROW_V : fmt::TEX_ROW_U), int64_t(f.x), int64_t(f.y));
+          const long double ub =
+              (long double)pu.num / (long double)pu.den / (long double)(int64_t(1) << fmt::ATTR_FRAC_BITS) * ratio;
+          const long double e = std::fabs((long double)(a ? tc.v : tc.u) + bias - ub);
+          r.tex_coord_error = std::max(r.tex_coord_error, double(e));
+          r.tex_coord_rel = std::max(r.tex_coord_rel, double(e / bound));
+          ++r.tex_values;
+        }
+      }
       for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k) {
         const long double e = exact::error_lsb(f.attr[k], exact::plane_value(t, k, int64_t(f.x), int64_t(f.y)));
         double& m = r.max_error[size_t(fmt::ATTR_GROUP[k])];
@@ -133,10 +161,13 @@ CaseRun run_stream(const StabilityCase& c, const StallPlan& plan) {
   const ClipStream s = c.build(c.width, c.height);
   const fmt::cfg_t cfg = make_cfg(s);
   const auto tris = to_hardware(s, cfg);
+  const host::TexPacking tex = texture_packing(s);
   CaseRun r;
   CoreSim sim(cfg);
+  if (!tex.writes.empty()) sim.load_textures(tex);
   sim.clear();
   StageChecker checker(cfg, [&sim] { return sim.cycle(); }, StageChecker::OnMismatch::KeepGoing);
+  if (!tex.writes.empty()) checker.load_textures(tex);
   Recorder rec;
   rec.checker = &checker;
   r.cycles = sim.draw(tris, &rec, plan);
