@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -145,6 +146,36 @@ TEST(ReportCli, ErrorVsRuntimeWritesItsFilesAndTheErrorFallsAsNMinus2) {
   ASSERT_EQ(again.code, 0) << again.out;
   EXPECT_EQ(files_in(out).count("color_64x32.png"), 0u);
   EXPECT_EQ(files_in(out).count("color_4x2.png"), 1u);
+}
+
+// mipmap-plane: the sweep of the filters. Towards the horizon the mip-mapped
+// filters beat the level-0 ones (which alias); affine coordinates are far
+// worse than perspective-correct ones; a trilinear sample between two levels
+// takes a second clock; RTL = model throughout.
+TEST(ReportCli, ErrorVsRuntimeSweepsTheFiltersOnMipmapPlane) {
+  TempDir dir;
+  const fs::path out = dir.path() / "rep";
+  const Cmd r = rastersim("report error-vs-runtime --scene mipmap-plane --size 320x240 --out " + q(out.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream in(out / "report.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j.at("bit_exact").get<bool>());
+  EXPECT_EQ(j.at("sweep"), "filter");
+  std::map<std::string, nlohmann::json> p;
+  for (const auto& e : j.at("points"))
+    p[e.at("filter").get<std::string>() + (e.at("affine").get<bool>() ? " affine" : "")] = e;
+  ASSERT_EQ(p.size(), 6u);
+  auto far = [&](const std::string& k) { return p.at(k).at("rmse_far").get<double>(); };
+  EXPECT_LT(far("TexTrilinear"), 0.7 * far("TexNearest"));
+  EXPECT_LT(far("TexTrilinear"), 0.7 * far("TexBilinear"));
+  EXPECT_LT(far("TexBilinearMipNearest"), 0.7 * far("TexBilinear"));
+  EXPECT_GT(p.at("TexTrilinear affine").at("color_rmse").get<double>(),
+            2.0 * p.at("TexTrilinear").at("color_rmse").get<double>());
+  EXPECT_GT(p.at("TexTrilinear").at("cycles").get<uint64_t>(), p.at("TexBilinear").at("cycles").get<uint64_t>());
+  EXPECT_EQ(p.at("TexNearest").at("cycles"), p.at("TexBilinear").at("cycles"));  // one sample a clock either way
+  for (const char* f : {"report.md", "points.csv", "ideal.png", "rmse_vs_cycles.png", "color_TexTrilinear.png",
+                        "color_TexTrilinear__affine.png"})
+    EXPECT_EQ(files_in(out).count(f), 1u) << f;
 }
 
 TEST(ReportCli, BadArgumentsAreRefusedAndLeaveNothing) {
