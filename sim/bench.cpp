@@ -115,8 +115,10 @@ int bench_main(int argc, char** argv) {
     }
     const rs::fmt::cfg_t cfg = rs::make_cfg(s);
     const auto tris = rs::to_hardware(s, cfg);
+    const rs::host::TexPacking tex = rs::texture_packing(s);
 
     rs::ModelCore model(cfg);
+    if (!tex.writes.empty()) model.load_textures(tex);
     model.clear();
     auto t0 = Clock::now();
     for (const auto& t : tris) model.draw(t);
@@ -124,6 +126,7 @@ int bench_main(int argc, char** argv) {
     const rs::CoreCounts& mc = model.counts();
 
     rs::CoreSim sim(cfg);
+    if (!tex.writes.empty()) sim.load_textures(tex);  // before the clock starts: not a draw's time
     t0 = Clock::now();
     const uint64_t clear = sim.clear();
     const double clear_s = since(t0);

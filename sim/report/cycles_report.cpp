@@ -63,11 +63,14 @@ struct Run {
 
 Run run_rtl(const ClipStream& s, const fmt::cfg_t& cfg, bool check = false, const WaveWindow& wave = {}) {
   const auto beats = to_hardware(s, cfg);
+  const host::TexPacking tex = texture_packing(s);
   Run r;
   CoreSim sim(cfg, wave);
+  if (!tex.writes.empty()) sim.load_textures(tex);
   r.clear = sim.clear();
   std::optional<StageChecker> checker;
   if (check) checker.emplace(cfg, [&sim] { return sim.cycle(); }, StageChecker::OnMismatch::KeepGoing);
+  if (checker && !tex.writes.empty()) checker->load_textures(tex);
   const CoreSim::TapCounts before = sim.tap_counts();
   const auto t0 = Clock::now();
   r.cycles = sim.draw(beats, checker ? &*checker : nullptr);
@@ -90,6 +93,7 @@ Run run_rtl(const ClipStream& s, const fmt::cfg_t& cfg, bool check = false, cons
 double model_seconds(const ClipStream& s, const fmt::cfg_t& cfg, CoreCounts* counts = nullptr) {
   const auto beats = to_hardware(s, cfg);
   ModelCore m(cfg);
+  if (const host::TexPacking tex = texture_packing(s); !tex.writes.empty()) m.load_textures(tex);
   m.clear();
   const auto t0 = Clock::now();
   for (const auto& b : beats) m.draw(b);

@@ -258,8 +258,7 @@ int error_vs_runtime(int argc, char** argv) {
   std::vector<std::string> level_words = {"4x2", "8x4", "16x8", "32x16", "64x32", "128x64", "256x128"};
   int samples = 4;
   bool overwrite = false;
-  app.add_option("--scene", scene,
-                 "a scene of one tessellated surface (sphere, textured), or mipmap-plane (a sweep of the filters)");
+  app.add_option("--scene", scene, "a scene of one tessellated surface (sphere), or mipmap-plane (a sweep of the filters)");
   app.add_option("--out", out_dir, "output folder, replaced as a whole when the report is done")->required();
   app.add_option("--size", size, "viewport WxH");
   app.add_option("--levels", level_words, "tessellation levels NxM to sweep, comma-separated")->delimiter(',');
@@ -288,6 +287,9 @@ int error_vs_runtime(int argc, char** argv) {
   try {
     levels = parse_levels(level_words);
     for (const Level& l : levels) (void)scene_description(scene + ":" + l.name());  // the scene takes levels
+    if (scene != "sphere")
+      throw std::invalid_argument("--scene " + scene + ": the ideal renderer draws the untextured sphere "
+                                  "(sphere) and textured planes (mipmap-plane) only");
   } catch (const std::invalid_argument& e) {
     std::cerr << "rastersim: error: " << e.what() << "\n";
     return 2;
