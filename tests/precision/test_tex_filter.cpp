@@ -13,7 +13,10 @@
 //   sampling a texture that holds the tiles side by side.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <random>
 
 #include "host/texture.hpp"
@@ -280,6 +283,56 @@ TEST(TexFilter, NoSeamAtTheWrap) {
     }
   }
   EXPECT_GT(checked, 1000);
+}
+
+// No seam at a mip transition: the trilinear filter is continuous in lambda.
+// Just below an integer k the sample is (255 S_k-1 + S_k) / 256 weighted, at k
+// it is level k alone: every channel moves by at most 1/256 of a texel
+// difference plus the two roundings, 2 LSB; likewise from k to k + 1/256. The
+// MipNearest filters, for contrast, jump at k + 1/2 by a whole level's
+// difference (the seam the trilinear filter removes): measured, not bounded.
+TEST(TexFilter, NoSeamAtMipTransitions) {
+  Rng rng(0x5EB);
+  host::TexLevel a;
+  a.w = 64;
+  a.h = 32;
+  a.texels.resize(size_t(a.w * a.h));
+  for (auto& t : a.texels) t = uint32_t(rng());
+  TexMemory mem;
+  host::load_textures(mem, host::pack_textures({host::make_texture(a)}));
+  std::uniform_int_distribution<int64_t> u(-2 * kOneU, 2 * kOneU - 1);
+  uint32_t worst = 0, jump = 0;
+  int checked = 0;
+  for (int n = 0; n < 4000; ++n) {
+    fmt::tex_req_t r;
+    r.sampler.tex = 0;
+    r.coord.u = u(rng);
+    r.coord.v = u(rng);
+    const int64_t k = 1 + int64_t(rng() % 5);  // transitions 1 .. 5 of the 7 levels
+    auto at = [&](fmt::tex_filter_e f, int64_t lod) {
+      r.sampler.filter = f;
+      r.coord.lod = lod;
+      return rs_tex_sample(mem, r).rgba;
+    };
+    const int64_t K = k * 256;
+    const uint32_t below = at(fmt::tex_filter_e::TexTrilinear, K - 1), on = at(fmt::tex_filter_e::TexTrilinear, K),
+                   above = at(fmt::tex_filter_e::TexTrilinear, K + 1);
+    const uint32_t pn0 = at(fmt::tex_filter_e::TexBilinearMipNearest, K + 127),
+                   pn1 = at(fmt::tex_filter_e::TexBilinearMipNearest, K + 128);
+    for (size_t c = 0; c < 4; ++c) {
+      const uint32_t d1 = uint32_t(std::abs(int(chan(below, c)) - int(chan(on, c))));
+      const uint32_t d2 = uint32_t(std::abs(int(chan(above, c)) - int(chan(on, c))));
+      worst = std::max({worst, d1, d2});
+      ASSERT_LE(d1, 2u) << "channel " << c << " at level " << k << ", u " << r.coord.u << " v " << r.coord.v;
+      ASSERT_LE(d2, 2u) << "channel " << c << " at level " << k << ", u " << r.coord.u << " v " << r.coord.v;
+      jump = std::max(jump, uint32_t(std::abs(int(chan(pn0, c)) - int(chan(pn1, c)))));
+      ++checked;
+    }
+  }
+  std::printf("[tex seams] %d channel samples: trilinear moves by at most %u LSB across a level; "
+              "bilinear-mip-nearest jumps by up to %u at the half level\n",
+              checked, worst, jump);
+  EXPECT_GT(jump, 20u);  // the contrast is real: the point-mip filter has the seam
 }
 
 // rs_texture's TexModulate: round(t c / 255) exactly, for every pair of
