@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -83,6 +84,49 @@ std::vector<Level> parse_levels(const std::vector<std::string>& words) {
   return out;
 }
 
+// A stream through the model, then the RTL without the checker: the RTL's
+// frame, the model's counts, the cycles and seconds of each, and whether
+// frames and counts agree. on_model(i) after the model's beat i, on_rtl(n)
+// now and then with the RTL's triangles in so far.
+struct BothRun {
+  Frame frame;  // the RTL's
+  CoreCounts counts;  // the model's
+  uint64_t cycles = 0;
+  double rtl_seconds = 0.0, model_seconds = 0.0;
+  bool bit_exact = false;
+};
+BothRun run_both(const ClipStream& s, const std::function<void(size_t)>& on_model = {},
+                 const std::function<void(uint64_t)>& on_rtl = {}) {
+  const fmt::cfg_t cfg = make_cfg(s);
+  const auto beats = to_hardware(s, cfg);
+  const host::TexPacking tex = texture_packing(s);
+  BothRun r;
+  auto t0 = Clock::now();
+  ModelCore model(cfg);
+  if (!tex.writes.empty()) model.load_textures(tex);
+  model.clear();
+  for (size_t i = 0; i < beats.size(); ++i) {
+    throw_if_interrupted();
+    model.draw(beats[i]);
+    if (on_model) on_model(i);
+  }
+  const Frame mf = model.frame();
+  r.model_seconds = since(t0);
+  r.counts = model.counts();
+  CoreSim sim(cfg);
+  if (!tex.writes.empty()) sim.load_textures(tex);
+  sim.clear();
+  t0 = Clock::now();
+  r.cycles = sim.draw(beats, nullptr, {}, [&](uint64_t) {
+    if (on_rtl) on_rtl(sim.counts().triangles_in);
+  });
+  r.rtl_seconds = since(t0);
+  r.frame = sim.frame();
+  r.bit_exact = r.frame.color == mf.color && r.frame.depth == mf.depth && r.frame.ids == mf.ids &&
+                sim.counts() == r.counts;
+  return r;
+}
+
 // The error-against-run-time report of a textured scene of planes
 // (mipmap-plane): the sampler's filters in turn, and the trilinear filter
 // with affine coordinates, each frame against the supersampled texture
@@ -122,26 +166,13 @@ int filter_sweep(OutputDir& out, const std::string& out_dir, int W, int H, int s
   for (size_t i = 0; i < points.size(); ++i) {
     throw_if_interrupted();
     FilterPoint& p = points[i];
-    const ClipStream s = mipmap_plane_scene(W, H, p.filter, p.affine).Render(W, H);
-    const fmt::cfg_t cfg = make_cfg(s);
-    const auto beats = to_hardware(s, cfg);
-    const host::TexPacking tex = texture_packing(s);
-    t0 = Clock::now();
-    ModelCore model(cfg);
-    model.load_textures(tex);
-    model.clear();
-    for (const auto& b : beats) model.draw(b);
-    const Frame mf = model.frame();
-    p.model_seconds = since(t0);
-    CoreSim sim(cfg);
-    sim.load_textures(tex);
-    sim.clear();
-    t0 = Clock::now();
-    p.cycles = sim.draw(beats);
-    p.rtl_seconds = since(t0);
-    const Frame rf = sim.frame();
-    p.bit_exact = rf.color == mf.color && rf.depth == mf.depth && rf.ids == mf.ids && sim.counts() == model.counts();
-    const CoreCounts& c = model.counts();
+    const BothRun b = run_both(mipmap_plane_scene(W, H, p.filter, p.affine).Render(W, H));
+    p.cycles = b.cycles;
+    p.rtl_seconds = b.rtl_seconds;
+    p.model_seconds = b.model_seconds;
+    p.bit_exact = b.bit_exact;
+    const Frame& rf = b.frame;
+    const CoreCounts& c = b.counts;
     p.fragments = c.fragments;
     p.texels = c.texels;
     p.bound = std::max({c.fragments, c.rows, c.triangles_in});
@@ -327,33 +358,19 @@ int error_vs_runtime(int argc, char** argv) {
       progress.set_label("error-vs-runtime " + name + " (" + std::to_string(li + 1) + "/" +
                          std::to_string(levels.size()) + ")");
       const ClipStream& s = streams[li];
-      const fmt::cfg_t cfg = make_cfg(s);
-      const auto tris = to_hardware(s, cfg);
       Point p;
       p.level = l;
-
-      t0 = Clock::now();
-      ModelCore model(cfg);
-      model.clear();
-      for (size_t i = 0; i < tris.size(); ++i) {
-        throw_if_interrupted();
-        model.draw(tris[i]);
-        progress.update(done + i);
-      }
-      done += tris.size();
-      const Frame mf = model.frame();
-      p.model_seconds = since(t0);
-
-      CoreSim sim(cfg);
-      sim.clear();
-      t0 = Clock::now();
-      p.cycles = sim.draw(tris, nullptr, {}, [&](uint64_t) { progress.update(done + sim.counts().triangles_in); });
-      done += tris.size();
-      p.rtl_seconds = since(t0);
-      const Frame rf = sim.frame();
-      p.bit_exact = rf.color == mf.color && rf.depth == mf.depth && rf.ids == mf.ids && sim.counts() == model.counts();
-
-      const CoreCounts& c = model.counts();
+      const size_t n = s.tris.size();
+      const BothRun b = run_both(
+          s, [&](size_t i) { progress.update(done + std::min(i, n)); },
+          [&](uint64_t t) { progress.update(done + n + t); });
+      done += 2 * n;
+      p.cycles = b.cycles;
+      p.rtl_seconds = b.rtl_seconds;
+      p.model_seconds = b.model_seconds;
+      p.bit_exact = b.bit_exact;
+      const Frame& rf = b.frame;
+      const CoreCounts& c = b.counts;
       p.triangles = c.triangles_in;
       p.drawn = c.triangles_drawn;
       p.fragments = c.fragments;
