@@ -514,8 +514,8 @@ Scene textured_scene(int width, int height, int N, int M) {
   sphere.material.ka = sphere.material.kd;
   sphere.material.ks = {0.3f, 0.3f, 0.3f};
   // 16 squares around (u), 8 from pole to pole (v): square texels on the equator.
-  scene.textures.push_back(std::make_shared<const host::Texture>(
-      host::procedural_texture(9, 8, host::checkerboard(32, 0xFF2060E0u, 0xFFF0F0F0u))));
+  scene.textures.push_back(
+      std::make_shared<const host::Texture>(host::checker_texture(9, 8, 32, 0xFF2060E0u, 0xFFF0F0F0u)));
   sphere.texture.combine = fmt::tex_combine_e::TexModulate;
   sphere.texture.texture = 0;
   sphere.texture.filter = fmt::tex_filter_e::TexTrilinear;
@@ -553,8 +553,8 @@ Scene mipmap_plane_scene(int width, int height, fmt::tex_filter_e filter, bool a
   ground.texture.filter = filter;
   ground.texture.affine = affine;
   scene.objects.push_back(ground);
-  scene.textures.push_back(std::make_shared<const host::Texture>(
-      host::procedural_texture(8, 8, host::checkerboard(8, 0xFF202020u, 0xFFE8E8E8u))));
+  scene.textures.push_back(
+      std::make_shared<const host::Texture>(host::checker_texture(8, 8, 8, 0xFF202020u, 0xFFE8E8E8u)));
   scene.light.La = {1.0f, 1.0f, 1.0f};
   scene.light.Le = {0.0f, 0.0f, 0.0f};
   return scene;

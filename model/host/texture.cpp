@@ -4,6 +4,8 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <memory>
 
 namespace rs::host {
@@ -14,6 +16,12 @@ int log2_of(int64_t n) {
   int k = 0;
   while ((int64_t(1) << k) < n) ++k;
   return k;
+}
+
+// Texture::source's tail: " levels=N" for a partial pyramid, nothing for the full one.
+std::string levels_suffix(const Texture& t) {
+  const size_t full = size_t(std::max(t.log2_w, t.log2_h) + 1);
+  return t.levels.size() < full ? " levels=" + std::to_string(t.levels.size()) : "";
 }
 
 }  // namespace
@@ -92,7 +100,9 @@ Texture load_texture(const std::string& path, int levels) {
     if (ch == 4) a = p[3];
     l0.texels[i] = r | (g << 8) | (b << 16) | (a << 24);
   }
-  return make_texture(std::move(l0), levels);
+  Texture t = make_texture(std::move(l0), levels);
+  t.source = "file " + path + levels_suffix(t);
+  return t;
 }
 
 Texture procedural_texture(int log2_w, int log2_h, const TexelGenerator& gen, int levels) {
@@ -113,6 +123,16 @@ TexelGenerator checkerboard(int cell, uint32_t c0, uint32_t c1) {
       for (int x = 0; x < w; ++x) t[size_t(y) * size_t(w) + size_t(x)] = ((x / cell + y / cell) & 1) ? c1 : c0;
     return t;
   };
+}
+
+Texture checker_texture(int log2_w, int log2_h, int cell, uint32_t c0, uint32_t c1, int levels) {
+  if (cell < 1) throw TextureError("checkerboard cell " + std::to_string(cell) + ": at least 1 texel");
+  Texture t = procedural_texture(log2_w, log2_h, checkerboard(cell, c0, c1), levels);
+  char colours[24];
+  std::snprintf(colours, sizeof colours, " %08x %08x", unsigned(c0), unsigned(c1));
+  t.source = "checker " + std::to_string(log2_w) + " " + std::to_string(log2_h) + " " + std::to_string(cell) + colours +
+             levels_suffix(t);
+  return t;
 }
 
 TexPacking pack_textures(const std::vector<Texture>& textures, uint64_t first_word, uint64_t bank_words) {

@@ -29,6 +29,12 @@ struct TexLevel {
 struct Texture {
   int log2_w = 0, log2_h = 0;
   std::vector<TexLevel> levels;  // level 0 first; sides max(1, side >> k)
+  // How it was made, the words of a triangle file's texture line after its
+  // index (triangle_file.hpp): "checker LOG2W LOG2H CELL C0 C1" (checker_texture,
+  // C0 and C1 as 8 lower-case hex digits) or "file PATH" (load_texture, PATH as
+  // given), then " levels=N" if it has fewer levels than the full pyramid.
+  // Empty for any other texture: such a texture cannot be written to a file.
+  std::string source;
   // The words it takes in each bank of texel memory.
   uint64_t bank_words() const {
     return TexMemory::level_offset(uint64_t(log2_w), uint64_t(log2_h), int(levels.size()));
@@ -56,6 +62,9 @@ using TexelGenerator = std::function<std::vector<uint32_t>(int w, int h)>;
 Texture procedural_texture(int log2_w, int log2_h, const TexelGenerator& gen, int levels = 0);
 // A checkerboard of cell x cell squares, c0 at (0, 0).
 TexelGenerator checkerboard(int cell, uint32_t c0, uint32_t c1);
+// procedural_texture(log2_w, log2_h, checkerboard(cell, c0, c1), levels) with
+// its source set (cell >= 1), so that a triangle file can name it.
+Texture checker_texture(int log2_w, int log2_h, int cell, uint32_t c0, uint32_t c1, int levels = 0);
 
 // Textures packed one after the other into texel memory, each pyramid at the
 // next free word of the banks, descriptor i for texture i. The writes the
