@@ -7,8 +7,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <string_view>
 #include <vector>
 
@@ -42,7 +44,7 @@ class LineContext {
 };
 
 // A token for a message, quoted and escaped.
-std::string quoted(std::string_view tok) {
+std::string in_quotes(std::string_view tok) {
   std::string q(1, '\'');
   q += printable(tok);
   q += '\'';
@@ -70,9 +72,10 @@ double parse_number(std::string_view tok, const LineContext& ctx, const std::str
     errno = 0;
     const double v = std::strtod(s.c_str(), nullptr);
     if (std::fabs(v) <= std::numeric_limits<double>::min()) return v;
-    ctx.fail(what + " " + quoted(tok) + " is too large for a double");
+    ctx.fail(what + " " + in_quotes(tok) + " is too large for a double");
   }
-  if (ec != std::errc() || ptr != digits.data() + digits.size()) ctx.fail(what + " " + quoted(tok) + " is not a number");
+  if (ec != std::errc() || ptr != digits.data() + digits.size())
+    ctx.fail(what + " " + in_quotes(tok) + " is not a number");
   if (std::isnan(value)) ctx.fail(what + " is NaN");
   if (std::isinf(value)) ctx.fail(what + " is infinite");
   return value;
@@ -83,7 +86,7 @@ int parse_int(std::string_view tok, const LineContext& ctx, const std::string& w
   int value = 0;
   const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
   if (ec != std::errc() || ptr != digits.data() + digits.size()) {
-    ctx.fail(what + " " + quoted(tok) + " is not an integer");
+    ctx.fail(what + " " + in_quotes(tok) + " is not an integer");
   }
   return value;
 }
@@ -92,27 +95,65 @@ int parse_int(std::string_view tok, const LineContext& ctx, const std::string& w
 constexpr const char* kCullWords[] = {"none", "back", "front"};
 constexpr const char* kDepthWords[] = {"never", "less", "equal", "lequal", "greater", "notequal", "gequal", "always"};
 constexpr const char* kChannelLetters = "rgba";  // bit c of the colour write mask
+constexpr const char* kCombineWords[] = {"off", "replace", "modulate"};
+constexpr const char* kFilterWords[] = {"nearest", "bilinear", "nearest_mip_nearest", "bilinear_mip_nearest",
+                                        "trilinear"};
+constexpr const char* kWrapWords[] = {"repeat", "clamp", "mirror"};
+constexpr const char* kProjWords[] = {"persp", "affine"};
+constexpr const char* kDrawKeys =
+    "cull, depth, zwrite, cwrite, attrs, tex, texture, filter, wrap, wrapu, wrapv, lod_bias, lod_min, lod_max or proj";
+// The 8.8 range of the level-of-detail values, in levels.
+constexpr double kLodLow = -128.0;
+constexpr double kLodHigh = 127.99609375;
 
 std::string cull_word(fmt::cull_mode_e m) { return kCullWords[int(m)]; }
 
+// The index of `val` among `words`, -1 if it is none of them.
+template <size_t N>
+int word_index(std::string_view val, const char* const (&words)[N]) {
+  for (size_t k = 0; k < N; ++k)
+    if (val == words[k]) return int(k);
+  return -1;
+}
+
+// "a, b or c".
+template <size_t N>
+std::string word_list(const char* const (&words)[N]) {
+  std::string l;
+  for (size_t k = 0; k < N; ++k) l += std::string(k == 0 ? "" : k + 1 == N ? " or " : ", ") + words[k];
+  return l;
+}
+
+// The word of an enum's value for the writer; a value outside the enum cannot be written.
+template <size_t N, typename E>
+std::string word_of(const char* const (&words)[N], E v, const char* what) {
+  const auto k = static_cast<size_t>(v);
+  if (k >= N) throw std::runtime_error(std::string(what) + " " + std::to_string(k) + " has no word in a triangle file");
+  return words[k];
+}
+
 // draw [cull=none|back|front] [depth=off|FUNC] [zwrite=0|1] [cwrite=rgba|none|...] [attrs=all|NAME,...]
-DrawState parse_draw(const std::vector<std::string_view>& tok, const LineContext& ctx) {
+//      [tex=off|replace|modulate] [texture=INDEX] [filter=...] [wrap=...|wrapu=... wrapv=...]
+//      [lod_bias=X] [lod_min=X] [lod_max=X] [proj=persp|affine]
+// `textures`: how many texture lines came before it.
+DrawState parse_draw(const std::vector<std::string_view>& tok, const LineContext& ctx, size_t textures) {
   DrawState st;
   std::vector<std::string> seen;
+  auto given = [&seen](const char* k) { return std::find(seen.begin(), seen.end(), k) != seen.end(); };
   for (size_t i = 1; i < tok.size(); ++i) {
     const std::string_view t = tok[i];
     const size_t eq = t.find('=');
     if (eq == std::string_view::npos || eq == 0 || eq + 1 == t.size())
-      ctx.fail("draw setting " + quoted(t) + " is not KEY=VALUE (keys: cull, depth, zwrite, cwrite, attrs)");
+      ctx.fail("draw setting " + in_quotes(t) + " is not KEY=VALUE (keys: " + kDrawKeys + ")");
     const std::string key(t.substr(0, eq));
     const std::string_view val = t.substr(eq + 1);
-    if (std::find(seen.begin(), seen.end(), key) != seen.end()) ctx.fail("draw setting " + quoted(key) + " given twice");
+    if (given(key.c_str())) ctx.fail("draw setting " + in_quotes(key) + " given twice");
     seen.push_back(key);
     if (key == "cull") {
       int m = -1;
       for (int k = 0; k < 3; ++k)
         if (val == kCullWords[k]) m = k;
-      if (m < 0) ctx.fail("unknown cull mode " + quoted(val) + " (expected none, back or front)");
+      if (m < 0) ctx.fail("unknown cull mode " + in_quotes(val) + " (expected none, back or front)");
       st.cull = fmt::cull_mode_e(m);
     } else if (key == "depth") {
       if (val == "off") {
@@ -122,22 +163,22 @@ DrawState parse_draw(const std::vector<std::string_view>& tok, const LineContext
         for (int k = 0; k < 8; ++k)
           if (val == kDepthWords[k]) f = k;
         if (f < 0)
-          ctx.fail("unknown depth function " + quoted(val) +
+          ctx.fail("unknown depth function " + in_quotes(val) +
                    " (expected off, never, less, equal, lequal, greater, notequal, gequal or always)");
         st.depth_test = true;
         st.depth_func = fmt::depth_func_e(f);
       }
     } else if (key == "zwrite") {
-      if (val != "0" && val != "1") ctx.fail("zwrite " + quoted(val) + " is not 0 or 1");
+      if (val != "0" && val != "1") ctx.fail("zwrite " + in_quotes(val) + " is not 0 or 1");
       st.depth_write = val == "1";
     } else if (key == "cwrite") {
       st.color_write = 0;
       if (val != "none") {
         for (const char c : val) {
           const char* p = std::strchr(kChannelLetters, c);
-          if (c == '\0' || !p) ctx.fail("colour write mask " + quoted(val) + " is not none or letters of rgba");
+          if (c == '\0' || !p) ctx.fail("colour write mask " + in_quotes(val) + " is not none or letters of rgba");
           const unsigned bit = 1u << (p - kChannelLetters);
-          if (st.color_write & bit) ctx.fail("colour write mask " + quoted(val) + " names a channel twice");
+          if (st.color_write & bit) ctx.fail("colour write mask " + in_quotes(val) + " names a channel twice");
           st.color_write |= bit;
         }
       }
@@ -147,20 +188,139 @@ DrawState parse_draw(const std::vector<std::string_view>& tok, const LineContext
         for (;;) {
           const size_t comma = val.find(',', start);
           const std::string_view name = val.substr(start, comma == std::string_view::npos ? val.npos : comma - start);
-          if (name.empty()) ctx.fail("attribute list " + quoted(val) + " has an empty name");
+          if (name.empty()) ctx.fail("attribute list " + in_quotes(val) + " has an empty name");
           for (const char c : name)
             if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_')
-              ctx.fail("attribute name " + quoted(name) + " is not a word");
+              ctx.fail("attribute name " + in_quotes(name) + " is not a word");
           st.attrs.emplace_back(name);
           if (comma == std::string_view::npos) break;
           start = comma + 1;
         }
       }
+    } else if (key == "tex") {
+      const int m = word_index(val, kCombineWords);
+      if (m < 0) ctx.fail("unknown texture combine " + in_quotes(val) + " (expected " + word_list(kCombineWords) + ")");
+      st.tex.combine = fmt::tex_combine_e(m);
+    } else if (key == "texture") {
+      const int k = parse_int(val, ctx, "texture index");
+      if (k < 0 || size_t(k) >= textures) {
+        ctx.fail("texture=" + printable(val) + " names no texture (" +
+                 (textures == 0 ? std::string("no texture line above")
+                                : "the texture lines above define 0.." + std::to_string(textures - 1)) +
+                 ")");
+      }
+      st.tex.texture = size_t(k);
+    } else if (key == "filter") {
+      const int m = word_index(val, kFilterWords);
+      if (m < 0) ctx.fail("unknown texture filter " + in_quotes(val) + " (expected " + word_list(kFilterWords) + ")");
+      st.tex.filter = fmt::tex_filter_e(m);
+    } else if (key == "wrap" || key == "wrapu" || key == "wrapv") {
+      if (key == "wrap" ? given("wrapu") || given("wrapv") : given("wrap"))
+        ctx.fail("'wrap' sets both axes: give wrap, or wrapu and wrapv, not both");
+      const int m = word_index(val, kWrapWords);
+      if (m < 0) ctx.fail("unknown wrap mode " + in_quotes(val) + " (expected " + word_list(kWrapWords) + ")");
+      if (key != "wrapv") st.tex.wrap_u = fmt::tex_wrap_e(m);
+      if (key != "wrapu") st.tex.wrap_v = fmt::tex_wrap_e(m);
+    } else if (key == "lod_bias" || key == "lod_min" || key == "lod_max") {
+      const double x = parse_number(val, ctx, key);
+      if (x < kLodLow || x > kLodHigh)
+        ctx.fail(key + " " + printable(val) + " not in [-128, 127.99609375] (levels, 8.8)");
+      (key == "lod_bias" ? st.tex.lod_bias : key == "lod_min" ? st.tex.lod_min : st.tex.lod_max) = x;
+    } else if (key == "proj") {
+      const int m = word_index(val, kProjWords);
+      if (m < 0) ctx.fail("unknown projection " + in_quotes(val) + " (expected " + word_list(kProjWords) + ")");
+      st.tex.affine = m == 1;
     } else {
-      ctx.fail("unknown draw setting " + quoted(key) + " (expected cull, depth, zwrite, cwrite or attrs)");
+      ctx.fail("unknown draw setting " + in_quotes(key) + " (expected " + kDrawKeys + ")");
     }
   }
+  if (st.tex.combine != fmt::tex_combine_e::TexOff && st.tex.texture >= textures) {
+    ctx.fail("the draw textures (tex=" + std::string(kCombineWords[int(st.tex.combine)]) + ") with texture " +
+             std::to_string(st.tex.texture) + ", which no texture line above defines");
+  }
   return st;
+}
+
+// A texture line's colour: exactly 8 hex digits, the texel AABBGGRR (R in bits 7:0).
+uint32_t parse_hex_colour(std::string_view tok, const LineContext& ctx) {
+  uint32_t value = 0;
+  const auto [ptr, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), value, 16);
+  if (tok.size() != 8 || ec != std::errc() || ptr != tok.data() + tok.size())
+    ctx.fail("checker colour " + in_quotes(tok) + " is not 8 hex digits (AABBGGRR: R in bits 7:0)");
+  return value;
+}
+
+// texture INDEX checker LOG2W LOG2H CELL C0 C1 [levels=N] | texture INDEX file PATH [levels=N]
+// (the index already checked): the texture, its source set. `path`: the triangle file's.
+host::Texture parse_texture(const std::vector<std::string_view>& tok, const LineContext& ctx, const std::string& path) {
+  std::vector<std::string_view> args(tok.begin() + 2, tok.end());  // the kind and its words
+  int levels = 0;                                                  // the full pyramid
+  if (args.size() > 1 && args.back().substr(0, 7) == "levels=") {
+    levels = parse_int(args.back().substr(7), ctx, "texture levels");
+    if (levels < 1) ctx.fail("texture levels=" + std::to_string(levels) + " is not at least 1");
+    args.pop_back();
+  }
+  host::Texture t;
+  try {
+    if (args[0] == "checker") {
+      if (args.size() != 6)
+        ctx.fail("'texture INDEX checker' needs 5 values (LOG2W LOG2H CELL C0 C1), got " +
+                 std::to_string(args.size() - 1));
+      const int lw = parse_int(args[1], ctx, "checker width log2");
+      const int lh = parse_int(args[2], ctx, "checker height log2");
+      const int max = int(fmt::TEX_LOG2_MAX);
+      if (lw < 0 || lw > max)
+        ctx.fail("checker width log2 " + std::to_string(lw) + " not in 0.." + std::to_string(max));
+      if (lh < 0 || lh > max)
+        ctx.fail("checker height log2 " + std::to_string(lh) + " not in 0.." + std::to_string(max));
+      const int cell = parse_int(args[3], ctx, "checker cell");
+      if (cell < 1 || cell > (1 << max))
+        ctx.fail("checker cell " + std::to_string(cell) + " not in 1.." + std::to_string(1 << max));
+      const uint32_t c0 = parse_hex_colour(args[4], ctx), c1 = parse_hex_colour(args[5], ctx);
+      t = host::checker_texture(lw, lh, cell, c0, c1, levels);
+    } else if (args[0] == "file") {
+      if (args.size() != 2)
+        ctx.fail("'texture INDEX file' needs one PATH (no blanks), got " + std::to_string(args.size() - 1) + " words");
+      const std::filesystem::path p(args[1]);
+      const std::filesystem::path file = p.is_absolute() ? p : std::filesystem::path(path).parent_path() / p;
+      t = host::load_texture(file.string(), levels);
+    } else {
+      ctx.fail("unknown texture kind " + in_quotes(args[0]) + " (expected checker or file)");
+    }
+  } catch (const host::TextureError& e) {
+    ctx.fail(printable(e.what()));
+  }
+  if (levels > int(t.levels.size())) {
+    ctx.fail("texture levels=" + std::to_string(levels) + ": the full pyramid of a " + std::to_string(1 << t.log2_w) +
+             " x " + std::to_string(1 << t.log2_h) + " texture has " + std::to_string(t.levels.size()));
+  }
+  return t;
+}
+
+// The words of texture `i`'s line after the index, from its source: a file's
+// path made absolute (a dump need not lie in the folder the path was relative to).
+std::string texture_words(size_t i, const host::Texture& t) {
+  const std::string name = "texture " + std::to_string(i) + " (" + std::to_string(1 << t.log2_w) + " x " +
+                           std::to_string(1 << t.log2_h) + ")";
+  const std::string& s = t.source;
+  if (s.rfind("checker ", 0) == 0) return s;
+  if (s.rfind("file ", 0) == 0) {
+    std::string file = s.substr(5), tail;
+    const size_t lv = file.rfind(" levels=");
+    if (lv != std::string::npos) {
+      tail = file.substr(lv);
+      file.resize(lv);
+    }
+    const std::string abs = std::filesystem::absolute(file).string();
+    if (abs.find_first_of(" \t\r\v\f#") != std::string::npos)
+      throw std::runtime_error(name + ": its file " + in_quotes(abs) +
+                               " has a blank or '#', which a triangle file cannot hold");
+    return "file " + abs + tail;
+  }
+  throw std::runtime_error(name + " has no source a triangle file can name (" +
+                           (s.empty() ? std::string("made neither by checker_texture nor by load_texture")
+                                      : "unknown source " + in_quotes(s)) +
+                           ")");
 }
 
 // A draw line for a state, every setting written out.
@@ -174,6 +334,29 @@ std::string draw_line(const DrawState& st) {
   l += " attrs=";
   if (st.attrs.empty()) l += "all";
   for (size_t i = 0; i < st.attrs.size(); ++i) l += (i ? "," : "") + st.attrs[i];
+  // The texture settings only where they differ from the defaults.
+  const TexDraw def{}, &x = st.tex;
+  if (x.combine != def.combine) l += " tex=" + word_of(kCombineWords, x.combine, "texture combine");
+  if (x.texture != def.texture) l += " texture=" + std::to_string(x.texture);
+  if (x.filter != def.filter) l += " filter=" + word_of(kFilterWords, x.filter, "texture filter");
+  if (x.wrap_u == x.wrap_v) {
+    if (x.wrap_u != def.wrap_u) l += " wrap=" + word_of(kWrapWords, x.wrap_u, "wrap mode");
+  } else {
+    if (x.wrap_u != def.wrap_u) l += " wrapu=" + word_of(kWrapWords, x.wrap_u, "wrap mode");
+    if (x.wrap_v != def.wrap_v) l += " wrapv=" + word_of(kWrapWords, x.wrap_v, "wrap mode");
+  }
+  const struct {
+    const char* key;
+    double value, def;
+  } lods[] = {
+      {"lod_bias", x.lod_bias, def.lod_bias}, {"lod_min", x.lod_min, def.lod_min}, {"lod_max", x.lod_max, def.lod_max}};
+  for (const auto& lod : lods) {
+    if (std::memcmp(&lod.value, &lod.def, sizeof lod.value) == 0) continue;  // a -0 bias is written: bit for bit
+    char num[32];
+    std::snprintf(num, sizeof num, "%.17g", lod.value);
+    l += std::string(" ") + lod.key + "=" + num;
+  }
+  if (x.affine != def.affine) l += " proj=" + std::string(kProjWords[x.affine ? 1 : 0]);
   return l;
 }
 
@@ -201,17 +384,40 @@ std::string printable(std::string_view s) {
 }
 
 void write_triangle_file(const std::string& path, const ClipStream& stream) {
+  // What cannot be written is refused before the file is made.
+  const std::vector<Draw> draws = stream.draw_list();
+  std::vector<std::string> texture_lines, draw_lines;
+  try {
+    if (stream.textures.size() > size_t(fmt::TEX_DESCS))
+      throw std::runtime_error(std::to_string(stream.textures.size()) + " textures: a triangle file holds at most " +
+                               std::to_string(fmt::TEX_DESCS));
+    for (size_t i = 0; i < stream.textures.size(); ++i) {
+      if (!stream.textures[i]) throw std::runtime_error("texture " + std::to_string(i) + " is missing");
+      texture_lines.push_back("texture " + std::to_string(i) + " " + texture_words(i, *stream.textures[i]));
+    }
+    for (size_t k = 0; k < draws.size(); ++k) {
+      const TexDraw& x = draws[k].state.tex;
+      if ((x.combine != fmt::tex_combine_e::TexOff || x.texture != TexDraw{}.texture) &&
+          x.texture >= stream.textures.size())
+        throw std::runtime_error("draw " + std::to_string(k) + " names texture " + std::to_string(x.texture) +
+                                 ", but the stream has " + std::to_string(stream.textures.size()) + " textures");
+      draw_lines.push_back(draw_line(draws[k].state));
+    }
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("cannot write '" + path + "': " + e.what());
+  }
+
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error("cannot create '" + path + "': " + std::strerror(errno));
 
   bool ok = std::fprintf(f, "# rastersim clip-space triangles: %zu\nviewport %d %d\n", stream.tris.size(), stream.width,
                          stream.height) > 0;
-  const std::vector<Draw> draws = stream.draw_list();
+  for (const std::string& l : texture_lines) ok = ok && std::fprintf(f, "%s\n", l.c_str()) > 0;
   size_t next_draw = 0;
   for (size_t t = 0; t <= stream.tris.size(); ++t) {
     // The draws that start here (an empty draw is a line of its own).
     while (ok && next_draw < draws.size() && draws[next_draw].first == t)
-      ok = std::fprintf(f, "%s\n", draw_line(draws[next_draw++].state).c_str()) > 0;
+      ok = std::fprintf(f, "%s\n", draw_lines[next_draw++].c_str()) > 0;
     if (!ok || t == stream.tris.size()) break;
     const ClipTriangle& tri = stream.tris[t];
     ok = std::fputs("tri", f) >= 0;
@@ -290,12 +496,12 @@ ClipStream read_triangle_file(const std::string& path) {
       } else if (tok[1] == "none") {
         stream.first_state().cull = fmt::cull_mode_e::CullNone;
       } else {
-        ctx.fail("unknown cull mode " + quoted(tok[1]) + " (expected back or none)");
+        ctx.fail("unknown cull mode " + in_quotes(tok[1]) + " (expected back or none)");
       }
       have_cull = true;
     } else if (key == "draw") {
       if (have_cull) ctx.fail("'draw' cannot follow a 'cull' line (put cull=... on the draw lines instead)");
-      const DrawState st = parse_draw(tok, ctx);
+      const DrawState st = parse_draw(tok, ctx, stream.textures.size());
       // Triangles before the first draw line form a draw of the default state.
       if (!have_draw && !stream.tris.empty()) stream.first_state();
       stream.begin_draw(st);
@@ -336,7 +542,7 @@ ClipStream read_triangle_file(const std::string& path) {
       for (std::size_t i = 1 + nnum; i < tok.size();) {
         const std::string_view word = tok[i];
         const int g = word == "uv" ? 0 : word == "normal" ? 1 : word == "generic" ? 2 : -1;
-        if (g < 0) ctx.fail("unknown word " + quoted(word) + " after the numbers (expected uv, normal or generic)");
+        if (g < 0) ctx.fail("unknown word " + in_quotes(word) + " after the numbers (expected uv, normal or generic)");
         if (seen[g]) ctx.fail("'" + std::string(word) + "' appears twice");
         seen[g] = true;
         const int per = g == 0 ? 2 : 3;  // components per vertex
@@ -364,8 +570,22 @@ ClipStream read_triangle_file(const std::string& path) {
         i += 1 + n;
       }
       stream.tris.push_back(tri);
+    } else if (key == "texture") {
+      if (!stream.tris.empty()) ctx.fail("'texture' lines come before the first triangle");
+      if (nargs < 2)
+        ctx.fail("'texture' needs an index and a kind (texture INDEX checker LOG2W LOG2H CELL C0 C1, "
+                 "or texture INDEX file PATH)");
+      const int index = parse_int(tok[1], ctx, "texture index");
+      const size_t next = stream.textures.size();
+      if (next >= size_t(fmt::TEX_DESCS))
+        ctx.fail("too many textures: at most " + std::to_string(fmt::TEX_DESCS) + " (indices 0.." +
+                 std::to_string(fmt::TEX_DESCS - 1) + ")");
+      if (index < 0 || size_t(index) != next)
+        ctx.fail("texture index " + std::to_string(index) + " out of order: expected " + std::to_string(next) +
+                 " (textures are numbered 0, 1, 2, ... in order)");
+      stream.textures.push_back(std::make_shared<const host::Texture>(parse_texture(tok, ctx, path)));
     } else {
-      ctx.fail("unknown keyword " + quoted(key) + " (expected viewport, cull, draw or tri)");
+      ctx.fail("unknown keyword " + in_quotes(key) + " (expected viewport, cull, draw, texture or tri)");
     }
   }
   if (in.bad()) throw InputError(path + ":" + std::to_string(line_no) + ": read error");

@@ -3,6 +3,7 @@
 #include "host/triangle_file.hpp"
 
 #include <gtest/gtest.h>
+#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
@@ -35,12 +36,34 @@ std::string write_text(const std::string& tag, const std::string& text) {
   return path;
 }
 
+// An 8-bit PNG of w x h pixels of ch channels.
+void write_png(const std::string& path, int w, int h, int ch, const std::vector<uint8_t>& px) {
+  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create("png");
+  OIIO::ImageSpec spec(w, h, ch, OIIO::TypeDesc::UINT8);
+  spec.attribute("oiio:UnassociatedAlpha", 1);
+  ASSERT_TRUE(out && out->open(path, spec) && out->write_image(OIIO::TypeDesc::UINT8, px.data()) && out->close());
+}
+
 // What the file holds reads back bit for bit: positions, colours and the
-// other per-vertex values (the uv, normal and generic groups the writer adds).
+// other per-vertex values (the uv, normal and generic groups the writer adds),
+// the draws' states and the textures (every level's texels).
 void expect_same_bits(const ClipStream& a, const ClipStream& b) {
   EXPECT_EQ(a.width, b.width);
   EXPECT_EQ(a.height, b.height);
   EXPECT_EQ(a.draw_list(), b.draw_list()) << "the draws and their states";
+  ASSERT_EQ(a.textures.size(), b.textures.size());
+  for (size_t k = 0; k < a.textures.size(); ++k) {
+    ASSERT_TRUE(a.textures[k] && b.textures[k]) << "texture " << k;
+    const host::Texture &x = *a.textures[k], &y = *b.textures[k];
+    EXPECT_EQ(x.log2_w, y.log2_w) << "texture " << k;
+    EXPECT_EQ(x.log2_h, y.log2_h) << "texture " << k;
+    ASSERT_EQ(x.levels.size(), y.levels.size()) << "texture " << k;
+    for (size_t l = 0; l < x.levels.size(); ++l) {
+      EXPECT_EQ(x.levels[l].w, y.levels[l].w) << "texture " << k << " level " << l;
+      EXPECT_EQ(x.levels[l].h, y.levels[l].h) << "texture " << k << " level " << l;
+      EXPECT_EQ(x.levels[l].texels, y.levels[l].texels) << "texture " << k << " level " << l;
+    }
+  }
   ASSERT_EQ(a.tris.size(), b.tris.size());
   for (size_t t = 0; t < a.tris.size(); ++t)
     for (int i = 0; i < 3; ++i) {
@@ -52,14 +75,17 @@ void expect_same_bits(const ClipStream& a, const ClipStream& b) {
 }
 
 TEST(TriangleFile, RoundTripsEverySceneBitExactly) {
+  bool textured = false;
   for (const auto& name : scene_names()) {
     const ClipStream s = build_scene(name, 800, 600);
+    textured = textured || !s.textures.empty();
     const std::string path = scratch(name);
     write_triangle_file(path, s);
     EXPECT_FALSE(fs::exists(path + ".tmp"));
     expect_same_bits(s, read_triangle_file(path));
     fs::remove(path);
   }
+  EXPECT_TRUE(textured) << "no scene carries a texture: the round trip does not cover them";
 }
 
 // The attribute groups of a 'tri' line: each after its word, in any order,
@@ -318,6 +344,100 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"draw_attrs_not_word", texts()[41].c_str(), 2, "attribute name 'Z;R' is not a word"}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.label); });
 
+// Texture lines and the draws' texture settings.
+constexpr const char* kChecker = "texture 0 checker 4 4 2 ff000000 ffffffff\n";
+
+const std::vector<std::string>& texture_texts() {
+  static const std::vector<std::string> t = [] {
+    std::string nine = "viewport 8 8\n";
+    for (int k = 0; k <= int(fmt::TEX_DESCS); ++k)
+      nine += "texture " + std::to_string(k) + " checker 1 1 1 00000000 ffffffff\n";
+    return std::vector<std::string>{
+        str("viewport 8 8\ndraw tex=decal\n"),                                               // 0
+        str("viewport 8 8\ndraw filter=cubic\n"),                                            // 1
+        str("viewport 8 8\ndraw wrap=border\n"),                                             // 2
+        str("viewport 8 8\ndraw wrapv=clamp wrap=clamp\n"),                                  // 3
+        str("viewport 8 8\ndraw proj=ortho\n"),                                              // 4
+        str("viewport 8 8\ndraw lod_bias=x\n"),                                              // 5
+        str("viewport 8 8\ndraw lod_max=200\n"),                                             // 6
+        str("viewport 8 8\ndraw texture=0\n"),                                               // 7
+        str("viewport 8 8\n", kChecker, "draw texture=1\n"),                                 // 8
+        str("viewport 8 8\n", kChecker, "draw tex=replace\ndraw tex=modulate texture=1\n"),  // 9
+        str("viewport 8 8\ndraw tex=replace\n", kChecker),                                   // 10
+        str("viewport 8 8\ntexture 1 checker 4 4 2 ff000000 ffffffff\n"),                    // 11
+        str("viewport 8 8\n", kChecker, kChecker),                                           // 12
+        nine,                                                                                // 13
+        str("viewport 8 8\n", kTri, "\ntexture 0 checker 4 4 2 ff000000 ffffffff\n"),        // 14
+        str("viewport 8 8\ntexture 0 checker 4 4 2 ff00zz00 ffffffff\n"),                    // 15
+        str("viewport 8 8\ntexture 0 checker 4 4 2 ff000000 fffffff\n"),                     // 16
+        str("viewport 8 8\ntexture 0 checker 4 4 2 0xff0000 ffffffff\n"),                    // 17
+        str("viewport 8 8\ntexture 0 noise 4 4\n"),                                          // 18
+        str("viewport 8 8\ntexture 0 checker 4 4 2 ff000000\n"),                             // 19
+        str("viewport 8 8\ntexture 0 checker 12 4 2 ff000000 ffffffff\n"),                   // 20
+        str("viewport 8 8\ntexture 0 checker 4 -1 2 ff000000 ffffffff\n"),                   // 21
+        str("viewport 8 8\ntexture 0 checker 4 4 0 ff000000 ffffffff\n"),                    // 22
+        str("viewport 8 8\ntexture 0\n"),                                                    // 23
+        str("viewport 8 8\ntexture 0 checker 4 4 2 ff000000 ffffffff levels=0\n"),           // 24
+        str("viewport 8 8\ntexture 0 checker 4 4 2 ff000000 ffffffff levels=6\n"),           // 25
+        str("viewport 8 8\ntexture 0 file absent.png\n"),                                    // 26
+        str("viewport 8 8\ntexture 0 file a.png b.png\n"),                                   // 27
+        str("viewport 8 8\ntexture zero checker 4 4 2 ff000000 ffffffff\n"),                 // 28
+        str("viewport 8 8\ndraw texture=-1\n"),                                              // 29
+        str("viewport 8 8\ndraw lod_min=-128.5\n"),                                          // 30
+    };
+  }();
+  return t;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    TriangleFileTextures, BadInput,
+    ::testing::Values(
+        BadCase{"tex_unknown", texture_texts()[0].c_str(), 2,
+                "unknown texture combine 'decal' (expected off, replace or modulate)"},
+        BadCase{"filter_unknown", texture_texts()[1].c_str(), 2,
+                "unknown texture filter 'cubic' (expected nearest, bilinear, nearest_mip_nearest, "
+                "bilinear_mip_nearest or trilinear)"},
+        BadCase{"wrap_unknown", texture_texts()[2].c_str(), 2,
+                "unknown wrap mode 'border' (expected repeat, clamp or mirror)"},
+        BadCase{"wrap_and_wrapv", texture_texts()[3].c_str(), 2, "'wrap' sets both axes"},
+        BadCase{"proj_unknown", texture_texts()[4].c_str(), 2, "unknown projection 'ortho' (expected persp or affine)"},
+        BadCase{"lod_not_number", texture_texts()[5].c_str(), 2, "lod_bias 'x' is not a number"},
+        BadCase{"lod_above_range", texture_texts()[6].c_str(), 2, "lod_max 200 not in [-128, 127.99609375]"},
+        BadCase{"texture_undefined", texture_texts()[7].c_str(), 2,
+                "texture=0 names no texture (no texture line above)"},
+        BadCase{"texture_beyond_defined", texture_texts()[8].c_str(), 3,
+                "texture=1 names no texture (the texture lines above define 0..0)"},
+        BadCase{"texture_key_beyond_defined", texture_texts()[9].c_str(), 4, "texture=1 names no texture"},
+        BadCase{"textured_draw_before_texture", texture_texts()[10].c_str(), 2,
+                "the draw textures (tex=replace) with texture 0, which no texture line above defines"},
+        BadCase{"texture_index_skips", texture_texts()[11].c_str(), 2, "texture index 1 out of order: expected 0"},
+        BadCase{"texture_index_repeated", texture_texts()[12].c_str(), 3, "texture index 0 out of order: expected 1"},
+        BadCase{"too_many_textures", texture_texts()[13].c_str(), 2 + int(fmt::TEX_DESCS),
+                "too many textures: at most 8"},
+        BadCase{"texture_after_triangle", texture_texts()[14].c_str(), 3,
+                "'texture' lines come before the first triangle"},
+        BadCase{"colour_not_hex", texture_texts()[15].c_str(), 2,
+                "checker colour 'ff00zz00' is not 8 hex digits (AABBGGRR: R in bits 7:0)"},
+        BadCase{"colour_seven_digits", texture_texts()[16].c_str(), 2, "checker colour 'fffffff' is not 8 hex digits"},
+        BadCase{"colour_with_0x", texture_texts()[17].c_str(), 2, "checker colour '0xff0000' is not 8 hex digits"},
+        BadCase{"texture_kind_unknown", texture_texts()[18].c_str(), 2,
+                "unknown texture kind 'noise' (expected checker or file)"},
+        BadCase{"checker_too_few", texture_texts()[19].c_str(), 2,
+                "'texture INDEX checker' needs 5 values (LOG2W LOG2H CELL C0 C1), got 4"},
+        BadCase{"checker_too_wide", texture_texts()[20].c_str(), 2, "checker width log2 12 not in 0..11"},
+        BadCase{"checker_negative_height", texture_texts()[21].c_str(), 2, "checker height log2 -1 not in 0..11"},
+        BadCase{"checker_cell_zero", texture_texts()[22].c_str(), 2, "checker cell 0 not in 1..2048"},
+        BadCase{"texture_no_kind", texture_texts()[23].c_str(), 2, "'texture' needs an index and a kind"},
+        BadCase{"levels_zero", texture_texts()[24].c_str(), 2, "texture levels=0 is not at least 1"},
+        BadCase{"levels_beyond_pyramid", texture_texts()[25].c_str(), 2,
+                "texture levels=6: the full pyramid of a 16 x 16 texture has 5"},
+        BadCase{"texture_file_missing", texture_texts()[26].c_str(), 2, "absent.png"},
+        BadCase{"texture_file_two_words", texture_texts()[27].c_str(), 2, "'texture INDEX file' needs one PATH"},
+        BadCase{"texture_index_not_integer", texture_texts()[28].c_str(), 2, "texture index 'zero' is not an integer"},
+        BadCase{"texture_key_negative", texture_texts()[29].c_str(), 2, "texture=-1 names no texture"},
+        BadCase{"lod_below_range", texture_texts()[30].c_str(), 2, "lod_min -128.5 not in [-128, 127.99609375]"}),
+    [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.label); });
+
 // A NUL byte in a number: the message shows it as \x00 (std::string
 // literals cannot hold it in the table above).
 TEST(TriangleFile, NulByteIsShownEscaped) {
@@ -435,6 +555,232 @@ TEST(TriangleFile, PositionsKeepEveryInputStep) {
   expect_same_bits(s, r);
   EXPECT_NE(double(float(vals[0])), vals[0]) << "the case a float loses";
   fs::remove(path);
+}
+
+// Texture lines, the draws' texture settings and uv groups: a file naming a
+// checkerboard and an image (relative to the file's folder) reads as written
+// there, and what the writer writes of it (elsewhere) reads back bit for bit.
+TEST(TriangleFile, TexturedStreamRoundTripsBitExactly) {
+  const fs::path dir = fs::path(scratch("textured")).replace_extension(".dir");
+  fs::remove_all(dir);
+  fs::create_directories(dir / "img");
+  std::vector<uint8_t> px;
+  for (int i = 0; i < 8 * 4 * 3; ++i) px.push_back(uint8_t(i * 11 + 5));
+  write_png((dir / "img" / "wood.png").string(), 8, 4, 3, px);
+  const std::string src = (dir / "in.tri").string();
+  std::ofstream(src, std::ios::binary)
+      << "viewport 64 48\n"
+         "texture 0 checker 4 3 2 ff0000ff 80FFffFF levels=2   # red and translucent white\n"
+         "texture 1 file img/wood.png\n"
+         "draw cull=back tex=modulate texture=1 filter=bilinear_mip_nearest wrapu=mirror wrapv=clamp "
+         "lod_bias=-0.5 lod_min=0.25 lod_max=3 proj=affine\n"
+         "tri -1 -1 0 1  1 -1 0 1  0 1 0 1  1 0 0 1 0 1 0 1 0 0 1 1  uv 0 0 1 0 0.5 1\n"
+         "draw tex=replace filter=nearest wrap=clamp\n"
+         "tri -1 -1 0 1  1 -1 0 1  0 1 0 1  1 1 1 1 1 1 1 1 1 1 1 1  uv -15.5 0.1 15.999 0.333333343 2 -3\n"
+         "draw proj=affine   # no texturing, the projection still applies\n";
+  const ClipStream s = read_triangle_file(src);
+  ASSERT_EQ(s.textures.size(), 2u);
+  const host::Texture& c = *s.textures[0];
+  EXPECT_EQ(c.log2_w, 4);
+  EXPECT_EQ(c.log2_h, 3);
+  ASSERT_EQ(c.levels.size(), 2u) << "levels=2";
+  EXPECT_EQ(c.levels[0].at(0, 0), 0xFF0000FFu);
+  EXPECT_EQ(c.levels[0].at(1, 1), 0xFF0000FFu);
+  EXPECT_EQ(c.levels[0].at(2, 0), 0x80FFFFFFu);
+  EXPECT_EQ(c.source, "checker 4 3 2 ff0000ff 80ffffff levels=2");
+  const host::Texture& w = *s.textures[1];
+  EXPECT_EQ(w.log2_w, 3);
+  EXPECT_EQ(w.log2_h, 2);
+  EXPECT_EQ(w.levels.size(), 4u) << "the full pyramid";
+  EXPECT_EQ(w.levels[0].at(1, 0), uint32_t(px[3]) | uint32_t(px[4]) << 8 | uint32_t(px[5]) << 16 | 0xFF000000u);
+  ASSERT_EQ(s.draws.size(), 3u);
+  const TexDraw& a = s.draws[0].state.tex;
+  EXPECT_EQ(s.draws[0].state.cull, fmt::cull_mode_e::CullBack);
+  EXPECT_EQ(a.combine, fmt::tex_combine_e::TexModulate);
+  EXPECT_EQ(a.texture, 1u);
+  EXPECT_EQ(a.filter, fmt::tex_filter_e::TexBilinearMipNearest);
+  EXPECT_EQ(a.wrap_u, fmt::tex_wrap_e::WrapMirroredRepeat);
+  EXPECT_EQ(a.wrap_v, fmt::tex_wrap_e::WrapClampToEdge);
+  EXPECT_EQ(a.lod_bias, -0.5);
+  EXPECT_EQ(a.lod_min, 0.25);
+  EXPECT_EQ(a.lod_max, 3.0);
+  EXPECT_TRUE(a.affine);
+  const TexDraw& b = s.draws[1].state.tex;
+  EXPECT_EQ(b.combine, fmt::tex_combine_e::TexReplace);
+  EXPECT_EQ(b.texture, 0u);
+  EXPECT_EQ(b.filter, fmt::tex_filter_e::TexNearest);
+  EXPECT_EQ(b.wrap_u, fmt::tex_wrap_e::WrapClampToEdge);
+  EXPECT_EQ(b.wrap_v, fmt::tex_wrap_e::WrapClampToEdge);
+  EXPECT_EQ(b.lod_bias, TexDraw{}.lod_bias);
+  EXPECT_FALSE(b.affine);
+  TexDraw affine_only;
+  affine_only.affine = true;
+  EXPECT_EQ(s.draws[2].state.tex, affine_only);
+  EXPECT_EQ(s.tris[0].v[2].uv, glm::vec2(0.5f, 1.0f));
+  EXPECT_EQ(s.tris[1].v[1].uv, glm::vec2(15.999f, 0.333333343f));
+
+  // Written into another folder: the image's path is written absolute.
+  const std::string out = scratch("textured_out");
+  write_triangle_file(out, s);
+  const ClipStream r = read_triangle_file(out);
+  expect_same_bits(s, r);
+  EXPECT_EQ(r.draws, s.draws);
+  // Written again, the same text.
+  const std::string again = scratch("textured_again");
+  write_triangle_file(again, r);
+  auto text = [](const std::string& p) {
+    std::ostringstream t;
+    t << std::ifstream(p, std::ios::binary).rdbuf();
+    return t.str();
+  };
+  EXPECT_EQ(text(out), text(again));
+  EXPECT_NE(text(out).find("\ntexture 0 checker 4 3 2 ff0000ff 80ffffff levels=2\n"), std::string::npos) << text(out);
+  EXPECT_NE(text(out).find("\ntexture 1 file " + fs::absolute(dir / "img" / "wood.png").string() + "\n"),
+            std::string::npos)
+      << text(out);
+  EXPECT_NE(text(out).find("\ndraw cull=none depth=less zwrite=1 cwrite=rgba attrs=all proj=affine\n"),
+            std::string::npos)
+      << "only the texture settings that differ from the defaults";
+  fs::remove(out);
+  fs::remove(again);
+  fs::remove_all(dir);
+}
+
+// Texture settings of awkward values, set on a stream, round trip exactly.
+TEST(TriangleFile, TextureStatesRoundTrip) {
+  ClipStream s = build_scene("fan", 64, 64);
+  const std::vector<ClipTriangle> tris = s.tris;
+  s.tris.clear();
+  s.draws.clear();
+  for (int k = 0; k < int(fmt::TEX_DESCS); ++k)
+    s.textures.push_back(std::make_shared<const host::Texture>(
+        host::checker_texture(k % 4, 3 - k % 4, 1 + k, 0x01020304u * uint32_t(k), ~0u - uint32_t(k), k % 3)));
+  size_t next = 0;
+  for (int k = 0; k < 15; ++k) {
+    DrawState st;
+    st.tex.combine = fmt::tex_combine_e(k % 3);
+    st.tex.texture = size_t(k % fmt::TEX_DESCS);
+    st.tex.filter = fmt::tex_filter_e(k % 5);
+    st.tex.wrap_u = fmt::tex_wrap_e(k % 3);
+    st.tex.wrap_v = fmt::tex_wrap_e((k / 3) % 3);
+    st.tex.affine = k % 2 == 1;
+    if (k % 4 == 1) st.tex.lod_bias = 1.0 / 3.0;
+    if (k % 4 == 2) st.tex.lod_min = -127.99609375;
+    if (k % 4 == 3) st.tex.lod_max = 0.1;
+    s.begin_draw(st);
+    for (int t = 0; t < 2 && next < tris.size(); ++t) {
+      ClipTriangle tri = tris[next++];
+      for (auto& v : tri.v) v.uv = {1.0f / 3.0f + float(k), -std::nextafter(16.0f, 0.0f)};
+      s.tris.push_back(tri);
+    }
+  }
+  const std::string path = scratch("tex_states");
+  write_triangle_file(path, s);
+  const ClipStream r = read_triangle_file(path);
+  fs::remove(path);
+  expect_same_bits(s, r);
+  EXPECT_EQ(r.draws, s.draws);
+}
+
+// A file of the format before textures (no texture lines, no uv groups, no
+// texture settings) reads as it did: no textures, every draw untextured, uv
+// derived from the position; and an untextured stream writes as it did.
+TEST(TriangleFile, FilesWithoutTexturesReadAndWriteAsBefore) {
+  const std::string path = write_text("old",
+                                      "viewport 16 16\n"
+                                      "draw cull=back depth=lequal\n"
+                                      "tri -1 -1 0 1  1 -1 0.5 2  0 1 0 1\n"
+                                      "tri -1 -1 0 1  1 -1 0 1  0 1 0 1  1 0 0 1 0 1 0 1 0 0 1 1\n");
+  const ClipStream s = read_triangle_file(path);
+  fs::remove(path);
+  EXPECT_TRUE(s.textures.empty());
+  ASSERT_EQ(s.draws.size(), 1u);
+  EXPECT_EQ(s.draws[0].state.tex, TexDraw{});
+  ASSERT_EQ(s.tris.size(), 2u);
+  for (const ClipTriangle& t : s.tris)
+    for (const ClipVertex& v : t.v) {
+      ClipVertex d = v;
+      derive_surface_values(d);
+      EXPECT_EQ(v.uv, d.uv);
+    }
+  EXPECT_EQ(s.tris[0].v[1].uv, glm::vec2(0.75f, 0.25f)) << "(p.xy + 1) / 2 of (0.5, -0.5)";
+  const std::string out = scratch("old_out");
+  write_triangle_file(out, s);
+  std::ifstream in(out);
+  std::string l1, l2, l3;
+  std::getline(in, l1);
+  std::getline(in, l2);
+  std::getline(in, l3);
+  in.close();
+  fs::remove(out);
+  EXPECT_EQ(l2, "viewport 16 16");
+  EXPECT_EQ(l3, "draw cull=back depth=lequal zwrite=1 cwrite=rgba attrs=all") << "no texture lines or settings";
+}
+
+// The writer names what it cannot write, before making the file: a texture
+// without a source, a draw naming a texture the stream lacks.
+TEST(TriangleFile, WriterRefusesTexturesItCannotName) {
+  const std::string path = scratch("unnamed");
+  fs::remove(path);
+  auto refusal = [&path](const ClipStream& s) -> std::string {
+    try {
+      write_triangle_file(path, s);
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  ClipStream s;
+  s.textures.push_back(std::make_shared<const host::Texture>(host::checker_texture(1, 1, 1, 0u, ~0u)));
+  s.textures.push_back(
+      std::make_shared<const host::Texture>(host::procedural_texture(2, 1, host::checkerboard(1, 0u, ~0u))));
+  std::string msg = refusal(s);
+  EXPECT_NE(msg.find("texture 1 (4 x 2) has no source"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(path), std::string::npos) << msg;
+  EXPECT_FALSE(fs::exists(path));
+  s.textures.pop_back();
+  DrawState st;
+  st.tex.combine = fmt::tex_combine_e::TexReplace;
+  st.tex.texture = 1;
+  s.begin_draw(st);
+  msg = refusal(s);
+  EXPECT_NE(msg.find("draw 0 names texture 1, but the stream has 1 textures"), std::string::npos) << msg;
+  EXPECT_FALSE(fs::exists(path));
+  host::Texture spaced = host::checker_texture(1, 1, 1, 0u, ~0u);
+  spaced.source = "file /a folder/x.png";
+  s.draws.clear();
+  s.textures = {std::make_shared<const host::Texture>(spaced)};
+  msg = refusal(s);
+  EXPECT_NE(msg.find("has a blank or '#'"), std::string::npos) << msg;
+  EXPECT_FALSE(fs::exists(path));
+}
+
+// Image files a texture line cannot take: the message names the triangle
+// file and line, and the image and what is wrong with it.
+TEST(TriangleFile, TextureFileRefusalsNameFileLineAndImage) {
+  const fs::path dir = fs::path(scratch("images")).replace_extension(".dir");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write_png((dir / "npot.png").string(), 3, 4, 3, std::vector<uint8_t>(36, 9));
+  std::ofstream(dir / "garbage.png") << "not an image at all";
+  struct Bad {
+    std::string texture, words;
+  };
+  for (const Bad& b : {Bad{"texture 0 file npot.png", "power of two"}, Bad{"texture 0 file garbage.png", "garbage.png"},
+                       Bad{"texture 0 file absent.png", "absent.png"}}) {
+    const std::string path = (dir / "t.tri").string();
+    std::ofstream(path, std::ios::binary) << "viewport 8 8\n" << b.texture << "\n";
+    try {
+      read_triangle_file(path);
+      ADD_FAILURE() << b.texture << " was accepted";
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind(path + ":2: ", 0), 0u) << msg;
+      EXPECT_NE(msg.find(b.words), std::string::npos) << msg;
+      EXPECT_NE(msg.find((dir / b.texture.substr(15)).string()), std::string::npos) << "the image's path: " << msg;
+    }
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace
