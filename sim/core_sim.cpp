@@ -168,16 +168,40 @@ void CoreSim::queue_tap(fmt::Tap tap, const uint32_t* words, int n) {
   std::copy(words, words + n, p.words.begin());
 }
 
+namespace {
+
+// The kind of a packed beat: its MSB (kind is a union's first field, above the body).
+template <typename B>
+fmt::beat_kind_e packed_kind(const uint32_t* w) {
+  static_assert(fmt::beat_kind_e::BeatPrim == fmt::beat_kind_e(0) && int(fmt::beat_kind_e::BeatState) == 1,
+                "a one-bit kind");
+  return fmt::beat_kind_e((w[(B::WIDTH - 1) / 32] >> ((B::WIDTH - 1) % 32)) & 1u);
+}
+// The taps whose counts read nothing of a primitive but that it is one.
+constexpr bool counts_kind_only(fmt::Tap t) {
+  return t != fmt::Tap::input && t != fmt::Tap::frag && t != fmt::Tap::pass;
+}
+
+}  // namespace
+
 void CoreSim::drain_taps() {
   for (size_t i = 0; i < npending_; ++i) {
     const PendingBeat& p = pending_[i];
     switch (p.tap) {
-#define RS_TAP_CASE(name, type, from, to)                \
-  case fmt::Tap::name: {                                  \
-    const auto b = fmt::type::unpack(p.words.data());     \
-    on_tap<fmt::Tap::name>(b);                            \
-    if (sink_) sink_->name(b);                            \
-    break;                                                \
+      // Without a sink a primitive on a tap that only counts is not unpacked
+      // (a fragment beat with its texture planes is 20 words, every clock).
+#define RS_TAP_CASE(name, type, from, to)                                                         \
+  case fmt::Tap::name: {                                                                           \
+    if (!sink_ && counts_kind_only(fmt::Tap::name) &&                                             \
+        packed_kind<fmt::type>(p.words.data()) == fmt::beat_kind_e::BeatPrim) {                   \
+      static const fmt::type a_prim{}; /* kind BeatPrim, the rest unread */                       \
+      on_tap<fmt::Tap::name>(a_prim);                                                             \
+      break;                                                                                      \
+    }                                                                                             \
+    const auto b = fmt::type::unpack(p.words.data());                                             \
+    on_tap<fmt::Tap::name>(b);                                                                    \
+    if (sink_) sink_->name(b);                                                                    \
+    break;                                                                                        \
   }
       RS_TAPS(RS_TAP_CASE)
 #undef RS_TAP_CASE
