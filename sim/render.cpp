@@ -323,6 +323,7 @@ int run_render(const RenderOptions& opt) {
       CoreSim sim(cfg, wave);
       const uint64_t tex_load_cycles = tex.writes.empty() ? 0 : sim.load_textures(tex);
       const auto t0 = Clock::now();
+      const CoreSim::TapCounts taps_before = sim.tap_counts();
       const uint64_t clear_cycles = sim.clear();
       // The first difference is kept and the run goes on, so that the frames
       // can be compared and the difference shown as a picture too.
@@ -395,6 +396,15 @@ int run_render(const RenderOptions& opt) {
       stats["clear_cycles"] = clear_cycles;
       stats["texture_load_cycles"] = tex_load_cycles;  // the host's writes into texel memory, before the clear
       stats["texture_stall_cycles"] = sim.tex_stalls();   // clocks the sampler's result waited on rs_depth
+      {
+        // Per unit of the tap list, over the clear and the draw: busy, and stalled (busy, its output waiting).
+        const CoreSim::TapCounts t = sim.tap_counts() - taps_before;
+        nlohmann::json units = nlohmann::json::object();
+        for (int u = 0; u < fmt::NUM_TAP_UNITS; ++u)
+          units[fmt::TAP_UNITS[size_t(u)].name] = {{"busy_cycles", t.busy[size_t(u)]},
+                                                   {"stalled_cycles", t.stalled[size_t(u)]}};
+        stats["units"] = units;
+      }
       stats["clipper_busy_cycles"] = sim.clip_timing().engine_cycles;
       stats["clipper_max_cycles_per_clipped_triangle"] = sim.clip_timing().engine_max;
       stats["input_wait_cycles"] = sim.clip_timing().input_waits;

@@ -412,6 +412,30 @@ TEST_F(FramesCli, DrawsInStats) {
   EXPECT_GT(d[1]["fragments"].get<uint64_t>(), 0u);
 }
 
+// A textured scene's stats: the draw says it textures and how, texels and
+// textured fragments agree between model and RTL, rs_texture's busy clocks
+// are counted (and are the draw's: the trilinear sphere is bound by them).
+TEST_F(FramesCli, TexturedSceneStats) {
+  const Cmd r = rastersim("render --scene textured --size 160x120 --engine both --quiet --out " + q(out.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const json st = read_json(out / "stats.json");
+  EXPECT_EQ(st.value("bit_exact", false), true);
+  const json& d = st["draws"].at(0);
+  EXPECT_NE(std::find(d["units"].begin(), d["units"].end(), "texture"), d["units"].end()) << d.dump(2);
+  EXPECT_EQ(d["state"]["texture"]["combine"], "TexModulate");
+  EXPECT_EQ(d["state"]["texture"]["filter"], "TexTrilinear");
+  EXPECT_EQ(d["state"]["texture"]["size"], "512x256");
+  EXPECT_EQ(d["fragments_textured"], d["fragments"]);
+  EXPECT_EQ(st["rtl"]["texels_fetched"], st["model"]["texels_fetched"]);
+  const uint64_t frags = st["fragments"].get<uint64_t>();
+  EXPECT_GE(st["rtl"]["texels_fetched"].get<uint64_t>(), 4 * frags);
+  EXPECT_LE(st["rtl"]["texels_fetched"].get<uint64_t>(), 8 * frags);
+  EXPECT_GT(st["texture_load_cycles"].get<uint64_t>(), 512u * 256u);  // every texel of the pyramid, one a clock
+  const uint64_t busy = st["units"]["rs_texture"]["busy_cycles"].get<uint64_t>();
+  EXPECT_GT(busy, frags);
+  EXPECT_LE(busy, st["cycles"].get<uint64_t>());
+}
+
 TEST_F(FramesCli, HelpAndScenes) {
   const Cmd h = rastersim("--help");
   EXPECT_EQ(h.code, 0) << h.out;
