@@ -39,6 +39,16 @@ uint32_t chan(uint32_t t, size_t c) { return (t >> (8 * c)) & 0xFFu; }
   return ::testing::AssertionSuccess();
 }
 
+// A level of w x h random texels.
+host::TexLevel random_level(Rng& rng, int w, int h) {
+  host::TexLevel l;
+  l.w = w;
+  l.h = h;
+  l.texels.resize(size_t(w) * size_t(h));
+  for (auto& t : l.texels) t = uint32_t(rng());
+  return l;
+}
+
 TEST(TexFilter, BilinearEveryWeightPair) {
   Rng rng(0xB11);
   std::vector<std::array<uint32_t, 4>> quads = {
@@ -66,11 +76,7 @@ TEST(TexFilter, BilinearEveryWeightPair) {
 // 256) / 2048 gives texels x, x + 1 and weight a exactly; v likewise, 2^10 LSB a unit.
 TEST(TexFilter, BilinearEveryWeightPairThroughTheSampler) {
   Rng rng(0xB12);
-  host::TexLevel l0;
-  l0.w = 2048;
-  l0.h = 2;
-  l0.texels.resize(4096);
-  for (auto& t : l0.texels) t = uint32_t(rng());
+  const host::TexLevel l0 = random_level(rng, 2048, 2);
   TexMemory mem;
   host::load_textures(mem, host::pack_textures({host::make_texture(l0, 1)}));
   fmt::tex_req_t req;
@@ -238,11 +244,7 @@ TEST(TexFilter, FootprintReadsEachBankOnce) {
 // [flip(A) | A] over [flip(A) | A] flipped in y. Every filter of one level.
 TEST(TexFilter, NoSeamAtTheWrap) {
   Rng rng(0x5EA);
-  host::TexLevel a;
-  a.w = 16;
-  a.h = 8;
-  a.texels.resize(128);
-  for (auto& t : a.texels) t = uint32_t(rng());
+  const host::TexLevel a = random_level(rng, 16, 8);
   host::TexLevel tiled, mirrored;
   tiled.w = mirrored.w = 32;
   tiled.h = mirrored.h = 16;
@@ -293,11 +295,7 @@ TEST(TexFilter, NoSeamAtTheWrap) {
 // difference (the seam the trilinear filter removes): measured, not bounded.
 TEST(TexFilter, NoSeamAtMipTransitions) {
   Rng rng(0x5EB);
-  host::TexLevel a;
-  a.w = 64;
-  a.h = 32;
-  a.texels.resize(size_t(a.w * a.h));
-  for (auto& t : a.texels) t = uint32_t(rng());
+  const host::TexLevel a = random_level(rng, 64, 32);
   TexMemory mem;
   host::load_textures(mem, host::pack_textures({host::make_texture(a)}));
   std::uniform_int_distribution<int64_t> u(-2 * kOneU, 2 * kOneU - 1);
