@@ -147,14 +147,16 @@ std::string span_save_file(const std::vector<std::string>& signals, const WaveVi
   comment("gradients, added each clock a fragment leaves");
   for (int k = 0; k < int(fmt::NUM_ATTRS); ++k)
     trace(find(interp + "grad_q[" + std::to_string(k) + "]"), plane, std::string("d") + fmt::ATTR_NAME[size_t(k)] + "/dx");
-  comment("fragment out (to the depth test), UNORM values");
+  comment("fragment out (to rs_texture, then the depth test), UNORM values");
   trace(find(interp + "valid_o"), bit);
   trace(find(interp + "ready_i"), bit);
   for (const std::string& s : signals) {
-    if (s.compare(0, interp.size() + 7, interp + "frag_o.") != 0) continue;
-    const std::string a = attr_alias(s, interp + "frag_o.attr", "");
+    if (s.compare(0, interp.size() + 5, interp + "frag.") != 0) continue;
+    const std::string a = attr_alias(s, interp + "frag.attr", "");
     trace(s, base(s).ends_with("tri_id") ? hex : dec, a);
   }
+  comment("texture planes out (to rs_texture; 0 unless the draw textures)");
+  for (const char* f : {"u", "v", "q"}) trace(find(interp + "tex." + f), dec);
   comment("depth test");
   for (const char* r : {"pass_o", "fail_o"}) trace(find(core + "u_depth." + r), bit);
   o << "[pattern_trace] 1\n[pattern_trace] 0\n";

@@ -672,8 +672,12 @@ TEST_F(FramesCli, WaveSpanAndCycles) {
     // Its GTKWave save file beside it, opening that trace.
     const fs::path g = tmp.path() / "span.gtkw";
     ASSERT_TRUE(fs::exists(g));
-    EXPECT_NE(read_text(g).find("[dumpfile] \"" + w.string() + "\""), std::string::npos);
+    const std::string save = read_text(g);
+    EXPECT_NE(save.find("[dumpfile] \"" + w.string() + "\""), std::string::npos);
     EXPECT_NE(r.out.find("gtkwave " + g.string()), std::string::npos) << r.out;
+    // The span's registers, the fragment it sends and its texture planes are in the view.
+    for (const char* sig : {"u_interp.val_q[0]", "u_interp.frag.x", "u_interp.frag.attr[0]", "u_interp.tex.u"})
+      EXPECT_NE(save.find(sig), std::string::npos) << sig << " not in the save file:\n" << save;
   }
   {
     SCOPED_TRACE("auto");
