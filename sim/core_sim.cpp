@@ -181,6 +181,18 @@ fmt::beat_kind_e packed_kind(const uint32_t* w) {
 constexpr bool counts_kind_only(fmt::Tap t) {
   return t != fmt::Tap::input && t != fmt::Tap::frag && t != fmt::Tap::pass;
 }
+// The taps whose counts read only a fragment's triangle and pixel (the frame
+// monitor, the waveform window): a fragment beat, the frag_t in its body's low bits.
+constexpr bool counts_pixel_only(fmt::Tap t) { return t == fmt::Tap::frag || t == fmt::Tap::pass; }
+template <typename B>
+B pixel_only(const uint32_t* w) {
+  B b;
+  b.kind = fmt::beat_kind_e::BeatPrim;
+  b.prim.tri_id = fmt::frag_t::unpack_tri_id(w);
+  b.prim.x = fmt::frag_t::unpack_x(w);
+  b.prim.y = fmt::frag_t::unpack_y(w);
+  return b;
+}
 
 }  // namespace
 
@@ -197,6 +209,12 @@ void CoreSim::drain_taps() {
       static const fmt::type a_prim{}; /* kind BeatPrim, the rest unread */                       \
       on_tap<fmt::Tap::name>(a_prim);                                                             \
       break;                                                                                      \
+    }                                                                                             \
+    if constexpr (counts_pixel_only(fmt::Tap::name)) {                                            \
+      if (!sink_ && packed_kind<fmt::type>(p.words.data()) == fmt::beat_kind_e::BeatPrim) {       \
+        on_tap<fmt::Tap::name>(pixel_only<fmt::type>(p.words.data()));                            \
+        break;                                                                                    \
+      }                                                                                           \
     }                                                                                             \
     const auto b = fmt::type::unpack(p.words.data());                                             \
     on_tap<fmt::Tap::name>(b);                                                                    \

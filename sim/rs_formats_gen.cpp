@@ -1094,6 +1094,14 @@ inline uint64_t fit_unsigned(uint64_t v, int width, const char* where) {
                     std::to_string(f.offset + i * f.width), o);
     }
     o << "    return s_;\n  }\n";
+    // one field alone, for readers that need a few fields of a wide struct
+    for (const Field& f : s.fields) {
+      if (f.count || f.kind == Kind::Struct) continue;
+      o << "  static " << cpp_type(f) << " unpack_" << f.name << "(const uint32_t* w_, int off_ = 0) {\n    "
+        << cpp_type(f) << " v_;\n";
+      emit_unpack(f, "v_", std::to_string(f.offset), o);
+      o << "    return v_;\n  }\n";
+    }
     // describe
     o << "  // One line naming every field, for mismatch reports.\n";
     o << "  std::string describe() const {\n    std::string t_ = \"{\";\n";
