@@ -48,11 +48,15 @@ struct Level {
   std::string name() const { return std::to_string(N) + "x" + std::to_string(M); }
 };
 
-struct Point {
-  Level level;
-  uint64_t triangles = 0, drawn = 0, fragments = 0, cycles = 0, bound = 0;
+// What a point of a sweep measured of its run through model and RTL.
+struct RunFigures {
+  uint64_t triangles = 0, drawn = 0, fragments = 0, texels = 0, cycles = 0, bound = 0;
   double rtl_seconds = 0.0, model_seconds = 0.0;
   bool bit_exact = false;
+};
+
+struct Point : RunFigures {
+  Level level;
   ImageError error;
 };
 
@@ -127,17 +131,28 @@ BothRun run_both(const ClipStream& s, const std::function<void(size_t)>& on_mode
   return r;
 }
 
+// A run's figures into a point of a sweep.
+void take(RunFigures& p, const BothRun& b) {
+  const CoreCounts& c = b.counts;
+  p.cycles = b.cycles;
+  p.rtl_seconds = b.rtl_seconds;
+  p.model_seconds = b.model_seconds;
+  p.bit_exact = b.bit_exact;
+  p.triangles = c.triangles_in;
+  p.drawn = c.triangles_drawn;
+  p.fragments = c.fragments;
+  p.texels = c.texels;
+  p.bound = std::max({c.fragments, c.rows, c.triangles_in});
+}
+
 // The error-against-run-time report of a textured scene of planes
 // (mipmap-plane): the sampler's filters in turn, and the trilinear filter
 // with affine coordinates, each frame against the supersampled texture
 // (render_ideal_textured_planes), next to its cycles and texels.
-struct FilterPoint {
+struct FilterPoint : RunFigures {
   std::string name;
   fmt::tex_filter_e filter{};
   bool affine = false;
-  uint64_t fragments = 0, cycles = 0, texels = 0, bound = 0;
-  double rtl_seconds = 0.0, model_seconds = 0.0;
-  bool bit_exact = false;
   double rmse = 0.0, max = 0.0, psnr = 0.0;
   double rmse_far = 0.0, rmse_near = 0.0;  // rows above the screen's middle (the distance: minified) and below
 };
@@ -147,8 +162,8 @@ int filter_sweep(OutputDir& out, const std::string& out_dir, int W, int H, int s
   std::vector<FilterPoint> points;
   for (tex_filter_e f : {tex_filter_e::TexNearest, tex_filter_e::TexBilinear, tex_filter_e::TexNearestMipNearest,
                          tex_filter_e::TexBilinearMipNearest, tex_filter_e::TexTrilinear})
-    points.push_back({fmt::to_string(f), f, false});
-  points.push_back({"TexTrilinear, affine", tex_filter_e::TexTrilinear, true});
+    points.push_back({{}, fmt::to_string(f), f, false});
+  points.push_back({{}, "TexTrilinear, affine", tex_filter_e::TexTrilinear, true});
 
   const int S = std::max(samples, 8);  // a texel pattern needs more samples than a silhouette
   auto t0 = Clock::now();
@@ -167,15 +182,8 @@ int filter_sweep(OutputDir& out, const std::string& out_dir, int W, int H, int s
     throw_if_interrupted();
     FilterPoint& p = points[i];
     const BothRun b = run_both(mipmap_plane_scene(W, H, p.filter, p.affine).Render(W, H));
-    p.cycles = b.cycles;
-    p.rtl_seconds = b.rtl_seconds;
-    p.model_seconds = b.model_seconds;
-    p.bit_exact = b.bit_exact;
+    take(p, b);
     const Frame& rf = b.frame;
-    const CoreCounts& c = b.counts;
-    p.fragments = c.fragments;
-    p.texels = c.texels;
-    p.bound = std::max({c.fragments, c.rows, c.triangles_in});
     double se = 0.0, se_far = 0.0;
     size_t n_far = 0;
     for (size_t k = 0; k < rf.color.size(); ++k) {
@@ -365,16 +373,8 @@ int error_vs_runtime(int argc, char** argv) {
           s, [&](size_t i) { progress.update(done + std::min(i, n)); },
           [&](uint64_t t) { progress.update(done + n + t); });
       done += 2 * n;
-      p.cycles = b.cycles;
-      p.rtl_seconds = b.rtl_seconds;
-      p.model_seconds = b.model_seconds;
-      p.bit_exact = b.bit_exact;
+      take(p, b);
       const Frame& rf = b.frame;
-      const CoreCounts& c = b.counts;
-      p.triangles = c.triangles_in;
-      p.drawn = c.triangles_drawn;
-      p.fragments = c.fragments;
-      p.bound = std::max({c.fragments, c.rows, c.triangles_in});
       p.error = compare_with_ideal(rf, ideal);
       const std::string png = "color_" + l.name() + ".png";
       write_color_png(out->path(png), rf);
