@@ -27,6 +27,7 @@ rs_add_gtest(rtl_write_test    ATTRS SOURCES write_test.cpp    LIBS rs_vunits rs
 rs_add_gtest(rtl_recip_test    SOURCES recip_test.cpp    LIBS rs_vunits rs_model)
 rs_add_gtest(rtl_tex_coord_test ATTRS SOURCES tex_coord_test.cpp LIBS rs_vunits rs_model)
 rs_add_gtest(rtl_tex_sample_test SOURCES tex_sample_test.cpp LIBS rs_vunits rs_model)
+rs_add_gtest(rtl_blend_test    SOURCES blend_test.cpp    LIBS rs_vunits rs_model)
 
 # rtl_assert_test: rs_stream_check fires on each kind of broken handshake and
 # passes legal traffic. Its own small model (the checker alone, rs_assert_top.sv).

@@ -34,6 +34,7 @@
 //             ports brought out), a 16-bit tag as its user bits, banks of
 //             2^TEX_BENCH_BANK_ADDR_BITS words (the full 2^TEX_BANK_ADDR_BITS would
 //             add 32 MiB to reset to every bench's model)
+//   blend_*   rs_blend, a 32-bit tag as its user bits
 //
 // The units that take draws' state tokens (rs_clipper, rs_cull, rs_span,
 // rs_interp, rs_depth, rs_color_write) have their union streams here
@@ -275,7 +276,20 @@ module rs_units_top
   output logic [15:0]                  tex_tag_o,
   output logic                         tex_busy_o,
   output logic [TEX_COUNT_BITS-1:0]    tex_texels_o,
-  output logic [TEX_COUNT_BITS-1:0]    tex_stalls_o
+  output logic [TEX_COUNT_BITS-1:0]    tex_stalls_o,
+
+  // rs_blend
+  input  blend_state_t               blend_state_i,
+  input  logic                       blend_valid_i,
+  output logic                       blend_ready_o,
+  input  rgba8_t                     blend_src_i,
+  input  rgba8_t                     blend_dst_i,
+  input  logic [31:0]                blend_tag_i,    // user bits
+  output logic                       blend_valid_o,
+  input  logic                       blend_ready_i,
+  output rgba8_t                     blend_color_o,
+  output logic [31:0]                blend_tag_o,
+  output logic                       blend_busy_o
 );
 
   // The dividers as rs_setup and rs_viewport instantiate them (rs_pkg's widths).
@@ -801,6 +815,40 @@ module rs_units_top
     .data_t(logic [$bits(tex_texel_o) + $bits(tex_tag_o) - 1:0])
   ) u_check_tex_out (
     .clk_i, .rst_ni, .valid_i(tex_valid_o), .ready_i(tex_ready_i), .data_i({tex_texel_o, tex_tag_o})
+  );
+
+  // ---------------------------------------------------------------------------
+  // The blending ALU and the checks of its streams
+  // ---------------------------------------------------------------------------
+
+  rs_blend #(
+    .user_t(logic [31:0])
+  ) u_blend (
+    .clk_i,
+    .rst_ni,
+    .state_i(blend_state_i),
+    .valid_i(blend_valid_i),
+    .ready_o(blend_ready_o),
+    .src_i  (blend_src_i),
+    .dst_i  (blend_dst_i),
+    .user_i (blend_tag_i),
+    .valid_o(blend_valid_o),
+    .ready_i(blend_ready_i),
+    .color_o(blend_color_o),
+    .user_o (blend_tag_o),
+    .busy_o (blend_busy_o)
+  );
+
+  rs_stream_check #(
+    .data_t(logic [$bits(blend_src_i) + $bits(blend_dst_i) + $bits(blend_tag_i) - 1:0])
+  ) u_check_blend_in (
+    .clk_i, .rst_ni, .valid_i(blend_valid_i), .ready_i(blend_ready_o), .data_i({blend_src_i, blend_dst_i, blend_tag_i})
+  );
+
+  rs_stream_check #(
+    .data_t(logic [$bits(blend_color_o) + $bits(blend_tag_o) - 1:0])
+  ) u_check_blend_out (
+    .clk_i, .rst_ni, .valid_i(blend_valid_o), .ready_i(blend_ready_i), .data_i({blend_color_o, blend_tag_o})
   );
 
 endmodule
