@@ -326,5 +326,15 @@ uint32_t rs_blend_round(uint32_t x);
 uint32_t rs_blend_channel(uint32_t s, uint32_t fs, uint32_t d, uint32_t fd);
 // The blend of two RGBA8 colours (R in bits 7:0); st.en = 0: the source unchanged.
 uint32_t rs_blend(const fmt::blend_state_t& st, uint32_t src_rgba, uint32_t dst_rgba);
+// A blend state from its factors' codes (blend_factor_e values; codes beyond them act as BlendZero).
+inline fmt::blend_state_t blend_state(bool en, int src_rgb, int dst_rgb, int src_a, int dst_a) {
+  fmt::blend_state_t st;
+  st.en = en;
+  st.src_rgb = fmt::blend_factor_e(src_rgb);
+  st.dst_rgb = fmt::blend_factor_e(dst_rgb);
+  st.src_a = fmt::blend_factor_e(src_a);
+  st.dst_a = fmt::blend_factor_e(dst_a);
+  return st;
+}
 
 }  // namespace rs

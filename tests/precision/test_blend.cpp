@@ -39,16 +39,6 @@ uint32_t ref_factor(int f, uint32_t a_s, uint32_t a_d) {
   }
 }
 
-blend_state_t state(bool en, int src_rgb, int dst_rgb, int src_a, int dst_a) {
-  blend_state_t st;
-  st.en = en;
-  st.src_rgb = blend_factor_e(src_rgb);
-  st.dst_rgb = blend_factor_e(dst_rgb);
-  st.src_a = blend_factor_e(src_a);
-  st.dst_a = blend_factor_e(dst_a);
-  return st;
-}
-
 uint32_t ch(uint32_t rgba, int c) { return (rgba >> (8 * c)) & 255; }
 
 TEST(PrecBlend, FormatsFollowColorBits) {
@@ -104,7 +94,7 @@ TEST(PrecBlend, EveryTripleEveryFactorPair) {
   uint64_t n = 0;
   for (int fs = 0; fs < 6; ++fs) {
     for (int fd = 0; fd < 6; ++fd) {
-      const blend_state_t st = state(true, fs, fd, fs, fd);
+      const blend_state_t st = rs::blend_state(true, fs, fd, fs, fd);
       for (uint32_t a = 0; a < 256; ++a) {
         for (uint32_t s = 0; s < 256; ++s) {
           for (uint32_t d = 0; d < 256; ++d) {
@@ -130,7 +120,7 @@ TEST(PrecBlend, EveryTripleEveryFactorPair) {
 }
 
 TEST(PrecBlend, AdditiveSaturates) {
-  const blend_state_t add = state(true, 1, 1, 1, 1);
+  const blend_state_t add = rs::blend_state(true, 1, 1, 1, 1);
   uint64_t saturated = 0;
   for (uint32_t s = 0; s < 256; ++s)
     for (uint32_t d = 0; d < 256; ++d) {
@@ -147,24 +137,24 @@ TEST(PrecBlend, ZeroOneIdentitiesAndOff) {
   std::mt19937_64 rng(test_seed(0xB1E4D));
   for (int i = 0; i < 2000000; ++i) {
     const uint32_t src = uint32_t(rng()), dst = uint32_t(rng());
-    ASSERT_EQ(rs_blend(state(true, 1, 0, 1, 0), src, dst), src);  // replace
-    ASSERT_EQ(rs_blend(state(true, 0, 1, 0, 1), src, dst), dst);  // keep
-    ASSERT_EQ(rs_blend(state(true, 0, 0, 0, 0), src, dst), 0u);
+    ASSERT_EQ(rs_blend(rs::blend_state(true, 1, 0, 1, 0), src, dst), src);  // replace
+    ASSERT_EQ(rs_blend(rs::blend_state(true, 0, 1, 0, 1), src, dst), dst);  // keep
+    ASSERT_EQ(rs_blend(rs::blend_state(true, 0, 0, 0, 0), src, dst), 0u);
     // Colour replaced, alpha kept, and the other way round.
-    ASSERT_EQ(rs_blend(state(true, 1, 0, 0, 1), src, dst), (src & 0x00FFFFFFu) | (dst & 0xFF000000u));
-    ASSERT_EQ(rs_blend(state(true, 0, 1, 1, 0), src, dst), (dst & 0x00FFFFFFu) | (src & 0xFF000000u));
+    ASSERT_EQ(rs_blend(rs::blend_state(true, 1, 0, 0, 1), src, dst), (src & 0x00FFFFFFu) | (dst & 0xFF000000u));
+    ASSERT_EQ(rs_blend(rs::blend_state(true, 0, 1, 1, 0), src, dst), (dst & 0x00FFFFFFu) | (src & 0xFF000000u));
     // Off: the source, whatever the factors (codes 6, 7 not yet defined included).
     const int f = int(rng() % 4096);
-    ASSERT_EQ(rs_blend(state(false, f & 7, (f >> 3) & 7, (f >> 6) & 7, f >> 9), src, dst), src);
+    ASSERT_EQ(rs_blend(rs::blend_state(false, f & 7, (f >> 3) & 7, (f >> 6) & 7, f >> 9), src, dst), src);
     // The codes not yet defined are ZERO.
-    ASSERT_EQ(rs_blend(state(true, 6, 1, 7, 1), src, dst), dst);
+    ASSERT_EQ(rs_blend(rs::blend_state(true, 6, 1, 7, 1), src, dst), dst);
   }
 }
 
 // SRC_ALPHA, ONE_MINUS_SRC_ALPHA: a convex combination, so in [min(s, d), max(s, d)];
 // a = 255 gives the source, a = 0 the destination.
 TEST(PrecBlend, TransparencyBetweenItsColours) {
-  const blend_state_t st = state(true, 2, 3, 2, 3);
+  const blend_state_t st = rs::blend_state(true, 2, 3, 2, 3);
   for (uint32_t a = 0; a < 256; ++a)
     for (uint32_t s = 0; s < 256; ++s)
       for (uint32_t d = 0; d < 256; ++d) {

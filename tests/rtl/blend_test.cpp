@@ -62,16 +62,6 @@ StreamIo<BlendIn, BlendOut> blend_io() {
 
 constexpr int kLatency = 2;
 
-blend_state_t make_state(bool en, int src_rgb, int dst_rgb, int src_a, int dst_a) {
-  blend_state_t st;
-  st.en = en;
-  st.src_rgb = blend_factor_e(src_rgb);
-  st.dst_rgb = blend_factor_e(dst_rgb);
-  st.src_a = blend_factor_e(src_a);
-  st.dst_a = blend_factor_e(dst_a);
-  return st;
-}
-
 // A colour: random channels, each 0 or 255 an eighth of the time each.
 uint32_t random_colour(Rng& rng) {
   uint32_t c = 0;
@@ -126,7 +116,7 @@ TEST_P(BlendBench, EveryFactorCombination) {
     for (int dr = 0; dr < 6; ++dr)
       for (int sa = 0; sa < 6; ++sa)
         for (int da = 0; da < 6; ++da) {
-          run_state(u, make_state(true, sr, dr, sa, da), random_vectors(seed++, 40), GetParam());
+          run_state(u, rs::blend_state(true, sr, dr, sa, da), random_vectors(seed++, 40), GetParam());
           if (::testing::Test::HasFailure()) return;
         }
 }
@@ -136,15 +126,15 @@ TEST_P(BlendBench, EveryFactorCombination) {
 TEST_P(BlendBench, OffCommonAndUndefined) {
   Units u;
   const blend_state_t states[] = {
-      make_state(false, 0, 0, 0, 0),
-      make_state(false, 2, 3, 2, 3),
-      make_state(false, 1, 1, 7, 6),
-      make_state(true, 2, 3, 2, 3),  // the lecture's transparency
-      make_state(true, 1, 1, 1, 1),  // additive: saturates
-      make_state(true, 1, 0, 1, 0),  // replace
-      make_state(true, 0, 1, 0, 1),  // keep the destination
-      make_state(true, 6, 7, 7, 6),
-      make_state(true, 7, 2, 6, 5),
+      rs::blend_state(false, 0, 0, 0, 0),
+      rs::blend_state(false, 2, 3, 2, 3),
+      rs::blend_state(false, 1, 1, 7, 6),
+      rs::blend_state(true, 2, 3, 2, 3),  // the lecture's transparency
+      rs::blend_state(true, 1, 1, 1, 1),  // additive: saturates
+      rs::blend_state(true, 1, 0, 1, 0),  // replace
+      rs::blend_state(true, 0, 1, 0, 1),  // keep the destination
+      rs::blend_state(true, 6, 7, 7, 6),
+      rs::blend_state(true, 7, 2, 6, 5),
   };
   uint64_t seed = 0xB2E0;
   for (const blend_state_t& st : states) {
@@ -167,7 +157,7 @@ INSTANTIATE_TEST_SUITE_P(blend, BlendBench, ::testing::ValuesIn(stall_plans()), 
 TEST(BlendExhaustive, SrcAlphaEveryTriple) {
   const auto t0 = std::chrono::steady_clock::now();
   Units u;
-  const blend_state_t st = make_state(true, 2, 3, 2, 3);
+  const blend_state_t st = rs::blend_state(true, 2, 3, 2, 3);
   u->blend_state_i = pack_state(st);
   const StallPlan none = stall_plans().front();
   ASSERT_TRUE(none.none());
@@ -221,7 +211,7 @@ TEST(BlendExhaustive, SrcAlphaEveryTriple) {
 // first 119579); every other x is here, the sums the clamp cuts to 255 among
 // them (tests/precision/test_blend.cpp checks the rounding on every x).
 TEST(BlendExhaustive, RoundingEverySum) {
-  const blend_state_t st = make_state(true, 2, 4, 1, 1);
+  const blend_state_t st = rs::blend_state(true, 2, 4, 1, 1);
   constexpr uint32_t kOne = fmt::BLEND_ONE, kPMax = kOne * kOne, kXMax = 2 * kPMax;
   // One factorization p = f g (f, g <= 255) of every product p, f = 0 where none.
   std::vector<uint32_t> fac(kPMax + 1, 0);
