@@ -175,6 +175,8 @@ fmt::draw_state_t to_draw_state(const DrawState& s, uint64_t draw_id,
   d.sampler.filter = s.tex.filter;
   d.sampler.wrap_u = s.tex.wrap_u;
   d.sampler.wrap_v = s.tex.wrap_v;
+  if (s.blend.en)  // off: every field 0, as after reset
+    d.blend = blend_state(true, int(s.blend.src_rgb), int(s.blend.dst_rgb), int(s.blend.src_a), int(s.blend.dst_a));
   return d;
 }
 
@@ -378,7 +380,13 @@ void ModelCore::draw_clipped(const fmt::clip_tri_t& tri, StageSink* sink, DrawCo
         ++d.depth_pass;
         mon_.pass(f);
         if (sink) sink->pass(fmt::frag_beat_t::from_prim(f));
-        rs_color_write(f, fb_, state_);
+        const fmt::frag_t c = rs_rop(state_, f, fb_);
+        if (state_.blend.en) {
+          ++counts_.blended;
+          ++d.blended;
+        }
+        if (sink) sink->color(fmt::frag_beat_t::from_prim(c));
+        rs_color_write(c, fb_, state_);
       } else {
         ++counts_.depth_fail;
         ++d.depth_fail;

@@ -64,7 +64,7 @@ std::vector<fmt::clip_beat_t> as_beats(const std::vector<fmt::clip_tri_t>& tris)
 // Receives every beat of every stream between two units, in order: the
 // primitives and the draws' state tokens.
 // A method per tap line of rs_formats.def (RS_TAPS): input, clip, screen,
-// cull, setup, span, fifo, frag, pass.
+// cull, setup, span, fifo, interp, frag, pass, color.
 struct StageSink {
   virtual ~StageSink() = default;
 #define RS_SINK_METHOD(name, type, from, to) \
@@ -83,6 +83,7 @@ struct DrawCounts {
   uint64_t textured = 0;        // fragments through rs_texture's pipeline (the draw textures)
   uint64_t depth_pass = 0;
   uint64_t depth_fail = 0;
+  uint64_t blended = 0;         // fragments through rs_rop's read-modify-write (the draw blends)
   bool operator==(const DrawCounts&) const = default;
 };
 
@@ -105,6 +106,7 @@ struct CoreCounts {
   uint64_t texels = 0;          // texels read out of the texel memory's banks
   uint64_t depth_pass = 0;
   uint64_t depth_fail = 0;
+  uint64_t blended = 0;         // passed fragments blended: each read its destination pixel
   std::vector<DrawCounts> draws;  // per draw, in stream order
   bool operator==(const CoreCounts&) const = default;
 };

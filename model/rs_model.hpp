@@ -53,6 +53,7 @@ inline fmt::draw_state_t draw_state_reset() {
   s.color_write = uint64_t(fmt::DRAW_RESET_COLOR_WRITE);
   s.attr_en = uint64_t(fmt::DRAW_RESET_ATTR_EN);
   s.tex_combine = fmt::tex_combine_e(fmt::DRAW_RESET_TEX_COMBINE);  // tex, sampler: every field 0
+  s.blend.en = uint64_t(fmt::DRAW_RESET_BLEND_EN);                    // the factors: 0
   return s;
 }
 // Whether the draw uses row k of the attribute table.
@@ -326,6 +327,10 @@ uint32_t rs_blend_round(uint32_t x);
 uint32_t rs_blend_channel(uint32_t s, uint32_t fs, uint32_t d, uint32_t fd);
 // The blend of two RGBA8 colours (R in bits 7:0); st.en = 0: the source unchanged.
 uint32_t rs_blend(const fmt::blend_state_t& st, uint32_t src_rgba, uint32_t dst_rgba);
+// rs_rop (rtl/rs_rop.sv): a fragment of a draw that blends, its colour rows
+// blended with its pixel's colour in fb (the clear colour's channels where not
+// written since the clear); any other fragment unchanged.
+fmt::frag_t rs_rop(const fmt::draw_state_t& st, const fmt::frag_t& f, const FrameBuffer& fb);
 // A blend state from its factors' codes (blend_factor_e values; codes beyond them act as BlendZero).
 inline fmt::blend_state_t blend_state(bool en, int src_rgb, int dst_rgb, int src_a, int dst_a) {
   fmt::blend_state_t st;

@@ -1,7 +1,7 @@
 // rs_core: the raster core, from clip-space triangles to the frame buffer.
 //
 //   tri_i (input) -> input register -> rs_clipper -> rs_viewport -> rs_cull -> rs_setup -> rs_span -> span FIFO
-//         -> rs_interp -> rs_texture -> rs_depth -> rs_color_write
+//         -> rs_interp -> rs_texture -> rs_depth -> rs_rop -> rs_color_write
 //
 // Every arrow is a valid/ready stream of a tagged union from rs_pkg: a
 // primitive, or the state token that opens a draw, in order. rs_viewport and
@@ -23,7 +23,9 @@
 // COLOR_CHANNELS tile words), so a draw that writes only some channels
 // leaves the others as they were, the clear colour's included.
 // rs_texture holds the texel memory and its descriptor table, which the host
-// writes through the tex_* ports while the core is idle.
+// writes through the tex_* ports while the core is idle. rs_rop reads the
+// colour buffer (and its flags) through the read-back's port, which the
+// read-back uses only while the core is idle.
 module rs_core
   import rs_pkg::*;
   import rs_tile_pkg::*;
@@ -54,6 +56,7 @@ module rs_core
   input  rgba8_t                       tex_mem_wr_data_i,
   output logic [TEX_COUNT_BITS-1:0]    tex_texels_o,      // texels read since reset
   output logic [TEX_COUNT_BITS-1:0]    tex_stalls_o,      // clocks the sampler's result waited since reset
+  output logic [ROP_COUNT_BITS-1:0]    rop_interlocks_o,  // clocks a blended fragment waited on its pixel since reset
 
   output logic                    idle_o,          // no triangle or fragment in flight
 
@@ -99,8 +102,10 @@ module rs_core
   frag_beat_t   frag_beat;
   logic         pass_valid /*verilator public_flat_rd*/, pass_ready /*verilator public_flat_rd*/;
   frag_beat_t   pass_beat;
+  logic         color_valid, color_ready;
+  frag_beat_t   color_beat;
 
-  logic clip_busy, vp_busy, cull_busy, setup_busy, span_busy, interp_busy, tex_busy, depth_busy, clear_busy;
+  logic clip_busy, vp_busy, cull_busy, setup_busy, span_busy, interp_busy, tex_busy, depth_busy, rop_busy, clear_busy;
   logic vp_gate_busy, setup_gate_busy;
   // The units' busy signals of the tap_unit lines (for rs_core_taps' counts).
   logic vp_unit_busy, setup_unit_busy, fifo_busy, cw_busy;
@@ -239,6 +244,8 @@ module rs_core
   logic [CLEAR_ADDR_BITS-1:0] clr_addr;
   logic [DEPTH_BITS-1:0]      z_rd_data, z_wr_data, clr_depth;
   logic [31:0]                c_wr_data, c_wr_mask, clr_color, c_rd_data;
+  logic                       rop_rd_en;
+  logic [FB_ADDR_BITS-1:0]    rop_rd_addr, c_rd_addr;
   logic [CLEAR_WORD_BITS-1:0] z_rd_flags, z_wr_flags;
   logic [COLOR_CHANNELS*CLEAR_WORD_BITS-1:0] c_rd_flags, c_wr_flags;  // a tile word per channel
   logic [CLEAR_PIX_BITS-1:0]  rb_bit_q;  // the read-back pixel's bit in its flag words
@@ -255,9 +262,18 @@ module rs_core
     .busy_o (depth_busy)
   );
 
+  rs_rop u_rop (
+    .clk_i, .rst_ni,
+    .valid_i(pass_valid), .ready_o(pass_ready), .beat_i(pass_beat),
+    .valid_o(color_valid), .ready_i(color_ready), .beat_o(color_beat),
+    .rd_en_o(rop_rd_en), .rd_addr_o(rop_rd_addr), .rd_data_i(c_rd_data), .rd_flags_i(c_rd_flags),
+    .clear_color_i(clr_color), .interlocks_o(rop_interlocks_o),
+    .busy_o (rop_busy)
+  );
+
   rs_color_write u_color_write (
     .clk_i, .rst_ni, .stall_i(wr_stall_q),
-    .valid_i(pass_valid), .ready_o(pass_ready), .beat_i(pass_beat),
+    .valid_i(color_valid), .ready_o(color_ready), .beat_i(color_beat),
     .wr_en_o(c_wr_en), .wr_addr_o(c_wr_addr), .wr_data_o(c_wr_data), .wr_mask_o(c_wr_mask),
     .wr_flags_o(c_wr_flags)
   );
@@ -301,14 +317,17 @@ module rs_core
   );
 
   // The colour buffer (a byte-write enable per channel) and its flags (a
-  // tile word per channel): written by the colour write, read by the read-back.
+  // tile word per channel): written by the colour write, read by rs_rop (the
+  // destination of a blend) or the read-back.
+  assign c_rd_addr = rb_en_i ? rb_addr_i : rop_rd_addr;
+
   rs_ram_bw #(
     .WIDTH    (32),
     .ADDR_BITS(FB_ADDR_BITS)
   ) u_color_ram (
     .clk_i,
-    .rd_en_i  (rb_en_i),
-    .rd_addr_i(rb_addr_i),
+    .rd_en_i  (rop_rd_en || rb_en_i),
+    .rd_addr_i(c_rd_addr),
     .rd_data_o(c_rd_data),
     .wr_en_i  (c_wr_en),
     .wr_addr_i(c_wr_addr),
@@ -321,8 +340,8 @@ module rs_core
     .ADDR_BITS(CLEAR_ADDR_BITS)
   ) u_color_flags (
     .clk_i,
-    .rd_en_i  (rb_en_i),
-    .rd_addr_i(tile_word(rb_addr_i)),
+    .rd_en_i  (rop_rd_en || rb_en_i),
+    .rd_addr_i(tile_word(c_rd_addr)),
     .rd_data_o(c_rd_flags),
     .wr_en_i  (c_wr_en || clr_wr_en),
     .wr_addr_i(clr_wr_en ? clr_addr : tile_word(c_wr_addr)),
@@ -344,7 +363,8 @@ module rs_core
   assign rb_depth_o = z_rd_flags[rb_bit_q] ? z_rd_data : clr_depth;
 
   assign idle_o = !(input_valid || clip_in_valid || clip_busy || vp_gate_busy || vp_busy || cull_busy || setup_gate_busy
-                    || setup_busy || span_busy || !fifo_empty || interp_busy || tex_busy || depth_busy || clear_busy);
+                    || setup_busy || span_busy || !fifo_empty || interp_busy || tex_busy || depth_busy || rop_busy
+                    || clear_busy);
 
   // ---------------------------------------------------------------------------
   // What rs_core_taps watches besides the streams: the core's input under its
@@ -356,7 +376,7 @@ module rs_core
   assign vp_unit_busy    = vp_busy || vp_gate_busy;
   assign setup_unit_busy = setup_busy || setup_gate_busy;
   assign fifo_busy       = !fifo_empty;
-  assign cw_busy         = pass_valid;
+  assign cw_busy         = color_valid;
 
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.
   /* verilator tracing_off */
@@ -366,7 +386,8 @@ module rs_core
                          vp_state.tex.log2_w, vp_state.tex.log2_h, vp_state.tex.lod_bias, vp_state.tex.lod_min,
                          vp_state.tex.lod_max, vp_state.sampler, setup_state.draw_id, setup_state.cull_mode,
                          setup_state.depth_test, setup_state.depth_func, setup_state.depth_write,
-                         setup_state.color_write, setup_state.tex_combine, setup_state.tex, setup_state.sampler};
+                         setup_state.color_write, setup_state.tex_combine, setup_state.tex, setup_state.sampler,
+                         vp_state.blend, setup_state.blend};
   /* verilator tracing_on */
 
   // ---------------------------------------------------------------------------
@@ -412,10 +433,14 @@ module rs_core
     .clk_i, .rst_ni, .valid_i(setup_out_valid), .ready_i(setup_out_ready), .data_i(setup_out)
   );
 
+  // The read-back reads only while the core is idle, never with a blend's destination read.
+  assert property (@(posedge clk_i) disable iff (!rst_ni) !(rb_en_i && rop_rd_en))
+    else $error("rs_core: read-back overlaps a blend's destination read");
+
   // A clear and drawing never overlap: the harness clears only while idle.
   // (The flag memories' write ports are the clear's or the fragments'; a
   // depth read during a clear would see half-cleared tiles.)
-  assert property (@(posedge clk_i) disable iff (!rst_ni) !(clr_wr_en && (z_wr_en || c_wr_en || z_rd_en)))
+  assert property (@(posedge clk_i) disable iff (!rst_ni) !(clr_wr_en && (z_wr_en || c_wr_en || z_rd_en || rop_rd_en)))
     else $error("rs_core: clear overlaps a fragment read or write");
 
 endmodule

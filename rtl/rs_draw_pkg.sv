@@ -14,6 +14,8 @@ package rs_draw_pkg;
     s.tex_combine = tex_combine_e'(DRAW_RESET_TEX_COMBINE);
     s.tex         = '0;
     s.sampler     = '0;
+    s.blend       = '0;
+    s.blend.en    = 1'(DRAW_RESET_BLEND_EN);
     return s;
   endfunction
 

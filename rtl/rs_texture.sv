@@ -160,7 +160,7 @@ module rs_texture
   // A lint sink: the state's fields for other units.
   logic unused_state;
   assign unused_state = ^{state_q.cull_mode, state_q.depth_test, state_q.depth_func, state_q.depth_write,
-                          state_q.color_write};
+                          state_q.color_write, state_q.blend};
 
   // A draw that textures enables the rows the unit reads (rs_interp delivers them only then).
   assert property (@(posedge clk_i) disable iff (!rst_ni)

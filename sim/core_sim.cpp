@@ -275,6 +275,12 @@ void CoreSim::on_tap(const B& b) {
     ++counts_.depth_pass;
     ++tracker_.at(counts_, T).depth_pass;
     mon_.pass(b.prim);
+  } else if constexpr (T == Tap::color) {
+    DrawCounts& d = tracker_.at(counts_, T);
+    if (d.state.blend.en) {
+      ++counts_.blended;
+      ++d.blended;
+    }
   }
 }
 
@@ -479,6 +485,8 @@ uint64_t CoreSim::load_textures(const host::TexPacking& p) {
 }
 
 uint64_t CoreSim::tex_stalls() const { return top_->tex_stalls_o; }
+
+uint64_t CoreSim::rop_interlocks() const { return top_->rop_interlocks_o; }
 
 void CoreSim::readback(std::vector<uint32_t>& color, std::vector<uint32_t>& depth) {
   const int w = int(cfg_.fb_w), h = int(cfg_.fb_h);

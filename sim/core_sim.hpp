@@ -105,6 +105,9 @@ class CoreSim {
   uint64_t load_textures(const host::TexPacking& p);
   // Clocks the sampler's result waited since reset (rs_tex_sample's counter).
   uint64_t tex_stalls() const;
+  // Clocks a fragment of a blending draw waited on a fragment of its pixel
+  // between read and write, since reset (rs_rop's interlock counter).
+  uint64_t rop_interlocks() const;
   // Reads the viewport's colour and depth back (cycles not counted).
   void readback(std::vector<uint32_t>& color, std::vector<uint32_t>& depth);
   Frame frame();

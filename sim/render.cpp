@@ -45,6 +45,13 @@ nlohmann::json draw_json(const DrawCounts& d) {
   if (s.color_write) units.push_back("color_write");
   const bool tex = s.tex_combine != fmt::tex_combine_e::TexOff;
   if (tex) units.push_back("texture");
+  if (s.blend.en) units.push_back("blend");
+  nlohmann::json blend = nullptr;
+  if (s.blend.en)
+    blend = {{"src_rgb", fmt::to_string(s.blend.src_rgb)},
+             {"dst_rgb", fmt::to_string(s.blend.dst_rgb)},
+             {"src_a", fmt::to_string(s.blend.src_a)},
+             {"dst_a", fmt::to_string(s.blend.dst_a)}};
   nlohmann::json texture = nullptr;
   if (tex)
     texture = {{"combine", fmt::to_string(s.tex_combine)},
@@ -61,7 +68,8 @@ nlohmann::json draw_json(const DrawCounts& d) {
             {"depth_write", bool(s.depth_write)},
             {"color_write", cwrite.empty() ? "none" : cwrite},
             {"projection", fmt::to_string(s.tex.proj)},
-            {"texture", texture}}},
+            {"texture", texture},
+            {"blend", blend}}},
           {"attributes", attrs},
           {"units", units},
           {"triangles_in", d.triangles_in},
@@ -70,7 +78,12 @@ nlohmann::json draw_json(const DrawCounts& d) {
           {"fragments", d.fragments},
           {"fragments_textured", d.textured},
           {"depth_pass", d.depth_pass},
-          {"depth_fail", d.depth_fail}};
+          {"depth_fail", d.depth_fail},
+          {"fragments_blended", d.blended},
+          // What the draw's units left out: a depth read per fragment without
+          // the depth test, a destination read per passed fragment without blending.
+          {"skipped", {{"depth_reads", s.depth_test ? 0 : d.fragments},
+                       {"destination_reads", d.depth_pass - d.blended}}}};
 }
 
 nlohmann::json draws_json(const CoreCounts& c) {
@@ -92,7 +105,8 @@ nlohmann::json counts_json(const CoreCounts& c) {
           {"rows", c.rows},                      {"spans", c.spans},
           {"fragments", c.fragments},            {"depth_pass", c.depth_pass},
           {"fragments_textured", c.textured},     {"texels_fetched", c.texels},
-          {"depth_fail", c.depth_fail}};
+          {"depth_fail", c.depth_fail},
+          {"fragments_blended", c.blended}};
 }
 
 void write_frame(OutputDir& out, const Frame& f) {
@@ -396,6 +410,7 @@ int run_render(const RenderOptions& opt) {
       stats["clear_cycles"] = clear_cycles;
       stats["texture_load_cycles"] = tex_load_cycles;  // the host's writes into texel memory, before the clear
       stats["texture_stall_cycles"] = sim.tex_stalls();   // clocks the sampler's result waited on rs_depth
+      stats["blend_interlock_cycles"] = sim.rop_interlocks();  // clocks a blended fragment waited on its pixel
       {
         // Per unit of the tap list, over the clear and the draw: busy, and stalled (busy, its output waiting).
         const CoreSim::TapCounts t = sim.tap_counts() - taps_before;

@@ -59,6 +59,29 @@ struct TexDraw {
   bool operator==(const TexDraw&) const = default;
 };
 
+// A draw's blending on the host side: rs_rop's blend state. Off: the
+// fragment's colour is written as it is (no destination read). On:
+// c = s f_src + d f_dst per channel, R, G, B with src_rgb / dst_rgb, A with
+// src_a / dst_a (rtl/rs_blend.sv).
+struct BlendDraw {
+  bool en = false;
+  fmt::blend_factor_e src_rgb = fmt::blend_factor_e::BlendOne;
+  fmt::blend_factor_e dst_rgb = fmt::blend_factor_e::BlendZero;
+  fmt::blend_factor_e src_a = fmt::blend_factor_e::BlendOne;
+  fmt::blend_factor_e dst_a = fmt::blend_factor_e::BlendZero;
+  // The lecture's transparency: SRC_ALPHA, ONE_MINUS_SRC_ALPHA, alpha too.
+  static BlendDraw alpha() {
+    using enum fmt::blend_factor_e;
+    return {true, BlendSrcAlpha, BlendOneMinusSrcAlpha, BlendSrcAlpha, BlendOneMinusSrcAlpha};
+  }
+  // Additive: ONE, ONE.
+  static BlendDraw additive() {
+    using enum fmt::blend_factor_e;
+    return {true, BlendOne, BlendOne, BlendOne, BlendOne};
+  }
+  bool operator==(const BlendDraw&) const = default;
+};
+
 // A draw's render state on the host side (to_hardware() turns it into the
 // draw_state_t of its token).
 struct DrawState {
@@ -74,6 +97,7 @@ struct DrawState {
   std::vector<std::string> attrs;
   // Texturing: a draw that textures also uses the rows U, V and RHW, whatever attrs says.
   TexDraw tex;
+  BlendDraw blend;
   bool operator==(const DrawState&) const = default;
 };
 

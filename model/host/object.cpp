@@ -74,6 +74,8 @@ ClipStream Scene::Render(int width, int height) const {
     // (or the open one, re-stated, if nothing is in it yet).
     DrawState ds = base;
     ds.tex = obj.texture;
+    ds.blend = obj.blend;
+    ds.depth_write = obj.depth_write;
     if (!(out.draws.back().state == ds)) {
       if (out.draws.back().first == out.tris.size()) out.draws.back().state = ds;
       else out.begin_draw(ds);

@@ -23,6 +23,12 @@ struct Object {
   // object whose texturing differs from the object before it opens a new draw.
   TexDraw texture;
   glm::vec2 uv_scale{1.0f, 1.0f};  // the surface's (u, v) in [0, 1] times this: repeats of the texture
+  // Blending (off by default) and depth writes; like texturing, an object
+  // whose state differs from the object before it opens a new draw. A
+  // transparent object: blending on (BlendDraw::alpha()), material.alpha < 1,
+  // depth writes off, drawn after the opaque ones, back to front.
+  BlendDraw blend;
+  bool depth_write = true;
 
   // Computes M and Minv, puts the material in the (copied) state, binds the
   // shader and appends the geometry's triangles, lit and projected, to `out`.

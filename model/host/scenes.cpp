@@ -153,6 +153,7 @@ ClipStream build_subpixel(int width, int height) {
   return out;
 }
 
+ClipStream build_transparency(int width, int height) { return transparency_scene(width, height).Render(width, height); }
 ClipStream build_textured(int width, int height) { return textured_scene(width, height).Render(width, height); }
 Scene textured_tessellated(int width, int height, int N, int M) { return textured_scene(width, height, N, M); }
 ClipStream build_mipmap_plane(int width, int height) {
@@ -192,6 +193,12 @@ constexpr SceneInfo kScenes[] = {
      "a checkerboard ground plane running to the horizon under a low camera: its 256x256 texture of 8x8 squares "
      "repeated 15 times each way, trilinear, so that minification and the mip levels show; not culled",
      build_mipmap_plane},
+    {"transparency",
+     "the lecture's transparency: two opaque spheres before an opaque backdrop, then three overlapping "
+     "half-transparent panes (red, green, blue, alpha 0.5) over each, blended SRC_ALPHA, ONE_MINUS_SRC_ALPHA "
+     "without depth writes: on the left back to front (right), on the right front to back (wrong: order "
+     "matters); not culled",
+     build_transparency},
 };
 
 // A scene name, perhaps with a tessellation level: "sphere" or "sphere:256x128".
@@ -557,6 +564,63 @@ Scene mipmap_plane_scene(int width, int height, fmt::tex_filter_e filter, bool a
       std::make_shared<const host::Texture>(host::checker_texture(8, 8, 8, 0xFF202020u, 0xFFE8E8E8u)));
   scene.light.La = {1.0f, 1.0f, 1.0f};
   scene.light.Le = {0.0f, 0.0f, 0.0f};
+  return scene;
+}
+
+Scene transparency_scene(int width, int height) {
+  check_viewport(width, height);
+  Scene scene;
+  scene.cull_back = false;
+  Camera& cam = scene.camera;
+  cam.wEye = {0.0f, 0.8f, 7.0f};
+  cam.wLookat = {0.0f, 0.0f, 0.0f};
+  cam.wVup = {0.0f, 1.0f, 0.0f};
+  cam.asp = static_cast<float>(width) / static_cast<float>(height);
+  cam.fp = 1.0f;
+  cam.bp = 20.0f;
+  // 2 x 2.2 high at the spheres' depth on the smaller side; the backdrop fills the view.
+  cam.fov = 2.0f * std::atan(2.2f / (7.6f * std::min(1.0f, cam.asp)));
+  scene.light.La = {0.4f, 0.4f, 0.4f};
+  scene.light.Le = {0.8f, 0.8f, 0.8f};
+  scene.light.wLightPos = {-0.3f, 0.4f, 1.0f, 0.0f};  // directional, from the upper left behind the eye
+
+  // Opaque first: the backdrop and the spheres, with depth writes.
+  Object backdrop;
+  backdrop.geometry = std::make_shared<Flag>(12.0f, 8.0f, 0.0f, 1.0f, 0.0f, 4, 4);
+  backdrop.transform.pos = {-6.0f, -4.0f, -2.0f};
+  backdrop.material.kd = {0.55f, 0.55f, 0.6f};
+  backdrop.material.ka = backdrop.material.kd;
+  backdrop.material.ks = {0.0f, 0.0f, 0.0f};
+  scene.objects.push_back(backdrop);
+  for (const float side : {-1.0f, 1.0f}) {
+    Object sphere;
+    sphere.geometry = std::make_shared<Sphere>(glm::vec3(side * 1.5f, 0.0f, -0.6f), 0.75f, 24, 12);
+    sphere.material.kd = {0.9f, 0.6f, 0.1f};
+    sphere.material.ka = sphere.material.kd;
+    sphere.material.ks = {0.5f, 0.5f, 0.5f};
+    sphere.material.shine = 30.0f;
+    scene.objects.push_back(sphere);
+  }
+  // Then the panes: blended, depth-tested against the opaque objects, no depth writes.
+  const glm::vec3 kd[3] = {{1.0f, 0.1f, 0.1f}, {0.1f, 1.0f, 0.1f}, {0.1f, 0.2f, 1.0f}};
+  for (const float side : {-1.0f, 1.0f}) {
+    for (int k = 0; k < 3; ++k) {
+      const int i = side < 0.0f ? k : 2 - k;  // left: back (i = 0) to front; right: front to back
+      Object pane;
+      pane.geometry = std::make_shared<Flag>(1.1f, 1.1f, 0.0f, 1.0f, 0.0f, 2, 2);
+      // Centred on the sphere as the eye sees it (x scaled by the depth), each a little up and right.
+      const float z = 0.3f + 0.5f * float(i);
+      const float cx = side * 1.5f * (cam.wEye.z - z) / (cam.wEye.z + 0.6f) + 0.3f * float(i - 1);
+      pane.transform.pos = {cx - 0.55f, 0.25f * float(i - 1) - 0.55f, z};
+      pane.material.kd = kd[i];
+      pane.material.ka = kd[i];
+      pane.material.ks = {0.0f, 0.0f, 0.0f};
+      pane.material.alpha = 0.5f;
+      pane.blend = BlendDraw::alpha();
+      pane.depth_write = false;
+      scene.objects.push_back(pane);
+    }
+  }
   return scene;
 }
 

@@ -37,5 +37,10 @@ Scene textured_scene(int width, int height, int N = 32, int M = 16);
 // A checkerboard ground plane to the horizon (minification), with the given filter.
 Scene mipmap_plane_scene(int width, int height, fmt::tex_filter_e filter = fmt::tex_filter_e::TexTrilinear,
                          bool affine = false);
+// The lecture's transparency: two opaque spheres before an opaque backdrop,
+// then three half-transparent panes over each sphere, blended with SRC_ALPHA,
+// ONE_MINUS_SRC_ALPHA, without depth writes: over the left sphere back to
+// front (right), over the right one front to back (wrong: order matters).
+Scene transparency_scene(int width, int height);
 
 }  // namespace rs

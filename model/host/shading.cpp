@@ -59,7 +59,7 @@ ClipVertex GouraudShader::Vertex(const VertexData& vtx) const {
 
   ClipVertex out;
   out.pos = MVP_ * glm::vec4(vtx.position, 1.0f);
-  out.rgba = glm::vec4(color, 1.0f);
+  out.rgba = glm::vec4(color, state_.material.alpha);
   out.uv = vtx.texcoord;
   out.normal = N;
   out.generic = glm::vec3(terms.diffuse, std::min(terms.specular, 1.0f), 0.0f);

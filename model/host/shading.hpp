@@ -14,6 +14,7 @@ struct Material {
   glm::vec3 ks{0.5f, 0.5f, 0.5f};  // specular
   glm::vec3 ka{0.2f, 0.2f, 0.2f};  // ambient
   float shine = 30.0f;             // Blinn-Phong exponent
+  float alpha = 1.0f;              // opacity: the colour's alpha (what a blending draw's SRC_ALPHA reads)
 };
 
 struct Light {
@@ -63,7 +64,7 @@ class GouraudShader {
   //   L = normalize(wLiPos.xyz·wPos.w − wPos.xyz·wLiPos.w)
   //   V = normalize(wEye·wPos.w − wPos.xyz)
   //   N = normalize((Minv·[n, 0]).xyz)   (inverse transpose, see .cpp)
-  //   color = blinn_phong(N, L, V), alpha 1.
+  //   color = blinn_phong(N, L, V), alpha = the material's.
   // The vertex's other values: uv = texcoord, normal = N, generic = (the diffuse
   // factor max(N·L, 0), the specular factor max(N·H, 0)^shine, 0).
   ClipVertex Vertex(const VertexData& vtx) const;

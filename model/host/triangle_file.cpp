@@ -100,8 +100,12 @@ constexpr const char* kFilterWords[] = {"nearest", "bilinear", "nearest_mip_near
                                         "trilinear"};
 constexpr const char* kWrapWords[] = {"repeat", "clamp", "mirror"};
 constexpr const char* kProjWords[] = {"persp", "affine"};
+// blend_factor_e's values in order.
+constexpr const char* kFactorWords[] = {"zero", "one", "src_alpha", "one_minus_src_alpha", "dst_alpha",
+                                        "one_minus_dst_alpha"};
 constexpr const char* kDrawKeys =
-    "cull, depth, zwrite, cwrite, attrs, tex, texture, filter, wrap, wrapu, wrapv, lod_bias, lod_min, lod_max or proj";
+    "cull, depth, zwrite, cwrite, attrs, tex, texture, filter, wrap, wrapu, wrapv, lod_bias, lod_min, lod_max, proj "
+    "or blend";
 // The 8.8 range of the level-of-detail values, in levels.
 constexpr double kLodLow = -128.0;
 constexpr double kLodHigh = 127.99609375;
@@ -132,9 +136,35 @@ std::string word_of(const char* const (&words)[N], E v, const char* what) {
   return words[k];
 }
 
+// blend=off|alpha|add|SRC,DST|SRC,DST,SRC_A,DST_A: two factors set R, G, B
+// and A alike.
+BlendDraw parse_blend(std::string_view val, const LineContext& ctx) {
+  if (val == "off") return {};
+  if (val == "alpha") return BlendDraw::alpha();
+  if (val == "add") return BlendDraw::additive();
+  std::vector<fmt::blend_factor_e> f;
+  size_t start = 0;
+  for (;;) {
+    const size_t comma = val.find(',', start);
+    const std::string_view w = val.substr(start, comma == std::string_view::npos ? val.npos : comma - start);
+    const int m = word_index(w, kFactorWords);
+    if (m < 0)
+      ctx.fail("unknown blend factor " + in_quotes(w) + " in blend=" + printable(val) + " (expected " +
+               word_list(kFactorWords) + ")");
+    f.push_back(fmt::blend_factor_e(m));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  if (f.size() != 2 && f.size() != 4)
+    ctx.fail("blend=" + printable(val) + " has " + std::to_string(f.size()) +
+             " factors (expected off, alpha, add, SRC,DST or SRC,DST,SRC_A,DST_A)");
+  return {true, f[0], f[1], f.size() == 4 ? f[2] : f[0], f.size() == 4 ? f[3] : f[1]};
+}
+
 // draw [cull=none|back|front] [depth=off|FUNC] [zwrite=0|1] [cwrite=rgba|none|...] [attrs=all|NAME,...]
 //      [tex=off|replace|modulate] [texture=INDEX] [filter=...] [wrap=...|wrapu=... wrapv=...]
 //      [lod_bias=X] [lod_min=X] [lod_max=X] [proj=persp|affine]
+//      [blend=off|alpha|add|SRC,DST|SRC,DST,SRC_A,DST_A]
 // `textures`: how many texture lines came before it.
 DrawState parse_draw(const std::vector<std::string_view>& tok, const LineContext& ctx, size_t textures) {
   DrawState st;
@@ -230,6 +260,8 @@ DrawState parse_draw(const std::vector<std::string_view>& tok, const LineContext
       const int m = word_index(val, kProjWords);
       if (m < 0) ctx.fail("unknown projection " + in_quotes(val) + " (expected " + word_list(kProjWords) + ")");
       st.tex.affine = m == 1;
+    } else if (key == "blend") {
+      st.blend = parse_blend(val, ctx);
     } else {
       ctx.fail("unknown draw setting " + in_quotes(key) + " (expected " + kDrawKeys + ")");
     }
@@ -357,6 +389,12 @@ std::string draw_line(const DrawState& st) {
     l += std::string(" ") + lod.key + "=" + num;
   }
   if (x.affine != def.affine) l += " proj=" + std::string(kProjWords[x.affine ? 1 : 0]);
+  // Blending only where it is on (off writes nothing: files without blending stay as they were).
+  const BlendDraw& b = st.blend;
+  if (b.en)
+    l += " blend=" + word_of(kFactorWords, b.src_rgb, "blend factor") + "," +
+         word_of(kFactorWords, b.dst_rgb, "blend factor") + "," + word_of(kFactorWords, b.src_a, "blend factor") + "," +
+         word_of(kFactorWords, b.dst_a, "blend factor");
   return l;
 }
 

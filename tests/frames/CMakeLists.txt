@@ -3,7 +3,8 @@
 # the checker's ability to fail; the watchdog; waveform windows; directed
 # frames with fixed expectations (LESS on coplanar triangles, back-to-back
 # fragments at one pixel through the depth unit's forwarding, the fast clear);
-# the fast clear's cost and redraws with other clear values; a broken
+# the fast clear's cost and redraws with other clear values; blending and its
+# read-modify-write interlock; a broken
 # handshake inside the core ends the run (its stream assertions are live).
 rs_add_gtest(frames_tests ATTRS
   SOURCES
@@ -16,6 +17,7 @@ rs_add_gtest(frames_tests ATTRS
     clear_test.cpp
     draws_test.cpp
     texture_test.cpp
+    blend_test.cpp
   LIBS rs_vcore rs_host)
 
 # The rastersim program itself, run as a separate process.

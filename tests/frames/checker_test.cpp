@@ -129,7 +129,7 @@ TEST(FramesChecker, ClearDepthDifferenceStopsAtDepth) {
   StageChecker checker(other, [&sim] { return sim.cycle(); });
   const auto m = run_against(sim, in, checker);
   ASSERT_TRUE(m.has_value());
-  expect_names_stage(*m, "rs_depth -> rs_color_write");
+  expect_names_stage(*m, "rs_depth -> rs_rop");
   EXPECT_EQ(m->beat, 1u) << "the first fragment, behind the draw's token";
   EXPECT_NE(std::string(m->what()).find("the model does not produce"), std::string::npos) << m->what();
 }

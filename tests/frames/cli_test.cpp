@@ -436,6 +436,40 @@ TEST_F(FramesCli, TexturedSceneStats) {
   EXPECT_LE(busy, st["cycles"].get<uint64_t>());
 }
 
+// The transparency scene's stats: the pane draws blend (their factors, the
+// unit, every passed fragment blended), the opaque ones read no destination,
+// RTL and model count the same, and the interlock's clocks are reported.
+TEST_F(FramesCli, TransparencySceneStats) {
+  const Cmd r = rastersim("render --scene transparency --size 160x120 --engine both --quiet --out " + q(out.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const json st = read_json(out / "stats.json");
+  EXPECT_EQ(st.value("bit_exact", false), true);
+  size_t blending = 0, opaque = 0;
+  for (const json& d : st["draws"]) {
+    const bool blends = !d["state"]["blend"].is_null();
+    const bool listed = std::find(d["units"].begin(), d["units"].end(), "blend") != d["units"].end();
+    EXPECT_EQ(blends, listed) << d.dump(2);
+    if (blends) {
+      ++blending;
+      EXPECT_EQ(d["state"]["blend"]["src_rgb"], "BlendSrcAlpha");
+      EXPECT_EQ(d["state"]["blend"]["dst_rgb"], "BlendOneMinusSrcAlpha");
+      EXPECT_EQ(d["state"]["depth_write"], false);
+      EXPECT_EQ(d["fragments_blended"], d["depth_pass"]);
+      EXPECT_EQ(d["skipped"]["destination_reads"], 0);
+    } else {
+      ++opaque;
+      EXPECT_EQ(d["fragments_blended"], 0);
+      EXPECT_EQ(d["skipped"]["destination_reads"], d["depth_pass"]);
+    }
+  }
+  EXPECT_EQ(blending, 1u) << "the six panes share one state, so one draw";
+  EXPECT_EQ(opaque, 1u) << "the backdrop and the spheres likewise";
+  EXPECT_GT(st["rtl"]["fragments_blended"].get<uint64_t>(), 0u);
+  EXPECT_EQ(st["rtl"]["fragments_blended"], st["model"]["fragments_blended"]);
+  EXPECT_TRUE(st.contains("blend_interlock_cycles")) << st.dump(2);
+  EXPECT_GT(st["units"]["rs_rop"]["busy_cycles"].get<uint64_t>(), st["rtl"]["fragments_blended"].get<uint64_t>() - 1);
+}
+
 TEST_F(FramesCli, HelpAndScenes) {
   const Cmd h = rastersim("--help");
   EXPECT_EQ(h.code, 0) << h.out;

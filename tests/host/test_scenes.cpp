@@ -28,14 +28,14 @@ bool strictly_inside(const glm::vec4& p) {
   return p.w > 0 && std::abs(p.x) < p.w && std::abs(p.y) < p.w && std::abs(p.z) < p.w;
 }
 
-void expect_valid_colours(const ClipStream& s) {
+void expect_valid_colours(const ClipStream& s, bool opaque = true) {
   for (const ClipTriangle& t : s.tris)
     for (const ClipVertex& v : t.v) {
       for (int c = 0; c < 4; ++c) {
         EXPECT_GE(v.rgba[c], 0.0f);
         EXPECT_LE(v.rgba[c], 1.0f);
       }
-      EXPECT_EQ(v.rgba.a, 1.0f);
+      if (opaque) EXPECT_EQ(v.rgba.a, 1.0f);
     }
 }
 
@@ -43,7 +43,7 @@ TEST(Scenes, Registry) {
   const auto names = scene_names();
   EXPECT_EQ(names,
             (std::vector<std::string>{"sphere", "fill", "fan", "mesh", "clip-stress", "subpixel", "zfight", "textured",
-                                      "mipmap-plane"}));
+                                      "mipmap-plane", "transparency"}));
   EXPECT_EQ(default_scene_name(), "sphere");
   for (const auto& n : names) {
     EXPECT_FALSE(scene_description(n).empty());
@@ -51,7 +51,7 @@ TEST(Scenes, Registry) {
     EXPECT_EQ(s.width, kW);
     EXPECT_EQ(s.height, kH);
     EXPECT_FALSE(s.tris.empty());
-    expect_valid_colours(s);
+    expect_valid_colours(s, n != "transparency");
   }
 }
 

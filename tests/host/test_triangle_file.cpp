@@ -800,3 +800,62 @@ TEST(TriangleFile, AcceptsVerticesBehindTheEye) {
 
 }  // namespace rs
 
+
+namespace rs {
+namespace {
+
+// Draw lines with blend= settings: the named forms and the factor lists read
+// as their states, every state round-trips, and bad values name the line.
+TEST(TriangleFile, BlendSettingsReadRoundTripAndRefuseBadValues) {
+  using enum fmt::blend_factor_e;
+  const std::string path = write_text("blend",
+                                      "viewport 8 8\n"
+                                      "draw blend=alpha\n" + std::string(kTri) + "\n"
+                                      "draw blend=add\n" + kTri + "\n"
+                                      "draw blend=one,zero\n" + kTri + "\n"
+                                      "draw blend=dst_alpha,one_minus_dst_alpha,zero,src_alpha\n" + kTri + "\n"
+                                      "draw blend=off\n" + kTri + "\n");
+  ClipStream s = read_triangle_file(path);
+  fs::remove(path);
+  ASSERT_EQ(s.draws.size(), 5u);
+  EXPECT_EQ(s.draws[0].state.blend, BlendDraw::alpha());
+  EXPECT_EQ(s.draws[1].state.blend, BlendDraw::additive());
+  EXPECT_EQ(s.draws[2].state.blend, (BlendDraw{true, BlendOne, BlendZero, BlendOne, BlendZero}));
+  EXPECT_EQ(s.draws[3].state.blend, (BlendDraw{true, BlendDstAlpha, BlendOneMinusDstAlpha, BlendZero, BlendSrcAlpha}));
+  EXPECT_EQ(s.draws[4].state.blend, BlendDraw{});
+  // Every factor in every position round-trips.
+  for (int k = 0; k < 6; ++k) {
+    DrawState st;
+    st.blend = {true, fmt::blend_factor_e(k), fmt::blend_factor_e((k + 1) % 6), fmt::blend_factor_e((k + 2) % 6),
+                fmt::blend_factor_e((k + 3) % 6)};
+    s.begin_draw(st);
+    s.tris.push_back(s.tris.front());
+  }
+  const std::string out = scratch("blend_rt");
+  write_triangle_file(out, s);
+  const ClipStream r = read_triangle_file(out);
+  fs::remove(out);
+  EXPECT_EQ(r.draws, s.draws);
+  const struct {
+    const char* line;
+    const char* fragment;
+  } bad[] = {{"draw blend=over\n", "unknown blend factor 'over'"},
+             {"draw blend=one,zero,one\n", "has 3 factors"},
+             {"draw blend=one,,zero\n", "unknown blend factor ''"},
+             {"draw blend=one\n", "has 1 factors"}};
+  for (const auto& b : bad) {
+    const std::string p = write_text("bad_blend", std::string("viewport 8 8\n") + b.line);
+    try {
+      read_triangle_file(p);
+      ADD_FAILURE() << "accepted: " << b.line;
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind(p + ":2:", 0), 0u) << msg;
+      EXPECT_NE(msg.find(b.fragment), std::string::npos) << msg;
+    }
+    fs::remove(p);
+  }
+}
+
+}  // namespace
+}  // namespace rs
