@@ -67,7 +67,9 @@ constexpr bool host_feeds(size_t k) {
   switch (fmt::ATTR_GROUP[k]) {
     case attr_group_e::AttrColor: return c >= 0 && c < 4;
     case attr_group_e::AttrTexcoord: return c >= 0 && c < 2;
-    case attr_group_e::AttrNormal: return c >= 0 && c < 3;
+    case attr_group_e::AttrNormal:
+    case attr_group_e::AttrLight:
+    case attr_group_e::AttrView:
     case attr_group_e::AttrGeneric: return c >= 0 && c < 3;
     default: return false;
   }
@@ -79,7 +81,7 @@ constexpr bool host_feeds_every_vertex_row() {
 }
 static_assert(host_feeds_every_vertex_row(),
               "every SrcVertex row of the attribute table is a colour (comp 0..3), texture coordinate (0..1), "
-              "normal (0..2) or generic (0..2) component");
+              "normal, light or view direction (0..2) or generic (0..2) component");
 
 float host_value(const ClipVertex& v, size_t k, const char*& what) {
   const auto c = glm::length_t(fmt::ATTR_COMP[k]);
@@ -87,6 +89,8 @@ float host_value(const ClipVertex& v, size_t k, const char*& what) {
     case attr_group_e::AttrColor: what = "colour"; return v.rgba[c];
     case attr_group_e::AttrTexcoord: what = "texture coordinate"; return v.uv[c];
     case attr_group_e::AttrNormal: what = "normal"; return 0.5f * (v.normal[c] + 1.0f);
+    case attr_group_e::AttrLight: what = "light direction"; return 0.5f * (v.light[c] + 1.0f);
+    case attr_group_e::AttrView: what = "view direction"; return 0.5f * (v.view[c] + 1.0f);
     default: what = "generic value"; return v.generic[c];
   }
 }

@@ -44,7 +44,7 @@ uint64_t texcoord_to_vertex(double u);
 // Clip space to the CLIP_FRAC_BITS fixed point of clip_tri_t, exactly rounded
 // to the nearest step (ties up). Every SrcVertex row k of the attribute table
 // gets its group's value at component ATTR_COMP[k] (colour rgba, texture
-// coordinate uv, normal biased to (n + 1) / 2, generic), clamped to [0, 1] and
+// coordinate uv, normal, light and view directions biased to (n + 1) / 2, generic), clamped to [0, 1] and
 // rounded to nearest in its vertex format (1.0 = (2^out_bits - 1) 2^vtx_frac:
 // colours 8.16); texture coordinates instead by texcoord_to_vertex() (u in
 // [-16, 16)); SrcViewport rows get 0. Throws InputRangeError naming

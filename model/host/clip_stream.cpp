@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-static_assert(sizeof(rs::ClipVertex) == sizeof(glm::dvec4) + sizeof(float) * (4 + 2 + 3 + 3),
+static_assert(sizeof(rs::ClipVertex) == sizeof(glm::dvec4) + sizeof(float) * (4 + 2 + 3 + 3 + 3 + 3),
               "ClipVertex has no padding: streams compare bit for bit");
 
 namespace rs {

@@ -29,6 +29,12 @@ struct ClipVertex {
   glm::vec2 uv{0.0f, 0.0f};            // texture coordinates (u, v) in [0, 1]
   glm::vec3 normal{0.0f, 0.0f, 1.0f};  // unit normal, components in [-1, 1] (fed biased: (n + 1) / 2)
   glm::vec3 generic{0.0f};             // generic values in [0, 1]
+  // Per-pixel shading's directions (world space, unit length, components in
+  // [-1, 1], fed biased as normals are): towards the light and towards the eye.
+  // A vertex not shaded per pixel keeps the defaults (a file's triangle too,
+  // unless it gives them).
+  glm::vec3 light{0.0f, 0.0f, 1.0f};
+  glm::vec3 view{0.0f, 0.0f, 1.0f};
 };  // no padding: streams compare bit for bit (memcmp)
 
 // Gives a vertex without surface data (a triangle file, a scene not built from

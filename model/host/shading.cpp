@@ -42,18 +42,23 @@ void GouraudShader::Bind(const RenderState& state) {
   MVP_ = state.P * state.V * state.M;
 }
 
-ClipVertex GouraudShader::Vertex(const VertexData& vtx) const {
-  const Material& mat = state_.material;
-  const Light& light = state_.light;
-
-  const glm::vec4 wPos = state_.M * glm::vec4(vtx.position, 1.0f);
-  const glm::vec3 L = light_direction(light, wPos);
-  const glm::vec3 V = glm::normalize(state_.wEye * wPos.w - glm::vec3(wPos));
+VertexFrame vertex_frame(const RenderState& state, const VertexData& vtx) {
+  const glm::vec4 wPos = state.M * glm::vec4(vtx.position, 1.0f);
+  VertexFrame f;
+  f.L = light_direction(state.light, wPos);
+  f.V = glm::normalize(state.wEye * wPos.w - glm::vec3(wPos));
   // The lecture's GLSL writes Minv * vec4(n, 0) with matrices meant for row
   // vectors, which is [n, 0] multiplied by the transpose of its Minv: the
   // inverse transpose that keeps normals perpendicular under non-uniform
   // scaling. With column-vector matrices that is transpose(Minv) * [n, 0].
-  const glm::vec3 N = glm::normalize(glm::vec3(glm::transpose(state_.Minv) * glm::vec4(vtx.normal, 0.0f)));
+  f.N = glm::normalize(glm::vec3(glm::transpose(state.Minv) * glm::vec4(vtx.normal, 0.0f)));
+  return f;
+}
+
+ClipVertex GouraudShader::Vertex(const VertexData& vtx) const {
+  const Material& mat = state_.material;
+  const Light& light = state_.light;
+  const auto [N, L, V] = vertex_frame(state_, vtx);
   BlinnPhongTerms<float> terms;
   const glm::vec3 color = blinn_phong(N, L, V, mat, light, &terms);
 
@@ -63,6 +68,24 @@ ClipVertex GouraudShader::Vertex(const VertexData& vtx) const {
   out.uv = vtx.texcoord;
   out.normal = N;
   out.generic = glm::vec3(terms.diffuse, std::min(terms.specular, 1.0f), 0.0f);
+  return out;
+}
+
+void PhongShader::Bind(const RenderState& state) {
+  state_ = state;
+  MVP_ = state.P * state.V * state.M;
+}
+
+ClipVertex PhongShader::Vertex(const VertexData& vtx) const {
+  const auto [N, L, V] = vertex_frame(state_, vtx);
+  ClipVertex out;
+  out.pos = MVP_ * glm::vec4(vtx.position, 1.0f);
+  out.rgba = glm::vec4(glm::clamp(state_.material.kd, 0.0f, 1.0f), state_.material.alpha);
+  out.uv = vtx.texcoord;
+  out.normal = N;
+  out.light = L;
+  out.view = V;
+  out.generic = glm::vec3(0.0f);
   return out;
 }
 

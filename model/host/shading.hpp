@@ -74,4 +74,28 @@ class GouraudShader {
   glm::mat4 MVP_{1.0f};
 };
 
+// The lecture's PhongShader's vertex stage: the same N, L and V as the
+// Gouraud shader's, handed on to be interpolated (perspective-correctly) and
+// renormalized per fragment, where the hardware's shading unit evaluates the
+// lighting formula (rs_shade, with the material and light as draw state).
+class PhongShader {
+ public:
+  void Bind(const RenderState& state);
+
+  // gl_Position = P·V·M·[pos, 1]; normal = N, light = L, view = V as above;
+  // colour = (kd, alpha) of the material (the base colour a draw with kd from
+  // the fragment's colour takes as kd); uv = texcoord; generic = 0.
+  ClipVertex Vertex(const VertexData& vtx) const;
+
+ private:
+  RenderState state_;
+  glm::mat4 MVP_{1.0f};
+};
+
+// N, L and V of a vertex as both shaders compute them (world space, unit).
+struct VertexFrame {
+  glm::vec3 N, L, V;
+};
+VertexFrame vertex_frame(const RenderState& state, const VertexData& vtx);
+
 }  // namespace rs

@@ -475,6 +475,17 @@ void write_triangle_file(const std::string& path, const ClipStream& stream) {
     ok = ok && std::fputs(" generic", f) >= 0;
     for (const ClipVertex& v : tri.v)
       for (int c = 0; c < 3; ++c) ok = ok && std::fprintf(f, " %.9g", static_cast<double>(v.generic[c])) > 0;
+    // The shading directions only where a vertex has other than the default (a
+    // triangle not shaded per pixel writes as before they existed).
+    for (const auto dir : {&ClipVertex::light, &ClipVertex::view}) {
+      const ClipVertex def;
+      bool given = false;
+      for (const ClipVertex& v : tri.v) given = given || std::memcmp(&(v.*dir), &(def.*dir), sizeof def.light) != 0;
+      if (!given) continue;
+      ok = ok && std::fputs(dir == &ClipVertex::light ? " light" : " view", f) >= 0;
+      for (const ClipVertex& v : tri.v)
+        for (int c = 0; c < 3; ++c) ok = ok && std::fprintf(f, " %.9g", static_cast<double>((v.*dir)[c])) > 0;
+    }
     ok = ok && std::fputc('\n', f) != EOF;
   }
   ok = ok && std::fflush(f) == 0 && !std::ferror(f);
@@ -488,7 +499,12 @@ void write_triangle_file(const std::string& path, const ClipStream& stream) {
 
 namespace {
 // The words that open a 'tri' line's attribute groups.
-bool is_group_word(std::string_view t) { return t == "uv" || t == "normal" || t == "generic"; }
+constexpr const char* kGroupWords[] = {"uv", "normal", "generic", "light", "view"};
+bool is_group_word(std::string_view t) {
+  for (const char* w : kGroupWords)
+    if (t == w) return true;
+  return false;
+}
 }  // namespace
 
 ClipStream read_triangle_file(const std::string& path) {
@@ -546,7 +562,7 @@ ClipStream read_triangle_file(const std::string& path) {
       have_draw = true;
     } else if (key == "tri") {
       if (!have_viewport) ctx.fail("missing 'viewport W H' line before the first triangle");
-      // The numbers before the first attribute group (uv, normal, generic): 12 or 24.
+      // The numbers before the first attribute group (uv, normal, generic, light, view): 12 or 24.
       std::size_t nnum = 0;
       while (nnum < nargs && !is_group_word(tok[1 + nnum])) ++nnum;
       if (nnum < 12) ctx.fail("missing numbers: 'tri' needs 12 (or 24 with colours), got " + std::to_string(nnum));
@@ -576,11 +592,12 @@ ClipStream read_triangle_file(const std::string& path) {
       }
       // Values a group does not give are a fixed function of the position, as before the groups.
       for (ClipVertex& v : tri.v) derive_surface_values(v);
-      bool seen[3] = {false, false, false};
+      bool seen[5] = {false, false, false, false, false};
       for (std::size_t i = 1 + nnum; i < tok.size();) {
         const std::string_view word = tok[i];
-        const int g = word == "uv" ? 0 : word == "normal" ? 1 : word == "generic" ? 2 : -1;
-        if (g < 0) ctx.fail("unknown word " + in_quotes(word) + " after the numbers (expected uv, normal or generic)");
+        const int g = word_index(word, kGroupWords);
+        if (g < 0)
+          ctx.fail("unknown word " + in_quotes(word) + " after the numbers (expected " + word_list(kGroupWords) + ")");
         if (seen[g]) ctx.fail("'" + std::string(word) + "' appears twice");
         seen[g] = true;
         const int per = g == 0 ? 2 : 3;  // components per vertex
@@ -590,8 +607,8 @@ ClipStream read_triangle_file(const std::string& path) {
           ctx.fail("'" + std::string(word) + "' needs " + std::to_string(3 * per) + " numbers (" + std::to_string(per) +
                    " per vertex), got " + std::to_string(n));
         }
-        // Texture coordinates in [-16, 16) (the rows' range), normals in [-1, 1], generic values in [0, 1].
-        const double lo = g == 0 ? -16.0 : g == 1 ? -1.0 : 0.0;
+        // Texture coordinates in [-16, 16) (the rows' range), directions in [-1, 1], generic values in [0, 1].
+        const double lo = g == 0 ? -16.0 : g == 2 ? 0.0 : -1.0;
         const double hi = g == 0 ? 16.0 : 1.0;
         for (int v = 0; v < 3; ++v)
           for (int c = 0; c < per; ++c) {
@@ -599,11 +616,13 @@ ClipStream read_triangle_file(const std::string& path) {
             const std::string_view t = tok[i + 1 + std::size_t(per * v + c)];
             const double x = parse_number(t, ctx, what);
             if (x < lo || (g == 0 ? x >= hi : x > hi)) {
-              ctx.fail(what + " = " + printable(t) + (g == 0 ? " outside [-16, 16)" : g == 1 ? " outside [-1, 1]" : " outside [0, 1]"));
+              ctx.fail(what + " = " + printable(t) + (g == 0 ? " outside [-16, 16)" : g == 2 ? " outside [0, 1]" : " outside [-1, 1]"));
             }
             if (g == 0) tri.v[v].uv[c] = float(x);
             if (g == 1) tri.v[v].normal[c] = float(x);
             if (g == 2) tri.v[v].generic[c] = float(x);
+            if (g == 3) tri.v[v].light[c] = float(x);
+            if (g == 4) tri.v[v].view[c] = float(x);
           }
         i += 1 + n;
       }

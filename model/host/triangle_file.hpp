@@ -14,7 +14,8 @@
 //                               zwrite=0|1                      default 1
 //                               cwrite=none|LETTERS of rgba     default rgba (the channels written)
 //                               attrs=all|NAME,NAME,...         default all: groups (depth, rhw, color,
-//                                                               texcoord, normal, generic) or rows of
+//                                                               texcoord, normal, generic, light,
+//                                                               view) or rows of
 //                                                               the build's attribute table (Z, R, ...)
 //                             and the draw's texturing (TexDraw in clip_stream.hpp):
 //                               tex=off|replace|modulate        default off (the combine)
@@ -26,6 +27,11 @@
 //                               lod_bias=X lod_min=X lod_max=X  levels in [-128, 127.99609375]; defaults
 //                                                               0, -128, 127.99609375
 //                               proj=persp|affine               default persp
+//                             and its blending (BlendDraw in clip_stream.hpp):
+//                               blend=off|alpha|add|SRC,DST|SRC,DST,SRC_A,DST_A
+//                                                               default off; factors zero, one,
+//                                                               src_alpha, one_minus_src_alpha,
+//                                                               dst_alpha, one_minus_dst_alpha
 //                             A draw that textures (tex= not off) needs its texture defined above.
 //                             Triangles before the first draw line are a draw of the defaults.
 //                             'cull' and 'draw' lines do not mix.
@@ -41,13 +47,17 @@
 //                             levels of the pyramid (default the full pyramid).
 //   tri x0 y0 z0 w0 x1 y1 z1 w1 x2 y2 z2 w2 [r0 g0 b0 a0 r1 g1 b1 a1 r2 g2 b2 a2]
 //       [uv u0 v0 u1 v1 u2 v2] [normal x0 y0 z0 x1 y1 z1 x2 y2 z2] [generic a0 b0 c0 a1 b1 c1 a2 b2 c2]
+//       [light x0 y0 z0 x1 y1 z1 x2 y2 z2] [view x0 y0 z0 x1 y1 z1 x2 y2 z2]
 // Triangles are in draw order, positions in clip space (any w: the clipper
 // takes what lies outside the view volume), colours in [0, 1], white when
 // omitted. The other per-vertex values follow as groups, each after its word,
 // in any order, each at most once: texture coordinates (uv, in [-16, 16)),
-// normals (in [-1, 1]), generic values (in [0, 1]). A group left out gives
+// normals (in [-1, 1]), generic values (in [0, 1]), the directions towards
+// the light and the eye (light, view, in [-1, 1]). A group left out gives
 // the line's vertices those of derive_surface_values(), a fixed function of
-// the position, so a file without groups reads as before. Numbers are read as
+// the position ((0, 0, 1) for light and view, ClipVertex's defaults), so a
+// file without groups reads as before; the writer writes light and view
+// only for a triangle that has other values. Numbers are read as
 // doubles (a leading '+' is allowed; a value too small for a double reads as
 // 0) and positions are kept as doubles, so every value of the hardware's
 // input format reads back exactly.
