@@ -2,8 +2,9 @@
 # snapping, span interpolation error, UNORM rounding, the top-left rule,
 # coverage exactness and watertightness, the pipelined reciprocal's bound and
 # divider's exactness (test_recip.cpp), the texture sampler's filter, wraps and
-# seams (test_tex_filter.cpp), the blending ALU (test_blend.cpp), each against
-# an exact reference.
+# seams (test_tex_filter.cpp), the blending ALU (test_blend.cpp), the shading
+# unit's pieces and formula (test_shade.cpp), each against an exact reference
+# (double precision for the shading unit).
 rs_add_gtest(precision_tests
   SOURCES
     test_snapping.cpp
@@ -14,6 +15,7 @@ rs_add_gtest(precision_tests
     test_recip.cpp
     test_tex_filter.cpp
     test_blend.cpp
+    test_shade.cpp
   LIBS rs_model rs_host)
 target_include_directories(precision_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # 1/w and perspective-correct interpolation against exact references: rhw,
