@@ -79,6 +79,7 @@ set(RS_RTL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_tex_sample.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_texture.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_blend.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rs_shade.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_core.sv
   ${RS_GEN_DIR}/rs_core_taps.sv  # rs_core_taps, generated from the tap lines, bound into rs_core
   CACHE INTERNAL "RTL sources")

@@ -28,6 +28,7 @@ rs_add_gtest(rtl_recip_test    SOURCES recip_test.cpp    LIBS rs_vunits rs_model
 rs_add_gtest(rtl_tex_coord_test ATTRS SOURCES tex_coord_test.cpp LIBS rs_vunits rs_model)
 rs_add_gtest(rtl_tex_sample_test SOURCES tex_sample_test.cpp LIBS rs_vunits rs_model)
 rs_add_gtest(rtl_blend_test    SOURCES blend_test.cpp    LIBS rs_vunits rs_model)
+rs_add_gtest(rtl_shade_test    SOURCES shade_test.cpp    LIBS rs_vunits rs_model)
 
 # rtl_assert_test: rs_stream_check fires on each kind of broken handshake and
 # passes legal traffic. Its own small model (the checker alone, rs_assert_top.sv).
@@ -227,3 +228,26 @@ rs_param_test_files(qdiv_product      rs_qdiv  "${rs_qdiv_files}"
   -GNUM_W=100 -GDEN_W=48 -GQUO_W=40)
 rs_param_test_files(qdiv_recip_limit  rs_qdiv  "${rs_qdiv_files}"  "rs_recip: RECIP_BITS (65) must be 2 to 64"
   -GNUM_W=63 -GDEN_W=48 -GQUO_W=63)
+
+# lint.normal_bits.*: rs_shade elaborates cleanly with every NORMAL_BITS it takes
+# (10 to 16: the package built again from rs_formats.def with that value, every
+# width derived from it) and refuses one outside with its own message.
+function(rs_normal_bits_test bits expect)
+  add_test(NAME lint.normal_bits.${bits}
+    COMMAND ${CMAKE_COMMAND}
+      -DVERILATOR=${RS_VERILATOR_EXE}
+      -DGEN=$<TARGET_FILE:rs_formats_gen>
+      -DFORMATS_DEF=${CMAKE_SOURCE_DIR}/rtl/rs_formats.def
+      -DATTRS_DIR=${CMAKE_SOURCE_DIR}/rtl/attrs
+      -DBITS=${bits}
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/normal_bits_check/${bits}
+      "-DSOURCES=${RS_LINT_WAIVERS}|${CMAKE_SOURCE_DIR}/rtl/rs_shade.sv"
+      "-DEXPECT=${expect}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/normal_bits_check.cmake)
+  set_tests_properties(lint.normal_bits.${bits} PROPERTIES TIMEOUT 60)
+endfunction()
+foreach(bits 10 12 16)
+  rs_normal_bits_test(${bits} "")
+endforeach()
+rs_normal_bits_test(9  "rs_shade: NORMAL_BITS (9) must be 10 to 16")
+rs_normal_bits_test(17 "rs_shade: NORMAL_BITS (17) must be 10 to 16")

@@ -35,6 +35,7 @@
 //             2^TEX_BENCH_BANK_ADDR_BITS words (the full 2^TEX_BANK_ADDR_BITS would
 //             add 32 MiB to reset to every bench's model)
 //   blend_*   rs_blend, a 32-bit tag as its user bits
+//   shade_*   rs_shade, a 32-bit tag as its user bits
 //
 // The units that take draws' state tokens (rs_clipper, rs_cull, rs_span,
 // rs_interp, rs_depth, rs_color_write) have their union streams here
@@ -289,7 +290,22 @@ module rs_units_top
   input  logic                       blend_ready_i,
   output rgba8_t                     blend_color_o,
   output logic [31:0]                blend_tag_o,
-  output logic                       blend_busy_o
+  output logic                       blend_busy_o,
+
+  // rs_shade
+  input  shade_state_t               shade_state_i,
+  input  logic                       shade_valid_i,
+  output logic                       shade_ready_o,
+  input  shade_vec_t                 shade_n_i,
+  input  shade_vec_t                 shade_l_i,
+  input  shade_vec_t                 shade_v_i,
+  input  rgba8_t                     shade_base_i,
+  input  logic [31:0]                shade_tag_i,    // user bits
+  output logic                       shade_valid_o,
+  input  logic                       shade_ready_i,
+  output rgba8_t                     shade_color_o,
+  output logic [31:0]                shade_tag_o,
+  output logic                       shade_busy_o
 );
 
   // The dividers as rs_setup and rs_viewport instantiate them (rs_pkg's widths).
@@ -849,6 +865,43 @@ module rs_units_top
     .data_t(logic [$bits(blend_color_o) + $bits(blend_tag_o) - 1:0])
   ) u_check_blend_out (
     .clk_i, .rst_ni, .valid_i(blend_valid_o), .ready_i(blend_ready_i), .data_i({blend_color_o, blend_tag_o})
+  );
+
+  // ---------------------------------------------------------------------------
+  // The fragment shading unit and the checks of its streams
+  // ---------------------------------------------------------------------------
+
+  rs_shade #(
+    .user_t(logic [31:0])
+  ) u_shade (
+    .clk_i,
+    .rst_ni,
+    .state_i(shade_state_i),
+    .valid_i(shade_valid_i),
+    .ready_o(shade_ready_o),
+    .n_i    (shade_n_i),
+    .l_i    (shade_l_i),
+    .v_i    (shade_v_i),
+    .base_i (shade_base_i),
+    .user_i (shade_tag_i),
+    .valid_o(shade_valid_o),
+    .ready_i(shade_ready_i),
+    .color_o(shade_color_o),
+    .user_o (shade_tag_o),
+    .busy_o (shade_busy_o)
+  );
+
+  rs_stream_check #(
+    .data_t(logic [3 * $bits(shade_vec_t) + $bits(shade_base_i) + $bits(shade_tag_i) - 1:0])
+  ) u_check_shade_in (
+    .clk_i, .rst_ni, .valid_i(shade_valid_i), .ready_i(shade_ready_o),
+    .data_i({shade_n_i, shade_l_i, shade_v_i, shade_base_i, shade_tag_i})
+  );
+
+  rs_stream_check #(
+    .data_t(logic [$bits(shade_color_o) + $bits(shade_tag_o) - 1:0])
+  ) u_check_shade_out (
+    .clk_i, .rst_ni, .valid_i(shade_valid_o), .ready_i(shade_ready_i), .data_i({shade_color_o, shade_tag_o})
   );
 
 endmodule
