@@ -179,6 +179,32 @@ fmt::draw_state_t to_draw_state(const DrawState& s, uint64_t draw_id,
   d.sampler.filter = s.tex.filter;
   d.sampler.wrap_u = s.tex.wrap_u;
   d.sampler.wrap_v = s.tex.wrap_v;
+  if (s.shade.mode != fmt::shade_mode_e::ShadeGouraud) {
+    const std::string what = "draw " + std::to_string(draw_id) + ": ";
+    if (s.shade.mode != fmt::shade_mode_e::ShadePhong && s.shade.mode != fmt::shade_mode_e::ShadeToon)
+      throw InputRangeError(what + "shading mode " + std::to_string(int(s.shade.mode)) + " is none of Gouraud, Phong, toon");
+    const int64_t rows[] = {fmt::SHADE_ROW_NX, fmt::SHADE_ROW_NY, fmt::SHADE_ROW_NZ, fmt::SHADE_ROW_LX, fmt::SHADE_ROW_LY,
+                            fmt::SHADE_ROW_LZ, fmt::SHADE_ROW_VX, fmt::SHADE_ROW_VY, fmt::SHADE_ROW_VZ};
+    for (const int64_t k : rows) {
+      if (k < 0)
+        throw InputRangeError(what + "shades per pixel, but the build's attribute table has no rows NX .. VZ");
+      d.attr_en |= uint64_t(1) << k;  // the rows rs_shading reads
+    }
+    if (s.shade.shine < 0 || s.shade.shine >= (1 << fmt::SHADE_SHINE_BITS))
+      throw InputRangeError(what + "shine " + std::to_string(s.shade.shine) + " outside 0.." +
+                            std::to_string((1 << fmt::SHADE_SHINE_BITS) - 1));
+    auto unorm8 = [&](const glm::vec3& c, const char* name) {
+      uint32_t w = 0;
+      for (int k = 0; k < 3; ++k) {
+        if (!(c[k] >= 0.0f && c[k] <= 1.0f))
+          throw InputRangeError(what + name + " component " + std::to_string(c[k]) + " outside [0, 1]");
+        w |= uint32_t(std::lround(double(c[k]) * fmt::BLEND_ONE)) << (k * fmt::COLOR_BITS);
+      }
+      return w;
+    };
+    d.shade = shade_state(s.shade.mode, s.shade.kd_from_base, uint32_t(s.shade.shine), unorm8(s.shade.ambient, "ambient"),
+                          unorm8(s.shade.kd, "kd"), unorm8(s.shade.ks, "ks"), unorm8(s.shade.le, "le"));
+  }
   if (s.blend.en)  // off: every field 0, as after reset
     d.blend = blend_state(true, int(s.blend.src_rgb), int(s.blend.dst_rgb), int(s.blend.src_a), int(s.blend.dst_a));
   return d;
@@ -365,11 +391,18 @@ void ModelCore::draw_clipped(const fmt::clip_tri_t& tri, StageSink* sink, DrawCo
     frags_.clear();
     rs_interp(s, frags_, state_);
     const bool textured = state_.tex_combine != fmt::tex_combine_e::TexOff;
+    const bool shaded = shades_per_pixel(state_);
     if (textured && !tex_) tex_ = std::make_unique<TexMemory>();
     for (const fmt::interp_frag_t& in : frags_) {
       if (sink) sink->interp(fmt::interp_beat_t::from_prim(in));
       TexSample ts;
-      const fmt::frag_t f = textured ? rs_texture(state_, in, *tex_, &ts) : in.frag;
+      const fmt::frag_t t = textured ? rs_texture(state_, in, *tex_, &ts) : in.frag;
+      if (sink) sink->tex(fmt::frag_beat_t::from_prim(t));
+      const fmt::frag_t f = shaded ? rs_shading(state_, t) : t;
+      if (shaded) {
+        ++counts_.shaded;
+        ++d.shaded;
+      }
       if (textured) {
         ++counts_.textured;
         ++d.textured;

@@ -1,7 +1,7 @@
 // rs_core: the raster core, from clip-space triangles to the frame buffer.
 //
 //   tri_i (input) -> input register -> rs_clipper -> rs_viewport -> rs_cull -> rs_setup -> rs_span -> span FIFO
-//         -> rs_interp -> rs_texture -> rs_depth -> rs_rop -> rs_color_write
+//         -> rs_interp -> rs_texture -> rs_shading -> rs_depth -> rs_rop -> rs_color_write
 //
 // Every arrow is a valid/ready stream of a tagged union from rs_pkg: a
 // primitive, or the state token that opens a draw, in order. rs_viewport and
@@ -98,6 +98,8 @@ module rs_core
   // The harness's fault injection reads these two handshakes before a clock edge (readable by name).
   logic         interp_valid /*verilator public_flat_rd*/, interp_ready /*verilator public_flat_rd*/;
   interp_beat_t interp_beat;
+  logic         tex_valid, tex_ready;
+  frag_beat_t   tex_beat;
   logic         frag_valid, frag_ready;
   frag_beat_t   frag_beat;
   logic         pass_valid /*verilator public_flat_rd*/, pass_ready /*verilator public_flat_rd*/;
@@ -105,7 +107,8 @@ module rs_core
   logic         color_valid, color_ready;
   frag_beat_t   color_beat;
 
-  logic clip_busy, vp_busy, cull_busy, setup_busy, span_busy, interp_busy, tex_busy, depth_busy, rop_busy, clear_busy;
+  logic clip_busy, vp_busy, cull_busy, setup_busy, span_busy, interp_busy, tex_busy, shade_busy, depth_busy, rop_busy;
+  logic clear_busy;
   logic vp_gate_busy, setup_gate_busy;
   // The units' busy signals of the tap_unit lines (for rs_core_taps' counts).
   logic vp_unit_busy, setup_unit_busy, fifo_busy, cw_busy;
@@ -232,8 +235,15 @@ module rs_core
     .desc_wr_en_i(tex_desc_wr_en_i), .desc_wr_idx_i(tex_desc_wr_idx_i), .desc_wr_i(tex_desc_wr_i),
     .mem_wr_en_i (tex_mem_wr_en_i), .mem_wr_addr_i(tex_mem_wr_addr_i), .mem_wr_data_i(tex_mem_wr_data_i),
     .valid_i(interp_valid), .ready_o(interp_ready), .beat_i(interp_beat),
-    .valid_o(frag_valid), .ready_i(frag_ready), .beat_o(frag_beat),
+    .valid_o(tex_valid), .ready_i(tex_ready), .beat_o(tex_beat),
     .busy_o (tex_busy), .texels_o(tex_texels_o), .stalls_o(tex_stalls_o)
+  );
+
+  rs_shading u_shading (
+    .clk_i, .rst_ni,
+    .valid_i(tex_valid), .ready_o(tex_ready), .beat_i(tex_beat),
+    .valid_o(frag_valid), .ready_i(frag_ready), .beat_o(frag_beat),
+    .busy_o (shade_busy)
   );
 
   // ---------------------------------------------------------------------------
@@ -363,7 +373,7 @@ module rs_core
   assign rb_depth_o = z_rd_flags[rb_bit_q] ? z_rd_data : clr_depth;
 
   assign idle_o = !(input_valid || clip_in_valid || clip_busy || vp_gate_busy || vp_busy || cull_busy || setup_gate_busy
-                    || setup_busy || span_busy || !fifo_empty || interp_busy || tex_busy || depth_busy || rop_busy
+                    || setup_busy || span_busy || !fifo_empty || interp_busy || tex_busy || shade_busy || depth_busy || rop_busy
                     || clear_busy);
 
   // ---------------------------------------------------------------------------
@@ -387,7 +397,7 @@ module rs_core
                          vp_state.tex.lod_max, vp_state.sampler, setup_state.draw_id, setup_state.cull_mode,
                          setup_state.depth_test, setup_state.depth_func, setup_state.depth_write,
                          setup_state.color_write, setup_state.tex_combine, setup_state.tex, setup_state.sampler,
-                         vp_state.blend, setup_state.blend};
+                         vp_state.blend, setup_state.blend, vp_state.shade, setup_state.shade};
   /* verilator tracing_on */
 
   // ---------------------------------------------------------------------------

@@ -16,6 +16,8 @@ package rs_draw_pkg;
     s.sampler     = '0;
     s.blend       = '0;
     s.blend.en    = 1'(DRAW_RESET_BLEND_EN);
+    s.shade       = '0;
+    s.shade.mode  = shade_mode_e'(DRAW_RESET_SHADE_MODE);
     return s;
   endfunction
 

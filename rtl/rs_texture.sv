@@ -1,4 +1,4 @@
-// rs_texture: the texture unit of rs_core, between rs_interp and rs_depth.
+// rs_texture: the texture unit of rs_core, between rs_interp and rs_shading.
 //
 //   interp beat -> rs_tex_coord (1/Q, u, v, level of detail) -> rs_tex_sample
 //               (addressing, banked texel memory, filter) -> combine -> frag beat
@@ -160,7 +160,7 @@ module rs_texture
   // A lint sink: the state's fields for other units.
   logic unused_state;
   assign unused_state = ^{state_q.cull_mode, state_q.depth_test, state_q.depth_func, state_q.depth_write,
-                          state_q.color_write, state_q.blend};
+                          state_q.color_write, state_q.blend, state_q.shade};
 
   // A draw that textures enables the rows the unit reads (rs_interp delivers them only then).
   assert property (@(posedge clk_i) disable iff (!rst_ni)

@@ -261,6 +261,12 @@ void CoreSim::on_tap(const B& b) {
       ++counts_.textured;
       ++d.textured;
     }
+  } else if constexpr (T == Tap::tex) {
+    DrawCounts& d = tracker_.at(counts_, T);
+    if (shades_per_pixel(d.state)) {
+      ++counts_.shaded;
+      ++d.shaded;
+    }
   } else if constexpr (T == Tap::frag) {
     ++counts_.fragments;
     ++tracker_.at(counts_, T).fragments;

@@ -45,7 +45,18 @@ nlohmann::json draw_json(const DrawCounts& d) {
   if (s.color_write) units.push_back("color_write");
   const bool tex = s.tex_combine != fmt::tex_combine_e::TexOff;
   if (tex) units.push_back("texture");
+  const bool shaded = shades_per_pixel(s);
+  if (shaded) units.push_back("shading");
   if (s.blend.en) units.push_back("blend");
+  auto rgb = [](const fmt::shade_rgb_t& c) { return nlohmann::json::array({c.r, c.g, c.b}); };
+  nlohmann::json shading = {{"mode", fmt::to_string(s.shade.mode)}};
+  if (shaded) {
+    shading["kd"] = s.shade.kd_from_base ? nlohmann::json("base") : rgb(s.shade.kd);
+    shading["ks"] = rgb(s.shade.ks);
+    shading["ambient"] = rgb(s.shade.ambient);
+    shading["le"] = rgb(s.shade.le);
+    shading["shine"] = s.shade.shine;
+  }
   nlohmann::json blend = nullptr;
   if (s.blend.en)
     blend = {{"src_rgb", fmt::to_string(s.blend.src_rgb)},
@@ -69,7 +80,8 @@ nlohmann::json draw_json(const DrawCounts& d) {
             {"color_write", cwrite.empty() ? "none" : cwrite},
             {"projection", fmt::to_string(s.tex.proj)},
             {"texture", texture},
-            {"blend", blend}}},
+            {"blend", blend},
+            {"shading", shading}}},
           {"attributes", attrs},
           {"units", units},
           {"triangles_in", d.triangles_in},
@@ -80,9 +92,11 @@ nlohmann::json draw_json(const DrawCounts& d) {
           {"depth_pass", d.depth_pass},
           {"depth_fail", d.depth_fail},
           {"fragments_blended", d.blended},
+          {"fragments_shaded", d.shaded},
           // What the draw's units left out: a depth read per fragment without
           // the depth test, a destination read per passed fragment without blending.
-          {"skipped", {{"depth_reads", s.depth_test ? 0 : d.fragments},
+          {"skipped", {{"shading", d.fragments - d.shaded},
+                       {"depth_reads", s.depth_test ? 0 : d.fragments},
                        {"destination_reads", d.depth_pass - d.blended}}}};
 }
 
@@ -106,7 +120,8 @@ nlohmann::json counts_json(const CoreCounts& c) {
           {"fragments", c.fragments},            {"depth_pass", c.depth_pass},
           {"fragments_textured", c.textured},     {"texels_fetched", c.texels},
           {"depth_fail", c.depth_fail},
-          {"fragments_blended", c.blended}};
+          {"fragments_blended", c.blended},
+          {"fragments_shaded", c.shaded}};
 }
 
 void write_frame(OutputDir& out, const Frame& f) {

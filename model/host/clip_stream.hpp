@@ -88,6 +88,22 @@ struct BlendDraw {
   bool operator==(const BlendDraw&) const = default;
 };
 
+// A draw's shading on the host side: rs_shading's state. Gouraud: the
+// interpolated (or textured) colour as it is, nothing evaluated. Phong and toon:
+// per pixel from the interpolated normal, light and view directions, with
+// this material and light (colours in [0, 1], rounded to UNORM8 by
+// to_draw_state(); kd the fragment's colour when kd_from_base).
+struct ShadeDraw {
+  fmt::shade_mode_e mode = fmt::shade_mode_e::ShadeGouraud;
+  bool kd_from_base = false;
+  glm::vec3 ambient{0.0f};  // ka La
+  glm::vec3 kd{0.0f};
+  glm::vec3 ks{0.0f};
+  glm::vec3 le{0.0f};       // the light's Le
+  int shine = 0;            // 0 .. 255
+  bool operator==(const ShadeDraw&) const = default;
+};
+
 // A draw's render state on the host side (to_hardware() turns it into the
 // draw_state_t of its token).
 struct DrawState {
@@ -104,6 +120,9 @@ struct DrawState {
   // Texturing: a draw that textures also uses the rows U, V and RHW, whatever attrs says.
   TexDraw tex;
   BlendDraw blend;
+  // Shading: a draw that shades per pixel also uses the rows of the normal,
+  // light and view directions, whatever attrs says.
+  ShadeDraw shade;
   bool operator==(const DrawState&) const = default;
 };
 

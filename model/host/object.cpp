@@ -10,17 +10,40 @@ void Object::Draw(RenderState state, ClipStream& out) const {
   state.M = transform.M();
   state.Minv = transform.Minv();
   state.material = material;
-  GouraudShader shader;
-  shader.Bind(state);
-  const std::vector<VertexData>& vtx = geometry->vertices();
-  for (std::size_t k = 0; k + 2 < vtx.size(); k += 3) {
-    ClipTriangle tri;
-    for (int c = 0; c < 3; ++c) {
-      tri.v[c] = shader.Vertex(vtx[k + c]);
-      tri.v[c].uv *= uv_scale;
+  auto emit = [&](const auto& shader) {
+    const std::vector<VertexData>& vtx = geometry->vertices();
+    for (std::size_t k = 0; k + 2 < vtx.size(); k += 3) {
+      ClipTriangle tri;
+      for (int c = 0; c < 3; ++c) {
+        tri.v[c] = shader.Vertex(vtx[k + c]);
+        tri.v[c].uv *= uv_scale;
+      }
+      out.tris.push_back(tri);
     }
-    out.tris.push_back(tri);
+  };
+  if (shading == fmt::shade_mode_e::ShadeGouraud) {
+    GouraudShader shader;
+    shader.Bind(state);
+    emit(shader);
+  } else {
+    PhongShader shader;
+    shader.Bind(state);
+    emit(shader);
   }
+}
+
+ShadeDraw shade_draw(const Object& obj, const Light& light) {
+  ShadeDraw d;
+  if (obj.shading == fmt::shade_mode_e::ShadeGouraud) return d;
+  const Material& m = obj.material;
+  d.mode = obj.shading;
+  d.kd_from_base = obj.texture.combine != fmt::tex_combine_e::TexOff;
+  if (!d.kd_from_base) d.kd = glm::clamp(m.kd, 0.0f, 1.0f);
+  d.ks = glm::clamp(m.ks, 0.0f, 1.0f);
+  d.ambient = glm::clamp(m.ka * light.La, 0.0f, 1.0f);
+  d.le = glm::clamp(light.Le, 0.0f, 1.0f);
+  d.shine = int(std::clamp(std::lround(m.shine), 0L, long((1 << fmt::SHADE_SHINE_BITS) - 1)));
+  return d;
 }
 
 bool sphere_outside_view(const glm::dmat4& PV, const glm::dvec3& centre, double radius) {
@@ -76,6 +99,7 @@ ClipStream Scene::Render(int width, int height) const {
     ds.tex = obj.texture;
     ds.blend = obj.blend;
     ds.depth_write = obj.depth_write;
+    ds.shade = shade_draw(obj, light);
     if (!(out.draws.back().state == ds)) {
       if (out.draws.back().first == out.tris.size()) out.draws.back().state = ds;
       else out.begin_draw(ds);

@@ -29,6 +29,11 @@ struct Object {
   // depth writes off, drawn after the opaque ones, back to front.
   BlendDraw blend;
   bool depth_write = true;
+  // Shading: Gouraud (the lecture's GouraudShader: lit per vertex), or per
+  // pixel, Phong or toon (the PhongShader hands N, L and V on; the hardware's
+  // shading unit lights each fragment with the material and the scene's
+  // light). A textured object shaded per pixel takes kd from the texture.
+  fmt::shade_mode_e shading = fmt::shade_mode_e::ShadeGouraud;
 
   // Computes M and Minv, puts the material in the (copied) state, binds the
   // shader and appends the geometry's triangles, lit and projected, to `out`.
@@ -37,6 +42,8 @@ struct Object {
 
 // What a Gouraud-shaded draw uses: depth and the interpolated colour.
 inline std::vector<std::string> gouraud_attrs() { return {"depth", "color"}; }
+// The draw state of an object's shading under a light (Gouraud: the default).
+ShadeDraw shade_draw(const Object& obj, const Light& light);
 
 struct Scene {
   Camera camera;

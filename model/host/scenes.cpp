@@ -153,6 +153,13 @@ ClipStream build_subpixel(int width, int height) {
   return out;
 }
 
+ClipStream build_phong_vs_gouraud(int width, int height) {
+  return phong_vs_gouraud_scene(width, height).Render(width, height);
+}
+Scene phong_vs_gouraud_tessellated(int width, int height, int N, int M) {
+  return phong_vs_gouraud_scene(width, height, N, M);
+}
+ClipStream build_npr(int width, int height) { return npr_scene(width, height).Render(width, height); }
 ClipStream build_transparency(int width, int height) { return transparency_scene(width, height).Render(width, height); }
 ClipStream build_textured(int width, int height) { return textured_scene(width, height).Render(width, height); }
 Scene textured_tessellated(int width, int height, int N, int M) { return textured_scene(width, height, N, M); }
@@ -199,6 +206,15 @@ constexpr SceneInfo kScenes[] = {
      "without depth writes: on the left back to front (right), on the right front to back (wrong: order "
      "matters); not culled",
      build_transparency},
+    {"phong-vs-gouraud",
+     "the lecture's point that Gouraud shading misses highlights: the same 16x8 sphere (phong-vs-gouraud:NxM) "
+     "twice, Blinn-Phong lit per vertex and interpolated on the left, lit per pixel by the shading unit from the "
+     "interpolated normal, light and view directions on the right; back faces culled",
+     build_phong_vs_gouraud, phong_vs_gouraud_tessellated},
+    {"npr",
+     "toon shading (NPR) by the shading unit: a torus and a sphere in two tones (N.L > 0.5: kd, else kd / 2) "
+     "with a black outline where |N.V| < 0.2, before a pale backdrop; back faces culled",
+     build_npr},
 };
 
 // A scene name, perhaps with a tessellation level: "sphere" or "sphere:256x128".
@@ -621,6 +637,82 @@ Scene transparency_scene(int width, int height) {
       scene.objects.push_back(pane);
     }
   }
+  return scene;
+}
+
+namespace {
+
+// A camera at eye looking at the origin, fov so that a half-height of h at
+// the origin fills the smaller side.
+Camera look_at_origin(int width, int height, glm::vec3 eye, float h) {
+  Camera cam;
+  cam.wEye = eye;
+  cam.wLookat = {0.0f, 0.0f, 0.0f};
+  cam.wVup = {0.0f, 1.0f, 0.0f};
+  cam.asp = static_cast<float>(width) / static_cast<float>(height);
+  cam.fp = 1.0f;
+  cam.bp = 20.0f;
+  cam.fov = 2.0f * std::atan(h / (glm::length(eye) * std::min(1.0f, cam.asp)));
+  return cam;
+}
+
+}  // namespace
+
+Scene phong_vs_gouraud_scene(int width, int height, int N, int M) {
+  check_viewport(width, height);
+  Scene scene;
+  scene.cull_back = true;
+  scene.camera = look_at_origin(width, height, {0.0f, 0.0f, 8.0f}, 1.4f);
+  scene.light.La = {0.2f, 0.2f, 0.2f};
+  scene.light.Le = {1.0f, 1.0f, 1.0f};
+  // A point light up and to the left, so that each highlight falls inside a face of the 16 x 8 sphere.
+  scene.light.wLightPos = {-3.0f, 3.5f, 6.0f, 1.0f};
+  for (const float side : {-1.0f, 1.0f}) {
+    Object sphere;
+    sphere.geometry = std::make_shared<Sphere>(glm::vec3(0.0f), 1.0f, N, M);
+    sphere.transform.pos = {side * 1.15f, 0.0f, 0.0f};
+    sphere.transform.rotAxis = {1.0f, 0.0f, 0.0f};
+    sphere.transform.rotAngle = -std::numbers::pi_v<float> / 2.0f;  // poles on y
+    sphere.material.kd = {0.8f, 0.3f, 0.1f};
+    sphere.material.ka = sphere.material.kd;
+    sphere.material.ks = {0.8f, 0.8f, 0.8f};
+    sphere.material.shine = 60.0f;
+    sphere.shading = side < 0.0f ? fmt::shade_mode_e::ShadeGouraud : fmt::shade_mode_e::ShadePhong;
+    scene.objects.push_back(sphere);
+  }
+  return scene;
+}
+
+Scene npr_scene(int width, int height) {
+  check_viewport(width, height);
+  Scene scene;
+  scene.cull_back = true;
+  scene.camera = look_at_origin(width, height, {0.0f, 1.5f, 7.0f}, 1.9f);
+  scene.light.La = {1.0f, 1.0f, 1.0f};
+  scene.light.Le = {1.0f, 1.0f, 1.0f};
+  scene.light.wLightPos = {-2.0f, 3.0f, 4.0f, 0.0f};  // directional
+  // A pale backdrop (Gouraud, lit by the ambient term alone), so that the black outlines show.
+  Object backdrop;
+  backdrop.geometry = std::make_shared<Flag>(14.0f, 9.0f, 0.0f, 1.0f, 0.0f, 2, 2);
+  backdrop.transform.pos = {-7.0f, -4.5f, -2.5f};
+  backdrop.material.ka = {0.92f, 0.9f, 0.85f};
+  backdrop.material.kd = {0.0f, 0.0f, 0.0f};
+  backdrop.material.ks = {0.0f, 0.0f, 0.0f};
+  scene.objects.push_back(backdrop);
+  Object torus;
+  torus.geometry = std::make_shared<Torus>(0.9f, 0.35f, 48, 24);
+  torus.transform.pos = {-1.3f, 0.0f, 0.0f};
+  torus.transform.rotAxis = {1.0f, 0.2f, 0.0f};
+  torus.transform.rotAngle = 1.0f;
+  torus.material.kd = {0.2f, 0.6f, 1.0f};
+  torus.shading = fmt::shade_mode_e::ShadeToon;
+  scene.objects.push_back(torus);
+  Object sphere;
+  sphere.geometry = std::make_shared<Sphere>(glm::vec3(0.0f), 0.8f, 32, 16);
+  sphere.transform.pos = {1.4f, 0.0f, 0.0f};
+  sphere.material.kd = {1.0f, 0.75f, 0.2f};
+  sphere.shading = fmt::shade_mode_e::ShadeToon;
+  scene.objects.push_back(sphere);
   return scene;
 }
 

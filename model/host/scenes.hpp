@@ -42,5 +42,10 @@ Scene mipmap_plane_scene(int width, int height, fmt::tex_filter_e filter = fmt::
 // ONE_MINUS_SRC_ALPHA, without depth writes: over the left sphere back to
 // front (right), over the right one front to back (wrong: order matters).
 Scene transparency_scene(int width, int height);
+// The lecture's point that Gouraud shading misses highlights: the same 16 x 8
+// sphere twice, side by side, lit per vertex (left) and per pixel (right).
+Scene phong_vs_gouraud_scene(int width, int height, int N = 16, int M = 8);
+// Toon shading (NPR): a torus and a sphere, two tones and a black outline.
+Scene npr_scene(int width, int height);
 
 }  // namespace rs

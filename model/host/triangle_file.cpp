@@ -103,9 +103,10 @@ constexpr const char* kProjWords[] = {"persp", "affine"};
 // blend_factor_e's values in order.
 constexpr const char* kFactorWords[] = {"zero", "one", "src_alpha", "one_minus_src_alpha", "dst_alpha",
                                         "one_minus_dst_alpha"};
+constexpr const char* kShadeWords[] = {"gouraud", "phong", "toon"};  // shade_mode_e's values
 constexpr const char* kDrawKeys =
-    "cull, depth, zwrite, cwrite, attrs, tex, texture, filter, wrap, wrapu, wrapv, lod_bias, lod_min, lod_max, proj "
-    "or blend";
+    "cull, depth, zwrite, cwrite, attrs, tex, texture, filter, wrap, wrapu, wrapv, lod_bias, lod_min, lod_max, proj, "
+    "blend, shade, kd, ks, ambient, le or shine";
 // The 8.8 range of the level-of-detail values, in levels.
 constexpr double kLodLow = -128.0;
 constexpr double kLodHigh = 127.99609375;
@@ -161,10 +162,34 @@ BlendDraw parse_blend(std::string_view val, const LineContext& ctx) {
   return {true, f[0], f[1], f.size() == 4 ? f[2] : f[0], f.size() == 4 ? f[3] : f[1]};
 }
 
+// R,G,B: three numbers in [0, 1].
+glm::vec3 parse_rgb(std::string_view key, std::string_view val, const LineContext& ctx) {
+  glm::vec3 c(0.0f);
+  size_t start = 0;
+  for (int k = 0; k < 3; ++k) {
+    const size_t comma = val.find(',', start);
+    if ((k < 2) != (comma != std::string_view::npos))
+      ctx.fail(std::string(key) + "=" + printable(val) + " is not three numbers R,G,B");
+    const std::string_view t = val.substr(start, comma == std::string_view::npos ? val.npos : comma - start);
+    const double x = parse_number(t, ctx, std::string(key) + " component " + std::to_string(k));
+    if (!(x >= 0.0 && x <= 1.0)) ctx.fail(std::string(key) + " component " + printable(t) + " outside [0, 1]");
+    c[k] = float(x);
+    start = comma + 1;
+  }
+  return c;
+}
+
+std::string rgb_word(const glm::vec3& c) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.9g,%.9g,%.9g", double(c.r), double(c.g), double(c.b));
+  return b;
+}
+
 // draw [cull=none|back|front] [depth=off|FUNC] [zwrite=0|1] [cwrite=rgba|none|...] [attrs=all|NAME,...]
 //      [tex=off|replace|modulate] [texture=INDEX] [filter=...] [wrap=...|wrapu=... wrapv=...]
 //      [lod_bias=X] [lod_min=X] [lod_max=X] [proj=persp|affine]
 //      [blend=off|alpha|add|SRC,DST|SRC,DST,SRC_A,DST_A]
+//      [shade=gouraud|phong|toon] [kd=base|R,G,B] [ks=R,G,B] [ambient=R,G,B] [le=R,G,B] [shine=N]
 // `textures`: how many texture lines came before it.
 DrawState parse_draw(const std::vector<std::string_view>& tok, const LineContext& ctx, size_t textures) {
   DrawState st;
@@ -262,6 +287,20 @@ DrawState parse_draw(const std::vector<std::string_view>& tok, const LineContext
       st.tex.affine = m == 1;
     } else if (key == "blend") {
       st.blend = parse_blend(val, ctx);
+    } else if (key == "shade") {
+      const int m = word_index(val, kShadeWords);
+      if (m < 0) ctx.fail("unknown shading " + in_quotes(val) + " (expected " + word_list(kShadeWords) + ")");
+      st.shade.mode = fmt::shade_mode_e(m);
+    } else if (key == "kd") {
+      st.shade.kd_from_base = val == "base";
+      if (!st.shade.kd_from_base) st.shade.kd = parse_rgb(key, val, ctx);
+    } else if (key == "ks" || key == "ambient" || key == "le") {
+      (key == "ks" ? st.shade.ks : key == "le" ? st.shade.le : st.shade.ambient) = parse_rgb(key, val, ctx);
+    } else if (key == "shine") {
+      const int n = parse_int(val, ctx, "shine");
+      if (n < 0 || n >= (1 << fmt::SHADE_SHINE_BITS))
+        ctx.fail("shine " + printable(val) + " outside 0.." + std::to_string((1 << fmt::SHADE_SHINE_BITS) - 1));
+      st.shade.shine = n;
     } else {
       ctx.fail("unknown draw setting " + in_quotes(key) + " (expected " + kDrawKeys + ")");
     }
@@ -389,6 +428,14 @@ std::string draw_line(const DrawState& st) {
     l += std::string(" ") + lod.key + "=" + num;
   }
   if (x.affine != def.affine) l += " proj=" + std::string(kProjWords[x.affine ? 1 : 0]);
+  // Shading only for a draw that shades per pixel (Gouraud writes nothing: files stay as they were).
+  const ShadeDraw& sh = st.shade;
+  if (sh.mode != fmt::shade_mode_e::ShadeGouraud) {
+    l += " shade=" + word_of(kShadeWords, sh.mode, "shading mode");
+    l += " kd=" + (sh.kd_from_base ? std::string("base") : rgb_word(sh.kd));
+    l += " ks=" + rgb_word(sh.ks) + " ambient=" + rgb_word(sh.ambient) + " le=" + rgb_word(sh.le) +
+         " shine=" + std::to_string(sh.shine);
+  }
   // Blending only where it is on (off writes nothing: files without blending stay as they were).
   const BlendDraw& b = st.blend;
   if (b.en)

@@ -57,13 +57,16 @@ struct RunFigures {
 
 struct Point : RunFigures {
   Level level;
+  bool phong = false;  // shaded per pixel by the shading unit, else Gouraud (per vertex)
   ImageError error;
+  std::string shading() const { return phong ? "phong" : "gouraud"; }
 };
 
 // The files a report folder holds besides the per-level frames it lists in report.json.
 const std::set<std::string> kReportFiles = {"report.md",          "report.json",         "points.csv",
                                             "ideal.png",          "rmse_vs_cycles.png",  "rmse_vs_seconds.png",
-                                            "coverage_vs_cycles.png", "depth_vs_cycles.png", "rmse_vs_level.png"};
+                                            "coverage_vs_cycles.png", "depth_vs_cycles.png", "rmse_vs_level.png",
+                                            "shading_vs_triangles.png"};
 
 Frame ideal_as_frame(const IdealFrame& f) {
   Frame out(f.width, f.height);
@@ -301,6 +304,10 @@ int error_vs_runtime(int argc, char** argv) {
   app.add_option("--out", out_dir, "output folder, replaced as a whole when the report is done")->required();
   app.add_option("--size", size, "viewport WxH");
   app.add_option("--levels", level_words, "tessellation levels NxM to sweep, comma-separated")->delimiter(',');
+  std::vector<std::string> shadings = {"gouraud", "phong"};
+  app.add_option("--shading", shadings, "the sphere's shading at each level: gouraud (per vertex), phong (per pixel)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"gouraud", "phong"}));
   app.add_option("--samples", samples, "ideal renderer: S x S coverage samples per pixel")->check(CLI::Range(1, 16));
   app.add_flag("--overwrite", overwrite, "replace --out even if it holds files rastersim did not write");
   try {
@@ -352,22 +359,33 @@ int error_vs_runtime(int argc, char** argv) {
     std::vector<Point> points;
     nlohmann::json files = nlohmann::json::array();
     // Progress in triangles (model and RTL each), over the whole sweep.
-    std::vector<ClipStream> streams;
+    // Each level Gouraud and Phong (the same sphere lit per vertex, or per pixel by the shading unit).
+    struct Job {
+      Level level;
+      bool phong;
+      ClipStream stream;
+    };
+    std::vector<Job> jobs;
     uint64_t total = 0, done = 0;
-    for (const Level& l : levels) {
-      streams.push_back(build_scene(scene + ":" + l.name(), W, H));
-      total += 2 * streams.back().tris.size();
-    }
+    for (const Level& l : levels)
+      for (const bool phong : {false, true}) {
+        if (std::find(shadings.begin(), shadings.end(), phong ? "phong" : "gouraud") == shadings.end()) continue;
+        Scene sc = sphere_scene(W, H, l.N, l.M);
+        if (phong) sc.objects.front().shading = fmt::shade_mode_e::ShadePhong;
+        jobs.push_back({l, phong, sc.Render(W, H)});
+        total += 2 * jobs.back().stream.tris.size();
+      }
     Progress progress("error-vs-runtime", total, "triangles");
-    for (size_t li = 0; li < levels.size(); ++li) {
+    for (size_t li = 0; li < jobs.size(); ++li) {
       throw_if_interrupted();
-      const Level& l = levels[li];
-      const std::string name = scene + ":" + l.name();
-      progress.set_label("error-vs-runtime " + name + " (" + std::to_string(li + 1) + "/" +
-                         std::to_string(levels.size()) + ")");
-      const ClipStream& s = streams[li];
+      const Level& l = jobs[li].level;
       Point p;
       p.level = l;
+      p.phong = jobs[li].phong;
+      const std::string name = scene + ":" + l.name() + " " + p.shading();
+      progress.set_label("error-vs-runtime " + name + " (" + std::to_string(li + 1) + "/" +
+                         std::to_string(jobs.size()) + ")");
+      const ClipStream& s = jobs[li].stream;
       const size_t n = s.tris.size();
       const BothRun b = run_both(
           s, [&](size_t i) { progress.update(done + std::min(i, n)); },
@@ -376,7 +394,7 @@ int error_vs_runtime(int argc, char** argv) {
       take(p, b);
       const Frame& rf = b.frame;
       p.error = compare_with_ideal(rf, ideal);
-      const std::string png = "color_" + l.name() + ".png";
+      const std::string png = "color_" + l.name() + (p.phong ? "_phong" : "") + ".png";
       write_color_png(out->path(png), rf);
       files.push_back(png);
       progress.note("rastersim report: " + name + ": " + std::to_string(p.triangles) + " triangles, " +
@@ -390,22 +408,35 @@ int error_vs_runtime(int argc, char** argv) {
 
     // ---- Tables
     std::ofstream csv(out->path("points.csv"));
-    csv << "level,N,M,triangles,drawn,fragments,cycles,bound,rtl_seconds,model_seconds,bit_exact,"
-           "coverage_wrong,coverage_missing,coverage_extra,color_rmse,color_max,psnr_db,depth_pixels,depth_mean,"
+    csv << "level,shading,N,M,triangles,drawn,fragments,cycles,bound,rtl_seconds,model_seconds,bit_exact,"
+           "coverage_wrong,coverage_missing,coverage_extra,color_rmse,inside_rmse,color_max,psnr_db,depth_pixels,depth_mean,"
            "depth_max\n";
     for (const Point& p : points)
-      csv << p.level.name() << "," << p.level.N << "," << p.level.M << "," << p.triangles << "," << p.drawn << ","
+      csv << p.level.name() << "," << p.shading() << "," << p.level.N << "," << p.level.M << "," << p.triangles << "," << p.drawn << ","
           << p.fragments << "," << p.cycles << "," << p.bound << "," << p.rtl_seconds << "," << p.model_seconds << ","
           << (p.bit_exact ? 1 : 0) << "," << p.error.coverage_wrong << "," << p.error.coverage_missing << ","
-          << p.error.coverage_extra << "," << p.error.color_rmse << "," << p.error.color_max << ","
+          << p.error.coverage_extra << "," << p.error.color_rmse << "," << p.error.interior_rmse << ","
+          << p.error.color_max << ","
           << fmt_num(p.error.psnr_db, 6) << "," << p.error.depth_pixels << "," << p.error.depth_mean << ","
           << p.error.depth_max << "\n";
     csv.close();
     if (!csv) throw std::runtime_error("cannot write " + out->path("points.csv"));
 
-    // ---- Plots and fits
+    // ---- Plots and fits (the Gouraud levels; the Phong ones beside them)
     std::vector<double> cyc, sec, rmse, cov, dmax, nn;
+    std::vector<double> p_cyc, p_sec, p_rmse, p_cov, p_nn;
+    std::vector<const Point*> gp, pp;
     for (const Point& p : points) {
+      if (p.phong) {
+        pp.push_back(&p);
+        p_cyc.push_back(double(p.cycles));
+        p_sec.push_back(p.rtl_seconds);
+        p_rmse.push_back(p.error.color_rmse);
+        p_cov.push_back(double(p.error.coverage_wrong));
+        p_nn.push_back(double(p.level.N));
+        continue;
+      }
+      gp.push_back(&p);
       cyc.push_back(double(p.cycles));
       sec.push_back(p.rtl_seconds);
       rmse.push_back(p.error.color_rmse);
@@ -413,8 +444,43 @@ int error_vs_runtime(int argc, char** argv) {
       dmax.push_back(p.error.depth_max);
       nn.push_back(double(p.level.N));
     }
-    const double slope_n = loglog_slope(nn, rmse), slope_cov_n = loglog_slope(nn, cov);
-    const double slope_cyc = loglog_slope(cyc, rmse);
+    const double slope_n = nn.size() > 1 ? loglog_slope(nn, rmse) : 0.0;
+    const double slope_cov_n = nn.size() > 1 ? loglog_slope(nn, cov) : 0.0;
+    const double slope_cyc = cyc.size() > 1 ? loglog_slope(cyc, rmse) : 0.0;
+    // Where per-pixel shading gets to: for each Phong level, the coarsest
+    // Gouraud level at or below its error (and its triangles); and the first
+    // level at which Gouraud is no worse than Phong (the curves cross).
+    struct Match {
+      const Point* phong;
+      const Point* gouraud;  // nullptr: no Gouraud level of the sweep gets as low
+    };
+    std::vector<Match> matches;
+    for (const Point* q : pp) {
+      const Point* g = nullptr;
+      for (const Point* c : gp)
+        if (c->error.interior_rmse <= q->error.interior_rmse) {
+          g = c;
+          break;
+        }
+      matches.push_back({q, g});
+    }
+    const Point* cross = nullptr;
+    for (const Point* g : gp)
+      for (const Point* q : pp)
+        if (!cross && q->level.N == g->level.N && q->level.M == g->level.M &&
+            g->error.interior_rmse <= q->error.interior_rmse)
+          cross = g;
+    std::vector<Series> phong_rmse_cyc, phong_rmse_sec, phong_cov_cyc, phong_rmse_n;
+    if (!pp.empty()) {
+      const std::string pl = "Phong (per pixel), the same levels";
+      phong_rmse_cyc.push_back(Series{pl, p_cyc, p_rmse, 6});
+      phong_rmse_sec.push_back(Series{pl, p_sec, p_rmse, 6});
+      phong_cov_cyc.push_back(Series{pl, p_cyc, p_cov, 6});
+      phong_rmse_n.push_back(Series{"Phong colour RMSE", p_nn, p_rmse, 6});
+      phong_rmse_n.push_back(Series{"silhouette pixels wrong", nn, cov, 4});
+    } else {
+      phong_rmse_n.push_back(Series{"silhouette pixels wrong", nn, cov, 4});
+    }
     auto front_series = [&](const std::vector<double>& x, const std::vector<double>& y) {
       Series f;
       f.label = "Pareto front";
@@ -434,13 +500,13 @@ int error_vs_runtime(int argc, char** argv) {
       pl.xlabel = xl;
       pl.ylabel = yl;
       Series s;
-      s.label = (front ? "" : "colour RMSE, ") + std::string("tessellation levels ") + levels.front().name() +
-                " .. " + levels.back().name();
+      s.label = (front ? "" : "colour RMSE, ") + std::string("Gouraud (per vertex), levels ") +
+                levels.front().name() + " .. " + levels.back().name();
       s.x = x;
       s.y = y;
       s.color = 2;
       pl.series.push_back(s);
-      if (front) pl.series.push_back(front_series(x, y));
+      if (front && !x.empty()) pl.series.push_back(front_series(x, y));
       for (Series& e : extra) pl.series.push_back(std::move(e));
       if (raycast_line) {
         Series r;
@@ -460,18 +526,39 @@ int error_vs_runtime(int argc, char** argv) {
       write_loglog_png(out->path(file), pl);
     };
     plot_vs("rmse_vs_cycles.png", "Colour error against cycles (" + scene + ")", "RTL cycles",
-            "colour RMSE (UNORM8 LSB)", cyc, rmse, {"fitted slope " + fmt_num(slope_cyc, 3)}, true);
+            "colour RMSE (UNORM8 LSB)", cyc, rmse, {"Gouraud fitted slope " + fmt_num(slope_cyc, 3)}, true, true,
+            phong_rmse_cyc);
     plot_vs("rmse_vs_seconds.png", "Colour error against simulation time (" + scene + ")", "RTL simulation seconds",
-            "colour RMSE (UNORM8 LSB)", sec, rmse, {}, false);
+            "colour RMSE (UNORM8 LSB)", sec, rmse, {}, false, true, phong_rmse_sec);
     plot_vs("coverage_vs_cycles.png", "Silhouette pixels wrong against cycles (" + scene + ")", "RTL cycles",
-            "pixels whose centre coverage is wrong", cyc, cov, {}, true);
+            "pixels whose centre coverage is wrong", cyc, cov, {}, true, true, phong_cov_cyc);
     plot_vs("depth_vs_cycles.png", "Depth error against cycles (" + scene + ")", "RTL cycles",
             "largest depth error (UNORM24 LSB)", cyc, dmax, {}, false);
     plot_vs("rmse_vs_level.png", "Error against the tessellation level N (" + scene + ")", "N (N x N/2 grid)",
             "colour RMSE (LSB); silhouette pixels wrong", nn, rmse,
             {"RMSE slope " + fmt_num(slope_n, 3) + ", coverage slope " + fmt_num(slope_cov_n, 3),
              "(a tessellation error falls as N^-2)"},
-            false, false, {Series{"silhouette pixels wrong", nn, cov, 4}});
+            false, false, phong_rmse_n);
+
+    {
+      // The shading's own error (inside the silhouette) against the triangles: Gouraud and Phong.
+      Plot pl;
+      pl.title = "Shading error inside the silhouette against triangles (" + scene + ")";
+      pl.xlabel = "triangles";
+      pl.ylabel = "colour RMSE where both cover the pixel (LSB)";
+      for (const bool phong : {false, true}) {
+        Series s;
+        s.label = phong ? "Phong (per pixel)" : "Gouraud (per vertex)";
+        s.color = phong ? 6 : 2;
+        for (const Point* q : phong ? pp : gp) {
+          s.x.push_back(double(q->triangles));
+          s.y.push_back(q->error.interior_rmse);
+        }
+        if (!s.x.empty()) pl.series.push_back(s);
+      }
+      if (cross) pl.notes.push_back("the curves cross at " + cross->level.name());
+      write_loglog_png(out->path("shading_vs_triangles.png"), pl);
+    }
 
     // ---- report.md
     bool all_exact = true;
@@ -485,24 +572,51 @@ int error_vs_runtime(int argc, char** argv) {
        << " s). Colour is the RMSE and maximum over R, G, B of every pixel in UNORM8 LSBs; depth in "
           "UNORM24 LSBs where both frames cover the centre.\n\n";
     md << "RTL and model frames " << (all_exact ? "identical at every level" : "DIFFER at some level") << ".\n\n";
-    md << "| level | triangles | drawn | fragments | cycles | cycles / bound | RTL s | model s | coverage wrong "
-          "| RMSE | max | PSNR dB | depth mean | depth max |\n";
-    md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+    md << "Each level is drawn twice: Gouraud (the lecture's GouraudShader lights the vertices, the colour "
+          "is interpolated) and Phong (the PhongShader hands the normal, light and view directions on, the "
+          "shading unit lights every fragment). The ideal is shaded per pixel, so Phong's error is what the "
+          "tessellation leaves of the silhouette and the normals, Gouraud's adds the interpolated light.\n\n";
+    md << "| level | shading | triangles | drawn | fragments | cycles | cycles / bound | RTL s | model s | "
+          "coverage wrong | RMSE | inside RMSE | max | PSNR dB | depth mean | depth max |\n";
+    md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const Point& p : points)
-      md << "| " << p.level.name() << " | " << p.triangles << " | " << p.drawn << " | " << p.fragments << " | "
+      md << "| " << p.level.name() << " | " << p.shading() << " | " << p.triangles << " | " << p.drawn << " | " << p.fragments << " | "
          << p.cycles << " | " << fmt_num(double(p.cycles) / double(std::max<uint64_t>(p.bound, 1)), 3) << " | "
          << fmt_num(p.rtl_seconds, 3) << " | " << fmt_num(p.model_seconds, 3) << " | "
          << p.error.coverage_wrong << " | " << fmt_num(p.error.color_rmse, 3) << " | "
-         << fmt_num(p.error.color_max, 3) << " | " << fmt_num(p.error.psnr_db, 3) << " | "
+         << fmt_num(p.error.interior_rmse, 3) << " | " << fmt_num(p.error.color_max, 3) << " | " << fmt_num(p.error.psnr_db, 3) << " | "
          << fmt_num(p.error.depth_mean, 3) << " | " << fmt_num(p.error.depth_max, 3) << " |\n";
     md << "\nFitted log-log slopes against N: colour RMSE " << fmt_num(slope_n, 3) << ", silhouette pixels "
        << fmt_num(slope_cov_n, 3) << " (a tessellation error falls as N^-2 until the pipeline's own "
        << "rounding and the per-vertex shading dominate); colour RMSE against cycles " << fmt_num(slope_cyc, 3)
        << ".\n\n";
+    if (!matches.empty()) {
+      md << "**Per-pixel shading reaches a given error with fewer triangles.** The shading's error is the "
+            "colour RMSE inside the silhouette (pixels both frames cover: the silhouette's own error is the "
+            "same for both shadings). For each Phong level, the coarsest Gouraud level of the sweep whose "
+            "error there is at or below it:\n\n";
+      md << "| Phong level | triangles | inside RMSE | Gouraud level needed | its triangles | its inside RMSE |\n";
+      md << "| --- | --- | --- | --- | --- | --- |\n";
+      for (const Match& m : matches) {
+        md << "| " << m.phong->level.name() << " | " << m.phong->triangles << " | "
+           << fmt_num(m.phong->error.interior_rmse, 3) << " | ";
+        if (m.gouraud)
+          md << m.gouraud->level.name() << " | " << m.gouraud->triangles << " | "
+             << fmt_num(m.gouraud->error.interior_rmse, 3) << " |\n";
+        else
+          md << "none of the sweep | | |\n";
+      }
+      md << "\n"
+         << (cross ? "The curves cross at " + cross->level.name() +
+                         ": from there on Gouraud is no worse than Phong (both are down to the silhouette and "
+                         "the pipeline's rounding)."
+                   : std::string("The curves do not cross within the sweep: at every level Phong is below Gouraud."))
+         << "\n\n";
+    }
     md << "For scale, the lecture's ray-casting cost: pixels x objects x (lights + 1) = " << fmt_num(raycast, 4)
        << " intersection steps per frame.\n\n";
     md << "![](rmse_vs_cycles.png)\n![](rmse_vs_seconds.png)\n![](coverage_vs_cycles.png)\n"
-          "![](depth_vs_cycles.png)\n![](rmse_vs_level.png)\n";
+          "![](depth_vs_cycles.png)\n![](rmse_vs_level.png)\n![](shading_vs_triangles.png)\n";
     md.close();
     if (!md) throw std::runtime_error("cannot write " + out->path("report.md"));
 
@@ -515,8 +629,25 @@ int error_vs_runtime(int argc, char** argv) {
     j["bit_exact"] = all_exact;
     j["slope_rmse_vs_n"] = slope_n;
     j["slope_coverage_vs_n"] = slope_cov_n;
+    nlohmann::json jp = nlohmann::json::array();
+    for (const Match& m : matches)
+      jp.push_back({{"level", m.phong->level.name()},
+                    {"triangles", m.phong->triangles},
+                    {"inside_rmse", m.phong->error.interior_rmse},
+                    {"cycles", m.phong->cycles},
+                    {"gouraud_level_at_or_below", m.gouraud ? nlohmann::json(m.gouraud->level.name()) : nullptr},
+                    {"gouraud_triangles", m.gouraud ? nlohmann::json(m.gouraud->triangles) : nullptr}});
+    j["phong"] = jp;
+    j["curves_cross_at"] = cross ? nlohmann::json(cross->level.name()) : nullptr;
+    nlohmann::json jpts = nlohmann::json::array();
+    for (const Point& p : points)
+      jpts.push_back({{"level", p.level.name()}, {"shading", p.shading()}, {"triangles", p.triangles},
+                      {"cycles", p.cycles}, {"rmse", p.error.color_rmse}, {"inside_rmse", p.error.interior_rmse},
+                      {"coverage_wrong", p.error.coverage_wrong}});
+    j["points"] = jpts;
     for (const char* f : {"report.md", "report.json", "points.csv", "ideal.png", "rmse_vs_cycles.png",
-                          "rmse_vs_seconds.png", "coverage_vs_cycles.png", "depth_vs_cycles.png", "rmse_vs_level.png"})
+                          "rmse_vs_seconds.png", "coverage_vs_cycles.png", "depth_vs_cycles.png", "rmse_vs_level.png",
+                          "shading_vs_triangles.png"})
       files.push_back(f);
     j["files"] = files;
     write_json(out->path("report.json"), j);

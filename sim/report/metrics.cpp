@@ -14,7 +14,7 @@ ImageError compare_with_ideal(const Frame& frame, const IdealFrame& ideal) {
                                 "x" + std::to_string(ideal.height));
   ImageError e;
   e.pixels = size_t(frame.width) * size_t(frame.height);
-  double sq = 0.0, depth_sum = 0.0;
+  double sq = 0.0, depth_sum = 0.0, sq_in = 0.0;
   for (size_t i = 0; i < e.pixels; ++i) {
     const bool ours = frame.ids[i] != 0, truth = ideal.centre_hit[i] != 0;
     e.coverage_missing += truth && !ours;
@@ -24,8 +24,10 @@ ImageError compare_with_ideal(const Frame& frame, const IdealFrame& ideal) {
       const double want = 255.0 * ideal.centre_color[i][c];
       const double d = got - want;
       sq += d * d;
+      if (ours && truth) sq_in += d * d;
       e.color_max = std::max(e.color_max, std::abs(d));
     }
+    e.interior_pixels += ours && truth;
     if (ours && truth) {
       const double d = std::abs(double(frame.depth[i] & 0xFFFFFFu) - ideal.centre_depth[i]);
       ++e.depth_pixels;
@@ -35,6 +37,7 @@ ImageError compare_with_ideal(const Frame& frame, const IdealFrame& ideal) {
   }
   e.coverage_wrong = e.coverage_missing + e.coverage_extra;
   e.color_rmse = e.pixels ? std::sqrt(sq / double(3 * e.pixels)) : 0.0;
+  e.interior_rmse = e.interior_pixels ? std::sqrt(sq_in / double(3 * e.interior_pixels)) : 0.0;
   e.psnr_db = e.color_rmse > 0.0 ? 20.0 * std::log10(255.0 / e.color_rmse) : INFINITY;
   e.depth_mean = e.depth_pixels ? depth_sum / double(e.depth_pixels) : 0.0;
   return e;

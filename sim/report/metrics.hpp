@@ -25,6 +25,10 @@ struct ImageError {
   double color_rmse = 0.0;
   double color_max = 0.0;
   double psnr_db = 0.0;  // 20 log10(255 / rmse); infinite for rmse 0
+  // Colour where both frames cover the centre (the shading's error, without
+  // the silhouette's): RMSE over R, G, B of those pixels.
+  size_t interior_pixels = 0;
+  double interior_rmse = 0.0;
   // Depth, in depth-buffer LSBs, where both frames cover the centre.
   size_t depth_pixels = 0;
   double depth_mean = 0.0;

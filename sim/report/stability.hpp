@@ -47,6 +47,12 @@ struct CaseRun {
   double tex_coord_error = -1.0;
   double tex_coord_rel = -1.0;
   uint64_t tex_values = 0;
+  // A draw that shades per pixel: every channel out of rs_shading against the
+  // formula in double precision on the fragment's own interpolated inputs
+  // (host/shade_ideal.hpp), in LSBs; toon fragments within 2^-16 of a
+  // threshold and Phong ones with |L + V| < 2^-8 are not judged (README).
+  double shade_error = 0.0;
+  uint64_t shade_over1 = 0, shade_values = 0;
 };
 
 // A check's verdict, in words for the report.

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <numbers>
 #include <random>
 
 #include "host/texture.hpp"
@@ -175,6 +176,49 @@ Check every_covered_pixel(uint32_t c, const std::string& what) {
               bad += (r.frame.color[i] & 0xFFFFFFu) != (c & 0xFFFFFFu);
             }
             return Verdict{std::to_string(bad) + " of " + std::to_string(n) + " pixels differ", n > 0 && bad == 0};
+          }};
+}
+
+// ---- Shading and blending
+// A stream of one draw shaded per pixel (mode) with white light, kd, ks white, no ambient.
+ClipStream shaded(ClipStream s, fmt::shade_mode_e mode, int shine) {
+  DrawState st;
+  st.shade.mode = mode;
+  st.shade.kd = glm::vec3(1.0f, 0.8f, 0.6f);
+  st.shade.ks = glm::vec3(1.0f);
+  st.shade.le = glm::vec3(1.0f);
+  st.shade.shine = shine;
+  s.draws = {Draw{st, 0}};
+  return s;
+}
+// A screen-aligned quad [X0, X1] x [Y0, Y1] whose normal, light and view directions run linearly
+// from the left edge's (n0, l0, v0) to the right edge's (n1, l1, v1).
+void dir_quad(std::vector<ClipTriangle>& t, int W, int H, double X0, double Y0, double X1, double Y1,
+              glm::vec3 n0, glm::vec3 l0, glm::vec3 v0, glm::vec3 n1, glm::vec3 l1, glm::vec3 v1) {
+  auto v = [&](double X, double Y, bool right) {
+    ClipVertex cv = at(W, H, X, Y);
+    cv.normal = right ? n1 : n0;
+    cv.light = right ? l1 : l0;
+    cv.view = right ? v1 : v0;
+    return cv;
+  };
+  quad(t, v(X0, Y0, false), v(X1, Y0, true), v(X1, Y1, true), v(X0, Y1, false));
+}
+// The highlight reached: some pixel's green (kd 0.8) near white.
+Check every_covered_pixel_is_bright_somewhere() {
+  return {"the highlight's peak reaches 250 in green", [](const CaseRun& r) {
+            uint32_t best = 0;
+            for (uint32_t c : r.frame.color) best = std::max(best, (c >> 8) & 0xFFu);
+            return Verdict{"brightest green " + std::to_string(best), best >= 250};
+          }};
+}
+Check shading_within_spec() {
+  return {"every shaded channel within 1 LSB of the double formula on its interpolated inputs on 99.9 %, 2 LSB on all",
+          [](const CaseRun& r) {
+            const double within = r.shade_values ? 1.0 - double(r.shade_over1) / double(r.shade_values) : 0.0;
+            return Verdict{"max " + fmt_num(r.shade_error, 3) + " LSB, " + fmt_num(100.0 * within, 4) +
+                               " % within 1 LSB, " + std::to_string(r.shade_values) + " channels",
+                           r.shade_values > 0 && within >= 0.999 && r.shade_error <= 2.0};
           }};
 }
 
@@ -604,6 +648,104 @@ std::vector<StabilityCase> stability_cases() {
                  return textured(stream(W, H, q), index_texture(4, 4), d);
                },
                {tex_coords_within_bound(), fragments_at_least(3000)}});
+
+  // ---- Shading
+  c.push_back({"shade-grazing-light", "shading",
+               "Phong on a face-on quad lit at grazing incidence: N = V = +z, N.L from 0.002 on the left to 0.3 "
+               "on the right, shine 30",
+               256, 16,
+               [](int W, int H) {
+                 auto l = [](double c) { return glm::vec3(float(std::sqrt(1.0 - c * c)), 0.0f, float(c)); };
+                 std::vector<ClipTriangle> q;
+                 const glm::vec3 z(0.0f, 0.0f, 1.0f);
+                 dir_quad(q, W, H, 0, 0, 256, 16, z, l(0.002), z, z, l(0.3), z);
+                 return shaded(stream(W, H, q), fmt::shade_mode_e::ShadePhong, 30);
+               },
+               {shading_within_spec(), fragments_at_least(4000)}});
+  c.push_back({"shade-highlight-shine128", "shading",
+               "Phong with shine 128 across the peak of a highlight: L = V = +z, the normal tilting from -4 to "
+               "+4 degrees about y, so N.H runs up to 1 and back",
+               256, 16,
+               [](int W, int H) {
+                 const double a = 4.0 * std::numbers::pi / 180.0;
+                 const glm::vec3 z(0.0f, 0.0f, 1.0f);
+                 const glm::vec3 n0(float(-std::sin(a)), 0.0f, float(std::cos(a))), n1(float(std::sin(a)), 0.0f,
+                                                                                       float(std::cos(a)));
+                 std::vector<ClipTriangle> q;
+                 dir_quad(q, W, H, 0, 0, 256, 16, n0, z, z, n1, z, z);
+                 return shaded(stream(W, H, q), fmt::shade_mode_e::ShadePhong, 128);
+               },
+               {shading_within_spec(), every_covered_pixel_is_bright_somewhere()}});
+  c.push_back({"shade-short-normals", "shading",
+               "Phong and toon where the interpolated normal shrinks to nearly zero: N from (1, 0, 0.05) on the "
+               "left to (-1, 0, 0.05) on the right (the middle's length 0.05 and below, down to the shortest "
+               "code), light and view from +z",
+               256, 16,
+               [](int W, int H) {
+                 const glm::vec3 z(0.0f, 0.0f, 1.0f);
+                 std::vector<ClipTriangle> q;
+                 dir_quad(q, W, H, 0, 0, 256, 16, glm::normalize(glm::vec3(1.0f, 0.0f, 0.05f)), z, z,
+                          glm::normalize(glm::vec3(-1.0f, 0.0f, 0.05f)), z, z);
+                 return shaded(stream(W, H, q), fmt::shade_mode_e::ShadePhong, 16);
+               },
+               {shading_within_spec(), fragments_at_least(4000)}});
+  c.push_back({"shade-toon-thresholds", "shading",
+               "toon across both thresholds: N.L from 0.3 to 0.7 and N.V from 0.1 to 0.3 along a quad",
+               256, 16,
+               [](int W, int H) {
+                 auto dir = [](double c) { return glm::vec3(float(std::sqrt(1.0 - c * c)), 0.0f, float(c)); };
+                 auto dir_y = [](double c) { return glm::vec3(0.0f, float(std::sqrt(1.0 - c * c)), float(c)); };
+                 const glm::vec3 z(0.0f, 0.0f, 1.0f);
+                 std::vector<ClipTriangle> q;
+                 dir_quad(q, W, H, 0, 0, 256, 16, z, dir(0.3), dir_y(0.1), z, dir(0.7), dir_y(0.3));
+                 return shaded(stream(W, H, q), fmt::shade_mode_e::ShadeToon, 0);
+               },
+               {shading_within_spec(), fragments_at_least(4000)}});
+
+  // ---- Blending
+  // An opaque grey quad, then a blended red one over it whose alpha is 0 on the left quarter,
+  // 255 on the right quarter and a ramp between: alpha 0 leaves the destination exactly, 255
+  // gives the source exactly.
+  c.push_back({"blend-alpha-0-and-255", "blending",
+               "SRC_ALPHA, ONE_MINUS_SRC_ALPHA of red over grey with alpha 0, a ramp, and 255", 256, 8,
+               [](int W, int H) {
+                 const vec4 grey_c(0.5f, 0.5f, 0.5f, 1.0f);
+                 std::vector<ClipTriangle> q;
+                 quad(q, at(W, H, 0, 0, 0.5, 1, grey_c), at(W, H, 256, 0, 0.5, 1, grey_c), at(W, H, 256, 8, 0.5, 1, grey_c),
+                      at(W, H, 0, 8, 0.5, 1, grey_c));
+                 auto red_a = [](float a) { return vec4(1.0f, 0.0f, 0.0f, a); };
+                 quad(q, at(W, H, 0, 0, 0, 1, red_a(0)), at(W, H, 64, 0, 0, 1, red_a(0)), at(W, H, 64, 8, 0, 1, red_a(0)),
+                      at(W, H, 0, 8, 0, 1, red_a(0)));
+                 quad(q, at(W, H, 64, 0, 0, 1, red_a(0)), at(W, H, 192, 0, 0, 1, red_a(1)),
+                      at(W, H, 192, 8, 0, 1, red_a(1)), at(W, H, 64, 8, 0, 1, red_a(0)));
+                 quad(q, at(W, H, 192, 0, 0, 1, red_a(1)), at(W, H, 256, 0, 0, 1, red_a(1)),
+                      at(W, H, 256, 8, 0, 1, red_a(1)), at(W, H, 192, 8, 0, 1, red_a(1)));
+                 ClipStream s = stream(W, H, q);
+                 DrawState blend;
+                 blend.depth_write = false;
+                 blend.blend = BlendDraw::alpha();
+                 s.draws = {Draw{DrawState{}, 0}, Draw{blend, 2}};
+                 return s;
+               },
+               {{"alpha 0: the destination exactly; alpha 255: the source exactly; the ramp monotone",
+                 [](const CaseRun& r) {
+                   uint64_t bad = 0, n = 0;
+                   uint32_t last = 0;
+                   for (int y = 0; y < r.frame.height; ++y)
+                     for (int x = 0; x < r.frame.width; ++x) {
+                       const uint32_t c = r.frame.color[r.frame.index(x, y)] & 0xFFFFFFu;
+                       const uint32_t red_c = c & 0xFF;
+                       ++n;
+                       if (x < 64) bad += c != 0x808080u;
+                       else if (x >= 192) bad += c != 0x0000FFu;
+                       else {
+                         if (x > 64 && red_c < last) ++bad;  // red rises, green and blue fall
+                         bad += ((c >> 8) & 0xFF) != ((c >> 16) & 0xFF);
+                       }
+                       last = red_c;
+                     }
+                   return Verdict{std::to_string(bad) + " of " + std::to_string(n) + " pixels wrong", n > 0 && bad == 0};
+                 }}}});
   return c;
 }
 

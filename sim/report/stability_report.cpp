@@ -21,6 +21,7 @@
 
 #include "core_sim.hpp"
 #include "host/exact_raster.hpp"
+#include "host/shade_ideal.hpp"
 #include "interrupt.hpp"
 #include "output/output_dir.hpp"
 #include "output/progress.hpp"
@@ -42,9 +43,9 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 const std::set<std::string> kFiles = {"report.md", "report.json", "cases.csv", "zfight.csv", "zfight.png"};
 constexpr int kExitBound = 6;  // a case failed its bound
 
-const char* const kGroupNames[] = {"depth", "1/w", "colour", "texcoord", "normal", "generic"};
+const char* const kGroupNames[] = {"depth", "1/w", "colour", "texcoord", "normal", "generic", "light", "view"};
 constexpr size_t kGroups = sizeof kGroupNames / sizeof kGroupNames[0];
-static_assert(kGroups == size_t(fmt::attr_group_e::AttrGeneric) + 1, "a name for every attr_group_e");
+static_assert(kGroups == size_t(fmt::attr_group_e::AttrView) + 1, "a name for every attr_group_e");
 
 
 // Every beat of every stream to the checker, and the ones the measures need kept.
@@ -52,6 +53,7 @@ struct Recorder : StageSink {
   StageChecker* checker = nullptr;
   std::vector<fmt::cull_tri_t> culls;
   std::vector<fmt::interp_frag_t> frags;  // out of rs_interp: the planes' values, before rs_texture
+  std::vector<fmt::frag_t> shade_in, shade_out;  // into and out of rs_shading, in a draw that shades per pixel
   fmt::draw_state_t state = draw_state_reset();  // the last token's (the cases are single draws)
   uint64_t saturated = 0, longest_span = 0;
 #define RS_FORWARD_TAP(name, type, from, to) \
@@ -68,6 +70,10 @@ struct Recorder : StageSink {
       if (b.kind == fmt::beat_kind_e::BeatState) state = b.state;
     }
     if (b.kind != fmt::beat_kind_e::BeatPrim) return;
+    if constexpr (std::is_same_v<B, fmt::frag_beat_t>) {
+      if (shades_per_pixel(state) && t == fmt::Tap::tex) shade_in.push_back(b.prim);
+      if (shades_per_pixel(state) && t == fmt::Tap::frag) shade_out.push_back(b.prim);
+    }
     if constexpr (std::is_same_v<B, fmt::cull_beat_t>) {
       culls.push_back(b.prim);
     } else if constexpr (std::is_same_v<B, fmt::interp_beat_t>) {
@@ -149,6 +155,31 @@ void measure(const Recorder& rec, int W, int H, CaseRun& r) {
       }
       ++a;
       ++b;
+    }
+  }
+  // Every shaded fragment against the formula in double precision on its own inputs.
+  for (size_t i = 0; i < rec.shade_in.size() && i < rec.shade_out.size(); ++i) {
+    using namespace fmt;
+    const frag_t& f = rec.shade_in[i];
+    auto vec = [&f](int64_t x, int64_t y, int64_t z) {
+      shade_vec_t v;
+      v.x = f.attr[size_t(x)];
+      v.y = f.attr[size_t(y)];
+      v.z = f.attr[size_t(z)];
+      return v;
+    };
+    const shade_ref::Ref ref = shade_ref::ref_shade(rec.state.shade, vec(SHADE_ROW_NX, SHADE_ROW_NY, SHADE_ROW_NZ),
+                                                    vec(SHADE_ROW_LX, SHADE_ROW_LY, SHADE_ROW_LZ),
+                                                    vec(SHADE_ROW_VX, SHADE_ROW_VY, SHADE_ROW_VZ), pack_rgba8(f));
+    const bool toon = rec.state.shade.mode == shade_mode_e::ShadeToon;
+    if (toon && (std::fabs(ref.nl - 0.5) < 0x1p-16 || std::fabs(std::fabs(ref.nv) - 0.2) < 0x1p-16)) continue;
+    if (!toon && ref.hl < 0x1p-8) continue;  // L within 0.2 degrees of -V: no bound
+    const uint32_t out = pack_rgba8(rec.shade_out[i]);
+    for (int c = 0; c < 3; ++c) {
+      const double e = std::fabs(double(shade_ref::chan(out, c)) - ref.c[size_t(c)]);
+      r.shade_error = std::max(r.shade_error, e);
+      r.shade_over1 += e > 1.0;
+      ++r.shade_values;
     }
   }
   r.saturated = rec.saturated;

@@ -60,7 +60,7 @@ void expect_refused(const std::string& text, const std::string& line_tag, const 
 
 // The project's .def with each attribute set of rtl/attrs/, whichever the build chose.
 TEST(FormatsGen, AcceptsTheProjectDefinitionsWithEveryAttributeSet) {
-  const std::pair<const char*, int> sets[] = {{"default", 8}, {"wide", 12}};
+  const std::pair<const char*, int> sets[] = {{"default", 17}, {"wide", 18}};
   for (const auto& [name, rows] : sets) {
     std::string sv, hpp;
     GenResult r = run_gen("", &sv, &hpp, {}, std::string("-DATTRS=") + name, RS_FORMATS_DEF);
@@ -297,15 +297,17 @@ TEST(Formats, AttributeTable) {
   const std::string config = RS_ATTRS;
   std::vector<std::string> names(ATTR_NAME.begin(), ATTR_NAME.end());
   if (config == "default") {
-    EXPECT_EQ(names, (std::vector<std::string>{"Z", "RHW", "R", "G", "B", "A", "U", "V"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"Z", "RHW", "R", "G", "B", "A", "U", "V", "NX", "NY", "NZ", "LX", "LY",
+                                               "LZ", "VX", "VY", "VZ"}));
     int persp = 0;
     for (size_t k = 0; k < size_t(NUM_ATTRS); ++k) persp += ATTR_INTERP[k] == attr_interp_e::InterpPersp;
-    EXPECT_EQ(persp, 2) << "U, V";
+    EXPECT_EQ(persp, 11) << "U, V and the nine direction components";
   } else if (config == "wide") {
-    EXPECT_EQ(names, (std::vector<std::string>{"U", "R", "NX", "Z", "G", "V", "RHW", "NY", "B", "AUX", "NZ", "A"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"U", "LZ", "R", "NX", "Z", "VX", "G", "LX", "V", "RHW", "VZ", "NY", "B",
+                                               "AUX", "LY", "NZ", "A", "VY"}));
     int persp = 0;
     for (size_t k = 0; k < size_t(NUM_ATTRS); ++k) persp += ATTR_INTERP[k] == attr_interp_e::InterpPersp;
-    EXPECT_EQ(persp, 5) << "U, V, NX, NY, NZ";
+    EXPECT_EQ(persp, 11) << "U, V and the nine direction components";
     const size_t aux = size_t(std::find(names.begin(), names.end(), "AUX") - names.begin());
     EXPECT_EQ(ATTR_GROUP[aux], attr_group_e::AttrGeneric);
     EXPECT_EQ(ATTR_INTERP[aux], attr_interp_e::InterpLinear);
@@ -417,7 +419,8 @@ TEST(Formats, SvPackageHasEveryStructWithItsWidth) {
       {"tex_coord_t", tex_coord_t::WIDTH}, {"tex_frag_t", tex_frag_t::WIDTH}, {"tex_state_t", tex_state_t::WIDTH},
       {"tex_desc_t", tex_desc_t::WIDTH},   {"tex_sampler_t", tex_sampler_t::WIDTH}, {"rgba8_t", rgba8_t::WIDTH},
       {"tex_req_t", tex_req_t::WIDTH},     {"interp_frag_t", interp_frag_t::WIDTH},
-      {"interp_beat_t", interp_beat_t::WIDTH}, {"blend_state_t", blend_state_t::WIDTH}};
+      {"interp_beat_t", interp_beat_t::WIDTH}, {"blend_state_t", blend_state_t::WIDTH},
+      {"shade_vec_t", shade_vec_t::WIDTH}, {"shade_rgb_t", shade_rgb_t::WIDTH}, {"shade_state_t", shade_state_t::WIDTH}};
   for (const auto& [name, width] : structs)
     EXPECT_NE(t.find(std::string("} ") + name + ";  // " + std::to_string(width) + " bits"), std::string::npos)
         << name << " (" << width << " bits) is not in rs_pkg.sv with that width";

@@ -18,6 +18,7 @@ rs_add_gtest(frames_tests ATTRS
     draws_test.cpp
     texture_test.cpp
     blend_test.cpp
+    shade_test.cpp
   LIBS rs_vcore rs_host)
 
 # The rastersim program itself, run as a separate process.

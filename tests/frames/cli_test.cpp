@@ -470,6 +470,33 @@ TEST_F(FramesCli, TransparencySceneStats) {
   EXPECT_GT(st["units"]["rs_rop"]["busy_cycles"].get<uint64_t>(), st["rtl"]["fragments_blended"].get<uint64_t>() - 1);
 }
 
+// The phong-vs-gouraud scene's stats: the Gouraud draw skips the shading of
+// every fragment, the Phong draw shades each (its mode, material and the
+// shading unit listed), and RTL and model count the same.
+TEST_F(FramesCli, PhongVsGouraudSceneStats) {
+  const Cmd r = rastersim("render --scene phong-vs-gouraud --size 160x120 --engine both --quiet --out " +
+                          q(out.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const json st = read_json(out / "stats.json");
+  EXPECT_EQ(st.value("bit_exact", false), true);
+  ASSERT_EQ(st["draws"].size(), 2u) << st["draws"].dump(2);
+  const json &g = st["draws"][0], &p = st["draws"][1];
+  EXPECT_EQ(g["state"]["shading"]["mode"], "ShadeGouraud");
+  EXPECT_EQ(g["fragments_shaded"], 0);
+  EXPECT_EQ(g["skipped"]["shading"], g["fragments"]);
+  EXPECT_EQ(std::find(g["units"].begin(), g["units"].end(), "shading"), g["units"].end());
+  EXPECT_EQ(p["state"]["shading"]["mode"], "ShadePhong");
+  EXPECT_EQ(p["state"]["shading"]["shine"], 60);
+  EXPECT_EQ(p["fragments_shaded"], p["fragments"]);
+  EXPECT_EQ(p["skipped"]["shading"], 0);
+  EXPECT_NE(std::find(p["units"].begin(), p["units"].end(), "shading"), p["units"].end());
+  for (const char* row : {"NX", "LY", "VZ"})
+    EXPECT_NE(std::find(p["attributes"].begin(), p["attributes"].end(), row), p["attributes"].end()) << row;
+  EXPECT_EQ(std::find(g["attributes"].begin(), g["attributes"].end(), "NX"), g["attributes"].end());
+  EXPECT_EQ(st["rtl"]["fragments_shaded"], st["model"]["fragments_shaded"]);
+  EXPECT_GE(st["units"]["rs_shading"]["busy_cycles"].get<uint64_t>(), p["fragments"].get<uint64_t>());
+}
+
 TEST_F(FramesCli, HelpAndScenes) {
   const Cmd h = rastersim("--help");
   EXPECT_EQ(h.code, 0) << h.out;

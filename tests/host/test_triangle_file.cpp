@@ -859,3 +859,93 @@ TEST(TriangleFile, BlendSettingsReadRoundTripAndRefuseBadValues) {
 
 }  // namespace
 }  // namespace rs
+
+namespace rs {
+namespace {
+
+// Draw lines with shade= and the material keys: read as their states,
+// round-trip, bad values name the line; a Gouraud draw writes none of them.
+TEST(TriangleFile, ShadeSettingsReadRoundTripAndRefuseBadValues) {
+  const std::string path = write_text("shade",
+                                      "viewport 8 8\n"
+                                      "draw shade=phong kd=0.5,0.25,1 ks=1,1,1 ambient=0.1,0.2,0.3 le=1,0.9,0.8 shine=96\n" +
+                                          std::string(kTri) + "\ndraw shade=toon kd=base\n" + kTri + "\ndraw\n" + kTri +
+                                          "\n");
+  ClipStream s = read_triangle_file(path);
+  fs::remove(path);
+  ASSERT_EQ(s.draws.size(), 3u);
+  const ShadeDraw& p = s.draws[0].state.shade;
+  EXPECT_EQ(p.mode, fmt::shade_mode_e::ShadePhong);
+  EXPECT_FALSE(p.kd_from_base);
+  EXPECT_EQ(p.kd, glm::vec3(0.5f, 0.25f, 1.0f));
+  EXPECT_EQ(p.ks, glm::vec3(1.0f));
+  EXPECT_EQ(p.ambient, glm::vec3(0.1f, 0.2f, 0.3f));
+  EXPECT_EQ(p.le, glm::vec3(1.0f, 0.9f, 0.8f));
+  EXPECT_EQ(p.shine, 96);
+  EXPECT_EQ(s.draws[1].state.shade.mode, fmt::shade_mode_e::ShadeToon);
+  EXPECT_TRUE(s.draws[1].state.shade.kd_from_base);
+  EXPECT_EQ(s.draws[2].state.shade, ShadeDraw{});
+  const std::string out = scratch("shade_rt");
+  write_triangle_file(out, s);
+  const ClipStream r = read_triangle_file(out);
+  std::ifstream text(out);
+  const std::string written((std::istreambuf_iterator<char>(text)), std::istreambuf_iterator<char>());
+  fs::remove(out);
+  EXPECT_EQ(r.draws, s.draws);
+  EXPECT_EQ(written.find("shade=gouraud"), std::string::npos) << "a Gouraud draw writes no shading:\n" << written;
+  const struct {
+    const char* line;
+    const char* fragment;
+  } bad[] = {{"draw shade=flat\n", "unknown shading 'flat'"},
+             {"draw ks=1,1\n", "is not three numbers R,G,B"},
+             {"draw le=1,2,0\n", "le component 2 outside [0, 1]"},
+             {"draw shine=256\n", "shine 256 outside 0..255"},
+             {"draw kd=red\n", "kd=red is not three numbers R,G,B"}};
+  for (const auto& b : bad) {
+    const std::string q = write_text("bad_shade", std::string("viewport 8 8\n") + b.line);
+    try {
+      read_triangle_file(q);
+      ADD_FAILURE() << "accepted: " << b.line;
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind(q + ":2:", 0), 0u) << msg;
+      EXPECT_NE(msg.find(b.fragment), std::string::npos) << msg;
+    }
+    fs::remove(q);
+  }
+}
+
+// Light and view groups read, and round-trip; a triangle without them writes none.
+TEST(TriangleFile, LightAndViewGroupsReadAndRoundTrip) {
+  const std::string path = write_text("dirs", "viewport 8 8\n" + std::string(kTri) +
+                                                  " light 1 0 0 0 1 0 0 0 -1 view 0 0.6 0.8 0 0 1 -0.6 0 0.8\n" + kTri +
+                                                  "\n");
+  ClipStream s = read_triangle_file(path);
+  fs::remove(path);
+  ASSERT_EQ(s.tris.size(), 2u);
+  EXPECT_EQ(s.tris[0].v[2].light, glm::vec3(0, 0, -1));
+  EXPECT_EQ(s.tris[0].v[0].view, glm::vec3(0, 0.6f, 0.8f));
+  EXPECT_EQ(s.tris[1].v[1].light, glm::vec3(0, 0, 1)) << "the default";
+  const std::string out = scratch("dirs_rt");
+  write_triangle_file(out, s);
+  const ClipStream r = read_triangle_file(out);
+  std::ifstream text(out);
+  std::string line, last;
+  while (std::getline(text, line))
+    if (line.rfind("tri", 0) == 0) last = line;
+  fs::remove(out);
+  expect_same_bits(s, r);
+  EXPECT_EQ(last.find(" light"), std::string::npos) << last;
+  EXPECT_EQ(last.find(" view"), std::string::npos) << last;
+  const std::string bad = write_text("bad_dirs", "viewport 8 8\n" + std::string(kTri) + " light 2 0 0 0 1 0 0 0 1\n");
+  try {
+    read_triangle_file(bad);
+    ADD_FAILURE() << "accepted a light component of 2";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("vertex 0 light 0 = 2 outside [-1, 1]"), std::string::npos) << e.what();
+  }
+  fs::remove(bad);
+}
+
+}  // namespace
+}  // namespace rs

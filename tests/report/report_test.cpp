@@ -125,8 +125,10 @@ TEST(ReportCli, ErrorVsRuntimeWritesItsFilesAndTheErrorFallsAsNMinus2) {
   const std::set<std::string> want = {"report.md",          "report.json",        "points.csv",
                                       "ideal.png",          "rmse_vs_cycles.png", "rmse_vs_seconds.png",
                                       "coverage_vs_cycles.png", "depth_vs_cycles.png", "rmse_vs_level.png",
+                                      "shading_vs_triangles.png",
                                       "color_8x4.png",      "color_16x8.png",     "color_32x16.png",
-                                      "color_64x32.png"};
+                                      "color_64x32.png",    "color_8x4_phong.png", "color_16x8_phong.png",
+                                      "color_32x16_phong.png", "color_64x32_phong.png"};
   EXPECT_EQ(files_in(out), want);
   std::ifstream in(out / "report.json");
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -139,7 +141,21 @@ TEST(ReportCli, ErrorVsRuntimeWritesItsFilesAndTheErrorFallsAsNMinus2) {
   std::string line;
   int rows = -1;
   while (std::getline(csv, line)) ++rows;
-  EXPECT_EQ(rows, 4);
+  EXPECT_EQ(rows, 8) << "four levels, Gouraud and Phong";
+  // Per-pixel shading: inside the silhouette below Gouraud at the lecture's
+  // 16 x 8, and the Gouraud level that matches 16 x 8 Phong is a finer one.
+  double g16 = -1, p16 = -1;
+  for (const auto& p : j.at("points")) {
+    if (p.at("level") != "16x8") continue;
+    (p.at("shading") == "phong" ? p16 : g16) = p.at("inside_rmse").get<double>();
+  }
+  ASSERT_GT(g16, 0.0);
+  ASSERT_GT(p16, 0.0);
+  EXPECT_LT(p16, 0.5 * g16) << "Phong " << p16 << ", Gouraud " << g16;
+  ASSERT_EQ(j.at("phong").size(), 4u);
+  for (const auto& m : j.at("phong"))
+    if (m.at("level") == "16x8" && !m.at("gouraud_level_at_or_below").is_null())
+      EXPECT_GT(m.at("gouraud_triangles").get<uint64_t>(), m.at("triangles").get<uint64_t>());
   // A second run into the same folder replaces it as a whole: fewer levels, fewer files.
   const Cmd again = rastersim("report error-vs-runtime --size 160x120 --levels 4x2 --samples 1 --out " +
                               q(out.string()));
