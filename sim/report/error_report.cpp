@@ -608,8 +608,12 @@ int error_vs_runtime(int argc, char** argv) {
       }
       md << "\n"
          << (cross ? "The curves cross at " + cross->level.name() +
-                         ": from there on Gouraud is no worse than Phong (both are down to the silhouette and "
-                         "the pipeline's rounding)."
+                         ": from there on Gouraud is no worse than Phong. Phong's floor is the quantization of "
+                         "the interpolated directions (UNORM" + std::to_string(fmt::NORMAL_BITS) +
+                         " components: a 2^-" + std::to_string(fmt::NORMAL_BITS - 1) +
+                         " tilt of N moves a highlight of shine s by up to s 2^-" +
+                         std::to_string(fmt::NORMAL_BITS - 1) + " of its height), which more triangles "
+                         "do not reduce."
                    : std::string("The curves do not cross within the sweep: at every level Phong is below Gouraud."))
          << "\n\n";
     }

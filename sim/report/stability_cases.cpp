@@ -180,11 +180,11 @@ Check every_covered_pixel(uint32_t c, const std::string& what) {
 }
 
 // ---- Shading and blending
-// A stream of one draw shaded per pixel (mode) with white light, kd, ks white, no ambient.
-ClipStream shaded(ClipStream s, fmt::shade_mode_e mode, int shine) {
+// A stream of one draw shaded per pixel (mode) with white light, ks white, no ambient.
+ClipStream shaded(ClipStream s, fmt::shade_mode_e mode, int shine, glm::vec3 kd = glm::vec3(1.0f, 0.8f, 0.6f)) {
   DrawState st;
   st.shade.mode = mode;
-  st.shade.kd = glm::vec3(1.0f, 0.8f, 0.6f);
+  st.shade.kd = kd;
   st.shade.ks = glm::vec3(1.0f);
   st.shade.le = glm::vec3(1.0f);
   st.shade.shine = shine;
@@ -204,12 +204,17 @@ void dir_quad(std::vector<ClipTriangle>& t, int W, int H, double X0, double Y0, 
   };
   quad(t, v(X0, Y0, false), v(X1, Y0, true), v(X1, Y1, true), v(X0, Y1, false));
 }
-// The highlight reached: some pixel's green (kd 0.8) near white.
+// The highlight reached and not saturated everywhere: its peak at 250 or more, its flanks below 64.
 Check every_covered_pixel_is_bright_somewhere() {
-  return {"the highlight's peak reaches 250 in green", [](const CaseRun& r) {
-            uint32_t best = 0;
-            for (uint32_t c : r.frame.color) best = std::max(best, (c >> 8) & 0xFFu);
-            return Verdict{"brightest green " + std::to_string(best), best >= 250};
+  return {"the highlight's peak reaches 250, its flanks stay below 64", [](const CaseRun& r) {
+            uint32_t best = 0, least = 255;
+            for (size_t i = 0; i < r.frame.color.size(); ++i) {
+              if (r.frame.ids[i] == 0) continue;
+              best = std::max(best, (r.frame.color[i] >> 8) & 0xFFu);
+              least = std::min(least, (r.frame.color[i] >> 8) & 0xFFu);
+            }
+            return Verdict{"green from " + std::to_string(least) + " to " + std::to_string(best),
+                           best >= 250 && least < 64};
           }};
 }
 Check shading_within_spec() {
@@ -663,17 +668,17 @@ std::vector<StabilityCase> stability_cases() {
                },
                {shading_within_spec(), fragments_at_least(4000)}});
   c.push_back({"shade-highlight-shine128", "shading",
-               "Phong with shine 128 across the peak of a highlight: L = V = +z, the normal tilting from -4 to "
-               "+4 degrees about y, so N.H runs up to 1 and back",
+               "Phong with shine 128 across the peak of a highlight, the specular term alone (kd 0): L = V = +z, "
+               "the normal tilting from -10 to +10 degrees about y, so N.H runs up to 1 and back (x^128 from 0.14)",
                256, 16,
                [](int W, int H) {
-                 const double a = 4.0 * std::numbers::pi / 180.0;
+                 const double a = 10.0 * std::numbers::pi / 180.0;
                  const glm::vec3 z(0.0f, 0.0f, 1.0f);
                  const glm::vec3 n0(float(-std::sin(a)), 0.0f, float(std::cos(a))), n1(float(std::sin(a)), 0.0f,
                                                                                        float(std::cos(a)));
                  std::vector<ClipTriangle> q;
                  dir_quad(q, W, H, 0, 0, 256, 16, n0, z, z, n1, z, z);
-                 return shaded(stream(W, H, q), fmt::shade_mode_e::ShadePhong, 128);
+                 return shaded(stream(W, H, q), fmt::shade_mode_e::ShadePhong, 128, glm::vec3(0.0f));
                },
                {shading_within_spec(), every_covered_pixel_is_bright_somewhere()}});
   c.push_back({"shade-short-normals", "shading",
@@ -690,17 +695,32 @@ std::vector<StabilityCase> stability_cases() {
                },
                {shading_within_spec(), fragments_at_least(4000)}});
   c.push_back({"shade-toon-thresholds", "shading",
-               "toon across both thresholds: N.L from 0.3 to 0.7 and N.V from 0.1 to 0.3 along a quad",
+               "toon across both thresholds: along a quad N.L from 0.3 to 0.7 (1/2 at the middle) and N.V from "
+               "0.15 to 0.35 (0.2 at a quarter): outline, half tone, full tone",
                256, 16,
                [](int W, int H) {
                  auto dir = [](double c) { return glm::vec3(float(std::sqrt(1.0 - c * c)), 0.0f, float(c)); };
                  auto dir_y = [](double c) { return glm::vec3(0.0f, float(std::sqrt(1.0 - c * c)), float(c)); };
                  const glm::vec3 z(0.0f, 0.0f, 1.0f);
                  std::vector<ClipTriangle> q;
-                 dir_quad(q, W, H, 0, 0, 256, 16, z, dir(0.3), dir_y(0.1), z, dir(0.7), dir_y(0.3));
+                 dir_quad(q, W, H, 0, 0, 256, 16, z, dir(0.3), dir_y(0.15), z, dir(0.7), dir_y(0.35));
                  return shaded(stream(W, H, q), fmt::shade_mode_e::ShadeToon, 0);
                },
-               {shading_within_spec(), fragments_at_least(4000)}});
+               {shading_within_spec(),
+                {"three bands: black, then kd / 2, then kd (R: 0, 128, 255)", [](const CaseRun& r) {
+                   uint64_t bands[3] = {0, 0, 0}, other = 0;
+                   for (size_t i = 0; i < r.frame.color.size(); ++i) {
+                     if (r.frame.ids[i] == 0) continue;
+                     const uint32_t red_c = r.frame.color[i] & 0xFFu;
+                     if (red_c == 0) ++bands[0];
+                     else if (red_c == 128) ++bands[1];
+                     else if (red_c == 255) ++bands[2];
+                     else ++other;
+                   }
+                   return Verdict{std::to_string(bands[0]) + " black, " + std::to_string(bands[1]) + " half, " +
+                                      std::to_string(bands[2]) + " full, " + std::to_string(other) + " other",
+                                  bands[0] > 500 && bands[1] > 500 && bands[2] > 1000 && other == 0};
+                 }}}});
 
   // ---- Blending
   // An opaque grey quad, then a blended red one over it whose alpha is 0 on the left quarter,

@@ -1,5 +1,6 @@
 // Per-pixel shading through the whole core (rs_shading between rs_texture and
-// rs_depth): the phong-vs-gouraud and npr scenes RTL against the model beat
+// rs_depth): the phong-vs-gouraud and npr scenes and the textured sphere lit
+// per pixel (kd from the texture unit), RTL against the model beat
 // for beat at every boundary, with and without stalls; every shaded fragment
 // of the scenes against the formula in double precision on the same
 // interpolated inputs (the spec: at most 1 LSB on 99.9 %, 2 LSB anywhere); the
@@ -37,12 +38,24 @@ int unit_index(const char* name) {
   return -1;
 }
 
+// The textured sphere lit per pixel, kd from the texture unit.
+ClipStream textured_phong(int w, int h) {
+  Scene sc = textured_scene(w, h);
+  sc.objects.front().shading = shade_mode_e::ShadePhong;
+  return sc.Render(w, h);
+}
+
 TEST(FramesShade, ScenesRtlEqualModelWithAndWithoutStalls) {
-  for (const char* name : {"phong-vs-gouraud", "npr"}) {
+  for (const char* name : {"phong-vs-gouraud", "npr", "textured, Phong"}) {
     SCOPED_TRACE(name);
-    const Input in = scene_input(name, 160, 120);
+    const Input in = std::string(name) == "textured, Phong" ? hardware_input(textured_phong(160, 120))
+                                                             : scene_input(name, 160, 120);
     const Result model = run_model(in);
     ASSERT_GT(model.counts.shaded, 500u);
+    if (!in.tex.writes.empty()) {
+      EXPECT_EQ(model.counts.shaded, model.counts.textured) << "every textured fragment shaded";
+      EXPECT_TRUE(in.beats.front().state.shade.kd_from_base) << "kd from the texture";
+    }
     for (const StallPlan& p : {StallPlan{}, stalls_of(0.3, 0.3, 7), stalls_of(0.1, 0.6, 8)}) {
       SCOPED_TRACE("stalls " + std::to_string(p.input_gap) + "/" + std::to_string(p.output_stall));
       Result rtl;
