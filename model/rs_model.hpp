@@ -405,6 +405,12 @@ struct ShadeTrace {
 // (kd + 1) >> 1.
 uint32_t rs_shade(const fmt::shade_state_t& st, const fmt::shade_vec_t& n, const fmt::shade_vec_t& l,
                   const fmt::shade_vec_t& v, uint32_t base, ShadeTrace* trace = nullptr);
+// The normal, light and view directions of a fragment: its rows SHADE_ROW_*
+// (the table must have them), as rs_shading hands them to rs_shade.
+struct ShadeVectors {
+  fmt::shade_vec_t n, l, v;
+};
+ShadeVectors shade_vectors(const fmt::frag_t& f);
 // rs_shading (rtl/rs_shading.sv): a fragment of a draw that shades per pixel
 // (Phong, toon) with its colour rows R, G, B replaced by rs_shade's colour of
 // its direction rows (SHADE_ROW_*) and colour rows; any other fragment unchanged.

@@ -8,6 +8,7 @@
 // then per channel W (P), X (Q) and the rounding, clamp and mode (R).
 #include <algorithm>
 #include <cstdlib>
+#include <stdexcept>
 
 #include "rs_model.hpp"
 
@@ -195,9 +196,8 @@ namespace rs {
 static_assert(fmt::SHADE_ROW_NX < 0 || fmt::ATTR_OUT_BITS[size_t(fmt::SHADE_ROW_NX)] == fmt::NORMAL_BITS,
               "the direction rows have NORMAL_BITS output bits");
 
-fmt::frag_t rs_shading(const fmt::draw_state_t& st, const fmt::frag_t& f) {
+ShadeVectors shade_vectors(const fmt::frag_t& f) {
   using namespace fmt;
-  if (st.shade.mode != shade_mode_e::ShadePhong && st.shade.mode != shade_mode_e::ShadeToon) return f;
   if (SHADE_ROW_NX < 0 || SHADE_ROW_NY < 0 || SHADE_ROW_NZ < 0 || SHADE_ROW_LX < 0 || SHADE_ROW_LY < 0 ||
       SHADE_ROW_LZ < 0 || SHADE_ROW_VX < 0 || SHADE_ROW_VY < 0 || SHADE_ROW_VZ < 0)
     throw std::logic_error("rs_shading: the attribute table has no rows NX .. VZ");
@@ -208,10 +208,15 @@ fmt::frag_t rs_shading(const fmt::draw_state_t& st, const fmt::frag_t& f) {
     v.z = f.attr[size_t(z)];
     return v;
   };
-  const shade_vec_t n = vec(SHADE_ROW_NX, SHADE_ROW_NY, SHADE_ROW_NZ);
-  const shade_vec_t l = vec(SHADE_ROW_LX, SHADE_ROW_LY, SHADE_ROW_LZ);
-  const shade_vec_t v = vec(SHADE_ROW_VX, SHADE_ROW_VY, SHADE_ROW_VZ);
-  const uint32_t c = rs_shade(st.shade, n, l, v, pack_rgba8(f));
+  return {vec(SHADE_ROW_NX, SHADE_ROW_NY, SHADE_ROW_NZ), vec(SHADE_ROW_LX, SHADE_ROW_LY, SHADE_ROW_LZ),
+          vec(SHADE_ROW_VX, SHADE_ROW_VY, SHADE_ROW_VZ)};
+}
+
+fmt::frag_t rs_shading(const fmt::draw_state_t& st, const fmt::frag_t& f) {
+  using namespace fmt;
+  if (st.shade.mode != shade_mode_e::ShadePhong && st.shade.mode != shade_mode_e::ShadeToon) return f;
+  const ShadeVectors d = shade_vectors(f);
+  const uint32_t c = rs_shade(st.shade, d.n, d.l, d.v, pack_rgba8(f));
   fmt::frag_t out = f;
   for (size_t k = 0; k < COLOR_ROWS.size(); ++k) out.attr[COLOR_ROWS[k]] = (c >> (k * COLOR_BITS)) & ((1u << COLOR_BITS) - 1);
   return out;

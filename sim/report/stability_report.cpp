@@ -161,16 +161,8 @@ void measure(const Recorder& rec, int W, int H, CaseRun& r) {
   for (size_t i = 0; i < rec.shade_in.size() && i < rec.shade_out.size(); ++i) {
     using namespace fmt;
     const frag_t& f = rec.shade_in[i];
-    auto vec = [&f](int64_t x, int64_t y, int64_t z) {
-      shade_vec_t v;
-      v.x = f.attr[size_t(x)];
-      v.y = f.attr[size_t(y)];
-      v.z = f.attr[size_t(z)];
-      return v;
-    };
-    const shade_ref::Ref ref = shade_ref::ref_shade(rec.state.shade, vec(SHADE_ROW_NX, SHADE_ROW_NY, SHADE_ROW_NZ),
-                                                    vec(SHADE_ROW_LX, SHADE_ROW_LY, SHADE_ROW_LZ),
-                                                    vec(SHADE_ROW_VX, SHADE_ROW_VY, SHADE_ROW_VZ), pack_rgba8(f));
+    const ShadeVectors d = shade_vectors(f);
+    const shade_ref::Ref ref = shade_ref::ref_shade(rec.state.shade, d.n, d.l, d.v, pack_rgba8(f));
     const bool toon = rec.state.shade.mode == shade_mode_e::ShadeToon;
     if (toon && (std::fabs(ref.nl - 0.5) < 0x1p-16 || std::fabs(std::fabs(ref.nv) - 0.2) < 0x1p-16)) continue;
     if (!toon && ref.hl < 0x1p-8) continue;  // L within 0.2 degrees of -V: no bound

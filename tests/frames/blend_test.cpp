@@ -30,14 +30,6 @@ int unit_index(const char* name) {
   return -1;
 }
 
-StallPlan stalls_of(double input_gap, double output_stall, uint32_t seed) {
-  StallPlan p;
-  p.input_gap = input_gap;
-  p.output_stall = output_stall;
-  p.seed = seed;
-  return p;
-}
-
 // A rectangle of pixels [x0, x1) x [y0, y1) of a w x h viewport as two
 // triangles of one constant colour (8-bit channels, so that the colour rows
 // interpolate to exactly these values), at depth z (NDC).
@@ -95,18 +87,7 @@ TEST(FramesBlend, TransparencyRtlEqualsModelWithAndWithoutStalls) {
   const Result model = run_model(in);
   ASSERT_GT(model.counts.blended, 1000u);
   ASSERT_LT(model.counts.blended, model.counts.depth_pass);  // the opaque draws' fragments are not
-  for (const StallPlan& p : {StallPlan{}, stalls_of(0.3, 0.3, 7), stalls_of(0.1, 0.6, 8)}) {
-    SCOPED_TRACE("stalls " + std::to_string(p.input_gap) + "/" + std::to_string(p.output_stall));
-    Result rtl;
-    try {
-      rtl = run_rtl_checked(in, p);
-    } catch (const StageMismatch& m) {
-      FAIL() << m.what();
-    }
-    expect_same_frame(model.frame, rtl.frame);
-    expect_same_counts(model.counts, rtl.counts);
-    EXPECT_EQ(model.counts.blended, rtl.counts.blended);
-  }
+  expect_rtl_equals_model_under_stalls(in, model);  // the counts include the fragments blended
 }
 
 // Band k of the viewport is blended with state k over a destination that is

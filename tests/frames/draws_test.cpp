@@ -25,14 +25,6 @@ using fmt::depth_func_e;
 
 constexpr unsigned kRgba = (1u << fmt::COLOR_CHANNELS) - 1;
 
-StallPlan stalls_of(double input_gap, double output_stall, uint32_t seed) {
-  StallPlan p;
-  p.input_gap = input_gap;
-  p.output_stall = output_stall;
-  p.seed = seed;
-  return p;
-}
-
 // Appends src's triangles to dst as a new draw of state st.
 void add_draw(ClipStream& dst, const ClipStream& src, const DrawState& st) {
   dst.begin_draw(st);

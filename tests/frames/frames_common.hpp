@@ -89,6 +89,15 @@ inline Result run_rtl_checked(const Input& in, const StallPlan& stalls = {}) {
   return r;
 }
 
+// A stall plan of input gaps and output stalls with a seed.
+inline StallPlan stalls_of(double input_gap, double output_stall, uint32_t seed) {
+  StallPlan p;
+  p.input_gap = input_gap;
+  p.output_stall = output_stall;
+  p.seed = seed;
+  return p;
+}
+
 // First difference of two planes, for a failure message that is readable
 // (gtest would otherwise print two vectors of 300k entries).
 inline std::string first_plane_diff(const char* plane, const Frame& a, const Frame& b, const std::vector<uint32_t>& pa,
@@ -131,6 +140,22 @@ inline void expect_same_counts(const CoreCounts& want, const CoreCounts& got) {
   EXPECT_EQ(want.fragments, got.fragments);
   EXPECT_EQ(want.depth_pass, got.depth_pass);
   EXPECT_EQ(want.depth_fail, got.depth_fail);
+}
+
+// The RTL on `in` under no stalls and two stall plans, each checked against
+// the model at every stream boundary: the same frame and counts as `model`.
+inline void expect_rtl_equals_model_under_stalls(const Input& in, const Result& model) {
+  for (const StallPlan& p : {StallPlan{}, stalls_of(0.3, 0.3, 7), stalls_of(0.1, 0.6, 8)}) {
+    SCOPED_TRACE("stalls " + std::to_string(p.input_gap) + "/" + std::to_string(p.output_stall));
+    Result rtl;
+    try {
+      rtl = run_rtl_checked(in, p);
+    } catch (const StageMismatch& m) {
+      FAIL() << m.what();
+    }
+    expect_same_frame(model.frame, rtl.frame);
+    expect_same_counts(model.counts, rtl.counts);
+  }
 }
 
 // A scratch directory per test, removed afterwards.

@@ -24,14 +24,6 @@ namespace {
 
 using fmt::shade_mode_e;
 
-StallPlan stalls_of(double input_gap, double output_stall, uint32_t seed) {
-  StallPlan p;
-  p.input_gap = input_gap;
-  p.output_stall = output_stall;
-  p.seed = seed;
-  return p;
-}
-
 int unit_index(const char* name) {
   for (int i = 0; i < fmt::NUM_TAP_UNITS; ++i)
     if (std::string(fmt::TAP_UNITS[i].name) == name) return i;
@@ -56,18 +48,7 @@ TEST(FramesShade, ScenesRtlEqualModelWithAndWithoutStalls) {
       EXPECT_EQ(model.counts.shaded, model.counts.textured) << "every textured fragment shaded";
       EXPECT_TRUE(in.beats.front().state.shade.kd_from_base) << "kd from the texture";
     }
-    for (const StallPlan& p : {StallPlan{}, stalls_of(0.3, 0.3, 7), stalls_of(0.1, 0.6, 8)}) {
-      SCOPED_TRACE("stalls " + std::to_string(p.input_gap) + "/" + std::to_string(p.output_stall));
-      Result rtl;
-      try {
-        rtl = run_rtl_checked(in, p);
-      } catch (const StageMismatch& m) {
-        FAIL() << m.what();
-      }
-      expect_same_frame(model.frame, rtl.frame);
-      expect_same_counts(model.counts, rtl.counts);
-      EXPECT_EQ(model.counts.shaded, rtl.counts.shaded);
-    }
+    expect_rtl_equals_model_under_stalls(in, model);  // the counts include the fragments shaded
   }
 }
 
@@ -92,14 +73,6 @@ struct ShadeCapture : StageSink {
   }
 };
 
-fmt::shade_vec_t vec_of(const fmt::frag_t& f, int64_t x, int64_t y, int64_t z) {
-  fmt::shade_vec_t v;
-  v.x = f.attr[size_t(x)];
-  v.y = f.attr[size_t(y)];
-  v.z = f.attr[size_t(z)];
-  return v;
-}
-
 // Every shaded fragment of the scenes against the double formula on its own
 // interpolated inputs.
 TEST(FramesShade, ShadedFragmentsMeetTheSpecOnTheirInterpolatedInputs) {
@@ -115,11 +88,8 @@ TEST(FramesShade, ShadedFragmentsMeetTheSpecOnTheirInterpolatedInputs) {
     uint64_t n = 0, over1 = 0, over2 = 0, near_threshold = 0, toon_wrong = 0;
     double worst = 0;
     for (const auto& f : cap.frags) {
-      using namespace fmt;
-      const shade_vec_t nv = vec_of(f.in, SHADE_ROW_NX, SHADE_ROW_NY, SHADE_ROW_NZ);
-      const shade_vec_t lv = vec_of(f.in, SHADE_ROW_LX, SHADE_ROW_LY, SHADE_ROW_LZ);
-      const shade_vec_t vv = vec_of(f.in, SHADE_ROW_VX, SHADE_ROW_VY, SHADE_ROW_VZ);
-      const shade_ref::Ref r = shade_ref::ref_shade(f.state.shade, nv, lv, vv, pack_rgba8(f.in));
+      const ShadeVectors d = shade_vectors(f.in);
+      const shade_ref::Ref r = shade_ref::ref_shade(f.state.shade, d.n, d.l, d.v, pack_rgba8(f.in));
       const uint32_t out = pack_rgba8(f.out);
       ASSERT_EQ(out >> 24, pack_rgba8(f.in) >> 24) << "alpha passes";
       const bool toon = f.state.shade.mode == shade_mode_e::ShadeToon;

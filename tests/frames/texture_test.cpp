@@ -84,17 +84,7 @@ TEST(FramesTexture, MixedDrawsRtlEqualsModelWithAndWithoutStalls) {
   const Result model = run_model(in);
   ASSERT_GT(model.counts.textured, 0u);
   ASSERT_LT(model.counts.textured, model.counts.fragments);  // the untextured draws' fragments are not
-  for (const StallPlan& p : {StallPlan{}, StallPlan{0.3, 0.3, 7}, StallPlan{0.1, 0.6, 8}}) {
-    SCOPED_TRACE("stalls " + std::to_string(p.input_gap) + "/" + std::to_string(p.output_stall));
-    Result rtl;
-    try {
-      rtl = run_rtl_checked(in, p);
-    } catch (const StageMismatch& m) {
-      FAIL() << m.what();
-    }
-    expect_same_frame(model.frame, rtl.frame);
-    expect_same_counts(model.counts, rtl.counts);
-  }
+  expect_rtl_equals_model_under_stalls(in, model);
 }
 
 // The counts follow the sampler's rule: a textured fragment reads 1 texel
