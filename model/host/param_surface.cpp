@@ -65,6 +65,22 @@ SurfacePoint Sphere::eval(float u, float v) const {
   return {center + radius * n, n};
 }
 
+Ellipsoid::Ellipsoid(glm::vec3 center_, glm::vec3 radii_, int N, int M) : center(center_), radii(radii_) {
+  Create(N, M);
+}
+
+SurfacePoint Ellipsoid::eval(float u, float v) const {
+  // The sphere's exact trigonometry, so the seam and the poles close exactly.
+  const double su = sin_pi(2.0 * u), cu = cos_pi(2.0 * u);
+  const double sv = sin_pi(v), cv = cos_pi(v);
+  const double sx = cu * sv, sy = su * sv, sz = cv;
+  const glm::vec3 pos(center.x + static_cast<float>(radii.x * sx), center.y + static_cast<float>(radii.y * sy),
+                      center.z + static_cast<float>(radii.z * sz));
+  const glm::vec3 grad(static_cast<float>(sx / radii.x), static_cast<float>(sy / radii.y),
+                       static_cast<float>(sz / radii.z));
+  return {pos, grad};
+}
+
 Flag::Flag(float W_, float H_, float D_, float K_, float phase_, int N, int M)
     : W(W_), H(H_), D(D_), K(K_), phase(phase_) {
   Create(N, M);

@@ -64,6 +64,25 @@ class Sphere final : public ParamSurface {
   float radius;
 };
 
+// Ellipsoid with semi-axes (a, b, c) along x, y, z, parameterised as the
+// sphere above: with s = (cos 2πu · sin πv, sin 2πu · sin πv, cos πv),
+//   r(u, v) = center + (a·s.x, b·s.y, c·s.z).
+// The normal is the gradient of the implicit function
+// f(p) = (px/a)² + (py/b)² + (pz/c)² − 1 (p = r − center), which points
+// outwards and, unlike ∂r/∂u × ∂r/∂v, does not vanish at the poles:
+//   ∇f / 2 = (s.x / a, s.y / b, s.z / c)   (returned as is: a positive multiple).
+// ∂r/∂u × ∂r/∂v = −2π² sin πv · a·b·c · ∇f/2, so Create swaps the lecture's order,
+// as for the sphere. Radii must be > 0. The snakes' heads and eyes.
+class Ellipsoid final : public ParamSurface {
+ public:
+  explicit Ellipsoid(glm::vec3 center = glm::vec3(0.0f), glm::vec3 radii = glm::vec3(1.0f), int N = 24,
+                     int M = 12);
+  SurfacePoint eval(float u, float v) const override;
+
+  glm::vec3 center;
+  glm::vec3 radii;  // (a, b, c)
+};
+
 // Waving flag: r(u, v) = [u·W, v·H, sin(K·π·u + φ)·D],
 // n = [−K·π·H·cos(K·π·u + φ)·D, 0, W·H] (normalised; +z side is the front).
 class Flag final : public ParamSurface {

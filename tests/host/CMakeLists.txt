@@ -4,6 +4,7 @@ rs_add_gtest(host_tests
   SOURCES
     test_camera.cpp
     test_param_surface.cpp
+    test_snake_surfaces.cpp
     test_shading.cpp
     test_scenes.cpp
     test_clip_scenes.cpp

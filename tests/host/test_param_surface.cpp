@@ -1,6 +1,7 @@
 // Tessellation: vertex layout as the lecture's Create(N, M), sphere and flag
 // geometry, winding and closedness.
 #include "host/param_surface.hpp"
+#include "mesh_checks.hpp"
 
 #include <gtest/gtest.h>
 
@@ -54,40 +55,8 @@ void expect_lecture_layout(const ParamSurface& surf, int N, int M, bool expect_u
   }
 }
 
-// Every non-degenerate triangle is counter-clockwise about its vertex normals.
-void expect_ccw_about_normals(const Geometry& g) {
-  const auto& vtx = g.vertices();
-  int checked = 0;
-  for (std::size_t k = 0; k < vtx.size(); k += 3) {
-    const glm::vec3 n = glm::cross(vtx[k + 1].position - vtx[k].position, vtx[k + 2].position - vtx[k].position);
-    if (glm::length(n) < 1e-6f) continue;
-    EXPECT_GT(glm::dot(n, vtx[k].normal + vtx[k + 1].normal + vtx[k + 2].normal), 0.0f) << "triangle " << k / 3;
-    ++checked;
-  }
-  EXPECT_GT(checked, 0);
-}
-
-// Closed and consistently oriented: each directed edge between two distinct
-// positions appears once, and its reverse once (bit-exact positions).
-void expect_closed(const Geometry& g) {
-  using Key = std::tuple<float, float, float>;
-  auto key = [](const glm::vec3& p) { return Key{p.x, p.y, p.z}; };
-  std::map<std::pair<Key, Key>, int> directed;
-  const auto& vtx = g.vertices();
-  for (std::size_t k = 0; k < vtx.size(); k += 3) {
-    const Key a = key(vtx[k].position), b = key(vtx[k + 1].position), c = key(vtx[k + 2].position);
-    if (a == b || b == c || c == a) continue;  // degenerate (the sphere's poles)
-    ++directed[{a, b}];
-    ++directed[{b, c}];
-    ++directed[{c, a}];
-  }
-  for (const auto& [edge, count] : directed) {
-    EXPECT_EQ(count, 1);
-    const auto rev = directed.find({edge.second, edge.first});
-    ASSERT_NE(rev, directed.end()) << "open edge";
-    EXPECT_EQ(rev->second, 1);
-  }
-}
+using test::expect_ccw_about_normals;
+using test::expect_closed;
 
 TEST(ParamSurface, ExactTrigHelpers) {
   EXPECT_EQ(sin_pi(0.0), 0.0);
