@@ -4,6 +4,7 @@
 // independently, normals against finite-difference tangents of eval(),
 // winding, closedness and outward normals on the tessellation.
 #include "host/bezier_sweep.hpp"
+#include "host/height_field.hpp"
 #include "host/param_surface.hpp"
 #include "mesh_checks.hpp"
 
@@ -237,6 +238,88 @@ TEST(BezierSweep, ControlPointsAnimate) {
   EXPECT_NEAR(glm::distance(glm::dvec3(s.eval(1.0f, 0.3f).position), glm::dvec3(1, 1, 1)), 0.0, 1e-6);
   expect_closed(s);
   expect_ccw_about_normals(s);
+}
+
+
+// ------------------------------------------------------------- HeightField
+
+// h(x, z) = Σ A sin(kx x + kz z + φ), summed here from the waves alone.
+double sum_of_waves(const std::vector<HeightField::Wave>& waves, double x, double z) {
+  double h = 0.0;
+  for (const auto& w : waves) h += w.amplitude * std::sin(w.kx * x + w.kz * z + w.phase);
+  return h;
+}
+
+TEST(HeightField, PositionsAreTheSumOfWaves) {
+  const HeightField f(glm::vec2(-3.0f, -2.0f), glm::vec2(6.0f, 5.0f), HeightField::dune_waves(0.3, 2.5, 5, 7), 40, 30);
+  ASSERT_EQ(f.waves.size(), 5u);
+  double bound = 0.0;
+  for (const auto& w : f.waves) bound += std::abs(w.amplitude);
+  EXPECT_NEAR(bound, 0.3 * (1 + 0.5 + 0.25 + 0.125 + 0.0625), 1e-12);
+  double lo = 1e9, hi = -1e9;
+  for (float u : {0.0f, 0.13f, 0.5f, 0.71f, 1.0f}) {
+    for (float v : {0.0f, 0.2f, 0.45f, 0.9f, 1.0f}) {
+      const glm::dvec3 p = f.eval(u, v).position;
+      EXPECT_NEAR(p.x, -3.0 + 6.0 * u, 1e-6);
+      EXPECT_NEAR(p.z, -2.0 + 5.0 * v, 1e-6);
+      EXPECT_NEAR(p.y, sum_of_waves(f.waves, p.x, p.z), 1e-6);
+    }
+  }
+  for (const VertexData& v : f.vertices()) {
+    EXPECT_LE(std::abs(v.position.y), bound + 1e-6);
+    lo = std::min(lo, double(v.position.y));
+    hi = std::max(hi, double(v.position.y));
+  }
+  EXPECT_GT(hi - lo, 0.3);  // dunes, not a plane
+}
+
+TEST(HeightField, NormalFromTheAnalyticDerivatives) {
+  const HeightField f(glm::vec2(-3.0f, -2.0f), glm::vec2(6.0f, 5.0f), HeightField::dune_waves(0.3, 2.5, 5, 7), 40, 30);
+  for (float u : {0.05f, 0.13f, 0.5f, 0.71f, 0.95f}) {
+    for (float v : {0.05f, 0.2f, 0.45f, 0.9f}) {
+      const SurfacePoint p = f.eval(u, v);
+      const double x = p.position.x, z = p.position.z, e = 1e-5;
+      // The derivatives of the wave sum by central differences (in double).
+      const double hx = (sum_of_waves(f.waves, x + e, z) - sum_of_waves(f.waves, x - e, z)) / (2 * e);
+      const double hz = (sum_of_waves(f.waves, x, z + e) - sum_of_waves(f.waves, x, z - e)) / (2 * e);
+      const glm::dvec3 want = glm::normalize(glm::dvec3(-hx, 1.0, -hz));
+      EXPECT_NEAR(glm::distance(glm::normalize(glm::dvec3(p.normal)), want), 0.0, 1e-6) << u << "," << v;
+      EXPECT_NEAR(f.gradient(x, z).x, hx, 1e-6);
+      EXPECT_NEAR(f.gradient(x, z).y, hz, 1e-6);
+      // And perpendicular to the tangents of eval() itself.
+      const Tangents t = fd_tangents(f, u, v, 1e-3f);
+      EXPECT_NEAR(glm::dot(glm::normalize(t.du), glm::normalize(p.normal)), 0.0f, 2e-3f);
+      EXPECT_NEAR(glm::dot(glm::normalize(t.dv), glm::normalize(p.normal)), 0.0f, 2e-3f);
+    }
+  }
+}
+
+TEST(HeightField, UpwardNormalsCounterClockwiseFromAbove) {
+  const HeightField f;
+  EXPECT_EQ(f.vertices().size(), 64u * 64u * 6u);
+  expect_ccw_about_normals(f);
+  const auto& vtx = f.vertices();
+  for (std::size_t k = 0; k < vtx.size(); k += 3) {
+    EXPECT_GT(vtx[k].normal.y, 0.0f);
+    EXPECT_NEAR(glm::length(vtx[k].normal), 1.0f, 1e-6f);
+    // Seen from above (+y), the triangle's projection onto the ground is CCW.
+    const glm::vec3 n = glm::cross(vtx[k + 1].position - vtx[k].position, vtx[k + 2].position - vtx[k].position);
+    EXPECT_GT(n.y, 0.0f) << "triangle " << k / 3;
+  }
+}
+
+TEST(HeightField, WavesFromTheSeed) {
+  const auto a = HeightField::dune_waves(0.25, 3.0, 4, 11), b = HeightField::dune_waves(0.25, 3.0, 4, 11);
+  const auto c = HeightField::dune_waves(0.25, 3.0, 4, 12);
+  ASSERT_EQ(a.size(), 4u);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].kx, b[k].kx);
+    EXPECT_EQ(a[k].phase, b[k].phase);
+    EXPECT_NE(a[k].phase, c[k].phase);
+    // Wavelength λ 0.6^k, within ±45° of the wind (+x).
+    EXPECT_NEAR(2 * kPi / std::hypot(a[k].kx, a[k].kz), 3.0 * std::pow(0.6, double(k)), 1e-9);
+    EXPECT_GT(a[k].kx, std::abs(a[k].kz) - 1e-12);
+  }
 }
 
 }  // namespace
