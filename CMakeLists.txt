@@ -22,6 +22,9 @@ find_package(GTest REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# OBJ files for PolygonMesh (model/host/polygon_mesh.hpp): Debian's
+# libtinyobjloader-dev installs a CMake config with tinyobjloader::tinyobjloader.
+find_package(tinyobjloader REQUIRED)
 # Debian 12's OpenImageIO CMake config names an OpenCV include directory that
 # is not installed; pkg-config describes the library without it.
 find_package(PkgConfig REQUIRED)

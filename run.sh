@@ -11,7 +11,8 @@ cd "$(dirname "$0")"
 BUILD=${BUILD:-build}
 JOBS=${JOBS:-2}
 PACKAGES=(build-essential cmake ninja-build ccache pkg-config verilator libglm-dev libgtest-dev
-          libopenimageio-dev nlohmann-json3-dev libcli11-dev zlib1g-dev libplplot-dev plplot-driver-cairo)
+          libopenimageio-dev nlohmann-json3-dev libcli11-dev zlib1g-dev libplplot-dev plplot-driver-cairo
+          libtinyobjloader-dev)
 
 install_missing() {
   local missing=()

@@ -1,10 +1,12 @@
 # Tests of the host stage: camera and transforms, tessellation, lighting,
-# scenes and triangle files; the ideal renderer; textures (pyramids, files, packing); the clipper and z-fighting scenes reach the model.
+# scenes and triangle files; the ideal renderer; textures (pyramids, files, packing); the clipper and z-fighting scenes reach the model;
+# the snakes' surfaces, OBJ meshes (test files in data/) and reaction-diffusion textures.
 rs_add_gtest(host_tests
   SOURCES
     test_camera.cpp
     test_param_surface.cpp
     test_snake_surfaces.cpp
+    test_polygon_mesh.cpp
     test_shading.cpp
     test_scenes.cpp
     test_clip_scenes.cpp
@@ -13,3 +15,4 @@ rs_add_gtest(host_tests
     test_ideal.cpp
     test_texture.cpp
   LIBS rs_host rs_model PkgConfig::OIIO)
+target_compile_definitions(host_tests PRIVATE RS_HOST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
