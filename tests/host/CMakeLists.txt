@@ -7,6 +7,7 @@ rs_add_gtest(host_tests
     test_param_surface.cpp
     test_snake_surfaces.cpp
     test_polygon_mesh.cpp
+    test_reaction_diffusion.cpp
     test_shading.cpp
     test_scenes.cpp
     test_clip_scenes.cpp
