@@ -4,6 +4,7 @@
 //   rastersim scenes
 //   rastersim bench
 //   rastersim report error-vs-runtime --scene NAME --out DIR
+//   rastersim animate --scene snakes --frames N --out DIR
 #include <CLI/CLI.hpp>
 
 #include <charconv>
@@ -31,6 +32,9 @@ bool parse_pair(const std::string& s, char sep, uint64_t& a, uint64_t& b) {
 }  // namespace
 
 int bench_main(int argc, char** argv);
+namespace rs {
+int animate_main(int argc, char** argv);
+}
 
 int main(int argc, char** argv) {
   CLI::App app{"rastersim: a cycle-accurate simulator of a fixed-function rasterizer"};
@@ -76,6 +80,9 @@ int main(int argc, char** argv) {
   auto* scenes = app.add_subcommand("scenes", "list the built-in scenes");
   auto* bench = app.add_subcommand("bench", "print performance figures (cycles per frame, simulation speed)");
   bench->allow_extras();
+  auto* animate = app.add_subcommand("animate", "render an animated scene frame by frame (see `rastersim animate --help`)");
+  animate->allow_extras();
+  animate->prefix_command();
   auto* report = app.add_subcommand("report", "write a report: error-vs-runtime (see `rastersim report NAME --help`)");
   report->allow_extras();
   report->prefix_command();
@@ -91,6 +98,15 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (*bench) return bench_main(argc, argv);
+  if (*animate) {
+    rs::install_stop_handlers();
+    try {
+      return rs::animate_main(argc - 1, argv + 1);
+    } catch (const rs::Interrupted& e) {
+      std::cerr << "\nrastersim: stopped by signal " << e.signal << "; the frames finished so far are kept\n";
+      rs::die_by_signal(e.signal);
+    }
+  }
   if (*report) {
     rs::install_stop_handlers();
     try {

@@ -1,5 +1,9 @@
 #include "host/scenes.hpp"
 
+#include "host/bezier_sweep.hpp"
+#include "host/height_field.hpp"
+#include "host/reaction_diffusion.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -18,6 +22,9 @@ struct SceneInfo {
   ClipStream (*build)(int width, int height);
   // For a scene of one tessellated surface: the scene at N x M ("NAME:NxM").
   Scene (*tessellated)(int width, int height, int N, int M) = nullptr;
+  // For an animated scene: the scene at time t seconds, and its period.
+  Scene (*at_time)(int width, int height, double t) = nullptr;
+  double period = 0.0;
 };
 
 ClipStream build_sphere(int width, int height) { return sphere_scene(width, height).Render(width, height); }
@@ -160,6 +167,7 @@ Scene phong_vs_gouraud_tessellated(int width, int height, int N, int M) {
   return phong_vs_gouraud_scene(width, height, N, M);
 }
 ClipStream build_npr(int width, int height) { return npr_scene(width, height).Render(width, height); }
+ClipStream build_snakes(int width, int height) { return snakes_scene(width, height).Render(width, height); }
 ClipStream build_transparency(int width, int height) { return transparency_scene(width, height).Render(width, height); }
 ClipStream build_textured(int width, int height) { return textured_scene(width, height).Render(width, height); }
 Scene textured_tessellated(int width, int height, int N, int M) { return textured_scene(width, height, N, M); }
@@ -215,6 +223,11 @@ constexpr SceneInfo kScenes[] = {
      "toon shading (NPR) by the shading unit: a torus and a sphere in two tones (N.L > 0.5: kd, else kd / 2) "
      "with a black outline where |N.V| < 0.2, before a pale backdrop; back faces culled",
      build_npr},
+    {"snakes",
+     "the lecture's homework: three snakes writhing on procedural sand, Bezier-swept bodies with elliptic "
+     "profiles, ellipsoid heads and eyes, Gray-Scott skins (spots, stripes, maze) shaded per pixel with white "
+     "specular; at t = 0 (`rastersim animate` for the animation, period 12 s); back faces culled",
+     build_snakes, nullptr, snakes_scene, kSnakesPeriod},
 };
 
 // A scene name, perhaps with a tessellation level: "sphere" or "sphere:256x128".
@@ -301,6 +314,18 @@ std::string scene_description(const std::string& name) {
   const SceneName sn = split_scene_name(name);
   const std::string d = find_scene(name).description;
   return sn.N ? d + "; here tessellated " + std::to_string(sn.N) + "x" + std::to_string(sn.M) : d;
+}
+
+double scene_period(const std::string& name) { return find_scene(name).period; }
+
+ClipStream build_scene_at(const std::string& name, int width, int height, double t) {
+  const SceneInfo& info = find_scene(name);
+  check_viewport(width, height);
+  if (!info.at_time) {
+    if (t != 0.0) throw std::invalid_argument("scene '" + name + "' is not animated: only t = 0");
+    return build_scene(name, width, height);
+  }
+  return info.at_time(width, height, t).Render(width, height);
 }
 
 ClipStream build_scene(const std::string& name, int width, int height) {
@@ -713,6 +738,108 @@ Scene npr_scene(int width, int height) {
   sphere.material.kd = {1.0f, 0.75f, 0.2f};
   sphere.shading = fmt::shade_mode_e::ShadeToon;
   scene.objects.push_back(sphere);
+  return scene;
+}
+
+Scene snakes_scene(int width, int height, double t) {
+  check_viewport(width, height);
+  Scene scene;
+  scene.cull_back = true;
+  scene.leave_out_unseen = true;
+  Camera& cam = scene.camera;
+  cam.wEye = {0.0f, 3.4f, 4.6f};
+  cam.wLookat = {0.0f, 0.0f, -0.1f};
+  cam.wVup = {0.0f, 1.0f, 0.0f};
+  cam.asp = static_cast<float>(width) / static_cast<float>(height);
+  cam.fov = 55.0f * std::numbers::pi_v<float> / 180.0f;
+  cam.fp = 1.0f;
+  cam.bp = 40.0f;
+  scene.light.La = {0.35f, 0.33f, 0.3f};
+  scene.light.Le = {1.0f, 0.97f, 0.9f};
+  scene.light.wLightPos = {-0.5f, 1.0f, 0.4f, 0.0f};  // the sun, high on the left
+
+  // The sand: low dunes, lit per vertex (it needs no more).
+  const auto sand = std::make_shared<HeightField>(glm::vec2(-14.0f, -20.0f), glm::vec2(28.0f, 26.0f),
+                                                  HeightField::dune_waves(0.12, 2.5, 4, 7), 56, 52);
+  Object ground;
+  ground.geometry = sand;
+  ground.material.kd = {0.86f, 0.72f, 0.48f};
+  ground.material.ka = ground.material.kd;
+  ground.material.ks = {0.0f, 0.0f, 0.0f};
+  scene.objects.push_back(ground);
+
+  // Three snakes: where each lies, which way it heads, its skin.
+  struct Snake {
+    glm::vec2 at;
+    float heading;  // radians about y
+    host::GrayScottParams skin;
+    uint32_t c0, c1;  // the skin's two colours (RGBA8, R in bits 7:0)
+    double periods[4];
+  };
+  const Snake snakes[3] = {
+      {{-2.9f, 0.6f}, 0.3f, host::gray_scott_spots(11), 0xFF1E5A2Au, 0xFF7FD8A0u, {3.0, 4.0, 6.0, 12.0}},
+      {{1.2f, -1.3f}, -0.5f, host::gray_scott_stripes(12), 0xFF20307Au, 0xFF60C8F0u, {4.0, 3.0, 12.0, 6.0}},
+      {{2.2f, 1.0f}, 2.6f, host::gray_scott_maze(13), 0xFF603018u, 0xFFE0B070u, {6.0, 12.0, 4.0, 3.0}},
+  };
+  for (size_t k = 0; k < 3; ++k) {
+    const Snake& sn = snakes[k];
+    scene.textures.push_back(std::make_shared<const host::Texture>(host::gray_scott_texture(7, sn.skin, sn.c0, sn.c1)));
+    const float ch = std::cos(sn.heading), shd = std::sin(sn.heading);
+    auto world = [&](float x, float z) { return glm::vec2(sn.at.x + ch * x - shd * z, sn.at.y + shd * x + ch * z); };
+    // The spine's control points along the body (local x from -1.5 to 1.5), each on a closed curve: a
+    // sideways swing of its own period and phase (every period divides kSnakesPeriod).
+    std::array<glm::vec3, 4> control;
+    for (int i = 0; i < 4; ++i) {
+      const double w = 2.0 * std::numbers::pi * t / sn.periods[i] + 1.7 * double(i) + double(k);
+      const float x = -2.0f + 4.0f / 3.0f * float(i) + 0.2f * float(std::sin(w));
+      const float z = (i % 2 ? 0.9f : -0.9f) * float(std::cos(w));
+      const glm::vec2 p = world(x, z);
+      control[size_t(i)] = {p.x, float(sand->height(p.x, p.y)) + 0.16f, p.y};
+    }
+    auto body = std::make_shared<BezierSweep>(control, std::array<float, 4>{0.13f, 0.20f, 0.20f, 0.16f},
+                                              std::array<float, 4>{0.17f, 0.28f, 0.28f, 0.22f},
+                                              glm::vec3(0.0f, 1.0f, 0.0f), 64, 16);
+    Object snake;
+    snake.geometry = body;
+    snake.material.ks = {0.7f, 0.7f, 0.7f};
+    snake.material.ka = {0.6f, 0.6f, 0.6f};
+    snake.material.shine = 40.0f;
+    snake.shading = fmt::shade_mode_e::ShadePhong;
+    snake.texture.combine = fmt::tex_combine_e::TexReplace;  // kd from the skin
+    snake.texture.texture = k;
+    snake.texture.filter = fmt::tex_filter_e::TexTrilinear;
+    snake.uv_scale = {3.0f, 1.0f};
+    scene.objects.push_back(snake);
+
+    // The head at the spine's end (u = 1), along its tangent; two eyes on its sides.
+    const BezierSweep::Frame f = body->frame(1.0);
+    const glm::vec3 tip(f.point), fwd(glm::normalize(glm::vec3(float(f.tangent.x), 0.0f, float(f.tangent.z))));
+    const glm::vec3 side(-fwd.z, 0.0f, fwd.x);
+    const float yaw = std::atan2(-fwd.z, fwd.x);  // +x of the head onto fwd
+    Object head;
+    head.geometry = std::make_shared<Ellipsoid>(glm::vec3(0.0f), glm::vec3(0.38f, 0.19f, 0.27f), 20, 10);
+    head.transform.rotAxis = {0.0f, 1.0f, 0.0f};
+    head.transform.rotAngle = yaw;
+    head.transform.pos = tip + 0.15f * fwd + glm::vec3(0.0f, 0.03f, 0.0f);
+    const uint32_t c = sn.c0;
+    head.material.kd = {float(c & 255) / 255.0f, float((c >> 8) & 255) / 255.0f, float((c >> 16) & 255) / 255.0f};
+    head.material.ka = head.material.kd;
+    head.material.ks = {0.7f, 0.7f, 0.7f};
+    head.material.shine = 40.0f;
+    head.shading = fmt::shade_mode_e::ShadePhong;
+    scene.objects.push_back(head);
+    for (const float s : {-1.0f, 1.0f}) {
+      Object eye;
+      eye.geometry = std::make_shared<Ellipsoid>(glm::vec3(0.0f), glm::vec3(0.065f, 0.065f, 0.065f), 8, 4);
+      eye.transform.pos = head.transform.pos + 0.18f * fwd + 0.17f * s * side + glm::vec3(0.0f, 0.09f, 0.0f);
+      eye.material.kd = {0.05f, 0.05f, 0.05f};
+      eye.material.ka = eye.material.kd;
+      eye.material.ks = {1.0f, 1.0f, 1.0f};
+      eye.material.shine = 80.0f;
+      eye.shading = fmt::shade_mode_e::ShadePhong;
+      scene.objects.push_back(eye);
+    }
+  }
   return scene;
 }
 

@@ -22,6 +22,10 @@ std::string scene_description(const std::string& name);
 // Throws std::invalid_argument for an unknown name (listing the valid ones),
 // a bad or unsupported tessellation level, or a viewport side outside 1..4096.
 ClipStream build_scene(const std::string& name, int width, int height);
+// Whether a built-in scene moves (its stream depends on the time), its
+// period in seconds (0: not animated) and its stream at time t seconds.
+double scene_period(const std::string& name);
+ClipStream build_scene_at(const std::string& name, int width, int height, double t);
 
 // The camera-based scenes as objects, for tests and tools that need the
 // world-space setup (build_scene renders these).
@@ -47,5 +51,13 @@ Scene transparency_scene(int width, int height);
 Scene phong_vs_gouraud_scene(int width, int height, int N = 16, int M = 8);
 // Toon shading (NPR): a torus and a sphere, two tones and a black outline.
 Scene npr_scene(int width, int height);
+// The lecture's homework (SEED section 10) at time t seconds: three snakes
+// on procedural sand, bodies Bezier sweeps with elliptic profiles, heads and
+// eyes ellipsoids, each body textured with its own Gray-Scott pattern and
+// shaded per pixel (textured diffuse, white Blinn-Phong specular); every
+// spine control point moves on a closed curve with its own period, so the
+// bodies writhe and the scene repeats after kSnakesPeriod seconds.
+inline constexpr double kSnakesPeriod = 12.0;
+Scene snakes_scene(int width, int height, double t = 0.0);
 
 }  // namespace rs

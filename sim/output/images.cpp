@@ -273,4 +273,46 @@ DiffSummary write_diff_heatmap_png(const std::string& path, const Frame& a, cons
   return s;
 }
 
+void write_animation_gif(const std::string& path, const std::vector<Frame>& frames, int fps) {
+  if (frames.empty()) throw std::runtime_error("cannot write " + path + ": no frames");
+  const int w = frames.front().width, h = frames.front().height;
+  const size_t n = pixel_count(path, w, h);
+  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create("gif");
+  if (!out) throw std::runtime_error("cannot write " + path + ": " + OIIO::geterror());
+  if (!out->supports("multiimage"))
+    throw std::runtime_error("cannot write " + path + ": this OpenImageIO's GIF writer writes one image only");
+  OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
+  const int rate[2] = {std::max(fps, 1), 1};
+  spec.attribute("FramesPerSecond", OIIO::TypeRational, rate);
+  spec.attribute("oiio:LoopCount", 0);  // for ever
+  std::vector<OIIO::ImageSpec> specs(frames.size(), spec);
+  std::string error;
+  errno = 0;
+  if (!out->open(path, int(specs.size()), specs.data())) {
+    const int err = errno;
+    error = "cannot write " + path + ": " + out->geterror();
+    if (err != 0) error += " (" + std::error_code(err, std::generic_category()).message() + ")";
+    throw std::runtime_error(error);
+  }
+  std::vector<uint8_t> rgb(3 * n);
+  for (size_t k = 0; k < frames.size() && error.empty(); ++k) {
+    const Frame& f = frames[k];
+    if (f.width != w || f.height != h) {
+      error = "frame " + std::to_string(k) + " is " + std::to_string(f.width) + "x" + std::to_string(f.height) +
+              ", not " + std::to_string(w) + "x" + std::to_string(h);
+      break;
+    }
+    check_plane(path, "colour", f.color.size(), n);
+    for (size_t i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c) rgb[3 * i + size_t(c)] = uint8_t((f.color[i] >> (8 * c)) & 0xFFu);
+    if (k > 0 && !out->open(path, spec, OIIO::ImageOutput::AppendSubimage)) error = out->geterror();
+    else if (!out->write_image(OIIO::TypeDesc::UINT8, rgb.data())) error = out->geterror();
+  }
+  if (!out->close() && error.empty()) error = out->geterror();
+  if (!error.empty()) {
+    std::remove(path.c_str());
+    throw std::runtime_error("cannot write " + path + ": " + error);
+  }
+}
+
 }  // namespace rs

@@ -28,6 +28,12 @@ namespace rs {
 // colour bytes are not divided by alpha on the way out.
 void write_color_png(const std::string& path, const Frame& frame);
 
+// Writes the frames' colour (RGB; every frame the size of the first) as an
+// animated GIF that a browser plays in a loop, `fps` frames a second
+// (OpenImageIO's GIF writer: each frame reduced to its own 256-colour
+// palette). A failed write leaves no file.
+void write_animation_gif(const std::string& path, const std::vector<Frame>& frames, int fps);
+
 // Writes frame.depth as a 1-channel 32-bit float TIFF holding
 // depth24 / (2^24 - 1), so 0 is the near plane and 1.0 the far one. Bits
 // 31:24 of each depth word are ignored. The file is TIFF whatever the
