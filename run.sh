@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # rastersim set-up and the two jobs of the README, on a fresh Debian 12 machine:
-#   ./run.sh demo   install what is missing, build, render the default scene with RTL and model
+#   ./run.sh demo   install what is missing, build, render the snakes (an animation and one frame
+#                   with a span's waveform) with RTL and model
 #   ./run.sh test   install what is missing, build, run the whole test suite; then build the
 #                   second attribute set (RASTERSIM_ATTRS=wide) in $BUILD-wide and run the
 #                   tests that depend on it there (ctest -L attrs)
@@ -48,9 +49,13 @@ case "${1:-}" in
     install_missing
     build --target rastersim
     mkdir -p out waves
-    "$BUILD"/sim/rastersim render --scene sphere --engine both --out out/sphere \
-      --wave waves/sphere_span.fst --wave-span auto
-    echo "open the span waveform with: gtkwave waves/sphere_span.gtkw"
+    # The lecture's homework: the writhing snakes, a short animation through the RTL and the
+    # model (every frame checked at every stream boundary), then one frame with the waveform of
+    # the span at the centre of the screen.
+    "$BUILD"/sim/rastersim animate --scene snakes --frames 8 --out out/snakes
+    "$BUILD"/sim/rastersim render --scene snakes --engine both --out out/snakes_frame0 \
+      --wave waves/snakes_span.fst --wave-span auto
+    echo "the animation: out/snakes/animation.gif; the span waveform: gtkwave waves/snakes_span.gtkw"
     ;;
   test)
     install_missing

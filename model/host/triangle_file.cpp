@@ -1,5 +1,7 @@
 #include "host/triangle_file.hpp"
 
+#include "host/reaction_diffusion.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -322,6 +324,7 @@ uint32_t parse_hex_colour(std::string_view tok, const LineContext& ctx) {
 }
 
 // texture INDEX checker LOG2W LOG2H CELL C0 C1 [levels=N] | texture INDEX file PATH [levels=N]
+// | texture INDEX gray_scott LOG2 FEED KILL DA DB DT STEPS SEED C0 C1 [levels=N]
 // (the index already checked): the texture, its source set. `path`: the triangle file's.
 host::Texture parse_texture(const std::vector<std::string_view>& tok, const LineContext& ctx, const std::string& path) {
   std::vector<std::string_view> args(tok.begin() + 2, tok.end());  // the kind and its words
@@ -349,6 +352,27 @@ host::Texture parse_texture(const std::vector<std::string_view>& tok, const Line
         ctx.fail("checker cell " + std::to_string(cell) + " not in 1.." + std::to_string(1 << max));
       const uint32_t c0 = parse_hex_colour(args[4], ctx), c1 = parse_hex_colour(args[5], ctx);
       t = host::checker_texture(lw, lh, cell, c0, c1, levels);
+    } else if (args[0] == "gray_scott") {
+      if (args.size() != 11)
+        ctx.fail("'texture INDEX gray_scott' needs 10 values (LOG2 FEED KILL DA DB DT STEPS SEED C0 C1), got " +
+                 std::to_string(args.size() - 1));
+      const int lg = parse_int(args[1], ctx, "gray_scott size log2");
+      if (lg < 1 || lg > int(fmt::TEX_LOG2_MAX))
+        ctx.fail("gray_scott size log2 " + std::to_string(lg) + " not in 1.." + std::to_string(fmt::TEX_LOG2_MAX));
+      host::GrayScottParams gp;
+      float* const fields[5] = {&gp.feed, &gp.kill, &gp.diffusion_a, &gp.diffusion_b, &gp.dt};
+      const char* const names[5] = {"feed", "kill", "diffusion_a", "diffusion_b", "dt"};
+      for (int k = 0; k < 5; ++k) {
+        const double x = parse_number(args[size_t(2 + k)], ctx, std::string("gray_scott ") + names[k]);
+        if (!(x >= 0.0 && x <= 2.0)) ctx.fail(std::string("gray_scott ") + names[k] + " " + printable(args[size_t(2 + k)]) + " not in [0, 2]");
+        *fields[k] = float(x);
+      }
+      gp.steps = parse_int(args[7], ctx, "gray_scott steps");
+      if (gp.steps < 0 || gp.steps > 1000000) ctx.fail("gray_scott steps " + std::to_string(gp.steps) + " not in 0..1000000");
+      const int seed = parse_int(args[8], ctx, "gray_scott seed");
+      if (seed < 0) ctx.fail("gray_scott seed " + std::to_string(seed) + " is negative");
+      gp.seed = uint64_t(seed);
+      t = host::gray_scott_texture(lg, gp, parse_hex_colour(args[9], ctx), parse_hex_colour(args[10], ctx), levels);
     } else if (args[0] == "file") {
       if (args.size() != 2)
         ctx.fail("'texture INDEX file' needs one PATH (no blanks), got " + std::to_string(args.size() - 1) + " words");
@@ -356,7 +380,7 @@ host::Texture parse_texture(const std::vector<std::string_view>& tok, const Line
       const std::filesystem::path file = p.is_absolute() ? p : std::filesystem::path(path).parent_path() / p;
       t = host::load_texture(file.string(), levels);
     } else {
-      ctx.fail("unknown texture kind " + in_quotes(args[0]) + " (expected checker or file)");
+      ctx.fail("unknown texture kind " + in_quotes(args[0]) + " (expected checker, gray_scott or file)");
     }
   } catch (const host::TextureError& e) {
     ctx.fail(printable(e.what()));
@@ -374,7 +398,7 @@ std::string texture_words(size_t i, const host::Texture& t) {
   const std::string name = "texture " + std::to_string(i) + " (" + std::to_string(1 << t.log2_w) + " x " +
                            std::to_string(1 << t.log2_h) + ")";
   const std::string& s = t.source;
-  if (s.rfind("checker ", 0) == 0) return s;
+  if (s.rfind("checker ", 0) == 0 || s.rfind("gray_scott ", 0) == 0) return s;
   if (s.rfind("file ", 0) == 0) {
     std::string file = s.substr(5), tail;
     const size_t lv = file.rfind(" levels=");

@@ -497,6 +497,42 @@ TEST_F(FramesCli, PhongVsGouraudSceneStats) {
   EXPECT_GE(st["units"]["rs_shading"]["busy_cycles"].get<uint64_t>(), p["fragments"].get<uint64_t>());
 }
 
+// rastersim animate on the snakes: every frame bit exact, numbered PNGs, a
+// GIF of as many frames; the frames move (t and t + period/2 differ) and the
+// scene repeats with its period (t = 0 and t = 12 s give the same picture).
+TEST_F(FramesCli, AnimateSnakesWritesFramesAndAGifAndRepeatsWithItsPeriod) {
+  const Cmd r = rastersim("animate --scene snakes --frames 3 --dt 6 --size 160x120 --out " + q(out.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("bit exact: yes"), std::string::npos) << r.out;
+  const json st = read_json(out / "stats.json");
+  EXPECT_EQ(st["bit_exact"], true);
+  ASSERT_EQ(st["frame_stats"].size(), 3u);
+  for (const json& f : st["frame_stats"]) {
+    EXPECT_EQ(f["bit_exact"], true);
+    EXPECT_GT(f["cycles"].get<uint64_t>(), 0u);
+    EXPECT_GE(f["cycles"].get<uint64_t>(), f["structural_bound_cycles"].get<uint64_t>());
+  }
+  const Image f0 = read_image(out / "frame_0000.png"), f1 = read_image(out / "frame_0001.png"),
+              f2 = read_image(out / "frame_0002.png");
+  ASSERT_EQ(f0.u8.size(), size_t(160 * 120 * 4));
+  EXPECT_NE(f0.u8, f1.u8) << "half a period later the snakes are elsewhere";
+  EXPECT_EQ(f0.u8, f2.u8) << "a whole period later the same picture";
+  auto gif = OIIO::ImageInput::open((out / "animation.gif").string());
+  ASSERT_TRUE(gif) << OIIO::geterror();
+  int subimages = 0;
+  while (gif->seek_subimage(subimages, 0)) ++subimages;
+  EXPECT_EQ(subimages, 3);
+  ASSERT_TRUE(gif->seek_subimage(0, 0));
+  EXPECT_EQ(gif->spec().width, 160);
+  gif->close();
+  // A scene that does not move is refused, and nothing is written.
+  const fs::path other = out.parent_path() / "still";
+  const Cmd still = rastersim("animate --scene sphere --frames 2 --out " + q(other.string()));
+  EXPECT_EQ(still.code, 2) << still.out;
+  EXPECT_NE(still.out.find("not animated"), std::string::npos) << still.out;
+  EXPECT_FALSE(fs::exists(other));
+}
+
 TEST_F(FramesCli, HelpAndScenes) {
   const Cmd h = rastersim("--help");
   EXPECT_EQ(h.code, 0) << h.out;

@@ -89,7 +89,7 @@ TEST(GrayScott, DeterministicForASeed) {
   ASSERT_EQ(t1.levels.size(), 7u);  // 64 x 64 .. 1 x 1
   EXPECT_EQ(t1.log2_w, 6);
   EXPECT_EQ(t1.log2_h, 6);
-  EXPECT_TRUE(t1.source.empty());
+  EXPECT_EQ(t1.source.rfind("gray_scott 6 ", 0), 0u) << t1.source;  // a triangle file names it
   EXPECT_EQ(t1.levels[0].texels, t2.levels[0].texels);
   EXPECT_NE(t1.levels[0].texels, t3.levels[0].texels);
 }

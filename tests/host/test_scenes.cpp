@@ -43,7 +43,7 @@ TEST(Scenes, Registry) {
   const auto names = scene_names();
   EXPECT_EQ(names,
             (std::vector<std::string>{"sphere", "fill", "fan", "mesh", "clip-stress", "subpixel", "zfight", "textured",
-                                      "mipmap-plane", "transparency", "phong-vs-gouraud", "npr"}));
+                                      "mipmap-plane", "transparency", "phong-vs-gouraud", "npr", "snakes"}));
   EXPECT_EQ(default_scene_name(), "sphere");
   for (const auto& n : names) {
     EXPECT_FALSE(scene_description(n).empty());

@@ -1,5 +1,6 @@
 // Triangle files: bit-exact round trips and one test per malformed input.
 #include "host/scenes.hpp"
+#include "host/reaction_diffusion.hpp"
 #include "host/triangle_file.hpp"
 
 #include <gtest/gtest.h>
@@ -943,6 +944,40 @@ TEST(TriangleFile, LightAndViewGroupsReadAndRoundTrip) {
     ADD_FAILURE() << "accepted a light component of 2";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("vertex 0 light 0 = 2 outside [-1, 1]"), std::string::npos) << e.what();
+  }
+  fs::remove(bad);
+}
+
+}  // namespace
+}  // namespace rs
+
+namespace rs {
+namespace {
+
+// A Gray-Scott texture line reads as the texture gray_scott_texture() makes
+// and writes back as the same line; bad values name the line.
+TEST(TriangleFile, GrayScottTextureLineReadsAndRoundTrips) {
+  const std::string path =
+      write_text("gs", "viewport 8 8\ntexture 0 gray_scott 5 0.0545 0.062 1 0.5 1 300 4 ff000000 ffffffff\n"
+                       "draw tex=replace texture=0\n" + std::string(kTri) + "\n");
+  const ClipStream s = read_triangle_file(path);
+  fs::remove(path);
+  ASSERT_EQ(s.textures.size(), 1u);
+  host::GrayScottParams p = host::gray_scott_stripes(4, 300);
+  const host::Texture want = host::gray_scott_texture(5, p, 0xff000000u, 0xffffffffu);
+  EXPECT_EQ(s.textures[0]->levels[0].texels, want.levels[0].texels);
+  EXPECT_EQ(s.textures[0]->source, want.source);
+  const std::string out = scratch("gs_rt");
+  write_triangle_file(out, s);
+  const ClipStream r = read_triangle_file(out);
+  fs::remove(out);
+  EXPECT_EQ(r.textures.at(0)->levels[0].texels, want.levels[0].texels);
+  const std::string bad = write_text("gs_bad", "viewport 8 8\ntexture 0 gray_scott 5 0.05 0.06 1 0.5 1 300 4 ff000000\n");
+  try {
+    read_triangle_file(bad);
+    ADD_FAILURE() << "accepted a gray_scott line without its second colour";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":2: 'texture INDEX gray_scott' needs 10 values"), std::string::npos) << e.what();
   }
   fs::remove(bad);
 }
