@@ -99,6 +99,7 @@ ClipStream Scene::Render(int width, int height) const {
     ds.tex = obj.texture;
     ds.blend = obj.blend;
     ds.depth_write = obj.depth_write;
+    if (obj.cull) ds.cull = *obj.cull;
     ds.shade = shade_draw(obj, light);
     if (!(out.draws.back().state == ds)) {
       if (out.draws.back().first == out.tris.size()) out.draws.back().state = ds;

@@ -10,6 +10,7 @@
 #include "host/transform.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,8 @@ struct Object {
   // depth writes off, drawn after the opaque ones, back to front.
   BlendDraw blend;
   bool depth_write = true;
+  // Face culling of this object's draw; empty: the scene's (Scene::cull_back).
+  std::optional<fmt::cull_mode_e> cull;
   // Shading: Gouraud (the lecture's GouraudShader: lit per vertex), or per
   // pixel, Phong or toon (the PhongShader hands N, L and V on; the hardware's
   // shading unit lights each fragment with the material and the scene's
