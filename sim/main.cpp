@@ -41,7 +41,9 @@ int main(int argc, char** argv) {
   double stall_in = 0, stall_out = 0;
   auto* render = app.add_subcommand("render", "render a scene or a triangle file with the RTL, the model or both");
   auto* scene_opt =
-      render->add_option("--scene", opt.scene, "built-in scene (see `rastersim scenes`)")->default_val("sphere");
+      render->add_option("--scene", opt.scene, "built-in scene (see `rastersim scenes`) or a scene file (.json)")
+          ->default_val("sphere");
+  render->add_option("--time", opt.time, "render a scene file at this time, in seconds")->default_val(0.0);
   render->add_option("--triangles", opt.triangles, "render this triangle file instead of a scene")
       ->check(CLI::ExistingFile)
       ->excludes(scene_opt);

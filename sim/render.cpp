@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "host/scene_file.hpp"
 #include "host/scenes.hpp"
 #include "host/triangle_file.hpp"
 #include "interrupt.hpp"
@@ -277,6 +278,9 @@ int run_render(const RenderOptions& opt) {
         stream.width = opt.width;
         stream.height = opt.height;
       }
+    } else if (is_scene_file_name(opt.scene)) {
+      stream = instantiate(load_scene_file(opt.scene), opt.time, opt.width, opt.height, opt.scene)
+                   .Render(opt.width, opt.height);
     } else {
       stream = build_scene(opt.scene, opt.width, opt.height);
     }

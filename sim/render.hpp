@@ -13,6 +13,7 @@ namespace rs {
 struct RenderOptions {
   std::string scene = "sphere";
   std::string triangles;          // --triangles FILE instead of a scene
+  double time = 0.0;             // --time T: a scene file at T seconds
   std::string engine = "both";    // rtl | model | both
   std::string out_dir;
   bool overwrite = false;         // --overwrite: replace an --out folder that holds other files too
