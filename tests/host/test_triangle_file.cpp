@@ -422,7 +422,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"colour_seven_digits", texture_texts()[16].c_str(), 2, "checker colour 'fffffff' is not 8 hex digits"},
         BadCase{"colour_with_0x", texture_texts()[17].c_str(), 2, "checker colour '0xff0000' is not 8 hex digits"},
         BadCase{"texture_kind_unknown", texture_texts()[18].c_str(), 2,
-                "unknown texture kind 'noise' (expected checker or file)"},
+                "unknown texture kind 'noise' (expected checker, gray_scott or file)"},
         BadCase{"checker_too_few", texture_texts()[19].c_str(), 2,
                 "'texture INDEX checker' needs 5 values (LOG2W LOG2H CELL C0 C1), got 4"},
         BadCase{"checker_too_wide", texture_texts()[20].c_str(), 2, "checker width log2 12 not in 0..11"},
