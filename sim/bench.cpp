@@ -75,7 +75,8 @@ int bench_main(int argc, char** argv) {
   CLI::App app{"rastersim bench: cycles per frame, simulation speed"};
   std::string json_path;
   std::vector<std::string> scenes = {"sphere",   "sphere:64x32", "sphere:256x128", "subpixel", "fill",
-                                     "fan",      "mesh",         "clip-stress",    "zfight"};
+                                     "fan",      "mesh",         "clip-stress",    "zfight",   "textured",
+                                     "phong-vs-gouraud", "transparency", "snakes"};
   int width = 640, height = 480;
   app.add_option("--json", json_path, "also write the figures as JSON");
   app.add_option("--scenes", scenes, "scenes to measure");
@@ -166,8 +167,15 @@ int bench_main(int argc, char** argv) {
                    {"draw_cycles_per_second", dcs * 1e6},
                    {"sim_cycles_per_second", mcs * 1e6},
                    {"model_fragments_per_second", mfs * 1e6},
+                   {"model_seconds", model_s},
                    {"clipper", clip_json(clip_rows.back().c, clip_rows.back().t)}});
   }
+  for (const auto& e : out)
+    if (e["scene"] == "snakes")
+      std::printf("\nsnakes (the lecture's homework, one frame at t = 0): RTL %.3f s a frame (clear and draw; goal at most "
+                  "1 s), %.4f cycles per bound (goal at most 1.10), the model %.3f s\n",
+                  e["clear_seconds"].get<double>() + e["draw_seconds"].get<double>(), e["cycles_per_bound"].get<double>(),
+                  e["model_seconds"].get<double>());
   std::printf(
       "\ncycles: the draw's; draw Mc/s: its cycles over its time; sim Mc/s: clear and draw cycles over their time.\n"
       "bound = max(fragments, rows, triangles). Goal: at most 1.02 cycles per fragment on large triangles (fill);\n"
