@@ -27,6 +27,7 @@
 #include "output/images.hpp"
 #include "output/progress.hpp"
 #include "output/stats.hpp"
+#include "report/common.hpp"
 #include "stage_checker.hpp"
 
 namespace rs {
@@ -80,14 +81,7 @@ int animate_main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   int W = 0, H = 0;
-  {
-    char x = 0;
-    std::istringstream in(size);
-    if (!(in >> W >> x >> H) || x != 'x' || !in.eof() || W < 1 || H < 1 || W > 4096 || H > 4096) {
-      std::cerr << "rastersim: error: --size " << size << ": want WxH with each of W, H in 1..4096\n";
-      return 2;
-    }
-  }
+  if (!report::parse_viewport(size, W, H)) return 2;
   double period = 0.0;
   try {
     period = scene_period(scene);

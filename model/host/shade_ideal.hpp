@@ -63,4 +63,15 @@ inline Ref ref_shade(const shade_state_t& st, const shade_vec_t& n, const shade_
   return r;
 }
 
+// Where the stated bound (README "The shading unit") does not judge a fragment:
+// toon within kToonMargin of a threshold (the Q1.16 N.L and |N.V| may decide
+// either way), Phong with |L + V| below kHMin (H ill-conditioned near L = -V).
+inline constexpr double kToonMargin = 1.0 / double(int64_t(1) << fmt::SHADE_NL_FRAC_BITS);
+inline constexpr double kHMin = 0x1p-8;
+inline bool judged(const Ref& r, shade_mode_e mode) {
+  if (mode == shade_mode_e::ShadeToon)
+    return std::fabs(r.nl - 0.5) >= kToonMargin && std::fabs(std::fabs(r.nv) - 0.2) >= kToonMargin;
+  return r.hl >= kHMin;
+}
+
 }  // namespace rs::shade_ref

@@ -163,9 +163,7 @@ void measure(const Recorder& rec, int W, int H, CaseRun& r) {
     const frag_t& f = rec.shade_in[i];
     const ShadeVectors d = shade_vectors(f);
     const shade_ref::Ref ref = shade_ref::ref_shade(rec.state.shade, d.n, d.l, d.v, pack_rgba8(f));
-    const bool toon = rec.state.shade.mode == shade_mode_e::ShadeToon;
-    if (toon && (std::fabs(ref.nl - 0.5) < 0x1p-16 || std::fabs(std::fabs(ref.nv) - 0.2) < 0x1p-16)) continue;
-    if (!toon && ref.hl < 0x1p-8) continue;  // L within 0.2 degrees of -V: no bound
+    if (!shade_ref::judged(ref, rec.state.shade.mode)) continue;  // outside the stated bound's reach
     const uint32_t out = pack_rgba8(rec.shade_out[i]);
     for (int c = 0; c < 3; ++c) {
       const double e = std::fabs(double(shade_ref::chan(out, c)) - ref.c[size_t(c)]);

@@ -24,12 +24,6 @@ namespace {
 
 using fmt::blend_factor_e;
 
-int unit_index(const char* name) {
-  for (int i = 0; i < fmt::NUM_TAP_UNITS; ++i)
-    if (std::string(fmt::TAP_UNITS[i].name) == name) return i;
-  return -1;
-}
-
 // A rectangle of pixels [x0, x1) x [y0, y1) of a w x h viewport as two
 // triangles of one constant colour (8-bit channels, so that the colour rows
 // interpolate to exactly these values), at depth z (NDC).

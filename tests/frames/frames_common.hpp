@@ -89,6 +89,13 @@ inline Result run_rtl_checked(const Input& in, const StallPlan& stalls = {}) {
   return r;
 }
 
+// The index of a tap_unit line of rs_formats.def by its unit's name, -1 if none.
+inline int unit_index(const char* name) {
+  for (int i = 0; i < fmt::NUM_TAP_UNITS; ++i)
+    if (std::string(fmt::TAP_UNITS[size_t(i)].name) == name) return i;
+  return -1;
+}
+
 // A stall plan of input gaps and output stalls with a seed.
 inline StallPlan stalls_of(double input_gap, double output_stall, uint32_t seed) {
   StallPlan p;

@@ -24,12 +24,6 @@ namespace {
 
 using fmt::shade_mode_e;
 
-int unit_index(const char* name) {
-  for (int i = 0; i < fmt::NUM_TAP_UNITS; ++i)
-    if (std::string(fmt::TAP_UNITS[i].name) == name) return i;
-  return -1;
-}
-
 // The textured sphere lit per pixel, kd from the texture unit.
 ClipStream textured_phong(int w, int h) {
   Scene sc = textured_scene(w, h);
@@ -93,11 +87,10 @@ TEST(FramesShade, ShadedFragmentsMeetTheSpecOnTheirInterpolatedInputs) {
       const uint32_t out = pack_rgba8(f.out);
       ASSERT_EQ(out >> 24, pack_rgba8(f.in) >> 24) << "alpha passes";
       const bool toon = f.state.shade.mode == shade_mode_e::ShadeToon;
-      if (toon && (std::fabs(r.nl - 0.5) < 0x1p-16 || std::fabs(std::fabs(r.nv) - 0.2) < 0x1p-16)) {
-        ++near_threshold;  // either way, as stated
+      if (!shade_ref::judged(r, f.state.shade.mode)) {
+        near_threshold += toon;  // either way, as stated (Phong: L within 0.2 degrees of -V, no bound)
         continue;
       }
-      if (!toon && r.hl < 0x1p-8) continue;  // L within 0.2 degrees of -V: no bound stated
       for (int c = 0; c < 3; ++c) {
         const double e = std::fabs(double(shade_ref::chan(out, c)) - r.c[size_t(c)]);
         ++n;

@@ -34,9 +34,7 @@ constexpr double kRsqrtBound = 0x1p-25;                      // |y1 sqrt(sq) 2^-
 constexpr double kCompBound = 0x1p-25 + 0x1p-25;             // a normalized component, absolute
 constexpr double kDotBound = 0x1p-22;                        // N.L, N.V, absolute
 const double kLog2Bound = std::exp2(-18.4);                  // log2 of an integer, absolute
-constexpr double kToonMargin = 0x1p-16;                      // toon: either way within this of a threshold
 constexpr double kPhongBound = 0.75;                         // |out - 255 c| in LSBs, |L + V| >= 2^-8
-constexpr double kHMin = 0x1p-8;                             // |L + V| below which H is ill-conditioned
 
 shade_vec_t vec(int64_t x, int64_t y, int64_t z) {
   shade_vec_t v;
