@@ -27,6 +27,7 @@
 #include "output/images.hpp"
 #include "output/progress.hpp"
 #include "output/stats.hpp"
+#include "render.hpp"
 #include "report/common.hpp"
 #include "stage_checker.hpp"
 
@@ -57,6 +58,7 @@ struct FrameResult {
   double t = 0.0;
   uint64_t triangles = 0, fragments = 0, cycles = 0, bound = 0;
   double rtl_seconds = 0.0, model_seconds = 0.0;
+  nlohmann::json left_out;  // what the host left out of the frame's stream
   bool bit_exact = true;
   std::string mismatch;
 };
@@ -116,6 +118,7 @@ int animate_main(int argc, char** argv) {
       FrameResult r;
       r.t = k * dt;
       const ClipStream stream = build_scene_at(scene, W, H, r.t);
+      r.left_out = left_out_json(stream);
       const fmt::cfg_t cfg = make_cfg(stream);
       const auto beats = to_hardware(stream, cfg);
       const host::TexPacking tex = texture_packing(stream);
@@ -197,7 +200,8 @@ int animate_main(int argc, char** argv) {
                           {"cycles", r.cycles},
                           {"structural_bound_cycles", r.bound},
                           {"rtl_seconds", r.rtl_seconds},
-                          {"model_seconds", r.model_seconds}};
+                          {"model_seconds", r.model_seconds},
+                          {"left_out", r.left_out}};
       if (use_model && use_rtl) e["bit_exact"] = r.bit_exact;
       if (!r.mismatch.empty()) e["mismatch"] = r.mismatch;
       jf.push_back(e);

@@ -125,6 +125,18 @@ nlohmann::json counts_json(const CoreCounts& c) {
           {"fragments_shaded", c.shaded}};
 }
 
+}  // namespace
+
+nlohmann::json left_out_json(const ClipStream& s) {
+  return {{"objects", s.objects_left_out},
+          {"triangles", s.triangles_left_out},
+          {"textures", s.textures_left_out},
+          {"texels", s.texels_left_out},
+          {"texture_load_cycles_saved", s.texels_left_out + s.textures_left_out}};
+}
+
+namespace {
+
 void write_frame(OutputDir& out, const Frame& f) {
   write_color_png(out.path("color.png"), f);
   write_depth(out.path("depth.tif"), f);
@@ -310,6 +322,7 @@ int run_render(const RenderOptions& opt) {
     stats["engine"] = opt.engine;
     stats["width"] = stream.width;
     stats["height"] = stream.height;
+    stats["left_out"] = left_out_json(stream);
     const bool use_model = opt.engine != "rtl";
     const bool use_rtl = opt.engine != "model";
 

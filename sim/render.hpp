@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "core_sim.hpp"
 
 namespace rs {
@@ -25,6 +27,15 @@ struct RenderOptions {
   StallPlan stalls;               // --stall-in P --stall-out P
   bool quiet = false;
 };
+
+// What the host left out of a stream (stats.json's "left_out"): objects
+// wholly outside the view and their triangles, never sent; textures no draw
+// uses and their texels, never loaded, each texel and each descriptor a
+// clock of the texture load saved (texture_load_cycles_saved, exact: the
+// load comes before the draw). What the triangles left out would have cost
+// depends on what else the pipeline does meanwhile: `rastersim report
+// cycles` measures it with a run that sends them.
+nlohmann::json left_out_json(const ClipStream& s);
 
 // Runs the job; returns the process exit code (0 ok, 1 bad input, 3 RTL and model differ, 4 watchdog,
 // 5 an RTL assertion fired).

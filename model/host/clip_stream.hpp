@@ -144,9 +144,13 @@ struct ClipStream {
   // The textures the draws name (TexDraw::texture), at most TEX_DESCS: loaded
   // into texel memory before the stream is drawn, texture i as descriptor i.
   std::vector<std::shared_ptr<const host::Texture>> textures;
-  // What the host left out, not sent (Scene::leave_out_unseen): objects wholly outside the view.
+  // What the host left out, not sent: objects wholly outside the view
+  // (Scene::leave_out_unseen) with their triangles, and textures no draw
+  // uses (leave_out_unused_textures) with their texels, one load clock each.
   size_t objects_left_out = 0;
   size_t triangles_left_out = 0;
+  size_t textures_left_out = 0;
+  size_t texels_left_out = 0;
 
   // The state of the first draw (made if there is none): the whole stream's
   // state for a stream of one draw.

@@ -107,7 +107,30 @@ ClipStream Scene::Render(int width, int height) const {
     }
     obj.Draw(state, out);
   }
+  leave_out_unused_textures(out);
   return out;
+}
+
+void leave_out_unused_textures(ClipStream& s) {
+  std::vector<bool> used(s.textures.size(), false);
+  for (const Draw& d : s.draws)
+    if (d.state.tex.combine != fmt::tex_combine_e::TexOff && d.state.tex.texture < used.size())
+      used[d.state.tex.texture] = true;
+  std::vector<size_t> index(s.textures.size());
+  std::vector<std::shared_ptr<const host::Texture>> kept;
+  for (size_t i = 0; i < s.textures.size(); ++i) {
+    index[i] = kept.size();
+    if (used[i]) {
+      kept.push_back(s.textures[i]);
+    } else if (s.textures[i]) {
+      ++s.textures_left_out;
+      for (const host::TexLevel& l : s.textures[i]->levels) s.texels_left_out += size_t(l.w) * size_t(l.h);
+    }
+  }
+  for (Draw& d : s.draws)
+    if (d.state.tex.combine != fmt::tex_combine_e::TexOff && d.state.tex.texture < used.size())
+      d.state.tex.texture = index[d.state.tex.texture];
+  s.textures = std::move(kept);
 }
 
 }  // namespace rs

@@ -63,7 +63,8 @@ struct Scene {
   // texture coordinates, normals, ...) get no work in the hardware and none
   // in the simulation. Empty: every row of the build's table.
   std::vector<std::string> attrs = gouraud_attrs();
-  // The textures the objects name, as the stream's (ClipStream::textures).
+  // The textures the objects name (Object::texture.texture indexes them); the
+  // stream takes those a draw of it uses (leave_out_unused_textures).
   std::vector<std::shared_ptr<const host::Texture>> textures;
 
   // Fills the render state (wEye, V, P, light) and draws every object, in
@@ -71,6 +72,12 @@ struct Scene {
   // ratio is taken as it is; set camera.asp = width / height beforehand.
   ClipStream Render(int width, int height) const;
 };
+
+// Leaves out of the stream the textures none of its draws uses (objects
+// left out by leave_out_unseen, or textures no object names): they are not
+// loaded into texel memory. The kept ones keep their order and the draws'
+// indices follow them; ClipStream counts what was left out.
+void leave_out_unused_textures(ClipStream& s);
 
 // Whether the sphere (centre, radius, world space) lies wholly outside one
 // plane of the view volume of the projection-view matrix PV (x, y, z in

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -137,6 +139,20 @@ std::vector<uint32_t> gray_scott_colours(const GrayScottField& field, uint32_t c
 }
 
 Texture gray_scott_texture(int log2_size, const GrayScottParams& p, uint32_t c0, uint32_t c1, int levels) {
+  // What a triangle file's texture line says to make it again (floats as %.9g: each reads back exactly).
+  char words[256];
+  std::snprintf(words, sizeof words, "gray_scott %d %.9g %.9g %.9g %.9g %.9g %d %llu %08x %08x", log2_size,
+                double(p.feed), double(p.kill), double(p.diffusion_a), double(p.diffusion_b), double(p.dt), p.steps,
+                (unsigned long long)p.seed, unsigned(c0), unsigned(c1));
+  // The words name every input, so they key a cache of the textures made
+  // so far: an animation makes its skins once, not once a frame.
+  const std::string key = std::string(words) + " " + std::to_string(levels);
+  static std::mutex mutex;
+  static std::map<std::string, Texture> made;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (auto it = made.find(key); it != made.end()) return it->second;
+  }
   Texture t = procedural_texture(
       log2_size, log2_size,
       [&](int w, int h) {
@@ -145,15 +161,11 @@ Texture gray_scott_texture(int log2_size, const GrayScottParams& p, uint32_t c0,
         return gray_scott_colours(f, c0, c1);
       },
       levels);
-  // What a triangle file's texture line says to make it again (floats as %.9g: each reads back exactly).
-  char words[256];
-  std::snprintf(words, sizeof words, "gray_scott %d %.9g %.9g %.9g %.9g %.9g %d %llu %08x %08x", log2_size,
-                double(p.feed), double(p.kill), double(p.diffusion_a), double(p.diffusion_b), double(p.dt), p.steps,
-                (unsigned long long)p.seed, unsigned(c0), unsigned(c1));
   t.source = words;
   const size_t full = size_t(log2_size + 1);
   if (t.levels.size() < full) t.source += " levels=" + std::to_string(t.levels.size());
-  return t;
+  const std::lock_guard<std::mutex> lock(mutex);
+  return made.emplace(key, std::move(t)).first->second;
 }
 
 }  // namespace rs::host

@@ -60,8 +60,10 @@ void gray_scott_run(GrayScottField& field, const GrayScottParams& p, int steps);
 std::vector<uint32_t> gray_scott_colours(const GrayScottField& field, uint32_t c0, uint32_t c1);
 
 // A 2^log2_size square texture: seed from p.seed, p.steps steps, the ramp
-// from c0 to c1; `levels` as make_texture. Its source is empty (a triangle
-// file cannot name it).
+// from c0 to c1; `levels` as make_texture. Its source is the triangle
+// file's "gray_scott ..." words that make it again. Made once per process
+// for given inputs (a cache keyed by those words): the frames of an
+// animation share their skins.
 Texture gray_scott_texture(int log2_size, const GrayScottParams& p, uint32_t c0, uint32_t c1, int levels = 0);
 
 }  // namespace rs::host

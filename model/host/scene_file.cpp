@@ -320,7 +320,13 @@ void read_object(const Reader& r, const json& j, const std::string& p, const Sce
   read_geometry(r, r.required(j, p, "geometry"), join(p, "geometry"), scene.base_dir, o.geometry);
   o.tessellation = default_tessellation(o.geometry.kind);
   r.optional(j, p, "tessellation", [&](const json& v, const std::string& q) {
-    if (!v.is_array() || v.size() != 2) r.fail(q, "expected an array [N, M] of 2 integers, got " + a_type(v));
+    if (v.is_string() && v.get<std::string>() == "auto") {
+      if (o.geometry.kind == GeometryDesc::Kind::Mesh) r.fail(q, "a mesh has no tessellation to choose");
+      o.tessellation_auto = true;
+      return;
+    }
+    if (!v.is_array() || v.size() != 2)
+      r.fail(q, "expected an array [N, M] of 2 integers or \"auto\", got " + a_type(v));
     for (std::size_t i = 0; i < 2; ++i) o.tessellation[i] = r.integer(v[i], at(q, i), 1, 4096);
   });
   r.optional(j, p, "transform", [&](const json& v, const std::string& q) {
@@ -397,7 +403,8 @@ void read_object(const Reader& r, const json& j, const std::string& p, const Sce
 SceneDesc read_scene(const Reader& r, const json& j, const std::string& base) {
   SceneDesc d;
   d.base_dir = base;
-  r.object(j, "", {"camera", "light", "textures", "objects", "cull_back", "leave_out_unseen", "attrs"});
+  r.object(j, "", {"camera", "light", "textures", "objects", "cull_back", "leave_out_unseen", "attrs",
+                   "auto_tessellation"});
   r.optional(j, "", "camera", [&](const json& v, const std::string& q) { read_camera(r, v, q, d.camera); });
   r.optional(j, "", "light", [&](const json& v, const std::string& q) { read_light(r, v, q, d.light); });
   r.optional(j, "", "textures", [&](const json& v, const std::string& q) {
@@ -416,6 +423,17 @@ SceneDesc read_scene(const Reader& r, const json& j, const std::string& base) {
     if (!v.is_array()) r.fail(q, "expected an array of strings, got " + a_type(v));
     d.attrs.clear();
     for (std::size_t i = 0; i < v.size(); ++i) d.attrs.push_back(r.string(v[i], at(q, i)));
+  });
+  r.optional(j, "", "auto_tessellation", [&](const json& v, const std::string& q) {
+    ViewTessellation& a = d.auto_tessellation;
+    r.object(v, q, {"edge_pixels", "min", "max"});
+    r.optional(v, q, "edge_pixels", [&](const json& x, const std::string& k) {
+      a.edge_pixels = r.number(x, k, "> 0 (pixels)", positive);
+    });
+    r.optional(v, q, "min", [&](const json& x, const std::string& k) { a.min = r.integer(x, k, 1, 4096); });
+    r.optional(v, q, "max", [&](const json& x, const std::string& k) { a.max = r.integer(x, k, 1, 4096); });
+    if (a.max < a.min)
+      r.fail(join(q, "max"), "expected max >= min (" + std::to_string(a.min) + "), got " + std::to_string(a.max));
   });
   return d;
 }
@@ -476,7 +494,8 @@ json geometry_json(const GeometryDesc& g) {
 json object_json(const ObjectDesc& o) {
   json j;
   j["geometry"] = geometry_json(o.geometry);
-  j["tessellation"] = o.tessellation;
+  if (o.tessellation_auto) j["tessellation"] = "auto";
+  else j["tessellation"] = o.tessellation;
   const TransformDesc& t = o.transform;
   j["transform"] = {{"scale", vec_json(t.scale)}, {"position", vec_json(t.position)}, {"axis", vec_json(t.axis)},
                     {"angle", t.angle}};
@@ -594,20 +613,21 @@ Scene instantiate(const SceneDesc& d, double t, int width, int height, const std
     const std::string key = "objects[" + std::to_string(i) + "]";
     const auto [N, M] = od.tessellation;
     Object obj;
+    std::shared_ptr<ParamSurface> surface;  // the geometry, unless a mesh
     try {
       using K = GeometryDesc::Kind;
       const GeometryDesc& g = od.geometry;
       switch (g.kind) {
-        case K::Sphere: obj.geometry = std::make_shared<Sphere>(f3(g.sphere.center), float(g.sphere.radius), N, M); break;
-        case K::Torus: obj.geometry = std::make_shared<Torus>(float(g.torus.R), float(g.torus.r), N, M); break;
+        case K::Sphere: surface = std::make_shared<Sphere>(f3(g.sphere.center), float(g.sphere.radius), N, M); break;
+        case K::Torus: surface = std::make_shared<Torus>(float(g.torus.R), float(g.torus.r), N, M); break;
         case K::Ellipsoid:
-          obj.geometry = std::make_shared<Ellipsoid>(f3(g.ellipsoid.center), f3(g.ellipsoid.radii), N, M);
+          surface = std::make_shared<Ellipsoid>(f3(g.ellipsoid.center), f3(g.ellipsoid.radii), N, M);
           break;
         case K::Flag: {
           double phase = g.flag.phase / 180.0 * kPi;
           if (od.animation.wave_period > 0.0) phase += 2.0 * kPi * periodic_turns(t, od.animation.wave_period);
-          obj.geometry = std::make_shared<Flag>(float(g.flag.W), float(g.flag.H), float(g.flag.D), float(g.flag.K),
-                                                float(phase), N, M);
+          surface = std::make_shared<Flag>(float(g.flag.W), float(g.flag.H), float(g.flag.D), float(g.flag.K),
+                                           float(phase), N, M);
           break;
         }
         case K::BezierSweep: {
@@ -625,18 +645,19 @@ Scene instantiate(const SceneDesc& d, double t, int width, int height, const std
             rn[k] = float(b.radius_n[k]);
             rb[k] = float(b.radius_b[k]);
           }
-          obj.geometry = std::make_shared<BezierSweep>(control, rn, rb, f3(b.up), N, M);
+          surface = std::make_shared<BezierSweep>(control, rn, rb, f3(b.up), N, M);
           break;
         }
         case K::HeightField: {
           const HeightFieldDesc& h = g.height_field;
-          obj.geometry = std::make_shared<HeightField>(
+          surface = std::make_shared<HeightField>(
               glm::vec2(h.origin), glm::vec2(h.size),
               HeightField::dune_waves(h.amplitude, h.wavelength, h.waves, h.seed), N, M);
           break;
         }
         case K::Mesh: obj.geometry = std::make_shared<PolygonMesh>(resolve(d.base_dir, g.mesh.file)); break;
       }
+      if (surface) obj.geometry = surface;
     } catch (const std::exception& e) {
       const std::string where = key + ".geometry." + kGeometryWords[int(od.geometry.kind)] +
                                 (od.geometry.kind == GeometryDesc::Kind::Mesh ? ".file" : "");
@@ -649,6 +670,12 @@ Scene instantiate(const SceneDesc& d, double t, int width, int height, const std
     double angle = tr.angle / 180.0 * kPi;
     if (od.animation.spin_period > 0.0) angle += 2.0 * kPi * periodic_turns(t, od.animation.spin_period);
     obj.transform.rotAngle = float(angle);
+    if (od.tessellation_auto && surface) {
+      // Cut as fine as its projected size needs (the camera is set above).
+      const glm::dmat4 PVM = cam.Pd() * cam.Vd() * obj.transform.Md();
+      const auto [n, m] = view_tessellation(*surface, PVM, width, height, d.auto_tessellation);
+      if (n != N || m != M) surface->Create(n, m);
+    }
     obj.material.kd = f3(od.material.kd);
     obj.material.ks = f3(od.material.ks);
     obj.material.ka = f3(od.material.ka);
@@ -721,6 +748,8 @@ std::string scene_file_text(const SceneDesc& d) {
   j["cull_back"] = d.cull_back;
   j["leave_out_unseen"] = d.leave_out_unseen;
   j["attrs"] = d.attrs;
+  const ViewTessellation& a = d.auto_tessellation;
+  j["auto_tessellation"] = {{"edge_pixels", a.edge_pixels}, {"min", a.min}, {"max", a.max}};
   return j.dump(2) + "\n";
 }
 

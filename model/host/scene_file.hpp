@@ -12,6 +12,7 @@
 #pragma once
 
 #include "host/object.hpp"
+#include "host/view_tessellation.hpp"
 
 #include <glm/glm.hpp>
 
@@ -177,6 +178,10 @@ enum class CullDesc { Scene, None, Back, Front };
 struct ObjectDesc {
   GeometryDesc geometry;
   std::array<int, 2> tessellation{16, 8};  // [N, M], each >= 1 (not for a mesh)
+  // "tessellation": "auto": N x M chosen per frame from the surface's
+  // projected size (view_tessellation with SceneDesc::auto_tessellation);
+  // `tessellation` is then the class's default, unused.
+  bool tessellation_auto = false;
   TransformDesc transform;
   MaterialDesc material;
   std::optional<ObjectTextureDesc> texture;  // absent: untextured
@@ -197,12 +202,15 @@ struct SceneDesc {
   bool cull_back = true;
   bool leave_out_unseen = false;
   std::vector<std::string> attrs = gouraud_attrs();
+  // The target of the objects whose tessellation is "auto".
+  ViewTessellation auto_tessellation;
   // Where relative texture and mesh paths start (the loaded file's folder;
   // empty: the working directory). Not part of the file, nor of ==.
   std::string base_dir;
   bool operator==(const SceneDesc& o) const {
     return camera == o.camera && light == o.light && textures == o.textures && objects == o.objects &&
-           cull_back == o.cull_back && leave_out_unseen == o.leave_out_unseen && attrs == o.attrs;
+           cull_back == o.cull_back && leave_out_unseen == o.leave_out_unseen && attrs == o.attrs &&
+           auto_tessellation == o.auto_tessellation;
   }
 };
 

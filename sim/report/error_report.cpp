@@ -18,6 +18,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -25,6 +26,7 @@
 
 #include "core_sim.hpp"
 #include "host/ideal.hpp"
+#include "host/scene_file.hpp"
 #include "host/scenes.hpp"
 #include "interrupt.hpp"
 #include "output/images.hpp"
@@ -66,7 +68,7 @@ struct Point : RunFigures {
 const std::set<std::string> kReportFiles = {"report.md",          "report.json",         "points.csv",
                                             "ideal.png",          "rmse_vs_cycles.png",  "rmse_vs_seconds.png",
                                             "coverage_vs_cycles.png", "depth_vs_cycles.png", "rmse_vs_level.png",
-                                            "shading_vs_triangles.png"};
+                                            "shading_vs_triangles.png", "reference.png"};
 
 Frame ideal_as_frame(const IdealFrame& f) {
   Frame out(f.width, f.height);
@@ -292,6 +294,210 @@ int filter_sweep(OutputDir& out, const std::string& out_dir, int W, int H, int s
   return all_exact ? 0 : 3;
 }
 
+// The error-against-run-time report of a scene file of several objects
+// (the snakes): two ways of choosing the tessellation, each swept.
+//   fixed: every object at its file's (or class's) N x M times a scale;
+//   auto:  every surface tessellated from its projected size
+//          (view_tessellation), the target edge length swept.
+// The reference is the same scene cut far finer (auto, 2-pixel edges,
+// up to 1024 x 1024), drawn by the model: the frame the tessellation
+// converges to. Its own distance from the exact surfaces is not in the
+// figures; the error measured is what coarser tessellations add.
+struct ScenePoint : RunFigures {
+  std::string way;  // fixed | auto
+  double knob = 0;  // the scale, or the edge length in pixels
+  double rmse = 0, max = 0, wrong_share = 0;  // against the reference; pixels off by more than 8 LSB
+};
+
+ClipStream scene_stream(SceneDesc d, bool autom, double knob, double t, int W, int H) {
+  for (ObjectDesc& o : d.objects) {
+    if (o.geometry.kind == GeometryDesc::Kind::Mesh) continue;
+    if (autom) {
+      o.tessellation_auto = true;
+    } else {
+      const std::array<int, 2> base = o.tessellation_auto ? default_tessellation(o.geometry.kind) : o.tessellation;
+      o.tessellation_auto = false;
+      for (int k = 0; k < 2; ++k) o.tessellation[size_t(k)] = std::clamp(int(std::lround(base[size_t(k)] * knob)), 1, 4096);
+    }
+  }
+  if (autom) {
+    d.auto_tessellation.edge_pixels = knob;
+    d.auto_tessellation.max = std::max(d.auto_tessellation.max, 1024);
+    d.auto_tessellation.min = std::min(d.auto_tessellation.min, 2);
+  }
+  return instantiate(d, t, W, H).Render(W, H);
+}
+
+int scene_sweep(OutputDir& out, const std::string& out_dir, const std::string& name, const SceneDesc& desc,
+                double t, int W, int H, const std::vector<double>& scales, const std::vector<double>& edges) {
+  auto t0 = Clock::now();
+  Frame ref;
+  uint64_t ref_tris = 0;
+  {
+    const ClipStream s = scene_stream(desc, true, 2.0, t, W, H);
+    ref_tris = s.tris.size();
+    const fmt::cfg_t cfg = make_cfg(s);
+    ModelCore m(cfg);
+    if (const host::TexPacking tex = texture_packing(s); !tex.writes.empty()) m.load_textures(tex);
+    m.clear();
+    for (const auto& b : to_hardware(s, cfg)) {
+      throw_if_interrupted();
+      m.draw(b);
+    }
+    ref = m.frame();
+  }
+  const double ref_seconds = since(t0);
+  write_color_png(out.path("reference.png"), ref);
+  std::cerr << "rastersim report: reference " << W << "x" << H << ", " << ref_tris << " triangles (2-pixel edges), "
+            << fmt_num(ref_seconds, 3) << " s\n";
+
+  std::vector<ScenePoint> points;
+  for (double k : scales) points.push_back({{}, "fixed", k});
+  for (double e : edges) points.push_back({{}, "auto", e});
+  nlohmann::json files = nlohmann::json::array();
+  Progress progress("error-vs-runtime " + name, points.size(), "runs");
+  for (size_t i = 0; i < points.size(); ++i) {
+    throw_if_interrupted();
+    ScenePoint& p = points[i];
+    const BothRun b = run_both(scene_stream(desc, p.way == "auto", p.knob, t, W, H));
+    take(p, b);
+    double se = 0.0;
+    size_t wrong = 0;
+    for (size_t k = 0; k < ref.color.size(); ++k) {
+      double worst = 0.0;
+      for (int ch = 0; ch < 3; ++ch) {
+        const double e = double((b.frame.color[k] >> (8 * ch)) & 0xFFu) - double((ref.color[k] >> (8 * ch)) & 0xFFu);
+        se += e * e;
+        worst = std::max(worst, std::fabs(e));
+      }
+      p.max = std::max(p.max, worst);
+      wrong += worst > 8.0;
+    }
+    p.rmse = std::sqrt(se / double(3 * ref.color.size()));
+    p.wrong_share = double(wrong) / double(ref.color.size());
+    const std::string png = "color_" + p.way + "_" + fmt_num(p.knob, 3) + ".png";
+    write_color_png(out.path(png), b.frame);
+    files.push_back(png);
+    progress.note("rastersim report: " + name + " " + p.way + " " + fmt_num(p.knob, 3) + ": " +
+                  std::to_string(p.triangles) + " triangles, " + std::to_string(p.cycles) + " cycles, RMSE " +
+                  fmt_num(p.rmse) + " LSB" + (p.bit_exact ? "" : "  RTL AND MODEL DIFFER"));
+    progress.update(i + 1);
+  }
+  progress.finish();
+
+  // The fixed curve's error at a number of cycles: log-log between its neighbours (NaN outside it).
+  std::vector<const ScenePoint*> fixed, autos;
+  for (const ScenePoint& p : points) (p.way == "fixed" ? fixed : autos).push_back(&p);
+  std::sort(fixed.begin(), fixed.end(), [](auto* a, auto* b) { return a->cycles < b->cycles; });
+  auto fixed_at = [&](double cyc) {
+    for (size_t i = 0; i + 1 < fixed.size(); ++i) {
+      const double c0 = double(fixed[i]->cycles), c1 = double(fixed[i + 1]->cycles);
+      if (cyc < c0 || cyc > c1 || fixed[i]->rmse <= 0 || fixed[i + 1]->rmse <= 0) continue;
+      const double a = c1 > c0 ? std::log(cyc / c0) / std::log(c1 / c0) : 0.0;
+      return std::exp(std::log(fixed[i]->rmse) + a * (std::log(fixed[i + 1]->rmse) - std::log(fixed[i]->rmse)));
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+  };
+
+  std::ofstream csv(out.path("points.csv"));
+  csv << "way,knob,triangles,drawn,fragments,cycles,bound,rtl_seconds,model_seconds,bit_exact,color_rmse,color_max,"
+         "share_off_by_more_than_8\n";
+  for (const ScenePoint& p : points)
+    csv << p.way << "," << p.knob << "," << p.triangles << "," << p.drawn << "," << p.fragments << "," << p.cycles
+        << "," << p.bound << "," << p.rtl_seconds << "," << p.model_seconds << "," << (p.bit_exact ? 1 : 0) << ","
+        << p.rmse << "," << p.max << "," << p.wrong_share << "\n";
+  csv.close();
+  if (!csv) throw std::runtime_error("cannot write " + out.path("points.csv"));
+
+  auto series = [](const std::vector<const ScenePoint*>& ps, std::string label, int color, bool seconds) {
+    Series se;
+    se.label = std::move(label);
+    se.color = color;
+    std::vector<const ScenePoint*> v = ps;
+    std::sort(v.begin(), v.end(), [](auto* a, auto* b) { return a->cycles < b->cycles; });
+    for (const ScenePoint* p : v) {
+      se.x.push_back(seconds ? p->rtl_seconds : double(p->cycles));
+      se.y.push_back(p->rmse);
+    }
+    return se;
+  };
+  for (const bool seconds : {false, true}) {
+    Plot pl;
+    pl.title = "Colour error against " + std::string(seconds ? "RTL seconds" : "cycles") + ": " + name;
+    pl.xlabel = seconds ? "RTL simulation seconds" : "RTL cycles";
+    pl.ylabel = "colour RMSE against the reference (UNORM8 LSB)";
+    pl.notes = {"reference: 2-pixel edges, " + std::to_string(ref_tris) + " triangles"};
+    pl.series.push_back(series(fixed, "fixed: every object's N x M scaled", 2, seconds));
+    pl.series.push_back(series(autos, "auto: from the projected size, edge length swept", 3, seconds));
+    write_loglog_png(out.path(seconds ? "rmse_vs_seconds.png" : "rmse_vs_cycles.png"), pl);
+  }
+
+  bool all_exact = true;
+  for (const ScenePoint& p : points) all_exact = all_exact && p.bit_exact;
+  std::ofstream md(out.path("report.md"));
+  md << "# Error against run time: " << name << ", " << W << "x" << H << ", t = " << fmt_num(t, 4) << " s\n\n";
+  md << "The scene's tessellation chosen two ways and swept: **fixed**, every object's N x M (the scene file's, "
+        "or its class's default) times a scale; **auto**, every surface cut from its projected size "
+        "(`\"tessellation\": \"auto\"`: N and M the longest projected grid line over the target edge length), the "
+        "edge length swept. Each frame is drawn by the RTL and the model and compared with a reference: the same "
+        "scene cut with 2-pixel edges (" << ref_tris << " triangles), drawn by the model (`reference.png`, "
+     << fmt_num(ref_seconds, 3) << " s). The reference is the frame the tessellation converges to, so the error is "
+        "what a coarser cut adds (not the distance from the exact surfaces, which no ideal renderer of these "
+        "surfaces measures here). Colour RMSE and maximum over R, G, B of every pixel in UNORM8 LSBs; "
+        "\"off > 8\": the share of pixels with a channel more than 8 LSB away.\n\n";
+  md << "RTL and model frames " << (all_exact ? "identical at every point" : "DIFFER at some point") << ".\n\n";
+  md << "| way | scale / edge px | triangles | drawn | fragments | cycles | cycles / bound | RTL s | model s | RMSE "
+        "| max | off > 8 |\n";
+  md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const ScenePoint& p : points)
+    md << "| " << p.way << " | " << fmt_num(p.knob, 3) << " | " << p.triangles << " | " << p.drawn << " | "
+       << p.fragments << " | " << p.cycles << " | "
+       << fmt_num(double(p.cycles) / double(std::max<uint64_t>(p.bound, 1)), 3) << " | " << fmt_num(p.rtl_seconds, 3)
+       << " | " << fmt_num(p.model_seconds, 3) << " | " << fmt_num(p.rmse, 3) << " | " << fmt_num(p.max, 3) << " | "
+       << fmt_num(100.0 * p.wrong_share, 3) << " % |\n";
+  md << "\n**Auto against fixed at the same cycles** (the fixed curve interpolated log-log between its points):\n\n";
+  md << "| edge px | cycles | auto RMSE | fixed RMSE at these cycles | auto / fixed |\n| --- | --- | --- | --- | --- |\n";
+  nlohmann::json jcmp = nlohmann::json::array();
+  for (const ScenePoint* a : autos) {
+    const double f = fixed_at(double(a->cycles));
+    md << "| " << fmt_num(a->knob, 3) << " | " << a->cycles << " | " << fmt_num(a->rmse, 3) << " | "
+       << (std::isnan(f) ? std::string("outside the fixed sweep") : fmt_num(f, 3)) << " | "
+       << (std::isnan(f) || f <= 0 ? std::string("") : fmt_num(a->rmse / f, 3)) << " |\n";
+    jcmp.push_back({{"edge_pixels", a->knob}, {"cycles", a->cycles}, {"auto_rmse", a->rmse},
+                    {"fixed_rmse_at_cycles", std::isnan(f) ? nlohmann::json(nullptr) : nlohmann::json(f)}});
+  }
+  md << "\n![](rmse_vs_cycles.png)\n![](rmse_vs_seconds.png)\n";
+  md.close();
+  if (!md) throw std::runtime_error("cannot write " + out.path("report.md"));
+
+  nlohmann::json j;
+  j["report"] = "error-vs-runtime";
+  j["scene"] = name;
+  j["sweep"] = "tessellation: fixed scale and auto edge length";
+  j["time"] = t;
+  j["width"] = W;
+  j["height"] = H;
+  j["reference_triangles"] = ref_tris;
+  j["bit_exact"] = all_exact;
+  nlohmann::json pts = nlohmann::json::array();
+  for (const ScenePoint& p : points)
+    pts.push_back({{"way", p.way}, {"knob", p.knob}, {"triangles", p.triangles}, {"fragments", p.fragments},
+                   {"cycles", p.cycles}, {"bound", p.bound}, {"rtl_seconds", p.rtl_seconds},
+                   {"model_seconds", p.model_seconds}, {"color_rmse", p.rmse}, {"color_max", p.max},
+                   {"share_off_by_more_than_8", p.wrong_share}, {"bit_exact", p.bit_exact}});
+  j["points"] = pts;
+  j["auto_against_fixed"] = jcmp;
+  for (const char* f : {"report.md", "report.json", "points.csv", "reference.png", "rmse_vs_cycles.png",
+                        "rmse_vs_seconds.png"})
+    files.push_back(f);
+  j["files"] = files;
+  write_json(out.path("report.json"), j);
+  out.commit();
+  std::cout << "rastersim report: " << fs::path(out_dir).string() << "/report.md"
+            << (all_exact ? "" : " (RTL and model differ)") << "\n";
+  return all_exact ? 0 : 3;
+}
+
 }  // namespace
 
 int error_vs_runtime(int argc, char** argv) {
@@ -300,7 +506,9 @@ int error_vs_runtime(int argc, char** argv) {
   std::vector<std::string> level_words = {"4x2", "8x4", "16x8", "32x16", "64x32", "128x64", "256x128"};
   int samples = 4;
   bool overwrite = false;
-  app.add_option("--scene", scene, "a scene of one tessellated surface (sphere), or mipmap-plane (a sweep of the filters)");
+  app.add_option("--scene", scene,
+                 "a scene of one tessellated surface (sphere), mipmap-plane (a sweep of the filters), or a scene "
+                 "file (fixed tessellations scaled against auto ones, against a finer reference)");
   app.add_option("--out", out_dir, "output folder, replaced as a whole when the report is done")->required();
   app.add_option("--size", size, "viewport WxH");
   app.add_option("--levels", level_words, "tessellation levels NxM to sweep, comma-separated")->delimiter(',');
@@ -309,6 +517,15 @@ int error_vs_runtime(int argc, char** argv) {
       ->delimiter(',')
       ->check(CLI::IsMember({"gouraud", "phong"}));
   app.add_option("--samples", samples, "ideal renderer: S x S coverage samples per pixel")->check(CLI::Range(1, 16));
+  std::vector<double> scales = {0.25, 0.5, 1, 2, 4}, edges = {48, 24, 12, 6, 3};
+  double time = 0.0;
+  app.add_option("--scales", scales, "a scene file: the fixed tessellations' scales, comma-separated")
+      ->delimiter(',')
+      ->check(CLI::Range(1.0 / 64, 64.0));
+  app.add_option("--edges", edges, "a scene file: the auto tessellation's edge lengths in pixels, comma-separated")
+      ->delimiter(',')
+      ->check(CLI::Range(1.0, 1024.0));
+  app.add_option("--time", time, "a scene file: the time of the frame, seconds")->check(CLI::NonNegativeNumber);
   app.add_flag("--overwrite", overwrite, "replace --out even if it holds files rastersim did not write");
   try {
     app.parse(argc, argv);
@@ -317,6 +534,25 @@ int error_vs_runtime(int argc, char** argv) {
   }
   int W = 0, H = 0;
   if (!parse_viewport(size, W, H)) return 2;
+  if (is_scene_file_name(scene)) {
+    SceneDesc desc;
+    try {
+      desc = load_scene_file(scene);
+    } catch (const SceneFileError& e) {
+      std::cerr << "rastersim: error: " << e.what() << "\n";
+      return 2;
+    }
+    std::optional<OutputDir> out;
+    if (!open_report_dir(out, out_dir, kReportFiles, overwrite)) return 1;
+    try {
+      return scene_sweep(*out, out_dir, scene, desc, time, W, H, scales, edges);
+    } catch (const Interrupted&) {
+      throw;
+    } catch (const std::exception& e) {
+      std::cerr << "rastersim: error: " << e.what() << "\n";
+      return 1;
+    }
+  }
   if (scene == "mipmap-plane") {
     std::optional<OutputDir> out;
     if (!open_report_dir(out, out_dir, kReportFiles, overwrite)) return 1;
