@@ -439,6 +439,39 @@ TEST_F(FramesCli, TexturedSceneStats) {
 // The transparency scene's stats: the pane draws blend (their factors, the
 // unit, every passed fragment blended), the opaque ones read no destination,
 // RTL and model count the same, and the interlock's clocks are reported.
+// What the host left out, in stats.json: an object behind the eye (never
+// sent, its texture not loaded) and a texture no object names; the texture
+// load then writes only the one texture used.
+TEST_F(FramesCli, LeftOutInStats) {
+  const fs::path scene = in / "left_out.json";
+  std::ofstream(scene) << R"({
+    "camera": { "eye": [0, 0, 5], "fov": 50 },
+    "leave_out_unseen": true,
+    "textures": [ { "checker": { "log2_w": 4, "log2_h": 4 } }, { "checker": { "log2_w": 5, "log2_h": 3 } },
+                  { "checker": { "log2_w": 2, "log2_h": 2 } } ],
+    "objects": [
+      { "geometry": { "sphere": {} }, "tessellation": [10, 5], "texture": { "index": 1 } },
+      { "geometry": { "sphere": {} }, "tessellation": [6, 3], "texture": { "index": 0 },
+        "transform": { "position": [0, 0, 12] } }
+    ]
+  })";
+  const Cmd r = rastersim("render --scene " + q(scene.string()) + " --size 160x120 --engine both --quiet --out " +
+                          q(out.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const json st = read_json(out / "stats.json");
+  EXPECT_EQ(st.value("bit_exact", false), true);
+  const json& lo = st.at("left_out");
+  EXPECT_EQ(lo.at("objects"), 1);
+  EXPECT_EQ(lo.at("triangles"), 6 * 3 * 2);
+  EXPECT_EQ(lo.at("textures"), 2);
+  // Full pyramids: 16x16 .. 1x1 and 4x4 .. 1x1.
+  const uint64_t t0 = 256 + 64 + 16 + 4 + 1, t2 = 16 + 4 + 1, t1 = 32 * 8 + 16 * 4 + 8 * 2 + 4 + 2 + 1;
+  EXPECT_EQ(lo.at("texels"), t0 + t2);
+  EXPECT_EQ(lo.at("texture_load_cycles_saved"), t0 + t2 + 2);
+  EXPECT_EQ(st.at("texture_load_cycles"), t1 + 1) << "one descriptor and the texels of the texture used";
+  EXPECT_EQ(st.at("triangles_in"), 10 * 5 * 2);
+}
+
 TEST_F(FramesCli, TransparencySceneStats) {
   const Cmd r = rastersim("render --scene transparency --size 160x120 --engine both --quiet --out " + q(out.string()));
   ASSERT_EQ(r.code, 0) << r.out;

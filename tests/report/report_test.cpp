@@ -194,6 +194,56 @@ TEST(ReportCli, ErrorVsRuntimeSweepsTheFiltersOnMipmapPlane) {
     EXPECT_EQ(files_in(out).count(f), 1u) << f;
 }
 
+// A scene file of two spheres, near and far: every point drawn by RTL and
+// model alike, the error falling as either knob refines, the auto cut
+// finer for finer edges, and the table of auto against fixed written.
+TEST(ReportCli, ErrorVsRuntimeOnASceneFileSweepsFixedAgainstAuto) {
+  TempDir dir;
+  const fs::path scene = dir.path() / "two.json";
+  std::ofstream(scene) << R"({
+    "camera": { "eye": [0, 0, 6], "fov": 45, "fp": 1, "bp": 40 },
+    "light": { "position": [-2, 3, 5, 1] },
+    "objects": [
+      { "geometry": { "sphere": { "radius": 1 } }, "tessellation": [12, 6], "transform": { "position": [-1, 0, 1] },
+        "material": { "kd": [0.8, 0.3, 0.1], "ka": [0.8, 0.3, 0.1], "ks": [0.6, 0.6, 0.6], "shine": 30 } },
+      { "geometry": { "torus": { "R": 1, "r": 0.3 } }, "tessellation": "auto", "transform": { "position": [1.5, 0, -6] },
+        "material": { "kd": [0.2, 0.5, 0.9], "ka": [0.2, 0.5, 0.9] } }
+    ]
+  })";
+  const fs::path out = dir.path() / "rep";
+  const Cmd r = rastersim("report error-vs-runtime --scene " + q(scene.string()) +
+                          " --size 160x120 --scales 0.5,1,2 --edges 24,12,6 --out " + q(out.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream in(out / "report.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j.at("bit_exact").get<bool>());
+  std::vector<nlohmann::json> fixed, autos;
+  for (const auto& e : j.at("points")) (e.at("way") == "fixed" ? fixed : autos).push_back(e);
+  ASSERT_EQ(fixed.size(), 3u);
+  ASSERT_EQ(autos.size(), 3u);
+  for (const auto* ps : {&fixed, &autos})
+    for (size_t i = 1; i < ps->size(); ++i) {
+      const auto &a = (*ps)[i - 1], &b = (*ps)[i];
+      EXPECT_GT(b.at("triangles").get<uint64_t>(), a.at("triangles").get<uint64_t>()) << b.dump();
+      EXPECT_LT(b.at("color_rmse").get<double>(), a.at("color_rmse").get<double>()) << b.dump();
+    }
+  // Fixed at scale 1 is the file's cut: 12 x 6 and the torus's class default 48 x 24.
+  EXPECT_EQ(fixed[1].at("triangles").get<uint64_t>(), uint64_t(2 * (12 * 6 + 48 * 24)));
+  EXPECT_LT(j.at("reference_triangles").get<uint64_t>(), 2 * 1024 * 1024 * 2u);
+  EXPECT_GT(j.at("reference_triangles").get<uint64_t>(), autos.back().at("triangles").get<uint64_t>());
+  EXPECT_EQ(j.at("auto_against_fixed").size(), 3u);
+  for (const char* f : {"report.md", "points.csv", "reference.png", "rmse_vs_cycles.png", "rmse_vs_seconds.png",
+                        "color_auto_12.png", "color_fixed_1.png"})
+    EXPECT_EQ(files_in(out).count(f), 1u) << f;
+  // A bad scene file: refused, nothing written.
+  std::ofstream(dir.path() / "bad.json") << R"({"objects": [{"geometry": {"cube": {}}}]})";
+  const Cmd b = rastersim("report error-vs-runtime --scene " + q((dir.path() / "bad.json").string()) + " --out " +
+                          q((dir.path() / "rep2").string()));
+  EXPECT_EQ(b.code, 2) << b.out;
+  EXPECT_NE(b.out.find("objects[0].geometry: unknown key \"cube\""), std::string::npos) << b.out;
+  EXPECT_FALSE(fs::exists(dir.path() / "rep2"));
+}
+
 TEST(ReportCli, BadArgumentsAreRefusedAndLeaveNothing) {
   TempDir dir;
   const std::string out = q((dir.path() / "rep").string());
