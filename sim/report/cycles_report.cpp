@@ -9,7 +9,8 @@
 // against a run with it switched off: trivial accept and reject in the
 // clipper (cfg_t.no_trivial), back-face culling, the depth test rejecting
 // fragments before the colour write, the attributes a draw does not use,
-// and objects outside the view never sent (Scene::leave_out_unseen).
+// and objects outside the view never sent (Scene::leave_out_unseen), their
+// textures never loaded.
 // Writes report.md, units.csv, savings.csv, report.json, units.png and
 // savings.png into --out, all or nothing.
 #include <CLI/CLI.hpp>
@@ -29,6 +30,7 @@
 #include "core_sim.hpp"
 #include "host/object.hpp"
 #include "host/scenes.hpp"
+#include "host/texture.hpp"
 #include "interrupt.hpp"
 #include "output/output_dir.hpp"
 #include "output/progress.hpp"
@@ -52,7 +54,7 @@ const std::set<std::string> kFiles = {"report.md", "report.json", "units.csv", "
 
 // One RTL run of a stream from a cleared frame.
 struct Run {
-  uint64_t cycles = 0, clear = 0;
+  uint64_t cycles = 0, clear = 0, texture_load = 0;
   double seconds = 0.0;  // the draw's
   CoreCounts counts;
   CoreSim::TapCounts taps;
@@ -66,7 +68,7 @@ Run run_rtl(const ClipStream& s, const fmt::cfg_t& cfg, bool check = false, cons
   const host::TexPacking tex = texture_packing(s);
   Run r;
   CoreSim sim(cfg, wave);
-  if (!tex.writes.empty()) sim.load_textures(tex);
+  if (!tex.writes.empty()) r.texture_load = sim.load_textures(tex);
   r.clear = sim.clear();
   std::optional<StageChecker> checker;
   if (check) checker.emplace(cfg, [&sim] { return sim.cycle(); }, StageChecker::OnMismatch::KeepGoing);
@@ -264,28 +266,43 @@ int cycles(int argc, char** argv) {
     {
       next("objects outside the view");
       // The sphere scene with three copies of its sphere outside the view
-      // (behind the camera, beside the view, beyond the back plane).
+      // (behind the camera, beside the view, beyond the back plane), each
+      // with a texture of its own: left out, a copy is not sent and its
+      // texture not loaded (leave_out_unused_textures). The cycles here are
+      // the texture load's and the draw's.
       Scene sc = sphere_scene(W, H);
       const Object base_obj = sc.objects.front();
+      int k = 0;
       for (const glm::vec3 off : {glm::vec3(0.0f, 0.0f, 10.0f) + sc.camera.wEye, glm::vec3(200.0f, 0.0f, 0.0f),
                                   glm::vec3(0.0f, 0.0f, -500.0f)}) {
         Object o = base_obj;
         o.transform.pos = off;
+        o.texture.combine = fmt::tex_combine_e::TexModulate;
+        o.texture.texture = size_t(k);
+        sc.textures.push_back(std::make_shared<const host::Texture>(
+            host::checker_texture(8, 8, 16, 0xFF000000u | (0x40u << (8 * k)), 0xFFFFFFFFu)));
         sc.objects.push_back(o);
+        ++k;
       }
       sc.leave_out_unseen = true;
       const ClipStream on_s = sc.Render(W, H);
       sc.leave_out_unseen = false;
       const ClipStream off_s = sc.Render(W, H);
-      const Run on = run_rtl(on_s, make_cfg(on_s)), off = run_rtl(off_s, make_cfg(off_s));
-      Saving v = compare("objects outside the view never sent", "objects out of view",
-                         "the host's bounding-sphere test (Scene::leave_out_unseen), on the sphere with three copies out of view",
-                         "every object sent: the clipper rejects them triangle by triangle", on, off);
+      Run on = run_rtl(on_s, make_cfg(on_s)), off = run_rtl(off_s, make_cfg(off_s));
+      on.cycles += on.texture_load;
+      off.cycles += off.texture_load;
+      Saving v = compare("objects outside the view never sent, their textures never loaded", "objects out of view",
+                         "the host's bounding-sphere test (Scene::leave_out_unseen), on the sphere with three "
+                         "textured copies out of view; cycles: texture load and draw",
+                         "every object sent (the clipper rejects them triangle by triangle) and every texture loaded",
+                         on, off);
       v.model_on = model_seconds(on_s, make_cfg(on_s));
       v.model_off = model_seconds(off_s, make_cfg(off_s));
       v.what_on = std::to_string(on.counts.triangles_in) + " triangles sent, " +
-                  std::to_string(on_s.objects_left_out) + " objects left out";
-      v.what_off = std::to_string(off.counts.triangles_in) + " triangles sent";
+                  std::to_string(on_s.objects_left_out) + " objects and " + std::to_string(on_s.textures_left_out) +
+                  " textures left out, " + std::to_string(on.texture_load) + " load cycles";
+      v.what_off = std::to_string(off.counts.triangles_in) + " triangles sent, " +
+                   std::to_string(off.texture_load) + " load cycles";
       savings.push_back(v);
     }
     progress.update(uint64_t(step));

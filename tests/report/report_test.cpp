@@ -356,6 +356,9 @@ TEST(ReportCli, CyclesShowsTheUnitsAndWhatEachSavingSaves) {
   // The savings the sphere takes do save cycles: culling its back half, never sending what is out of view.
   EXPECT_GT(j.at("savings")[1].at("saved_cycles").get<int64_t>(), 0);
   EXPECT_GT(j.at("savings")[4].at("saved_cycles").get<int64_t>(), 0);
+  // ... and their three 256 x 256 textures are not loaded: a clock per texel of each pyramid and per descriptor.
+  const int64_t pyramid = (256 * 256 * 4 - 1) / 3;  // 256^2 + 128^2 + ... + 1
+  EXPECT_GE(j.at("savings")[4].at("saved_cycles").get<int64_t>(), 3 * (pyramid + 1));
   EXPECT_GT(j.at("savings")[0].at("saved_cycles").get<int64_t>(), 0);  // the clipping engine costs clocks
 }
 
