@@ -110,4 +110,18 @@ ClipStream Scene::Render(int width, int height) const {
   return out;
 }
 
+float fitting_fov(const Scene& scene, float margin) {
+  const glm::mat4 V = scene.camera.V();
+  float need = 0.0f;  // required tan(fov/2)
+  for (const Object& obj : scene.objects) {
+    const glm::mat4 VM = V * obj.transform.M();
+    for (const VertexData& vtx : obj.geometry->vertices()) {
+      const glm::vec4 c = VM * glm::vec4(vtx.position, 1.0f);
+      const float h = -c.z;
+      need = std::max({need, std::abs(c.y) / h, std::abs(c.x) / (h * scene.camera.asp)});
+    }
+  }
+  return 2.0f * std::atan(need / margin);
+}
+
 }  // namespace rs

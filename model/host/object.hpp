@@ -77,4 +77,12 @@ struct Scene {
 // [-w, w]), the planes' normals taken to unit length.
 bool sphere_outside_view(const glm::dmat4& PV, const glm::dvec3& centre, double radius);
 
+// Smallest vertical field of view (radians) at which every vertex of the
+// scene is in the central `margin` fraction of the screen in both x and y,
+// for the scene's camera (its aspect set). NDC x and y scale with
+// 1/tan(fov/2), and the camera-space positions do not depend on the fov, so
+// this is exact. Not finite or not in (0, pi) if a vertex lies behind the eye
+// or the scene has none.
+float fitting_fov(const Scene& scene, float margin);
+
 }  // namespace rs

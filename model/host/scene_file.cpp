@@ -162,12 +162,26 @@ const auto positive = [](double v) { return v > 0.0; };
 const auto non_negative = [](double v) { return v >= 0.0; };
 
 void read_camera(const Reader& r, const json& j, const std::string& p, CameraDesc& c) {
-  r.object(j, p, {"eye", "lookat", "up", "fov", "fp", "bp"});
+  r.object(j, p, {"eye", "lookat", "up", "fov", "fov_smaller_side", "fit", "fp", "bp"});
   r.optional(j, p, "eye", [&](const json& v, const std::string& q) { c.eye = r.vec<3>(v, q); });
   r.optional(j, p, "lookat", [&](const json& v, const std::string& q) { c.lookat = r.vec<3>(v, q); });
   r.optional(j, p, "up", [&](const json& v, const std::string& q) { c.up = r.vec<3>(v, q); });
-  r.optional(j, p, "fov", [&](const json& v, const std::string& q) {
-    c.fov = r.number(v, q, "in (0, 180) (degrees)", [](double d) { return d > 0.0 && d < 180.0; });
+  const char* fov_keys[] = {"fov", "fov_smaller_side", "fit"};
+  const char* given = nullptr;
+  for (const char* k : fov_keys) {
+    if (!j.contains(k)) continue;
+    if (given) r.fail(join(p, k), std::string("expected one of fov, fov_smaller_side, fit, got both \"") + given + "\" and \"" + k + "\"");
+    given = k;
+  }
+  const auto degrees = [](double d) { return d > 0.0 && d < 180.0; };
+  r.optional(j, p, "fov", [&](const json& v, const std::string& q) { c.fov = r.number(v, q, "in (0, 180) (degrees)", degrees); });
+  r.optional(j, p, "fov_smaller_side", [&](const json& v, const std::string& q) {
+    c.fov_kind = CameraDesc::Fov::SmallerSide;
+    c.fov = r.number(v, q, "in (0, 180) (degrees across the screen's smaller side)", degrees);
+  });
+  r.optional(j, p, "fit", [&](const json& v, const std::string& q) {
+    c.fov_kind = CameraDesc::Fov::Fit;
+    c.fov = r.number(v, q, "in (0, 1] (the fraction of the screen the scene fills)", [](double m) { return m > 0.0 && m <= 1.0; });
   });
   r.optional(j, p, "fp", [&](const json& v, const std::string& q) { c.fp = r.number(v, q, "> 0", positive); });
   r.optional(j, p, "bp", [&](const json& v, const std::string& q) {
@@ -238,6 +252,16 @@ void read_texture(const Reader& r, const json& j, const std::string& p, const st
   }
 }
 
+// An object's index in a reference to another object (clamped into int).
+int object_index(const Reader& r, const json& j, const std::string& q, GeometryDesc::Kind kind) {
+  if (!j.is_number_integer())
+    r.fail(q, std::string("expected the index of an earlier ") + kGeometryWords[int(kind)] + " object, got " + a_type(j));
+  if (j.is_number_unsigned()) return int(std::min<uint64_t>(j.get<uint64_t>(), uint64_t(std::numeric_limits<int>::max())));
+  return int(std::clamp<int64_t>(j.get<int64_t>(), std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+}
+
+std::string vec_text(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}).dump(); }
+
 void read_geometry(const Reader& r, const json& j, const std::string& p, const std::string& base, GeometryDesc& g) {
   g.kind = GeometryDesc::Kind(one_kind(r, j, p, kGeometryWords, "surface"));
   const std::string q = join(p, kGeometryWords[int(g.kind)]);
@@ -278,7 +302,7 @@ void read_geometry(const Reader& r, const json& j, const std::string& p, const s
       break;
     case K::BezierSweep: {
       BezierSweepDesc& b = g.bezier_sweep;
-      r.object(v, q, {"control", "radius_n", "radius_b", "up"});
+      r.object(v, q, {"control", "radius_n", "radius_b", "up", "on_ground"});
       r.optional(v, q, "control", [&](const json& x, const std::string& k) {
         if (!x.is_array() || x.size() != 4) r.fail(k, "expected an array of 4 points, got " + a_type(x));
         for (std::size_t i = 0; i < 4; ++i) b.control[i] = r.vec<3>(x[i], at(k, i));
@@ -293,6 +317,13 @@ void read_geometry(const Reader& r, const json& j, const std::string& p, const s
       radii("radius_b", b.radius_b);
       point("up", b.up);
       if (b.up == glm::dvec3(0.0)) r.fail(join(q, "up"), "expected a vector other than [0, 0, 0]");
+      r.optional(v, q, "on_ground", [&](const json& x, const std::string& k) {
+        OnGroundDesc o;
+        r.object(x, k, {"object", "lift"});
+        o.object = object_index(r, r.required(x, k, "object"), join(k, "object"), GeometryDesc::Kind::HeightField);
+        r.optional(x, k, "lift", [&](const json& y, const std::string& w) { o.lift = r.number(y, w); });
+        b.on_ground = o;
+      });
       break;
     }
     case K::HeightField: {
@@ -314,10 +345,24 @@ void read_geometry(const Reader& r, const json& j, const std::string& p, const s
   }
 }
 
-void read_object(const Reader& r, const json& j, const std::string& p, const SceneDesc& scene, ObjectDesc& o) {
+// `index` (at key path q) names an object before object `self` whose geometry is a `kind`.
+void check_earlier(const Reader& r, const SceneDesc& scene, std::size_t self, int index, const std::string& q,
+                   GeometryDesc::Kind kind) {
+  const std::string want = std::string("expected the index of an earlier ") + kGeometryWords[int(kind)] + " object";
+  if (index < 0 || std::size_t(index) >= self)
+    r.fail(q, want + " (0.." + std::to_string(int(self) - 1) + "), got " + std::to_string(index));
+  const GeometryDesc::Kind k = scene.objects[std::size_t(index)].geometry.kind;
+  if (k != kind) r.fail(q, want + ", got " + std::to_string(index) + " (a " + kGeometryWords[int(k)] + ")");
+}
+
+void read_object(const Reader& r, const json& j, const std::string& p, const SceneDesc& scene, std::size_t self,
+                 ObjectDesc& o) {
   r.object(j, p, {"geometry", "tessellation", "transform", "material", "texture", "shading", "blend", "depth_write",
-                  "cull", "animation"});
+                  "cull", "animation", "attach"});
   read_geometry(r, r.required(j, p, "geometry"), join(p, "geometry"), scene.base_dir, o.geometry);
+  if (o.geometry.bezier_sweep.on_ground)
+    check_earlier(r, scene, self, o.geometry.bezier_sweep.on_ground->object, join(p, "geometry.bezier_sweep.on_ground.object"),
+                  GeometryDesc::Kind::HeightField);
   o.tessellation = default_tessellation(o.geometry.kind);
   r.optional(j, p, "tessellation", [&](const json& v, const std::string& q) {
     if (!v.is_array() || v.size() != 2) r.fail(q, "expected an array [N, M] of 2 integers, got " + a_type(v));
@@ -349,7 +394,7 @@ void read_object(const Reader& r, const json& j, const std::string& p, const Sce
   });
   r.optional(j, p, "texture", [&](const json& v, const std::string& q) {
     ObjectTextureDesc t;
-    r.object(v, q, {"index", "combine", "filter", "wrap", "uv_scale"});
+    r.object(v, q, {"index", "combine", "filter", "wrap", "uv_scale", "affine"});
     const int n = int(scene.textures.size());
     if (n == 0) r.fail(q, "the scene has no textures (its \"textures\" list is empty)");
     r.optional(v, q, "index", [&](const json& x, const std::string& k) { t.index = r.integer(x, k, 0, n - 1); });
@@ -357,7 +402,17 @@ void read_object(const Reader& r, const json& j, const std::string& p, const Sce
       t.combine = fmt::tex_combine_e(r.word(x, k, kCombineWords, 1));
     });
     r.optional(v, q, "filter", [&](const json& x, const std::string& k) { t.filter = fmt::tex_filter_e(r.word(x, k, kFilterWords)); });
-    r.optional(v, q, "wrap", [&](const json& x, const std::string& k) { t.wrap = fmt::tex_wrap_e(r.word(x, k, kWrapWords)); });
+    r.optional(v, q, "wrap", [&](const json& x, const std::string& k) {
+      if (!x.is_array()) {
+        t.wrap_u = t.wrap_v = fmt::tex_wrap_e(r.word(x, k, kWrapWords));
+        return;
+      }
+      if (x.size() != 2)
+        r.fail(k, "expected one of " + word_list(kWrapWords) + " or an array [u, v] of 2 of them, got " + a_type(x));
+      t.wrap_u = fmt::tex_wrap_e(r.word(x[0], at(k, 0), kWrapWords));
+      t.wrap_v = fmt::tex_wrap_e(r.word(x[1], at(k, 1), kWrapWords));
+    });
+    r.optional(v, q, "affine", [&](const json& x, const std::string& k) { t.affine = r.boolean(x, k); });
     r.optional(v, q, "uv_scale", [&](const json& x, const std::string& k) { t.uv_scale = r.vec<2>(x, k); });
     o.texture = t;
   });
@@ -392,6 +447,19 @@ void read_object(const Reader& r, const json& j, const std::string& p, const Sce
       }
     });
   });
+  r.optional(j, p, "attach", [&](const json& v, const std::string& q) {
+    AttachDesc a;
+    r.object(v, q, {"object", "offset", "turn"});
+    a.object = object_index(r, r.required(v, q, "object"), join(q, "object"), GeometryDesc::Kind::BezierSweep);
+    check_earlier(r, scene, self, a.object, join(q, "object"), GeometryDesc::Kind::BezierSweep);
+    r.optional(v, q, "offset", [&](const json& x, const std::string& k) { a.offset = r.vec<3>(x, k); });
+    r.optional(v, q, "turn", [&](const json& x, const std::string& k) { a.turn = r.boolean(x, k); });
+    if (a.turn && (o.transform.angle != 0.0 || o.animation.spin_period > 0.0) &&
+        o.transform.axis != glm::dvec3(0.0, 1.0, 0.0))
+      r.fail(join(q, "turn"), "a turned object rotates about y: expected the transform's axis [0, 1, 0], got " +
+                                  vec_text(o.transform.axis));
+    o.attach = a;
+  });
 }
 
 SceneDesc read_scene(const Reader& r, const json& j, const std::string& base) {
@@ -408,7 +476,7 @@ SceneDesc read_scene(const Reader& r, const json& j, const std::string& base) {
   r.optional(j, "", "objects", [&](const json& v, const std::string& q) {
     if (!v.is_array()) r.fail(q, "expected an array of objects, got " + a_type(v));
     d.objects.resize(v.size());
-    for (std::size_t i = 0; i < v.size(); ++i) read_object(r, v[i], at(q, i), d, d.objects[i]);
+    for (std::size_t i = 0; i < v.size(); ++i) read_object(r, v[i], at(q, i), d, i, d.objects[i]);
   });
   r.optional(j, "", "cull_back", [&](const json& v, const std::string& q) { d.cull_back = r.boolean(v, q); });
   r.optional(j, "", "leave_out_unseen", [&](const json& v, const std::string& q) { d.leave_out_unseen = r.boolean(v, q); });
@@ -460,6 +528,7 @@ json geometry_json(const GeometryDesc& g) {
       json c = json::array();
       for (const glm::dvec3& p : b.control) c.push_back(vec_json(p));
       v = {{"control", c}, {"radius_n", b.radius_n}, {"radius_b", b.radius_b}, {"up", vec_json(b.up)}};
+      if (b.on_ground) v["on_ground"] = {{"object", b.on_ground->object}, {"lift", b.on_ground->lift}};
       break;
     }
     case K::HeightField: {
@@ -488,8 +557,10 @@ json object_json(const ObjectDesc& o) {
     j["texture"] = {{"index", x.index},
                     {"combine", kCombineWords[int(x.combine)]},
                     {"filter", kFilterWords[int(x.filter)]},
-                    {"wrap", kWrapWords[int(x.wrap)]},
-                    {"uv_scale", vec_json(x.uv_scale)}};
+                    {"wrap", x.wrap_u == x.wrap_v ? json(kWrapWords[int(x.wrap_u)])
+                                                  : json::array({kWrapWords[int(x.wrap_u)], kWrapWords[int(x.wrap_v)]})},
+                    {"uv_scale", vec_json(x.uv_scale)},
+                    {"affine", x.affine}};
   }
   j["shading"] = kShadeWords[int(o.shading)];
   j["blend"] = kBlendWords[int(o.blend)];
@@ -501,6 +572,7 @@ json object_json(const ObjectDesc& o) {
   j["animation"] = {{"spin_period", o.animation.spin_period},
                     {"wave_period", o.animation.wave_period},
                     {"control_motion", motion}};
+  if (o.attach) j["attach"] = {{"object", o.attach->object}, {"offset", vec_json(o.attach->offset)}, {"turn", o.attach->turn}};
   return j;
 }
 
@@ -545,8 +617,13 @@ Scene instantiate(const SceneDesc& d, double t, int width, int height, const std
   cam.wEye = f3(d.camera.eye);
   cam.wLookat = f3(d.camera.lookat);
   cam.wVup = f3(d.camera.up);
-  cam.fov = float(d.camera.fov / 180.0 * kPi);
   cam.asp = static_cast<float>(width) / static_cast<float>(height);
+  if (d.camera.fov_kind == CameraDesc::Fov::Vertical) {
+    cam.fov = float(d.camera.fov / 180.0 * kPi);
+  } else if (d.camera.fov_kind == CameraDesc::Fov::SmallerSide) {
+    const float t = float(std::tan(d.camera.fov / 360.0 * kPi));  // tan of half the smaller side's fov
+    cam.fov = 2.0f * std::atan(t / std::min(1.0f, cam.asp));
+  }
   cam.fp = float(d.camera.fp);
   cam.bp = float(d.camera.bp);
   s.light.La = f3(d.light.La);
@@ -621,6 +698,11 @@ Scene instantiate(const SceneDesc& d, double t, int width, int height, const std
               const double theta = 2.0 * kPi * periodic_turns(t, m.period) + m.phase / 180.0 * kPi;
               p += m.a * std::cos(theta) + m.b * std::sin(theta);
             }
+            if (b.on_ground) {
+              const auto* field = dynamic_cast<const HeightField*>(s.objects.at(std::size_t(b.on_ground->object)).geometry.get());
+              if (!field) throw std::invalid_argument("on_ground.object: object " + std::to_string(b.on_ground->object) + " is no height_field");
+              p.y = field->height(p.x, p.z) + b.on_ground->lift;
+            }
             control[k] = f3(p);
             rn[k] = float(b.radius_n[k]);
             rb[k] = float(b.radius_b[k]);
@@ -649,6 +731,23 @@ Scene instantiate(const SceneDesc& d, double t, int width, int height, const std
     double angle = tr.angle / 180.0 * kPi;
     if (od.animation.spin_period > 0.0) angle += 2.0 * kPi * periodic_turns(t, od.animation.spin_period);
     obj.transform.rotAngle = float(angle);
+    if (od.attach) {
+      const AttachDesc& a = *od.attach;
+      const auto* sweep = a.object >= 0 && std::size_t(a.object) < i
+                              ? dynamic_cast<const BezierSweep*>(s.objects[std::size_t(a.object)].geometry.get())
+                              : nullptr;
+      if (!sweep)
+        throw SceneFileError(prefix + key + ".attach.object: " + std::to_string(a.object) + " names no earlier bezier_sweep");
+      const BezierSweep::Frame f = sweep->frame(1.0);
+      glm::dvec3 fwd(f.tangent.x, 0.0, f.tangent.z);
+      fwd = glm::length(fwd) > 0.0 ? glm::normalize(fwd) : glm::dvec3(1.0, 0.0, 0.0);
+      const glm::dvec3 side(-fwd.z, 0.0, fwd.x);
+      obj.transform.pos = f3(f.point + a.offset.x * fwd + glm::dvec3(0.0, a.offset.y, 0.0) + a.offset.z * side + tr.position);
+      if (a.turn) {
+        obj.transform.rotAxis = {0.0f, 1.0f, 0.0f};
+        obj.transform.rotAngle = float(angle + std::atan2(-fwd.z, fwd.x));
+      }
+    }
     obj.material.kd = f3(od.material.kd);
     obj.material.ks = f3(od.material.ks);
     obj.material.ka = f3(od.material.ka);
@@ -662,7 +761,9 @@ Scene instantiate(const SceneDesc& d, double t, int width, int height, const std
       obj.texture.combine = x.combine;
       obj.texture.texture = std::size_t(x.index);
       obj.texture.filter = x.filter;
-      obj.texture.wrap_u = obj.texture.wrap_v = x.wrap;
+      obj.texture.wrap_u = x.wrap_u;
+      obj.texture.wrap_v = x.wrap_v;
+      obj.texture.affine = x.affine;
       obj.uv_scale = glm::vec2(x.uv_scale);
     }
     obj.shading = od.shading;
@@ -678,6 +779,11 @@ Scene instantiate(const SceneDesc& d, double t, int width, int height, const std
     }
     s.objects.push_back(std::move(obj));
   }
+  if (d.camera.fov_kind == CameraDesc::Fov::Fit) {
+    cam.fov = fitting_fov(s, float(d.camera.fov));
+    if (!(cam.fov > 0.0f && cam.fov < float(kPi)))
+      throw SceneFileError(prefix + "camera.fit: the scene cannot be fitted (a vertex lies behind the eye, or there is none)");
+  }
   return s;
 }
 
@@ -686,7 +792,10 @@ SceneDesc load_scene_file(const std::string& path) {
   if (!in) throw SceneFileError(path + ": cannot open the scene file");
   std::stringstream buf;
   buf << in.rdbuf();
-  const std::string text = buf.str();
+  return parse_scene_file(buf.str(), path, std::filesystem::path(path).parent_path().string());
+}
+
+SceneDesc parse_scene_file(const std::string& text, const std::string& path, const std::string& base_dir) {
   json j;
   try {
     j = json::parse(text, nullptr, true, /*ignore_comments=*/true);
@@ -706,13 +815,18 @@ SceneDesc load_scene_file(const std::string& path) {
     throw SceneFileError(path + ":" + std::to_string(line) + ":" + std::to_string(column) + ": JSON " + what);
   }
   const Reader r{path};
-  return read_scene(r, j, std::filesystem::path(path).parent_path().string());
+  return read_scene(r, j, base_dir);
 }
 
 std::string scene_file_text(const SceneDesc& d) {
   json j;
   j["camera"] = {{"eye", vec_json(d.camera.eye)}, {"lookat", vec_json(d.camera.lookat)}, {"up", vec_json(d.camera.up)},
-                 {"fov", d.camera.fov},           {"fp", d.camera.fp},                 {"bp", d.camera.bp}};
+                 {d.camera.fov_kind == CameraDesc::Fov::SmallerSide ? "fov_smaller_side"
+                  : d.camera.fov_kind == CameraDesc::Fov::Fit       ? "fit"
+                                                                    : "fov",
+                  d.camera.fov},
+                 {"fp", d.camera.fp},
+                 {"bp", d.camera.bp}};
   j["light"] = {{"La", vec_json(d.light.La)}, {"Le", vec_json(d.light.Le)}, {"position", vec_json(d.light.position)}};
   j["textures"] = json::array();
   for (const TextureDesc& t : d.textures) j["textures"].push_back(texture_json(t));

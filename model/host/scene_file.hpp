@@ -36,7 +36,15 @@ struct CameraDesc {
   glm::dvec3 eye{0.0, 0.0, 4.0};
   glm::dvec3 lookat{0.0, 0.0, 0.0};
   glm::dvec3 up{0.0, 1.0, 0.0};
-  double fov = 60.0;  // vertical, degrees, in (0, 180)
+  // The field of view, one of three kinds (the file's keys "fov",
+  // "fov_smaller_side", "fit"): Vertical, `fov` degrees in (0, 180)
+  // vertically; SmallerSide, `fov` degrees across the screen's smaller side
+  // (vertical fov = 2 atan(tan(fov / 2) / min(1, aspect))); Fit, the fov at
+  // which every vertex of the scene lies in the central `fov` fraction, in
+  // (0, 1], of the screen in x and y (fitting_fov).
+  enum class Fov { Vertical, SmallerSide, Fit };
+  Fov fov_kind = Fov::Vertical;
+  double fov = 60.0;
   double fp = 1.0;    // > 0
   double bp = 20.0;   // > fp
   bool operator==(const CameraDesc&) const = default;
@@ -94,12 +102,20 @@ struct FlagDesc {
   double phase = 0.0;                          // degrees
   bool operator==(const FlagDesc&) const = default;
 };
+// A bezier_sweep whose control points lie on a height field: each point's y,
+// after its motion, becomes the field's height h(x, z) plus `lift`.
+struct OnGroundDesc {
+  int object = 0;  // an earlier object, a height_field
+  double lift = 0.0;
+  bool operator==(const OnGroundDesc&) const = default;
+};
 struct BezierSweepDesc {
   std::array<glm::dvec3, 4> control{glm::dvec3(-1.5, 0.0, 0.0), glm::dvec3(-0.5, 0.0, 1.2),
                                     glm::dvec3(0.5, 0.0, -1.2), glm::dvec3(1.5, 0.0, 0.0)};
   std::array<double, 4> radius_n{0.10, 0.16, 0.16, 0.13};  // each > 0
   std::array<double, 4> radius_b{0.14, 0.22, 0.22, 0.18};  // each > 0
   glm::dvec3 up{0.0, 1.0, 0.0};
+  std::optional<OnGroundDesc> on_ground;  // absent: the points as given
   bool operator==(const BezierSweepDesc&) const = default;
 };
 struct HeightFieldDesc {
@@ -150,8 +166,9 @@ struct ObjectTextureDesc {
   int index = 0;  // into SceneDesc::textures
   fmt::tex_combine_e combine = fmt::tex_combine_e::TexModulate;  // replace | modulate
   fmt::tex_filter_e filter = fmt::tex_filter_e::TexTrilinear;
-  fmt::tex_wrap_e wrap = fmt::tex_wrap_e::WrapRepeat;  // both directions
+  fmt::tex_wrap_e wrap_u = fmt::tex_wrap_e::WrapRepeat, wrap_v = fmt::tex_wrap_e::WrapRepeat;
   glm::dvec2 uv_scale{1.0, 1.0};
+  bool affine = false;  // no perspective correction (TexDraw::affine)
   bool operator==(const ObjectTextureDesc&) const = default;
 };
 
@@ -174,6 +191,19 @@ struct AnimationDesc {
 
 enum class CullDesc { Scene, None, Back, Front };
 
+// An object that follows the end (u = 1) of an earlier bezier_sweep: its
+// position is the spine's point B(1) plus offset[0] along the horizontal
+// tangent fwd = normalize(T.x, 0, T.z), offset[1] along world up and
+// offset[2] along side = (-fwd.z, 0, fwd.x), plus the transform's position;
+// with `turn` it is rotated about y (by the transform's angle plus the yaw
+// atan2(-fwd.z, fwd.x)) so that its +x points along fwd.
+struct AttachDesc {
+  int object = 0;  // an earlier object, a bezier_sweep
+  glm::dvec3 offset{0.0};
+  bool turn = false;
+  bool operator==(const AttachDesc&) const = default;
+};
+
 struct ObjectDesc {
   GeometryDesc geometry;
   std::array<int, 2> tessellation{16, 8};  // [N, M], each >= 1 (not for a mesh)
@@ -186,6 +216,7 @@ struct ObjectDesc {
   bool depth_write = true;
   CullDesc cull = CullDesc::Scene;  // scene: the scene's cull_back
   AnimationDesc animation;
+  std::optional<AttachDesc> attach;  // absent: placed by the transform alone
   bool operator==(const ObjectDesc&) const = default;
 };
 
@@ -215,6 +246,9 @@ Scene instantiate(const SceneDesc& desc, double t, int width, int height, const 
 // Reads and checks a scene file; relative paths in it are taken from its
 // folder (base_dir), and the texture and mesh files must exist.
 SceneDesc load_scene_file(const std::string& path);
+// The same from the file's text; `origin` names it in messages, base_dir
+// is where its relative paths start.
+SceneDesc parse_scene_file(const std::string& text, const std::string& origin, const std::string& base_dir = "");
 // The desc as JSON text (every key written) and as a file: load(write(d)) == d.
 std::string scene_file_text(const SceneDesc& desc);
 void write_scene_file(const std::string& path, const SceneDesc& desc);

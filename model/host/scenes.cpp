@@ -282,24 +282,6 @@ void check_viewport(int width, int height) {
   }
 }
 
-// Smallest vertical field of view at which every vertex of the scene is in
-// the central `margin` fraction of the screen in both x and y. NDC x and y
-// scale with 1/tan(fov/2), and the camera-space positions do not depend on
-// the fov, so this is exact.
-float fitting_fov(const Scene& scene, float margin) {
-  const glm::mat4 V = scene.camera.V();
-  float need = 0.0f;  // required tan(fov/2)
-  for (const Object& obj : scene.objects) {
-    const glm::mat4 VM = V * obj.transform.M();
-    for (const VertexData& vtx : obj.geometry->vertices()) {
-      const glm::vec4 c = VM * glm::vec4(vtx.position, 1.0f);
-      const float h = -c.z;
-      need = std::max({need, std::abs(c.y) / h, std::abs(c.x) / (h * scene.camera.asp)});
-    }
-  }
-  return 2.0f * std::atan(need / margin);
-}
-
 }  // namespace
 
 std::vector<std::string> scene_names() {

@@ -183,7 +183,7 @@ TEST_F(SceneFiles, BadFilesNameFileAndKeyPath) {
       {"{\n  \"camera\": {\n    \"fov\": 50,,\n  }\n}", {"bad.json:3:15: JSON syntax error"}},
       {"{\n  \"cull_back\": tru\n}", {"bad.json:2:"}},
       // Unknown keys list the accepted ones.
-      {R"({"camera": {"fovy": 50}})", {"bad.json: camera: unknown key \"fovy\"", "accepted: eye, lookat, up, fov, fp, bp"}},
+      {R"({"camera": {"fovy": 50}})", {"bad.json: camera: unknown key \"fovy\"", "accepted: eye, lookat, up, fov, fov_smaller_side, fit, fp, bp"}},
       {R"({"scene": 1})", {"bad.json: (top level): unknown key \"scene\""}},
       {obj + R"({"geometry": {"cube": {}}}]})", {"objects[1].geometry: unknown key \"cube\"", "sphere, torus"}},
       // Wrong types.
