@@ -1,8 +1,7 @@
 #include "host/scenes.hpp"
 
-#include "host/bezier_sweep.hpp"
-#include "host/height_field.hpp"
-#include "host/reaction_diffusion.hpp"
+#include "host/builtin_scene_files.hpp"
+#include "host/scene_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -318,511 +317,64 @@ ClipStream build_scene(const std::string& name, int width, int height) {
   return info.build(width, height);
 }
 
-Scene sphere_scene(int width, int height, int N, int M) {
-  check_viewport(width, height);
-  Scene scene;
-  scene.cull_back = true;
-
-  Object sphere;
-  sphere.geometry = std::make_shared<Sphere>(glm::vec3(0.0f), 1.0f, N, M);
-  // The lecture's sphere has its poles on z; turn them onto y (up), so that
-  // the camera sees the sphere from the side with the north pole on top.
-  sphere.transform.rotAxis = {1.0f, 0.0f, 0.0f};
-  sphere.transform.rotAngle = -std::numbers::pi_v<float> / 2.0f;
-  sphere.material.kd = {0.85f, 0.35f, 0.15f};
-  sphere.material.ks = {0.6f, 0.6f, 0.6f};
-  sphere.material.ka = sphere.material.kd;
-  sphere.material.shine = 40.0f;
-  scene.objects.push_back(sphere);
-
-  // Slightly above and to the right, looking at the centre.
-  Camera& cam = scene.camera;
-  cam.wEye = {1.2f, 1.5f, 3.5f};
-  cam.wLookat = {0.0f, 0.0f, 0.0f};
-  cam.wVup = {0.0f, 1.0f, 0.0f};
-  cam.asp = static_cast<float>(width) / static_cast<float>(height);
-  cam.fp = 1.0f;
-  cam.bp = 10.0f;
-  // The sphere's silhouette seen from distance d subtends tan θ = r/√(d²−r²)
-  // around the view axis; choose the fov so that the silhouette's diameter is
-  // half of the screen's smaller side.
-  const float d = glm::length(cam.wEye - cam.wLookat);
-  const float tan_theta = 1.0f / std::sqrt(d * d - 1.0f);
-  cam.fov = 2.0f * std::atan(tan_theta / (0.5f * std::min(1.0f, cam.asp)));
-
-  scene.light.La = {0.15f, 0.15f, 0.15f};
-  scene.light.Le = {1.0f, 1.0f, 1.0f};
-  scene.light.wLightPos = {-4.0f, 5.0f, 6.0f, 1.0f};
-  return scene;
-}
-
-Scene mesh_scene(int width, int height) {
-  check_viewport(width, height);
-  Scene scene;
-  scene.cull_back = false;
-
-  Object sphere;
-  sphere.geometry = std::make_shared<Sphere>(glm::vec3(0.0f), 1.0f, 40, 20);
-  sphere.transform.rotAxis = {1.0f, 0.5f, 0.2f};
-  sphere.transform.rotAngle = 0.35f;
-  sphere.transform.pos = {-1.4f, 0.1f, 0.0f};
-  sphere.material.kd = {0.2f, 0.5f, 0.85f};
-  sphere.material.ks = {0.5f, 0.5f, 0.5f};
-  sphere.material.ka = sphere.material.kd;
-  sphere.material.shine = 50.0f;
-  scene.objects.push_back(sphere);
-
-  // Tilted so that the hole is visible and the ring overlaps itself in depth.
-  Object torus;
-  torus.geometry = std::make_shared<Torus>(0.9f, 0.35f, 48, 24);
-  torus.transform.rotAxis = {1.0f, 0.3f, 0.0f};
-  torus.transform.rotAngle = 0.8f;
-  torus.transform.pos = {1.5f, -0.1f, 0.0f};
-  torus.material.kd = {0.85f, 0.75f, 0.2f};
-  torus.material.ks = {0.4f, 0.4f, 0.4f};
-  torus.material.ka = torus.material.kd;
-  torus.material.shine = 30.0f;
-  scene.objects.push_back(torus);
-
-  Camera& cam = scene.camera;
-  cam.wEye = {0.0f, 1.5f, 7.0f};
-  cam.wLookat = {0.0f, 0.0f, 0.0f};
-  cam.wVup = {0.0f, 1.0f, 0.0f};
-  cam.asp = static_cast<float>(width) / static_cast<float>(height);
-  cam.fp = 3.0f;
-  cam.bp = 12.0f;
-  cam.fov = fitting_fov(scene, 0.9f);
-
-  scene.light.La = {0.15f, 0.15f, 0.15f};
-  scene.light.Le = {1.0f, 1.0f, 1.0f};
-  scene.light.wLightPos = {3.0f, 6.0f, 8.0f, 1.0f};
-  return scene;
-}
-
-Scene clip_stress_scene(int width, int height) {
-  check_viewport(width, height);
-  Scene scene;
-  scene.cull_back = false;
-
-  // Slightly rolled and looking a little down and to the right, so that no
-  // plane of the scene lines up with a clipping plane.
-  Camera& cam = scene.camera;
-  cam.wEye = {0.0f, 0.5f, 0.0f};
-  cam.wLookat = {0.3f, 0.35f, -1.0f};
-  cam.wVup = {0.1f, 1.0f, 0.0f};
-  cam.asp = static_cast<float>(width) / static_cast<float>(height);
-  cam.fov = 75.0f * std::numbers::pi_v<float> / 180.0f;
-  cam.fp = 0.05f;
-  cam.bp = 30.0f;
-  // The camera basis (as Camera::V builds it): forward, right, up.
-  const glm::vec3 fwd = glm::normalize(cam.wLookat - cam.wEye);
-  const glm::vec3 right = glm::normalize(glm::cross(cam.wVup, -fwd));
-  const glm::vec3 up = glm::cross(-fwd, right);
-
-  // A coarse dome around the eye (off centre, tilted): its triangles span
-  // tens of degrees, so they cross the guard-band planes at the screen's
-  // edges and the near plane beside the eye, and half of them lie behind it.
-  // Scale -1 turns the normals inwards, so the inside is lit.
-  Object dome;
-  dome.geometry = std::make_shared<Sphere>(glm::vec3(0.0f), 20.0f, 16, 8);
-  dome.transform.scale = {-1.0f, -1.0f, -1.0f};
-  dome.transform.rotAxis = {1.0f, 0.0f, 0.5f};
-  dome.transform.rotAngle = 0.3f;
-  dome.transform.pos = {0.7f, 0.0f, -1.3f};
-  dome.material.kd = {0.35f, 0.55f, 0.85f};
-  dome.material.ks = {0.2f, 0.2f, 0.2f};
-  dome.material.ka = {0.5f, 0.65f, 0.9f};
-  dome.material.shine = 10.0f;
-  scene.objects.push_back(dome);
-
-  // The ground: 12x12 quads of 10 units, from 60 behind the eye to 60 in
-  // front (past the far plane at 30), 1.3 below the eye.
-  Object ground;
-  ground.geometry = std::make_shared<Flag>(120.0f, 120.0f, 0.0f, 1.0f, 0.0f, 12, 12);
-  ground.transform.rotAxis = {1.0f, 0.0f, 0.0f};
-  ground.transform.rotAngle = -std::numbers::pi_v<float> / 2.0f;  // +z normal -> +y
-  ground.transform.pos = {-60.0f, -0.8f, 60.0f};
-  ground.material.kd = {0.45f, 0.6f, 0.25f};
-  ground.material.ks = {0.1f, 0.1f, 0.1f};
-  ground.material.ka = ground.material.kd;
-  ground.material.shine = 5.0f;
-  scene.objects.push_back(ground);
-
-  // A thin torus, axis vertical, whose tube passes 0.01 beside the eye
-  // (inside the near distance): it sweeps across the view from behind the
-  // eye on the right, through the corners of the view volume.
-  Object torus;
-  torus.geometry = std::make_shared<Torus>(1.2f, 0.15f, 36, 12);
-  torus.transform.rotAxis = {1.0f, 0.0f, 0.0f};
-  torus.transform.rotAngle = -std::numbers::pi_v<float> / 2.0f;
-  {
-    // Centre 1.36 from the eye, 60 degrees right of the view axis and 0.05
-    // below: the centre circle passes 0.16 from the eye, the tube 0.01.
-    const float a = 60.0f * std::numbers::pi_v<float> / 180.0f;
-    const glm::vec3 flat_fwd = glm::normalize(glm::vec3(fwd.x, 0.0f, fwd.z));
-    const glm::vec3 flat_right = glm::normalize(glm::vec3(right.x, 0.0f, right.z));
-    torus.transform.pos = cam.wEye + 1.36f * (std::cos(a) * flat_fwd + std::sin(a) * flat_right);
-  }
-  torus.material.kd = {0.85f, 0.55f, 0.2f};
-  torus.material.ks = {0.6f, 0.6f, 0.6f};
-  torus.material.ka = torus.material.kd;
-  torus.material.shine = 30.0f;
-  scene.objects.push_back(torus);
-
-  // A tiny sphere centred on the near plane, low and to the left: the near
-  // plane cuts it in half.
-  Object pebble;
-  pebble.geometry = std::make_shared<Sphere>(glm::vec3(0.0f), 0.012f, 12, 6);
-  pebble.transform.pos = cam.wEye + cam.fp * fwd - 0.02f * right - 0.012f * up;
-  pebble.material.kd = {0.8f, 0.2f, 0.6f};
-  pebble.material.ks = {0.5f, 0.5f, 0.5f};
-  pebble.material.ka = pebble.material.kd;
-  pebble.material.shine = 20.0f;
-  scene.objects.push_back(pebble);
-
-  scene.light.La = {0.25f, 0.25f, 0.25f};
-  scene.light.Le = {1.0f, 1.0f, 1.0f};
-  scene.light.wLightPos = {3.0f, 8.0f, 2.0f, 1.0f};
-  return scene;
-}
-
-Scene zfight_scene(int width, int height) {
-  check_viewport(width, height);
-  Scene scene;
-  scene.cull_back = false;
-
-  // 20 above the ground, looking 15 degrees down, rolled a little (so that the
-  // bands run slanted); the horizon is in view.
-  Camera& cam = scene.camera;
-  const float down = 15.0f * std::numbers::pi_v<float> / 180.0f;
-  cam.wEye = {0.0f, 20.0f, 0.0f};
-  cam.wLookat = cam.wEye + glm::vec3(0.0f, -std::sin(down), -std::cos(down));
-  cam.wVup = {0.15f, 1.0f, 0.0f};
-  cam.asp = static_cast<float>(width) / static_cast<float>(height);
-  cam.fov = 50.0f * std::numbers::pi_v<float> / 180.0f;
-  // fp/bp = 1e-5: the lecture's warning. Window depth is about 1 - fp/s at
-  // distance s, so one UNORM24 step spans 2^-24 s^2 / fp = 6e-6 s^2 along the
-  // ray (0.06 at s = 100). The planes' separation along a ray at angle t
-  // below the horizon is gap / sin t = gap s / 20: about one depth step at
-  // s = 60 (a little below the screen's middle), less further away, where
-  // the rounding of the vertex depths (and of the host's float transform,
-  // about as large) decides which plane wins: stripes.
-  cam.fp = 0.01f;
-  cam.bp = 1000.0f;
-
-  // Two ground planes 0.007 apart, 4000 x 4000 (past the far plane),
-  // tessellated differently (16x16 and 15x15 quads) so that their triangles
-  // do not line up. Red (below) first, then blue (above), which wins wherever
-  // the depth test can tell them apart.
-  const float gap = 0.007f;
-  auto ground = [&](float y, int n, const glm::vec3& kd) {
-    Object o;
-    o.geometry = std::make_shared<Flag>(4000.0f, 4000.0f, 0.0f, 1.0f, 0.0f, n, n);
-    o.transform.rotAxis = {1.0f, 0.0f, 0.0f};
-    o.transform.rotAngle = -std::numbers::pi_v<float> / 2.0f;  // +z normal -> +y
-    o.transform.pos = {-2000.0f, y, 100.0f};
-    o.material.kd = kd;
-    o.material.ks = {0.0f, 0.0f, 0.0f};
-    o.material.ka = kd;
-    o.material.shine = 1.0f;
-    return o;
-  };
-  scene.objects.push_back(ground(0.0f, 16, {0.9f, 0.15f, 0.1f}));
-  scene.objects.push_back(ground(gap, 15, {0.1f, 0.25f, 0.95f}));
-
-  scene.light.La = {0.3f, 0.3f, 0.3f};
-  scene.light.Le = {0.8f, 0.8f, 0.8f};
-  scene.light.wLightPos = {0.3f, 1.0f, 0.2f, 0.0f};  // directional, from above
-  return scene;
-}
-
-Scene textured_scene(int width, int height, int N, int M) {
-  Scene scene = sphere_scene(width, height, N, M);
-  Object& sphere = scene.objects.front();
-  // A light surface, so that the modulation shows the texture lit as the sphere is.
-  sphere.material.kd = {0.9f, 0.9f, 0.9f};
-  sphere.material.ka = sphere.material.kd;
-  sphere.material.ks = {0.3f, 0.3f, 0.3f};
-  // 16 squares around (u), 8 from pole to pole (v): square texels on the equator.
-  scene.textures.push_back(
-      std::make_shared<const host::Texture>(host::checker_texture(9, 8, 32, 0xFF2060E0u, 0xFFF0F0F0u)));
-  sphere.texture.combine = fmt::tex_combine_e::TexModulate;
-  sphere.texture.texture = 0;
-  sphere.texture.filter = fmt::tex_filter_e::TexTrilinear;
-  sphere.texture.wrap_u = fmt::tex_wrap_e::WrapRepeat;
-  sphere.texture.wrap_v = fmt::tex_wrap_e::WrapClampToEdge;
-  return scene;
-}
-
-Scene mipmap_plane_scene(int width, int height, fmt::tex_filter_e filter, bool affine) {
-  check_viewport(width, height);
-  Scene scene;
-  scene.cull_back = false;
-  scene.attrs = {"depth"};  // TexReplace: the texel is the colour
-  Camera& cam = scene.camera;
-  cam.wEye = {0.0f, 1.0f, 0.0f};
-  cam.wLookat = {0.0f, 0.75f, -4.0f};  // a few degrees down: the horizon near the top
-  cam.wVup = {0.0f, 1.0f, 0.0f};
-  cam.asp = static_cast<float>(width) / static_cast<float>(height);
-  cam.fov = 60.0f * std::numbers::pi_v<float> / 180.0f;
-  cam.fp = 0.1f;
-  cam.bp = 400.0f;
-
-  // 300 x 300 in front of the eye (from 2 behind it), 8x8 quads (the clipper takes the far ones).
-  Object ground;
-  ground.geometry = std::make_shared<Flag>(300.0f, 300.0f, 0.0f, 1.0f, 0.0f, 8, 8);
-  ground.transform.rotAxis = {1.0f, 0.0f, 0.0f};
-  ground.transform.rotAngle = -std::numbers::pi_v<float> / 2.0f;  // +z normal -> +y
-  ground.transform.pos = {-150.0f, 0.0f, 2.0f};
-  ground.material.kd = {1.0f, 1.0f, 1.0f};
-  ground.material.ka = ground.material.kd;
-  ground.material.ks = {0.0f, 0.0f, 0.0f};
-  ground.uv_scale = {15.0f, 15.0f};
-  ground.texture.combine = fmt::tex_combine_e::TexReplace;
-  ground.texture.texture = 0;
-  ground.texture.filter = filter;
-  ground.texture.affine = affine;
-  scene.objects.push_back(ground);
-  scene.textures.push_back(
-      std::make_shared<const host::Texture>(host::checker_texture(8, 8, 8, 0xFF202020u, 0xFFE8E8E8u)));
-  scene.light.La = {1.0f, 1.0f, 1.0f};
-  scene.light.Le = {0.0f, 0.0f, 0.0f};
-  return scene;
-}
-
-Scene transparency_scene(int width, int height) {
-  check_viewport(width, height);
-  Scene scene;
-  scene.cull_back = false;
-  Camera& cam = scene.camera;
-  cam.wEye = {0.0f, 0.8f, 7.0f};
-  cam.wLookat = {0.0f, 0.0f, 0.0f};
-  cam.wVup = {0.0f, 1.0f, 0.0f};
-  cam.asp = static_cast<float>(width) / static_cast<float>(height);
-  cam.fp = 1.0f;
-  cam.bp = 20.0f;
-  // 2 x 2.2 high at the spheres' depth on the smaller side; the backdrop fills the view.
-  cam.fov = 2.0f * std::atan(2.2f / (7.6f * std::min(1.0f, cam.asp)));
-  scene.light.La = {0.4f, 0.4f, 0.4f};
-  scene.light.Le = {0.8f, 0.8f, 0.8f};
-  scene.light.wLightPos = {-0.3f, 0.4f, 1.0f, 0.0f};  // directional, from the upper left behind the eye
-
-  // Opaque first: the backdrop and the spheres, with depth writes.
-  Object backdrop;
-  backdrop.geometry = std::make_shared<Flag>(12.0f, 8.0f, 0.0f, 1.0f, 0.0f, 4, 4);
-  backdrop.transform.pos = {-6.0f, -4.0f, -2.0f};
-  backdrop.material.kd = {0.55f, 0.55f, 0.6f};
-  backdrop.material.ka = backdrop.material.kd;
-  backdrop.material.ks = {0.0f, 0.0f, 0.0f};
-  scene.objects.push_back(backdrop);
-  for (const float side : {-1.0f, 1.0f}) {
-    Object sphere;
-    sphere.geometry = std::make_shared<Sphere>(glm::vec3(side * 1.5f, 0.0f, -0.6f), 0.75f, 24, 12);
-    sphere.material.kd = {0.9f, 0.6f, 0.1f};
-    sphere.material.ka = sphere.material.kd;
-    sphere.material.ks = {0.5f, 0.5f, 0.5f};
-    sphere.material.shine = 30.0f;
-    scene.objects.push_back(sphere);
-  }
-  // Then the panes: blended, depth-tested against the opaque objects, no depth writes.
-  const glm::vec3 kd[3] = {{1.0f, 0.1f, 0.1f}, {0.1f, 1.0f, 0.1f}, {0.1f, 0.2f, 1.0f}};
-  for (const float side : {-1.0f, 1.0f}) {
-    for (int k = 0; k < 3; ++k) {
-      const int i = side < 0.0f ? k : 2 - k;  // left: back (i = 0) to front; right: front to back
-      Object pane;
-      pane.geometry = std::make_shared<Flag>(1.1f, 1.1f, 0.0f, 1.0f, 0.0f, 2, 2);
-      // Centred on the sphere as the eye sees it (x scaled by the depth), each a little up and right.
-      const float z = 0.3f + 0.5f * float(i);
-      const float cx = side * 1.5f * (cam.wEye.z - z) / (cam.wEye.z + 0.6f) + 0.3f * float(i - 1);
-      pane.transform.pos = {cx - 0.55f, 0.25f * float(i - 1) - 0.55f, z};
-      pane.material.kd = kd[i];
-      pane.material.ka = kd[i];
-      pane.material.ks = {0.0f, 0.0f, 0.0f};
-      pane.material.alpha = 0.5f;
-      pane.blend = BlendDraw::alpha();
-      pane.depth_write = false;
-      scene.objects.push_back(pane);
-    }
-  }
-  return scene;
-}
-
 namespace {
 
-// A camera at eye looking at the origin, fov so that a half-height of h at
-// the origin fills the smaller side.
-Camera look_at_origin(int width, int height, glm::vec3 eye, float h) {
-  Camera cam;
-  cam.wEye = eye;
-  cam.wLookat = {0.0f, 0.0f, 0.0f};
-  cam.wVup = {0.0f, 1.0f, 0.0f};
-  cam.asp = static_cast<float>(width) / static_cast<float>(height);
-  cam.fp = 1.0f;
-  cam.bp = 20.0f;
-  cam.fov = 2.0f * std::atan(h / (glm::length(eye) * std::min(1.0f, cam.asp)));
-  return cam;
+// A built-in scene's file (scenes/NAME.json, embedded at build time), read.
+std::string file_label(const std::string& name) { return "scenes/" + name + ".json"; }
+SceneDesc builtin_desc(const std::string& name) { return parse_scene_file(builtin_scene_file(name), file_label(name)); }
+// Sets the tessellation of every tessellated object (0 x 0: the file's).
+void tessellate(SceneDesc& d, int N, int M) {
+  if (N < 1 || M < 1) return;
+  for (ObjectDesc& o : d.objects)
+    if (o.geometry.kind != GeometryDesc::Kind::Mesh) o.tessellation = {N, M};
+}
+Scene from_file(const std::string& name, int width, int height, int N = 0, int M = 0, double t = 0.0) {
+  check_viewport(width, height);
+  SceneDesc d = builtin_desc(name);
+  tessellate(d, N, M);
+  return instantiate(d, t, width, height, file_label(name));
 }
 
 }  // namespace
 
+std::vector<std::string> builtin_scene_file_names() {
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < detail::kBuiltinSceneFileCount; ++k) names.emplace_back(detail::kBuiltinSceneFiles[k].name);
+  return names;
+}
+
+std::string builtin_scene_file(const std::string& name) {
+  for (std::size_t k = 0; k < detail::kBuiltinSceneFileCount; ++k)
+    if (name == detail::kBuiltinSceneFiles[k].name) return detail::kBuiltinSceneFiles[k].text;
+  std::string list;
+  for (const std::string& n : builtin_scene_file_names()) list += (list.empty() ? "" : ", ") + n;
+  const bool generated = name == "fill" || name == "fan" || name == "subpixel";
+  throw std::invalid_argument(generated ? "scene '" + name + "' is a clip-space stream generated in code, not a scene file (scene files: " + list + ")"
+                                        : "no built-in scene file '" + name + "' (scene files: " + list + ")");
+}
+
+Scene sphere_scene(int width, int height, int N, int M) { return from_file("sphere", width, height, N, M); }
+Scene mesh_scene(int width, int height) { return from_file("mesh", width, height); }
+Scene clip_stress_scene(int width, int height) { return from_file("clip-stress", width, height); }
+Scene zfight_scene(int width, int height) { return from_file("zfight", width, height); }
+Scene textured_scene(int width, int height, int N, int M) { return from_file("textured", width, height, N, M); }
+
+Scene mipmap_plane_scene(int width, int height, fmt::tex_filter_e filter, bool affine) {
+  check_viewport(width, height);
+  SceneDesc d = builtin_desc("mipmap-plane");
+  for (ObjectDesc& o : d.objects)
+    if (o.texture) {
+      o.texture->filter = filter;
+      o.texture->affine = affine;
+    }
+  return instantiate(d, 0.0, width, height, file_label("mipmap-plane"));
+}
+
+Scene transparency_scene(int width, int height) { return from_file("transparency", width, height); }
 Scene phong_vs_gouraud_scene(int width, int height, int N, int M) {
-  check_viewport(width, height);
-  Scene scene;
-  scene.cull_back = true;
-  scene.camera = look_at_origin(width, height, {0.0f, 0.0f, 8.0f}, 1.4f);
-  scene.light.La = {0.2f, 0.2f, 0.2f};
-  scene.light.Le = {1.0f, 1.0f, 1.0f};
-  // A point light up and to the left, so that each highlight falls inside a face of the 16 x 8 sphere.
-  scene.light.wLightPos = {-3.0f, 3.5f, 6.0f, 1.0f};
-  for (const float side : {-1.0f, 1.0f}) {
-    Object sphere;
-    sphere.geometry = std::make_shared<Sphere>(glm::vec3(0.0f), 1.0f, N, M);
-    sphere.transform.pos = {side * 1.15f, 0.0f, 0.0f};
-    sphere.transform.rotAxis = {1.0f, 0.0f, 0.0f};
-    sphere.transform.rotAngle = -std::numbers::pi_v<float> / 2.0f;  // poles on y
-    sphere.material.kd = {0.8f, 0.3f, 0.1f};
-    sphere.material.ka = sphere.material.kd;
-    sphere.material.ks = {0.8f, 0.8f, 0.8f};
-    sphere.material.shine = 60.0f;
-    sphere.shading = side < 0.0f ? fmt::shade_mode_e::ShadeGouraud : fmt::shade_mode_e::ShadePhong;
-    scene.objects.push_back(sphere);
-  }
-  return scene;
+  return from_file("phong-vs-gouraud", width, height, N, M);
 }
-
-Scene npr_scene(int width, int height) {
-  check_viewport(width, height);
-  Scene scene;
-  scene.cull_back = true;
-  scene.camera = look_at_origin(width, height, {0.0f, 1.5f, 7.0f}, 1.9f);
-  scene.light.La = {1.0f, 1.0f, 1.0f};
-  scene.light.Le = {1.0f, 1.0f, 1.0f};
-  scene.light.wLightPos = {-2.0f, 3.0f, 4.0f, 0.0f};  // directional
-  // A pale backdrop (Gouraud, lit by the ambient term alone), so that the black outlines show.
-  Object backdrop;
-  backdrop.geometry = std::make_shared<Flag>(14.0f, 9.0f, 0.0f, 1.0f, 0.0f, 2, 2);
-  backdrop.transform.pos = {-7.0f, -4.5f, -2.5f};
-  backdrop.material.ka = {0.92f, 0.9f, 0.85f};
-  backdrop.material.kd = {0.0f, 0.0f, 0.0f};
-  backdrop.material.ks = {0.0f, 0.0f, 0.0f};
-  scene.objects.push_back(backdrop);
-  Object torus;
-  torus.geometry = std::make_shared<Torus>(0.9f, 0.35f, 48, 24);
-  torus.transform.pos = {-1.3f, 0.0f, 0.0f};
-  torus.transform.rotAxis = {1.0f, 0.2f, 0.0f};
-  torus.transform.rotAngle = 1.0f;
-  torus.material.kd = {0.2f, 0.6f, 1.0f};
-  torus.shading = fmt::shade_mode_e::ShadeToon;
-  scene.objects.push_back(torus);
-  Object sphere;
-  sphere.geometry = std::make_shared<Sphere>(glm::vec3(0.0f), 0.8f, 32, 16);
-  sphere.transform.pos = {1.4f, 0.0f, 0.0f};
-  sphere.material.kd = {1.0f, 0.75f, 0.2f};
-  sphere.shading = fmt::shade_mode_e::ShadeToon;
-  scene.objects.push_back(sphere);
-  return scene;
-}
-
-Scene snakes_scene(int width, int height, double t) {
-  check_viewport(width, height);
-  Scene scene;
-  scene.cull_back = true;
-  scene.leave_out_unseen = true;
-  Camera& cam = scene.camera;
-  cam.wEye = {0.0f, 3.4f, 4.6f};
-  cam.wLookat = {0.0f, 0.0f, -0.1f};
-  cam.wVup = {0.0f, 1.0f, 0.0f};
-  cam.asp = static_cast<float>(width) / static_cast<float>(height);
-  cam.fov = 55.0f * std::numbers::pi_v<float> / 180.0f;
-  cam.fp = 1.0f;
-  cam.bp = 40.0f;
-  scene.light.La = {0.35f, 0.33f, 0.3f};
-  scene.light.Le = {1.0f, 0.97f, 0.9f};
-  scene.light.wLightPos = {-0.5f, 1.0f, 0.4f, 0.0f};  // the sun, high on the left
-
-  // The sand: low dunes, lit per vertex (it needs no more).
-  const auto sand = std::make_shared<HeightField>(glm::vec2(-14.0f, -20.0f), glm::vec2(28.0f, 26.0f),
-                                                  HeightField::dune_waves(0.12, 2.5, 4, 7), 56, 52);
-  Object ground;
-  ground.geometry = sand;
-  ground.material.kd = {0.86f, 0.72f, 0.48f};
-  ground.material.ka = ground.material.kd;
-  ground.material.ks = {0.0f, 0.0f, 0.0f};
-  scene.objects.push_back(ground);
-
-  // Three snakes: where each lies, which way it heads, its skin.
-  struct Snake {
-    glm::vec2 at;
-    float heading;  // radians about y
-    host::GrayScottParams skin;
-    uint32_t c0, c1;  // the skin's two colours (RGBA8, R in bits 7:0)
-    double periods[4];
-  };
-  const Snake snakes[3] = {
-      {{-2.9f, 0.6f}, 0.3f, host::gray_scott_spots(11), 0xFF1E5A2Au, 0xFF7FD8A0u, {3.0, 4.0, 6.0, 12.0}},
-      {{1.2f, -1.3f}, -0.5f, host::gray_scott_stripes(12), 0xFF20307Au, 0xFF60C8F0u, {4.0, 3.0, 12.0, 6.0}},
-      {{2.2f, 1.0f}, 2.6f, host::gray_scott_maze(13), 0xFF603018u, 0xFFE0B070u, {6.0, 12.0, 4.0, 3.0}},
-  };
-  for (size_t k = 0; k < 3; ++k) {
-    const Snake& sn = snakes[k];
-    scene.textures.push_back(std::make_shared<const host::Texture>(host::gray_scott_texture(7, sn.skin, sn.c0, sn.c1)));
-    const float ch = std::cos(sn.heading), shd = std::sin(sn.heading);
-    auto world = [&](float x, float z) { return glm::vec2(sn.at.x + ch * x - shd * z, sn.at.y + shd * x + ch * z); };
-    // The spine's control points along the body (local x from -1.5 to 1.5), each on a closed curve: a
-    // sideways swing of its own period and phase (every period divides kSnakesPeriod).
-    std::array<glm::vec3, 4> control;
-    for (int i = 0; i < 4; ++i) {
-      const double w = 2.0 * std::numbers::pi * t / sn.periods[i] + 1.7 * double(i) + double(k);
-      const float x = -2.0f + 4.0f / 3.0f * float(i) + 0.2f * float(std::sin(w));
-      const float z = (i % 2 ? 0.9f : -0.9f) * float(std::cos(w));
-      const glm::vec2 p = world(x, z);
-      control[size_t(i)] = {p.x, float(sand->height(p.x, p.y)) + 0.16f, p.y};
-    }
-    auto body = std::make_shared<BezierSweep>(control, std::array<float, 4>{0.13f, 0.20f, 0.20f, 0.16f},
-                                              std::array<float, 4>{0.17f, 0.28f, 0.28f, 0.22f},
-                                              glm::vec3(0.0f, 1.0f, 0.0f), 64, 16);
-    Object snake;
-    snake.geometry = body;
-    snake.material.ks = {0.7f, 0.7f, 0.7f};
-    snake.material.ka = {0.6f, 0.6f, 0.6f};
-    snake.material.shine = 40.0f;
-    snake.shading = fmt::shade_mode_e::ShadePhong;
-    snake.texture.combine = fmt::tex_combine_e::TexReplace;  // kd from the skin
-    snake.texture.texture = k;
-    snake.texture.filter = fmt::tex_filter_e::TexTrilinear;
-    snake.uv_scale = {3.0f, 1.0f};
-    scene.objects.push_back(snake);
-
-    // The head at the spine's end (u = 1), along its tangent; two eyes on its sides.
-    const BezierSweep::Frame f = body->frame(1.0);
-    const glm::vec3 tip(f.point), fwd(glm::normalize(glm::vec3(float(f.tangent.x), 0.0f, float(f.tangent.z))));
-    const glm::vec3 side(-fwd.z, 0.0f, fwd.x);
-    const float yaw = std::atan2(-fwd.z, fwd.x);  // +x of the head onto fwd
-    Object head;
-    head.geometry = std::make_shared<Ellipsoid>(glm::vec3(0.0f), glm::vec3(0.38f, 0.19f, 0.27f), 20, 10);
-    head.transform.rotAxis = {0.0f, 1.0f, 0.0f};
-    head.transform.rotAngle = yaw;
-    head.transform.pos = tip + 0.15f * fwd + glm::vec3(0.0f, 0.03f, 0.0f);
-    const uint32_t c = sn.c0;
-    head.material.kd = {float(c & 255) / 255.0f, float((c >> 8) & 255) / 255.0f, float((c >> 16) & 255) / 255.0f};
-    head.material.ka = head.material.kd;
-    head.material.ks = {0.7f, 0.7f, 0.7f};
-    head.material.shine = 40.0f;
-    head.shading = fmt::shade_mode_e::ShadePhong;
-    scene.objects.push_back(head);
-    for (const float s : {-1.0f, 1.0f}) {
-      Object eye;
-      eye.geometry = std::make_shared<Ellipsoid>(glm::vec3(0.0f), glm::vec3(0.065f, 0.065f, 0.065f), 8, 4);
-      eye.transform.pos = head.transform.pos + 0.18f * fwd + 0.17f * s * side + glm::vec3(0.0f, 0.09f, 0.0f);
-      eye.material.kd = {0.05f, 0.05f, 0.05f};
-      eye.material.ka = eye.material.kd;
-      eye.material.ks = {1.0f, 1.0f, 1.0f};
-      eye.material.shine = 80.0f;
-      eye.shading = fmt::shade_mode_e::ShadePhong;
-      scene.objects.push_back(eye);
-    }
-  }
-  return scene;
-}
+Scene npr_scene(int width, int height) { return from_file("npr", width, height); }
+Scene snakes_scene(int width, int height, double t) { return from_file("snakes", width, height, 0, 0, t); }
 
 }  // namespace rs

@@ -27,9 +27,19 @@ ClipStream build_scene(const std::string& name, int width, int height);
 double scene_period(const std::string& name);
 ClipStream build_scene_at(const std::string& name, int width, int height, double t);
 
+// The built-in scene files: scenes/NAME.json of the source tree, embedded in
+// the program at build time (sorted by name), and a file's text. Throws
+// std::invalid_argument for a name without a file (fill, fan and subpixel
+// are clip-space streams generated in code).
+std::vector<std::string> builtin_scene_file_names();
+std::string builtin_scene_file(const std::string& name);
+
 // The camera-based scenes as objects, for tests and tools that need the
-// world-space setup (build_scene renders these).
-Scene sphere_scene(int width, int height, int N = 16, int M = 8);
+// world-space setup (build_scene renders these). Each is its scene file
+// (builtin_scene_file) instantiated, with the parameters applied: N x M
+// (0 x 0: the file's) to every tessellated object, the filter and affine to
+// every textured object, the time t.
+Scene sphere_scene(int width, int height, int N = 0, int M = 0);
 Scene mesh_scene(int width, int height);
 // The eye inside and beside objects: vertices behind the eye, triangles
 // across every clipping plane (the clipper's workout).
@@ -37,7 +47,7 @@ Scene clip_stress_scene(int width, int height);
 // Two nearly coplanar ground planes with fp/bp = 1e-5: z-fighting far away.
 Scene zfight_scene(int width, int height);
 // The lecture's textured sphere: sphere_scene with a checkerboard, modulated.
-Scene textured_scene(int width, int height, int N = 32, int M = 16);
+Scene textured_scene(int width, int height, int N = 0, int M = 0);
 // A checkerboard ground plane to the horizon (minification), with the given filter.
 Scene mipmap_plane_scene(int width, int height, fmt::tex_filter_e filter = fmt::tex_filter_e::TexTrilinear,
                          bool affine = false);
@@ -48,7 +58,7 @@ Scene mipmap_plane_scene(int width, int height, fmt::tex_filter_e filter = fmt::
 Scene transparency_scene(int width, int height);
 // The lecture's point that Gouraud shading misses highlights: the same 16 x 8
 // sphere twice, side by side, lit per vertex (left) and per pixel (right).
-Scene phong_vs_gouraud_scene(int width, int height, int N = 16, int M = 8);
+Scene phong_vs_gouraud_scene(int width, int height, int N = 0, int M = 0);
 // Toon shading (NPR): a torus and a sphere, two tones and a black outline.
 Scene npr_scene(int width, int height);
 // The lecture's homework (SEED section 10) at time t seconds: three snakes

@@ -1,6 +1,6 @@
 // Scene files: every geometry kind loads and instantiates, descs round-trip,
 // bad files give messages naming the file and the key path, animation is
-// periodic to the bit, and scenes/lecture_sphere.json is the built-in sphere.
+// periodic to the bit, and scenes/sphere.json is the built-in sphere.
 #include <gtest/gtest.h>
 
 #include <OpenImageIO/imageio.h>
@@ -272,8 +272,8 @@ TEST_F(SceneFiles, AnimationIsPeriodicToTheBit) {
   EXPECT_EQ(periodic_turns(-0.5, 2.0), 0.75);
 }
 
-TEST_F(SceneFiles, LectureSphereIsTheBuiltInSphere) {
-  const std::string path = std::string(RS_SCENES_DIR) + "/lecture_sphere.json";
+TEST_F(SceneFiles, SphereFileIsTheBuiltInSphere) {
+  const std::string path = std::string(RS_SCENES_DIR) + "/sphere.json";
   ASSERT_TRUE(is_scene_file_name(path));
   const SceneDesc d = load_scene_file(path);
   for (auto [w, h] : {std::pair{640, 480}, std::pair{160, 120}, std::pair{200, 200}}) {
