@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rs {
 
@@ -118,6 +119,7 @@ float fitting_fov(const Scene& scene, float margin) {
     for (const VertexData& vtx : obj.geometry->vertices()) {
       const glm::vec4 c = VM * glm::vec4(vtx.position, 1.0f);
       const float h = -c.z;
+      if (!(h > 0.0f)) return std::numeric_limits<float>::quiet_NaN();  // at or behind the eye
       need = std::max({need, std::abs(c.y) / h, std::abs(c.x) / (h * scene.camera.asp)});
     }
   }

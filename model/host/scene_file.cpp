@@ -350,7 +350,8 @@ void check_earlier(const Reader& r, const SceneDesc& scene, std::size_t self, in
                    GeometryDesc::Kind kind) {
   const std::string want = std::string("expected the index of an earlier ") + kGeometryWords[int(kind)] + " object";
   if (index < 0 || std::size_t(index) >= self)
-    r.fail(q, want + " (0.." + std::to_string(int(self) - 1) + "), got " + std::to_string(index));
+    r.fail(q, want + (self == 0 ? std::string(" (none comes before this one)") : " (0.." + std::to_string(self - 1) + ")") +
+                  ", got " + std::to_string(index));
   const GeometryDesc::Kind k = scene.objects[std::size_t(index)].geometry.kind;
   if (k != kind) r.fail(q, want + ", got " + std::to_string(index) + " (a " + kGeometryWords[int(k)] + ")");
 }
