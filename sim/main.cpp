@@ -1,7 +1,7 @@
 // rastersim: command-line front end.
 //
 //   rastersim render --scene NAME --engine rtl|model|both --out DIR [--size WxH] ...
-//   rastersim scenes
+//   rastersim scenes [--print NAME]
 //   rastersim bench
 //   rastersim report error-vs-runtime --scene NAME --out DIR
 //   rastersim animate --scene snakes --frames N --out DIR
@@ -79,7 +79,11 @@ int main(int argc, char** argv) {
                      "failing)");
   render->add_flag("--quiet", opt.quiet, "print nothing but errors");
 
-  auto* scenes = app.add_subcommand("scenes", "list the built-in scenes");
+  std::string print_scene;
+  auto* scenes = app.add_subcommand("scenes", "list the built-in scenes, or print one's scene file");
+  scenes->add_option("--print", print_scene,
+                     "print the scene file of built-in scene NAME (scenes/NAME.json, built in), to copy and edit: "
+                     "rastersim scenes --print sphere > my.json");
   auto* bench = app.add_subcommand("bench", "print performance figures (cycles per frame, simulation speed)");
   bench->allow_extras();
   auto* animate = app.add_subcommand("animate", "render an animated scene frame by frame (see `rastersim animate --help`)");
@@ -96,6 +100,15 @@ int main(int argc, char** argv) {
   }
 
   if (*scenes) {
+    if (scenes->count("--print") > 0) {
+      try {
+        std::cout << rs::builtin_scene_file(print_scene);
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "rastersim: error: --print " << print_scene << ": " << e.what() << "\n";
+        return 2;
+      }
+      return 0;
+    }
     for (const auto& n : rs::scene_names()) std::cout << n << "  " << rs::scene_description(n) << "\n";
     return 0;
   }

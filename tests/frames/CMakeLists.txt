@@ -25,5 +25,6 @@ rs_add_gtest(frames_tests ATTRS
 rs_add_gtest(frames_cli_tests
   SOURCES cli_test.cpp
   LIBS rs_vcore rs_host rs_output)
-target_compile_definitions(frames_cli_tests PRIVATE RASTERSIM_EXE="$<TARGET_FILE:rastersim>")
+target_compile_definitions(frames_cli_tests PRIVATE RASTERSIM_EXE="$<TARGET_FILE:rastersim>"
+                           RS_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 add_dependencies(frames_cli_tests rastersim)

@@ -550,6 +550,48 @@ TEST_F(FramesCli, HelpAndScenes) {
 
 // ---- Good runs
 
+// A built-in scene by name (its file embedded in the program) and by its file
+// in scenes/ give the same stream, from any working directory; `scenes
+// --print NAME` writes the file as it is in the source tree.
+TEST_F(FramesCli, SceneByNameAndByFileGiveTheSameStream) {
+  // Run in a folder of its own, where no scenes/ is.
+  auto elsewhere = [&](const std::string& args) {
+    return finish(::popen(("cd " + q(in.string()) + " && " + q(RASTERSIM_EXE) + " " + args + " 2>&1").c_str(), "r"));
+  };
+  for (const std::string n : {"sphere", "textured", "mipmap-plane", "transparency", "snakes"}) {
+    SCOPED_TRACE(n);
+    const std::string file = std::string(RS_SCENES_DIR) + "/" + n + ".json";
+    const fs::path by_name = work / (n + "-name.tri"), by_file = work / (n + "-file.tri");
+    const Cmd a = elsewhere("render --scene " + n + " --engine model --size 160x120 --quiet --out " +
+                            q((tmp.path() / (n + "-name")).string()) + " --dump-triangles " + q(by_name.string()));
+    ASSERT_EQ(a.code, 0) << a.out;
+    const Cmd b = elsewhere("render --scene " + q(file) + " --engine model --size 160x120 --quiet --out " +
+                            q((tmp.path() / (n + "-file")).string()) + " --dump-triangles " + q(by_file.string()));
+    ASSERT_EQ(b.code, 0) << b.out;
+    const std::string ta = read_text(by_name), tb = read_text(by_file);
+    EXPECT_GT(ta.size(), 1000u);
+    EXPECT_TRUE(ta == tb) << "the dumps differ";
+    // The printed file is the file.
+    const Cmd p = elsewhere("scenes --print " + n);
+    ASSERT_EQ(p.code, 0) << p.out;
+    EXPECT_TRUE(p.out == read_text(file)) << p.out.substr(0, 200);
+  }
+  // What a printed file says, copied and edited, renders.
+  const Cmd p = elsewhere("scenes --print sphere > my.json && sed -i 's/\"tessellation\": \\[16, 8\\]/\"tessellation\": [6, 3]/' my.json && " +
+                          q(RASTERSIM_EXE) + " render --scene my.json --engine model --size 64x48 --quiet --out " +
+                          q((tmp.path() / "mine").string()));
+  ASSERT_EQ(p.code, 0) << p.out;
+  EXPECT_EQ(read_json(tmp.path() / "mine" / "stats.json")["triangles_in"], 2 * 6 * 3);
+  // The generated streams and unknown names have no file.
+  const Cmd fill = elsewhere("scenes --print fill");
+  EXPECT_EQ(fill.code, 2);
+  EXPECT_NE(fill.out.find("--print fill: scene 'fill' is a clip-space stream generated in code"), std::string::npos) << fill.out;
+  EXPECT_NE(fill.out.find("snakes"), std::string::npos) << fill.out;
+  const Cmd bogus = elsewhere("scenes --print bogus");
+  EXPECT_EQ(bogus.code, 2);
+  EXPECT_NE(bogus.out.find("no built-in scene file 'bogus'"), std::string::npos) << bogus.out;
+}
+
 TEST_F(FramesCli, RenderBothWritesEveryOutput) {
   const Cmd r = rastersim("render --scene sphere --engine both --size 160x120 --out " + q(out.string()));
   ASSERT_EQ(r.code, 0) << r.out;
