@@ -3,11 +3,7 @@
 #include "host/builtin_scene_files.hpp"
 #include "host/scene_file.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <cstdint>
-#include <memory>
-#include <numbers>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -19,7 +15,7 @@ struct SceneInfo {
   const char* name;
   const char* description;
   ClipStream (*build)(int width, int height);
-  // For a scene of one tessellated surface: the scene at N x M ("NAME:NxM").
+  // For a scene of tessellated spheres: the scene at N x M ("NAME:NxM").
   Scene (*tessellated)(int width, int height, int N, int M) = nullptr;
   // For an animated scene: the scene at time t seconds, and its period.
   Scene (*at_time)(int width, int height, double t) = nullptr;
