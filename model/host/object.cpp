@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rs {
 
@@ -131,6 +132,21 @@ void leave_out_unused_textures(ClipStream& s) {
     if (d.state.tex.combine != fmt::tex_combine_e::TexOff && d.state.tex.texture < used.size())
       d.state.tex.texture = index[d.state.tex.texture];
   s.textures = std::move(kept);
+}
+
+float fitting_fov(const Scene& scene, float margin) {
+  const glm::mat4 V = scene.camera.V();
+  float need = 0.0f;  // required tan(fov/2)
+  for (const Object& obj : scene.objects) {
+    const glm::mat4 VM = V * obj.transform.M();
+    for (const VertexData& vtx : obj.geometry->vertices()) {
+      const glm::vec4 c = VM * glm::vec4(vtx.position, 1.0f);
+      const float h = -c.z;
+      if (!(h > 0.0f)) return std::numeric_limits<float>::quiet_NaN();  // at or behind the eye
+      need = std::max({need, std::abs(c.y) / h, std::abs(c.x) / (h * scene.camera.asp)});
+    }
+  }
+  return 2.0f * std::atan(need / margin);
 }
 
 }  // namespace rs

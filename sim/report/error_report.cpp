@@ -507,8 +507,9 @@ int error_vs_runtime(int argc, char** argv) {
   int samples = 4;
   bool overwrite = false;
   app.add_option("--scene", scene,
-                 "a scene of one tessellated surface (sphere), mipmap-plane (a sweep of the filters), or a scene "
-                 "file (fixed tessellations scaled against auto ones, against a finer reference)");
+                 "sphere (its tessellation levels against the ideal renderer), mipmap-plane (a sweep of the filters), "
+                 "or another scene with a file (snakes, ...) or a scene file: fixed tessellations scaled against "
+                 "auto ones, against a finer reference");
   app.add_option("--out", out_dir, "output folder, replaced as a whole when the report is done")->required();
   app.add_option("--size", size, "viewport WxH");
   app.add_option("--levels", level_words, "tessellation levels NxM to sweep, comma-separated")->delimiter(',');
@@ -534,10 +535,15 @@ int error_vs_runtime(int argc, char** argv) {
   }
   int W = 0, H = 0;
   if (!parse_viewport(size, W, H)) return 2;
-  if (is_scene_file_name(scene)) {
+  // A scene file, or a built-in scene of several objects (its embedded file): the tessellation sweep of the scene.
+  const std::vector<std::string> files = builtin_scene_file_names();
+  const bool builtin_file = scene != "sphere" && scene.find(':') == std::string::npos &&
+                            std::find(files.begin(), files.end(), scene) != files.end() && scene != "mipmap-plane";
+  if (is_scene_file_name(scene) || builtin_file) {
     SceneDesc desc;
     try {
-      desc = load_scene_file(scene);
+      desc = builtin_file ? parse_scene_file(builtin_scene_file(scene), "scenes/" + scene + ".json")
+                          : load_scene_file(scene);
     } catch (const SceneFileError& e) {
       std::cerr << "rastersim: error: " << e.what() << "\n";
       return 2;
