@@ -68,7 +68,7 @@ struct Point : RunFigures {
 const std::set<std::string> kReportFiles = {"report.md",          "report.json",         "points.csv",
                                             "ideal.png",          "rmse_vs_cycles.png",  "rmse_vs_seconds.png",
                                             "coverage_vs_cycles.png", "depth_vs_cycles.png", "rmse_vs_level.png",
-                                            "shading_vs_triangles.png", "reference.png"};
+                                            "shading_vs_triangles.png", "reference.png", "rmse_vs_triangles.png"};
 
 Frame ideal_as_frame(const IdealFrame& f) {
   Frame out(f.width, f.height);
@@ -300,7 +300,8 @@ int filter_sweep(OutputDir& out, const std::string& out_dir, int W, int H, int s
 //   auto:  every surface tessellated from its projected size
 //          (view_tessellation), the target edge length swept.
 // The reference is the same scene cut far finer (auto, 2-pixel edges,
-// up to 1024 x 1024), drawn by the model: the frame the tessellation
+// up to 1024 x 1024; an auto point may also pass the scene's max), drawn by
+// the model: the frame the tessellation
 // converges to. Its own distance from the exact surfaces is not in the
 // figures; the error measured is what coarser tessellations add.
 struct ScenePoint : RunFigures {
@@ -322,8 +323,7 @@ ClipStream scene_stream(SceneDesc d, bool autom, double knob, double t, int W, i
   }
   if (autom) {
     d.auto_tessellation.edge_pixels = knob;
-    d.auto_tessellation.max = std::max(d.auto_tessellation.max, 1024);
-    d.auto_tessellation.min = std::min(d.auto_tessellation.min, 2);
+    d.auto_tessellation.max = std::max(d.auto_tessellation.max, 1024);  // the sweep may cut finer than the scene's bound
   }
   return instantiate(d, t, W, H).Render(W, H);
 }
@@ -409,27 +409,39 @@ int scene_sweep(OutputDir& out, const std::string& out_dir, const std::string& n
   csv.close();
   if (!csv) throw std::runtime_error("cannot write " + out.path("points.csv"));
 
-  auto series = [](const std::vector<const ScenePoint*>& ps, std::string label, int color, bool seconds) {
-    Series se;
-    se.label = std::move(label);
-    se.color = color;
-    std::vector<const ScenePoint*> v = ps;
-    std::sort(v.begin(), v.end(), [](auto* a, auto* b) { return a->cycles < b->cycles; });
-    for (const ScenePoint* p : v) {
-      se.x.push_back(seconds ? p->rtl_seconds : double(p->cycles));
-      se.y.push_back(p->rmse);
-    }
-    return se;
+  // Against cycles, RTL seconds and triangles sent (the front end's work).
+  struct Axis {
+    const char* file;
+    const char* against;
+    const char* label;
+    double (*x)(const ScenePoint&);
   };
-  for (const bool seconds : {false, true}) {
+  const Axis axes[] = {
+      {"rmse_vs_cycles.png", "cycles", "RTL cycles", [](const ScenePoint& p) { return double(p.cycles); }},
+      {"rmse_vs_seconds.png", "RTL seconds", "RTL simulation seconds", [](const ScenePoint& p) { return p.rtl_seconds; }},
+      {"rmse_vs_triangles.png", "triangles", "triangles sent", [](const ScenePoint& p) { return double(p.triangles); }},
+  };
+  for (const Axis& ax : axes) {
+    auto series = [&](const std::vector<const ScenePoint*>& ps, std::string label, int color) {
+      Series se;
+      se.label = std::move(label);
+      se.color = color;
+      std::vector<const ScenePoint*> v = ps;
+      std::sort(v.begin(), v.end(), [&](auto* a, auto* b) { return ax.x(*a) < ax.x(*b); });
+      for (const ScenePoint* p : v) {
+        se.x.push_back(ax.x(*p));
+        se.y.push_back(p->rmse);
+      }
+      return se;
+    };
     Plot pl;
-    pl.title = "Colour error against " + std::string(seconds ? "RTL seconds" : "cycles") + ": " + name;
-    pl.xlabel = seconds ? "RTL simulation seconds" : "RTL cycles";
+    pl.title = std::string("Colour error against ") + ax.against + ": " + name;
+    pl.xlabel = ax.label;
     pl.ylabel = "colour RMSE against the reference (UNORM8 LSB)";
     pl.notes = {"reference: 2-pixel edges, " + std::to_string(ref_tris) + " triangles"};
-    pl.series.push_back(series(fixed, "fixed: every object's N x M scaled", 2, seconds));
-    pl.series.push_back(series(autos, "auto: from the projected size, edge length swept", 3, seconds));
-    write_loglog_png(out.path(seconds ? "rmse_vs_seconds.png" : "rmse_vs_cycles.png"), pl);
+    pl.series.push_back(series(fixed, "fixed: every object's N x M scaled", 2));
+    pl.series.push_back(series(autos, "auto: from the projected size, edge length swept", 3));
+    write_loglog_png(out.path(ax.file), pl);
   }
 
   bool all_exact = true;
@@ -466,7 +478,7 @@ int scene_sweep(OutputDir& out, const std::string& out_dir, const std::string& n
     jcmp.push_back({{"edge_pixels", a->knob}, {"cycles", a->cycles}, {"auto_rmse", a->rmse},
                     {"fixed_rmse_at_cycles", std::isnan(f) ? nlohmann::json(nullptr) : nlohmann::json(f)}});
   }
-  md << "\n![](rmse_vs_cycles.png)\n![](rmse_vs_seconds.png)\n";
+  md << "\n![](rmse_vs_cycles.png)\n![](rmse_vs_seconds.png)\n![](rmse_vs_triangles.png)\n";
   md.close();
   if (!md) throw std::runtime_error("cannot write " + out.path("report.md"));
 
@@ -488,7 +500,7 @@ int scene_sweep(OutputDir& out, const std::string& out_dir, const std::string& n
   j["points"] = pts;
   j["auto_against_fixed"] = jcmp;
   for (const char* f : {"report.md", "report.json", "points.csv", "reference.png", "rmse_vs_cycles.png",
-                        "rmse_vs_seconds.png"})
+                        "rmse_vs_seconds.png", "rmse_vs_triangles.png"})
     files.push_back(f);
   j["files"] = files;
   write_json(out.path("report.json"), j);

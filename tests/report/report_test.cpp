@@ -233,7 +233,7 @@ TEST(ReportCli, ErrorVsRuntimeOnASceneFileSweepsFixedAgainstAuto) {
   EXPECT_GT(j.at("reference_triangles").get<uint64_t>(), autos.back().at("triangles").get<uint64_t>());
   EXPECT_EQ(j.at("auto_against_fixed").size(), 3u);
   for (const char* f : {"report.md", "points.csv", "reference.png", "rmse_vs_cycles.png", "rmse_vs_seconds.png",
-                        "color_auto_12.png", "color_fixed_1.png"})
+                        "rmse_vs_triangles.png", "color_auto_12.png", "color_fixed_1.png"})
     EXPECT_EQ(files_in(out).count(f), 1u) << f;
   // A bad scene file: refused, nothing written.
   std::ofstream(dir.path() / "bad.json") << R"({"objects": [{"geometry": {"cube": {}}}]})";
