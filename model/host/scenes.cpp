@@ -163,6 +163,7 @@ Scene phong_vs_gouraud_tessellated(int width, int height, int N, int M) {
 }
 ClipStream build_npr(int width, int height) { return npr_scene(width, height).Render(width, height); }
 ClipStream build_snakes(int width, int height) { return snakes_scene(width, height).Render(width, height); }
+ClipStream build_flag(int width, int height) { return flag_scene(width, height).Render(width, height); }
 ClipStream build_transparency(int width, int height) { return transparency_scene(width, height).Render(width, height); }
 ClipStream build_textured(int width, int height) { return textured_scene(width, height).Render(width, height); }
 Scene textured_tessellated(int width, int height, int N, int M) { return textured_scene(width, height, N, M); }
@@ -223,6 +224,10 @@ constexpr SceneInfo kScenes[] = {
      "profiles, ellipsoid heads and eyes, Gray-Scott skins (spots, stripes, maze) shaded per pixel with white "
      "specular; at t = 0 (`rastersim animate` for the animation, period 12 s); back faces culled",
      build_snakes, nullptr, snakes_scene, kSnakesPeriod},
+    {"flag",
+     "the lecture's waving flag: the 60x40 Flag surface, its phase a full turn every 2 s (`rastersim animate`), "
+     "a checkerboard modulated by per-pixel Blinn-Phong light, before a dark backdrop; not culled",
+     build_flag, nullptr, flag_scene, kFlagPeriod},
 };
 
 // A scene name, perhaps with a tessellation level: "sphere" or "sphere:256x128".
@@ -372,5 +377,6 @@ Scene phong_vs_gouraud_scene(int width, int height, int N, int M) {
 }
 Scene npr_scene(int width, int height) { return from_file("npr", width, height); }
 Scene snakes_scene(int width, int height, double t) { return from_file("snakes", width, height, 0, 0, t); }
+Scene flag_scene(int width, int height, double t) { return from_file("flag", width, height, 0, 0, t); }
 
 }  // namespace rs

@@ -69,5 +69,9 @@ Scene npr_scene(int width, int height);
 // bodies writhe and the scene repeats after kSnakesPeriod seconds.
 inline constexpr double kSnakesPeriod = 12.0;
 Scene snakes_scene(int width, int height, double t = 0.0);
+// The lecture's waving flag (SEED section 2) at time t: 60 x 40, its phase a
+// turn every kFlagPeriod seconds, textured and lit per pixel.
+inline constexpr double kFlagPeriod = 2.0;
+Scene flag_scene(int width, int height, double t = 0.0);
 
 }  // namespace rs

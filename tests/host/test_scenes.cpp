@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <numbers>
 #include <set>
 #include <stdexcept>
 #include <tuple>
@@ -43,7 +44,7 @@ TEST(Scenes, Registry) {
   const auto names = scene_names();
   EXPECT_EQ(names,
             (std::vector<std::string>{"sphere", "fill", "fan", "mesh", "clip-stress", "subpixel", "zfight", "textured",
-                                      "mipmap-plane", "transparency", "phong-vs-gouraud", "npr", "snakes"}));
+                                      "mipmap-plane", "transparency", "phong-vs-gouraud", "npr", "snakes", "flag"}));
   EXPECT_EQ(default_scene_name(), "sphere");
   for (const auto& n : names) {
     EXPECT_FALSE(scene_description(n).empty());
@@ -53,6 +54,27 @@ TEST(Scenes, Registry) {
     EXPECT_FALSE(s.tris.empty());
     expect_valid_colours(s, n != "transparency");
   }
+}
+
+// The flag's phase advances a turn per period: at t = T/4 its surface is the
+// lecture's Flag at phase pi/2, vertex for vertex; at t and t + T the stream
+// is the same to the bit, half a period later it is not.
+TEST(Scenes, TheFlagWavesWithItsPeriod) {
+  EXPECT_EQ(scene_period("flag"), kFlagPeriod);
+  const Scene q = flag_scene(kW, kH, kFlagPeriod / 4.0);
+  const Flag ref(1.0f, 0.7f, 0.1f, 3.0f, float(std::numbers::pi / 2.0), 60, 40);
+  const auto& got = q.objects.back().geometry->vertices();
+  ASSERT_EQ(got.size(), ref.vertices().size());
+  for (size_t k = 0; k < got.size(); ++k) {
+    EXPECT_EQ(got[k].position, ref.vertices()[k].position) << k;
+    EXPECT_EQ(got[k].normal, ref.vertices()[k].normal) << k;
+  }
+  auto tris = [](double t) { return build_scene_at("flag", kW, kH, t).tris; };
+  auto same = [](const std::vector<ClipTriangle>& a, const std::vector<ClipTriangle>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(ClipTriangle)) == 0;
+  };
+  EXPECT_TRUE(same(tris(0.3), tris(0.3 + kFlagPeriod)));
+  EXPECT_FALSE(same(tris(0.3), tris(0.3 + kFlagPeriod / 2.0)));
 }
 
 TEST(Scenes, UnknownSceneNamesItAndListsValidOnes) {
