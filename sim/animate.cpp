@@ -29,7 +29,7 @@
 #include "output/stats.hpp"
 #include "render.hpp"
 #include "report/common.hpp"
-#include "stage_checker.hpp"
+#include "report/dual_run.hpp"
 
 namespace rs {
 
@@ -119,50 +119,23 @@ int animate_main(int argc, char** argv) {
       r.t = k * dt;
       const ClipStream stream = build_scene_at(scene, W, H, r.t);
       r.left_out = left_out_json(stream);
-      const fmt::cfg_t cfg = make_cfg(stream);
-      const auto beats = to_hardware(stream, cfg);
-      const host::TexPacking tex = texture_packing(stream);
-      Frame model_frame, rtl_frame;
-      CoreCounts mc;
-      if (use_model) {
-        const auto t0 = Clock::now();
-        ModelCore model(cfg);
-        if (!tex.writes.empty()) model.load_textures(tex);
-        model.clear();
-        for (const auto& b : beats) {
-          throw_if_interrupted();
-          model.draw(b);
-        }
-        model_frame = model.frame();
-        mc = model.counts();
-        r.model_seconds = since(t0);
-        r.fragments = mc.fragments;
-        r.triangles = mc.triangles_in;
-        r.bound = std::max({mc.fragments, mc.rows, mc.triangles_in});
+      report::DualRunOptions o;
+      o.model = use_model;
+      o.rtl = use_rtl;
+      const report::DualRun d = report::run_model_and_rtl(stream, o);
+      r.model_seconds = d.model_seconds;
+      r.rtl_seconds = d.rtl_seconds;
+      r.cycles = d.cycles;
+      r.fragments = d.counts().fragments;
+      r.triangles = d.counts().triangles_in;
+      r.bound = d.bound();
+      if (use_model && use_rtl) {
+        r.bit_exact = d.bit_exact;
+        r.mismatch = d.mismatch;
+        if (!r.bit_exact) rc = 3;
       }
-      if (use_rtl) {
-        CoreSim sim(cfg);
-        if (!tex.writes.empty()) sim.load_textures(tex);
-        const auto t0 = Clock::now();
-        sim.clear();
-        StageChecker checker(cfg, [&sim] { return sim.cycle(); }, StageChecker::OnMismatch::KeepGoing);
-        if (!tex.writes.empty()) checker.load_textures(tex);
-        r.cycles = sim.draw(beats, use_model ? &checker : nullptr);
-        if (use_model) checker.finish();
-        r.rtl_seconds = since(t0);
-        rtl_frame = sim.frame();
-        r.fragments = sim.counts().fragments;
-        r.triangles = sim.counts().triangles_in;
-        if (use_model) {
-          if (const auto& m = checker.first_mismatch()) r.mismatch = m->what();
-          r.bit_exact = r.mismatch.empty() && rtl_frame.color == model_frame.color &&
-                        rtl_frame.depth == model_frame.depth && sim.counts() == mc;
-          if (!r.bit_exact && r.mismatch.empty()) r.mismatch = "the frames or the counts differ";
-          if (!r.bit_exact) rc = 3;
-        }
-        total_cycles += r.cycles;
-      }
-      const Frame& pic = use_rtl ? rtl_frame : model_frame;
+      total_cycles += r.cycles;
+      const Frame& pic = d.frame();
       char name[32];
       std::snprintf(name, sizeof name, "frame_%04d.png", k);
       publish(dir, name, [&](const std::string& p) { write_color_png(p, pic); });

@@ -34,6 +34,7 @@
 #include "output/progress.hpp"
 #include "output/stats.hpp"
 #include "report/common.hpp"
+#include "report/dual_run.hpp"
 #include "report/metrics.hpp"
 #include "report/plot.hpp"
 
@@ -93,52 +94,20 @@ std::vector<Level> parse_levels(const std::vector<std::string>& words) {
   return out;
 }
 
-// A stream through the model, then the RTL without the checker: the RTL's
-// frame, the model's counts, the cycles and seconds of each, and whether
-// frames and counts agree. on_model(i) after the model's beat i, on_rtl(n)
-// now and then with the RTL's triangles in so far.
-struct BothRun {
-  Frame frame;  // the RTL's
-  CoreCounts counts;  // the model's
-  uint64_t cycles = 0;
-  double rtl_seconds = 0.0, model_seconds = 0.0;
-  bool bit_exact = false;
-};
-BothRun run_both(const ClipStream& s, const std::function<void(size_t)>& on_model = {},
+// A stream through the model, then the RTL without the stage checker (its
+// time is the RTL's alone): frames and counts compared.
+DualRun run_both(const ClipStream& s, const std::function<void(size_t)>& on_model = {},
                  const std::function<void(uint64_t)>& on_rtl = {}) {
-  const fmt::cfg_t cfg = make_cfg(s);
-  const auto beats = to_hardware(s, cfg);
-  const host::TexPacking tex = texture_packing(s);
-  BothRun r;
-  auto t0 = Clock::now();
-  ModelCore model(cfg);
-  if (!tex.writes.empty()) model.load_textures(tex);
-  model.clear();
-  for (size_t i = 0; i < beats.size(); ++i) {
-    throw_if_interrupted();
-    model.draw(beats[i]);
-    if (on_model) on_model(i);
-  }
-  const Frame mf = model.frame();
-  r.model_seconds = since(t0);
-  r.counts = model.counts();
-  CoreSim sim(cfg);
-  if (!tex.writes.empty()) sim.load_textures(tex);
-  sim.clear();
-  t0 = Clock::now();
-  r.cycles = sim.draw(beats, nullptr, {}, [&](uint64_t) {
-    if (on_rtl) on_rtl(sim.counts().triangles_in);
-  });
-  r.rtl_seconds = since(t0);
-  r.frame = sim.frame();
-  r.bit_exact = r.frame.color == mf.color && r.frame.depth == mf.depth && r.frame.ids == mf.ids &&
-                sim.counts() == r.counts;
-  return r;
+  DualRunOptions o;
+  o.check = false;
+  o.on_model_beat = on_model;
+  o.on_rtl_progress = on_rtl;
+  return run_model_and_rtl(s, o);
 }
 
 // A run's figures into a point of a sweep.
-void take(RunFigures& p, const BothRun& b) {
-  const CoreCounts& c = b.counts;
+void take(RunFigures& p, const DualRun& b) {
+  const CoreCounts& c = b.model_counts;
   p.cycles = b.cycles;
   p.rtl_seconds = b.rtl_seconds;
   p.model_seconds = b.model_seconds;
@@ -186,9 +155,9 @@ int filter_sweep(OutputDir& out, const std::string& out_dir, int W, int H, int s
   for (size_t i = 0; i < points.size(); ++i) {
     throw_if_interrupted();
     FilterPoint& p = points[i];
-    const BothRun b = run_both(mipmap_plane_scene(W, H, p.filter, p.affine).Render(W, H));
+    const DualRun b = run_both(mipmap_plane_scene(W, H, p.filter, p.affine).Render(W, H));
     take(p, b);
-    const Frame& rf = b.frame;
+    const Frame& rf = b.rtl_frame;
     double se = 0.0, se_far = 0.0;
     size_t n_far = 0;
     for (size_t k = 0; k < rf.color.size(); ++k) {
@@ -359,14 +328,14 @@ int scene_sweep(OutputDir& out, const std::string& out_dir, const std::string& n
   for (size_t i = 0; i < points.size(); ++i) {
     throw_if_interrupted();
     ScenePoint& p = points[i];
-    const BothRun b = run_both(scene_stream(desc, p.way == "auto", p.knob, t, W, H));
+    const DualRun b = run_both(scene_stream(desc, p.way == "auto", p.knob, t, W, H));
     take(p, b);
     double se = 0.0;
     size_t wrong = 0;
     for (size_t k = 0; k < ref.color.size(); ++k) {
       double worst = 0.0;
       for (int ch = 0; ch < 3; ++ch) {
-        const double e = double((b.frame.color[k] >> (8 * ch)) & 0xFFu) - double((ref.color[k] >> (8 * ch)) & 0xFFu);
+        const double e = double((b.rtl_frame.color[k] >> (8 * ch)) & 0xFFu) - double((ref.color[k] >> (8 * ch)) & 0xFFu);
         se += e * e;
         worst = std::max(worst, std::fabs(e));
       }
@@ -376,7 +345,7 @@ int scene_sweep(OutputDir& out, const std::string& out_dir, const std::string& n
     p.rmse = std::sqrt(se / double(3 * ref.color.size()));
     p.wrong_share = double(wrong) / double(ref.color.size());
     const std::string png = "color_" + p.way + "_" + fmt_num(p.knob, 3) + ".png";
-    write_color_png(out.path(png), b.frame);
+    write_color_png(out.path(png), b.rtl_frame);
     files.push_back(png);
     progress.note("rastersim report: " + name + " " + p.way + " " + fmt_num(p.knob, 3) + ": " +
                   std::to_string(p.triangles) + " triangles, " + std::to_string(p.cycles) + " cycles, RMSE " +
@@ -641,12 +610,12 @@ int error_vs_runtime(int argc, char** argv) {
                          std::to_string(jobs.size()) + ")");
       const ClipStream& s = jobs[li].stream;
       const size_t n = s.tris.size();
-      const BothRun b = run_both(
+      const DualRun b = run_both(
           s, [&](size_t i) { progress.update(done + std::min(i, n)); },
           [&](uint64_t t) { progress.update(done + n + t); });
       done += 2 * n;
       take(p, b);
-      const Frame& rf = b.frame;
+      const Frame& rf = b.rtl_frame;
       p.error = compare_with_ideal(rf, ideal);
       const std::string png = "color_" + l.name() + (p.phong ? "_phong" : "") + ".png";
       write_color_png(out->path(png), rf);
