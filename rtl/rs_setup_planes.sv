@@ -30,8 +30,9 @@
 // with those operands as its user bits, a gradient stage, a value stage, and
 // PAD_STAGES register stages (rs_stream_reg), so that the latency,
 // 1 + 6 + 2 + PAD_STAGES, can equal rs_setup_edges' and both move in lockstep.
-// The arithmetic of a row is one generate block (g_attr[k]), so a row can be
-// left out or gated by itself.
+// The operands and gradients of a row are one generate block (g_attr[k]), so a
+// row can be left out or gated by itself; the value stage is a loop over the
+// rows into one register (the pad stages' input as it is).
 //
 // Cost per row: four 41 x 23 multipliers and two subtractors (numA, numB),
 // two 64 x 33 (a, b: numerator x reciprocal), two 56 x 25 (c, modulo 2^56);
@@ -212,15 +213,16 @@ module rs_setup_planes
   // ---------------------------------------------------------------------------
   // Row by row: operands, gradients, value at the box corner
   // ---------------------------------------------------------------------------
-  plane_t [NUM_ATTRS-1:0] c_plane;
+  // The gradient stage's registers, a row each (written by g_attr[k]); the
+  // value stage reads them for every row at once.
+  keep_t                ga_q  [NUM_ATTRS];
+  keep_t                gb_q  [NUM_ATTRS];
+  logic [ATTR_BITS-1:0] ga0_q [NUM_ATTRS];
 
   for (genvar k = 0; k < NUM_ATTRS; k++) begin : g_attr
     localparam int Shift = ATTR_FRAC_BITS - ATTR_VTX_FRAC[k];  // vertex value to plane units
 
     row_ops_t             op_q;
-    keep_t                ga_q, gb_q;
-    logic [ATTR_BITS-1:0] ga0_q;
-    plane_t               plane_q;
 
     // numA, numB and A_0 (products evaluated only when a triangle is taken).
     // A row the draw does not use is not computed (its registers load 0) and leaves as 0.
@@ -246,69 +248,101 @@ module rs_setup_planes
     // a, b = round(num r / 2^(shift - SUBPIX_BITS)), half up; their low KEEP_W bits.
     always_ff @(posedge clk_i) begin
       if (g_load && !attr_en_i[k]) begin
-        ga_q  <= '0;
-        gb_q  <= '0;
-        ga0_q <= '0;
+        ga_q[k]  <= '0;
+        gb_q[k]  <= '0;
+        ga0_q[k] <= '0;
       end else if (g_load) begin
         automatic int unsigned sh   = int'(rcp_shift) - SUBPIX_BITS;
         automatic prod_t       half = prod_t'(1) <<< (sh - 1);
         automatic prod_t       pa   = prod_t'(rcp_ops.row[k].na) * prod_t'({1'b0, rcp_r}) + half;
         automatic prod_t       pb   = prod_t'(rcp_ops.row[k].nb) * prod_t'({1'b0, rcp_r}) + half;
-        ga_q  <= KEEP_W'(pa >>> sh);
-        gb_q  <= KEEP_W'(pb >>> sh);
-        ga0_q <= rcp_ops.row[k].a0;
+        ga_q[k]  <= KEEP_W'(pa >>> sh);
+        gb_q[k]  <= KEEP_W'(pb >>> sh);
+        ga0_q[k] <= rcp_ops.row[k].a0;
       end
     end
+  end
 
-    // c = A_0 + ((a dX + b dY + SUBPIX_HALF) >> SUBPIX_BITS), modulo 2^ATTR_BITS.
-    always_ff @(posedge clk_i) begin
-      if (c_load && !attr_en_i[k]) begin
-        plane_q <= '0;
-      end else if (c_load) begin
-        // Signed, modulo 2^KEEP_W: the low bits of a dX + b dY + SUBPIX_HALF, exact.
-        automatic skeep_t s = skeep_t'(ga_q) * skeep_t'(g_dx_q) + skeep_t'(gb_q) * skeep_t'(g_dy_q)
-                              + skeep_t'(SUBPIX_HALF);
-        plane_q.a <= ATTR_BITS'(ga_q);
-        plane_q.b <= ATTR_BITS'(gb_q);
-        plane_q.c <= ga0_q + ATTR_BITS'(keep_t'(s) >> SUBPIX_BITS);
+  // ---------------------------------------------------------------------------
+  // The value stage: c = A_0 + ((a dX + b dY + SUBPIX_HALF) >> SUBPIX_BITS),
+  // modulo 2^ATTR_BITS, every row's plane in one register
+  // ---------------------------------------------------------------------------
+  // One register of all rows, formed in its enable branch, that the first pad
+  // stage reads as it is: rows in registers of their own would be gathered into
+  // the pad stage's input by logic that a simulator evaluates in every clock
+  // (README, Performance).
+  typedef plane_t [NUM_ATTRS-1:0] planes_t;
+  planes_t c_plane;
+
+  always_ff @(posedge clk_i) begin
+    if (c_load) begin
+      automatic planes_t p;
+      for (int k = 0; k < NUM_ATTRS; k++) begin
+        p[k] = '0;
+        if (attr_en_i[k]) begin
+          // Signed, modulo 2^KEEP_W: the low bits of a dX + b dY + SUBPIX_HALF, exact.
+          automatic skeep_t s = skeep_t'(ga_q[k]) * skeep_t'(g_dx_q) + skeep_t'(gb_q[k]) * skeep_t'(g_dy_q)
+                                + skeep_t'(SUBPIX_HALF);
+          p[k].a = ATTR_BITS'(ga_q[k]);
+          p[k].b = ATTR_BITS'(gb_q[k]);
+          p[k].c = ga0_q[k] + ATTR_BITS'(keep_t'(s) >> SUBPIX_BITS);
+        end
       end
+      c_plane <= p;
     end
-
-    assign c_plane[k] = plane_q;
   end
 
   // ---------------------------------------------------------------------------
   // Pad stages
   // ---------------------------------------------------------------------------
-  typedef plane_t [NUM_ATTRS-1:0] planes_t;
-
-  logic    pad_valid[PAD_STAGES+1];
-  logic    pad_rdy  [PAD_STAGES+1];
-  planes_t pad_data [PAD_STAGES+1];
+  // A chain of rs_stream_reg, each stage's planes a signal of its own block
+  // (in an array of the stages' planes a simulator copies every element in
+  // every clock; README, Performance).
+  logic pad_valid[PAD_STAGES+1];
+  logic pad_rdy  [PAD_STAGES+1];
 
   assign pad_valid[0] = c_valid_q;
-  assign pad_data[0]  = c_plane;
   assign pad_ready    = pad_rdy[0];
 
   for (genvar s = 0; s < PAD_STAGES; s++) begin : g_pad
-    rs_stream_reg #(
-      .data_t(planes_t)
-    ) u_reg (
-      .clk_i,
-      .rst_ni,
-      .valid_i(pad_valid[s]),
-      .ready_o(pad_rdy[s]),
-      .data_i (pad_data[s]),
-      .valid_o(pad_valid[s+1]),
-      .ready_i(pad_rdy[s+1]),
-      .data_o (pad_data[s+1])
-    );
+    planes_t data;  // the planes out of this stage
+    if (s == 0) begin : g_first
+      rs_stream_reg #(
+        .data_t(planes_t)
+      ) u_reg (
+        .clk_i,
+        .rst_ni,
+        .valid_i(pad_valid[s]),
+        .ready_o(pad_rdy[s]),
+        .data_i (c_plane),
+        .valid_o(pad_valid[s+1]),
+        .ready_i(pad_rdy[s+1]),
+        .data_o (data)
+      );
+    end else begin : g_next
+      rs_stream_reg #(
+        .data_t(planes_t)
+      ) u_reg (
+        .clk_i,
+        .rst_ni,
+        .valid_i(pad_valid[s]),
+        .ready_o(pad_rdy[s]),
+        .data_i (g_pad[s-1].data),
+        .valid_o(pad_valid[s+1]),
+        .ready_i(pad_rdy[s+1]),
+        .data_o (data)
+      );
+    end
   end
 
   assign pad_rdy[PAD_STAGES] = ready_i;
   assign valid_o = pad_valid[PAD_STAGES];
-  assign plane_o = pad_data[PAD_STAGES];
   assign ready_o = op_adv;
+  if (PAD_STAGES == 0) begin : g_no_pad
+    assign plane_o = c_plane;
+  end else begin : g_pad_out
+    assign plane_o = g_pad[PAD_STAGES-1].data;
+  end
 
   logic pad_busy;
   always_comb begin
