@@ -241,18 +241,27 @@ module rs_shade
 
   // The user bits beside every stage, the base colour beside every stage up to the
   // last (R, whose colour register holds what it became).
+  // The user bits a register of their own per stage (g_user[s].q): in an
+  // array written element by element, a simulator clears a wide copy of each
+  // element's next value in every clock (README, Performance).
   rgba8_t base_q [Stages-1];
-  user_t  user_q [Stages];
 
   always_ff @(posedge clk_i) begin
-    if (load[0]) begin
-      base_q[0] <= base_i;
-      user_q[0] <= user_i;
+    if (load[0]) base_q[0] <= base_i;
+    for (int unsigned s = 1; s < Stages - 1; s++) begin
+      if (load[s]) base_q[s] <= base_q[s-1];
     end
-    for (int unsigned s = 1; s < Stages; s++) begin
-      if (load[s]) begin
-        if (s < Stages - 1) base_q[s] <= base_q[s-1];
-        user_q[s] <= user_q[s-1];
+  end
+
+  for (genvar s = 0; s < Stages; s++) begin : g_user
+    user_t q;
+    if (s == 0) begin : g_first
+      always_ff @(posedge clk_i) begin
+        if (load[s]) q <= user_i;
+      end
+    end else begin : g_next
+      always_ff @(posedge clk_i) begin
+        if (load[s]) q <= g_user[s-1].q;
       end
     end
   end
@@ -690,6 +699,6 @@ module rs_shade
   end
 
   assign color_o = r_color_q;
-  assign user_o  = user_q[Stages-1];
+  assign user_o  = g_user[Stages-1].q;
 
 endmodule
