@@ -66,16 +66,15 @@ module rs_draw_gate
   end
 
   // The body above a member is zero; a primitive of the body's width fills
-  // it (each branch writes the whole beat once: the simulator builds only one).
+  // it. The unit's primitive is the default and the token, rare, overrides
+  // it: a simulator copies the wide primitive once, where a choice between
+  // two whole beats costs it a temporary of each in every clock (README,
+  // Performance).
   localparam int unsigned BodyW = $bits(beat_o.body);
   always_comb begin
-    if (tok_valid_q) begin
-      beat_o.kind = BeatState;
-      beat_o.body = BodyW'(tok_q);
-    end else begin
-      beat_o.kind = BeatPrim;
-      beat_o.body = BodyW'(unit_prim_i);
-    end
+    beat_o.kind = tok_valid_q ? BeatState : BeatPrim;
+    beat_o.body = BodyW'(unit_prim_i);
+    if (tok_valid_q) beat_o.body = BodyW'(tok_q);
   end
 
   assign valid_o      = tok_valid_q || unit_valid_i;
