@@ -305,21 +305,23 @@ CoreSim::TapCounts CoreSim::TapCounts::operator-(const TapCounts& o) const {
 }
 
 CoreSim::TapCounts CoreSim::tap_counts() const {
-  // rs_core_taps' counters, inside the model (its instance u_taps).
-  const auto& r = *top_->rootp;
+  // rs_core_taps' counters, inside the model (its instance u_taps), through
+  // its DPI export rs_tap_count, in this model's scope.
+  Verilated::threadContextp(ctx_.get());
+  const svScope scope = svGetScopeFromName("rs_core.rs_core.u_taps");
+  if (!scope) throw std::logic_error("CoreSim::tap_counts: no scope rs_core.rs_core.u_taps");
+  const svScope before = svSetScope(scope);
   TapCounts c;
-  // Packed arrays of 64-bit counters: element i in words 2 i (low) and 2 i + 1.
-  const auto at = [](const auto& v, int i) { return uint64_t(v[2 * i]) | uint64_t(v[2 * i + 1]) << 32; };
-  const uint64_t clocks = r.rs_core__DOT__u_taps__DOT__clocks_q;
   for (int i = 0; i < fmt::NUM_TAPS; ++i) {
-    c.moved[i] = at(r.rs_core__DOT__u_taps__DOT__moved_q, i);
-    c.waited[i] = at(r.rs_core__DOT__u_taps__DOT__waited_q, i);
-    c.empty[i] = clocks - c.moved[i] - c.waited[i];
+    c.moved[i] = rs_tap_count(0, i);
+    c.waited[i] = rs_tap_count(1, i);
+    c.empty[i] = rs_tap_count(2, i);
   }
   for (int i = 0; i < fmt::NUM_TAP_UNITS; ++i) {
-    c.busy[i] = at(r.rs_core__DOT__u_taps__DOT__busy_q, i);
-    c.stalled[i] = at(r.rs_core__DOT__u_taps__DOT__stall_q, i);
+    c.busy[i] = rs_tap_count(3, i);
+    c.stalled[i] = rs_tap_count(4, i);
   }
+  svSetScope(before);
   return c;
 }
 

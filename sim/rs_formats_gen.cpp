@@ -928,15 +928,19 @@ void write_sv_taps(const Defs& d, const std::string& src, std::ostream& o) {
       << ")-1:0] beat);  // " << t.producer << " -> " << t.consumer << "\n";
   const size_t nt = d.taps.size(), nu = std::max<size_t>(d.tap_units.size(), 1);
   o << "\n  localparam int NumTaps = " << nt << ";\n  localparam int NumUnits = " << nu << ";\n";
-  // Packed, each counter stepped only when its event happens: a simulator
-  // writes an unpacked array element by element through delayed copies that it
-  // clears every clock. The clocks nothing was offered on a stream are the
-  // clocks since reset less those a beat moved or waited.
-  o << "  logic [NumTaps-1:0][63:0]  moved_q;   // a beat moved\n"
-       "  logic [NumTaps-1:0][63:0]  waited_q;  // valid, not ready\n"
-       "  logic [NumUnits-1:0][63:0] busy_q;    // the unit holds work\n"
-       "  logic [NumUnits-1:0][63:0] stall_q;   // ... and its output waits\n"
-       "  logic [63:0]               clocks_q;  // clocks since reset\n";
+  // A register of its own per counter, stepped only when its event happens:
+  // an array written element by element goes through delayed copies that a
+  // simulator clears every clock (an unpacked array a copy per element, a
+  // packed one the whole array). The clocks nothing was offered on a stream
+  // are the clocks since reset less those a beat moved or waited.
+  // rs_tap_count (below) reads them.
+  const auto ctr = [](const char* kind, size_t i) { return std::string(kind) + "_" + std::to_string(i) + "_q"; };
+  o << "  // moved_I_q: a beat moved; waited_I_q: valid, not ready (I: a tap)\n";
+  for (size_t i = 0; i < nt; ++i) o << "  logic [63:0] " << ctr("moved", i) << ", " << ctr("waited", i) << ";\n";
+  o << "  // busy_I_q: the unit holds work; stall_I_q: ... and its output waits (I: a tap_unit)\n";
+  for (size_t i = 0; i < d.tap_units.size(); ++i)
+    o << "  logic [63:0] " << ctr("busy", i) << ", " << ctr("stall", i) << ";\n";
+  o << "  logic [63:0] clocks_q;  // clocks since reset\n";
   o << "  logic [NumTaps-1:0] valid, ready;\n  logic [NumUnits-1:0] busy;\n";
   for (size_t i = 0; i < nt; ++i)
     o << "  assign valid[" << i << "] = " << d.taps[i].name << "_valid;\n  assign ready[" << i << "] = " << d.taps[i].name
@@ -947,30 +951,44 @@ void write_sv_taps(const Defs& d, const std::string& src, std::ostream& o) {
   for (const Tap& t : d.taps)
     o << "  rs_stream_check #(\n    .data_t(" << t.type << ")\n  ) u_check_" << t.name << " (\n    .clk_i, .rst_ni, .valid_i("
       << t.name << "_valid), .ready_i(" << t.name << "_ready), .data_i(" << t.name << "_beat)\n  );\n";
-  o << "\n  always_ff @(posedge clk_i or negedge rst_ni) begin\n    if (!rst_ni) begin\n"
-       "      moved_q  <= '0;\n      waited_q <= '0;\n      busy_q   <= '0;\n      stall_q  <= '0;\n"
-       "      clocks_q <= '0;\n    end else begin\n";
+  o << "\n  always_ff @(posedge clk_i or negedge rst_ni) begin\n    if (!rst_ni) begin\n";
+  for (size_t i = 0; i < nt; ++i) o << "      " << ctr("moved", i) << " <= '0;\n      " << ctr("waited", i) << " <= '0;\n";
+  for (size_t i = 0; i < d.tap_units.size(); ++i)
+    o << "      " << ctr("busy", i) << " <= '0;\n      " << ctr("stall", i) << " <= '0;\n";
+  o << "      clocks_q <= '0;\n    end else begin\n";
   for (const Tap& t : d.taps)
     o << "      if (" << t.name << "_valid && " << t.name << "_ready) rs_tap_" << t.name << "(" << t.name << "_beat);\n";
   o << "      clocks_q <= clocks_q + 1'b1;\n";
   for (size_t i = 0; i < nt; ++i) {
-    o << "      if (valid[" << i << "] && ready[" << i << "])  moved_q[" << i << "]  <= moved_q[" << i << "] + 1'b1;\n";
-    o << "      if (valid[" << i << "] && !ready[" << i << "]) waited_q[" << i << "] <= waited_q[" << i << "] + 1'b1;\n";
+    o << "      if (valid[" << i << "] && ready[" << i << "])  " << ctr("moved", i) << " <= " << ctr("moved", i)
+      << " + 1'b1;\n";
+    o << "      if (valid[" << i << "] && !ready[" << i << "]) " << ctr("waited", i) << " <= " << ctr("waited", i)
+      << " + 1'b1;\n";
   }
   for (size_t i = 0; i < d.tap_units.size(); ++i) {
     const TapUnit& u = d.tap_units[i];
-    o << "      if (busy[" << i << "]) busy_q[" << i << "] <= busy_q[" << i << "] + 1'b1;\n";
+    o << "      if (busy[" << i << "]) " << ctr("busy", i) << " <= " << ctr("busy", i) << " + 1'b1;\n";
     if (u.out >= 0)
-      o << "      if (busy[" << i << "] && valid[" << u.out << "] && !ready[" << u.out << "]) stall_q[" << i
-        << "] <= stall_q[" << i << "] + 1'b1;\n";
+      o << "      if (busy[" << i << "] && valid[" << u.out << "] && !ready[" << u.out << "]) " << ctr("stall", i)
+        << " <= " << ctr("stall", i) << " + 1'b1;\n";
   }
   o << "    end\n  end\n\n";
   o << "  // what: 0 moved, 1 waited, 2 empty (index: a tap); 3 busy, 4 stalled (index: a tap_unit)\n";
   o << "  export \"DPI-C\" function rs_tap_count;\n";
   o << "  function automatic longint unsigned rs_tap_count(input int what, input int index);\n"
-       "    case (what)\n      0: return moved_q[index];\n      1: return waited_q[index];\n"
-       "      2: return clocks_q - moved_q[index] - waited_q[index];\n      3: return busy_q[index];\n"
-       "      4: return stall_q[index];\n"
+       "    longint unsigned moved, waited, busy, stall;\n"
+       "    moved = 0;\n    waited = 0;\n    busy = 0;\n    stall = 0;\n"
+       "    case (index)\n";
+  for (size_t i = 0; i < std::max(nt, d.tap_units.size()); ++i) {
+    o << "      " << i << ": begin\n";
+    if (i < nt) o << "        moved = " << ctr("moved", i) << ";\n        waited = " << ctr("waited", i) << ";\n";
+    if (i < d.tap_units.size())
+      o << "        busy = " << ctr("busy", i) << ";\n        stall = " << ctr("stall", i) << ";\n";
+    o << "      end\n";
+  }
+  o << "      default: ;\n    endcase\n"
+       "    case (what)\n      0: return moved;\n      1: return waited;\n"
+       "      2: return clocks_q - moved - waited;\n      3: return busy;\n      4: return stall;\n"
        "      default: return 0;\n    endcase\n  endfunction\n\n";
   o << "endmodule\n/* verilator tracing_on */\n\n";
   o << "bind rs_core rs_core_taps u_taps (.*);\n";
