@@ -976,19 +976,19 @@ void write_sv_taps(const Defs& d, const std::string& src, std::ostream& o) {
   o << "  // what: 0 moved, 1 waited, 2 empty (index: a tap); 3 busy, 4 stalled (index: a tap_unit)\n";
   o << "  export \"DPI-C\" function rs_tap_count;\n";
   o << "  function automatic longint unsigned rs_tap_count(input int what, input int index);\n"
-       "    longint unsigned moved, waited, busy, stall;\n"
-       "    moved = 0;\n    waited = 0;\n    busy = 0;\n    stall = 0;\n"
+       "    longint unsigned n_moved, n_waited, n_busy, n_stall;\n"
+       "    n_moved = 0;\n    n_waited = 0;\n    n_busy = 0;\n    n_stall = 0;\n"
        "    case (index)\n";
   for (size_t i = 0; i < std::max(nt, d.tap_units.size()); ++i) {
     o << "      " << i << ": begin\n";
-    if (i < nt) o << "        moved = " << ctr("moved", i) << ";\n        waited = " << ctr("waited", i) << ";\n";
+    if (i < nt) o << "        n_moved = " << ctr("moved", i) << ";\n        n_waited = " << ctr("waited", i) << ";\n";
     if (i < d.tap_units.size())
-      o << "        busy = " << ctr("busy", i) << ";\n        stall = " << ctr("stall", i) << ";\n";
+      o << "        n_busy = " << ctr("busy", i) << ";\n        n_stall = " << ctr("stall", i) << ";\n";
     o << "      end\n";
   }
   o << "      default: ;\n    endcase\n"
-       "    case (what)\n      0: return moved;\n      1: return waited;\n"
-       "      2: return clocks_q - moved - waited;\n      3: return busy;\n      4: return stall;\n"
+       "    case (what)\n      0: return n_moved;\n      1: return n_waited;\n"
+       "      2: return clocks_q - n_moved - n_waited;\n      3: return n_busy;\n      4: return n_stall;\n"
        "      default: return 0;\n    endcase\n  endfunction\n\n";
   o << "endmodule\n/* verilator tracing_on */\n\n";
   o << "bind rs_core rs_core_taps u_taps (.*);\n";
