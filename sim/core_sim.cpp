@@ -32,6 +32,10 @@ thread_local CoreSim* t_tapping = nullptr;
 RS_TAPS(RS_TAP_DPI)
 #undef RS_TAP_DPI
 
+// Whether the taps hand every beat whole; else a primitive's top 64 bits (rs_tap_head).
+svBit rs_tap_full() { return rs::t_tapping->full_taps(); }
+void rs_tap_head(int tap, const svBitVecVal* head) { rs::t_tapping->queue_head(rs::fmt::Tap(tap), head); }
+
 namespace rs {
 
 namespace {
@@ -165,7 +169,17 @@ void CoreSim::queue_tap(fmt::Tap tap, const uint32_t* words, int n) {
   if (npending_ == pending_.size()) pending_.emplace_back();
   PendingBeat& p = pending_[npending_++];
   p.tap = tap;
+  p.head = false;
   std::copy(words, words + n, p.words.begin());
+}
+
+void CoreSim::queue_head(fmt::Tap tap, const uint32_t* head) {
+  if (npending_ == pending_.size()) pending_.emplace_back();
+  PendingBeat& p = pending_[npending_++];
+  p.tap = tap;
+  p.head = true;
+  p.words[0] = head[0];
+  p.words[1] = head[1];
 }
 
 namespace {
@@ -193,6 +207,18 @@ B pixel_only(const uint32_t* w) {
   b.prim.y = fmt::frag_t::unpack_y(w);
   return b;
 }
+// A fragment beat's pixel from its top 64 bits alone (rs_tap_head): the kind,
+// then the frag_t that fills the body, its tri_id, x and y first.
+template <typename B>
+B pixel_of_head(const uint32_t* head) {
+  static_assert(B::WIDTH > 64 && fmt::frag_t::WIDTH == B::WIDTH - 1 && 32 + 2 * fmt::FB_DIM_BITS < 64,
+                "tri_id, x and y lie in a fragment beat's top 64 bits");
+  uint32_t w[B::WORDS] = {};
+  const int lo = B::WIDTH - 64, at = lo / 32, sh = lo % 32;
+  const unsigned __int128 v = (unsigned __int128)(uint64_t(head[0]) | uint64_t(head[1]) << 32) << sh;
+  for (int i = 0; i < 3 && at + i < B::WORDS; ++i) w[at + i] = uint32_t(v >> (32 * i));
+  return pixel_only<B>(w);
+}
 
 }  // namespace
 
@@ -204,6 +230,15 @@ void CoreSim::drain_taps() {
       // (a fragment beat with its texture planes is 20 words, every clock).
 #define RS_TAP_CASE(name, type, from, to)                                                         \
   case fmt::Tap::name: {                                                                           \
+    if (p.head) { /* a primitive, no sink: its top 64 bits */                                     \
+      if constexpr (counts_pixel_only(fmt::Tap::name)) {                                          \
+        on_tap<fmt::Tap::name>(pixel_of_head<fmt::type>(p.words.data()));                         \
+      } else {                                                                                    \
+        static const fmt::type a_prim{}; /* kind BeatPrim, the rest unread */                     \
+        on_tap<fmt::Tap::name>(a_prim);                                                           \
+      }                                                                                           \
+      break;                                                                                      \
+    }                                                                                             \
     if (!sink_ && counts_kind_only(fmt::Tap::name) &&                                             \
         packed_kind<fmt::type>(p.words.data()) == fmt::beat_kind_e::BeatPrim) {                   \
       static const fmt::type a_prim{}; /* kind BeatPrim, the rest unread */                       \

@@ -156,9 +156,14 @@ class CoreSim {
 #undef RS_TAP_WORDS
   struct PendingBeat {
     fmt::Tap tap;
+    bool head;  // words[0..1]: only the beat's top 64 bits (a primitive, no sink)
     std::array<uint32_t, TAP_WORDS> words;
   };
   void queue_tap(fmt::Tap tap, const uint32_t* words, int n);
+  void queue_head(fmt::Tap tap, const uint32_t* head);
+  // Whether rs_core_taps hands every beat whole: only a sink reads more of a
+  // primitive than its top 64 bits (its kind and a fragment's pixel).
+  bool full_taps() const { return sink_ != nullptr; }
 
  private:
   std::vector<PendingBeat> pending_;

@@ -926,6 +926,15 @@ void write_sv_taps(const Defs& d, const std::string& src, std::ostream& o) {
   for (const Tap& t : d.taps)
     o << "  import \"DPI-C\" function void rs_tap_" << t.name << "(input bit [$bits(" << t.type
       << ")-1:0] beat);  // " << t.producer << " -> " << t.consumer << "\n";
+  // Without a sink the harness reads of a primitive (a beat whose MSB, the
+  // union's kind, is 0) no more than its top 64 bits: rs_tap_head hands those
+  // alone (tap: the tap's index), and rs_tap_NAME the beats of a sink and the
+  // tokens. rs_tap_full, asked once a clock, says which.
+  o << "  import \"DPI-C\" function bit rs_tap_full();  // 1: every beat whole\n"
+       "  import \"DPI-C\" function void rs_tap_head(input int tap, input bit [63:0] head);\n";
+  for (size_t i = 0; i < d.taps.size(); ++i)
+    o << "  localparam int HeadLo" << i << " = $bits(" << d.taps[i].type << ") > 64 ? $bits(" << d.taps[i].type
+      << ") - 64 : 0;  // tap " << i << "'s head: its bits from here up\n";
   const size_t nt = d.taps.size(), nu = std::max<size_t>(d.tap_units.size(), 1);
   o << "\n  localparam int NumTaps = " << nt << ";\n  localparam int NumUnits = " << nu << ";\n";
   // A register of its own per counter, stepped only when its event happens:
@@ -956,8 +965,15 @@ void write_sv_taps(const Defs& d, const std::string& src, std::ostream& o) {
   for (size_t i = 0; i < d.tap_units.size(); ++i)
     o << "      " << ctr("busy", i) << " <= '0;\n      " << ctr("stall", i) << " <= '0;\n";
   o << "      clocks_q <= '0;\n    end else begin\n";
-  for (const Tap& t : d.taps)
-    o << "      if (" << t.name << "_valid && " << t.name << "_ready) rs_tap_" << t.name << "(" << t.name << "_beat);\n";
+  o << "      automatic bit full = rs_tap_full();\n";
+  for (size_t i = 0; i < nt; ++i) {
+    const Tap& t = d.taps[i];
+    const std::string msb = "$bits(" + t.type + ")-1";
+    o << "      if (" << t.name << "_valid && " << t.name << "_ready) begin\n"
+      << "        if (full || " << t.name << "_beat[" << msb << "]) rs_tap_" << t.name << "(" << t.name << "_beat);\n"
+      << "        else rs_tap_head(" << i << ", 64'(" << t.name << "_beat[" << msb << ":HeadLo" << i << "]));\n"
+      << "      end\n";
+  }
   o << "      clocks_q <= clocks_q + 1'b1;\n";
   for (size_t i = 0; i < nt; ++i) {
     o << "      if (valid[" << i << "] && ready[" << i << "])  " << ctr("moved", i) << " <= " << ctr("moved", i)

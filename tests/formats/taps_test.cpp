@@ -23,6 +23,9 @@ std::vector<item_t> g_first, g_second;
 
 extern "C" void rs_tap_first(const svBitVecVal* beat) { g_first.push_back(item_t::unpack(beat)); }
 extern "C" void rs_tap_second(const svBitVecVal* beat) { g_second.push_back(item_t::unpack(beat)); }
+// Every beat whole (the harness's mode with a sink): no head alone.
+extern "C" svBit rs_tap_full() { return 1; }
+extern "C" void rs_tap_head(int, const svBitVecVal*) { ADD_FAILURE() << "rs_tap_head with every beat asked whole"; }
 
 namespace {
 
