@@ -30,7 +30,8 @@ struct RenderOptions {
 
 // What the host left out of a stream (stats.json's "left_out"): objects
 // wholly outside the view and their triangles, never sent; textures no draw
-// uses and their texels, never loaded, each texel and each descriptor a
+// uses and their texels (of those made: a scene file's texture no object
+// names is not even made), never loaded, each texel and each descriptor a
 // clock of the texture load saved (texture_load_cycles_saved, exact: the
 // load comes before the draw). What the triangles left out would have cost
 // depends on what else the pipeline does meanwhile: `rastersim report

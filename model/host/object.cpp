@@ -123,9 +123,10 @@ void leave_out_unused_textures(ClipStream& s) {
     index[i] = kept.size();
     if (used[i]) {
       kept.push_back(s.textures[i]);
-    } else if (s.textures[i]) {
+    } else {
       ++s.textures_left_out;
-      for (const host::TexLevel& l : s.textures[i]->levels) s.texels_left_out += size_t(l.w) * size_t(l.h);
+      if (s.textures[i])
+        for (const host::TexLevel& l : s.textures[i]->levels) s.texels_left_out += size_t(l.w) * size_t(l.h);
     }
   }
   for (Draw& d : s.draws)

@@ -64,7 +64,9 @@ struct Scene {
   // in the simulation. Empty: every row of the build's table.
   std::vector<std::string> attrs = gouraud_attrs();
   // The textures the objects name (Object::texture.texture indexes them); the
-  // stream takes those a draw of it uses (leave_out_unused_textures).
+  // stream takes those a draw of it uses (leave_out_unused_textures). An
+  // entry may be empty where no object names it (a scene file's texture is
+  // then never made).
   std::vector<std::shared_ptr<const host::Texture>> textures;
 
   // Fills the render state (wEye, V, P, light) and draws every object, in
@@ -76,7 +78,8 @@ struct Scene {
 // Leaves out of the stream the textures none of its draws uses (objects
 // left out by leave_out_unseen, or textures no object names): they are not
 // loaded into texel memory. The kept ones keep their order and the draws'
-// indices follow them; ClipStream counts what was left out.
+// indices follow them; ClipStream counts what was left out (an empty entry,
+// a texture never made, counts as a texture but adds no texels).
 void leave_out_unused_textures(ClipStream& s);
 
 // Whether the sphere (centre, radius, world space) lies wholly outside one

@@ -653,9 +653,19 @@ Scene instantiate(const SceneDesc& d, double t, int width, int height, const std
   s.leave_out_unseen = d.leave_out_unseen;
   s.attrs = d.attrs;
 
+  // A texture no object names is not made (nor read from its file): it
+  // stays empty, and Scene::Render leaves it out of the stream.
+  std::vector<bool> named(d.textures.size(), false);
+  for (const ObjectDesc& od : d.objects)
+    if (od.texture && od.texture->index >= 0 && std::size_t(od.texture->index) < named.size())
+      named[std::size_t(od.texture->index)] = true;
   for (std::size_t i = 0; i < d.textures.size(); ++i) {
     const TextureDesc& td = d.textures[i];
     const std::string key = "textures[" + std::to_string(i) + "]." + kTextureWords[int(td.kind)];
+    if (!named[i]) {
+      s.textures.push_back(nullptr);
+      continue;
+    }
     try {
       switch (td.kind) {
         case TextureDesc::Kind::Checker: {

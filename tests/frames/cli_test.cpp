@@ -464,10 +464,11 @@ TEST_F(FramesCli, LeftOutInStats) {
   EXPECT_EQ(lo.at("objects"), 1);
   EXPECT_EQ(lo.at("triangles"), 6 * 3 * 2);
   EXPECT_EQ(lo.at("textures"), 2);
-  // Full pyramids: 16x16 .. 1x1 and 4x4 .. 1x1.
-  const uint64_t t0 = 256 + 64 + 16 + 4 + 1, t2 = 16 + 4 + 1, t1 = 32 * 8 + 16 * 4 + 8 * 2 + 4 + 2 + 1;
-  EXPECT_EQ(lo.at("texels"), t0 + t2);
-  EXPECT_EQ(lo.at("texture_load_cycles_saved"), t0 + t2 + 2);
+  // Texture 0 (the hidden object's) is made and left out: its full pyramid,
+  // 16x16 .. 1x1. Texture 2, which no object names, is never made: no texels.
+  const uint64_t t0 = 256 + 64 + 16 + 4 + 1, t1 = 32 * 8 + 16 * 4 + 8 * 2 + 4 + 2 + 1;
+  EXPECT_EQ(lo.at("texels"), t0);
+  EXPECT_EQ(lo.at("texture_load_cycles_saved"), t0 + 2);
   EXPECT_EQ(st.at("texture_load_cycles"), t1 + 1) << "one descriptor and the texels of the texture used";
   EXPECT_EQ(st.at("triangles_in"), 10 * 5 * 2);
 }

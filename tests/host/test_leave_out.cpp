@@ -247,6 +247,24 @@ TEST_F(AutoTessellationFiles, AutoCutsNearObjectsFinerAndRoundTrips) {
   EXPECT_GT(instantiate(fine, 0.0, 640, 480).objects[0].geometry->triangle_count(), 3 * near);
 }
 
+// A scene file's texture that no object names is never made (nor its file
+// read): its entry stays empty and the stream leaves it out.
+TEST_F(AutoTessellationFiles, ATextureNoObjectNamesIsNeverMade) {
+  const SceneDesc d = load_scene_file(write(R"({
+    "textures": [ { "checker": { "log2_w": 3, "log2_h": 3 } }, { "gray_scott": { "log2_size": 6, "steps": 5 } } ],
+    "objects": [ { "geometry": { "sphere": {} }, "texture": { "index": 0 } } ]
+  })"));
+  const Scene sc = instantiate(d, 0.0, 64, 64);
+  ASSERT_EQ(sc.textures.size(), 2u);
+  EXPECT_NE(sc.textures[0], nullptr);
+  EXPECT_EQ(sc.textures[1], nullptr);
+  const ClipStream s = sc.Render(64, 64);
+  ASSERT_EQ(s.textures.size(), 1u);
+  EXPECT_EQ(s.textures[0], sc.textures[0]);
+  EXPECT_EQ(s.textures_left_out, 1u);
+  EXPECT_EQ(s.texels_left_out, 0u);
+}
+
 TEST_F(AutoTessellationFiles, BadKeysAreRefusedWithTheirPath) {
   struct Case {
     std::string text, expect;

@@ -237,9 +237,11 @@ TEST_F(SceneFiles, BadFilesNameFileAndKeyPath) {
     EXPECT_NE(msg.find((dir_ / "bad.json").string()), std::string::npos) << msg;
     for (const std::string& e : c.expect) EXPECT_NE(msg.find(e), std::string::npos) << "message: " << msg << "\nwanted: " << e;
   }
-  // A file that exists but is no image: instantiate names the key.
+  // A file that exists but is no image, named by an object (a texture no
+  // object names is never read): instantiate names the key.
   write("junk.png", "not an image");
-  const SceneDesc d = load_scene_file(write("junk.json", R"({"textures": [{"file": "junk.png"}]})"));
+  const SceneDesc d = load_scene_file(write(
+      "junk.json", R"({"textures": [{"file": "junk.png"}], "objects": [{"geometry": {"sphere": {}}, "texture": {}}]})"));
   try {
     instantiate(d, 0.0, 64, 64, "junk.json");
     FAIL() << "a junk texture was accepted";
