@@ -347,14 +347,16 @@ CoreSim::TapCounts CoreSim::tap_counts() const {
   if (!scope) throw std::logic_error("CoreSim::tap_counts: no scope rs_core.rs_core.u_taps");
   const svScope before = svSetScope(scope);
   TapCounts c;
+  using fmt::TapCount;
+  const auto count = [](TapCount what, int index) { return uint64_t(rs_tap_count(int(what), index)); };
   for (int i = 0; i < fmt::NUM_TAPS; ++i) {
-    c.moved[i] = rs_tap_count(0, i);
-    c.waited[i] = rs_tap_count(1, i);
-    c.empty[i] = rs_tap_count(2, i);
+    c.moved[i] = count(TapCount::Moved, i);
+    c.waited[i] = count(TapCount::Waited, i);
+    c.empty[i] = count(TapCount::Empty, i);
   }
   for (int i = 0; i < fmt::NUM_TAP_UNITS; ++i) {
-    c.busy[i] = rs_tap_count(3, i);
-    c.stalled[i] = rs_tap_count(4, i);
+    c.busy[i] = count(TapCount::Busy, i);
+    c.stalled[i] = count(TapCount::Stalled, i);
   }
   svSetScope(before);
   return c;

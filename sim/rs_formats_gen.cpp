@@ -11,6 +11,7 @@
 #include <cctype>
 #include <algorithm>
 #include <climits>
+#include <iterator>
 #include <cstdint>
 #include <fstream>
 #include <iostream>
@@ -877,6 +878,21 @@ void write_cpp_union(const Struct& u, std::ostream& o) {
   o << "};  // " << u.width << " bits\n\n";
 }
 
+// The counters rs_core_taps' rs_tap_count(what, index) reads, `what` their
+// index here, in both languages: the C++ enum fmt::TapCount names them, the
+// SV function returns each one's value (`clocks_q` less a stream's moved and
+// waited clocks: the clocks nothing was offered).
+struct TapCountKind {
+  const char* name;      // the enumerator
+  const char* sv_value;  // rs_tap_count's value for it
+  const char* index;     // what its index selects
+};
+constexpr TapCountKind kTapCounts[] = {{"Moved", "n_moved", "a tap"},
+                                       {"Waited", "n_waited", "a tap"},
+                                       {"Empty", "clocks_q - n_moved - n_waited", "a tap"},
+                                       {"Busy", "n_busy", "a tap_unit"},
+                                       {"Stalled", "n_stall", "a tap_unit"}};
+
 // The tap list as an X-macro, X(NAME, TYPE, PRODUCER, CONSUMER) in order,
 // and as arrays, for the harness, the checker and the sinks.
 void write_cpp_taps(const Defs& d, std::ostream& o) {
@@ -903,7 +919,11 @@ void write_cpp_taps(const Defs& d, std::ostream& o) {
   o << "inline constexpr std::array<TapUnitInfo, " << d.tap_units.size() << "> TAP_UNITS = {{\n";
   for (const TapUnit& u : d.tap_units)
     o << "  {\"" << u.name << "\", \"" << u.busy << "\", " << u.in << ", " << u.out << "},\n";
-  o << "}};\n\n";
+  o << "}};\n";
+  o << "// What rs_core_taps' DPI export rs_tap_count(what, index) reads.\nenum class TapCount : int {";
+  for (size_t k = 0; k < std::size(kTapCounts); ++k)
+    o << (k ? ", " : " ") << kTapCounts[k].name << " = " << k << " /* index: " << kTapCounts[k].index << " */";
+  o << " };\n\n";
 }
 
 // rs_core_taps: the monitor bound into rs_core beside its functional ports.
@@ -989,7 +1009,9 @@ void write_sv_taps(const Defs& d, const std::string& src, std::ostream& o) {
         << " <= " << ctr("stall", i) << " + 1'b1;\n";
   }
   o << "    end\n  end\n\n";
-  o << "  // what: 0 moved, 1 waited, 2 empty (index: a tap); 3 busy, 4 stalled (index: a tap_unit)\n";
+  o << "  // what: fmt::TapCount of the C++ header;";
+  for (size_t k = 0; k < std::size(kTapCounts); ++k)
+    o << " " << k << " " << kTapCounts[k].name << " (index: " << kTapCounts[k].index << ")" << (k + 1 < std::size(kTapCounts) ? "," : "\n");
   o << "  export \"DPI-C\" function rs_tap_count;\n";
   o << "  function automatic longint unsigned rs_tap_count(input int what, input int index);\n"
        "    longint unsigned n_moved, n_waited, n_busy, n_stall;\n"
@@ -1002,10 +1024,10 @@ void write_sv_taps(const Defs& d, const std::string& src, std::ostream& o) {
       o << "        n_busy = " << ctr("busy", i) << ";\n        n_stall = " << ctr("stall", i) << ";\n";
     o << "      end\n";
   }
-  o << "      default: ;\n    endcase\n"
-       "    case (what)\n      0: return n_moved;\n      1: return n_waited;\n"
-       "      2: return clocks_q - n_moved - n_waited;\n      3: return n_busy;\n      4: return n_stall;\n"
-       "      default: return 0;\n    endcase\n  endfunction\n\n";
+  o << "      default: ;\n    endcase\n    case (what)\n";
+  for (size_t k = 0; k < std::size(kTapCounts); ++k)
+    o << "      " << k << ": return " << kTapCounts[k].sv_value << ";  // " << kTapCounts[k].name << "\n";
+  o << "      default: return 0;\n    endcase\n  endfunction\n\n";
   o << "endmodule\n/* verilator tracing_on */\n\n";
   o << "bind rs_core rs_core_taps u_taps (.*);\n";
 }

@@ -696,12 +696,7 @@ Scene instantiate(const SceneDesc& d, double t, int width, int height, const std
     }
   }
 
-  struct AutoCut {
-    std::shared_ptr<ParamSurface> surface;
-    std::size_t object;
-    int N, M;  // the cut it was made with
-  };
-  std::vector<AutoCut> cut_later;
+  std::vector<std::pair<std::size_t, std::shared_ptr<ParamSurface>>> cut_later;  // objects[i] "auto"
   for (std::size_t i = 0; i < d.objects.size(); ++i) {
     const ObjectDesc& od = d.objects[i];
     const std::string key = "objects[" + std::to_string(i) + "]";
@@ -786,7 +781,7 @@ Scene instantiate(const SceneDesc& d, double t, int width, int height, const std
         obj.transform.rotAngle = float(angle + std::atan2(-fwd.z, fwd.x));
       }
     }
-    if (od.tessellation_auto && surface) cut_later.push_back({surface, s.objects.size(), N, M});
+    if (od.tessellation_auto && surface) cut_later.emplace_back(i, surface);
     obj.material.kd = f3(od.material.kd);
     obj.material.ks = f3(od.material.ks);
     obj.material.ka = f3(od.material.ka);
@@ -825,10 +820,10 @@ Scene instantiate(const SceneDesc& d, double t, int width, int height, const std
   }
   // The "auto" surfaces, cut as fine as their projected size needs, now that
   // the camera is complete (a fitted fov is fitted to their default cut).
-  for (const AutoCut& c : cut_later) {
-    const glm::dmat4 PVM = cam.Pd() * cam.Vd() * s.objects[c.object].transform.Md();
-    const auto [n, m] = view_tessellation(*c.surface, PVM, width, height, d.auto_tessellation);
-    if (n != c.N || m != c.M) c.surface->Create(n, m);
+  for (const auto& [i, surface] : cut_later) {
+    const glm::dmat4 PVM = cam.Pd() * cam.Vd() * s.objects[i].transform.Md();
+    const std::array<int, 2> nm = view_tessellation(*surface, PVM, width, height, d.auto_tessellation);
+    if (nm != d.objects[i].tessellation) surface->Create(nm[0], nm[1]);  // made at the default cut above
   }
   return s;
 }

@@ -3,6 +3,7 @@
 #include "host/builtin_scene_files.hpp"
 #include "host/scene_file.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <stdexcept>
@@ -322,7 +323,6 @@ namespace {
 
 // A built-in scene's file (scenes/NAME.json, embedded at build time), read.
 std::string file_label(const std::string& name) { return "scenes/" + name + ".json"; }
-SceneDesc builtin_desc(const std::string& name) { return parse_scene_file(builtin_scene_file(name), file_label(name)); }
 // Sets the tessellation of every tessellated object (0 x 0: the file's).
 void tessellate(SceneDesc& d, int N, int M) {
   if (N < 1 || M < 1) return;
@@ -331,7 +331,7 @@ void tessellate(SceneDesc& d, int N, int M) {
 }
 Scene from_file(const std::string& name, int width, int height, int N = 0, int M = 0, double t = 0.0) {
   check_viewport(width, height);
-  SceneDesc d = builtin_desc(name);
+  SceneDesc d = builtin_scene_desc(name);
   tessellate(d, N, M);
   return instantiate(d, t, width, height, file_label(name));
 }
@@ -349,9 +349,14 @@ std::string builtin_scene_file(const std::string& name) {
     if (name == detail::kBuiltinSceneFiles[k].name) return detail::kBuiltinSceneFiles[k].text;
   std::string list;
   for (const std::string& n : builtin_scene_file_names()) list += (list.empty() ? "" : ", ") + n;
-  const bool generated = name == "fill" || name == "fan" || name == "subpixel";
+  const bool generated = std::any_of(std::begin(kScenes), std::end(kScenes),
+                                     [&](const SceneInfo& s) { return name == s.name; });
   throw std::invalid_argument(generated ? "scene '" + name + "' is a clip-space stream generated in code, not a scene file (scene files: " + list + ")"
                                         : "no built-in scene file '" + name + "' (scene files: " + list + ")");
+}
+
+SceneDesc builtin_scene_desc(const std::string& name) {
+  return parse_scene_file(builtin_scene_file(name), file_label(name));
 }
 
 Scene sphere_scene(int width, int height, int N, int M) { return from_file("sphere", width, height, N, M); }
@@ -362,7 +367,7 @@ Scene textured_scene(int width, int height, int N, int M) { return from_file("te
 
 Scene mipmap_plane_scene(int width, int height, fmt::tex_filter_e filter, bool affine) {
   check_viewport(width, height);
-  SceneDesc d = builtin_desc("mipmap-plane");
+  SceneDesc d = builtin_scene_desc("mipmap-plane");
   for (ObjectDesc& o : d.objects)
     if (o.texture) {
       o.texture->filter = filter;

@@ -3,6 +3,7 @@
 
 #include "host/clip_stream.hpp"
 #include "host/object.hpp"
+#include "host/scene_file.hpp"
 
 #include <string>
 #include <vector>
@@ -33,6 +34,8 @@ ClipStream build_scene_at(const std::string& name, int width, int height, double
 // are clip-space streams generated in code).
 std::vector<std::string> builtin_scene_file_names();
 std::string builtin_scene_file(const std::string& name);
+// That file read (parse_scene_file, named scenes/NAME.json in messages).
+SceneDesc builtin_scene_desc(const std::string& name);
 
 // The camera-based scenes as objects, for tests and tools that need the
 // world-space setup (build_scene renders these). Each is its scene file

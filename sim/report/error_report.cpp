@@ -56,6 +56,11 @@ struct RunFigures {
   uint64_t triangles = 0, drawn = 0, fragments = 0, texels = 0, cycles = 0, bound = 0;
   double rtl_seconds = 0.0, model_seconds = 0.0;
   bool bit_exact = false;
+  // The report tables' run columns: cycles | cycles / bound | RTL s | model s.
+  std::string cells() const {
+    return std::to_string(cycles) + " | " + fmt_num(double(cycles) / double(std::max<uint64_t>(bound, 1)), 3) + " | " +
+           fmt_num(rtl_seconds, 3) + " | " + fmt_num(model_seconds, 3);
+  }
 };
 
 struct Point : RunFigures {
@@ -232,9 +237,7 @@ int filter_sweep(OutputDir& out, const std::string& out_dir, int W, int H, int s
         "far | RMSE near |\n";
   md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const FilterPoint& p : points)
-    md << "| " << p.name << " | " << p.fragments << " | " << p.texels << " | " << p.cycles << " | "
-       << fmt_num(double(p.cycles) / double(std::max<uint64_t>(p.bound, 1)), 3) << " | " << fmt_num(p.rtl_seconds, 3)
-       << " | " << fmt_num(p.model_seconds, 3) << " | " << fmt_num(p.rmse, 3) << " | " << fmt_num(p.max, 3) << " | "
+    md << "| " << p.name << " | " << p.fragments << " | " << p.texels << " | " << p.cells() << " | " << fmt_num(p.rmse, 3) << " | " << fmt_num(p.max, 3) << " | "
        << fmt_num(p.psnr, 3) << " | " << fmt_num(p.rmse_far, 3) << " | " << fmt_num(p.rmse_near, 3) << " |\n";
   md << "\n![](rmse_vs_cycles.png)\n";
   md.close();
@@ -432,9 +435,7 @@ int scene_sweep(OutputDir& out, const std::string& out_dir, const std::string& n
   md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const ScenePoint& p : points)
     md << "| " << p.way << " | " << fmt_num(p.knob, 3) << " | " << p.triangles << " | " << p.drawn << " | "
-       << p.fragments << " | " << p.cycles << " | "
-       << fmt_num(double(p.cycles) / double(std::max<uint64_t>(p.bound, 1)), 3) << " | " << fmt_num(p.rtl_seconds, 3)
-       << " | " << fmt_num(p.model_seconds, 3) << " | " << fmt_num(p.rmse, 3) << " | " << fmt_num(p.max, 3) << " | "
+       << p.fragments << " | " << p.cells() << " | " << fmt_num(p.rmse, 3) << " | " << fmt_num(p.max, 3) << " | "
        << fmt_num(100.0 * p.wrong_share, 3) << " % |\n";
   md << "\n**Auto against fixed at the same cycles** (the fixed curve interpolated log-log between its points):\n\n";
   md << "| edge px | cycles | auto RMSE | fixed RMSE at these cycles | auto / fixed |\n| --- | --- | --- | --- | --- |\n";
@@ -523,8 +524,7 @@ int error_vs_runtime(int argc, char** argv) {
   if (is_scene_file_name(scene) || builtin_file) {
     SceneDesc desc;
     try {
-      desc = builtin_file ? parse_scene_file(builtin_scene_file(scene), "scenes/" + scene + ".json")
-                          : load_scene_file(scene);
+      desc = builtin_file ? builtin_scene_desc(scene) : load_scene_file(scene);
     } catch (const SceneFileError& e) {
       std::cerr << "rastersim: error: " << e.what() << "\n";
       return 2;
@@ -804,8 +804,7 @@ int error_vs_runtime(int argc, char** argv) {
     md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const Point& p : points)
       md << "| " << p.level.name() << " | " << p.shading() << " | " << p.triangles << " | " << p.drawn << " | " << p.fragments << " | "
-         << p.cycles << " | " << fmt_num(double(p.cycles) / double(std::max<uint64_t>(p.bound, 1)), 3) << " | "
-         << fmt_num(p.rtl_seconds, 3) << " | " << fmt_num(p.model_seconds, 3) << " | "
+         << p.cells() << " | "
          << p.error.coverage_wrong << " | " << fmt_num(p.error.color_rmse, 3) << " | "
          << fmt_num(p.error.interior_rmse, 3) << " | " << fmt_num(p.error.color_max, 3) << " | " << fmt_num(p.error.psnr_db, 3) << " | "
          << fmt_num(p.error.depth_mean, 3) << " | " << fmt_num(p.error.depth_max, 3) << " |\n";
