@@ -50,6 +50,7 @@ set(RS_RTL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_tile_pkg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_draw_pkg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_recip_pkg.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rs_clock_gate.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_stream_check.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_lockstep_check.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_stream_reg.sv

@@ -131,10 +131,27 @@ module rs_core
   // every evaluation, twice a clock; the logic after a register once.
   logic       clip_in_valid, clip_in_ready;
   clip_beat_t clip_in_beat;
+
+  // The geometry units' clocks (rs_clock_gate): each runs only while its
+  // unit holds a beat or is offered one, so a front end with nothing to do
+  // (the fragments of the last triangles still being drawn) is still. The
+  // input register and the clipper share one: the clipper's classification
+  // reads the register's beat.
+  logic clip_clk, vp_clk, setup_clk;
+  rs_clock_gate u_clip_cg (
+    .clk_i, .rst_ni, .en_i(input_valid || clip_in_valid || clip_busy), .clk_o(clip_clk)
+  );
+  rs_clock_gate u_vp_cg (
+    .clk_i, .rst_ni, .en_i(vp_in_valid || vp_busy), .clk_o(vp_clk)
+  );
+  rs_clock_gate u_setup_cg (
+    .clk_i, .rst_ni, .en_i(setup_in_valid || setup_busy), .clk_o(setup_clk)
+  );
+
   rs_stream_reg #(
     .data_t(clip_beat_t)
   ) u_in_reg (
-    .clk_i, .rst_ni,
+    .clk_i(clip_clk), .rst_ni,
     .valid_i(input_valid), .ready_o(input_ready), .data_i(input_beat),
     .valid_o(clip_in_valid), .ready_i(clip_in_ready), .data_o(clip_in_beat)
   );
@@ -146,7 +163,7 @@ module rs_core
   end
 
   rs_clipper u_clipper (
-    .clk_i, .rst_ni,
+    .clk_i(clip_clk), .rst_ni,
     .valid_i(clip_in_valid), .ready_o(clip_in_ready), .beat_i(clip_in_beat), .trivial_i(!cfg_q.no_trivial),
     .valid_o(clip_valid), .ready_i(clip_ready), .beat_o(clip_beat),
     .accept_o(ev_clip_accept_o), .reject_o(ev_clip_reject_o), .clip_o(ev_clip_clip_o),
@@ -168,7 +185,7 @@ module rs_core
   );
 
   rs_viewport u_viewport (
-    .clk_i, .rst_ni, .cfg_i(cfg_q), .affine_i(vp_state.tex.proj == TexAffine),
+    .clk_i(vp_clk), .rst_ni, .cfg_i(cfg_q), .affine_i(vp_state.tex.proj == TexAffine),
     .valid_i(vp_in_valid), .ready_o(vp_in_ready), .tri_i(vp_in),
     .valid_o(vp_out_valid), .ready_i(vp_out_ready), .tri_o(vp_out),
     .drop_o (ev_vp_drop_o), .busy_o(vp_busy)
@@ -197,7 +214,7 @@ module rs_core
   );
 
   rs_setup u_setup (
-    .clk_i, .rst_ni, .cfg_i(cfg_q), .attr_en_i(setup_state.attr_en),
+    .clk_i(setup_clk), .rst_ni, .cfg_i(cfg_q), .attr_en_i(setup_state.attr_en),
     .valid_i(setup_in_valid), .ready_o(setup_in_ready), .tri_i(setup_in),
     .valid_o(setup_out_valid), .ready_i(setup_out_ready), .tri_o(setup_out),
     .drop_o (ev_setup_drop_o), .busy_o(setup_busy)

@@ -155,10 +155,16 @@ module rs_rop
     end
   end
 
+  // rs_blend's clock runs only while it holds a fragment or D offers one (rs_clock_gate).
+  logic bl_clk;
+  rs_clock_gate u_blend_cg (
+    .clk_i, .rst_ni, .en_i(d_valid_q || bl_busy), .clk_o(bl_clk)
+  );
+
   rs_blend #(
     .user_t(frag_t)
   ) u_blend (
-    .clk_i, .rst_ni,
+    .clk_i(bl_clk), .rst_ni,
     .state_i(blend_q),
     .valid_i(d_valid_q), .ready_o(bl_ready), .src_i(d_src), .dst_i(d_dst), .user_i(d_frag_q),
     .valid_o(bl_valid), .ready_i(ready_i), .color_o(bl_color), .user_o(bl_frag),

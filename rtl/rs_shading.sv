@@ -74,10 +74,17 @@ module rs_shading
   rgba8_t sh_color;
   frag_t  sh_frag;
 
+  // rs_shade's clock runs only while it holds a fragment or is offered one
+  // (rs_clock_gate): Gouraud draws leave it still.
+  logic sh_clk;
+  rs_clock_gate u_shade_cg (
+    .clk_i, .rst_ni, .en_i(valid_i && to_pipe || pipe_busy), .clk_o(sh_clk)
+  );
+
   rs_shade #(
     .user_t(frag_t)
   ) u_shade (
-    .clk_i, .rst_ni,
+    .clk_i(sh_clk), .rst_ni,
     .state_i(state_q.shade),
     .valid_i(valid_i && to_pipe), .ready_o(sh_ready), .n_i(n), .l_i(l), .v_i(v), .base_i(base), .user_i(in_frag),
     .valid_o(sh_valid), .ready_i(ready_i), .color_o(sh_color), .user_o(sh_frag),

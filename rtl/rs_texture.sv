@@ -87,10 +87,18 @@ module rs_texture
   assign in_frag  = interp_frag_t'(beat_i.body[$bits(interp_frag_t)-1:0]);
   assign tc_valid = valid_i && to_pipe;
 
+  // The pipeline's clock runs only while it holds a fragment, is offered one,
+  // or the host writes its tables (rs_clock_gate): a draw that does not
+  // texture leaves it still.
+  logic pipe_clk;
+  rs_clock_gate u_pipe_cg (
+    .clk_i, .rst_ni, .en_i(tc_valid || pipe_busy || desc_wr_en_i || mem_wr_en_i), .clk_o(pipe_clk)
+  );
+
   rs_tex_coord #(
     .user_t(frag_t)
   ) u_coord (
-    .clk_i, .rst_ni,
+    .clk_i(pipe_clk), .rst_ni,
     .state_i(state_q.tex),
     .valid_i(tc_valid), .ready_o(tc_ready), .frag_i(in_frag.tex), .user_i(in_frag.frag),
     .valid_o(tc_out_valid), .ready_i(tc_out_ready), .tex_o(tc_coord), .user_o(tc_frag),
@@ -104,7 +112,7 @@ module rs_texture
     .user_t        (frag_t),
     .BANK_ADDR_BITS(BANK_ADDR_BITS)
   ) u_sample (
-    .clk_i, .rst_ni,
+    .clk_i(pipe_clk), .rst_ni,
     .desc_wr_en_i, .desc_wr_idx_i, .desc_wr_i, .mem_wr_en_i, .mem_wr_addr_i, .mem_wr_data_i,
     .valid_i(tc_out_valid), .ready_o(tc_out_ready), .req_i(ts_req), .user_i(tc_frag),
     .valid_o(ts_valid), .ready_i(ts_ready), .texel_o(ts_texel), .user_o(ts_frag),

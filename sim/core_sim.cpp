@@ -533,6 +533,19 @@ uint64_t CoreSim::tex_stalls() const { return top_->tex_stalls_o; }
 
 uint64_t CoreSim::rop_interlocks() const { return top_->rop_interlocks_o; }
 
+CoreSim::UnitClocks CoreSim::UnitClocks::operator-(const UnitClocks& o) const {
+  UnitClocks d;
+  for (int i = 0; i < N; ++i) d.edges[size_t(i)] = edges[size_t(i)] - o.edges[size_t(i)];
+  return d;
+}
+
+CoreSim::UnitClocks CoreSim::unit_clocks() const {
+  const auto& r = *top_->rootp;  // the gates' counters, public by name (rs_clock_gate)
+  return {{r.rs_core__DOT__u_clip_cg__DOT__edges_q, r.rs_core__DOT__u_vp_cg__DOT__edges_q,
+           r.rs_core__DOT__u_setup_cg__DOT__edges_q, r.rs_core__DOT__u_texture__DOT__u_pipe_cg__DOT__edges_q,
+           r.rs_core__DOT__u_shading__DOT__u_shade_cg__DOT__edges_q, r.rs_core__DOT__u_rop__DOT__u_blend_cg__DOT__edges_q}};
+}
+
 void CoreSim::readback(std::vector<uint32_t>& color, std::vector<uint32_t>& depth) {
   const int w = int(cfg_.fb_w), h = int(cfg_.fb_h);
   color.assign(size_t(h) << fmt::FB_DIM_BITS, 0);

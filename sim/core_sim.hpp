@@ -108,6 +108,17 @@ class CoreSim {
   // Clocks a fragment of a blending draw waited on a fragment of its pixel
   // between read and write, since reset (rs_rop's interlock counter).
   uint64_t rop_interlocks() const;
+  // The rising edges of each gated unit clock since reset (rs_clock_gate's
+  // edges_q): a unit is clocked only in the clocks it holds or is offered
+  // work, so a draw that does not texture, shade per pixel or blend leaves
+  // those units' counts as they were. Subtract two readings for a draw's own.
+  struct UnitClocks {
+    static constexpr int N = 6;
+    static constexpr std::array<const char*, N> NAMES = {"clipper", "viewport", "setup", "texture", "shade", "blend"};
+    std::array<uint64_t, N> edges{};  // in NAMES' order
+    UnitClocks operator-(const UnitClocks& o) const;
+  };
+  UnitClocks unit_clocks() const;
   // Reads the viewport's colour and depth back (cycles not counted).
   void readback(std::vector<uint32_t>& color, std::vector<uint32_t>& depth);
   Frame frame();

@@ -370,6 +370,7 @@ int run_render(const RenderOptions& opt) {
       const uint64_t tex_load_cycles = tex.writes.empty() ? 0 : sim.load_textures(tex);
       const auto t0 = Clock::now();
       const CoreSim::TapCounts taps_before = sim.tap_counts();
+      const CoreSim::UnitClocks clocks_before = sim.unit_clocks();
       const uint64_t clear_cycles = sim.clear();
       // The first difference is kept and the run goes on, so that the frames
       // can be compared and the difference shown as a picture too.
@@ -451,6 +452,12 @@ int run_render(const RenderOptions& opt) {
           units[fmt::TAP_UNITS[size_t(u)].name] = {{"busy_cycles", t.busy[size_t(u)]},
                                                    {"stalled_cycles", t.stalled[size_t(u)]}};
         stats["units"] = units;
+        // The rising edges of each gated unit clock over the clear and the draw (rs_clock_gate).
+        const CoreSim::UnitClocks k = sim.unit_clocks() - clocks_before;
+        nlohmann::json clocked = nlohmann::json::object();
+        for (int i = 0; i < CoreSim::UnitClocks::N; ++i)
+          clocked[CoreSim::UnitClocks::NAMES[size_t(i)]] = k.edges[size_t(i)];
+        stats["clocked_cycles"] = clocked;
       }
       stats["clipper_busy_cycles"] = sim.clip_timing().engine_cycles;
       stats["clipper_max_cycles_per_clipped_triangle"] = sim.clip_timing().engine_max;

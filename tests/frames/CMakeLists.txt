@@ -5,7 +5,8 @@
 # fragments at one pixel through the depth unit's forwarding, the fast clear);
 # the fast clear's cost and redraws with other clear values; blending and its
 # read-modify-write interlock; a broken
-# handshake inside the core ends the run (its stream assertions are live).
+# handshake inside the core ends the run (its stream assertions are live);
+# the gated unit clocks run only for the draws that use their units.
 rs_add_gtest(frames_tests ATTRS
   SOURCES
     frames_test.cpp
@@ -19,6 +20,7 @@ rs_add_gtest(frames_tests ATTRS
     texture_test.cpp
     blend_test.cpp
     shade_test.cpp
+    gate_test.cpp
   LIBS rs_vcore rs_host)
 
 # The rastersim program itself, run as a separate process.

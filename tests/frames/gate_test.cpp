@@ -1,0 +1,68 @@
+// The gated unit clocks (rs_clock_gate): a unit is clocked only in the clocks
+// it holds or is offered work. A draw that does not texture, shade per pixel
+// or blend gives those units no clock edge at all, the units a draw uses are
+// clocked, and the geometry units stop once the last triangle has left them,
+// while the frame stays the model's.
+#include "frames_common.hpp"
+
+namespace rs::test {
+namespace {
+
+enum class Unit { Clipper, Viewport, Setup, Texture, Shade, Blend };
+
+struct Counted {
+  CoreSim::UnitClocks clocks;  // over the clear and the draw
+  uint64_t cycles = 0;         // the same clocks
+  Result rtl;
+};
+
+Counted run_counting(const Input& in) {
+  CoreSim sim(in.cfg);
+  if (!in.tex.writes.empty()) sim.load_textures(in.tex);
+  const CoreSim::UnitClocks before = sim.unit_clocks();
+  Counted r;
+  r.rtl.clear_cycles = sim.clear();
+  StageChecker checker(in.cfg, [&sim] { return sim.cycle(); });
+  if (!in.tex.writes.empty()) checker.load_textures(in.tex);
+  r.rtl.cycles = sim.draw(in.beats, &checker);
+  checker.finish();
+  r.rtl.frame = sim.frame();
+  r.clocks = sim.unit_clocks() - before;
+  r.cycles = r.rtl.clear_cycles + r.rtl.cycles;
+  return r;
+}
+
+uint64_t edges(const Counted& r, Unit u) { return r.clocks.edges[size_t(u)]; }
+
+TEST(GatedClocks, UnitsADrawDoesNotUseGetNoClockEdge) {
+  const Input in = scene_input("sphere", 160, 120);  // Gouraud, untextured, opaque
+  const Counted r = run_counting(in);
+  expect_same_frame(run_model(in).frame, r.rtl.frame);
+  EXPECT_EQ(edges(r, Unit::Texture), 0u);
+  EXPECT_EQ(edges(r, Unit::Shade), 0u);
+  EXPECT_EQ(edges(r, Unit::Blend), 0u);
+  // The geometry units work for the triangles, and not through the clear nor
+  // while the last fragments are drawn after the last triangle left them.
+  for (Unit u : {Unit::Clipper, Unit::Viewport, Unit::Setup}) {
+    EXPECT_GT(edges(r, u), in.triangles() / 2) << CoreSim::UnitClocks::NAMES[size_t(u)];
+    EXPECT_LT(edges(r, u), r.rtl.cycles) << CoreSim::UnitClocks::NAMES[size_t(u)];
+  }
+}
+
+TEST(GatedClocks, TheUnitsADrawUsesAreClocked) {
+  const struct {
+    const char* scene;
+    Unit unit;
+  } cases[] = {{"textured", Unit::Texture}, {"phong-vs-gouraud", Unit::Shade}, {"transparency", Unit::Blend}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.scene);
+    const Input in = scene_input(c.scene, 160, 120);
+    const Counted r = run_counting(in);
+    expect_same_frame(run_model(in).frame, r.rtl.frame);
+    EXPECT_GT(edges(r, c.unit), 0u);
+    for (int u = 0; u < CoreSim::UnitClocks::N; ++u) EXPECT_LE(r.clocks.edges[size_t(u)], r.cycles);
+  }
+}
+
+}  // namespace
+}  // namespace rs::test
