@@ -52,7 +52,8 @@ module rs_clipper
   output logic      reject_o,    // a triangle was trivially rejected
   output logic      clip_o,      // a triangle went to the clipping engine
   output logic      clip_busy_o, // the clipping engine works this clock
-  output logic      busy_o
+  output logic      busy_o,
+  output logic      active_o     // a beat taken, the engine working or the output register emptying at the next edge
 );
 
   localparam int unsigned DistW    = DIST_W;
@@ -419,6 +420,12 @@ module rs_clipper
   assign clip_o      = take && !in_accept && !in_reject;
   assign clip_busy_o = state_q != Idle && !(state_q == Emit && !out_ready);  // not waiting on the output
   assign busy_o      = state_q != Idle || out_valid_q;
+  // Nothing changes at the edge without: a beat taken (passed, rejected or
+  // clipped; a token's attribute enables with it), the engine out of Idle (its
+  // registers and the divider), or the output register emptying. Idle with its
+  // beat waiting on the output, the clipper is still: the enable of its clock
+  // gate (rs_core).
+  assign active_o    = take || state_q != Idle || out_valid_q && out_ready;
 
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.
   /* verilator tracing_off */

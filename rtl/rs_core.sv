@@ -110,6 +110,7 @@ module rs_core
   logic clip_busy, vp_busy, cull_busy, setup_busy, span_busy, interp_busy, tex_busy, shade_busy, depth_busy, rop_busy;
   logic clear_busy;
   logic vp_gate_busy, setup_gate_busy;
+  logic clip_active, vp_active, setup_active;  // a beat enters, moves on or leaves the unit at the next edge
   // The units' busy signals of the tap_unit lines (for rs_core_taps' counts).
   logic vp_unit_busy, setup_unit_busy, fifo_busy, cw_busy;
 
@@ -132,20 +133,21 @@ module rs_core
   logic       clip_in_valid, clip_in_ready;
   clip_beat_t clip_in_beat;
 
-  // The geometry units' clocks (rs_clock_gate): each runs only while its
-  // unit holds a beat or is offered one, so a front end with nothing to do
-  // (the fragments of the last triangles still being drawn) is still. The
-  // input register and the clipper share one: the clipper's classification
-  // reads the register's beat.
+  // The geometry units' clocks (rs_clock_gate): each runs only in the clocks
+  // in which a beat enters, moves on or leaves its units (active_o; the input
+  // register's: it takes a beat or its beat is taken), so a front end with
+  // nothing to do is still, and so is one whose every triangle waits behind
+  // the span generator. The input register and the clipper share one: the
+  // clipper's classification reads the register's beat.
   logic clip_clk, vp_clk, setup_clk;
   rs_clock_gate u_clip_cg (
-    .clk_i, .rst_ni, .en_i(input_valid || clip_in_valid || clip_busy), .clk_o(clip_clk)
+    .clk_i, .rst_ni, .en_i(input_ready && (input_valid || clip_in_valid) || clip_active), .clk_o(clip_clk)
   );
   rs_clock_gate u_vp_cg (
-    .clk_i, .rst_ni, .en_i(vp_in_valid || vp_busy), .clk_o(vp_clk)
+    .clk_i, .rst_ni, .en_i(vp_active), .clk_o(vp_clk)
   );
   rs_clock_gate u_setup_cg (
-    .clk_i, .rst_ni, .en_i(setup_in_valid || setup_busy), .clk_o(setup_clk)
+    .clk_i, .rst_ni, .en_i(setup_active), .clk_o(setup_clk)
   );
 
   rs_stream_reg #(
@@ -167,7 +169,7 @@ module rs_core
     .valid_i(clip_in_valid), .ready_o(clip_in_ready), .beat_i(clip_in_beat), .trivial_i(!cfg_q.no_trivial),
     .valid_o(clip_valid), .ready_i(clip_ready), .beat_o(clip_beat),
     .accept_o(ev_clip_accept_o), .reject_o(ev_clip_reject_o), .clip_o(ev_clip_clip_o),
-    .clip_busy_o(ev_clip_busy_o), .busy_o(clip_busy)
+    .clip_busy_o(ev_clip_busy_o), .busy_o(clip_busy), .active_o(clip_active)
   );
 
   rs_draw_gate #(
@@ -188,7 +190,7 @@ module rs_core
     .clk_i(vp_clk), .rst_ni, .cfg_i(cfg_q), .affine_i(vp_state.tex.proj == TexAffine),
     .valid_i(vp_in_valid), .ready_o(vp_in_ready), .tri_i(vp_in),
     .valid_o(vp_out_valid), .ready_i(vp_out_ready), .tri_o(vp_out),
-    .drop_o (ev_vp_drop_o), .busy_o(vp_busy)
+    .drop_o (ev_vp_drop_o), .busy_o(vp_busy), .active_o(vp_active)
   );
 
   rs_cull u_cull (
@@ -217,7 +219,7 @@ module rs_core
     .clk_i(setup_clk), .rst_ni, .cfg_i(cfg_q), .attr_en_i(setup_state.attr_en),
     .valid_i(setup_in_valid), .ready_o(setup_in_ready), .tri_i(setup_in),
     .valid_o(setup_out_valid), .ready_i(setup_out_ready), .tri_o(setup_out),
-    .drop_o (ev_setup_drop_o), .busy_o(setup_busy)
+    .drop_o (ev_setup_drop_o), .busy_o(setup_busy), .active_o(setup_active)
   );
 
   // ---------------------------------------------------------------------------

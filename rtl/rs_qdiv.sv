@@ -70,7 +70,8 @@ module rs_qdiv
   output logic [NUMS-1:0][DEN_W-1:0] rem_o,  // num - quo * den
   output logic [NUMS-1:0]            ovf_o,  // |num| / den >= 2^QUO_W
   output user_t                   user_o,   // user_i of that pair
-  output logic                    busy_o    // a division is in the pipeline
+  output logic                    busy_o,   // a division is in the pipeline
+  output logic                    active_o  // a beat enters, moves on or leaves at the next edge
 );
 
   // ---------------------------------------------------------------------------
@@ -110,7 +111,7 @@ module rs_qdiv
   // ---------------------------------------------------------------------------
   // The reciprocal, the operands beside it
   // ---------------------------------------------------------------------------
-  logic                  rcp_valid, rcp_ready, rcp_busy;
+  logic                  rcp_valid, rcp_ready, rcp_busy, rcp_active;
   logic [RECIP_BITS-1:0] rcp_r;
   logic [ShiftW-1:0]     rcp_shift;
   ops_t                  ops_in, rcp_ops;
@@ -134,7 +135,8 @@ module rs_qdiv
     .recip_o(rcp_r),
     .shift_o(rcp_shift),
     .user_o (rcp_ops),
-    .busy_o (rcp_busy)
+    .busy_o (rcp_busy),
+    .active_o(rcp_active)
   );
 
   // ---------------------------------------------------------------------------
@@ -166,6 +168,7 @@ module rs_qdiv
   assign rcp_ready = adv[0];
   assign valid_o   = valid_q[Stages-1];
   assign busy_o    = rcp_busy || |valid_q;
+  assign active_o  = rcp_active || |((offer | valid_q) & adv);  // as rs_recip's
 
   // ---------------------------------------------------------------------------
   // The divisor and the user bits beside the three stages

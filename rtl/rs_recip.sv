@@ -88,7 +88,8 @@ module rs_recip
   output logic [RECIP_BITS-1:0]   recip_o,  // r, top bit set: 1/d = r 2^-shift (1 + e)
   output logic [recip_shift_bits(DEN_W, RECIP_BITS)-1:0] shift_o,  // RECIP_BITS + floor(log2 d)
   output user_t                   user_o,   // user_i of that d
-  output logic                    busy_o    // a d is in the pipeline
+  output logic                    busy_o,   // a d is in the pipeline
+  output logic                    active_o  // a beat enters, moves on or leaves at the next edge
 );
 
   // ---------------------------------------------------------------------------
@@ -150,6 +151,9 @@ module rs_recip
   assign ready_o = adv[0];
   assign valid_o = valid_q[Stages-1];
   assign busy_o  = |valid_q;
+  // Stage s changes only where it may move (adv[s]) with a beat offered to it or in it:
+  // nothing changes at the edge without (every beat waits on the output, or none is there).
+  assign active_o = |((offer | valid_q) & adv);
 
   // ---------------------------------------------------------------------------
   // Stage 0: normalize

@@ -49,7 +49,8 @@ module rs_setup
   input  logic       ready_i,
   output setup_tri_t tri_o,
   output logic       drop_o,   // a triangle with no pixel centre in the viewport box was dropped
-  output logic       busy_o
+  output logic       busy_o,
+  output logic       active_o  // a triangle enters, moves on or leaves at the next edge
 );
 
   // The latencies of the two paths: rs_qdiv at the edge widths, and the planes'
@@ -113,8 +114,8 @@ module rs_setup
   // ---------------------------------------------------------------------------
   // Edges and planes side by side: fork
   // ---------------------------------------------------------------------------
-  logic                   edges_valid_i, edges_ready_o, edges_valid_o, edges_ready_i, edges_busy;
-  logic                   planes_valid_i, planes_ready_o, planes_valid_o, planes_ready_i, planes_busy;
+  logic                   edges_valid_i, edges_ready_o, edges_valid_o, edges_ready_i, edges_busy, edges_active;
+  logic                   planes_valid_i, planes_ready_o, planes_valid_o, planes_ready_i, planes_busy, planes_active;
   edge_t [2:0]            edges;
   plane_t [NUM_ATTRS-1:0] planes;
 
@@ -137,7 +138,8 @@ module rs_setup
     .ready_i(edges_ready_i),
     .edges_o(edges),
     .side_o (side_out),
-    .busy_o (edges_busy)
+    .busy_o (edges_busy),
+    .active_o(edges_active)
   );
 
   rs_setup_planes #(
@@ -157,7 +159,8 @@ module rs_setup
     .valid_o(planes_valid_o),
     .ready_i(planes_ready_i),
     .plane_o(planes),
-    .busy_o (planes_busy)
+    .busy_o (planes_busy),
+    .active_o(planes_active)
   );
 
   // ---------------------------------------------------------------------------
@@ -195,6 +198,12 @@ module rs_setup
   assign valid_o = out_valid_q;
   assign tri_o   = out_q;
   assign busy_o  = in_valid_q || edges_busy || planes_busy || out_valid_q;
+  // Nothing changes at the edge without: the input register taking or emptying, a
+  // beat moving in the edges or the planes (a triangle kept or dropped at the join
+  // is one leaving both), the output register emptying. While every triangle here
+  // waits on the output, none of these holds: the enable of the unit's clock gate
+  // (rs_core), which then stops a stalled setup too.
+  assign active_o = in_adv && (valid_i || in_valid_q) || edges_active || planes_active || out_adv && out_valid_q;
 
   // A kept box lies in the viewport: x1, y1 fit FB_DIM_BITS (x0, y0 are read whole by the submodules).
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.

@@ -48,7 +48,8 @@ module rs_setup_edges
   input  logic                        ready_i,
   output edge_t [2:0]                 edges_o,
   output side_t                       side_o,
-  output logic                        busy_o    // a triangle is in the pipeline
+  output logic                        busy_o,   // a triangle is in the pipeline
+  output logic                        active_o  // a triangle enters, moves on or leaves at the next edge
 );
 
   // ---------------------------------------------------------------------------
@@ -90,6 +91,7 @@ module rs_setup_edges
   logic             div_in_ready [3];  // the divider of edge e
   logic             div_out_valid[3];
   logic             div_busy     [3];
+  logic             div_active   [3];
   logic signed [QUO_W:0] div_quo [NumDiv];
   logic [DEN_W-1:0] div_rem [NumDiv];
   logic             div_ovf [NumDiv];
@@ -165,7 +167,8 @@ module rs_setup_edges
         .rem_o  (rem),
         .ovf_o  (ovf),
         .user_o (div_meta),
-        .busy_o (div_busy[e])
+        .busy_o (div_busy[e]),
+        .active_o(div_active[e])
       );
     end else begin : g_plain
       logic unused_user;
@@ -188,7 +191,8 @@ module rs_setup_edges
         .rem_o  (rem),
         .ovf_o  (ovf),
         .user_o (unused_user),
-        .busy_o (div_busy[e])
+        .busy_o (div_busy[e]),
+        .active_o(div_active[e])
       );
     end
   end
@@ -219,6 +223,7 @@ module rs_setup_edges
   assign valid_o = div_out_valid[0];
   assign side_o  = div_meta.side;
   assign busy_o  = op_valid_q || div_busy[0];
+  assign active_o = op_adv && (valid_i || op_valid_q) || div_active[0] || div_active[1] || div_active[2];
 
   // ---------------------------------------------------------------------------
   // Assertions

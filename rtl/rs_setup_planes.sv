@@ -64,7 +64,8 @@ module rs_setup_planes
   output logic                        valid_o,  // its planes offered; hold until taken
   input  logic                        ready_i,
   output plane_t [NUM_ATTRS-1:0]      plane_o,
-  output logic                        busy_o    // a triangle is in the pipeline
+  output logic                        busy_o,   // a triangle is in the pipeline
+  output logic                        active_o  // a triangle enters, moves on or leaves at the next edge
 );
 
   localparam int unsigned RecipBits = AREA_RECIP_BITS;
@@ -136,7 +137,7 @@ module rs_setup_planes
   row_ops_t [NUM_ATTRS-1:0] op_rows;  // each row's operand registers (g_attr[k].op_q)
   d_t                   dx_q, dy_q;
   logic [AREA_BITS-1:0] den_q;
-  logic                 rcp_in_ready, rcp_valid, rcp_ready, rcp_busy;
+  logic                 rcp_in_ready, rcp_valid, rcp_ready, rcp_busy, rcp_active;
   logic [RecipBits-1:0] rcp_r;
   logic [ShiftW-1:0]    rcp_shift;
 
@@ -178,7 +179,8 @@ module rs_setup_planes
     .recip_o(rcp_r),
     .shift_o(rcp_shift),
     .user_o (rcp_ops),
-    .busy_o (rcp_busy)
+    .busy_o (rcp_busy),
+    .active_o(rcp_active)
   );
 
   // ---------------------------------------------------------------------------
@@ -350,5 +352,15 @@ module rs_setup_planes
     for (int s = 1; s <= PAD_STAGES; s++) pad_busy = pad_busy || pad_valid[s];
   end
   assign busy_o = op_valid_q || rcp_busy || g_valid_q || c_valid_q || pad_busy;
+
+  // Each stage changes only where it may move with a beat offered to it or in it
+  // (a pad stage, rs_stream_reg: ready_o with valid_i or its own beat).
+  logic pad_active;
+  always_comb begin
+    pad_active = 1'b0;
+    for (int s = 0; s < PAD_STAGES; s++) pad_active = pad_active || pad_rdy[s] && (pad_valid[s] || pad_valid[s+1]);
+  end
+  assign active_o = op_adv && (valid_i || op_valid_q) || rcp_active || g_adv && (rcp_valid || g_valid_q)
+                    || c_adv && (g_valid_q || c_valid_q) || pad_active;
 
 endmodule

@@ -148,7 +148,7 @@ module rs_tex_coord
     carry_in.q_dy = affine ? '0 : frag_i.q_dy;
   end
 
-  logic              rcp_valid, rcp_ready, rcp_busy;
+  logic              rcp_valid, rcp_ready, rcp_busy, rcp_active;
   logic [Rb-1:0]     rcp_r;
   logic [ShiftW-1:0] rcp_shift;
   carry_t            rcp_carry;
@@ -169,7 +169,8 @@ module rs_tex_coord
     .recip_o(rcp_r),
     .shift_o(rcp_shift),
     .user_o (rcp_carry),
-    .busy_o (rcp_busy)
+    .busy_o (rcp_busy),
+    .active_o(rcp_active)
   );
 
   // ---------------------------------------------------------------------------
@@ -193,6 +194,12 @@ module rs_tex_coord
   assign rcp_ready = adv[0];
   assign valid_o   = valid_q[2];
   assign busy_o    = rcp_busy || |valid_q;
+
+  // A lint sink, not traced: the reciprocal's activity (rs_texture gates this unit by busy_o).
+  /* verilator tracing_off */
+  logic unused_rcp_active;
+  assign unused_rcp_active = rcp_active;
+  /* verilator tracing_on */
 
   // ---------------------------------------------------------------------------
   // Stage A: ub = round(2^23 U' / Q), vb likewise, saturated; log2(1/Q) = log2 r - shift

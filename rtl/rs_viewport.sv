@@ -67,7 +67,8 @@ module rs_viewport
   input  logic        ready_i,
   output screen_tri_t tri_o,
   output logic        drop_o,     // a triangle outside the accepted range was dropped
-  output logic        busy_o      // holds a triangle
+  output logic        busy_o,     // holds a triangle
+  output logic        active_o    // a triangle enters, moves on or leaves at the next edge
 );
 
   localparam int          XyLimit   = GUARD_BAND_PIXELS << SUBPIX_BITS;
@@ -158,6 +159,7 @@ module rs_viewport
   logic                    div_in_ready [3];          // the divider of vertex i
   logic                    div_out_valid[3];
   logic                    div_busy     [3];
+  logic                    div_active   [3];
   logic signed [QUO_W:0]   div_quo [NumDiv];
   logic        [DEN_W-1:0] div_rem [NumDiv];
   logic                    div_ovf [NumDiv];
@@ -235,7 +237,8 @@ module rs_viewport
         .rem_o  (rem),
         .ovf_o  (ovf),
         .user_o (div_side),
-        .busy_o (div_busy[i])
+        .busy_o (div_busy[i]),
+        .active_o(div_active[i])
       );
     end else begin : g_plain
       logic unused_user;
@@ -258,7 +261,8 @@ module rs_viewport
         .rem_o  (rem),
         .ovf_o  (ovf),
         .user_o (unused_user),
-        .busy_o (div_busy[i])
+        .busy_o (div_busy[i]),
+        .active_o(div_active[i])
       );
     end
   end
@@ -327,6 +331,11 @@ module rs_viewport
   assign valid_o = out_valid_q;
   assign tri_o   = out_q;
   assign busy_o  = op_valid_q || div_busy[0] || out_valid_q;
+  // Nothing changes at the edge without: the operand stage taking or emptying, a
+  // divider's beat moving (a triangle kept or dropped is one leaving the dividers),
+  // the output register emptying. The enable of the unit's clock gate (rs_core).
+  assign active_o = op_adv && (valid_i || op_valid_q) || div_active[0] || div_active[1] || div_active[2]
+                    || div_ready && out_valid_q;
 
   // ---------------------------------------------------------------------------
   // Assertions

@@ -222,6 +222,7 @@ module rs_units_top
   output logic [rs_recip_pkg::recip_shift_bits(AREA_BITS, AREA_RECIP_BITS)-1:0] rcp48_shift_o,
   output logic [15:0]                rcp48_tag_o,
   output logic                       rcp48_busy_o,
+  output logic                       rcp48_active_o,
 
   // rs_qdiv, the edge walkers' floor quotients: NUM_W 74 (rs_setup's NumW, which has no
   // rs_pkg constant: 512 numA + area2), DEN_W AREA_BITS, QUO_W EDGE_BITS - 1
@@ -235,6 +236,7 @@ module rs_units_top
   output logic [AREA_BITS-1:0]       qd74_rem_o,
   output logic                       qd74_ovf_o,
   output logic                       qd74_busy_o,
+  output logic                       qd74_active_o,
 
   // rs_qdiv, the viewport's: NUM_W 2 CLIP_BITS - 14 ((z + w) (2^24 - 1) + w), DEN_W
   // CLIP_BITS + 1 (2 w), QUO_W DEPTH_BITS + 1 (Z < 2^24, |X|, |Y| < 2^21), as rs_viewport's
@@ -248,6 +250,7 @@ module rs_units_top
   output logic [CLIP_BITS:0]         qd66_rem_o,
   output logic                       qd66_ovf_o,
   output logic                       qd66_busy_o,
+  output logic                       qd66_active_o,
 
   // rs_tex_coord
   input  tex_state_t                 tc_state_i,
@@ -345,19 +348,33 @@ module rs_units_top
     .quo_o  (div_vp_quo_o), .rem_o(div_vp_rem_o), .ovf_o(div_vp_ovf_o)
   );
 
+  // rs_clipper, rs_viewport, rs_setup and the reciprocal and dividers below are
+  // clocked as rs_core clocks its geometry units: through a clock gate enabled
+  // by their active_o, so that every bench, with its stalls, also shows that
+  // nothing would have changed in a clock their active_o leaves out.
+  logic clip_clk, clip_active;
+  rs_clock_gate u_clip_cg (.clk_i, .rst_ni, .en_i(clip_active), .clk_o(clip_clk));
+
   rs_clipper u_clipper (
-    .clk_i, .rst_ni,
+    .clk_i(clip_clk), .rst_ni,
     .valid_i(clip_valid_i), .ready_o(clip_ready_o), .beat_i(clip_tri_i), .trivial_i(1'b1),
     .valid_o(clip_valid_o), .ready_i(clip_ready_i), .beat_o(clip_tri_o),
     .accept_o(clip_accept_o), .reject_o(clip_reject_o), .clip_o(clip_clip_o),
-    .clip_busy_o(clip_clip_busy_o), .busy_o(clip_busy_o)
+    .clip_busy_o(clip_clip_busy_o), .busy_o(clip_busy_o), .active_o(clip_active)
   );
 
+  logic vp_clk, vp_active, setup_clk, setup_active, rcp48_clk, qd74_clk, qd66_clk;
+  rs_clock_gate u_vp_cg (.clk_i, .rst_ni, .en_i(vp_active), .clk_o(vp_clk));
+  rs_clock_gate u_setup_cg (.clk_i, .rst_ni, .en_i(setup_active), .clk_o(setup_clk));
+  rs_clock_gate u_rcp48_cg (.clk_i, .rst_ni, .en_i(rcp48_active_o), .clk_o(rcp48_clk));
+  rs_clock_gate u_qd74_cg (.clk_i, .rst_ni, .en_i(qd74_active_o), .clk_o(qd74_clk));
+  rs_clock_gate u_qd66_cg (.clk_i, .rst_ni, .en_i(qd66_active_o), .clk_o(qd66_clk));
+
   rs_viewport u_viewport (
-    .clk_i, .rst_ni, .cfg_i(vp_cfg_i), .affine_i(1'b0),  // the affine path: the frame tests
+    .clk_i(vp_clk), .rst_ni, .cfg_i(vp_cfg_i), .affine_i(1'b0),  // the affine path: the frame tests
     .valid_i(vp_valid_i), .ready_o(vp_ready_o), .tri_i(vp_tri_i),
     .valid_o(vp_valid_o), .ready_i(vp_ready_i), .tri_o(vp_tri_o),
-    .drop_o (vp_drop_o), .busy_o(vp_busy_o)
+    .drop_o (vp_drop_o), .busy_o(vp_busy_o), .active_o(vp_active)
   );
 
   rs_cull u_cull (
@@ -368,10 +385,10 @@ module rs_units_top
   );
 
   rs_setup u_setup (
-    .clk_i, .rst_ni, .cfg_i(setup_cfg_i), .attr_en_i('1),
+    .clk_i(setup_clk), .rst_ni, .cfg_i(setup_cfg_i), .attr_en_i('1),
     .valid_i(setup_valid_i), .ready_o(setup_ready_o), .tri_i(setup_tri_i),
     .valid_o(setup_valid_o), .ready_i(setup_ready_i), .tri_o(setup_tri_o),
-    .drop_o (setup_drop_o), .busy_o(setup_busy_o)
+    .drop_o (setup_drop_o), .busy_o(setup_busy_o), .active_o(setup_active)
   );
 
   rs_span u_span (
@@ -657,7 +674,7 @@ module rs_units_top
     .RECIP_BITS($bits(rcp48_recip_o)),
     .user_t    (logic [15:0])
   ) u_rcp48 (
-    .clk_i,
+    .clk_i(rcp48_clk),
     .rst_ni,
     .valid_i(rcp48_valid_i),
     .ready_o(rcp48_ready_o),
@@ -668,7 +685,8 @@ module rs_units_top
     .recip_o(rcp48_recip_o),
     .shift_o(rcp48_shift_o),
     .user_o (rcp48_tag_o),
-    .busy_o (rcp48_busy_o)
+    .busy_o (rcp48_busy_o),
+    .active_o(rcp48_active_o)
   );
 
   // The user bits of rs_qdiv are exercised by rs_viewport and rs_setup, which carry their
@@ -680,7 +698,7 @@ module rs_units_top
     .DEN_W($bits(qd74_den_i)),
     .QUO_W($bits(qd74_quo_o) - 1)
   ) u_qd74 (
-    .clk_i,
+    .clk_i(qd74_clk),
     .rst_ni,
     .valid_i(qd74_valid_i),
     .ready_o(qd74_ready_o),
@@ -693,7 +711,8 @@ module rs_units_top
     .rem_o  (qd74_rem_o),
     .ovf_o  (qd74_ovf_o),
     .user_o (unused_qd74_user),
-    .busy_o (qd74_busy_o)
+    .busy_o (qd74_busy_o),
+    .active_o(qd74_active_o)
   );
 
   rs_qdiv #(
@@ -701,7 +720,7 @@ module rs_units_top
     .DEN_W($bits(qd66_den_i)),
     .QUO_W($bits(qd66_quo_o) - 1)
   ) u_qd66 (
-    .clk_i,
+    .clk_i(qd66_clk),
     .rst_ni,
     .valid_i(qd66_valid_i),
     .ready_o(qd66_ready_o),
@@ -714,7 +733,8 @@ module rs_units_top
     .rem_o  (qd66_rem_o),
     .ovf_o  (qd66_ovf_o),
     .user_o (unused_qd66_user),
-    .busy_o (qd66_busy_o)
+    .busy_o (qd66_busy_o),
+    .active_o(qd66_active_o)
   );
 
   rs_stream_check #(
