@@ -100,7 +100,8 @@ int bench_main(int argc, char** argv) {
   struct UnitRow {
     std::string name;
     uint64_t cycles;
-    rs::CoreSim::TapCounts taps;  // the draw's own
+    rs::CoreSim::TapCounts taps;     // the draw's own
+    rs::CoreSim::UnitClocks clocks;  // the draw's own rising edges of each gated unit clock
   };
   std::vector<UnitRow> unit_rows;
   std::printf("rastersim bench, %dx%d (RTL without the checker; model alone)\n\n", width, height);
@@ -133,8 +134,9 @@ int bench_main(int argc, char** argv) {
     const double clear_s = since(t0);
     t0 = Clock::now();
     const rs::CoreSim::TapCounts taps_before = sim.tap_counts();
+    const rs::CoreSim::UnitClocks clocks_before = sim.unit_clocks();
     const uint64_t cycles = sim.draw(tris);
-    unit_rows.push_back({name, cycles, sim.tap_counts() - taps_before});
+    unit_rows.push_back({name, cycles, sim.tap_counts() - taps_before, sim.unit_clocks() - clocks_before});
     const double draw_s = since(t0);
     const double sim_s = clear_s + draw_s;
 
@@ -183,6 +185,15 @@ int bench_main(int argc, char** argv) {
       "sphere:256x128 by the rows and fragments of each ring's front faces (the span generator's row a clock,\n"
       "the fragment units' fragment a clock), which no whole-stream bound sees.\n");
 
+  // n as a share of a row's draw cycles, and a JSON value added to the row's scene entry.
+  const auto share = [](uint64_t n, const UnitRow& r) {
+    return 100.0 * double(n) / double(std::max<uint64_t>(r.cycles, 1));
+  };
+  const auto attach = [&out](const UnitRow& r, const char* key, const nlohmann::json& v) {
+    for (auto& e : out)
+      if (e.contains("scene") && e["scene"] == r.name) e[key] = v;
+  };
+
   // Where the cycles go: each unit of the tap list (rs_formats.def), the
   // share of the draw's clocks it was busy, and stalled (busy while its
   // output waits), from rs_core_taps' counters.
@@ -193,19 +204,37 @@ int bench_main(int argc, char** argv) {
     std::printf("%-14s", r.name.c_str());
     nlohmann::json units = nlohmann::json::object();
     for (int i = 0; i < rs::fmt::NUM_TAP_UNITS; ++i) {
-      const double busy = 100.0 * double(r.taps.busy[i]) / double(std::max<uint64_t>(r.cycles, 1));
-      const double stall = 100.0 * double(r.taps.stalled[i]) / double(std::max<uint64_t>(r.cycles, 1));
-      std::printf("     %5.1f / %4.1f", busy, stall);
+      std::printf("     %5.1f / %4.1f", share(r.taps.busy[i], r), share(r.taps.stalled[i], r));
       units[rs::fmt::TAP_UNITS[i].name] = {{"busy_cycles", r.taps.busy[i]}, {"stalled_cycles", r.taps.stalled[i]}};
     }
     std::printf("\n");
-    for (auto& e : out)
-      if (e.contains("scene") && e["scene"] == r.name) e["units"] = units;
+    attach(r, "units", units);
   }
   std::printf(
       "\nbusy: the unit holds work (for rs_viewport and rs_setup: a triangle inside, or a token waiting at\n"
       "their gate); stalled: busy while its output waits on the next unit. A unit busy near 100%% and not\n"
       "stalled is the bound; a stalled one waits on a later unit.\n");
+
+  // The gated unit clocks (rs_clock_gate): the share of the draw's clocks in
+  // which each gate clocked its units (README, "Gated unit clocks").
+  using Clocks = rs::CoreSim::UnitClocks;
+  std::printf("\ngated clocks (RTL): %% of the draw's cycles each gate clocked its units\n%-14s", "scene");
+  for (const char* n : Clocks::NAMES) std::printf(" %9s", n);
+  std::printf("\n");
+  for (const UnitRow& r : unit_rows) {
+    std::printf("%-14s", r.name.c_str());
+    nlohmann::json clocked = nlohmann::json::object();
+    for (int i = 0; i < Clocks::N; ++i) {
+      std::printf(" %9.1f", share(r.clocks.edges[size_t(i)], r));
+      clocked[Clocks::NAMES[size_t(i)]] = r.clocks.edges[size_t(i)];
+    }
+    std::printf("\n");
+    attach(r, "clocked_cycles", clocked);
+  }
+  std::printf(
+      "\nA gate clocks its units only in the clocks they have work: the fragment units' (texture, shade,\n"
+      "blend) while they hold or are offered a fragment of a draw that uses them, the geometry units' while\n"
+      "a beat enters, moves or leaves them. A unit the scene does not use: 0.\n");
 
   for (const char* kind : {"accept", "reject", "near", "corner"}) {
     const rs::ClipStream s = clipper_stream(kind, width, height);
