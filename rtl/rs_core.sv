@@ -22,6 +22,11 @@
 // The colour buffer keeps a "written" flag per channel (its flag word holds
 // COLOR_CHANNELS tile words), so a draw that writes only some channels
 // leaves the others as they were, the clear colour's included.
+// Six units are clocked through clock gates (rs_clock_gate), each only in the
+// clocks it has work: the input register with rs_clipper, rs_viewport and
+// rs_setup while a beat enters, moves or leaves them (their active_o), and
+// the texture pipeline, rs_shade and rs_blend (inside rs_texture, rs_shading,
+// rs_rop) while they hold or are offered a fragment of a draw that uses them.
 // rs_texture holds the texel memory and its descriptor table, which the host
 // writes through the tex_* ports while the core is idle. rs_rop reads the
 // colour buffer (and its flags) through the read-back's port, which the
