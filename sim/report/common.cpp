@@ -34,6 +34,16 @@ bool open_report_dir(std::optional<OutputDir>& out, const std::string& out_dir, 
   }
 }
 
+std::string md_table_head(std::initializer_list<std::string> columns) {
+  std::string head = "|", rule = "|";
+  for (const std::string& c : columns) {
+    head += " " + c + " |";
+    rule += " --- |";
+    for (size_t i = c.find(" | "); i != std::string::npos; i = c.find(" | ", i + 1)) rule += " --- |";
+  }
+  return head + "\n" + rule + "\n";
+}
+
 std::string fmt_num(double v, int digits) {
   if (std::isinf(v)) return "inf";
   char b[64];

@@ -2,6 +2,7 @@
 // numbers in the reports' tables.
 #pragma once
 
+#include <initializer_list>
 #include <optional>
 #include <set>
 #include <string>
@@ -21,5 +22,9 @@ bool open_report_dir(std::optional<OutputDir>& out, const std::string& out_dir, 
 
 // v to `digits` significant digits ("inf" for infinity).
 std::string fmt_num(double v, int digits = 4);
+
+// A markdown table's head: the columns ("| a | b |", an item may hold several
+// columns joined by " | ") and the rule below them ("| --- | --- |").
+std::string md_table_head(std::initializer_list<std::string> columns);
 
 }  // namespace rs::report

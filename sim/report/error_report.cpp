@@ -56,12 +56,33 @@ struct RunFigures {
   uint64_t triangles = 0, drawn = 0, fragments = 0, texels = 0, cycles = 0, bound = 0;
   double rtl_seconds = 0.0, model_seconds = 0.0;
   bool bit_exact = false;
-  // The report tables' run columns: cycles | cycles / bound | RTL s | model s.
+  // The report tables' run columns: their heads, and this point's cells.
+  static constexpr const char* kHead = "cycles | cycles / bound | RTL s | model s";
   std::string cells() const {
     return std::to_string(cycles) + " | " + fmt_num(double(cycles) / double(std::max<uint64_t>(bound, 1)), 3) + " | " +
            fmt_num(rtl_seconds, 3) + " | " + fmt_num(model_seconds, 3);
   }
 };
+
+// The end of a sweep: report.json names the folder's files (those of the
+// points, already in files, and the report's own, in names), the folder is
+// committed, and its report is announced. Exit 0, or 3 if RTL and model differ.
+int finish_report(OutputDir& out, const std::string& out_dir, nlohmann::json& j, nlohmann::json& files,
+                  std::initializer_list<const char*> names, bool all_exact) {
+  for (const char* f : names) files.push_back(f);
+  j["files"] = files;
+  write_json(out.path("report.json"), j);
+  out.commit();
+  std::cout << "rastersim report: " << fs::path(out_dir).string() << "/report.md"
+            << (all_exact ? "" : " (RTL and model differ)") << "\n";
+  return all_exact ? 0 : 3;
+}
+
+// "RTL and model frames identical <at> every <what>." (or "DIFFER <at> some <what>."), a paragraph.
+std::string rtl_model_line(bool exact, const std::string& at, const std::string& what) {
+  return "RTL and model frames " + std::string(exact ? "identical " : "DIFFER ") + at + (exact ? " every " : " some ") +
+         what + ".\n\n";
+}
 
 struct Point : RunFigures {
   Level level;
@@ -232,10 +253,9 @@ int filter_sweep(OutputDir& out, const std::string& out_dir, int W, int H, int s
         "towards the horizon, minified: where the mip-maps matter); near: the rows below (magnified and mildly "
         "minified; there the ideal is the texels themselves, which the nearest filter reproduces exactly where "
         "it magnifies, and the bilinear filters blur).\n\n";
-  md << "RTL and model frames " << (all_exact ? "identical for every filter" : "DIFFER for some filter") << ".\n\n";
-  md << "| filter | fragments | texels | cycles | cycles / bound | RTL s | model s | RMSE | max | PSNR dB | RMSE "
-        "far | RMSE near |\n";
-  md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  md << rtl_model_line(all_exact, "for", "filter");
+  md << md_table_head({"filter", "fragments", "texels", RunFigures::kHead, "RMSE", "max", "PSNR dB", "RMSE far",
+                       "RMSE near"});
   for (const FilterPoint& p : points)
     md << "| " << p.name << " | " << p.fragments << " | " << p.texels << " | " << p.cells() << " | " << fmt_num(p.rmse, 3) << " | " << fmt_num(p.max, 3) << " | "
        << fmt_num(p.psnr, 3) << " | " << fmt_num(p.rmse_far, 3) << " | " << fmt_num(p.rmse_near, 3) << " |\n";
@@ -257,13 +277,8 @@ int filter_sweep(OutputDir& out, const std::string& out_dir, int W, int H, int s
                    {"texels", p.texels}, {"color_rmse", p.rmse}, {"color_max", p.max}, {"rmse_far", p.rmse_far},
                    {"rmse_near", p.rmse_near}, {"bit_exact", p.bit_exact}});
   j["points"] = pts;
-  for (const char* f : {"report.md", "report.json", "points.csv", "ideal.png", "rmse_vs_cycles.png"}) files.push_back(f);
-  j["files"] = files;
-  write_json(out.path("report.json"), j);
-  out.commit();
-  std::cout << "rastersim report: " << fs::path(out_dir).string() << "/report.md"
-            << (all_exact ? "" : " (RTL and model differ)") << "\n";
-  return all_exact ? 0 : 3;
+  return finish_report(out, out_dir, j, files,
+                       {"report.md", "report.json", "points.csv", "ideal.png", "rmse_vs_cycles.png"}, all_exact);
 }
 
 // The error-against-run-time report of a scene file of several objects
@@ -429,16 +444,15 @@ int scene_sweep(OutputDir& out, const std::string& out_dir, const std::string& n
         "what a coarser cut adds (not the distance from the exact surfaces, which no ideal renderer of these "
         "surfaces measures here). Colour RMSE and maximum over R, G, B of every pixel in UNORM8 LSBs; "
         "\"off > 8\": the share of pixels with a channel more than 8 LSB away.\n\n";
-  md << "RTL and model frames " << (all_exact ? "identical at every point" : "DIFFER at some point") << ".\n\n";
-  md << "| way | scale / edge px | triangles | drawn | fragments | cycles | cycles / bound | RTL s | model s | RMSE "
-        "| max | off > 8 |\n";
-  md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  md << rtl_model_line(all_exact, "at", "point");
+  md << md_table_head({"way", "scale / edge px", "triangles", "drawn", "fragments", RunFigures::kHead, "RMSE", "max",
+                       "off > 8"});
   for (const ScenePoint& p : points)
     md << "| " << p.way << " | " << fmt_num(p.knob, 3) << " | " << p.triangles << " | " << p.drawn << " | "
        << p.fragments << " | " << p.cells() << " | " << fmt_num(p.rmse, 3) << " | " << fmt_num(p.max, 3) << " | "
        << fmt_num(100.0 * p.wrong_share, 3) << " % |\n";
   md << "\n**Auto against fixed at the same cycles** (the fixed curve interpolated log-log between its points):\n\n";
-  md << "| edge px | cycles | auto RMSE | fixed RMSE at these cycles | auto / fixed |\n| --- | --- | --- | --- | --- |\n";
+  md << md_table_head({"edge px", "cycles", "auto RMSE", "fixed RMSE at these cycles", "auto / fixed"});
   nlohmann::json jcmp = nlohmann::json::array();
   for (const ScenePoint* a : autos) {
     const double f = fixed_at(double(a->cycles));
@@ -469,15 +483,10 @@ int scene_sweep(OutputDir& out, const std::string& out_dir, const std::string& n
                    {"share_off_by_more_than_8", p.wrong_share}, {"bit_exact", p.bit_exact}});
   j["points"] = pts;
   j["auto_against_fixed"] = jcmp;
-  for (const char* f : {"report.md", "report.json", "points.csv", "reference.png", "rmse_vs_cycles.png",
-                        "rmse_vs_seconds.png", "rmse_vs_triangles.png"})
-    files.push_back(f);
-  j["files"] = files;
-  write_json(out.path("report.json"), j);
-  out.commit();
-  std::cout << "rastersim report: " << fs::path(out_dir).string() << "/report.md"
-            << (all_exact ? "" : " (RTL and model differ)") << "\n";
-  return all_exact ? 0 : 3;
+  return finish_report(out, out_dir, j, files,
+                       {"report.md", "report.json", "points.csv", "reference.png", "rmse_vs_cycles.png",
+                        "rmse_vs_seconds.png", "rmse_vs_triangles.png"},
+                       all_exact);
 }
 
 }  // namespace
@@ -794,14 +803,13 @@ int error_vs_runtime(int argc, char** argv) {
        << samples * samples << " coverage samples per pixel (`ideal.png`, " << fmt_num(ideal_seconds, 3)
        << " s). Colour is the RMSE and maximum over R, G, B of every pixel in UNORM8 LSBs; depth in "
           "UNORM24 LSBs where both frames cover the centre.\n\n";
-    md << "RTL and model frames " << (all_exact ? "identical at every level" : "DIFFER at some level") << ".\n\n";
+    md << rtl_model_line(all_exact, "at", "level");
     md << "Each level is drawn twice: Gouraud (the lecture's GouraudShader lights the vertices, the colour "
           "is interpolated) and Phong (the PhongShader hands the normal, light and view directions on, the "
           "shading unit lights every fragment). The ideal is shaded per pixel, so Phong's error is what the "
           "tessellation leaves of the silhouette and the normals, Gouraud's adds the interpolated light.\n\n";
-    md << "| level | shading | triangles | drawn | fragments | cycles | cycles / bound | RTL s | model s | "
-          "coverage wrong | RMSE | inside RMSE | max | PSNR dB | depth mean | depth max |\n";
-    md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+    md << md_table_head({"level", "shading", "triangles", "drawn", "fragments", RunFigures::kHead, "coverage wrong",
+                         "RMSE", "inside RMSE", "max", "PSNR dB", "depth mean", "depth max"});
     for (const Point& p : points)
       md << "| " << p.level.name() << " | " << p.shading() << " | " << p.triangles << " | " << p.drawn << " | " << p.fragments << " | "
          << p.cells() << " | "
@@ -817,8 +825,8 @@ int error_vs_runtime(int argc, char** argv) {
             "colour RMSE inside the silhouette (pixels both frames cover: the silhouette's own error is the "
             "same for both shadings). For each Phong level, the coarsest Gouraud level of the sweep whose "
             "error there is at or below it:\n\n";
-      md << "| Phong level | triangles | inside RMSE | Gouraud level needed | its triangles | its inside RMSE |\n";
-      md << "| --- | --- | --- | --- | --- | --- |\n";
+      md << md_table_head({"Phong level", "triangles", "inside RMSE", "Gouraud level needed", "its triangles",
+                           "its inside RMSE"});
       for (const Match& m : matches) {
         md << "| " << m.phong->level.name() << " | " << m.phong->triangles << " | "
            << fmt_num(m.phong->error.interior_rmse, 3) << " | ";
@@ -871,16 +879,11 @@ int error_vs_runtime(int argc, char** argv) {
                       {"cycles", p.cycles}, {"rmse", p.error.color_rmse}, {"inside_rmse", p.error.interior_rmse},
                       {"coverage_wrong", p.error.coverage_wrong}});
     j["points"] = jpts;
-    for (const char* f : {"report.md", "report.json", "points.csv", "ideal.png", "rmse_vs_cycles.png",
+    return finish_report(*out, out_dir, j, files,
+                         {"report.md", "report.json", "points.csv", "ideal.png", "rmse_vs_cycles.png",
                           "rmse_vs_seconds.png", "coverage_vs_cycles.png", "depth_vs_cycles.png", "rmse_vs_level.png",
-                          "shading_vs_triangles.png"})
-      files.push_back(f);
-    j["files"] = files;
-    write_json(out->path("report.json"), j);
-    out->commit();
-    std::cout << "rastersim report: " << fs::path(out_dir).string() << "/report.md"
-              << (all_exact ? "" : " (RTL and model differ)") << "\n";
-    return all_exact ? 0 : 3;
+                          "shading_vs_triangles.png"},
+                         all_exact);
   } catch (const Interrupted&) {
     throw;
   } catch (const std::exception& e) {
