@@ -24,7 +24,8 @@
 // leaves the others as they were, the clear colour's included.
 // Six units are clocked through clock gates (rs_clock_gate), each only in the
 // clocks it has work: the input register with rs_clipper, rs_viewport and
-// rs_setup while a beat enters, moves or leaves them (their active_o), and
+// rs_setup (each with its rs_draw_gate) while a beat enters, moves or leaves
+// them (their active_o), and
 // the texture pipeline, rs_shade and rs_blend (inside rs_texture, rs_shading,
 // rs_rop) while they hold or are offered a fragment of a draw that uses them.
 // rs_texture holds the texel memory and its descriptor table, which the host
@@ -148,11 +149,14 @@ module rs_core
   rs_clock_gate u_clip_cg (
     .clk_i, .rst_ni, .en_i(input_ready && (input_valid || clip_in_valid) || clip_active), .clk_o(clip_clk)
   );
+  // rs_viewport and rs_setup share theirs with their draw gates (rs_draw_gate's
+  // active_o: a token enters or leaves it).
+  logic vp_gate_active, setup_gate_active;
   rs_clock_gate u_vp_cg (
-    .clk_i, .rst_ni, .en_i(vp_active), .clk_o(vp_clk)
+    .clk_i, .rst_ni, .en_i(vp_active || vp_gate_active), .clk_o(vp_clk)
   );
   rs_clock_gate u_setup_cg (
-    .clk_i, .rst_ni, .en_i(setup_active), .clk_o(setup_clk)
+    .clk_i, .rst_ni, .en_i(setup_active || setup_gate_active), .clk_o(setup_clk)
   );
 
   rs_stream_reg #(
@@ -183,12 +187,12 @@ module rs_core
     .out_beat_t(screen_beat_t),
     .out_prim_t(screen_tri_t)
   ) u_vp_gate (
-    .clk_i, .rst_ni,
+    .clk_i(vp_clk), .rst_ni,
     .valid_i(clip_valid), .ready_o(clip_ready), .beat_i(clip_beat),
     .unit_valid_o(vp_in_valid), .unit_ready_i(vp_in_ready), .unit_prim_o(vp_in),
     .unit_valid_i(vp_out_valid), .unit_ready_o(vp_out_ready), .unit_prim_i(vp_out), .unit_busy_i(vp_busy),
     .valid_o(screen_valid), .ready_i(screen_ready), .beat_o(screen_beat),
-    .state_o(vp_state), .busy_o(vp_gate_busy)
+    .state_o(vp_state), .busy_o(vp_gate_busy), .active_o(vp_gate_active)
   );
 
   rs_viewport u_viewport (
@@ -211,13 +215,13 @@ module rs_core
     .out_beat_t(setup_beat_t),
     .out_prim_t(setup_tri_t)
   ) u_setup_gate (
-    .clk_i, .rst_ni,
+    .clk_i(setup_clk), .rst_ni,
     .valid_i(cull_valid), .ready_o(cull_ready), .beat_i(cull_beat),
     .unit_valid_o(setup_in_valid), .unit_ready_i(setup_in_ready), .unit_prim_o(setup_in),
     .unit_valid_i(setup_out_valid), .unit_ready_o(setup_out_ready), .unit_prim_i(setup_out),
     .unit_busy_i(setup_busy),
     .valid_o(setup_valid), .ready_i(setup_ready), .beat_o(setup_beat),
-    .state_o(setup_state), .busy_o(setup_gate_busy)
+    .state_o(setup_state), .busy_o(setup_gate_busy), .active_o(setup_gate_active)
   );
 
   rs_setup u_setup (

@@ -10,6 +10,12 @@
 // primitive enters, so the state applies exactly to the primitives behind the
 // token and the output keeps the input's order. A token costs the stream the
 // unit's drain and one clock.
+//
+// The gate may be clocked with its unit through one clock gate: active_o
+// says its token register is loaded or emptied at the next edge. Then the
+// output beat is a function of that clock's registers alone (the unit's
+// output and the token), and a simulator evaluates the wide mux only in the
+// clocks the unit is clocked in, not in every clock that a beat waits.
 module rs_draw_gate
   import rs_pkg::*;
   import rs_draw_pkg::*;
@@ -39,7 +45,8 @@ module rs_draw_gate
   input  logic        ready_i,
   output out_beat_t   beat_o,
   output draw_state_t state_o,       // the state of the last token through
-  output logic        busy_o         // a token in the gate
+  output logic        busy_o,        // a token in the gate
+  output logic        active_o       // the token register changes at the next edge
 );
 
   logic        tok_valid_q;
@@ -81,6 +88,7 @@ module rs_draw_gate
   assign unit_ready_o = ready_i && !tok_valid_q;
   assign state_o      = tok_q;
   assign busy_o       = tok_valid_q;
+  assign active_o     = take_token || tok_valid_q && ready_i;
 
   // The body above the member's bits is zero by construction; the input's is not read.
   /* verilator tracing_off */
