@@ -198,26 +198,33 @@ constexpr bool counts_kind_only(fmt::Tap t) {
 // The taps whose counts read only a fragment's triangle and pixel (the frame
 // monitor, the waveform window): a fragment beat, the frag_t in its body's low bits.
 constexpr bool counts_pixel_only(fmt::Tap t) { return t == fmt::Tap::frag || t == fmt::Tap::pass; }
+// Both hand on one beat per type, kept from call to call: only its kind
+// (BeatPrim) and its fragment's tri_id, x and y are ever set, so a beat a
+// clock costs three field reads, not a whole beat cleared and filled.
 template <typename B>
-B pixel_only(const uint32_t* w) {
-  B b;
-  b.kind = fmt::beat_kind_e::BeatPrim;
-  b.prim.tri_id = fmt::frag_t::unpack_tri_id(w);
-  b.prim.x = fmt::frag_t::unpack_x(w);
-  b.prim.y = fmt::frag_t::unpack_y(w);
+const B& pixel_at(const uint32_t* w, int off) {
+  thread_local B b = [] {
+    B z{};
+    z.kind = fmt::beat_kind_e::BeatPrim;
+    return z;
+  }();
+  b.prim.tri_id = fmt::frag_t::unpack_tri_id(w, off);
+  b.prim.x = fmt::frag_t::unpack_x(w, off);
+  b.prim.y = fmt::frag_t::unpack_y(w, off);
   return b;
 }
-// A fragment beat's pixel from its top 64 bits alone (rs_tap_head): the kind,
-// then the frag_t that fills the body, its tri_id, x and y first.
 template <typename B>
-B pixel_of_head(const uint32_t* head) {
+const B& pixel_only(const uint32_t* w) {
+  return pixel_at<B>(w, 0);
+}
+// A fragment beat's pixel from its top 64 bits alone (rs_tap_head): the kind,
+// then the frag_t that fills the body, its tri_id, x and y first. Bit p of
+// the beat is bit p - (WIDTH - 64) of the head.
+template <typename B>
+const B& pixel_of_head(const uint32_t* head) {
   static_assert(B::WIDTH > 64 && fmt::frag_t::WIDTH == B::WIDTH - 1 && 32 + 2 * fmt::FB_DIM_BITS < 64,
                 "tri_id, x and y lie in a fragment beat's top 64 bits");
-  uint32_t w[B::WORDS] = {};
-  const int lo = B::WIDTH - 64, at = lo / 32, sh = lo % 32;
-  const unsigned __int128 v = (unsigned __int128)(uint64_t(head[0]) | uint64_t(head[1]) << 32) << sh;
-  for (int i = 0; i < 3 && at + i < B::WORDS; ++i) w[at + i] = uint32_t(v >> (32 * i));
-  return pixel_only<B>(w);
+  return pixel_at<B>(head, 64 - B::WIDTH);
 }
 
 }  // namespace
