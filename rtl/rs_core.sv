@@ -145,18 +145,25 @@ module rs_core
   // nothing to do is still, and so is one whose every triangle waits behind
   // the span generator. The input register and the clipper share one: the
   // clipper's classification reads the register's beat.
+  // Their enables (clip_en, vp_en, setup_en) also tell the stream checks of
+  // the beats made of those units' registers when to compare (rs_stream_check's
+  // src_en_i).
   logic clip_clk, vp_clk, setup_clk;
+  logic clip_en, vp_en, setup_en;
+  assign clip_en = input_ready && (input_valid || clip_in_valid) || clip_active;
   rs_clock_gate u_clip_cg (
-    .clk_i, .rst_ni, .en_i(input_ready && (input_valid || clip_in_valid) || clip_active), .clk_o(clip_clk)
+    .clk_i, .rst_ni, .en_i(clip_en), .clk_o(clip_clk)
   );
   // rs_viewport and rs_setup share theirs with their draw gates (rs_draw_gate's
   // active_o: a token enters or leaves it).
   logic vp_gate_active, setup_gate_active;
+  assign vp_en    = vp_active || vp_gate_active;
+  assign setup_en = setup_active || setup_gate_active;
   rs_clock_gate u_vp_cg (
-    .clk_i, .rst_ni, .en_i(vp_active || vp_gate_active), .clk_o(vp_clk)
+    .clk_i, .rst_ni, .en_i(vp_en), .clk_o(vp_clk)
   );
   rs_clock_gate u_setup_cg (
-    .clk_i, .rst_ni, .en_i(setup_active || setup_gate_active), .clk_o(setup_clk)
+    .clk_i, .rst_ni, .en_i(setup_en), .clk_o(setup_clk)
   );
 
   rs_stream_reg #(
@@ -437,7 +444,8 @@ module rs_core
   rs_stream_check #(
     .data_t(logic)
   ) u_check_clear (
-    .clk_i, .rst_ni, .valid_i(clear_valid_i), .ready_i(clear_ready_o), .data_i(1'b0)
+    .clk_i, .rst_ni, .valid_i(clear_valid_i), .ready_i(clear_ready_o), .data_i(1'b0),
+    .src_en_i(1'b1)
   );
 
   // The input register's link to rs_clipper (not a stream of the tap list:
@@ -445,7 +453,8 @@ module rs_core
   rs_stream_check #(
     .data_t(clip_beat_t)
   ) u_check_clip_in (
-    .clk_i, .rst_ni, .valid_i(clip_in_valid), .ready_i(clip_in_ready), .data_i(clip_in_beat)
+    .clk_i, .rst_ni, .valid_i(clip_in_valid), .ready_i(clip_in_ready), .data_i(clip_in_beat),
+    .src_en_i(clip_en)  // u_in_reg's register
   );
 
   // The gates' links to the units inside them (not streams of the tap list):
@@ -453,22 +462,26 @@ module rs_core
   rs_stream_check #(
     .data_t(clip_tri_t)
   ) u_check_vp_in (
-    .clk_i, .rst_ni, .valid_i(vp_in_valid), .ready_i(vp_in_ready), .data_i(vp_in)
+    .clk_i, .rst_ni, .valid_i(vp_in_valid), .ready_i(vp_in_ready), .data_i(vp_in),
+    .src_en_i(clip_en)  // rs_clipper's output register
   );
   rs_stream_check #(
     .data_t(screen_tri_t)
   ) u_check_vp_out (
-    .clk_i, .rst_ni, .valid_i(vp_out_valid), .ready_i(vp_out_ready), .data_i(vp_out)
+    .clk_i, .rst_ni, .valid_i(vp_out_valid), .ready_i(vp_out_ready), .data_i(vp_out),
+    .src_en_i(vp_en)  // rs_viewport's output register
   );
   rs_stream_check #(
     .data_t(cull_tri_t)
   ) u_check_setup_in (
-    .clk_i, .rst_ni, .valid_i(setup_in_valid), .ready_i(setup_in_ready), .data_i(setup_in)
+    .clk_i, .rst_ni, .valid_i(setup_in_valid), .ready_i(setup_in_ready), .data_i(setup_in),
+    .src_en_i(1'b1)  // rs_cull's register, on the core clock
   );
   rs_stream_check #(
     .data_t(setup_tri_t)
   ) u_check_setup_out (
-    .clk_i, .rst_ni, .valid_i(setup_out_valid), .ready_i(setup_out_ready), .data_i(setup_out)
+    .clk_i, .rst_ni, .valid_i(setup_out_valid), .ready_i(setup_out_ready), .data_i(setup_out),
+    .src_en_i(setup_en)  // rs_setup's output register
   );
 
   // The read-back reads only while the core is idle, never with a blend's destination read.

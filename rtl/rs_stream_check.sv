@@ -12,6 +12,18 @@
 // beat waiting. Cost, for simulation speed: the waiting beat is copied once,
 // in the first clock it waits, and compared only in the clocks after one it
 // waited in; a stream whose beats flow costs a one-bit register.
+//
+// src_en_i: high in a clock in which a register the beat is made of may be
+// written at the next edge. For a beat whose registers all sit behind one
+// clock gate (rs_clock_gate) it is that gate's enable: in a clock with the
+// gate closed no flop of the beat gets an edge, so the beat after that edge
+// is the beat before it, already compared, and the compare is left out. Tie
+// it to 1 for a beat from registers of the core clock or from a port. The
+// check stays exact for everything the design does; a register written from
+// outside the design (a harness forcing a flop behind a closed gate) goes
+// unseen. Comparing a waiting beat of 1500 bits in every clock that it waits
+// was, before this, a fifth of the simulated time of a tessellated scene
+// whose triangles wait behind the span generator.
 module rs_stream_check #(
   parameter type data_t = logic
 ) (
@@ -19,7 +31,8 @@ module rs_stream_check #(
   input logic  rst_ni,
   input logic  valid_i,
   input logic  ready_i,
-  input data_t data_i
+  input data_t data_i,
+  input logic  src_en_i   // the beat's registers may change at the next edge
 );
 
   logic  wait_q;  // last clock: a beat offered and not taken
@@ -30,6 +43,9 @@ module rs_stream_check #(
     else         wait_q <= valid_i && !ready_i;
   end
 
+  logic src_q;  // the beat's registers were clocked at the last edge
+  always_ff @(posedge clk_i) src_q <= src_en_i;
+
   // While it waits the beat equals the copy (or the check below fails), so one copy suffices.
   always_ff @(posedge clk_i) begin
     if (valid_i && !ready_i && !wait_q) data_q <= data_i;
@@ -37,7 +53,7 @@ module rs_stream_check #(
 
   // Hold. Clocked immediate assertions: they read the values before the
   // edge, as a concurrent assertion samples them, and compare data only after
-  // a clock in which a beat waited. Concurrent ones (`assert property`, with
+  // a clock in which a beat waited and its registers were clocked. Concurrent ones (`assert property`, with
   // `|=>` and $stable or on the copy above) work in Verilator 5.006, but it
   // copies every signal they read, the whole beat included, in every
   // evaluation: the core simulated at about two thirds of its speed, and the
@@ -47,8 +63,10 @@ module rs_stream_check #(
     if (rst_ni && wait_q) begin
       assert (valid_i)
         else $error("valid fell before its beat was taken (a beat waiting for ready must stay offered)");
-      assert (data_i == data_q)
-        else $error("data changed while its beat waited for ready: was %h, now %h", data_q, data_i);
+      if (src_q) begin
+        assert (data_i == data_q)
+          else $error("data changed while its beat waited for ready: was %h, now %h", data_q, data_i);
+      end
     end
   end
 

@@ -115,6 +115,7 @@ struct Item {
 // for its busy and stalled clocks (stalled: busy while its output waits).
 struct Tap {
   std::string name, type, producer, consumer, comment;
+  std::string src_en;  // rs_core's signal given to its stream check's src_en_i; empty: 1'b1
 };
 struct TapUnit {
   std::string name, busy, comment;
@@ -538,7 +539,8 @@ Defs parse(const std::string& path, const std::map<std::string, std::string>& va
           state = InTable;
           open_at = where;
         } else if (kw == "tap") {
-          if (w.size() != 5) throw Error("tap needs a name, a beat type, a producer and a consumer: tap NAME TYPE FROM TO");
+          if (w.size() != 5 && w.size() != 6)
+            throw Error("tap needs a name, a beat type, a producer and a consumer: tap NAME TYPE FROM TO [src_en=SIGNAL]");
           // Every name made from it has a suffix or a prefix (NAME_valid, rs_tap_NAME), so even a
           // SystemVerilog keyword is a good tap name (input: the core's input).
           if (!is_word(w[1]) || is_cpp_keyword(w[1])) throw Error("bad tap name '" + w[1] + "'");
@@ -546,7 +548,14 @@ Defs parse(const std::string& path, const std::map<std::string, std::string>& va
             if (t.name == w[1]) throw Error("tap '" + w[1] + "' is defined twice");
           if (!d.struct_index.count(w[2])) throw Error("tap type '" + w[2] + "' is not a struct or union defined above");
           if (!is_ident(w[3]) || !is_ident(w[4])) throw Error("tap producer and consumer must be unit names");
-          d.taps.push_back({w[1], w[2], w[3], w[4], comment});
+          std::string src_en;
+          if (w.size() == 6) {
+            const std::string key = "src_en=";
+            if (w[5].rfind(key, 0) != 0 || !is_ident(w[5].substr(key.size())))
+              throw Error("tap '" + w[1] + "': the word after the consumer must be src_en=SIGNAL, not '" + w[5] + "'");
+            src_en = w[5].substr(key.size());
+          }
+          d.taps.push_back({w[1], w[2], w[3], w[4], comment, src_en});
         } else if (kw == "tap_unit") {
           if (w.size() != 3) throw Error("tap_unit needs a unit and its busy signal: tap_unit UNIT BUSY");
           if (!is_ident(w[1]) || !is_ident(w[2])) throw Error("bad tap_unit '" + join_from(w, 1) + "'");
@@ -942,6 +951,11 @@ void write_sv_taps(const Defs& d, const std::string& src, std::ostream& o) {
     o << ",\n  input logic " << t.name << "_valid,\n  input logic " << t.name << "_ready,\n  input " << t.type << " "
       << t.name << "_beat";
   for (const TapUnit& u : d.tap_units) o << ",\n  input logic " << u.busy;
+  std::vector<std::string> src_ens;  // each once, in the order of the taps
+  for (const Tap& t : d.taps)
+    if (!t.src_en.empty() && std::find(src_ens.begin(), src_ens.end(), t.src_en) == src_ens.end())
+      src_ens.push_back(t.src_en);
+  for (const std::string& e : src_ens) o << ",\n  input logic " << e;
   o << "\n);\n\n";
   for (const Tap& t : d.taps)
     o << "  import \"DPI-C\" function void rs_tap_" << t.name << "(input bit [$bits(" << t.type
@@ -979,7 +993,8 @@ void write_sv_taps(const Defs& d, const std::string& src, std::ostream& o) {
   o << "\n  // The valid/ready rule on every tapped stream (rs_stream_check's assertions).\n";
   for (const Tap& t : d.taps)
     o << "  rs_stream_check #(\n    .data_t(" << t.type << ")\n  ) u_check_" << t.name << " (\n    .clk_i, .rst_ni, .valid_i("
-      << t.name << "_valid), .ready_i(" << t.name << "_ready), .data_i(" << t.name << "_beat)\n  );\n";
+      << t.name << "_valid), .ready_i(" << t.name << "_ready), .data_i(" << t.name << "_beat),\n    .src_en_i("
+      << (t.src_en.empty() ? "1'b1" : t.src_en) << ")\n  );\n";
   o << "\n  always_ff @(posedge clk_i or negedge rst_ni) begin\n    if (!rst_ni) begin\n";
   for (size_t i = 0; i < nt; ++i) o << "      " << ctr("moved", i) << " <= '0;\n      " << ctr("waited", i) << " <= '0;\n";
   for (size_t i = 0; i < d.tap_units.size(); ++i)

@@ -4,7 +4,9 @@
 // is driven clock by clock: legal traffic of every kind must pass; a valid
 // dropped before its beat is taken, and a beat whose data changes while it
 // waits (anywhere in the beat, also in the clock it is taken), must each fail
-// in the clock it happens, with the message that says what went wrong. The
+// in the clock it happens, with the message that says what went wrong; a
+// beat whose source registers were not clocked (src_en_i low) is not
+// compared, and one whose were is, in the next clock. The
 // context is told not to abort on an error (fatalOnError(false)), so that a
 // failing assertion is seen as VerilatedContext::gotError() plus its message
 // on stdout; the models of the benches and of the core abort instead.
@@ -36,6 +38,7 @@ class Checker {
     top_->rst_ni = 0;
     top_->valid_i = 0;
     top_->ready_i = 0;
+    top_->src_en_i = 1;
     top_->eval();
     for (int i = 0; i < 3; ++i) clock(false, false, {});
     top_->rst_ni = 1;
@@ -51,11 +54,13 @@ class Checker {
   Checker& operator=(const Checker&) = delete;
 
   // One clock with these inputs, ending in its rising edge (where the checker
-  // samples them). True if an assertion failed at that edge.
-  bool clock(bool valid, bool ready, const fmt::frag_t& beat) {
+  // samples them). True if an assertion failed at that edge. src_en: the
+  // beat's registers may be written at this edge (rs_stream_check's src_en_i).
+  bool clock(bool valid, bool ready, const fmt::frag_t& beat, bool src_en = true) {
     const int before = ctx_->errorCount();
     top_->valid_i = valid;
     top_->ready_i = ready;
+    top_->src_en_i = src_en;
     uint32_t w[fmt::frag_t::WORDS] = {};
     beat.pack(w);
     for (int i = 0; i < fmt::frag_t::WORDS; ++i) top_->data_i[i] = w[i];
@@ -193,6 +198,25 @@ TEST(StreamCheck, DataChangedWhileWaitingFails) {
     EXPECT_NE(out.find(kDataChanged), std::string::npos) << out;
     EXPECT_EQ(out.find(kValidFell), std::string::npos) << out;
   }
+}
+
+// A beat made of registers behind a clock gate (src_en_i, the gate's
+// enable): in a clock after one with the gate closed its registers had no
+// edge, and it is not compared; after a clock with the gate open it is. The
+// changes below are driven from outside, as no register behind a closed
+// gate could make them.
+TEST(StreamCheck, DataComparedOnlyAfterAClockItsRegistersRan) {
+  Checker c;
+  fmt::frag_t other = frag(6);
+  other.attr[0] ^= 1;
+  std::string out = printed([&] {
+    EXPECT_FALSE(c.clock(true, false, frag(6), false));  // waits; the copy is taken
+    EXPECT_FALSE(c.clock(true, false, frag(6), false));
+    EXPECT_FALSE(c.clock(true, false, other, true)) << "compared after a clock with the gate closed";
+    EXPECT_TRUE(c.clock(true, false, other, false)) << "the beat changed after a clock its registers ran: not caught";
+  });
+  EXPECT_TRUE(c.got_error());
+  EXPECT_NE(out.find(kDataChanged), std::string::npos) << out;
 }
 
 // The beat taken is not the beat that waited.

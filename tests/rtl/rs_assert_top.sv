@@ -11,13 +11,14 @@ module rs_assert_top
   input  logic  rst_ni,
   input  logic  valid_i,
   input  logic  ready_i,
-  input  frag_t data_i
+  input  frag_t data_i,
+  input  logic  src_en_i
 );
 
   rs_stream_check #(
     .data_t(frag_t)
   ) u_check (
-    .clk_i, .rst_ni, .valid_i, .ready_i, .data_i
+    .clk_i, .rst_ni, .valid_i, .ready_i, .data_i, .src_en_i
   );
 
 endmodule

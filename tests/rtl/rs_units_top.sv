@@ -44,7 +44,9 @@
 //
 // rs_stream_check watches both streams of every unit (u_check_<prefix>_in,
 // u_check_<prefix>_out): a bench that breaks the valid/ready rule on an
-// input, or a unit that breaks it on an output, fails an assertion.
+// input, or a unit that breaks it on an output, fails an assertion. The
+// outputs of the units clocked through a gate (their output registers) are
+// compared after the clocks their gate ran in (src_en_i, as in rs_core).
 module rs_units_top
   import rs_pkg::*;
   import rs_tile_pkg::*;
@@ -512,157 +514,183 @@ module rs_units_top
   rs_stream_check #(
     .data_t(logic [$bits(div_edge_num_i) + $bits(div_edge_den_i) - 1:0])
   ) u_check_div_edge_in (
-    .clk_i, .rst_ni, .valid_i(div_edge_valid_i), .ready_i(div_edge_ready_o), .data_i({div_edge_num_i, div_edge_den_i})
+    .clk_i, .rst_ni, .valid_i(div_edge_valid_i), .ready_i(div_edge_ready_o), .data_i({div_edge_num_i, div_edge_den_i}),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(logic [$bits(div_edge_quo_o) + $bits(div_edge_rem_o) + $bits(div_edge_ovf_o) - 1:0])
   ) u_check_div_edge_out (
-    .clk_i, .rst_ni, .valid_i(div_edge_valid_o), .ready_i(div_edge_ready_i), .data_i({div_edge_quo_o, div_edge_rem_o, div_edge_ovf_o})
+    .clk_i, .rst_ni, .valid_i(div_edge_valid_o), .ready_i(div_edge_ready_i), .data_i({div_edge_quo_o, div_edge_rem_o, div_edge_ovf_o}),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(logic [$bits(div_attr_num_i) + $bits(div_attr_den_i) - 1:0])
   ) u_check_div_attr_in (
-    .clk_i, .rst_ni, .valid_i(div_attr_valid_i), .ready_i(div_attr_ready_o), .data_i({div_attr_num_i, div_attr_den_i})
+    .clk_i, .rst_ni, .valid_i(div_attr_valid_i), .ready_i(div_attr_ready_o), .data_i({div_attr_num_i, div_attr_den_i}),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(logic [$bits(div_attr_quo_o) + $bits(div_attr_rem_o) + $bits(div_attr_ovf_o) - 1:0])
   ) u_check_div_attr_out (
-    .clk_i, .rst_ni, .valid_i(div_attr_valid_o), .ready_i(div_attr_ready_i), .data_i({div_attr_quo_o, div_attr_rem_o, div_attr_ovf_o})
+    .clk_i, .rst_ni, .valid_i(div_attr_valid_o), .ready_i(div_attr_ready_i), .data_i({div_attr_quo_o, div_attr_rem_o, div_attr_ovf_o}),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(logic [$bits(div_vp_num_i) + $bits(div_vp_den_i) - 1:0])
   ) u_check_div_vp_in (
-    .clk_i, .rst_ni, .valid_i(div_vp_valid_i), .ready_i(div_vp_ready_o), .data_i({div_vp_num_i, div_vp_den_i})
+    .clk_i, .rst_ni, .valid_i(div_vp_valid_i), .ready_i(div_vp_ready_o), .data_i({div_vp_num_i, div_vp_den_i}),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(logic [$bits(div_vp_quo_o) + $bits(div_vp_rem_o) + $bits(div_vp_ovf_o) - 1:0])
   ) u_check_div_vp_out (
-    .clk_i, .rst_ni, .valid_i(div_vp_valid_o), .ready_i(div_vp_ready_i), .data_i({div_vp_quo_o, div_vp_rem_o, div_vp_ovf_o})
+    .clk_i, .rst_ni, .valid_i(div_vp_valid_o), .ready_i(div_vp_ready_i), .data_i({div_vp_quo_o, div_vp_rem_o, div_vp_ovf_o}),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(clip_beat_t)
   ) u_check_clip_in (
-    .clk_i, .rst_ni, .valid_i(clip_valid_i), .ready_i(clip_ready_o), .data_i(clip_tri_i)
+    .clk_i, .rst_ni, .valid_i(clip_valid_i), .ready_i(clip_ready_o), .data_i(clip_tri_i),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(clip_beat_t)
   ) u_check_clip_out (
-    .clk_i, .rst_ni, .valid_i(clip_valid_o), .ready_i(clip_ready_i), .data_i(clip_tri_o)
+    .clk_i, .rst_ni, .valid_i(clip_valid_o), .ready_i(clip_ready_i), .data_i(clip_tri_o),
+    .src_en_i(clip_active)
   );
 
   rs_stream_check #(
     .data_t(clip_tri_t)
   ) u_check_vp_in (
-    .clk_i, .rst_ni, .valid_i(vp_valid_i), .ready_i(vp_ready_o), .data_i(vp_tri_i)
+    .clk_i, .rst_ni, .valid_i(vp_valid_i), .ready_i(vp_ready_o), .data_i(vp_tri_i),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(screen_tri_t)
   ) u_check_vp_out (
-    .clk_i, .rst_ni, .valid_i(vp_valid_o), .ready_i(vp_ready_i), .data_i(vp_tri_o)
+    .clk_i, .rst_ni, .valid_i(vp_valid_o), .ready_i(vp_ready_i), .data_i(vp_tri_o),
+    .src_en_i(vp_active)
   );
 
   rs_stream_check #(
     .data_t(screen_beat_t)
   ) u_check_cull_in (
-    .clk_i, .rst_ni, .valid_i(cull_valid_i), .ready_i(cull_ready_o), .data_i(cull_tri_i)
+    .clk_i, .rst_ni, .valid_i(cull_valid_i), .ready_i(cull_ready_o), .data_i(cull_tri_i),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(cull_beat_t)
   ) u_check_cull_out (
-    .clk_i, .rst_ni, .valid_i(cull_valid_o), .ready_i(cull_ready_i), .data_i(cull_tri_o)
+    .clk_i, .rst_ni, .valid_i(cull_valid_o), .ready_i(cull_ready_i), .data_i(cull_tri_o),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(cull_tri_t)
   ) u_check_setup_in (
-    .clk_i, .rst_ni, .valid_i(setup_valid_i), .ready_i(setup_ready_o), .data_i(setup_tri_i)
+    .clk_i, .rst_ni, .valid_i(setup_valid_i), .ready_i(setup_ready_o), .data_i(setup_tri_i),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(setup_tri_t)
   ) u_check_setup_out (
-    .clk_i, .rst_ni, .valid_i(setup_valid_o), .ready_i(setup_ready_i), .data_i(setup_tri_o)
+    .clk_i, .rst_ni, .valid_i(setup_valid_o), .ready_i(setup_ready_i), .data_i(setup_tri_o),
+    .src_en_i(setup_active)
   );
 
   rs_stream_check #(
     .data_t(setup_beat_t)
   ) u_check_span_in (
-    .clk_i, .rst_ni, .valid_i(span_valid_i), .ready_i(span_ready_o), .data_i(span_tri_i)
+    .clk_i, .rst_ni, .valid_i(span_valid_i), .ready_i(span_ready_o), .data_i(span_tri_i),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(span_beat_t)
   ) u_check_span_out (
-    .clk_i, .rst_ni, .valid_i(span_valid_o), .ready_i(span_ready_i), .data_i(span_span_o)
+    .clk_i, .rst_ni, .valid_i(span_valid_o), .ready_i(span_ready_i), .data_i(span_span_o),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(span_beat_t)
   ) u_check_interp_in (
-    .clk_i, .rst_ni, .valid_i(interp_valid_i), .ready_i(interp_ready_o), .data_i(interp_span_i)
+    .clk_i, .rst_ni, .valid_i(interp_valid_i), .ready_i(interp_ready_o), .data_i(interp_span_i),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(interp_beat_t)
   ) u_check_interp_out (
-    .clk_i, .rst_ni, .valid_i(interp_valid_o), .ready_i(interp_ready_i), .data_i(interp_frag_o)
+    .clk_i, .rst_ni, .valid_i(interp_valid_o), .ready_i(interp_ready_i), .data_i(interp_frag_o),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(frag_beat_t)
   ) u_check_depth_in (
-    .clk_i, .rst_ni, .valid_i(depth_valid_i), .ready_i(depth_ready_o), .data_i(depth_frag_i)
+    .clk_i, .rst_ni, .valid_i(depth_valid_i), .ready_i(depth_ready_o), .data_i(depth_frag_i),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(frag_beat_t)
   ) u_check_depth_out (
-    .clk_i, .rst_ni, .valid_i(depth_valid_o), .ready_i(depth_ready_i), .data_i(depth_frag_o)
+    .clk_i, .rst_ni, .valid_i(depth_valid_o), .ready_i(depth_ready_i), .data_i(depth_frag_o),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(frag_beat_t)
   ) u_check_cw_in (
-    .clk_i, .rst_ni, .valid_i(cw_valid_i), .ready_i(cw_ready_o), .data_i(cw_frag_i)
+    .clk_i, .rst_ni, .valid_i(cw_valid_i), .ready_i(cw_ready_o), .data_i(cw_frag_i),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(logic)
   ) u_check_clr_in (
-    .clk_i, .rst_ni, .valid_i(clr_valid_i), .ready_i(clr_ready_o), .data_i(1'b0)
+    .clk_i, .rst_ni, .valid_i(clr_valid_i), .ready_i(clr_ready_o), .data_i(1'b0),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(logic [31:0])
   ) u_check_fifo_in (
-    .clk_i, .rst_ni, .valid_i(fifo_valid_i), .ready_i(fifo_ready_o), .data_i(fifo_data_i)
+    .clk_i, .rst_ni, .valid_i(fifo_valid_i), .ready_i(fifo_ready_o), .data_i(fifo_data_i),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(logic [31:0])
   ) u_check_fifo_out (
-    .clk_i, .rst_ni, .valid_i(fifo_valid_o), .ready_i(fifo_ready_i), .data_i(fifo_data_o)
+    .clk_i, .rst_ni, .valid_i(fifo_valid_o), .ready_i(fifo_ready_i), .data_i(fifo_data_o),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(logic [31:0])
   ) u_check_sreg_in (
-    .clk_i, .rst_ni, .valid_i(sreg_valid_i), .ready_i(sreg_ready_o), .data_i(sreg_data_i)
+    .clk_i, .rst_ni, .valid_i(sreg_valid_i), .ready_i(sreg_ready_o), .data_i(sreg_data_i),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(logic [31:0])
   ) u_check_sreg_out (
-    .clk_i, .rst_ni, .valid_i(sreg_valid_o), .ready_i(sreg_ready_i), .data_i(sreg_data_o)
+    .clk_i, .rst_ni, .valid_i(sreg_valid_o), .ready_i(sreg_ready_i), .data_i(sreg_data_o),
+    .src_en_i(1'b1)
   );
 
   // ---------------------------------------------------------------------------
@@ -741,42 +769,48 @@ module rs_units_top
     .data_t(logic [$bits(rcp48_den_i) + $bits(rcp48_tag_i) - 1:0])
   ) u_check_rcp48_in (
     .clk_i, .rst_ni, .valid_i(rcp48_valid_i), .ready_i(rcp48_ready_o),
-    .data_i({rcp48_den_i, rcp48_tag_i})
+    .data_i({rcp48_den_i, rcp48_tag_i}),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(logic [$bits(rcp48_recip_o) + $bits(rcp48_shift_o) + $bits(rcp48_tag_o) - 1:0])
   ) u_check_rcp48_out (
     .clk_i, .rst_ni, .valid_i(rcp48_valid_o), .ready_i(rcp48_ready_i),
-    .data_i({rcp48_recip_o, rcp48_shift_o, rcp48_tag_o})
+    .data_i({rcp48_recip_o, rcp48_shift_o, rcp48_tag_o}),
+    .src_en_i(rcp48_active_o)
   );
 
   rs_stream_check #(
     .data_t(logic [$bits(qd74_num_i) + $bits(qd74_den_i) - 1:0])
   ) u_check_qd74_in (
     .clk_i, .rst_ni, .valid_i(qd74_valid_i), .ready_i(qd74_ready_o),
-    .data_i({qd74_num_i, qd74_den_i})
+    .data_i({qd74_num_i, qd74_den_i}),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(logic [$bits(qd74_quo_o) + $bits(qd74_rem_o) + $bits(qd74_ovf_o) - 1:0])
   ) u_check_qd74_out (
     .clk_i, .rst_ni, .valid_i(qd74_valid_o), .ready_i(qd74_ready_i),
-    .data_i({qd74_quo_o, qd74_rem_o, qd74_ovf_o})
+    .data_i({qd74_quo_o, qd74_rem_o, qd74_ovf_o}),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(logic [$bits(qd66_num_i) + $bits(qd66_den_i) - 1:0])
   ) u_check_qd66_in (
     .clk_i, .rst_ni, .valid_i(qd66_valid_i), .ready_i(qd66_ready_o),
-    .data_i({qd66_num_i, qd66_den_i})
+    .data_i({qd66_num_i, qd66_den_i}),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(logic [$bits(qd66_quo_o) + $bits(qd66_rem_o) + $bits(qd66_ovf_o) - 1:0])
   ) u_check_qd66_out (
     .clk_i, .rst_ni, .valid_i(qd66_valid_o), .ready_i(qd66_ready_i),
-    .data_i({qd66_quo_o, qd66_rem_o, qd66_ovf_o})
+    .data_i({qd66_quo_o, qd66_rem_o, qd66_ovf_o}),
+    .src_en_i(1'b1)
   );
 
   // ---------------------------------------------------------------------------
@@ -803,13 +837,15 @@ module rs_units_top
   rs_stream_check #(
     .data_t(logic [$bits(tc_frag_i) + $bits(tc_tag_i) - 1:0])
   ) u_check_tc_in (
-    .clk_i, .rst_ni, .valid_i(tc_valid_i), .ready_i(tc_ready_o), .data_i({tc_frag_i, tc_tag_i})
+    .clk_i, .rst_ni, .valid_i(tc_valid_i), .ready_i(tc_ready_o), .data_i({tc_frag_i, tc_tag_i}),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(logic [$bits(tc_tex_o) + $bits(tc_tag_o) - 1:0])
   ) u_check_tc_out (
-    .clk_i, .rst_ni, .valid_i(tc_valid_o), .ready_i(tc_ready_i), .data_i({tc_tex_o, tc_tag_o})
+    .clk_i, .rst_ni, .valid_i(tc_valid_o), .ready_i(tc_ready_i), .data_i({tc_tex_o, tc_tag_o}),
+    .src_en_i(1'b1)
   );
 
   // ---------------------------------------------------------------------------
@@ -844,13 +880,15 @@ module rs_units_top
   rs_stream_check #(
     .data_t(logic [$bits(tex_req_i) + $bits(tex_tag_i) - 1:0])
   ) u_check_tex_in (
-    .clk_i, .rst_ni, .valid_i(tex_valid_i), .ready_i(tex_ready_o), .data_i({tex_req_i, tex_tag_i})
+    .clk_i, .rst_ni, .valid_i(tex_valid_i), .ready_i(tex_ready_o), .data_i({tex_req_i, tex_tag_i}),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(logic [$bits(tex_texel_o) + $bits(tex_tag_o) - 1:0])
   ) u_check_tex_out (
-    .clk_i, .rst_ni, .valid_i(tex_valid_o), .ready_i(tex_ready_i), .data_i({tex_texel_o, tex_tag_o})
+    .clk_i, .rst_ni, .valid_i(tex_valid_o), .ready_i(tex_ready_i), .data_i({tex_texel_o, tex_tag_o}),
+    .src_en_i(1'b1)
   );
 
   // ---------------------------------------------------------------------------
@@ -878,13 +916,15 @@ module rs_units_top
   rs_stream_check #(
     .data_t(logic [$bits(blend_src_i) + $bits(blend_dst_i) + $bits(blend_tag_i) - 1:0])
   ) u_check_blend_in (
-    .clk_i, .rst_ni, .valid_i(blend_valid_i), .ready_i(blend_ready_o), .data_i({blend_src_i, blend_dst_i, blend_tag_i})
+    .clk_i, .rst_ni, .valid_i(blend_valid_i), .ready_i(blend_ready_o), .data_i({blend_src_i, blend_dst_i, blend_tag_i}),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(logic [$bits(blend_color_o) + $bits(blend_tag_o) - 1:0])
   ) u_check_blend_out (
-    .clk_i, .rst_ni, .valid_i(blend_valid_o), .ready_i(blend_ready_i), .data_i({blend_color_o, blend_tag_o})
+    .clk_i, .rst_ni, .valid_i(blend_valid_o), .ready_i(blend_ready_i), .data_i({blend_color_o, blend_tag_o}),
+    .src_en_i(1'b1)
   );
 
   // ---------------------------------------------------------------------------
@@ -915,13 +955,15 @@ module rs_units_top
     .data_t(logic [3 * $bits(shade_vec_t) + $bits(shade_base_i) + $bits(shade_tag_i) - 1:0])
   ) u_check_shade_in (
     .clk_i, .rst_ni, .valid_i(shade_valid_i), .ready_i(shade_ready_o),
-    .data_i({shade_n_i, shade_l_i, shade_v_i, shade_base_i, shade_tag_i})
+    .data_i({shade_n_i, shade_l_i, shade_v_i, shade_base_i, shade_tag_i}),
+    .src_en_i(1'b1)
   );
 
   rs_stream_check #(
     .data_t(logic [$bits(shade_color_o) + $bits(shade_tag_o) - 1:0])
   ) u_check_shade_out (
-    .clk_i, .rst_ni, .valid_i(shade_valid_o), .ready_i(shade_ready_i), .data_i({shade_color_o, shade_tag_o})
+    .clk_i, .rst_ni, .valid_i(shade_valid_o), .ready_i(shade_ready_i), .data_i({shade_color_o, shade_tag_o}),
+    .src_en_i(1'b1)
   );
 
 endmodule
