@@ -22,10 +22,10 @@
 // The colour buffer keeps a "written" flag per channel (its flag word holds
 // COLOR_CHANNELS tile words), so a draw that writes only some channels
 // leaves the others as they were, the clear colour's included.
-// Six units are clocked through clock gates (rs_clock_gate), each only in the
+// Seven units are clocked through clock gates (rs_clock_gate), each only in the
 // clocks it has work: the input register with rs_clipper, rs_viewport and
-// rs_setup (each with its rs_draw_gate) while a beat enters, moves or leaves
-// them (their active_o), and
+// rs_setup (each with its rs_draw_gate) and rs_cull while a beat enters, moves
+// or leaves them (their active_o), and
 // the texture pipeline, rs_shade and rs_blend (inside rs_texture, rs_shading,
 // rs_rop) while they hold or are offered a fragment of a draw that uses them.
 // rs_texture holds the texel memory and its descriptor table, which the host
@@ -209,11 +209,17 @@ module rs_core
     .drop_o (ev_vp_drop_o), .busy_o(vp_busy), .active_o(vp_active)
   );
 
+  // rs_cull's clock runs in the clocks a beat is taken into or out of it (its active_o).
+  logic cull_clk, cull_en;
+  rs_clock_gate u_cull_cg (
+    .clk_i, .rst_ni, .en_i(cull_en), .clk_o(cull_clk)
+  );
+
   rs_cull u_cull (
-    .clk_i, .rst_ni,
+    .clk_i(cull_clk), .rst_ni,
     .valid_i(screen_valid), .ready_o(screen_ready), .beat_i(screen_beat),
     .valid_o(cull_valid), .ready_i(cull_ready), .beat_o(cull_beat),
-    .drop_zero_o(ev_cull_zero_o), .drop_back_o(ev_cull_back_o), .busy_o(cull_busy)
+    .drop_zero_o(ev_cull_zero_o), .drop_back_o(ev_cull_back_o), .busy_o(cull_busy), .active_o(cull_en)
   );
 
   rs_draw_gate #(
@@ -475,7 +481,7 @@ module rs_core
     .data_t(cull_tri_t)
   ) u_check_setup_in (
     .clk_i, .rst_ni, .valid_i(setup_in_valid), .ready_i(setup_in_ready), .data_i(setup_in),
-    .src_en_i(1'b1)  // rs_cull's register, on the core clock
+    .src_en_i(cull_en)  // rs_cull's output register
   );
   rs_stream_check #(
     .data_t(setup_tri_t)

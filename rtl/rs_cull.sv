@@ -8,7 +8,8 @@
 // setup sees one orientation only. A state token passes through in order
 // and sets the cull mode of the triangles behind it (latched as it is
 // taken: every triangle is judged in the clock it is taken). One register
-// stage, one beat per clock.
+// stage, one beat per clock. active_o: a register may change at the next
+// edge (a beat is taken in or out), the enable of its clock gate in rs_core.
 module rs_cull
   import rs_pkg::*;
   import rs_draw_pkg::*;
@@ -23,7 +24,8 @@ module rs_cull
   output cull_beat_t   beat_o,
   output logic         drop_zero_o,  // a zero-area triangle was dropped
   output logic         drop_back_o,  // a face was dropped by the cull mode (back, or front under CullFront)
-  output logic         busy_o
+  output logic         busy_o,
+  output logic         active_o      // a beat is taken in or out at the next edge
 );
 
   typedef logic signed [AREA_BITS-1:0] area_t;
@@ -91,6 +93,9 @@ module rs_cull
   assign valid_o = valid_q;
   assign beat_o  = beat_q;
   assign busy_o = valid_o;
+  // mode_q and beat_q load only with a beat taken in; valid_q changes only
+  // then or when its beat is taken out.
+  assign active_o = valid_i && ready_o || valid_q && ready_i;
 
   // The token's fields that are other units'. A lint sink, not traced: with
   // neither reader nor trace the simulator drops it.

@@ -350,7 +350,7 @@ module rs_units_top
     .quo_o  (div_vp_quo_o), .rem_o(div_vp_rem_o), .ovf_o(div_vp_ovf_o)
   );
 
-  // rs_clipper, rs_viewport, rs_setup and the reciprocal and dividers below are
+  // rs_clipper, rs_viewport, rs_cull, rs_setup and the reciprocal and dividers below are
   // clocked as rs_core clocks its geometry units: through a clock gate enabled
   // by their active_o, so that every bench, with its stalls, also shows that
   // nothing would have changed in a clock their active_o leaves out.
@@ -379,11 +379,15 @@ module rs_units_top
     .drop_o (vp_drop_o), .busy_o(vp_busy_o), .active_o(vp_active)
   );
 
+  logic cull_clk, cull_active;
+  rs_clock_gate u_cull_cg (.clk_i, .rst_ni, .en_i(cull_active), .clk_o(cull_clk));
+
   rs_cull u_cull (
-    .clk_i, .rst_ni,
+    .clk_i(cull_clk), .rst_ni,
     .valid_i(cull_valid_i), .ready_o(cull_ready_o), .beat_i(cull_tri_i),
     .valid_o(cull_valid_o), .ready_i(cull_ready_i), .beat_o(cull_tri_o),
-    .drop_zero_o(cull_drop_zero_o), .drop_back_o(cull_drop_back_o), .busy_o(cull_busy_o)
+    .drop_zero_o(cull_drop_zero_o), .drop_back_o(cull_drop_back_o), .busy_o(cull_busy_o),
+    .active_o(cull_active)
   );
 
   rs_setup u_setup (
@@ -592,7 +596,7 @@ module rs_units_top
     .data_t(cull_beat_t)
   ) u_check_cull_out (
     .clk_i, .rst_ni, .valid_i(cull_valid_o), .ready_i(cull_ready_i), .data_i(cull_tri_o),
-    .src_en_i(1'b1)
+    .src_en_i(cull_active)
   );
 
   rs_stream_check #(
