@@ -232,6 +232,30 @@ TEST(FormatsGen, RefusesMalformedTaps) {
   expect_refused(s + "tap 9lives a_t p c\n", "in.def:4:", "bad tap name");
   expect_refused(s + "tap one a_t p c\ntap_unit q q_busy\n", "in.def:5:", "neither produces nor consumes");
   expect_refused(s + "tap one a_t p c\ntap_unit c c_busy\ntap_unit c c_busy\n", "in.def:6:", "defined twice");
+  expect_refused(s + "tap one a_t p c clk_en\n", "in.def:4:", "must be src_en=SIGNAL");
+  expect_refused(s + "tap one a_t p c src_en=9x\n", "in.def:4:", "must be src_en=SIGNAL");
+  // A beat made of registers behind a clock gate: the monitor takes the
+  // gate's enable as a port (once) and its stream check compares after the
+  // clocks it names; a tap without one compares after every clock.
+  {
+    const fs::path path = fs::temp_directory_path() / "rs_src_en_taps.sv";
+    const GenResult g = run_gen(s + "tap one a_t p c src_en=p_en\ntap two a_t c d src_en=p_en\ntap three a_t d e\n",
+                                nullptr, nullptr, {}, "--taps " + path.string());
+    ASSERT_EQ(g.status, 0) << g.err;
+    std::ifstream f(path);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    const std::string sv = ss.str();
+    fs::remove(path);
+    const auto count = [&sv](const std::string& what) {
+      size_t n = 0;
+      for (size_t at = sv.find(what); at != std::string::npos; at = sv.find(what, at + 1)) ++n;
+      return n;
+    };
+    EXPECT_EQ(count("input logic p_en"), 1u) << sv;
+    EXPECT_EQ(count(".src_en_i(p_en)"), 2u) << sv;
+    EXPECT_EQ(count(".src_en_i(1'b1)"), 1u) << sv;
+  }
   // The C++ side of a good list: the X-macro and the arrays.
   std::string hpp;
   const GenResult r = run_gen(s + "tap one a_t p c  # p -> c\ntap_unit c c_busy\n", nullptr, &hpp);
