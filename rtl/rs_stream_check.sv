@@ -21,9 +21,9 @@
 // it to 1 for a beat from registers of the core clock or from a port. The
 // check stays exact for everything the design does; a register written from
 // outside the design (a harness forcing a flop behind a closed gate) goes
-// unseen. Comparing a waiting beat of 1500 bits in every clock that it waits
-// was, before this, a fifth of the simulated time of a tessellated scene
-// whose triangles wait behind the span generator.
+// unseen. Before, the waiting beats (up to 3000 bits, on six to eight
+// streams of a front end whose triangles wait behind the span generator)
+// were compared in every clock: a fifth of the sphere's simulated time.
 module rs_stream_check #(
   parameter type data_t = logic
 ) (
@@ -52,13 +52,14 @@ module rs_stream_check #(
   end
 
   // Hold. Clocked immediate assertions: they read the values before the
-  // edge, as a concurrent assertion samples them, and compare data only after
-  // a clock in which a beat waited and its registers were clocked. Concurrent ones (`assert property`, with
-  // `|=>` and $stable or on the copy above) work in Verilator 5.006, but it
-  // copies every signal they read, the whole beat included, in every
-  // evaluation: the core simulated at about two thirds of its speed, and the
-  // copy of the 1334-bit setup_tri_t came out as C++ that does not compile (a
-  // loop over an undeclared __Vilp) unless --reloop-limit is raised.
+  // edge, as a concurrent assertion samples them, and compare data only
+  // after a clock in which a beat waited and its registers were clocked.
+  // Concurrent ones (`assert property`, with `|=>` and $stable or on the
+  // copy above) work in Verilator 5.006, but it copies every signal they
+  // read, the whole beat included, in every evaluation: the core simulated
+  // at about two thirds of its speed, and the copy of the 1334-bit
+  // setup_tri_t came out as C++ that does not compile (a loop over an
+  // undeclared __Vilp) unless --reloop-limit is raised.
   always @(posedge clk_i) begin
     if (rst_ni && wait_q) begin
       assert (valid_i)
