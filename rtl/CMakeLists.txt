@@ -58,6 +58,7 @@ set(RS_RTL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_ram.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_ram_bw.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_divider.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rs_pipe_ctrl.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_recip.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_qdiv.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_tex_coord.sv

@@ -144,31 +144,18 @@ module rs_qdiv
   // ---------------------------------------------------------------------------
   localparam int unsigned Stages = 3;  // q, rem, out
 
-  logic [Stages-1:0] valid_q, offer, adv, load;
+  logic [Stages-1:0] load;
+  logic              ctrl_busy, ctrl_active;
 
-  assign offer = {valid_q[Stages-2:0], rcp_valid};
+  rs_pipe_ctrl #(
+    .STAGES(Stages)
+  ) u_ctrl (
+    .clk_i, .rst_ni, .valid_i(rcp_valid), .ready_o(rcp_ready), .valid_o, .ready_i,
+    .load_o(load), .busy_o(ctrl_busy), .active_o(ctrl_active)
+  );
 
-  // adv[s] unless every stage from s to the output holds a beat and the output waits:
-  // an empty stage at or after s (the empty bits smeared down, a few word-wide steps
-  // instead of a loop over the stages) or ready_i.
-  always_comb begin
-    logic [Stages-1:0] hole;
-    hole = ~valid_q;
-    for (int unsigned k = 0; k < $clog2(Stages); k++) hole = hole | (hole >> (1 << k));
-    adv = hole | {Stages{ready_i}};
-  end
-
-  assign load = offer & adv;
-
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) valid_q <= '0;
-    else         valid_q <= load | (valid_q & ~adv);
-  end
-
-  assign rcp_ready = adv[0];
-  assign valid_o   = valid_q[Stages-1];
-  assign busy_o    = rcp_busy || |valid_q;
-  assign active_o  = rcp_active || |((offer | valid_q) & adv);  // as rs_recip's
+  assign busy_o   = rcp_busy || ctrl_busy;
+  assign active_o = rcp_active || ctrl_active;
 
   // ---------------------------------------------------------------------------
   // The divisor and the user bits beside the three stages

@@ -124,36 +124,16 @@ module rs_recip
   localparam int unsigned LzW     = Dw > 1 ? $clog2(Dw) : 1;
 
   // ---------------------------------------------------------------------------
-  // Stage control: stage s holds a beat when valid_q[s]; it loads one when
-  // offered (offer[s]) and free to move (adv[s]: empty, or its beat moves on).
+  // Stage control (rs_pipe_ctrl): stage s loads its registers when load[s].
   // ---------------------------------------------------------------------------
-  logic [Stages-1:0] valid_q, offer, adv, load;
+  logic [Stages-1:0] load;
 
-  assign offer = {valid_q[Stages-2:0], valid_i};
-
-  // adv[s] unless every stage from s to the output holds a beat and the output waits:
-  // an empty stage at or after s (the empty bits smeared down, a few word-wide steps
-  // instead of a loop over the stages) or ready_i.
-  always_comb begin
-    logic [Stages-1:0] hole;
-    hole = ~valid_q;
-    for (int unsigned k = 0; k < $clog2(Stages); k++) hole = hole | (hole >> (1 << k));
-    adv = hole | {Stages{ready_i}};
-  end
-
-  assign load = offer & adv;
-
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) valid_q <= '0;
-    else         valid_q <= load | (valid_q & ~adv);
-  end
-
-  assign ready_o = adv[0];
-  assign valid_o = valid_q[Stages-1];
-  assign busy_o  = |valid_q;
-  // Stage s changes only where it may move (adv[s]) with a beat offered to it or in it:
-  // nothing changes at the edge without (every beat waits on the output, or none is there).
-  assign active_o = |((offer | valid_q) & adv);
+  rs_pipe_ctrl #(
+    .STAGES(Stages)
+  ) u_ctrl (
+    .clk_i, .rst_ni, .valid_i, .ready_o, .valid_o, .ready_i,
+    .load_o(load), .busy_o, .active_o
+  );
 
   // ---------------------------------------------------------------------------
   // Stage 0: normalize

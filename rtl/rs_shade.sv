@@ -211,33 +211,23 @@ module rs_shade
   assign shading = phong || state_i.mode == ShadeToon;
 
   // ---------------------------------------------------------------------------
-  // Stage control: stage s holds a beat when valid_q[s]; it loads one when
-  // offered (offer[s]) and free to move (adv[s]: empty, or its beat moves on).
+  // Stage control (rs_pipe_ctrl): stage s loads its registers when load[s].
   // ---------------------------------------------------------------------------
-  logic [Stages-1:0] valid_q, offer, adv, load;
+  logic [Stages-1:0] load;
+  logic              ctrl_active;
 
-  assign offer = {valid_q[Stages-2:0], valid_i};
+  rs_pipe_ctrl #(
+    .STAGES(Stages)
+  ) u_ctrl (
+    .clk_i, .rst_ni, .valid_i, .ready_o, .valid_o, .ready_i,
+    .load_o(load), .busy_o, .active_o(ctrl_active)
+  );
 
-  // adv[s] unless every stage from s to the output holds a beat and the output
-  // waits: an empty stage at or after s (the empty bits smeared towards stage 0
-  // in log2 steps) or ready_i.
-  always_comb begin
-    logic [Stages-1:0] empty;
-    empty = ~valid_q;
-    for (int unsigned k = 0; k < $clog2(Stages); k++) empty = empty | (empty >> (1 << k));
-    adv = empty | {Stages{ready_i}};
-  end
-
-  assign load = offer & adv;
-
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) valid_q <= '0;
-    else         valid_q <= load | (valid_q & ~adv);
-  end
-
-  assign ready_o = adv[0];
-  assign valid_o = valid_q[Stages-1];
-  assign busy_o  = |valid_q;
+  // A lint sink, not traced: rs_shading gates this unit by its busy and the offered beat.
+  /* verilator tracing_off */
+  logic unused_ctrl_active;
+  assign unused_ctrl_active = ctrl_active;
+  /* verilator tracing_on */
 
   // The user bits beside every stage, the base colour beside every stage up to the
   // last (R, whose colour register holds what it became).

@@ -177,28 +177,23 @@ module rs_tex_coord
   // Stage control of A, B, C (as rs_recip's): stage s loads when offered and free to
   // move (empty, or its beat moves on).
   // ---------------------------------------------------------------------------
-  logic [2:0] valid_q, offer, adv, load;
-  logic       adv_c, adv_b, adv_a;  // each stage's, apart (no loop through one vector)
-  assign adv_c  = !valid_q[2] || ready_i;
-  assign adv_b  = !valid_q[1] || adv_c;
-  assign adv_a  = !valid_q[0] || adv_b;
-  assign adv    = {adv_c, adv_b, adv_a};
-  assign offer  = {valid_q[1:0], rcp_valid};
-  assign load   = offer & adv;
+  logic [2:0] load;
+  logic       ctrl_busy, ctrl_active;
 
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) valid_q <= '0;
-    else         valid_q <= load | (valid_q & ~adv);
-  end
+  rs_pipe_ctrl #(
+    .STAGES(3)
+  ) u_ctrl (
+    .clk_i, .rst_ni, .valid_i(rcp_valid), .ready_o(rcp_ready), .valid_o, .ready_i,
+    .load_o(load), .busy_o(ctrl_busy), .active_o(ctrl_active)
+  );
 
-  assign rcp_ready = adv[0];
-  assign valid_o   = valid_q[2];
-  assign busy_o    = rcp_busy || |valid_q;
+  assign busy_o = rcp_busy || ctrl_busy;
 
-  // A lint sink, not traced: the reciprocal's activity (rs_texture gates this unit by busy_o).
+  // A lint sink, not traced: the activity of the reciprocal and the stages
+  // (rs_texture gates this unit by busy_o).
   /* verilator tracing_off */
-  logic unused_rcp_active;
-  assign unused_rcp_active = rcp_active;
+  logic unused_activity;
+  assign unused_activity = rcp_active ^ ctrl_active;
   /* verilator tracing_on */
 
   // ---------------------------------------------------------------------------

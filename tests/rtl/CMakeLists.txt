@@ -76,7 +76,7 @@ endfunction()
 # The same for a unit that imports rs_pkg and instantiates rs_divider, rs_qdiv, rs_recip or rs_lockstep_check
 # (and its own submodules, rtl/rs_setup_*.sv).
 set(rs_unit_support "")
-foreach(f rs_draw_pkg.sv rs_recip_pkg.sv rs_stream_reg.sv rs_lockstep_check.sv rs_fifo.sv rs_divider.sv rs_recip.sv rs_qdiv.sv rs_setup_box.sv rs_setup_edges.sv rs_setup_planes.sv
+foreach(f rs_draw_pkg.sv rs_recip_pkg.sv rs_stream_reg.sv rs_lockstep_check.sv rs_fifo.sv rs_divider.sv rs_pipe_ctrl.sv rs_recip.sv rs_qdiv.sv rs_setup_box.sv rs_setup_edges.sv rs_setup_planes.sv
           rs_ram.sv rs_tex_addr.sv rs_tex_mem.sv rs_tex_filter.sv)
   if(EXISTS ${CMAKE_SOURCE_DIR}/rtl/${f})
     list(APPEND rs_unit_support ${CMAKE_SOURCE_DIR}/rtl/${f})
@@ -194,8 +194,11 @@ function(rs_param_test_files name top sources expect)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/param_check.cmake)
   set_tests_properties(lint.params.${name} PROPERTIES TIMEOUT 60)
 endfunction()
-set(rs_recip_files rs_recip_pkg.sv rs_recip.sv)
-set(rs_qdiv_files rs_recip_pkg.sv rs_recip.sv rs_qdiv.sv)
+rs_param_test_files(pipe_ctrl_two     rs_pipe_ctrl "rs_pipe_ctrl.sv" "" -GSTAGES=2)
+rs_param_test_files(pipe_ctrl_one     rs_pipe_ctrl "rs_pipe_ctrl.sv" "rs_pipe_ctrl: STAGES must be at least 2, not 1"
+  -GSTAGES=1)
+set(rs_recip_files rs_recip_pkg.sv rs_pipe_ctrl.sv rs_recip.sv)
+set(rs_qdiv_files rs_recip_pkg.sv rs_pipe_ctrl.sv rs_recip.sv rs_qdiv.sv)
 rs_param_test_files(recip_area        rs_recip "${rs_recip_files}" "" -GDEN_W=48 -GRECIP_BITS=33)
 rs_param_test_files(recip_one_bit_den rs_recip "${rs_recip_files}" "" -GDEN_W=1 -GRECIP_BITS=2 -GTABLE_BITS=2)
 rs_param_test_files(recip_widest      rs_recip "${rs_recip_files}" "" -GDEN_W=64 -GRECIP_BITS=64 -GTABLE_BITS=2)
@@ -241,7 +244,7 @@ function(rs_normal_bits_test bits expect)
       -DATTRS_DIR=${CMAKE_SOURCE_DIR}/rtl/attrs
       -DBITS=${bits}
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/normal_bits_check/${bits}
-      "-DSOURCES=${RS_LINT_WAIVERS}|${CMAKE_SOURCE_DIR}/rtl/rs_shade.sv"
+      "-DSOURCES=${RS_LINT_WAIVERS}|${CMAKE_SOURCE_DIR}/rtl/rs_pipe_ctrl.sv|${CMAKE_SOURCE_DIR}/rtl/rs_shade.sv"
       "-DEXPECT=${expect}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/normal_bits_check.cmake)
   set_tests_properties(lint.normal_bits.${bits} PROPERTIES TIMEOUT 60)
