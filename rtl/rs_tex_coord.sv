@@ -174,7 +174,7 @@ module rs_tex_coord
   );
 
   // ---------------------------------------------------------------------------
-  // Stage control of A, B, C (as rs_recip's): stage s loads when offered and free to
+  // Stage control of A, B, C (rs_pipe_ctrl): stage s loads when offered and free to
   // move (empty, or its beat moves on).
   // ---------------------------------------------------------------------------
   logic [2:0] load;

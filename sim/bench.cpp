@@ -185,13 +185,21 @@ int bench_main(int argc, char** argv) {
       "sphere:256x128 by the rows and fragments of each ring's front faces (the span generator's row a clock,\n"
       "the fragment units' fragment a clock), which no whole-stream bound sees.\n");
 
-  // n as a share of a row's draw cycles, and a JSON value added to the row's scene entry.
+  // n as a share of a row's draw cycles.
   const auto share = [](uint64_t n, const UnitRow& r) {
     return 100.0 * double(n) / double(std::max<uint64_t>(r.cycles, 1));
   };
-  const auto attach = [&out](const UnitRow& r, const char* key, const nlohmann::json& v) {
-    for (auto& e : out)
-      if (e.contains("scene") && e["scene"] == r.name) e[key] = v;
+  // A table of one line per scene: cells(r, obj) prints the line's cells and
+  // fills obj with their figures, which the scene's --json entry gets as key.
+  const auto scene_lines = [&out, &unit_rows](const char* key, const auto& cells) {
+    for (const UnitRow& r : unit_rows) {
+      std::printf("%-14s", r.name.c_str());
+      nlohmann::json obj = nlohmann::json::object();
+      cells(r, obj);
+      std::printf("\n");
+      for (auto& e : out)
+        if (e.contains("scene") && e["scene"] == r.name) e[key] = obj;
+    }
   };
 
   // Where the cycles go: each unit of the tap list (rs_formats.def), the
@@ -200,16 +208,12 @@ int bench_main(int argc, char** argv) {
   std::printf("\nunits (RTL): busy%% / stalled%% of the draw's cycles\n%-14s", "scene");
   for (const auto& u : rs::fmt::TAP_UNITS) std::printf(" %15s", u.name);
   std::printf("\n");
-  for (const UnitRow& r : unit_rows) {
-    std::printf("%-14s", r.name.c_str());
-    nlohmann::json units = nlohmann::json::object();
+  scene_lines("units", [&](const UnitRow& r, nlohmann::json& units) {
     for (int i = 0; i < rs::fmt::NUM_TAP_UNITS; ++i) {
       std::printf("     %5.1f / %4.1f", share(r.taps.busy[i], r), share(r.taps.stalled[i], r));
       units[rs::fmt::TAP_UNITS[i].name] = {{"busy_cycles", r.taps.busy[i]}, {"stalled_cycles", r.taps.stalled[i]}};
     }
-    std::printf("\n");
-    attach(r, "units", units);
-  }
+  });
   std::printf(
       "\nbusy: the unit holds work (for rs_viewport and rs_setup: a triangle inside, or a token waiting at\n"
       "their gate); stalled: busy while its output waits on the next unit. A unit busy near 100%% and not\n"
@@ -221,16 +225,12 @@ int bench_main(int argc, char** argv) {
   std::printf("\ngated clocks (RTL): %% of the draw's cycles each gate clocked its units\n%-14s", "scene");
   for (const char* n : Clocks::NAMES) std::printf(" %9s", n);
   std::printf("\n");
-  for (const UnitRow& r : unit_rows) {
-    std::printf("%-14s", r.name.c_str());
-    nlohmann::json clocked = nlohmann::json::object();
+  scene_lines("clocked_cycles", [&](const UnitRow& r, nlohmann::json& clocked) {
     for (int i = 0; i < Clocks::N; ++i) {
       std::printf(" %9.1f", share(r.clocks.edges[size_t(i)], r));
       clocked[Clocks::NAMES[size_t(i)]] = r.clocks.edges[size_t(i)];
     }
-    std::printf("\n");
-    attach(r, "clocked_cycles", clocked);
-  }
+  });
   std::printf(
       "\nA gate clocks its units only in the clocks they have work: the fragment units' (texture, shade,\n"
       "blend) while they hold or are offered a fragment of a draw that uses them, the geometry units' while\n"
