@@ -174,6 +174,13 @@ module rs_core
     .valid_o(clip_in_valid), .ready_i(clip_in_ready), .data_o(clip_in_beat)
   );
 
+  // The frame state the clipper reads (no_trivial), registered in its clock
+  // at every edge, so with the beat the input register takes: its
+  // classification then reads registers of that clock alone, and a simulator
+  // evaluates it only in the clocks the clipper runs.
+  logic clip_trivial_q;
+  always_ff @(posedge clip_clk) clip_trivial_q <= !cfg_i.no_trivial;
+
   logic wr_stall_q;
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) wr_stall_q <= 1'b0;
@@ -182,7 +189,7 @@ module rs_core
 
   rs_clipper u_clipper (
     .clk_i(clip_clk), .rst_ni,
-    .valid_i(clip_in_valid), .ready_o(clip_in_ready), .beat_i(clip_in_beat), .trivial_i(!cfg_q.no_trivial),
+    .valid_i(clip_in_valid), .ready_o(clip_in_ready), .beat_i(clip_in_beat), .trivial_i(clip_trivial_q),
     .valid_o(clip_valid), .ready_i(clip_ready), .beat_o(clip_beat),
     .accept_o(ev_clip_accept_o), .reject_o(ev_clip_reject_o), .clip_o(ev_clip_clip_o),
     .clip_busy_o(ev_clip_busy_o), .busy_o(clip_busy), .active_o(clip_active)

@@ -14,14 +14,16 @@
 //
 // Pipelined at one triangle a clock: an input register, then the edges and
 // the planes side by side (a fork: each takes the triangle only when both
-// can), an output register that takes their results together (a join). The
+// can), an output that takes their results together (a join) into a spill
+// register (the output register and one entry behind it). The
 // planes get PadStages register stages so that both have the same latency
 // (12 clocks) and move in lockstep; the join keeps the results paired even if
-// they did not. A triangle with an empty box goes through with them and is
-// dropped at the join (drop_o pulses there), so drops and triangles kept leave
-// in input order. Latency 1 + 12 + 1 = 14 clocks from taking a triangle to
-// offering it. A stalled output stops every stage; busy_o is high while any
-// stage holds a triangle.
+// they did not. A triangle with an empty box goes through with them and takes
+// its place in the output as a mark without data (drop_o pulses while it is
+// at the head; it leaves at the edge), so drops and triangles kept leave in
+// input order. Latency 1 + 12 + 1 = 14 clocks from taking a triangle to
+// offering it. A stalled output stops every stage once the spill entry is
+// full; busy_o is high while any stage holds a triangle.
 //
 // Cost, beside the sequential version before it (18 rs_divider in the default
 // table, 6 + 2 NUM_ATTRS: 30 in wide; one triangle per 17 clocks; 19,271
@@ -92,8 +94,25 @@ module rs_setup
     if (valid_i && in_adv) in_q <= tri_i;
   end
 
+  // The frame state the box reads (the viewport's size), registered in this
+  // unit's clock: loaded at every edge, so with the triangle the input
+  // register takes (cfg_i is static while triangles flow). The box then reads
+  // registers of this clock alone, and a simulator evaluates it only in the
+  // clocks this unit runs.
+  logic [FB_DIM_BITS:0] box_w_q, box_h_q;
+  cfg_t                 box_cfg;
+  always_ff @(posedge clk_i) begin
+    box_w_q <= cfg_i.fb_w;
+    box_h_q <= cfg_i.fb_h;
+  end
+  always_comb begin
+    box_cfg      = '0;
+    box_cfg.fb_w = box_w_q;
+    box_cfg.fb_h = box_h_q;
+  end
+
   rs_setup_box u_box (
-    .cfg_i,
+    .cfg_i  (box_cfg),
     .v_i    (in_q.v),
     .x0_o   (bx0),
     .x1_o   (bx1),
@@ -164,46 +183,84 @@ module rs_setup
   );
 
   // ---------------------------------------------------------------------------
-  // Join, and the output register
+  // Join, and the output: a spill register
   // ---------------------------------------------------------------------------
-  logic       out_valid_q, out_adv, both, take, keep;
-  setup_tri_t out_q;
-
-  assign out_adv        = !out_valid_q || ready_i;
+  // Two entries: the output register (out_q, at the head: the beat offered)
+  // and the spill entry behind it (spill_q), which takes a joined triangle
+  // while the output waits. The join takes whenever the spill entry is free,
+  // which is a register: no combinational path runs from ready_i (the span
+  // generator's ready) into the pipeline above, and so none through rs_cull,
+  // rs_viewport and rs_clipper to the input port. Without it the span
+  // generator's ready was one AND-OR path through every stage of the front
+  // end (the edges' and planes' stages among them), the longest path of the
+  // core; and a simulator re-evaluated that whole path in every clock of the
+  // span generator's clock, the front end idle or not. The cost: one more
+  // triangle of flops (setup_tri_t). Rate and latency are those of one output
+  // register: the join takes a triangle a clock while the output is taken a
+  // beat a clock.
+  //
+  // A dropped triangle takes its place in the entries as a mark without data
+  // (*_drop_q): at the head it pulses drop_o and leaves at the edge, ready_i
+  // or not. So drops and kept triangles leave in input order, a clock a
+  // triangle.
+  logic       out_valid_q, out_drop_q, spill_valid_q, spill_drop_q;
+  logic       out_adv, out_load, both, take, keep, drop;
+  setup_tri_t out_q, spill_q, joined;
+  assign out_adv        = !(spill_valid_q || spill_drop_q);
+  assign out_load       = !out_valid_q || ready_i;  // the head is empty, a drop, or taken at the edge
   assign both           = edges_valid_o && planes_valid_o;
   assign edges_ready_i  = out_adv && planes_valid_o;
   assign planes_ready_i = out_adv && edges_valid_o;
   assign take           = both && out_adv;
   assign keep           = take && !side_out.empty;
-  assign drop_o         = take && side_out.empty;
-
+  assign drop           = take && side_out.empty;
+  assign joined = '{
+    tri_id: side_out.tri_id,
+    x0:     side_out.x0,
+    x1:     side_out.x1,
+    y0:     side_out.y0,
+    y1:     side_out.y1,
+    edges:  edges,
+    plane:  planes
+  };
+  // The spill entry is filled only while a kept triangle at the head waits,
+  // and moves to the head when that one is taken (the join, stopped then,
+  // takes nothing).
   always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni)      out_valid_q <= 1'b0;
-    else if (out_adv) out_valid_q <= keep;
-  end
-
-  always_ff @(posedge clk_i) begin
-    if (keep) begin
-      out_q.tri_id <= side_out.tri_id;
-      out_q.x0     <= side_out.x0;
-      out_q.x1     <= side_out.x1;
-      out_q.y0     <= side_out.y0;
-      out_q.y1     <= side_out.y1;
-      out_q.edges  <= edges;
-      out_q.plane  <= planes;
+    if (!rst_ni) begin
+      out_valid_q   <= 1'b0;
+      out_drop_q    <= 1'b0;
+      spill_valid_q <= 1'b0;
+      spill_drop_q  <= 1'b0;
+    end else if (out_load) begin
+      out_valid_q   <= spill_valid_q || keep;
+      out_drop_q    <= spill_drop_q || drop;
+      spill_valid_q <= 1'b0;
+      spill_drop_q  <= 1'b0;
+    end else if (take) begin
+      spill_valid_q <= keep;
+      spill_drop_q  <= drop;
     end
   end
-
+  always_ff @(posedge clk_i) begin
+    if (out_load && spill_valid_q) out_q   <= spill_q;
+    else if (out_load && keep)     out_q   <= joined;
+    if (!out_load && keep)         spill_q <= joined;
+  end
+  assign drop_o = out_drop_q;
   assign ready_o = in_adv;
   assign valid_o = out_valid_q;
   assign tri_o   = out_q;
-  assign busy_o  = in_valid_q || edges_busy || planes_busy || out_valid_q;
+  assign busy_o  = in_valid_q || edges_busy || planes_busy || out_valid_q || out_drop_q || spill_valid_q
+                || spill_drop_q;
   // Nothing changes at the edge without: the input register taking or emptying, a
   // beat moving in the edges or the planes (a triangle kept or dropped at the join
-  // is one leaving both), the output register emptying. While every triangle here
-  // waits on the output, none of these holds: the enable of the unit's clock gate
-  // (rs_core), which then stops a stalled setup too.
-  assign active_o = in_adv && (valid_i || in_valid_q) || edges_active || planes_active || out_adv && out_valid_q;
+  // is one leaving both), the head of the output leaving (a drop always does;
+  // the spill entry moves up only then). While the spill entry is full and a
+  // kept triangle at the head waits, none of these holds: the enable of the
+  // unit's clock gate (rs_core), which then stops a stalled setup too.
+  assign active_o = in_adv && (valid_i || in_valid_q) || edges_active || planes_active
+                 || out_valid_q && ready_i || out_drop_q;
 
   // A kept box lies in the viewport: x1, y1 fit FB_DIM_BITS (x0, y0 are read whole by the submodules).
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.
