@@ -6,7 +6,8 @@
 // triangles (slivers, sub-pixel, the guard band with a 4096 x 4096 viewport,
 // horizontal and vertical edges, vertices on pixel centres, outside the
 // viewport, saturating gradients), both windings; several viewports; random
-// input gaps and output stalls.
+// input gaps and output stalls. In every clock, ready_o does not follow
+// ready_i (the output's spill register).
 #include "bench_common.hpp"
 #include "rs_recip.hpp"
 
@@ -31,6 +32,21 @@ StreamIo<fmt::cull_tri_t, fmt::setup_tri_t> setup_io() {
   io.out_beat = [](Units& u) { return get<fmt::setup_tri_t>(u->setup_tri_o); };
   io.busy = [](Units& u) { return bool(u->setup_busy_o); };
   io.events = [](Units& u) { return unsigned(u->setup_drop_o); };
+  // The output is a spill register (README): no combinational path from the
+  // output's ready to the input's. ready_o is read with ready_i as the sink
+  // drives it and inverted, in the same clock before its edge.
+  io.on_clock = [](Units& u, bool, bool ready) -> std::string {
+    const bool ready_o = u->setup_ready_o;
+    u->setup_ready_i = !ready;
+    u.settle();
+    const bool flipped = u->setup_ready_o;
+    u->setup_ready_i = ready;
+    u.settle();
+    if (flipped != ready_o)
+      return std::string("ready_o went from ") + (ready_o ? "1" : "0") + " to " + (flipped ? "1" : "0") +
+             " with ready_i inverted: a combinational path from the output's ready to the input's";
+    return {};
+  };
   return io;
 }
 
