@@ -52,7 +52,6 @@ set(RS_RTL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_recip_pkg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_clock_gate.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_stream_check.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_lockstep_check.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_stream_reg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_fifo.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_ram.sv
@@ -61,6 +60,7 @@ set(RS_RTL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_pipe_ctrl.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_recip.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_qdiv.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rs_qdiv_bank.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_tex_coord.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_clipper.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_viewport.sv

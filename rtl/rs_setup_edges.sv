@@ -14,8 +14,8 @@
 // C and U0, in the enable branch), then three pipelined exact dividers
 // (rs_qdiv, one per edge, U0 and B sharing one reciprocal of |A|; 11 clocks at
 // NUM_W / DEN_W / QUO_W = SETUP_EDGE_NUM_BITS / SETUP_EDGE_DEN_BITS /
-// SETUP_EDGE_QUO_BITS = 47 / 32 / 47), 12 clocks in all. The three move in
-// lockstep (asserted); divider 0 carries beside its operands
+// SETUP_EDGE_QUO_BITS = 47 / 32 / 47; rs_qdiv_bank), 12 clocks in all. The
+// three move in lockstep (asserted); divider 0 carries beside its operands
 // the walkers' other fields and side_i, which leaves as side_o with its
 // triangle. A stage loads when it is empty or its beat moves on, so a stall at
 // the output stops the pipeline stage by stage and nothing is lost or repeated.
@@ -68,7 +68,8 @@ module rs_setup_edges
            NUM_W - SUBPIX_BITS, EDGE_BITS - 1);
   end
 
-  localparam int unsigned NumDiv = 2 * 3;  // per edge e: 2 e for U0 / |A|, 2 e + 1 for B / |A|
+  localparam int unsigned DivU0 = 0;  // the dividends of edge e's divider: U0 / |A|
+  localparam int unsigned DivB  = 1;  // and B / |A|
 
   typedef logic signed [NUM_W-1:0] num_t;
 
@@ -84,19 +85,17 @@ module rs_setup_edges
   // ---------------------------------------------------------------------------
   // The operand stage
   // ---------------------------------------------------------------------------
-  logic             op_valid_q, op_adv, take;
-  num_t             num_q [NumDiv];
-  logic [DEN_W-1:0] den_q [3];
-  meta_t            meta_q, div_meta;
-  logic             div_in_ready [3];  // the divider of edge e
-  logic             div_out_valid[3];
-  logic             div_busy     [3];
-  logic             div_active   [3];
-  logic signed [QUO_W:0] div_quo [NumDiv];
-  logic [DEN_W-1:0] div_rem [NumDiv];
-  logic             div_ovf [NumDiv];
+  logic                        op_valid_q, op_adv, take;
+  logic [2:0][1:0][NUM_W-1:0]  num_q;     // edge e: U0, B
+  logic [2:0][DEN_W-1:0]       den_q;     // edge e: |A| (1 for a horizontal edge)
+  meta_t                       meta_q, div_meta;
+  logic                        div_ready;
+  logic [2:0][1:0][QUO_W:0]    div_quo;
+  logic [2:0][1:0][DEN_W-1:0]  div_rem;
+  logic [2:0][1:0]             div_ovf;
+  logic                        div_busy, div_active;
 
-  assign op_adv = !op_valid_q || div_in_ready[0];
+  assign op_adv = !op_valid_q || div_ready;
   assign take   = valid_i && op_adv;
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -119,83 +118,46 @@ module rs_setup_edges
         automatic logic top_left = a > 0 || (a == 0 && b > 0);
         automatic num_t u0 = b * num_t'(y0_i) + c - (top_left ? num_t'(0) : num_t'(1));
         automatic logic [DEN_W-1:0] div = DEN_W'(a < 0 ? -a : a);
-        meta_q.kind[e] <= a > 0 ? EdgeLo : a < 0 ? EdgeHi : EdgeRow;
-        meta_q.b[e]    <= EDGE_COEF_BITS'(b);
-        meta_q.u0[e]   <= EDGE_BITS'(u0);
-        meta_q.div[e]  <= EDGE_COEF_BITS'(div);
-        num_q[2*e]     <= u0;
-        num_q[2*e+1]   <= b;
-        den_q[e]       <= a == 0 ? DEN_W'(1) : div;
+        meta_q.kind[e]    <= a > 0 ? EdgeLo : a < 0 ? EdgeHi : EdgeRow;
+        meta_q.b[e]       <= EDGE_COEF_BITS'(b);
+        meta_q.u0[e]      <= EDGE_BITS'(u0);
+        meta_q.div[e]     <= EDGE_COEF_BITS'(div);
+        num_q[e][DivU0]   <= u0;
+        num_q[e][DivB]    <= b;
+        den_q[e]          <= a == 0 ? DEN_W'(1) : div;
       end
       meta_q.side <= side_i;
     end
   end
 
   // ---------------------------------------------------------------------------
-  // The dividers
+  // The dividers: one per edge, its two dividends (U0, B) sharing |A| and its reciprocal
   // ---------------------------------------------------------------------------
-  // One divider per edge, its two dividends (U0, B) sharing |A| and its reciprocal.
-  for (genvar e = 0; e < 3; e++) begin : g_div
-    logic [1:0][NUM_W-1:0] num;
-    logic [1:0][QUO_W:0]   quo;
-    logic [1:0][DEN_W-1:0] rem;
-    logic [1:0]            ovf;
-    for (genvar c = 0; c < 2; c++) begin : g_c
-      assign num[c]           = num_q[2*e+c];
-      assign div_quo[2*e+c]   = $signed(quo[c]);
-      assign div_rem[2*e+c]   = rem[c];
-      assign div_ovf[2*e+c]   = ovf[c];
-    end
-    if (e == 0) begin : g_meta
-      rs_qdiv #(
-        .NUM_W (NUM_W),
-        .DEN_W (DEN_W),
-        .QUO_W (QUO_W),
-        .user_t(meta_t),
-        .NUMS  (2)
-      ) u_div (
-        .clk_i,
-        .rst_ni,
-        .valid_i(op_valid_q),
-        .ready_o(div_in_ready[e]),
-        .num_i  (num),
-        .den_i  (den_q[e]),
-        .user_i (meta_q),
-        .valid_o(div_out_valid[e]),
-        .ready_i,
-        .quo_o  (quo),
-        .rem_o  (rem),
-        .ovf_o  (ovf),
-        .user_o (div_meta),
-        .busy_o (div_busy[e]),
-        .active_o(div_active[e])
-      );
-    end else begin : g_plain
-      logic unused_user;
-      rs_qdiv #(
-        .NUM_W(NUM_W),
-        .DEN_W(DEN_W),
-        .QUO_W(QUO_W),
-        .NUMS (2)
-      ) u_div (
-        .clk_i,
-        .rst_ni,
-        .valid_i(op_valid_q),
-        .ready_o(div_in_ready[e]),
-        .num_i  (num),
-        .den_i  (den_q[e]),
-        .user_i (1'b0),
-        .valid_o(div_out_valid[e]),
-        .ready_i,
-        .quo_o  (quo),
-        .rem_o  (rem),
-        .ovf_o  (ovf),
-        .user_o (unused_user),
-        .busy_o (div_busy[e]),
-        .active_o(div_active[e])
-      );
-    end
-  end
+  rs_qdiv_bank #(
+    .N     (3),
+    .NUM_W (NUM_W),
+    .DEN_W (DEN_W),
+    .QUO_W (QUO_W),
+    .NUMS  (2),
+    .user_t(meta_t),
+    .UNIT  ("rs_setup_edges")
+  ) u_div (
+    .clk_i,
+    .rst_ni,
+    .valid_i (op_valid_q),
+    .ready_o (div_ready),
+    .num_i   (num_q),
+    .den_i   (den_q),
+    .user_i  (meta_q),
+    .valid_o,
+    .ready_i,
+    .quo_o   (div_quo),
+    .rem_o   (div_rem),
+    .ovf_o   (div_ovf),
+    .user_o  (div_meta),
+    .busy_o  (div_busy),
+    .active_o(div_active)
+  );
 
   // ---------------------------------------------------------------------------
   // The walkers
@@ -211,42 +173,23 @@ module rs_setup_edges
         edges_o[e].dr  = '0;
       end else begin
         edges_o[e].div = div_meta.div[e];
-        edges_o[e].q   = EDGE_BITS'(div_quo[2*e]);
-        edges_o[e].r   = EDGE_COEF_BITS'(div_rem[2*e]);
-        edges_o[e].dq  = EDGE_COEF_BITS'(div_quo[2*e+1]);
-        edges_o[e].dr  = EDGE_COEF_BITS'(div_rem[2*e+1]);
+        edges_o[e].q   = EDGE_BITS'($signed(div_quo[e][DivU0]));
+        edges_o[e].r   = EDGE_COEF_BITS'(div_rem[e][DivU0]);
+        edges_o[e].dq  = EDGE_COEF_BITS'($signed(div_quo[e][DivB]));
+        edges_o[e].dr  = EDGE_COEF_BITS'(div_rem[e][DivB]);
       end
     end
   end
 
-  assign ready_o = op_adv;
-  assign valid_o = div_out_valid[0];
-  assign side_o  = div_meta.side;
-  assign busy_o  = op_valid_q || div_busy[0];
-  assign active_o = op_adv && (valid_i || op_valid_q) || div_active[0] || div_active[1] || div_active[2];
-
-  // ---------------------------------------------------------------------------
-  // Assertions
-  // ---------------------------------------------------------------------------
-  // The dividers move in lockstep: one differing from divider 0 would lose or repeat a quotient.
-  rs_lockstep_check #(
-    .N   (3),
-    .UNIT("rs_setup_edges")
-  ) u_lockstep (
-    .clk_i,
-    .rst_ni,
-    .in_ready_i ({div_in_ready[2], div_in_ready[1], div_in_ready[0]}),
-    .out_valid_i({div_out_valid[2], div_out_valid[1], div_out_valid[0]})
-  );
+  assign ready_o  = op_adv;
+  assign side_o   = div_meta.side;
+  assign busy_o   = op_valid_q || div_busy;
+  assign active_o = op_adv && (valid_i || op_valid_q) || div_active;
 
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.
   /* verilator tracing_off */
-  logic unused_div;
-  always_comb begin
-    unused_div = 1'b0;
-    for (int k = 0; k < NumDiv; k++) unused_div = unused_div ^ div_ovf[k];  // never overflows
-    for (int e = 1; e < 3; e++) unused_div = unused_div ^ div_busy[e];
-  end
+  logic unused_ovf;
+  assign unused_ovf = ^div_ovf;  // never overflows
   /* verilator tracing_on */
 
 endmodule

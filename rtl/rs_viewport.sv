@@ -73,13 +73,12 @@ module rs_viewport
 
   localparam int          XyLimit   = GUARD_BAND_PIXELS << SUBPIX_BITS;
   localparam int          DepthMax  = (1 << DEPTH_BITS) - 1;
-  // The dividers of vertex i are DivPerVtx * i + DivX .. DivRhw.
+  // The dividends of vertex i's divider: [i][DivX] .. [i][DivRhw].
   localparam int unsigned DivX      = 0;
   localparam int unsigned DivY      = 1;
   localparam int unsigned DivZ      = 2;
   localparam int unsigned DivRhw    = 3;
   localparam int unsigned DivPerVtx = 4;
-  localparam int unsigned NumDiv    = 3 * DivPerVtx;
 
   typedef logic signed [NUM_W-1:0]         num_t;
   typedef logic        [VP_PERSP_BITS-1:0] persp_t;
@@ -151,23 +150,22 @@ module rs_viewport
     logic [2:0][NUM_ATTRS-1:0][VTX_ATTR_BITS-1:0] attr;  // the clipper's values, vertex i, row k
   } side_t;
 
-  logic                    op_valid_q;                 // the operand stage holds a triangle
-  num_t                    num_q [NumDiv];
-  logic        [DEN_W-1:0] den_q [3];                  // 2 w of vertex i, for its four dividers
-  side_t                   side_q, div_side;
-  logic                    div_ready;                  // the output stage takes a quotient set
-  logic                    div_in_ready [3];          // the divider of vertex i
-  logic                    div_out_valid[3];
-  logic                    div_busy     [3];
-  logic                    div_active   [3];
-  logic signed [QUO_W:0]   div_quo [NumDiv];
-  logic        [DEN_W-1:0] div_rem [NumDiv];
-  logic                    div_ovf [NumDiv];
-  logic                    take, op_adv, out_take, in_range, keep;
-  logic                    out_valid_q;
-  screen_tri_t             out_q;
+  logic                                op_valid_q;  // the operand stage holds a triangle
+  logic [2:0][DivPerVtx-1:0][NUM_W-1:0] num_q;       // vertex i: its four dividends
+  logic [2:0][DEN_W-1:0]                den_q;       // 2 w of vertex i, for its four dividers
+  side_t                               side_q, div_side;
+  logic                                div_in_ready;  // the dividers take an operand set
+  logic                                div_out_valid;
+  logic                                div_ready;     // the output stage takes a quotient set
+  logic                                div_busy, div_active;
+  logic [2:0][DivPerVtx-1:0][QUO_W:0]   div_quo;       // signed, each
+  logic [2:0][DivPerVtx-1:0][DEN_W-1:0] div_rem;
+  logic [2:0][DivPerVtx-1:0]            div_ovf;
+  logic                                take, op_adv, out_take, in_range, keep;
+  logic                                out_valid_q;
+  screen_tri_t                         out_q;
 
-  assign op_adv = !op_valid_q || div_in_ready[0];
+  assign op_adv = !op_valid_q || div_in_ready;
   assign take   = valid_i && op_adv;
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -189,10 +187,10 @@ module rs_viewport
         automatic num_t z = num_t'(tri_i.v[i].z);
         automatic num_t w = num_t'(tri_i.v[i].w);
         // round(n / d) = floor((2 n + d) / (2 d)); the factor 2 is folded into the scales.
-        num_q[DivPerVtx*i+DivX]   <= (x + w) * num_t'({cfg_i.fb_w, SUBPIX_BITS'(0)}) + w;
-        num_q[DivPerVtx*i+DivY]   <= (w - y) * num_t'({cfg_i.fb_h, SUBPIX_BITS'(0)}) + w;
-        num_q[DivPerVtx*i+DivZ]   <= (z + w) * num_t'(DepthMax) + w;
-        num_q[DivPerVtx*i+DivRhw] <= (w_min <<< (RHW_FRAC_BITS + 1)) + w;
+        num_q[i][DivX]   <= (x + w) * num_t'({cfg_i.fb_w, SUBPIX_BITS'(0)}) + w;
+        num_q[i][DivY]   <= (w - y) * num_t'({cfg_i.fb_h, SUBPIX_BITS'(0)}) + w;
+        num_q[i][DivZ]   <= (z + w) * num_t'(DepthMax) + w;
+        num_q[i][DivRhw] <= (w_min <<< (RHW_FRAC_BITS + 1)) + w;
         den_q[i] <= DEN_W'(tri_i.v[i].w) << 1;
         for (int k = 0; k < NUM_ATTRS; k++) side_q.attr[i][k] <= tri_i.v[i].attr[k];
       end
@@ -203,69 +201,32 @@ module rs_viewport
   end
 
   // Three dividers, one per vertex, each dividing its four dividends by the vertex's 2 w
-  // (one reciprocal). Of equal parameters and fed the same valid and ready, they move in
-  // lockstep (asserted below), so divider 0's handshake stands for all.
-  for (genvar i = 0; i < 3; i++) begin : g_div
-    logic [DivPerVtx-1:0][NUM_W-1:0] num;
-    logic [DivPerVtx-1:0][QUO_W:0]   quo;
-    logic [DivPerVtx-1:0][DEN_W-1:0] rem;
-    logic [DivPerVtx-1:0]            ovf;
-    for (genvar c = 0; c < DivPerVtx; c++) begin : g_c
-      assign num[c]                    = num_q[DivPerVtx*i+c];
-      assign div_quo[DivPerVtx*i+c]    = $signed(quo[c]);
-      assign div_rem[DivPerVtx*i+c]    = rem[c];
-      assign div_ovf[DivPerVtx*i+c]    = ovf[c];
-    end
-    if (i == 0) begin : g_side
-      rs_qdiv #(
-        .NUM_W (NUM_W),
-        .DEN_W (DEN_W),
-        .QUO_W (QUO_W),
-        .user_t(side_t),
-        .NUMS  (DivPerVtx)
-      ) u_div (
-        .clk_i,
-        .rst_ni,
-        .valid_i(op_valid_q),
-        .ready_o(div_in_ready[i]),
-        .num_i  (num),
-        .den_i  (den_q[i]),
-        .user_i (side_q),
-        .valid_o(div_out_valid[i]),
-        .ready_i(div_ready),
-        .quo_o  (quo),
-        .rem_o  (rem),
-        .ovf_o  (ovf),
-        .user_o (div_side),
-        .busy_o (div_busy[i]),
-        .active_o(div_active[i])
-      );
-    end else begin : g_plain
-      logic unused_user;
-      rs_qdiv #(
-        .NUM_W(NUM_W),
-        .DEN_W(DEN_W),
-        .QUO_W(QUO_W),
-        .NUMS (DivPerVtx)
-      ) u_div (
-        .clk_i,
-        .rst_ni,
-        .valid_i(op_valid_q),
-        .ready_o(div_in_ready[i]),
-        .num_i  (num),
-        .den_i  (den_q[i]),
-        .user_i (1'b0),
-        .valid_o(div_out_valid[i]),
-        .ready_i(div_ready),
-        .quo_o  (quo),
-        .rem_o  (rem),
-        .ovf_o  (ovf),
-        .user_o (unused_user),
-        .busy_o (div_busy[i]),
-        .active_o(div_active[i])
-      );
-    end
-  end
+  // (one reciprocal), in lockstep behind one handshake (rs_qdiv_bank).
+  rs_qdiv_bank #(
+    .N     (3),
+    .NUM_W (NUM_W),
+    .DEN_W (DEN_W),
+    .QUO_W (QUO_W),
+    .NUMS  (DivPerVtx),
+    .user_t(side_t),
+    .UNIT  ("rs_viewport")
+  ) u_div (
+    .clk_i,
+    .rst_ni,
+    .valid_i (op_valid_q),
+    .ready_o (div_in_ready),
+    .num_i   (num_q),
+    .den_i   (den_q),
+    .user_i  (side_q),
+    .valid_o (div_out_valid),
+    .ready_i (div_ready),
+    .quo_o   (div_quo),
+    .rem_o   (div_rem),
+    .ovf_o   (div_ovf),
+    .user_o  (div_side),
+    .busy_o  (div_busy),
+    .active_o(div_active)
+  );
 
   // ---------------------------------------------------------------------------
   // Results: range checks and the screen-space triangle
@@ -273,13 +234,11 @@ module rs_viewport
   // rhw <= 2^RHW_FRAC_BITS always (w_min <= w): it needs no range check.
   always_comb begin
     in_range = div_side.w_pos;
-    for (int k = 0; k < NumDiv; k++) begin
-      if (div_ovf[k]) in_range = 1'b0;
-    end
+    if (|div_ovf) in_range = 1'b0;
     for (int i = 0; i < 3; i++) begin
-      automatic int qx = int'(div_quo[DivPerVtx*i+DivX]);
-      automatic int qy = int'(div_quo[DivPerVtx*i+DivY]);
-      automatic int qz = int'(div_quo[DivPerVtx*i+DivZ]);
+      automatic int qx = int'($signed(div_quo[i][DivX]));
+      automatic int qy = int'($signed(div_quo[i][DivY]));
+      automatic int qz = int'($signed(div_quo[i][DivZ]));
       if (qx < -XyLimit || qx >= XyLimit) in_range = 1'b0;
       if (qy < -XyLimit || qy >= XyLimit) in_range = 1'b0;
       if (qz < 0 || qz > DepthMax) in_range = 1'b0;
@@ -289,7 +248,7 @@ module rs_viewport
   // The output stage takes the dividers' beat when it is empty or its own beat is taken;
   // a beat out of range is dropped there (drop_o), in order with the triangles kept.
   assign div_ready = !out_valid_q || ready_i;
-  assign out_take  = div_out_valid[0] && div_ready;
+  assign out_take  = div_out_valid && div_ready;
   assign keep      = out_take && in_range;
   assign drop_o    = out_take && !in_range;
 
@@ -306,12 +265,12 @@ module rs_viewport
       n = '0;
       n.tri_id = div_side.tri_id;
       for (int i = 0; i < 3; i++) begin
-        automatic persp_t rhw = persp_t'(div_quo[DivPerVtx*i+DivRhw]);
-        n.v[i].x = SCREEN_BITS'(div_quo[DivPerVtx*i+DivX]);
-        n.v[i].y = SCREEN_BITS'(div_quo[DivPerVtx*i+DivY]);
+        automatic persp_t rhw = persp_t'($signed(div_quo[i][DivRhw]));
+        n.v[i].x = SCREEN_BITS'($signed(div_quo[i][DivX]));
+        n.v[i].y = SCREEN_BITS'($signed(div_quo[i][DivY]));
         for (int k = 0; k < NUM_ATTRS; k++) begin
           if (ATTR_GROUP[k] == AttrDepth) begin
-            n.v[i].attr[k] = VTX_ATTR_BITS'(div_quo[DivPerVtx*i+DivZ]);
+            n.v[i].attr[k] = VTX_ATTR_BITS'($signed(div_quo[i][DivZ]));
           end else if (ATTR_GROUP[k] == AttrRhw) begin
             n.v[i].attr[k] = VTX_ATTR_BITS'(rhw);
           end else if (ATTR_INTERP[k] == InterpPersp && !affine_i) begin
@@ -330,37 +289,17 @@ module rs_viewport
   assign ready_o = op_adv;
   assign valid_o = out_valid_q;
   assign tri_o   = out_q;
-  assign busy_o  = op_valid_q || div_busy[0] || out_valid_q;
+  assign busy_o  = op_valid_q || div_busy || out_valid_q;
   // Nothing changes at the edge without: the operand stage taking or emptying, a
   // divider's beat moving (a triangle kept or dropped is one leaving the dividers),
   // the output register emptying. The enable of the unit's clock gate (rs_core).
-  assign active_o = op_adv && (valid_i || op_valid_q) || div_active[0] || div_active[1] || div_active[2]
-                    || div_ready && out_valid_q;
-
-  // ---------------------------------------------------------------------------
-  // Assertions
-  // ---------------------------------------------------------------------------
-  // The dividers move in lockstep: any one's handshake differing from divider 0's would
-  // lose or repeat a quotient.
-  rs_lockstep_check #(
-    .N   (3),
-    .UNIT("rs_viewport")
-  ) u_lockstep (
-    .clk_i,
-    .rst_ni,
-    .in_ready_i ({div_in_ready[2], div_in_ready[1], div_in_ready[0]}),
-    .out_valid_i({div_out_valid[2], div_out_valid[1], div_out_valid[0]})
-  );
+  assign active_o = op_adv && (valid_i || op_valid_q) || div_active || div_ready && out_valid_q;
 
   // The remainders are not needed: rounding is folded into the dividends.
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.
   /* verilator tracing_off */
-  logic unused_div;
-  always_comb begin
-    unused_div = 1'b0;
-    for (int k = 0; k < NumDiv; k++) unused_div = unused_div ^ (^div_rem[k]);
-    for (int i = 1; i < 3; i++) unused_div = unused_div ^ div_busy[i];
-  end
+  logic unused_rem;
+  assign unused_rem = ^div_rem;
   /* verilator tracing_on */
 
 endmodule

@@ -73,10 +73,10 @@ function(rs_param_test name top expect)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/param_check.cmake)
   set_tests_properties(lint.params.${name} PROPERTIES TIMEOUT 60 LABELS attrs)
 endfunction()
-# The same for a unit that imports rs_pkg and instantiates rs_divider, rs_qdiv, rs_recip or rs_lockstep_check
+# The same for a unit that imports rs_pkg and instantiates rs_divider, rs_qdiv, rs_qdiv_bank or rs_recip
 # (and its own submodules, rtl/rs_setup_*.sv).
 set(rs_unit_support "")
-foreach(f rs_draw_pkg.sv rs_recip_pkg.sv rs_stream_reg.sv rs_lockstep_check.sv rs_fifo.sv rs_divider.sv rs_pipe_ctrl.sv rs_recip.sv rs_qdiv.sv rs_setup_box.sv rs_setup_edges.sv rs_setup_planes.sv
+foreach(f rs_draw_pkg.sv rs_recip_pkg.sv rs_stream_reg.sv rs_fifo.sv rs_divider.sv rs_pipe_ctrl.sv rs_recip.sv rs_qdiv.sv rs_qdiv_bank.sv rs_setup_box.sv rs_setup_edges.sv rs_setup_planes.sv
           rs_ram.sv rs_tex_addr.sv rs_tex_mem.sv rs_tex_filter.sv)
   if(EXISTS ${CMAKE_SOURCE_DIR}/rtl/${f})
     list(APPEND rs_unit_support ${CMAKE_SOURCE_DIR}/rtl/${f})
@@ -231,6 +231,12 @@ rs_param_test_files(qdiv_product      rs_qdiv  "${rs_qdiv_files}"
   -GNUM_W=100 -GDEN_W=48 -GQUO_W=40)
 rs_param_test_files(qdiv_recip_limit  rs_qdiv  "${rs_qdiv_files}"  "rs_recip: RECIP_BITS (65) must be 2 to 64"
   -GNUM_W=63 -GDEN_W=48 -GQUO_W=63)
+set(rs_qdiv_bank_files ${rs_qdiv_files} rs_qdiv_bank.sv)
+rs_param_test_files(qdiv_bank_viewport rs_qdiv_bank "${rs_qdiv_bank_files}" ""
+  -GN=3 -GNUM_W=66 -GDEN_W=41 -GQUO_W=25 -GNUMS=4)
+rs_param_test_files(qdiv_bank_one     rs_qdiv_bank "${rs_qdiv_bank_files}" "" -GN=1 -GNUMS=2)
+rs_param_test_files(qdiv_bank_n_0     rs_qdiv_bank "${rs_qdiv_bank_files}" "rs_qdiv_bank: N (0) must be at least 1"
+  -GN=0)
 
 # lint.normal_bits.*: rs_shade elaborates cleanly with every NORMAL_BITS it takes
 # (10 to 16: the package built again from rs_formats.def with that value, every
