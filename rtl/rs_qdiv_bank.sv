@@ -45,55 +45,39 @@ module rs_qdiv_bank #(
   for (genvar d = 0; d < N; d++) begin : g_div
     // Divider 0 carries the user bits; the others one constant bit (no flops
     // of user_t), left unread.
+    localparam int unsigned UserW = d == 0 ? $bits(user_t) : 1;
+    logic [UserW-1:0] user_in, user_out;
     if (d == 0) begin : g_user
-      rs_qdiv #(
-        .NUM_W (NUM_W),
-        .DEN_W (DEN_W),
-        .QUO_W (QUO_W),
-        .user_t(user_t),
-        .NUMS  (NUMS)
-      ) u_div (
-        .clk_i,
-        .rst_ni,
-        .valid_i,
-        .ready_o (in_ready[d]),
-        .num_i   (num_i[d]),
-        .den_i   (den_i[d]),
-        .user_i,
-        .valid_o (out_valid[d]),
-        .ready_i,
-        .quo_o   (quo_o[d]),
-        .rem_o   (rem_o[d]),
-        .ovf_o   (ovf_o[d]),
-        .user_o,
-        .busy_o  (busy[d]),
-        .active_o(active[d])
-      );
+      assign user_in = user_i;
+      assign user_o  = user_t'(user_out);
     end else begin : g_no_user
+      assign user_in = '0;
       logic unused_user;
-      rs_qdiv #(
-        .NUM_W(NUM_W),
-        .DEN_W(DEN_W),
-        .QUO_W(QUO_W),
-        .NUMS (NUMS)
-      ) u_div (
-        .clk_i,
-        .rst_ni,
-        .valid_i,
-        .ready_o (in_ready[d]),
-        .num_i   (num_i[d]),
-        .den_i   (den_i[d]),
-        .user_i  (1'b0),
-        .valid_o (out_valid[d]),
-        .ready_i,
-        .quo_o   (quo_o[d]),
-        .rem_o   (rem_o[d]),
-        .ovf_o   (ovf_o[d]),
-        .user_o  (unused_user),
-        .busy_o  (busy[d]),
-        .active_o(active[d])
-      );
+      assign unused_user = ^user_out;
     end
+    rs_qdiv #(
+      .NUM_W (NUM_W),
+      .DEN_W (DEN_W),
+      .QUO_W (QUO_W),
+      .user_t(logic [UserW-1:0]),
+      .NUMS  (NUMS)
+    ) u_div (
+      .clk_i,
+      .rst_ni,
+      .valid_i,
+      .ready_o (in_ready[d]),
+      .num_i   (num_i[d]),
+      .den_i   (den_i[d]),
+      .user_i  (user_in),
+      .valid_o (out_valid[d]),
+      .ready_i,
+      .quo_o   (quo_o[d]),
+      .rem_o   (rem_o[d]),
+      .ovf_o   (ovf_o[d]),
+      .user_o  (user_out),
+      .busy_o  (busy[d]),
+      .active_o(active[d])
+    );
   end
 
   assign ready_o  = in_ready[0];
