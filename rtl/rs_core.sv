@@ -81,7 +81,10 @@ module rs_core
 
   localparam int unsigned SpanFifoDepth = 4;
 
-  // The render state is registered once here: the units see a register, not a port.
+  // The frame state, registered here for the units on the core clock: they see
+  // a register, not a port. The gated geometry units that read it (the
+  // clipper's no_trivial, setup's box) register their own copy with the beat
+  // they take, in their own clock.
   cfg_t cfg_q;
   always_ff @(posedge clk_i) cfg_q <= cfg_i;
 
@@ -175,11 +178,13 @@ module rs_core
   );
 
   // The frame state the clipper reads (no_trivial), registered in its clock
-  // at every edge, so with the beat the input register takes: its
-  // classification then reads registers of that clock alone, and a simulator
-  // evaluates it only in the clocks the clipper runs.
+  // with the beat the input register takes: its classification then reads
+  // registers of that clock alone, and a simulator evaluates it only in the
+  // clocks the clipper runs.
   logic clip_trivial_q;
-  always_ff @(posedge clip_clk) clip_trivial_q <= !cfg_i.no_trivial;
+  always_ff @(posedge clip_clk) begin
+    if (input_valid && input_ready) clip_trivial_q <= !cfg_i.no_trivial;
+  end
 
   logic wr_stall_q;
   always_ff @(posedge clk_i or negedge rst_ni) begin

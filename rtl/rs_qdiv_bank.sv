@@ -52,8 +52,10 @@ module rs_qdiv_bank #(
       assign user_o  = user_t'(user_out);
     end else begin : g_no_user
       assign user_in = '0;
+      /* verilator tracing_off */
       logic unused_user;
       assign unused_user = ^user_out;
+      /* verilator tracing_on */
     end
     rs_qdiv #(
       .NUM_W (NUM_W),

@@ -29,9 +29,11 @@
 // table, 6 + 2 NUM_ATTRS: 30 in wide; one triangle per 17 clocks; 19,271
 // flop bits): three pipelined exact dividers (rs_qdiv, two dividends each) for
 // the edge walkers and one pipelined reciprocal (rs_recip) for all attribute
-// gradients, whatever the table (26,913 flop bits in the default set); the
-// multipliers and registers of each submodule in its header, the sums in the
-// README.
+// gradients, whatever the table (26,913 flop bits in the six-row default set
+// of then; the output's spill entry adds a setup_tri_t, 3,091 bits in all
+// with the box's frame size and the mark bits, 146,780 in today's 17 rows);
+// the multipliers and registers of each submodule in its header, the sums in
+// the README.
 module rs_setup
   import rs_pkg::*;
   import rs_recip_pkg::*;
@@ -73,7 +75,7 @@ module rs_setup
     logic [FB_DIM_BITS-1:0] x1;
     logic [FB_DIM_BITS-1:0] y0;
     logic [FB_DIM_BITS-1:0] y1;
-    logic                   empty;  // no pixel centre in the viewport: dropped at the join
+    logic                   empty;  // no pixel centre in the viewport: dropped, as a mark in the output
   } side_t;
 
   // ---------------------------------------------------------------------------
@@ -94,16 +96,17 @@ module rs_setup
     if (valid_i && in_adv) in_q <= tri_i;
   end
 
-  // The frame state the box reads (the viewport's size), registered in this
-  // unit's clock: loaded at every edge, so with the triangle the input
-  // register takes (cfg_i is static while triangles flow). The box then reads
-  // registers of this clock alone, and a simulator evaluates it only in the
-  // clocks this unit runs.
+  // The frame state the box reads (the viewport's size), registered with the
+  // triangle the input register takes (cfg_i is static while triangles
+  // flow). The box then reads registers of this clock alone, and a simulator
+  // evaluates it only in the clocks this unit runs.
   logic [FB_DIM_BITS:0] box_w_q, box_h_q;
   cfg_t                 box_cfg;
   always_ff @(posedge clk_i) begin
-    box_w_q <= cfg_i.fb_w;
-    box_h_q <= cfg_i.fb_h;
+    if (valid_i && in_adv) begin
+      box_w_q <= cfg_i.fb_w;
+      box_h_q <= cfg_i.fb_h;
+    end
   end
   always_comb begin
     box_cfg      = '0;
@@ -256,9 +259,10 @@ module rs_setup
   // Nothing changes at the edge without: the input register taking or emptying, a
   // beat moving in the edges or the planes (a triangle kept or dropped at the join
   // is one leaving both), the head of the output leaving (a drop always does;
-  // the spill entry moves up only then). While the spill entry is full and a
-  // kept triangle at the head waits, none of these holds: the enable of the
-  // unit's clock gate (rs_core), which then stops a stalled setup too.
+  // the spill entry moves up only then). While every triangle here waits on the
+  // output (the spill entry full, a kept triangle at the head, no stage above
+  // with a bubble to move into), none of these holds: the enable of the unit's
+  // clock gate (rs_core), which then stops a stalled setup too.
   assign active_o = in_adv && (valid_i || in_valid_q) || edges_active || planes_active
                  || out_valid_q && ready_i || out_drop_q;
 

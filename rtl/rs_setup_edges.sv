@@ -89,13 +89,13 @@ module rs_setup_edges
   logic [2:0][1:0][NUM_W-1:0]  num_q;     // edge e: U0, B
   logic [2:0][DEN_W-1:0]       den_q;     // edge e: |A| (1 for a horizontal edge)
   meta_t                       meta_q, div_meta;
-  logic                        div_ready;
+  logic                        div_in_ready;  // the dividers take an operand set
   logic [2:0][1:0][QUO_W:0]    div_quo;
   logic [2:0][1:0][DEN_W-1:0]  div_rem;
   logic [2:0][1:0]             div_ovf;
   logic                        div_busy, div_active;
 
-  assign op_adv = !op_valid_q || div_ready;
+  assign op_adv = !op_valid_q || div_in_ready;
   assign take   = valid_i && op_adv;
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -145,7 +145,7 @@ module rs_setup_edges
     .clk_i,
     .rst_ni,
     .valid_i (op_valid_q),
-    .ready_o (div_ready),
+    .ready_o (div_in_ready),
     .num_i   (num_q),
     .den_i   (den_q),
     .user_i  (meta_q),

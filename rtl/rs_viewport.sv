@@ -152,7 +152,7 @@ module rs_viewport
 
   logic                                op_valid_q;  // the operand stage holds a triangle
   logic [2:0][DivPerVtx-1:0][NUM_W-1:0] num_q;       // vertex i: its four dividends
-  logic [2:0][DEN_W-1:0]                den_q;       // 2 w of vertex i, for its four dividers
+  logic [2:0][DEN_W-1:0]                den_q;       // 2 w of vertex i, the divisor of its four dividends
   side_t                               side_q, div_side;
   logic                                div_in_ready;  // the dividers take an operand set
   logic                                div_out_valid;
