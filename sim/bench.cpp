@@ -265,42 +265,49 @@ int bench_main(int argc, char** argv) {
       "waited on the clipping engine). [accept] is no longer bound by triangle setup (17 clocks a triangle\n"
       "before it was pipelined), [reject] by the input (one a clock); [near] crosses one plane and leaves two\n"
       "triangles, and the engine's clocks bound it.\n");
-  // The sphere with only depth enabled against every attribute: the fastest of a few draws each.
-  std::printf("\nattributes (sphere, the fastest of 3 draws each)\n%-12s %6s %9s %9s %10s %12s\n", "attributes", "rows",
-              "fragments", "cycles", "draw Mc/s", "model Mfrag/s");
-  double all_mcs = 0.0;
-  for (const bool only_z : {false, true}) {
-    rs::ClipStream s = rs::build_scene("sphere", width, height);
-    if (only_z) s.first_state().attrs = {"depth"};
-    const rs::fmt::cfg_t cfg = rs::make_cfg(s);
-    const auto beats = rs::to_hardware(s, cfg);
-    double best_draw = 1e30, best_model = 1e30;
-    uint64_t cycles = 0, frags = 0;
-    for (int k = 0; k < 3; ++k) {
-      rs::CoreSim sim(cfg);
-      sim.clear();
-      auto t0 = Clock::now();
-      cycles = sim.draw(beats);
-      best_draw = std::min(best_draw, since(t0));
-      rs::ModelCore model(cfg);
-      model.clear();
-      t0 = Clock::now();
-      for (const auto& b : beats) model.draw(b);
-      best_model = std::min(best_model, since(t0));
-      frags = model.counts().fragments;
+  // Every row of the attribute table enabled against depth alone, on the sphere and on fill: the
+  // fastest of a few draws each. (The scenes' own draws enable depth and colour.)
+  std::printf("\nattributes (the fastest of 3 draws each)\n%-8s %-12s %6s %9s %9s %10s %12s\n", "scene",
+              "attributes", "rows", "fragments", "cycles", "draw Mc/s", "model Mfrag/s");
+  for (const char* scene : {"sphere", "fill"}) {
+    double all_mcs = 0.0, all_model = 0.0;
+    for (const bool only_z : {false, true}) {
+      rs::ClipStream s = rs::build_scene(scene, width, height);
+      if (only_z) s.first_state().attrs = {"depth"};
+      else        s.first_state().attrs.clear();  // every row
+      const rs::fmt::cfg_t cfg = rs::make_cfg(s);
+      const auto beats = rs::to_hardware(s, cfg);
+      double best_draw = 1e30, best_model = 1e30;
+      uint64_t cycles = 0, frags = 0;
+      for (int k = 0; k < 3; ++k) {
+        rs::CoreSim sim(cfg);
+        sim.clear();
+        auto t0 = Clock::now();
+        cycles = sim.draw(beats);
+        best_draw = std::min(best_draw, since(t0));
+        rs::ModelCore model(cfg);
+        model.clear();
+        t0 = Clock::now();
+        for (const auto& b : beats) model.draw(b);
+        best_model = std::min(best_model, since(t0));
+        frags = model.counts().fragments;
+      }
+      const double mcs = double(cycles) / best_draw / 1e6;
+      const double mfs = double(frags) / best_model / 1e6;
+      if (!only_z) all_mcs = mcs, all_model = mfs;
+      const int rows = int(__builtin_popcountll(rs::attr_rows(s.first_state())));
+      char ratio[64] = "";
+      if (only_z) std::snprintf(ratio, sizeof ratio, "   (RTL %.2fx, model %.2fx)", mcs / all_mcs, mfs / all_model);
+      std::printf("%-8s %-12s %6d %9llu %9llu %10.2f %12.2f%s\n", scene, only_z ? "depth only" : "all", rows,
+                  (unsigned long long)frags, (unsigned long long)cycles, mcs, mfs, ratio);
+      out.push_back({{"attributes_stream", only_z ? "depth only" : "all"},
+                     {"scene", scene},
+                     {"rows", rows},
+                     {"fragments", frags},
+                     {"cycles", cycles},
+                     {"draw_cycles_per_second", mcs * 1e6},
+                     {"model_fragments_per_second", mfs}});
     }
-    const double mcs = double(cycles) / best_draw / 1e6;
-    if (!only_z) all_mcs = mcs;
-    const int rows = only_z ? int(__builtin_popcountll(rs::attr_rows(s.first_state()))) : int(rs::fmt::NUM_ATTRS);
-    std::printf("%-12s %6d %9llu %9llu %10.2f %12.2f%s\n", only_z ? "depth only" : "all", rows,
-                (unsigned long long)frags, (unsigned long long)cycles, mcs, double(frags) / best_model / 1e6,
-                only_z && all_mcs > 0 ? ("   (" + std::to_string(mcs / all_mcs).substr(0, 4) + "x)").c_str() : "");
-    out.push_back({{"attributes_stream", only_z ? "depth only" : "all"},
-                   {"rows", rows},
-                   {"fragments", frags},
-                   {"cycles", cycles},
-                   {"draw_cycles_per_second", mcs * 1e6},
-                   {"model_fragments_per_second", double(frags) / best_model}});
   }
   if (!json_path.empty()) {
     std::ofstream f(json_path);
