@@ -69,6 +69,10 @@ nlohmann::json clip_json(const rs::CoreCounts& c, const rs::ClipTiming& t) {
           {"input_wait_cycles_on_clipper", t.input_waits_engine}};
 }
 
+// The run of input triangles of the bound per window ("win bound"): the
+// sphere's ring at 256 x 128, and far more than the pipeline buffers.
+constexpr uint64_t kWindow = 512;
+
 }  // namespace
 
 int bench_main(int argc, char** argv) {
@@ -105,8 +109,9 @@ int bench_main(int argc, char** argv) {
   };
   std::vector<UnitRow> unit_rows;
   std::printf("rastersim bench, %dx%d (RTL without the checker; model alone)\n\n", width, height);
-  std::printf("%-14s %6s %9s %7s %9s %9s %8s %8s %10s %10s %10s %12s\n", "scene", "tris", "fragments", "rows",
-              "bound", "cycles", "cyc/frag", "cyc/bnd", "clear cyc", "draw Mc/s", "sim Mc/s", "model Mfrag/s");
+  std::printf("%-14s %6s %9s %7s %9s %9s %9s %8s %8s %8s %10s %10s %10s %12s\n", "scene", "tris", "fragments",
+              "rows", "bound", "win bound", "cycles", "cyc/frag", "cyc/bnd", "cyc/win", "clear cyc", "draw Mc/s",
+              "sim Mc/s", "model Mfrag/s");
   for (const std::string& name : scenes) {
     rs::ClipStream s;
     try {
@@ -122,9 +127,22 @@ int bench_main(int argc, char** argv) {
     rs::ModelCore model(cfg);
     if (!tex.writes.empty()) model.load_textures(tex);
     model.clear();
+    // The bound per window: the input cut into runs of kWindow triangles, each
+    // run's max(triangles, rows, fragments) summed (the model draws a beat
+    // whole, so its counts after each beat give that triangle's rows and
+    // fragments, its clipped pieces' included).
+    uint64_t window_bound = 0, w_tris = 0, w_rows = 0, w_frags = 0;
+    const auto close_window = [&] {
+      window_bound += std::max({w_tris, model.counts().rows - w_rows, model.counts().fragments - w_frags});
+      w_tris = 0, w_rows = model.counts().rows, w_frags = model.counts().fragments;
+    };
     auto t0 = Clock::now();
-    for (const auto& t : tris) model.draw(t);
+    for (const auto& t : tris) {
+      model.draw(t);
+      if (t.kind == rs::fmt::beat_kind_e::BeatPrim && ++w_tris == kWindow) close_window();
+    }
     const double model_s = since(t0);
+    close_window();
     const rs::CoreCounts& mc = model.counts();
 
     rs::CoreSim sim(cfg);
@@ -143,14 +161,15 @@ int bench_main(int argc, char** argv) {
     const uint64_t bound = std::max({mc.fragments, mc.rows, mc.triangles_in});
     const double cpf = mc.fragments ? double(cycles) / double(mc.fragments) : 0.0;
     const double cpb = bound ? double(cycles) / double(bound) : 0.0;
+    const double cpw = window_bound ? double(cycles) / double(window_bound) : 0.0;
     const double dcs = double(cycles) / draw_s / 1e6;        // the draw alone
     const double mcs = double(cycles + clear) / sim_s / 1e6;  // clear and draw
     const double mfs = double(mc.fragments) / model_s / 1e6;
     clip_rows.push_back({name, sim.counts(), sim.clip_timing(), cycles});
-    std::printf("%-14s %6llu %9llu %7llu %9llu %9llu %8.4f %8.4f %10llu %10.2f %10.2f %12.2f\n", name.c_str(),
-                (unsigned long long)mc.triangles_in, (unsigned long long)mc.fragments, (unsigned long long)mc.rows,
-                (unsigned long long)bound, (unsigned long long)cycles, cpf, cpb, (unsigned long long)clear, dcs, mcs,
-                mfs);
+    std::printf("%-14s %6llu %9llu %7llu %9llu %9llu %9llu %8.4f %8.4f %8.4f %10llu %10.2f %10.2f %12.2f\n",
+                name.c_str(), (unsigned long long)mc.triangles_in, (unsigned long long)mc.fragments,
+                (unsigned long long)mc.rows, (unsigned long long)bound, (unsigned long long)window_bound,
+                (unsigned long long)cycles, cpf, cpb, cpw, (unsigned long long)clear, dcs, mcs, mfs);
     out.push_back({{"scene", name},
                    {"width", width},
                    {"height", height},
@@ -160,6 +179,8 @@ int bench_main(int argc, char** argv) {
                    {"rows", mc.rows},
                    {"spans", mc.spans},
                    {"structural_bound_cycles", bound},
+                   {"window_bound_cycles", window_bound},
+                   {"window_triangles", kWindow},
                    {"cycles", cycles},
                    {"clear_cycles", clear},
                    {"cycles_per_fragment", cpf},
@@ -183,7 +204,10 @@ int bench_main(int argc, char** argv) {
       "bound = max(fragments, rows, triangles). Goal: at most 1.02 cycles per fragment on large triangles (fill);\n"
       "the geometry front end (viewport, cull, setup) takes one triangle a clock: subpixel is bound by its input;\n"
       "sphere:256x128 by the rows and fragments of each ring's front faces (the span generator's row a clock,\n"
-      "the fragment units' fragment a clock), which no whole-stream bound sees.\n");
+      "the fragment units' fragment a clock), which no whole-stream bound sees. win bound: the input cut into\n"
+      "runs of %llu triangles (the sphere's ring at 256x128), max(triangles, rows, fragments) of each run summed:\n"
+      "work moves between runs only as far as the pipeline buffers it, a few triangles and spans.\n",
+      (unsigned long long)kWindow);
 
   // n as a share of a row's draw cycles.
   const auto share = [](uint64_t n, const UnitRow& r) {

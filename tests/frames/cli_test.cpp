@@ -439,6 +439,43 @@ TEST_F(FramesCli, TexturedSceneStats) {
 // The transparency scene's stats: the pane draws blend (their factors, the
 // unit, every passed fragment blended), the opaque ones read no destination,
 // RTL and model count the same, and the interlock's clocks are reported.
+// rastersim bench writes its figures: per scene the cycles against the
+// whole-stream bound and the bound per window (a sum of the windows' maxima,
+// never below the whole stream's, nor above the cycles an in-order core
+// takes), and the attributes table with every row against depth alone.
+TEST_F(FramesCli, BenchFigures) {
+  const fs::path j = work / "bench.json";
+  const Cmd r = rastersim("bench --scenes sphere sphere:64x32 --json " + q(j.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("win bound"), std::string::npos) << r.out;
+  const json b = read_json(j);
+  std::map<std::string, json> scenes;
+  std::vector<json> attrs;
+  for (const json& e : b) {
+    if (e.contains("scene") && e.contains("structural_bound_cycles")) scenes[e.at("scene")] = e;
+    if (e.contains("attributes_stream")) attrs.push_back(e);
+  }
+  ASSERT_EQ(scenes.size(), 2u) << b.dump(1);
+  for (const auto& [name, e] : scenes) {
+    SCOPED_TRACE(name);
+    const uint64_t bound = e.at("structural_bound_cycles"), win = e.at("window_bound_cycles"), cycles = e.at("cycles");
+    EXPECT_EQ(bound, std::max({e.at("fragments").get<uint64_t>(), e.at("rows").get<uint64_t>(),
+                               e.at("triangles").get<uint64_t>()}));
+    EXPECT_GE(win, bound);
+    EXPECT_LE(win, cycles);
+  }
+  // The 64 x 32 sphere's rings bring more fragments than triangles near the
+  // equator and fewer near the poles: its windows' bound is above the whole stream's.
+  EXPECT_GT(scenes.at("sphere:64x32").at("window_bound_cycles").get<uint64_t>(),
+            scenes.at("sphere:64x32").at("structural_bound_cycles").get<uint64_t>());
+  ASSERT_EQ(attrs.size(), 4u) << "sphere and fill, all rows and depth alone";
+  for (const json& e : attrs) {
+    const bool all = e.at("attributes_stream") == "all";
+    EXPECT_EQ(e.at("rows"), all ? int(fmt::NUM_ATTRS) : 1) << e.dump();
+    EXPECT_GT(e.at("cycles").get<uint64_t>(), 0u);
+  }
+}
+
 // What the host left out, in stats.json: an object behind the eye (never
 // sent, its texture not loaded) and a texture no object names; the texture
 // load then writes only the one texture used.
