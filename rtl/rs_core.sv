@@ -266,23 +266,11 @@ module rs_core
     .row_o  (ev_span_row_o), .busy_o(span_busy)
   );
 
-  // The span FIFO's clock runs in the clocks a beat goes in or comes out
-  // (twice a span; on fill at 640 x 480 less than one clock in a hundred):
-  // its read port, the span beat at the interpolator's input (1844 bits in
-  // the default attribute set), is then re-read by a simulator only when it
-  // can have changed. With the enable low nothing is pushed or popped, so
-  // no flop of the FIFO would change.
-  logic fifo_clk, fifo_en;
-  assign fifo_en = span_valid && span_ready || fifo_valid && fifo_ready;
-  rs_clock_gate u_fifo_cg (
-    .clk_i, .rst_ni, .en_i(fifo_en), .clk_o(fifo_clk)
-  );
-
   rs_fifo #(
     .data_t(span_beat_t),
     .DEPTH (SpanFifoDepth)
   ) u_span_fifo (
-    .clk_i(fifo_clk), .rst_ni,
+    .clk_i, .rst_ni,
     .valid_i(span_valid), .ready_o(span_ready), .data_i(span_beat),
     .valid_o(fifo_valid), .ready_i(fifo_ready), .data_o(fifo_beat),
     .empty_o(fifo_empty)

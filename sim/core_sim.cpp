@@ -550,7 +550,6 @@ CoreSim::UnitClocks CoreSim::unit_clocks() const {
   const auto& r = *top_->rootp;  // the gates' counters, public by name (rs_clock_gate)
   return {{r.rs_core__DOT__u_clip_cg__DOT__edges_q, r.rs_core__DOT__u_vp_cg__DOT__edges_q,
            r.rs_core__DOT__u_cull_cg__DOT__edges_q, r.rs_core__DOT__u_setup_cg__DOT__edges_q,
-           r.rs_core__DOT__u_fifo_cg__DOT__edges_q,
            r.rs_core__DOT__u_texture__DOT__u_pipe_cg__DOT__edges_q,
            r.rs_core__DOT__u_shading__DOT__u_shade_cg__DOT__edges_q,
            r.rs_core__DOT__u_rop__DOT__u_blend_cg__DOT__edges_q}};

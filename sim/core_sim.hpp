@@ -113,9 +113,9 @@ class CoreSim {
   // work, so a draw that does not texture, shade per pixel or blend leaves
   // those units' counts as they were. Subtract two readings for a draw's own.
   struct UnitClocks {
-    static constexpr int N = 8;
+    static constexpr int N = 7;
     static constexpr std::array<const char*, N> NAMES = {"clipper", "viewport", "cull",  "setup",
-                                                         "span_fifo", "texture", "shade", "blend"};
+                                                         "texture", "shade",    "blend"};
     std::array<uint64_t, N> edges{};  // in NAMES' order
     UnitClocks operator-(const UnitClocks& o) const;
   };

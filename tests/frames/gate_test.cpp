@@ -9,11 +9,10 @@
 namespace rs::test {
 namespace {
 
-enum class Unit { Clipper, Viewport, Cull, Setup, SpanFifo, Texture, Shade, Blend };  // CoreSim::UnitClocks::NAMES
+enum class Unit { Clipper, Viewport, Cull, Setup, Texture, Shade, Blend };  // CoreSim::UnitClocks::NAMES
 
 struct Counted {
   CoreSim::UnitClocks clocks;  // over the clear and the draw
-  CoreSim::TapCounts taps;     // the same clocks
   uint64_t cycles = 0;         // the same clocks
   Result rtl;
 };
@@ -22,7 +21,6 @@ Counted run_counting(const Input& in) {
   CoreSim sim(in.cfg);
   if (!in.tex.writes.empty()) sim.load_textures(in.tex);
   const CoreSim::UnitClocks before = sim.unit_clocks();
-  const CoreSim::TapCounts taps_before = sim.tap_counts();
   Counted r;
   r.rtl.clear_cycles = sim.clear();
   StageChecker checker(in.cfg, [&sim] { return sim.cycle(); });
@@ -31,7 +29,6 @@ Counted run_counting(const Input& in) {
   checker.finish();
   r.rtl.frame = sim.frame();
   r.clocks = sim.unit_clocks() - before;
-  r.taps = sim.tap_counts() - taps_before;
   r.cycles = r.rtl.clear_cycles + r.rtl.cycles;
   return r;
 }
@@ -72,26 +69,6 @@ TEST(GatedClocks, AStalledFrontEndIsStoppedToo) {
   EXPECT_LE(edges(r, Unit::Cull), (kCullLatency + 1) * (n + tokens));
   EXPECT_LE(edges(r, Unit::Setup), (kSetupLatency + 1) * n + 2 * tokens);
   EXPECT_GT(r.rtl.cycles, 100 * (kSetupLatency + 1) * n) << "fill's draw is long against these bounds";
-}
-
-// The span FIFO is clocked only in the clocks a beat goes in or comes out:
-// at least one edge per beat in, at most one per beat on each side (both
-// sides in one edge when they coincide). On fill at 160 x 120 (four layers
-// of 76,800 fragments in about 950 spans of some 80 pixels) that is one
-// clock in 40; the sphere's short spans keep it busier, within the bound.
-TEST(GatedClocks, TheSpanFifoIsClockedPerBeat) {
-  for (const char* scene : {"fill", "sphere"}) {
-    SCOPED_TRACE(scene);
-    const Input in = scene_input(scene, 160, 120);
-    const Counted r = run_counting(in);
-    expect_same_frame(run_model(in).frame, r.rtl.frame);
-    const uint64_t in_beats = r.taps.moved[size_t(fmt::Tap::span)], out_beats = r.taps.moved[size_t(fmt::Tap::fifo)];
-    EXPECT_EQ(in_beats, out_beats);
-    EXPECT_GT(in_beats, 0u);
-    EXPECT_GE(edges(r, Unit::SpanFifo), in_beats) << "a beat went in without a clock edge";
-    EXPECT_LE(edges(r, Unit::SpanFifo), in_beats + out_beats);
-    if (std::string(scene) == "fill") EXPECT_LT(edges(r, Unit::SpanFifo) * 20, r.rtl.cycles);
-  }
 }
 
 TEST(GatedClocks, TheUnitsADrawUsesAreClocked) {
