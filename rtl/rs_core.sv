@@ -148,9 +148,9 @@ module rs_core
   // nothing to do is still, and so is one whose every triangle waits behind
   // the span generator. The input register and the clipper share one: the
   // clipper's classification reads the register's beat.
-  // Their enables (clip_en, vp_en, setup_en) also tell the stream checks of
-  // the beats made of those units' registers when to compare (rs_stream_check's
-  // src_en_i).
+  // Their enables (clip_en, vp_en, setup_en, and rs_cull's cull_en below)
+  // also tell the stream checks of the beats made of those units' registers
+  // when to compare (rs_stream_check's src_en_i).
   logic clip_clk, vp_clk, setup_clk;
   logic clip_en, vp_en, setup_en;
   assign clip_en = input_ready && (input_valid || clip_in_valid) || clip_active;

@@ -2,16 +2,17 @@
 //
 // For each scene: cycles per frame from the RTL next to the structural bound
 // max(fragments, rows, triangles) — a fragment, a scanline of a bounding box
-// or a triangle each take at least a clock somewhere — the simulation speed
+// or a triangle each take at least a clock somewhere — and to the same bound
+// summed over runs of kWindow input triangles, the simulation speed
 // of the verilated core (the draw alone, timed apart from the clear before
 // it, and clear and draw together), and the model's speed. Then what the clipper costs:
 // on every scene and on four streams of one kind of triangle each (all
 // trivially accepted, all trivially rejected, all crossing the near plane,
 // all with a vertex beyond the corner of three planes), cycles per triangle
 // in the clipping engine and the clocks the input waited on it. Last, a draw
-// that uses only depth against one that uses every attribute of the table
-// (the sphere): the same cycles, simulated faster (disabled rows are neither
-// loaded nor stepped, in the RTL and the model).
+// that uses only depth against one that uses every row of the attribute
+// table (the sphere and fill): the same cycles, simulated faster (disabled
+// rows are neither loaded nor stepped, in the RTL and the model).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -194,7 +195,7 @@ int bench_main(int argc, char** argv) {
                    {"clipper", clip_json(clip_rows.back().c, clip_rows.back().t)}});
   }
   for (const auto& e : out)
-    if (e["scene"] == "snakes")
+    if (e.contains("scene") && e["scene"] == "snakes")
       std::printf("\nsnakes (the lecture's homework, one frame at t = 0): RTL %.3f s a frame (clear and draw; goal at most "
                   "1 s), %.4f cycles per bound (goal at most 1.10), the model %.3f s\n",
                   e["clear_seconds"].get<double>() + e["draw_seconds"].get<double>(), e["cycles_per_bound"].get<double>(),
@@ -325,12 +326,12 @@ int bench_main(int argc, char** argv) {
       std::printf("%-8s %-12s %6d %9llu %9llu %10.2f %12.2f%s\n", scene, only_z ? "depth only" : "all", rows,
                   (unsigned long long)frags, (unsigned long long)cycles, mcs, mfs, ratio);
       out.push_back({{"attributes_stream", only_z ? "depth only" : "all"},
-                     {"scene", scene},
+                     {"attributes_scene", scene},
                      {"rows", rows},
                      {"fragments", frags},
                      {"cycles", cycles},
                      {"draw_cycles_per_second", mcs * 1e6},
-                     {"model_fragments_per_second", mfs}});
+                     {"model_fragments_per_second", mfs * 1e6}});
     }
   }
   if (!json_path.empty()) {

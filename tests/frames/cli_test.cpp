@@ -436,13 +436,13 @@ TEST_F(FramesCli, TexturedSceneStats) {
   EXPECT_LE(busy, st["cycles"].get<uint64_t>());
 }
 
-// The transparency scene's stats: the pane draws blend (their factors, the
-// unit, every passed fragment blended), the opaque ones read no destination,
-// RTL and model count the same, and the interlock's clocks are reported.
 // rastersim bench writes its figures: per scene the cycles against the
 // whole-stream bound and the bound per window (a sum of the windows' maxima,
-// never below the whole stream's, nor above the cycles an in-order core
-// takes), and the attributes table with every row against depth alone.
+// never below the whole stream's; the cycles exceed it unless the pipeline's
+// few buffered triangles and spans carry work across windows), and the
+// attributes table with every row against depth alone, like with like: the
+// same fragments and cycles. The 256-triangle sphere is one window (its two
+// bounds agree); the 64 x 32 sphere has eight.
 TEST_F(FramesCli, BenchFigures) {
   const fs::path j = work / "bench.json";
   const Cmd r = rastersim("bench --scenes sphere sphere:64x32 --json " + q(j.string()));
@@ -450,10 +450,10 @@ TEST_F(FramesCli, BenchFigures) {
   EXPECT_NE(r.out.find("win bound"), std::string::npos) << r.out;
   const json b = read_json(j);
   std::map<std::string, json> scenes;
-  std::vector<json> attrs;
+  std::map<std::pair<std::string, std::string>, json> attrs;  // (scene, "all" or "depth only")
   for (const json& e : b) {
-    if (e.contains("scene") && e.contains("structural_bound_cycles")) scenes[e.at("scene")] = e;
-    if (e.contains("attributes_stream")) attrs.push_back(e);
+    if (e.contains("structural_bound_cycles")) scenes[e.at("scene")] = e;
+    if (e.contains("attributes_stream")) attrs[{e.at("attributes_scene"), e.at("attributes_stream")}] = e;
   }
   ASSERT_EQ(scenes.size(), 2u) << b.dump(1);
   for (const auto& [name, e] : scenes) {
@@ -463,16 +463,23 @@ TEST_F(FramesCli, BenchFigures) {
                                e.at("triangles").get<uint64_t>()}));
     EXPECT_GE(win, bound);
     EXPECT_LE(win, cycles);
+    EXPECT_GT(e.at("model_fragments_per_second").get<double>(), 1e3);
   }
-  // The 64 x 32 sphere's rings bring more fragments than triangles near the
-  // equator and fewer near the poles: its windows' bound is above the whole stream's.
+  EXPECT_EQ(scenes.at("sphere").at("window_bound_cycles"), scenes.at("sphere").at("structural_bound_cycles"));
+  // Some of the 64 x 32 sphere's windows are bound by other work than the
+  // stream as a whole: its windows' bound is above the whole stream's.
   EXPECT_GT(scenes.at("sphere:64x32").at("window_bound_cycles").get<uint64_t>(),
             scenes.at("sphere:64x32").at("structural_bound_cycles").get<uint64_t>());
   ASSERT_EQ(attrs.size(), 4u) << "sphere and fill, all rows and depth alone";
-  for (const json& e : attrs) {
-    const bool all = e.at("attributes_stream") == "all";
-    EXPECT_EQ(e.at("rows"), all ? int(fmt::NUM_ATTRS) : 1) << e.dump();
-    EXPECT_GT(e.at("cycles").get<uint64_t>(), 0u);
+  for (const char* scene : {"sphere", "fill"}) {
+    SCOPED_TRACE(scene);
+    const json &all = attrs.at({scene, "all"}), &z = attrs.at({scene, "depth only"});
+    EXPECT_EQ(all.at("rows"), int(fmt::NUM_ATTRS));
+    EXPECT_EQ(z.at("rows"), 1);
+    EXPECT_GT(all.at("fragments").get<uint64_t>(), 0u);
+    EXPECT_EQ(all.at("fragments"), z.at("fragments"));
+    EXPECT_EQ(all.at("cycles"), z.at("cycles")) << "disabled rows cost no cycle";
+    EXPECT_GT(z.at("model_fragments_per_second").get<double>(), 1e3);
   }
 }
 
@@ -510,6 +517,9 @@ TEST_F(FramesCli, LeftOutInStats) {
   EXPECT_EQ(st.at("triangles_in"), 10 * 5 * 2);
 }
 
+// The transparency scene's stats: the pane draws blend (their factors, the
+// unit, every passed fragment blended), the opaque ones read no destination,
+// RTL and model count the same, and the interlock's clocks are reported.
 TEST_F(FramesCli, TransparencySceneStats) {
   const Cmd r = rastersim("render --scene transparency --size 160x120 --engine both --quiet --out " + q(out.string()));
   ASSERT_EQ(r.code, 0) << r.out;
