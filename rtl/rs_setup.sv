@@ -100,8 +100,9 @@ module rs_setup
   // triangle the input register takes (cfg_i is static while triangles
   // flow). The box then reads registers of this clock alone, and a simulator
   // evaluates it only in the clocks this unit runs.
-  logic [FB_DIM_BITS:0] box_w_q, box_h_q;
-  cfg_t                 box_cfg;
+  logic [$bits(cfg_i.fb_w)-1:0] box_w_q;  // cfg_t's widths (rs_formats.def), not restated
+  logic [$bits(cfg_i.fb_h)-1:0] box_h_q;
+  cfg_t                         box_cfg;
   always_ff @(posedge clk_i) begin
     if (valid_i && in_adv) begin
       box_w_q <= cfg_i.fb_w;
