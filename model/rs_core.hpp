@@ -4,9 +4,11 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "host/clip_stream.hpp"
@@ -156,8 +158,26 @@ class ModelCore {
   void load_textures(const host::TexPacking& p);
   // Runs one beat through every unit: a triangle, or a state token, which
   // each unit latches (the draw state of what follows) and passes on; beats
-  // go to sink if given.
-  void draw(const fmt::clip_beat_t& beat, StageSink* sink = nullptr);
+  // go to sink if given. take() and then step() until it returns false.
+  void draw(const fmt::clip_beat_t& beat, StageSink* sink = nullptr) {
+    take(beat, sink);
+    while (step(sink)) {}
+  }
+  // The front end alone, for a checker that holds no more of the model's
+  // beats than the RTL has in flight: the beat through rs_clipper, rs_viewport,
+  // rs_cull, rs_setup and rs_span (its beats on the taps input to fifo go to
+  // sink now); its spans, or a token, wait in order for step(). A triangle's
+  // spans are at most one a row; its fragments, up to one a pixel, are made
+  // only by step().
+  void take(const fmt::clip_beat_t& beat, StageSink* sink = nullptr);
+  // The back end: the oldest waiting span through rs_interp, rs_texture,
+  // rs_shading, rs_depth, rs_rop and rs_color_write, its fragments' beats on
+  // the taps interp to color to sink (or the oldest waiting token onto those
+  // taps). False if nothing waits. The frame and the counts are whole once
+  // nothing waits.
+  bool step(StageSink* sink = nullptr);
+  // Spans and tokens taken but not yet stepped.
+  size_t waiting() const { return back_.size(); }
   // A triangle alone, in the draw state of the last token.
   void draw(const fmt::clip_tri_t& tri, StageSink* sink = nullptr) { draw(fmt::clip_beat_t::from_prim(tri), sink); }
   const fmt::draw_state_t& state() const { return state_; }
@@ -166,10 +186,16 @@ class ModelCore {
   const FrameBuffer& fb() const { return fb_; }
 
  private:
-  void draw_clipped(const fmt::clip_tri_t& tri, StageSink* sink, DrawCounts& d);
+  void draw_clipped(const fmt::clip_tri_t& tri, StageSink* sink);
+  void step_span(const fmt::span_t& s, StageSink* sink);
 
   fmt::cfg_t cfg_;
-  fmt::draw_state_t state_ = draw_state_reset();  // every unit's, in a model that passes tokens at once
+  // The front end's draw state (the units up to rs_span) and the back end's
+  // (rs_interp on): a token reaches the back end when step() takes it.
+  fmt::draw_state_t state_ = draw_state_reset();
+  fmt::draw_state_t back_state_ = draw_state_reset();
+  // What waits between rs_span and rs_interp, in stream order: a span, or a token.
+  std::deque<std::variant<fmt::span_t, fmt::draw_state_t>> back_;
   DrawTracker tracker_;
   FrameBuffer fb_;
   FrameMonitor mon_;

@@ -33,5 +33,6 @@ target_compile_options(rs_report PRIVATE -Wno-unused-parameter)
 
 add_executable(rastersim ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/animate.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/bench.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench_memory.cpp)
 target_link_libraries(rastersim PRIVATE rs_report rs_vcore rs_output rs_host CLI11::CLI11 Threads::Threads)

@@ -12,7 +12,9 @@
 // in the clipping engine and the clocks the input waited on it. Last, a draw
 // that uses only depth against one that uses every row of the attribute
 // table (the sphere and fill): the same cycles, simulated faster (disabled
-// rows are neither loaded nor stepped, in the RTL and the model).
+// rows are neither loaded nor stepped, in the RTL and the model). And the
+// peak memory of a render of one full-screen triangle per engine
+// (bench_memory.hpp).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -24,6 +26,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_memory.hpp"
 #include "core_sim.hpp"
 #include "host/scenes.hpp"
 
@@ -87,6 +90,10 @@ int bench_main(int argc, char** argv) {
   app.add_option("--scenes", scenes, "scenes to measure");
   app.add_option("--width", width)->check(CLI::Range(1, 4096));
   app.add_option("--height", height)->check(CLI::Range(1, 4096));
+  int memory_size = 4096;
+  app.add_option("--memory-size", memory_size,
+                 "the memory figures' viewport: one triangle over SIZE x SIZE per engine (0: none)")
+      ->check(CLI::Range(0, 4096));
   // argv[1] is "bench".
   try {
     app.parse(argc - 1, argv + 1);
@@ -334,6 +341,7 @@ int bench_main(int argc, char** argv) {
                      {"model_fragments_per_second", mfs * 1e6}});
     }
   }
+  if (memory_size > 0 && rs::bench_memory(memory_size, out) != 0) return 1;
   if (!json_path.empty()) {
     std::ofstream f(json_path);
     f << out.dump(2) << "\n";

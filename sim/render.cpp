@@ -12,6 +12,8 @@
 #include <optional>
 #include <set>
 
+#include <sys/resource.h>
+
 #include <nlohmann/json.hpp>
 
 #include "host/scene_file.hpp"
@@ -136,6 +138,13 @@ nlohmann::json left_out_json(const ClipStream& s) {
 }
 
 namespace {
+
+// The process's peak resident memory so far (Linux's ru_maxrss, in KiB).
+uint64_t peak_rss_bytes() {
+  struct rusage ru {};
+  ::getrusage(RUSAGE_SELF, &ru);
+  return uint64_t(ru.ru_maxrss) * 1024;
+}
 
 void write_frame(OutputDir& out, const Frame& f) {
   write_color_png(out.path("color.png"), f);
@@ -327,8 +336,14 @@ int run_render(const RenderOptions& opt) {
     const bool use_rtl = opt.engine != "model";
 
     // ---- Model
+    // Its own run, for its speed, its counts (the RTL's progress counts up to
+    // its fragments) and the triangle at the screen's centre. With the RTL
+    // beside it, only those are kept (its frame buffer is freed before the
+    // RTL starts): the frame compared with the RTL's is the checker's model's,
+    // the same model on the same stream.
     Frame model_frame;
     CoreCounts model_counts;
+    uint32_t centre_id = 0;  // k + 1 where triangle k of the stream is visible at the centre pixel
     if (use_model) {
       const auto t0 = Clock::now();
       ModelCore model(cfg);
@@ -338,9 +353,11 @@ int run_render(const RenderOptions& opt) {
         throw_if_interrupted();
         model.draw(t);
       }
-      model_frame = model.frame();
       model_counts = model.counts();
       const double wall = seconds_since(t0);
+      const Frame f = model.frame();
+      centre_id = f.ids[f.index(stream.width / 2, stream.height / 2)];
+      if (!use_rtl) model_frame = f;
       stats["model"] = counts_json(model_counts);
       stats["model"]["wall_seconds"] = wall;
       stats["model"]["fragments_per_second"] = wall > 0 ? double(model_counts.fragments) / wall : 0.0;
@@ -356,7 +373,7 @@ int run_render(const RenderOptions& opt) {
       if (opt.wave_span_auto) {
         // The triangle the model shows at the centre pixel, on the centre scanline.
         const int cx = stream.width / 2, cy = stream.height / 2;
-        const uint32_t id = use_model ? model_frame.ids[model_frame.index(cx, cy)] : 0;
+        const uint32_t id = use_model ? centre_id : 0;
         if (id == 0) {
           std::cerr << "rastersim: error: --wave-span auto: no triangle covers the centre of the screen"
                     << (use_model ? "" : " (or the model did not run: use --engine both)") << "\n";
@@ -366,21 +383,32 @@ int run_render(const RenderOptions& opt) {
         wave.span_y = uint64_t(cy);
         stats["wave_span"] = {{"triangle", id - 1}, {"y", cy}};
       }
+      // The run's phases, each timed on its own (stats.json's "phases"):
+      // start-up (the verilated core made and reset, the checker's model
+      // made), the texture load, the clear and the draw.
+      const auto t_startup = Clock::now();
       CoreSim sim(cfg, wave);
-      const uint64_t tex_load_cycles = tex.writes.empty() ? 0 : sim.load_textures(tex);
-      const auto t0 = Clock::now();
-      const CoreSim::TapCounts taps_before = sim.tap_counts();
-      const CoreSim::UnitClocks clocks_before = sim.unit_clocks();
-      const uint64_t clear_cycles = sim.clear();
       // The first difference is kept and the run goes on, so that the frames
       // can be compared and the difference shown as a picture too.
-      StageChecker checker(cfg, [&sim] { return sim.cycle(); }, StageChecker::OnMismatch::KeepGoing);
-      if (!tex.writes.empty()) checker.load_textures(tex);
+      std::optional<StageChecker> checker;
+      if (use_model) checker.emplace(cfg, [&sim] { return sim.cycle(); }, StageChecker::OnMismatch::KeepGoing);
+      const double startup_seconds = seconds_since(t_startup);
+      const auto t_tex = Clock::now();
+      const uint64_t tex_load_cycles = tex.writes.empty() ? 0 : sim.load_textures(tex);
+      if (checker && !tex.writes.empty()) checker->load_textures(tex);
+      const double tex_seconds = seconds_since(t_tex);
+      const CoreSim::TapCounts taps_before = sim.tap_counts();
+      const CoreSim::UnitClocks clocks_before = sim.unit_clocks();
+      const auto t_clear = Clock::now();
+      const uint64_t clear_cycles = sim.clear();
+      const double clear_seconds = seconds_since(t_clear);
+      const auto t_draw = Clock::now();
       Progress progress("rtl", use_model ? model_counts.fragments : 0);
       uint64_t cycles = 0;
       // The first difference, with a waveform of the cycles around it.
       auto report_mismatch = [&] {
-        const auto& m = checker.first_mismatch();
+        if (!checker) return;
+        const auto& m = checker->first_mismatch();
         if (!m) return;
         const uint64_t first = m->cycle > 200 ? m->cycle - 200 : 0;
         replay_with_wave(cfg, tris, tex, opt.stalls, out.path("mismatch.fst"), first, m->cycle + 20);
@@ -418,20 +446,27 @@ int run_render(const RenderOptions& opt) {
         return code;
       };
       try {
-        cycles = sim.draw(tris, use_model ? &checker : nullptr, opt.stalls, [&](uint64_t done) {
+        cycles = sim.draw(tris, checker ? &*checker : nullptr, opt.stalls, [&](uint64_t done) {
           if (!opt.quiet) progress.update(done, sim.cycle());
         });
-        if (use_model) checker.finish();
+        if (checker) checker->finish();
       } catch (const WatchdogError& e) {
         return end_with_evidence("watchdog", e.cycle, e.what(), 4);
       } catch (const AssertionError& e) {
         return end_with_evidence("assertion", e.cycle, e.what(), 5);
       }
       progress.finish();
-      const double wall = seconds_since(t0);  // clear and draw, with the checker when both run
+      const double draw_seconds = seconds_since(t_draw);  // with the checker when both run
       report_mismatch();
       report_fault();
       CoreCounts rc = sim.counts();
+      if (checker) {
+        stats["beats_checked"] = checker->beats_checked();
+        stats["checker_peak_queued_beats"] = checker->peak_queued_beats();
+        // The model's frame, and its memory freed before the RTL's frame is read back.
+        model_frame = checker->model().frame();
+        checker.reset();
+      }
       rtl_frame = sim.frame();
       wave_written = sim.wave_written();
       if (sim.wave_span_first_fragment()) wave_view.first_fragment = wave_time_of_cycle(*sim.wave_span_first_fragment());
@@ -464,8 +499,19 @@ int run_render(const RenderOptions& opt) {
       stats["input_wait_cycles"] = sim.clip_timing().input_waits;
       stats["input_wait_cycles_on_clipper"] = sim.clip_timing().input_waits_engine;
       stats["rtl"] = counts_json(rc);
-      stats["wall_seconds"] = wall;
-      stats["sim_cycles_per_second"] = wall > 0 ? double(cycles + clear_cycles) / wall : 0.0;
+      auto phase = [](uint64_t phase_cycles, double seconds) {
+        return nlohmann::json{{"cycles", phase_cycles},
+                              {"seconds", seconds},
+                              {"cycles_per_second", seconds > 0 ? double(phase_cycles) / seconds : 0.0}};
+      };
+      stats["phases"] = {{"startup", {{"seconds", startup_seconds}}},
+                         {"texture_load", phase(tex_load_cycles, tex_seconds)},
+                         {"clear", phase(clear_cycles, clear_seconds)},
+                         {"draw", phase(cycles, draw_seconds)}};
+      stats["wall_seconds"] = clear_seconds + draw_seconds;
+      // The draw's simulated clocks a second: the figure `rastersim bench`
+      // gives (the other phases' rates are in "phases").
+      stats["sim_cycles_per_second"] = draw_seconds > 0 ? double(cycles) / draw_seconds : 0.0;
       stats["fragments"] = rc.fragments;
       stats["triangles_in"] = rc.triangles_in;
       stats["triangles_drawn"] = rc.triangles_drawn;
@@ -473,7 +519,6 @@ int run_render(const RenderOptions& opt) {
       stats["spans"] = rc.spans;
       stats["cycles_per_fragment"] = rc.fragments ? double(cycles) / double(rc.fragments) : 0.0;
       if (use_model) {
-        stats["beats_checked"] = checker.beats_checked();
         const uint64_t bound = std::max({model_counts.fragments, model_counts.rows, model_counts.triangles_in});
         stats["structural_bound_cycles"] = bound;
       }
@@ -516,8 +561,11 @@ int run_render(const RenderOptions& opt) {
                   << int64_t(d.first_id_b) - 1 << "\n";
         rc = 3;
       }
+      model_frame = Frame();  // compared: only the RTL's is written
+
     }
     write_frame(out, use_rtl ? rtl_frame : model_frame);
+    stats["peak_rss_bytes"] = peak_rss_bytes();
     write_stats(out, stats);
     outputs->commit();
 
@@ -530,6 +578,21 @@ int run_render(const RenderOptions& opt) {
         std::cout << "  cycles " << stats["cycles"] << " (clear " << stats["clear_cycles"] << "), "
                   << stats["cycles_per_fragment"].get<double>() << " cycles/fragment, "
                   << stats["sim_cycles_per_second"].get<double>() / 1e6 << " M cycles/s simulated\n";
+      if (use_rtl) {
+        const nlohmann::json& p = stats["phases"];
+        auto line = [&](const char* name, const char* label) {
+          const nlohmann::json& q = p[name];
+          char buf[128];
+          std::snprintf(buf, sizeof buf, "%s %llu cycles %.2f s (%.2f M/s)", label,
+                        (unsigned long long)q["cycles"].get<uint64_t>(), q["seconds"].get<double>(),
+                        q["cycles_per_second"].get<double>() / 1e6);
+          return std::string(buf);
+        };
+        char start[64];
+        std::snprintf(start, sizeof start, "start-up %.2f s", p["startup"]["seconds"].get<double>());
+        std::cout << "  phases: " << start << ", " << line("texture_load", "texture load") << ", "
+                  << line("clear", "clear") << ", " << line("draw", "draw") << "\n";
+      }
       if (use_model && use_rtl)
         std::cout << "  bit exact: " << (stats["bit_exact"].get<bool>() ? "yes" : "NO") << " ("
                   << stats["beats_checked"] << " stream beats checked at " << fmt::NUM_TAPS - 1

@@ -2,9 +2,14 @@
 //
 // Attached beside the RTL (CoreSim hands it every beat that rs_core_taps,
 // the monitor bound into rs_core, reports: a method per tap line), it runs the
-// model on each triangle as the RTL takes it, queues what the model says
-// each stream between two units must carry, and checks each RTL beat against
-// the front of its queue. The first difference is reported with the stream,
+// model as far as the RTL has run, queues what the model says each stream
+// between two units must carry, and checks each RTL beat against the front
+// of its queue. The model's front end (rs_clipper to the span FIFO) runs on
+// each triangle as the RTL takes it; its back end (rs_interp on) makes a
+// span's fragments when the RTL's first beat of them comes. So the queues
+// hold what the RTL has in flight plus at most one span's fragments, however
+// large a triangle is: memory bounded by the pipeline, not by the scene
+// (peak_queued_beats() tells how many). The first difference is reported with the stream,
 // the beat number, the triangle (or the draw of a state token), the cycle
 // and both values. Tokens are beats like any other: compared in order, bit
 // for bit, at every boundary. Thrown at once,
@@ -12,6 +17,7 @@
 // draws every triangle, so the two frames can be compared afterwards).
 #pragma once
 
+#include <algorithm>
 #include <deque>
 #include <functional>
 #include <optional>
@@ -70,11 +76,18 @@ class StageChecker : public StageSink {
   void load_textures(const host::TexPacking& p) { model_.load_textures(p); }
   void set_model_input(std::function<fmt::clip_beat_t(fmt::clip_beat_t)> f) { model_input_ = std::move(f); }
 
-  // At the end: every beat the model expects must have come.
+  // At the end: every beat the model expects must have come. The model's
+  // back end runs to its end here, a span at a time (so a run the RTL left
+  // early holds no more than a span's beats), and its frame and counts are
+  // whole afterwards.
   void finish() {
+    while (true) {
 #define RS_FINISH_TAP(name, type, from, to) missing(stage_name(fmt::Tap::name), expect_.name##_q, n_[size_t(fmt::Tap::name)]);
-    RS_TAPS(RS_FINISH_TAP)
+      RS_TAPS(RS_FINISH_TAP)
 #undef RS_FINISH_TAP
+      if (first_ || !model_.step(&expect_)) break;
+    }
+    while (model_.step(nullptr)) {}
   }
 
   // A stream's name in reports: "producer -> consumer" of its tap line.
@@ -87,7 +100,13 @@ class StageChecker : public StageSink {
   // are not compared (the streams have parted; what follows is its echo).
   const std::optional<StageMismatch>& first_mismatch() const { return first_; }
 
+  // The checker's model: its frame and counts are whole after finish().
   const ModelCore& model() const { return model_; }
+  // The most beats the model's queues held at once, over every tap: the
+  // checker's memory, bounded by the beats the RTL holds in flight, the
+  // spans of the triangles it has taken and one span's fragments (the model
+  // makes a span's fragments only when the RTL's first of them comes).
+  uint64_t peak_queued_beats() const { return peak_queued_; }
   uint64_t beats_checked() const { return compared_; }  // beats compared with the model's
 
  private:
@@ -102,12 +121,37 @@ class StageChecker : public StageSink {
 #undef RS_EXPECT_TAP
   };
 
+  // The model runs as far as the RTL has: its front end (to the span FIFO)
+  // on each triangle the RTL takes, its back end (rs_interp on) a span at a
+  // time when the RTL's beat on a back-end stream finds that stream's queue
+  // empty. After a difference nothing is queued, and the model draws each
+  // beat to its end.
   template <fmt::Tap T, typename B>
   void on_beat(const B& v, std::deque<B>& q) {
-    if constexpr (T == fmt::Tap::input)
-      model_.draw(model_input_ ? model_input_(v) : v, first_ ? nullptr : &expect_);
-    else
+    if constexpr (T == fmt::Tap::input) {
+      if (first_) {
+        while (model_.step(nullptr)) {}
+        model_.draw(model_input_ ? model_input_(v) : v, nullptr);
+      } else {
+        model_.take(model_input_ ? model_input_(v) : v, &expect_);
+        note_queued();
+      }
+    } else {
+      if constexpr (T > fmt::Tap::fifo) {
+        if (!first_ && q.empty()) {
+          while (q.empty() && model_.step(&expect_)) {}
+          note_queued();
+        }
+      }
       check(stage_name(T), q, n_[size_t(T)], v);
+    }
+  }
+  void note_queued() {
+    uint64_t n = 0;
+#define RS_QUEUED_TAP(name, type, from, to) n += expect_.name##_q.size();
+    RS_TAPS(RS_QUEUED_TAP)
+#undef RS_QUEUED_TAP
+    peak_queued_ = std::max(peak_queued_, n);
   }
 
   void report(StageMismatch m) {
@@ -149,6 +193,7 @@ class StageChecker : public StageSink {
   OnMismatch on_;
   std::optional<StageMismatch> first_;
   uint64_t compared_ = 0;
+  uint64_t peak_queued_ = 0;
   uint64_t n_[fmt::NUM_TAPS] = {};  // beats seen per tap
 };
 

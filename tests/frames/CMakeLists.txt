@@ -30,3 +30,11 @@ rs_add_gtest(frames_cli_tests
 target_compile_definitions(frames_cli_tests PRIVATE RASTERSIM_EXE="$<TARGET_FILE:rastersim>"
                            RS_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 add_dependencies(frames_cli_tests rastersim)
+
+# The largest stream the program advertises (4096 x 4096, --engine both, bit
+# exact) in memory bounded by the pipeline.
+rs_add_gtest(frames_cli_memory_tests
+  SOURCES cli_memory_test.cpp
+  LIBS rs_vcore rs_host)
+target_compile_definitions(frames_cli_memory_tests PRIVATE RASTERSIM_EXE="$<TARGET_FILE:rastersim>")
+add_dependencies(frames_cli_memory_tests rastersim)

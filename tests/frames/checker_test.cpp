@@ -189,3 +189,63 @@ TEST(FramesChecker, FinishReportsMissingBeats) {
 
 }  // namespace
 }  // namespace rs::test
+
+namespace rs::test {
+namespace {
+
+// The checker's memory is bounded by the pipeline, not by the triangle: its
+// model makes a span's fragments only when the RTL's first of them comes, so
+// its queues hold what the RTL has in flight and at most one span's beats on
+// the five streams behind the span FIFO (interp, tex, frag, pass, color),
+// with back-pressure on the colour write or without. Before, the whole
+// triangle's beats waited in the queues (five a fragment).
+TEST(CheckerMemory, QueuesHoldASpanNotATriangle) {
+  constexpr int W = 512, H = 512;
+  ClipStream s;
+  s.width = W;
+  s.height = H;
+  ClipTriangle t;  // over the whole viewport (the clipper cuts it at the guard band)
+  t.v[0].pos = {-1.0, -1.0, 0.5, 1.0};
+  t.v[1].pos = {3.0, -1.0, 0.5, 1.0};
+  t.v[2].pos = {-1.0, 3.0, 0.5, 1.0};
+  s.tris.push_back(t);
+  const Input in = hardware_input(s);
+  for (const double stall : {0.0, 0.6}) {
+    SCOPED_TRACE("output stall " + std::to_string(stall));
+    CoreSim sim(in.cfg);
+    sim.clear();
+    StageChecker checker(in.cfg, [&sim] { return sim.cycle(); });
+    sim.draw(in.beats, &checker, stalls_of(0.0, stall, 3));
+    checker.finish();
+    const uint64_t frags = checker.model().counts().fragments;
+    EXPECT_EQ(frags, uint64_t(W) * H);
+    EXPECT_EQ(sim.frame().color, checker.model().frame().color);
+    // One span's beats on the five back-end streams, the spans of the
+    // triangle (the rows of the clipper's pieces of it, on two streams), and
+    // a pipeline's worth in flight.
+    const uint64_t rows = checker.model().counts().rows;
+    EXPECT_LE(rows, 4 * uint64_t(H));
+    const uint64_t bound = 5 * uint64_t(W) + 2 * rows + 256;
+    EXPECT_LE(checker.peak_queued_beats(), bound);
+    EXPECT_LT(checker.peak_queued_beats() * 50, 5 * frags);  // far below the triangle's beats
+  }
+}
+
+// A stream cut short on the RTL's side: finish() still finds the first beat
+// the RTL did not give, running the model's back end a span at a time.
+TEST(CheckerMemory, FinishFindsWhatTheRtlLeftOut) {
+  const Input in = scene_input("fill", 64, 64);
+  ASSERT_GT(in.triangles(), 2u);
+  StageChecker checker(in.cfg, [] { return uint64_t(0); });
+  // The model takes every beat, the RTL gives none of its own.
+  for (const auto& b : in.beats) checker.input(b);
+  try {
+    checker.finish();
+    FAIL() << "finish() found nothing missing";
+  } catch (const StageMismatch& m) {
+    EXPECT_NE(std::string(m.what()).find("the RTL stopped after 0 beats"), std::string::npos) << m.what();
+  }
+}
+
+}  // namespace
+}  // namespace rs::test

@@ -445,16 +445,30 @@ TEST_F(FramesCli, TexturedSceneStats) {
 // bounds agree); the 64 x 32 sphere has eight.
 TEST_F(FramesCli, BenchFigures) {
   const fs::path j = work / "bench.json";
-  const Cmd r = rastersim("bench --scenes sphere sphere:64x32 --json " + q(j.string()));
+  const Cmd r = rastersim("bench --scenes sphere sphere:64x32 --memory-size 256 --json " + q(j.string()));
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("win bound"), std::string::npos) << r.out;
   const json b = read_json(j);
   std::map<std::string, json> scenes;
   std::map<std::pair<std::string, std::string>, json> attrs;  // (scene, "all" or "depth only")
+  std::map<std::string, json> memory;                         // per engine
   for (const json& e : b) {
     if (e.contains("structural_bound_cycles")) scenes[e.at("scene")] = e;
     if (e.contains("attributes_stream")) attrs[{e.at("attributes_scene"), e.at("attributes_stream")}] = e;
+    if (e.contains("memory_engine")) memory[e.at("memory_engine")] = e;
   }
+  // The memory figures: each engine's render of one triangle over 256 x 256,
+  // in a process of its own; the checker's run bit exact, its queues a span's
+  // beats and the triangle's rows, not its fragments'.
+  ASSERT_EQ(memory.size(), 3u) << b.dump(1);
+  for (const auto& [engine, e] : memory) {
+    SCOPED_TRACE(engine);
+    EXPECT_EQ(e.at("fragments"), 256u * 256u);
+    EXPECT_GT(e.at("peak_rss_bytes").get<uint64_t>(), 256u * 256u * 4u);
+  }
+  EXPECT_TRUE(memory.at("both").at("bit_exact").get<bool>());
+  EXPECT_LT(memory.at("both").at("checker_peak_queued_beats").get<uint64_t>(), 256u * 256u / 4);
+  EXPECT_NE(r.out.find("memory: one triangle over 256 x 256"), std::string::npos) << r.out;
   ASSERT_EQ(scenes.size(), 2u) << b.dump(1);
   for (const auto& [name, e] : scenes) {
     SCOPED_TRACE(name);
