@@ -1,11 +1,13 @@
 // Stopping a run cleanly on SIGINT, SIGTERM or SIGHUP.
 //
 // A signal handler may do almost nothing safely, so it only records the
-// signal; the loops that take time (every simulated clock, every triangle of
-// the model) look at the record and throw Interrupted. The exception unwinds
-// like any failure: the staging folder and files of the outputs are removed
-// by their destructors, and the program then ends by the same signal (so a
-// shell sees 130 for Ctrl-C, 143 for SIGTERM). A second signal more than a
+// signal (in stop_signal, host/stop.hpp); the loops that take time (every
+// simulated clock, every triangle of the model, the host's texture synthesis,
+// image reading, tessellation, ideal renderer and the reports' sweeps) look
+// at the record and throw Interrupted. The exception unwinds like any
+// failure: the staging folder and files of the outputs are removed by their
+// destructors, and the program then ends by the same signal (so a shell sees
+// 130 for Ctrl-C, 143 for SIGTERM). A second signal more than a
 // second after the first ends the program at once (a second within the
 // second is taken as the same request: `timeout` and a terminal send one
 // signal both to the process and to its process group).
@@ -15,22 +17,10 @@
 #include <ctime>
 
 #include <unistd.h>
-#include <stdexcept>
-#include <string>
+
+#include "host/stop.hpp"
 
 namespace rs {
-
-// The signal that asked the run to stop, 0 while none has.
-inline volatile std::sig_atomic_t stop_signal = 0;
-
-struct Interrupted : std::runtime_error {
-  int signal;
-  explicit Interrupted(int s) : std::runtime_error("stopped by signal " + std::to_string(s)), signal(s) {}
-};
-
-inline void throw_if_interrupted() {
-  if (stop_signal != 0) throw Interrupted(int(stop_signal));
-}
 
 namespace detail {
 inline volatile std::sig_atomic_t stop_seconds = 0;  // CLOCK_MONOTONIC seconds of the first signal

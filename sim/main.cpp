@@ -13,6 +13,7 @@
 
 #include "host/scenes.hpp"
 #include "interrupt.hpp"
+#include "output/host_progress.hpp"
 #include "render.hpp"
 #include "report/report.hpp"
 
@@ -191,6 +192,7 @@ int main(int argc, char** argv) {
   opt.stalls.input_gap = stall_in;
   opt.stalls.output_stall = stall_out;
   rs::install_stop_handlers();
+  rs::show_host_progress();  // a long texture synthesis shows how far it is
   try {
     return rs::run_render(opt);
   } catch (const rs::Interrupted& e) {

@@ -296,6 +296,8 @@ int run_render(const RenderOptions& opt) {
     } else {
       stream = build_scene(opt.scene, opt.width, opt.height);
     }
+  } catch (const Interrupted&) {
+    throw;  // a stop while the textures were made or read: main() ends by the signal
   } catch (const std::exception& e) {
     std::cerr << "rastersim: error: " << e.what() << "\n";
     return 1;

@@ -1,4 +1,5 @@
 #include "host/ideal.hpp"
+#include "host/stop.hpp"
 
 #include "rs_formats.hpp"
 
@@ -429,9 +430,12 @@ IdealFrame render_ideal(const Scene& scene, int width, int height, const IdealOp
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t)
     pool.emplace_back([&, t] {
-      for (int y = t; y < height; y += threads) tracer.row(y, f);
+      // A worker cannot throw to the caller: it stops at a row, and the
+      // caller throws once all have.
+      for (int y = t; y < height && !stop_requested(); y += threads) tracer.row(y, f);
     });
   for (std::thread& th : pool) th.join();
+  throw_if_interrupted();
   return f;
 }
 
@@ -503,7 +507,7 @@ std::vector<glm::dvec3> render_ideal_textured_planes(const Scene& scene, int wid
   std::vector<std::thread> pool;
   for (int th = 0; th < threads; ++th)
     pool.emplace_back([&, th] {
-      for (int y = th; y < height; y += threads)
+      for (int y = th; y < height && !stop_requested(); y += threads)  // as render_ideal's workers
         for (int x = 0; x < width; ++x) {
           glm::dvec3 sum(0.0);
           for (int sy = 0; sy < S; ++sy)
@@ -512,6 +516,7 @@ std::vector<glm::dvec3> render_ideal_textured_planes(const Scene& scene, int wid
         }
     });
   for (std::thread& t : pool) t.join();
+  throw_if_interrupted();
   return out;
 }
 

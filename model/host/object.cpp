@@ -1,4 +1,5 @@
 #include "host/object.hpp"
+#include "host/stop.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +15,7 @@ void Object::Draw(RenderState state, ClipStream& out) const {
   auto emit = [&](const auto& shader) {
     const std::vector<VertexData>& vtx = geometry->vertices();
     for (std::size_t k = 0; k + 2 < vtx.size(); k += 3) {
+      if (k % (3 << 16) == 0) throw_if_interrupted();  // millions of triangles take seconds
       ClipTriangle tri;
       for (int c = 0; c < 3; ++c) {
         tri.v[c] = shader.Vertex(vtx[k + c]);

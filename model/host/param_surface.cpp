@@ -1,4 +1,5 @@
 #include "host/param_surface.hpp"
+#include "host/stop.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -47,6 +48,7 @@ void ParamSurface::Create(int N, int M) {
   vtx_.clear();
   vtx_.reserve(static_cast<std::size_t>(N) * static_cast<std::size_t>(M) * 6);
   for (int i = 0; i < N; ++i) {
+    throw_if_interrupted();  // a fine cut takes seconds: a stop request is seen at each column
     for (int j = 0; j < M; ++j) {
       emit(vertex(i, j), vertex(i + 1, j), vertex(i, j + 1));
       emit(vertex(i + 1, j), vertex(i + 1, j + 1), vertex(i, j + 1));

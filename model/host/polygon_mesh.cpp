@@ -1,6 +1,8 @@
 // PolygonMesh (polygon_mesh.hpp): OBJ through tinyobjloader's ObjReader.
 #include "host/polygon_mesh.hpp"
 
+#include "host/input_file.hpp"
+
 #include <tiny_obj_loader.h>
 
 #include <regex>
@@ -34,6 +36,13 @@ std::string located(const std::string& path, const std::string& message) {
 }  // namespace
 
 void PolygonMesh::Load(const std::string& path) {
+  // tinyobjloader opens the file itself: first a check that it is a regular
+  // file of a bounded size (host/input_file.hpp), which also bounds its lines.
+  try {
+    check_input_file(path, kMeshFileInput);
+  } catch (const InputFileError& e) {
+    throw MeshError(e.what());
+  }
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;

@@ -2,6 +2,7 @@
 #include "host/reaction_diffusion.hpp"
 
 #include "host/splitmix.hpp"
+#include "host/stop.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -89,6 +90,10 @@ void gray_scott_run(GrayScottField& field, const GrayScottParams& p, int steps) 
   const float da = p.diffusion_a * p.dt, db = p.diffusion_b * p.dt, fdt = p.feed * p.dt,
               kfdt = (p.kill + p.feed) * p.dt, dt = p.dt;
   for (int n = 0; n < steps; ++n) {
+    // A step of a 2048 x 2048 grid takes some milliseconds: a stop request
+    // is seen at once, and progress shown as it goes.
+    throw_if_interrupted();
+    report_host_progress("gray_scott", uint64_t(n), uint64_t(steps));
     wrap(a);
     wrap(b);
     for (int y = 1; y <= h; ++y) {
@@ -113,6 +118,7 @@ void gray_scott_run(GrayScottField& field, const GrayScottParams& p, int steps) 
     a.swap(a2);
     b.swap(b2);
   }
+  report_host_progress("gray_scott", uint64_t(steps), uint64_t(steps));
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       field.A(x, y) = a[std::size_t(y + 1) * s + std::size_t(x + 1)];
@@ -144,6 +150,13 @@ Texture gray_scott_texture(int log2_size, const GrayScottParams& p, uint32_t c0,
   std::snprintf(words, sizeof words, "gray_scott %d %.9g %.9g %.9g %.9g %.9g %d %llu %08x %08x", log2_size,
                 double(p.feed), double(p.kill), double(p.diffusion_a), double(p.diffusion_b), double(p.dt), p.steps,
                 (unsigned long long)p.seed, unsigned(c0), unsigned(c1));
+  const uint64_t side = log2_size >= 0 && log2_size < 31 ? uint64_t(1) << log2_size : 0,
+                 work = side * side * uint64_t(std::max(p.steps, 0));
+  if (work > kGrayScottMaxTexelSteps)
+    throw TextureError("gray_scott of " + std::to_string(side) + " x " + std::to_string(side) + " texels and " +
+                       std::to_string(p.steps) + " steps is " + std::to_string(work) +
+                       " texel steps, more than the " + std::to_string(kGrayScottMaxTexelSteps) +
+                       " (2^31) a texture may take: fewer steps or a smaller size");
   // The words name every input, so they key a cache of the textures made
   // so far: an animation makes its skins once, not once a frame.
   const std::string key = std::string(words) + " " + std::to_string(levels);

@@ -54,16 +54,26 @@ struct GrayScottField {
 // the borders. (Smaller patches of B = 1 die out: B diffuses away faster
 // than it grows.)
 GrayScottField gray_scott_seed(int w, int h, uint64_t seed);
-// `steps` steps of the system above on the periodic grid (w, h >= 1).
+// `steps` steps of the system above on the periodic grid (w, h >= 1). A stop
+// request (host/stop.hpp) throws Interrupted between two steps; the steps
+// done are reported to host_progress.
 void gray_scott_run(GrayScottField& field, const GrayScottParams& p, int steps);
 // The colour ramp over B (above), row-major RGBA8.
 std::vector<uint32_t> gray_scott_colours(const GrayScottField& field, uint32_t c0, uint32_t c1);
+
+// The most work one texture may take, in texel steps (texels x steps): 2^31,
+// e.g. 512 x 512 texels for 8192 steps, 1024 x 1024 for 2048 or 2048 x 2048
+// for 512, some seconds of one core (README). A texture asking for more is
+// refused before any step is run, so that a file cannot hold the host for
+// hours.
+inline constexpr uint64_t kGrayScottMaxTexelSteps = uint64_t(1) << 31;
 
 // A 2^log2_size square texture: seed from p.seed, p.steps steps, the ramp
 // from c0 to c1; `levels` as make_texture. Its source is the triangle
 // file's "gray_scott ..." words that make it again. Made once per process
 // for given inputs (a cache keyed by those words): the frames of an
-// animation share their skins.
+// animation share their skins. Refuses (TextureError) more than
+// kGrayScottMaxTexelSteps of work.
 Texture gray_scott_texture(int log2_size, const GrayScottParams& p, uint32_t c0, uint32_t c1, int levels = 0);
 
 }  // namespace rs::host

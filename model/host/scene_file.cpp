@@ -2,8 +2,10 @@
 
 #include "host/bezier_sweep.hpp"
 #include "host/height_field.hpp"
+#include "host/input_file.hpp"
 #include "host/polygon_mesh.hpp"
 #include "host/reaction_diffusion.hpp"
+#include "host/stop.hpp"
 #include "host/texture.hpp"
 
 #include <nlohmann/json.hpp>
@@ -213,7 +215,14 @@ int one_kind(const Reader& r, const json& j, const std::string& p, const char* c
 
 void check_file(const Reader& r, const std::string& base, const std::string& file, const std::string& q) {
   const std::string full = resolve(base, file);
-  if (!std::filesystem::is_regular_file(full)) r.fail(q, "no such file \"" + file + "\" (looked for " + full + ")");
+  std::error_code ec;
+  if (!std::filesystem::exists(full, ec)) r.fail(q, "no such file \"" + file + "\" (looked for " + full + ")");
+  // A device, FIFO, socket or folder is refused as such, before anything opens it.
+  try {
+    check_input_file(full, InputLimits{"file", UINT64_MAX});
+  } catch (const InputFileError& e) {
+    r.fail(q, e.what());
+  }
 }
 
 void read_texture(const Reader& r, const json& j, const std::string& p, const std::string& base, TextureDesc& t) {
@@ -691,6 +700,8 @@ Scene instantiate(const SceneDesc& d, double t, int width, int height, const std
       }
     } catch (const SceneFileError&) {
       throw;
+    } catch (const Interrupted&) {
+      throw;  // a stop request, not the texture's fault
     } catch (const std::exception& e) {
       throw SceneFileError(prefix + key + ": " + e.what());
     }
@@ -752,6 +763,8 @@ Scene instantiate(const SceneDesc& d, double t, int width, int height, const std
         case K::Mesh: obj.geometry = std::make_shared<PolygonMesh>(resolve(d.base_dir, g.mesh.file)); break;
       }
       if (surface) obj.geometry = surface;
+    } catch (const Interrupted&) {
+      throw;  // a stop request, not the geometry's fault
     } catch (const std::exception& e) {
       const std::string where = key + ".geometry." + kGeometryWords[int(od.geometry.kind)] +
                                 (od.geometry.kind == GeometryDesc::Kind::Mesh ? ".file" : "");
@@ -829,11 +842,15 @@ Scene instantiate(const SceneDesc& d, double t, int width, int height, const std
 }
 
 SceneDesc load_scene_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneFileError(path + ": cannot open the scene file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return parse_scene_file(buf.str(), path, std::filesystem::path(path).parent_path().string());
+  // A regular file of a bounded size (host/input_file.hpp): /dev/zero or a
+  // FIFO is refused before it is read.
+  std::string text;
+  try {
+    text = InputFile(path, kSceneFileInput).read_all();
+  } catch (const InputFileError& e) {
+    throw SceneFileError(e.what());
+  }
+  return parse_scene_file(text, path, std::filesystem::path(path).parent_path().string());
 }
 
 SceneDesc parse_scene_file(const std::string& text, const std::string& path, const std::string& base_dir) {

@@ -2,6 +2,9 @@
 // the packing into texel memory.
 #include "host/texture.hpp"
 
+#include "host/input_file.hpp"
+#include "host/stop.hpp"
+
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -66,6 +69,14 @@ Texture make_texture(TexLevel level0, int levels) {
 }
 
 Texture load_texture(const std::string& path, int levels) {
+  // A regular file of a bounded size, before OpenImageIO opens it: a FIFO
+  // or a device would block it or feed it without end.
+  try {
+    check_input_file(path, kImageFileInput);
+  } catch (const InputFileError& e) {
+    throw TextureError(e.what());
+  }
+  throw_if_interrupted();
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // the stored values, not premultiplied ones
   std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path, &config);
@@ -73,17 +84,32 @@ Texture load_texture(const std::string& path, int levels) {
     std::string why = OIIO::geterror();
     throw TextureError("cannot read texture " + path + ": " + (why.empty() ? "cannot open it" : why));
   }
+  // Only what the texture unit takes is read: level 0 of the first
+  // subimage, one plane of 1 to 4 channels, power-of-two sides up to
+  // 2^TEX_LOG2_MAX. The rest is refused before any pixel buffer exists, so
+  // that the buffer below, sized from these checked figures, is the size
+  // OpenImageIO writes (a volume's planes, or a fifth channel, would not fit).
   const OIIO::ImageSpec& spec = in->spec();
-  const int w = spec.width, h = spec.height, ch = spec.nchannels;
+  const int w = spec.width, h = spec.height, d = spec.depth, ch = spec.nchannels;
+  const std::string size = std::to_string(w) + " x " + std::to_string(h);
+  if (d != 1)
+    throw TextureError("texture " + path + " is a volume of " + size + " x " + std::to_string(d) +
+                       " texels: the texture unit takes 2D images only (depth 1)");
+  if (spec.deep) throw TextureError("texture " + path + " holds deep data: the texture unit takes flat 2D images");
   if (!is_pow2(w) || !is_pow2(h) || w > (1 << fmt::TEX_LOG2_MAX) || h > (1 << fmt::TEX_LOG2_MAX))
-    throw TextureError("texture " + path + " is " + std::to_string(w) + " x " + std::to_string(h) +
-                       ": each side must be a power of two up to " + std::to_string(1 << fmt::TEX_LOG2_MAX));
+    throw TextureError("texture " + path + " is " + size + ": each side must be a power of two up to " +
+                       std::to_string(1 << fmt::TEX_LOG2_MAX));
   if (ch < 1 || ch > 4)
     throw TextureError("texture " + path + " has " + std::to_string(ch) + " channels (1 to 4 are read)");
-  std::vector<uint8_t> px(size_t(w) * size_t(h) * size_t(ch));
-  if (!in->read_image(0, 0, 0, ch, OIIO::TypeDesc::UINT8, px.data())) {
-    throw TextureError("cannot read texture " + path + ": " + in->geterror());
-  }
+  // One byte a channel, the strides explicit: pixel, row and plane.
+  const OIIO::stride_t xs = ch, ys = OIIO::stride_t(w) * ch, zs = ys * h;
+  std::vector<uint8_t> px(static_cast<size_t>(zs));
+  // OpenImageIO calls back between the chunks of scanlines or tiles it
+  // reads: a stop request ends the read there.
+  const auto stop_reading = [](void*, float) { return stop_requested(); };
+  const bool read = in->read_image(0, 0, 0, ch, OIIO::TypeDesc::UINT8, px.data(), xs, ys, zs, stop_reading, nullptr);
+  throw_if_interrupted();
+  if (!read) throw TextureError("cannot read texture " + path + ": " + in->geterror());
   in->close();
   TexLevel l0;
   l0.w = w;

@@ -41,8 +41,10 @@ struct Texture {
   }
 };
 
-// A file that cannot be a texture: missing, unreadable, not a power of two on
-// a side or larger than 2^TEX_LOG2_MAX; the message names the file.
+// A file that cannot be a texture: missing, unreadable, not a regular file
+// or larger than kImageFileInput allows (host/input_file.hpp), a volume or
+// deep image, not a power of two on a side or larger than 2^TEX_LOG2_MAX, or
+// not of 1 to 4 channels; the message names the file and why.
 struct TextureError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -53,7 +55,9 @@ TexLevel box_filter_level(const TexLevel& above);
 // levels (0: the full pyramid down to 1 x 1).
 Texture make_texture(TexLevel level0, int levels = 0);
 // A texture image file through OpenImageIO: 1 to 4 channels (grey, grey and
-// alpha, RGB, RGBA) converted to RGBA8, alpha 255 where there is none.
+// alpha, RGB, RGBA) converted to RGBA8, alpha 255 where there is none. Only
+// level 0 of the first subimage is read, and only a 2D image (depth 1). A stop
+// request (host/stop.hpp) ends the read and throws Interrupted.
 Texture load_texture(const std::string& path, int levels = 0);
 
 // A procedural level 0: given its size, returns w x h RGBA8 texels, row-major

@@ -1,5 +1,6 @@
 #include "host/triangle_file.hpp"
 
+#include "host/input_file.hpp"
 #include "host/reaction_diffusion.hpp"
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -579,8 +581,21 @@ bool is_group_word(std::string_view t) {
 }  // namespace
 
 ClipStream read_triangle_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open for reading");
+  // A regular file, its size and line length bounded (host/input_file.hpp):
+  // /dev/zero or a FIFO is refused before it is read.
+  std::optional<InputFile> in;
+  try {
+    in.emplace(path, kTriangleFileInput);
+  } catch (const InputFileError& e) {
+    throw InputError(e.what());
+  }
+  auto next_line = [&](std::string& line) {
+    try {
+      return in->read_line(line);
+    } catch (const InputFileError& e) {
+      throw InputError(e.what());
+    }
+  };
 
   ClipStream stream;
   bool have_viewport = false;
@@ -589,7 +604,7 @@ ClipStream read_triangle_file(const std::string& path) {
   bool have_draw = false;
   int line_no = 0;
   std::string line;
-  while (std::getline(in, line)) {
+  while (next_line(line)) {
     ++line_no;
     const LineContext ctx(path, line_no);
     std::string_view text = line;
@@ -716,7 +731,6 @@ ClipStream read_triangle_file(const std::string& path) {
       ctx.fail("unknown keyword " + in_quotes(key) + " (expected viewport, cull, draw, texture or tri)");
     }
   }
-  if (in.bad()) throw InputError(path + ":" + std::to_string(line_no) + ": read error");
   if (!have_viewport) {
     throw InputError(path + ":" + std::to_string(std::max(line_no, 1)) + ": missing 'viewport W H' line");
   }

@@ -30,3 +30,12 @@ rs_add_gtest(frames_cli_tests
 target_compile_definitions(frames_cli_tests PRIVATE RASTERSIM_EXE="$<TARGET_FILE:rastersim>"
                            RS_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 add_dependencies(frames_cli_tests rastersim)
+
+# Hostile inputs through the program: devices, FIFOs and folders as inputs,
+# volume textures, Gray-Scott textures over their bound, a stop signal while
+# textures are made.
+rs_add_gtest(input_cli_tests
+  SOURCES cli_input_test.cpp
+  LIBS rs_host)
+target_compile_definitions(input_cli_tests PRIVATE RASTERSIM_EXE="$<TARGET_FILE:rastersim>")
+add_dependencies(input_cli_tests rastersim)
