@@ -163,10 +163,10 @@ TEST_F(InputCli, GrayScottWorkIsBounded) {
 // SIGTERM while textures are made stops the run at once: exit by the
 // signal (143), the program's own message, nothing left (no --out folder,
 // no hidden staging folder). The file asks for eight textures of 2^31 texel
-// steps each (some tens of seconds of CPU or more): the signal comes once
-// the program has used 1.5 s of CPU (well past its start-up, inside the
-// first texture), and a run still alive 10 s after it is killed (exit 137),
-// which a run that only looked at the signal after its textures would be.
+// steps each (10 to 20 s of CPU at 0.8 to 1.2 ns a texel step): the signal
+// comes once the program has used 1.5 s of CPU (past its start-up, inside
+// the first texture), and a run still alive 5 s after it is killed (exit
+// 137), as one that looked at the signal only after its textures was.
 TEST_F(InputCli, AStopSignalEndsTextureSynthesis) {
   std::string text = "viewport 16 16\n";
   for (int i = 0; i < 8; ++i)
@@ -180,7 +180,7 @@ TEST_F(InputCli, AStopSignalEndsTextureSynthesis) {
   const std::string watcher =
       "{ i=0; until [ \"$(cut -d' ' -f14 /proc/$$/stat 2>/dev/null || echo 0)\" -gt 150 ]; do "
       "i=$((i+1)); [ $i -gt 1200 ] && break; sleep 0.05; done; kill -TERM $$; "
-      "i=0; while kill -0 $$ 2>/dev/null; do i=$((i+1)); [ $i -gt 100 ] && kill -KILL $$; sleep 0.1; done; "
+      "i=0; while kill -0 $$ 2>/dev/null; do i=$((i+1)); [ $i -gt 50 ] && kill -KILL $$; sleep 0.1; done; "
       "} </dev/null >/dev/null 2>&1 &";
   const std::string script = watcher + " exec " + q(RASTERSIM_EXE) + " render --triangles " + q(tri) + " --out " +
                              q((work / "killed").string()) + " 2>&1";
