@@ -38,3 +38,12 @@ rs_add_gtest(frames_cli_memory_tests
   LIBS rs_vcore rs_host)
 target_compile_definitions(frames_cli_memory_tests PRIVATE RASTERSIM_EXE="$<TARGET_FILE:rastersim>")
 add_dependencies(frames_cli_memory_tests rastersim)
+
+# Hostile inputs through the program: devices, FIFOs and folders as inputs,
+# volume textures, Gray-Scott textures over their bound, a stop signal while
+# textures are made.
+rs_add_gtest(input_cli_tests
+  SOURCES cli_input_test.cpp
+  LIBS rs_host)
+target_compile_definitions(input_cli_tests PRIVATE RASTERSIM_EXE="$<TARGET_FILE:rastersim>")
+add_dependencies(input_cli_tests rastersim)
