@@ -19,13 +19,15 @@
 #include <chrono>
 #include <random>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "core_sim.hpp"
 #include "host/scenes.hpp"
+#include "output/output_dir.hpp"
+#include "output/stats.hpp"
 
 namespace {
 
@@ -77,21 +79,35 @@ constexpr uint64_t kWindow = 512;
 }  // namespace
 
 int bench_main(int argc, char** argv) {
-  CLI::App app{"rastersim bench: cycles per frame, simulation speed"};
+  CLI::App app{"rastersim bench: cycles per frame, simulation speed", "rastersim bench"};
   std::string json_path;
   std::vector<std::string> scenes = {"sphere",   "sphere:64x32", "sphere:256x128", "subpixel", "fill",
                                      "fan",      "mesh",         "clip-stress",    "zfight",   "textured",
                                      "phong-vs-gouraud", "transparency", "snakes"};
   int width = 640, height = 480;
-  app.add_option("--json", json_path, "also write the figures as JSON");
-  app.add_option("--scenes", scenes, "scenes to measure");
-  app.add_option("--width", width)->check(CLI::Range(1, 4096));
-  app.add_option("--height", height)->check(CLI::Range(1, 4096));
+  app.add_option("--json", json_path,
+                 "also write the figures as JSON to this file (checked before the benchmark runs, written when it "
+                 "is done)");
+  app.add_option("--scenes", scenes, "built-in scenes to measure, comma- or space-separated (default: all)")
+      ->delimiter(',');
+  app.add_option("--width", width, "viewport width")->check(CLI::Range(1, 4096));
+  app.add_option("--height", height, "viewport height")->check(CLI::Range(1, 4096));
   // argv[1] is "bench".
   try {
     app.parse(argc - 1, argv + 1);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
+  }
+  // The JSON file is checked and staged now: a path that cannot be written
+  // fails before minutes of benchmark, not after.
+  std::optional<rs::OutputFile> json_file;
+  if (!json_path.empty()) {
+    try {
+      json_file.emplace(json_path);
+    } catch (const rs::OutputPathError& e) {
+      std::cerr << "rastersim bench: error: --json " << json_path << ": " << e.what() << "\n";
+      return 1;
+    }
   }
 
   nlohmann::json out = nlohmann::json::array();
@@ -334,11 +350,12 @@ int bench_main(int argc, char** argv) {
                      {"model_fragments_per_second", mfs * 1e6}});
     }
   }
-  if (!json_path.empty()) {
-    std::ofstream f(json_path);
-    f << out.dump(2) << "\n";
-    if (!f) {
-      std::cerr << "rastersim bench: error: cannot write " << json_path << "\n";
+  if (json_file) {
+    try {
+      rs::write_json(json_file->path(), out);
+      json_file->commit();
+    } catch (const std::exception& e) {
+      std::cerr << "rastersim bench: error: --json " << json_path << ": " << e.what() << "\n";
       return 1;
     }
   }

@@ -11,6 +11,8 @@
 // signal both to the process and to its process group).
 #pragma once
 
+#include "output/output_dir.hpp"  // remove_staging_now
+
 #include <csignal>
 #include <ctime>
 
@@ -41,6 +43,11 @@ inline void record_stop_signal(int sig) {
     stop_signal = sig;
     stop_seconds = std::sig_atomic_t(now.tv_sec);
   } else if (now.tv_sec > stop_seconds + 1) {
+    // The run did not stop in time (a step that does not look at the
+    // record, or one that hangs), so it ends here, but first its staging
+    // folders and files go: remove_staging_now uses system calls alone,
+    // and publishing holds these signals off, so nothing is half published.
+    remove_staging_now();
     _exit(128 + sig);
   }
 }

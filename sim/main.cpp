@@ -2,9 +2,9 @@
 //
 //   rastersim render --scene NAME --engine rtl|model|both --out DIR [--size WxH] ...
 //   rastersim scenes [--print NAME]
-//   rastersim bench
+//   rastersim bench [--scenes A,B] [--json FILE]
 //   rastersim report error-vs-runtime --scene NAME --out DIR
-//   rastersim animate --scene snakes --frames N --out DIR
+//   rastersim animate --scene snakes|flag|FILE.json --frames N --out DIR
 #include <CLI/CLI.hpp>
 
 #include <charconv>
@@ -84,14 +84,18 @@ int main(int argc, char** argv) {
   scenes->add_option("--print", print_scene,
                      "print the scene file of built-in scene NAME (scenes/NAME.json, built in), to copy and edit: "
                      "rastersim scenes --print sphere > my.json");
-  auto* bench = app.add_subcommand("bench", "print performance figures (cycles per frame, simulation speed)");
-  bench->allow_extras();
+  // bench, animate and report parse their own options: everything after the
+  // subcommand's name goes to them, --help included (so that it lists their
+  // options, not an empty set).
+  auto* bench = app.add_subcommand("bench", "print performance figures (cycles per frame, simulation speed; see "
+                                            "`rastersim bench --help`)");
   auto* animate = app.add_subcommand("animate", "render an animated scene frame by frame (see `rastersim animate --help`)");
-  animate->allow_extras();
-  animate->prefix_command();
   auto* report = app.add_subcommand("report", "write a report: error-vs-runtime (see `rastersim report NAME --help`)");
-  report->allow_extras();
-  report->prefix_command();
+  for (CLI::App* own : {bench, animate, report}) {
+    own->allow_extras();
+    own->prefix_command();
+    own->set_help_flag();
+  }
 
   try {
     app.parse(argc, argv);
@@ -112,13 +116,21 @@ int main(int argc, char** argv) {
     for (const auto& n : rs::scene_names()) std::cout << n << "  " << rs::scene_description(n) << "\n";
     return 0;
   }
-  if (*bench) return bench_main(argc, argv);
+  if (*bench) {
+    rs::install_stop_handlers();  // the --json file is staged: a stop must remove it
+    try {
+      return bench_main(argc, argv);
+    } catch (const rs::Interrupted& e) {
+      std::cerr << "\nrastersim: stopped by signal " << e.signal << "; no --json written\n";
+      rs::die_by_signal(e.signal);
+    }
+  }
   if (*animate) {
     rs::install_stop_handlers();
     try {
       return rs::animate_main(argc - 1, argv + 1);
     } catch (const rs::Interrupted& e) {
-      std::cerr << "\nrastersim: stopped by signal " << e.signal << "; the frames finished so far are kept\n";
+      std::cerr << "rastersim: stopped by signal " << e.signal << "\n";
       rs::die_by_signal(e.signal);
     }
   }

@@ -22,6 +22,7 @@
 #include "output/output_dir.hpp"
 #include "output/progress.hpp"
 #include "output/stats.hpp"
+#include "report/common.hpp"
 #include "stage_checker.hpp"
 
 namespace rs {
@@ -189,12 +190,25 @@ std::function<bool(const std::string&)> rastersim_files(const fs::path& dir) {
   return files_of_earlier_run(dir, "stats.json", kFolderFiles);
 }
 
-// Every file a run writes, staged until the run commits them together.
+// The files a render reads, as far as they are known before it reads them:
+// the --triangles file, or the --scene file and what it names.
+InputFiles render_inputs(const RenderOptions& opt) {
+  if (!opt.triangles.empty()) {
+    InputFiles in;
+    in.add(opt.triangles, "the --triangles file this run reads");
+    return in;
+  }
+  return is_scene_file_name(opt.scene) ? scene_file_inputs(opt.scene) : InputFiles{};
+}
+
+// Every file a run writes, staged until the run commits them together. No
+// output may name a file the run reads (InputFiles).
 class RunOutputs {
  public:
-  explicit RunOutputs(const RenderOptions& opt) {
+  explicit RunOutputs(const RenderOptions& opt) : inputs_(render_inputs(opt)) {
     try {
-      dir_.emplace(opt.out_dir, rastersim_files(fs::absolute(opt.out_dir).lexically_normal()), opt.overwrite);
+      dir_.emplace(opt.out_dir, rastersim_files(fs::absolute(opt.out_dir).lexically_normal()), opt.overwrite,
+                   inputs_);
     } catch (const OutputPathError& e) {
       throw OutputPathError("--out " + opt.out_dir + ": " + e.what());
     }
@@ -217,23 +231,36 @@ class RunOutputs {
   const std::string& dump_path() const { return dump_; }  // where to write, empty if not asked for
   const std::string& wave_path() const { return wave_; }
 
+  // The files the input named, read by the host stage (a triangle file's
+  // texture images): refused as outputs too, before anything is written.
+  void add_inputs(const ClipStream& stream, const RenderOptions& opt) {
+    const InputFiles more = texture_file_inputs(
+        stream, "a texture image that " + (opt.triangles.empty() ? "the scene " + opt.scene : opt.triangles) + " names");
+    const auto named = [&](const char* flag, const std::string& path, std::optional<OutputFile>& f) {
+      try {
+        if (f) f->add_inputs(more);
+      } catch (const OutputPathError& e) {
+        throw OutputPathError(std::string(flag) + " " + path + ": " + e.what());
+      }
+    };
+    try {
+      dir_->add_inputs(more);
+    } catch (const OutputPathError& e) {
+      throw OutputPathError("--out " + opt.out_dir + ": " + e.what());
+    }
+    named("--dump-triangles", opt.dump_triangles, dump_file_);
+    named("--wave", opt.wave.path, wave_file_);
+    named("--wave", opt.wave.path, gtkw_file_);
+  }
+
   // Publishes everything, with the stop signals held off so that a signal
   // cannot leave half of the set published.
   void commit() {
-    sigset_t block, old;
-    sigemptyset(&block);
-    for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&block, s);
-    sigprocmask(SIG_BLOCK, &block, &old);
-    try {
-      dir_->commit();
-      if (dump_file_) dump_file_->commit();
-      if (wave_file_) wave_file_->commit();
-      if (gtkw_file_) gtkw_file_->commit();
-    } catch (...) {
-      sigprocmask(SIG_SETMASK, &old, nullptr);
-      throw;
-    }
-    sigprocmask(SIG_SETMASK, &old, nullptr);
+    const StopSignalsHeld held;
+    dir_->commit();
+    if (dump_file_) dump_file_->commit();
+    if (wave_file_) wave_file_->commit();
+    if (gtkw_file_) gtkw_file_->commit();
   }
 
  private:
@@ -246,8 +273,10 @@ class RunOutputs {
     const fs::path p = fs::absolute(path).lexically_normal();
     const fs::path& d = dir_->final_dir();
     if (p == d) throw OutputPathError(std::string(flag) + " " + path + " is the --out folder itself");
-    const auto [a, b] = std::mismatch(d.begin(), d.end(), p.begin(), p.end());
-    if (a == d.end()) {  // inside the --out folder
+    const auto inside = [](const fs::path& dir, const fs::path& f) {
+      return std::mismatch(dir.begin(), dir.end(), f.begin(), f.end()).first == dir.end();
+    };
+    if (inside(d, p)) {  // inside the --out folder
       if (p.parent_path() != d)
         throw OutputPathError(std::string(flag) + " " + path + ": the --out folder is flat; name a file directly in " +
                               d.string() + " or outside it");
@@ -256,14 +285,23 @@ class RunOutputs {
         throw OutputPathError(std::string(flag) + " " + path + ": rastersim writes " + name + " itself");
       return dir_->path(name);
     }
+    // Inside it by another name (through a link, or a linked folder on the
+    // way): the file and its staging would be in the folder that is replaced.
+    std::error_code ec;
+    const fs::path rp = fs::weakly_canonical(p, ec), rd = fs::weakly_canonical(d, ec);
+    if (!ec && inside(rd, rp))
+      throw OutputPathError(std::string(flag) + " " + path + ": names " + rp.string() + ", in the --out folder " +
+                            d.string() + " by another name; name it " + (d / rp.filename()).string() +
+                            " or a file outside the folder");
     try {
-      file.emplace(p);
+      file.emplace(p, inputs_);
     } catch (const OutputPathError& e) {
       throw OutputPathError(std::string(flag) + " " + path + ": " + e.what());
     }
     return file->path();
   }
 
+  InputFiles inputs_;
   std::optional<OutputDir> dir_;
   std::optional<OutputFile> dump_file_, wave_file_, gtkw_file_;
   std::string dump_, wave_, gtkw_, gtkw_final_, wave_final_;
@@ -310,6 +348,12 @@ int run_render(const RenderOptions& opt) {
   } catch (const InputRangeError& e) {
     std::cerr << "rastersim: error: " << (opt.triangles.empty() ? "scene " + opt.scene : opt.triangles) << ": "
               << e.what() << "\n";
+    return 1;
+  }
+  try {
+    outputs->add_inputs(stream, opt);
+  } catch (const OutputPathError& e) {
+    std::cerr << "rastersim: error: " << e.what() << "\n";
     return 1;
   }
 

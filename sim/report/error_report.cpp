@@ -539,7 +539,8 @@ int error_vs_runtime(int argc, char** argv) {
       return 2;
     }
     std::optional<OutputDir> out;
-    if (!open_report_dir(out, out_dir, kReportFiles, overwrite)) return 1;
+    if (!open_report_dir(out, out_dir, kReportFiles, overwrite, builtin_file ? InputFiles{} : scene_file_inputs(scene, desc)))
+      return 1;
     try {
       return scene_sweep(*out, out_dir, scene, desc, time, W, H, scales, edges);
     } catch (const Interrupted&) {
