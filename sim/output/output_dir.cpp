@@ -179,12 +179,12 @@ void remove_staging_now() noexcept {
 void InputFiles::add(const fs::path& path, const std::string& role) {
   struct stat st;
   if (path.empty() || ::stat(path.c_str(), &st) != 0) return;
-  files_.push_back({st.st_dev, st.st_ino, path.string(), role});
+  files_.push_back({st.st_dev, st.st_ino, fs::absolute(path).lexically_normal().string(), role});
 }
 
-std::string InputFiles::which(dev_t dev, ino_t ino) const {
+std::string InputFiles::which(dev_t dev, ino_t ino, const fs::path& seen_as) const {
   for (const File& f : files_)
-    if (f.dev == dev && f.ino == ino) return f.path + ", " + f.role;
+    if (f.dev == dev && f.ino == ino) return f.path == seen_as.string() ? f.role : f.path + ", " + f.role;
   return {};
 }
 
@@ -273,11 +273,11 @@ void OutputDir::check_final() const {
          !ec && it != end; it.increment(ec)) {
       struct stat st;
       if (::lstat(it->path().c_str(), &st) != 0) continue;
-      const std::string input = inputs_.which(st.st_dev, st.st_ino);
+      const std::string input = inputs_.which(st.st_dev, st.st_ino, it->path());
       if (!input.empty())
-        throw OutputPathError("output directory " + final_dir_.string() + " holds " + it->path().string() +
-                              ", which is " + input + "; rastersim replaces the folder as a whole, so choose "
-                              "another folder (--overwrite does not change this)");
+        throw OutputPathError("output directory " + final_dir_.string() + " holds " + it->path().string() + " (" +
+                              input + "); rastersim replaces the folder as a whole, so choose another folder "
+                              "(--overwrite does not change this)");
     }
     ec.clear();
   }
@@ -375,7 +375,7 @@ namespace {
 // (returns true then: written into, never replaced).
 bool check_existing_output(const fs::path& path, const struct stat& st, const InputFiles& inputs) {
   if (S_ISREG(st.st_mode)) {
-    const std::string input = inputs.which(st.st_dev, st.st_ino);
+    const std::string input = inputs.which(st.st_dev, st.st_ino, path);
     if (!input.empty())
       throw OutputPathError("cannot write " + path.string() + ": it is " + input + "; an output never replaces "
                             "an input, so name another file");

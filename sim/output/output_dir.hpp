@@ -62,9 +62,11 @@ class InputFiles {
   // own message.
   void add(const std::filesystem::path& path, const std::string& role);
 
-  // The words naming the input that (dev, ino) is ("in.tri, the
-  // --triangles file this run reads"), or empty if it is none.
-  std::string which(dev_t dev, ino_t ino) const;
+  // The words naming the input that (dev, ino) is, or empty if it is none:
+  // its role, after its path when that is not `seen_as` (the path the
+  // caller found it under): "/abs/in.tri, the --triangles file this run
+  // reads".
+  std::string which(dev_t dev, ino_t ino, const std::filesystem::path& seen_as = {}) const;
   bool empty() const { return files_.empty(); }
   void add_all(const InputFiles& other) { files_.insert(files_.end(), other.files_.begin(), other.files_.end()); }
 

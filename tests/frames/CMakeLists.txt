@@ -30,3 +30,14 @@ rs_add_gtest(frames_cli_tests
 target_compile_definitions(frames_cli_tests PRIVATE RASTERSIM_EXE="$<TARGET_FILE:rastersim>"
                            RS_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 add_dependencies(frames_cli_tests rastersim)
+
+# What outputs may touch (devices, FIFOs, sockets, links, the run's inputs),
+# a second stop signal, animate's folder and scene files, bench's options;
+# the rastersim program run as a user runs it.
+rs_add_gtest(frames_cli_outputs_tests
+  SOURCES cli_outputs_test.cpp
+  LIBS rs_vcore rs_host rs_output)
+target_compile_definitions(frames_cli_outputs_tests PRIVATE RASTERSIM_EXE="$<TARGET_FILE:rastersim>"
+                           RS_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+                           RS_HOST_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/host/data")
+add_dependencies(frames_cli_outputs_tests rastersim)
