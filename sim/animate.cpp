@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_checks.hpp"
 #include "core_sim.hpp"
 #include "host/scenes.hpp"
 #include "interrupt.hpp"
@@ -72,7 +73,10 @@ int animate_main(int argc, char** argv) {
   double dt = -1.0;
   app.add_option("--scene", scene, "an animated built-in scene (snakes)");
   app.add_option("--frames", frames, "frames to render")->check(CLI::Range(1, 100000));
-  app.add_option("--dt", dt, "seconds between frames (default: the scene's period over the frames, so it loops)");
+  app.add_option("--dt", dt,
+                 "seconds between frames, 0..1e6 (default: the scene's period over the frames, so it loops); the "
+                 "last frame's time at most 1e6 s")
+      ->check(cli::finite_in(0.0, kSceneTimeMax));
   app.add_option("--size", size, "viewport WxH");
   app.add_option("--engine", engine, "rtl, model or both (both checks every stream boundary)")
       ->check(CLI::IsMember({"rtl", "model", "both"}));
@@ -96,6 +100,11 @@ int animate_main(int argc, char** argv) {
     return 2;
   }
   if (dt < 0.0) dt = period / frames;
+  if (double(frames - 1) * dt > kSceneTimeMax) {
+    std::cerr << "rastersim: error: --dt " << dt << " with --frames " << frames << ": the last frame's time "
+              << double(frames - 1) * dt << " s is past the " << kSceneTimeMax << " s a scene may be asked for\n";
+    return 2;
+  }
   const fs::path dir = fs::absolute(out_dir).lexically_normal();
   std::error_code ec;
   fs::create_directories(dir, ec);

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <string>
 
+#include "cli_checks.hpp"
 #include "host/scenes.hpp"
 #include "interrupt.hpp"
 #include "render.hpp"
@@ -47,7 +48,11 @@ int main(int argc, char** argv) {
   auto* scene_opt =
       render->add_option("--scene", opt.scene, "built-in scene (see `rastersim scenes`) or a scene file (.json)")
           ->default_val("sphere");
-  render->add_option("--time", opt.time, "render a scene file at this time, in seconds")->default_val(0.0);
+  render->add_option("--time", opt.time,
+                     "render the scene at this time, in seconds (0.." + std::to_string(int(rs::kSceneTimeMax)) +
+                         "; an animated built-in scene or a scene file)")
+      ->default_val(0.0)
+      ->check(rs::cli::finite_in(0.0, rs::kSceneTimeMax));
   render->add_option("--triangles", opt.triangles, "render this triangle file instead of a scene")
       ->check(CLI::ExistingFile)
       ->excludes(scene_opt);
@@ -66,13 +71,15 @@ int main(int argc, char** argv) {
   render->add_option("--wave-span", wave_span, "TRI:Y trace the cycles the span interpolator works on triangle TRI at scanline Y (auto: the span at the screen centre)");
   render->add_option("--wave-cycles", wave_cycles, "A:B trace cycles A to B");
   render->add_option("--stall-in", stall_in, "chance per cycle of a gap before the next triangle is offered (0..0.99)")
-      ->check(CLI::Range(0.0, 0.99));
+      ->check(rs::cli::finite_in(0.0, 0.99));
   render->add_option("--stall-out", stall_out, "chance per cycle of back-pressure on the colour write (0..0.99)")
-      ->check(CLI::Range(0.0, 0.99));
-  render->add_option("--stall-seed", opt.stalls.seed, "seed of the random stalls");
+      ->check(rs::cli::finite_in(0.0, 0.99));
+  render->add_option("--stall-seed", opt.stalls.seed, "seed of the random stalls")
+      ->check(rs::cli::integer_in(0, UINT32_MAX));
   render->add_option("--freeze-after", opt.stalls.freeze_after,
                      "fault injection: hold the colour write off for good after N cycles of drawing "
-                     "(shows the watchdog)");
+                     "(shows the watchdog)")
+      ->check(rs::cli::integer_in(0, UINT64_MAX - 1));
   render->add_option("--fault-span", fault_span,
                      "TRI:Y fault injection (with --engine both): flip a bit of the span interpolator's red "
                      "register in the span of triangle TRI at scanline Y (shows the comparison with the model "

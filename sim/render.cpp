@@ -294,7 +294,7 @@ int run_render(const RenderOptions& opt) {
       stream = instantiate(load_scene_file(opt.scene), opt.time, opt.width, opt.height, opt.scene)
                    .Render(opt.width, opt.height);
     } else {
-      stream = build_scene(opt.scene, opt.width, opt.height);
+      stream = build_scene(opt.scene, opt.width, opt.height, opt.time);
     }
   } catch (const std::exception& e) {
     std::cerr << "rastersim: error: " << e.what() << "\n";

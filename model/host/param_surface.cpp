@@ -1,6 +1,7 @@
 #include "host/param_surface.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -20,11 +21,26 @@ double sin_pi(double x) {
 
 double cos_pi(double x) { return sin_pi(x + 0.5); }
 
+std::string triangle_estimate(uint64_t triangles) {
+  auto gb = [](double n) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.1f GB", n * kBytesPerStreamTriangle / 1e9);
+    return std::string(b);
+  };
+  return std::to_string(triangles) + " triangles, about " + gb(double(triangles)) + "; the limit is " +
+         std::to_string(kMaxStreamTriangles) + " triangles (about " + gb(double(kMaxStreamTriangles)) + ")";
+}
+
+void check_stream_triangles(uint64_t triangles, const std::string& what) {
+  if (triangles > kMaxStreamTriangles) throw TessellationError(what + " makes " + triangle_estimate(triangles));
+}
+
 void ParamSurface::Create(int N, int M) {
   if (N < 1 || M < 1) {
     throw std::invalid_argument("ParamSurface::Create: N and M must be >= 1, got " +
                                 std::to_string(N) + " x " + std::to_string(M));
   }
+  check_stream_triangles(2 * uint64_t(N) * uint64_t(M), "tessellation " + std::to_string(N) + " x " + std::to_string(M));
   auto vertex = [&](int i, int j) {
     const float u = static_cast<float>(i) / static_cast<float>(N);
     const float v = static_cast<float>(j) / static_cast<float>(M);

@@ -3,9 +3,35 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace rs {
+
+// The most triangles one stream may hold (a scene's surfaces and meshes
+// together), and what one costs on its way to the hardware: the surface's
+// vertices, the clip-space stream, the hardware's input beats and what the
+// model and the RTL keep of them (measured: `rastersim render --scene
+// sphere:512x512 --engine both`, 524,288 triangles, peaks at 875 MB, 575 MB
+// over the 300 MB of a run of 256 triangles: about 1.1 KB a triangle). At
+// the limit a stream takes about 4.6 GB; a tessellation past it is refused
+// before anything is made, instead of failing much later for memory.
+inline constexpr uint64_t kMaxStreamTriangles = uint64_t(1) << 22;  // 4,194,304
+inline constexpr double kBytesPerStreamTriangle = 1100.0;
+
+// A tessellation or a scene that would make more triangles than a stream may
+// hold: the message gives the count, the memory it would take and the limit.
+struct TessellationError : std::length_error {
+  using std::length_error::length_error;
+};
+
+// "N triangles, about X GB; the limit is L triangles (about Y GB)".
+std::string triangle_estimate(uint64_t triangles);
+// Throws TessellationError("`what` makes " + triangle_estimate(triangles))
+// when triangles > kMaxStreamTriangles.
+void check_stream_triangles(uint64_t triangles, const std::string& what);
 
 // One vertex of the lecture's vertex array (array of structs).
 struct VertexData {
@@ -49,7 +75,8 @@ class ParamSurface : public Geometry {
   // (true for Flag, false for Sphere and Torus), so when a triangle's
   // geometric normal disagrees with its vertex normals, its last two vertices
   // are swapped. The first vertex and the vertex set stay the lecture's.
-  // Throws std::invalid_argument unless N, M >= 1.
+  // Throws std::invalid_argument unless N, M >= 1, and TessellationError
+  // when the grid alone makes more than kMaxStreamTriangles.
   void Create(int N, int M);
 };
 

@@ -3,7 +3,12 @@
 
 #include <tiny_obj_loader.h>
 
+#include <charconv>
+#include <climits>
+#include <cmath>
+#include <fstream>
 #include <regex>
+#include <string_view>
 
 namespace rs {
 namespace {
@@ -31,6 +36,62 @@ std::string located(const std::string& path, const std::string& message) {
   return path + ": " + message;
 }
 
+// The file's numbers, line by line, before its data is used: tinyobjloader
+// reads "nan" and "inf" as numbers and an index past int's range as whatever
+// its overflow gives (possibly a valid index), and names no line for either.
+// Vertex values (v, vn, vt) must be finite and within +-kMeshCoordMax, face
+// indices (f) within int's range; the rest is tinyobjloader's, and the
+// indices' meaning is checked on its data below.
+void check_numbers(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (long line_no = 1; std::getline(in, line); ++line_no) {
+    std::string_view t = line;
+    auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
+    auto next_word = [&]() {
+      std::size_t i = 0;
+      while (i < t.size() && blank(t[i])) ++i;
+      std::size_t j = i;
+      while (j < t.size() && !blank(t[j])) ++j;
+      const std::string_view w = t.substr(i, j - i);
+      t.remove_prefix(j);
+      return w;
+    };
+    const std::string_view key = next_word();
+    const bool vertex = key == "v" || key == "vn" || key == "vt", face = key == "f";
+    if (!vertex && !face) continue;
+    auto fail = [&](const std::string& what) {
+      throw MeshError(path + ":" + std::to_string(line_no) + ": " + what);
+    };
+    for (std::string_view w = next_word(); !w.empty() && w[0] != '#'; w = next_word()) {
+      if (vertex) {
+        double v = 0.0;
+        std::string_view d = w.size() > 1 && w[0] == '+' ? w.substr(1) : w;
+        const auto [ptr, ec] = std::from_chars(d.data(), d.data() + d.size(), v);
+        if (ptr != d.data() + d.size()) continue;  // not a number at all: tinyobjloader's to refuse
+        if (ec == std::errc::result_out_of_range && std::fabs(std::strtod(std::string(d).c_str(), nullptr)) < 1.0)
+          continue;  // too small for a double: it reads as 0
+        if (ec != std::errc() || !std::isfinite(v) || std::fabs(v) > kMeshCoordMax)
+          fail("'" + std::string(key) + "' value '" + std::string(w) + "' is not a finite number within +-" +
+               std::to_string(long(kMeshCoordMax)));
+      } else {
+        // v, v/vt, v//vn, v/vt/vn: each given part an integer within int's range.
+        for (std::size_t a = 0; a <= w.size();) {
+          const std::size_t b = std::min(w.find('/', a), w.size());
+          const std::string_view part = w.substr(a, b - a);
+          long long k = 0;
+          const auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), k);
+          if (!part.empty() && (ec == std::errc::result_out_of_range ||
+                                (ec == std::errc() && ptr == part.data() + part.size() && (k > INT_MAX || k < -INT_MAX))))
+            fail("face index '" + std::string(part) + "' is out of range (an OBJ index lies within +-" +
+                 std::to_string(INT_MAX) + ")");
+          a = b + 1;
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void PolygonMesh::Load(const std::string& path) {
@@ -43,6 +104,7 @@ void PolygonMesh::Load(const std::string& path) {
     if (why.rfind("Cannot open file", 0) == 0) throw MeshError(path + ": cannot open the mesh file");
     throw MeshError(located(path, "cannot parse the mesh: " + (why.empty() ? std::string("unknown error") : why)));
   }
+  check_numbers(path);
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   const long n_pos = long(attrib.vertices.size() / 3), n_nrm = long(attrib.normals.size() / 3),
              n_tex = long(attrib.texcoords.size() / 2);
@@ -87,6 +149,15 @@ void PolygonMesh::Load(const std::string& path) {
           const std::size_t t = 2 * std::size_t(ix.texcoord_index);
           d.texcoord = glm::vec2(attrib.texcoords[t], attrib.texcoords[t + 1]);
         }
+        // What the file's text could not show (a value tinyobjloader made of a word).
+        auto finite = [](const auto& v) {
+          for (int k = 0; k < v.length(); ++k)
+            if (!std::isfinite(v[k]) || std::fabs(v[k]) > kMeshCoordMax) return false;
+          return true;
+        };
+        if (!finite(d.position) || !finite(d.normal) || !finite(d.texcoord))
+          throw MeshError(where() + ": vertex " + std::to_string(ix.vertex_index + 1) +
+                          " has a value that is not a finite number within +-" + std::to_string(long(kMeshCoordMax)));
         poly.push_back(d);
         has_normal.push_back(nrm);
       }

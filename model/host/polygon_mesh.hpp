@@ -21,11 +21,17 @@ namespace rs {
 
 // A file that cannot be a mesh: missing or unreadable, rejected by
 // tinyobjloader's parser, a face index outside the file's lists, or no
-// face with three corners. The message starts with the file's path, then
-// ":LINE" where tinyobjloader names the line.
+// face with three corners, a vertex value that is not a finite number
+// within +-kMeshCoordMax, an index out of int's range. The message starts
+// with the file's path, then ":LINE" where the line is known.
 struct MeshError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// A vertex value (position, normal, texture coordinate) must be finite and
+// within +-kMeshCoordMax (a scene file's bound, kSceneCoordMax); a face
+// index within int's range. A value past either is refused with the line.
+inline constexpr double kMeshCoordMax = 1e6;
 
 class PolygonMesh final : public Geometry {
  public:

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -67,6 +68,31 @@ std::string resolve(const std::string& base, const std::string& file) {
   return (std::filesystem::path(base) / p).string();
 }
 
+// The bounds of scene_file.hpp: each returns "" for a value inside, else
+// what the value is past (appended to the key's message).
+using Bound = std::function<std::string(double)>;
+std::string num_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+const Bound coordinate_bound = [](double v) -> std::string {
+  return std::fabs(v) <= kSceneCoordMax ? ""
+                                        : "a scene file's numbers lie within +-" + num_text(kSceneCoordMax) +
+                                              " (farther, single precision overflows on the way to the hardware)";
+};
+const Bound length_bound = [](double v) -> std::string {
+  return std::fabs(v) >= kSceneLengthMin && std::fabs(v) <= kSceneCoordMax
+             ? ""
+             : "a scene file's lengths lie in [" + num_text(kSceneLengthMin) + ", " + num_text(kSceneCoordMax) + "]";
+};
+const Bound period_bound = [](double v) -> std::string {
+  return v == 0.0 || (v >= kScenePeriodMin && v <= kSceneTimeMax)
+             ? ""
+             : "a scene file's periods are 0 (none) or in [" + num_text(kScenePeriodMin) + ", " +
+                   num_text(kSceneTimeMax) + "] seconds";
+};
+
 // Reads one JSON document, every error naming the file and the key path.
 struct Reader {
   std::string file;
@@ -98,12 +124,15 @@ struct Reader {
     if (it != j.end()) f(*it, join(path, key));
   }
 
+  // A number passing `ok` (described by `range`), then held to `bound`
+  // (bound_note: empty, or why the value is past what a scene file takes).
   double number(const json& j, const std::string& path, const char* range = nullptr,
-                const std::function<bool(double)>& ok = {}) const {
+                const std::function<bool(double)>& ok = {}, const Bound& bound = coordinate_bound) const {
     const std::string expected = std::string("a number") + (range ? std::string(" ") + range : "");
     if (!j.is_number()) fail(path, "expected " + expected + ", got " + a_type(j));
     const double v = j.get<double>();
     if (!std::isfinite(v) || (ok && !ok(v))) fail(path, "expected " + expected + ", got " + j.dump());
+    if (const std::string note = bound(v); !note.empty()) fail(path, "expected " + expected + ", got " + j.dump() + ": " + note);
     return v;
   }
   int integer(const json& j, const std::string& path, int lo, int hi) const {
@@ -141,7 +170,7 @@ struct Reader {
   // An array of n numbers, each passing `ok` (described by `what`).
   template <int N>
   glm::vec<N, double> vec(const json& j, const std::string& path, const char* what = "numbers",
-                          const std::function<bool(double)>& ok = {}) const {
+                          const std::function<bool(double)>& ok = {}, const Bound& bound = coordinate_bound) const {
     const std::string expected = "an array of " + std::to_string(N) + " " + what;
     if (!j.is_array() || j.size() != std::size_t(N) ||
         std::any_of(j.begin(), j.end(), [](const json& e) { return !e.is_number(); }))
@@ -150,13 +179,25 @@ struct Reader {
     for (int k = 0; k < N; ++k) {
       v[k] = j[std::size_t(k)].get<double>();
       if (!std::isfinite(v[k]) || (ok && !ok(v[k]))) fail(path, "expected " + expected + ", got " + j.dump());
+      if (const std::string note = bound(v[k]); !note.empty())
+        fail(at(path, std::size_t(k)), "expected " + expected + ", got " + j[std::size_t(k)].dump() + ": " + note);
     }
+    return v;
+  }
+  // A direction of 3 numbers whose length lies in [kSceneLengthMin, kSceneCoordMax].
+  glm::dvec3 direction(const json& j, const std::string& path) const {
+    const glm::dvec3 v = vec<3>(j, path);
+    if (v == glm::dvec3(0.0)) fail(path, "expected a vector other than [0, 0, 0]");
+    if (glm::length(v) < kSceneLengthMin)
+      fail(path, "expected a vector of length at least " + num_text(kSceneLengthMin) + ", got " + j.dump());
     return v;
   }
   glm::dvec3 colour(const json& j, const std::string& path) const {
     return vec<3>(j, path, "numbers in [0, 1] (a colour [r, g, b])", [](double c) { return c >= 0.0 && c <= 1.0; });
   }
 };
+
+std::string vec_text(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}).dump(); }
 
 const auto positive = [](double v) { return v > 0.0; };
 const auto non_negative = [](double v) { return v >= 0.0; };
@@ -165,7 +206,7 @@ void read_camera(const Reader& r, const json& j, const std::string& p, CameraDes
   r.object(j, p, {"eye", "lookat", "up", "fov", "fov_smaller_side", "fit", "fp", "bp"});
   r.optional(j, p, "eye", [&](const json& v, const std::string& q) { c.eye = r.vec<3>(v, q); });
   r.optional(j, p, "lookat", [&](const json& v, const std::string& q) { c.lookat = r.vec<3>(v, q); });
-  r.optional(j, p, "up", [&](const json& v, const std::string& q) { c.up = r.vec<3>(v, q); });
+  r.optional(j, p, "up", [&](const json& v, const std::string& q) { c.up = r.direction(v, q); });
   const char* fov_keys[] = {"fov", "fov_smaller_side", "fit"};
   const char* given = nullptr;
   for (const char* k : fov_keys) {
@@ -174,22 +215,44 @@ void read_camera(const Reader& r, const json& j, const std::string& p, CameraDes
     given = k;
   }
   const auto degrees = [](double d) { return d > 0.0 && d < 180.0; };
-  r.optional(j, p, "fov", [&](const json& v, const std::string& q) { c.fov = r.number(v, q, "in (0, 180) (degrees)", degrees); });
+  // Nearer 0 or 180 than this the single-precision tangent of the half angle is 0 or turns negative.
+  const Bound fov_bound = [](double d) -> std::string {
+    return d >= 1e-3 && d <= 180.0 - 1e-3 ? "" : "a field of view lies in [0.001, 179.999] degrees";
+  };
+  r.optional(j, p, "fov", [&](const json& v, const std::string& q) { c.fov = r.number(v, q, "in (0, 180) (degrees)", degrees, fov_bound); });
   r.optional(j, p, "fov_smaller_side", [&](const json& v, const std::string& q) {
     c.fov_kind = CameraDesc::Fov::SmallerSide;
-    c.fov = r.number(v, q, "in (0, 180) (degrees across the screen's smaller side)", degrees);
+    c.fov = r.number(v, q, "in (0, 180) (degrees across the screen's smaller side)", degrees, fov_bound);
   });
   r.optional(j, p, "fit", [&](const json& v, const std::string& q) {
     c.fov_kind = CameraDesc::Fov::Fit;
-    c.fov = r.number(v, q, "in (0, 1] (the fraction of the screen the scene fills)", [](double m) { return m > 0.0 && m <= 1.0; });
+    c.fov = r.number(v, q, "in (0, 1] (the fraction of the screen the scene fills)", [](double m) { return m > 0.0 && m <= 1.0; },
+                     [](double m) -> std::string { return m >= 1e-3 ? "" : "the smallest fraction is 0.001"; });
   });
-  r.optional(j, p, "fp", [&](const json& v, const std::string& q) { c.fp = r.number(v, q, "> 0", positive); });
+  r.optional(j, p, "fp", [&](const json& v, const std::string& q) { c.fp = r.number(v, q, "> 0", positive, length_bound); });
   r.optional(j, p, "bp", [&](const json& v, const std::string& q) {
     const std::string range = "> fp (" + json(c.fp).dump() + ")";
-    c.bp = r.number(v, q, range.c_str(), [&](double d) { return d > c.fp; });
+    c.bp = r.number(v, q, range.c_str(), [&](double d) { return d > c.fp; }, length_bound);
   });
   if (!(c.bp > c.fp)) r.fail(join(p, "bp"), "expected a number > fp (" + json(c.fp).dump() + "), got " + json(c.bp).dump());
+  // The camera is made in single precision (Camera): what differs only in
+  // double would divide by zero there.
+  if (float(c.bp) <= float(c.fp))
+    r.fail(join(p, "bp"), "expected a number > fp (" + json(c.fp).dump() + "), got " + json(c.bp).dump() +
+                              ", equal to fp in single precision");
   if (c.eye == c.lookat) r.fail(join(p, "lookat"), "expected a point other than the eye");
+  const glm::dvec3 eye(glm::vec3(c.eye)), lookat(glm::vec3(c.lookat)), up(glm::vec3(c.up));
+  if (eye == lookat)
+    r.fail(join(p, "lookat"), "expected a point other than the eye " + vec_text(c.eye) + ", got " + vec_text(c.lookat) +
+                                  ", the same point in single precision");
+  // up x (eye - lookat) must not vanish: the camera's x axis is its direction.
+  // Within 0.001 degrees of the view direction (or of its opposite) it is
+  // mostly rounding error.
+  const glm::dvec3 w = eye - lookat;
+  const double sine = glm::length(glm::cross(up, w)) / (glm::length(up) * glm::length(w));
+  if (!(sine >= std::sin(1e-3 / 180.0 * kPi)))
+    r.fail(join(p, "up"), "expected a vector not parallel to the view direction (lookat - eye = " + vec_text(c.lookat - c.eye) +
+                              "), got " + vec_text(c.up) + (j.contains("up") ? "" : " (the default)"));
 }
 
 void read_light(const Reader& r, const json& j, const std::string& p, LightDesc& l) {
@@ -197,6 +260,8 @@ void read_light(const Reader& r, const json& j, const std::string& p, LightDesc&
   r.optional(j, p, "La", [&](const json& v, const std::string& q) { l.La = r.colour(v, q); });
   r.optional(j, p, "Le", [&](const json& v, const std::string& q) { l.Le = r.colour(v, q); });
   r.optional(j, p, "position", [&](const json& v, const std::string& q) { l.position = r.vec<4>(v, q); });
+  if (l.position.w == 0.0 && glm::dvec3(l.position) == glm::dvec3(0.0))
+    r.fail(join(p, "position"), "expected a point (w != 0) or a direction other than [0, 0, 0] (w = 0), got [0, 0, 0, 0]");
 }
 
 // Exactly one key, one of `words`: its index.
@@ -260,17 +325,20 @@ int object_index(const Reader& r, const json& j, const std::string& q, GeometryD
   return int(std::clamp<int64_t>(j.get<int64_t>(), std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
 }
 
-std::string vec_text(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}).dump(); }
-
 void read_geometry(const Reader& r, const json& j, const std::string& p, const std::string& base, GeometryDesc& g) {
   g.kind = GeometryDesc::Kind(one_kind(r, j, p, kGeometryWords, "surface"));
   const std::string q = join(p, kGeometryWords[int(g.kind)]);
   const json& v = j.begin().value();
   auto pos3 = [&](const char* key, glm::dvec3& out) {
-    r.optional(v, q, key, [&](const json& x, const std::string& k) { out = r.vec<3>(x, k, "numbers > 0", positive); });
+    r.optional(v, q, key, [&](const json& x, const std::string& k) {
+      out = r.vec<3>(x, k, "numbers > 0", positive, length_bound);
+    });
   };
   auto num = [&](const char* key, double& out, const char* range = nullptr, std::function<bool(double)> ok = {}) {
     r.optional(v, q, key, [&](const json& x, const std::string& k) { out = r.number(x, k, range, ok); });
+  };
+  auto length = [&](const char* key, double& out) {
+    r.optional(v, q, key, [&](const json& x, const std::string& k) { out = r.number(x, k, "> 0", positive, length_bound); });
   };
   auto point = [&](const char* key, glm::dvec3& out) {
     r.optional(v, q, key, [&](const json& x, const std::string& k) { out = r.vec<3>(x, k); });
@@ -280,12 +348,12 @@ void read_geometry(const Reader& r, const json& j, const std::string& p, const s
     case K::Sphere:
       r.object(v, q, {"center", "radius"});
       point("center", g.sphere.center);
-      num("radius", g.sphere.radius, "> 0", positive);
+      length("radius", g.sphere.radius);
       break;
     case K::Torus:
       r.object(v, q, {"R", "r"});
-      num("R", g.torus.R, "> 0", positive);
-      num("r", g.torus.r, "> 0", positive);
+      length("R", g.torus.R);
+      length("r", g.torus.r);
       break;
     case K::Ellipsoid:
       r.object(v, q, {"center", "radii"});
@@ -294,8 +362,8 @@ void read_geometry(const Reader& r, const json& j, const std::string& p, const s
       break;
     case K::Flag:
       r.object(v, q, {"W", "H", "D", "K", "phase"});
-      num("W", g.flag.W, "> 0", positive);
-      num("H", g.flag.H, "> 0", positive);
+      length("W", g.flag.W);
+      length("H", g.flag.H);
       num("D", g.flag.D);
       num("K", g.flag.K);
       num("phase", g.flag.phase);
@@ -309,14 +377,13 @@ void read_geometry(const Reader& r, const json& j, const std::string& p, const s
       });
       auto radii = [&](const char* key, std::array<double, 4>& out) {
         r.optional(v, q, key, [&](const json& x, const std::string& k) {
-          const glm::dvec4 a = r.vec<4>(x, k, "numbers > 0", positive);
+          const glm::dvec4 a = r.vec<4>(x, k, "numbers > 0", positive, length_bound);
           for (int i = 0; i < 4; ++i) out[std::size_t(i)] = a[i];
         });
       };
       radii("radius_n", b.radius_n);
       radii("radius_b", b.radius_b);
-      point("up", b.up);
-      if (b.up == glm::dvec3(0.0)) r.fail(join(q, "up"), "expected a vector other than [0, 0, 0]");
+      r.optional(v, q, "up", [&](const json& x, const std::string& k) { b.up = r.direction(x, k); });
       r.optional(v, q, "on_ground", [&](const json& x, const std::string& k) {
         OnGroundDesc o;
         r.object(x, k, {"object", "lift"});
@@ -330,9 +397,11 @@ void read_geometry(const Reader& r, const json& j, const std::string& p, const s
       HeightFieldDesc& h = g.height_field;
       r.object(v, q, {"origin", "size", "amplitude", "wavelength", "waves", "seed"});
       r.optional(v, q, "origin", [&](const json& x, const std::string& k) { h.origin = r.vec<2>(x, k); });
-      r.optional(v, q, "size", [&](const json& x, const std::string& k) { h.size = r.vec<2>(x, k, "numbers > 0", positive); });
+      r.optional(v, q, "size", [&](const json& x, const std::string& k) {
+        h.size = r.vec<2>(x, k, "numbers > 0", positive, length_bound);
+      });
       num("amplitude", h.amplitude, ">= 0", non_negative);
-      num("wavelength", h.wavelength, "> 0", positive);
+      length("wavelength", h.wavelength);
       r.optional(v, q, "waves", [&](const json& x, const std::string& k) { h.waves = r.integer(x, k, 0, 64); });
       r.optional(v, q, "seed", [&](const json& x, const std::string& k) { h.seed = r.unsigned_integer(x, k); });
       break;
@@ -379,13 +448,10 @@ void read_object(const Reader& r, const json& j, const std::string& p, const Sce
     TransformDesc& t = o.transform;
     r.object(v, q, {"scale", "position", "axis", "angle"});
     r.optional(v, q, "scale", [&](const json& x, const std::string& k) {
-      t.scale = r.vec<3>(x, k, "non-zero numbers", [](double s) { return s != 0.0; });
+      t.scale = r.vec<3>(x, k, "non-zero numbers", [](double s) { return s != 0.0; }, length_bound);
     });
     r.optional(v, q, "position", [&](const json& x, const std::string& k) { t.position = r.vec<3>(x, k); });
-    r.optional(v, q, "axis", [&](const json& x, const std::string& k) {
-      t.axis = r.vec<3>(x, k);
-      if (t.axis == glm::dvec3(0.0)) r.fail(k, "expected a vector other than [0, 0, 0]");
-    });
+    r.optional(v, q, "axis", [&](const json& x, const std::string& k) { t.axis = r.direction(x, k); });
     r.optional(v, q, "angle", [&](const json& x, const std::string& k) { t.angle = r.number(x, k); });
   });
   r.optional(j, p, "material", [&](const json& v, const std::string& q) {
@@ -430,9 +496,9 @@ void read_object(const Reader& r, const json& j, const std::string& p, const Sce
   r.optional(j, p, "animation", [&](const json& v, const std::string& q) {
     AnimationDesc& a = o.animation;
     r.object(v, q, {"spin_period", "wave_period", "control_motion"});
-    r.optional(v, q, "spin_period", [&](const json& x, const std::string& k) { a.spin_period = r.number(x, k, ">= 0", non_negative); });
+    r.optional(v, q, "spin_period", [&](const json& x, const std::string& k) { a.spin_period = r.number(x, k, ">= 0", non_negative, period_bound); });
     r.optional(v, q, "wave_period", [&](const json& x, const std::string& k) {
-      a.wave_period = r.number(x, k, ">= 0", non_negative);
+      a.wave_period = r.number(x, k, ">= 0", non_negative, period_bound);
       if (a.wave_period > 0.0 && o.geometry.kind != GeometryDesc::Kind::Flag)
         r.fail(k, std::string("only a flag waves (the geometry is a ") + kGeometryWords[int(o.geometry.kind)] + ")");
     });
@@ -449,7 +515,7 @@ void read_object(const Reader& r, const json& j, const std::string& p, const Sce
         r.object(x[i], e, {"a", "b", "period", "phase"});
         r.optional(x[i], e, "a", [&](const json& y, const std::string& w) { m.a = r.vec<3>(y, w); });
         r.optional(x[i], e, "b", [&](const json& y, const std::string& w) { m.b = r.vec<3>(y, w); });
-        m.period = r.number(r.required(x[i], e, "period"), join(e, "period"), "> 0 (seconds)", positive);
+        m.period = r.number(r.required(x[i], e, "period"), join(e, "period"), "> 0 (seconds)", positive, period_bound);
         r.optional(x[i], e, "phase", [&](const json& y, const std::string& w) { m.phase = r.number(y, w); });
       }
     });
@@ -632,6 +698,10 @@ Scene instantiate(const SceneDesc& d, double t, int width, int height, const std
   const std::string prefix = origin.empty() ? "" : origin + ": ";
   if (width < 1 || height < 1) throw SceneFileError(prefix + "viewport " + std::to_string(width) + "x" +
                                                     std::to_string(height) + " is empty");
+  // Past this, t / period loses its fraction (and, for a short period, its range).
+  if (!(std::fabs(t) <= kSceneTimeMax))
+    throw SceneFileError(prefix + "time " + num_text(t) + " s outside [-" + num_text(kSceneTimeMax) + ", " +
+                         num_text(kSceneTimeMax) + "]");
   Scene s;
   Camera& cam = s.camera;
   cam.wEye = f3(d.camera.eye);
@@ -643,6 +713,11 @@ Scene instantiate(const SceneDesc& d, double t, int width, int height, const std
   } else if (d.camera.fov_kind == CameraDesc::Fov::SmallerSide) {
     const float t = float(std::tan(d.camera.fov / 360.0 * kPi));  // tan of half the smaller side's fov
     cam.fov = 2.0f * std::atan(t / std::min(1.0f, cam.asp));
+    // A wide fov across the smaller side of a narrow viewport is wider still vertically.
+    if (!(cam.fov < float(kPi)))
+      throw SceneFileError(prefix + "camera.fov_smaller_side: " + num_text(d.camera.fov) + " degrees across the " +
+                           std::to_string(std::min(width, height)) + " pixels of a " + std::to_string(width) + "x" +
+                           std::to_string(height) + " viewport is 180 degrees or more vertically");
   }
   cam.fp = float(d.camera.fp);
   cam.bp = float(d.camera.bp);
@@ -694,6 +769,24 @@ Scene instantiate(const SceneDesc& d, double t, int width, int height, const std
     } catch (const std::exception& e) {
       throw SceneFileError(prefix + key + ": " + e.what());
     }
+  }
+
+  // The triangles the surfaces make, counted before any is made, so that a
+  // tessellation finer than a stream may hold is refused at once with its
+  // key path (an "auto" one counts its default cut here, its own below).
+  uint64_t triangles = 0;
+  auto budget = [&](uint64_t more, const std::string& what) {
+    triangles += more;
+    if (triangles > kMaxStreamTriangles)
+      throw SceneFileError(prefix + what + " makes " + triangle_estimate(triangles) +
+                           (triangles > more ? " (with the objects before it)" : ""));
+  };
+  for (std::size_t i = 0; i < d.objects.size(); ++i) {
+    const ObjectDesc& od = d.objects[i];
+    if (od.geometry.kind == GeometryDesc::Kind::Mesh) continue;
+    const auto [N, M] = od.tessellation;
+    budget(2 * uint64_t(N) * uint64_t(M), "objects[" + std::to_string(i) + "].tessellation [" + std::to_string(N) +
+                                              ", " + std::to_string(M) + "]");
   }
 
   std::vector<std::pair<std::size_t, std::shared_ptr<ParamSurface>>> cut_later;  // objects[i] "auto"
@@ -757,6 +850,8 @@ Scene instantiate(const SceneDesc& d, double t, int width, int height, const std
                                 (od.geometry.kind == GeometryDesc::Kind::Mesh ? ".file" : "");
       throw SceneFileError(prefix + where + ": " + e.what());
     }
+    if (od.geometry.kind == GeometryDesc::Kind::Mesh)
+      budget(obj.geometry->triangle_count(), key + ".geometry.mesh.file (" + od.geometry.mesh.file + ")");
     const TransformDesc& tr = od.transform;
     obj.transform.scale = f3(tr.scale);
     obj.transform.pos = f3(tr.position);
@@ -823,7 +918,13 @@ Scene instantiate(const SceneDesc& d, double t, int width, int height, const std
   for (const auto& [i, surface] : cut_later) {
     const glm::dmat4 PVM = cam.Pd() * cam.Vd() * s.objects[i].transform.Md();
     const std::array<int, 2> nm = view_tessellation(*surface, PVM, width, height, d.auto_tessellation);
-    if (nm != d.objects[i].tessellation) surface->Create(nm[0], nm[1]);  // made at the default cut above
+    if (nm != d.objects[i].tessellation) {
+      triangles -= surface->triangle_count();
+      budget(2 * uint64_t(nm[0]) * uint64_t(nm[1]), "objects[" + std::to_string(i) + "].tessellation \"auto\" (" +
+                                                        std::to_string(nm[0]) + " x " + std::to_string(nm[1]) +
+                                                        " for this view)");
+      surface->Create(nm[0], nm[1]);  // made at the default cut above
+    }
   }
   return s;
 }
@@ -836,24 +937,67 @@ SceneDesc load_scene_file(const std::string& path) {
   return parse_scene_file(buf.str(), path, std::filesystem::path(path).parent_path().string());
 }
 
+namespace {
+
+// "LINE:COLUMN" of the 1-based byte offset b in text.
+std::string line_column(const std::string& text, std::size_t b) {
+  b = std::clamp<std::size_t>(b, 1, std::max<std::size_t>(text.size(), 1));
+  const std::string before = text.substr(0, std::min(text.size(), b - 1));
+  const std::size_t line = 1 + std::size_t(std::count(before.begin(), before.end(), '\n'));
+  const std::size_t nl = before.rfind('\n');
+  const std::size_t column = b - (nl == std::string::npos ? 0 : nl + 1);
+  return std::to_string(line) + ":" + std::to_string(column);
+}
+
+// A SAX reader that keeps nothing but where the parse failed: the JSON
+// library's DOM parser reports a number too large for a double (1e400) as
+// out_of_range without a position, while its SAX interface gives one.
+struct ErrorLocator : nlohmann::json_sax<json> {
+  std::size_t byte = 0;  // the 0-based offset just past the token
+  std::string token;
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t position, const std::string& last_token, const nlohmann::detail::exception&) override {
+    byte = position;
+    token = last_token;
+    return false;
+  }
+};
+
+}  // namespace
+
 SceneDesc parse_scene_file(const std::string& text, const std::string& path, const std::string& base_dir) {
   json j;
   try {
     j = json::parse(text, nullptr, true, /*ignore_comments=*/true);
   } catch (const json::parse_error& e) {
     // e.byte: the 1-based offset of the byte the parser stopped at.
-    const std::size_t b = std::clamp<std::size_t>(e.byte, 1, std::max<std::size_t>(text.size(), 1));
-    const std::string before = text.substr(0, std::min(text.size(), b - 1));
-    const std::size_t line = 1 + std::size_t(std::count(before.begin(), before.end(), '\n'));
-    const std::size_t nl = before.rfind('\n');
-    const std::size_t column = b - (nl == std::string::npos ? 0 : nl + 1);
     std::string what = e.what();
     const std::size_t pe = what.find("parse error");
     if (pe != std::string::npos) {
       const std::size_t colon = what.find(": ", pe);
       if (colon != std::string::npos) what = what.substr(colon + 2);
     }
-    throw SceneFileError(path + ":" + std::to_string(line) + ":" + std::to_string(column) + ": JSON " + what);
+    throw SceneFileError(path + ":" + line_column(text, e.byte) + ": JSON " + what);
+  } catch (const json::exception&) {
+    // A number out of a double's range (the only other error of parse): found
+    // again by the SAX reader, at the token's first byte.
+    ErrorLocator where;
+    json::sax_parse(text, &where, json::input_format_t::json, true, /*ignore_comments=*/true);
+    const std::size_t first = where.byte >= where.token.size() ? where.byte - where.token.size() + 1 : 1;
+    throw SceneFileError(path + ":" + line_column(text, first) + ": JSON number " +
+                         (where.token.empty() ? std::string() : where.token + " ") +
+                         "is out of a double's range (+-1.8e308)");
   }
   const Reader r{path};
   return read_scene(r, j, base_dir);

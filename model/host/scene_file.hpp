@@ -33,6 +33,19 @@ struct SceneFileError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The bounds a scene file's numbers are held to, so that nothing a file
+// can say makes a NaN or an infinity on the way to the hardware (README.md,
+// "Scene files", states them): coordinates, offsets and motion amplitudes
+// within +-kSceneCoordMax; lengths (radii, sizes, scales, fp and bp, the
+// up and axis vectors) in [kSceneLengthMin, kSceneCoordMax]; angles and
+// phases within +-kSceneAngleMax degrees; periods 0 (none) or in
+// [kScenePeriodMin, kSceneTimeMax] seconds; times in [0, kSceneTimeMax].
+inline constexpr double kSceneCoordMax = 1e6;
+inline constexpr double kSceneLengthMin = 1e-6;
+inline constexpr double kSceneAngleMax = 1e6;
+inline constexpr double kScenePeriodMin = 1e-3;
+inline constexpr double kSceneTimeMax = 1e6;
+
 struct CameraDesc {
   glm::dvec3 eye{0.0, 0.0, 4.0};
   glm::dvec3 lookat{0.0, 0.0, 0.0};

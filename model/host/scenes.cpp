@@ -311,11 +311,21 @@ ClipStream build_scene_at(const std::string& name, int width, int height, double
   return info.at_time(width, height, t).Render(width, height);
 }
 
-ClipStream build_scene(const std::string& name, int width, int height) {
+ClipStream build_scene(const std::string& name, int width, int height, double t) {
   const SceneInfo& info = find_scene(name);
   check_viewport(width, height);
+  if (!(t >= 0.0 && t <= kSceneTimeMax))
+    throw std::invalid_argument("scene '" + name + "': time " + std::to_string(t) + " s outside [0, " +
+                                std::to_string(int(kSceneTimeMax)) + "]");
   const SceneName sn = split_scene_name(name);
-  if (sn.N) return info.tessellated(width, height, sn.N, sn.M).Render(width, height);
+  if (sn.N) {
+    try {
+      return info.tessellated(width, height, sn.N, sn.M).Render(width, height);
+    } catch (const SceneFileError& e) {
+      throw std::invalid_argument("scene '" + name + "': " + e.what());
+    }
+  }
+  if (info.at_time) return info.at_time(width, height, t).Render(width, height);
   return info.build(width, height);
 }
 

@@ -18,11 +18,15 @@ std::string default_scene_name();
 // unknown name (the message lists the valid ones).
 std::string scene_description(const std::string& name);
 
-// The clip-space triangle stream of a scene for a width × height viewport.
-// A scene of one tessellated surface takes a level: "sphere:256x128".
+// The clip-space triangle stream of a scene for a width × height viewport,
+// at time t seconds (an animated scene, snakes or flag, moves with t; the
+// others are the same at every t). A scene of one tessellated surface takes
+// a level: "sphere:256x128".
 // Throws std::invalid_argument for an unknown name (listing the valid ones),
-// a bad or unsupported tessellation level, or a viewport side outside 1..4096.
-ClipStream build_scene(const std::string& name, int width, int height);
+// a bad or unsupported tessellation level, one that makes more triangles than
+// a stream may hold (kMaxStreamTriangles), a viewport side outside 1..4096,
+// or a time outside [0, kSceneTimeMax].
+ClipStream build_scene(const std::string& name, int width, int height, double t = 0.0);
 // Whether a built-in scene moves (its stream depends on the time), its
 // period in seconds (0: not animated) and its stream at time t seconds.
 double scene_period(const std::string& name);

@@ -576,6 +576,23 @@ bool is_group_word(std::string_view t) {
     if (t == w) return true;
   return false;
 }
+// A token meant as a number: one that starts as numbers do (a sign, a digit,
+// a '.'), or a word that reads as one (nan, inf). parse_number then says
+// what is wrong with it; any other word ends a run of numbers.
+bool is_number_token(std::string_view t) {
+  if (t.empty()) return false;
+  const char c = t[0];
+  if (std::isdigit(static_cast<unsigned char>(c)) || c == '+' || c == '-' || c == '.') return true;
+  double v = 0.0;
+  return std::from_chars(t.data(), t.data() + t.size(), v).ptr == t.data() + t.size();
+}
+// Whether tok[i] is a word that ends a run of numbers without being a group's.
+bool stray_word(const std::vector<std::string_view>& tok, std::size_t i) {
+  return i < tok.size() && !is_group_word(tok[i]) && !is_number_token(tok[i]);
+}
+constexpr const char* kTriShape =
+    "'tri' takes 12 numbers (x y z w per vertex) or 24 (then r g b a per vertex), then the groups uv, normal, "
+    "generic, light or view, each a word and its numbers";
 }  // namespace
 
 ClipStream read_triangle_file(const std::string& path) {
@@ -634,8 +651,19 @@ ClipStream read_triangle_file(const std::string& path) {
     } else if (key == "tri") {
       if (!have_viewport) ctx.fail("missing 'viewport W H' line before the first triangle");
       // The numbers before the first attribute group (uv, normal, generic, light, view): 12 or 24.
+      // A word other than a group's ends them: after 12 or 24 numbers it is a
+      // misnamed group ("color"), elsewhere a number that is not one.
       std::size_t nnum = 0;
-      while (nnum < nargs && !is_group_word(tok[1 + nnum])) ++nnum;
+      while (nnum < nargs && is_number_token(tok[1 + nnum])) ++nnum;
+      if (stray_word(tok, 1 + nnum)) {
+        const std::string w = in_quotes(tok[1 + nnum]), n = std::to_string(nnum);
+        if (nnum == 12 || nnum == 24) ctx.fail("unknown word " + w + " after " + n + " numbers (" + kTriShape + ")");
+        static const char* kName[8] = {"x", "y", "z", "w", "colour r", "colour g", "colour b", "colour a"};
+        const std::string at = nnum < 24 ? "vertex " + std::to_string(nnum % 12 / 4) + " " +
+                                               kName[nnum % 4 + (nnum < 12 ? 0 : 4)] + " "
+                                         : "";
+        ctx.fail(at + w + " is not a number (after " + n + " numbers; " + kTriShape + ")");
+      }
       if (nnum < 12) ctx.fail("missing numbers: 'tri' needs 12 (or 24 with colours), got " + std::to_string(nnum));
       if (nnum > 12 && nnum < 24) {
         ctx.fail("missing colour numbers: 'tri' with colours needs 24 numbers, got " + std::to_string(nnum));
@@ -673,10 +701,12 @@ ClipStream read_triangle_file(const std::string& path) {
         seen[g] = true;
         const int per = g == 0 ? 2 : 3;  // components per vertex
         std::size_t n = 0;
-        while (i + 1 + n < tok.size() && !is_group_word(tok[i + 1 + n])) ++n;
+        while (i + 1 + n < tok.size() && is_number_token(tok[i + 1 + n])) ++n;
         if (n != std::size_t(3 * per)) {
-          ctx.fail("'" + std::string(word) + "' needs " + std::to_string(3 * per) + " numbers (" + std::to_string(per) +
-                   " per vertex), got " + std::to_string(n));
+          const std::string need = "'" + std::string(word) + "' needs " + std::to_string(3 * per) + " numbers (" +
+                                   std::to_string(per) + " per vertex), got " + std::to_string(n);
+          if (stray_word(tok, i + 1 + n)) ctx.fail(in_quotes(tok[i + 1 + n]) + " is not a number (" + need + " before it)");
+          ctx.fail(need);
         }
         // Texture coordinates in [-16, 16) (the rows' range), directions in [-1, 1], generic values in [0, 1].
         const double lo = g == 0 ? -16.0 : g == 2 ? 0.0 : -1.0;

@@ -24,6 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_checks.hpp"
 #include "core_sim.hpp"
 #include "host/ideal.hpp"
 #include "host/scene_file.hpp"
@@ -513,11 +514,12 @@ int error_vs_runtime(int argc, char** argv) {
   double time = 0.0;
   app.add_option("--scales", scales, "a scene file: the fixed tessellations' scales, comma-separated")
       ->delimiter(',')
-      ->check(CLI::Range(1.0 / 64, 64.0));
+      ->check(cli::finite_in(1.0 / 64, 64.0));
   app.add_option("--edges", edges, "a scene file: the auto tessellation's edge lengths in pixels, comma-separated")
       ->delimiter(',')
-      ->check(CLI::Range(1.0, 1024.0));
-  app.add_option("--time", time, "a scene file: the time of the frame, seconds")->check(CLI::NonNegativeNumber);
+      ->check(cli::finite_in(1.0, 1024.0));
+  app.add_option("--time", time, "a scene file: the time of the frame, seconds (0..1e6)")
+      ->check(cli::finite_in(0.0, kSceneTimeMax));
   app.add_flag("--overwrite", overwrite, "replace --out even if it holds files rastersim did not write");
   try {
     app.parse(argc, argv);

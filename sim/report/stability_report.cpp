@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -404,15 +405,19 @@ int stability(int argc, char** argv) {
   StallPlan upset_plan;
   if (!upset.empty()) {
     const size_t a = upset.find(':'), b = upset.rfind(':');
-    try {
-      if (a == std::string::npos || a == b) throw std::invalid_argument("");
-      upset_case = upset.substr(0, a);
-      upset_plan.fault_tri = std::stoull(upset.substr(a + 1, b - a - 1));
-      upset_plan.fault_y = std::stoull(upset.substr(b + 1));
-    } catch (const std::exception&) {
-      std::cerr << "rastersim: error: --upset " << upset << ": want CASE:TRI:Y\n";
+    // Digits only: stoull would take "-1" as the largest value, and "2x" as 2.
+    auto whole = [](const std::string& t, uint64_t& v) {
+      const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+      return !t.empty() && ec == std::errc() && ptr == t.data() + t.size();
+    };
+    uint64_t tri = 0;
+    if (a == std::string::npos || a == b || !whole(upset.substr(a + 1, b - a - 1), tri) ||
+        !whole(upset.substr(b + 1), upset_plan.fault_y)) {
+      std::cerr << "rastersim: error: --upset " << upset << ": want CASE:TRI:Y (TRI and Y unsigned integers)\n";
       return 2;
     }
+    upset_case = upset.substr(0, a);
+    upset_plan.fault_tri = tri;
   }
   auto chosen = [&](const std::string& name, const std::string& group) {
     return only.empty() || std::count(only.begin(), only.end(), name) || std::count(only.begin(), only.end(), group);

@@ -321,7 +321,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"cull_after_tri", texts()[18].c_str(), 3, "'cull' must come before"},
                       BadCase{"cull_unknown_mode", texts()[19].c_str(), 2, "unknown cull mode 'front'"},
                       BadCase{"double_overflow", texts()[20].c_str(), 2, "'1e400' is too large for a double"},
-                      BadCase{"extra_token", texts()[21].c_str(), 2, "missing colour numbers"},
+                      BadCase{"extra_token", texts()[21].c_str(), 2, "unknown word 'extra' after 12 numbers"},
                       BadCase{"colour_not_number", texts()[22].c_str(), 2, "'abc' is not a number"},
                       BadCase{"empty_file", texts()[23].c_str(), 1, "missing 'viewport"},
                       BadCase{"cull_duplicate", texts()[24].c_str(), 3, "duplicate 'cull' line"},
