@@ -32,14 +32,97 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
 add_compile_options(-Wall -Wextra)
 
+# RASTERSIM_SANITIZE: AddressSanitizer and UndefinedBehaviorSanitizer (with
+# float-cast-overflow, which -fsanitize=undefined leaves out in GCC) on every
+# target's own sources; any report ends the program with exit code 70
+# (sim/sanitizer_defaults.cpp), so that it fails its test. The sources Verilator
+# generates, and its runtime, are left as in a normal build: the RTL's C++ is
+# generated, not written, sanitizing rs_core's triples its compile time, and
+# left unsanitized its objects are the normal build's (one ccache entry for
+# both). Use its own build folder (./run.sh test: build-asan, ctest -L sanitize).
+# RASTERSIM_FUZZ: a build folder of the libFuzzer targets alone (tests/fuzz;
+# clang only): the same sanitizers, every library instrumented for coverage.
+option(RASTERSIM_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RASTERSIM_FUZZ "build only the libFuzzer targets of tests/fuzz (clang; implies the sanitizers)" OFF)
+set(RS_SANITIZE_FLAGS "")
+if(RASTERSIM_SANITIZE OR RASTERSIM_FUZZ)
+  set(RS_SANITIZE_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+      -fno-omit-frame-pointer -g1)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(APPEND RS_SANITIZE_FLAGS -Wno-maybe-uninitialized)  # false alarms in sanitized code (std::regex)
+  endif()
+endif()
+if(RASTERSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RASTERSIM_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14")
+  endif()
+  list(APPEND RS_SANITIZE_FLAGS -fsanitize=fuzzer-no-link)
+endif()
+
 enable_testing()
 
 # One source of truth for every number format and packed layout shared by the
 # RTL and the model: rtl/rs_formats.def -> rs_pkg.sv and rs_formats.hpp.
 add_subdirectory(rtl)
 add_subdirectory(model)
-add_subdirectory(sim)
 option(RASTERSIM_TESTS "build the test suite" ON)
-if(RASTERSIM_TESTS)
-  add_subdirectory(tests)
+if(RASTERSIM_FUZZ)
+  # The fuzz targets need the host and the model only: no verilated core.
+  add_subdirectory(tests/fuzz)
+else()
+  add_subdirectory(sim)
+  if(RASTERSIM_TESTS)
+    add_subdirectory(tests)
+  endif()
+endif()
+
+# The sanitizer flags onto every compiled target of the build, now that all are
+# defined. A target with verilated sources (found by where Verilator writes
+# them: its runtime under VERILATOR_ROOT, its output under the target's
+# CMakeFiles folder) gets them on its other sources only.
+function(rs_sanitize_targets dir)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(t IN LISTS targets)
+    get_target_property(type ${t} TYPE)
+    if(NOT type MATCHES "^(EXECUTABLE|STATIC_LIBRARY|SHARED_LIBRARY|OBJECT_LIBRARY)$")
+      continue()
+    endif()
+    if(type STREQUAL "EXECUTABLE")
+      target_link_options(${t} PRIVATE ${RS_SANITIZE_FLAGS})
+      get_target_property(fuzz ${t} RS_FUZZ_TARGET)
+      if(NOT fuzz)  # libFuzzer has its own ways to end a run
+        target_sources(${t} PRIVATE ${PROJECT_SOURCE_DIR}/sim/sanitizer_defaults.cpp)
+      endif()
+    endif()
+    get_target_property(sources ${t} SOURCES)
+    get_target_property(src_dir ${t} SOURCE_DIR)
+    get_target_property(bin_dir ${t} BINARY_DIR)
+    set(own "")
+    set(verilated FALSE)
+    foreach(s IN LISTS sources)
+      if(NOT s MATCHES "\\.(cpp|cc|cxx)$")
+        continue()
+      endif()
+      get_filename_component(s "${s}" ABSOLUTE BASE_DIR ${src_dir})
+      string(FIND "${s}" "${VERILATOR_ROOT}/" in_root)
+      string(FIND "${s}" "${bin_dir}/CMakeFiles/${t}.dir/" in_vdir)
+      if(in_root EQUAL 0 OR in_vdir EQUAL 0)
+        set(verilated TRUE)
+      else()
+        list(APPEND own "${s}")
+      endif()
+    endforeach()
+    if(verilated)
+      set_property(SOURCE ${own} TARGET_DIRECTORY ${t} APPEND PROPERTY COMPILE_OPTIONS ${RS_SANITIZE_FLAGS})
+    else()
+      target_compile_options(${t} PRIVATE ${RS_SANITIZE_FLAGS})
+    endif()
+  endforeach()
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  foreach(d IN LISTS subdirs)
+    rs_sanitize_targets(${d})
+  endforeach()
+endfunction()
+if(RS_SANITIZE_FLAGS)
+  rs_sanitize_targets(${PROJECT_SOURCE_DIR})
 endif()

@@ -1,10 +1,17 @@
 #!/usr/bin/env bash
-# rastersim set-up and the two jobs of the README, on a fresh Debian 12 machine:
+# rastersim set-up and the jobs of the README, on a fresh Debian 12 machine:
 #   ./run.sh demo   install what is missing, build, render the snakes (an animation and one frame
 #                   with a span's waveform) with RTL and model
 #   ./run.sh test   install what is missing, build, run the whole test suite; then build the
 #                   second attribute set (RASTERSIM_ATTRS=wide) in $BUILD-wide and run the
-#                   tests that depend on it there (ctest -L attrs)
+#                   tests that depend on it there (ctest -L attrs); then the sanitizer build
+#                   (RASTERSIM_SANITIZE, GCC) in $BUILD-asan, running the host, model, output,
+#                   formats and CLI tests under ASan and UBSan (ctest -L sanitize); then the fuzz
+#                   targets (RASTERSIM_FUZZ, clang) in $BUILD-fuzz, FUZZ_SECONDS (default 30) each
+#   ./run.sh fuzz [SECONDS]
+#                   install what is missing, build the fuzz targets in $BUILD-fuzz and run each
+#                   for SECONDS (default 600), one after the other; what a campaign finds is kept
+#                   in $BUILD-fuzz/artifacts/NAME/, the corpus it grew in $BUILD-fuzz/corpus/NAME/
 #   ./run.sh bench  install what is missing, build, print the performance figures
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -13,7 +20,11 @@ BUILD=${BUILD:-build}
 JOBS=${JOBS:-2}
 PACKAGES=(build-essential cmake ninja-build ccache pkg-config verilator libglm-dev libgtest-dev
           libopenimageio-dev nlohmann-json3-dev libcli11-dev zlib1g-dev libplplot-dev plplot-driver-cairo
-          libtinyobjloader-dev)
+          libtinyobjloader-dev clang-14 libclang-rt-14-dev llvm-14 xxd)
+# The build folders share ccache entries where their compile lines agree (the
+# sanitizer build's verilated core is the normal build's): paths below the
+# source folder are hashed relative to it.
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD}
 
 install_missing() {
   local missing=()
@@ -44,6 +55,53 @@ test_wide() {
   ctest --test-dir "$dir" -j "$JOBS" -L attrs --output-on-failure
 }
 
+# The sanitizer build: the tests labelled "sanitize" (tests/CMakeLists.txt) built
+# with ASan and UBSan; any report fails its test.
+test_sanitize() {
+  local dir="$BUILD-asan"
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRASTERSIM_SANITIZE=ON
+  cmake --build "$dir" -j "$JOBS" --target sanitize_tests
+  ctest --test-dir "$dir" -j "$JOBS" -L sanitize --output-on-failure
+}
+
+# The fuzz targets of tests/fuzz with libFuzzer (clang-14); their seeds and
+# regression inputs replayed (ctest -L fuzz).
+FUZZ_DIR="$BUILD-fuzz"
+build_fuzz() {
+  CXX=clang++-14 cmake -S . -B "$FUZZ_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRASTERSIM_FUZZ=ON
+  cmake --build "$FUZZ_DIR" -j "$JOBS" --target fuzz_targets
+  ctest --test-dir "$FUZZ_DIR" -j "$JOBS" -L fuzz --output-on-failure
+}
+
+# fuzz_run SECONDS: each target for SECONDS, one after the other, from its
+# seeds and the corpus earlier runs grew. A crash, a hang (an input over 10 s)
+# or a leak stops the target and fails the run; the input is printed (hex) and
+# kept in $FUZZ_DIR/artifacts/NAME/: add it to tests/fuzz/regressions/NAME/.
+fuzz_run() {
+  local seconds=$1 failed=()
+  for name in triangle_file scene_file obj texture; do
+    local corpus="$FUZZ_DIR/corpus/$name" artifacts="$FUZZ_DIR/artifacts/$name"
+    mkdir -p "$corpus" "$artifacts"
+    echo "run.sh: fuzzing $name for $seconds s"
+    if ! "$FUZZ_DIR/tests/fuzz/fuzz_$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+         -dict="tests/fuzz/$name.dict" -artifact_prefix="$artifacts/" -print_final_stats=1 \
+         "$corpus" "tests/fuzz/corpus/$name" > "$FUZZ_DIR/fuzz_$name.log" 2>&1; then
+      tail -n 60 "$FUZZ_DIR/fuzz_$name.log"
+      for f in "$artifacts"/*; do
+        [ -f "$f" ] || continue
+        echo "run.sh: $name found $f:"
+        head -c 4096 "$f" | xxd
+      done
+      failed+=("$name")
+    fi
+    grep -E "^stat::number_of_executed_units|^Done [0-9]+ runs" "$FUZZ_DIR/fuzz_$name.log" || true
+  done
+  if [ ${#failed[@]} -gt 0 ]; then
+    echo "run.sh: the fuzz targets ${failed[*]} found inputs that fail (above)" >&2
+    return 1
+  fi
+}
+
 case "${1:-}" in
   demo)
     install_missing
@@ -62,6 +120,14 @@ case "${1:-}" in
     build
     ctest --test-dir "$BUILD" -j "$JOBS" --output-on-failure
     test_wide
+    test_sanitize
+    build_fuzz
+    fuzz_run "${FUZZ_SECONDS:-30}"
+    ;;
+  fuzz)
+    install_missing
+    build_fuzz
+    fuzz_run "${2:-600}"
     ;;
   bench)
     install_missing
@@ -69,7 +135,7 @@ case "${1:-}" in
     "$BUILD"/sim/rastersim bench
     ;;
   *)
-    echo "usage: ./run.sh demo | test | bench" >&2
+    echo "usage: ./run.sh demo | test | fuzz [SECONDS] | bench" >&2
     exit 2
     ;;
 esac

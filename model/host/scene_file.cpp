@@ -79,7 +79,7 @@ struct Reader {
   void object(const json& j, const std::string& path, std::initializer_list<const char*> keys) const {
     if (!j.is_object()) fail(path, "expected an object, got " + a_type(j));
     for (const auto& [k, v] : j.items()) {
-      if (std::none_of(keys.begin(), keys.end(), [&](const char* a) { return k == a; })) {
+      if (std::none_of(keys.begin(), keys.end(), [&key = k](const char* a) { return key == a; })) {
         std::string list;
         for (const char* a : keys) list += (list.empty() ? "" : ", ") + std::string(a);
         fail(path, "unknown key \"" + k + "\" (accepted: " + list + ")");

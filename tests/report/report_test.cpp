@@ -276,7 +276,7 @@ TEST(ReportStability, CommonChecksFailOnAnyCoverageErrorAndOnMoreThanOneLsb) {
   const std::vector<report::Check> checks = report::common_checks();
   ASSERT_EQ(checks.size(), 2u);
   report::CaseRun r;
-  r.max_error.assign(size_t(fmt::attr_group_e::AttrGeneric) + 1, -1.0);
+  r.max_error.assign(size_t(fmt::attr_group_e::AttrView) + 1, -1.0);  // one per group, as the report sizes it
   r.max_error[size_t(fmt::attr_group_e::AttrDepth)] = 0.5;
   r.max_error[size_t(fmt::attr_group_e::AttrColor)] = 1.0;
   EXPECT_TRUE(checks[0].judge(r).pass);
