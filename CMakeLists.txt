@@ -37,7 +37,7 @@ add_compile_options(-Wall -Wextra)
 # target's own sources; any report ends the program with exit code 70
 # (sim/sanitizer_defaults.cpp), so that it fails its test. The sources Verilator
 # generates, and its runtime, are left as in a normal build: the RTL's C++ is
-# generated, not written, sanitizing rs_core's triples its compile time, and
+# generated, not written, sanitizing rs_core's would multiply its compile time, and
 # left unsanitized its objects are the normal build's (one ccache entry for
 # both). Use its own build folder (./run.sh test: build-asan, ctest -L sanitize).
 # RASTERSIM_FUZZ: a build folder of the libFuzzer targets alone (tests/fuzz;

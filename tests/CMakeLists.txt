@@ -7,7 +7,7 @@ include(GoogleTest)
 # $BUILD-asan: ctest -L sanitize). The RTL's own benches and whole frames are
 # left out: their time is the verilated core's, which stays unsanitized.
 set(RS_SANITIZE_TESTS host_tests rs_output_tests formats_tests formats_union_tests formats_taps_tests
-    frames_cli_tests report_tests clip_tests)
+    frames_cli_tests input_cli_tests frames_cli_outputs_tests values_cli_tests report_tests clip_tests)
 
 # rs_add_gtest(NAME [ATTRS] SOURCES... LIBS libs...): one GoogleTest binary, tests
 # discovered by CTest. ATTRS: its tests depend on the attribute set (they drive

@@ -8,9 +8,9 @@
 #include <charconv>
 #include <climits>
 #include <cmath>
-#include <fstream>
 #include <regex>
 #include <string_view>
+#include <vector>
 
 namespace rs {
 namespace {
@@ -44,11 +44,19 @@ std::string located(const std::string& path, const std::string& message) {
 // Vertex values (v, vn, vt) must be finite and within +-kMeshCoordMax, face
 // indices (f) within int's range; the rest is tinyobjloader's, and the
 // indices' meaning is checked on its data below.
-void check_numbers(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  for (long line_no = 1; std::getline(in, line); ++line_no) {
-    std::string_view t = line;
+// Returns the material libraries the file names (mtllib), which are never
+// read: rastersim takes no materials from a mesh.
+std::vector<std::string> check_numbers(const std::string& path, const std::string& text) {
+  std::vector<std::string> libraries;
+  // Lines end at '\n' or at '\r', as tinyobjloader reads them; the number
+  // given is the '\n' line's.
+  long line_no = 1;
+  for (std::size_t at = 0; at < text.size();) {
+    std::size_t end = text.find_first_of("\r\n", at);
+    if (end == std::string::npos) end = text.size();
+    std::string_view t = std::string_view(text).substr(at, end - at);
+    if (at > 0 && text[at - 1] == '\n') ++line_no;
+    at = end + 1;
     auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
     auto next_word = [&]() {
       std::size_t i = 0;
@@ -60,6 +68,10 @@ void check_numbers(const std::string& path) {
       return w;
     };
     const std::string_view key = next_word();
+    if (key == "mtllib") {
+      for (std::string_view w = next_word(); !w.empty() && w[0] != '#'; w = next_word()) libraries.emplace_back(w);
+      continue;
+    }
     const bool vertex = key == "v" || key == "vn" || key == "vt", face = key == "f";
     if (!vertex && !face) continue;
     auto fail = [&](const std::string& what) {
@@ -74,7 +86,7 @@ void check_numbers(const std::string& path) {
         if (ec == std::errc::result_out_of_range && std::fabs(std::strtod(std::string(d).c_str(), nullptr)) < 1.0)
           continue;  // too small for a double: it reads as 0
         if (ec != std::errc() || !std::isfinite(v) || std::fabs(v) > kMeshCoordMax)
-          fail("'" + std::string(key) + "' value '" + std::string(w) + "' is not a finite number within +-" +
+          fail(std::string("'").append(key).append("' value '").append(w).append("' is not a finite number within +-") +
                std::to_string(long(kMeshCoordMax)));
       } else {
         // v, v/vt, v//vn, v/vt/vn: each given part an integer within int's range.
@@ -92,28 +104,31 @@ void check_numbers(const std::string& path) {
       }
     }
   }
+  return libraries;
 }
 
 }  // namespace
 
 void PolygonMesh::Load(const std::string& path) {
-  // tinyobjloader opens the file itself: first a check that it is a regular
-  // file of a bounded size (host/input_file.hpp), which also bounds its lines.
-  try {
-    check_input_file(path, kMeshFileInput);
-  } catch (const InputFileError& e) {
-    throw MeshError(e.what());
-  }
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
+  // Read through the bounded reader (a regular file of a bounded size,
+  // host/input_file.hpp), then parsed from memory with no material
+  // text: tinyobjloader would open whatever an mtllib line names (a device, a
+  // FIFO, a file of any size), and materials are not used.
+  std::string text;
+  try {
+    text = InputFile(path, kMeshFileInput).read_all();
+  } catch (const InputFileError& e) {
+    throw MeshError(e.what());
+  }
+  const std::vector<std::string> libraries = check_numbers(path, text);
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(path, config)) {
+  if (!reader.ParseFromString(text, std::string(), config)) {
     const std::string why = tidy(reader.Error());
-    if (why.rfind("Cannot open file", 0) == 0) throw MeshError(path + ": cannot open the mesh file");
     throw MeshError(located(path, "cannot parse the mesh: " + (why.empty() ? std::string("unknown error") : why)));
   }
-  check_numbers(path);
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   const long n_pos = long(attrib.vertices.size() / 3), n_nrm = long(attrib.normals.size() / 3),
              n_tex = long(attrib.texcoords.size() / 2);
@@ -187,6 +202,9 @@ void PolygonMesh::Load(const std::string& path) {
   if (out.empty()) throw MeshError(path + ": no triangles (no face with three or more corners)");
   vtx_ = std::move(out);
   warnings_ = tidy(reader.Warning());
+  for (const std::string& lib : libraries)
+    warnings_ += (warnings_.empty() ? "" : "\n") + std::string("material library ") + lib +
+                 " not read (rastersim takes no materials from a mesh)";
 }
 
 }  // namespace rs

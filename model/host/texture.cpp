@@ -89,6 +89,13 @@ Texture load_texture(const std::string& path, int levels) {
   // 2^TEX_LOG2_MAX. The rest is refused before any pixel buffer exists, so
   // that the buffer below, sized from these checked figures, is the size
   // OpenImageIO writes (a volume's planes, or a fifth channel, would not fit).
+  // OpenImageIO 2.4's ICO reader writes past its own buffer reading a
+  // 32-bit icon's mask (ICOInput::readimg; found by tests/fuzz, the input in
+  // tests/fuzz/regressions/texture/): an icon is refused whatever its name,
+  // since OpenImageIO picks the reader by the bytes when the extension's fails.
+  if (std::string(in->format_name()) == "ico")
+    throw TextureError("texture " + path + " is an ICO icon: not read (OpenImageIO's ICO reader is unsafe on "
+                       "32-bit icons); convert it to PNG");
   const OIIO::ImageSpec& spec = in->spec();
   const int w = spec.width, h = spec.height, d = spec.depth, ch = spec.nchannels;
   const std::string size = std::to_string(w) + " x " + std::to_string(h);

@@ -58,3 +58,15 @@ target_compile_definitions(frames_cli_outputs_tests PRIVATE RASTERSIM_EXE="$<TAR
                            RS_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
                            RS_HOST_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/host/data")
 add_dependencies(frames_cli_outputs_tests rastersim)
+
+# Impossible values through the program: NaN, infinite, negative and
+# overflowing numbers to render's, animate's and report's options, scene
+# files whose camera, numbers or tessellation cannot be, OBJ meshes with NaN
+# or overflowing indices, a misnamed triangle group; each refused where it is
+# given, nothing left behind. --time moves the animated built-in scenes.
+rs_add_gtest(values_cli_tests
+  SOURCES cli_values_test.cpp
+  LIBS rs_host)
+target_compile_definitions(values_cli_tests PRIVATE RASTERSIM_EXE="$<TARGET_FILE:rastersim>"
+                           RS_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+add_dependencies(values_cli_tests rastersim)

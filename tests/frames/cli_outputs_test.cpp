@@ -126,7 +126,7 @@ TEST_F(OutputsCli, ADeviceIsWrittenIntoNeverReplaced) {
   EXPECT_EQ(r.code, 0) << r.out;
   r = run(base + " --engine rtl --wave " + w("null") + " --wave-cycles 0:20");
   EXPECT_EQ(r.code, 0) << r.out;
-  r = run("bench --scenes fan --width 16 --height 16 --json " + w("null"));
+  r = run("bench --scenes fan --width 16 --height 16 --memory-size 0 --json " + w("null"));
   EXPECT_EQ(r.code, 0) << r.out;
   const struct stat st = lstat_of(dev);
   EXPECT_TRUE(S_ISCHR(st.st_mode)) << "the device node was replaced";
@@ -405,7 +405,7 @@ TEST_F(OutputsCli, AnimateTakesSceneFilesThatMove) {
 // --scenes takes a comma list as the reports do, and words as before;
 // --json naming a folder is refused before the benchmark runs.
 TEST_F(OutputsCli, BenchTakesCommaListsAndChecksItsJsonFirst) {
-  const std::string base = " --width 16 --height 16 --json ";
+  const std::string base = " --width 16 --height 16 --memory-size 0 --json ";
   for (const std::string& list : {std::string("fan,sphere:4x2"), std::string("fan sphere:4x2")}) {
     SCOPED_TRACE(list);
     const Cmd r = run("bench --scenes " + list + base + w("bench.json"));

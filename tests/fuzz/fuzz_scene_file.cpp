@@ -5,12 +5,11 @@
 // Guards (fuzz_common.hpp), on the loaded SceneDesc, before instantiate:
 // - texture and mesh files name a file of the private folder (no '/': t.ppm,
 //   m.obj), not one elsewhere on the machine;
-// - Gray-Scott textures within kGrayScottBudget (the loader takes 2^22 cells
-//   and 10^6 steps: hours);
+// - Gray-Scott textures within kGrayScottBudget (the loader takes up to 2^31
+//   texel steps: seconds an input);
 // - the surfaces' grids within kGridBudget vertices in all (the loader takes
-//   any N x M: [4096, 4096] is 16 M quads, 25 s and then std::bad_alloc).
-// Both work guards keep the run fast; the second also stands in for the
-// up-front refusal of tessellations that cannot fit.
+//   up to 2^22 triangles, refusing more up front: seconds and gigabytes).
+// Both work guards only keep each input to milliseconds.
 #include "fuzz_common.hpp"
 
 #include "host/scene_file.hpp"

@@ -4,8 +4,8 @@
 //
 // Guards (fuzz_common.hpp): no '/' in the input, so that a texture line's
 // PATH names a file of the private folder (t.ppm); a gray_scott texture
-// within kGrayScottBudget (the parser takes up to 2^22 cells and 10^6 steps,
-// hours of work; to keep the run fast).
+// within kGrayScottBudget (the parser takes up to 2^31 texel steps, seconds
+// an input; to keep the run fast).
 #include "fuzz_common.hpp"
 
 #include "host/triangle_file.hpp"

@@ -23,3 +23,4 @@ rs_add_gtest(host_tests
   LIBS rs_host rs_model PkgConfig::OIIO)
 target_compile_definitions(host_tests PRIVATE RS_HOST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_compile_definitions(host_tests PRIVATE RS_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+target_compile_definitions(host_tests PRIVATE RS_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/tests/fuzz/regressions")

@@ -16,6 +16,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -199,6 +200,36 @@ TEST_F(HostileInput, VolumeTexturesAreRefused) {
   const std::string m = message_of([&] { host::load_texture(volume); });
   EXPECT_EQ(m, "texture " + volume + " is a volume of 4 x 4 x 64 texels: the texture unit takes 2D images only (depth 1)");
   EXPECT_THROW(host::load_texture(volume), host::TextureError);
+}
+
+// The icon the texture fuzz target found (its first byte picks the
+// extension there): OpenImageIO's ICO reader writes past its buffer on it.
+// Refused by what it is, under its own name and under a PNG's (OpenImageIO
+// falls back to reading the bytes when the extension's reader fails).
+TEST_F(HostileInput, IconsAreRefusedBeforeTheirPixels) {
+  std::ifstream in(std::string(RS_FUZZ_REGRESSIONS) + "/texture/ico_32bit_4x4.ico", std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(in), {}};
+  ASSERT_GT(bytes.size(), 22u);
+  for (const char* name : {"icon.ico", "icon.png"}) {
+    const std::string icon = write_file(tmp.path() / name, bytes.substr(1));
+    const std::string m = message_of([&] { host::load_texture(icon); });
+    EXPECT_EQ(m, "texture " + icon + " is an ICO icon: not read (OpenImageIO's ICO reader is unsafe on 32-bit "
+                 "icons); convert it to PNG");
+  }
+}
+
+// An OBJ's mtllib line is never opened: naming /dev/zero (read for ever)
+// or a FIFO (blocks) loads the mesh at once, with a warning naming it.
+TEST_F(HostileInput, MeshMaterialLibrariesAreNotRead) {
+  const std::string fifo = (tmp.path() / "materials.fifo").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string obj = write_file(tmp.path() / "tri.obj", "mtllib /dev/zero\nmtllib " + fifo +
+                                                                 "\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  PolygonMesh mesh;
+  mesh.Load(obj);
+  EXPECT_EQ(mesh.triangle_count(), 1u);
+  EXPECT_NE(mesh.warnings().find("material library /dev/zero not read"), std::string::npos) << mesh.warnings();
+  EXPECT_NE(mesh.warnings().find("material library " + fifo + " not read"), std::string::npos) << mesh.warnings();
 }
 
 TEST_F(HostileInput, GrayScottWorkIsBounded) {

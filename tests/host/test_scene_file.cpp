@@ -561,7 +561,7 @@ TEST_F(SceneFiles, ShippedFilesLoadRoundTripInstantiateAndAreEmbedded) {
     const bool generated = n == "fill" || n == "fan" || n == "subpixel";
     EXPECT_EQ(std::find(on_disk.begin(), on_disk.end(), n) != on_disk.end(), !generated) << n;
   }
-  for (const std::string& generated : {"fill", "fan", "subpixel"}) {
+  for (const char* generated : {"fill", "fan", "subpixel"}) {
     try {
       builtin_scene_file(generated);
       ADD_FAILURE() << generated << " has a file";

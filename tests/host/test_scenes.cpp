@@ -36,7 +36,9 @@ void expect_valid_colours(const ClipStream& s, bool opaque = true) {
         EXPECT_GE(v.rgba[c], 0.0f);
         EXPECT_LE(v.rgba[c], 1.0f);
       }
-      if (opaque) EXPECT_EQ(v.rgba.a, 1.0f);
+      if (opaque) {
+        EXPECT_EQ(v.rgba.a, 1.0f);
+      }
     }
 }
 
