@@ -153,8 +153,8 @@ uint32_t rs_interp_to_unorm(int64_t v, int bits);
 bool rs_interp_saturates(int64_t v, int bits);
 
 // rs_tex_coord: per fragment, the perspective-correct texture coordinate and
-// the level of detail (rtl/rs_tex_coord.sv; README "Texture coordinates and
-// level of detail"). u = U' / Q (affine: U') as s5.19, saturated; lambda from
+// the level of detail (rtl/rs_tex_coord.sv; docs/texture.md, "Texture
+// coordinates and level of detail"). u = U' / Q (affine: U') as s5.19, saturated; lambda from
 // the planes' gradients by the quotient rule, + bias, clamped to [lod_min,
 // lod_max] (lod_max last; rho = 0 gives lod_min).
 struct TexCoordTrace {              // what the stages computed, for the tests

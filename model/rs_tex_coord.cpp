@@ -1,7 +1,7 @@
 // Model of rtl/rs_tex_coord.sv: the texture coordinate unit, per fragment the
 // perspective division u = U' / Q, v = V' / Q and the level of detail from the
 // planes' gradients, the same integer operations at the same widths, stage by
-// stage (the formulas and bounds are in the RTL's header and the README,
+// stage (the formulas and bounds are in the RTL's header and docs/texture.md,
 // "Texture coordinates and level of detail").
 #include <algorithm>
 #include <cassert>

@@ -62,7 +62,7 @@ module rs_cull
 
   // The output register. The beat it takes is formed in its enable branch
   // (the vertices reordered for a front face): a simulator builds it only in
-  // the clock a beat is taken, not in every clock one waits (README).
+  // the clock a beat is taken, not in every clock one waits (docs/performance.md).
   logic valid_q;
   cull_beat_t beat_q;
   assign reg_ready = !valid_q || ready_i;

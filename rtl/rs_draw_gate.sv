@@ -75,8 +75,8 @@ module rs_draw_gate
   // The body above a member is zero; a primitive of the body's width fills
   // it. The unit's primitive is the default and the token, rare, overrides
   // it: a simulator copies the wide primitive once, where a choice between
-  // two whole beats costs it a temporary of each in every clock (README,
-  // Performance).
+  // two whole beats costs it a temporary of each in every clock
+  // (docs/performance.md).
   localparam int unsigned BodyW = $bits(beat_o.body);
   always_comb begin
     beat_o.kind = tok_valid_q ? BeatState : BeatPrim;

@@ -68,7 +68,7 @@
 // (J_j + 1) x F_{j-1} (J_j x F_{j-1} when J_j = DEN_W) and F_{j-1} x (G_j + 1),
 // of which only the top bits are kept; registers per stage: MW bits of m (up to
 // the last iteration's stage a), the shift, the user bits, and the stage's x or y
-// (README: the figures at the front end's widths).
+// (docs/front-end.md, rs_recip: the figures at the front end's widths).
 module rs_recip
   import rs_recip_pkg::*;
 #(

@@ -33,7 +33,7 @@
 // of then; the output's spill entry adds a setup_tri_t, 3,091 bits in all
 // with the box's frame size and the mark bits, 146,780 in today's 17 rows);
 // the multipliers and registers of each submodule in its header, the sums in
-// the README.
+// docs/front-end.md (Cost).
 module rs_setup
   import rs_pkg::*;
   import rs_recip_pkg::*;

@@ -17,7 +17,7 @@
 // the shared e scales the plane's rise from vertex 0, which inside the triangle
 // is below the row's value range 2^(VTX_ATTR_BITS - vtx_frac) LSB, however steep
 // the plane; the roundings are those of exactly rounded gradients. The bound:
-// 3/16 LSB + 2^-SETUP_RECIP_ERR_FRAC_BITS LSB (rs_formats.def, README,
+// 3/16 LSB + 2^-SETUP_RECIP_ERR_FRAC_BITS LSB (rs_formats.def, docs/formats.md,
 // tests/precision/test_interp.cpp). The sequential version before it divided
 // twice per attribute, exactly rounded (3/16 LSB).
 //
@@ -42,7 +42,7 @@
 // the operand stage and each of the reciprocal's six stages 2 SETUP_GRAD_NUM_BITS
 // + ATTR_BITS per row plus 2 (SCREEN_BITS + 1); the gradient stage
 // 2 SETUP_GRAD_KEEP_BITS + ATTR_BITS per row; the value stage and each pad stage
-// 3 ATTR_BITS per row (README: the sums).
+// 3 ATTR_BITS per row (docs/front-end.md, Cost: the sums).
 module rs_setup_planes
   import rs_pkg::*;
   import rs_recip_pkg::*;
@@ -272,7 +272,7 @@ module rs_setup_planes
   // One register of all rows, formed in its enable branch, that the first pad
   // stage reads as it is: rows in registers of their own would be gathered into
   // the pad stage's input by logic that a simulator evaluates in every clock
-  // (README, Performance).
+  // (docs/performance.md).
   typedef plane_t [NUM_ATTRS-1:0] planes_t;
   planes_t c_plane;
 
@@ -299,7 +299,7 @@ module rs_setup_planes
   // ---------------------------------------------------------------------------
   // A chain of rs_stream_reg, each stage's planes a signal of its own block
   // (in an array of the stages' planes a simulator copies every element in
-  // every clock; README, Performance).
+  // every clock; docs/performance.md).
   logic pad_valid[PAD_STAGES+1];
   logic pad_rdy  [PAD_STAGES+1];
 

@@ -233,7 +233,7 @@ module rs_shade
   // last (R, whose colour register holds what it became).
   // The user bits a register of their own per stage (g_user[s].q): in an
   // array written element by element, a simulator clears a wide copy of each
-  // element's next value in every clock (README, Performance).
+  // element's next value in every clock (docs/performance.md).
   rgba8_t base_q [Stages-1];
 
   always_ff @(posedge clk_i) begin

@@ -60,7 +60,7 @@ module rs_span
   // ---------------------------------------------------------------------------
   // Registers, not logic after tri_q: a simulator evaluates them only in the
   // clock a triangle is taken or a row advances, not in every clock a span
-  // waits (the same flops and adders, in front of their enable; README).
+  // waits (the same flops and adders, in front of their enable; docs/performance.md).
   logic       emit_q;      // this row has pixels: its span is in beat_q
   logic       last_row_q;  // this row is the triangle's last
   span_beat_t beat_q;      // the span of this row, or the token waiting to leave

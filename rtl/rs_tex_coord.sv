@@ -30,7 +30,7 @@
 // each log2 as floor(log2) (a leading-one detector) plus the chord of log2 over the
 // mantissa's segment (table TEX_LOG2: 33 entries of 2^-16; the chord is below log2 by at
 // most 11.5 units), 16 fraction bits, then rounded half up to 8: |lambda - log2(rho 2^-31 / Q)|
-// <= 0.62 LSB of 2^-8 (README). lambda + lod_bias is clamped to lod_min, then to lod_max
+// <= 0.62 LSB of 2^-8 (docs/texture.md, "Level of detail"). lambda + lod_bias is clamped to lod_min, then to lod_max
 // (lod_max wins where lod_min > lod_max); rho = 0 (no change of u, v: magnification)
 // gives lod_min.
 //

@@ -14,7 +14,7 @@
 //                c = (x + (x >> 8)) >> 8      (no ties: 255 is odd)
 // The other rows leave as they came. Latency: rs_tex_coord's 9 clocks plus
 // rs_tex_sample's 3; one fragment a clock (a trilinear sample with a non-zero
-// mip weight takes two: README "Texture sampler").
+// mip weight takes two: docs/texture.md, "Texture sampler").
 //
 // Everything else passes by the pipeline, combinationally: a fragment of a
 // draw that does not texture (no texel read, no clock of latency, the

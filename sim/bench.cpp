@@ -268,7 +268,7 @@ int bench_main(int argc, char** argv) {
       "stalled is the bound; a stalled one waits on a later unit.\n");
 
   // The gated unit clocks (rs_clock_gate): the share of the draw's clocks in
-  // which each gate clocked its units (README, "Gated unit clocks").
+  // which each gate clocked its units (docs/units.md, "Gated unit clocks").
   using Clocks = rs::CoreSim::UnitClocks;
   std::printf("\ngated clocks (RTL): %% of the draw's cycles each gate clocked its units\n%-14s", "scene");
   for (const char* n : Clocks::NAMES) std::printf(" %9s", n);

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 # Flop bits of an elaborated design, per instance, from `verilator --xml-only`:
 # every variable written by a non-blocking assignment (an always_ff), its whole
-# declared width, per module, summed over the instance tree. The README's
-# cost figures of the front end come from it, e.g.
+# declared width, per module, summed over the instance tree. The cost figures
+# of the front end (docs/front-end.md) come from it, e.g.
 #   verilator --xml-only --xml-output vp.xml build/gen/rs_pkg.sv rtl/rs_recip_pkg.sv \
 #     rtl/rs_pipe_ctrl.sv rtl/rs_recip.sv rtl/rs_qdiv.sv rtl/rs_qdiv_bank.sv rtl/rs_viewport.sv \
 #     --top-module rs_viewport -Wno-fatal

@@ -7,7 +7,8 @@
 // opened for reading, which would wait for a writer). The file's size is
 // bounded per kind, and a line-oriented reader bounds its line length, so
 // that no input makes the host's memory or time grow without limit. The
-// limits are stated with each kind below and in the README.
+// limits are stated with each kind below and in docs/files.md ("Bounds on
+// what is read").
 //
 // Where a library opens the file itself (OpenImageIO, tinyobjloader),
 // check_input_file() runs first; the file could be replaced between the

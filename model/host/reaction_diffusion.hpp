@@ -63,7 +63,7 @@ std::vector<uint32_t> gray_scott_colours(const GrayScottField& field, uint32_t c
 
 // The most work one texture may take, in texel steps (texels x steps): 2^31,
 // e.g. 512 x 512 texels for 8192 steps, 1024 x 1024 for 2048 or 2048 x 2048
-// for 512, about 2.6 s of one core (1.2 ns a texel step, README). A texture
+// for 512, about 2.6 s of one core (1.2 ns a texel step, docs/files.md). A texture
 // asking for more is refused before any step is run, so that a file cannot
 // hold the host for hours.
 inline constexpr uint64_t kGrayScottMaxTexelSteps = uint64_t(1) << 31;

@@ -8,7 +8,7 @@
 // multiple of 2^-32 of a turn, so t and t + T give the same bits.
 //
 // Angles in the file are in degrees, times in seconds, colours [r, g, b] in
-// [0, 1]. README.md ("Scene files") lists every key with its default.
+// [0, 1]. docs/files.md ("Scene file keys") lists every key with its default.
 #pragma once
 
 #include "host/object.hpp"
@@ -34,8 +34,8 @@ struct SceneFileError : std::runtime_error {
 };
 
 // The bounds a scene file's numbers are held to, so that nothing a file
-// can say makes a NaN or an infinity on the way to the hardware (README.md,
-// "Scene files", states them): coordinates, offsets and motion amplitudes
+// can say makes a NaN or an infinity on the way to the hardware (docs/files.md,
+// "Scene file keys", states them): coordinates, offsets and motion amplitudes
 // within +-kSceneCoordMax; lengths (radii, sizes, scales, fp and bp, the
 // up and axis vectors) in [kSceneLengthMin, kSceneCoordMax]; angles and
 // phases within +-kSceneAngleMax degrees; periods 0 (none) or in

@@ -63,7 +63,7 @@ inline Ref ref_shade(const shade_state_t& st, const shade_vec_t& n, const shade_
   return r;
 }
 
-// Where the stated bound (README "The shading unit") does not judge a fragment:
+// Where the stated bound (docs/shading.md, "Accuracy") does not judge a fragment:
 // toon within kToonMargin of a threshold (the Q1.16 N.L and |N.V| may decide
 // either way), Phong with |L + V| below kHMin (H ill-conditioned near L = -V).
 inline constexpr double kToonMargin = 1.0 / double(int64_t(1) << fmt::SHADE_NL_FRAC_BITS);

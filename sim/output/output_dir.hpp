@@ -16,7 +16,7 @@
 //   bench --json): staged beside its final path and renamed into place.
 //
 // A rename replaces whatever the final path names, so what a path may name
-// is checked first (README, "Outputs"):
+// is checked first (docs/cli.md, "Outputs"):
 // * a file the run reads (InputFiles: compared by device and inode, so also
 //   through another name, a hard link or a symbolic link) is refused, and a
 //   folder holding one is never replaced, not even with --overwrite;

@@ -43,14 +43,14 @@ struct CaseRun {
   // A draw that textures: rs_tex_coord's u, v of each fragment (the model on the
   // fragment's planes out of rs_interp) against the exact quotient of the exact
   // planes of U, V and Q through the snapped vertices, in LSBs of 2^-19, and that
-  // error over its bound (w / w_min) 2.2 + 0.6 LSB (README); -1 without texturing.
+  // error over its bound (w / w_min) 2.2 + 0.6 LSB (docs/texture.md, Precision); -1 without texturing.
   double tex_coord_error = -1.0;
   double tex_coord_rel = -1.0;
   uint64_t tex_values = 0;
   // A draw that shades per pixel: every channel out of rs_shading against the
   // formula in double precision on the fragment's own interpolated inputs
   // (host/shade_ideal.hpp), in LSBs; toon fragments within 2^-16 of a
-  // threshold and Phong ones with |L + V| < 2^-8 are not judged (README).
+  // threshold and Phong ones with |L + V| < 2^-8 are not judged (docs/shading.md).
   double shade_error = 0.0;
   uint64_t shade_over1 = 0, shade_values = 0;
 };

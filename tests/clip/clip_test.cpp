@@ -1396,7 +1396,7 @@ TEST(Clip, CrossingWithinBoundOfExactIntersection) {
       if (e.bound[k] > 0) worst_ratio = std::max(worst_ratio, e.err[k] / e.bound[k]);
     }
     // The forced coordinate against the interpolation bound of that same
-    // component (what the README states for every component).
+    // component (what docs/formats.md, Precision, states for every component).
     const int forced = forced_component(p);
     const std::array<int64_t, 4> ic = {I.x, I.y, I.z, I.w}, oc = {O.x, O.y, O.z, O.w};
     const long double own = std::fabs((long double)(oc[size_t(forced)] - ic[size_t(forced)])) *

@@ -45,7 +45,7 @@ TEST(FastClear, CyclesAreOnePerTile) {
       EXPECT_EQ(bad, 0u) << "pixels not reading back as the clear values";
     }
   }
-  // The figures the README quotes.
+  // The figures docs/units.md (rs_clear) and docs/performance.md (The clear) quote.
   EXPECT_EQ(fast_clear_cycles(640, 480), 4800u);
   EXPECT_EQ(fast_clear_cycles(4096, 4096), 262144u);
   EXPECT_EQ(fast_clear_cycles(7, 9), 2u);

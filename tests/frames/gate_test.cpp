@@ -58,7 +58,7 @@ TEST(GatedClocks, UnitsADrawDoesNotUseGetNoClockEdge) {
 // (in, out): on fill, whose few large triangles wait behind the span
 // generator for nearly the whole draw, that is a few dozen clocks.
 TEST(GatedClocks, AStalledFrontEndIsStoppedToo) {
-  constexpr uint64_t kViewportLatency = 11, kCullLatency = 1, kSetupLatency = 14;  // README, the pipeline's table
+  constexpr uint64_t kViewportLatency = 11, kCullLatency = 1, kSetupLatency = 14;  // README's pipeline table, docs/units.md
   const Input in = scene_input("fill", 160, 120);
   const Counted r = run_counting(in);
   expect_same_frame(run_model(in).frame, r.rtl.frame);

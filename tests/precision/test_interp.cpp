@@ -9,7 +9,7 @@
 // checked to be the correctly rounded V, so V is what rs_interp really held.
 //
 // Checked at every generated fragment, for every row of the attribute table:
-//   * |V - A(P)| <= 3/16 LSB + 2^-AREA_RECIP_ERR_BITS |A(P) - A_0| (the README's bound,
+//   * |V - A(P)| <= 3/16 LSB + 2^-AREA_RECIP_ERR_BITS |A(P) - A_0| (the bound of docs/formats.md, Precision,
 //     before rounding). rs_setup_planes forms a = round(a_exact (1 - e)) and b likewise
 //     from one reciprocal of area2 with 0 < e < 2^-AREA_RECIP_ERR_BITS (error <= 1/2
 //     unit of 2^-16 LSB per pixel each, beside the shared factor), so V is
@@ -456,7 +456,7 @@ TEST(PrecSpanInterp, WorstCaseFarFromPlaneOrigin) {
 }
 
 // Gradients of 2^31 LSB per pixel or more (slivers seen edge-on): the plane
-// values are kept modulo 2^48, exact wherever the value fits (README). Such
+// values are kept modulo 2^48, exact wherever the value fits (docs/formats.md). Such
 // a triangle covers at most one pixel per row, and every fragment is held to
 // the general bounds: within 3/16 LSB (and the reciprocal's part) of the exact
 // plane before rounding, 1 LSB after (check_triangle asserts both). The shared

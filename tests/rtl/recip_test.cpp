@@ -346,7 +346,7 @@ TEST_P(QdivBench, ViewportWidths) { run(kViewport, RS_QDIV_IO(qd66, kViewport));
 
 INSTANTIATE_TEST_SUITE_P(Stalls, QdivBench, ::testing::ValuesIn(stall_plans()), plan_name);
 
-// The latencies the README and the RTL headers state.
+// The latencies docs/front-end.md and the RTL headers state.
 TEST(RecipPlan, Latencies) {
   EXPECT_EQ(kRcpPlan.latency, 6);
   EXPECT_EQ(kEdge.latency(), 11);

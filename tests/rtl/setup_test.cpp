@@ -14,7 +14,7 @@
 namespace rs::bench {
 namespace {
 
-// rs_setup is pipelined (README): one triangle a clock; latency the input register, the
+// rs_setup is pipelined (docs/front-end.md): one triangle a clock; latency the input register, the
 // edge walkers' operand stage and dividers (rs_qdiv at SETUP_EDGE_QUO_BITS), the output register.
 constexpr int kEdgeRecipBits = qdiv_default_recip_bits(fmt::SETUP_EDGE_QUO_BITS);
 constexpr uint64_t kLatency = 1 + 1 + uint64_t(qdiv_latency(kEdgeRecipBits, recip_default_table_bits(kEdgeRecipBits))) + 1;
@@ -32,7 +32,7 @@ StreamIo<fmt::cull_tri_t, fmt::setup_tri_t> setup_io() {
   io.out_beat = [](Units& u) { return get<fmt::setup_tri_t>(u->setup_tri_o); };
   io.busy = [](Units& u) { return bool(u->setup_busy_o); };
   io.events = [](Units& u) { return unsigned(u->setup_drop_o); };
-  // The output is a spill register (README): no combinational path from the
+  // The output is a spill register (docs/front-end.md): no combinational path from the
   // output's ready to the input's. ready_o is read with ready_i as the sink
   // drives it and inverted, in the same clock before its edge.
   io.on_clock = [](Units& u, bool, bool ready) -> std::string {

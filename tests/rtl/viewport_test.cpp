@@ -12,7 +12,7 @@ namespace {
 
 constexpr int64_t kOne = int64_t(1) << fmt::CLIP_FRAC_BITS;  // 1.0 in clip space
 constexpr int64_t kG = int64_t(fmt::GUARD_BAND_PIXELS) << fmt::SUBPIX_BITS;
-// rs_viewport is pipelined (README): one triangle a clock, and a latency of the
+// rs_viewport is pipelined (docs/front-end.md): one triangle a clock, and a latency of the
 // operand stage, the dividers (rs_qdiv at VP_QUO_BITS) and the output stage.
 constexpr int kVpRecipBits = qdiv_default_recip_bits(fmt::VP_QUO_BITS);
 constexpr uint64_t kLatency = 1 + uint64_t(qdiv_latency(kVpRecipBits, recip_default_table_bits(kVpRecipBits))) + 1;
@@ -138,7 +138,7 @@ class ViewportBench : public ::testing::TestWithParam<StallPlan> {
     expect_same_drops(want_drops, log.drops, what, log.ok);
     ASSERT_TRUE(log.ok);
     if (GetParam().none()) {
-      // One triangle a clock in, whatever is dropped (README).
+      // One triangle a clock in, whatever is dropped (docs/front-end.md).
       for (size_t i = 0; i < log.in_cycle.size(); ++i)
         ASSERT_EQ(log.in_cycle[i], log.in_cycle[0] + i) << "triangle " << i << " was not taken in its clock";
       if (want_drops.empty()) {
