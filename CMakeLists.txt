@@ -31,6 +31,16 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
 add_compile_options(-Wall -Wextra)
+# Verilator's runtime headers are a system library's: their warnings (unused
+# parameters in verilated_types.h) are not the project's. GCC takes a folder
+# given by both -I (as verilate() adds it) and -isystem as a system folder.
+include_directories(SYSTEM ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
+# RASTERSIM_WERROR: every warning an error (./run.sh builds so, and CI with
+# it): the build stays free of warnings.
+option(RASTERSIM_WERROR "treat compiler warnings as errors" OFF)
+if(RASTERSIM_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 # RASTERSIM_SANITIZE: AddressSanitizer and UndefinedBehaviorSanitizer (with
 # float-cast-overflow, which -fsanitize=undefined leaves out in GCC) on every
@@ -126,3 +136,29 @@ endfunction()
 if(RS_SANITIZE_FLAGS)
   rs_sanitize_targets(${PROJECT_SOURCE_DIR})
 endif()
+
+# Verilator's runtime sources (verilated.cpp and the rest, compiled into each
+# verilated target) include their headers by quotes from their own folder,
+# where -isystem does not reach: the one warning they give with -Wextra
+# (an unused parameter in verilated_types.h) is silenced on them alone.
+function(rs_quiet_verilator_runtime dir)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(t IN LISTS targets)
+    get_target_property(type ${t} TYPE)
+    if(NOT type MATCHES "^(EXECUTABLE|STATIC_LIBRARY|SHARED_LIBRARY|OBJECT_LIBRARY)$")
+      continue()
+    endif()
+    get_target_property(sources ${t} SOURCES)
+    foreach(s IN LISTS sources)
+      string(FIND "${s}" "${VERILATOR_ROOT}/include/" in_root)
+      if(in_root EQUAL 0)
+        set_property(SOURCE ${s} TARGET_DIRECTORY ${t} APPEND PROPERTY COMPILE_OPTIONS -Wno-unused-parameter)
+      endif()
+    endforeach()
+  endforeach()
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  foreach(d IN LISTS subdirs)
+    rs_quiet_verilator_runtime(${d})
+  endforeach()
+endfunction()
+rs_quiet_verilator_runtime(${PROJECT_SOURCE_DIR})

@@ -41,7 +41,7 @@ install_missing() {
 }
 
 build() {
-  cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release
+  cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRASTERSIM_WERROR=ON
   cmake --build "$BUILD" -j "$JOBS" "$@"
 }
 
@@ -50,7 +50,7 @@ build() {
 # formats, the perspective precision, lint); the host-only tests ran above.
 test_wide() {
   local dir="$BUILD-wide"
-  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRASTERSIM_ATTRS=wide
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRASTERSIM_ATTRS=wide -DRASTERSIM_WERROR=ON
   cmake --build "$dir" -j "$JOBS" --target attrs_tests
   ctest --test-dir "$dir" -j "$JOBS" -L attrs --output-on-failure
 }
@@ -73,17 +73,19 @@ build_fuzz() {
   ctest --test-dir "$FUZZ_DIR" -j "$JOBS" -L fuzz --output-on-failure
 }
 
-# fuzz_run SECONDS: each target for SECONDS, one after the other, from its
-# seeds and the corpus earlier runs grew. A crash, a hang (an input over 10 s)
+# fuzz_run SECONDS SEED: each target for SECONDS, one after the other, from its
+# seeds and the corpus earlier runs grew; SEED 0 is a new random seed each
+# run, another a fixed one (the test job's run: the same inputs each time,
+# as far as the machine's speed takes it in SECONDS). A crash, a hang (an input over 10 s)
 # or a leak stops the target and fails the run; the input is printed (hex) and
 # kept in $FUZZ_DIR/artifacts/NAME/: add it to tests/fuzz/regressions/NAME/.
 fuzz_run() {
-  local seconds=$1 failed=()
+  local seconds=$1 seed=$2 failed=()
   for name in triangle_file scene_file obj texture; do
     local corpus="$FUZZ_DIR/corpus/$name" artifacts="$FUZZ_DIR/artifacts/$name"
     mkdir -p "$corpus" "$artifacts"
     echo "run.sh: fuzzing $name for $seconds s"
-    if ! "$FUZZ_DIR/tests/fuzz/fuzz_$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    if ! "$FUZZ_DIR/tests/fuzz/fuzz_$name" -max_total_time="$seconds" -seed="$seed" -timeout=10 -rss_limit_mb=2048 \
          -dict="tests/fuzz/$name.dict" -artifact_prefix="$artifacts/" -print_final_stats=1 \
          "$corpus" "tests/fuzz/corpus/$name" > "$FUZZ_DIR/fuzz_$name.log" 2>&1; then
       tail -n 60 "$FUZZ_DIR/fuzz_$name.log"
@@ -122,12 +124,12 @@ case "${1:-}" in
     test_wide
     test_sanitize
     build_fuzz
-    fuzz_run "${FUZZ_SECONDS:-30}"
+    fuzz_run "${FUZZ_SECONDS:-30}" 1
     ;;
   fuzz)
     install_missing
     build_fuzz
-    fuzz_run "${2:-600}"
+    fuzz_run "${2:-600}" 0
     ;;
   bench)
     install_missing

@@ -13,7 +13,7 @@
 //   to 255 (additive blending goes up to 510). No ties: x / 255 = k + 1/2
 //   would need 2x = 255 (2k + 1), odd. The rounding by integer ops:
 //     y = x + 128,  q = (y + (y >> 8) + (y >> 16)) >> 8  = round(x / 255)
-//   for every x in [0, 2 * 255^2] (tests/precision/test_blend.cpp checks
+//   for every x in [0, 2 * 255^2] (tests/precision/blend_test.cpp checks
 //   each), q exact before the clamp. The shorter (y + (y >> 8)) >> 8, exact
 //   for one product t c <= 255^2 as rs_texture's modulate has it, is one low
 //   for 253 sums from x = 65663 up, all with q >= 258, where the clamp would

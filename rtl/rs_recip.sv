@@ -52,7 +52,7 @@
 //         R - r = R (eps^2 + (1 - eps) eta) + 2^RECIP_BITS t2
 //               < 2^RB (2^-(RB+1) + 5/4 2^-(RB+2)) + 1 = 1 + 13/16 < 2,   R - r > 0
 //     (RB = RECIP_BITS). Raising r to 2^(RB-1) < R keeps both. QED.
-//   Measured, tests/precision/test_recip.cpp: R - r < 1.35 over every d of 16 bits
+//   Measured, tests/precision/recip_test.cpp: R - r < 1.35 over every d of 16 bits
 //   and over millions of 48-bit ones.
 //
 // Pipeline: 2 N + 2 stages, each a register with a valid bit; latency 2 N + 2

@@ -18,7 +18,7 @@
 // is below the row's value range 2^(VTX_ATTR_BITS - vtx_frac) LSB, however steep
 // the plane; the roundings are those of exactly rounded gradients. The bound:
 // 3/16 LSB + 2^-SETUP_RECIP_ERR_FRAC_BITS LSB (rs_formats.def, docs/formats.md,
-// tests/precision/test_interp.cpp). The sequential version before it divided
+// tests/precision/interp_test.cpp). The sequential version before it divided
 // twice per attribute, exactly rounded (3/16 LSB).
 //
 // Only the low SETUP_GRAD_KEEP_BITS = ATTR_BITS + SUBPIX_BITS bits of a and b

@@ -45,7 +45,7 @@
 //   Toon: y kd with y = 1 where the Q1.16 N.L > SHADE_TOON_LIT (1/2), (kd + 1) >> 1
 //     otherwise, 0 where the Q1.16 |N.V| < SHADE_TOON_EDGE (13107 = 0.2 - 3.05e-6).
 //
-// Accuracy (tests/precision/test_shade.cpp), against the formula in double precision
+// Accuracy (tests/precision/shade_test.cpp), against the formula in double precision
 // on the same decoded inputs, |L + V| >= 2^-8: the error before the final rounding is
 // below 0.25 LSB (x^s 0.12, the rest < 0.01), so every channel is within 0.75 LSB of
 // 255 c (the spec: 1 LSB on 99.9 %, 2 LSB on all; measured max 0.554 LSB, every

@@ -9,8 +9,6 @@ target_link_libraries(rs_output PUBLIC PkgConfig::OIIO nlohmann_json::nlohmann_j
 add_library(rs_vcore STATIC ${CMAKE_CURRENT_SOURCE_DIR}/core_sim.cpp ${CMAKE_CURRENT_SOURCE_DIR}/wave_view.cpp)
 target_include_directories(rs_vcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rs_vcore PUBLIC rs_model)
-# Verilator's own headers do not build cleanly with -Wextra.
-target_compile_options(rs_vcore PRIVATE -Wno-unused-parameter)
 # -Werror-USERFATAL: a parameter out of its limits (an elaboration-time $fatal in
 # rtl/) stops the build, which -Wno-fatal alone would let through as a warning.
 verilate(rs_vcore
@@ -29,7 +27,6 @@ file(GLOB RS_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report
 add_library(rs_report STATIC ${RS_REPORT_SOURCES})
 target_include_directories(rs_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rs_report PUBLIC rs_vcore rs_output rs_host CLI11::CLI11 PkgConfig::PLPLOT)
-target_compile_options(rs_report PRIVATE -Wno-unused-parameter)
 
 add_executable(rastersim ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/animate.cpp

@@ -47,7 +47,7 @@ struct StallPlan {
   // fragment of triangle fault_tri on row fault_y that has another after it
   // in its span leaves rs_interp, bit FAULT_BIT of its red register is
   // flipped (an upset in one flop), so the rest of that span comes out wrong.
-  std::optional<uint64_t> fault_tri;
+  std::optional<uint64_t> fault_tri{};
   uint64_t fault_y = 0;
   static constexpr int FAULT_BIT = fmt::ATTR_FRAC_BITS + 6;  // 64 UNORM8 steps of red
 };

@@ -418,7 +418,7 @@ int run_render(const RenderOptions& opt) {
       wave.path = outputs->wave_path();
       if (opt.wave_span_auto) {
         // The triangle the model shows at the centre pixel, on the centre scanline.
-        const int cx = stream.width / 2, cy = stream.height / 2;
+        const int cy = stream.height / 2;
         const uint32_t id = use_model ? centre_id : 0;
         if (id == 0) {
           std::cerr << "rastersim: error: --wave-span auto: no triangle covers the centre of the screen"

@@ -38,4 +38,11 @@ inline Cmd run_program(const std::string& exe, const std::string& args) {
   return finish(::popen((q(exe) + " " + args + " 2>&1").c_str(), "r"));
 }
 
+// `exe args` killed after `limit_s` seconds if still running (exit 137
+// then): a run that blocks on a FIFO, reads a device without end or works on
+// a value it should have refused fails instead of hanging the suite.
+inline Cmd run_limited(const std::string& exe, const std::string& args, int limit_s) {
+  return run_program("timeout", "-s KILL " + std::to_string(limit_s) + " " + q(exe) + " " + args);
+}
+
 }  // namespace rs::test

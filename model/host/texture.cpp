@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 
 namespace rs::host {
@@ -68,14 +69,41 @@ Texture make_texture(TexLevel level0, int levels) {
   return t;
 }
 
+namespace {
+
+// A PNG file (by its signature, whatever its name) must hold its chunks
+// whole, through IEND: OpenImageIO 2.4's PNG reader leaks the message it
+// makes when libpng reads past the end of the file (PNGInput's read
+// callback, found by tests/fuzz: regressions/texture/png_truncated_chunk.png).
+void check_png_chunks(const std::string& path, const std::string& bytes) {
+  static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  if (bytes.size() < 8 || std::memcmp(bytes.data(), kSignature, 8) != 0) return;
+  auto u32 = [&](size_t at) {
+    uint32_t v = 0;
+    for (int i = 0; i < 4; ++i) v = (v << 8) | uint8_t(bytes[at + i]);
+    return v;
+  };
+  for (size_t at = 8; at + 12 <= bytes.size();) {
+    const uint64_t end = uint64_t(at) + 12 + u32(at);  // length, type, data, CRC
+    if (end > bytes.size()) break;
+    if (bytes.compare(at + 4, 4, "IEND") == 0) return;
+    at = size_t(end);
+  }
+  throw TextureError("texture " + path + " is a truncated PNG file (a chunk runs past its end, or no IEND)");
+}
+
+}  // namespace
+
 Texture load_texture(const std::string& path, int levels) {
   // A regular file of a bounded size, before OpenImageIO opens it: a FIFO
   // or a device would block it or feed it without end.
+  std::string bytes;
   try {
-    check_input_file(path, kImageFileInput);
+    bytes = InputFile(path, kImageFileInput).read_all();
   } catch (const InputFileError& e) {
     throw TextureError(e.what());
   }
+  check_png_chunks(path, bytes);
   throw_if_interrupted();
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // the stored values, not premultiplied ones

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "../cli_run.hpp"
-#include "../output/temp_dir.hpp"
+#include "../test_files.hpp"
 
 #ifndef RASTERSIM_EXE
 #error "RASTERSIM_EXE (the path of the rastersim binary) must be defined by CMake"
@@ -29,23 +29,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// `rastersim args` killed after `limit_s` seconds if still running (exit
-// 137 then): a run that blocked on a FIFO or read /dev/zero without end
-// fails instead of hanging the suite.
-Cmd rastersim(const std::string& args, int limit_s = 120) {
-  return run_program("timeout", "-s KILL " + std::to_string(limit_s) + " " + q(RASTERSIM_EXE) + " " + args);
-}
-
-std::string write_file(const fs::path& p, const std::string& bytes) {
-  std::ofstream(p, std::ios::binary) << bytes;
-  return p.string();
-}
-
-std::set<std::string> names_in(const fs::path& dir) {
-  std::set<std::string> s;
-  for (const auto& e : fs::directory_iterator(dir)) s.insert(e.path().filename().string());
-  return s;
-}
+Cmd rastersim(const std::string& args, int limit_s = 120) { return run_limited(RASTERSIM_EXE, args, limit_s); }
 
 // The DDS header of a w x h x depth RGBA8 texture (depth > 1: a volume) and its texels.
 std::string dds_bytes(uint32_t w, uint32_t h, uint32_t depth) {

@@ -38,37 +38,10 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string write_text(const fs::path& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-  return path.string();
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 json read_json(const fs::path& p) {
   std::ifstream in(p);
   return json::parse(in);
 }
-
-// Everything directly in `dir`, hidden entries included.
-std::set<std::string> names_in(const fs::path& dir) {
-  std::set<std::string> n;
-  for (const auto& e : fs::directory_iterator(dir)) n.insert(e.path().filename().string());
-  return n;
-}
-
-struct stat lstat_of(const fs::path& p) {
-  struct stat st {};
-  EXPECT_EQ(::lstat(p.c_str(), &st), 0) << p;
-  return st;
-}
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 // A socket file at `p` (bound, then closed: the file stays).
 void make_socket(const fs::path& p) {
@@ -141,7 +114,7 @@ TEST_F(OutputsCli, ADeviceIsWrittenIntoNeverReplaced) {
 TEST_F(OutputsCli, AFifoOrASocketIsRefusedBeforeTheRun) {
   ASSERT_EQ(::mkfifo((work / "fifo").c_str(), 0644), 0);
   make_socket(work / "sock");
-  const std::string bad = write_text(in / "bad.tri", "viewport 64 48\ntri 1 2 3\n");
+  const std::string bad = write_file(in / "bad.tri", "viewport 64 48\ntri 1 2 3\n");
   for (const auto& [name, kind] : {std::pair<std::string, std::string>{"fifo", "a FIFO"}, {"sock", "a socket"}}) {
     SCOPED_TRACE(name);
     const std::string path = (work / name).string();
@@ -177,7 +150,7 @@ TEST_F(OutputsCli, AFifoOrASocketIsRefusedBeforeTheRun) {
 // --overwrite.
 TEST_F(OutputsCli, AnOutputNeverReplacesTheTrianglesFile) {
   const fs::path tri = in / "in.tri";
-  write_text(tri, kTriangles);
+  write_file(tri, kTriangles);
   fs::create_hard_link(tri, in / "hard.tri");
   fs::create_symlink(tri, work / "soft.tri");
   const std::string base = "render --triangles " + q(tri.string()) + " --quiet --out " + w("out");
@@ -192,14 +165,14 @@ TEST_F(OutputsCli, AnOutputNeverReplacesTheTrianglesFile) {
   Cmd r = run(base + " --engine rtl --wave-cycles 0:9 --wave " + q((in / "hard.tri").string()));
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_TRUE(contains(r.out, "the --triangles file this run reads")) << r.out;
-  EXPECT_EQ(read_text(tri), kTriangles);
+  EXPECT_EQ(read_file(tri), kTriangles);
   EXPECT_EQ(names_in(work), std::set<std::string>{"soft.tri"}) << "nothing ran";
   // The input inside the --out folder.
   r = run("render --triangles " + q(tri.string()) + " --quiet --overwrite --out " + q(in.string()));
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_TRUE(contains(r.out, "--out " + in.string() + ": ")) << r.out;
   EXPECT_TRUE(contains(r.out, "the --triangles file this run reads")) << r.out;
-  EXPECT_EQ(read_text(tri), kTriangles);
+  EXPECT_EQ(read_file(tri), kTriangles);
   EXPECT_EQ(names_in(in), (std::set<std::string>{"in.tri", "hard.tri"}));
 }
 
@@ -209,9 +182,9 @@ TEST_F(OutputsCli, AnOutputNeverReplacesTheTrianglesFile) {
 TEST_F(OutputsCli, AnOutputNeverReplacesWhatTheInputNames) {
   write_png(in / "tex.png");
   fs::copy_file(std::string(RS_HOST_TEST_DATA) + "/tetra.obj", in / "tetra.obj");
-  const std::string tri = write_text(in / "tex.tri", "viewport 64 48\ntexture 0 file tex.png\ndraw tex=replace\n"
+  const std::string tri = write_file(in / "tex.tri", "viewport 64 48\ntexture 0 file tex.png\ndraw tex=replace\n"
                                                       "tri -0.5 -0.5 0 1 0.5 -0.5 0 1 0 0.5 0 1 uv 0 0 1 0 0 1\n");
-  const std::string scene = write_text(in / "s.json", R"({
+  const std::string scene = write_file(in / "s.json", R"({
   "camera": { "eye": [0, 0, 4], "fov": 40, "fp": 0.5, "bp": 10 },
   "textures": [ { "file": "tex.png" } ],
   "objects": [
@@ -222,7 +195,7 @@ TEST_F(OutputsCli, AnOutputNeverReplacesWhatTheInputNames) {
 })");
   const auto before = [&] {
     std::vector<std::string> c;
-    for (const char* f : {"tex.png", "tetra.obj", "s.json", "tex.tri"}) c.push_back(read_text(in / f));
+    for (const char* f : {"tex.png", "tetra.obj", "s.json", "tex.tri"}) c.push_back(read_file(in / f));
     return c;
   }();
   const std::string png = (in / "tex.png").string(), obj = (in / "tetra.obj").string();
@@ -251,7 +224,7 @@ TEST_F(OutputsCli, AnOutputNeverReplacesWhatTheInputNames) {
     EXPECT_TRUE(contains(r.out, c.input)) << r.out;
   }
   std::vector<std::string> after;
-  for (const char* f : {"tex.png", "tetra.obj", "s.json", "tex.tri"}) after.push_back(read_text(in / f));
+  for (const char* f : {"tex.png", "tetra.obj", "s.json", "tex.tri"}) after.push_back(read_file(in / f));
   EXPECT_EQ(after, before);
   EXPECT_EQ(names_in(in), (std::set<std::string>{"tex.png", "tetra.obj", "s.json", "tex.tri"}));
   EXPECT_EQ(names_in(work), std::set<std::string>{});
@@ -267,8 +240,8 @@ TEST_F(OutputsCli, AnOutputNeverReplacesWhatTheInputNames) {
 // the same link; a dangling link's file is made; a link to an input is the
 // input.
 TEST_F(OutputsCli, ASymbolicLinkIsFollowed) {
-  const std::string tri = write_text(in / "in.tri", kTriangles);
-  write_text(work / "target.tri", "an older dump");
+  const std::string tri = write_file(in / "in.tri", kTriangles);
+  write_file(work / "target.tri", "an older dump");
   fs::create_symlink("target.tri", work / "link.tri");
   fs::create_symlink("made.tri", work / "dangling.tri");
   const std::string base = "render --triangles " + q(tri) + " --quiet --out " + w("out");
@@ -281,9 +254,9 @@ TEST_F(OutputsCli, ASymbolicLinkIsFollowed) {
   EXPECT_TRUE(fs::is_symlink(work / "link.tri"));
   EXPECT_EQ(fs::read_symlink(work / "link.tri"), "target.tri");
   EXPECT_TRUE(fs::is_symlink(work / "dangling.tri"));
-  EXPECT_EQ(read_text(work / "target.tri"), read_text(work / "plain.tri"));
-  EXPECT_EQ(read_text(work / "made.tri"), read_text(work / "plain.tri"));
-  EXPECT_TRUE(contains(read_text(work / "plain.tri"), "viewport 64 48")) << read_text(work / "plain.tri");
+  EXPECT_EQ(read_file(work / "target.tri"), read_file(work / "plain.tri"));
+  EXPECT_EQ(read_file(work / "made.tri"), read_file(work / "plain.tri"));
+  EXPECT_TRUE(contains(read_file(work / "plain.tri"), "viewport 64 48")) << read_file(work / "plain.tri");
   EXPECT_EQ(names_in(work),
             (std::set<std::string>{"link.tri", "target.tri", "dangling.tri", "made.tri", "plain.tri", "out"}));
   // A link to the input, and one into the --out folder (its file would go with the folder).
@@ -295,7 +268,7 @@ TEST_F(OutputsCli, ASymbolicLinkIsFollowed) {
   r = run(base + " --dump-triangles " + w("to_out.json"));
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_TRUE(contains(r.out, "in the --out folder")) << r.out;
-  EXPECT_EQ(read_text(tri), kTriangles);
+  EXPECT_EQ(read_file(tri), kTriangles);
   EXPECT_TRUE(fs::is_symlink(work / "to_input.tri"));
 }
 
@@ -309,7 +282,7 @@ TEST_F(OutputsCli, ASymbolicLinkIsFollowed) {
 // SIGTERM's code and leaves nothing, neither the hidden staging folder nor
 // the staging file of --dump-triangles.
 TEST_F(OutputsCli, ASecondSignalLeavesNoStaging) {
-  const std::string tri = write_text(
+  const std::string tri = write_file(
       in / "slow.tri",
       "viewport 4096 4096\ntexture 0 gray_scott 9 0.055 0.062 1 0.5 1 8000 1 ff000000 ffffffff\n"
       "draw tex=modulate\ntri -1 -1 0 1 3 -1 0 1 -1 3 0 1 uv 0 0 2 0 0 2\n");
@@ -347,7 +320,7 @@ TEST_F(OutputsCli, AnimateReplacesItsFolderAsAWhole) {
   EXPECT_EQ(st.at("frame_stats").size(), 2u);
   EXPECT_EQ(names_in(work), std::set<std::string>{"out"}) << "no staging left beside it";
 
-  write_text(work / "out" / "notes.txt", "mine");
+  write_file(work / "out" / "notes.txt", "mine");
   r = run(base + " --frames 1");
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_TRUE(contains(r.out, "holds 'notes.txt'")) << r.out;
@@ -379,14 +352,14 @@ TEST_F(OutputsCli, AnimateTakesSceneFilesThatMove) {
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_TRUE(contains(r.out, "bit exact: yes")) << r.out;
   for (const char* f : {"frame_0000.png", "frame_0001.png"})
-    EXPECT_EQ(read_text(work / "file" / f), read_text(work / "builtin" / f)) << f;
-  EXPECT_NE(read_text(work / "file" / "frame_0000.png"), read_text(work / "file" / "frame_0001.png"))
+    EXPECT_EQ(read_file(work / "file" / f), read_file(work / "builtin" / f)) << f;
+  EXPECT_NE(read_file(work / "file" / "frame_0000.png"), read_file(work / "file" / "frame_0001.png"))
       << "half a period apart, the flag has moved";
   const json st = read_json(work / "file" / "stats.json");
   EXPECT_EQ(st.at("period"), 2.0);
   EXPECT_EQ(st.at("dt"), 1.0);
 
-  const std::string spins = write_text(in / "spins.json", R"({
+  const std::string spins = write_file(in / "spins.json", R"({
   "objects": [
     { "geometry": { "sphere": { "radius": 0.5 } }, "animation": { "spin_period": 2 } },
     { "geometry": { "torus": { "R": 1, "r": 0.25 } }, "animation": { "spin_period": 3.14159265358979 } }

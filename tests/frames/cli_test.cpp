@@ -58,18 +58,6 @@ std::vector<Cmd> rastersim_all(const std::vector<std::string>& args, size_t at_o
   return out;
 }
 
-std::string write_text(const fs::path& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-  return path.string();
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // Every entry below `dir`, relative, with file contents: "unchanged" means equal.
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> m;
@@ -139,7 +127,7 @@ class FramesCli : public ::testing::Test {
 
   // A triangle file in in/ that must be refused naming file:line and `what`.
   void expect_bad_file(const std::string& name, const std::string& text, int line, const std::string& what) {
-    const std::string path = write_text(in / (name + ".tri"), text);
+    const std::string path = write_file(in / (name + ".tri"), text);
     expect_refused("render --triangles " + q(path), {path + ":" + std::to_string(line) + ":", what}, name);
   }
 };
@@ -270,7 +258,7 @@ TEST_F(FramesCli, LateFailuresLeaveNoFiles) {
                      " --wave-span auto --dump-triangles " + q((work / "no/dir/d.tri").string()),
                  {"--wave-span auto"});
   // A bad triangle file, with outputs whose folders do not exist yet.
-  const std::string bad = write_text(in / "late_bad.tri", kHead + "tri 1 2 3\n");
+  const std::string bad = write_file(in / "late_bad.tri", kHead + "tri 1 2 3\n");
   expect_refused("render --triangles " + q(bad) + " --dump-triangles " + q((work / "a/b/d.tri").string()) +
                      " --wave " + q((work / "c/w.fst").string()) + " --wave-span 0:8",
                  {bad + ":3:"});
@@ -281,8 +269,8 @@ TEST_F(FramesCli, LateFailuresLeaveNoFiles) {
 // triangle file is bad too (which would be found first otherwise).
 TEST_F(FramesCli, OutputPathsAreCheckedFirst) {
   const fs::path blocker = in / "a_file";
-  write_text(blocker, "x");
-  const std::string bad = write_text(in / "first_bad.tri", kHead + "tri 1 2 3\n");
+  write_file(blocker, "x");
+  const std::string bad = write_file(in / "first_bad.tri", kHead + "tri 1 2 3\n");
   const Cmd r = rastersim("render --triangles " + q(bad) + " --out " + q(blocker.string()) + " --dump-triangles " +
                           q((work / "d.tri").string()));
   EXPECT_EQ(r.code, 1) << r.out;
@@ -301,10 +289,10 @@ TEST_F(FramesCli, OutputPathsAreCheckedFirst) {
 
 TEST_F(FramesCli, BadInputLeavesExistingOutputUnchanged) {
   fs::create_directories(out);
-  write_text(out / "color.png", "an older run's file");
-  write_text(out / "stats.json", "{}");
+  write_file(out / "color.png", "an older run's file");
+  write_file(out / "stats.json", "{}");
   const auto before = snapshot(work);
-  const std::string bad = write_text(in / "bad.tri", kHead + "tri 1 2 3\n");
+  const std::string bad = write_file(in / "bad.tri", kHead + "tri 1 2 3\n");
   const Cmd r = rastersim("render --triangles " + q(bad) + " --out " + q(out.string()));
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_EQ(snapshot(work), before);
@@ -347,17 +335,17 @@ TEST_F(FramesCli, MalformedTriangleFiles) {
 // clipper's since rs_clipper, and are rendered: see ClippedTrianglesRender.)
 TEST_F(FramesCli, TrianglesOutsideTheInputRange) {
   const std::string head = "viewport 640 480\n";
-  const std::string path = write_text(in / "range.tri", head + kTri + "tri -0.5 -0.5 0 1  300000 0 0 1  0 0.5 0 1\n");
+  const std::string path = write_file(in / "range.tri", head + kTri + "tri -0.5 -0.5 0 1  300000 0 0 1  0 0.5 0 1\n");
   expect_refused("render --triangles " + q(path), {path, "triangle 1", "vertex 1", "range"});
-  const std::string path_w = write_text(in / "range_w.tri", head + "tri -0.5 -0.5 0 1  0.5 -0.5 0 1  0 0.5 0 1e6\n");
+  const std::string path_w = write_file(in / "range_w.tri", head + "tri -0.5 -0.5 0 1  0.5 -0.5 0 1  0 0.5 0 1e6\n");
   expect_refused("render --triangles " + q(path_w), {"triangle 0", "vertex 2", "range"});
-  const std::string path_neg = write_text(in / "range_neg.tri", head + kTri + kTri + "tri -0.5 -0.5 0 1  0 -262144 0 1  0 0.5 0 1\n");
+  const std::string path_neg = write_file(in / "range_neg.tri", head + kTri + kTri + "tri -0.5 -0.5 0 1  0 -262144 0 1  0 0.5 0 1\n");
   expect_refused("render --triangles " + q(path_neg), {"triangle 2", "range"});
 }
 
 // What the clipper takes care of renders, bit exact against the model.
 TEST_F(FramesCli, ClippedTrianglesRender) {
-  const std::string path = write_text(in / "clip.tri", "viewport 160 120\ncull none\n"
+  const std::string path = write_file(in / "clip.tri", "viewport 160 120\ncull none\n"
                                       "tri -0.5 -0.5 0.5 1  0.5 -0.5 0.5 1  0 0.5 -3 -1\n"   // w < 0
                                       "tri -0.5 -0.5 0 1  100 0 0 1  0 0.5 0 1\n"            // x = 100 w
                                       "tri -0.5 0.5 0 1  0.5 0.5 0 1  0 -0.5 3 1\n"          // z > w
@@ -376,7 +364,7 @@ TEST_F(FramesCli, ClippedTrianglesRender) {
 // state, the attributes and units it used and what it drew, the same for
 // the RTL and the model, and the draws add up to the whole.
 TEST_F(FramesCli, DrawsInStats) {
-  const std::string path = write_text(in / "draws.tri", "viewport 64 48\n"
+  const std::string path = write_file(in / "draws.tri", "viewport 64 48\n"
                                       "draw cull=back depth=less\n"
                                       "tri -0.9 -0.9 0.5 1  0.9 -0.9 0.5 1  0 0.9 0.5 1\n"
                                       "tri -0.9 -0.9 0 1  0 0.9 0 1  0.9 -0.9 0 1\n"  // a back face
@@ -663,13 +651,13 @@ TEST_F(FramesCli, SceneByNameAndByFileGiveTheSameStream) {
     const Cmd b = elsewhere("render --scene " + q(file) + " --engine model --size 160x120 --quiet --out " +
                             q((tmp.path() / (n + "-file")).string()) + " --dump-triangles " + q(by_file.string()));
     ASSERT_EQ(b.code, 0) << b.out;
-    const std::string ta = read_text(by_name), tb = read_text(by_file);
+    const std::string ta = read_file(by_name), tb = read_file(by_file);
     EXPECT_GT(ta.size(), 1000u);
     EXPECT_TRUE(ta == tb) << "the dumps differ";
     // The printed file is the file.
     const Cmd p = elsewhere("scenes --print " + n);
     ASSERT_EQ(p.code, 0) << p.out;
-    EXPECT_TRUE(p.out == read_text(file)) << p.out.substr(0, 200);
+    EXPECT_TRUE(p.out == read_file(file)) << p.out.substr(0, 200);
   }
   // What a printed file says, copied and edited, renders.
   const Cmd p = elsewhere("scenes --print sphere > my.json && sed -i 's/\"tessellation\": \\[16, 8\\]/\"tessellation\": [6, 3]/' my.json && " +
@@ -906,7 +894,7 @@ TEST_F(FramesCli, WaveSpanAndCycles) {
     // Its GTKWave save file beside it, opening that trace.
     const fs::path g = tmp.path() / "span.gtkw";
     ASSERT_TRUE(fs::exists(g));
-    const std::string save = read_text(g);
+    const std::string save = read_file(g);
     EXPECT_NE(save.find("[dumpfile] \"" + w.string() + "\""), std::string::npos);
     EXPECT_NE(r.out.find("gtkwave " + g.string()), std::string::npos) << r.out;
     // The span's registers, the fragment it sends and its texture planes are in the view.
@@ -938,8 +926,8 @@ TEST_F(FramesCli, WaveSpanAndCycles) {
   {
     SCOPED_TRACE("span never hit");
     const fs::path w = tmp.path() / "never.fst";
-    write_text(w, "an older run's waveform");  // not this run's: it goes
-    write_text(tmp.path() / "never.gtkw", "an older run's save file");  // and so does its save file
+    write_file(w, "an older run's waveform");  // not this run's: it goes
+    write_file(tmp.path() / "never.gtkw", "an older run's save file");  // and so does its save file
     const Cmd r = rastersim("render --scene sphere --size 160x120 --engine rtl --out " + q((work / "d").string()) +
                             " --wave " + q(w.string()) + " --wave-span 99999:0");
     EXPECT_EQ(r.code, 0) << r.out;  // the frame is fine; the window just never came
@@ -951,12 +939,6 @@ TEST_F(FramesCli, WaveSpanAndCycles) {
 }
 
 // ---- The output promise: a finished run's folder holds exactly its files
-
-std::set<std::string> names_in(const fs::path& dir) {
-  std::set<std::string> n;
-  for (const auto& e : fs::directory_iterator(dir)) n.insert(e.path().filename().string());
-  return n;
-}
 
 // Exactly `want` in the folder, and stats.json lists exactly what is there.
 void expect_folder(const fs::path& dir, std::set<std::string> want) {
@@ -972,7 +954,7 @@ void expect_folder(const fs::path& dir, std::set<std::string> want) {
 // the earlier evidence; after a clean run, a watchdog run leaves only its
 // stats.json and waveform, not the earlier frames.
 TEST_F(FramesCli, AFinishedRunsFolderHoldsExactlyItsFiles) {
-  const std::string tri = write_text(in / "ok.tri", "viewport 64 48\ntri -0.5 -0.5 0 1 0.5 -0.5 0 1 0 0.5 0 1\n");
+  const std::string tri = write_file(in / "ok.tri", "viewport 64 48\ntri -0.5 -0.5 0 1 0.5 -0.5 0 1 0 0.5 0 1\n");
   const std::set<std::string> frames(kOutputs.begin(), kOutputs.end());
   const std::string base = "render --triangles " + q(tri) + " --quiet --out " + q(out.string());
 
@@ -1029,8 +1011,8 @@ TEST_F(FramesCli, OutputFilesInsideTheFolderBelongToTheRun) {
 // file, and left as it was; --overwrite replaces it, with all it held.
 TEST_F(FramesCli, AFolderWithOtherFilesIsRefusedUnlessOverwrite) {
   fs::create_directories(out / "sub");
-  write_text(out / "notes.txt", "mine");
-  write_text(out / "color.png", "an older run's");
+  write_file(out / "notes.txt", "mine");
+  write_file(out / "color.png", "an older run's");
   const auto before = snapshot(work);
   const std::string base = "render --scene fan --size 16x16 --quiet --out " + q(out.string());
   Cmd r = rastersim(base);
@@ -1077,7 +1059,7 @@ TEST_F(FramesCli, AStopSignalCleansUp) {
 // Input a user may reasonably write renders; what cannot be used is
 // refused with the flag or the bytes named, escaped.
 TEST_F(FramesCli, InputEdges) {
-  const std::string lenient = write_text(in / "lenient.tri",
+  const std::string lenient = write_file(in / "lenient.tri",
                                          "\xEF\xBB\xBFviewport +64 48  # a byte-order mark, a plus, a comment\n"
                                          "tri -0.5 -0.5 1e-50 1 0.5 -0.5 0 1 0 0.5 0 1 # trailing comment\n"
                                          "tri 262143.995 0 0 1 0 0 0 1 0 -262143.995 0 1\n");
@@ -1097,7 +1079,7 @@ TEST_F(FramesCli, InputEdges) {
   EXPECT_NE(empty.out.find("--out: empty path"), std::string::npos) << empty.out;
   EXPECT_EQ(names_in(work), std::set<std::string>{"out"});
   fs::remove_all(out);
-  const std::string junk = write_text(in / "junk.tri", std::string("viewport 8 8\ntri 0 0 0 1 1 0 0 1 0 1 0 1\0\x01\xfe\n", 44));
+  const std::string junk = write_file(in / "junk.tri", std::string("viewport 8 8\ntri 0 0 0 1 1 0 0 1 0 1 0 1\0\x01\xfe\n", 44));
   expect_refused("render --triangles " + q(junk), {junk + ":2:", "'1\\x00\\x01\\xfe' is not a number"});
 }
 
@@ -1107,7 +1089,7 @@ TEST_F(FramesCli, InputEdges) {
 // as zero-area; a triangle with a vertex below w = 2^-12 and real area is
 // clipped and drawn. Through the whole core, RTL against model.
 TEST_F(FramesCli, VerticesAtAndNearTheOriginAreClippedNotDropped) {
-  const std::string edge_on = write_text(in / "origin.tri",
+  const std::string edge_on = write_file(in / "origin.tri",
                                          "viewport 64 48\n"
                                          "tri -0.5 -0.5 0 1 0 0 0 0 0.5 -0.5 0 1\n"
                                          "tri -0.5 -0.5 0 1 4e-7 4e-7 4e-7 4e-7 0.5 -0.5 0 1\n");
@@ -1123,7 +1105,7 @@ TEST_F(FramesCli, VerticesAtAndNearTheOriginAreClippedNotDropped) {
   EXPECT_EQ(st["fragments"], 0);
   // (1, 1, 1, 1) 2^-14: the top right corner of the far plane, at a w below
   // the W plane. The triangle is clipped at w = 2^-12 and drawn.
-  const std::string near_eye = write_text(in / "near_eye.tri",
+  const std::string near_eye = write_file(in / "near_eye.tri",
                                           "viewport 64 48\n"
                                           "tri -0.5 -0.5 0 1 0.5 -0.5 0 1 6.103515625e-05 6.103515625e-05 "
                                           "6.103515625e-05 6.103515625e-05\n");

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "../cli_run.hpp"
-#include "../output/temp_dir.hpp"
+#include "../test_files.hpp"
 
 #ifndef RASTERSIM_EXE
 #error "RASTERSIM_EXE (the path of the rastersim binary) must be defined by CMake"
@@ -31,28 +31,7 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-// `rastersim args` killed after `limit_s` seconds if still running (exit
-// 137 then): a run that works on a value it should have refused fails
-// instead of hanging the suite.
-Cmd rastersim(const std::string& args, int limit_s = 120) {
-  return run_program("timeout", "-s KILL " + std::to_string(limit_s) + " " + q(RASTERSIM_EXE) + " " + args);
-}
-
-std::string read_bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// Everything directly in `dir`, hidden entries included.
-std::set<std::string> names_in(const fs::path& dir) {
-  std::set<std::string> s;
-  for (const auto& e : fs::directory_iterator(dir)) s.insert(e.path().filename().string());
-  return s;
-}
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+Cmd rastersim(const std::string& args, int limit_s = 120) { return run_limited(RASTERSIM_EXE, args, limit_s); }
 
 // `text` with every occurrence of `part` taken out: a message without the
 // paths it names (a random temporary folder's name may hold any letters).
@@ -299,7 +278,7 @@ TEST_F(ValuesCli, RenderTimeMovesTheAnimatedBuiltInScenes) {
       const Cmd r = rastersim("render --scene " + scene + " --time " + time +
                               " --size 64x48 --engine model --quiet --out " + q((work / dir).string()));
       EXPECT_EQ(r.code, 0) << r.out;
-      return read_bytes(work / dir / "color.png");
+      return read_file(work / dir / "color.png");
     };
     const std::string a = color_at("0", scene + "_0"), b = color_at("0", scene + "_0_again"),
                       c = color_at("1.5", scene + "_1.5");

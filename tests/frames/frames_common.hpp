@@ -11,12 +11,11 @@
 #include <string>
 #include <vector>
 
-#include <stdlib.h>  // mkdtemp
-
 #include "core_sim.hpp"
 #include "host/scenes.hpp"
 #include "rs_core.hpp"
 #include "stage_checker.hpp"
+#include "../test_files.hpp"
 
 namespace rs::test {
 
@@ -165,25 +164,5 @@ inline void expect_rtl_equals_model_under_stalls(const Input& in, const Result& 
   }
 }
 
-// A scratch directory per test, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    std::string templ = (std::filesystem::temp_directory_path() / "rs_frames_test-XXXXXX").string();
-    if (::mkdtemp(templ.data()) == nullptr) throw std::runtime_error("mkdtemp failed: " + templ);
-    path_ = templ;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
 
 }  // namespace rs::test

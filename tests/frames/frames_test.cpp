@@ -122,7 +122,7 @@ TEST_P(FramesRtlWithStalls, SameFramesAndBeats) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     Result stalled;
     try {
-      stalled = run_rtl_checked(in, StallPlan{0.3, 0.3, seed});
+      stalled = run_rtl_checked(in, StallPlan{.input_gap = 0.3, .output_stall = 0.3, .seed = seed});
     } catch (const StageMismatch& m) {
       FAIL() << "RTL and model differ with stalls: " << m.what();
     }
@@ -231,7 +231,7 @@ TEST(FramesRtlVsModel, ClippedStream) {
   EXPECT_GT(model.counts.clip_emitted, model.counts.clip_accepted + model.counts.clip_clipped);
   EXPECT_GT(model.counts.fragments, 1000u);
   EXPECT_EQ(model.counts.triangles_in, in.triangles());
-  for (const StallPlan& stalls : {StallPlan{}, StallPlan{0.3, 0.3, 11}}) {
+  for (const StallPlan& stalls : {StallPlan{}, StallPlan{.input_gap = 0.3, .output_stall = 0.3, .seed = 11}}) {
     SCOPED_TRACE(stalls.input_gap > 0 ? "with stalls" : "no stalls");
     Result rtl;
     try {

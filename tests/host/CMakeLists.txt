@@ -5,21 +5,21 @@
 # hostile inputs (devices, FIFOs, sizes and lines over their bounds, volume textures, Gray-Scott work, stop requests).
 rs_add_gtest(host_tests
   SOURCES
-    test_camera.cpp
-    test_param_surface.cpp
-    test_snake_surfaces.cpp
-    test_polygon_mesh.cpp
-    test_reaction_diffusion.cpp
-    test_shading.cpp
-    test_scenes.cpp
-    test_clip_scenes.cpp
-    test_triangle_file.cpp
-    test_input_fixed.cpp
-    test_ideal.cpp
-    test_texture.cpp
-    test_scene_file.cpp
-    test_leave_out.cpp
-    test_hostile_input.cpp
+    camera_test.cpp
+    param_surface_test.cpp
+    snake_surfaces_test.cpp
+    polygon_mesh_test.cpp
+    reaction_diffusion_test.cpp
+    shading_test.cpp
+    scenes_test.cpp
+    clip_scenes_test.cpp
+    triangle_file_test.cpp
+    input_fixed_test.cpp
+    ideal_test.cpp
+    texture_test.cpp
+    scene_file_test.cpp
+    leave_out_test.cpp
+    hostile_input_test.cpp
   LIBS rs_host rs_model PkgConfig::OIIO)
 target_compile_definitions(host_tests PRIVATE RS_HOST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_compile_definitions(host_tests PRIVATE RS_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

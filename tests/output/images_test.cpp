@@ -11,10 +11,15 @@
 
 #include <gtest/gtest.h>
 
-#include "temp_dir.hpp"
+#include "../test_files.hpp"
 
 namespace rs {
 namespace {
+
+using test::lstat_of;
+using test::names_in;
+using test::read_file;
+using test::write_file;
 
 // An image as read back: its spec and its pixels in the requested type.
 template <typename T>

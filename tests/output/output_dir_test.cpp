@@ -11,31 +11,17 @@
 
 #include <gtest/gtest.h>
 
-#include "temp_dir.hpp"
+#include "../test_files.hpp"
 
 namespace rs {
 namespace {
 
+using test::lstat_of;
+using test::names_in;
+using test::read_file;
+using test::write_file;
+
 namespace fs = std::filesystem;
-
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  ASSERT_TRUE(out) << path;
-  out << text;
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-// Names of everything in `dir`, hidden entries included: a leftover staging
-// directory is exactly what some tests look for.
-std::set<std::string> entries(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
-  return names;
-}
 
 TEST(OutputDir, StagingIsAHiddenSiblingOfTheFinalDirectory) {
   test::TempDir tmp;
@@ -54,11 +40,11 @@ TEST(OutputDir, WithoutCommitLeavesNothingBehind) {
   {
     OutputDir out(tmp.path() / "run");
     staging = out.staging_dir();
-    write_text(out.path("color.png"), "x");
-    write_text(out.path("stats.json"), "{}");
+    write_file(out.path("color.png"), "x");
+    write_file(out.path("stats.json"), "{}");
   }
   EXPECT_FALSE(fs::exists(staging));
-  EXPECT_TRUE(entries(tmp.path()).empty());
+  EXPECT_TRUE(names_in(tmp.path()).empty());
 }
 
 // Files rastersim writes, for the tests of an existing final directory.
@@ -68,40 +54,40 @@ TEST(OutputDir, WithoutCommitLeavesAnExistingFinalDirectoryUntouched) {
   test::TempDir tmp;
   const fs::path final_dir = tmp.path() / "run";
   fs::create_directory(final_dir);
-  write_text((final_dir / "color.png").string(), "old");
+  write_file((final_dir / "color.png").string(), "old");
   {
     OutputDir out(final_dir, ours);
-    write_text(out.path("color.png"), "new");
+    write_file(out.path("color.png"), "new");
   }
-  EXPECT_EQ(read_text(final_dir / "color.png"), "old");
-  EXPECT_EQ(entries(tmp.path()), std::set<std::string>{"run"});
+  EXPECT_EQ(read_file(final_dir / "color.png"), "old");
+  EXPECT_EQ(names_in(tmp.path()), std::set<std::string>{"run"});
 }
 
 TEST(OutputDir, UnwindingAfterAFailureRemovesStaging) {
   test::TempDir tmp;
   try {
     OutputDir out(tmp.path() / "run");
-    write_text(out.path("half.png"), "partial");
+    write_file(out.path("half.png"), "partial");
     throw std::runtime_error("render failed");
   } catch (const std::runtime_error&) {
   }
-  EXPECT_TRUE(entries(tmp.path()).empty());
+  EXPECT_TRUE(names_in(tmp.path()).empty());
 }
 
 TEST(OutputDir, CommitMovesFilesAndRemovesStaging) {
   test::TempDir tmp;
   const fs::path final_dir = tmp.path() / "run";
   OutputDir out(final_dir);
-  write_text(out.path("color.png"), "c");
-  write_text(out.path("stats.json"), "s");
+  write_file(out.path("color.png"), "c");
+  write_file(out.path("stats.json"), "s");
   const fs::path staging = out.staging_dir();
   out.commit();
   EXPECT_TRUE(out.committed());
   EXPECT_FALSE(fs::exists(staging));
-  EXPECT_EQ(entries(final_dir), (std::set<std::string>{"color.png", "stats.json"}));
-  EXPECT_EQ(read_text(final_dir / "color.png"), "c");
-  EXPECT_EQ(read_text(final_dir / "stats.json"), "s");
-  EXPECT_EQ(entries(tmp.path()), std::set<std::string>{"run"});
+  EXPECT_EQ(names_in(final_dir), (std::set<std::string>{"color.png", "stats.json"}));
+  EXPECT_EQ(read_file(final_dir / "color.png"), "c");
+  EXPECT_EQ(read_file(final_dir / "stats.json"), "s");
+  EXPECT_EQ(names_in(tmp.path()), std::set<std::string>{"run"});
 }
 
 // The folder is replaced as a whole: an older run's file that this run did
@@ -110,16 +96,16 @@ TEST(OutputDir, CommitReplacesTheFolderAsAWhole) {
   test::TempDir tmp;
   const fs::path final_dir = tmp.path() / "run";
   fs::create_directory(final_dir);
-  write_text((final_dir / "diff.png").string(), "an older run's evidence");
-  write_text((final_dir / "color.png").string(), "old");
+  write_file((final_dir / "diff.png").string(), "an older run's evidence");
+  write_file((final_dir / "color.png").string(), "old");
   OutputDir out(final_dir, ours);
-  write_text(out.path("color.png"), "new");
-  write_text(out.path("stats.json"), "s");
+  write_file(out.path("color.png"), "new");
+  write_file(out.path("stats.json"), "s");
   EXPECT_EQ(out.staged_names(), (std::vector<std::string>{"color.png", "stats.json"}));
   out.commit();
-  EXPECT_EQ(entries(final_dir), (std::set<std::string>{"color.png", "stats.json"}));
-  EXPECT_EQ(read_text(final_dir / "color.png"), "new");
-  EXPECT_EQ(entries(tmp.path()), std::set<std::string>{"run"}) << "the old folder is deleted, nothing beside it";
+  EXPECT_EQ(names_in(final_dir), (std::set<std::string>{"color.png", "stats.json"}));
+  EXPECT_EQ(read_file(final_dir / "color.png"), "new");
+  EXPECT_EQ(names_in(tmp.path()), std::set<std::string>{"run"}) << "the old folder is deleted, nothing beside it";
 }
 
 // Anything rastersim does not write is refused at once, naming it, and the
@@ -128,7 +114,7 @@ TEST(OutputDir, AFolderWithOtherThingsIsRefusedUnlessOverwrite) {
   test::TempDir tmp;
   const fs::path final_dir = tmp.path() / "run";
   fs::create_directories(final_dir / "sub");
-  write_text((final_dir / "color.png").string(), "old");
+  write_file((final_dir / "color.png").string(), "old");
   try {
     OutputDir out(final_dir, ours);
     FAIL() << "a folder with a subfolder was accepted";
@@ -136,15 +122,15 @@ TEST(OutputDir, AFolderWithOtherThingsIsRefusedUnlessOverwrite) {
     EXPECT_NE(std::string(e.what()).find("'sub'"), std::string::npos) << e.what();
   }
   fs::remove(final_dir / "sub");
-  write_text((final_dir / "notes.txt").string(), "mine");
+  write_file((final_dir / "notes.txt").string(), "mine");
   EXPECT_THROW(OutputDir(final_dir, ours), OutputPathError);
   EXPECT_THROW(OutputDir{final_dir}, OutputPathError) << "without a list of ours, everything is foreign";
-  EXPECT_EQ(entries(final_dir), (std::set<std::string>{"color.png", "notes.txt"}));
-  EXPECT_EQ(entries(tmp.path()), std::set<std::string>{"run"});
+  EXPECT_EQ(names_in(final_dir), (std::set<std::string>{"color.png", "notes.txt"}));
+  EXPECT_EQ(names_in(tmp.path()), std::set<std::string>{"run"});
   OutputDir out(final_dir, ours, /*overwrite=*/true);
-  write_text(out.path("stats.json"), "s");
+  write_file(out.path("stats.json"), "s");
   out.commit();
-  EXPECT_EQ(entries(final_dir), std::set<std::string>{"stats.json"});
+  EXPECT_EQ(names_in(final_dir), std::set<std::string>{"stats.json"});
 }
 
 // A file put into the folder while the run went on is not deleted by the commit.
@@ -152,11 +138,11 @@ TEST(OutputDir, CommitChecksTheFolderAgain) {
   test::TempDir tmp;
   const fs::path final_dir = tmp.path() / "run";
   OutputDir out(final_dir, ours);
-  write_text(out.path("color.png"), "new");
+  write_file(out.path("color.png"), "new");
   fs::create_directory(final_dir);
-  write_text((final_dir / "late.txt").string(), "put there meanwhile");
+  write_file((final_dir / "late.txt").string(), "put there meanwhile");
   EXPECT_THROW(out.commit(), OutputPathError);
-  EXPECT_EQ(read_text(final_dir / "late.txt"), "put there meanwhile");
+  EXPECT_EQ(read_file(final_dir / "late.txt"), "put there meanwhile");
 }
 
 // No directory is made before the commit: a run that fails creates nothing.
@@ -166,9 +152,9 @@ TEST(OutputDir, NothingIsCreatedOnTheWayBeforeCommit) {
   {
     OutputDir out(final_dir);
     EXPECT_EQ(out.staging_dir().parent_path(), tmp.path()) << "staged in the deepest existing directory";
-    write_text(out.path("x.txt"), "x");
+    write_file(out.path("x.txt"), "x");
   }
-  EXPECT_TRUE(entries(tmp.path()).empty());
+  EXPECT_TRUE(names_in(tmp.path()).empty());
 }
 
 TEST(OutputDir, RefusesALinkAndTheCurrentDirectory) {
@@ -186,36 +172,36 @@ TEST(OutputDir, RefusesALinkAndTheCurrentDirectory) {
 TEST(OutputFile, StagedBesideAndRenamedIntoPlace) {
   test::TempDir tmp;
   const fs::path dst = tmp.path() / "d.tri";
-  write_text(dst.string(), "old");
+  write_file(dst.string(), "old");
   {
     OutputFile f(dst);
     EXPECT_EQ(fs::path(f.path()).parent_path(), tmp.path());
     EXPECT_EQ(fs::path(f.path()).filename().string().front(), '.');
-    write_text(f.path(), "new");
-    EXPECT_EQ(read_text(dst), "old") << "not before the commit";
+    write_file(f.path(), "new");
+    EXPECT_EQ(read_file(dst), "old") << "not before the commit";
     EXPECT_TRUE(f.commit());
   }
-  EXPECT_EQ(read_text(dst), "new");
-  EXPECT_EQ(entries(tmp.path()), std::set<std::string>{"d.tri"});
+  EXPECT_EQ(read_file(dst), "new");
+  EXPECT_EQ(names_in(tmp.path()), std::set<std::string>{"d.tri"});
 }
 
 TEST(OutputFile, WithoutCommitLeavesNothing) {
   test::TempDir tmp;
   {
     OutputFile f(tmp.path() / "x" / "y" / "w.fst");
-    write_text(f.path(), "partial");
+    write_file(f.path(), "partial");
   }
-  EXPECT_TRUE(entries(tmp.path()).empty());
+  EXPECT_TRUE(names_in(tmp.path()).empty());
 }
 
 TEST(OutputFile, CommitCreatesParentsOrRemovesAStaleFile) {
   test::TempDir tmp;
   {
     OutputFile f(tmp.path() / "x" / "y" / "w.fst");
-    write_text(f.path(), "w");
+    write_file(f.path(), "w");
     EXPECT_TRUE(f.commit());
   }
-  EXPECT_EQ(read_text(tmp.path() / "x" / "y" / "w.fst"), "w");
+  EXPECT_EQ(read_file(tmp.path() / "x" / "y" / "w.fst"), "w");
   // The run had nothing to write (it removed its staging file): the older file goes.
   OutputFile g(tmp.path() / "x" / "y" / "w.fst");
   fs::remove(g.path());
@@ -225,7 +211,7 @@ TEST(OutputFile, CommitCreatesParentsOrRemovesAStaleFile) {
 
 TEST(OutputFile, RefusesADirectoryOrAPathBelowAFile) {
   test::TempDir tmp;
-  write_text((tmp.path() / "file").string(), "x");
+  write_file((tmp.path() / "file").string(), "x");
   EXPECT_THROW(OutputFile(tmp.path()), OutputPathError);
   try {
     OutputFile f(tmp.path() / "file" / "w.fst");
@@ -239,18 +225,18 @@ TEST(OutputDir, CommitCreatesNestedFinalDirectory) {
   test::TempDir tmp;
   const fs::path final_dir = tmp.path() / "a" / "b" / "run";
   OutputDir out(final_dir);
-  write_text(out.path("x.txt"), "x");
+  write_file(out.path("x.txt"), "x");
   out.commit();
-  EXPECT_EQ(read_text(final_dir / "x.txt"), "x");
+  EXPECT_EQ(read_file(final_dir / "x.txt"), "x");
 }
 
 TEST(OutputDir, TrailingSlashNamesTheSameDirectory) {
   test::TempDir tmp;
   OutputDir out(tmp.path().string() + "/run/");
   EXPECT_EQ(out.final_dir(), tmp.path() / "run");
-  write_text(out.path("x.txt"), "x");
+  write_file(out.path("x.txt"), "x");
   out.commit();
-  EXPECT_EQ(read_text(tmp.path() / "run" / "x.txt"), "x");
+  EXPECT_EQ(read_file(tmp.path() / "run" / "x.txt"), "x");
 }
 
 TEST(OutputDir, CommitWithNoFilesCreatesAnEmptyDirectory) {
@@ -258,7 +244,7 @@ TEST(OutputDir, CommitWithNoFilesCreatesAnEmptyDirectory) {
   OutputDir out(tmp.path() / "run");
   out.commit();
   EXPECT_TRUE(fs::is_directory(tmp.path() / "run"));
-  EXPECT_EQ(entries(tmp.path()), std::set<std::string>{"run"});
+  EXPECT_EQ(names_in(tmp.path()), std::set<std::string>{"run"});
 }
 
 TEST(OutputDir, RejectsNamesWithDirectoryParts) {
@@ -282,7 +268,7 @@ TEST(OutputDir, CommitTwiceAndPathAfterCommitAreLogicErrors) {
 TEST(OutputDir, FinalPathThatIsAFileFailsAtOnceWithPathAndReason) {
   test::TempDir tmp;
   const fs::path final_dir = tmp.path() / "run";
-  write_text(final_dir.string(), "not a directory");
+  write_file(final_dir.string(), "not a directory");
   try {
     OutputDir out(final_dir);
     FAIL() << "a regular file was taken as the output folder";
@@ -291,13 +277,13 @@ TEST(OutputDir, FinalPathThatIsAFileFailsAtOnceWithPathAndReason) {
     EXPECT_NE(msg.find(final_dir.string()), std::string::npos) << msg;
     EXPECT_NE(msg.find("Not a directory"), std::string::npos) << msg;
   }
-  EXPECT_EQ(entries(tmp.path()), std::set<std::string>{"run"});
+  EXPECT_EQ(names_in(tmp.path()), std::set<std::string>{"run"});
 }
 
 TEST(OutputDir, UncreatableParentFailsWithPathAndReason) {
   test::TempDir tmp;
   const fs::path blocker = tmp.path() / "file";
-  write_text(blocker.string(), "x");
+  write_file(blocker.string(), "x");
   try {
     OutputDir out(blocker / "run");
     FAIL() << "staging under a regular file succeeded";

@@ -21,31 +21,23 @@
 #include <string>
 
 #include "interrupt.hpp"
-#include "temp_dir.hpp"
+#include "../test_files.hpp"
 
 namespace rs {
 namespace {
 
+using test::lstat_of;
+using test::names_in;
+using test::read_file;
+using test::write_file;
+
 namespace fs = std::filesystem;
-
-void write_text(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 // Everything in `dir`, hidden entries included (a leftover staging name shows).
 std::set<std::string> entries(const fs::path& dir) {
   std::set<std::string> names;
   for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
   return names;
-}
-
-struct stat lstat_of(const fs::path& p) {
-  struct stat st {};
-  EXPECT_EQ(::lstat(p.c_str(), &st), 0) << p;
-  return st;
 }
 
 // The message of the OutputPathError that `make` throws ("" if none).
@@ -73,10 +65,10 @@ void make_socket(const fs::path& p) {
 
 TEST(InputFiles, KnowAFileByItsInodeUnderAnyName) {
   test::TempDir tmp;
-  write_text(tmp.file("in.tri"), "x");
+  write_file(tmp.file("in.tri"), "x");
   fs::create_hard_link(tmp.file("in.tri"), tmp.file("hard.tri"));
   fs::create_symlink("in.tri", tmp.file("soft.tri"));
-  write_text(tmp.file("other.tri"), "x");
+  write_file(tmp.file("other.tri"), "x");
   InputFiles in;
   in.add(tmp.file("soft.tri"), "the --triangles file this run reads");
   in.add(tmp.file("missing.tri"), "a texture image that x.tri names");  // names nothing: skipped
@@ -92,7 +84,7 @@ TEST(InputFiles, KnowAFileByItsInodeUnderAnyName) {
 
 TEST(OutputFile, NeverReplacesAnInputUnderAnyName) {
   test::TempDir tmp;
-  write_text(tmp.file("in.tri"), "input");
+  write_file(tmp.file("in.tri"), "input");
   fs::create_hard_link(tmp.file("in.tri"), tmp.file("hard.tri"));
   fs::create_symlink(tmp.file("in.tri"), tmp.file("soft.tri"));
   InputFiles in;
@@ -103,26 +95,26 @@ TEST(OutputFile, NeverReplacesAnInputUnderAnyName) {
     const std::string why = refusal([&] { OutputFile f(tmp.path() / name, in); });
     EXPECT_NE(why.find("the --triangles file this run reads"), std::string::npos) << why;
   }
-  EXPECT_EQ(read_text(tmp.file("in.tri")), "input");
+  EXPECT_EQ(read_file(tmp.file("in.tri")), "input");
   EXPECT_EQ(entries(tmp.path()), (std::set<std::string>{"in.tri", "hard.tri", "soft.tri"}));
 
   // Known only after the run read it: refused then, before anything is published.
   OutputFile late(tmp.file("hard.tri"));
-  write_text(late.path(), "output");
+  write_file(late.path(), "output");
   EXPECT_THROW(late.add_inputs(in), OutputPathError);
 }
 
 TEST(OutputFile, CommitChecksForAnInputAgain) {
   test::TempDir tmp;
-  write_text(tmp.file("in.tri"), "input");
+  write_file(tmp.file("in.tri"), "input");
   InputFiles in;
   in.add(tmp.file("in.tri"), "a texture image that x.tri names");
   OutputFile f(tmp.file("out.tri"), in);
-  write_text(f.path(), "output");
+  write_file(f.path(), "output");
   // The input appears at the output's path while the run goes on.
   fs::create_hard_link(tmp.file("in.tri"), tmp.file("out.tri"));
   EXPECT_THROW(f.commit(), OutputPathError);
-  EXPECT_EQ(read_text(tmp.file("out.tri")), "input");
+  EXPECT_EQ(read_file(tmp.file("out.tri")), "input");
   EXPECT_EQ(entries(tmp.path()), (std::set<std::string>{"in.tri", "out.tri"})) << "the staging file is gone";
 }
 
@@ -162,7 +154,7 @@ TEST(OutputFile, WritesIntoACharacterDevice) {
     OutputFile f(dev);
     EXPECT_TRUE(f.is_device());
     EXPECT_NE(fs::path(f.path()).parent_path(), tmp.path());
-    write_text(f.path(), "a triangle dump");
+    write_file(f.path(), "a triangle dump");
     EXPECT_TRUE(f.commit());
     EXPECT_FALSE(fs::exists(f.path()));
   }
@@ -183,26 +175,26 @@ TEST(OutputFile, FollowsASymbolicLink) {
   test::TempDir tmp;
   fs::create_directories(tmp.path() / "real");
   fs::create_directory_symlink("real", tmp.path() / "linked");  // a linked folder on the way
-  write_text(tmp.path() / "real" / "target.tri", "old");
+  write_file(tmp.path() / "real" / "target.tri", "old");
   fs::create_symlink("../linked/target.tri", tmp.path() / "real" / "link.tri");
   fs::create_symlink("made.tri", tmp.path() / "dangling.tri");
   {
     OutputFile f(tmp.path() / "real" / "link.tri");
     EXPECT_TRUE(fs::equivalent(f.target(), tmp.path() / "real" / "target.tri")) << f.target();
     EXPECT_TRUE(fs::equivalent(fs::path(f.path()).parent_path(), tmp.path() / "real")) << f.path();
-    write_text(f.path(), "new");
+    write_file(f.path(), "new");
     EXPECT_TRUE(f.commit());
   }
   EXPECT_TRUE(fs::is_symlink(tmp.path() / "real" / "link.tri"));
   EXPECT_EQ(fs::read_symlink(tmp.path() / "real" / "link.tri"), "../linked/target.tri");
-  EXPECT_EQ(read_text(tmp.path() / "real" / "target.tri"), "new");
+  EXPECT_EQ(read_file(tmp.path() / "real" / "target.tri"), "new");
   {
     OutputFile f(tmp.path() / "dangling.tri");
-    write_text(f.path(), "made");
+    write_file(f.path(), "made");
     EXPECT_TRUE(f.commit());
   }
   EXPECT_TRUE(fs::is_symlink(tmp.path() / "dangling.tri"));
-  EXPECT_EQ(read_text(tmp.path() / "made.tri"), "made");
+  EXPECT_EQ(read_file(tmp.path() / "made.tri"), "made");
   EXPECT_EQ(entries(tmp.path()), (std::set<std::string>{"real", "linked", "dangling.tri", "made.tri"}));
   EXPECT_EQ(entries(tmp.path() / "real"), (std::set<std::string>{"target.tri", "link.tri"}));
 }
@@ -211,8 +203,8 @@ TEST(OutputDir, NeverReplacesAFolderHoldingAnInput) {
   test::TempDir tmp;
   const fs::path run = tmp.path() / "run";
   fs::create_directories(run / "sub");
-  write_text(run / "stats.json", "{}");
-  write_text(run / "sub" / "in.tri", "input");
+  write_file(run / "stats.json", "{}");
+  write_file(run / "sub" / "in.tri", "input");
   fs::create_hard_link(run / "sub" / "in.tri", tmp.path() / "elsewhere.tri");
   InputFiles in;
   in.add(tmp.path() / "elsewhere.tri", "the --triangles file this run reads");
@@ -226,7 +218,7 @@ TEST(OutputDir, NeverReplacesAFolderHoldingAnInput) {
     OutputDir d(run, ours, true);
     EXPECT_THROW(d.add_inputs(in), OutputPathError);
   }
-  EXPECT_EQ(read_text(run / "sub" / "in.tri"), "input");
+  EXPECT_EQ(read_file(run / "sub" / "in.tri"), "input");
   EXPECT_EQ(entries(tmp.path()), (std::set<std::string>{"run", "elsewhere.tri"}));
 }
 
@@ -234,32 +226,32 @@ TEST(OutputDir, ALinkToAnInputInTheFolderIsNotTheInput) {
   test::TempDir tmp;
   const fs::path run = tmp.path() / "run";
   fs::create_directories(run);
-  write_text(tmp.file("in.tri"), "input");
+  write_file(tmp.file("in.tri"), "input");
   fs::create_symlink(tmp.file("in.tri"), run / "in.tri");
   InputFiles in;
   in.add(tmp.file("in.tri"), "the --triangles file this run reads");
   {
     OutputDir d(run, {}, true, in);  // the link goes with the folder; the file it names stays
-    write_text(d.path("stats.json"), "{}");
+    write_file(d.path("stats.json"), "{}");
     d.commit();
   }
   EXPECT_EQ(entries(run), std::set<std::string>{"stats.json"});
-  EXPECT_EQ(read_text(tmp.file("in.tri")), "input");
+  EXPECT_EQ(read_file(tmp.file("in.tri")), "input");
 }
 
 TEST(Staging, RemoveStagingNowRemovesWhatIsStagedAndNothingPublished) {
   test::TempDir tmp;
   OutputDir published(tmp.path() / "done");
-  write_text(published.path("stats.json"), "{}");
+  write_file(published.path("stats.json"), "{}");
   published.commit();
   OutputFile file_done(tmp.path() / "done.tri");
-  write_text(file_done.path(), "x");
+  write_file(file_done.path(), "x");
   file_done.commit();
 
   OutputDir staged(tmp.path() / "run");
-  for (int k = 0; k < 300; ++k) write_text(staged.path("frame_" + std::to_string(k) + ".png"), "x");
+  for (int k = 0; k < 300; ++k) write_file(staged.path("frame_" + std::to_string(k) + ".png"), "x");
   OutputFile staged_file(tmp.path() / "dump.tri");
-  write_text(staged_file.path(), "x");
+  write_file(staged_file.path(), "x");
   remove_staging_now();
   EXPECT_EQ(entries(tmp.path()), (std::set<std::string>{"done", "done.tri"}));
   EXPECT_EQ(entries(tmp.path() / "done"), std::set<std::string>{"stats.json"});
@@ -279,10 +271,10 @@ TEST(Staging, ASecondStopSignalLeavesNoStaging) {
     ::close(ready[0]);
     install_stop_handlers();
     OutputDir dir(tmp.path() / "out");
-    write_text(dir.path("color.png"), "x");
-    write_text(dir.path("stats.json"), "{}");
+    write_file(dir.path("color.png"), "x");
+    write_file(dir.path("stats.json"), "{}");
     OutputFile dump(tmp.path() / "dump.tri");
-    write_text(dump.path(), "x");
+    write_file(dump.path(), "x");
     if (::write(ready[1], "r", 1) != 1) ::_exit(90);
     for (int k = 0; k < 200; ++k) ::usleep(50000);  // 10 s, deaf to the first signal
     ::_exit(91);

@@ -7,15 +7,15 @@
 
 #include <gtest/gtest.h>
 
-#include "temp_dir.hpp"
+#include "../test_files.hpp"
 
 namespace rs {
 namespace {
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using test::lstat_of;
+using test::names_in;
+using test::read_file;
+using test::write_file;
 
 TEST(Stats, WritesPrettyJsonThatParsesBack) {
   test::TempDir tmp;
@@ -23,7 +23,7 @@ TEST(Stats, WritesPrettyJsonThatParsesBack) {
                             {"per_stage", {{"setup", 1}, {"raster", 2}}}};
   const std::string path = tmp.file("stats.json");
   write_json(path, j);
-  const std::string text = read_text(path);
+  const std::string text = read_file(path);
   EXPECT_EQ(nlohmann::json::parse(text), j);
   EXPECT_NE(text.find("\n  \"cycles\": 123456789012"), std::string::npos) << text;
   EXPECT_EQ(text.back(), '\n');
@@ -33,7 +33,7 @@ TEST(Stats, InvalidUtf8DoesNotFailTheRun) {
   test::TempDir tmp;
   const std::string path = tmp.file("stats.json");
   write_json(path, {{"name", std::string("bad \xff byte")}});
-  EXPECT_NO_THROW(nlohmann::json::parse(read_text(path)));
+  EXPECT_NO_THROW(nlohmann::json::parse(read_file(path)));
 }
 
 TEST(Stats, FailureNamesThePathAndReason) {

@@ -16,7 +16,7 @@
 #include <sstream>
 
 #include "../cli_run.hpp"
-#include "../output/temp_dir.hpp"
+#include "../test_files.hpp"
 #include "report/metrics.hpp"
 #include "report/plot.hpp"
 #include "report/stability.hpp"
@@ -154,8 +154,9 @@ TEST(ReportCli, ErrorVsRuntimeWritesItsFilesAndTheErrorFallsAsNMinus2) {
   EXPECT_LT(p16, 0.5 * g16) << "Phong " << p16 << ", Gouraud " << g16;
   ASSERT_EQ(j.at("phong").size(), 4u);
   for (const auto& m : j.at("phong"))
-    if (m.at("level") == "16x8" && !m.at("gouraud_level_at_or_below").is_null())
+    if (m.at("level") == "16x8" && !m.at("gouraud_level_at_or_below").is_null()) {
       EXPECT_GT(m.at("gouraud_triangles").get<uint64_t>(), m.at("triangles").get<uint64_t>());
+    }
   // A second run into the same folder replaces it as a whole: fewer levels, fewer files.
   const Cmd again = rastersim("report error-vs-runtime --size 160x120 --levels 4x2 --samples 1 --out " +
                               q(out.string()));
@@ -351,7 +352,9 @@ TEST(ReportCli, CyclesShowsTheUnitsAndWhatEachSavingSaves) {
   ASSERT_EQ(j.at("savings").size(), 5u);
   for (const auto& v : j.at("savings")) {
     EXPECT_GE(v.at("saved_cycles").get<int64_t>(), 0) << v.at("saving");
-    if (v.at("frame_must_match").get<bool>()) EXPECT_TRUE(v.at("same_frame").get<bool>()) << v.at("saving");
+    if (v.at("frame_must_match").get<bool>()) {
+      EXPECT_TRUE(v.at("same_frame").get<bool>()) << v.at("saving");
+    }
   }
   // The savings the sphere takes do save cycles: culling its back half, never sending what is out of view.
   EXPECT_GT(j.at("savings")[1].at("saved_cycles").get<int64_t>(), 0);

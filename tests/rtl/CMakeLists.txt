@@ -33,8 +33,6 @@ rs_add_gtest(rtl_shade_test    SOURCES shade_test.cpp    LIBS rs_vunits rs_model
 # rtl_assert_test: rs_stream_check fires on each kind of broken handshake and
 # passes legal traffic. Its own small model (the checker alone, rs_assert_top.sv).
 rs_add_gtest(rtl_assert_test ATTRS SOURCES assert_test.cpp LIBS rs_formats)
-# Verilator's own headers do not build cleanly with -Wextra.
-target_compile_options(rtl_assert_test PRIVATE -Wno-unused-parameter)
 verilate(rtl_assert_test
   SOURCES ${RS_LINT_WAIVERS} ${RS_PKG_SV} ${CMAKE_SOURCE_DIR}/rtl/rs_stream_check.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/rs_assert_top.sv

@@ -209,7 +209,7 @@ TEST(BlendExhaustive, SrcAlphaEveryTriple) {
 // exact rounding of x / 255, clamped, and the model (G, B, A as they come).
 // Of [0, 2 * 255^2], 5786 values are no sum of two products of UNORM8s (the
 // first 119579); every other x is here, the sums the clamp cuts to 255 among
-// them (tests/precision/test_blend.cpp checks the rounding on every x).
+// them (tests/precision/blend_test.cpp checks the rounding on every x).
 TEST(BlendExhaustive, RoundingEverySum) {
   const blend_state_t st = rs::blend_state(true, 2, 4, 1, 1);
   constexpr uint32_t kOne = fmt::BLEND_ONE, kPMax = kOne * kOne, kXMax = 2 * kPMax;

@@ -14,7 +14,7 @@
 //     perspective-correct value A = sum l_i u_i / w_i / sum l_i / w_i (l_i the
 //     barycentric coordinates in the snapped triangle), in LSB of s5.19:
 //       |u - A| <= (w / w_min) (15/8 + 3/128 + 3/16 + 3/32) + 1/16 + 1/2,
-//     w / w_min = 2^23 / R', R' the interpolated rhw (test_persp.cpp's terms,
+//     w / w_min = 2^23 / R', R' the interpolated rhw (persp_test.cpp's terms,
 //     plus 1/32 LSB of input rounding on U' and on Q (times A / 2^23 < 2), the
 //     reciprocal's 1/16 and the final rounding's 1/2);
 //   - affine mode (U', V' the planes of u, v without the rhw factor) is far

@@ -161,8 +161,12 @@ TEST(PrecBlend, TransparencyBetweenItsColours) {
         const uint32_t r = rs_blend_channel(s, a, d, 255 - a);
         ASSERT_GE(r, std::min(s, d));
         ASSERT_LE(r, std::max(s, d));
-        if (a == 255) ASSERT_EQ(r, s);
-        if (a == 0) ASSERT_EQ(r, d);
+        if (a == 255) {
+          ASSERT_EQ(r, s);
+        }
+        if (a == 0) {
+          ASSERT_EQ(r, d);
+        }
       }
   EXPECT_EQ(rs_blend(st, 0xFF0000FFu, 0x00FF0000u), 0xFF0000FFu);
   EXPECT_EQ(rs_blend(st, 0x000000FFu, 0x80FF00FFu), 0x80FF00FFu);  // a_s = 0: the destination, its alpha too

@@ -192,7 +192,9 @@ TEST(TexFilter, LevelOfDetail) {
     EXPECT_EQ(t.fp[0].level, int(std::floor(lam))) << lod;
     EXPECT_EQ(double(t.f), (lam - std::floor(lam)) * 256.0) << lod;
     EXPECT_EQ(t.levels, t.f ? 2 : 1);
-    if (t.levels == 2) EXPECT_EQ(t.fp[1].level, t.fp[0].level + 1);
+    if (t.levels == 2) {
+      EXPECT_EQ(t.fp[1].level, t.fp[0].level + 1);
+    }
     r.sampler.filter = fmt::tex_filter_e::TexBilinear;
     EXPECT_EQ(rs_tex_addr(d, r).fp[0].level, 0);
   }
@@ -231,8 +233,9 @@ TEST(TexFilter, FootprintReadsEachBankOnce) {
         for (size_t q2 = 0; q2 < q; ++q2) {
           const uint64_t x = uint64_t(fp.x[q & 1]), y = uint64_t(fp.y[q >> 1]);
           const uint64_t x2 = uint64_t(fp.x[q2 & 1]), y2 = uint64_t(fp.y[q2 >> 1]);
-          if (TexMemory::bank_of(x, y) == TexMemory::bank_of(x2, y2))
+          if (TexMemory::bank_of(x, y) == TexMemory::bank_of(x2, y2)) {
             ASSERT_TRUE(x == x2 && y == y2) << r.describe() << ": two texels in bank " << TexMemory::bank_of(x, y);
+          }
         }
     }
   }

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "../output/temp_dir.hpp"
+#include "../test_files.hpp"
 #include "host/input_file.hpp"
 #include "host/polygon_mesh.hpp"
 #include "host/reaction_diffusion.hpp"
@@ -33,12 +33,10 @@ namespace rs {
 namespace {
 
 namespace fs = std::filesystem;
+using test::names_in;
+using test::read_file;
 using test::TempDir;
-
-std::string write_file(const fs::path& p, const std::string& bytes) {
-  std::ofstream(p, std::ios::binary) << bytes;
-  return p.string();
-}
+using test::write_file;
 
 // A DDS file of w x h x depth RGBA8 texels, uncompressed: the 128-byte
 // header (magic, DDS_HEADER, DDS_PIXELFORMAT) written field by field, and
@@ -216,6 +214,26 @@ TEST_F(HostileInput, IconsAreRefusedBeforeTheirPixels) {
     EXPECT_EQ(m, "texture " + icon + " is an ICO icon: not read (OpenImageIO's ICO reader is unsafe on 32-bit "
                  "icons); convert it to PNG");
   }
+}
+
+// The truncated PNG the texture fuzz target found: OpenImageIO's PNG
+// reader leaks when libpng reads past the end. Refused by its chunks, under
+// its own name and under a JPEG's; the same file made whole by an IEND
+// chunk gets as far as the PNG reader's own refusal (its IHDR's CRC).
+TEST_F(HostileInput, TruncatedPngFilesAreRefusedBeforeOpenImageIoReadsThem) {
+  std::ifstream in(std::string(RS_FUZZ_REGRESSIONS) + "/texture/png_truncated_chunk.png", std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(in), {}};
+  ASSERT_GT(bytes.size(), 9u);
+  for (const char* name : {"short.png", "short.jpg"}) {
+    const std::string png = write_file(tmp.path() / name, bytes.substr(1));
+    EXPECT_EQ(message_of([&] { host::load_texture(png); }),
+              "texture " + png + " is a truncated PNG file (a chunk runs past its end, or no IEND)");
+  }
+  const std::string iend("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+  const std::string whole = write_file(tmp.path() / "whole.png", bytes.substr(1, 8 + 25) + iend);
+  const std::string m = message_of([&] { host::load_texture(whole); });
+  EXPECT_EQ(m.find("truncated"), std::string::npos) << m;
+  EXPECT_NE(m.find("cannot read texture " + whole), std::string::npos) << m;
 }
 
 // An OBJ's mtllib line is never opened: naming /dev/zero (read for ever)

@@ -1150,9 +1150,11 @@ inline uint64_t fit_unsigned(uint64_t v, int width, const char* where) {
     o << "  void pack(uint32_t* w_, int off_ = 0) const {\n";
     for (const Field& f : s.fields) {
       int n = f.count ? f.count : 1;
-      for (int i = 0; i < n; ++i)
-        emit_pack(f, f.name + (f.count ? "[" + std::to_string(i) + "]" : ""), std::to_string(f.offset + i * f.width),
-                  s.name + "." + f.name, o);
+      for (int i = 0; i < n; ++i) {
+        std::string source = f.name;
+        if (f.count) source.append("[").append(std::to_string(i)).append("]");
+        emit_pack(f, source, std::to_string(f.offset + i * f.width), s.name + "." + f.name, o);
+      }
     }
     o << "  }\n";
     // unpack
@@ -1160,9 +1162,11 @@ inline uint64_t fit_unsigned(uint64_t v, int width, const char* where) {
     o << "  static " << s.name << " unpack(const uint32_t* w_, int off_ = 0) {\n    " << s.name << " s_;\n";
     for (const Field& f : s.fields) {
       int n = f.count ? f.count : 1;
-      for (int i = 0; i < n; ++i)
-        emit_unpack(f, "s_." + f.name + (f.count ? "[" + std::to_string(i) + "]" : ""),
-                    std::to_string(f.offset + i * f.width), o);
+      for (int i = 0; i < n; ++i) {
+        std::string target = "s_." + f.name;
+        if (f.count) target.append("[").append(std::to_string(i)).append("]");
+        emit_unpack(f, target, std::to_string(f.offset + i * f.width), o);
+      }
     }
     o << "    return s_;\n  }\n";
     // one field alone, for readers that need a few fields of a wide struct
@@ -1180,7 +1184,8 @@ inline uint64_t fit_unsigned(uint64_t v, int width, const char* where) {
     for (const Field& f : s.fields) {
       int n = f.count ? f.count : 1;
       for (int i = 0; i < n; ++i) {
-        std::string ref = f.name + (f.count ? "[" + std::to_string(i) + "]" : "");
+        std::string ref = f.name;
+        if (f.count) ref.append("[").append(std::to_string(i)).append("]");
         std::string label = (first ? "" : " ") + ref + "=";
         first = false;
         if (f.kind == Kind::Struct) o << "    t_ += \"" << label << "\" + " << ref << ".describe();\n";

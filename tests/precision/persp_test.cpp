@@ -19,7 +19,7 @@
 //   With s_i = 2^23 w_min / w_i exact, rhw_i = s_i + e_i (|e_i| <= 1/2) and
 //   p_i = a_i rhw_i / 2^23 + d_i (|d_i| <= 1/2), the registers are
 //   P' = sum l_i p_i + n_p and R' = sum l_i rhw_i + n_r, with the
-//   interpolator's |n_p| <= 3/16 output LSB + 2^-31 2^(24-f) (test_interp.cpp's
+//   interpolator's |n_p| <= 3/16 output LSB + 2^-31 2^(24-f) (interp_test.cpp's
 //   bound: the reciprocal of area2 adds 2^-AREA_RECIP_ERR_BITS times the plane's
 //   rise, below 2^(24-f) output LSB) = (3/16) 2^f + 1/128 vertex LSB and
 //   |n_r| <= 3/16 + 1/128; A = sum l_i a_i s_i / sum l_i s_i,
@@ -106,7 +106,9 @@ TEST(PrecPersp, RhwIsTheRoundedExactRatio) {
           // Within half an LSB: |rhw w - 2^23 w_min| <= w / 2.
           const i128 d = rhw * w - (w_min << kRhwBits);
           ASSERT_LE(2 * (d < 0 ? -d : d), w);
-          if (w == w_min) ASSERT_EQ(rhw, kRhwOne) << "the nearest vertex has rhw = 1.0 exactly";
+          if (w == w_min) {
+            ASSERT_EQ(rhw, kRhwOne) << "the nearest vertex has rhw = 1.0 exactly";
+          }
           ASSERT_LE(rhw, kRhwOne);
           worst = std::max(worst, std::fabs((long double)d / (long double)w));
           zero += rhw == 0;

@@ -161,8 +161,9 @@ TEST(PrecSnapping, RandomFixedPointVerticesAreCorrectlyRounded) {
         EXPECT_EQ(int64_t(s->v[i].attr[fmt::ATTR_Z]), e[i].Z) << what;
         expect_snap_exact(cfg, t.v[i], s->v[i], what);
         for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)
-          if (attr_from_vertex(k) && fmt::ATTR_INTERP[k] == fmt::attr_interp_e::InterpLinear)
+          if (attr_from_vertex(k) && fmt::ATTR_INTERP[k] == fmt::attr_interp_e::InterpLinear) {
             EXPECT_EQ(s->v[i].attr[k], t.v[i].attr[k]) << "row " << fmt::ATTR_NAME[k] << " passes unchanged";
+          }
         if (t.v[i].w <= 64) ++tiny_w;
         if (std::abs(s->v[i].x) > 128 * int64_t(cfg.fb_w) * 2 || std::abs(s->v[i].y) > 128 * int64_t(cfg.fb_h) * 2)
           ++guard;

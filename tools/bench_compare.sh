@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # bench_compare.sh: the verilated core's draw speed, this tree against REV.
 #
-#   sim/bench_compare.sh [--new BIN] [--old BIN] [--scenes "S ..."] [--keep] [--jobs N] REV [RUNS]
+#   tools/bench_compare.sh [--new BIN] [--old BIN] [--scenes "S ..."] [--keep] [--jobs N] REV [RUNS]
 #
 # Builds REV's rastersim alone (git archive into a scratch folder under
 # ${TMPDIR:-/tmp}, configured with RASTERSIM_TESTS=OFF) and this work tree's

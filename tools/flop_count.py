@@ -6,7 +6,7 @@
 #   verilator --xml-only --xml-output vp.xml build/gen/rs_pkg.sv rtl/rs_recip_pkg.sv \
 #     rtl/rs_pipe_ctrl.sv rtl/rs_recip.sv rtl/rs_qdiv.sv rtl/rs_qdiv_bank.sv rtl/rs_viewport.sv \
 #     --top-module rs_viewport -Wno-fatal
-#   sim/flop_count.py vp.xml 1
+#   tools/flop_count.py vp.xml 1
 # (the second argument: how many levels of instances to list).
 import sys, re, xml.etree.ElementTree as ET
 t = ET.parse(sys.argv[1]).getroot()
