@@ -59,7 +59,9 @@ test_wide() {
 # with ASan and UBSan; any report fails its test.
 test_sanitize() {
   local dir="$BUILD-asan"
-  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRASTERSIM_SANITIZE=ON
+  # -DRASTERSIM_WERROR=ON as in $BUILD: the verilated core's compile lines are then
+  # the normal build's, and ccache gives its objects back instead of compiling them again.
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRASTERSIM_SANITIZE=ON -DRASTERSIM_WERROR=ON
   cmake --build "$dir" -j "$JOBS" --target sanitize_tests
   ctest --test-dir "$dir" -j "$JOBS" -L sanitize --output-on-failure
 }

@@ -3,5 +3,8 @@
 # crack freedom and a watertight clipped mesh.
 rs_add_gtest(clip_tests
   SOURCES
-    clip_test.cpp
+    stiff_test.cpp
+    trivial_test.cpp
+    watertight_test.cpp
+    accuracy_test.cpp
   LIBS rs_model rs_host)
