@@ -8,9 +8,12 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <memory>
+#include <utility>
 
 namespace rs::host {
 namespace {
@@ -71,6 +74,30 @@ Texture make_texture(TexLevel level0, int levels) {
 
 namespace {
 
+// The file extensions a texture may have and the OpenImageIO reader each
+// names: only these readers see a texture's bytes. OpenImageIO 2.4's rarer
+// readers are not safe on malformed files (found by tests/fuzz, the inputs
+// in tests/fuzz/regressions/texture/): its ICO reader writes past its buffer
+// on a 32-bit icon, its IFF reader frees what it did not allocate, an
+// OpenEXR header makes it allocate gigabytes, its DDS reader overflowed a
+// 2D buffer with a volume and does not come back from some 4 x 4 files of
+// under 200 bytes. OpenImageIO would otherwise
+// hand a file its extension's reader refuses to every reader in turn.
+constexpr std::pair<const char*, const char*> kTextureReaders[] = {
+    {"png", "png"},   {"jpg", "jpeg"}, {"jpeg", "jpeg"}, {"tif", "tiff"}, {"tiff", "tiff"}, {"tga", "targa"},
+    {"bmp", "bmp"},   {"ppm", "pnm"},  {"pgm", "pnm"},   {"pbm", "pnm"},  {"pnm", "pnm"}};
+constexpr const char* kTextureExtensionList = ".png, .jpg, .jpeg, .tif, .tiff, .tga, .bmp, .ppm, .pgm, .pbm, .pnm";
+
+// The reader for path's extension (case aside), or nullptr.
+const char* texture_reader(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  if (!ext.empty()) ext.erase(0, 1);
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  for (const auto& [e, reader] : kTextureReaders)
+    if (ext == e) return reader;
+  return nullptr;
+}
+
 // A PNG file (by its signature, whatever its name) must hold its chunks
 // whole, through IEND: OpenImageIO 2.4's PNG reader leaks the message it
 // makes when libpng reads past the end of the file (PNGInput's read
@@ -103,13 +130,19 @@ Texture load_texture(const std::string& path, int levels) {
   } catch (const InputFileError& e) {
     throw TextureError(e.what());
   }
+  const char* reader = texture_reader(path);
+  if (!reader)
+    throw TextureError("texture " + path + ": not a file name rastersim reads as an image (it reads " +
+                       kTextureExtensionList + ")");
   check_png_chunks(path, bytes);
   throw_if_interrupted();
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // the stored values, not premultiplied ones
-  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path, &config);
-  if (!in) {
-    std::string why = OIIO::geterror();
+  // The extension's reader alone (no fall-back to the others).
+  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::create(reader);
+  OIIO::ImageSpec opened;
+  if (!in || !in->open(path, opened, config)) {
+    std::string why = in ? in->geterror() : OIIO::geterror();
     throw TextureError("cannot read texture " + path + ": " + (why.empty() ? "cannot open it" : why));
   }
   // Only what the texture unit takes is read: level 0 of the first
@@ -117,13 +150,6 @@ Texture load_texture(const std::string& path, int levels) {
   // 2^TEX_LOG2_MAX. The rest is refused before any pixel buffer exists, so
   // that the buffer below, sized from these checked figures, is the size
   // OpenImageIO writes (a volume's planes, or a fifth channel, would not fit).
-  // OpenImageIO 2.4's ICO reader writes past its own buffer reading a
-  // 32-bit icon's mask (ICOInput::readimg; found by tests/fuzz, the input in
-  // tests/fuzz/regressions/texture/): an icon is refused whatever its name,
-  // since OpenImageIO picks the reader by the bytes when the extension's fails.
-  if (std::string(in->format_name()) == "ico")
-    throw TextureError("texture " + path + " is an ICO icon: not read (OpenImageIO's ICO reader is unsafe on "
-                       "32-bit icons); convert it to PNG");
   const OIIO::ImageSpec& spec = in->spec();
   const int w = spec.width, h = spec.height, d = spec.depth, ch = spec.nchannels;
   const std::string size = std::to_string(w) + " x " + std::to_string(h);

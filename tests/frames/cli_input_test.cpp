@@ -103,17 +103,19 @@ TEST_F(InputCli, InputsThatAreNotFilesAreRefused) {
 }
 
 // A volume texture overflowed the loader's buffer (heap corruption, a
-// crash or a hang); from a triangle file and from a scene file it is
-// refused at its line or key, with its size and why. OpenImageIO's null
-// reader, named as such a volume, is no file: refused before OpenImageIO
-// sees it.
+// crash or a hang), through OpenImageIO's DDS reader, which also does not
+// come back from some small malformed files: a .dds texture is refused by
+// its name, from a triangle file and from a scene file, at its line or key.
+// OpenImageIO's null reader, named as such a volume, is no file: refused
+// before OpenImageIO sees it. The same texels as a PPM render.
 TEST_F(InputCli, VolumeTexturesAreRefusedAtTheirLineOrKey) {
   const std::string volume = write_file(in / "volume.dds", dds_bytes(4, 4, 64));
-  const std::string why = "is a volume of 4 x 4 x 64 texels: the texture unit takes 2D images only";
+  const std::string why = ": not a file name rastersim reads as an image (it reads .png, .jpg, .jpeg, .tif, .tiff, "
+                          ".tga, .bmp, .ppm, .pgm, .pbm, .pnm)";
   const std::string tri = write_file(in / "volume.tri", triangles_with("file volume.dds"));
-  expect_refused("render --triangles " + q(tri), {tri + ":2: texture " + volume + " " + why});
+  expect_refused("render --triangles " + q(tri), {tri + ":2: texture " + volume + why});
   const std::string scene = write_file(in / "volume.json", scene_with(R"({ "file": "volume.dds" })"));
-  expect_refused("render --scene " + q(scene), {scene + ": textures[0].file: texture " + volume + " " + why});
+  expect_refused("render --scene " + q(scene), {scene + ": textures[0].file: texture " + volume + why});
 
   const std::string null_name = (in / "v.null?RES=4x4x4096&CHANNELS=4").string();
   const std::string null_tri = write_file(in / "null.tri", triangles_with("file " + null_name));
@@ -122,9 +124,10 @@ TEST_F(InputCli, VolumeTexturesAreRefusedAtTheirLineOrKey) {
   // (A scene file names the missing file at its key before any texture is made.)
   const std::string null_scene = write_file(in / "null.json", scene_with(R"({ "file": ")" + null_name + R"(" })"));
   expect_refused("render --scene " + q(null_scene), {null_scene + ": textures[0].file: ", "v.null?RES=4x4x4096"});
-  // The same file as a flat 2D image renders (the depth is what is refused).
-  write_file(in / "flat.dds", dds_bytes(4, 4, 1));
-  const std::string flat = write_file(in / "flat.tri", triangles_with("file flat.dds"));
+  std::string ppm = "P6\n4 4\n255\n";
+  ppm.append(48, '\x7f');
+  write_file(in / "flat.ppm", ppm);
+  const std::string flat = write_file(in / "flat.tri", triangles_with("file flat.ppm"));
   const Cmd ok = rastersim("render --triangles " + q(flat) + " --engine model --quiet --out " + q((work / "ok").string()));
   EXPECT_EQ(ok.code, 0) << ok.out;
 }

@@ -70,6 +70,13 @@ std::string dds_bytes(uint32_t w, uint32_t h, uint32_t depth) {
   return b;
 }
 
+// A 4 x 4 RGB PPM whose texel 1 is (1, 2, 3), the others (9, 9, 9).
+std::string flat_ppm() {
+  std::string b = "P6\n4 4\n255\n";
+  for (int i = 0; i < 16; ++i) b += i == 1 ? std::string("\x01\x02\x03", 3) : std::string(3, '\x09');
+  return b;
+}
+
 // An AF_UNIX socket bound at `path` (closed again: the node stays).
 void make_socket(const std::string& path) {
   const int s = ::socket(AF_UNIX, SOCK_STREAM, 0);
@@ -184,35 +191,44 @@ TEST_F(HostileInput, SizesAndLinesAreBounded) {
   EXPECT_EQ(m, huge.string() + ": 16777217 bytes; a scene file is read up to 16 MiB") << m;
 }
 
-// A volume texture (depth 64) overflowed the 2D buffer it was read into;
-// refused now with its size. The same header with depth 1 loads, so that it
-// is the depth that is refused, not the file.
+// A DDS volume texture (depth 64) overflowed the 2D buffer it was read
+// into, and OpenImageIO's DDS reader does not come back from some small
+// malformed files: a .dds texture is refused by its name, flat or volume,
+// before OpenImageIO sees it. A PPM of the same texels loads.
 TEST_F(HostileInput, VolumeTexturesAreRefused) {
-  const std::string flat = write_file(tmp.path() / "flat.dds", dds_bytes(4, 4, 1));
-  const host::Texture t = host::load_texture(flat);
+  const std::string refused = ": not a file name rastersim reads as an image (it reads .png, .jpg, .jpeg, .tif, "
+                              ".tiff, .tga, .bmp, .ppm, .pgm, .pbm, .pnm)";
+  for (const uint32_t depth : {64u, 1u}) {
+    const std::string dds = write_file(tmp.path() / "volume.dds", dds_bytes(4, 4, depth));
+    EXPECT_EQ(message_of([&] { host::load_texture(dds); }), "texture " + dds + refused);
+  }
+  const std::string ppm = write_file(tmp.path() / "flat.ppm", flat_ppm());
+  const host::Texture t = host::load_texture(ppm);
   EXPECT_EQ(t.log2_w, 2);
   EXPECT_EQ(t.log2_h, 2);
-  // Texel 1 is stored 0xFF010203: R (mask 0x00FF0000) 0x01, G 0x02, B 0x03.
-  EXPECT_EQ(t.levels[0].at(1, 0), 0xFF030201u);
-  const std::string volume = write_file(tmp.path() / "volume.dds", dds_bytes(4, 4, 64));
-  const std::string m = message_of([&] { host::load_texture(volume); });
-  EXPECT_EQ(m, "texture " + volume + " is a volume of 4 x 4 x 64 texels: the texture unit takes 2D images only (depth 1)");
-  EXPECT_THROW(host::load_texture(volume), host::TextureError);
+  EXPECT_EQ(t.levels[0].at(1, 0), 0xFF030201u);  // texel 1: R 1, G 2, B 3, opaque
 }
 
-// The icon the texture fuzz target found (its first byte picks the
-// extension there): OpenImageIO's ICO reader writes past its buffer on it.
-// Refused by what it is, under its own name and under a PNG's (OpenImageIO
-// falls back to reading the bytes when the extension's reader fails).
-TEST_F(HostileInput, IconsAreRefusedBeforeTheirPixels) {
-  std::ifstream in(std::string(RS_FUZZ_REGRESSIONS) + "/texture/ico_32bit_4x4.ico", std::ios::binary);
-  const std::string bytes{std::istreambuf_iterator<char>(in), {}};
-  ASSERT_GT(bytes.size(), 22u);
-  for (const char* name : {"icon.ico", "icon.png"}) {
-    const std::string icon = write_file(tmp.path() / name, bytes.substr(1));
-    const std::string m = message_of([&] { host::load_texture(icon); });
-    EXPECT_EQ(m, "texture " + icon + " is an ICO icon: not read (OpenImageIO's ICO reader is unsafe on 32-bit "
-                 "icons); convert it to PNG");
+// What the texture fuzz target found in OpenImageIO's rarer readers: its
+// ICO reader writes past its buffer on a 32-bit icon, its IFF reader frees
+// what it did not allocate, an OpenEXR header makes it allocate gigabytes.
+// A file is read by its extension's reader alone: under its own name it is
+// refused by the name; under a PNG's the PNG reader refuses it, and no
+// other reader is tried (under ASan, build-asan, any of them would fail).
+TEST_F(HostileInput, OnlyTheExtensionsReaderSeesATexture) {
+  for (const char* file : {"ico_32bit_4x4.ico", "iff_bad_free.iff", "exr_huge_header.exr", "dds_volume_4x4x4.dds",
+                           "dds_truncated_4x4.dds", "dds_no_return_4x4.dds"}) {
+    std::ifstream in(std::string(RS_FUZZ_REGRESSIONS) + "/texture/" + file, std::ios::binary);
+    const std::string bytes{std::istreambuf_iterator<char>(in), {}};
+    ASSERT_GT(bytes.size(), 22u) << file;
+    const std::string name = file;
+    const std::string own = write_file(tmp.path() / ("image" + name.substr(name.rfind('.'))), bytes.substr(1));
+    EXPECT_EQ(message_of([&] { host::load_texture(own); }),
+              "texture " + own + ": not a file name rastersim reads as an image (it reads .png, .jpg, .jpeg, "
+                                 ".tif, .tiff, .tga, .bmp, .ppm, .pgm, .pbm, .pnm)");
+    const std::string as_png = write_file(tmp.path() / "image.png", bytes.substr(1));
+    const std::string m = message_of([&] { host::load_texture(as_png); });
+    EXPECT_EQ(m.rfind("cannot read texture " + as_png + ": ", 0), 0u) << m;
   }
 }
 
@@ -278,7 +294,7 @@ TEST_F(HostileInput, GrayScottWorkIsBounded) {
 // loaders' error handling as Interrupted (not as an error of the input).
 TEST_F(HostileInput, StopRequestsReachHostSteps) {
   host::GrayScottField f = host::gray_scott_seed(16, 16, 1);
-  const std::string flat = write_file(tmp.path() / "flat.dds", dds_bytes(4, 4, 1));
+  const std::string flat = write_file(tmp.path() / "flat.ppm", flat_ppm());
   const std::string tri = write_file(tmp.path() / "gs.tri",
                                      "viewport 8 8\n"
                                      "texture 0 gray_scott 4 0.03 0.06 1 0.5 1 10 77 ff000000 ffffffff\n");
