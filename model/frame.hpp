@@ -2,6 +2,7 @@
 // Row 0 is the top of the screen; index = y * width + x.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 

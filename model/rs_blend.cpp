@@ -2,7 +2,9 @@
 // the arithmetic). The same integer steps as the RTL: the factors as UNORM8
 // values, x = s f_s + d f_d exact, round(x / 255) by y = x + 128,
 // (y + (y >> 8) + (y >> 16)) >> 8, and the clamp to 255.
-#include "rs_model.hpp"
+#include "rs_blend.hpp"
+#include "rs_color_write.hpp"
+#include "rs_rop.hpp"
 
 namespace rs {
 

@@ -1,7 +1,8 @@
 // Model of rtl/rs_clipper.sv: outcodes, trivial accept and reject, and
 // Sutherland-Hodgman clipping with a sequential divider for the crossings,
 // plane by plane in the order of clip_plane_e (the W plane first).
-#include "rs_model.hpp"
+#include "rs_clipper.hpp"
+#include "rs_divider.hpp"
 
 namespace rs {
 

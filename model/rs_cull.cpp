@@ -1,5 +1,5 @@
 // Model of rtl/rs_cull.sv: face and zero-area culling.
-#include "rs_model.hpp"
+#include "rs_cull.hpp"
 
 #include <utility>
 

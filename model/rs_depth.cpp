@@ -1,5 +1,7 @@
 // Models of rtl/rs_depth.sv, rtl/rs_color_write.sv and rtl/rs_clear.sv.
-#include "rs_model.hpp"
+#include "rs_depth.hpp"
+#include "rs_clear.hpp"
+#include "rs_color_write.hpp"
 
 namespace rs {
 

@@ -1,5 +1,5 @@
 // Model of rtl/rs_divider.sv: the result of the restoring division, exactly.
-#include "rs_model.hpp"
+#include "rs_divider.hpp"
 
 namespace rs {
 

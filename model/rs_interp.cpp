@@ -1,6 +1,7 @@
 // Model of rtl/rs_interp.sv: the span interpolator (an X counter and one
 // adder per attribute) and its rounding to UNORM.
-#include "rs_model.hpp"
+#include "rs_interp.hpp"
+#include "rs_tex_coord.hpp"
 
 #include <algorithm>
 

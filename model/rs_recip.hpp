@@ -11,7 +11,8 @@
 #include <array>
 #include <cstdint>
 
-#include "rs_model.hpp"
+#include "rs_common.hpp"
+#include "rs_divider.hpp"
 
 namespace rs {
 

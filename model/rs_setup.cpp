@@ -1,7 +1,11 @@
 // Model of rtl/rs_setup.sv and its submodules: rs_setup_box, rs_setup_edges,
 // rs_setup_planes (one function each, as in the RTL).
-#include "rs_model.hpp"
+#include "rs_setup.hpp"
+#include "rs_divider.hpp"
 #include "rs_recip.hpp"
+#include "rs_setup_box.hpp"
+#include "rs_setup_edges.hpp"
+#include "rs_setup_planes.hpp"
 
 #include <algorithm>
 

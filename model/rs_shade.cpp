@@ -10,7 +10,9 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "rs_model.hpp"
+#include "rs_shade.hpp"
+#include "rs_color_write.hpp"
+#include "rs_shading.hpp"
 
 namespace rs {
 

@@ -1,5 +1,5 @@
 // Model of rtl/rs_span.sv: span generation by exact integer edge walkers.
-#include "rs_model.hpp"
+#include "rs_span.hpp"
 
 #include <algorithm>
 

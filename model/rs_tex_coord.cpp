@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cassert>
 
-#include "rs_model.hpp"
+#include "rs_tex_coord.hpp"
 #include "rs_recip.hpp"
 
 namespace rs {

@@ -4,7 +4,9 @@
 // banks by parity, the exact bilinear sum and one rounding of the blend.
 #include <algorithm>
 
-#include "rs_model.hpp"
+#include "rs_tex_sample.hpp"
+#include "rs_tex_addr.hpp"
+#include "rs_tex_filter.hpp"
 
 namespace rs {
 

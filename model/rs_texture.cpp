@@ -1,5 +1,7 @@
 // Model of rtl/rs_texture.sv: rs_tex_coord, rs_tex_sample and the combine.
-#include "rs_model.hpp"
+#include "rs_texture.hpp"
+#include "rs_tex_coord.hpp"
+#include "rs_tex_sample.hpp"
 
 namespace rs {
 

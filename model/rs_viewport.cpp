@@ -1,6 +1,7 @@
 // Model of rtl/rs_viewport.sv: homogeneous division, viewport, snapping, 1/w,
 // and the attribute array filled row by row from the attribute table.
-#include "rs_model.hpp"
+#include "rs_viewport.hpp"
+#include "rs_divider.hpp"
 
 #include <algorithm>
 
