@@ -3,8 +3,6 @@
 // values, x = s f_s + d f_d exact, round(x / 255) by y = x + 128,
 // (y + (y >> 8) + (y >> 16)) >> 8, and the clamp to 255.
 #include "rs_blend.hpp"
-#include "rs_color_write.hpp"
-#include "rs_rop.hpp"
 
 namespace rs {
 
@@ -43,16 +41,6 @@ uint32_t rs_blend(const fmt::blend_state_t& st, uint32_t src_rgba, uint32_t dst_
     const uint32_t s = (src_rgba >> sh) & mask, d = (dst_rgba >> sh) & mask;
     out |= rs_blend_channel(s, c == 3 ? fs_a : fs_rgb, d, c == 3 ? fd_a : fd_rgb) << sh;
   }
-  return out;
-}
-
-fmt::frag_t rs_rop(const fmt::draw_state_t& st, const fmt::frag_t& f, const FrameBuffer& fb) {
-  if (!st.blend.en) return f;  // passes by: no destination read
-  const uint32_t c = rs_blend(st.blend, pack_rgba8(f), fb.color_at(FrameBuffer::addr(f.x, f.y)));
-  fmt::frag_t out = f;
-  constexpr uint32_t mask = (1u << fmt::COLOR_BITS) - 1;
-  const size_t rows[4] = {fmt::ATTR_R, fmt::ATTR_G, fmt::ATTR_B, fmt::ATTR_A};
-  for (size_t k = 0; k < 4; ++k) out.attr[rows[k]] = (c >> (k * fmt::COLOR_BITS)) & mask;
   return out;
 }
 
