@@ -21,6 +21,7 @@
 #include "rs_clipper.hpp"
 #include "rs_divider.hpp"
 #include "rs_recip.hpp"
+#include "rs_qdiv.hpp"
 #include "rs_viewport.hpp"
 #include "rs_cull.hpp"
 #include "rs_setup.hpp"

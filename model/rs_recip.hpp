@@ -1,6 +1,6 @@
-// Model of rtl/rs_recip.sv and rtl/rs_qdiv.sv: the pipelined reciprocal and
-// the exact floor divider built on it, bit for bit, at widths given at run
-// time (any the RTL accepts).
+// Model of rtl/rs_recip.sv: the pipelined reciprocal, bit for bit, at widths
+// given at run time (any the RTL accepts); the exact floor divider built on
+// it, rtl/rs_qdiv.sv, has its model in rs_qdiv.hpp.
 //
 // The plan (table size, number of Newton-Raphson iterations, the widths of
 // each) is computed by the same formulas as rtl/rs_recip_pkg.sv; the table by
@@ -12,7 +12,6 @@
 #include <cstdint>
 
 #include "rs_common.hpp"
-#include "rs_divider.hpp"
 
 namespace rs {
 
@@ -116,10 +115,9 @@ constexpr RecipPlan recip_plan(int den_w, int rb, int k) {
   return p;
 }
 
-// The parameter limits rs_recip and rs_qdiv check at elaboration; nullptr when accepted,
+// The parameter limits rs_recip checks at elaboration; nullptr when accepted,
 // else the reason (the RTL's message names the values).
 const char* rs_recip_refusal(int den_w, int rb, int k);
-const char* rs_qdiv_refusal(int num_w, int den_w, int quo_w, int rb, int k);
 
 // ---------------------------------------------------------------------------
 // rs_recip: r (RECIP_BITS bits, top bit set) and shift with
@@ -140,17 +138,6 @@ struct RecipTrace {
 RecipResult rs_recip(uint64_t d, const RecipPlan& plan, RecipTrace* trace = nullptr);
 inline RecipResult rs_recip(uint64_t d, int den_w, int recip_bits, int table_bits) {
   return rs_recip(d, recip_plan(den_w, recip_bits, table_bits));
-}
-
-// rs_qdiv: floor(num / den) and num - quo den in [0, den) as rs_divider,
-// ovf when |num| / den >= 2^quo_w. With ovf, quo and rem are what the RTL
-// gives (meaningless, but bit exact).
-constexpr int qdiv_default_recip_bits(int quo_w) { return quo_w + 2; }
-constexpr int qdiv_latency(int recip_bits, int table_bits) { return recip_latency(recip_bits, table_bits) + 3; }
-DivResult rs_qdiv(i128 num, uint64_t den, int num_w, int den_w, int quo_w, int recip_bits, int table_bits);
-inline DivResult rs_qdiv(i128 num, uint64_t den, int num_w, int den_w, int quo_w) {
-  const int rb = qdiv_default_recip_bits(quo_w);
-  return rs_qdiv(num, den, num_w, den_w, quo_w, rb, recip_default_table_bits(rb));
 }
 
 }  // namespace rs

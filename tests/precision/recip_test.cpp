@@ -15,6 +15,7 @@
 //   operand pair of small widths, and on millions of random and extreme operands
 //   at the edge walkers' and the viewport's widths and at the widest accepted.
 #include "prec_util.hpp"
+#include "rs_qdiv.hpp"
 #include "rs_recip.hpp"
 
 namespace rs::prec {

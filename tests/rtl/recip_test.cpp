@@ -13,6 +13,7 @@
 #include <algorithm>
 
 #include "bench_common.hpp"
+#include "rs_qdiv.hpp"
 #include "rs_recip.hpp"
 
 namespace rs::bench {

@@ -9,6 +9,7 @@
 // input gaps and output stalls. In every clock, ready_o does not follow
 // ready_i (the output's spill register).
 #include "bench_common.hpp"
+#include "rs_qdiv.hpp"
 #include "rs_recip.hpp"
 
 namespace rs::bench {

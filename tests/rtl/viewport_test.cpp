@@ -5,6 +5,7 @@
 // several viewports, directed cases at the range limits and at rounding
 // ties, random bit patterns; random input gaps and output stalls.
 #include "bench_common.hpp"
+#include "rs_qdiv.hpp"
 #include "rs_recip.hpp"
 
 namespace rs::bench {
