@@ -19,13 +19,18 @@ foreach(scene_file IN LISTS RS_SCENE_FILES)
 endforeach()
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/host/builtin_scene_files.cpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/gen/builtin_scene_files.cpp @ONLY)
+# It feeds the hardware: host/to_hardware.hpp turns its stream into the
+# model's and the RTL's input, so the host depends on the model (its formats,
+# the texel memory's packing, the state helpers), never the other way round.
 add_library(rs_host STATIC ${RS_HOST_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/gen/builtin_scene_files.cpp)
 target_include_directories(rs_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rs_host PUBLIC glm::glm rs_formats Threads::Threads PRIVATE PkgConfig::OIIO
+target_link_libraries(rs_host PUBLIC glm::glm rs_formats rs_model Threads::Threads PRIVATE PkgConfig::OIIO
                       tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
 
-# The bit-exact C++ mirror of rtl/: one stage per unit, same names.
+# The bit-exact C++ mirror of rtl/: a file per unit, same names (rs_X.hpp and
+# rs_X.cpp for rtl/rs_X.sv). It includes no host header and links nothing of
+# the host's.
 file(GLOB RS_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rs_*.cpp)
 add_library(rs_model STATIC ${RS_MODEL_SOURCES})
 target_include_directories(rs_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rs_model PUBLIC rs_formats rs_host)
+target_link_libraries(rs_model PUBLIC rs_formats)

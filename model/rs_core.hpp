@@ -1,63 +1,21 @@
 // The model of rtl/rs_core.sv: the units chained in the RTL's order, with a
-// hook on every stream between two units, plus the host-side conversion of a
-// float clip-space stream into the hardware's fixed-point input.
+// hook on every stream between two units. The host's conversion of its
+// clip-space stream into the hardware's input is host/to_hardware.hpp.
 #pragma once
 
 #include <cstdint>
 #include <deque>
 #include <memory>
 #include <stdexcept>
-#include <string>
 #include <variant>
 #include <vector>
 
-#include "host/clip_stream.hpp"
-#include "host/texture.hpp"
+#include "frame.hpp"
 #include "rs_model.hpp"
+#include "tex_memory.hpp"
 
 namespace rs {
 
-// A stream that cannot be given to the hardware (names the triangle and why).
-struct InputRangeError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-// The frame state of a stream: viewport and clear values.
-fmt::cfg_t make_cfg(const ClipStream& s);
-// A draw's state token: the host state of draw_id, its attributes resolved
-// against the build's attribute table; a draw that textures gets the rows
-// U, V, RHW as well, and the sides of its texture (one of textures).
-// Throws InputRangeError for a texture the stream does not have or an LOD
-// value outside 8.8.
-fmt::draw_state_t to_draw_state(const DrawState& s, uint64_t draw_id,
-                                const std::vector<std::shared_ptr<const host::Texture>>& textures = {});
-// The stream's textures packed into texel memory (host::pack_textures):
-// what CoreSim::load_textures and ModelCore::load_textures take. Empty
-// without textures; InputRangeError if they do not fit.
-host::TexPacking texture_packing(const ClipStream& s);
-// The rows of the attribute table the host state uses, a bit per row.
-uint64_t attr_rows(const DrawState& s);
-
-// A texture coordinate u as a texture coordinate row's vertex value: u + 16 in
-// unsigned 5.19 (TEX_COORD_BIAS + u 2^TEX_COORD_FRAC_BITS rounded to nearest),
-// saturated to [0, 2^TEXCOORD_BITS - 1], i.e. u clamped to [-16, 16 - 2^-19].
-uint64_t texcoord_to_vertex(double u);
-
-// Clip space to the CLIP_FRAC_BITS fixed point of clip_tri_t, exactly rounded
-// to the nearest step (ties up). Every SrcVertex row k of the attribute table
-// gets its group's value at component ATTR_COMP[k] (colour rgba, texture
-// coordinate uv, normal, light and view directions biased to (n + 1) / 2, generic), clamped to [0, 1] and
-// rounded to nearest in its vertex format (1.0 = (2^out_bits - 1) 2^vtx_frac:
-// colours 8.16); texture coordinates instead by texcoord_to_vertex() (u in
-// [-16, 16)); SrcViewport rows get 0. Throws InputRangeError naming
-// the triangle for NaN or Inf, or a coordinate outside the accepted clip-space
-// range (-CLIP_INPUT_LIMIT, CLIP_INPUT_LIMIT) once rounded; everything else, vertices behind
-// the eye included, is the clipper's.
-// The stream is the hardware's input: each draw (ClipStream::draw_list())
-// as its state token (draw_id = its index), then its triangles; tri_id is
-// the triangle's index in the whole stream.
-inline constexpr double CLIP_INPUT_LIMIT = double(int64_t(1) << (fmt::CLIP_BITS - 2 - fmt::CLIP_FRAC_BITS));
-std::vector<fmt::clip_beat_t> to_hardware(const ClipStream& s, const fmt::cfg_t& cfg);
 // The triangles of a hardware stream, without its tokens.
 std::vector<fmt::clip_tri_t> triangles_of(const std::vector<fmt::clip_beat_t>& beats);
 // Triangles as a stream of one draw in the reset state (no token).
@@ -155,7 +113,7 @@ class ModelCore {
   const fmt::cfg_t& cfg() const { return cfg_; }
   void clear();
   // Loads the descriptor table and the texel memory, as CoreSim::load_textures().
-  void load_textures(const host::TexPacking& p);
+  void load_textures(const TexPacking& p);
   // Runs one beat through every unit: a triangle, or a state token, which
   // each unit latches (the draw state of what follows) and passes on; beats
   // go to sink if given. take() and then step() until it returns false.

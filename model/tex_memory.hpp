@@ -2,7 +2,9 @@
 // it: TEX_BANKS banks of 2^TEX_BANK_ADDR_BITS RGBA8 words (R in bits 7:0) and
 // the descriptor table. The host writes it through the unit's write port
 // (write(): the address {bank word, bank}); the bench drives the same writes
-// into the RTL, so both hold the same image.
+// into the RTL, so both hold the same image. What the host loads is a
+// TexPacking, its descriptors and port writes (host::pack_textures makes one
+// of textures), which load_textures() applies to a memory image.
 //
 // Texel (x, y) of level k of a texture lives in bank (x & 1) | (y & 1) << 1 at
 // word base + level_offset(k) + (y >> 1) 2^max(lw(k) - 1, 0) + (x >> 1), with
@@ -63,5 +65,24 @@ struct TexMemory {
     return bank[bank_of(x, y)][size_t(word_of(d, k, x, y) & (words - 1))];
   }
 };
+
+// What the host loads into texel memory: the descriptor table's entries and the
+// writes its port takes, (address {bank word, bank}, texel); host::pack_textures
+// packs textures so, each pyramid at the next free word of the banks,
+// descriptor i for texture i.
+struct TexWrite {
+  uint64_t addr = 0;
+  uint32_t texel = 0;
+};
+struct TexPacking {
+  std::vector<fmt::tex_desc_t> desc;  // entry i of the table: texture i
+  std::vector<TexWrite> writes;       // every texel of every level
+  uint64_t words = 0;                 // words used in each bank
+};
+// The packing applied to a memory image (descriptors and texels).
+inline void load_textures(TexMemory& mem, const TexPacking& p) {
+  for (size_t i = 0; i < p.desc.size(); ++i) mem.desc[i] = p.desc[i];
+  for (const TexWrite& w : p.writes) mem.write(w.addr, w.texel);
+}
 
 }  // namespace rs

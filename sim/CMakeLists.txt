@@ -8,7 +8,7 @@ target_link_libraries(rs_output PUBLIC PkgConfig::OIIO nlohmann_json::nlohmann_j
 # and switched on at run time for the requested window.
 add_library(rs_vcore STATIC ${CMAKE_CURRENT_SOURCE_DIR}/core_sim.cpp ${CMAKE_CURRENT_SOURCE_DIR}/wave_view.cpp)
 target_include_directories(rs_vcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rs_vcore PUBLIC rs_model)
+target_link_libraries(rs_vcore PUBLIC rs_model rs_host)
 # -Werror-USERFATAL: a parameter out of its limits (an elaboration-time $fatal in
 # rtl/) stops the build, which -Wno-fatal alone would let through as a warning.
 verilate(rs_vcore

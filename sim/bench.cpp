@@ -29,6 +29,7 @@
 #include "bench_memory.hpp"
 #include "core_sim.hpp"
 #include "host/scenes.hpp"
+#include "host/to_hardware.hpp"
 #include "output/output_dir.hpp"
 #include "output/stats.hpp"
 

@@ -1,6 +1,7 @@
 // rastersim render: host stage, engines, comparison, outputs.
 #include "render.hpp"
 
+#include "host/to_hardware.hpp"
 #include "wave_view.hpp"
 
 #include <chrono>

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core_sim.hpp"
+#include "host/clip_stream.hpp"
 
 namespace rs {
 

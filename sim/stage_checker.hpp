@@ -24,6 +24,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "host/texture.hpp"
 #include "rs_core.hpp"
 
 namespace rs {

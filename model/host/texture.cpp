@@ -224,9 +224,4 @@ TexPacking pack_textures(const std::vector<Texture>& textures, uint64_t first_wo
   return p;
 }
 
-void load_textures(TexMemory& mem, const TexPacking& p) {
-  for (size_t i = 0; i < p.desc.size(); ++i) mem.desc[i] = p.desc[i];
-  for (const TexWrite& w : p.writes) mem.write(w.addr, w.texel);
-}
-
 }  // namespace rs::host

@@ -71,21 +71,13 @@ TexelGenerator checkerboard(int cell, uint32_t c0, uint32_t c1);
 Texture checker_texture(int log2_w, int log2_h, int cell, uint32_t c0, uint32_t c1, int levels = 0);
 
 // Textures packed one after the other into texel memory, each pyramid at the
-// next free word of the banks, descriptor i for texture i. The writes the
-// host's port takes: (address {bank word, bank}, texel).
-struct TexWrite {
-  uint64_t addr = 0;
-  uint32_t texel = 0;
-};
-struct TexPacking {
-  std::vector<fmt::tex_desc_t> desc;  // entry i of the table: texture i
-  std::vector<TexWrite> writes;       // every texel of every level
-  uint64_t words = 0;                 // words used in each bank
-};
+// next free word of the banks, descriptor i for texture i: a TexPacking
+// (tex_memory.hpp, with load_textures(), which applies it to a memory image).
+using rs::TexPacking;
+using rs::TexWrite;
+using rs::load_textures;
 // Refuses more than TEX_DESCS textures or more than banks of bank_words hold.
 TexPacking pack_textures(const std::vector<Texture>& textures, uint64_t first_word = 0,
                          uint64_t bank_words = TexMemory::BANK_WORDS);
-// The packing applied to a memory image (descriptors and texels).
-void load_textures(TexMemory& mem, const TexPacking& p);
 
 }  // namespace rs::host

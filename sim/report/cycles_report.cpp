@@ -31,6 +31,7 @@
 #include "host/object.hpp"
 #include "host/scenes.hpp"
 #include "host/texture.hpp"
+#include "host/to_hardware.hpp"
 #include "interrupt.hpp"
 #include "output/output_dir.hpp"
 #include "output/progress.hpp"

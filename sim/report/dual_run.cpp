@@ -4,6 +4,7 @@
 #include <chrono>
 #include <optional>
 
+#include "host/to_hardware.hpp"
 #include "interrupt.hpp"
 #include "report/common.hpp"
 #include "stage_checker.hpp"

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core_sim.hpp"
+#include "host/clip_stream.hpp"
 
 namespace rs::report {
 

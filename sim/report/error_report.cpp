@@ -29,6 +29,7 @@
 #include "host/ideal.hpp"
 #include "host/scene_file.hpp"
 #include "host/scenes.hpp"
+#include "host/to_hardware.hpp"
 #include "interrupt.hpp"
 #include "output/images.hpp"
 #include "output/output_dir.hpp"

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "host/texture.hpp"
+#include "host/to_hardware.hpp"
 
 namespace rs::report {
 

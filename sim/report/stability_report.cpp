@@ -23,6 +23,7 @@
 #include "core_sim.hpp"
 #include "host/exact_raster.hpp"
 #include "host/shade_ideal.hpp"
+#include "host/to_hardware.hpp"
 #include "interrupt.hpp"
 #include "output/output_dir.hpp"
 #include "output/progress.hpp"

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "frames_common.hpp"
+#include "host/to_hardware.hpp"
 
 namespace rs::test {
 namespace {

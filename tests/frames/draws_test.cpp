@@ -14,6 +14,7 @@
 #include "core_sim.hpp"
 #include "frames_common.hpp"
 #include "host/scenes.hpp"
+#include "host/to_hardware.hpp"
 #include "stage_checker.hpp"
 
 namespace rs::test {

@@ -13,6 +13,7 @@
 
 #include "core_sim.hpp"
 #include "host/scenes.hpp"
+#include "host/to_hardware.hpp"
 #include "rs_core.hpp"
 #include "stage_checker.hpp"
 #include "../test_files.hpp"

@@ -4,6 +4,7 @@
 // what it is for: clip-stress every kind of clipper outcome and every plane
 // crossed, zfight two planes the depth test separates near and not far.
 #include "host/scenes.hpp"
+#include "host/to_hardware.hpp"
 #include "rs_core.hpp"
 
 #include <gtest/gtest.h>

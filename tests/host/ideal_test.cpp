@@ -11,6 +11,7 @@
 
 #include "host/ideal.hpp"
 #include "host/scenes.hpp"
+#include "host/to_hardware.hpp"
 #include "rs_core.hpp"
 #include "rs_formats.hpp"
 

@@ -3,6 +3,7 @@
 // checked against an integer computation from the double's own mantissa and
 // exponent, for values that are not multiples of the step (the ones where
 // rounding happens), ties of both signs, and the ends of the accepted range.
+#include "host/to_hardware.hpp"
 #include "rs_core.hpp"
 
 #include <gtest/gtest.h>

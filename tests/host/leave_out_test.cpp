@@ -17,6 +17,7 @@
 #include "host/reaction_diffusion.hpp"
 #include "host/scene_file.hpp"
 #include "host/texture.hpp"
+#include "host/to_hardware.hpp"
 #include "host/view_tessellation.hpp"
 #include "rs_core.hpp"
 

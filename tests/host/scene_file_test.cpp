@@ -25,6 +25,7 @@
 #include "host/polygon_mesh.hpp"
 #include "host/scene_file.hpp"
 #include "host/scenes.hpp"
+#include "host/to_hardware.hpp"
 #include "rs_core.hpp"
 
 namespace rs {

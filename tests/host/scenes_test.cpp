@@ -1,6 +1,7 @@
 // The named scenes: registry, view volume, winding, coverage, closedness.
 #include "host/object.hpp"
 #include "host/scenes.hpp"
+#include "host/to_hardware.hpp"
 #include "rs_core.hpp"
 
 #include <gtest/gtest.h>

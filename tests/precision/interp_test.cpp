@@ -30,6 +30,7 @@
 #include "prec_util.hpp"
 
 #include "host/scenes.hpp"
+#include "host/to_hardware.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -24,6 +24,8 @@
 // covered by a 1e-9 slack.
 #include "prec_util.hpp"
 
+#include "host/to_hardware.hpp"
+
 #include <cmath>
 
 namespace rs::prec {

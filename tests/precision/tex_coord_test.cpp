@@ -32,6 +32,8 @@
 //     eye, straight and rotated; constant coordinates (rho = 0) give lod_min.
 #include "prec_util.hpp"
 
+#include "host/to_hardware.hpp"
+
 #include <sstream>
 
 namespace rs::prec {

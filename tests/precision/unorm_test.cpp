@@ -7,6 +7,7 @@
 #include "prec_util.hpp"
 
 #include "host/scenes.hpp"
+#include "host/to_hardware.hpp"
 
 namespace rs::prec {
 namespace {

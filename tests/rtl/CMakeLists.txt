@@ -26,7 +26,7 @@ rs_add_gtest(rtl_stream_test   ATTRS SOURCES stream_test.cpp   LIBS rs_vunits rs
 rs_add_gtest(rtl_write_test    ATTRS SOURCES write_test.cpp    LIBS rs_vunits rs_model)
 rs_add_gtest(rtl_recip_test    SOURCES recip_test.cpp    LIBS rs_vunits rs_model)
 rs_add_gtest(rtl_tex_coord_test ATTRS SOURCES tex_coord_test.cpp LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_tex_sample_test SOURCES tex_sample_test.cpp LIBS rs_vunits rs_model)
+rs_add_gtest(rtl_tex_sample_test SOURCES tex_sample_test.cpp LIBS rs_vunits rs_model rs_host)
 rs_add_gtest(rtl_blend_test    SOURCES blend_test.cpp    LIBS rs_vunits rs_model)
 rs_add_gtest(rtl_shade_test    SOURCES shade_test.cpp    LIBS rs_vunits rs_model)
 
