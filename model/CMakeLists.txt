@@ -27,6 +27,16 @@ target_include_directories(rs_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rs_host PUBLIC glm::glm rs_formats rs_model Threads::Threads PRIVATE PkgConfig::OIIO
                       tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
 
+# The references the pipeline's results are measured against, in double or
+# exact arithmetic and independent of the model (they include none of its
+# headers): the ideal renderer (reference/ideal.hpp), which ray-casts a scene's
+# analytic surfaces, the exact raster reference (reference/exact_raster.hpp)
+# and the ideal shading (reference/shade_ideal.hpp).
+file(GLOB RS_REFERENCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp)
+add_library(rs_reference STATIC ${RS_REFERENCE_SOURCES})
+target_include_directories(rs_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rs_reference PUBLIC rs_host rs_formats glm::glm)
+
 # The bit-exact C++ mirror of rtl/: a file per unit, same names (rs_X.hpp and
 # rs_X.cpp for rtl/rs_X.sv). It includes no host header and links nothing of
 # the host's.

@@ -26,7 +26,7 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 file(GLOB RS_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
 add_library(rs_report STATIC ${RS_REPORT_SOURCES})
 target_include_directories(rs_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rs_report PUBLIC rs_vcore rs_output rs_host CLI11::CLI11 PkgConfig::PLPLOT)
+target_link_libraries(rs_report PUBLIC rs_vcore rs_output rs_host rs_reference CLI11::CLI11 PkgConfig::PLPLOT)
 
 add_executable(rastersim ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/animate.cpp

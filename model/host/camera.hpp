@@ -31,7 +31,7 @@ struct Camera {
   glm::mat4 P() const;
 
   // The same two matrices computed in double precision, for the ideal
-  // renderer (model/host/ideal.hpp): one formula, two scalar types.
+  // renderer (model/reference/ideal.hpp): one formula, two scalar types.
   glm::dmat4 Vd() const;
   glm::dmat4 Pd() const;
 };

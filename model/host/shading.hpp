@@ -40,7 +40,7 @@ struct RenderState {
 //   color = ka·La + (kd·max(N·L, 0) + ks·max(N·H, 0)^shine)·Le,
 // clamped to [0, 1] per channel (what a UNORM colour output does). The
 // Gouraud shader evaluates it per vertex in float, the ideal renderer
-// (host/ideal.hpp) per sample in double.
+// (reference/ideal.hpp) per sample in double.
 template <class T>
 struct BlinnPhongTerms {
   T diffuse = 0, specular = 0;  // max(N·L, 0) and max(N·H, 0)^shine

@@ -22,7 +22,7 @@ glm::mat4 scale_matrix(const glm::vec3& s);
 // i.e. counter-clockwise when looking down the axis towards the origin.
 glm::mat4 rotate_matrix(float angle, const glm::vec3& axis);
 
-// The same in double precision, for the ideal renderer (model/host/ideal.hpp).
+// The same in double precision, for the ideal renderer (model/reference/ideal.hpp).
 glm::dmat4 translate_matrix(const glm::dvec3& t);
 glm::dmat4 scale_matrix(const glm::dvec3& s);
 glm::dmat4 rotate_matrix(double angle, const glm::dvec3& axis);

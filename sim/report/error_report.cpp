@@ -4,7 +4,7 @@
 // For each level N x M of the scene's surface: triangles, fragments, RTL
 // cycles, RTL simulation seconds, model seconds, whether RTL and model made
 // the same frame, and the error at the pixel centres against the ideal
-// frame (model/host/ideal.hpp): coverage, colour RMSE / maximum / PSNR,
+// frame (model/reference/ideal.hpp): coverage, colour RMSE / maximum / PSNR,
 // depth in depth-buffer LSBs. Writes report.md, points.csv, report.json
 // and log-log plots (PLplot) into --out, all or nothing.
 #include "report/report.hpp"
@@ -26,7 +26,6 @@
 
 #include "cli_checks.hpp"
 #include "core_sim.hpp"
-#include "host/ideal.hpp"
 #include "host/scene_file.hpp"
 #include "host/scenes.hpp"
 #include "host/to_hardware.hpp"
@@ -35,6 +34,7 @@
 #include "output/output_dir.hpp"
 #include "output/progress.hpp"
 #include "output/stats.hpp"
+#include "reference/ideal.hpp"
 #include "report/common.hpp"
 #include "report/dual_run.hpp"
 #include "report/metrics.hpp"

@@ -1,12 +1,12 @@
 // Error measures of a rendered frame against the ideal one
-// (model/host/ideal.hpp), and the fits the reports draw.
+// (model/reference/ideal.hpp), and the fits the reports draw.
 #pragma once
 
 #include <cstddef>
 #include <vector>
 
 #include "frame.hpp"
-#include "host/ideal.hpp"
+#include "reference/ideal.hpp"
 
 namespace rs::report {
 

@@ -49,7 +49,7 @@ struct CaseRun {
   uint64_t tex_values = 0;
   // A draw that shades per pixel: every channel out of rs_shading against the
   // formula in double precision on the fragment's own interpolated inputs
-  // (host/shade_ideal.hpp), in LSBs; toon fragments within 2^-16 of a
+  // (reference/shade_ideal.hpp), in LSBs; toon fragments within 2^-16 of a
   // threshold and Phong ones with |L + V| < 2^-8 are not judged (docs/shading.md).
   double shade_error = 0.0;
   uint64_t shade_over1 = 0, shade_values = 0;

@@ -21,13 +21,13 @@
 #include <nlohmann/json.hpp>
 
 #include "core_sim.hpp"
-#include "host/exact_raster.hpp"
-#include "host/shade_ideal.hpp"
 #include "host/to_hardware.hpp"
 #include "interrupt.hpp"
 #include "output/output_dir.hpp"
 #include "output/progress.hpp"
 #include "output/stats.hpp"
+#include "reference/exact_raster.hpp"
+#include "reference/shade_ideal.hpp"
 #include "report/common.hpp"
 #include "report/plot.hpp"
 #include "report/report.hpp"
@@ -541,7 +541,7 @@ int stability(int argc, char** argv) {
     md << "# Numerical stability: stiff and extreme cases\n\n";
     md << "Each case runs through the RTL and the model, compared beat for beat at every stream boundary. Every "
           "case is held to three bounds: RTL = model; coverage exactly the Direct3D 11 top-left coverage of the "
-          "snapped triangles (an exact integer reference, `model/host/exact_raster.hpp`); every interpolated "
+          "snapped triangles (an exact integer reference, `model/reference/exact_raster.hpp`); every interpolated "
           "value within 1 LSB of the exact rational plane through the snapped vertices. Cases add their own. "
           "*Saturated*: values rs_interp clamped to the UNORM range; *overflowed*: triangles the viewport refused "
           "as out of range and values off by half their range (a wrap-around).\n\n";

@@ -21,7 +21,7 @@ rs_add_gtest(frames_tests ATTRS
     blend_test.cpp
     shade_test.cpp
     gate_test.cpp
-  LIBS rs_vcore rs_host)
+  LIBS rs_vcore rs_host rs_reference)
 
 # The rastersim program itself, run as a separate process.
 rs_add_gtest(frames_cli_tests

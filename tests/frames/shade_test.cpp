@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "host/shade_ideal.hpp"
 #include "core_sim.hpp"
 #include "frames_common.hpp"
 #include "host/scenes.hpp"
+#include "reference/shade_ideal.hpp"
 #include "stage_checker.hpp"
 
 namespace rs::test {

@@ -20,7 +20,7 @@ rs_add_gtest(host_tests
     scene_file_test.cpp
     leave_out_test.cpp
     hostile_input_test.cpp
-  LIBS rs_host rs_model PkgConfig::OIIO)
+  LIBS rs_host rs_model rs_reference PkgConfig::OIIO)
 target_compile_definitions(host_tests PRIVATE RS_HOST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_compile_definitions(host_tests PRIVATE RS_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 target_compile_definitions(host_tests PRIVATE RS_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/tests/fuzz/regressions")

@@ -1,4 +1,4 @@
-// The ideal renderer (model/host/ideal.hpp) against independent formulas:
+// The ideal renderer (model/reference/ideal.hpp) against independent formulas:
 // polynomial roots against roots the polynomial was built from, each
 // surface's hits against its implicit equation and a brute-force sign scan,
 // and whole frames against the sphere's closed-form silhouette; then the
@@ -9,9 +9,9 @@
 #include <numbers>
 #include <random>
 
-#include "host/ideal.hpp"
 #include "host/scenes.hpp"
 #include "host/to_hardware.hpp"
+#include "reference/ideal.hpp"
 #include "rs_core.hpp"
 #include "rs_formats.hpp"
 

@@ -16,7 +16,7 @@ rs_add_gtest(precision_tests
     tex_filter_test.cpp
     blend_test.cpp
     shade_test.cpp
-  LIBS rs_model rs_host)
+  LIBS rs_model rs_host rs_reference)
 target_include_directories(precision_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # 1/w and perspective-correct interpolation against exact references: rhw,
 # the InterpPersp product and the perspective-correct quotient at pixel
@@ -26,5 +26,5 @@ rs_add_gtest(precision_persp_tests ATTRS
   SOURCES
     persp_test.cpp
     tex_coord_test.cpp
-  LIBS rs_model rs_host)
+  LIBS rs_model rs_host rs_reference)
 target_include_directories(precision_persp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

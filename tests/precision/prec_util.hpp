@@ -1,6 +1,6 @@
 // Shared helpers of the precision tests: an independent exact reference
 // (integer edge functions with the Direct3D 11 top-left rule, from
-// host/exact_raster.hpp; exact rational plane values), the model pipeline driven from snapped screen-space
+// reference/exact_raster.hpp; exact rational plane values), the model pipeline driven from snapped screen-space
 // triangles, and clip-space inputs that project exactly onto chosen snapped
 // coordinates.
 //
@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "host/exact_raster.hpp"
+#include "reference/exact_raster.hpp"
 #include "rs_core.hpp"
 #include "rs_model.hpp"
 
@@ -103,7 +103,7 @@ using exact::centre;
 
 // ---------------------------------------------------------------------------
 // Independent reference: exact coverage with the Direct3D 11 top-left rule
-// (model/host/exact_raster.hpp, shared with `rastersim report stability`).
+// (model/reference/exact_raster.hpp, shared with `rastersim report stability`).
 using exact::Pixel;
 using exact::RefTri;
 inline std::vector<Pixel> ref_coverage(const cfg_t& cfg, const screen_tri_t& t) {

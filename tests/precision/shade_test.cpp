@@ -13,7 +13,7 @@
 //   near them (within 2^-16) either way. Gouraud passes the base.
 // * The degenerate inputs: L = -V exactly (no H: the specular term is 0).
 #include "prec_util.hpp"
-#include "host/shade_ideal.hpp"
+#include "reference/shade_ideal.hpp"
 
 namespace rs::prec {
 namespace {

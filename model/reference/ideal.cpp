@@ -1,4 +1,4 @@
-#include "host/ideal.hpp"
+#include "reference/ideal.hpp"
 #include "host/stop.hpp"
 
 #include "rs_formats.hpp"

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "rs_model.hpp"
+#include "rs_formats.hpp"
 
 namespace rs::shade_ref {
 
