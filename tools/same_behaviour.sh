@@ -10,11 +10,14 @@
 # --dump-triangles, and animates the snakes and the flag for three frames;
 # then it compares the two sides file for file: every image, every dumped
 # stream and every stats.json byte for byte, the stats without what is
-# timing (keys ending in seconds or per_second, peak_rss_bytes). It prints
-# each file that differs and exits 1 if any does, 0 if all are the same.
+# timing (keys ending in seconds or per_second, peak_rss_bytes), the TIFF
+# images without the time they were written (the DateTime tag OpenImageIO
+# sets), and every log without what differs between any two runs (the
+# time-left estimates and the side's output folder). It prints each file
+# that differs and exits 1 if any does, 0 if all are the same.
 # For a change that means to change no behaviour (a restructuring): every
 # frame, stream dump and stats.json figure the same. Needs git, cmake,
-# ninja and jq. The scratch folder is removed at the end unless --keep.
+# ninja, jq and perl. The scratch folder is removed at the end unless --keep.
 set -euo pipefail
 
 usage() { sed -n '4p' "$0" | sed 's/^#  *//' >&2; exit 2; }
@@ -80,6 +83,14 @@ make_outputs() {
     jq -S 'walk(if type == "object" then with_entries(select(.key | test("(seconds|per_second|^peak_rss_bytes)$") | not)) else . end)' \
       "$f" > "$f.untimed" && mv "$f.untimed" "$f"
   done
+  # The TIFF writer's DateTime tag ("YYYY:MM:DD HH:MM:SS" and its NUL) alike
+  # on both sides: two runs of one binary a second apart differ there only.
+  find "$out" -name '*.tif' -exec perl -0777 -pi -e 's/\d{4}:\d\d:\d\d \d\d:\d\d:\d\d\0/0000:00:00 00:00:00\0/g' {} +
+  # The logs without the time left ("  2.1 s left", "  3:07 left") and with
+  # the output folder named alike on both sides.
+  find "$out" -name '*.log' | while read -r f; do
+    sed -E -e "s#$out/#OUT/#g" -e 's/  [0-9.:]+( s)? left$//' "$f" > "$f.untimed" && mv "$f.untimed" "$f"
+  done
 }
 make_outputs old "$old_bin"
 make_outputs new "$new_bin"
@@ -97,7 +108,7 @@ while read -r f; do
   n=$((n + 1))
   if ! cmp -s "$scratch/out-old/$f" "$scratch/out-new/$f"; then
     echo "differs: $f"
-    [[ $f == *.json || $f == *.log ]] && diff "$scratch/out-old/$f" "$scratch/out-new/$f" | head -20
+    if [[ $f == *.json || $f == *.log ]]; then diff "$scratch/out-old/$f" "$scratch/out-new/$f" | head -20 || true; fi
     status=1
   fi
 done < "$scratch/files-old"
