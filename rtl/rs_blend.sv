@@ -61,9 +61,11 @@ module rs_blend
 );
 
   if (BLEND_ONE != (1 << COLOR_BITS) - 1 || BLEND_PROD_BITS != 2 * COLOR_BITS
-      || BLEND_SUM_BITS != BLEND_PROD_BITS + 1 || BLEND_OUT_BITS != COLOR_BITS + 1) begin : g_bad_widths
-    $fatal(1, "rs_blend: BLEND_ONE %0d, BLEND_PROD_BITS %0d, BLEND_SUM_BITS %0d or BLEND_OUT_BITS %0d do not fit COLOR_BITS %0d",
-           BLEND_ONE, BLEND_PROD_BITS, BLEND_SUM_BITS, BLEND_OUT_BITS, COLOR_BITS);
+      || BLEND_SUM_BITS != BLEND_PROD_BITS + 1 || BLEND_OUT_BITS != COLOR_BITS + 1)
+  begin : g_bad_widths
+    $fatal(1, "rs_blend: BLEND_ONE %0d, BLEND_PROD_BITS %0d, BLEND_SUM_BITS %0d ",
+           BLEND_ONE, BLEND_PROD_BITS, BLEND_SUM_BITS,
+           "or BLEND_OUT_BITS %0d do not fit COLOR_BITS %0d", BLEND_OUT_BITS, COLOR_BITS);
   end
 
   typedef logic [COLOR_BITS-1:0]     chan_t;

@@ -15,7 +15,7 @@ module rs_clear
   input  cfg_t                       cfg_i,      // fb_w, fb_h, clear_color, clear_depth
   input  logic                       valid_i,    // clear requested
   output logic                       ready_o,    // the clear is done
-  output logic                       wr_en_o,    // zero the flag word at wr_addr_o (both flag memories)
+  output logic                       wr_en_o,    // zero the flag word at wr_addr_o (both memories)
   output logic [CLEAR_ADDR_BITS-1:0] wr_addr_o,  // {ty, tx}
   output logic [31:0]                color_o,    // the clear values of the last clear
   output logic [DEPTH_BITS-1:0]      depth_o,
@@ -41,7 +41,9 @@ module rs_clear
 
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.
   /* verilator tracing_off */
-  logic unused_last;  // fb_w, fb_h <= MAX_FB_DIM: the top bit of the last index is 0; the pixel in the tile is not needed
+  // fb_w, fb_h <= MAX_FB_DIM: the top bit of the last index is 0; the pixel in the tile is not
+  // needed.
+  logic unused_last;
   assign unused_last = ^{w_last[FB_DIM_BITS], w_last[CLEAR_TILE_BITS-1:0], h_last[FB_DIM_BITS],
                          h_last[CLEAR_TILE_BITS-1:0]};
   /* verilator tracing_on */

@@ -44,7 +44,8 @@ module rs_clipper
   input  logic      valid_i,
   output logic      ready_o,
   input  clip_beat_t beat_i,
-  input  logic      trivial_i,   // trivial accept and reject (0: every triangle through the engine, to measure them)
+  // Trivial accept and reject (0: every triangle through the engine, to measure them).
+  input  logic      trivial_i,
   output logic      valid_o,
   input  logic      ready_i,
   output clip_beat_t beat_o,
@@ -53,7 +54,8 @@ module rs_clipper
   output logic      clip_o,      // a triangle went to the clipping engine
   output logic      clip_busy_o, // the clipping engine works this clock
   output logic      busy_o,
-  output logic      active_o     // a beat taken, the engine working or the output register emptying at the next edge
+  // A beat taken, the engine working or the output register emptying at the next edge.
+  output logic      active_o
 );
 
   localparam int unsigned DistW    = DIST_W;
@@ -75,14 +77,16 @@ module rs_clipper
            CLIP_BITS + $clog2(CLIP_GUARD + 1));
   end
   if (NUM_W < DIST_W + CLIP_T_BITS) begin : g_bad_num_w
-    $fatal(1, "rs_clipper: NUM_W %0d is below DIST_W + CLIP_T_BITS = %0d", NUM_W, DIST_W + CLIP_T_BITS);
+    $fatal(1, "rs_clipper: NUM_W %0d is below DIST_W + CLIP_T_BITS = %0d", NUM_W,
+           DIST_W + CLIP_T_BITS);
   end
   if (LERP_W < CLIP_BITS + CLIP_T_BITS + 2) begin : g_bad_lerp_w
     $fatal(1, "rs_clipper: LERP_W %0d is below CLIP_BITS + CLIP_T_BITS + 2 = %0d", LERP_W,
            CLIP_BITS + CLIP_T_BITS + 2);
   end
   if (VTX_ATTR_BITS > CLIP_BITS) begin : g_bad_attr_bits
-    $fatal(1, "rs_clipper: VTX_ATTR_BITS %0d is wider than CLIP_BITS %0d", VTX_ATTR_BITS, CLIP_BITS);
+    $fatal(1, "rs_clipper: VTX_ATTR_BITS %0d is wider than CLIP_BITS %0d", VTX_ATTR_BITS,
+           CLIP_BITS);
   end
 
   typedef enum logic [2:0] {
@@ -150,13 +154,15 @@ module rs_clipper
     // Outside the view volume is dropped even where the guard band would take it.
     // A token goes the accepted triangles' way, through the output register.
     in_reject = in_prim && trivial_i && |(view_out[0] & view_out[1] & view_out[2]);
-    in_accept = !in_prim || (trivial_i && !(|(clip_out[0] | clip_out[1] | clip_out[2])) && !in_reject);
+    in_accept = !in_prim
+                || (trivial_i && !(|(clip_out[0] | clip_out[1] | clip_out[2])) && !in_reject);
   end
 
   // The concatenations above list the planes from PlaneTop down to PlaneWMin.
   if (PlaneWMin != 0 || PlaneNear != 1 || PlaneFar != 2 || PlaneLeft != 3 || PlaneRight != 4 ||
       PlaneBottom != 5 || PlaneTop != 6 || CLIP_PLANES != 7) begin : g_bad_plane_order
-    $fatal(1, "rs_clipper: the outcodes expect clip_plane_e in the order W, near, far, left, right, bottom, top");
+    $fatal(1, "rs_clipper: the outcodes expect clip_plane_e in the order ",
+           "W, near, far, left, right, bottom, top");
   end
 
   // ---------------------------------------------------------------------------
@@ -258,8 +264,8 @@ module rs_clipper
     r.w = lerp((CLIP_BITS+1)'(i.w), (CLIP_BITS+1)'(o.w), t);
     for (int k = 0; k < NUM_ATTRS; k++) begin
       if (ATTR_SOURCE[k] == SrcVertex && attr_en_q[k]) begin
-        r.attr[k] = VTX_ATTR_BITS'(lerp((CLIP_BITS+1)'({1'b0, i.attr[k]}), (CLIP_BITS+1)'({1'b0, o.attr[k]}),
-                                        t));
+        r.attr[k] = VTX_ATTR_BITS'(lerp((CLIP_BITS+1)'({1'b0, i.attr[k]}),
+                                        (CLIP_BITS+1)'({1'b0, o.attr[k]}), t));
       end else begin
         r.attr[k] = '0;
       end
@@ -418,7 +424,8 @@ module rs_clipper
   assign accept_o    = pass && in_prim;
   assign reject_o    = take && in_reject;
   assign clip_o      = take && !in_accept && !in_reject;
-  assign clip_busy_o = state_q != Idle && !(state_q == Emit && !out_ready);  // not waiting on the output
+  // Not waiting on the output.
+  assign clip_busy_o = state_q != Idle && !(state_q == Emit && !out_ready);
   assign busy_o      = state_q != Idle || out_valid_q;
   // Nothing changes at the edge without: a beat taken (passed, rejected or
   // clipped; a token's attribute enables with it), the engine out of Idle (its

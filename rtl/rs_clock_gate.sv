@@ -1,8 +1,8 @@
 // rs_clock_gate: an integrated clock gate (ICG), the cell a unit's clock
 // passes through so that the unit is clocked only in the clocks it has work.
 //
-//   en_i || !rst_ni ──► latch (open while clk_i is low) ──► en_q ──┐
-//   clk_i ─────────────────────────────────────────────────────── AND ──► clk_o
+//   en_i || !rst_ni --> latch (open while clk_i is low) --> en_q --+
+//   clk_i ------------------------------------------------------- AND --> clk_o
 //
 // The enable is sampled while the clock is low and held while it is high, so
 // clk_o has no glitch whatever en_i does after the rising edge, and clk_o

@@ -34,8 +34,8 @@ module rs_color_write
       || ATTR_OUT_BITS[ATTR_R] != COLOR_BITS || ATTR_OUT_BITS[ATTR_G] != COLOR_BITS
       || ATTR_OUT_BITS[ATTR_B] != COLOR_BITS || ATTR_OUT_BITS[ATTR_A] != COLOR_BITS
       || 4 * COLOR_BITS != 32 || COLOR_CHANNELS != 4) begin : g_bad_color
-    $fatal(1, "rs_color_write: ATTR_R, ATTR_G, ATTR_B, ATTR_A must be AttrColor with COLOR_BITS (%0d) %s",
-           COLOR_BITS, "output bits, four channels in 32");
+    $fatal(1, "rs_color_write: ATTR_R, ATTR_G, ATTR_B, ATTR_A must be AttrColor ",
+           "with COLOR_BITS (%0d) %s", COLOR_BITS, "output bits, four channels in 32");
   end
 
   logic [COLOR_CHANNELS-1:0] en_q;  // the draw's channels

@@ -1,7 +1,8 @@
 // rs_core: the raster core, from clip-space triangles to the frame buffer.
 //
-//   tri_i (input) -> input register -> rs_clipper -> rs_viewport -> rs_cull -> rs_setup -> rs_span -> span FIFO
-//         -> rs_interp -> rs_texture -> rs_shading -> rs_depth -> rs_rop -> rs_color_write
+//   tri_i (input) -> input register -> rs_clipper -> rs_viewport -> rs_cull -> rs_setup
+//         -> rs_span -> span FIFO -> rs_interp -> rs_texture -> rs_shading -> rs_depth
+//         -> rs_rop -> rs_color_write
 //
 // Every arrow is a valid/ready stream of a tagged union from rs_pkg: a
 // primitive, or the state token that opens a draw, in order. rs_viewport and
@@ -54,15 +55,18 @@ module rs_core
   output logic [31:0]             rb_color_o,      // one clock after rb_en_i
   output logic [DEPTH_BITS-1:0]   rb_depth_o,
 
-  input  logic                         tex_desc_wr_en_i,  // texture descriptor table and texel memory, while idle
+  // The texture descriptor table and texel memory, written while idle.
+  input  logic                         tex_desc_wr_en_i,
   input  logic [TEX_DESC_IDX_BITS-1:0] tex_desc_wr_idx_i,
   input  tex_desc_t                    tex_desc_wr_i,
   input  logic                         tex_mem_wr_en_i,
   input  logic [TEX_MEM_ADDR_BITS-1:0] tex_mem_wr_addr_i,
   input  rgba8_t                       tex_mem_wr_data_i,
   output logic [TEX_COUNT_BITS-1:0]    tex_texels_o,      // texels read since reset
-  output logic [TEX_COUNT_BITS-1:0]    tex_stalls_o,      // clocks the sampler's result waited since reset
-  output logic [ROP_COUNT_BITS-1:0]    rop_interlocks_o,  // clocks a blended fragment waited on its pixel since reset
+  // Clocks the sampler's result waited since reset.
+  output logic [TEX_COUNT_BITS-1:0]    tex_stalls_o,
+  // Clocks a blended fragment waited on its pixel since reset.
+  output logic [ROP_COUNT_BITS-1:0]    rop_interlocks_o,
 
   output logic                    idle_o,          // no triangle or fragment in flight
 
@@ -70,7 +74,7 @@ module rs_core
   output logic                    ev_clip_accept_o, // trivially accepted
   output logic                    ev_clip_reject_o, // trivially rejected
   output logic                    ev_clip_clip_o,   // sent to the clipping engine
-  output logic                    ev_clip_busy_o,   // the clipping engine works (every clock it does)
+  output logic                    ev_clip_busy_o,   // the clipping engine works (every clock)
   output logic                    ev_vp_drop_o,     // outside the accepted range
   output logic                    ev_cull_zero_o,   // zero area
   output logic                    ev_cull_back_o,   // a face dropped by the cull mode
@@ -99,13 +103,16 @@ module rs_core
   cull_beat_t   cull_beat;
   logic         setup_valid, setup_ready;
   setup_beat_t  setup_beat;
-  // The harness opens a --wave-span window on this stream's beat before its clock edge (readable by name).
+  // The harness opens a --wave-span window on this stream's beat before its clock edge
+  // (readable by name).
   logic         span_valid /*verilator public_flat_rd*/, span_ready /*verilator public_flat_rd*/;
   span_beat_t   span_beat /*verilator public_flat_rd*/;
   logic         fifo_valid, fifo_ready, fifo_empty;
   span_beat_t   fifo_beat;
-  // The harness's fault injection reads these two handshakes before a clock edge (readable by name).
-  logic         interp_valid /*verilator public_flat_rd*/, interp_ready /*verilator public_flat_rd*/;
+  // The harness's fault injection reads these two handshakes before a clock edge (readable
+  // by name).
+  logic         interp_valid /*verilator public_flat_rd*/,
+                interp_ready /*verilator public_flat_rd*/;
   interp_beat_t interp_beat;
   logic         tex_valid, tex_ready;
   frag_beat_t   tex_beat;
@@ -116,10 +123,12 @@ module rs_core
   logic         color_valid, color_ready;
   frag_beat_t   color_beat;
 
-  logic clip_busy, vp_busy, cull_busy, setup_busy, span_busy, interp_busy, tex_busy, shade_busy, depth_busy, rop_busy;
+  logic clip_busy, vp_busy, cull_busy, setup_busy, span_busy, interp_busy, tex_busy, shade_busy,
+        depth_busy, rop_busy;
   logic clear_busy;
   logic vp_gate_busy, setup_gate_busy;
-  logic clip_active, vp_active, setup_active;  // a beat enters, moves on or leaves the unit at the next edge
+  // A beat enters, moves on or leaves the unit at the next edge.
+  logic clip_active, vp_active, setup_active;
   // The units' busy signals of the tap_unit lines (for rs_core_taps' counts).
   logic vp_unit_busy, setup_unit_busy, fifo_busy, cw_busy;
 
@@ -130,7 +139,8 @@ module rs_core
   logic        setup_in_valid, setup_in_ready, setup_out_valid, setup_out_ready;
   cull_tri_t   setup_in;
   setup_tri_t  setup_out;
-  draw_state_t vp_state, setup_state;  // the draw state of each (rs_viewport: tex.proj; rs_setup: attr_en)
+  // The draw state of each (rs_viewport: tex.proj; rs_setup: attr_en).
+  draw_state_t vp_state, setup_state;
 
   // ---------------------------------------------------------------------------
   // Geometry: clipping, division, culling, setup
@@ -155,7 +165,10 @@ module rs_core
   logic clip_en, vp_en, setup_en;
   assign clip_en = input_ready && (input_valid || clip_in_valid) || clip_active;
   rs_clock_gate u_clip_cg (
-    .clk_i, .rst_ni, .en_i(clip_en), .clk_o(clip_clk)
+    .clk_i,
+    .rst_ni,
+    .en_i (clip_en),
+    .clk_o(clip_clk)
   );
   // rs_viewport and rs_setup share theirs with their draw gates (rs_draw_gate's
   // active_o: a token enters or leaves it).
@@ -163,18 +176,29 @@ module rs_core
   assign vp_en    = vp_active || vp_gate_active;
   assign setup_en = setup_active || setup_gate_active;
   rs_clock_gate u_vp_cg (
-    .clk_i, .rst_ni, .en_i(vp_en), .clk_o(vp_clk)
+    .clk_i,
+    .rst_ni,
+    .en_i (vp_en),
+    .clk_o(vp_clk)
   );
   rs_clock_gate u_setup_cg (
-    .clk_i, .rst_ni, .en_i(setup_en), .clk_o(setup_clk)
+    .clk_i,
+    .rst_ni,
+    .en_i (setup_en),
+    .clk_o(setup_clk)
   );
 
   rs_stream_reg #(
     .data_t(clip_beat_t)
   ) u_in_reg (
-    .clk_i(clip_clk), .rst_ni,
-    .valid_i(input_valid), .ready_o(input_ready), .data_i(input_beat),
-    .valid_o(clip_in_valid), .ready_i(clip_in_ready), .data_o(clip_in_beat)
+    .clk_i  (clip_clk),
+    .rst_ni,
+    .valid_i(input_valid),
+    .ready_o(input_ready),
+    .data_i (input_beat),
+    .valid_o(clip_in_valid),
+    .ready_i(clip_in_ready),
+    .data_o (clip_in_beat)
   );
 
   // The frame state the clipper reads (no_trivial), registered in its clock
@@ -193,11 +217,21 @@ module rs_core
   end
 
   rs_clipper u_clipper (
-    .clk_i(clip_clk), .rst_ni,
-    .valid_i(clip_in_valid), .ready_o(clip_in_ready), .beat_i(clip_in_beat), .trivial_i(clip_trivial_q),
-    .valid_o(clip_valid), .ready_i(clip_ready), .beat_o(clip_beat),
-    .accept_o(ev_clip_accept_o), .reject_o(ev_clip_reject_o), .clip_o(ev_clip_clip_o),
-    .clip_busy_o(ev_clip_busy_o), .busy_o(clip_busy), .active_o(clip_active)
+    .clk_i      (clip_clk),
+    .rst_ni,
+    .valid_i    (clip_in_valid),
+    .ready_o    (clip_in_ready),
+    .beat_i     (clip_in_beat),
+    .trivial_i  (clip_trivial_q),
+    .valid_o    (clip_valid),
+    .ready_i    (clip_ready),
+    .beat_o     (clip_beat),
+    .accept_o   (ev_clip_accept_o),
+    .reject_o   (ev_clip_reject_o),
+    .clip_o     (ev_clip_clip_o),
+    .clip_busy_o(ev_clip_busy_o),
+    .busy_o     (clip_busy),
+    .active_o   (clip_active)
   );
 
   rs_draw_gate #(
@@ -206,32 +240,64 @@ module rs_core
     .out_beat_t(screen_beat_t),
     .out_prim_t(screen_tri_t)
   ) u_vp_gate (
-    .clk_i(vp_clk), .rst_ni,
-    .valid_i(clip_valid), .ready_o(clip_ready), .beat_i(clip_beat),
-    .unit_valid_o(vp_in_valid), .unit_ready_i(vp_in_ready), .unit_prim_o(vp_in),
-    .unit_valid_i(vp_out_valid), .unit_ready_o(vp_out_ready), .unit_prim_i(vp_out), .unit_busy_i(vp_busy),
-    .valid_o(screen_valid), .ready_i(screen_ready), .beat_o(screen_beat),
-    .state_o(vp_state), .busy_o(vp_gate_busy), .active_o(vp_gate_active)
+    .clk_i       (vp_clk),
+    .rst_ni,
+    .valid_i     (clip_valid),
+    .ready_o     (clip_ready),
+    .beat_i      (clip_beat),
+    .unit_valid_o(vp_in_valid),
+    .unit_ready_i(vp_in_ready),
+    .unit_prim_o (vp_in),
+    .unit_valid_i(vp_out_valid),
+    .unit_ready_o(vp_out_ready),
+    .unit_prim_i (vp_out),
+    .unit_busy_i (vp_busy),
+    .valid_o     (screen_valid),
+    .ready_i     (screen_ready),
+    .beat_o      (screen_beat),
+    .state_o     (vp_state),
+    .busy_o      (vp_gate_busy),
+    .active_o    (vp_gate_active)
   );
 
   rs_viewport u_viewport (
-    .clk_i(vp_clk), .rst_ni, .cfg_i(cfg_q), .affine_i(vp_state.tex.proj == TexAffine),
-    .valid_i(vp_in_valid), .ready_o(vp_in_ready), .tri_i(vp_in),
-    .valid_o(vp_out_valid), .ready_i(vp_out_ready), .tri_o(vp_out),
-    .drop_o (ev_vp_drop_o), .busy_o(vp_busy), .active_o(vp_active)
+    .clk_i   (vp_clk),
+    .rst_ni,
+    .cfg_i   (cfg_q),
+    .affine_i(vp_state.tex.proj == TexAffine),
+    .valid_i (vp_in_valid),
+    .ready_o (vp_in_ready),
+    .tri_i   (vp_in),
+    .valid_o (vp_out_valid),
+    .ready_i (vp_out_ready),
+    .tri_o   (vp_out),
+    .drop_o  (ev_vp_drop_o),
+    .busy_o  (vp_busy),
+    .active_o(vp_active)
   );
 
   // rs_cull's clock runs in the clocks a beat is taken into or out of it (its active_o).
   logic cull_clk, cull_en;
   rs_clock_gate u_cull_cg (
-    .clk_i, .rst_ni, .en_i(cull_en), .clk_o(cull_clk)
+    .clk_i,
+    .rst_ni,
+    .en_i (cull_en),
+    .clk_o(cull_clk)
   );
 
   rs_cull u_cull (
-    .clk_i(cull_clk), .rst_ni,
-    .valid_i(screen_valid), .ready_o(screen_ready), .beat_i(screen_beat),
-    .valid_o(cull_valid), .ready_i(cull_ready), .beat_o(cull_beat),
-    .drop_zero_o(ev_cull_zero_o), .drop_back_o(ev_cull_back_o), .busy_o(cull_busy), .active_o(cull_en)
+    .clk_i      (cull_clk),
+    .rst_ni,
+    .valid_i    (screen_valid),
+    .ready_o    (screen_ready),
+    .beat_i     (screen_beat),
+    .valid_o    (cull_valid),
+    .ready_i    (cull_ready),
+    .beat_o     (cull_beat),
+    .drop_zero_o(ev_cull_zero_o),
+    .drop_back_o(ev_cull_back_o),
+    .busy_o     (cull_busy),
+    .active_o   (cull_en)
   );
 
   rs_draw_gate #(
@@ -240,62 +306,114 @@ module rs_core
     .out_beat_t(setup_beat_t),
     .out_prim_t(setup_tri_t)
   ) u_setup_gate (
-    .clk_i(setup_clk), .rst_ni,
-    .valid_i(cull_valid), .ready_o(cull_ready), .beat_i(cull_beat),
-    .unit_valid_o(setup_in_valid), .unit_ready_i(setup_in_ready), .unit_prim_o(setup_in),
-    .unit_valid_i(setup_out_valid), .unit_ready_o(setup_out_ready), .unit_prim_i(setup_out),
-    .unit_busy_i(setup_busy),
-    .valid_o(setup_valid), .ready_i(setup_ready), .beat_o(setup_beat),
-    .state_o(setup_state), .busy_o(setup_gate_busy), .active_o(setup_gate_active)
+    .clk_i       (setup_clk),
+    .rst_ni,
+    .valid_i     (cull_valid),
+    .ready_o     (cull_ready),
+    .beat_i      (cull_beat),
+    .unit_valid_o(setup_in_valid),
+    .unit_ready_i(setup_in_ready),
+    .unit_prim_o (setup_in),
+    .unit_valid_i(setup_out_valid),
+    .unit_ready_o(setup_out_ready),
+    .unit_prim_i (setup_out),
+    .unit_busy_i (setup_busy),
+    .valid_o     (setup_valid),
+    .ready_i     (setup_ready),
+    .beat_o      (setup_beat),
+    .state_o     (setup_state),
+    .busy_o      (setup_gate_busy),
+    .active_o    (setup_gate_active)
   );
 
   rs_setup u_setup (
-    .clk_i(setup_clk), .rst_ni, .cfg_i(cfg_q), .attr_en_i(setup_state.attr_en),
-    .valid_i(setup_in_valid), .ready_o(setup_in_ready), .tri_i(setup_in),
-    .valid_o(setup_out_valid), .ready_i(setup_out_ready), .tri_o(setup_out),
-    .drop_o (ev_setup_drop_o), .busy_o(setup_busy), .active_o(setup_active)
+    .clk_i    (setup_clk),
+    .rst_ni,
+    .cfg_i    (cfg_q),
+    .attr_en_i(setup_state.attr_en),
+    .valid_i  (setup_in_valid),
+    .ready_o  (setup_in_ready),
+    .tri_i    (setup_in),
+    .valid_o  (setup_out_valid),
+    .ready_i  (setup_out_ready),
+    .tri_o    (setup_out),
+    .drop_o   (ev_setup_drop_o),
+    .busy_o   (setup_busy),
+    .active_o (setup_active)
   );
 
   // ---------------------------------------------------------------------------
   // Rasterization: spans, interpolation
   // ---------------------------------------------------------------------------
   rs_span u_span (
-    .clk_i, .rst_ni,
-    .valid_i(setup_valid), .ready_o(setup_ready), .beat_i(setup_beat),
-    .valid_o(span_valid), .ready_i(span_ready), .beat_o(span_beat),
-    .row_o  (ev_span_row_o), .busy_o(span_busy)
+    .clk_i,
+    .rst_ni,
+    .valid_i(setup_valid),
+    .ready_o(setup_ready),
+    .beat_i (setup_beat),
+    .valid_o(span_valid),
+    .ready_i(span_ready),
+    .beat_o (span_beat),
+    .row_o  (ev_span_row_o),
+    .busy_o (span_busy)
   );
 
   rs_fifo #(
     .data_t(span_beat_t),
     .DEPTH (SpanFifoDepth)
   ) u_span_fifo (
-    .clk_i, .rst_ni,
-    .valid_i(span_valid), .ready_o(span_ready), .data_i(span_beat),
-    .valid_o(fifo_valid), .ready_i(fifo_ready), .data_o(fifo_beat),
+    .clk_i,
+    .rst_ni,
+    .valid_i(span_valid),
+    .ready_o(span_ready),
+    .data_i (span_beat),
+    .valid_o(fifo_valid),
+    .ready_i(fifo_ready),
+    .data_o (fifo_beat),
     .empty_o(fifo_empty)
   );
 
   rs_interp u_interp (
-    .clk_i, .rst_ni,
-    .valid_i(fifo_valid), .ready_o(fifo_ready), .beat_i(fifo_beat),
-    .valid_o(interp_valid), .ready_i(interp_ready), .beat_o(interp_beat),
+    .clk_i,
+    .rst_ni,
+    .valid_i(fifo_valid),
+    .ready_o(fifo_ready),
+    .beat_i (fifo_beat),
+    .valid_o(interp_valid),
+    .ready_i(interp_ready),
+    .beat_o (interp_beat),
     .busy_o (interp_busy)
   );
 
   rs_texture u_texture (
-    .clk_i, .rst_ni,
-    .desc_wr_en_i(tex_desc_wr_en_i), .desc_wr_idx_i(tex_desc_wr_idx_i), .desc_wr_i(tex_desc_wr_i),
-    .mem_wr_en_i (tex_mem_wr_en_i), .mem_wr_addr_i(tex_mem_wr_addr_i), .mem_wr_data_i(tex_mem_wr_data_i),
-    .valid_i(interp_valid), .ready_o(interp_ready), .beat_i(interp_beat),
-    .valid_o(tex_valid), .ready_i(tex_ready), .beat_o(tex_beat),
-    .busy_o (tex_busy), .texels_o(tex_texels_o), .stalls_o(tex_stalls_o)
+    .clk_i,
+    .rst_ni,
+    .desc_wr_en_i (tex_desc_wr_en_i),
+    .desc_wr_idx_i(tex_desc_wr_idx_i),
+    .desc_wr_i    (tex_desc_wr_i),
+    .mem_wr_en_i  (tex_mem_wr_en_i),
+    .mem_wr_addr_i(tex_mem_wr_addr_i),
+    .mem_wr_data_i(tex_mem_wr_data_i),
+    .valid_i      (interp_valid),
+    .ready_o      (interp_ready),
+    .beat_i       (interp_beat),
+    .valid_o      (tex_valid),
+    .ready_i      (tex_ready),
+    .beat_o       (tex_beat),
+    .busy_o       (tex_busy),
+    .texels_o     (tex_texels_o),
+    .stalls_o     (tex_stalls_o)
   );
 
   rs_shading u_shading (
-    .clk_i, .rst_ni,
-    .valid_i(tex_valid), .ready_o(tex_ready), .beat_i(tex_beat),
-    .valid_o(frag_valid), .ready_i(frag_ready), .beat_o(frag_beat),
+    .clk_i,
+    .rst_ni,
+    .valid_i(tex_valid),
+    .ready_o(tex_ready),
+    .beat_i (tex_beat),
+    .valid_o(frag_valid),
+    .ready_i(frag_ready),
+    .beat_o (frag_beat),
     .busy_o (shade_busy)
   );
 
@@ -315,37 +433,72 @@ module rs_core
   logic                       depth_pass;
 
   rs_depth u_depth (
-    .clk_i, .rst_ni,
-    .valid_i(frag_valid), .ready_o(frag_ready), .beat_i(frag_beat),
-    .valid_o(pass_valid), .ready_i(pass_ready), .beat_o(pass_beat),
-    .rd_en_o(z_rd_en), .rd_addr_o(z_rd_addr), .rd_data_i(z_rd_data),
-    .wr_en_o(z_wr_en), .wr_addr_o(z_wr_addr), .wr_data_o(z_wr_data),
-    .rd_flags_i(z_rd_flags), .wr_flags_o(z_wr_flags), .clear_depth_i(clr_depth),
-    .flush_i(clear_busy), .pass_o(depth_pass), .fail_o(ev_depth_fail_o),
-    .busy_o (depth_busy)
+    .clk_i,
+    .rst_ni,
+    .valid_i      (frag_valid),
+    .ready_o      (frag_ready),
+    .beat_i       (frag_beat),
+    .valid_o      (pass_valid),
+    .ready_i      (pass_ready),
+    .beat_o       (pass_beat),
+    .rd_en_o      (z_rd_en),
+    .rd_addr_o    (z_rd_addr),
+    .rd_data_i    (z_rd_data),
+    .wr_en_o      (z_wr_en),
+    .wr_addr_o    (z_wr_addr),
+    .wr_data_o    (z_wr_data),
+    .rd_flags_i   (z_rd_flags),
+    .wr_flags_o   (z_wr_flags),
+    .clear_depth_i(clr_depth),
+    .flush_i      (clear_busy),
+    .pass_o       (depth_pass),
+    .fail_o       (ev_depth_fail_o),
+    .busy_o       (depth_busy)
   );
 
   rs_rop u_rop (
-    .clk_i, .rst_ni,
-    .valid_i(pass_valid), .ready_o(pass_ready), .beat_i(pass_beat),
-    .valid_o(color_valid), .ready_i(color_ready), .beat_o(color_beat),
-    .rd_en_o(rop_rd_en), .rd_addr_o(rop_rd_addr), .rd_data_i(c_rd_data), .rd_flags_i(c_rd_flags),
-    .clear_color_i(clr_color), .interlocks_o(rop_interlocks_o),
-    .busy_o (rop_busy)
+    .clk_i,
+    .rst_ni,
+    .valid_i      (pass_valid),
+    .ready_o      (pass_ready),
+    .beat_i       (pass_beat),
+    .valid_o      (color_valid),
+    .ready_i      (color_ready),
+    .beat_o       (color_beat),
+    .rd_en_o      (rop_rd_en),
+    .rd_addr_o    (rop_rd_addr),
+    .rd_data_i    (c_rd_data),
+    .rd_flags_i   (c_rd_flags),
+    .clear_color_i(clr_color),
+    .interlocks_o (rop_interlocks_o),
+    .busy_o       (rop_busy)
   );
 
   rs_color_write u_color_write (
-    .clk_i, .rst_ni, .stall_i(wr_stall_q),
-    .valid_i(color_valid), .ready_o(color_ready), .beat_i(color_beat),
-    .wr_en_o(c_wr_en), .wr_addr_o(c_wr_addr), .wr_data_o(c_wr_data), .wr_mask_o(c_wr_mask),
+    .clk_i,
+    .rst_ni,
+    .stall_i   (wr_stall_q),
+    .valid_i   (color_valid),
+    .ready_o   (color_ready),
+    .beat_i    (color_beat),
+    .wr_en_o   (c_wr_en),
+    .wr_addr_o (c_wr_addr),
+    .wr_data_o (c_wr_data),
+    .wr_mask_o (c_wr_mask),
     .wr_flags_o(c_wr_flags)
   );
 
   rs_clear u_clear (
-    .clk_i, .rst_ni, .cfg_i(cfg_q),
-    .valid_i(clear_valid_i), .ready_o(clr_done),
-    .wr_en_o(clr_wr_en), .wr_addr_o(clr_addr), .color_o(clr_color), .depth_o(clr_depth),
-    .busy_o (clear_busy)
+    .clk_i,
+    .rst_ni,
+    .cfg_i    (cfg_q),
+    .valid_i  (clear_valid_i),
+    .ready_o  (clr_done),
+    .wr_en_o  (clr_wr_en),
+    .wr_addr_o(clr_addr),
+    .color_o  (clr_color),
+    .depth_o  (clr_depth),
+    .busy_o   (clear_busy)
   );
   assign clear_ready_o = clr_done;
 
@@ -425,8 +578,9 @@ module rs_core
   end
   assign rb_depth_o = z_rd_flags[rb_bit_q] ? z_rd_data : clr_depth;
 
-  assign idle_o = !(input_valid || clip_in_valid || clip_busy || vp_gate_busy || vp_busy || cull_busy || setup_gate_busy
-                    || setup_busy || span_busy || !fifo_empty || interp_busy || tex_busy || shade_busy || depth_busy || rop_busy
+  assign idle_o = !(input_valid || clip_in_valid || clip_busy || vp_gate_busy || vp_busy
+                    || cull_busy || setup_gate_busy || setup_busy || span_busy || !fifo_empty
+                    || interp_busy || tex_busy || shade_busy || depth_busy || rop_busy
                     || clear_busy);
 
   // ---------------------------------------------------------------------------
@@ -444,13 +598,15 @@ module rs_core
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.
   /* verilator tracing_off */
   logic unused_core;
-  assign unused_core = ^{depth_pass, vp_state.draw_id, vp_state.cull_mode, vp_state.depth_test, vp_state.depth_func,
-                         vp_state.depth_write, vp_state.color_write, vp_state.attr_en, vp_state.tex_combine,
-                         vp_state.tex.log2_w, vp_state.tex.log2_h, vp_state.tex.lod_bias, vp_state.tex.lod_min,
-                         vp_state.tex.lod_max, vp_state.sampler, setup_state.draw_id, setup_state.cull_mode,
-                         setup_state.depth_test, setup_state.depth_func, setup_state.depth_write,
-                         setup_state.color_write, setup_state.tex_combine, setup_state.tex, setup_state.sampler,
-                         vp_state.blend, setup_state.blend, vp_state.shade, setup_state.shade};
+  assign unused_core = ^{depth_pass, vp_state.draw_id, vp_state.cull_mode, vp_state.depth_test,
+                         vp_state.depth_func, vp_state.depth_write, vp_state.color_write,
+                         vp_state.attr_en, vp_state.tex_combine, vp_state.tex.log2_w,
+                         vp_state.tex.log2_h, vp_state.tex.lod_bias, vp_state.tex.lod_min,
+                         vp_state.tex.lod_max, vp_state.sampler, setup_state.draw_id,
+                         setup_state.cull_mode, setup_state.depth_test, setup_state.depth_func,
+                         setup_state.depth_write, setup_state.color_write, setup_state.tex_combine,
+                         setup_state.tex, setup_state.sampler, vp_state.blend, setup_state.blend,
+                         vp_state.shade, setup_state.shade};
   /* verilator tracing_on */
 
   // ---------------------------------------------------------------------------
@@ -462,7 +618,11 @@ module rs_core
   rs_stream_check #(
     .data_t(logic)
   ) u_check_clear (
-    .clk_i, .rst_ni, .valid_i(clear_valid_i), .ready_i(clear_ready_o), .data_i(1'b0),
+    .clk_i,
+    .rst_ni,
+    .valid_i (clear_valid_i),
+    .ready_i (clear_ready_o),
+    .data_i  (1'b0),
     .src_en_i(1'b1)
   );
 
@@ -471,7 +631,11 @@ module rs_core
   rs_stream_check #(
     .data_t(clip_beat_t)
   ) u_check_clip_in (
-    .clk_i, .rst_ni, .valid_i(clip_in_valid), .ready_i(clip_in_ready), .data_i(clip_in_beat),
+    .clk_i,
+    .rst_ni,
+    .valid_i (clip_in_valid),
+    .ready_i (clip_in_ready),
+    .data_i  (clip_in_beat),
     .src_en_i(clip_en)  // u_in_reg's register
   );
 
@@ -480,25 +644,41 @@ module rs_core
   rs_stream_check #(
     .data_t(clip_tri_t)
   ) u_check_vp_in (
-    .clk_i, .rst_ni, .valid_i(vp_in_valid), .ready_i(vp_in_ready), .data_i(vp_in),
+    .clk_i,
+    .rst_ni,
+    .valid_i (vp_in_valid),
+    .ready_i (vp_in_ready),
+    .data_i  (vp_in),
     .src_en_i(clip_en)  // rs_clipper's output register
   );
   rs_stream_check #(
     .data_t(screen_tri_t)
   ) u_check_vp_out (
-    .clk_i, .rst_ni, .valid_i(vp_out_valid), .ready_i(vp_out_ready), .data_i(vp_out),
+    .clk_i,
+    .rst_ni,
+    .valid_i (vp_out_valid),
+    .ready_i (vp_out_ready),
+    .data_i  (vp_out),
     .src_en_i(vp_en)  // rs_viewport's output register
   );
   rs_stream_check #(
     .data_t(cull_tri_t)
   ) u_check_setup_in (
-    .clk_i, .rst_ni, .valid_i(setup_in_valid), .ready_i(setup_in_ready), .data_i(setup_in),
+    .clk_i,
+    .rst_ni,
+    .valid_i (setup_in_valid),
+    .ready_i (setup_in_ready),
+    .data_i  (setup_in),
     .src_en_i(cull_en)  // rs_cull's output register
   );
   rs_stream_check #(
     .data_t(setup_tri_t)
   ) u_check_setup_out (
-    .clk_i, .rst_ni, .valid_i(setup_out_valid), .ready_i(setup_out_ready), .data_i(setup_out),
+    .clk_i,
+    .rst_ni,
+    .valid_i (setup_out_valid),
+    .ready_i (setup_out_ready),
+    .data_i  (setup_out),
     .src_en_i(setup_en)  // rs_setup's output register
   );
 
@@ -509,7 +689,8 @@ module rs_core
   // A clear and drawing never overlap: the harness clears only while idle.
   // (The flag memories' write ports are the clear's or the fragments'; a
   // depth read during a clear would see half-cleared tiles.)
-  assert property (@(posedge clk_i) disable iff (!rst_ni) !(clr_wr_en && (z_wr_en || c_wr_en || z_rd_en || rop_rd_en)))
+  assert property (@(posedge clk_i) disable iff (!rst_ni)
+                   !(clr_wr_en && (z_wr_en || c_wr_en || z_rd_en || rop_rd_en)))
     else $error("rs_core: clear overlaps a fragment read or write");
 
 endmodule

@@ -23,7 +23,8 @@ module rs_cull
   input  logic         ready_i,
   output cull_beat_t   beat_o,
   output logic         drop_zero_o,  // a zero-area triangle was dropped
-  output logic         drop_back_o,  // a face was dropped by the cull mode (back, or front under CullFront)
+  // A face was dropped by the cull mode (back, or front under CullFront).
+  output logic         drop_back_o,
   output logic         busy_o,
   output logic         active_o      // a beat is taken in or out at the next edge
 );

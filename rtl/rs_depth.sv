@@ -45,14 +45,16 @@ module rs_depth
   input  logic [CLEAR_WORD_BITS-1:0] rd_flags_i,
   output logic [CLEAR_WORD_BITS-1:0] wr_flags_o,
   input  logic [DEPTH_BITS-1:0]      clear_depth_i,  // what a pixel whose flag is 0 holds
-  input  logic                       flush_i,    // the buffer was written elsewhere (clear): forget the last write
+  // The buffer was written elsewhere (clear): forget the last write.
+  input  logic                       flush_i,
   output logic                       pass_o,     // a fragment passed this clock
   output logic                       fail_o,     // a fragment failed this clock
   output logic                       busy_o
 );
 
   if (ATTR_GROUP[ATTR_Z] != AttrDepth || ATTR_OUT_BITS[ATTR_Z] != DEPTH_BITS) begin : g_bad_z
-    $fatal(1, "rs_depth: attribute ATTR_Z must be AttrDepth with DEPTH_BITS (%0d) output bits", DEPTH_BITS);
+    $fatal(1, "rs_depth: attribute ATTR_Z must be AttrDepth with DEPTH_BITS (%0d) output bits",
+           DEPTH_BITS);
   end
 
   logic                    b_valid_q, b_valid_d;
@@ -79,7 +81,9 @@ module rs_depth
   assign b_addr  = {b_frag.y, b_frag.x};
   assign b_z     = DEPTH_BITS'(b_frag.attr[ATTR_Z]);
   assign written = rd_flags_i[tile_bit(b_addr)];
-  assign stored  = fw_valid_q && fw_addr_q == b_addr ? fw_data_q : written ? rd_data_i : clear_depth_i;
+  assign stored  = fw_valid_q && fw_addr_q == b_addr ? fw_data_q
+                 : written                           ? rd_data_i
+                 :                                     clear_depth_i;
   always_comb begin
     unique case (state_q.depth_func)
       DepthNever:    cmp = 1'b0;
@@ -148,8 +152,8 @@ module rs_depth
   assign fail_o  = b_done && b_prim && !pass;
   assign busy_o  = b_valid_q;
 
-  // The token's fields that are other units', and what the test does not read of a fragment. A lint sink, not traced: with
-  // neither reader nor trace the simulator drops it.
+  // The token's fields that are other units', and what the test does not read of a fragment.
+  // A lint sink, not traced: with neither reader nor trace the simulator drops it.
   /* verilator tracing_off */
   logic unused_state;
   assign unused_state = ^{state_q, frag_i, b_frag.tri_id};

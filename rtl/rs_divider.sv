@@ -39,7 +39,8 @@ module rs_divider #(
 
   // The quotient is computed over QuoP >= QUO_W bits, a whole number of clocks;
   // its bits above QUO_W are zero unless ovf_o.
-  localparam int unsigned Clocks = STEPS > 0 ? (QUO_W + STEPS - 1) / STEPS : 1;  // (STEPS 0: refused below)
+  // (STEPS 0: refused below.)
+  localparam int unsigned Clocks = STEPS > 0 ? (QUO_W + STEPS - 1) / STEPS : 1;
   localparam int unsigned QuoP   = Clocks * STEPS;
   localparam int unsigned CntW   = $clog2(Clocks + 1);
 
@@ -48,12 +49,12 @@ module rs_divider #(
   // above QUO_W with the divisor widened to NUM_W bits (a wider divisor
   // would lose its top bits there). STEPS need not divide QUO_W.
   if (STEPS < 1 || QUO_W < 1 || DEN_W < 1) begin : g_bad_zero_width
-    $fatal(1, "rs_divider: STEPS (%0d), QUO_W (%0d) and DEN_W (%0d) must each be at least 1", STEPS, QUO_W,
-           DEN_W);
+    $fatal(1, "rs_divider: STEPS (%0d), QUO_W (%0d) and DEN_W (%0d) must each be at least 1",
+           STEPS, QUO_W, DEN_W);
   end
   if (QuoP > NUM_W) begin : g_bad_quo_w
-    $fatal(1, "rs_divider: QUO_W %0d in steps of %0d pads the quotient to %0d bits, more than NUM_W %0d", QUO_W,
-           STEPS, QuoP, NUM_W);
+    $fatal(1, "rs_divider: QUO_W %0d in steps of %0d pads the quotient to %0d bits, ",
+           QUO_W, STEPS, QuoP, "more than NUM_W %0d", NUM_W);
   end
   if (DEN_W > NUM_W) begin : g_bad_den_w
     $fatal(1, "rs_divider: DEN_W %0d is wider than NUM_W %0d", DEN_W, NUM_W);

@@ -22,6 +22,7 @@ package rs_draw_pkg;
   endfunction
 
   // verilator lint_off UNUSEDPARAM
-  localparam draw_state_t DRAW_STATE_RESET = draw_state_reset();  // not every top has a unit that reads it
+  // Not every top has a unit that reads it.
+  localparam draw_state_t DRAW_STATE_RESET = draw_state_reset();
   // verilator lint_on UNUSEDPARAM
 endpackage

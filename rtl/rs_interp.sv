@@ -38,7 +38,8 @@ module rs_interp
   typedef logic signed [ATTR_BITS-1:0] attr_t;
 
   if (TEX_ROW_U < 0 || TEX_ROW_V < 0 || TEX_ROW_Q < 0) begin : g_no_tex_rows
-    $fatal(1, "rs_interp: the attribute table has no rows U, V and RHW (TEX_ROW_U, _V, _Q) for rs_texture");
+    $fatal(1, "rs_interp: the attribute table has no rows U, V and RHW (TEX_ROW_U, _V, _Q) ",
+           "for rs_texture");
   end
 
   // A rounded value plus its rounding half fits ATTR_BITS + 1 bits; the clamp bound 2^bits - 1 too.
@@ -63,7 +64,7 @@ module rs_interp
   attr_t                  val_d  [NUM_ATTRS];
   attr_t                  grad_q [NUM_ATTRS];
   attr_t                  grad_d [NUM_ATTRS];
-  attr_t                  tex_b_q [TEX_PLANES];  // the span's tex_b: y gradients of rs_texture's planes
+  attr_t                  tex_b_q [TEX_PLANES];  // the span's tex_b: rs_texture's y gradients
   attr_t                  tex_b_d [TEX_PLANES];
 
   logic last, take_out;
@@ -140,7 +141,8 @@ module rs_interp
   function automatic logic [FRAG_ATTR_BITS-1:0] to_unorm(attr_t v, int unsigned bits);
     logic signed [ATTR_BITS:0] r;  // one bit more: the rounding add cannot overflow
     logic signed [ATTR_BITS:0] max_v;
-    r     = ((ATTR_BITS+1)'(v) + (ATTR_BITS+1)'(64'sd1 <<< (ATTR_FRAC_BITS - 1))) >>> ATTR_FRAC_BITS;
+    r     = ((ATTR_BITS+1)'(v) + (ATTR_BITS+1)'(64'sd1 <<< (ATTR_FRAC_BITS - 1)))
+            >>> ATTR_FRAC_BITS;
     max_v = ((ATTR_BITS+1)'(1) <<< bits) - 1;
     if (r < 0) r = '0;
     if (r > max_v) r = max_v;

@@ -55,7 +55,7 @@ module rs_qdiv
   parameter int unsigned RECIP_BITS = QUO_W + 2,  // the reciprocal's bits, >= QUO_W + 2
   parameter int unsigned TABLE_BITS = recip_default_table_bits(RECIP_BITS),
   parameter type         user_t     = logic,     // carried beside the pair, unchanged
-  parameter int unsigned NUMS       = 1          // dividends sharing the divisor (and its reciprocal)
+  parameter int unsigned NUMS       = 1          // dividends sharing the divisor and its reciprocal
 ) (
   input  logic                    clk_i,
   input  logic                    rst_ni,
@@ -129,13 +129,13 @@ module rs_qdiv
     .valid_i,
     .ready_o,
     .den_i,
-    .user_i (ops_in),
-    .valid_o(rcp_valid),
-    .ready_i(rcp_ready),
-    .recip_o(rcp_r),
-    .shift_o(rcp_shift),
-    .user_o (rcp_ops),
-    .busy_o (rcp_busy),
+    .user_i  (ops_in),
+    .valid_o (rcp_valid),
+    .ready_i (rcp_ready),
+    .recip_o (rcp_r),
+    .shift_o (rcp_shift),
+    .user_o  (rcp_ops),
+    .busy_o  (rcp_busy),
     .active_o(rcp_active)
   );
 
@@ -150,8 +150,15 @@ module rs_qdiv
   rs_pipe_ctrl #(
     .STAGES(Stages)
   ) u_ctrl (
-    .clk_i, .rst_ni, .valid_i(rcp_valid), .ready_o(rcp_ready), .valid_o, .ready_i,
-    .load_o(load), .busy_o(ctrl_busy), .active_o(ctrl_active)
+    .clk_i,
+    .rst_ni,
+    .valid_i (rcp_valid),
+    .ready_o (rcp_ready),
+    .valid_o,
+    .ready_i,
+    .load_o  (load),
+    .busy_o  (ctrl_busy),
+    .active_o(ctrl_active)
   );
 
   assign busy_o   = rcp_busy || ctrl_busy;

@@ -131,8 +131,15 @@ module rs_recip
   rs_pipe_ctrl #(
     .STAGES(Stages)
   ) u_ctrl (
-    .clk_i, .rst_ni, .valid_i, .ready_o, .valid_o, .ready_i,
-    .load_o(load), .busy_o, .active_o
+    .clk_i,
+    .rst_ni,
+    .valid_i,
+    .ready_o,
+    .valid_o,
+    .ready_i,
+    .load_o(load),
+    .busy_o,
+    .active_o
   );
 
   // ---------------------------------------------------------------------------

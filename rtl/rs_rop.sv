@@ -55,8 +55,10 @@ module rs_rop
   output logic [FB_ADDR_BITS-1:0]                   rd_addr_o,
   input  logic [4*COLOR_BITS-1:0]                   rd_data_i,
   input  logic [COLOR_CHANNELS*CLEAR_WORD_BITS-1:0] rd_flags_i,
-  input  logic [4*COLOR_BITS-1:0]                   clear_color_i,  // what a channel whose flag is 0 holds
-  output logic [ROP_COUNT_BITS-1:0]                 interlocks_o,   // clocks a fragment waited on its pixel, since reset
+  // What a channel whose flag is 0 holds.
+  input  logic [4*COLOR_BITS-1:0]                   clear_color_i,
+  // Clocks a fragment waited on its pixel, since reset.
+  output logic [ROP_COUNT_BITS-1:0]                 interlocks_o,
   output logic                                      busy_o
 );
 
@@ -66,7 +68,8 @@ module rs_rop
     $fatal(1, "rs_rop: the colour rows must have COLOR_BITS output bits, four channels");
   end
   if (ROP_SLOTS < 3) begin : g_bad_slots
-    $fatal(1, "rs_rop: ROP_SLOTS (%0d) must hold the 3 fragments between a read and a write", ROP_SLOTS);
+    $fatal(1, "rs_rop: ROP_SLOTS (%0d) must hold the 3 fragments between a read and a write",
+           ROP_SLOTS);
   end
 
   localparam int unsigned ColorRow [4] = '{ATTR_R, ATTR_G, ATTR_B, ATTR_A};
@@ -117,8 +120,8 @@ module rs_rop
     automatic logic [CLEAR_PIX_BITS-1:0] bit_i = tile_bit({d_frag_q.y, d_frag_q.x});
     automatic logic [COLOR_BITS-1:0] d [4];
     for (int unsigned c = 0; c < 4; c++) begin
-      d[c] = rd_flags_i[c*CLEAR_WORD_BITS + int'(bit_i)] ? rd_data_i[c*COLOR_BITS +: COLOR_BITS]
-                                                         : clear_color_i[c*COLOR_BITS +: COLOR_BITS];
+      d[c] = rd_flags_i[c*CLEAR_WORD_BITS + int'(bit_i)]
+             ? rd_data_i[c*COLOR_BITS +: COLOR_BITS] : clear_color_i[c*COLOR_BITS +: COLOR_BITS];
     end
     d_dst = '{a: d[3], b: d[2], g: d[1], r: d[0]};
     d_src = '{a: COLOR_BITS'(d_frag_q.attr[ATTR_A]), b: COLOR_BITS'(d_frag_q.attr[ATTR_B]),
@@ -158,16 +161,27 @@ module rs_rop
   // rs_blend's clock runs only while it holds a fragment or D offers one (rs_clock_gate).
   logic bl_clk;
   rs_clock_gate u_blend_cg (
-    .clk_i, .rst_ni, .en_i(d_valid_q || bl_busy), .clk_o(bl_clk)
+    .clk_i,
+    .rst_ni,
+    .en_i (d_valid_q || bl_busy),
+    .clk_o(bl_clk)
   );
 
   rs_blend #(
     .user_t(frag_t)
   ) u_blend (
-    .clk_i(bl_clk), .rst_ni,
+    .clk_i  (bl_clk),
+    .rst_ni,
     .state_i(blend_q),
-    .valid_i(d_valid_q), .ready_o(bl_ready), .src_i(d_src), .dst_i(d_dst), .user_i(d_frag_q),
-    .valid_o(bl_valid), .ready_i(ready_i), .color_o(bl_color), .user_o(bl_frag),
+    .valid_i(d_valid_q),
+    .ready_o(bl_ready),
+    .src_i  (d_src),
+    .dst_i  (d_dst),
+    .user_i (d_frag_q),
+    .valid_o(bl_valid),
+    .ready_i(ready_i),
+    .color_o(bl_color),
+    .user_o (bl_frag),
     .busy_o (bl_busy)
   );
 
@@ -202,7 +216,8 @@ module rs_rop
   /* verilator tracing_on */
 
   // The table never overflows: at most 3 fragments between a read and a write.
-  assert property (@(posedge clk_i) disable iff (!rst_ni) !(push && live_q[tail_q] && !(pop && head_q == tail_q)))
+  assert property (@(posedge clk_i) disable iff (!rst_ni)
+                   !(push && live_q[tail_q] && !(pop && head_q == tail_q)))
     else $error("rs_rop: the in-flight table overflows");
 
 endmodule

@@ -45,7 +45,8 @@ module rs_setup
   input  logic       clk_i,
   input  logic       rst_ni,
   input  cfg_t       cfg_i,
-  input  logic [NUM_ATTRS-1:0] attr_en_i,  // the rows the draw uses: the others get no plane work and leave as 0
+  // The rows the draw uses: the others get no plane work and leave as 0.
+  input  logic [NUM_ATTRS-1:0] attr_en_i,
   input  logic       valid_i,
   output logic       ready_o,
   input  cull_tri_t  tri_i,
@@ -60,11 +61,12 @@ module rs_setup
   // The latencies of the two paths: rs_qdiv at the edge widths, and the planes'
   // operand stage, rs_recip and two stages; the planes get the difference as pad stages.
   localparam int unsigned EdgeRecipBits = SETUP_EDGE_QUO_BITS + 2;
-  localparam int unsigned EdgeLatency   = 1 + recip_latency(EdgeRecipBits,
-                                                            recip_default_table_bits(EdgeRecipBits)) + 3;
-  localparam int unsigned PlaneLatency  = 1 + recip_latency(AREA_RECIP_BITS,
-                                                            recip_default_table_bits(AREA_RECIP_BITS)) + 2;
-  localparam int unsigned PadStages     = EdgeLatency > PlaneLatency ? EdgeLatency - PlaneLatency : 0;
+  localparam int unsigned EdgeLatency   =
+      1 + recip_latency(EdgeRecipBits, recip_default_table_bits(EdgeRecipBits)) + 3;
+  localparam int unsigned PlaneLatency  =
+      1 + recip_latency(AREA_RECIP_BITS, recip_default_table_bits(AREA_RECIP_BITS)) + 2;
+  localparam int unsigned PadStages     =
+      EdgeLatency > PlaneLatency ? EdgeLatency - PlaneLatency : 0;
 
   typedef logic signed [SCREEN_BITS:0] box_t;
 
@@ -75,7 +77,7 @@ module rs_setup
     logic [FB_DIM_BITS-1:0] x1;
     logic [FB_DIM_BITS-1:0] y0;
     logic [FB_DIM_BITS-1:0] y1;
-    logic                   empty;  // no pixel centre in the viewport: dropped, as a mark in the output
+    logic                   empty;  // no pixel centre in the viewport: dropped, as a mark
   } side_t;
 
   // ---------------------------------------------------------------------------
@@ -137,8 +139,10 @@ module rs_setup
   // ---------------------------------------------------------------------------
   // Edges and planes side by side: fork
   // ---------------------------------------------------------------------------
-  logic                   edges_valid_i, edges_ready_o, edges_valid_o, edges_ready_i, edges_busy, edges_active;
-  logic                   planes_valid_i, planes_ready_o, planes_valid_o, planes_ready_i, planes_busy, planes_active;
+  logic                   edges_valid_i, edges_ready_o, edges_valid_o, edges_ready_i,
+                          edges_busy, edges_active;
+  logic                   planes_valid_i, planes_ready_o, planes_valid_o, planes_ready_i,
+                          planes_busy, planes_active;
   edge_t [2:0]            edges;
   plane_t [NUM_ATTRS-1:0] planes;
 
@@ -211,7 +215,7 @@ module rs_setup
   logic       out_adv, out_load, both, take, keep, drop;
   setup_tri_t out_q, spill_q, joined;
   assign out_adv        = !(spill_valid_q || spill_drop_q);
-  assign out_load       = !out_valid_q || ready_i;  // the head is empty, a drop, or taken at the edge
+  assign out_load       = !out_valid_q || ready_i;  // the head empty, a drop, or taken at the edge
   assign both           = edges_valid_o && planes_valid_o;
   assign edges_ready_i  = out_adv && planes_valid_o;
   assign planes_ready_i = out_adv && edges_valid_o;
@@ -255,8 +259,8 @@ module rs_setup
   assign ready_o = in_adv;
   assign valid_o = out_valid_q;
   assign tri_o   = out_q;
-  assign busy_o  = in_valid_q || edges_busy || planes_busy || out_valid_q || out_drop_q || spill_valid_q
-                || spill_drop_q;
+  assign busy_o  = in_valid_q || edges_busy || planes_busy || out_valid_q || out_drop_q
+                || spill_valid_q || spill_drop_q;
   // Nothing changes at the edge without: the input register taking or emptying, a
   // beat moving in the edges or the planes (a triangle kept or dropped at the join
   // is one leaving both), the head of the output leaving (a drop always does;
@@ -267,7 +271,8 @@ module rs_setup
   assign active_o = in_adv && (valid_i || in_valid_q) || edges_active || planes_active
                  || out_valid_q && ready_i || out_drop_q;
 
-  // A kept box lies in the viewport: x1, y1 fit FB_DIM_BITS (x0, y0 are read whole by the submodules).
+  // A kept box lies in the viewport: x1, y1 fit FB_DIM_BITS (x0, y0 are read whole by the
+  // submodules).
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.
   /* verilator tracing_off */
   logic unused_box_hi;
@@ -281,7 +286,8 @@ module rs_setup
   // join would mean they drifted apart (no beat is lost, but throughput would be).
   always_ff @(posedge clk_i) begin
     if (rst_ni) begin
-      assert (edges_valid_o == planes_valid_o) else $error("rs_setup: edges and planes out of step");
+      assert (edges_valid_o == planes_valid_o)
+      else $error("rs_setup: edges and planes out of step");
     end
   end
 

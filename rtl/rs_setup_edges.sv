@@ -41,7 +41,8 @@ module rs_setup_edges
   input  logic                        rst_ni,
   input  logic                        valid_i,  // a triangle offered; holds until taken
   output logic                        ready_o,
-  input  screen_vtx_t [2:0]           v_i,      // snapped vertices, counter-clockwise on screen (area2 > 0)
+  // The snapped vertices, counter-clockwise on screen (area2 > 0).
+  input  screen_vtx_t [2:0]           v_i,
   input  logic signed [SCREEN_BITS:0] y0_i,     // first row of the box
   input  side_t                       side_i,
   output logic                        valid_o,  // its walkers offered; hold until taken
@@ -49,23 +50,23 @@ module rs_setup_edges
   output edge_t [2:0]                 edges_o,
   output side_t                       side_o,
   output logic                        busy_o,   // a triangle is in the pipeline
-  output logic                        active_o  // a triangle enters, moves on or leaves at the next edge
+  output logic                        active_o  // a triangle moves in, on or out at the next edge
 );
 
   // ---------------------------------------------------------------------------
   // What the widths must meet (derivations in rs_formats.def)
   // ---------------------------------------------------------------------------
   if (NUM_W < 2 * SCREEN_DELTA_BITS + 3 || NUM_W > EDGE_BITS) begin : g_bad_num_w
-    $fatal(1, "rs_setup_edges: NUM_W %0d is not in 2 SCREEN_DELTA_BITS + 3 = %0d .. EDGE_BITS %0d", NUM_W,
-           2 * SCREEN_DELTA_BITS + 3, EDGE_BITS);
+    $fatal(1, "rs_setup_edges: NUM_W %0d is not in 2 SCREEN_DELTA_BITS + 3 = %0d .. EDGE_BITS %0d",
+           NUM_W, 2 * SCREEN_DELTA_BITS + 3, EDGE_BITS);
   end
   if (DEN_W < SCREEN_DELTA_BITS + SUBPIX_BITS || DEN_W > EDGE_COEF_BITS) begin : g_bad_den_w
-    $fatal(1, "rs_setup_edges: DEN_W %0d is not in SCREEN_DELTA_BITS + SUBPIX_BITS = %0d .. EDGE_COEF_BITS %0d",
-           DEN_W, SCREEN_DELTA_BITS + SUBPIX_BITS, EDGE_COEF_BITS);
+    $fatal(1, "rs_setup_edges: DEN_W %0d is not in SCREEN_DELTA_BITS + SUBPIX_BITS = %0d ",
+           DEN_W, SCREEN_DELTA_BITS + SUBPIX_BITS, ".. EDGE_COEF_BITS %0d", EDGE_COEF_BITS);
   end
   if (QUO_W + 1 > EDGE_BITS || QUO_W < NUM_W - SUBPIX_BITS) begin : g_bad_quo_w
-    $fatal(1, "rs_setup_edges: QUO_W %0d is not in NUM_W - SUBPIX_BITS = %0d .. EDGE_BITS - 1 = %0d", QUO_W,
-           NUM_W - SUBPIX_BITS, EDGE_BITS - 1);
+    $fatal(1, "rs_setup_edges: QUO_W %0d is not in NUM_W - SUBPIX_BITS = %0d ",
+           QUO_W, NUM_W - SUBPIX_BITS, ".. EDGE_BITS - 1 = %0d", EDGE_BITS - 1);
   end
 
   localparam int unsigned DivU0 = 0;  // the dividends of edge e's divider: U0 / |A|

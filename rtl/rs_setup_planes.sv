@@ -50,7 +50,7 @@ module rs_setup_planes
   parameter int unsigned NUM_W      = SETUP_GRAD_NUM_BITS,   // signed numA, numB
   parameter int unsigned PROD_W     = SETUP_GRAD_PROD_BITS,  // signed numA r + rounding
   parameter int unsigned KEEP_W     = SETUP_GRAD_KEEP_BITS,  // low bits of a, b kept for c
-  parameter int unsigned PAD_STAGES = 0                      // register stages after the value stage
+  parameter int unsigned PAD_STAGES = 0                      // stages after the value stage
 ) (
   input  logic                        clk_i,
   input  logic                        rst_ni,
@@ -60,12 +60,13 @@ module rs_setup_planes
   input  logic signed [AREA_BITS-1:0] area2_i,  // twice the signed area, > 0
   input  logic signed [SCREEN_BITS:0] x0_i,     // the box corner: pixel (x0, y0)
   input  logic signed [SCREEN_BITS:0] y0_i,
-  input  logic [NUM_ATTRS-1:0]        attr_en_i, // the rows the draw uses (static while a triangle is inside)
+  // The rows the draw uses (static while a triangle is inside).
+  input  logic [NUM_ATTRS-1:0]        attr_en_i,
   output logic                        valid_o,  // its planes offered; hold until taken
   input  logic                        ready_i,
   output plane_t [NUM_ATTRS-1:0]      plane_o,
   output logic                        busy_o,   // a triangle is in the pipeline
-  output logic                        active_o  // a triangle enters, moves on or leaves at the next edge
+  output logic                        active_o  // a triangle moves in, on or out at the next edge
 );
 
   localparam int unsigned RecipBits = AREA_RECIP_BITS;
@@ -81,16 +82,16 @@ module rs_setup_planes
   for (genvar k = 0; k < NUM_ATTRS; k++) begin : g_check_attr
     localparam int unsigned PlaneBits = VTX_ATTR_BITS + ATTR_FRAC_BITS - ATTR_VTX_FRAC[k];
     if (ATTR_VTX_FRAC[k] > ATTR_FRAC_BITS) begin : g_bad_vtx_frac
-      $fatal(1, "rs_setup: attribute row %0d: vtx_frac %0d is above ATTR_FRAC_BITS %0d", k, ATTR_VTX_FRAC[k],
-             ATTR_FRAC_BITS);
+      $fatal(1, "rs_setup: attribute row %0d: vtx_frac %0d is above ATTR_FRAC_BITS %0d", k,
+             ATTR_VTX_FRAC[k], ATTR_FRAC_BITS);
     end
     if (PlaneBits + 1 > ATTR_BITS) begin : g_bad_plane
-      $fatal(1, "rs_setup: attribute row %0d: a vertex value needs %0d plane bits, ATTR_BITS is %0d", k,
-             PlaneBits + 1, ATTR_BITS);
+      $fatal(1, "rs_setup: attribute row %0d: a vertex value needs %0d plane bits, ", k,
+             PlaneBits + 1, "ATTR_BITS is %0d", ATTR_BITS);
     end
     if (NUM_W < PlaneBits + SCREEN_DELTA_BITS + 2) begin : g_bad_num_w
-      $fatal(1, "rs_setup_planes: NUM_W %0d is below %0d, the numerator of attribute row %0d", NUM_W,
-             PlaneBits + SCREEN_DELTA_BITS + 2, k);
+      $fatal(1, "rs_setup_planes: NUM_W %0d is below %0d, the numerator of attribute row %0d",
+             NUM_W, PlaneBits + SCREEN_DELTA_BITS + 2, k);
     end
   end
   if (PROD_W < NUM_W + RecipBits + 1) begin : g_bad_prod_w
@@ -102,13 +103,13 @@ module rs_setup_planes
            ATTR_BITS + SUBPIX_BITS);
   end
   if (RecipBits < SUBPIX_BITS + 2) begin : g_bad_recip_bits
-    $fatal(1, "rs_setup_planes: AREA_RECIP_BITS %0d leaves no rounding bit below SUBPIX_BITS %0d", RecipBits,
-           SUBPIX_BITS);
+    $fatal(1, "rs_setup_planes: AREA_RECIP_BITS %0d leaves no rounding bit below SUBPIX_BITS %0d",
+           RecipBits, SUBPIX_BITS);
   end
   if (SETUP_RECIP_ERR_FRAC_BITS < 3) begin : g_bad_recip_err
     // 3/16 + 2^-SETUP_RECIP_ERR_FRAC_BITS must stay below 1/2 LSB for the 1 LSB promise.
-    $fatal(1, "rs_setup_planes: SETUP_RECIP_ERR_FRAC_BITS %0d: the reciprocal is too coarse for the 1 LSB bound",
-           SETUP_RECIP_ERR_FRAC_BITS);
+    $fatal(1, "rs_setup_planes: SETUP_RECIP_ERR_FRAC_BITS %0d: ", SETUP_RECIP_ERR_FRAC_BITS,
+           "the reciprocal is too coarse for the 1 LSB bound");
   end
 
   typedef logic signed [NUM_W-1:0]  num_t;
@@ -283,8 +284,8 @@ module rs_setup_planes
         p[k] = '0;
         if (attr_en_i[k]) begin
           // Signed, modulo 2^KEEP_W: the low bits of a dX + b dY + SUBPIX_HALF, exact.
-          automatic skeep_t s = skeep_t'(ga_q[k]) * skeep_t'(g_dx_q) + skeep_t'(gb_q[k]) * skeep_t'(g_dy_q)
-                                + skeep_t'(SUBPIX_HALF);
+          automatic skeep_t s = skeep_t'(ga_q[k]) * skeep_t'(g_dx_q)
+                                + skeep_t'(gb_q[k]) * skeep_t'(g_dy_q) + skeep_t'(SUBPIX_HALF);
           p[k].a = ATTR_BITS'(ga_q[k]);
           p[k].b = ATTR_BITS'(gb_q[k]);
           p[k].c = ga0_q[k] + ATTR_BITS'(keep_t'(s) >> SUBPIX_BITS);
@@ -358,9 +359,12 @@ module rs_setup_planes
   logic pad_active;
   always_comb begin
     pad_active = 1'b0;
-    for (int s = 0; s < PAD_STAGES; s++) pad_active = pad_active || pad_rdy[s] && (pad_valid[s] || pad_valid[s+1]);
+    for (int s = 0; s < PAD_STAGES; s++) begin
+      pad_active = pad_active || pad_rdy[s] && (pad_valid[s] || pad_valid[s+1]);
+    end
   end
-  assign active_o = op_adv && (valid_i || op_valid_q) || rcp_active || g_adv && (rcp_valid || g_valid_q)
-                    || c_adv && (g_valid_q || c_valid_q) || pad_active;
+  assign active_o = op_adv && (valid_i || op_valid_q) || rcp_active
+                    || g_adv && (rcp_valid || g_valid_q) || c_adv && (g_valid_q || c_valid_q)
+                    || pad_active;
 
 endmodule

@@ -127,37 +127,47 @@ module rs_shade
   if (SHADE_NORMAL_ONE != (1 << NORMAL_BITS) - 1 || SHADE_COMP_BITS != NORMAL_BITS + 1
       || SHADE_SQ_BITS != 2 * NORMAL_BITS + 2 || SHADE_SQ_FRAC_BITS != 2 * NORMAL_BITS
       || (1 << SHADE_K_BITS) <= NORMAL_BITS) begin : g_bad_vec_widths
-    $fatal(1, "rs_shade: SHADE_COMP_BITS %0d, SHADE_SQ_BITS %0d, SHADE_SQ_FRAC_BITS %0d or SHADE_K_BITS %0d do not fit NORMAL_BITS %0d",
-           SHADE_COMP_BITS, SHADE_SQ_BITS, SHADE_SQ_FRAC_BITS, SHADE_K_BITS, NORMAL_BITS);
+    $fatal(1, "rs_shade: SHADE_COMP_BITS %0d, SHADE_SQ_BITS %0d, SHADE_SQ_FRAC_BITS %0d ",
+           SHADE_COMP_BITS, SHADE_SQ_BITS, SHADE_SQ_FRAC_BITS,
+           "or SHADE_K_BITS %0d do not fit NORMAL_BITS %0d", SHADE_K_BITS, NORMAL_BITS);
   end
   if (SHADE_RSQ_ENTRIES != (3 << SHADE_RSQ_SEG_BITS) + 1
       || SHADE_SQ_FRAC_BITS < SHADE_RSQ_SEG_BITS + SHADE_RSQ_INTERP_BITS
       || SHADE_RSQ_BITS != SHADE_RSQ_FRAC_BITS + 1 || SHADE_RSQ_FRAC_BITS <= SHADE_VEC_FRAC_BITS
       || SHADE_SQ_BITS + SHADE_RSQ_BITS > 64) begin : g_bad_rsq
-    $fatal(1, "rs_shade: SHADE_RSQ (%0d entries, %0d segment bits, %0d weight bits, %0d fraction bits) does not fit m's %0d fraction bits",
-           SHADE_RSQ_ENTRIES, SHADE_RSQ_SEG_BITS, SHADE_RSQ_INTERP_BITS, SHADE_RSQ_FRAC_BITS, SHADE_SQ_FRAC_BITS);
+    $fatal(1, "rs_shade: SHADE_RSQ (%0d entries, %0d segment bits, %0d weight bits, ",
+           SHADE_RSQ_ENTRIES, SHADE_RSQ_SEG_BITS, SHADE_RSQ_INTERP_BITS,
+           "%0d fraction bits) does not fit m's %0d fraction bits", SHADE_RSQ_FRAC_BITS,
+           SHADE_SQ_FRAC_BITS);
   end
   if (SHADE_VEC_BITS < SHADE_VEC_FRAC_BITS + 2 || SHADE_DOT_FRAC_BITS != 2 * SHADE_VEC_FRAC_BITS
       || SHADE_DOT_BITS < SHADE_DOT_FRAC_BITS + 3 || SHADE_NH_BITS < SHADE_DOT_FRAC_BITS + 4
       || SHADE_HH_BITS < SHADE_DOT_FRAC_BITS + 4 || SHADE_LOG_IN_BITS < SHADE_HH_BITS
-      || SHADE_LOG_IN_BITS < SHADE_NH_BITS || (1 << SHADE_LOG_E_BITS) < SHADE_LOG_IN_BITS) begin : g_bad_dots
-    $fatal(1, "rs_shade: the dot product widths (%0d, %0d, %0d, %0d) do not hold Q1.%0d components' products",
-           SHADE_DOT_BITS, SHADE_NH_BITS, SHADE_HH_BITS, SHADE_LOG_IN_BITS, SHADE_VEC_FRAC_BITS);
+      || SHADE_LOG_IN_BITS < SHADE_NH_BITS || (1 << SHADE_LOG_E_BITS) < SHADE_LOG_IN_BITS)
+  begin : g_bad_dots
+    $fatal(1, "rs_shade: the dot product widths (%0d, %0d, %0d, %0d) ",
+           SHADE_DOT_BITS, SHADE_NH_BITS, SHADE_HH_BITS, SHADE_LOG_IN_BITS,
+           "do not hold Q1.%0d components' products", SHADE_VEC_FRAC_BITS);
   end
-  if (SHADE_LOG2_ENTRIES != (1 << SHADE_LOG_SEG_BITS) + 1 || SHADE_EXP2_ENTRIES != (1 << SHADE_EXP_SEG_BITS) + 1
+  if (SHADE_LOG2_ENTRIES != (1 << SHADE_LOG_SEG_BITS) + 1
+      || SHADE_EXP2_ENTRIES != (1 << SHADE_EXP_SEG_BITS) + 1
       || SHADE_LOG_IN_BITS - 1 < SHADE_LOG_SEG_BITS + SHADE_LOG_INTERP_BITS
       || SHADE_LOG_FRAC_BITS + 1 < SHADE_EXP_SEG_BITS + SHADE_EXP_INTERP_BITS
       || SHADE_POW_T_BITS != SHADE_POW_T_INT_BITS + SHADE_LOG_FRAC_BITS + 1
       || SHADE_POW_U_BITS != SHADE_POW_T_BITS + SHADE_SHINE_BITS
       || SHADE_EXP_FRAC_BITS < SHADE_POW_FRAC_BITS || SHADE_POW_FRAC_BITS != SHADE_NL_FRAC_BITS
       || SHADE_LOG_FRAC_BITS > 28 || SHADE_EXP_FRAC_BITS > 29) begin : g_bad_pow
-    $fatal(1, "rs_shade: the x^s widths (SHADE_LOG2 %0d entries, SHADE_EXP2 %0d, t %0d bits, u %0d bits) do not fit",
-           SHADE_LOG2_ENTRIES, SHADE_EXP2_ENTRIES, SHADE_POW_T_BITS, SHADE_POW_U_BITS);
+    $fatal(1, "rs_shade: the x^s widths (SHADE_LOG2 %0d entries, SHADE_EXP2 %0d, ",
+           SHADE_LOG2_ENTRIES, SHADE_EXP2_ENTRIES,
+           "t %0d bits, u %0d bits) do not fit", SHADE_POW_T_BITS, SHADE_POW_U_BITS);
   end
-  if (SHADE_W_BITS < COLOR_BITS + SHADE_NL_FRAC_BITS + 1 || SHADE_X_BITS < 2 * COLOR_BITS + SHADE_NL_FRAC_BITS + 2
-      || SHADE_OUT_SHIFT != COLOR_BITS + SHADE_NL_FRAC_BITS || SHADE_OUT_BITS < COLOR_BITS + 2) begin : g_bad_colour
-    $fatal(1, "rs_shade: SHADE_W_BITS %0d, SHADE_X_BITS %0d, SHADE_OUT_SHIFT %0d or SHADE_OUT_BITS %0d do not fit COLOR_BITS %0d",
-           SHADE_W_BITS, SHADE_X_BITS, SHADE_OUT_SHIFT, SHADE_OUT_BITS, COLOR_BITS);
+  if (SHADE_W_BITS < COLOR_BITS + SHADE_NL_FRAC_BITS + 1
+      || SHADE_X_BITS < 2 * COLOR_BITS + SHADE_NL_FRAC_BITS + 2
+      || SHADE_OUT_SHIFT != COLOR_BITS + SHADE_NL_FRAC_BITS || SHADE_OUT_BITS < COLOR_BITS + 2)
+  begin : g_bad_colour
+    $fatal(1, "rs_shade: SHADE_W_BITS %0d, SHADE_X_BITS %0d, SHADE_OUT_SHIFT %0d ",
+           SHADE_W_BITS, SHADE_X_BITS, SHADE_OUT_SHIFT,
+           "or SHADE_OUT_BITS %0d do not fit COLOR_BITS %0d", SHADE_OUT_BITS, COLOR_BITS);
   end
 
   localparam int unsigned Stages = SHADE_LATENCY;
@@ -169,11 +179,13 @@ module rs_shade
   localparam int unsigned Lf     = SHADE_LOG_FRAC_BITS;
   localparam int unsigned Ef     = SHADE_EXP_FRAC_BITS;
   localparam int unsigned Pf     = SHADE_POW_FRAC_BITS;
-  localparam int unsigned LogMW  = SHADE_LOG_SEG_BITS + SHADE_LOG_INTERP_BITS;  // mantissa bits a log2 reads
-  localparam int unsigned ExpFW  = SHADE_EXP_SEG_BITS + SHADE_EXP_INTERP_BITS;  // fraction bits exp2 reads
-  localparam int unsigned LogW   = Lf + SHADE_LOG_E_BITS + 1;  // log2 X < 2^SHADE_LOG_E_BITS, unsigned
-  localparam int unsigned TsW    = LogW + 2;                   // the signed sum of t before its clamp
-  localparam int unsigned IMax   = Pf + 1;                     // the largest floor(u) whose 2^-u rounds to non-zero
+  // The mantissa bits a log2 reads, the fraction bits exp2 reads.
+  localparam int unsigned LogMW  = SHADE_LOG_SEG_BITS + SHADE_LOG_INTERP_BITS;
+  localparam int unsigned ExpFW  = SHADE_EXP_SEG_BITS + SHADE_EXP_INTERP_BITS;
+  localparam int unsigned LogW   = Lf + SHADE_LOG_E_BITS + 1;  // log2 X < 2^SHADE_LOG_E_BITS
+  localparam int unsigned TsW    = LogW + 2;                   // t, signed, before its clamp
+  // The largest floor(u) whose 2^-u rounds to non-zero.
+  localparam int unsigned IMax   = Pf + 1;
   localparam int unsigned IW     = $clog2(IMax + 1);           // floor(u) when x^s is not flushed
   localparam int unsigned ColorOne = (1 << COLOR_BITS) - 1;
 
@@ -189,7 +201,7 @@ module rs_shade
   typedef logic        [SHADE_HH_BITS-1:0]   hh_t;    // |L + V|^2
   typedef logic        [Lin-1:0]             lin_t;   // a log2 input
   typedef logic        [SHADE_LOG_E_BITS-1:0] le_t;   // floor(log2 X)
-  typedef logic        [LogMW-1:0]           lm_t;    // the mantissa bits below X's leading one that log2 reads
+  typedef logic        [LogMW-1:0]           lm_t;    // the bits below X's leading one, for log2
   typedef logic        [SHADE_LOG_INTERP_BITS-1:0] lw_t;
   typedef logic        [Lf:0]                lv_t;    // a SHADE_LOG2 entry or difference, <= 2^Lf
   typedef logic        [LogW-1:0]            log_t;   // log2 X in 2^-Lf units
@@ -219,8 +231,15 @@ module rs_shade
   rs_pipe_ctrl #(
     .STAGES(Stages)
   ) u_ctrl (
-    .clk_i, .rst_ni, .valid_i, .ready_o, .valid_o, .ready_i,
-    .load_o(load), .busy_o, .active_o(ctrl_active)
+    .clk_i,
+    .rst_ni,
+    .valid_i,
+    .ready_o,
+    .valid_o,
+    .ready_i,
+    .load_o  (load),
+    .busy_o,
+    .active_o(ctrl_active)
   );
 
   // A lint sink, not traced: rs_shading gates this unit by its busy and the offered beat.
@@ -337,7 +356,8 @@ module rs_shade
     if (load[2] && shading) begin
       for (int unsigned v = 0; v < 3; v++) begin
         // m in [1, 4): its top SHADE_RSQ_SEG_BITS + 2 bits less 2^SHADE_RSQ_SEG_BITS.
-        automatic logic [SHADE_RSQ_SEG_BITS+1:0] top = (SHADE_RSQ_SEG_BITS + 2)'(b_m_q[v] >> (SqF - SHADE_RSQ_SEG_BITS));
+        automatic logic [SHADE_RSQ_SEG_BITS+1:0] top =
+            (SHADE_RSQ_SEG_BITS + 2)'(b_m_q[v] >> (SqF - SHADE_RSQ_SEG_BITS));
         automatic int unsigned j = int'(top) - (1 << SHADE_RSQ_SEG_BITS);
         automatic y_t lo = y_t'(SHADE_RSQ_VAL[j]);
         c_lo_q[v] <= lo;
@@ -362,7 +382,8 @@ module rs_shade
     if (load[3] && shading) begin
       for (int unsigned v = 0; v < 3; v++) begin
         automatic logic [SHADE_RSQ_BITS+SHADE_RSQ_INTERP_BITS-1:0] p =
-            (SHADE_RSQ_BITS + SHADE_RSQ_INTERP_BITS)'(c_dy_q[v]) * (SHADE_RSQ_BITS + SHADE_RSQ_INTERP_BITS)'(c_w_q[v]);
+            (SHADE_RSQ_BITS + SHADE_RSQ_INTERP_BITS)'(c_dy_q[v])
+            * (SHADE_RSQ_BITS + SHADE_RSQ_INTERP_BITS)'(c_w_q[v]);
         d_y0_q[v] <= c_lo_q[v] - y_t'(p >> SHADE_RSQ_INTERP_BITS);
         d_k_q[v]  <= c_k_q[v];
         d_m_q[v]  <= c_m_q[v];
@@ -382,7 +403,8 @@ module rs_shade
   always_ff @(posedge clk_i) begin
     if (load[4] && shading) begin
       for (int unsigned v = 0; v < 3; v++) begin
-        automatic logic [2*SHADE_RSQ_BITS-1:0] p = (2 * SHADE_RSQ_BITS)'(d_y0_q[v]) * (2 * SHADE_RSQ_BITS)'(d_y0_q[v]);
+        automatic logic [2*SHADE_RSQ_BITS-1:0] p =
+            (2 * SHADE_RSQ_BITS)'(d_y0_q[v]) * (2 * SHADE_RSQ_BITS)'(d_y0_q[v]);
         e_q_q[v]  <= y_t'(p >> Rf);
         e_y0_q[v] <= d_y0_q[v];
         e_k_q[v]  <= d_k_q[v];
@@ -404,7 +426,8 @@ module rs_shade
     if (load[5] && shading) begin
       for (int unsigned v = 0; v < 3; v++) begin
         automatic logic [SHADE_SQ_BITS+SHADE_RSQ_BITS-1:0] p =
-            (SHADE_SQ_BITS + SHADE_RSQ_BITS)'(e_m_q[v]) * (SHADE_SQ_BITS + SHADE_RSQ_BITS)'(e_q_q[v]);
+            (SHADE_SQ_BITS + SHADE_RSQ_BITS)'(e_m_q[v])
+            * (SHADE_SQ_BITS + SHADE_RSQ_BITS)'(e_q_q[v]);
         f_e_q[v]  <= (e_t'(3) << Rf) - e_t'(p >> SqF);
         f_y0_q[v] <= e_y0_q[v];
         f_k_q[v]  <= e_k_q[v];
@@ -423,7 +446,8 @@ module rs_shade
   always_ff @(posedge clk_i) begin
     if (load[6] && shading) begin
       for (int unsigned v = 0; v < 3; v++) begin
-        automatic logic [2*SHADE_RSQ_BITS:0] p = (2 * SHADE_RSQ_BITS + 1)'(f_y0_q[v]) * (2 * SHADE_RSQ_BITS + 1)'(f_e_q[v]);
+        automatic logic [2*SHADE_RSQ_BITS:0] p =
+            (2 * SHADE_RSQ_BITS + 1)'(f_y0_q[v]) * (2 * SHADE_RSQ_BITS + 1)'(f_e_q[v]);
         g_y1_q[v] <= y_t'(p >> (Rf + 1));
         g_k_q[v]  <= f_k_q[v];
         g_a_q[v]  <= f_a_q[v];
@@ -500,9 +524,11 @@ module rs_shade
   always_ff @(posedge clk_i) begin
     if (load[9] && shading) begin
       automatic dmag_t rnd = dmag_t'(1) << (DotSh - 1);
-      automatic dmag_t nl  = i_nl_q[SHADE_DOT_BITS-1] || i_nl_q == '0 ? '0 : (dmag_t'(i_nl_q) + rnd) >> DotSh;
+      automatic dmag_t nl  = i_nl_q[SHADE_DOT_BITS-1] || i_nl_q == '0
+                             ? '0 : (dmag_t'(i_nl_q) + rnd) >> DotSh;
       automatic dmag_t nv  = (dmag_t'(i_nv_q[SHADE_DOT_BITS-1] ? -i_nv_q : i_nv_q) + rnd) >> DotSh;
-      automatic q16_t  nlc = nl > dmag_t'(1 << SHADE_NL_FRAC_BITS) ? q16_t'(1 << SHADE_NL_FRAC_BITS) : q16_t'(nl);
+      automatic q16_t  nlc = nl > dmag_t'(1 << SHADE_NL_FRAC_BITS) ? q16_t'(1 << SHADE_NL_FRAC_BITS)
+                                                                   : q16_t'(nl);
       automatic lin_t  xn  = lin_t'(i_nh_q);
       automatic lin_t  xh  = lin_t'(i_hh_q);
       automatic le_t   en  = in_log2(xn), eh = in_log2(xh);
@@ -529,9 +555,15 @@ module rs_shade
 
   always_ff @(posedge clk_i) begin
     if (shading) begin
-      if (load[10]) {k_nl_q, k_lit_q, k_outline_q, k_zero_q} <= {j_nl_q, j_lit_q, j_outline_q, j_zero_q};
-      if (load[11]) {l_nl_q, l_lit_q, l_outline_q, l_zero_q} <= {k_nl_q, k_lit_q, k_outline_q, k_zero_q};
-      if (load[12]) {m_nl_q, m_lit_q, m_outline_q, m_zero_q} <= {l_nl_q, l_lit_q, l_outline_q, l_zero_q};
+      if (load[10]) begin
+        {k_nl_q, k_lit_q, k_outline_q, k_zero_q} <= {j_nl_q, j_lit_q, j_outline_q, j_zero_q};
+      end
+      if (load[11]) begin
+        {l_nl_q, l_lit_q, l_outline_q, l_zero_q} <= {k_nl_q, k_lit_q, k_outline_q, k_zero_q};
+      end
+      if (load[12]) begin
+        {m_nl_q, m_lit_q, m_outline_q, m_zero_q} <= {l_nl_q, l_lit_q, l_outline_q, l_zero_q};
+      end
       if (load[13]) {n_nl_q, n_lit_q, n_outline_q} <= {m_nl_q, m_lit_q, m_outline_q};
       if (load[14]) {o_nl_q, o_lit_q, o_outline_q} <= {n_nl_q, n_lit_q, n_outline_q};
       if (load[15]) {p_lit_q, p_outline_q} <= {o_lit_q, o_outline_q};
@@ -638,7 +670,8 @@ module rs_shade
   always_ff @(posedge clk_i) begin
     if (load[15] && phong) begin
       automatic chan_t ks [3] = '{state_i.ks.r, state_i.ks.g, state_i.ks.b};
-      automatic chan_t kd [3] = '{kd_of(base_q[14].r, state_i.kd.r), kd_of(base_q[14].g, state_i.kd.g),
+      automatic chan_t kd [3] = '{kd_of(base_q[14].r, state_i.kd.r),
+                                  kd_of(base_q[14].g, state_i.kd.g),
                                   kd_of(base_q[14].b, state_i.kd.b)};
       for (int unsigned c = 0; c < 3; c++) begin
         p_w_q[c] <= w_t'(kd[c]) * w_t'(o_nl_q) + w_t'(ks[c]) * w_t'(o_p_q);
@@ -676,7 +709,8 @@ module rs_shade
       automatic chan_t sc [3] = '{state_i.kd.r, state_i.kd.g, state_i.kd.b};
       for (int unsigned c = 0; c < 3; c++) begin
         automatic x_t   x = q_x_q[c];
-        automatic x_t   y = x + (x >> COLOR_BITS) + (x >> (2 * COLOR_BITS)) + (x >> (3 * COLOR_BITS));
+        automatic x_t   y = x + (x >> COLOR_BITS) + (x >> (2 * COLOR_BITS))
+                            + (x >> (3 * COLOR_BITS));
         automatic out_t q = out_t'((y + (x_t'(1) << (SHADE_OUT_SHIFT - 1))) >> SHADE_OUT_SHIFT);
         automatic chan_t kd = kd_of(bc[c], sc[c]);
         automatic chan_t half = (kd >> 1) + chan_t'(kd[0]);  // (kd + 1) >> 1

@@ -31,19 +31,23 @@ module rs_shading
   output logic       busy_o
 );
 
-  if (SHADE_ROW_NX < 0 || SHADE_ROW_NY < 0 || SHADE_ROW_NZ < 0 || SHADE_ROW_LX < 0 || SHADE_ROW_LY < 0
-      || SHADE_ROW_LZ < 0 || SHADE_ROW_VX < 0 || SHADE_ROW_VY < 0 || SHADE_ROW_VZ < 0) begin : g_no_rows
+  if (SHADE_ROW_NX < 0 || SHADE_ROW_NY < 0 || SHADE_ROW_NZ < 0 || SHADE_ROW_LX < 0
+      || SHADE_ROW_LY < 0 || SHADE_ROW_LZ < 0 || SHADE_ROW_VX < 0 || SHADE_ROW_VY < 0
+      || SHADE_ROW_VZ < 0) begin : g_no_rows
     $fatal(1, "rs_shading: the attribute table needs the rows NX, NY, NZ, LX, LY, LZ, VX, VY, VZ");
   end
-  localparam int unsigned VecRow [9] = '{SHADE_ROW_NX, SHADE_ROW_NY, SHADE_ROW_NZ, SHADE_ROW_LX, SHADE_ROW_LY,
-                                         SHADE_ROW_LZ, SHADE_ROW_VX, SHADE_ROW_VY, SHADE_ROW_VZ};
+  localparam int unsigned VecRow [9] = '{SHADE_ROW_NX, SHADE_ROW_NY, SHADE_ROW_NZ,
+                                         SHADE_ROW_LX, SHADE_ROW_LY, SHADE_ROW_LZ,
+                                         SHADE_ROW_VX, SHADE_ROW_VY, SHADE_ROW_VZ};
   for (genvar i = 0; i < 9; i++) begin : g_rows
     if (ATTR_OUT_BITS[VecRow[i]] != NORMAL_BITS) begin : g_bad
-      $fatal(1, "rs_shading: the direction rows must have NORMAL_BITS (%0d) output bits", NORMAL_BITS);
+      $fatal(1, "rs_shading: the direction rows must have NORMAL_BITS (%0d) output bits",
+             NORMAL_BITS);
     end
   end
   if (ATTR_OUT_BITS[ATTR_R] != COLOR_BITS || ATTR_OUT_BITS[ATTR_G] != COLOR_BITS
-      || ATTR_OUT_BITS[ATTR_B] != COLOR_BITS || ATTR_OUT_BITS[ATTR_A] != COLOR_BITS) begin : g_bad_color
+      || ATTR_OUT_BITS[ATTR_B] != COLOR_BITS || ATTR_OUT_BITS[ATTR_A] != COLOR_BITS)
+  begin : g_bad_color
     $fatal(1, "rs_shading: the colour rows must have COLOR_BITS output bits");
   end
 
@@ -56,7 +60,8 @@ module rs_shading
   assign in_frag  = frag_t'(beat_i.body[$bits(frag_t)-1:0]);
   assign in_state = draw_state_t'(beat_i.body[$bits(draw_state_t)-1:0]);
   assign in_prim  = beat_i.kind == BeatPrim;
-  assign to_pipe  = in_prim && (state_q.shade.mode == ShadePhong || state_q.shade.mode == ShadeToon);
+  assign to_pipe  = in_prim
+                    && (state_q.shade.mode == ShadePhong || state_q.shade.mode == ShadeToon);
   assign bypass   = valid_i && !to_pipe && !pipe_busy;
 
   shade_vec_t n, l, v;
@@ -78,16 +83,29 @@ module rs_shading
   // (rs_clock_gate): Gouraud draws leave it still.
   logic sh_clk;
   rs_clock_gate u_shade_cg (
-    .clk_i, .rst_ni, .en_i(valid_i && to_pipe || pipe_busy), .clk_o(sh_clk)
+    .clk_i,
+    .rst_ni,
+    .en_i (valid_i && to_pipe || pipe_busy),
+    .clk_o(sh_clk)
   );
 
   rs_shade #(
     .user_t(frag_t)
   ) u_shade (
-    .clk_i(sh_clk), .rst_ni,
+    .clk_i  (sh_clk),
+    .rst_ni,
     .state_i(state_q.shade),
-    .valid_i(valid_i && to_pipe), .ready_o(sh_ready), .n_i(n), .l_i(l), .v_i(v), .base_i(base), .user_i(in_frag),
-    .valid_o(sh_valid), .ready_i(ready_i), .color_o(sh_color), .user_o(sh_frag),
+    .valid_i(valid_i && to_pipe),
+    .ready_o(sh_ready),
+    .n_i    (n),
+    .l_i    (l),
+    .v_i    (v),
+    .base_i (base),
+    .user_i (in_frag),
+    .valid_o(sh_valid),
+    .ready_i(ready_i),
+    .color_o(sh_color),
+    .user_o (sh_frag),
     .busy_o (pipe_busy)
   );
 
@@ -122,13 +140,16 @@ module rs_shading
   assign unused_state = ^state_q;
   /* verilator tracing_on */
 
-  // A draw that shades per pixel enables the rows the unit reads (rs_interp delivers them only then).
+  // A draw that shades per pixel enables the rows the unit reads (rs_interp delivers them
+  // only then).
   assert property (@(posedge clk_i) disable iff (!rst_ni)
-                   !(valid_i && to_pipe) || (state_q.attr_en[SHADE_ROW_NX] && state_q.attr_en[SHADE_ROW_NY]
-                                            && state_q.attr_en[SHADE_ROW_NZ] && state_q.attr_en[SHADE_ROW_LX]
-                                            && state_q.attr_en[SHADE_ROW_LY] && state_q.attr_en[SHADE_ROW_LZ]
-                                            && state_q.attr_en[SHADE_ROW_VX] && state_q.attr_en[SHADE_ROW_VY]
-                                            && state_q.attr_en[SHADE_ROW_VZ]))
-    else $error("rs_shading: draw %0d shades per pixel without the rows NX .. VZ enabled", state_q.draw_id);
+                   !(valid_i && to_pipe)
+                   || (state_q.attr_en[SHADE_ROW_NX] && state_q.attr_en[SHADE_ROW_NY]
+                       && state_q.attr_en[SHADE_ROW_NZ] && state_q.attr_en[SHADE_ROW_LX]
+                       && state_q.attr_en[SHADE_ROW_LY] && state_q.attr_en[SHADE_ROW_LZ]
+                       && state_q.attr_en[SHADE_ROW_VX] && state_q.attr_en[SHADE_ROW_VY]
+                       && state_q.attr_en[SHADE_ROW_VZ]))
+    else $error("rs_shading: draw %0d shades per pixel without the rows NX .. VZ enabled",
+                state_q.draw_id);
 
 endmodule

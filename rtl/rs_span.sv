@@ -39,7 +39,8 @@ module rs_span
   typedef logic signed [ATTR_BITS-1:0] attr_t;
 
   if (TEX_ROW_U < 0 || TEX_ROW_V < 0 || TEX_ROW_Q < 0) begin : g_no_tex_rows
-    $fatal(1, "rs_span: the attribute table has no rows U, V and RHW (TEX_ROW_U, _V, _Q) for rs_texture");
+    $fatal(1, "rs_span: the attribute table has no rows U, V and RHW (TEX_ROW_U, _V, _Q) ",
+           "for rs_texture");
   end
   localparam int unsigned TexRow [TEX_PLANES] = '{TEX_ROW_U, TEX_ROW_V, TEX_ROW_Q};
 
@@ -159,7 +160,8 @@ module rs_span
           span.grad[k]  = n.plane[k].a;
         end
       end
-      // The y gradients of rs_texture's planes, for its level of detail (constant over the triangle).
+      // The y gradients of rs_texture's planes, for its level of detail (constant over the
+      // triangle).
       for (int i = 0; i < TEX_PLANES; i++) begin
         span.tex_b[i] = '0;
         if (attr_en_q[TexRow[i]]) span.tex_b[i] = n.plane[TexRow[i]].b;

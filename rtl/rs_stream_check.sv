@@ -63,10 +63,12 @@ module rs_stream_check #(
   always @(posedge clk_i) begin
     if (rst_ni && wait_q) begin
       assert (valid_i)
-        else $error("valid fell before its beat was taken (a beat waiting for ready must stay offered)");
+        else $error(
+          "valid fell before its beat was taken (a beat waiting for ready must stay offered)");
       if (src_q) begin
         assert (data_i == data_q)
-          else $error("data changed while its beat waited for ready: was %h, now %h", data_q, data_i);
+          else $error("data changed while its beat waited for ready: was %h, now %h",
+                      data_q, data_i);
       end
     end
   end

@@ -30,9 +30,9 @@
 // each log2 as floor(log2) (a leading-one detector) plus the chord of log2 over the
 // mantissa's segment (table TEX_LOG2: 33 entries of 2^-16; the chord is below log2 by at
 // most 11.5 units), 16 fraction bits, then rounded half up to 8: |lambda - log2(rho 2^-31 / Q)|
-// <= 0.62 LSB of 2^-8 (docs/texture.md, "Level of detail"). lambda + lod_bias is clamped to lod_min, then to lod_max
-// (lod_max wins where lod_min > lod_max); rho = 0 (no change of u, v: magnification)
-// gives lod_min.
+// <= 0.62 LSB of 2^-8 (docs/texture.md, "Level of detail"). lambda + lod_bias is clamped to
+// lod_min, then to lod_max (lod_max wins where lod_min > lod_max); rho = 0 (no change of u, v:
+// magnification) gives lod_min.
 //
 // Pipeline: rs_recip (its stages carry the fragment's other fields and user_i as user
 // bits), then stage A (the quotients, log2 of 1/Q), stage B (numerators, rho), stage C
@@ -160,16 +160,16 @@ module rs_tex_coord
   ) u_recip (
     .clk_i,
     .rst_ni,
-    .valid_i(valid_i),
-    .ready_o(ready_o),
-    .den_i  (den),
-    .user_i (carry_in),
-    .valid_o(rcp_valid),
-    .ready_i(rcp_ready),
-    .recip_o(rcp_r),
-    .shift_o(rcp_shift),
-    .user_o (rcp_carry),
-    .busy_o (rcp_busy),
+    .valid_i (valid_i),
+    .ready_o (ready_o),
+    .den_i   (den),
+    .user_i  (carry_in),
+    .valid_o (rcp_valid),
+    .ready_i (rcp_ready),
+    .recip_o (rcp_r),
+    .shift_o (rcp_shift),
+    .user_o  (rcp_carry),
+    .busy_o  (rcp_busy),
     .active_o(rcp_active)
   );
 
@@ -183,8 +183,15 @@ module rs_tex_coord
   rs_pipe_ctrl #(
     .STAGES(3)
   ) u_ctrl (
-    .clk_i, .rst_ni, .valid_i(rcp_valid), .ready_o(rcp_ready), .valid_o, .ready_i,
-    .load_o(load), .busy_o(ctrl_busy), .active_o(ctrl_active)
+    .clk_i,
+    .rst_ni,
+    .valid_i (rcp_valid),
+    .ready_o (rcp_ready),
+    .valid_o,
+    .ready_i,
+    .load_o  (load),
+    .busy_o  (ctrl_busy),
+    .active_o(ctrl_active)
   );
 
   assign busy_o = rcp_busy || ctrl_busy;

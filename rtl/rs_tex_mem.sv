@@ -21,8 +21,8 @@ module rs_tex_mem
 );
 
   if (BANK_ADDR_BITS < 1 || BANK_ADDR_BITS > TEX_BANK_ADDR_BITS) begin : g_bad_bank_bits
-    $fatal(1, "rs_tex_mem: BANK_ADDR_BITS (%0d) must be 1 to TEX_BANK_ADDR_BITS (%0d)", BANK_ADDR_BITS,
-           TEX_BANK_ADDR_BITS);
+    $fatal(1, "rs_tex_mem: BANK_ADDR_BITS (%0d) must be 1 to TEX_BANK_ADDR_BITS (%0d)",
+           BANK_ADDR_BITS, TEX_BANK_ADDR_BITS);
   end
 
   for (genvar b = 0; b < TEX_BANKS; b++) begin : g_bank

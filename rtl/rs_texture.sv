@@ -55,12 +55,15 @@ module rs_texture
 
   if (TEX_ROW_U < 0 || TEX_ROW_V < 0 || TEX_ROW_Q < 0) begin : g_no_rows
     $fatal(1, "rs_texture: the attribute table has no rows U, V and RHW (TEX_ROW_U, _V, _Q)");
-  end else if (ATTR_GROUP[TEX_ROW_U] != AttrTexcoord || ATTR_COMP[TEX_ROW_U] != 0 || ATTR_GROUP[TEX_ROW_V] != AttrTexcoord
-      || ATTR_COMP[TEX_ROW_V] != 1 || ATTR_GROUP[TEX_ROW_Q] != AttrRhw) begin : g_bad_rows
-    $fatal(1, "rs_texture: TEX_ROW_U, TEX_ROW_V must be the texture coordinate rows u, v and TEX_ROW_Q the rhw row");
+  end else if (ATTR_GROUP[TEX_ROW_U] != AttrTexcoord || ATTR_COMP[TEX_ROW_U] != 0
+               || ATTR_GROUP[TEX_ROW_V] != AttrTexcoord || ATTR_COMP[TEX_ROW_V] != 1
+               || ATTR_GROUP[TEX_ROW_Q] != AttrRhw) begin : g_bad_rows
+    $fatal(1, "rs_texture: TEX_ROW_U, TEX_ROW_V must be the texture coordinate rows u, v ",
+           "and TEX_ROW_Q the rhw row");
   end
   if (ATTR_OUT_BITS[ATTR_R] != COLOR_BITS || ATTR_OUT_BITS[ATTR_G] != COLOR_BITS
-      || ATTR_OUT_BITS[ATTR_B] != COLOR_BITS || ATTR_OUT_BITS[ATTR_A] != COLOR_BITS) begin : g_bad_color
+      || ATTR_OUT_BITS[ATTR_B] != COLOR_BITS || ATTR_OUT_BITS[ATTR_A] != COLOR_BITS)
+  begin : g_bad_color
     $fatal(1, "rs_texture: the colour rows must have COLOR_BITS output bits");
   end
 
@@ -92,16 +95,26 @@ module rs_texture
   // texture leaves it still.
   logic pipe_clk;
   rs_clock_gate u_pipe_cg (
-    .clk_i, .rst_ni, .en_i(tc_valid || pipe_busy || desc_wr_en_i || mem_wr_en_i), .clk_o(pipe_clk)
+    .clk_i,
+    .rst_ni,
+    .en_i (tc_valid || pipe_busy || desc_wr_en_i || mem_wr_en_i),
+    .clk_o(pipe_clk)
   );
 
   rs_tex_coord #(
     .user_t(frag_t)
   ) u_coord (
-    .clk_i(pipe_clk), .rst_ni,
+    .clk_i  (pipe_clk),
+    .rst_ni,
     .state_i(state_q.tex),
-    .valid_i(tc_valid), .ready_o(tc_ready), .frag_i(in_frag.tex), .user_i(in_frag.frag),
-    .valid_o(tc_out_valid), .ready_i(tc_out_ready), .tex_o(tc_coord), .user_o(tc_frag),
+    .valid_i(tc_valid),
+    .ready_o(tc_ready),
+    .frag_i (in_frag.tex),
+    .user_i (in_frag.frag),
+    .valid_o(tc_out_valid),
+    .ready_i(tc_out_ready),
+    .tex_o  (tc_coord),
+    .user_o (tc_frag),
     .busy_o (tc_busy)
   );
 
@@ -112,11 +125,25 @@ module rs_texture
     .user_t        (frag_t),
     .BANK_ADDR_BITS(BANK_ADDR_BITS)
   ) u_sample (
-    .clk_i(pipe_clk), .rst_ni,
-    .desc_wr_en_i, .desc_wr_idx_i, .desc_wr_i, .mem_wr_en_i, .mem_wr_addr_i, .mem_wr_data_i,
-    .valid_i(tc_out_valid), .ready_o(tc_out_ready), .req_i(ts_req), .user_i(tc_frag),
-    .valid_o(ts_valid), .ready_i(ts_ready), .texel_o(ts_texel), .user_o(ts_frag),
-    .busy_o (ts_busy), .texels_o, .stalls_o
+    .clk_i  (pipe_clk),
+    .rst_ni,
+    .desc_wr_en_i,
+    .desc_wr_idx_i,
+    .desc_wr_i,
+    .mem_wr_en_i,
+    .mem_wr_addr_i,
+    .mem_wr_data_i,
+    .valid_i(tc_out_valid),
+    .ready_o(tc_out_ready),
+    .req_i  (ts_req),
+    .user_i (tc_frag),
+    .valid_o(ts_valid),
+    .ready_i(ts_ready),
+    .texel_o(ts_texel),
+    .user_o (ts_frag),
+    .busy_o (ts_busy),
+    .texels_o,
+    .stalls_o
   );
 
   assign pipe_busy = tc_busy || ts_busy;
@@ -126,7 +153,8 @@ module rs_texture
   // ---------------------------------------------------------------------------
   // The combine, and the output: the pipeline's fragment, or the bypass
   // ---------------------------------------------------------------------------
-  function automatic logic [COLOR_BITS-1:0] modulate(logic [COLOR_BITS-1:0] t, logic [COLOR_BITS-1:0] c);
+  function automatic logic [COLOR_BITS-1:0] modulate(logic [COLOR_BITS-1:0] t,
+                                                     logic [COLOR_BITS-1:0] c);
     logic [2*COLOR_BITS:0] x;
     x = (2*COLOR_BITS+1)'(t) * (2*COLOR_BITS+1)'(c) + (2*COLOR_BITS+1)'(1 << (COLOR_BITS - 1));
     return COLOR_BITS'((x + (x >> COLOR_BITS)) >> COLOR_BITS);
@@ -141,7 +169,8 @@ module rs_texture
     if (ts_valid) begin
       for (int c = 0; c < 4; c++) begin
         if (state_q.tex_combine == TexModulate) begin
-          comb_f.attr[ColorRow[c]] = FRAG_ATTR_BITS'(modulate(comb_t[c], COLOR_BITS'(ts_frag.attr[ColorRow[c]])));
+          comb_f.attr[ColorRow[c]] =
+              FRAG_ATTR_BITS'(modulate(comb_t[c], COLOR_BITS'(ts_frag.attr[ColorRow[c]])));
         end else begin
           comb_f.attr[ColorRow[c]] = FRAG_ATTR_BITS'(comb_t[c]);
         end
@@ -159,21 +188,25 @@ module rs_texture
   assign valid_o = ts_valid || bypass;
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni)                               state_q <= DRAW_STATE_RESET;
-    else if (bypass && ready_i && !in_prim)    state_q <= draw_state_t'(beat_i.body[$bits(draw_state_t)-1:0]);
+    if (!rst_ni) state_q <= DRAW_STATE_RESET;
+    else if (bypass && ready_i && !in_prim) begin
+      state_q <= draw_state_t'(beat_i.body[$bits(draw_state_t)-1:0]);
+    end
   end
 
   assign busy_o = pipe_busy;
 
   // A lint sink: the state's fields for other units.
   logic unused_state;
-  assign unused_state = ^{state_q.cull_mode, state_q.depth_test, state_q.depth_func, state_q.depth_write,
-                          state_q.color_write, state_q.blend, state_q.shade};
+  assign unused_state = ^{state_q.cull_mode, state_q.depth_test, state_q.depth_func,
+                          state_q.depth_write, state_q.color_write, state_q.blend, state_q.shade};
 
   // A draw that textures enables the rows the unit reads (rs_interp delivers them only then).
   assert property (@(posedge clk_i) disable iff (!rst_ni)
-                   !(valid_i && to_pipe) || (state_q.attr_en[TEX_ROW_U] && state_q.attr_en[TEX_ROW_V]
-                                            && state_q.attr_en[TEX_ROW_Q]))
-    else $error("rs_texture: draw %0d textures without the rows TEX_ROW_U, _V, _Q enabled", state_q.draw_id);
+                   !(valid_i && to_pipe)
+                   || (state_q.attr_en[TEX_ROW_U] && state_q.attr_en[TEX_ROW_V]
+                       && state_q.attr_en[TEX_ROW_Q]))
+    else $error("rs_texture: draw %0d textures without the rows TEX_ROW_U, _V, _Q enabled",
+                state_q.draw_id);
 
 endmodule

@@ -108,12 +108,12 @@ module rs_viewport
   // Every accepted quotient is a quotient, not an overflow; the range checks compare it as an int.
   if (QUO_W < DEPTH_BITS || QUO_W < RHW_FRAC_BITS + 1 || QUO_W < SCREEN_DELTA_BITS || QUO_W > 31)
   begin : g_bad_quo_w
-    $fatal(1, "rs_viewport: QUO_W %0d is not in max(DEPTH_BITS, RHW_FRAC_BITS + 1, SCREEN_DELTA_BITS) .. 31",
-           QUO_W);
+    $fatal(1, "rs_viewport: QUO_W %0d is not in ", QUO_W,
+           "max(DEPTH_BITS, RHW_FRAC_BITS + 1, SCREEN_DELTA_BITS) .. 31");
   end
   if (RHW_FRAC_BITS + 1 > VTX_ATTR_BITS) begin : g_bad_rhw_bits
-    $fatal(1, "rs_viewport: rhw = 1.0 needs RHW_FRAC_BITS + 1 = %0d bits, more than VTX_ATTR_BITS %0d",
-           RHW_FRAC_BITS + 1, VTX_ATTR_BITS);
+    $fatal(1, "rs_viewport: rhw = 1.0 needs RHW_FRAC_BITS + 1 = %0d bits, ", RHW_FRAC_BITS + 1,
+           "more than VTX_ATTR_BITS %0d", VTX_ATTR_BITS);
   end
   for (genvar k = 0; k < NUM_ATTRS; k++) begin : g_check_attr
     if ((ATTR_SOURCE[k] == SrcViewport) != (ATTR_GROUP[k] == AttrDepth || ATTR_GROUP[k] == AttrRhw))
@@ -125,17 +125,19 @@ module rs_viewport
       $fatal(1, "rs_viewport: attribute row %0d: depth and rhw are interpolated InterpLinear", k);
     end
     if (ATTR_GROUP[k] == AttrDepth
-        && (ATTR_VTX_FRAC[k] != VTX_Z_FRAC_BITS || ATTR_OUT_BITS[k] != DEPTH_BITS)) begin : g_bad_depth
-      $fatal(1, "rs_viewport: attribute row %0d: depth is vtx_frac VTX_Z_FRAC_BITS, out_bits DEPTH_BITS", k);
+        && (ATTR_VTX_FRAC[k] != VTX_Z_FRAC_BITS || ATTR_OUT_BITS[k] != DEPTH_BITS))
+    begin : g_bad_depth
+      $fatal(1, "rs_viewport: attribute row %0d: ", k,
+             "depth is vtx_frac VTX_Z_FRAC_BITS, out_bits DEPTH_BITS");
     end
     if (ATTR_GROUP[k] == AttrRhw && ATTR_VTX_FRAC[k] + ATTR_OUT_BITS[k] != RHW_FRAC_BITS + 1)
     begin : g_bad_rhw
-      $fatal(1, "rs_viewport: attribute row %0d: rhw (up to 2^RHW_FRAC_BITS) needs vtx_frac + out_bits = %0d",
-             k, RHW_FRAC_BITS + 1);
+      $fatal(1, "rs_viewport: attribute row %0d: ", k,
+             "rhw (up to 2^RHW_FRAC_BITS) needs vtx_frac + out_bits = %0d", RHW_FRAC_BITS + 1);
     end
     if (ATTR_INTERP[k] == InterpPersp && RhwRows == 0) begin : g_bad_persp
-      $fatal(1, "rs_viewport: attribute row %0d is InterpPersp, but no row is AttrRhw (nothing to divide by)",
-             k);
+      $fatal(1, "rs_viewport: attribute row %0d is InterpPersp, ", k,
+             "but no row is AttrRhw (nothing to divide by)");
     end
   end
 
@@ -152,7 +154,7 @@ module rs_viewport
 
   logic                                op_valid_q;  // the operand stage holds a triangle
   logic [2:0][DivPerVtx-1:0][NUM_W-1:0] num_q;       // vertex i: its four dividends
-  logic [2:0][DEN_W-1:0]                den_q;       // 2 w of vertex i, the divisor of its four dividends
+  logic [2:0][DEN_W-1:0]                den_q;       // vertex i: 2 w, its dividends' divisor
   side_t                               side_q, div_side;
   logic                                div_in_ready;  // the dividers take an operand set
   logic                                div_out_valid;
@@ -276,7 +278,8 @@ module rs_viewport
           end else if (ATTR_INTERP[k] == InterpPersp && !affine_i) begin
             // round(a rhw / 2^RHW_FRAC_BITS), half up; at most a (rhw <= 1.0).
             n.v[i].attr[k] = VTX_ATTR_BITS'((persp_t'(div_side.attr[i][k]) * rhw
-                                             + (persp_t'(1) << (RHW_FRAC_BITS - 1))) >> RHW_FRAC_BITS);
+                                             + (persp_t'(1) << (RHW_FRAC_BITS - 1)))
+                                            >> RHW_FRAC_BITS);
           end else begin
             n.v[i].attr[k] = div_side.attr[i][k];
           end
