@@ -53,6 +53,7 @@ set(RS_RTL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_clock_gate.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_stream_check.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_stream_reg.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rs_op_stage.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_fifo.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_ram.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_ram_bw.sv

@@ -83,19 +83,28 @@ module rs_setup
   // ---------------------------------------------------------------------------
   // Input register and the bounding box
   // ---------------------------------------------------------------------------
-  logic      in_valid_q, in_adv;
+  logic      in_valid, in_take, in_active;
   cull_tri_t in_q;
   box_t      bx0, bx1, by0, by1;
   logic      box_empty;
   side_t     side_in, side_out;
+  logic      edges_ready_o, planes_ready_o;
 
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni)     in_valid_q <= 1'b0;
-    else if (in_adv) in_valid_q <= valid_i;
-  end
+  // In front of the fork into rs_setup_edges and rs_setup_planes: its triangle
+  // moves on when both take it.
+  rs_op_stage u_in (
+    .clk_i,
+    .rst_ni,
+    .valid_i,
+    .ready_o,
+    .take_o  (in_take),
+    .valid_o (in_valid),
+    .ready_i (edges_ready_o && planes_ready_o),
+    .active_o(in_active)
+  );
 
   always_ff @(posedge clk_i) begin
-    if (valid_i && in_adv) in_q <= tri_i;
+    if (in_take) in_q <= tri_i;
   end
 
   // The frame state the box reads (the viewport's size), registered with the
@@ -106,7 +115,7 @@ module rs_setup
   logic [$bits(cfg_i.fb_h)-1:0] box_h_q;
   cfg_t                         box_cfg;
   always_ff @(posedge clk_i) begin
-    if (valid_i && in_adv) begin
+    if (in_take) begin
       box_w_q <= cfg_i.fb_w;
       box_h_q <= cfg_i.fb_h;
     end
@@ -139,16 +148,14 @@ module rs_setup
   // ---------------------------------------------------------------------------
   // Edges and planes side by side: fork
   // ---------------------------------------------------------------------------
-  logic                   edges_valid_i, edges_ready_o, edges_valid_o, edges_ready_i,
-                          edges_busy, edges_active;
-  logic                   planes_valid_i, planes_ready_o, planes_valid_o, planes_ready_i,
-                          planes_busy, planes_active;
+  logic                   edges_valid_i, edges_valid_o, edges_ready_i, edges_busy, edges_active;
+  logic                   planes_valid_i, planes_valid_o, planes_ready_i, planes_busy,
+                          planes_active;
   edge_t [2:0]            edges;
   plane_t [NUM_ATTRS-1:0] planes;
 
-  assign in_adv         = !in_valid_q || (edges_ready_o && planes_ready_o);
-  assign edges_valid_i  = in_valid_q && planes_ready_o;
-  assign planes_valid_i = in_valid_q && edges_ready_o;
+  assign edges_valid_i  = in_valid && planes_ready_o;
+  assign planes_valid_i = in_valid && edges_ready_o;
 
   rs_setup_edges #(
     .NUM_W (EDGE_NUM_W),
@@ -256,10 +263,9 @@ module rs_setup
     if (!out_load && keep)         spill_q <= joined;
   end
   assign drop_o = out_drop_q;
-  assign ready_o = in_adv;
   assign valid_o = out_valid_q;
   assign tri_o   = out_q;
-  assign busy_o  = in_valid_q || edges_busy || planes_busy || out_valid_q || out_drop_q
+  assign busy_o  = in_valid || edges_busy || planes_busy || out_valid_q || out_drop_q
                 || spill_valid_q || spill_drop_q;
   // Nothing changes at the edge without: the input register taking or emptying, a
   // beat moving in the edges or the planes (a triangle kept or dropped at the join
@@ -268,8 +274,8 @@ module rs_setup
   // output (the spill entry full, a kept triangle at the head, no stage above
   // with a bubble to move into), none of these holds: the enable of the unit's
   // clock gate (rs_core), which then stops a stalled setup too.
-  assign active_o = in_adv && (valid_i || in_valid_q) || edges_active || planes_active
-                 || out_valid_q && ready_i || out_drop_q;
+  assign active_o = in_active || edges_active || planes_active || out_valid_q && ready_i
+                 || out_drop_q;
 
   // A kept box lies in the viewport: x1, y1 fit FB_DIM_BITS (x0, y0 are read whole by the
   // submodules).

@@ -86,7 +86,7 @@ module rs_setup_edges
   // ---------------------------------------------------------------------------
   // The operand stage
   // ---------------------------------------------------------------------------
-  logic                        op_valid_q, op_adv, take;
+  logic                        op_valid, op_active, take;
   logic [2:0][1:0][NUM_W-1:0]  num_q;     // edge e: U0, B
   logic [2:0][DEN_W-1:0]       den_q;     // edge e: |A| (1 for a horizontal edge)
   meta_t                       meta_q, div_meta;
@@ -96,14 +96,18 @@ module rs_setup_edges
   logic [2:0][1:0]             div_ovf;
   logic                        div_busy, div_active;
 
-  assign op_adv = !op_valid_q || div_in_ready;
-  assign take   = valid_i && op_adv;
+  rs_op_stage u_op (
+    .clk_i,
+    .rst_ni,
+    .valid_i,
+    .ready_o,
+    .take_o  (take),
+    .valid_o (op_valid),
+    .ready_i (div_in_ready),
+    .active_o(op_active)
+  );
 
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni)     op_valid_q <= 1'b0;
-    else if (op_adv) op_valid_q <= valid_i;
-  end
-
+  // The operands, registered when a triangle is taken (products: evaluated only then).
   always_ff @(posedge clk_i) begin
     if (take) begin
       for (int e = 0; e < 3; e++) begin
@@ -145,7 +149,7 @@ module rs_setup_edges
   ) u_div (
     .clk_i,
     .rst_ni,
-    .valid_i (op_valid_q),
+    .valid_i (op_valid),
     .ready_o (div_in_ready),
     .num_i   (num_q),
     .den_i   (den_q),
@@ -182,10 +186,9 @@ module rs_setup_edges
     end
   end
 
-  assign ready_o  = op_adv;
   assign side_o   = div_meta.side;
-  assign busy_o   = op_valid_q || div_busy;
-  assign active_o = op_adv && (valid_i || op_valid_q) || div_active;
+  assign busy_o   = op_valid || div_busy;
+  assign active_o = op_active || div_active;
 
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.
   /* verilator tracing_off */

@@ -133,7 +133,7 @@ module rs_setup_planes
   // ---------------------------------------------------------------------------
   // The operand stage
   // ---------------------------------------------------------------------------
-  logic                 op_valid_q, op_adv, take;
+  logic                 op_valid, op_active, take;
   ops_t                 ops_q, rcp_ops;
   row_ops_t [NUM_ATTRS-1:0] op_rows;  // each row's operand registers (g_attr[k].op_q)
   d_t                   dx_q, dy_q;
@@ -142,14 +142,18 @@ module rs_setup_planes
   logic [RecipBits-1:0] rcp_r;
   logic [ShiftW-1:0]    rcp_shift;
 
-  assign op_adv = !op_valid_q || rcp_in_ready;
-  assign take   = valid_i && op_adv;
+  rs_op_stage u_op (
+    .clk_i,
+    .rst_ni,
+    .valid_i,
+    .ready_o,
+    .take_o  (take),
+    .valid_o (op_valid),
+    .ready_i (rcp_in_ready),
+    .active_o(op_active)
+  );
 
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni)     op_valid_q <= 1'b0;
-    else if (op_adv) op_valid_q <= valid_i;
-  end
-
+  // The triangle's operands, registered when it is taken; each row's are in g_attr[k].
   always_ff @(posedge clk_i) begin
     if (take) begin
       den_q <= AREA_BITS'(area2_i);
@@ -171,7 +175,7 @@ module rs_setup_planes
   ) u_recip (
     .clk_i,
     .rst_ni,
-    .valid_i(op_valid_q),
+    .valid_i(op_valid),
     .ready_o(rcp_in_ready),
     .den_i  (den_q),
     .user_i (ops_q),
@@ -340,7 +344,6 @@ module rs_setup_planes
 
   assign pad_rdy[PAD_STAGES] = ready_i;
   assign valid_o = pad_valid[PAD_STAGES];
-  assign ready_o = op_adv;
   if (PAD_STAGES == 0) begin : g_no_pad
     assign plane_o = c_plane;
   end else begin : g_pad_out
@@ -352,7 +355,7 @@ module rs_setup_planes
     pad_busy = 1'b0;
     for (int s = 1; s <= PAD_STAGES; s++) pad_busy = pad_busy || pad_valid[s];
   end
-  assign busy_o = op_valid_q || rcp_busy || g_valid_q || c_valid_q || pad_busy;
+  assign busy_o = op_valid || rcp_busy || g_valid_q || c_valid_q || pad_busy;
 
   // Each stage changes only where it may move with a beat offered to it or in it
   // (a pad stage, rs_stream_reg: ready_o with valid_i or its own beat).
@@ -363,7 +366,7 @@ module rs_setup_planes
       pad_active = pad_active || pad_rdy[s] && (pad_valid[s] || pad_valid[s+1]);
     end
   end
-  assign active_o = op_adv && (valid_i || op_valid_q) || rcp_active
+  assign active_o = op_active || rcp_active
                     || g_adv && (rcp_valid || g_valid_q) || c_adv && (g_valid_q || c_valid_q)
                     || pad_active;
 

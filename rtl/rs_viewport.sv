@@ -152,7 +152,7 @@ module rs_viewport
     logic [2:0][NUM_ATTRS-1:0][VTX_ATTR_BITS-1:0] attr;  // the clipper's values, vertex i, row k
   } side_t;
 
-  logic                                op_valid_q;  // the operand stage holds a triangle
+  logic                                op_valid;     // the operand stage holds a triangle
   logic [2:0][DivPerVtx-1:0][NUM_W-1:0] num_q;       // vertex i: its four dividends
   logic [2:0][DEN_W-1:0]                den_q;       // vertex i: 2 w, its dividends' divisor
   side_t                               side_q, div_side;
@@ -163,17 +163,20 @@ module rs_viewport
   logic [2:0][DivPerVtx-1:0][QUO_W:0]   div_quo;       // signed, each
   logic [2:0][DivPerVtx-1:0][DEN_W-1:0] div_rem;
   logic [2:0][DivPerVtx-1:0]            div_ovf;
-  logic                                take, op_adv, out_take, in_range, keep;
+  logic                                take, op_active, out_take, in_range, keep;
   logic                                out_valid_q;
   screen_tri_t                         out_q;
 
-  assign op_adv = !op_valid_q || div_in_ready;
-  assign take   = valid_i && op_adv;
-
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni)     op_valid_q <= 1'b0;
-    else if (op_adv) op_valid_q <= valid_i;
-  end
+  rs_op_stage u_op (
+    .clk_i,
+    .rst_ni,
+    .valid_i,
+    .ready_o,
+    .take_o  (take),
+    .valid_o (op_valid),
+    .ready_i (div_in_ready),
+    .active_o(op_active)
+  );
 
   // The operands, registered when a triangle is taken (wide products: evaluated only then).
   always_ff @(posedge clk_i) begin
@@ -215,7 +218,7 @@ module rs_viewport
   ) u_div (
     .clk_i,
     .rst_ni,
-    .valid_i (op_valid_q),
+    .valid_i (op_valid),
     .ready_o (div_in_ready),
     .num_i   (num_q),
     .den_i   (den_q),
@@ -289,14 +292,13 @@ module rs_viewport
     end
   end
 
-  assign ready_o = op_adv;
   assign valid_o = out_valid_q;
   assign tri_o   = out_q;
-  assign busy_o  = op_valid_q || div_busy || out_valid_q;
+  assign busy_o  = op_valid || div_busy || out_valid_q;
   // Nothing changes at the edge without: the operand stage taking or emptying, a
   // divider's beat moving (a triangle kept or dropped is one leaving the dividers),
   // the output register emptying. The enable of the unit's clock gate (rs_core).
-  assign active_o = op_adv && (valid_i || op_valid_q) || div_active || div_ready && out_valid_q;
+  assign active_o = op_active || div_active || div_ready && out_valid_q;
 
   // The remainders are not needed: rounding is folded into the dividends.
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.

@@ -4,7 +4,8 @@
 # declared width, per module, summed over the instance tree. The cost figures
 # of the front end (docs/front-end.md) come from it, e.g.
 #   verilator --xml-only --xml-output vp.xml build/gen/rs_pkg.sv rtl/rs_recip_pkg.sv \
-#     rtl/rs_pipe_ctrl.sv rtl/rs_recip.sv rtl/rs_qdiv.sv rtl/rs_qdiv_bank.sv rtl/rs_viewport.sv \
+#     rtl/rs_pipe_ctrl.sv rtl/rs_recip.sv rtl/rs_qdiv.sv rtl/rs_qdiv_bank.sv rtl/rs_op_stage.sv \
+#     rtl/rs_viewport.sv \
 #     --top-module rs_viewport -Wno-fatal
 #   tools/flop_count.py vp.xml 1
 # (the second argument: how many levels of instances to list).
