@@ -50,6 +50,7 @@ set(RS_RTL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_tile_pkg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_draw_pkg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_recip_pkg.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rs_shade_pkg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_clock_gate.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_stream_check.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_stream_reg.sv
@@ -83,6 +84,9 @@ set(RS_RTL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_texture.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_blend.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_rop.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rs_shade_norm.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rs_shade_dot.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rs_shade_pow.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_shade.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_shading.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_core.sv

@@ -236,9 +236,15 @@ rs_param_test_files(qdiv_bank_one     rs_qdiv_bank "${rs_qdiv_bank_files}" "" -G
 rs_param_test_files(qdiv_bank_n_0     rs_qdiv_bank "${rs_qdiv_bank_files}" "rs_qdiv_bank: N (0) must be at least 1"
   -GN=0)
 
-# lint.normal_bits.*: rs_shade elaborates cleanly with every NORMAL_BITS it takes
+# lint.normal_bits.*: rs_shade (its package and parts with it) elaborates cleanly with every
+# NORMAL_BITS it takes
 # (10 to 16: the package built again from rs_formats.def with that value, every
 # width derived from it) and refuses one outside with its own message.
+set(rs_shade_files "")
+foreach(f rs_pipe_ctrl.sv rs_shade_pkg.sv rs_shade_norm.sv rs_shade_dot.sv rs_shade_pow.sv rs_shade.sv)
+  list(APPEND rs_shade_files ${CMAKE_SOURCE_DIR}/rtl/${f})
+endforeach()
+string(REPLACE ";" "|" rs_shade_files "${rs_shade_files}")
 function(rs_normal_bits_test bits expect)
   add_test(NAME lint.normal_bits.${bits}
     COMMAND ${CMAKE_COMMAND}
@@ -248,7 +254,7 @@ function(rs_normal_bits_test bits expect)
       -DATTRS_DIR=${CMAKE_SOURCE_DIR}/rtl/attrs
       -DBITS=${bits}
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/normal_bits_check/${bits}
-      "-DSOURCES=${RS_LINT_WAIVERS}|${CMAKE_SOURCE_DIR}/rtl/rs_pipe_ctrl.sv|${CMAKE_SOURCE_DIR}/rtl/rs_shade.sv"
+      "-DSOURCES=${RS_LINT_WAIVERS}|${rs_shade_files}"
       "-DEXPECT=${expect}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/normal_bits_check.cmake)
   set_tests_properties(lint.normal_bits.${bits} PROPERTIES TIMEOUT 60)
