@@ -55,6 +55,13 @@ add_test(NAME lint.verilator
     -P ${CMAKE_CURRENT_SOURCE_DIR}/lint.cmake)
 set_tests_properties(lint.verilator PROPERTIES TIMEOUT 120 LABELS attrs)
 
+# lint.line_length: no line of rtl/*.sv longer than 100 columns (docs/units.md, RTL conventions).
+file(GLOB rs_rtl_sv CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/rtl/*.sv)
+string(REPLACE ";" "|" rs_rtl_sv "${rs_rtl_sv}")
+add_test(NAME lint.line_length
+  COMMAND ${CMAKE_COMMAND} -DMAX=100 "-DFILES=${rs_rtl_sv}" -P ${CMAKE_CURRENT_SOURCE_DIR}/line_length.cmake)
+set_tests_properties(lint.line_length PROPERTIES TIMEOUT 30)
+
 # lint.params.*: parameters out of their limits are refused at elaboration,
 # each with its module's own message, both by lint and as the models are
 # built (see param_check.cmake); the same module with good parameters is clean.
