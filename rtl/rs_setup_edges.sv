@@ -41,7 +41,8 @@ module rs_setup_edges
   input  logic                        rst_ni,
   input  logic                        valid_i,  // a triangle offered; holds until taken
   output logic                        ready_o,
-  input  screen_vtx_t [2:0]           v_i,      // snapped vertices, counter-clockwise on screen (area2 > 0)
+  // The snapped vertices, counter-clockwise on screen (area2 > 0).
+  input  screen_vtx_t [2:0]           v_i,
   input  logic signed [SCREEN_BITS:0] y0_i,     // first row of the box
   input  side_t                       side_i,
   output logic                        valid_o,  // its walkers offered; hold until taken
@@ -49,23 +50,23 @@ module rs_setup_edges
   output edge_t [2:0]                 edges_o,
   output side_t                       side_o,
   output logic                        busy_o,   // a triangle is in the pipeline
-  output logic                        active_o  // a triangle enters, moves on or leaves at the next edge
+  output logic                        active_o  // a triangle moves in, on or out at the next edge
 );
 
   // ---------------------------------------------------------------------------
   // What the widths must meet (derivations in rs_formats.def)
   // ---------------------------------------------------------------------------
   if (NUM_W < 2 * SCREEN_DELTA_BITS + 3 || NUM_W > EDGE_BITS) begin : g_bad_num_w
-    $fatal(1, "rs_setup_edges: NUM_W %0d is not in 2 SCREEN_DELTA_BITS + 3 = %0d .. EDGE_BITS %0d", NUM_W,
-           2 * SCREEN_DELTA_BITS + 3, EDGE_BITS);
+    $fatal(1, "rs_setup_edges: NUM_W %0d is not in 2 SCREEN_DELTA_BITS + 3 = %0d .. EDGE_BITS %0d",
+           NUM_W, 2 * SCREEN_DELTA_BITS + 3, EDGE_BITS);
   end
   if (DEN_W < SCREEN_DELTA_BITS + SUBPIX_BITS || DEN_W > EDGE_COEF_BITS) begin : g_bad_den_w
-    $fatal(1, "rs_setup_edges: DEN_W %0d is not in SCREEN_DELTA_BITS + SUBPIX_BITS = %0d .. EDGE_COEF_BITS %0d",
-           DEN_W, SCREEN_DELTA_BITS + SUBPIX_BITS, EDGE_COEF_BITS);
+    $fatal(1, "rs_setup_edges: DEN_W %0d is not in SCREEN_DELTA_BITS + SUBPIX_BITS = %0d ",
+           DEN_W, SCREEN_DELTA_BITS + SUBPIX_BITS, ".. EDGE_COEF_BITS %0d", EDGE_COEF_BITS);
   end
   if (QUO_W + 1 > EDGE_BITS || QUO_W < NUM_W - SUBPIX_BITS) begin : g_bad_quo_w
-    $fatal(1, "rs_setup_edges: QUO_W %0d is not in NUM_W - SUBPIX_BITS = %0d .. EDGE_BITS - 1 = %0d", QUO_W,
-           NUM_W - SUBPIX_BITS, EDGE_BITS - 1);
+    $fatal(1, "rs_setup_edges: QUO_W %0d is not in NUM_W - SUBPIX_BITS = %0d ",
+           QUO_W, NUM_W - SUBPIX_BITS, ".. EDGE_BITS - 1 = %0d", EDGE_BITS - 1);
   end
 
   localparam int unsigned DivU0 = 0;  // the dividends of edge e's divider: U0 / |A|
@@ -85,7 +86,7 @@ module rs_setup_edges
   // ---------------------------------------------------------------------------
   // The operand stage
   // ---------------------------------------------------------------------------
-  logic                        op_valid_q, op_adv, take;
+  logic                        op_valid, op_active, take;
   logic [2:0][1:0][NUM_W-1:0]  num_q;     // edge e: U0, B
   logic [2:0][DEN_W-1:0]       den_q;     // edge e: |A| (1 for a horizontal edge)
   meta_t                       meta_q, div_meta;
@@ -95,14 +96,18 @@ module rs_setup_edges
   logic [2:0][1:0]             div_ovf;
   logic                        div_busy, div_active;
 
-  assign op_adv = !op_valid_q || div_in_ready;
-  assign take   = valid_i && op_adv;
+  rs_op_stage u_op (
+    .clk_i,
+    .rst_ni,
+    .valid_i,
+    .ready_o,
+    .take_o  (take),
+    .valid_o (op_valid),
+    .ready_i (div_in_ready),
+    .active_o(op_active)
+  );
 
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni)     op_valid_q <= 1'b0;
-    else if (op_adv) op_valid_q <= valid_i;
-  end
-
+  // The operands, registered when a triangle is taken (products: evaluated only then).
   always_ff @(posedge clk_i) begin
     if (take) begin
       for (int e = 0; e < 3; e++) begin
@@ -144,7 +149,7 @@ module rs_setup_edges
   ) u_div (
     .clk_i,
     .rst_ni,
-    .valid_i (op_valid_q),
+    .valid_i (op_valid),
     .ready_o (div_in_ready),
     .num_i   (num_q),
     .den_i   (den_q),
@@ -181,10 +186,9 @@ module rs_setup_edges
     end
   end
 
-  assign ready_o  = op_adv;
   assign side_o   = div_meta.side;
-  assign busy_o   = op_valid_q || div_busy;
-  assign active_o = op_adv && (valid_i || op_valid_q) || div_active;
+  assign busy_o   = op_valid || div_busy;
+  assign active_o = op_active || div_active;
 
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.
   /* verilator tracing_off */

@@ -108,12 +108,12 @@ module rs_viewport
   // Every accepted quotient is a quotient, not an overflow; the range checks compare it as an int.
   if (QUO_W < DEPTH_BITS || QUO_W < RHW_FRAC_BITS + 1 || QUO_W < SCREEN_DELTA_BITS || QUO_W > 31)
   begin : g_bad_quo_w
-    $fatal(1, "rs_viewport: QUO_W %0d is not in max(DEPTH_BITS, RHW_FRAC_BITS + 1, SCREEN_DELTA_BITS) .. 31",
-           QUO_W);
+    $fatal(1, "rs_viewport: QUO_W %0d is not in ", QUO_W,
+           "max(DEPTH_BITS, RHW_FRAC_BITS + 1, SCREEN_DELTA_BITS) .. 31");
   end
   if (RHW_FRAC_BITS + 1 > VTX_ATTR_BITS) begin : g_bad_rhw_bits
-    $fatal(1, "rs_viewport: rhw = 1.0 needs RHW_FRAC_BITS + 1 = %0d bits, more than VTX_ATTR_BITS %0d",
-           RHW_FRAC_BITS + 1, VTX_ATTR_BITS);
+    $fatal(1, "rs_viewport: rhw = 1.0 needs RHW_FRAC_BITS + 1 = %0d bits, ", RHW_FRAC_BITS + 1,
+           "more than VTX_ATTR_BITS %0d", VTX_ATTR_BITS);
   end
   for (genvar k = 0; k < NUM_ATTRS; k++) begin : g_check_attr
     if ((ATTR_SOURCE[k] == SrcViewport) != (ATTR_GROUP[k] == AttrDepth || ATTR_GROUP[k] == AttrRhw))
@@ -125,17 +125,19 @@ module rs_viewport
       $fatal(1, "rs_viewport: attribute row %0d: depth and rhw are interpolated InterpLinear", k);
     end
     if (ATTR_GROUP[k] == AttrDepth
-        && (ATTR_VTX_FRAC[k] != VTX_Z_FRAC_BITS || ATTR_OUT_BITS[k] != DEPTH_BITS)) begin : g_bad_depth
-      $fatal(1, "rs_viewport: attribute row %0d: depth is vtx_frac VTX_Z_FRAC_BITS, out_bits DEPTH_BITS", k);
+        && (ATTR_VTX_FRAC[k] != VTX_Z_FRAC_BITS || ATTR_OUT_BITS[k] != DEPTH_BITS))
+    begin : g_bad_depth
+      $fatal(1, "rs_viewport: attribute row %0d: ", k,
+             "depth is vtx_frac VTX_Z_FRAC_BITS, out_bits DEPTH_BITS");
     end
     if (ATTR_GROUP[k] == AttrRhw && ATTR_VTX_FRAC[k] + ATTR_OUT_BITS[k] != RHW_FRAC_BITS + 1)
     begin : g_bad_rhw
-      $fatal(1, "rs_viewport: attribute row %0d: rhw (up to 2^RHW_FRAC_BITS) needs vtx_frac + out_bits = %0d",
-             k, RHW_FRAC_BITS + 1);
+      $fatal(1, "rs_viewport: attribute row %0d: ", k,
+             "rhw (up to 2^RHW_FRAC_BITS) needs vtx_frac + out_bits = %0d", RHW_FRAC_BITS + 1);
     end
     if (ATTR_INTERP[k] == InterpPersp && RhwRows == 0) begin : g_bad_persp
-      $fatal(1, "rs_viewport: attribute row %0d is InterpPersp, but no row is AttrRhw (nothing to divide by)",
-             k);
+      $fatal(1, "rs_viewport: attribute row %0d is InterpPersp, ", k,
+             "but no row is AttrRhw (nothing to divide by)");
     end
   end
 
@@ -150,9 +152,9 @@ module rs_viewport
     logic [2:0][NUM_ATTRS-1:0][VTX_ATTR_BITS-1:0] attr;  // the clipper's values, vertex i, row k
   } side_t;
 
-  logic                                op_valid_q;  // the operand stage holds a triangle
+  logic                                op_valid;     // the operand stage holds a triangle
   logic [2:0][DivPerVtx-1:0][NUM_W-1:0] num_q;       // vertex i: its four dividends
-  logic [2:0][DEN_W-1:0]                den_q;       // 2 w of vertex i, the divisor of its four dividends
+  logic [2:0][DEN_W-1:0]                den_q;       // vertex i: 2 w, its dividends' divisor
   side_t                               side_q, div_side;
   logic                                div_in_ready;  // the dividers take an operand set
   logic                                div_out_valid;
@@ -161,17 +163,20 @@ module rs_viewport
   logic [2:0][DivPerVtx-1:0][QUO_W:0]   div_quo;       // signed, each
   logic [2:0][DivPerVtx-1:0][DEN_W-1:0] div_rem;
   logic [2:0][DivPerVtx-1:0]            div_ovf;
-  logic                                take, op_adv, out_take, in_range, keep;
+  logic                                take, op_active, out_take, in_range, keep;
   logic                                out_valid_q;
   screen_tri_t                         out_q;
 
-  assign op_adv = !op_valid_q || div_in_ready;
-  assign take   = valid_i && op_adv;
-
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni)     op_valid_q <= 1'b0;
-    else if (op_adv) op_valid_q <= valid_i;
-  end
+  rs_op_stage u_op (
+    .clk_i,
+    .rst_ni,
+    .valid_i,
+    .ready_o,
+    .take_o  (take),
+    .valid_o (op_valid),
+    .ready_i (div_in_ready),
+    .active_o(op_active)
+  );
 
   // The operands, registered when a triangle is taken (wide products: evaluated only then).
   always_ff @(posedge clk_i) begin
@@ -213,7 +218,7 @@ module rs_viewport
   ) u_div (
     .clk_i,
     .rst_ni,
-    .valid_i (op_valid_q),
+    .valid_i (op_valid),
     .ready_o (div_in_ready),
     .num_i   (num_q),
     .den_i   (den_q),
@@ -276,7 +281,8 @@ module rs_viewport
           end else if (ATTR_INTERP[k] == InterpPersp && !affine_i) begin
             // round(a rhw / 2^RHW_FRAC_BITS), half up; at most a (rhw <= 1.0).
             n.v[i].attr[k] = VTX_ATTR_BITS'((persp_t'(div_side.attr[i][k]) * rhw
-                                             + (persp_t'(1) << (RHW_FRAC_BITS - 1))) >> RHW_FRAC_BITS);
+                                             + (persp_t'(1) << (RHW_FRAC_BITS - 1)))
+                                            >> RHW_FRAC_BITS);
           end else begin
             n.v[i].attr[k] = div_side.attr[i][k];
           end
@@ -286,14 +292,13 @@ module rs_viewport
     end
   end
 
-  assign ready_o = op_adv;
   assign valid_o = out_valid_q;
   assign tri_o   = out_q;
-  assign busy_o  = op_valid_q || div_busy || out_valid_q;
+  assign busy_o  = op_valid || div_busy || out_valid_q;
   // Nothing changes at the edge without: the operand stage taking or emptying, a
   // divider's beat moving (a triangle kept or dropped is one leaving the dividers),
   // the output register emptying. The enable of the unit's clock gate (rs_core).
-  assign active_o = op_adv && (valid_i || op_valid_q) || div_active || div_ready && out_valid_q;
+  assign active_o = op_active || div_active || div_ready && out_valid_q;
 
   // The remainders are not needed: rounding is folded into the dividends.
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.

@@ -55,6 +55,13 @@ add_test(NAME lint.verilator
     -P ${CMAKE_CURRENT_SOURCE_DIR}/lint.cmake)
 set_tests_properties(lint.verilator PROPERTIES TIMEOUT 120 LABELS attrs)
 
+# lint.line_length: no line of rtl/*.sv longer than 100 columns (docs/units.md, RTL conventions).
+file(GLOB rs_rtl_sv CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/rtl/*.sv)
+string(REPLACE ";" "|" rs_rtl_sv "${rs_rtl_sv}")
+add_test(NAME lint.line_length
+  COMMAND ${CMAKE_COMMAND} -DMAX=100 "-DFILES=${rs_rtl_sv}" -P ${CMAKE_CURRENT_SOURCE_DIR}/line_length.cmake)
+set_tests_properties(lint.line_length PROPERTIES TIMEOUT 30)
+
 # lint.params.*: parameters out of their limits are refused at elaboration,
 # each with its module's own message, both by lint and as the models are
 # built (see param_check.cmake); the same module with good parameters is clean.
@@ -74,7 +81,7 @@ endfunction()
 # The same for a unit that imports rs_pkg and instantiates rs_divider, rs_qdiv, rs_qdiv_bank or rs_recip
 # (and its own submodules, rtl/rs_setup_*.sv).
 set(rs_unit_support "")
-foreach(f rs_draw_pkg.sv rs_recip_pkg.sv rs_stream_reg.sv rs_fifo.sv rs_divider.sv rs_pipe_ctrl.sv rs_recip.sv rs_qdiv.sv rs_qdiv_bank.sv rs_setup_box.sv rs_setup_edges.sv rs_setup_planes.sv
+foreach(f rs_draw_pkg.sv rs_recip_pkg.sv rs_stream_reg.sv rs_op_stage.sv rs_fifo.sv rs_divider.sv rs_pipe_ctrl.sv rs_recip.sv rs_qdiv.sv rs_qdiv_bank.sv rs_setup_box.sv rs_setup_edges.sv rs_setup_planes.sv
           rs_ram.sv rs_tex_addr.sv rs_tex_mem.sv rs_tex_filter.sv)
   if(EXISTS ${CMAKE_SOURCE_DIR}/rtl/${f})
     list(APPEND rs_unit_support ${CMAKE_SOURCE_DIR}/rtl/${f})
@@ -236,9 +243,15 @@ rs_param_test_files(qdiv_bank_one     rs_qdiv_bank "${rs_qdiv_bank_files}" "" -G
 rs_param_test_files(qdiv_bank_n_0     rs_qdiv_bank "${rs_qdiv_bank_files}" "rs_qdiv_bank: N (0) must be at least 1"
   -GN=0)
 
-# lint.normal_bits.*: rs_shade elaborates cleanly with every NORMAL_BITS it takes
+# lint.normal_bits.*: rs_shade (its package and parts with it) elaborates cleanly with every
+# NORMAL_BITS it takes
 # (10 to 16: the package built again from rs_formats.def with that value, every
 # width derived from it) and refuses one outside with its own message.
+set(rs_shade_files "")
+foreach(f rs_pipe_ctrl.sv rs_shade_pkg.sv rs_shade_norm.sv rs_shade_dot.sv rs_shade_pow.sv rs_shade.sv)
+  list(APPEND rs_shade_files ${CMAKE_SOURCE_DIR}/rtl/${f})
+endforeach()
+string(REPLACE ";" "|" rs_shade_files "${rs_shade_files}")
 function(rs_normal_bits_test bits expect)
   add_test(NAME lint.normal_bits.${bits}
     COMMAND ${CMAKE_COMMAND}
@@ -248,7 +261,7 @@ function(rs_normal_bits_test bits expect)
       -DATTRS_DIR=${CMAKE_SOURCE_DIR}/rtl/attrs
       -DBITS=${bits}
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/normal_bits_check/${bits}
-      "-DSOURCES=${RS_LINT_WAIVERS}|${CMAKE_SOURCE_DIR}/rtl/rs_pipe_ctrl.sv|${CMAKE_SOURCE_DIR}/rtl/rs_shade.sv"
+      "-DSOURCES=${RS_LINT_WAIVERS}|${rs_shade_files}"
       "-DEXPECT=${expect}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/normal_bits_check.cmake)
   set_tests_properties(lint.normal_bits.${bits} PROPERTIES TIMEOUT 60)
