@@ -58,21 +58,22 @@
 // decided as the exact values decide it, its channel within 1/2 LSB of y kd.
 //
 // state_i is static while busy_o is high (the draw's state, latched by whoever
-// integrates the unit); the stages read it as the beat passes. user_i travels beside
-// each beat unchanged.
+// integrates the unit); a register loads it with each beat that enters, and the
+// stages read that register. user_i travels beside each beat unchanged.
 //
 // Pipeline: 18 stages, each a register with a valid bit, taking a beat when empty or
 // when its own moves on (a stall at the output propagates back stage by stage;
-// ready_o depends combinationally on ready_i). Each stage's arithmetic is an
-// always_comb in front of its registers, which load only for the modes that need
-// them (none in Gouraud, the x^s and colour stages only in Phong). Three parts are
+// ready_o depends combinationally on ready_i). Stage A registers the vectors as they
+// come; each later stage's arithmetic is an always_comb in front of its registers,
+// which load only for the modes that need them (none in Gouraud, the x^s and colour
+// stages only in Phong). Three parts are
 // submodules, the stage control (rs_pipe_ctrl), the beat's travelling fields and the
 // colour stages P to R are here:
 //   rs_shade_norm  A .. H, normalizing N, L, V
 //   rs_shade_dot   I, J, the dot products, N.L in Q1.16 and the toon flags
 //   rs_shade_pow   J .. O, x^s by log2 and exp2
-//   A  a = 2 u - D and |a|^2 (N, L, V)       J  N.L, |N.V| to Q1.16, the toon flags;
-//   B  k and m (leading one, shift)             log2 inputs normalized (leading one)
+//   A  the components u (N, L, V)            J  N.L, |N.V| to Q1.16, the toon flags;
+//   B  a = 2 u - D, |a|^2; k and m              log2 inputs normalized (leading one)
 //   C  SHADE_RSQ: the chord's ends            K  SHADE_LOG2: the chords' ends (2)
 //   D  y0, the chord                          L  the chords, t
 //   E  y0^2                                   M  u = s t
@@ -87,16 +88,16 @@
 //   Tables: SHADE_RSQ 97 x 29 (read at two neighbouring entries, three times a clock:
 //     one copy per vector), SHADE_LOG2 257 x 25 (two lookups of two entries),
 //     SHADE_EXP2 65 x 25 (one lookup of two); 12.8 kbit as ROMs split even / odd.
-//   Multipliers: A 9 squarers 11; D 3 of 23 x 14; E 3 squarers 29; F 3 of 22 x 29;
+//   Multipliers: B 9 squarers 11; D 3 of 23 x 14; E 3 squarers 29; F 3 of 22 x 29;
 //     G 3 of 29 x 30; H 9 of 10 x 29; I 6 of 26 x 26 and 3 squarers 27; L 2 of 17 x 16;
 //     M 1 of 30 x 8; O 1 of 18 x 14; P 6 of 8 x 17; Q 3 of 25 x 8 (52 in all; 255 2^16 ka La
 //     by a shift and a subtraction).
 //   Leading-one detectors and shifters: 3 of 22 bits (B), 2 of 52 bits (J); right
 //   shifts: 9 of 40 bits by k (H), 1 of 25 bits by floor(u) (O). Adders: the sums of
 //   the dot products (I), the log2s' and t (L), the 1/255 series (R).
-//   Flops: about 2970 of arithmetic: A 165, B 177, C 393, D 264, E 351, F 288, G 198,
+//   Flops: about 2890 of arithmetic: A 90, B 177, C 393, D 264, E 351, F 288, G 198,
 //   H 234, I 206, J 80, K 164, L 50, M 58, N 89, O 36, P 77, Q 104, R 32; plus 18 valid
-//   bits, 17 base colours (544) and 18 x user_t.
+//   bits, 17 base colours (544), the state (107) and 18 x user_t.
 module rs_shade
   import rs_pkg::*;
   import rs_shade_pkg::*;
@@ -185,10 +186,16 @@ module rs_shade
   typedef logic [COLOR_BITS-1:0]     chan_t;
 
   // The modes' needs: the vectors and dot products for Phong and toon, x^s and
-  // the colour sums for Phong alone.
-  logic phong, shading;
-  assign phong   = state_i.mode == ShadePhong;
-  assign shading = phong || state_i.mode == ShadeToon;
+  // the colour sums for Phong alone. The stages read the state as state_q holds
+  // it, loaded with each beat that enters (state_i is static while busy_o, so
+  // every beat inside has that state); only stage A and state_q read state_i.
+  // Then every stage's logic changes only in this unit's clocks: a simulator
+  // evaluates logic that reads another clock's register in each of its clocks.
+  shade_state_t state_q;
+  logic         enter_shading, phong, shading;
+  assign enter_shading = state_i.mode == ShadePhong || state_i.mode == ShadeToon;
+  assign phong         = state_q.mode == ShadePhong;
+  assign shading       = phong || state_q.mode == ShadeToon;
 
   // ---------------------------------------------------------------------------
   // Stage control (rs_pipe_ctrl): stage s loads its registers when load[s].
@@ -224,6 +231,10 @@ module rs_shade
   rgba8_t base_q [Stages-1];
 
   always_ff @(posedge clk_i) begin
+    if (load[0]) state_q <= state_i;
+  end
+
+  always_ff @(posedge clk_i) begin
     if (load[0]) base_q[0] <= base_i;
     for (int unsigned s = 1; s < Stages - 1; s++) begin
       if (load[s]) base_q[s] <= base_q[s-1];
@@ -251,6 +262,7 @@ module rs_shade
   rs_shade_norm u_norm (
     .clk_i,
     .load_i(load[7:0]),
+    .en_a_i(enter_shading),
     .en_i  (shading),
     .n_i,
     .l_i,
@@ -289,7 +301,7 @@ module rs_shade
     .en_i   (phong),
     .nh_i   (i_nh),
     .hh_i   (i_hh),
-    .shine_i(state_i.shine),
+    .shine_i(state_q.shine),
     .p_o    (o_p)
   );
 
@@ -325,10 +337,10 @@ module rs_shade
 
   always_comb begin
     chan_t ks [3], kd [3];
-    ks = '{state_i.ks.r, state_i.ks.g, state_i.ks.b};
-    kd = '{kd_of(state_i.kd_from_base, base_q[14].r, state_i.kd.r),
-           kd_of(state_i.kd_from_base, base_q[14].g, state_i.kd.g),
-           kd_of(state_i.kd_from_base, base_q[14].b, state_i.kd.b)};
+    ks = '{state_q.ks.r, state_q.ks.g, state_q.ks.b};
+    kd = '{kd_of(state_q.kd_from_base, base_q[14].r, state_q.kd.r),
+           kd_of(state_q.kd_from_base, base_q[14].g, state_q.kd.g),
+           kd_of(state_q.kd_from_base, base_q[14].b, state_q.kd.b)};
     for (int unsigned c = 0; c < 3; c++) begin
       p_w_d[c] = w_t'(kd[c]) * w_t'(o_nl_q) + w_t'(ks[c]) * w_t'(o_p);
     end
@@ -341,8 +353,8 @@ module rs_shade
 
   always_comb begin
     chan_t le [3], amb [3];
-    le  = '{state_i.le.r, state_i.le.g, state_i.le.b};
-    amb = '{state_i.ambient.r, state_i.ambient.g, state_i.ambient.b};
+    le  = '{state_q.le.r, state_q.le.g, state_q.le.b};
+    amb = '{state_q.ambient.r, state_q.ambient.g, state_q.ambient.b};
     for (int unsigned c = 0; c < 3; c++) begin
       x_t a;
       a        = x_t'(amb[c]) << SHADE_NL_FRAC_BITS;
@@ -361,7 +373,7 @@ module rs_shade
     rgba8_t base;
     base = base_q[16];
     bc   = '{base.r, base.g, base.b};
-    sc   = '{state_i.kd.r, state_i.kd.g, state_i.kd.b};
+    sc   = '{state_q.kd.r, state_q.kd.g, state_q.kd.b};
     for (int unsigned c = 0; c < 3; c++) begin
       x_t    x, y;
       out_t  q;
@@ -369,7 +381,7 @@ module rs_shade
       x    = q_x_q[c];
       y    = x + (x >> COLOR_BITS) + (x >> (2 * COLOR_BITS)) + (x >> (3 * COLOR_BITS));
       q    = out_t'((y + (x_t'(1) << (SHADE_OUT_SHIFT - 1))) >> SHADE_OUT_SHIFT);
-      kd   = kd_of(state_i.kd_from_base, bc[c], sc[c]);
+      kd   = kd_of(state_q.kd_from_base, bc[c], sc[c]);
       half = (kd >> 1) + chan_t'(kd[0]);  // (kd + 1) >> 1
       if (phong)        out[c] = q > out_t'(ColorOne) ? chan_t'(ColorOne) : chan_t'(q);
       else if (shading) out[c] = q_outline_q ? '0 : q_lit_q ? kd : half;

@@ -3,20 +3,25 @@
 // N, L, V in (n_i, l_i, v_i: biased UNORM components u), each normalized out:
 // a = 2 u - D, 1 / |a| from SHADE_RSQ and one Newton-Raphson step, the
 // components c = round(|a| y1 2^(Vf - Rf - k)) with a's sign (rs_shade's header
-// states the arithmetic and its bounds). Eight register stages; stage s loads
-// when load_i[s] && en_i (the stage control and the modes are rs_shade's).
+// states the arithmetic and its bounds). Eight register stages; stage A loads
+// when load_i[0] && en_a_i (the mode of the beat entering), stage s > 0 when
+// load_i[s] && en_i (the mode of the beats inside; the stage control and the
+// modes are rs_shade's).
 module rs_shade_norm
   import rs_pkg::*;
   import rs_shade_pkg::*;
 (
   input  logic       clk_i,
-  input  logic [7:0] load_i,  // stage A .. H loads at the next edge (with en_i)
-  input  logic       en_i,    // the draw's mode needs the vectors (Phong, toon)
+  input  logic [7:0] load_i,  // stage A .. H loads at the next edge (with en_a_i, en_i)
+  input  logic       en_a_i,  // the entering beat's mode needs the vectors (Phong, toon)
+  input  logic       en_i,    // the mode of the beats inside needs them
   input  shade_vec_t n_i,     // the interpolated normal, light and eye directions
   input  shade_vec_t l_i,
   input  shade_vec_t v_i,
   output vec_t       c_o [3][3]  // H: vector v (N, L, V), component i (x, y, z), Q1.Vf
 );
+
+  typedef logic [NORMAL_BITS-1:0] code_t;  // a component as it comes, biased UNORM
 
   localparam int unsigned MagW = Nb + SHADE_RSQ_BITS;  // |a| y1 < 2^Nb 2^(Rf+1)
 
@@ -30,14 +35,13 @@ module rs_shade_norm
     return e;
   endfunction
 
-  function automatic comp_t decode(logic [NORMAL_BITS-1:0] u);
+  function automatic comp_t decode(code_t u);
     return (comp_t'({1'b0, u}) <<< 1) - comp_t'(SHADE_NORMAL_ONE);
   endfunction
 
   // Each stage's registers (_q) and what they load (_d), vector v, component i.
-  comp_t a_a_d [3][3], a_a_q [3][3];
-  sq_t   a_sq_d [3],   a_sq_q [3];
-  comp_t b_a_q [3][3];
+  code_t a_u_q [3][3];
+  comp_t b_a_d [3][3], b_a_q [3][3];
   k_t    b_k_d [3],    b_k_q [3];
   sq_t   b_m_d [3],    b_m_q [3];
   comp_t c_a_q [3][3];
@@ -64,32 +68,26 @@ module rs_shade_norm
   y_t    g_y1_d [3],   g_y1_q [3];
   vec_t  h_c_d [3][3], h_c_q [3][3];
 
-  // ---------------------------------------------------------------------------
-  // A: a = 2 u - D and |a|^2 (a^2 <= D^2, the sum <= 3 D^2 < 2^SHADE_SQ_BITS)
-  // ---------------------------------------------------------------------------
-  always_comb begin
-    shade_vec_t vin [3];
-    vin = '{n_i, l_i, v_i};
-    for (int unsigned v = 0; v < 3; v++) begin
-      logic [NORMAL_BITS-1:0] u [3];
-      u = '{vin[v].x, vin[v].y, vin[v].z};
-      a_sq_d[v] = '0;
-      for (int unsigned i = 0; i < 3; i++) begin
-        logic signed [SHADE_SQ_BITS:0] cs;
-        a_a_d[v][i] = decode(u[i]);
-        cs          = (SHADE_SQ_BITS + 1)'(a_a_d[v][i]);
-        a_sq_d[v]   = a_sq_d[v] + sq_t'(cs * cs);
-      end
-    end
-  end
+  // A: the components u as they come, registered below before any arithmetic
+  // reads them (they are another unit's signals, which change in clocks of its
+  // own: a simulator would evaluate logic on them in each of those clocks).
 
   // ---------------------------------------------------------------------------
-  // B: k = floor(floor(log2 |a|^2) / 2), m = |a|^2 4^-k in [1, 4) as Q2.SqF
+  // B: a = 2 u - D and |a|^2 (a^2 <= D^2, the sum <= 3 D^2 < 2^SHADE_SQ_BITS);
+  // k = floor(floor(log2 |a|^2) / 2), m = |a|^2 4^-k in [1, 4) as Q2.SqF
   // ---------------------------------------------------------------------------
   always_comb begin
     for (int unsigned v = 0; v < 3; v++) begin
-      b_k_d[v] = sq_log2(a_sq_q[v]);
-      b_m_d[v] = a_sq_q[v] << (SqF - 2 * int'(b_k_d[v]));
+      sq_t sq;
+      sq = '0;
+      for (int unsigned i = 0; i < 3; i++) begin
+        logic signed [SHADE_SQ_BITS:0] cs;
+        b_a_d[v][i] = decode(a_u_q[v][i]);
+        cs          = (SHADE_SQ_BITS + 1)'(b_a_d[v][i]);
+        sq          = sq + sq_t'(cs * cs);
+      end
+      b_k_d[v] = sq_log2(sq);
+      b_m_d[v] = sq << (SqF - 2 * int'(b_k_d[v]));
     end
   end
 
@@ -180,15 +178,13 @@ module rs_shade_norm
   // The stages' registers: each loads what its stage formed, the rest moves on
   // ---------------------------------------------------------------------------
   always_ff @(posedge clk_i) begin
+    if (load_i[0] && en_a_i) a_u_q <= '{'{n_i.x, n_i.y, n_i.z}, '{l_i.x, l_i.y, l_i.z},
+                                        '{v_i.x, v_i.y, v_i.z}};
     for (int unsigned v = 0; v < 3; v++) begin
-      if (load_i[0] && en_i) begin
-        a_a_q[v]  <= a_a_d[v];
-        a_sq_q[v] <= a_sq_d[v];
-      end
       if (load_i[1] && en_i) begin
         b_k_q[v] <= b_k_d[v];
         b_m_q[v] <= b_m_d[v];
-        b_a_q[v] <= a_a_q[v];
+        b_a_q[v] <= b_a_d[v];
       end
       if (load_i[2] && en_i) begin
         c_lo_q[v] <= c_lo_d[v];
