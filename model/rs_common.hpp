@@ -1,7 +1,7 @@
 // The helpers every unit of the model shares, and no RTL unit of its own:
 // the wide integer type, the attribute table's lookups (rtl/rs_formats.def,
 // rows from rtl/attrs/*.def) and the draw state after reset with the
-// questions the units ask of a draw state (rtl/rs_draw_pkg.sv). Each unit's
+// questions the units ask of a draw state. Each unit's
 // header includes this one, so that no unit header needs another unit's for
 // them.
 #pragma once
@@ -36,22 +36,10 @@ constexpr uint64_t attr_vtx_one(size_t k) {
 inline constexpr std::array<size_t, 4> COLOR_ROWS = {size_t(fmt::ATTR_R), size_t(fmt::ATTR_G), size_t(fmt::ATTR_B),
                                                      size_t(fmt::ATTR_A)};
 
-// The draw state every unit holds after reset, until the first token
-// (rs_draw_pkg::DRAW_STATE_RESET, from the .def's DRAW_RESET_* constants).
-inline fmt::draw_state_t draw_state_reset() {
-  fmt::draw_state_t s;
-  s.draw_id = 0;
-  s.cull_mode = fmt::cull_mode_e(fmt::DRAW_RESET_CULL_MODE);
-  s.depth_test = uint64_t(fmt::DRAW_RESET_DEPTH_TEST);
-  s.depth_func = fmt::depth_func_e(fmt::DRAW_RESET_DEPTH_FUNC);
-  s.depth_write = uint64_t(fmt::DRAW_RESET_DEPTH_WRITE);
-  s.color_write = uint64_t(fmt::DRAW_RESET_COLOR_WRITE);
-  s.attr_en = uint64_t(fmt::DRAW_RESET_ATTR_EN);
-  s.tex_combine = fmt::tex_combine_e(fmt::DRAW_RESET_TEX_COMBINE);  // tex, sampler: every field 0
-  s.blend.en = uint64_t(fmt::DRAW_RESET_BLEND_EN);                    // the factors: 0
-  s.shade.mode = fmt::shade_mode_e(fmt::DRAW_RESET_SHADE_MODE);       // material and light: 0
-  return s;
-}
+// The draw state every unit holds after reset, until the first token: the
+// fields' reset= values in rtl/rs_formats.def (generated, as rs_pkg's
+// draw_state_reset() and DRAW_STATE_RESET).
+using fmt::draw_state_reset;
 // Whether the draw shades per pixel (rs_shading's pipeline: Phong or toon).
 inline bool shades_per_pixel(const fmt::draw_state_t& s) {
   return s.shade.mode == fmt::shade_mode_e::ShadePhong || s.shade.mode == fmt::shade_mode_e::ShadeToon;

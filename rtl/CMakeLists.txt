@@ -21,8 +21,10 @@ set(RS_FORMATS_GEN_SRC ${CMAKE_SOURCE_DIR}/tools/rs_formats_gen.cpp)
 set(RS_PKG_SV ${RS_GEN_DIR}/rs_pkg.sv CACHE INTERNAL "generated RTL package")
 set(RS_FORMATS_HPP ${RS_GEN_DIR}/rs_formats.hpp)
 file(MAKE_DIRECTORY ${RS_GEN_DIR})
+# The lookup tables' rows, included by rs_formats.def as tables/NAME.def.
+file(GLOB rs_table_files ${CMAKE_CURRENT_SOURCE_DIR}/tables/*.def)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RS_FORMATS_DEF} ${RS_ATTRS_DEF}
-  ${RS_FORMATS_GEN_SRC})
+  ${rs_table_files} ${RS_FORMATS_GEN_SRC})
 
 execute_process(
   COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -O1 -o ${RS_GEN_DIR}/rs_formats_gen ${RS_FORMATS_GEN_SRC}
@@ -48,7 +50,6 @@ add_executable(rs_formats_gen ${RS_FORMATS_GEN_SRC})
 set(RS_RTL_SOURCES
   ${RS_PKG_SV}
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_tile_pkg.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_draw_pkg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_recip_pkg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_shade_pkg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rs_clock_gate.sv

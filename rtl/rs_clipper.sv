@@ -33,7 +33,6 @@
 // (attr_en bit 0) leaves as 0 and is not interpolated at a crossing.
 module rs_clipper
   import rs_pkg::*;
-  import rs_draw_pkg::*;
 #(
   parameter int unsigned DIST_W = CLIP_DIST_BITS,    // signed plane distance
   parameter int unsigned NUM_W  = CLIP_DIV_NUM_BITS, // signed dividend d(I) 2^CLIP_T_BITS

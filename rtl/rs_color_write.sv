@@ -13,7 +13,6 @@
 module rs_color_write
   import rs_pkg::*;
   import rs_tile_pkg::*;
-  import rs_draw_pkg::*;
 (
   input  logic                                      clk_i,
   input  logic                                      rst_ni,

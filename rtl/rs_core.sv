@@ -132,13 +132,14 @@ module rs_core
   // The units' busy signals of the tap_unit lines (for rs_core_taps' counts).
   logic vp_unit_busy, setup_unit_busy, fifo_busy, cw_busy;
 
-  // The primitive ports of rs_viewport and rs_setup, inside their gates.
+  // The primitive ports of rs_viewport and rs_setup, inside their gates (links
+  // of rs_formats.def: rs_core_taps checks them).
   logic        vp_in_valid, vp_in_ready, vp_out_valid, vp_out_ready;
-  clip_tri_t   vp_in;
-  screen_tri_t vp_out;
+  clip_tri_t   vp_in_beat;
+  screen_tri_t vp_out_beat;
   logic        setup_in_valid, setup_in_ready, setup_out_valid, setup_out_ready;
-  cull_tri_t   setup_in;
-  setup_tri_t  setup_out;
+  cull_tri_t   setup_in_beat;
+  setup_tri_t  setup_out_beat;
   // The draw state of each (rs_viewport: tex.proj; rs_setup: attr_en).
   draw_state_t vp_state, setup_state;
 
@@ -247,10 +248,10 @@ module rs_core
     .beat_i      (clip_beat),
     .unit_valid_o(vp_in_valid),
     .unit_ready_i(vp_in_ready),
-    .unit_prim_o (vp_in),
+    .unit_prim_o (vp_in_beat),
     .unit_valid_i(vp_out_valid),
     .unit_ready_o(vp_out_ready),
-    .unit_prim_i (vp_out),
+    .unit_prim_i (vp_out_beat),
     .unit_busy_i (vp_busy),
     .valid_o     (screen_valid),
     .ready_i     (screen_ready),
@@ -267,10 +268,10 @@ module rs_core
     .affine_i(vp_state.tex.proj == TexAffine),
     .valid_i (vp_in_valid),
     .ready_o (vp_in_ready),
-    .tri_i   (vp_in),
+    .tri_i   (vp_in_beat),
     .valid_o (vp_out_valid),
     .ready_i (vp_out_ready),
-    .tri_o   (vp_out),
+    .tri_o   (vp_out_beat),
     .drop_o  (ev_vp_drop_o),
     .busy_o  (vp_busy),
     .active_o(vp_active)
@@ -313,10 +314,10 @@ module rs_core
     .beat_i      (cull_beat),
     .unit_valid_o(setup_in_valid),
     .unit_ready_i(setup_in_ready),
-    .unit_prim_o (setup_in),
+    .unit_prim_o (setup_in_beat),
     .unit_valid_i(setup_out_valid),
     .unit_ready_o(setup_out_ready),
-    .unit_prim_i (setup_out),
+    .unit_prim_i (setup_out_beat),
     .unit_busy_i (setup_busy),
     .valid_o     (setup_valid),
     .ready_i     (setup_ready),
@@ -333,10 +334,10 @@ module rs_core
     .attr_en_i(setup_state.attr_en),
     .valid_i  (setup_in_valid),
     .ready_o  (setup_in_ready),
-    .tri_i    (setup_in),
+    .tri_i    (setup_in_beat),
     .valid_o  (setup_out_valid),
     .ready_i  (setup_out_ready),
-    .tri_o    (setup_out),
+    .tri_o    (setup_out_beat),
     .drop_o   (ev_setup_drop_o),
     .busy_o   (setup_busy),
     .active_o (setup_active)
@@ -598,23 +599,18 @@ module rs_core
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.
   /* verilator tracing_off */
   logic unused_core;
-  assign unused_core = ^{depth_pass, vp_state.draw_id, vp_state.cull_mode, vp_state.depth_test,
-                         vp_state.depth_func, vp_state.depth_write, vp_state.color_write,
-                         vp_state.attr_en, vp_state.tex_combine, vp_state.tex.log2_w,
-                         vp_state.tex.log2_h, vp_state.tex.lod_bias, vp_state.tex.lod_min,
-                         vp_state.tex.lod_max, vp_state.sampler, setup_state.draw_id,
-                         setup_state.cull_mode, setup_state.depth_test, setup_state.depth_func,
-                         setup_state.depth_write, setup_state.color_write, setup_state.tex_combine,
-                         setup_state.tex, setup_state.sampler, vp_state.blend, setup_state.blend,
-                         vp_state.shade, setup_state.shade};
+  // What the gates' draw states hold that their units do not read (rs_viewport
+  // reads tex.proj, rs_setup attr_en), and the depth test's verdict.
+  assign unused_core = ^{depth_pass, vp_state, setup_state};
   /* verilator tracing_on */
 
   // ---------------------------------------------------------------------------
   // Assertions
   // ---------------------------------------------------------------------------
-  // Every stream of the tap list keeps the valid/ready rule (a beat offered
-  // stays offered, unchanged, until it is taken): rs_core_taps checks each one
-  // (u_taps.u_check_NAME). The clear request, a handshake without data, here:
+  // Every stream of the tap list and every link keeps the valid/ready rule (a
+  // beat offered stays offered, unchanged, until it is taken): rs_core_taps
+  // checks each one (u_taps.u_check_NAME). The clear request, a handshake
+  // without data, here:
   rs_stream_check #(
     .data_t(logic)
   ) u_check_clear (
@@ -624,62 +620,6 @@ module rs_core
     .ready_i (clear_ready_o),
     .data_i  (1'b0),
     .src_en_i(1'b1)
-  );
-
-  // The input register's link to rs_clipper (not a stream of the tap list:
-  // the tap "input" is the host's side of the register).
-  rs_stream_check #(
-    .data_t(clip_beat_t)
-  ) u_check_clip_in (
-    .clk_i,
-    .rst_ni,
-    .valid_i (clip_in_valid),
-    .ready_i (clip_in_ready),
-    .data_i  (clip_in_beat),
-    .src_en_i(clip_en)  // u_in_reg's register
-  );
-
-  // The gates' links to the units inside them (not streams of the tap list):
-  // gate -> rs_viewport -> gate, gate -> rs_setup -> gate (primitives only)
-  rs_stream_check #(
-    .data_t(clip_tri_t)
-  ) u_check_vp_in (
-    .clk_i,
-    .rst_ni,
-    .valid_i (vp_in_valid),
-    .ready_i (vp_in_ready),
-    .data_i  (vp_in),
-    .src_en_i(clip_en)  // rs_clipper's output register
-  );
-  rs_stream_check #(
-    .data_t(screen_tri_t)
-  ) u_check_vp_out (
-    .clk_i,
-    .rst_ni,
-    .valid_i (vp_out_valid),
-    .ready_i (vp_out_ready),
-    .data_i  (vp_out),
-    .src_en_i(vp_en)  // rs_viewport's output register
-  );
-  rs_stream_check #(
-    .data_t(cull_tri_t)
-  ) u_check_setup_in (
-    .clk_i,
-    .rst_ni,
-    .valid_i (setup_in_valid),
-    .ready_i (setup_in_ready),
-    .data_i  (setup_in),
-    .src_en_i(cull_en)  // rs_cull's output register
-  );
-  rs_stream_check #(
-    .data_t(setup_tri_t)
-  ) u_check_setup_out (
-    .clk_i,
-    .rst_ni,
-    .valid_i (setup_out_valid),
-    .ready_i (setup_out_ready),
-    .data_i  (setup_out),
-    .src_en_i(setup_en)  // rs_setup's output register
   );
 
   // The read-back reads only while the core is idle, never with a blend's destination read.

@@ -12,7 +12,6 @@
 // edge (a beat is taken in or out), the enable of its clock gate in rs_core.
 module rs_cull
   import rs_pkg::*;
-  import rs_draw_pkg::*;
 (
   input  logic         clk_i,
   input  logic         rst_ni,

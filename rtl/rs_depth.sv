@@ -22,7 +22,6 @@
 module rs_depth
   import rs_pkg::*;
   import rs_tile_pkg::*;
-  import rs_draw_pkg::*;
 (
   input  logic                       clk_i,
   input  logic                       rst_ni,

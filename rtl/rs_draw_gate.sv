@@ -18,7 +18,6 @@
 // clocks the unit is clocked in, not in every clock that a beat waits.
 module rs_draw_gate
   import rs_pkg::*;
-  import rs_draw_pkg::*;
 #(
   parameter type in_beat_t  = logic,  // a union of beat_kind_e: in_prim_t or draw_state_t
   parameter type in_prim_t  = logic,

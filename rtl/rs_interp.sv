@@ -22,7 +22,6 @@
 // neither loaded nor stepped, and leaves as 0.
 module rs_interp
   import rs_pkg::*;
-  import rs_draw_pkg::*;
 (
   input  logic       clk_i,
   input  logic       rst_ni,

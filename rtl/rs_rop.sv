@@ -39,7 +39,6 @@
 module rs_rop
   import rs_pkg::*;
   import rs_tile_pkg::*;
-  import rs_draw_pkg::*;
 (
   input  logic                                      clk_i,
   input  logic                                      rst_ni,

@@ -18,7 +18,6 @@
 // behind it, still while rs_shade works (as its state_i must be).
 module rs_shading
   import rs_pkg::*;
-  import rs_draw_pkg::*;
 (
   input  logic       clk_i,
   input  logic       rst_ni,

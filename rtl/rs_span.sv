@@ -21,7 +21,6 @@
 // its level of detail needs (span_t.tex_b).
 module rs_span
   import rs_pkg::*;
-  import rs_draw_pkg::*;
 (
   input  logic        clk_i,
   input  logic        rst_ni,

@@ -27,7 +27,6 @@
 // ports of rs_tex_sample while the core is idle.
 module rs_texture
   import rs_pkg::*;
-  import rs_draw_pkg::*;
 #(
   parameter int unsigned BANK_ADDR_BITS = TEX_BANK_ADDR_BITS  // words per bank of texel memory
 ) (

@@ -56,6 +56,11 @@ struct Field {
   int count;             // 0: scalar, else packed array of count elements
   std::string comment;
   int offset = 0;        // LSB position inside the struct
+  // reset=EXPR: the field's value after reset (else 0); an enum field may name
+  // one of its values. The struct's NAME_reset() and NAME_RESET give it.
+  bool has_reset = false;
+  int64_t reset_value = 0;
+  std::string reset_word;  // as written
 };
 
 struct Struct {
@@ -63,6 +68,7 @@ struct Struct {
   std::vector<Field> fields;
   int width = 0;
   std::string comment;
+  bool has_reset = false;  // a field, or a field's struct, has a reset= value
   // A tagged union: a field `kind` of enum tag_enum, then a body as wide as
   // the widest member, holding the member that kind names in its low bits.
   // fields are the members (all at offset 0), tags their kind values.
@@ -117,6 +123,14 @@ struct Tap {
   std::string name, type, producer, consumer, comment;
   std::string src_en;  // rs_core's signal given to its stream check's src_en_i; empty: 1'b1
 };
+// A link between two parts of rs_core that is no stream of the tap list (a
+// unit's own input register, a draw gate's unit): rs_core names its signals
+// NAME_valid, NAME_ready and NAME_beat, and rs_core_taps checks its valid/ready
+// rule (u_check_NAME) without reporting its beats.
+struct Link {
+  std::string name, type, comment;
+  std::string src_en;  // as Tap's
+};
 struct TapUnit {
   std::string name, busy, comment;
   int in = -1, out = -1;  // the taps it consumes and produces, -1 where none
@@ -124,6 +138,7 @@ struct TapUnit {
 
 struct Defs {
   std::vector<Tap> taps;
+  std::vector<Link> links;
   std::vector<TapUnit> tap_units;
   std::vector<Const> consts;
   std::vector<Enum> enums;
@@ -369,13 +384,21 @@ void define_name(Defs& d, const std::string& name, int64_t v) {
 }
 
 Field parse_field(const std::vector<std::string>& w, const std::string& comment, const Defs& d) {
-  // field NAME TYPE [COUNT]   (TYPE and COUNT may contain spaces inside brackets)
-  if (w.size() < 3) throw Error("a field needs a name and a type: field NAME TYPE [COUNT]");
+  // field NAME TYPE [COUNT] [reset=EXPR]   (TYPE and COUNT may contain spaces inside brackets)
+  if (w.size() < 3) throw Error("a field needs a name and a type: field NAME TYPE [COUNT] [reset=EXPR]");
   Field f;
   f.name = w[1];
   f.comment = comment;
   if (!is_ident(f.name)) throw Error("'" + f.name + "' is not a valid field name (or is reserved in SystemVerilog or C++)");
-  std::string rest = join_from(w, 2);
+  size_t type_end = w.size();
+  if (w.back().rfind("reset=", 0) == 0) {
+    f.has_reset = true;
+    f.reset_word = w.back().substr(6);
+    if (f.reset_word.empty()) throw Error("reset= needs a value: reset=EXPR");
+    --type_end;
+    if (type_end < 3) throw Error("a field needs a name and a type: field NAME TYPE [COUNT] [reset=EXPR]");
+  }
+  std::string rest = join_from(std::vector<std::string>(w.begin(), w.begin() + long(type_end)), 2);
   std::string type = rest, count;
   size_t br = rest.find('[');
   if (br != std::string::npos) {
@@ -406,6 +429,23 @@ Field parse_field(const std::vector<std::string>& w, const std::string& comment,
     int64_t c = Expr(count, d).eval();
     if (c < 1 || c > 64) throw Error("array count " + std::to_string(c) + " not in 1..64");
     f.count = static_cast<int>(c);
+  }
+  if (f.has_reset) {
+    if (f.count) throw Error("field '" + f.name + "': an array has no reset= value (0 after reset)");
+    if (f.kind == Kind::Struct)
+      throw Error("field '" + f.name + "': a struct's reset value comes from its own fields' reset=");
+    const int64_t v = Expr(f.reset_word, d).eval();
+    const bool fits = f.kind == Kind::Signed
+                          ? f.width == 64 || (v >= -(int64_t(1) << (f.width - 1)) && v < (int64_t(1) << (f.width - 1)))
+                          : v >= 0 && (f.width == 64 || v < (int64_t(1) << f.width));
+    if (!fits) throw Error("field '" + f.name + "': reset value " + std::to_string(v) + " does not fit");
+    if (f.kind == Kind::Enum) {
+      const Enum& e = d.enums[d.enum_index.at(f.type_name)];
+      bool named = false;
+      for (const EnumValue& ev : e.values) named = named || ev.value == v;
+      if (!named) throw Error("field '" + f.name + "': reset value " + std::to_string(v) + " is not a value of " + e.name);
+    }
+    f.reset_value = v;
   }
   return f;
 }
@@ -556,6 +596,23 @@ Defs parse(const std::string& path, const std::map<std::string, std::string>& va
             src_en = w[5].substr(key.size());
           }
           d.taps.push_back({w[1], w[2], w[3], w[4], comment, src_en});
+        } else if (kw == "link") {
+          if (w.size() != 3 && w.size() != 4)
+            throw Error("link needs a name and a beat type: link NAME TYPE [src_en=SIGNAL]");
+          if (!is_ident(w[1])) throw Error("bad link name '" + w[1] + "'");
+          for (const Tap& t : d.taps)
+            if (t.name == w[1]) throw Error("link '" + w[1] + "' is a tap already");
+          for (const Link& l : d.links)
+            if (l.name == w[1]) throw Error("link '" + w[1] + "' is defined twice");
+          if (!d.struct_index.count(w[2])) throw Error("link type '" + w[2] + "' is not a struct or union defined above");
+          std::string src_en;
+          if (w.size() == 4) {
+            const std::string key = "src_en=";
+            if (w[3].rfind(key, 0) != 0 || !is_ident(w[3].substr(key.size())))
+              throw Error("link '" + w[1] + "': the word after the type must be src_en=SIGNAL, not '" + w[3] + "'");
+            src_en = w[3].substr(key.size());
+          }
+          d.links.push_back({w[1], w[2], comment, src_en});
         } else if (kw == "tap_unit") {
           if (w.size() != 3) throw Error("tap_unit needs a unit and its busy signal: tap_unit UNIT BUSY");
           if (!is_ident(w[1]) || !is_ident(w[2])) throw Error("bad tap_unit '" + join_from(w, 1) + "'");
@@ -569,7 +626,7 @@ Defs parse(const std::string& path, const std::map<std::string, std::string>& va
             if (o.name == u.name) throw Error("tap_unit '" + u.name + "' is defined twice");
           d.tap_units.push_back(u);
         } else {
-          throw Error("unknown keyword '" + kw + "' (want const, enum, struct, union, table, tap, tap_unit or include)");
+          throw Error("unknown keyword '" + kw + "' (want const, enum, struct, union, table, tap, link, tap_unit or include)");
         }
       } else if (state == InTable) {
         Table& t = d.tables.back();
@@ -649,6 +706,7 @@ Defs parse(const std::string& path, const std::map<std::string, std::string>& va
           Field f = parse_field(fw, comment, d);
           if (f.name == "kind" || f.name == "body") throw Error("a member cannot be named kind or body");
           if (f.count) throw Error("a member cannot be an array; wrap it in a struct");
+          if (f.has_reset) throw Error("a member has no reset= value (a union is 0 after reset)");
           for (const Field& o : u.fields)
             if (o.name == f.name) throw Error("member '" + f.name + "' appears twice");
           u.fields.push_back(f);
@@ -684,6 +742,9 @@ Defs parse(const std::string& path, const std::map<std::string, std::string>& va
             off += it->width * (it->count ? it->count : 1);
           }
           s.width = off;
+          for (const Field& f : s.fields)
+            s.has_reset = s.has_reset || f.has_reset ||
+                          (f.kind == Kind::Struct && d.structs[d.struct_index.at(f.type_name)].has_reset);
           state = Top;
         } else if (kw == "field") {
           Field f = parse_field(w, comment, d);
@@ -711,6 +772,45 @@ std::string sv_type(const Field& f) {
   if (f.kind == Kind::Signed) return "logic signed " + arr + sv_range(f.width);
   if (f.kind == Kind::Unsigned) return "logic " + arr + sv_range(f.width);
   return f.type_name + (f.count ? " " + arr : "");
+}
+
+// A struct's reset function and constant: draw_state_t -> draw_state_reset(), DRAW_STATE_RESET.
+std::string reset_base(const std::string& name) {
+  return name.size() > 2 && name.compare(name.size() - 2, 2, "_t") == 0 ? name.substr(0, name.size() - 2) : name;
+}
+std::string reset_fn(const std::string& name) { return reset_base(name) + "_reset"; }
+std::string reset_const(const std::string& name) { return upper(reset_base(name)) + "_RESET"; }
+
+// The name of an enum field's value v (parse_field checked there is one).
+std::string enum_value_name(const Defs& d, const Field& f, int64_t v) {
+  for (const EnumValue& ev : d.enums[d.enum_index.at(f.type_name)].values)
+    if (ev.value == v) return ev.name;
+  throw Error("no value " + std::to_string(v) + " in " + f.type_name);
+}
+
+// The fields a struct's reset sets: those with reset=, and those of a struct type with one.
+bool resets_field(const Defs& d, const Field& f) {
+  return f.has_reset || (f.kind == Kind::Struct && d.structs[d.struct_index.at(f.type_name)].has_reset);
+}
+
+// The reset function and constant of a struct with reset= fields: every other bit 0.
+void write_sv_reset(const Defs& d, const Struct& s, std::ostream& o) {
+  o << "  // " << s.name << " after reset: the fields' reset= values in rs_formats.def, every other bit 0.\n";
+  o << "  function automatic " << s.name << " " << reset_fn(s.name) << "();\n";
+  o << "    " << s.name << " s;\n";
+  o << "    s = '0;\n";
+  for (const Field& f : s.fields) {
+    if (!resets_field(d, f)) continue;
+    o << "    s." << f.name << " = ";
+    if (f.kind == Kind::Struct) o << reset_fn(f.type_name) << "()";
+    else if (f.kind == Kind::Enum) o << enum_value_name(d, f, f.reset_value);
+    else if (f.reset_value < 0) o << "-" << f.width << "'sd" << -f.reset_value;
+    else o << f.width << "'" << (f.kind == Kind::Signed ? "sd" : "d") << f.reset_value;
+    o << ";\n";
+  }
+  o << "    return s;\n";
+  o << "  endfunction\n";
+  o << "  localparam " << s.name << " " << reset_const(s.name) << " = " << reset_fn(s.name) << "();\n\n";
 }
 
 // The name of a union without its _t: the prefix of its accessors.
@@ -789,6 +889,7 @@ void write_sv(const Defs& d, const std::string& src, std::ostream& o) {
     o << "  typedef struct packed {" << comment_suffix(s.comment) << "\n";
     for (const Field& f : s.fields) o << "    " << sv_type(f) << " " << f.name << ";" << comment_suffix(f.comment) << "\n";
     o << "  } " << s.name << ";  // " << s.width << " bits\n\n";
+    if (s.has_reset) write_sv_reset(d, s, o);
   }
   o << "endpackage\n";
   o << "// verilator lint_on UNUSEDPARAM\n";
@@ -950,11 +1051,17 @@ void write_sv_taps(const Defs& d, const std::string& src, std::ostream& o) {
   for (const Tap& t : d.taps)
     o << ",\n  input logic " << t.name << "_valid,\n  input logic " << t.name << "_ready,\n  input " << t.type << " "
       << t.name << "_beat";
+  for (const Link& l : d.links)
+    o << ",\n  input logic " << l.name << "_valid,\n  input logic " << l.name << "_ready,\n  input " << l.type << " "
+      << l.name << "_beat";
   for (const TapUnit& u : d.tap_units) o << ",\n  input logic " << u.busy;
-  std::vector<std::string> src_ens;  // each once, in the order of the taps
-  for (const Tap& t : d.taps)
-    if (!t.src_en.empty() && std::find(src_ens.begin(), src_ens.end(), t.src_en) == src_ens.end())
-      src_ens.push_back(t.src_en);
+  o << ",\n  input logic idle_o";
+  std::vector<std::string> src_ens;  // each once, in the order of the taps and links
+  const auto add_src_en = [&](const std::string& e) {
+    if (!e.empty() && std::find(src_ens.begin(), src_ens.end(), e) == src_ens.end()) src_ens.push_back(e);
+  };
+  for (const Tap& t : d.taps) add_src_en(t.src_en);
+  for (const Link& l : d.links) add_src_en(l.src_en);
   for (const std::string& e : src_ens) o << ",\n  input logic " << e;
   o << "\n);\n\n";
   for (const Tap& t : d.taps)
@@ -995,6 +1102,14 @@ void write_sv_taps(const Defs& d, const std::string& src, std::ostream& o) {
     o << "  rs_stream_check #(\n    .data_t(" << t.type << ")\n  ) u_check_" << t.name << " (\n    .clk_i, .rst_ni, .valid_i("
       << t.name << "_valid), .ready_i(" << t.name << "_ready), .data_i(" << t.name << "_beat),\n    .src_en_i("
       << (t.src_en.empty() ? "1'b1" : t.src_en) << ")\n  );\n";
+  if (!d.links.empty()) o << "\n  // ... and on every link of the .def (no beats reported, nothing counted).\n";
+  for (const Link& l : d.links)
+    o << "  rs_stream_check #(\n    .data_t(" << l.type << ")\n  ) u_check_" << l.name << " (  // " << l.comment
+      << "\n    .clk_i, .rst_ni, .valid_i(" << l.name << "_valid), .ready_i(" << l.name << "_ready), .data_i(" << l.name
+      << "_beat),\n    .src_en_i(" << (l.src_en.empty() ? "1'b1" : l.src_en) << ")\n  );\n";
+  o << "\n  // rs_core's idle_o is low while any tap_unit is busy (its list is rs_core's own).\n"
+       "  assert property (@(posedge clk_i) disable iff (!rst_ni) !(idle_o && busy != '0))\n"
+       "    else $error(\"rs_core: idle_o while a tap_unit is busy (busy %b): idle_o misses a unit\", busy);\n";
   o << "\n  always_ff @(posedge clk_i or negedge rst_ni) begin\n    if (!rst_ni) begin\n";
   for (size_t i = 0; i < nt; ++i) o << "      " << ctr("moved", i) << " <= '0;\n      " << ctr("waited", i) << " <= '0;\n";
   for (size_t i = 0; i < d.tap_units.size(); ++i)
@@ -1195,6 +1310,21 @@ inline uint64_t fit_unsigned(uint64_t v, int width, const char* where) {
     }
     o << "    return t_ + \"}\";\n  }\n";
     o << "};  // " << s.width << " bits\n\n";
+    if (s.has_reset) {
+      o << "// " << s.name << " after reset: the fields' reset= values in rs_formats.def, every other field 0.\n";
+      o << "constexpr " << s.name << " " << reset_fn(s.name) << "() {\n  " << s.name << " s_;\n";
+      for (const Field& f : s.fields) {
+        if (!resets_field(d, f)) continue;
+        o << "  s_." << f.name << " = ";
+        if (f.kind == Kind::Struct) o << reset_fn(f.type_name) << "()";
+        else if (f.kind == Kind::Enum) o << f.type_name << "::" << enum_value_name(d, f, f.reset_value);
+        else if (f.kind == Kind::Signed) o << "int64_t(" << f.reset_value << ")";
+        else o << "uint64_t(" << f.reset_value << "u)";
+        o << ";\n";
+      }
+      o << "  return s_;\n}\n";
+      o << "inline constexpr " << s.name << " " << reset_const(s.name) << " = " << reset_fn(s.name) << "();\n\n";
+    }
   }
   write_cpp_taps(d, o);
   o << "}  // namespace rs::fmt\n";
@@ -1228,7 +1358,8 @@ int main(int argc, char** argv) {
   try {
     Defs d = parse(files[0], vars);
     std::string src = "rtl/rs_formats.def";
-    for (size_t i = 0; i < d.included.size(); ++i) src += (i ? ", rtl/" : " and rtl/") + d.included[i];
+    for (size_t i = 0; i < d.included.size(); ++i) src += (i ? ", rtl/" : " (with rtl/") + d.included[i];
+    if (!d.included.empty()) src += ")";
     std::ostringstream sv, cpp, taps;
     write_sv(d, src, sv);
     write_cpp(d, src, cpp);

@@ -66,7 +66,7 @@ TEST(FormatsGen, AcceptsTheProjectDefinitionsWithEveryAttributeSet) {
     GenResult r = run_gen("", &sv, &hpp, {}, std::string("-DATTRS=") + name, RS_FORMATS_DEF);
     EXPECT_EQ(r.status, 0) << name << ": " << r.err;
     EXPECT_NE(sv.find("localparam int NUM_ATTRS = " + std::to_string(rows) + ";"), std::string::npos) << name;
-    EXPECT_NE(hpp.find(std::string("and rtl/attrs/") + name + ".def"), std::string::npos) << "the header names it";
+    EXPECT_NE(hpp.find(std::string("(with rtl/attrs/") + name + ".def, rtl/tables/"), std::string::npos) << "the header names it";
   }
   // Without the variable, the include cannot be resolved.
   GenResult r = run_gen("", nullptr, nullptr, {}, "", RS_FORMATS_DEF);
@@ -87,7 +87,7 @@ TEST(FormatsGen, Include) {
   for (const char* want : {"B = 2;", "C = 4;", "T_Y = 1;"})
     EXPECT_NE(sv.find(std::string("localparam int ") + want), std::string::npos) << want << "\n" << sv;
   EXPECT_NE(sv.find("// from the file"), std::string::npos);
-  EXPECT_NE(hpp.find("and rtl/sub/two.def, rtl/rows.def"), std::string::npos) << hpp.substr(0, 200);
+  EXPECT_NE(hpp.find("(with rtl/sub/two.def, rtl/rows.def)"), std::string::npos) << hpp.substr(0, 200);
   // Errors in an included file name that file and line.
   r = run_gen("const A 1\ninclude bad.def\n", nullptr, nullptr, {{"bad.def", "const B 2\nbogus\n"}});
   EXPECT_NE(r.status, 0);
@@ -154,6 +154,35 @@ TEST(FormatsGen, ShiftsAndFunctions) {
   expect_refused("const A max(1)\n", "in.def:1:", "two arguments");
   expect_refused("const A 1<<63\n", "in.def:1:", "not in 0..62");
   expect_refused("const A 1<<(2\n", "in.def:1:", "missing ')'");
+}
+
+// reset= values: a struct with them (or with a field of such a struct) gets
+// NAME_reset() and NAME_RESET in both languages, every other field 0.
+TEST(FormatsGen, ResetValues) {
+  std::string sv, hpp;
+  const GenResult r = run_gen(
+      "const N 3\nenum m_e 2\n  value MA 0\n  value MB 2\nend\n"
+      "struct in_t\n  field mode m_e reset=MB\n  field k u:4\nend\n"
+      "struct out_t\n  field a u:N reset=(1<<N)-1\n  field b s:5 reset=-3\n  field c u:2\n  field i in_t\nend\n"
+      "struct plain_t\n  field z u:2\nend\n",
+      &sv, &hpp);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* want : {"function automatic in_t in_reset();", "s.mode = MB;", "localparam in_t IN_RESET = in_reset();",
+                           "s.a = 3'd7;", "s.b = -5'sd3;", "s.i = in_reset();", "localparam out_t OUT_RESET = out_reset();"})
+    EXPECT_NE(sv.find(want), std::string::npos) << want << "\n" << sv;
+  for (const char* want : {"constexpr in_t in_reset() {", "s_.mode = m_e::MB;", "s_.a = uint64_t(7u);",
+                           "s_.b = int64_t(-3);", "s_.i = in_reset();", "inline constexpr out_t OUT_RESET = out_reset();"})
+    EXPECT_NE(hpp.find(want), std::string::npos) << want << "\n" << hpp;
+  EXPECT_EQ(sv.find("s.c ="), std::string::npos) << "a field without reset= is left at the '0 of the whole";
+  EXPECT_EQ(sv.find("plain_reset"), std::string::npos) << "a struct without reset= values has no reset function";
+  const std::string e = "enum m_e 2\n  value MA 0\n  value MB 2\nend\nstruct in_t\n  field k u:4\nend\n";
+  expect_refused(e + "struct s_t\n  field a u:2 reset=4\nend\n", "in.def:9:", "does not fit");
+  expect_refused(e + "struct s_t\n  field a s:3 reset=-5\nend\n", "in.def:9:", "does not fit");
+  expect_refused(e + "struct s_t\n  field a m_e reset=1\nend\n", "in.def:9:", "not a value of m_e");
+  expect_refused(e + "struct s_t\n  field a u:2 [2] reset=1\nend\n", "in.def:9:", "an array has no reset");
+  expect_refused(e + "struct s_t\n  field a in_t reset=1\nend\n", "in.def:9:", "its own fields' reset=");
+  expect_refused(e + "struct s_t\n  field a u:2 reset=\nend\n", "in.def:9:", "reset= needs a value");
+  expect_refused(e + "struct s_t\n  field a u:2 reset=Q\nend\n", "in.def:9:", "unknown name 'Q'");
 }
 
 // A table: the count and row indices become constants, each column an array
@@ -234,6 +263,11 @@ TEST(FormatsGen, RefusesMalformedTaps) {
   expect_refused(s + "tap one a_t p c\ntap_unit c c_busy\ntap_unit c c_busy\n", "in.def:6:", "defined twice");
   expect_refused(s + "tap one a_t p c clk_en\n", "in.def:4:", "must be src_en=SIGNAL");
   expect_refused(s + "tap one a_t p c src_en=9x\n", "in.def:4:", "must be src_en=SIGNAL");
+  expect_refused(s + "link one\n", "in.def:4:", "link needs a name and a beat type");
+  expect_refused(s + "link one b_t\n", "in.def:4:", "not a struct or union");
+  expect_refused(s + "link one a_t\nlink one a_t\n", "in.def:5:", "defined twice");
+  expect_refused(s + "tap one a_t p c\nlink one a_t\n", "in.def:5:", "is a tap already");
+  expect_refused(s + "link one a_t en\n", "in.def:4:", "must be src_en=SIGNAL");
   // A beat made of registers behind a clock gate: the monitor takes the
   // gate's enable as a port (once) and its stream check compares after the
   // clocks it names; a tap without one compares after every clock.

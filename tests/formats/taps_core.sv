@@ -1,7 +1,7 @@
 // A stand-in rs_core for the taps test: one register stage between two
 // streams, whose output waits on ready_i. The generated rs_core_taps binds
 // to it by the signal names of the tap list (first_valid, first_ready,
-// first_beat, second_*, stage_busy).
+// first_beat, second_*, stage_busy), the link's (inner_*) and idle_o.
 module rs_core
   import rs_pkg::*;
 (
@@ -12,7 +12,8 @@ module rs_core
   input  item_t item_i,
   output logic  valid_o,
   input  logic  ready_i,
-  output item_t item_o
+  output item_t item_o,
+  output logic  idle_o
 );
   logic  first_valid, first_ready, second_valid, second_ready, stage_busy;
   item_t first_beat, second_beat;
@@ -42,4 +43,12 @@ module rs_core
   assign stage_busy   = full_q;
   assign valid_o      = second_valid;
   assign item_o       = second_beat;
+  assign idle_o       = !full_q;
+
+  // The link: the stage's input seen again (checked, not reported).
+  logic  inner_valid, inner_ready;
+  item_t inner_beat;
+  assign inner_valid = first_valid;
+  assign inner_ready = first_ready;
+  assign inner_beat  = first_beat;
 endmodule

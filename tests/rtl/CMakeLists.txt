@@ -81,7 +81,7 @@ endfunction()
 # The same for a unit that imports rs_pkg and instantiates rs_divider, rs_qdiv, rs_qdiv_bank or rs_recip
 # (and its own submodules, rtl/rs_setup_*.sv).
 set(rs_unit_support "")
-foreach(f rs_draw_pkg.sv rs_recip_pkg.sv rs_stream_reg.sv rs_op_stage.sv rs_fifo.sv rs_divider.sv rs_pipe_ctrl.sv rs_recip.sv rs_qdiv.sv rs_qdiv_bank.sv rs_setup_box.sv rs_setup_edges.sv rs_setup_planes.sv
+foreach(f rs_recip_pkg.sv rs_stream_reg.sv rs_op_stage.sv rs_fifo.sv rs_divider.sv rs_pipe_ctrl.sv rs_recip.sv rs_qdiv.sv rs_qdiv_bank.sv rs_setup_box.sv rs_setup_edges.sv rs_setup_planes.sv
           rs_ram.sv rs_tex_addr.sv rs_tex_mem.sv rs_tex_filter.sv)
   if(EXISTS ${CMAKE_SOURCE_DIR}/rtl/${f})
     list(APPEND rs_unit_support ${CMAKE_SOURCE_DIR}/rtl/${f})

@@ -10,6 +10,8 @@ string(REPLACE "|" ";" sources "${SOURCES}")
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 file(COPY ${ATTRS_DIR} DESTINATION ${WORK})
+get_filename_component(def_dir ${FORMATS_DEF} DIRECTORY)
+file(COPY ${def_dir}/tables DESTINATION ${WORK})  # the lookup tables' rows it includes
 file(READ ${FORMATS_DEF} def)
 string(REGEX REPLACE "\nconst NORMAL_BITS +[0-9]+" "\nconst NORMAL_BITS ${BITS}" changed "${def}")
 if(changed STREQUAL def)

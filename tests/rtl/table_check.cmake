@@ -11,6 +11,8 @@ string(REPLACE "|" ";" sources "${SOURCES}")
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/attrs)
 file(COPY ${FORMATS_DEF} DESTINATION ${WORK})
+get_filename_component(def_dir ${FORMATS_DEF} DIRECTORY)
+file(COPY ${def_dir}/tables DESTINATION ${WORK})  # the lookup tables' rows it includes
 get_filename_component(rows_name ${ROWS} NAME_WE)
 file(COPY ${ROWS} DESTINATION ${WORK}/attrs)
 execute_process(
