@@ -64,40 +64,50 @@ int64_t to_clip_fixed(double v, size_t tri, int vtx, const char* coord) {
 
 namespace {
 
-// What the host feeds row k of the attribute table from: its group's value at
-// component ATTR_COMP[k], in [0, 1] (a normal biased to (n + 1) / 2).
+// What the host feeds the rows of each group of the attribute table from: a
+// vertex's value at component ATTR_COMP[k] of the group, in [0, 1] (a direction
+// biased to (n + 1) / 2). A group the host feeds is one line here (and, for
+// data a vertex does not carry yet, a member of ClipVertex); a group missing
+// here (depth, 1/w: rs_viewport makes them) is fed nothing.
 using fmt::attr_group_e;
-constexpr bool host_feeds(size_t k) {
-  const int64_t c = fmt::ATTR_COMP[k];
-  switch (fmt::ATTR_GROUP[k]) {
-    case attr_group_e::AttrColor: return c >= 0 && c < 4;
-    case attr_group_e::AttrTexcoord: return c >= 0 && c < 2;
-    case attr_group_e::AttrNormal:
-    case attr_group_e::AttrLight:
-    case attr_group_e::AttrView:
-    case attr_group_e::AttrGeneric: return c >= 0 && c < 3;
-    default: return false;
-  }
+struct GroupFeed {
+  attr_group_e group;
+  const char* what;  // for messages
+  int comps;         // the components ATTR_COMP may name, 0 .. comps - 1
+  float (*value)(const ClipVertex& v, glm::length_t c);
+};
+constexpr GroupFeed kGroupFeeds[] = {
+    {attr_group_e::AttrColor, "colour", 4, [](const ClipVertex& v, glm::length_t c) { return v.rgba[c]; }},
+    {attr_group_e::AttrTexcoord, "texture coordinate", 2,
+     [](const ClipVertex& v, glm::length_t c) { return v.uv[c]; }},
+    {attr_group_e::AttrNormal, "normal", 3,
+     [](const ClipVertex& v, glm::length_t c) { return 0.5f * (v.normal[c] + 1.0f); }},
+    {attr_group_e::AttrLight, "light direction", 3,
+     [](const ClipVertex& v, glm::length_t c) { return 0.5f * (v.light[c] + 1.0f); }},
+    {attr_group_e::AttrView, "view direction", 3,
+     [](const ClipVertex& v, glm::length_t c) { return 0.5f * (v.view[c] + 1.0f); }},
+    {attr_group_e::AttrGeneric, "generic value", 3, [](const ClipVertex& v, glm::length_t c) { return v.generic[c]; }},
+};
+
+// The feed of row k, nullptr if the host feeds none.
+constexpr const GroupFeed* feed_of(size_t k) {
+  for (const GroupFeed& f : kGroupFeeds)
+    if (f.group == fmt::ATTR_GROUP[k] && fmt::ATTR_COMP[k] >= 0 && fmt::ATTR_COMP[k] < f.comps) return &f;
+  return nullptr;
 }
 constexpr bool host_feeds_every_vertex_row() {
   for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k)
-    if (attr_from_vertex(k) && !host_feeds(k)) return false;
+    if (attr_from_vertex(k) && feed_of(k) == nullptr) return false;
   return true;
 }
 static_assert(host_feeds_every_vertex_row(),
-              "every SrcVertex row of the attribute table is a colour (comp 0..3), texture coordinate (0..1), "
-              "normal, light or view direction (0..2) or generic (0..2) component");
+              "every SrcVertex row of the attribute table is a component the host feeds (kGroupFeeds: colour "
+              "0..3, texture coordinate 0..1, normal, light or view direction 0..2, generic 0..2)");
 
 float host_value(const ClipVertex& v, size_t k, const char*& what) {
-  const auto c = glm::length_t(fmt::ATTR_COMP[k]);
-  switch (fmt::ATTR_GROUP[k]) {
-    case attr_group_e::AttrColor: what = "colour"; return v.rgba[c];
-    case attr_group_e::AttrTexcoord: what = "texture coordinate"; return v.uv[c];
-    case attr_group_e::AttrNormal: what = "normal"; return 0.5f * (v.normal[c] + 1.0f);
-    case attr_group_e::AttrLight: what = "light direction"; return 0.5f * (v.light[c] + 1.0f);
-    case attr_group_e::AttrView: what = "view direction"; return 0.5f * (v.view[c] + 1.0f);
-    default: what = "generic value"; return v.generic[c];
-  }
+  const GroupFeed& f = *feed_of(k);  // every SrcVertex row has one (above)
+  what = f.what;
+  return f.value(v, glm::length_t(fmt::ATTR_COMP[k]));
 }
 
 // The host's name of a group: AttrDepth -> depth.
