@@ -86,17 +86,33 @@ else()
   endif()
 endif()
 
-# The sanitizer flags onto every compiled target of the build, now that all are
-# defined. A target with verilated sources (found by where Verilator writes
-# them: its runtime under VERILATOR_ROOT, its output under the target's
-# CMakeFiles folder) gets them on its other sources only.
-function(rs_sanitize_targets dir)
+# rs_compiled_targets(DIR OUT): every executable and library target defined in
+# DIR and the folders below it, now that all are defined.
+function(rs_compiled_targets dir out)
+  set(found "")
   get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
   foreach(t IN LISTS targets)
     get_target_property(type ${t} TYPE)
-    if(NOT type MATCHES "^(EXECUTABLE|STATIC_LIBRARY|SHARED_LIBRARY|OBJECT_LIBRARY)$")
-      continue()
+    if(type MATCHES "^(EXECUTABLE|STATIC_LIBRARY|SHARED_LIBRARY|OBJECT_LIBRARY)$")
+      list(APPEND found ${t})
     endif()
+  endforeach()
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  foreach(d IN LISTS subdirs)
+    rs_compiled_targets(${d} below)
+    list(APPEND found ${below})
+  endforeach()
+  set(${out} ${found} PARENT_SCOPE)
+endfunction()
+rs_compiled_targets(${PROJECT_SOURCE_DIR} rs_all_targets)
+
+# The sanitizer flags onto every compiled target of the build. A target with
+# verilated sources (found by where Verilator writes them: its runtime under
+# VERILATOR_ROOT, its output under the target's CMakeFiles folder) gets them on
+# its other sources only.
+if(RS_SANITIZE_FLAGS)
+  foreach(t IN LISTS rs_all_targets)
+    get_target_property(type ${t} TYPE)
     if(type STREQUAL "EXECUTABLE")
       target_link_options(${t} PRIVATE ${RS_SANITIZE_FLAGS})
       get_target_property(fuzz ${t} RS_FUZZ_TARGET)
@@ -128,37 +144,18 @@ function(rs_sanitize_targets dir)
       target_compile_options(${t} PRIVATE ${RS_SANITIZE_FLAGS})
     endif()
   endforeach()
-  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
-  foreach(d IN LISTS subdirs)
-    rs_sanitize_targets(${d})
-  endforeach()
-endfunction()
-if(RS_SANITIZE_FLAGS)
-  rs_sanitize_targets(${PROJECT_SOURCE_DIR})
 endif()
 
 # Verilator's runtime sources (verilated.cpp and the rest, compiled into each
 # verilated target) include their headers by quotes from their own folder,
 # where -isystem does not reach: the one warning they give with -Wextra
 # (an unused parameter in verilated_types.h) is silenced on them alone.
-function(rs_quiet_verilator_runtime dir)
-  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
-  foreach(t IN LISTS targets)
-    get_target_property(type ${t} TYPE)
-    if(NOT type MATCHES "^(EXECUTABLE|STATIC_LIBRARY|SHARED_LIBRARY|OBJECT_LIBRARY)$")
-      continue()
+foreach(t IN LISTS rs_all_targets)
+  get_target_property(sources ${t} SOURCES)
+  foreach(s IN LISTS sources)
+    string(FIND "${s}" "${VERILATOR_ROOT}/include/" in_root)
+    if(in_root EQUAL 0)
+      set_property(SOURCE ${s} TARGET_DIRECTORY ${t} APPEND PROPERTY COMPILE_OPTIONS -Wno-unused-parameter)
     endif()
-    get_target_property(sources ${t} SOURCES)
-    foreach(s IN LISTS sources)
-      string(FIND "${s}" "${VERILATOR_ROOT}/include/" in_root)
-      if(in_root EQUAL 0)
-        set_property(SOURCE ${s} TARGET_DIRECTORY ${t} APPEND PROPERTY COMPILE_OPTIONS -Wno-unused-parameter)
-      endif()
-    endforeach()
   endforeach()
-  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
-  foreach(d IN LISTS subdirs)
-    rs_quiet_verilator_runtime(${d})
-  endforeach()
-endfunction()
-rs_quiet_verilator_runtime(${PROJECT_SOURCE_DIR})
+endforeach()

@@ -45,4 +45,11 @@ inline Cmd run_limited(const std::string& exe, const std::string& args, int limi
   return run_program("timeout", "-s KILL " + std::to_string(limit_s) + " " + q(exe) + " " + args);
 }
 
+// The tests that run rastersim itself (tests/frames, tests/report) have its
+// path from CMake as RASTERSIM_EXE.
+#ifdef RASTERSIM_EXE
+// `rastersim args`, ended after limit_s seconds as run_limited() ends a run.
+inline Cmd rastersim(const std::string& args, int limit_s = 120) { return run_limited(RASTERSIM_EXE, args, limit_s); }
+#endif
+
 }  // namespace rs::test

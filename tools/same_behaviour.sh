@@ -22,13 +22,11 @@ set -euo pipefail
 
 usage() { sed -n '4p' "$0" | sed 's/^#  *//' >&2; exit 2; }
 
-new_bin="" old_bin="" keep=0 jobs=2 size=320x240
+source "$(dirname "$0")/two_sides.sh"
+size=320x240
 while [[ $# -gt 0 ]]; do
+  if two_sides_option "$@"; then shift "$shift_by"; continue; fi
   case "$1" in
-    --new) new_bin=$(realpath "$2"); shift 2 ;;
-    --old) old_bin=$(realpath "$2"); shift 2 ;;
-    --keep) keep=1; shift ;;
-    --jobs) jobs=$2; shift 2 ;;
     --size) size=$2; shift 2 ;;
     -h|--help) usage ;;
     -*) echo "same_behaviour.sh: unknown option $1" >&2; usage ;;
@@ -37,32 +35,8 @@ while [[ $# -gt 0 ]]; do
 done
 [[ $# -eq 1 ]] || usage
 rev=$1
-top=$(git -C "$(dirname "$0")" rev-parse --show-toplevel)
-git -C "$top" rev-parse --verify -q "$rev^{commit}" > /dev/null || { echo "same_behaviour.sh: no commit $rev" >&2; exit 2; }
-
-scratch=$(mktemp -d "${TMPDIR:-/tmp}/same_behaviour.XXXXXX")
-if [[ $keep == 1 ]]; then
-  trap 'echo "kept: $scratch"' EXIT
-else
-  trap 'rm -rf "$scratch"' EXIT
-fi
-
-# build SRC DIR: rastersim alone, Release, into DIR; prints the binary's path.
-build() {
-  cmake -S "$1" -B "$2" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRASTERSIM_TESTS=OFF > "$2.log" 2>&1 &&
-    ninja -C "$2" -j "$jobs" rastersim >> "$2.log" 2>&1 || { tail -20 "$2.log" >&2; exit 1; }
-  echo "$2/sim/rastersim"
-}
-if [[ -z $old_bin ]]; then
-  echo "building $rev ..." >&2
-  mkdir "$scratch/src-old"
-  git -C "$top" archive "$rev" | tar -x -C "$scratch/src-old"
-  old_bin=$(build "$scratch/src-old" "$scratch/old")
-fi
-if [[ -z $new_bin ]]; then
-  echo "building the work tree ..." >&2
-  new_bin=$(build "$top" "$scratch/new")
-fi
+two_sides_begin "$rev"
+two_sides_build
 
 # make SIDE BIN: every scene's outputs into $scratch/out-SIDE/.
 make_outputs() {

@@ -20,16 +20,11 @@
 #include "../cli_run.hpp"
 #include "../test_files.hpp"
 
-#ifndef RASTERSIM_EXE
-#error "RASTERSIM_EXE (the path of the rastersim binary) must be defined by CMake"
-#endif
-
 namespace rs::test {
 namespace {
 
 namespace fs = std::filesystem;
 
-Cmd rastersim(const std::string& args, int limit_s = 120) { return run_limited(RASTERSIM_EXE, args, limit_s); }
 
 // The DDS header of a w x h x depth RGBA8 texture (depth > 1: a volume) and its texels.
 std::string dds_bytes(uint32_t w, uint32_t h, uint32_t depth) {

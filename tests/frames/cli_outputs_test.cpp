@@ -28,10 +28,6 @@
 #include "../cli_run.hpp"
 #include "frames_common.hpp"
 
-#ifndef RASTERSIM_EXE
-#error "RASTERSIM_EXE (the path of the rastersim binary) must be defined by CMake"
-#endif
-
 namespace rs::test {
 namespace {
 

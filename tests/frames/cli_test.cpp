@@ -25,10 +25,6 @@
 #include "host/triangle_file.hpp"
 #include "output/images.hpp"
 
-#ifndef RASTERSIM_EXE
-#error "RASTERSIM_EXE (the path of the rastersim binary) must be defined by CMake"
-#endif
-
 namespace rs::test {
 namespace {
 
@@ -43,7 +39,6 @@ FILE* start(const std::string& args) {
   return p;
 }
 
-Cmd rastersim(const std::string& args) { return finish(start(args)); }
 
 // Several runs at once: the program takes most of a second just to start
 // (it links OpenImageIO and its ~250 libraries), which adds up over dozens

@@ -21,17 +21,12 @@
 #include "../cli_run.hpp"
 #include "../test_files.hpp"
 
-#ifndef RASTERSIM_EXE
-#error "RASTERSIM_EXE (the path of the rastersim binary) must be defined by CMake"
-#endif
-
 namespace rs::test {
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-Cmd rastersim(const std::string& args, int limit_s = 120) { return run_limited(RASTERSIM_EXE, args, limit_s); }
 
 // `text` with every occurrence of `part` taken out: a message without the
 // paths it names (a random temporary folder's name may hold any letters).

@@ -21,10 +21,6 @@
 #include "report/plot.hpp"
 #include "report/stability.hpp"
 
-#ifndef RASTERSIM_EXE
-#error "RASTERSIM_EXE (the path of the rastersim binary) must be defined by CMake"
-#endif
-
 namespace rs::test {
 namespace {
 
@@ -108,7 +104,6 @@ TEST(ReportPlot, StackedBarsWriteAPngAndRefuseMismatchedData) {
   EXPECT_THROW(report::write_stacked_bars_png(dir.file("no/such/dir/b.png"), c), std::runtime_error);
 }
 
-Cmd rastersim(const std::string& args) { return run_program(RASTERSIM_EXE, args); }
 
 std::set<std::string> files_in(const fs::path& d) {
   std::set<std::string> s;
