@@ -101,10 +101,19 @@ std::string span_save_file(const std::vector<std::string>& signals, const WaveVi
   const uint64_t plane = kSigned | kDec | kRjustify | kFpDecShift;  // signed, ATTR_FRAC_BITS fraction bits
 
   // View: GTKWave shows 2^-zoom time units per 200 pixels; the wave pane of
-  // a 1600-pixel window is about 1000 pixels wide.
-  const double span = double(std::max<uint64_t>(view.t_end - view.t_start, 10)) * 1.1;
-  const double zoom = -std::log2(span / 5.0);
-  const uint64_t t0 = view.t_start >= 5 ? view.t_start - 5 : 0;
+  // a 1600-pixel window beside the hierarchy and the names is about 780 pixels
+  // wide. It shows the span from its first fragment to its last with an eighth
+  // of its length either side (the trace begins earlier: the span waits in the
+  // FIFO behind the spans before it), or the whole trace without markers.
+  uint64_t lo = view.t_start, hi = view.t_end;
+  if (view.first_fragment && view.last_fragment && *view.first_fragment <= *view.last_fragment) {
+    const uint64_t margin = (*view.last_fragment - *view.first_fragment) / 8 + 20;
+    lo = std::max(view.t_start, *view.first_fragment >= margin ? *view.first_fragment - margin : 0);
+    hi = std::min(view.t_end, *view.last_fragment + margin);
+  }
+  const double span = double(std::max<uint64_t>(hi > lo ? hi - lo : 0, 10));
+  const double zoom = -std::log2(span / 3.9);
+  const uint64_t t0 = lo;
 
   o << "[*]\n[*] rastersim: the span interpolator (rs_interp), the lecture's Z-interpolation hardware.\n"
     << "[*] Generated with the trace from the attribute table: one row per attribute by name; plane values\n"
