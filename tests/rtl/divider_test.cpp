@@ -1,8 +1,9 @@
-// Unit bench: rs_divider as rs_setup and rs_viewport instantiate it (NUM_W,
-// DEN_W, QUO_W, STEPS from rs_formats: SETUP_NUM_BITS, AREA_BITS,
-// SETUP_EDGE_QUO_BITS, SETUP_EDGE_DIV_STEPS for the edge walkers; the same
-// with SETUP_ATTR_QUO_BITS, SETUP_ATTR_DIV_STEPS for the attribute planes;
-// VP_NUM_BITS, VP_DEN_BITS, VP_QUO_BITS, VP_DIV_STEPS in the viewport) against the model
+// Unit bench: rs_divider at the widths the sequential rs_setup and rs_viewport gave it, its
+// widest cases, which rs_formats.def keeps for this bench (the clipper, its one user now,
+// divides at narrower ones): NUM_W, DEN_W, QUO_W, STEPS SETUP_NUM_BITS, AREA_BITS,
+// SETUP_EDGE_QUO_BITS, SETUP_EDGE_DIV_STEPS as the edge walkers had them; the same with
+// SETUP_ATTR_QUO_BITS, SETUP_ATTR_DIV_STEPS as the attribute planes had them; VP_NUM_BITS,
+// VP_DEN_BITS, VP_QUO_BITS, VP_DIV_STEPS as the viewport had them. Against the model
 // rs_divider(): ovf always, quotient and remainder when there is no overflow,
 // the model against exact arithmetic, the latency. Directed
 // operands at the edges of the ranges and of the overflow test, random
@@ -52,7 +53,7 @@ struct Widths {
   const char* name;
   int clocks() const { return (quo_w + steps - 1) / steps; }  // busy clocks per division
 };
-// As rs_setup and rs_viewport instantiate it (rs_units_top.sv).
+// The instances of rs_units_top.sv (div_edge_, div_attr_, div_vp_), their widths from rs_formats.
 using namespace fmt;
 constexpr Widths kSetupEdge{SETUP_NUM_BITS, AREA_BITS, SETUP_EDGE_QUO_BITS, SETUP_EDGE_DIV_STEPS, "div_edge"};
 constexpr Widths kSetupAttr{SETUP_NUM_BITS, AREA_BITS, SETUP_ATTR_QUO_BITS, SETUP_ATTR_DIV_STEPS, "div_attr"};

@@ -1,8 +1,13 @@
 // Unit bench: rs_recip and rs_qdiv, the pipelined reciprocal and the exact
-// floor divider on it, at the widths the front end will use (rs_units_top.sv):
-//   rcp48  rs_recip, DEN_W AREA_BITS (48), RECIP_BITS AREA_RECIP_BITS (33), a tag as user bits
-//   qd74   rs_qdiv, NUM_W 74, DEN_W 48, QUO_W 47 (the edge walkers)
-//   qd66   rs_qdiv, NUM_W 66, DEN_W 41, QUO_W 25 (the viewport)
+// floor divider on it, as the front end instantiates them (rs_units_top.sv):
+//   rcp_area  rs_recip as rs_setup_planes has it: DEN_W AREA_BITS, RECIP_BITS AREA_RECIP_BITS,
+//             a tag as user bits
+//   qd_edge   rs_qdiv as rs_setup_edges has it: SETUP_EDGE_NUM_BITS / SETUP_EDGE_DEN_BITS /
+//             SETUP_EDGE_QUO_BITS (its quotients never overflow)
+//   qd_vp     rs_qdiv as rs_viewport has it: VP_NUM_BITS / VP_DEN_BITS / VP_QUO_BITS
+//   qd_wide   rs_qdiv wider than any user, at rs_divider's edge bench widths (SETUP_NUM_BITS /
+//             AREA_BITS / SETUP_EDGE_QUO_BITS, its parameter defaults): quotients beyond
+//             2^QUO_W, at -2^QUO_W, and products near the model's 128 bits
 // Every beat against the model (rs_recip(), rs_qdiv()) bit for bit, under
 // every stall plan; the model's results against exact arithmetic on the way
 // (the reciprocal's bound, the floor quotient and remainder, the overflow
@@ -35,13 +40,18 @@ std::string to_string(i128 v) {
   return s;
 }
 
-// Two's complement of v in `bits` bits, into a wide port.
-template <std::size_t N>
-void put_wide(VlWide<N>& port, i128 v, int bits) {
+// Two's complement of v in `bits` bits, into a port (VlWide above 64 bits).
+u128 twos(i128 v, int bits) {
   u128 b = u128(v);
   if (bits < 128) b &= (u128(1) << bits) - 1;
+  return b;
+}
+template <std::size_t N>
+void put_wide(VlWide<N>& port, i128 v, int bits) {
+  const u128 b = twos(v, bits);
   for (std::size_t i = 0; i < N; ++i) port[i] = uint32_t(b >> (32 * i));
 }
+void put_wide(uint64_t& port, i128 v, int bits) { port = uint64_t(twos(v, bits)); }
 i128 sext(u128 v, int bits) {
   const u128 m = u128(1) << (bits - 1);
   v &= (u128(1) << bits) - 1;
@@ -117,19 +127,19 @@ static_assert(kRcpPlan.latency == 6, "two iterations from a table of 512 entries
 StreamIo<RcpIn, RcpOut> rcp_io() {
   StreamIo<RcpIn, RcpOut> io;
   io.drive_in = [](Units& u, bool valid, const RcpIn* in) {
-    u->rcp48_valid_i = valid;
+    u->rcp_area_valid_i = valid;
     if (in) {
-      u->rcp48_den_i = in->d;
-      u->rcp48_tag_i = in->tag;
+      u->rcp_area_den_i = in->d;
+      u->rcp_area_tag_i = in->tag;
     }
   };
-  io.in_ready = [](Units& u) { return bool(u->rcp48_ready_o); };
-  io.drive_out_ready = [](Units& u, bool r) { u->rcp48_ready_i = r; };
-  io.out_valid = [](Units& u) { return bool(u->rcp48_valid_o); };
+  io.in_ready = [](Units& u) { return bool(u->rcp_area_ready_o); };
+  io.drive_out_ready = [](Units& u, bool r) { u->rcp_area_ready_i = r; };
+  io.out_valid = [](Units& u) { return bool(u->rcp_area_valid_o); };
   io.out_beat = [](Units& u) {
-    return RcpOut{uint64_t(u->rcp48_recip_o), int(u->rcp48_shift_o), uint16_t(u->rcp48_tag_o)};
+    return RcpOut{uint64_t(u->rcp_area_recip_o), int(u->rcp_area_shift_o), uint16_t(u->rcp_area_tag_o)};
   };
-  io.busy = [](Units& u) { return bool(u->rcp48_busy_o); };
+  io.busy = [](Units& u) { return bool(u->rcp_area_busy_o); };
   return io;
 }
 
@@ -179,7 +189,7 @@ TEST_P(RecipBench, AreaWidths) {
     ASSERT_LT(two - rd, 2 * u128(x.d));
     worst = std::max(worst, double(two - rd) / double(x.d));
   }
-  expect_same_stream(want, log.out, "rs_recip (rcp48)");
+  expect_same_stream(want, log.out, "rs_recip (rcp_area)");
   EXPECT_LT(worst, 2.0);
   if (GetParam().none()) expect_one_a_clock(log, in.size(), kRcpPlan.latency);
 }
@@ -210,13 +220,18 @@ struct Widths {
   int recip_bits() const { return qdiv_default_recip_bits(quo_w); }
   int table_bits() const { return recip_default_table_bits(recip_bits()); }
   int latency() const { return qdiv_latency(recip_bits(), table_bits()); }
+  // A quotient can reach 2^QUO_W: the most negative dividend over 1 does when NUM_W - 1 >= QUO_W.
+  constexpr bool can_overflow() const { return num_w - 1 >= quo_w; }
   i128 num_min() const { return -(i128(1) << (num_w - 1)); }
   i128 num_max() const { return (i128(1) << (num_w - 1)) - 1; }
   u128 den_max() const { return (u128(1) << den_w) - 1; }
 };
-// As the front end will instantiate it (rs_units_top.sv).
-constexpr Widths kEdge{74, int(fmt::AREA_BITS), int(fmt::EDGE_BITS) - 1, "qd74"};
-constexpr Widths kViewport{2 * int(fmt::CLIP_BITS) - 14, int(fmt::CLIP_BITS) + 1, int(fmt::DEPTH_BITS) + 1, "qd66"};
+// As rs_setup_edges and rs_viewport instantiate it, and the wide instance (rs_units_top.sv).
+constexpr Widths kEdge{int(fmt::SETUP_EDGE_NUM_BITS), int(fmt::SETUP_EDGE_DEN_BITS), int(fmt::SETUP_EDGE_QUO_BITS),
+                       "qd_edge"};
+constexpr Widths kViewport{int(fmt::VP_NUM_BITS), int(fmt::VP_DEN_BITS), int(fmt::VP_QUO_BITS), "qd_vp"};
+constexpr Widths kWide{int(fmt::SETUP_NUM_BITS), int(fmt::AREA_BITS), int(fmt::SETUP_EDGE_QUO_BITS), "qd_wide"};
+static_assert(kWide.can_overflow() && !kEdge.can_overflow(), "the wide instance is the one that overflows");
 
 #define RS_QDIV_IO(P, W)                                                                                      \
   [] {                                                                                                        \
@@ -315,6 +330,8 @@ class QdivBench : public ::testing::TestWithParam<StallPlan> {
     std::vector<DivOut> want;
     int n_ovf = 0, n_exact = 0, n_most_negative = 0;
     const u128 lim = u128(1) << w.quo_w;
+    // The most negative quotient that fits: -2^QUO_W, or the most negative dividend over 1.
+    const i128 most_negative = w.can_overflow() ? -i128(lim) : w.num_min();
     for (const DivIn& x : in) {
       const DivResult m = rs_qdiv(x.num, x.den, w.num_w, w.den_w, w.quo_w);
       want.push_back({m.quo, m.rem, m.ovf});
@@ -332,18 +349,24 @@ class QdivBench : public ::testing::TestWithParam<StallPlan> {
       ASSERT_EQ(m.rem, e.rem);
       const DivResult s = rs_divider(x.num, x.den, w.quo_w);
       ASSERT_TRUE(s.quo == m.quo && s.rem == m.rem && !s.ovf) << "rs_divider's model differs";
-      n_most_negative += m.quo == -i128(lim);
+      n_most_negative += m.quo == most_negative;
     }
     expect_same_stream(want, log.out, std::string("rs_qdiv (") + w.name + ")");
-    EXPECT_GT(n_ovf, 100);
+    if (w.can_overflow()) {
+      EXPECT_GT(n_ovf, 100);
+      EXPECT_GT(n_most_negative, 10) << "quotients at -2^QUO_W, the most negative that fits";
+    } else {
+      EXPECT_EQ(n_ovf, 0) << "a quotient of at most NUM_W - 1 magnitude bits never overflows";
+      EXPECT_GT(n_most_negative, 0) << "the most negative dividend over 1";
+    }
     EXPECT_GT(n_exact, 1000);
-    EXPECT_GT(n_most_negative, 10) << "quotients at -2^QUO_W, the most negative that fits";
     if (GetParam().none()) expect_one_a_clock(log, in.size(), w.latency());
   }
 };
 
-TEST_P(QdivBench, EdgeWalkerWidths) { run(kEdge, RS_QDIV_IO(qd74, kEdge)); }
-TEST_P(QdivBench, ViewportWidths) { run(kViewport, RS_QDIV_IO(qd66, kViewport)); }
+TEST_P(QdivBench, EdgeWalkerWidths) { run(kEdge, RS_QDIV_IO(qd_edge, kEdge)); }
+TEST_P(QdivBench, ViewportWidths) { run(kViewport, RS_QDIV_IO(qd_vp, kViewport)); }
+TEST_P(QdivBench, WideWidths) { run(kWide, RS_QDIV_IO(qd_wide, kWide)); }
 
 INSTANTIATE_TEST_SUITE_P(Stalls, QdivBench, ::testing::ValuesIn(stall_plans()), plan_name);
 
@@ -352,6 +375,7 @@ TEST(RecipPlan, Latencies) {
   EXPECT_EQ(kRcpPlan.latency, 6);
   EXPECT_EQ(kEdge.latency(), 11);
   EXPECT_EQ(kViewport.latency(), 9);
+  EXPECT_EQ(kWide.latency(), 11);
 }
 
 }  // namespace

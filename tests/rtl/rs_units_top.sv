@@ -26,10 +26,17 @@
 //   clr_*       rs_clear, its flag-word write port brought out (no memories)
 //   fifo_*      rs_fifo (32-bit beats, DEPTH 4 as rs_core's span FIFO)
 //   sreg_*      rs_stream_reg (32-bit beats)
-//   rcp48_*     rs_recip for the doubled area (DEN_W AREA_BITS, RECIP_BITS AREA_RECIP_BITS),
-//               a 16-bit tag as its user bits
-//   qd74_*      rs_qdiv at SETUP_NUM_BITS / AREA_BITS / SETUP_EDGE_QUO_BITS (74 / 48 / 47)
-//   qd66_*      rs_qdiv as the viewport has it (VP_NUM_BITS / VP_DEN_BITS / VP_QUO_BITS)
+//   rcp_area_*  rs_recip as rs_setup_planes has it, 1 / area2: DEN_W AREA_BITS, RECIP_BITS
+//               AREA_RECIP_BITS; a 16-bit tag as its user bits
+//   qd_edge_*   rs_qdiv as rs_setup_edges has it (one of its two dividends): NUM_W
+//               SETUP_EDGE_NUM_BITS, DEN_W SETUP_EDGE_DEN_BITS, QUO_W SETUP_EDGE_QUO_BITS
+//   qd_vp_*     rs_qdiv as rs_viewport has it (one of its four dividends): VP_NUM_BITS,
+//               VP_DEN_BITS, VP_QUO_BITS
+//   qd_wide_*   rs_qdiv at div_edge_'s widths (SETUP_NUM_BITS / AREA_BITS /
+//               SETUP_EDGE_QUO_BITS, 74 / 48 / 47 as its parameter defaults), on purpose
+//               wider than any user: the only instance whose quotients overflow (the edge
+//               walkers' never do) and reach -2^QUO_W, with its products (NUM_W + RECIP_BITS
+//               = 123 bits) near the model's 128
 //   tc_*        rs_tex_coord, a 16-bit tag as its user bits
 //   tex_*       rs_tex_sample with its texel memory and descriptor table (the host's write
 //               ports brought out), a 16-bit tag as its user bits, banks of
@@ -111,18 +118,19 @@ module rs_units_top
   `RS_DIV_PORTS(div_edge, SETUP_NUM_BITS, AREA_BITS, SETUP_EDGE_QUO_BITS),
   `RS_DIV_PORTS(div_attr, SETUP_NUM_BITS, AREA_BITS, SETUP_ATTR_QUO_BITS),
   `RS_DIV_PORTS(div_vp, VP_NUM_BITS, VP_DEN_BITS, VP_QUO_BITS),
-  `RS_QDIV_PORTS(qd74, SETUP_NUM_BITS, AREA_BITS, SETUP_EDGE_QUO_BITS),
-  `RS_QDIV_PORTS(qd66, VP_NUM_BITS, VP_DEN_BITS, VP_QUO_BITS),
+  `RS_QDIV_PORTS(qd_edge, SETUP_EDGE_NUM_BITS, SETUP_EDGE_DEN_BITS, SETUP_EDGE_QUO_BITS),
+  `RS_QDIV_PORTS(qd_vp, VP_NUM_BITS, VP_DEN_BITS, VP_QUO_BITS),
+  `RS_QDIV_PORTS(qd_wide, SETUP_NUM_BITS, AREA_BITS, SETUP_EDGE_QUO_BITS),
 
   // rs_recip, 1 / area2
-  `RS_SINK(rcp48),
-  input  logic [AREA_BITS-1:0]       rcp48_den_i,
-  input  logic [15:0]                rcp48_tag_i,  // user bits
-  `RS_SOURCE(rcp48),
-  output logic [AREA_RECIP_BITS-1:0] rcp48_recip_o,
-  output logic [rs_recip_pkg::recip_shift_bits(AREA_BITS, AREA_RECIP_BITS)-1:0] rcp48_shift_o,
-  output logic [15:0]                rcp48_tag_o,
-  output logic                       rcp48_busy_o, rcp48_active_o,
+  `RS_SINK(rcp_area),
+  input  logic [AREA_BITS-1:0]       rcp_area_den_i,
+  input  logic [15:0]                rcp_area_tag_i,  // user bits
+  `RS_SOURCE(rcp_area),
+  output logic [AREA_RECIP_BITS-1:0] rcp_area_recip_o,
+  output logic [rs_recip_pkg::recip_shift_bits(AREA_BITS, AREA_RECIP_BITS)-1:0] rcp_area_shift_o,
+  output logic [15:0]                rcp_area_tag_o,
+  output logic                       rcp_area_busy_o, rcp_area_active_o,
 
   // rs_clipper
   `RS_SINK(clip),   input  clip_beat_t clip_tri_i,
@@ -234,30 +242,31 @@ module rs_units_top
   `RS_DIV(div_edge, SETUP_EDGE_DIV_STEPS);
   `RS_DIV(div_attr, SETUP_ATTR_DIV_STEPS);
   `RS_DIV(div_vp, VP_DIV_STEPS);
-  `RS_QDIV(qd74);
-  `RS_QDIV(qd66);
+  `RS_QDIV(qd_edge);
+  `RS_QDIV(qd_vp);
+  `RS_QDIV(qd_wide);
 
   // ---------------------------------------------------------------------------
-  // The reciprocal for the doubled area (its table size the default)
+  // The reciprocal, as rs_setup_planes has it (its table size the default)
   // ---------------------------------------------------------------------------
-  logic rcp48_clk;
-  rs_clock_gate u_rcp48_cg (.clk_i, .rst_ni, .en_i(rcp48_active_o), .clk_o(rcp48_clk));
+  logic rcp_area_clk;
+  rs_clock_gate u_rcp_area_cg (.clk_i, .rst_ni, .en_i(rcp_area_active_o), .clk_o(rcp_area_clk));
 
   rs_recip #(
     .DEN_W     (AREA_BITS),
     .RECIP_BITS(AREA_RECIP_BITS),
     .user_t    (logic [15:0])
-  ) u_rcp48 (
-    .clk_i(rcp48_clk), .rst_ni,
-    .valid_i(rcp48_valid_i), .ready_o(rcp48_ready_o),
-    .den_i  (rcp48_den_i), .user_i(rcp48_tag_i),
-    .valid_o(rcp48_valid_o), .ready_i(rcp48_ready_i),
-    .recip_o(rcp48_recip_o), .shift_o(rcp48_shift_o), .user_o(rcp48_tag_o),
-    .busy_o (rcp48_busy_o), .active_o(rcp48_active_o)
+  ) u_rcp_area (
+    .clk_i(rcp_area_clk), .rst_ni,
+    .valid_i(rcp_area_valid_i), .ready_o(rcp_area_ready_o),
+    .den_i  (rcp_area_den_i), .user_i(rcp_area_tag_i),
+    .valid_o(rcp_area_valid_o), .ready_i(rcp_area_ready_i),
+    .recip_o(rcp_area_recip_o), .shift_o(rcp_area_shift_o), .user_o(rcp_area_tag_o),
+    .busy_o (rcp_area_busy_o), .active_o(rcp_area_active_o)
   );
-  `RS_CHECK_IN(rcp48, ({rcp48_den_i, rcp48_tag_i}));
-  `RS_CHECK_OUT(rcp48, ({rcp48_recip_o, rcp48_shift_o, rcp48_tag_o}),
-                rcp48_active_o);
+  `RS_CHECK_IN(rcp_area, ({rcp_area_den_i, rcp_area_tag_i}));
+  `RS_CHECK_OUT(rcp_area, ({rcp_area_recip_o, rcp_area_shift_o, rcp_area_tag_o}),
+                rcp_area_active_o);
 
   // ---------------------------------------------------------------------------
   // The geometry units, each behind its clock gate
