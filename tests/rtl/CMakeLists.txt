@@ -55,8 +55,9 @@ add_test(NAME lint.verilator
     -P ${CMAKE_CURRENT_SOURCE_DIR}/lint.cmake)
 set_tests_properties(lint.verilator PROPERTIES TIMEOUT 120 LABELS attrs)
 
-# lint.line_length: no line of rtl/*.sv longer than 100 columns (docs/units.md, RTL conventions).
-file(GLOB rs_rtl_sv CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/rtl/*.sv)
+# lint.line_length: no line of rtl/*.sv or of the bench tops (tests/rtl/*.sv) longer than 100
+# columns (docs/units.md, RTL conventions).
+file(GLOB rs_rtl_sv CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/rtl/*.sv ${CMAKE_CURRENT_SOURCE_DIR}/*.sv)
 string(REPLACE ";" "|" rs_rtl_sv "${rs_rtl_sv}")
 add_test(NAME lint.line_length
   COMMAND ${CMAKE_COMMAND} -DMAX=100 "-DFILES=${rs_rtl_sv}" -P ${CMAKE_CURRENT_SOURCE_DIR}/line_length.cmake)
@@ -102,7 +103,8 @@ function(rs_unit_param_test name top expect)
 endfunction()
 foreach(c TEX_BANK_ADDR_BITS SETUP_NUM_BITS AREA_BITS SETUP_ATTR_QUO_BITS SETUP_ATTR_DIV_STEPS SETUP_WIDE_BITS SCREEN_BITS
           SETUP_EDGE_NUM_BITS SETUP_GRAD_NUM_BITS SETUP_GRAD_PROD_BITS SCREEN_DELTA_BITS
-          VP_NUM_BITS VP_DEN_BITS VP_QUO_BITS CLIP_DIST_BITS CLIP_DIV_NUM_BITS CLIP_LERP_BITS CLIP_BITS CLIP_T_BITS)
+          VP_NUM_BITS VP_DEN_BITS VP_QUO_BITS CLIP_DIST_BITS CLIP_DIV_NUM_BITS CLIP_LERP_BITS CLIP_BITS CLIP_T_BITS
+          AREA_RECIP_BITS SETUP_EDGE_DEN_BITS SETUP_EDGE_QUO_BITS)
   rs_formats_value(${c} ${c})
 endforeach()
 set(rs_fifo_msg "rs_fifo: DEPTH must be a power of two and at least 2")
@@ -204,7 +206,7 @@ rs_param_test_files(pipe_ctrl_one     rs_pipe_ctrl "rs_pipe_ctrl.sv" "rs_pipe_ct
   -GSTAGES=1)
 set(rs_recip_files rs_recip_pkg.sv rs_pipe_ctrl.sv rs_recip.sv)
 set(rs_qdiv_files rs_recip_pkg.sv rs_pipe_ctrl.sv rs_recip.sv rs_qdiv.sv)
-rs_param_test_files(recip_area        rs_recip "${rs_recip_files}" "" -GDEN_W=48 -GRECIP_BITS=33)
+rs_param_test_files(recip_area        rs_recip "${rs_recip_files}" "" -GDEN_W=${AREA_BITS} -GRECIP_BITS=${AREA_RECIP_BITS})
 rs_param_test_files(recip_one_bit_den rs_recip "${rs_recip_files}" "" -GDEN_W=1 -GRECIP_BITS=2 -GTABLE_BITS=2)
 rs_param_test_files(recip_widest      rs_recip "${rs_recip_files}" "" -GDEN_W=64 -GRECIP_BITS=64 -GTABLE_BITS=2)
 rs_param_test_files(recip_big_table   rs_recip "${rs_recip_files}" "" -GDEN_W=4 -GRECIP_BITS=64 -GTABLE_BITS=12)
@@ -218,14 +220,21 @@ rs_param_test_files(recip_table_1     rs_recip "${rs_recip_files}" "rs_recip: TA
   -GTABLE_BITS=1)
 rs_param_test_files(recip_table_13    rs_recip "${rs_recip_files}" "rs_recip: TABLE_BITS (13) must be 2 to 12"
   -GTABLE_BITS=13)
-rs_param_test_files(qdiv_edge         rs_qdiv  "${rs_qdiv_files}"  "" -GNUM_W=74 -GDEN_W=48 -GQUO_W=47)
-rs_param_test_files(qdiv_viewport     rs_qdiv  "${rs_qdiv_files}"  "" -GNUM_W=66 -GDEN_W=41 -GQUO_W=25)
+# rs_qdiv as rs_setup_edges and rs_viewport have it, and as the bench's qd_wide_ (rs_units_top.sv).
+set(rs_qdiv_edge -GNUM_W=${SETUP_EDGE_NUM_BITS} -GDEN_W=${SETUP_EDGE_DEN_BITS} -GQUO_W=${SETUP_EDGE_QUO_BITS})
+set(rs_qdiv_vp -GNUM_W=${VP_NUM_BITS} -GDEN_W=${VP_DEN_BITS} -GQUO_W=${VP_QUO_BITS})
+rs_param_test_files(qdiv_edge         rs_qdiv  "${rs_qdiv_files}"  "" ${rs_qdiv_edge})
+rs_param_test_files(qdiv_viewport     rs_qdiv  "${rs_qdiv_files}"  "" ${rs_qdiv_vp})
+rs_param_test_files(qdiv_wide         rs_qdiv  "${rs_qdiv_files}"  ""
+  -GNUM_W=${SETUP_NUM_BITS} -GDEN_W=${AREA_BITS} -GQUO_W=${SETUP_EDGE_QUO_BITS})
 rs_param_test_files(qdiv_widest       rs_qdiv  "${rs_qdiv_files}"  "" -GNUM_W=64 -GDEN_W=64 -GQUO_W=62)
+math(EXPR rb "${SETUP_EDGE_QUO_BITS} + 1")
+math(EXPR rb_need "${SETUP_EDGE_QUO_BITS} + 2")
 rs_param_test_files(qdiv_recip_short  rs_qdiv  "${rs_qdiv_files}"
-  "rs_qdiv: RECIP_BITS 48 is below QUO_W + 2 = 49"
-  -GNUM_W=74 -GDEN_W=48 -GQUO_W=47 -GRECIP_BITS=48)
+  "rs_qdiv: RECIP_BITS ${rb} is below QUO_W + 2 = ${rb_need}"
+  ${rs_qdiv_edge} -GRECIP_BITS=${rb})
 rs_param_test_files(qdiv_quo_w_0      rs_qdiv  "${rs_qdiv_files}"  "rs_qdiv: QUO_W (0) must be at least 1" -GQUO_W=0)
-rs_param_test_files(qdiv_shared_den   rs_qdiv  "${rs_qdiv_files}"  "" -GNUM_W=66 -GDEN_W=41 -GQUO_W=25 -GNUMS=4)
+rs_param_test_files(qdiv_shared_den   rs_qdiv  "${rs_qdiv_files}"  "" ${rs_qdiv_vp} -GNUMS=4)
 rs_param_test_files(qdiv_nums_0       rs_qdiv  "${rs_qdiv_files}"  "rs_qdiv: NUMS (0) must be at least 1" -GNUMS=0)
 rs_param_test_files(qdiv_wide_den     rs_qdiv  "${rs_qdiv_files}"  "rs_qdiv: DEN_W 48 is wider than NUM_W 40"
   -GNUM_W=40 -GDEN_W=48 -GQUO_W=30)
@@ -238,7 +247,7 @@ rs_param_test_files(qdiv_recip_limit  rs_qdiv  "${rs_qdiv_files}"  "rs_recip: RE
   -GNUM_W=63 -GDEN_W=48 -GQUO_W=63)
 set(rs_qdiv_bank_files ${rs_qdiv_files} rs_qdiv_bank.sv)
 rs_param_test_files(qdiv_bank_viewport rs_qdiv_bank "${rs_qdiv_bank_files}" ""
-  -GN=3 -GNUM_W=66 -GDEN_W=41 -GQUO_W=25 -GNUMS=4)
+  -GN=3 ${rs_qdiv_vp} -GNUMS=4)  # rs_viewport's: a divider per vertex, dividing X, Y, Z and rhw
 rs_param_test_files(qdiv_bank_one     rs_qdiv_bank "${rs_qdiv_bank_files}" "" -GN=1 -GNUMS=2)
 rs_param_test_files(qdiv_bank_n_0     rs_qdiv_bank "${rs_qdiv_bank_files}" "rs_qdiv_bank: N (0) must be at least 1"
   -GN=0)
