@@ -52,6 +52,9 @@ StreamIo<fmt::frag_t, fmt::frag_t> depth_io() {
 }
 
 uint32_t addr(uint64_t x, uint64_t y) { return uint32_t(FrameBuffer::addr(x, y)); }
+// The pixel of an address (FrameBuffer::addr's inverse), for the messages.
+uint64_t x_of(uint64_t a) { return a & ((uint64_t(1) << fmt::FB_DIM_BITS) - 1); }
+uint64_t y_of(uint64_t a) { return a >> fmt::FB_DIM_BITS; }
 
 // The draw state of the fragments that follow: a token through the unit.
 void set_state(Units& u, const fmt::draw_state_t& st) {
@@ -152,7 +155,7 @@ class DepthBench : public ::testing::TestWithParam<StallPlan> {
     for (uint32_t a : addrs) {
       const uint32_t got = read_back(u, a);
       if (got != fb.depth_at(a) && ++bad <= 5)
-        ADD_FAILURE() << what << ": depth at x " << (a & 0xFFF) << " y " << (a >> 12) << " is " << got
+        ADD_FAILURE() << what << ": depth at x " << x_of(a) << " y " << y_of(a) << " is " << got
                       << ", the model has " << fb.depth_at(a);
     }
     EXPECT_EQ(bad, 0) << what << ": depth words that differ";
@@ -411,7 +414,7 @@ TEST_P(DepthBench, LessIsStrictFixedExpectations) {
       EXPECT_EQ(rs::rs_depth(draw_state_reset(), in[i], *fb), cases[i].pass)
           << "model: fragment " << i << " at x " << cases[i].x << " y " << cases[i].y << " z " << cases[i].z;
     for (auto [a, d] : after)
-      EXPECT_EQ(fb->depth[a], d) << "model: depth at x " << (a & 0xFFF) << " y " << (a >> 12);
+      EXPECT_EQ(fb->depth[a], d) << "model: depth at x " << x_of(a) << " y " << y_of(a);
   }
 
   // The RTL.
@@ -430,7 +433,7 @@ TEST_P(DepthBench, LessIsStrictFixedExpectations) {
       ASSERT_EQ(log.in_cycle[i], log.in_cycle[0] + i) << "one fragment per clock";
   }
   for (auto [a, d] : after)
-    EXPECT_EQ(read_back(u, a), d) << "rtl: depth at x " << (a & 0xFFF) << " y " << (a >> 12);
+    EXPECT_EQ(read_back(u, a), d) << "rtl: depth at x " << x_of(a) << " y " << y_of(a);
 }
 
 // A fixed list of fragments with the verdict each must get, run through the
@@ -467,7 +470,7 @@ void expect_fixed(Units& u, FrameBuffer& model_fb, const fmt::cfg_t& cfg, const 
     EXPECT_EQ(rs::rs_depth(st, in[i], model_fb), cases[i].pass)
         << what << ": model: fragment " << i << " at x " << cases[i].x << " y " << cases[i].y << " z " << cases[i].z;
   for (auto [a, d] : after)
-    EXPECT_EQ(model_fb.depth_at(a), d) << what << ": model: depth at x " << (a & 0xFFF) << " y " << (a >> 12);
+    EXPECT_EQ(model_fb.depth_at(a), d) << what << ": model: depth at x " << x_of(a) << " y " << y_of(a);
   // The RTL against the list.
   put(u->depth_cfg_i, cfg);
   set_state(u, st);
@@ -480,7 +483,7 @@ void expect_fixed(Units& u, FrameBuffer& model_fb, const fmt::cfg_t& cfg, const 
       ASSERT_EQ(log.in_cycle[i], log.in_cycle[0] + i) << what << ": one fragment per clock";
   }
   for (auto [a, d] : after)
-    EXPECT_EQ(read_back(u, a), d) << what << ": rtl: depth at x " << (a & 0xFFF) << " y " << (a >> 12);
+    EXPECT_EQ(read_back(u, a), d) << what << ": rtl: depth at x " << x_of(a) << " y " << y_of(a);
 }
 
 // After a clear, a pixel not written since holds the clear depth, whatever

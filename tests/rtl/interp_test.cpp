@@ -12,6 +12,10 @@ namespace {
 
 constexpr int64_t kHalf = int64_t(1) << (fmt::ATTR_FRAC_BITS - 1);
 constexpr int64_t kAttrMax = (int64_t(1) << (fmt::ATTR_BITS - 1)) - 1;
+constexpr int64_t kLsb = int64_t(1) << fmt::ATTR_FRAC_BITS;  // one output LSB in plane units
+constexpr int64_t kLast = fmt::MAX_FB_DIM - 1;               // the last pixel of a row or column
+constexpr int kColor = int(fmt::COLOR_BITS);                 // a colour row's UNORM bits
+constexpr int64_t kColorMax = (int64_t(1) << kColor) - 1;
 
 StreamIo<fmt::span_t, fmt::frag_t> interp_io() {
   StreamIo<fmt::span_t, fmt::frag_t> io;
@@ -54,24 +58,24 @@ std::vector<fmt::span_t> directed() {
   const int64_t zfull = ((int64_t(1) << fmt::DEPTH_BITS) - 1) << fmt::ATTR_FRAC_BITS;
   const int64_t cfull = ((int64_t(1) << fmt::COLOR_BITS) - 1) << fmt::ATTR_FRAC_BITS;
   // 4096 pixels, ramps up and down over the full range, and ramps that overshoot both ends.
-  v.push_back(span(1, 0, 0, 4095, {0, 0, cfull, 0, cfull}, {zfull / 4095, cfull / 4095, -cfull / 4095, 17, 0}));
-  v.push_back(span(2, 4095, 0, 4095, {zfull, cfull, 0, cfull / 2, 0},
-                   {-zfull / 4095, -cfull / 4095, cfull / 4095, 0, 1}));
-  v.push_back(span(3, 17, 0, 4095, {-zfull, -cfull, -1, -kHalf - 1, 2 * cfull},
-                   {2 * zfull / 4095, 2 * cfull / 4095, 1, 1, -cfull / 1000}));
+  v.push_back(span(1, 0, 0, kLast, {0, 0, cfull, 0, cfull}, {zfull / kLast, cfull / kLast, -cfull / kLast, 17, 0}));
+  v.push_back(span(2, kLast, 0, kLast, {zfull, cfull, 0, cfull / 2, 0},
+                   {-zfull / kLast, -cfull / kLast, cfull / kLast, 0, 1}));
+  v.push_back(span(3, 17, 0, kLast, {-zfull, -cfull, -1, -kHalf - 1, 2 * cfull},
+                   {2 * zfull / kLast, 2 * cfull / kLast, 1, 1, -cfull / 1000}));
   // Single pixels at the corners and the far corner.
-  v.push_back(span(0xFFFFFFFFu, 4095, 4095, 4095, {zfull, cfull, cfull, cfull, cfull}, {1, 1, 1, 1, 1}));
+  v.push_back(span(0xFFFFFFFFu, kLast, kLast, kLast, {zfull, cfull, cfull, cfull, cfull}, {1, 1, 1, 1, 1}));
   v.push_back(span(5, 0, 0, 0, {0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}));
-  v.push_back(span(6, 4095, 0, 0, {kHalf, kHalf - 1, -kHalf, -kHalf - 1, kHalf}, {0, 0, 0, 0, 0}));
+  v.push_back(span(6, kLast, 0, 0, {kHalf, kHalf - 1, -kHalf, -kHalf - 1, kHalf}, {0, 0, 0, 0, 0}));
   // Rounding ties: v = k + 1/2 rounds up, k + 1/2 - 2^-16 down; at and beyond full scale.
   for (int64_t k : {int64_t(0), int64_t(1), int64_t(254), int64_t(255), int64_t(256)}) {
-    const int64_t tie = (k << 16) + kHalf;
+    const int64_t tie = k * kLsb + kHalf;
     v.push_back(span(10 + uint64_t(k), 7, 100, 103, {(k << 24) + kHalf, tie, tie - 1, tie + 1, tie},
-                     {int64_t(1) << 16, -1, 1, 0, -(int64_t(1) << 16)}));
+                     {kLsb, -1, 1, 0, -kLsb}));
   }
   v.push_back(span(20, 9, 10, 12, {zfull + kHalf - 1, cfull + kHalf - 1, cfull + kHalf, 0, 0},
                    {1, 1, -1, -kHalf, -kHalf + 1}));
-  // The 48-bit accumulators wrap, in the model as in the RTL.
+  // The ATTR_BITS accumulators wrap, in the model as in the RTL.
   v.push_back(span(21, 3, 1000, 1063, {kAttrMax - 5, -kAttrMax, kAttrMax, 0, -kAttrMax},
                    {1, -1, kAttrMax, -kAttrMax, kAttrMax / 3}));
   // Back-to-back one-pixel and two-pixel spans (the next span loads as the last fragment leaves).
@@ -86,10 +90,10 @@ std::vector<fmt::span_t> random_spans(Rng& rng, int n) {
   for (int i = 0; i < n; ++i) {
     fmt::span_t s;
     s.tri_id = rng() & 0xFFFFFFFFu;
-    s.y = rng() % 4096;
-    s.x0 = rng() % 4096;
+    s.y = rng() % uint64_t(fmt::MAX_FB_DIM);
+    s.x0 = rng() % uint64_t(fmt::MAX_FB_DIM);
     const uint64_t len = rng() % 8 == 0 ? rng() % 600 : rng() % 24;
-    s.x1 = std::min<uint64_t>(4095, s.x0 + len);
+    s.x1 = std::min<uint64_t>(uint64_t(kLast), s.x0 + len);
     for (auto& b : s.tex_b) b = s48();  // passed on, in a draw that textures
     for (size_t k = 0; k < size_t(fmt::NUM_ATTRS); ++k) {
       switch (rng() % 4) {
@@ -103,7 +107,7 @@ std::vector<fmt::span_t> random_spans(Rng& rng, int n) {
           break;
         default:  // within range, as a triangle gives
           s.start[k] = int64_t(rng() % (uint64_t(1) << (fmt::ATTR_OUT_BITS[k] + fmt::ATTR_FRAC_BITS)));
-          s.grad[k] = int64_t(rng() % (1 << 16)) - (1 << 15);
+          s.grad[k] = int64_t(rng() % uint64_t(kLsb)) - kHalf;
           break;
       }
     }
@@ -194,14 +198,14 @@ TEST_P(InterpBench, TriangleSpans) {
 
 // The model's output rounding at hand-computed values.
 TEST(InterpModel, Rounding) {
-  EXPECT_EQ(rs::rs_interp_to_unorm(kHalf, 8), 1u);
-  EXPECT_EQ(rs::rs_interp_to_unorm(kHalf - 1, 8), 0u);
-  EXPECT_EQ(rs::rs_interp_to_unorm(-kHalf, 8), 0u);
-  EXPECT_EQ(rs::rs_interp_to_unorm(-kHalf - 1, 8), 0u);
-  EXPECT_EQ(rs::rs_interp_to_unorm((int64_t(255) << 16) + kHalf - 1, 8), 255u);
-  EXPECT_EQ(rs::rs_interp_to_unorm((int64_t(255) << 16) + kHalf, 8), 255u);  // 256 clamps
-  EXPECT_EQ(rs::rs_interp_to_unorm(kAttrMax, 24), (1u << 24) - 1);
-  EXPECT_EQ(rs::rs_interp_to_unorm(-kAttrMax, 24), 0u);
+  EXPECT_EQ(rs::rs_interp_to_unorm(kHalf, kColor), 1u);
+  EXPECT_EQ(rs::rs_interp_to_unorm(kHalf - 1, kColor), 0u);
+  EXPECT_EQ(rs::rs_interp_to_unorm(-kHalf, kColor), 0u);
+  EXPECT_EQ(rs::rs_interp_to_unorm(-kHalf - 1, kColor), 0u);
+  EXPECT_EQ(rs::rs_interp_to_unorm(kColorMax * kLsb + kHalf - 1, kColor), uint32_t(kColorMax));
+  EXPECT_EQ(rs::rs_interp_to_unorm(kColorMax * kLsb + kHalf, kColor), uint32_t(kColorMax));  // 256 clamps
+  EXPECT_EQ(rs::rs_interp_to_unorm(kAttrMax, fmt::DEPTH_BITS), (uint64_t(1) << fmt::DEPTH_BITS) - 1);
+  EXPECT_EQ(rs::rs_interp_to_unorm(-kAttrMax, fmt::DEPTH_BITS), 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Stalls, InterpBench, ::testing::ValuesIn(stall_plans()), plan_name);

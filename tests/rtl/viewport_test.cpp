@@ -103,18 +103,18 @@ std::vector<fmt::clip_tri_t> directed_ties() {
 fmt::clip_tri_t wild(Rng& rng, uint64_t id) {
   fmt::clip_tri_t t;
   t.tri_id = id;
-  auto s40 = [&](int bits) {
+  auto s_clip = [&](int bits) {  // a magnitude of `bits` bits, either sign: a CLIP_BITS value
     const int64_t m = int64_t(rng() & ((uint64_t(1) << bits) - 1));
     return (rng() & 1) ? -m : m;
   };
   for (auto& vx : t.v) {
-    const int wb = int(rng() % 39) + 1;
+    const int wb = int(rng() % (fmt::CLIP_BITS - 1)) + 1;
     vx.w = int64_t(rng() & ((uint64_t(1) << wb) - 1));
     if (rng() % 8 == 0) vx.w = -vx.w;
-    vx.x = s40(int(rng() % 40));
-    vx.y = s40(int(rng() % 40));
-    vx.z = s40(int(rng() % 40));
-    for (auto& c : vx.attr) c = rng() & 0xFFFFFF;
+    vx.x = s_clip(int(rng() % fmt::CLIP_BITS));
+    vx.y = s_clip(int(rng() % fmt::CLIP_BITS));
+    vx.z = s_clip(int(rng() % fmt::CLIP_BITS));
+    for (auto& c : vx.attr) c = rng() & ((uint64_t(1) << fmt::VTX_ATTR_BITS) - 1);
   }
   return t;
 }
