@@ -31,12 +31,14 @@
 // out for each (the results are each those of a one-dividend instance).
 //
 // Latency: recip_latency(RECIP_BITS, TABLE_BITS) + 3 clocks from taking a pair
-// to offering its result (11 at the edge walkers' 74 / 48 / 47 bits, 9 at the
-// viewport's 66 / 41 / 25). The dividend and the divisor travel beside the
-// reciprocal as its user bits, and with them user_i (a unit's other fields of the
-// same beat), which comes out as user_o with its quotient. Stalls propagate as in
-// rs_recip: instances of equal parameters fed the same valid_i and ready_i move in
-// lockstep.
+// to offering its result (11 at rs_setup_edges' SETUP_EDGE_NUM_BITS /
+// SETUP_EDGE_DEN_BITS / SETUP_EDGE_QUO_BITS = 47 / 32 / 47, 9 at rs_viewport's
+// VP_NUM_BITS / VP_DEN_BITS / VP_QUO_BITS = 66 / 41 / 25). The parameters'
+// defaults are only a wide instance's: every user gives its own widths. The
+// dividend and the divisor travel beside the reciprocal as its user bits, and
+// with them user_i (a unit's other fields of the same beat), which comes out as
+// user_o with its quotient. Stalls propagate as in rs_recip: instances of equal
+// parameters fed the same valid_i and ready_i move in lockstep.
 //
 // Cost beyond rs_recip: a NUM_W x RECIP_BITS multiplier and a shift of its
 // product by RECIP_BITS and 0 to DEN_W - 1 places more, to QUO_W + 1 bits (q0);
