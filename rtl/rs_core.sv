@@ -46,6 +46,9 @@ module rs_core
   input  clip_beat_t              tri_i,           // a triangle or a draw's state token
 
   input  logic                    wr_stall_i,      // holds off colour writes (back-pressure)
+  // Fault injection, for the tests of the harness's checks (tied low in any other use): high
+  // in a clock, it flips one bit of rs_interp's red row register at that edge (rs_interp).
+  input  logic                    fault_flip_i,
 
   input  logic                    clear_valid_i,   // hold high until clear_ready_o
   output logic                    clear_ready_o,   // the clear is done this clock
@@ -107,13 +110,13 @@ module rs_core
   // (readable by name).
   logic         span_valid /*verilator public_flat_rd*/, span_ready /*verilator public_flat_rd*/;
   span_beat_t   span_beat /*verilator public_flat_rd*/;
-  logic         fifo_valid, fifo_ready, fifo_empty;
+  // The harness's fault injection reads the interpolator's streams before a clock edge
+  // (readable by name): a fragment that leaves with fifo_ready low has another after it.
+  logic         fifo_valid, fifo_ready /*verilator public_flat_rd*/, fifo_empty;
   span_beat_t   fifo_beat;
-  // The harness's fault injection reads these two handshakes before a clock edge (readable
-  // by name).
   logic         interp_valid /*verilator public_flat_rd*/,
                 interp_ready /*verilator public_flat_rd*/;
-  interp_beat_t interp_beat;
+  interp_beat_t interp_beat /*verilator public_flat_rd*/;
   logic         tex_valid, tex_ready;
   frag_beat_t   tex_beat;
   logic         frag_valid, frag_ready;
@@ -382,7 +385,8 @@ module rs_core
     .valid_o(interp_valid),
     .ready_i(interp_ready),
     .beat_o (interp_beat),
-    .busy_o (interp_busy)
+    .busy_o (interp_busy),
+    .fault_flip_i
   );
 
   rs_texture u_texture (

@@ -20,6 +20,12 @@
 // span before it leaves, or while empty), leaves as the next beat, and sets
 // the rows of the spans behind it: a row the draw disables (attr_en bit 0) is
 // neither loaded nor stepped, and leaves as 0.
+// Fault injection (fault_flip_i, tied low but in the harness's tests of its
+// checks): high in a clock, it flips bit FaultBit of the red row's register
+// at that clock's edge, an upset in one flop. The harness raises it in a
+// clock in which the interpolator steps, so the rest of the span carries the
+// upset. It is one XOR in front of that flop, which a tie to 0 removes in
+// synthesis; nothing else reads it.
 module rs_interp
   import rs_pkg::*;
   import rs_draw_pkg::*;
@@ -32,10 +38,13 @@ module rs_interp
   output logic       valid_o,
   input  logic       ready_i,
   output interp_beat_t beat_o,
-  output logic       busy_o
+  output logic       busy_o,
+  input  logic       fault_flip_i
 );
 
   typedef logic signed [ATTR_BITS-1:0] attr_t;
+
+  localparam int unsigned FaultBit = ATTR_FRAC_BITS + 6;  // 64 output LSBs: UNORM8 red 64 steps off
 
   if (TEX_ROW_U < 0 || TEX_ROW_V < 0 || TEX_ROW_Q < 0) begin : g_no_tex_rows
     $fatal(1, "rs_interp: the attribute table has no rows U, V and RHW (TEX_ROW_U, _V, _Q) ",
@@ -130,7 +139,9 @@ module rs_interp
     y_q     <= y_d;
     x_q     <= x_d;
     x_end_q <= x_end_d;
-    val_q   <= val_d;
+    // (fault_flip_i flips bit FaultBit of the red row; every other bit is val_d's)
+    for (int k = 0; k < NUM_ATTRS; k++)
+      val_q[k] <= val_d[k] ^ (attr_t'(k == ATTR_R && fault_flip_i) << FaultBit);
     grad_q  <= grad_d;
     tex_b_q <= tex_b_d;
   end

@@ -99,6 +99,7 @@ CoreSim::CoreSim(const fmt::cfg_t& cfg, WaveWindow wave)
   top_->tex_desc_wr_en_i = 0;
   top_->tex_mem_wr_en_i = 0;
   top_->wr_stall_i = 0;
+  top_->fault_flip_i = 0;
   top_->clk_i = 0;
   top_->rst_ni = 0;
   top_->eval();
@@ -477,22 +478,26 @@ uint64_t CoreSim::draw(const std::vector<fmt::clip_beat_t>& tris, StageSink* sin
       offer = false;
     }
     auto& r = *top_->rootp;
+    // A fragment leaves rs_interp in this clock with another after it in its
+    // span: rs_interp takes its next span (fifo_ready) only as a span's last
+    // fragment (or a token) leaves.
     if (fault_tri_ && !fault_done_ && r.rs_core__DOT__interp_valid && r.rs_core__DOT__interp_ready &&
-        !r.rs_core__DOT__u_interp__DOT__tok_q && r.rs_core__DOT__u_interp__DOT__tri_q == *fault_tri_ &&
-        r.rs_core__DOT__u_interp__DOT__y_q == fault_y_ &&
-        r.rs_core__DOT__u_interp__DOT__x_q < r.rs_core__DOT__u_interp__DOT__x_end_q) {
-      // A fragment of the fault's span leaves rs_interp in this clock with
-      // another after it. Before the edge that steps the interpolator to the
-      // next pixel, the red register's next value is upset (what the edge
-      // loads: the logic in front of it is settled already and is not
-      // evaluated again before the edge), so that pixel and the rest of the
-      // span come out wrong.
-      fault_at_ = uint64_t(r.rs_core__DOT__u_interp__DOT__x_q) + 1;
-      r.rs_core__DOT__u_interp__DOT__val_d[fmt::ATTR_R] ^= uint64_t(1) << StallPlan::FAULT_BIT;
-      fault_done_ = true;
+        !r.rs_core__DOT__fifo_ready) {
+      const uint32_t* w = r.rs_core__DOT__interp_beat.data();
+      constexpr int frag_at = fmt::interp_frag_t::WIDTH - fmt::frag_t::WIDTH;  // frag above tex in the body
+      if (packed_kind<fmt::interp_beat_t>(w) == fmt::beat_kind_e::BeatPrim &&
+          fmt::frag_t::unpack_tri_id(w, frag_at) == *fault_tri_ && fmt::frag_t::unpack_y(w, frag_at) == fault_y_) {
+        // The fault's span: the edge that steps the interpolator to the next
+        // pixel loads the red register's next value upset (rs_core's
+        // fault_flip_i), so that pixel and the rest of the span come out wrong.
+        fault_at_ = fmt::frag_t::unpack_x(w, frag_at) + 1;
+        top_->fault_flip_i = 1;
+        fault_done_ = true;
+      }
     }
     const bool pass_waits = r.rs_core__DOT__pass_valid && !r.rs_core__DOT__pass_ready;
     rise();  // settled by the eval above; the taps of this clock go to the sink
+    top_->fault_flip_i = 0;
     if (upset_pass_ && pass_waits) {
       // After the edge: the beat has waited a clock and is still waiting.
       top_->rootp->rs_core__DOT__u_depth__DOT__b_frag_q[0] ^= 1u;

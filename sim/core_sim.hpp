@@ -45,11 +45,11 @@ struct StallPlan {
   uint64_t freeze_after = UINT64_MAX;
   // Fault injection for the comparison with the model: when the first
   // fragment of triangle fault_tri on row fault_y that has another after it
-  // in its span leaves rs_interp, bit FAULT_BIT of its red register is
-  // flipped (an upset in one flop), so the rest of that span comes out wrong.
+  // in its span leaves rs_interp, one bit of its red register is flipped
+  // (rs_core's fault_flip_i: an upset in one flop, 64 UNORM8 steps of red),
+  // so the rest of that span comes out wrong.
   std::optional<uint64_t> fault_tri{};
   uint64_t fault_y = 0;
-  static constexpr int FAULT_BIT = fmt::ATTR_FRAC_BITS + 6;  // 64 UNORM8 steps of red
 };
 
 // What the clipper cost, measured on its ports.

@@ -422,7 +422,7 @@ module rs_units_top
     .clk_i, .rst_ni,
     .valid_i(interp_valid_i), .ready_o(interp_ready_o), .beat_i(interp_span_i),
     .valid_o(interp_valid_o), .ready_i(interp_ready_i), .beat_o(interp_frag_o),
-    .busy_o (interp_busy_o)
+    .busy_o (interp_busy_o), .fault_flip_i(1'b0)
   );
 
   // rs_depth around its memory, its flag memory and a clear, wired as in rs_core.
