@@ -6,7 +6,11 @@ target_link_libraries(rs_output PUBLIC PkgConfig::OIIO nlohmann_json::nlohmann_j
 
 # The verilated raster core and its harness. FST tracing is compiled in once
 # and switched on at run time for the requested window.
-add_library(rs_vcore STATIC ${CMAKE_CURRENT_SOURCE_DIR}/core_sim.cpp ${CMAKE_CURRENT_SOURCE_DIR}/wave_view.cpp)
+# The draw's clock hooks (the stimulus, stalls, fault injection, the waveform
+# window, the watchdog) are in harness/.
+file(GLOB RS_HARNESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness/*.cpp)
+add_library(rs_vcore STATIC ${CMAKE_CURRENT_SOURCE_DIR}/core_sim.cpp ${CMAKE_CURRENT_SOURCE_DIR}/wave_view.cpp
+  ${RS_HARNESS_SOURCES})
 target_include_directories(rs_vcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rs_vcore PUBLIC rs_model rs_host)
 # -Werror-USERFATAL: a parameter out of its limits (an elaboration-time $fatal in

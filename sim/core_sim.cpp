@@ -1,4 +1,4 @@
-// CoreSim: drives the verilated rs_core.
+// CoreSim: drives the verilated rs_core; a draw's clocks go through its ClockHooks.
 #include "core_sim.hpp"
 #include "wave_view.hpp"
 
@@ -6,11 +6,18 @@
 #include <cstdio>
 
 #include <verilated.h>
-#include <verilated_fst_c.h>
 
 #include "Vrs_core.h"
 #include "Vrs_core__Dpi.h"
 #include "Vrs_core___024root.h"
+#include "harness/fault_injection.hpp"
+#include "harness/ports.hpp"
+#include "harness/progress_hook.hpp"
+#include "harness/stall_dice.hpp"
+#include "harness/stimulus.hpp"
+#include "harness/watchdog.hpp"
+#include "harness/wave_recorder.hpp"
+#include "harness/write_stall.hpp"
 #include "interrupt.hpp"
 
 namespace rs {
@@ -38,57 +45,24 @@ void rs_tap_head(int tap, const svBitVecVal* head) { rs::t_tapping->queue_head(r
 
 namespace rs {
 
-namespace {
+using port::get;
+using port::packed_kind;
+using port::put;
 
-// A packed struct into a Verilator port: VlWide for more than 64 bits, else an integer.
-template <typename T, std::size_t N>
-void put(VlWide<N>& port, const T& v) {
-  static_assert(T::WORDS == N, "port width differs from the generated layout");
-  uint32_t w[N] = {};
-  v.pack(w);
-  for (std::size_t i = 0; i < N; ++i) port[i] = w[i];
-}
-template <typename T>
-void put(QData& port, const T& v) {
-  static_assert(T::WORDS <= 2, "port width differs from the generated layout");
-  uint32_t w[2] = {};
-  v.pack(w);
-  port = QData(w[0]) | QData(w[1]) << 32;
-}
-template <typename T>
-void put(IData& port, const T& v) {
-  static_assert(T::WORDS == 1, "port width differs from the generated layout");
-  uint32_t w[1] = {};
-  v.pack(w);
-  port = w[0];
-}
-template <typename T, std::size_t N>
-T get(const VlWide<N>& port) {
-  static_assert(T::WORDS == N, "port width differs from the generated layout");
-  uint32_t w[N];
-  for (std::size_t i = 0; i < N; ++i) w[i] = port[i];
-  return T::unpack(w);
-}
-
-}  // namespace
-
-CoreSim::CoreSim(const fmt::cfg_t& cfg, WaveWindow wave)
-    : cfg_(cfg), wave_(std::move(wave)), mon_(int(cfg.fb_w), int(cfg.fb_h)) {
+CoreSim::CoreSim(const fmt::cfg_t& cfg, WaveWindow wave) : cfg_(cfg), mon_(int(cfg.fb_w), int(cfg.fb_h)) {
   ctx_ = std::make_unique<VerilatedContext>();
-  ctx_->traceEverOn(!wave_.path.empty());
+  ctx_->traceEverOn(!wave.path.empty());
   // A firing assertion sets gotError and rise() throws AssertionError, so
   // that a run ends through the caller (outputs cleaned up or kept as
   // evidence) rather than by abort().
   ctx_->fatalOnError(false);
   top_ = std::make_unique<Vrs_core>(ctx_.get(), "rs_core");
-  if (!wave_.path.empty()) {
-    tfp_ = std::make_unique<VerilatedFstC>();
-    top_->trace(tfp_.get(), 99);
-    tfp_->open(wave_.path.c_str());
-    if (!tfp_->isOpen()) {
-      tfp_.reset();
+  if (!wave.path.empty()) {
+    try {
+      wave_ = std::make_unique<WaveRecorder>(*top_, wave);
+    } catch (...) {
       top_.reset();
-      throw std::runtime_error("cannot write waveform '" + wave_.path + "'");
+      throw;
     }
   }
   put(top_->cfg_i, cfg_);
@@ -115,19 +89,25 @@ CoreSim::~CoreSim() {
   // context, which is the one made last: make it this model's own first, or
   // a model outliving a later CoreSim would touch a context already gone.
   Verilated::threadContextp(ctx_.get());
-  if (tfp_) tfp_->close();
-  // A window that never came leaves no file (only an FST header would be in it).
-  if (tfp_ && !wave_dumped_) std::remove(wave_.path.c_str());
+  if (wave_) wave_->close();
   top_->final();
-  tfp_.reset();
+  wave_.reset();
   top_.reset();
 }
 
-bool CoreSim::in_wave_window() const {
-  if (!tfp_ || trace_paused_) return false;
-  if (wave_.first && cycle_ >= *wave_.first && cycle_ <= *wave_.last) return true;
-  return wave_open_;
+bool CoreSim::wave_written() const { return wave_ && wave_->written(); }
+
+std::optional<uint64_t> CoreSim::wave_span_first_fragment() const {
+  return wave_ ? wave_->first_fragment() : std::nullopt;
 }
+
+std::optional<uint64_t> CoreSim::wave_span_last_fragment() const {
+  return wave_ ? wave_->last_fragment() : std::nullopt;
+}
+
+void CoreSim::add_hook(ClockHook& hook) { hooks_.push_back(&hook); }
+
+void CoreSim::remove_hook(ClockHook& hook) { std::erase(hooks_, &hook); }
 
 // One clock: inputs are already driven; settle, rising edge.
 void CoreSim::tick() {
@@ -141,20 +121,17 @@ void CoreSim::rise() {
   throw_if_interrupted();  // SIGINT / SIGTERM: unwind, so that no output is left half made
   // 10 ns a clock (100 MHz) in the trace: rising edges at multiples of 10.
   const uint64_t t = wave_time_of_cycle(cycle_);
-  const bool dump = in_wave_window();
-  if (dump) {
-    tfp_->dump(t);
-    wave_dumped_ = true;
-  }
+  const bool dump = wave_ && !trace_paused_ && wave_->in_window(cycle_);
+  if (dump) wave_->dump(t);
   top_->clk_i = 1;
   t_tapping = this;
   top_->eval();
   t_tapping = nullptr;
-  if (dump) tfp_->dump(t + 5);
+  if (dump) wave_->dump(t + 5);
   if (npending_) drain_taps();  // the beats of this clock, at this clock's cycle number
   ++cycle_;
   if (ctx_->gotError()) {
-    if (tfp_) tfp_->flush();
+    if (wave_) wave_->flush();
     throw AssertionError("an assertion in the RTL fired at cycle " + std::to_string(cycle_ - 1) +
                              " (its message is above)",
                          cycle_ - 1);
@@ -185,13 +162,6 @@ void CoreSim::queue_head(fmt::Tap tap, const uint32_t* head) {
 
 namespace {
 
-// The kind of a packed beat: its MSB (kind is a union's first field, above the body).
-template <typename B>
-fmt::beat_kind_e packed_kind(const uint32_t* w) {
-  static_assert(fmt::beat_kind_e::BeatPrim == fmt::beat_kind_e(0) && int(fmt::beat_kind_e::BeatState) == 1,
-                "a one-bit kind");
-  return fmt::beat_kind_e((w[(B::WIDTH - 1) / 32] >> ((B::WIDTH - 1) % 32)) & 1u);
-}
 // The taps whose counts read nothing of a primitive but that it is one.
 constexpr bool counts_kind_only(fmt::Tap t) {
   return t != fmt::Tap::input && t != fmt::Tap::frag && t != fmt::Tap::pass;
@@ -271,8 +241,8 @@ void CoreSim::drain_taps() {
   npending_ = 0;
 }
 
-// A beat that moved on tap T in this clock: the counts, the draws, the
-// waveform window and the fault of the StallPlan follow from it.
+// A beat that moved on tap T in this clock: the counts and the draws follow
+// from it, and a fragment goes to the hooks that take fragments.
 template <fmt::Tap T, typename B>
 void CoreSim::on_tap(const B& b) {
   using fmt::Tap;
@@ -315,11 +285,8 @@ void CoreSim::on_tap(const B& b) {
     ++tracker_.at(counts_, T).fragments;
     const fmt::frag_t& f = b.prim;
     mon_.frag(f);
-    if (wave_open_ && f.tri_id == *wave_.span_tri && f.y == *wave_.span_y) {
-      wave_close_at_ = cycle_ + wave_.margin;
-      if (!span_first_frag_) span_first_frag_ = cycle_;
-      span_last_frag_ = cycle_;
-    }
+    if (fragment_hooks_)
+      for (ClockHook* h : *fragment_hooks_) h->fragment(*loop_, f);
   } else if constexpr (T == Tap::pass) {
     ++counts_.depth_pass;
     ++tracker_.at(counts_, T).depth_pass;
@@ -375,7 +342,7 @@ CoreSim::TapCounts CoreSim::tap_counts() const {
 // counted before that clock's tokens move on (a token is taken only once the
 // unit is empty, or with the beat ahead of it leaving: what an event counts
 // is always ahead of the token).
-void CoreSim::sample() {
+void CoreSim::count_events() {
   using fmt::Tap;
   Vrs_core& c = *top_;
   if (c.ev_cull_zero_o || c.ev_cull_back_o) ++tracker_.at(counts_, Tap::screen).culled;
@@ -403,15 +370,6 @@ void CoreSim::sample() {
   if (c.ev_clip_busy_o || c.ev_clip_reject_o || c.ev_vp_drop_o || c.ev_cull_zero_o || c.ev_cull_back_o ||
       c.ev_setup_drop_o || c.ev_depth_fail_o)
     last_beat_ = cycle_;
-  // A --wave-span window opens with the clock in which its span leaves rs_span
-  // (decided before that clock's edge, so that the clock is traced).
-  if (wave_.span_tri && !wave_open_ && !span_first_frag_ && c.rootp->rs_core__DOT__span_valid &&
-      c.rootp->rs_core__DOT__span_ready) {
-    const auto b = get<fmt::span_beat_t>(c.rootp->rs_core__DOT__span_beat);
-    if (b.kind == fmt::beat_kind_e::BeatPrim && b.prim.tri_id == *wave_.span_tri && b.prim.y == *wave_.span_y)
-      wave_open_ = true;
-  }
-  if (wave_open_ && wave_close_at_ && cycle_ > wave_close_at_) wave_open_ = false;
 }
 
 void CoreSim::set_cfg(const fmt::cfg_t& cfg) {
@@ -440,81 +398,59 @@ uint64_t CoreSim::clear() {
   return cycle_ - start;
 }
 
-uint64_t CoreSim::draw(const std::vector<fmt::clip_beat_t>& tris, StageSink* sink, const StallPlan& stalls,
+// The draw's own hooks, in their order (clock_hook.hpp), then add_hook's.
+uint64_t CoreSim::draw(const std::vector<fmt::clip_beat_t>& beats, StageSink* sink, const StallPlan& stalls,
                        const std::function<void(uint64_t)>& progress) {
-  std::mt19937 rng(stalls.seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const uint64_t start = cycle_;
+  DrawLoop loop{*top_, *this, beats, cycle_};
+  StallDice dice(stalls.seed);
+  Stimulus stimulus(dice, stalls.input_gap);
+  WriteStall write_stall(dice, stalls.output_stall, stalls.freeze_after, force_stall_);
+  FaultInjection fault(stalls, upset_pass_, fault_at_);
+  Watchdog watchdog;
+  ProgressHook report(progress);
+  HookList hooks;
+  hooks.add(stimulus);
+  hooks.add(write_stall);
+  if (fault.armed()) hooks.add(fault);
+  if (wave_) hooks.add(*wave_);
+  hooks.add(watchdog);
+  if (progress) hooks.add(report);
+  for (ClockHook* h : hooks_) hooks.add(*h);
+  return run(loop, hooks, sink);
+}
+
+// Each clock: the hooks drive the inputs, the core settles, the draw ends if
+// it is done, the events are counted, the hooks see the settled core, the
+// rising edge, the hooks see the core after it.
+uint64_t CoreSim::run(DrawLoop& loop, const HookList& hooks, StageSink* sink) {
   const uint64_t texels0 = top_->tex_texels_o;
   last_beat_ = cycle_;
-  fault_tri_ = stalls.fault_tri;
-  fault_y_ = stalls.fault_y;
-  fault_at_.reset();
-  fault_done_ = false;
   sink_ = sink;
-  struct ClearSink {  // the draw's sink only while it runs, whichever way it ends
-    StageSink*& s;
-    ~ClearSink() { s = nullptr; }
-  } clear_sink{sink_};
-  size_t next = 0;
-  size_t driven = SIZE_MAX;  // the triangle on tri_i (packing it is not free)
-  bool offer = false;        // a triangle offered stays offered until taken (valid/ready)
-  for (;;) {
-    // Drive this clock's inputs: gaps come only between triangles.
-    if (!offer) offer = next < tris.size() && !(stalls.input_gap > 0 && u(rng) < stalls.input_gap);
-    top_->tri_valid_i = offer;
-    if (offer && driven != next) {
-      put(top_->tri_i, tris[next]);
-      driven = next;
+  loop_ = &loop;
+  fragment_hooks_ = hooks.fragment.empty() ? nullptr : &hooks.fragment;
+  struct EndDraw {  // the draw's sink and hooks only while it runs, whichever way it ends
+    CoreSim& s;
+    ~EndDraw() {
+      s.sink_ = nullptr;
+      s.loop_ = nullptr;
+      s.fragment_hooks_ = nullptr;
     }
-    top_->wr_stall_i = force_stall_ || cycle_ - start >= stalls.freeze_after ||
-                       (stalls.output_stall > 0 && u(rng) < stalls.output_stall);
+  } end_draw{*this};
+  for (ClockHook* h : hooks.begin) h->begin(loop);
+  for (;;) {
+    for (ClockHook* h : hooks.drive) h->drive(loop);
     top_->clk_i = 0;
     top_->eval();
-    if (next == tris.size() && top_->idle_o) break;
-    sample();
-    if (offer && top_->tri_ready_o) {
-      ++next;
-      offer = false;
-    }
-    auto& r = *top_->rootp;
-    // A fragment leaves rs_interp in this clock with another after it in its
-    // span: rs_interp takes its next span (fifo_ready) only as a span's last
-    // fragment (or a token) leaves.
-    if (fault_tri_ && !fault_done_ && r.rs_core__DOT__interp_valid && r.rs_core__DOT__interp_ready &&
-        !r.rs_core__DOT__fifo_ready) {
-      const uint32_t* w = r.rs_core__DOT__interp_beat.data();
-      constexpr int frag_at = fmt::interp_frag_t::WIDTH - fmt::frag_t::WIDTH;  // frag above tex in the body
-      if (packed_kind<fmt::interp_beat_t>(w) == fmt::beat_kind_e::BeatPrim &&
-          fmt::frag_t::unpack_tri_id(w, frag_at) == *fault_tri_ && fmt::frag_t::unpack_y(w, frag_at) == fault_y_) {
-        // The fault's span: the edge that steps the interpolator to the next
-        // pixel loads the red register's next value upset (rs_core's
-        // fault_flip_i), so that pixel and the rest of the span come out wrong.
-        fault_at_ = fmt::frag_t::unpack_x(w, frag_at) + 1;
-        top_->fault_flip_i = 1;
-        fault_done_ = true;
-      }
-    }
-    const bool pass_waits = r.rs_core__DOT__pass_valid && !r.rs_core__DOT__pass_ready;
+    if (loop.taken == loop.beats.size() && top_->idle_o) break;
+    count_events();
+    for (ClockHook* h : hooks.settled) h->settled(loop);
     rise();  // settled by the eval above; the taps of this clock go to the sink
-    top_->fault_flip_i = 0;
-    if (upset_pass_ && pass_waits) {
-      // After the edge: the beat has waited a clock and is still waiting.
-      top_->rootp->rs_core__DOT__u_depth__DOT__b_frag_q[0] ^= 1u;
-      upset_pass_ = false;
-    }
-    if (cycle_ - last_beat_ > WATCHDOG_CYCLES)
-      throw WatchdogError("watchdog: no stream moved for " + std::to_string(WATCHDOG_CYCLES) +
-                              " cycles (cycle " + std::to_string(cycle_) + ", " + std::to_string(next) + " of " +
-                              std::to_string(tris.size()) + " triangles taken)",
-                          cycle_);
-    if (progress && (cycle_ & 0xFFFF) == 0) progress(counts_.fragments);
+    for (ClockHook* h : hooks.clocked) h->clocked(loop);
   }
-  top_->tri_valid_i = 0;
-  top_->wr_stall_i = 0;
+  for (ClockHook* h : hooks.end) h->end(loop);
   top_->eval();
   counts_.texels += uint32_t(top_->tex_texels_o - uint32_t(texels0));  // modulo the counter's 32 bits
-  return cycle_ - start;
+  return cycle_ - loop.start;
 }
 
 uint64_t CoreSim::load_textures(const host::TexPacking& p) {

@@ -1,9 +1,13 @@
 // CoreSim: the verilated raster core (rtl/rs_core.sv) and its driver.
 //
-// Streams triangles in, counts cycles, reads the buffers back, reports every
-// beat of every stream between two units to a StageSink (the checker that
-// compares them with the model), writes FST waveforms for a requested
-// window, and ends a stuck simulation with a watchdog error.
+// Clocks the core, counts cycles and events, reads the buffers back, and
+// reports every beat of every stream between two units to a StageSink (the
+// checker that compares them with the model). A draw is a loop of clocks
+// over ClockHooks (clock_hook.hpp), each one part of the harness in a small
+// class of its own (sim/harness/): the stimulus that streams the beats in,
+// the colour write's stalls, fault injection, the FST waveform window, the
+// watchdog that ends a stuck simulation, progress; and any hook added with
+// add_hook.
 #pragma once
 
 #include <algorithm>
@@ -17,14 +21,16 @@
 #include <string>
 #include <vector>
 
+#include "clock_hook.hpp"
 #include "host/texture.hpp"
 #include "rs_core.hpp"
 
 class Vrs_core;
 class VerilatedContext;
-class VerilatedFstC;
 
 namespace rs {
+
+class WaveRecorder;
 
 // Which cycles go to the FST file.
 struct WaveWindow {
@@ -91,7 +97,7 @@ class CoreSim {
   uint64_t clear();
   // Draws the stream (triangles and the draws' state tokens); returns the
   // cycles from the first beat entering to the last fragment written.
-  // progress(done) is called now and then.
+  // progress(done) is called now and then, with the fragments drawn so far.
   uint64_t draw(const std::vector<fmt::clip_beat_t>& beats, StageSink* sink = nullptr,
                 const StallPlan& stalls = {}, const std::function<void(uint64_t)>& progress = {});
   // Triangles alone, in the draw state of the last token (or the reset state).
@@ -99,6 +105,10 @@ class CoreSim {
                 const StallPlan& stalls = {}, const std::function<void(uint64_t)>& progress = {}) {
     return draw(as_beats(tris), sink, stalls, progress);
   }
+  // Runs `hook` in every later draw, after the draw's own hooks, in the
+  // order added (clock_hook.hpp). It must outlive those draws or be removed.
+  void add_hook(ClockHook& hook);
+  void remove_hook(ClockHook& hook);
   // Writes the descriptor table and the texel memory through the core's ports,
   // one entry or texel a clock, while idle; returns the clocks it took (not a
   // draw's). The model's ModelCore::load_textures() takes the same packing.
@@ -138,23 +148,27 @@ class CoreSim {
   // the span, or nothing if it never came.
   std::optional<uint64_t> fault_upset_x() const { return fault_at_; }
   uint64_t cycle() const { return cycle_; }
-  bool wave_written() const { return wave_dumped_; }
+  // The last cycle in which a beat moved on a stream or a unit reported an event.
+  uint64_t last_activity() const { return last_beat_; }
+  bool wave_written() const;
   // The cycles of the first and last fragment of the --wave-span span, once traced.
-  std::optional<uint64_t> wave_span_first_fragment() const { return span_first_frag_; }
-  std::optional<uint64_t> wave_span_last_fragment() const { return span_last_frag_; }
-  // For tests of the watchdog: hold the colour write off for good.
+  std::optional<uint64_t> wave_span_first_fragment() const;
+  std::optional<uint64_t> wave_span_last_fragment() const;
+  // For tests of the watchdog: hold the colour write off for good, from the next draw on.
   void force_stall(bool on) { force_stall_ = on; }
-  // For tests of the stream assertions: after the next clock in which the
-  // depth unit's beat waits on the colour write, flip one bit of it (red's
-  // LSB, in the unit's output register), once: a beat that changes while it
-  // waits, which rs_core's check of that stream must catch.
+  // For tests of the stream assertions: in the next draw, after the first
+  // clock in which the depth unit's beat waits on the colour write, flip one
+  // bit of it (red's LSB, in the unit's output register), once: a beat that
+  // changes while it waits, which rs_core's check of that stream must catch.
   void upset_waiting_pass_beat() { upset_pass_ = true; }
 
  private:
   void tick();
   void rise();
-  void sample();
-  bool in_wave_window() const;
+  // The draw loop: the clocks of one draw, through its hooks.
+  uint64_t run(DrawLoop& loop, const HookList& hooks, StageSink* sink);
+  // The events of this clock, settled before its edge, into the counts.
+  void count_events();
   // The beats rs_core_taps reported in the last rising edge, handed on in order.
   void drain_taps();
   template <fmt::Tap T, typename B>
@@ -183,23 +197,19 @@ class CoreSim {
   StageSink* sink_ = nullptr;  // the draw's, while it runs
 
   fmt::cfg_t cfg_;
-  WaveWindow wave_;
   std::unique_ptr<VerilatedContext> ctx_;
   std::unique_ptr<Vrs_core> top_;
-  std::unique_ptr<VerilatedFstC> tfp_;
+  std::unique_ptr<WaveRecorder> wave_;  // with a waveform file only
   uint64_t cycle_ = 0;
   uint64_t last_beat_ = 0;
-  bool wave_open_ = false;      // inside a --wave-span window
-  bool wave_dumped_ = false;
   bool trace_paused_ = true;    // reset and read-back cycles are never traced
-  uint64_t wave_close_at_ = 0;
-  std::optional<uint64_t> span_first_frag_, span_last_frag_;
+  std::vector<ClockHook*> hooks_;  // add_hook's
+  // While a draw runs: the loop and the hooks that take its fragments (none: null).
+  DrawLoop* loop_ = nullptr;
+  const std::vector<ClockHook*>* fragment_hooks_ = nullptr;
   bool force_stall_ = false;
   bool upset_pass_ = false;
-  std::optional<uint64_t> fault_tri_;  // the StallPlan's fault, for sample()
-  uint64_t fault_y_ = 0;
-  std::optional<uint64_t> fault_at_;  // found in sample(): the pixel the upset strikes from
-  bool fault_done_ = false;           // struck (before this clock's edge)
+  std::optional<uint64_t> fault_at_;  // where the StallPlan's fault struck (FaultInjection)
   CoreCounts counts_;
   DrawTracker tracker_;
   ClipTiming clip_;
