@@ -6,7 +6,8 @@
 # the fast clear's cost and redraws with other clear values; blending and its
 # read-modify-write interlock; a broken
 # handshake inside the core ends the run (its stream assertions are live);
-# the gated unit clocks run only for the draws that use their units.
+# the gated unit clocks run only for the draws that use their units; clock
+# hooks added to the harness see every clock.
 rs_add_gtest(frames_tests ATTRS
   SOURCES
     frames_test.cpp
@@ -21,6 +22,7 @@ rs_add_gtest(frames_tests ATTRS
     blend_test.cpp
     shade_test.cpp
     gate_test.cpp
+    hook_test.cpp
   LIBS rs_vcore rs_host rs_reference)
 
 # The rastersim program itself, run as a separate process.
