@@ -285,8 +285,8 @@ void CoreSim::on_tap(const B& b) {
     ++tracker_.at(counts_, T).fragments;
     const fmt::frag_t& f = b.prim;
     mon_.frag(f);
-    if (fragment_hooks_)
-      for (ClockHook* h : *fragment_hooks_) h->fragment(*loop_, f);
+    if (fragment_hooks_) [[unlikely]]
+      pass_fragment(f);
   } else if constexpr (T == Tap::pass) {
     ++counts_.depth_pass;
     ++tracker_.at(counts_, T).depth_pass;
@@ -298,6 +298,11 @@ void CoreSim::on_tap(const B& b) {
       ++d.blended;
     }
   }
+}
+
+// Apart from on_tap, which a draw without fragment hooks runs for every fragment.
+void CoreSim::pass_fragment(const fmt::frag_t& f) {
+  for (ClockHook* h : *fragment_hooks_) h->fragment(*loop_, f);
 }
 
 CoreSim::TapCounts CoreSim::TapCounts::operator-(const TapCounts& o) const {

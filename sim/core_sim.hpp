@@ -173,6 +173,8 @@ class CoreSim {
   void drain_taps();
   template <fmt::Tap T, typename B>
   void on_tap(const B& beat);
+  // A fragment to the draw's fragment hooks.
+  [[gnu::noinline]] void pass_fragment(const fmt::frag_t& f);
 
  public:
   // rs_core_taps' DPI functions queue a beat here (the model whose edge is evaluated),

@@ -13,6 +13,9 @@ class Watchdog final : public ClockHook {
  public:
   unsigned phases() const override { return Clocked; }
   void clocked(DrawLoop& d) override;
+
+ private:
+  [[noreturn, gnu::noinline, gnu::cold]] static void fire(const DrawLoop& d);
 };
 
 }  // namespace rs
