@@ -27,27 +27,15 @@
 #include <string>
 #include <vector>
 
+#include "../../sim/harness/ports.hpp"
 #include "Vrs_units.h"
 #include "rs_model.hpp"
 
 namespace rs::bench {
 
-// ---------------------------------------------------------------------------
-// Packed structs in and out of Verilator ports (VlWide for more than 64 bits).
-template <typename T, std::size_t N>
-void put(VlWide<N>& port, const T& v) {
-  static_assert(T::WORDS == N, "port width differs from the generated layout");
-  uint32_t w[N] = {};
-  v.pack(w);
-  for (std::size_t i = 0; i < N; ++i) port[i] = w[i];
-}
-template <typename T, std::size_t N>
-T get(const VlWide<N>& port) {
-  static_assert(T::WORDS == N, "port width differs from the generated layout");
-  uint32_t w[N];
-  for (std::size_t i = 0; i < N; ++i) w[i] = port[i];
-  return T::unpack(w);
-}
+// Packed structs in and out of Verilator ports: the harness's (sim/harness/ports.hpp).
+using port::get;
+using port::put;
 
 // ---------------------------------------------------------------------------
 // Stall plans: every bench runs under each; the results must not change.
