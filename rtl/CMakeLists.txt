@@ -33,7 +33,8 @@ if(NOT gen_build_result EQUAL 0)
   message(FATAL_ERROR "building rs_formats_gen failed:\n${gen_build_err}")
 endif()
 execute_process(
-  COMMAND ${RS_GEN_DIR}/rs_formats_gen -DATTRS=${RASTERSIM_ATTRS} --taps ${RS_GEN_DIR}/rs_core_taps.sv ${RS_FORMATS_DEF}
+  COMMAND ${RS_GEN_DIR}/rs_formats_gen -DATTRS=${RASTERSIM_ATTRS} --taps ${RS_GEN_DIR}/rs_core_taps.sv
+    --busy ${RS_GEN_DIR}/rs_core_busy.sv ${RS_FORMATS_DEF}
     ${RS_PKG_SV} ${RS_FORMATS_HPP}
   RESULT_VARIABLE gen_result ERROR_VARIABLE gen_err)
 if(NOT gen_result EQUAL 0)
@@ -46,51 +47,22 @@ target_include_directories(rs_formats INTERFACE ${RS_GEN_DIR})
 # The generator as a target too, for its own tests (it must refuse what it does not understand).
 add_executable(rs_formats_gen ${RS_FORMATS_GEN_SRC})
 
-# RTL sources in package-first order, shared by every verilated model and the lint test.
+# RTL sources, shared by every verilated model and the lint test: every rtl/*.sv,
+# packages first (a package must be read before the files that import it; the
+# modules' order does not matter). rs_pkg.sv is imported by the other packages.
+# A new unit's file joins by being there (CONFIGURE_DEPENDS: a new file
+# configures again).
+file(GLOB rs_rtl_pkgs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_pkg.sv)
+file(GLOB rs_rtl_all CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.sv)
+set(rs_rtl_units ${rs_rtl_all})
+list(REMOVE_ITEM rs_rtl_units ${rs_rtl_pkgs})
+list(SORT rs_rtl_pkgs)
+list(SORT rs_rtl_units)
 set(RS_RTL_SOURCES
   ${RS_PKG_SV}
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_tile_pkg.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_recip_pkg.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_shade_pkg.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_clock_gate.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_stream_check.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_stream_reg.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_op_stage.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_fifo.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_ram.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_ram_bw.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_divider.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_pipe_ctrl.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_recip.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_qdiv.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_qdiv_bank.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_tex_coord.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_clipper.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_viewport.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_cull.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_setup_box.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_setup_edges.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_setup_planes.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_setup.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_span.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_interp.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_depth.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_color_write.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_clear.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_draw_gate.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_tex_addr.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_tex_mem.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_tex_filter.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_tex_sample.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_texture.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_blend.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_rop.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_shade_norm.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_shade_dot.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_shade_pow.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_shade.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_shading.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/rs_core.sv
+  ${rs_rtl_pkgs}
+  ${rs_rtl_units}
+  ${RS_GEN_DIR}/rs_core_busy.sv  # rs_core_busy, generated from the tap lines: rs_core's busy term
   ${RS_GEN_DIR}/rs_core_taps.sv  # rs_core_taps, generated from the tap lines, bound into rs_core
   CACHE INTERNAL "RTL sources")
 set(RS_LINT_WAIVERS ${CMAKE_CURRENT_SOURCE_DIR}/lint_waivers.vlt CACHE INTERNAL "lint waivers")

@@ -46,9 +46,9 @@ module rs_core
   input  clip_beat_t              tri_i,           // a triangle or a draw's state token
 
   input  logic                    wr_stall_i,      // holds off colour writes (back-pressure)
-  // Fault injection, for the tests of the harness's checks (tied low in any other use): high
-  // in a clock, it flips one bit of rs_interp's red row register at that edge (rs_interp).
-  input  logic                    fault_flip_i,
+  // Fault injection, for the tests of the harness's checks (tied 0 in any other use): a bit
+  // high in a clock flips one flop at that edge (fault_t: rs_interp's red row, rs_depth's beat).
+  input  fault_t                  fault_i,
 
   input  logic                    clear_valid_i,   // hold high until clear_ready_o
   output logic                    clear_ready_o,   // the clear is done this clock
@@ -387,7 +387,7 @@ module rs_core
     .ready_i(interp_ready),
     .beat_o (interp_beat),
     .busy_o (interp_busy),
-    .fault_flip_i
+    .fault_flip_i(fault_i.interp_red)
   );
 
   rs_texture u_texture (
@@ -458,7 +458,8 @@ module rs_core
     .flush_i      (clear_busy),
     .pass_o       (depth_pass),
     .fail_o       (ev_depth_fail_o),
-    .busy_o       (depth_busy)
+    .busy_o       (depth_busy),
+    .fault_flip_i (fault_i.pass_beat)
   );
 
   rs_rop u_rop (
@@ -583,10 +584,11 @@ module rs_core
   end
   assign rb_depth_o = z_rd_flags[rb_bit_q] ? z_rd_data : clr_depth;
 
-  assign idle_o = !(input_valid || clip_in_valid || clip_busy || vp_gate_busy || vp_busy
-                    || cull_busy || setup_gate_busy || setup_busy || span_busy || !fifo_empty
-                    || interp_busy || tex_busy || shade_busy || depth_busy || rop_busy
-                    || clear_busy);
+  // Idle: no beat offered on any stream or link of rs_formats.def and no
+  // tap_unit busy (rs_core_busy, generated from those lines), and no clear.
+  logic pipeline_busy;
+  rs_core_busy u_busy (.*);
+  assign idle_o = !(pipeline_busy || clear_busy);
 
   // ---------------------------------------------------------------------------
   // What rs_core_taps watches besides the streams: the core's input under its

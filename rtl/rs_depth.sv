@@ -19,6 +19,10 @@
 // with the state before); the token passes through the stage in order. With
 // the test off every fragment passes and no depth is read; with writes off
 // the buffer is left as it is.
+// Fault injection (fault_flip_i, tied low but in the harness's tests of its
+// checks): high in a clock, it flips bit 0 of the output register at that
+// edge; the harness raises it while the beat waits, a beat that changes while
+// offered, which rs_core's check of the pass stream must catch.
 module rs_depth
   import rs_pkg::*;
   import rs_tile_pkg::*;
@@ -48,7 +52,8 @@ module rs_depth
   input  logic                       flush_i,
   output logic                       pass_o,     // a fragment passed this clock
   output logic                       fail_o,     // a fragment failed this clock
-  output logic                       busy_o
+  output logic                       busy_o,
+  input  logic                       fault_flip_i  // flips bit 0 of the output register (tests)
 );
 
   if (ATTR_GROUP[ATTR_Z] != AttrDepth || ATTR_OUT_BITS[ATTR_Z] != DEPTH_BITS) begin : g_bad_z
@@ -140,7 +145,7 @@ module rs_depth
   end
 
   always_ff @(posedge clk_i) begin
-    b_frag_q  <= b_frag_d;
+    b_frag_q  <= b_frag_d ^ frag_beat_t'(fault_flip_i);
     fw_addr_q <= fw_addr_d;
     fw_data_q <= fw_data_d;
   end

@@ -73,7 +73,7 @@ CoreSim::CoreSim(const fmt::cfg_t& cfg, WaveWindow wave) : cfg_(cfg), mon_(int(c
   top_->tex_desc_wr_en_i = 0;
   top_->tex_mem_wr_en_i = 0;
   top_->wr_stall_i = 0;
-  top_->fault_flip_i = 0;
+  top_->fault_i = 0;
   top_->clk_i = 0;
   top_->rst_ni = 0;
   top_->eval();

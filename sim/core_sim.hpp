@@ -52,7 +52,7 @@ struct StallPlan {
   // Fault injection for the comparison with the model: when the first
   // fragment of triangle fault_tri on row fault_y that has another after it
   // in its span leaves rs_interp, one bit of its red register is flipped
-  // (rs_core's fault_flip_i: an upset in one flop, 64 UNORM8 steps of red),
+  // (rs_core's fault_i.interp_red: an upset in one flop, 64 UNORM8 steps of red),
   // so the rest of that span comes out wrong.
   std::optional<uint64_t> fault_tri{};
   uint64_t fault_y = 0;

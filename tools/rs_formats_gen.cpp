@@ -3,10 +3,11 @@
 // SystemVerilog package and a C++ header. Any line it does not understand is
 // an error (file:line: message, exit 1), so the two sides cannot drift apart.
 //
-// usage: rs_formats_gen [-DNAME=VALUE ...] [--taps OUT_TAPS.sv] FORMATS.def OUT_PKG.sv OUT_HEADER.hpp
+// usage: rs_formats_gen [-DNAME=VALUE ...] [--taps OUT_TAPS.sv] [--busy OUT_BUSY.sv] FORMATS.def OUT_PKG.sv OUT_HEADER.hpp
 //   -DNAME=VALUE  sets the variable ${NAME} of include paths (the build's choice of
 //                 attribute table: -DATTRS=default reads rtl/attrs/default.def)
 //   --taps FILE   also writes rs_core_taps, the stream monitor of the tap lines
+//   --busy FILE   also writes rs_core_busy, rs_core's busy term of the tap lines
 
 #include <cctype>
 #include <algorithm>
@@ -1037,6 +1038,31 @@ void write_cpp_taps(const Defs& d, std::ostream& o) {
 }
 
 // rs_core_taps: the monitor bound into rs_core beside its functional ports.
+// rs_core_busy: the core holds work while any stream or link offers a beat or
+// any tap_unit is busy. rs_core connects it by name (.*), so a new tap, link
+// or tap_unit line joins idle_o without an edit of rs_core.
+void write_sv_busy(const Defs& d, const std::string& src, std::ostream& o) {
+  o << "// Generated from " << src << " by rs_formats_gen. Do not edit: change the tap lines of the .def file.\n//\n";
+  o << "// rs_core_busy: rs_core holds work while a beat is offered on any stream of the\n"
+       "// tap list or any link, or any tap_unit is busy (rs_core's idle_o, with the\n"
+       "// clear's own busy). Instanced in rs_core and connected by name (.*).\n";
+  o << "module rs_core_busy (";
+  {
+    const char* sep = "\n";
+    for (const Tap& t : d.taps) { o << sep << "  input  logic " << t.name << "_valid"; sep = ",\n"; }
+    for (const Link& l : d.links) { o << sep << "  input  logic " << l.name << "_valid"; sep = ",\n"; }
+    for (const TapUnit& u : d.tap_units) { o << sep << "  input  logic " << u.busy; sep = ",\n"; }
+    o << sep << "  output logic pipeline_busy\n);\n";
+    o << "  assign pipeline_busy = |{";
+    sep = "";
+    for (const Tap& t : d.taps) { o << sep << t.name << "_valid"; sep = ", "; }
+    for (const Link& l : d.links) { o << sep << l.name << "_valid"; sep = ", "; }
+    for (const TapUnit& u : d.tap_units) { o << sep << u.busy; sep = ", "; }
+    if (*sep == 0) o << "1'b0";
+    o << "};\nendmodule\n\n";
+  }
+}
+
 void write_sv_taps(const Defs& d, const std::string& src, std::ostream& o) {
   o << "// Generated from " << src << " by rs_formats_gen. Do not edit: change the tap lines of the .def file.\n";
   o << "//\n// rs_core_taps: bound into rs_core (the bind at the end), it watches every stream\n"
@@ -1107,9 +1133,9 @@ void write_sv_taps(const Defs& d, const std::string& src, std::ostream& o) {
     o << "  rs_stream_check #(\n    .data_t(" << l.type << ")\n  ) u_check_" << l.name << " (  // " << l.comment
       << "\n    .clk_i, .rst_ni, .valid_i(" << l.name << "_valid), .ready_i(" << l.name << "_ready), .data_i(" << l.name
       << "_beat),\n    .src_en_i(" << (l.src_en.empty() ? "1'b1" : l.src_en) << ")\n  );\n";
-  o << "\n  // rs_core's idle_o is low while any tap_unit is busy (its list is rs_core's own).\n"
+  o << "\n  // rs_core's idle_o is low while any tap_unit is busy (rs_core_busy's term).\n"
        "  assert property (@(posedge clk_i) disable iff (!rst_ni) !(idle_o && busy != '0))\n"
-       "    else $error(\"rs_core: idle_o while a tap_unit is busy (busy %b): idle_o misses a unit\", busy);\n";
+       "    else $error(\"rs_core: idle_o while a tap_unit is busy (busy %b)\", busy);\n";
   o << "\n  always_ff @(posedge clk_i or negedge rst_ni) begin\n    if (!rst_ni) begin\n";
   for (size_t i = 0; i < nt; ++i) o << "      " << ctr("moved", i) << " <= '0;\n      " << ctr("waited", i) << " <= '0;\n";
   for (size_t i = 0; i < d.tap_units.size(); ++i)
@@ -1228,6 +1254,10 @@ inline uint64_t fit_unsigned(uint64_t v, int width, const char* where) {
     for (const EnumValue& v : e.values) o << "  " << v.name << " = " << v.value << "," << comment_suffix(v.comment) << "\n";
     o << "};\n";
     o << "inline constexpr int " << e.name << "_WIDTH = " << e.width << ";\n";
+    // Every value, in the .def's order (for code that enumerates them: tests, the fuzzer).
+    o << "inline constexpr std::array<" << e.name << ", " << e.values.size() << "> " << e.name << "_VALUES = {";
+    for (size_t i = 0; i < e.values.size(); ++i) o << (i ? ", " : "") << e.name << "::" << e.values[i].name;
+    o << "};\n";
     o << "inline const char* to_string(" << e.name << " v) {\n  switch (v) {\n";
     for (const EnumValue& v : e.values) o << "    case " << e.name << "::" << v.name << ": return \"" << v.name << "\";\n";
     o << "  }\n  return \"?\";\n}\n\n";
@@ -1335,11 +1365,13 @@ inline uint64_t fit_unsigned(uint64_t v, int width, const char* where) {
 int main(int argc, char** argv) {
   std::map<std::string, std::string> vars;
   std::vector<std::string> files;
-  std::string taps_path;
+  std::string taps_path, busy_path;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--taps" && i + 1 < argc) {
       taps_path = argv[++i];
+    } else if (a == "--busy" && i + 1 < argc) {
+      busy_path = argv[++i];
     } else if (a.rfind("-D", 0) == 0) {
       const size_t eq = a.find('=');
       if (eq == std::string::npos || eq == 2 || !is_ident(a.substr(2, eq - 2))) {
@@ -1352,7 +1384,7 @@ int main(int argc, char** argv) {
     }
   }
   if (files.size() != 3) {
-    std::cerr << "usage: rs_formats_gen [-DNAME=VALUE ...] [--taps OUT_TAPS.sv] FORMATS.def OUT_PKG.sv OUT_HEADER.hpp\n";
+    std::cerr << "usage: rs_formats_gen [-DNAME=VALUE ...] [--taps OUT_TAPS.sv] [--busy OUT_BUSY.sv] FORMATS.def OUT_PKG.sv OUT_HEADER.hpp\n";
     return 2;
   }
   try {
@@ -1360,7 +1392,7 @@ int main(int argc, char** argv) {
     std::string src = "rtl/rs_formats.def";
     for (size_t i = 0; i < d.included.size(); ++i) src += (i ? ", rtl/" : " (with rtl/") + d.included[i];
     if (!d.included.empty()) src += ")";
-    std::ostringstream sv, cpp, taps;
+    std::ostringstream sv, cpp, taps, busy;
     write_sv(d, src, sv);
     write_cpp(d, src, cpp);
     std::vector<std::pair<std::string, std::string>> outs = {{files[1], sv.str()}, {files[2], cpp.str()}};
@@ -1368,6 +1400,11 @@ int main(int argc, char** argv) {
       if (d.taps.empty()) throw Error("--taps " + taps_path + ": the .def has no tap lines");
       write_sv_taps(d, src, taps);
       outs.push_back({taps_path, taps.str()});
+    }
+    if (!busy_path.empty()) {
+      if (d.taps.empty()) throw Error("--busy " + busy_path + ": the .def has no tap lines");
+      write_sv_busy(d, src, busy);
+      outs.push_back({busy_path, busy.str()});
     }
     // Write only when the text changes, so that an unchanged .def rebuilds nothing.
     for (const auto& [path, text] : outs) {

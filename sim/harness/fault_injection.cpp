@@ -1,4 +1,4 @@
-// FaultInjection (fault_injection.hpp): the fault port and the waiting beat's upset.
+// FaultInjection (fault_injection.hpp): rs_core's fault port, raised for one clock.
 #include "harness/fault_injection.hpp"
 
 #include "Vrs_core.h"
@@ -15,7 +15,7 @@ FaultInjection::FaultInjection(const StallPlan& plan, bool& upset_pass, std::opt
 
 // A draw that ends in between (an assertion in that edge) leaves the port low.
 FaultInjection::~FaultInjection() {
-  if (raised_) raised_->fault_flip_i = 0;
+  if (raised_) raised_->fault_i = 0;
 }
 
 void FaultInjection::settled(DrawLoop& d) {
@@ -33,22 +33,29 @@ void FaultInjection::settled(DrawLoop& d) {
       // red register's next value upset: that pixel and the rest of the span
       // come out wrong.
       upset_x_ = fmt::frag_t::unpack_x(w, frag_at) + 1;
-      d.core.fault_flip_i = 1;
-      raised_ = &d.core;
+      raise(d.core, fmt::fault_t{.pass_beat = 0, .interp_red = 1});
     }
   }
-  pass_waits_ = r.rs_core__DOT__pass_valid && !r.rs_core__DOT__pass_ready;
+  // The depth unit's beat waits on the colour write: this edge, which leaves
+  // it offered, flips a bit of it.
+  if (upset_pass_ && r.rs_core__DOT__pass_valid && !r.rs_core__DOT__pass_ready) {
+    raise(d.core, fmt::fault_t{.pass_beat = 1, .interp_red = 0});
+    upset_pass_ = false;
+  }
+}
+
+void FaultInjection::raise(Vrs_core& core, const fmt::fault_t& f) {
+  uint32_t w = 0;
+  f.pack(&w);
+  core.fault_i |= w;
+  raised_ = &core;
 }
 
 void FaultInjection::clocked(DrawLoop& d) {
+  (void)d;
   if (raised_) {
-    raised_->fault_flip_i = 0;
+    raised_->fault_i = 0;
     raised_ = nullptr;
-  }
-  if (upset_pass_ && pass_waits_) {
-    // After the edge: the beat has waited a clock and is still waiting.
-    d.core.rootp->rs_core__DOT__u_depth__DOT__b_frag_q[0] ^= 1u;
-    upset_pass_ = false;
   }
 }
 

@@ -2,23 +2,27 @@
 //
 // * The StallPlan's fault (--fault-span TRI:Y): in the clock in which the
 //   first fragment of triangle fault_tri on row fault_y that has another after
-//   it in its span leaves rs_interp, it raises rs_core's fault_flip_i, which
+//   it in its span leaves rs_interp, it raises rs_core's fault_i.interp_red, which
 //   flips one bit of the interpolator's red register at that edge (rs_interp:
 //   an upset in one flop), so that the next pixel and the rest of the span
 //   come out wrong. Where it struck (the next pixel's x) goes to
 //   CoreSim::fault_upset_x. It watches rs_core's streams by their names
 //   (interp_valid, interp_ready, interp_beat, fifo_ready), not rs_interp's
 //   insides.
-// * CoreSim::upset_waiting_pass_beat: after the first clock in which the
-//   depth unit's beat waits on the colour write, one bit of that beat (red's
-//   LSB, in rs_depth's output register) is flipped, once: a beat that changes
-//   while it waits, which rs_core's check of that stream must catch.
+// * CoreSim::upset_waiting_pass_beat: in the first clock in which the depth
+//   unit's beat waits on the colour write, it raises fault_i.pass_beat, which
+//   flips one bit of that beat (red's LSB, in rs_depth's output register) at
+//   that edge, once: a beat that changes while it waits, which rs_core's
+//   check of that stream must catch.
+// Both use the port fault_i (fault_t of rs_formats.def), each bit for one
+// clock; neither reads or writes a unit's insides.
 #pragma once
 
 #include <cstdint>
 #include <optional>
 
 #include "clock_hook.hpp"
+#include "rs_formats.hpp"
 
 namespace rs {
 
@@ -43,8 +47,9 @@ class FaultInjection final : public ClockHook {
   uint64_t y_;
   bool& upset_pass_;
   std::optional<uint64_t>& upset_x_;
-  bool pass_waits_ = false;
-  Vrs_core* raised_ = nullptr;  // the core whose fault_flip_i is high, until its edge is done
+  Vrs_core* raised_ = nullptr;  // the core whose fault_i is raised, until its edge is done
+
+  void raise(Vrs_core& core, const fmt::fault_t& f);
 };
 
 }  // namespace rs

@@ -478,7 +478,8 @@ TEST(Formats, SvPackageHasEveryStructWithItsWidth) {
       {"tex_desc_t", tex_desc_t::WIDTH},   {"tex_sampler_t", tex_sampler_t::WIDTH}, {"rgba8_t", rgba8_t::WIDTH},
       {"tex_req_t", tex_req_t::WIDTH},     {"interp_frag_t", interp_frag_t::WIDTH},
       {"interp_beat_t", interp_beat_t::WIDTH}, {"blend_state_t", blend_state_t::WIDTH},
-      {"shade_vec_t", shade_vec_t::WIDTH}, {"shade_rgb_t", shade_rgb_t::WIDTH}, {"shade_state_t", shade_state_t::WIDTH}};
+      {"shade_vec_t", shade_vec_t::WIDTH}, {"shade_rgb_t", shade_rgb_t::WIDTH}, {"shade_state_t", shade_state_t::WIDTH},
+      {"fault_t", fault_t::WIDTH}};
   for (const auto& [name, width] : structs)
     EXPECT_NE(t.find(std::string("} ") + name + ";  // " + std::to_string(width) + " bits"), std::string::npos)
         << name << " (" << width << " bits) is not in rs_pkg.sv with that width";

@@ -1,7 +1,8 @@
 // A stand-in rs_core for the taps test: one register stage between two
 // streams, whose output waits on ready_i. The generated rs_core_taps binds
 // to it by the signal names of the tap list (first_valid, first_ready,
-// first_beat, second_*, stage_busy), the link's (inner_*) and idle_o.
+// first_beat, second_*, stage_busy), the link's (inner_*) and idle_o; its
+// idle_o is the generated rs_core_busy's, as rs_core's.
 module rs_core
   import rs_pkg::*;
 (
@@ -43,7 +44,11 @@ module rs_core
   assign stage_busy   = full_q;
   assign valid_o      = second_valid;
   assign item_o       = second_beat;
-  assign idle_o       = !full_q;
+  // Idle: nothing offered on a tap or the link, the stage not busy (the
+  // generated rs_core_busy, connected by name as rs_core does).
+  logic  pipeline_busy;
+  rs_core_busy u_busy (.*);
+  assign idle_o       = !pipeline_busy;
 
   // The link: the stage's input seen again (checked, not reported).
   logic  inner_valid, inner_ready;

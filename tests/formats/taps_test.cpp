@@ -81,6 +81,8 @@ TEST(FormatsTaps, EveryBeatInOrderAndTheCounts) {
     moved[0] += fv && fr, waited[0] += fv && !fr, empty[0] += !fv;
     moved[1] += sv && sr, waited[1] += sv && !sr, empty[1] += !sv;
     busy += sv, stall += sv && !sr;
+    // idle_o (rs_core_busy): nothing offered on either tap or the link, the stage empty.
+    EXPECT_EQ(bool(c.idle_o), !fv && !sv) << "clock " << cyc;
     if (fv && fr) {
       sent.push_back(offer);
       offering = false;

@@ -371,7 +371,7 @@ module rs_units_top
     .wr_en_o(z_wr_en), .wr_addr_o(z_wr_addr), .wr_data_o(z_wr_data),
     .rd_flags_i(z_rd_flags), .wr_flags_o(z_wr_flags), .clear_depth_i(z_clr_depth),
     .flush_i(depth_flush_i || z_clr_busy), .pass_o(depth_pass_o), .fail_o(depth_fail_o),
-    .busy_o (depth_busy_o)
+    .busy_o (depth_busy_o), .fault_flip_i(1'b0)
   );
   `RS_CHECK_IN(depth, depth_frag_i);
   `RS_CHECK_OUT(depth, depth_frag_o, 1'b1);
