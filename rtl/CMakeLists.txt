@@ -34,7 +34,7 @@ if(NOT gen_build_result EQUAL 0)
 endif()
 execute_process(
   COMMAND ${RS_GEN_DIR}/rs_formats_gen -DATTRS=${RASTERSIM_ATTRS} --taps ${RS_GEN_DIR}/rs_core_taps.sv
-    --busy ${RS_GEN_DIR}/rs_core_busy.sv ${RS_FORMATS_DEF}
+    --busy ${RS_GEN_DIR}/rs_core_busy.sv --stalls ${RS_GEN_DIR}/rs_core_stalls.sv ${RS_FORMATS_DEF}
     ${RS_PKG_SV} ${RS_FORMATS_HPP}
   RESULT_VARIABLE gen_result ERROR_VARIABLE gen_err)
 if(NOT gen_result EQUAL 0)
@@ -63,6 +63,7 @@ set(RS_RTL_SOURCES
   ${rs_rtl_pkgs}
   ${rs_rtl_units}
   ${RS_GEN_DIR}/rs_core_busy.sv  # rs_core_busy, generated from the tap lines: rs_core's busy term
+  ${RS_GEN_DIR}/rs_core_stalls.sv  # rs_core_stalls, generated from the tap lines: the stall injectors
   ${RS_GEN_DIR}/rs_core_taps.sv  # rs_core_taps, generated from the tap lines, bound into rs_core
   CACHE INTERNAL "RTL sources")
 set(RS_LINT_WAIVERS ${CMAKE_CURRENT_SOURCE_DIR}/lint_waivers.vlt CACHE INTERNAL "lint waivers")

@@ -49,6 +49,9 @@ module rs_core
   // Fault injection, for the tests of the harness's checks (tied 0 in any other use): a bit
   // high in a clock flips one flop at that edge (fault_t: rs_interp's red row, rs_depth's beat).
   input  fault_t                  fault_i,
+  // Stalls inside the pipeline, for the harness's tests (tied 0 in any other use): bit k high
+  // in a clock holds tap k's beat back (rs_core_stalls; k: the tap lines' order).
+  input  logic [NUM_TAPS-1:0]     tap_stall_i,
 
   input  logic                    clear_valid_i,   // hold high until clear_ready_o
   output logic                    clear_ready_o,   // the clear is done this clock
@@ -111,8 +114,9 @@ module rs_core
   logic         span_valid /*verilator public_flat_rd*/, span_ready /*verilator public_flat_rd*/;
   span_beat_t   span_beat /*verilator public_flat_rd*/;
   // The harness's fault injection reads the interpolator's streams before a clock edge
-  // (readable by name): a fragment that leaves with fifo_ready low has another after it.
-  logic         fifo_valid, fifo_ready /*verilator public_flat_rd*/, fifo_empty;
+  // (readable by name): a fragment that leaves with fifo_ready_c (rs_interp's ready, below)
+  // low has another after it.
+  logic         fifo_valid, fifo_ready, fifo_empty;
   span_beat_t   fifo_beat;
   logic         interp_valid /*verilator public_flat_rd*/,
                 interp_ready /*verilator public_flat_rd*/;
@@ -125,6 +129,14 @@ module rs_core
   frag_beat_t   pass_beat;
   logic         color_valid, color_ready;
   frag_beat_t   color_beat;
+  // Each stream's consumer side (rs_core_stalls, generated from the tap lines,
+  // between producer and consumer: the harness's stalls inside the pipeline;
+  // with tap_stall_i low, the same wires as the producer's).
+  logic input_valid_c, input_ready_c, clip_valid_c, clip_ready_c, screen_valid_c, screen_ready_c;
+  logic cull_valid_c, cull_ready_c, setup_valid_c, setup_ready_c, span_valid_c, span_ready_c;
+  logic fifo_valid_c, fifo_ready_c /*verilator public_flat_rd*/, interp_valid_c, interp_ready_c;
+  logic tex_valid_c, tex_ready_c, frag_valid_c, frag_ready_c, pass_valid_c, pass_ready_c;
+  logic color_valid_c, color_ready_c;
 
   logic clip_busy, vp_busy, cull_busy, setup_busy, span_busy, interp_busy, tex_busy, shade_busy,
         depth_busy, rop_busy;
@@ -167,7 +179,7 @@ module rs_core
   // when to compare (rs_stream_check's src_en_i).
   logic clip_clk, vp_clk, setup_clk;
   logic clip_en, vp_en, setup_en;
-  assign clip_en = input_ready && (input_valid || clip_in_valid) || clip_active;
+  assign clip_en = input_ready_c && (input_valid_c || clip_in_valid) || clip_active;
   rs_clock_gate u_clip_cg (
     .clk_i,
     .rst_ni,
@@ -197,8 +209,8 @@ module rs_core
   ) u_in_reg (
     .clk_i  (clip_clk),
     .rst_ni,
-    .valid_i(input_valid),
-    .ready_o(input_ready),
+    .valid_i(input_valid_c),
+    .ready_o(input_ready_c),
     .data_i (input_beat),
     .valid_o(clip_in_valid),
     .ready_i(clip_in_ready),
@@ -211,7 +223,7 @@ module rs_core
   // clocks the clipper runs.
   logic clip_trivial_q;
   always_ff @(posedge clip_clk) begin
-    if (input_valid && input_ready) clip_trivial_q <= !cfg_i.no_trivial;
+    if (input_valid_c && input_ready_c) clip_trivial_q <= !cfg_i.no_trivial;
   end
 
   logic wr_stall_q;
@@ -246,8 +258,8 @@ module rs_core
   ) u_vp_gate (
     .clk_i       (vp_clk),
     .rst_ni,
-    .valid_i     (clip_valid),
-    .ready_o     (clip_ready),
+    .valid_i     (clip_valid_c),
+    .ready_o     (clip_ready_c),
     .beat_i      (clip_beat),
     .unit_valid_o(vp_in_valid),
     .unit_ready_i(vp_in_ready),
@@ -292,8 +304,8 @@ module rs_core
   rs_cull u_cull (
     .clk_i      (cull_clk),
     .rst_ni,
-    .valid_i    (screen_valid),
-    .ready_o    (screen_ready),
+    .valid_i    (screen_valid_c),
+    .ready_o    (screen_ready_c),
     .beat_i     (screen_beat),
     .valid_o    (cull_valid),
     .ready_i    (cull_ready),
@@ -312,8 +324,8 @@ module rs_core
   ) u_setup_gate (
     .clk_i       (setup_clk),
     .rst_ni,
-    .valid_i     (cull_valid),
-    .ready_o     (cull_ready),
+    .valid_i     (cull_valid_c),
+    .ready_o     (cull_ready_c),
     .beat_i      (cull_beat),
     .unit_valid_o(setup_in_valid),
     .unit_ready_i(setup_in_ready),
@@ -352,8 +364,8 @@ module rs_core
   rs_span u_span (
     .clk_i,
     .rst_ni,
-    .valid_i(setup_valid),
-    .ready_o(setup_ready),
+    .valid_i(setup_valid_c),
+    .ready_o(setup_ready_c),
     .beat_i (setup_beat),
     .valid_o(span_valid),
     .ready_i(span_ready),
@@ -368,8 +380,8 @@ module rs_core
   ) u_span_fifo (
     .clk_i,
     .rst_ni,
-    .valid_i(span_valid),
-    .ready_o(span_ready),
+    .valid_i(span_valid_c),
+    .ready_o(span_ready_c),
     .data_i (span_beat),
     .valid_o(fifo_valid),
     .ready_i(fifo_ready),
@@ -380,8 +392,8 @@ module rs_core
   rs_interp u_interp (
     .clk_i,
     .rst_ni,
-    .valid_i(fifo_valid),
-    .ready_o(fifo_ready),
+    .valid_i(fifo_valid_c),
+    .ready_o(fifo_ready_c),
     .beat_i (fifo_beat),
     .valid_o(interp_valid),
     .ready_i(interp_ready),
@@ -399,8 +411,8 @@ module rs_core
     .mem_wr_en_i  (tex_mem_wr_en_i),
     .mem_wr_addr_i(tex_mem_wr_addr_i),
     .mem_wr_data_i(tex_mem_wr_data_i),
-    .valid_i      (interp_valid),
-    .ready_o      (interp_ready),
+    .valid_i      (interp_valid_c),
+    .ready_o      (interp_ready_c),
     .beat_i       (interp_beat),
     .valid_o      (tex_valid),
     .ready_i      (tex_ready),
@@ -413,8 +425,8 @@ module rs_core
   rs_shading u_shading (
     .clk_i,
     .rst_ni,
-    .valid_i(tex_valid),
-    .ready_o(tex_ready),
+    .valid_i(tex_valid_c),
+    .ready_o(tex_ready_c),
     .beat_i (tex_beat),
     .valid_o(frag_valid),
     .ready_i(frag_ready),
@@ -440,8 +452,8 @@ module rs_core
   rs_depth u_depth (
     .clk_i,
     .rst_ni,
-    .valid_i      (frag_valid),
-    .ready_o      (frag_ready),
+    .valid_i      (frag_valid_c),
+    .ready_o      (frag_ready_c),
     .beat_i       (frag_beat),
     .valid_o      (pass_valid),
     .ready_i      (pass_ready),
@@ -465,8 +477,8 @@ module rs_core
   rs_rop u_rop (
     .clk_i,
     .rst_ni,
-    .valid_i      (pass_valid),
-    .ready_o      (pass_ready),
+    .valid_i      (pass_valid_c),
+    .ready_o      (pass_ready_c),
     .beat_i       (pass_beat),
     .valid_o      (color_valid),
     .ready_i      (color_ready),
@@ -484,8 +496,8 @@ module rs_core
     .clk_i,
     .rst_ni,
     .stall_i   (wr_stall_q),
-    .valid_i   (color_valid),
-    .ready_o   (color_ready),
+    .valid_i   (color_valid_c),
+    .ready_o   (color_ready_c),
     .beat_i    (color_beat),
     .wr_en_o   (c_wr_en),
     .wr_addr_o (c_wr_addr),
@@ -588,6 +600,9 @@ module rs_core
   // tap_unit busy (rs_core_busy, generated from those lines), and no clear.
   logic pipeline_busy;
   rs_core_busy u_busy (.*);
+
+  // The stall injectors of every stream (tap_stall_i: the harness's, else 0).
+  rs_core_stalls u_stalls (.*);
   assign idle_o = !(pipeline_busy || clear_busy);
 
   // ---------------------------------------------------------------------------

@@ -23,6 +23,11 @@ verilate(rs_vcore
   VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wno-fatal -Werror-USERFATAL --assert --timescale 1ns/1ns
     --trace-structs)
 
+# The fuzzer: random streams, their run through both engines, the shrinker.
+file(GLOB RS_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*.cpp)
+add_library(rs_fuzz STATIC ${RS_FUZZ_SOURCES})
+target_link_libraries(rs_fuzz PUBLIC rs_vcore rs_output rs_host CLI11::CLI11 nlohmann_json::nlohmann_json)
+
 # The command-line program.
 # The reports: sweeps of the pipeline's knobs, measured against the ideal
 # renderer, with plots drawn by PLplot (cairo PNG driver).
@@ -36,4 +41,5 @@ add_executable(rastersim ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SO
   ${CMAKE_CURRENT_SOURCE_DIR}/animate.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bench.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bench_memory.cpp)
+target_link_libraries(rastersim PRIVATE rs_fuzz)
 target_link_libraries(rastersim PRIVATE rs_report rs_vcore rs_output rs_host CLI11::CLI11 Threads::Threads)

@@ -11,6 +11,7 @@
 #include "Vrs_core__Dpi.h"
 #include "Vrs_core___024root.h"
 #include "harness/fault_injection.hpp"
+#include "harness/tap_stall.hpp"
 #include "harness/ports.hpp"
 #include "harness/progress_hook.hpp"
 #include "harness/stall_dice.hpp"
@@ -65,6 +66,12 @@ CoreSim::CoreSim(const fmt::cfg_t& cfg, WaveWindow wave) : cfg_(cfg), mon_(int(c
       throw;
     }
   }
+  reset_core();
+  trace_paused_ = false;
+}
+
+// The inputs at rest, four clocks of reset, the cycle count from 0.
+void CoreSim::reset_core() {
   put(top_->cfg_i, cfg_);
   top_->tri_valid_i = 0;
   top_->tri_i = {};
@@ -74,6 +81,7 @@ CoreSim::CoreSim(const fmt::cfg_t& cfg, WaveWindow wave) : cfg_(cfg), mon_(int(c
   top_->tex_mem_wr_en_i = 0;
   top_->wr_stall_i = 0;
   top_->fault_i = 0;
+  top_->tap_stall_i = 0;
   top_->clk_i = 0;
   top_->rst_ni = 0;
   top_->eval();
@@ -81,7 +89,23 @@ CoreSim::CoreSim(const fmt::cfg_t& cfg, WaveWindow wave) : cfg_(cfg), mon_(int(c
   top_->rst_ni = 1;
   top_->eval();
   cycle_ = 0;
-  trace_paused_ = false;
+}
+
+void CoreSim::restart(const fmt::cfg_t& cfg) {
+  if (wave_) throw std::logic_error("CoreSim::restart: not with a waveform (its window is one run's)");
+  if (loop_) throw std::logic_error("CoreSim::restart: a draw is running");
+  cfg_ = cfg;
+  ctx_->gotError(false);  // an assertion that ended the last run is that run's
+  reset_core();
+  counts_ = {};
+  tracker_ = {};
+  clip_ = {};
+  clip_current_ = 0;
+  mon_ = FrameMonitor(int(cfg_.fb_w), int(cfg_.fb_h));
+  last_beat_ = 0;
+  force_stall_ = upset_pass_ = false;
+  fault_at_.reset();
+  npending_ = 0;
 }
 
 CoreSim::~CoreSim() {
@@ -410,12 +434,14 @@ uint64_t CoreSim::draw(const std::vector<fmt::clip_beat_t>& beats, StageSink* si
   StallDice dice(stalls.seed);
   Stimulus stimulus(dice, stalls.input_gap);
   WriteStall write_stall(dice, stalls.output_stall, stalls.freeze_after, force_stall_);
+  TapStall tap_stall(stalls.seed, stalls.tap_stall);
   FaultInjection fault(stalls, upset_pass_, fault_at_);
   Watchdog watchdog;
   ProgressHook report(progress);
   HookList hooks;
   hooks.add(stimulus);
   hooks.add(write_stall);
+  if (stalls.tap_stall > 0) hooks.add(tap_stall);
   if (fault.armed()) hooks.add(fault);
   if (wave_) hooks.add(*wave_);
   hooks.add(watchdog);

@@ -45,6 +45,11 @@ struct WaveWindow {
 struct StallPlan {
   double input_gap = 0.0;     // chance per cycle of a gap before the next triangle is offered
   double output_stall = 0.0;  // chance per cycle of holding off the colour write
+  // Chance per cycle, for each stream of the tap list on its own, of holding
+  // its beat back for the cycle (rs_core's tap_stall_i: a gap for the
+  // consumer, back-pressure for the producer): every unit's handshake inside
+  // the whole pipeline. Drawn from a generator of its own (seed ^ a constant).
+  double tap_stall = 0.0;
   uint32_t seed = 1;
   // Fault injection for the watchdog: from this many cycles into a draw on,
   // the colour write is held off for good.
@@ -90,6 +95,14 @@ class CoreSim {
   // state travels in the stream, as tokens). Takes one idle clock (the core
   // registers its frame state).
   void set_cfg(const fmt::cfg_t& cfg);
+  // Starts over as a new CoreSim(cfg) would, without building the verilated
+  // model again (its memories, a Gbit, cost more to build than a short run
+  // takes: the fuzzer's many small streams): the core held in reset, any
+  // viewport, the counts, cycle count and frame monitor new, added hooks kept;
+  // also after a draw that ended in a mismatch, an assertion or the watchdog.
+  // The memories keep what they held, which no correct read sees after the
+  // clear and the texture load of the next run. Not with a waveform.
+  void restart(const fmt::cfg_t& cfg);
   const fmt::cfg_t& cfg() const { return cfg_; }
   // Clears colour and depth (the fast clear: the "written" flags of every
   // tile the viewport touches, one tile of CLEAR_TILE_DIM x CLEAR_TILE_DIM
@@ -165,6 +178,7 @@ class CoreSim {
  private:
   void tick();
   void rise();
+  void reset_core();
   // The draw loop: the clocks of one draw, through its hooks.
   uint64_t run(DrawLoop& loop, const HookList& hooks, StageSink* sink);
   // The events of this clock, settled before its edge, into the counts.

@@ -36,6 +36,9 @@ bool parse_pair(const std::string& s, char sep, uint64_t& a, uint64_t& b) {
 int bench_main(int argc, char** argv);
 namespace rs {
 int animate_main(int argc, char** argv);
+namespace fuzz {
+int fuzz_main(int argc, char** argv);
+}
 }
 
 int main(int argc, char** argv) {
@@ -75,6 +78,9 @@ int main(int argc, char** argv) {
       ->check(rs::cli::finite_in(0.0, 0.99));
   render->add_option("--stall-out", stall_out, "chance per cycle of back-pressure on the colour write (0..0.99)")
       ->check(rs::cli::finite_in(0.0, 0.99));
+  render->add_option("--stall-taps", opt.stalls.tap_stall,
+                     "chance per cycle, for each stream between two units, of holding its beat back (0..0.99)")
+      ->check(rs::cli::finite_in(0.0, 0.99));
   render->add_option("--stall-seed", opt.stalls.seed, "seed of the random stalls")
       ->check(rs::cli::integer_in(0, UINT32_MAX));
   render->add_option("--freeze-after", opt.stalls.freeze_after,
@@ -99,7 +105,9 @@ int main(int argc, char** argv) {
                                             "`rastersim bench --help`)");
   auto* animate = app.add_subcommand("animate", "render an animated scene frame by frame (see `rastersim animate --help`)");
   auto* report = app.add_subcommand("report", "write a report: error-vs-runtime (see `rastersim report NAME --help`)");
-  for (CLI::App* own : {bench, animate, report}) {
+  auto* fuzz = app.add_subcommand("fuzz", "random streams through the RTL and the model, compared at every stream "
+                                         "boundary; failures shrunk (see `rastersim fuzz --help`)");
+  for (CLI::App* own : {bench, animate, report, fuzz}) {
     own->allow_extras();
     own->prefix_command();
     own->set_help_flag();
@@ -141,6 +149,10 @@ int main(int argc, char** argv) {
       std::cerr << "rastersim: stopped by signal " << e.signal << "\n";
       rs::die_by_signal(e.signal);
     }
+  }
+  if (*fuzz) {
+    rs::install_stop_handlers();  // a stop publishes what was found so far
+    return rs::fuzz::fuzz_main(argc, argv);
   }
   if (*report) {
     rs::install_stop_handlers();

@@ -48,6 +48,7 @@ add_subdirectory(frames)
 add_subdirectory(formats)
 add_subdirectory(clip)
 add_subdirectory(report)
+add_subdirectory(stream_fuzz)
 
 # The fuzz targets, here as replay programs: their regression inputs run as
 # tests of every build (tests/fuzz/CMakeLists.txt).

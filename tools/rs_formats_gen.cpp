@@ -3,11 +3,13 @@
 // SystemVerilog package and a C++ header. Any line it does not understand is
 // an error (file:line: message, exit 1), so the two sides cannot drift apart.
 //
-// usage: rs_formats_gen [-DNAME=VALUE ...] [--taps OUT_TAPS.sv] [--busy OUT_BUSY.sv] FORMATS.def OUT_PKG.sv OUT_HEADER.hpp
+// usage: rs_formats_gen [-DNAME=VALUE ...] [--taps OUT_TAPS.sv] [--busy OUT_BUSY.sv]
+//                      [--stalls OUT_STALLS.sv] FORMATS.def OUT_PKG.sv OUT_HEADER.hpp
 //   -DNAME=VALUE  sets the variable ${NAME} of include paths (the build's choice of
 //                 attribute table: -DATTRS=default reads rtl/attrs/default.def)
 //   --taps FILE   also writes rs_core_taps, the stream monitor of the tap lines
 //   --busy FILE   also writes rs_core_busy, rs_core's busy term of the tap lines
+//   --stalls FILE also writes rs_core_stalls, the stall injector of the tap lines
 
 #include <cctype>
 #include <algorithm>
@@ -892,6 +894,8 @@ void write_sv(const Defs& d, const std::string& src, std::ostream& o) {
     o << "  } " << s.name << ";  // " << s.width << " bits\n\n";
     if (s.has_reset) write_sv_reset(d, s, o);
   }
+  if (!d.taps.empty())
+    o << "  localparam int NUM_TAPS = " << d.taps.size() << ";  // the tap lines: rs_core's tap_stall_i, a bit each\n\n";
   o << "endpackage\n";
   o << "// verilator lint_on UNUSEDPARAM\n";
 }
@@ -1038,11 +1042,16 @@ void write_cpp_taps(const Defs& d, std::ostream& o) {
 }
 
 // rs_core_taps: the monitor bound into rs_core beside its functional ports.
+// The first lines of a file generated from the tap lines.
+void tap_file_header(const std::string& src, std::ostream& o) {
+  o << "// Generated from " << src << " by rs_formats_gen. Do not edit: change the tap lines of the .def file.\n//\n";
+}
+
 // rs_core_busy: the core holds work while any stream or link offers a beat or
 // any tap_unit is busy. rs_core connects it by name (.*), so a new tap, link
 // or tap_unit line joins idle_o without an edit of rs_core.
 void write_sv_busy(const Defs& d, const std::string& src, std::ostream& o) {
-  o << "// Generated from " << src << " by rs_formats_gen. Do not edit: change the tap lines of the .def file.\n//\n";
+  tap_file_header(src, o);
   o << "// rs_core_busy: rs_core holds work while a beat is offered on any stream of the\n"
        "// tap list or any link, or any tap_unit is busy (rs_core's idle_o, with the\n"
        "// clear's own busy). Instanced in rs_core and connected by name (.*).\n";
@@ -1063,9 +1072,44 @@ void write_sv_busy(const Defs& d, const std::string& src, std::ostream& o) {
   }
 }
 
+// rs_core_stalls: a stall injector on every tap, between its producer (NAME_valid,
+// NAME_ready, NAME_beat: what rs_core_taps watches) and its consumer
+// (NAME_valid_c, NAME_ready_c). rs_core connects it by name (.*).
+void write_sv_stalls(const Defs& d, const std::string& src, std::ostream& o) {
+  tap_file_header(src, o);
+  o << "// rs_core_stalls: a stall injector on every stream of the tap list, for the\n"
+       "// harness's stalls inside the pipeline (tied 0 in any other use: each stream\n"
+       "// passes through as wires, the flop unread, and synthesis removes both).\n"
+       "// tap_stall_i[k] high in a clock holds tap k's beat back for that clock: the\n"
+       "// consumer sees no valid (a gap), the producer no ready (back-pressure), so\n"
+       "// no beat moves. A beat the consumer was offered and did not take is never\n"
+       "// held back (offered_K_q), so the consumer's side keeps the valid/ready rule\n"
+       "// as the producer's does: once offered, a beat stays offered until taken.\n"
+       "// The producer's side keeps the tap's names (NAME_valid, NAME_ready), the\n"
+       "// consumer's are NAME_valid_c and NAME_ready_c; the beat is the same wire.\n";
+  o << "module rs_core_stalls\n  import rs_pkg::*;\n(\n  input  logic                clk_i,\n"
+       "  input  logic                rst_ni,\n  input  logic [NUM_TAPS-1:0] tap_stall_i";
+  for (const Tap& t : d.taps)
+    o << ",\n  input  logic                " << t.name << "_valid,\n  output logic                " << t.name
+      << "_ready,\n  output logic                " << t.name << "_valid_c,\n  input  logic                " << t.name
+      << "_ready_c";
+  o << "\n);\n";
+  for (size_t k = 0; k < d.taps.size(); ++k) {
+    const std::string n = d.taps[k].name, q = "offered_" + std::to_string(k) + "_q", h = "hold_" + std::to_string(k);
+    o << "\n  // " << n << ": " << d.taps[k].producer << " -> " << d.taps[k].consumer << "\n";
+    o << "  logic " << q << ", " << h << ";\n";
+    o << "  assign " << h << " = tap_stall_i[" << k << "] && !" << q << ";\n";
+    o << "  assign " << n << "_valid_c = " << n << "_valid && !" << h << ";\n";
+    o << "  assign " << n << "_ready   = " << n << "_ready_c && !" << h << ";\n";
+    o << "  always_ff @(posedge clk_i or negedge rst_ni) begin\n    if (!rst_ni) " << q << " <= 1'b0;\n    else "
+      << q << " <= " << n << "_valid_c && !" << n << "_ready_c;\n  end\n";
+  }
+  o << "endmodule\n";
+}
+
 void write_sv_taps(const Defs& d, const std::string& src, std::ostream& o) {
-  o << "// Generated from " << src << " by rs_formats_gen. Do not edit: change the tap lines of the .def file.\n";
-  o << "//\n// rs_core_taps: bound into rs_core (the bind at the end), it watches every stream\n"
+  tap_file_header(src, o);
+  o << "// rs_core_taps: bound into rs_core (the bind at the end), it watches every stream\n"
        "// boundary of the tap list beside the core's functional ports: each beat that\n"
        "// moves goes to the harness through the DPI function rs_tap_NAME, and counters\n"
        "// keep, per stream, the clocks a beat moved, waited (valid, not ready) and\n"
@@ -1365,13 +1409,15 @@ inline uint64_t fit_unsigned(uint64_t v, int width, const char* where) {
 int main(int argc, char** argv) {
   std::map<std::string, std::string> vars;
   std::vector<std::string> files;
-  std::string taps_path, busy_path;
+  std::string taps_path, busy_path, stalls_path;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--taps" && i + 1 < argc) {
       taps_path = argv[++i];
     } else if (a == "--busy" && i + 1 < argc) {
       busy_path = argv[++i];
+    } else if (a == "--stalls" && i + 1 < argc) {
+      stalls_path = argv[++i];
     } else if (a.rfind("-D", 0) == 0) {
       const size_t eq = a.find('=');
       if (eq == std::string::npos || eq == 2 || !is_ident(a.substr(2, eq - 2))) {
@@ -1384,7 +1430,7 @@ int main(int argc, char** argv) {
     }
   }
   if (files.size() != 3) {
-    std::cerr << "usage: rs_formats_gen [-DNAME=VALUE ...] [--taps OUT_TAPS.sv] [--busy OUT_BUSY.sv] FORMATS.def OUT_PKG.sv OUT_HEADER.hpp\n";
+    std::cerr << "usage: rs_formats_gen [-DNAME=VALUE ...] [--taps OUT_TAPS.sv] [--busy OUT_BUSY.sv] [--stalls OUT_STALLS.sv] FORMATS.def OUT_PKG.sv OUT_HEADER.hpp\n";
     return 2;
   }
   try {
@@ -1392,7 +1438,7 @@ int main(int argc, char** argv) {
     std::string src = "rtl/rs_formats.def";
     for (size_t i = 0; i < d.included.size(); ++i) src += (i ? ", rtl/" : " (with rtl/") + d.included[i];
     if (!d.included.empty()) src += ")";
-    std::ostringstream sv, cpp, taps, busy;
+    std::ostringstream sv, cpp, taps, busy, stalls;
     write_sv(d, src, sv);
     write_cpp(d, src, cpp);
     std::vector<std::pair<std::string, std::string>> outs = {{files[1], sv.str()}, {files[2], cpp.str()}};
@@ -1405,6 +1451,11 @@ int main(int argc, char** argv) {
       if (d.taps.empty()) throw Error("--busy " + busy_path + ": the .def has no tap lines");
       write_sv_busy(d, src, busy);
       outs.push_back({busy_path, busy.str()});
+    }
+    if (!stalls_path.empty()) {
+      if (d.taps.empty()) throw Error("--stalls " + stalls_path + ": the .def has no tap lines");
+      write_sv_stalls(d, src, stalls);
+      outs.push_back({stalls_path, stalls.str()});
     }
     // Write only when the text changes, so that an unchanged .def rebuilds nothing.
     for (const auto& [path, text] : outs) {

@@ -92,7 +92,7 @@ struct BlendDraw {
 // interpolated (or textured) colour as it is, nothing evaluated. Phong and toon:
 // per pixel from the interpolated normal, light and view directions, with
 // this material and light (colours in [0, 1], rounded to UNORM8 by
-// to_draw_state(); kd the fragment's colour when kd_from_base).
+// to_draw_state(); kd the fragment's colour when kd_from_base, the constant kd then unused and sent as 0).
 struct ShadeDraw {
   fmt::shade_mode_e mode = fmt::shade_mode_e::ShadeGouraud;
   bool kd_from_base = false;

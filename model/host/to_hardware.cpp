@@ -167,7 +167,9 @@ fmt::draw_state_t to_draw_state(const DrawState& s, uint64_t draw_id,
   d.draw_id = draw_id;
   d.cull_mode = s.cull;
   d.depth_test = s.depth_test ? 1 : 0;
-  d.depth_func = s.depth_func;
+  // With the test off no unit reads the function: sent as the default (LESS),
+  // so that the token does not depend on it (a triangle file's depth=off carries none).
+  d.depth_func = s.depth_test ? s.depth_func : DrawState{}.depth_func;
   d.depth_write = s.depth_write ? 1 : 0;
   d.color_write = s.color_write;
   d.attr_en = attr_rows(s);
@@ -217,8 +219,12 @@ fmt::draw_state_t to_draw_state(const DrawState& s, uint64_t draw_id,
       }
       return w;
     };
+    // kd from the base colour: the constant kd is unused and sent as 0, so that
+    // a draw's token does not depend on a value no unit reads (a triangle
+    // file's kd=base carries none).
+    const glm::vec3 kd = s.shade.kd_from_base ? glm::vec3(0.0f) : s.shade.kd;
     d.shade = shade_state(s.shade.mode, s.shade.kd_from_base, uint32_t(s.shade.shine), unorm8(s.shade.ambient, "ambient"),
-                          unorm8(s.shade.kd, "kd"), unorm8(s.shade.ks, "ks"), unorm8(s.shade.le, "le"));
+                          unorm8(kd, "kd"), unorm8(s.shade.ks, "ks"), unorm8(s.shade.le, "le"));
   }
   if (s.blend.en)  // off: every field 0, as after reset
     d.blend = blend_state(true, int(s.blend.src_rgb), int(s.blend.dst_rgb), int(s.blend.src_a), int(s.blend.dst_a));

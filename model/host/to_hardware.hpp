@@ -27,7 +27,9 @@ fmt::cfg_t make_cfg(const ClipStream& s);
 // against the build's attribute table; a draw that textures gets the rows
 // U, V, RHW as well, and the sides of its texture (one of textures).
 // Throws InputRangeError for a texture the stream does not have or an LOD
-// value outside 8.8.
+// value outside 8.8. A value no unit reads is sent as its default (the depth
+// function of a draw without the test, kd where the base colour is kd), so a
+// token depends on what the draw does alone.
 fmt::draw_state_t to_draw_state(const DrawState& s, uint64_t draw_id,
                                 const std::vector<std::shared_ptr<const host::Texture>>& textures = {});
 // The stream's textures packed into texel memory (host::pack_textures):

@@ -21,10 +21,10 @@ FaultInjection::~FaultInjection() {
 void FaultInjection::settled(DrawLoop& d) {
   const auto& r = *d.core.rootp;
   // A fragment leaves rs_interp in this clock with another after it in its
-  // span: rs_interp takes its next span (fifo_ready) only as a span's last
-  // fragment (or a token) leaves.
+  // span: rs_interp takes its next span (its ready, fifo_ready_c) only as a
+  // span's last fragment (or a token) leaves.
   if (tri_ && !upset_x_ && r.rs_core__DOT__interp_valid && r.rs_core__DOT__interp_ready &&
-      !r.rs_core__DOT__fifo_ready) {
+      !r.rs_core__DOT__fifo_ready_c) {
     const uint32_t* w = r.rs_core__DOT__interp_beat.data();
     constexpr int frag_at = fmt::interp_frag_t::WIDTH - fmt::frag_t::WIDTH;  // frag above tex in the body
     if (port::packed_kind<fmt::interp_beat_t>(w) == fmt::beat_kind_e::BeatPrim &&

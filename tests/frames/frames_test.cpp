@@ -118,11 +118,15 @@ TEST_P(FramesRtlWithStalls, SameFramesAndBeats) {
     plain_cycles = sim.draw(in.beats);
   }
   uint64_t beats = 0;
-  for (uint32_t seed : {1u, 2u}) {
-    SCOPED_TRACE("seed " + std::to_string(seed));
+  // Two seeds of input gaps and colour-write stalls, and a third with stalls
+  // on every stream inside the pipeline as well.
+  for (const StallPlan& plan : {StallPlan{.input_gap = 0.3, .output_stall = 0.3, .seed = 1},
+                                StallPlan{.input_gap = 0.3, .output_stall = 0.3, .seed = 2},
+                                StallPlan{.input_gap = 0.1, .output_stall = 0.1, .tap_stall = 0.25, .seed = 3}}) {
+    SCOPED_TRACE("seed " + std::to_string(plan.seed) + ", tap stalls " + std::to_string(plan.tap_stall));
     Result stalled;
     try {
-      stalled = run_rtl_checked(in, StallPlan{.input_gap = 0.3, .output_stall = 0.3, .seed = seed});
+      stalled = run_rtl_checked(in, plan);
     } catch (const StageMismatch& m) {
       FAIL() << "RTL and model differ with stalls: " << m.what();
     }
@@ -145,6 +149,32 @@ TEST_P(FramesRtlWithStalls, SameFramesAndBeats) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, FramesRtlWithStalls, ::testing::ValuesIn(scene_names()),
                          [](const ::testing::TestParamInfo<std::string>& i) { return test_name(i.param); });
+
+// The stalls inside the pipeline reach every stream: with them each tap's
+// producer waits in more clocks than without (the beat held back), and the
+// frame, the counts and every stream's beats are those of the model.
+TEST(FramesRtlWithStalls, TapStallsHoldEveryStream) {
+  const Input in = scene_input("textured", 96, 72);
+  const Result model = run_model(in);
+  CoreSim::TapCounts waited[2];
+  for (int k = 0; k < 2; ++k) {
+    CoreSim sim(in.cfg);
+    if (!in.tex.writes.empty()) sim.load_textures(in.tex);
+    sim.clear();
+    StageChecker checker(in.cfg, [&sim] { return sim.cycle(); });
+    if (!in.tex.writes.empty()) checker.load_textures(in.tex);
+    const CoreSim::TapCounts before = sim.tap_counts();
+    ASSERT_NO_THROW(sim.draw(in.beats, &checker, StallPlan{.tap_stall = k ? 0.3 : 0.0, .seed = 9}));
+    checker.finish();
+    waited[k] = sim.tap_counts() - before;
+    expect_same_frame(model.frame, sim.frame());
+    expect_same_counts(model.counts, sim.counts());
+  }
+  for (int t = 0; t < fmt::NUM_TAPS; ++t) {
+    EXPECT_EQ(waited[0].moved[size_t(t)], waited[1].moved[size_t(t)]) << fmt::TAPS[size_t(t)].name;
+    EXPECT_GT(waited[1].waited[size_t(t)], waited[0].waited[size_t(t)]) << fmt::TAPS[size_t(t)].name;
+  }
+}
 
 // Two draws into one frame: the second stream's triangles are depth tested
 // against the first's, in RTL and model alike; a later clear really resets
