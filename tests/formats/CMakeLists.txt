@@ -40,6 +40,7 @@ file(MAKE_DIRECTORY ${RS_TAPS_DIR})
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/taps_test.def)
 execute_process(
   COMMAND ${CMAKE_BINARY_DIR}/gen/rs_formats_gen --taps ${RS_TAPS_DIR}/rs_core_taps.sv --busy ${RS_TAPS_DIR}/rs_core_busy.sv
+    --stalls ${RS_TAPS_DIR}/rs_core_stalls.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/taps_test.def ${RS_TAPS_DIR}/rs_pkg.sv ${RS_TAPS_DIR}/taps_test_formats.hpp
   RESULT_VARIABLE taps_gen_result ERROR_VARIABLE taps_gen_err)
 if(NOT taps_gen_result EQUAL 0)
@@ -50,7 +51,7 @@ target_include_directories(formats_taps_tests PRIVATE ${RS_TAPS_DIR})
 target_compile_options(formats_taps_tests PRIVATE -Wno-unused-parameter)
 verilate(formats_taps_tests
   SOURCES ${RS_TAPS_DIR}/rs_pkg.sv ${CMAKE_SOURCE_DIR}/rtl/rs_stream_check.sv ${CMAKE_CURRENT_SOURCE_DIR}/taps_core.sv
-    ${RS_TAPS_DIR}/rs_core_busy.sv ${RS_TAPS_DIR}/rs_core_taps.sv
+    ${RS_TAPS_DIR}/rs_core_busy.sv ${RS_TAPS_DIR}/rs_core_stalls.sv ${RS_TAPS_DIR}/rs_core_taps.sv
   TOP_MODULE rs_core
   PREFIX Vtaps_core
   VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wno-fatal --assert)

@@ -2,7 +2,8 @@
 // rs_core, it reports every beat that moves on each tapped stream through
 // its DPI function, in order and bit for bit, and counts the clocks a beat
 // moved, waited and nothing was offered, and a unit's busy and stalled
-// clocks; the C++ side's tap list matches the .def.
+// clocks; the C++ side's tap list matches the .def; the stall injectors keep
+// the valid/ready rule on both sides.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -105,6 +106,71 @@ TEST(FormatsTaps, EveryBeatInOrderAndTheCounts) {
   }
   EXPECT_EQ(rs_tap_count(3, 0), busy);
   EXPECT_EQ(rs_tap_count(4, 0), stall);
+}
+
+// The generated stall injectors (rs_core_stalls): with random stalls on both
+// streams every beat still arrives, in order and unchanged, the consumer's
+// side keeps the valid/ready rule (a beat offered stays offered, the same,
+// until taken), and the stalls did hold beats back.
+TEST(FormatsTaps, StallInjectorsKeepTheRuleAndTheBeats) {
+  Vtaps_core c;
+  auto tick = [&] {
+    c.clk_i = 0;
+    c.eval();
+    c.clk_i = 1;
+    c.eval();
+  };
+  g_first.clear();
+  g_second.clear();
+  c.rst_ni = 0;
+  c.valid_i = 0;
+  c.ready_i = 0;
+  c.tap_stall_i = 0;
+  tick();
+  c.rst_ni = 1;
+  std::mt19937 rng(11);
+  std::vector<item_t> sent, out;
+  bool offering = false, was_waiting = false;
+  item_t offer, waiting;
+  uint64_t held_first = 0, held_second = 0;
+  for (int cyc = 0; cyc < 4000; ++cyc) {
+    if (!offering && rng() % 2 == 0) {
+      offer.tag = sent.size() & 0xFF;
+      offer.value = int64_t(sent.size()) * 1000 - 7;
+      offering = true;
+    }
+    c.valid_i = offering;
+    offer.pack(c.item_i.data());
+    c.ready_i = rng() % 4 != 0;
+    c.tap_stall_i = rng() % 4;  // each stream held back a clock in two
+    c.eval();
+    const item_t o = item_t::unpack(c.item_o.data());
+    if (was_waiting) {
+      ASSERT_TRUE(c.valid_o) << "clock " << cyc << ": an offered beat was withdrawn";
+      ASSERT_EQ(o, waiting) << "clock " << cyc << ": an offered beat changed";
+    }
+    held_first += (c.tap_stall_i & 1) && offering && !c.ready_o;
+    held_second += (c.tap_stall_i & 2) && !c.valid_o;
+    was_waiting = c.valid_o && !c.ready_i;
+    waiting = o;
+    if (c.valid_o && c.ready_i) out.push_back(o);
+    if (offering && c.ready_o) {
+      sent.push_back(offer);
+      offering = false;
+    }
+    tick();
+  }
+  ASSERT_GT(sent.size(), 500u);
+  ASSERT_EQ(g_first.size(), sent.size());
+  ASSERT_GE(out.size() + 1, sent.size());
+  ASSERT_EQ(g_second.size(), out.size());
+  for (size_t i = 0; i < out.size(); ++i) {
+    EXPECT_EQ(out[i].tag, sent[i].tag) << i;
+    EXPECT_EQ(out[i].value, sent[i].value + 1) << i;
+    EXPECT_EQ(g_second[i], out[i]) << i;
+  }
+  EXPECT_GT(held_first, 100u);
+  EXPECT_GT(held_second, 100u);
 }
 
 }  // namespace
