@@ -50,7 +50,7 @@ module rs_core
   // high in a clock flips one flop at that edge (fault_t: rs_interp's red row, rs_depth's beat).
   input  fault_t                  fault_i,
   // Stalls inside the pipeline, for the harness's tests (tied 0 in any other use): bit k high
-  // in a clock holds tap k's beat back (rs_core_stalls; k: the tap lines' order).
+  // in a clock holds tap k's beat back in the next (rs_core_stalls; k: the tap lines' order).
   input  logic [NUM_TAPS-1:0]     tap_stall_i,
 
   input  logic                    clear_valid_i,   // hold high until clear_ready_o

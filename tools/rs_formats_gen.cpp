@@ -1080,8 +1080,10 @@ void write_sv_stalls(const Defs& d, const std::string& src, std::ostream& o) {
   o << "// rs_core_stalls: a stall injector on every stream of the tap list, for the\n"
        "// harness's stalls inside the pipeline (tied 0 in any other use: each stream\n"
        "// passes through as wires, the flop unread, and synthesis removes both).\n"
-       "// tap_stall_i[k] high in a clock holds tap k's beat back for that clock: the\n"
-       "// consumer sees no valid (a gap), the producer no ready (back-pressure), so\n"
+       "// tap_stall_i[k] high in a clock holds tap k's beat back in the next clock\n"
+       "// (registered, so that the harness's input reaches no stream's combinational\n"
+       "// path: the simulator would evaluate those paths again at every input change):\n"
+       "// the consumer sees no valid (a gap), the producer no ready (back-pressure), so\n"
        "// no beat moves. A beat the consumer was offered and did not take is never\n"
        "// held back (offered_K_q), so the consumer's side keeps the valid/ready rule\n"
        "// as the producer's does: once offered, a beat stays offered until taken.\n"
@@ -1094,11 +1096,14 @@ void write_sv_stalls(const Defs& d, const std::string& src, std::ostream& o) {
       << "_ready,\n  output logic                " << t.name << "_valid_c,\n  input  logic                " << t.name
       << "_ready_c";
   o << "\n);\n";
+  o << "  logic [NUM_TAPS-1:0] stall_q;\n"
+       "  always_ff @(posedge clk_i or negedge rst_ni) begin\n    if (!rst_ni) stall_q <= '0;\n"
+       "    else stall_q <= tap_stall_i;\n  end\n";
   for (size_t k = 0; k < d.taps.size(); ++k) {
     const std::string n = d.taps[k].name, q = "offered_" + std::to_string(k) + "_q", h = "hold_" + std::to_string(k);
     o << "\n  // " << n << ": " << d.taps[k].producer << " -> " << d.taps[k].consumer << "\n";
     o << "  logic " << q << ", " << h << ";\n";
-    o << "  assign " << h << " = tap_stall_i[" << k << "] && !" << q << ";\n";
+    o << "  assign " << h << " = stall_q[" << k << "] && !" << q << ";\n";
     o << "  assign " << n << "_valid_c = " << n << "_valid && !" << h << ";\n";
     o << "  assign " << n << "_ready   = " << n << "_ready_c && !" << h << ";\n";
     o << "  always_ff @(posedge clk_i or negedge rst_ni) begin\n    if (!rst_ni) " << q << " <= 1'b0;\n    else "
