@@ -152,7 +152,15 @@ int main(int argc, char** argv) {
   }
   if (*fuzz) {
     rs::install_stop_handlers();  // a stop publishes what was found so far
-    return rs::fuzz::fuzz_main(argc, argv);
+    try {
+      return rs::fuzz::fuzz_main(argc, argv);
+    } catch (const rs::Interrupted& e) {
+      std::cerr << "\nrastersim fuzz: stopped by signal " << e.signal << "\n";
+      rs::die_by_signal(e.signal);
+    } catch (const std::exception& e) {  // a file that cannot be written, memory: nothing is published
+      std::cerr << "rastersim fuzz: error: " << e.what() << "\n";
+      return 1;
+    }
   }
   if (*report) {
     rs::install_stop_handlers();

@@ -149,62 +149,62 @@ int fuzz_main(int argc, char** argv) {
   {
     Progress progress("fuzz", only ? 1 : shard_size(streams, shard_k, shard_n), "streams");
     const auto one = [&](uint64_t i) {
-        const uint64_t s_seed = stream_seed(seed, i);
-        const ClipStream s = random_stream(s_seed, shape);
-        const StallPlan stalls = stream_stalls(s_seed);
-        // A stream run alone is also written whole, to read or render.
-        if (only) write_triangle_file(dir->path("stream_" + std::to_string(i) + "_full.tri"), s);
-        Outcome o;
-        try {
-          o = runner.run(s, stalls, mutation);
-        } catch (const InputRangeError& e) {
-          // The generator made what the hardware's input cannot hold: the fuzzer's own bug.
-          o.failure = std::string("the generated stream is refused by to_hardware(): ") + e.what();
-        }
-        triangles += o.triangles, fragments += o.fragments, cycles += o.cycles, beats += o.beats;
-        ++done;
-        progress.update(done);
-        if (!o.failure) return;
-        char hex[24];
-        std::snprintf(hex, sizeof hex, "0x%016llx", static_cast<unsigned long long>(s_seed));
-        progress.note("stream " + std::to_string(i) + " (seed " + hex + "): " + *o.failure);
-        // On a core of its own (as --stream I runs it): does it fail without the streams before it?
-        const bool alone = run_stream(s, stalls, mutation).failure.has_value();
-        if (!alone) progress.note("  (on a new core it passes: it fails only after the streams before it)");
-        nlohmann::json f = {{"stream", i},
-                            {"stream_seed", hex},
-                            {"failure", *o.failure},
-                            {"reproduce", "rastersim fuzz --seed " + std::to_string(seed) + " --streams " +
-                                              std::to_string(streams) + " --stream " + std::to_string(i) +
-                                              shape_args + (self_check ? " --self-check" : "")},
-                            {"stall_plan",
-                             {{"input_gap", stalls.input_gap},
-                              {"output_stall", stalls.output_stall},
-                              {"tap_stall", stalls.tap_stall},
-                              {"seed", stalls.seed}}},
-                            {"fails_alone", alone},
-                            {"draws", s.draw_list().size()},
-                            {"triangles", s.tris.size()}};
-        if (!no_shrink && alone) {
-          ShrinkLog log;
-          StreamRunner shrinker;
-          const ClipStream small = shrink(
-              s, [&](const ClipStream& t) { return shrinker.run(t, stalls, mutation).failure.has_value(); }, log,
-              [&](const std::string& step) { progress.set_label("shrinking stream " + std::to_string(i) + ": " + step); });
-          progress.set_label("fuzz");
-          const std::string name = "stream_" + std::to_string(i) + ".tri";
-          write_triangle_file(dir->path(name), small);
-          const Outcome again = run_stream(small, stalls, mutation);
-          f["shrunk"] = {{"file", name},
-                         {"draws", log.draws_after},
-                         {"triangles", log.triangles_after},
-                         {"runs", log.runs},
-                         {"failure", again.failure.value_or("")}};
-          progress.note("  shrunk to " + std::to_string(log.triangles_after) + " triangle(s) in " +
-                        std::to_string(log.draws_after) + " draw(s) after " + std::to_string(log.runs) +
-                        " runs: " + out + "/" + name);
-        }
-        failures.push_back(f);
+      const uint64_t s_seed = stream_seed(seed, i);
+      const ClipStream s = random_stream(s_seed, shape);
+      const StallPlan stalls = stream_stalls(s_seed);
+      // A stream run alone is also written whole, to read or render.
+      if (only) write_triangle_file(dir->path("stream_" + std::to_string(i) + "_full.tri"), s);
+      Outcome o;
+      try {
+        o = runner.run(s, stalls, mutation);
+      } catch (const InputRangeError& e) {
+        // The generator made what the hardware's input cannot hold: the fuzzer's own bug.
+        o.failure = std::string("the generated stream is refused by to_hardware(): ") + e.what();
+      }
+      triangles += o.triangles, fragments += o.fragments, cycles += o.cycles, beats += o.beats;
+      ++done;
+      progress.update(done);
+      if (!o.failure) return;
+      char hex[24];
+      std::snprintf(hex, sizeof hex, "0x%016llx", static_cast<unsigned long long>(s_seed));
+      progress.note("stream " + std::to_string(i) + " (seed " + hex + "): " + *o.failure);
+      // On a core of its own (as --stream I runs it): does it fail without the streams before it?
+      const bool alone = run_stream(s, stalls, mutation).failure.has_value();
+      if (!alone) progress.note("  (on a new core it passes: it fails only after the streams before it)");
+      nlohmann::json f = {{"stream", i},
+                          {"stream_seed", hex},
+                          {"failure", *o.failure},
+                          {"reproduce", "rastersim fuzz --seed " + std::to_string(seed) + " --streams " +
+                                            std::to_string(streams) + " --stream " + std::to_string(i) +
+                                            shape_args + (self_check ? " --self-check" : "")},
+                          {"stall_plan",
+                           {{"input_gap", stalls.input_gap},
+                            {"output_stall", stalls.output_stall},
+                            {"tap_stall", stalls.tap_stall},
+                            {"seed", stalls.seed}}},
+                          {"fails_alone", alone},
+                          {"draws", s.draw_list().size()},
+                          {"triangles", s.tris.size()}};
+      if (!no_shrink && alone) {
+        ShrinkLog log;
+        StreamRunner shrinker;
+        const ClipStream small = shrink(
+            s, [&](const ClipStream& t) { return shrinker.run(t, stalls, mutation).failure.has_value(); }, log,
+            [&](const std::string& step) { progress.set_label("shrinking stream " + std::to_string(i) + ": " + step); });
+        progress.set_label("fuzz");
+        const std::string name = "stream_" + std::to_string(i) + ".tri";
+        write_triangle_file(dir->path(name), small);
+        const Outcome again = run_stream(small, stalls, mutation);
+        f["shrunk"] = {{"file", name},
+                       {"draws", log.draws_after},
+                       {"triangles", log.triangles_after},
+                       {"runs", log.runs},
+                       {"failure", again.failure.value_or("")}};
+        progress.note("  shrunk to " + std::to_string(log.triangles_after) + " triangle(s) in " +
+                      std::to_string(log.draws_after) + " draw(s) after " + std::to_string(log.runs) +
+                      " runs: " + out + "/" + name);
+      }
+      failures.push_back(f);
     };
     try {
       if (only) one(*only);
