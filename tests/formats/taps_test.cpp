@@ -47,19 +47,29 @@ TEST(FormatsTaps, TheListOfTheDef) {
   EXPECT_EQ(n, 2);
 }
 
-TEST(FormatsTaps, EveryBeatInOrderAndTheCounts) {
+// The stand-in core, reset with nothing offered, and its clock.
+struct Core {
   Vtaps_core c;
-  auto tick = [&] {
+  Core() {
+    c.rst_ni = 0;
+    c.valid_i = 0;
+    c.ready_i = 0;
+    c.tap_stall_i = 0;
+    tick();
+    c.rst_ni = 1;
+  }
+  void tick() {
     c.clk_i = 0;
     c.eval();
     c.clk_i = 1;
     c.eval();
-  };
-  c.rst_ni = 0;
-  c.valid_i = 0;
-  c.ready_i = 0;
-  tick();
-  c.rst_ni = 1;
+  }
+};
+
+TEST(FormatsTaps, EveryBeatInOrderAndTheCounts) {
+  Core core;
+  Vtaps_core& c = core.c;
+  const auto tick = [&] { core.tick(); };
   std::mt19937 rng(5);
   std::vector<item_t> sent;
   uint64_t moved[2] = {}, waited[2] = {}, empty[2] = {}, busy = 0, stall = 0;
@@ -113,21 +123,11 @@ TEST(FormatsTaps, EveryBeatInOrderAndTheCounts) {
 // side keeps the valid/ready rule (a beat offered stays offered, the same,
 // until taken), and the stalls did hold beats back.
 TEST(FormatsTaps, StallInjectorsKeepTheRuleAndTheBeats) {
-  Vtaps_core c;
-  auto tick = [&] {
-    c.clk_i = 0;
-    c.eval();
-    c.clk_i = 1;
-    c.eval();
-  };
   g_first.clear();
   g_second.clear();
-  c.rst_ni = 0;
-  c.valid_i = 0;
-  c.ready_i = 0;
-  c.tap_stall_i = 0;
-  tick();
-  c.rst_ni = 1;
+  Core core;
+  Vtaps_core& c = core.c;
+  const auto tick = [&] { core.tick(); };
   std::mt19937 rng(11);
   std::vector<item_t> sent, out;
   bool offering = false, was_waiting = false;
