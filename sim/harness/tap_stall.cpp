@@ -6,6 +6,10 @@
 
 namespace rs {
 
+// A bit a tap, from the one list rs_pkg's NUM_TAPS and fmt::NUM_TAPS both come from.
+static_assert(fmt::NUM_TAPS <= 32 && fmt::NUM_TAPS <= int(8 * sizeof(Vrs_core::tap_stall_i)),
+              "tap_stall_i holds a bit per tap");
+
 void TapStall::drive(DrawLoop& d) {
   uint32_t bits = 0;
   for (int k = 0; k < fmt::NUM_TAPS; ++k)
