@@ -33,8 +33,19 @@ std::optional<std::string> plane_diff(const char* plane, const Frame& f, const s
 
 namespace {
 
-Outcome run_on(CoreSim& sim, const fmt::cfg_t& cfg, const std::vector<fmt::clip_beat_t>& beats,
-               const host::TexPacking& tex, const StallPlan& stalls, const ModelInput& model_input) {
+// A stream as the hardware takes it, made before any core is built or
+// restarted (to_hardware() refuses what the input cannot hold).
+struct Input {
+  fmt::cfg_t cfg;
+  std::vector<fmt::clip_beat_t> beats;
+  host::TexPacking tex;
+  explicit Input(const ClipStream& s) : cfg(make_cfg(s)), beats(to_hardware(s, cfg)), tex(texture_packing(s)) {}
+};
+
+Outcome run_on(CoreSim& sim, const Input& in, const StallPlan& stalls, const ModelInput& model_input) {
+  const fmt::cfg_t& cfg = in.cfg;
+  const auto& beats = in.beats;
+  const host::TexPacking& tex = in.tex;
   Outcome o;
   for (const auto& b : beats) o.triangles += b.kind == fmt::beat_kind_e::BeatPrim;
   if (!tex.writes.empty()) sim.load_textures(tex);
@@ -65,21 +76,17 @@ Outcome run_on(CoreSim& sim, const fmt::cfg_t& cfg, const std::vector<fmt::clip_
 }  // namespace
 
 Outcome run_stream(const ClipStream& s, const StallPlan& stalls, const ModelInput& model_input) {
-  const fmt::cfg_t cfg = make_cfg(s);
-  const auto beats = to_hardware(s, cfg);
-  const host::TexPacking tex = texture_packing(s);
-  CoreSim sim(cfg);
-  return run_on(sim, cfg, beats, tex, stalls, model_input);
+  const Input in(s);
+  CoreSim sim(in.cfg);
+  return run_on(sim, in, stalls, model_input);
 }
 
 Outcome StreamRunner::run(const ClipStream& s, const StallPlan& stalls, const ModelInput& model_input) {
-  const fmt::cfg_t cfg = make_cfg(s);
-  const auto beats = to_hardware(s, cfg);
-  const host::TexPacking tex = texture_packing(s);
-  if (sim_) sim_->restart(cfg);
-  else sim_ = std::make_unique<CoreSim>(cfg);
+  const Input in(s);
+  if (sim_) sim_->restart(in.cfg);
+  else sim_ = std::make_unique<CoreSim>(in.cfg);
   // (A run that failed leaves the core mid-draw; the next restart resets it.)
-  return run_on(*sim_, cfg, beats, tex, stalls, model_input);
+  return run_on(*sim_, in, stalls, model_input);
 }
 
 ModelInput self_check_mutation() {
