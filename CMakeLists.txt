@@ -69,6 +69,16 @@ if(RASTERSIM_FUZZ)
   list(APPEND RS_SANITIZE_FLAGS -fsanitize=fuzzer-no-link)
 endif()
 
+# RASTERSIM_COVERAGE: the verilated core and the unit benches' model built with Verilator's
+# --coverage (line, branch, toggle and the RTL's named cover points); every model's counts
+# are written where RASTERSIM_COVERAGE_DIR names (sim/coverage/coverage.hpp). Use its own
+# build folder (./run.sh coverage: build-cov).
+option(RASTERSIM_COVERAGE "build the verilated models with Verilator's coverage" OFF)
+set(RS_VERILATE_COVERAGE "")
+if(RASTERSIM_COVERAGE)
+  set(RS_VERILATE_COVERAGE COVERAGE)
+endif()
+
 enable_testing()
 
 # One source of truth for every number format and packed layout shared by the

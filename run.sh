@@ -13,6 +13,13 @@
 #                   for SECONDS (default 600), one after the other; what a campaign finds is kept
 #                   in $BUILD-fuzz/artifacts/NAME/, the corpus it grew in $BUILD-fuzz/corpus/NAME/
 #   ./run.sh bench  install what is missing, build, print the performance figures
+#   ./run.sh coverage
+#                   install what is missing (and lcov), build the coverage build
+#                   (RASTERSIM_COVERAGE) in $BUILD-cov, run the whole test suite there (the CI
+#                   fuzz seeds included), merge every model's counts and write
+#                   $BUILD-cov/coverage/: index.html (genhtml), summary.md (lines, toggles,
+#                   named cover points, and what is not covered with the reason from
+#                   tests/coverage/uncovered.txt), annotated/ (verilator_coverage --annotate)
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -106,6 +113,27 @@ fuzz_run() {
   fi
 }
 
+# The coverage build and its report. The tests run as in the test job (a test that fails
+# fails the job, after the report is written: what ran still counts).
+coverage() {
+  local dir="$BUILD-cov"
+  local out="$dir/coverage"
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRASTERSIM_COVERAGE=ON -DRASTERSIM_WERROR=ON
+  cmake --build "$dir" -j "$JOBS"
+  rm -rf "$out"
+  mkdir -p "$out/dat"
+  local status=0
+  RASTERSIM_COVERAGE_DIR="$PWD/$out/dat" ctest --test-dir "$dir" -j "$JOBS" --output-on-failure || status=$?
+  verilator_coverage --write "$out/merged.dat" "$out"/dat/*.dat
+  verilator_coverage --write-info "$out/merged.info" "$out/merged.dat"
+  verilator_coverage --annotate "$out/annotated" "$out/merged.dat" > /dev/null
+  genhtml --quiet --output-directory "$out" --title "rastersim RTL" "$out/merged.info" > /dev/null
+  rm -rf "$out/dat"
+  "$dir/sim/rs_coverage_summary" "$out/merged.dat" tests/coverage/uncovered.txt "$out/summary.md"
+  echo "run.sh: coverage report $out/index.html, summary $out/summary.md"
+  return $status
+}
+
 case "${1:-}" in
   demo)
     install_missing
@@ -138,8 +166,13 @@ case "${1:-}" in
     build --target rastersim
     "$BUILD"/sim/rastersim bench
     ;;
+  coverage)
+    PACKAGES+=(lcov)
+    install_missing
+    coverage
+    ;;
   *)
-    echo "usage: ./run.sh demo | test | fuzz [SECONDS] | bench" >&2
+    echo "usage: ./run.sh demo | test | fuzz [SECONDS] | bench | coverage" >&2
     exit 2
     ;;
 esac

@@ -147,4 +147,54 @@ module rs_blend
   assign user_o  = b_user_q;
   assign busy_o  = a_valid_q || b_valid_q;
 
+  // Cover points: each factor in each of the four places, on a beat that blends.
+  c_src_rgb_zero: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.src_rgb == BlendZero);
+  c_src_rgb_one: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.src_rgb == BlendOne);
+  c_src_rgb_src_alpha: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.src_rgb == BlendSrcAlpha);
+  c_src_rgb_one_minus_src_alpha: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.src_rgb == BlendOneMinusSrcAlpha);
+  c_src_rgb_dst_alpha: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.src_rgb == BlendDstAlpha);
+  c_src_rgb_one_minus_dst_alpha: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.src_rgb == BlendOneMinusDstAlpha);
+  c_dst_rgb_zero: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.dst_rgb == BlendZero);
+  c_dst_rgb_one: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.dst_rgb == BlendOne);
+  c_dst_rgb_src_alpha: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.dst_rgb == BlendSrcAlpha);
+  c_dst_rgb_one_minus_src_alpha: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.dst_rgb == BlendOneMinusSrcAlpha);
+  c_dst_rgb_dst_alpha: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.dst_rgb == BlendDstAlpha);
+  c_dst_rgb_one_minus_dst_alpha: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.dst_rgb == BlendOneMinusDstAlpha);
+  c_src_a_zero: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.src_a == BlendZero);
+  c_src_a_one: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.src_a == BlendOne);
+  c_src_a_src_alpha: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.src_a == BlendSrcAlpha);
+  c_src_a_one_minus_src_alpha: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.src_a == BlendOneMinusSrcAlpha);
+  c_src_a_dst_alpha: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.src_a == BlendDstAlpha);
+  c_src_a_one_minus_dst_alpha: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.src_a == BlendOneMinusDstAlpha);
+  c_dst_a_zero: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.dst_a == BlendZero);
+  c_dst_a_one: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.dst_a == BlendOne);
+  c_dst_a_src_alpha: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.dst_a == BlendSrcAlpha);
+  c_dst_a_one_minus_src_alpha: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.dst_a == BlendOneMinusSrcAlpha);
+  c_dst_a_dst_alpha: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.dst_a == BlendDstAlpha);
+  c_dst_a_one_minus_dst_alpha: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      take && state_i.en && state_i.dst_a == BlendOneMinusDstAlpha);
+
 endmodule

@@ -433,6 +433,26 @@ module rs_clipper
   // gate (rs_core).
   assign active_o    = take || state_q != Idle || out_valid_q && out_ready;
 
+  // The polygon fits its registers: a plane adds at most one vertex, from 3 to CLIP_MAX_VERTS
+  // after the last plane, so no vertex is ever written past next_q's last.
+  assert property (@(posedge clk_i) disable iff (!rst_ni)
+                   !(state_q == Edge && cur_in || state_q == Cross && div_out_valid)
+                   || m_q < IdxW'(CLIP_MAX_VERTS))
+    else $error("rs_clipper: triangle %0d, plane %0d: the polygon grows past %0d vertices", id_q,
+                p_q, CLIP_MAX_VERTS);
+
+  // Every vertex out is in front of the W plane: rs_viewport divides by w.
+  always_ff @(posedge clk_i) begin
+    if (out_valid_q && out_q.kind == BeatPrim) begin  // reset low
+      automatic clip_tri_t t = clip_tri_t'(out_q.body[$bits(clip_tri_t)-1:0]);
+      for (int k = 0; k < 3; k++) begin
+        assert (t.v[k].w >= $signed(CLIP_BITS'(CLIP_W_MIN)))
+          else $error("rs_clipper: triangle %0d leaves with vertex %0d at w = %0d, below %0d",
+                      t.tri_id, k, t.v[k].w, CLIP_W_MIN);
+      end
+    end
+  end
+
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.
   /* verilator tracing_off */
   logic unused_div;
@@ -445,5 +465,40 @@ module rs_clipper
   logic unused_state;
   assign unused_state = ^in_state;
   /* verilator tracing_on */
+
+  // Cover points (docs/testing.md, coverage): trivial accept and reject, a crossing of each
+  // plane, and a vertex beyond both planes of each side corner of the guard band.
+  c_accept: cover property (@(posedge clk_i) disable iff (!rst_ni) accept_o);
+  c_reject: cover property (@(posedge clk_i) disable iff (!rst_ni) reject_o);
+  c_clip:   cover property (@(posedge clk_i) disable iff (!rst_ni) clip_o);
+  c_cross_wmin: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      state_q == Cross && div_out_valid && p_q == PlaneW'(PlaneWMin));
+  c_cross_near: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      state_q == Cross && div_out_valid && p_q == PlaneW'(PlaneNear));
+  c_cross_far: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      state_q == Cross && div_out_valid && p_q == PlaneW'(PlaneFar));
+  c_cross_left: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      state_q == Cross && div_out_valid && p_q == PlaneW'(PlaneLeft));
+  c_cross_right: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      state_q == Cross && div_out_valid && p_q == PlaneW'(PlaneRight));
+  c_cross_bottom: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      state_q == Cross && div_out_valid && p_q == PlaneW'(PlaneBottom));
+  c_cross_top: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      state_q == Cross && div_out_valid && p_q == PlaneW'(PlaneTop));
+  logic [3:0] corner;  // a vertex of the triangle entering the engine beyond both planes
+  always_comb begin
+    corner = '0;
+    for (int i = 0; i < 3; i++) begin
+      corner[0] |= clip_out[i][PlaneLeft] && clip_out[i][PlaneBottom];
+      corner[1] |= clip_out[i][PlaneLeft] && clip_out[i][PlaneTop];
+      corner[2] |= clip_out[i][PlaneRight] && clip_out[i][PlaneBottom];
+      corner[3] |= clip_out[i][PlaneRight] && clip_out[i][PlaneTop];
+    end
+  end
+  c_corner_left_bottom: cover property (@(posedge clk_i) disable iff (!rst_ni) clip_o && corner[0]);
+  c_corner_left_top: cover property (@(posedge clk_i) disable iff (!rst_ni) clip_o && corner[1]);
+  c_corner_right_bottom: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      clip_o && corner[2]);
+  c_corner_right_top: cover property (@(posedge clk_i) disable iff (!rst_ni) clip_o && corner[3]);
 
 endmodule

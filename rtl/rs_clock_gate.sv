@@ -48,4 +48,13 @@ module rs_clock_gate (
     else         edges_q <= edges_q + 1'b1;
   end
 
+  // Cover points: the gate opening and closing (its enable as sampled at each edge).
+  logic en_prev_q;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) en_prev_q <= 1'b1;
+    else         en_prev_q <= en_i;
+  end
+  c_open:  cover property (@(posedge clk_i) disable iff (!rst_ni) en_i && !en_prev_q);
+  c_close: cover property (@(posedge clk_i) disable iff (!rst_ni) !en_i && en_prev_q);
+
 endmodule

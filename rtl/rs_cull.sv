@@ -104,4 +104,13 @@ module rs_cull
   assign unused_state = ^in_state;
   /* verilator tracing_on */
 
+  // Cover points: each outcome of the test, for either winding.
+  c_kept_front:    cover property (@(posedge clk_i) disable iff (!rst_ni)
+      valid_i && ready_o && is_prim && area2 < 0 && !drop_face);
+  c_kept_back:     cover property (@(posedge clk_i) disable iff (!rst_ni)
+      valid_i && ready_o && is_prim && area2 > 0 && !drop_face);
+  c_dropped_back:  cover property (@(posedge clk_i) disable iff (!rst_ni) drop_back_o && area2 > 0);
+  c_dropped_front: cover property (@(posedge clk_i) disable iff (!rst_ni) drop_back_o && area2 < 0);
+  c_dropped_zero:  cover property (@(posedge clk_i) disable iff (!rst_ni) drop_zero_o);
+
 endmodule

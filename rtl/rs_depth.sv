@@ -156,11 +156,50 @@ module rs_depth
   assign fail_o  = b_done && b_prim && !pass;
   assign busy_o  = b_valid_q;
 
+  // A clear (flush_i) and fragments never overlap: the clear rewrites the buffer under them.
+  assert property (@(posedge clk_i) disable iff (!rst_ni) !(flush_i && (b_valid_q || take_in)))
+    else $error("rs_depth: a clear overlaps a fragment in the depth test");
+
   // The token's fields that are other units', and what the test does not read of a fragment.
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.
   /* verilator tracing_off */
   logic unused_state;
   assign unused_state = ^{state_q, frag_i, b_frag.tri_id};
   /* verilator tracing_on */
+
+  // Cover points: each depth function passing and failing, and the test off.
+  c_never_pass: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      pass_o && state_q.depth_test && state_q.depth_func == DepthNever);
+  c_never_fail: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      fail_o && state_q.depth_test && state_q.depth_func == DepthNever);
+  c_less_pass: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      pass_o && state_q.depth_test && state_q.depth_func == DepthLess);
+  c_less_fail: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      fail_o && state_q.depth_test && state_q.depth_func == DepthLess);
+  c_equal_pass: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      pass_o && state_q.depth_test && state_q.depth_func == DepthEqual);
+  c_equal_fail: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      fail_o && state_q.depth_test && state_q.depth_func == DepthEqual);
+  c_lequal_pass: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      pass_o && state_q.depth_test && state_q.depth_func == DepthLequal);
+  c_lequal_fail: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      fail_o && state_q.depth_test && state_q.depth_func == DepthLequal);
+  c_greater_pass: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      pass_o && state_q.depth_test && state_q.depth_func == DepthGreater);
+  c_greater_fail: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      fail_o && state_q.depth_test && state_q.depth_func == DepthGreater);
+  c_notequal_pass: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      pass_o && state_q.depth_test && state_q.depth_func == DepthNotequal);
+  c_notequal_fail: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      fail_o && state_q.depth_test && state_q.depth_func == DepthNotequal);
+  c_gequal_pass: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      pass_o && state_q.depth_test && state_q.depth_func == DepthGequal);
+  c_gequal_fail: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      fail_o && state_q.depth_test && state_q.depth_func == DepthGequal);
+  c_always_pass: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      pass_o && state_q.depth_test && state_q.depth_func == DepthAlways);
+  c_always_fail: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      fail_o && state_q.depth_test && state_q.depth_func == DepthAlways);
+  c_test_off: cover property (@(posedge clk_i) disable iff (!rst_ni) pass_o && !state_q.depth_test);
 
 endmodule

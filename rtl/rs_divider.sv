@@ -167,4 +167,9 @@ module rs_divider #(
   end
   assign ovf_o   = ovf_q;
 
+  // Restoring division keeps the partial remainder below the divisor at every step (when the
+  // quotient fits: an overflowing one is flagged, its bits meaningless).
+  assert property (@(posedge clk_i) disable iff (!rst_ni) state_q != Busy || ovf_q || rem_q < den_q)
+    else $error("rs_divider: partial remainder %0d is not below the divisor %0d", rem_q, den_q);
+
 endmodule

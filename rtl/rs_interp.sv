@@ -205,4 +205,22 @@ module rs_interp
   assign valid_o = busy_q;
   assign busy_o  = busy_q;
 
+  // The X counter never runs past the span's end: the span's last fragment loads the next beat.
+  assert property (@(posedge clk_i) disable iff (!rst_ni) !busy_q || tok_q || x_q <= x_end_q)
+    else $error("rs_interp: triangle %0d row %0d: the X counter %0d is past the span's end %0d",
+                tri_q, y_q, x_q, x_end_q);
+
+  // Cover points: spans of one pixel and of the widest viewport's row.
+  span_t in_span;
+  assign in_span = span_t'(beat_i.body[$bits(span_t)-1:0]);
+  // A lint sink, not traced: with neither reader nor trace the simulator drops it.
+  /* verilator tracing_off */
+  logic unused_in_span;
+  assign unused_in_span = ^in_span;
+  /* verilator tracing_on */
+  c_span_1:    cover property (@(posedge clk_i) disable iff (!rst_ni)
+      ready_o && valid_i && in_prim && in_span.x1 == in_span.x0);
+  c_span_4096: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      ready_o && valid_i && in_prim && in_span.x0 == '0 && in_span.x1 == '1);
+
 endmodule

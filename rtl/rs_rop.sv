@@ -214,9 +214,34 @@ module rs_rop
   assign unused_state = ^in_state;
   /* verilator tracing_on */
 
+  // The blend never reads a pixel whose write is pending: checked against the fragments in D and
+  // offered at the output, apart from the table that keeps it so.
+  assert property (@(posedge clk_i) disable iff (!rst_ni)
+                   !(take && (d_valid_q && addr_t'({d_frag_q.y, d_frag_q.x}) == in_addr
+                              || bl_valid && addr_t'({bl_frag.y, bl_frag.x}) == in_addr)))
+    else $error("rs_rop: pixel (%0d, %0d) read while a write of it is pending", in_frag.x,
+                in_frag.y);
+
+  // The table's live slots are one run, from the oldest (head_q) to the slot before the next
+  // free one (tail_q): a slot freed or filled out of turn would hide a pending write.
+  logic table_run;
+  always_comb begin
+    automatic int unsigned n = $countones(live_q);
+    table_run = slot_t'(head_q + slot_t'(n)) == tail_q;
+    for (int unsigned i = 0; i < ROP_SLOTS; i++) begin
+      table_run &= live_q[slot_t'(head_q + slot_t'(i))] == (i < n);
+    end
+  end
+  assert property (@(posedge clk_i) disable iff (!rst_ni) table_run)
+    else $error("rs_rop: live slots %b of the in-flight table are not one run from %0d to %0d",
+                live_q, head_q, tail_q);
+
   // The table never overflows: at most 3 fragments between a read and a write.
   assert property (@(posedge clk_i) disable iff (!rst_ni)
                    !(push && live_q[tail_q] && !(pop && head_q == tail_q)))
     else $error("rs_rop: the in-flight table overflows");
+
+  // Cover point: the interlock holds a fragment on its pixel's pending write.
+  c_interlock: cover property (@(posedge clk_i) disable iff (!rst_ni) valid_i && to_pipe && hazard);
 
 endmodule

@@ -399,4 +399,12 @@ module rs_shade
   assign color_o = r_color_q;
   assign user_o  = g_user[Stages-1].q;
 
+  // Cover points: the toon result on each side of both thresholds (N.L > 1/2; |N.V| < 0.2).
+  c_toon_lit:     cover property (@(posedge clk_i) disable iff (!rst_ni)
+      load[17] && state_q.mode == ShadeToon && !q_outline_q && q_lit_q);
+  c_toon_half:    cover property (@(posedge clk_i) disable iff (!rst_ni)
+      load[17] && state_q.mode == ShadeToon && !q_outline_q && !q_lit_q);
+  c_toon_outline: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      load[17] && state_q.mode == ShadeToon && q_outline_q);
+
 endmodule

@@ -151,4 +151,12 @@ module rs_shading
     else $error("rs_shading: draw %0d shades per pixel without the rows NX .. VZ enabled",
                 state_q.draw_id);
 
+  // Cover points: a fragment of each shading mode.
+  c_gouraud: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      valid_i && ready_o && in_prim && state_q.shade.mode == ShadeGouraud);
+  c_phong: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      valid_i && ready_o && in_prim && state_q.shade.mode == ShadePhong);
+  c_toon: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      valid_i && ready_o && in_prim && state_q.shade.mode == ShadeToon);
+
 endmodule

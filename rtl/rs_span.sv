@@ -177,9 +177,55 @@ module rs_span
     end
   end
 
+  // The walkers stay exact: each remainder and its step below the divisor (0 <= r < |A|, the
+  // carry then at most 1 a row), and the row never past the box's last.
+  always_ff @(posedge clk_i) begin
+    if (active_q) begin  // reset low
+      for (int e = 0; e < 3; e++) begin
+        assert (tri_q.edges[e].kind == EdgeRow
+                || tri_q.edges[e].r < tri_q.edges[e].div && tri_q.edges[e].dr < tri_q.edges[e].div)
+          else $error("rs_span: triangle %0d row %0d: edge %0d's remainder %0d or step %0d %s %0d",
+                      tri_q.tri_id, y_q, e, tri_q.edges[e].r, tri_q.edges[e].dr,
+                      "is not below its divisor", tri_q.edges[e].div);
+      end
+      assert (y_q <= tri_q.y1)
+        else $error("rs_span: triangle %0d: row %0d is past the box's last row %0d", tri_q.tri_id,
+                    y_q, tri_q.y1);
+    end
+  end
+
   assign row_o   = advance;
   assign valid_o = emit || tok_q;
   assign beat_o  = beat_q;
   assign busy_o  = active_q || tok_q;
+
+  // Cover points: a row walked with a pixel centre exactly on an edge, for each kind of edge,
+  // where the top-left rule decides (rs_setup_edges' bias): on a left edge (EdgeLo, remainder 0:
+  // pixel -q, inside), on a right edge (EdgeHi, remainder |A| - 1: pixel q + 1, outside), on a
+  // horizontal top edge (EdgeRow rising, q = 0: the row inside) and bottom edge (falling,
+  // q = -1: outside); the pixel within the box.
+  logic tie_lo, tie_hi, tie_top, tie_bottom;
+  always_comb begin
+    tie_lo     = 1'b0;
+    tie_hi     = 1'b0;
+    tie_top    = 1'b0;
+    tie_bottom = 1'b0;
+    for (int e = 0; e < 3; e++) begin
+      automatic bound_t q     = bound_t'(tri_q.edges[e].q);
+      automatic bound_t lo    = -q, hi = q + 1'b1;
+      automatic logic   in_lo = lo >= bound_t'(tri_q.x0) && lo <= bound_t'(tri_q.x1);
+      automatic logic   in_hi = hi >= bound_t'(tri_q.x0) && hi <= bound_t'(tri_q.x1);
+      automatic logic   row   = tri_q.edges[e].kind == EdgeRow;
+      tie_lo     |= tri_q.edges[e].kind == EdgeLo && tri_q.edges[e].r == '0 && in_lo;
+      tie_hi     |= tri_q.edges[e].kind == EdgeHi && in_hi
+                    && tri_q.edges[e].r == tri_q.edges[e].div - 1'b1;
+      tie_top    |= row && $signed(tri_q.edges[e].dq) > 0 && q == '0;
+      tie_bottom |= row && $signed(tri_q.edges[e].dq) < 0 && q == '1;
+    end
+  end
+  c_tie_left:   cover property (@(posedge clk_i) disable iff (!rst_ni) advance && tie_lo);
+  c_tie_right:  cover property (@(posedge clk_i) disable iff (!rst_ni) advance && tie_hi);
+  c_tie_top:    cover property (@(posedge clk_i) disable iff (!rst_ni) advance && tie_top);
+  c_tie_bottom: cover property (@(posedge clk_i) disable iff (!rst_ni) advance && tie_bottom);
 
 endmodule

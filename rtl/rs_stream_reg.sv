@@ -36,4 +36,21 @@ module rs_stream_reg #(
   assign valid_o = valid_q;
   assign data_o  = data_q;
 
+  // A beat offered and not taken is offered again, unchanged, in the next clock: the register
+  // neither drops nor replaces a waiting beat. (The copy is loaded, and compared, only in the
+  // clocks a beat waits.)
+  logic  held_q;
+  data_t held_data_q;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) held_q <= 1'b0;
+    else         held_q <= valid_q && !ready_i;
+  end
+  always_ff @(posedge clk_i) begin
+    if (valid_q && !ready_i) held_data_q <= data_q;
+    if (held_q) begin  // reset low
+      assert (valid_q && data_q == held_data_q)
+        else $error("rs_stream_reg: a waiting beat was dropped or replaced");
+    end
+  end
+
 endmodule

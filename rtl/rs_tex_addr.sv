@@ -133,6 +133,11 @@ module rs_tex_addr
   logic [WtW-1:0]          a_wy_q   [2];         // and of y1 (b)
   logic [MipW-1:0]         a_f_q;                // the second level's weight f
   user_t                   a_user_q;
+  // Per level, its words in each bank, [lo, hi): only what the assertion below reads (no
+  // other reader: synthesis drops them).
+  word_t                   a_lo_q   [2];
+  logic [WordW:0]          a_hi_q   [2];
+  logic [TEX_LEVEL_BITS-1:0] a_k_q;              // the first level (the cover points')
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -185,6 +190,7 @@ module rs_tex_addr
         end
       endcase
       a_two_q  <= flt == TexTrilinear && f != '0;
+      a_k_q    <= k0;
       a_f_q    <= f;
       a_user_q <= user_i;
       // The second level only for a two-level request (hardware computes both side by
@@ -233,12 +239,28 @@ module rs_tex_addr
         end
         a_word_q[p] <= wd;
         a_en_q[p] <= en;
+        a_lo_q[p] <= base;
+        a_hi_q[p] <= (WordW+1)'(base)
+                     + ((WordW+1)'(1) << (32'(row_sh) + (lhk > 0 ? 32'(lhk) - 1 : 0)));
       end
     end
   end
 
   always_comb begin
     for (int unsigned b = 0; b < Banks; b++) word_o[b] = a_word_q[a_phase_q][b];
+  end
+
+  // Every texel read lies in its level: each bank's word within the level's words of that bank
+  // (so inside the texture, and inside the memory).
+  always_ff @(posedge clk_i) begin
+    if (a_valid_q) begin  // reset low
+      for (int unsigned b = 0; b < Banks; b++) begin
+        assert (!en_o[b] || word_o[b] >= a_lo_q[a_phase_q]
+                            && (WordW+1)'(word_o[b]) < a_hi_q[a_phase_q])
+          else $error("rs_tex_addr: bank %0d reads word %0d, outside its level's [%0d, %0d)", b,
+                      word_o[b], a_lo_q[a_phase_q], a_hi_q[a_phase_q]);
+      end
+    end
   end
   assign valid_o  = a_valid_q;
   assign en_o     = a_en_q[a_phase_q];
@@ -250,5 +272,63 @@ module rs_tex_addr
   assign second_o = a_two_q && a_phase_q;
   assign user_o   = a_user_q;
   assign busy_o   = a_valid_q;
+
+  // Cover points: each filter and each wrap on either axis as a request is taken, each level
+  // read (0 to 11: textures up to 2048 x 2048), and a trilinear sample between two levels.
+  if (TEX_LEVELS_MAX != 12) begin : g_cover_levels
+    $fatal(1, "rs_tex_addr: the cover points list levels 0 to 11, not %0d levels",
+           TEX_LEVELS_MAX);
+  end
+  logic [TEX_LEVEL_BITS-1:0] a_level;
+  logic                      a_take;
+  assign a_level = a_phase_q ? a_k_q + 1'b1 : a_k_q;
+  assign a_take  = a_adv && valid_i;
+  c_nearest: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_take && req_i.sampler.filter == TexNearest);
+  c_bilinear: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_take && req_i.sampler.filter == TexBilinear);
+  c_nearest_mip_nearest: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_take && req_i.sampler.filter == TexNearestMipNearest);
+  c_bilinear_mip_nearest: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_take && req_i.sampler.filter == TexBilinearMipNearest);
+  c_trilinear: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_take && req_i.sampler.filter == TexTrilinear);
+  c_wrap_u_repeat: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_take && req_i.sampler.wrap_u == WrapRepeat);
+  c_wrap_u_clamp_to_edge: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_take && req_i.sampler.wrap_u == WrapClampToEdge);
+  c_wrap_u_mirrored_repeat: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_take && req_i.sampler.wrap_u == WrapMirroredRepeat);
+  c_wrap_v_repeat: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_take && req_i.sampler.wrap_v == WrapRepeat);
+  c_wrap_v_clamp_to_edge: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_take && req_i.sampler.wrap_v == WrapClampToEdge);
+  c_wrap_v_mirrored_repeat: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_take && req_i.sampler.wrap_v == WrapMirroredRepeat);
+  c_level_0: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_valid_q && a_level == TEX_LEVEL_BITS'(0));
+  c_level_1: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_valid_q && a_level == TEX_LEVEL_BITS'(1));
+  c_level_2: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_valid_q && a_level == TEX_LEVEL_BITS'(2));
+  c_level_3: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_valid_q && a_level == TEX_LEVEL_BITS'(3));
+  c_level_4: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_valid_q && a_level == TEX_LEVEL_BITS'(4));
+  c_level_5: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_valid_q && a_level == TEX_LEVEL_BITS'(5));
+  c_level_6: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_valid_q && a_level == TEX_LEVEL_BITS'(6));
+  c_level_7: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_valid_q && a_level == TEX_LEVEL_BITS'(7));
+  c_level_8: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_valid_q && a_level == TEX_LEVEL_BITS'(8));
+  c_level_9: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_valid_q && a_level == TEX_LEVEL_BITS'(9));
+  c_level_10: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_valid_q && a_level == TEX_LEVEL_BITS'(10));
+  c_level_11: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      a_valid_q && a_level == TEX_LEVEL_BITS'(11));
+  c_two_levels: cover property (@(posedge clk_i) disable iff (!rst_ni) a_valid_q && a_two_q);
 
 endmodule

@@ -208,4 +208,11 @@ module rs_texture
     else $error("rs_texture: draw %0d textures without the rows TEX_ROW_U, _V, _Q enabled",
                 state_q.draw_id);
 
+  // Cover points: the sampler's result waiting (the texture stall), each combine.
+  c_result_waits: cover property (@(posedge clk_i) disable iff (!rst_ni) ts_valid && !ts_ready);
+  c_replace:  cover property (@(posedge clk_i) disable iff (!rst_ni)
+      tc_valid && tc_ready && state_q.tex_combine == TexReplace);
+  c_modulate: cover property (@(posedge clk_i) disable iff (!rst_ni)
+      tc_valid && tc_ready && state_q.tex_combine == TexModulate);
+
 endmodule

@@ -4,6 +4,12 @@ add_library(rs_output STATIC ${RS_OUTPUT_SOURCES})
 target_include_directories(rs_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/model)
 target_link_libraries(rs_output PUBLIC PkgConfig::OIIO nlohmann_json::nlohmann_json)
 
+# Coverage totals of a process, for the models of a coverage build (coverage/coverage.hpp).
+add_library(rs_coverage STATIC ${CMAKE_CURRENT_SOURCE_DIR}/coverage/coverage.cpp)
+target_include_directories(rs_coverage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The summary of a merged coverage file, with the reasons for what is not covered.
+add_executable(rs_coverage_summary ${CMAKE_CURRENT_SOURCE_DIR}/coverage/coverage_summary.cpp)
+
 # The verilated raster core and its harness. FST tracing is compiled in once
 # and switched on at run time for the requested window.
 # The draw's clock hooks (the stimulus, stalls, fault injection, the waveform
@@ -12,10 +18,10 @@ file(GLOB RS_HARNESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harne
 add_library(rs_vcore STATIC ${CMAKE_CURRENT_SOURCE_DIR}/core_sim.cpp ${CMAKE_CURRENT_SOURCE_DIR}/wave_view.cpp
   ${RS_HARNESS_SOURCES})
 target_include_directories(rs_vcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rs_vcore PUBLIC rs_model rs_host)
+target_link_libraries(rs_vcore PUBLIC rs_model rs_host rs_coverage)
 # -Werror-USERFATAL: a parameter out of its limits (an elaboration-time $fatal in
 # rtl/) stops the build, which -Wno-fatal alone would let through as a warning.
-verilate(rs_vcore
+verilate(rs_vcore ${RS_VERILATE_COVERAGE}
   SOURCES ${RS_LINT_WAIVERS} ${RS_RTL_SOURCES}
   TOP_MODULE rs_core
   PREFIX Vrs_core
@@ -40,6 +46,7 @@ target_link_libraries(rs_report PUBLIC rs_vcore rs_output rs_host rs_reference C
 add_executable(rastersim ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/animate.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bench.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench_fuzz.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bench_memory.cpp)
 target_link_libraries(rastersim PRIVATE rs_fuzz)
 target_link_libraries(rastersim PRIVATE rs_report rs_vcore rs_output rs_host CLI11::CLI11 Threads::Threads)

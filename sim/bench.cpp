@@ -26,6 +26,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_fuzz.hpp"
 #include "bench_memory.hpp"
 #include "core_sim.hpp"
 #include "host/scenes.hpp"
@@ -96,6 +97,11 @@ int bench_main(int argc, char** argv) {
       ->delimiter(',');
   app.add_option("--width", width, "viewport width")->check(CLI::Range(1, 4096));
   app.add_option("--height", height, "viewport height")->check(CLI::Range(1, 4096));
+  int fuzz_streams = 20;
+  app.add_option("--fuzz-streams", fuzz_streams,
+                 "the fuzzer's figures: this many mixed streams of campaign 1 and a quarter as many front-end "
+                 "ones (0: none)")
+      ->check(CLI::Range(0, 100000));
   int memory_size = 4096;
   app.add_option("--memory-size", memory_size,
                  "the memory figures' viewport: one triangle over SIZE x SIZE per engine (0: none)")
@@ -358,6 +364,7 @@ int bench_main(int argc, char** argv) {
                      {"model_fragments_per_second", mfs * 1e6}});
     }
   }
+  if (fuzz_streams > 0 && rs::bench_fuzz(fuzz_streams, out) != 0) return 1;
   if (memory_size > 0 && rs::bench_memory(memory_size, out) != 0) return 1;
   if (json_file) {
     try {

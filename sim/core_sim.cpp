@@ -6,10 +6,14 @@
 #include <cstdio>
 
 #include <verilated.h>
+#if VM_COVERAGE
+#include <verilated_cov.h>
+#endif
 
 #include "Vrs_core.h"
 #include "Vrs_core__Dpi.h"
 #include "Vrs_core___024root.h"
+#include "coverage/coverage.hpp"
 #include "harness/fault_injection.hpp"
 #include "harness/tap_stall.hpp"
 #include "harness/ports.hpp"
@@ -115,6 +119,9 @@ CoreSim::~CoreSim() {
   Verilated::threadContextp(ctx_.get());
   if (wave_) wave_->close();
   top_->final();
+#if VM_COVERAGE
+  coverage::harvest(*ctx_, "rs_core");
+#endif
   wave_.reset();
   top_.reset();
 }

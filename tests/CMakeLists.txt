@@ -49,6 +49,7 @@ add_subdirectory(formats)
 add_subdirectory(clip)
 add_subdirectory(report)
 add_subdirectory(stream_fuzz)
+add_subdirectory(coverage)
 
 # The fuzz targets, here as replay programs: their regression inputs run as
 # tests of every build (tests/fuzz/CMakeLists.txt).

@@ -50,20 +50,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Stream i's stalls, from its seed: a third without, the rest with random
-// input gaps and colour-write back-pressure, half of those with stalls on
-// every stream inside the pipeline too.
-StallPlan stream_stalls(uint64_t seed) {
-  SplitMix64 g(seed ^ 0x5741'4C4C'5354'414Cull);
-  StallPlan p;
-  p.seed = uint32_t(g.next());
-  if (g.uniform() < 1.0 / 3) return p;
-  p.input_gap = g.uniform(0.0, 0.6);
-  p.output_stall = g.uniform(0.0, 0.6);
-  if (g.uniform() < 0.5) p.tap_stall = g.uniform(0.0, 0.4);
-  return p;
-}
-
 bool parse_shard(const std::string& s, uint64_t& k, uint64_t& n) {
   const size_t slash = s.find('/');
   if (slash == std::string::npos) return false;

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <vector>
 
+#include "host/splitmix.hpp"
 #include "host/to_hardware.hpp"
 #include "stage_checker.hpp"
 
@@ -247,6 +248,17 @@ ClipStream shrink(ClipStream s, const std::function<bool(const ClipStream&)>& fa
   log.draws_after = s.draw_list().size();
   log.triangles_after = s.tris.size();
   return s;
+}
+
+StallPlan stream_stalls(uint64_t seed) {
+  SplitMix64 g(seed ^ 0x5741'4C4C'5354'414Cull);
+  StallPlan p;
+  p.seed = uint32_t(g.next());
+  if (g.uniform() < 1.0 / 3) return p;
+  p.input_gap = g.uniform(0.0, 0.6);
+  p.output_stall = g.uniform(0.0, 0.6);
+  if (g.uniform() < 0.5) p.tap_stall = g.uniform(0.0, 0.4);
+  return p;
 }
 
 }  // namespace rs::fuzz

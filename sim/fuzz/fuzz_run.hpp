@@ -45,6 +45,10 @@ class StreamRunner {
   std::unique_ptr<CoreSim> sim_;
 };
 
+// Stream i's stalls, from its seed: a third without, the rest with random input gaps and
+// colour-write back-pressure, half of those with stalls on every stream inside the pipeline too.
+StallPlan stream_stalls(uint64_t seed);
+
 // The self-check's deliberate difference: every triangle of a blending draw
 // whose first vertex has x > 0 reaches the model with that vertex's red one
 // step of its vertex format higher.

@@ -5,10 +5,10 @@
 # so the slow Verilator build happens once for all benches.
 add_library(rs_vunits STATIC ${CMAKE_CURRENT_SOURCE_DIR}/bench_common.cpp)
 target_include_directories(rs_vunits PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rs_vunits PUBLIC rs_model GTest::gtest)
+target_link_libraries(rs_vunits PUBLIC rs_model rs_coverage GTest::gtest)
 # -Werror-USERFATAL: a parameter out of its limits (an elaboration-time $fatal in
 # rtl/) stops the build, which -Wno-fatal alone would let through as a warning.
-verilate(rs_vunits
+verilate(rs_vunits ${RS_VERILATE_COVERAGE}
   SOURCES ${RS_LINT_WAIVERS} ${RS_RTL_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/rs_units_top.sv
   TOP_MODULE rs_units_top
   PREFIX Vrs_units
@@ -39,6 +39,19 @@ verilate(rtl_assert_test
   TOP_MODULE rs_assert_top
   PREFIX Vrs_assert
   VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wno-fatal -Werror-USERFATAL --assert)
+
+# rtl_upset_test: the assertions inside the units fire on the state they guard against (an
+# upset of one register, written by the bench top between two edges) and stay quiet without it.
+# Its own small model (rs_upset_top.sv): the upsets drive the units' registers from a second
+# block, which Verilator reports as MULTIDRIVEN (waived for this model) and -Wall lint would too,
+# so this top stays out of lint.verilator; it is the only place that writes a unit's insides.
+rs_add_gtest(rtl_upset_test ATTRS SOURCES upset_test.cpp LIBS rs_formats)
+verilate(rtl_upset_test
+  SOURCES ${RS_LINT_WAIVERS} ${RS_RTL_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/rs_upset_top.sv
+  TOP_MODULE rs_upset_top
+  PREFIX Vrs_upset
+  VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wno-fatal -Werror-USERFATAL --assert
+    -Wno-MULTIDRIVEN)
 
 # lint.verilator: the whole design (top rs_core) and the bench tops pass
 # `verilator --lint-only -Wall` with the project's waivers and nothing else.

@@ -1,6 +1,12 @@
 // Shared machinery of the unit benches: the verilated units, stall plans, vectors.
 #include "bench_common.hpp"
 
+#if VM_COVERAGE
+#include <verilated_cov.h>
+#endif
+
+#include "coverage/coverage.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -82,6 +88,9 @@ Units::~Units() {
   // context (the one made last): make it this model's own first.
   Verilated::threadContextp(ctx_.get());
   top_->final();
+#if VM_COVERAGE
+  coverage::harvest(*ctx_, "rs_units");
+#endif
   top_.reset();
 }
 
