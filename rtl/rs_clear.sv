@@ -81,10 +81,13 @@ module rs_clear
 
   // Every flag word cleared lies in the viewport's tiles (the frame state is static while
   // clearing): a counter past them would clear the whole tile space.
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-                   !valid_i || tx_q <= w_last[FB_DIM_BITS-1:CLEAR_TILE_BITS]
-                               && ty_q <= h_last[FB_DIM_BITS-1:CLEAR_TILE_BITS])
-    else $error("rs_clear: tile (%0d, %0d) is outside the viewport's last tile (%0d, %0d)", tx_q,
-                ty_q, w_last[FB_DIM_BITS-1:CLEAR_TILE_BITS], h_last[FB_DIM_BITS-1:CLEAR_TILE_BITS]);
+  logic [CLEAR_TILE_DIM_BITS-1:0] tx_last, ty_last;
+  assign tx_last = w_last[FB_DIM_BITS-1:CLEAR_TILE_BITS];
+  assign ty_last = h_last[FB_DIM_BITS-1:CLEAR_TILE_BITS];
+  always_ff @(posedge clk_i) begin
+    assert (!valid_i || tx_q <= tx_last && ty_q <= ty_last)
+      else $error("rs_clear: tile (%0d, %0d) is outside the viewport's last tile (%0d, %0d)", tx_q,
+                  ty_q, tx_last, ty_last);
+  end
 
 endmodule

@@ -435,11 +435,12 @@ module rs_clipper
 
   // The polygon fits its registers: a plane adds at most one vertex, from 3 to CLIP_MAX_VERTS
   // after the last plane, so no vertex is ever written past next_q's last.
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-                   !(state_q == Edge && cur_in || state_q == Cross && div_out_valid)
-                   || m_q < IdxW'(CLIP_MAX_VERTS))
-    else $error("rs_clipper: triangle %0d, plane %0d: the polygon grows past %0d vertices", id_q,
-                p_q, CLIP_MAX_VERTS);
+  always_ff @(posedge clk_i) begin
+    assert (!(state_q == Edge && cur_in || state_q == Cross && div_out_valid)
+            || m_q < IdxW'(CLIP_MAX_VERTS))
+      else $error("rs_clipper: triangle %0d, plane %0d: the polygon grows past %0d vertices", id_q,
+                  p_q, CLIP_MAX_VERTS);
+  end
 
   // Every vertex out is in front of the W plane: rs_viewport divides by w.
   always_ff @(posedge clk_i) begin

@@ -644,14 +644,17 @@ module rs_core
   );
 
   // The read-back reads only while the core is idle, never with a blend's destination read.
-  assert property (@(posedge clk_i) disable iff (!rst_ni) !(rb_en_i && rop_rd_en))
-    else $error("rs_core: read-back overlaps a blend's destination read");
+  always_ff @(posedge clk_i) begin
+    assert (!(rb_en_i && rop_rd_en))
+      else $error("rs_core: read-back overlaps a blend's destination read");
+  end
 
   // A clear and drawing never overlap: the harness clears only while idle.
   // (The flag memories' write ports are the clear's or the fragments'; a
   // depth read during a clear would see half-cleared tiles.)
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-                   !(clr_wr_en && (z_wr_en || c_wr_en || z_rd_en || rop_rd_en)))
-    else $error("rs_core: clear overlaps a fragment read or write");
+  always_ff @(posedge clk_i) begin
+    assert (!(clr_wr_en && (z_wr_en || c_wr_en || z_rd_en || rop_rd_en)))
+      else $error("rs_core: clear overlaps a fragment read or write");
+  end
 
 endmodule

@@ -157,8 +157,10 @@ module rs_depth
   assign busy_o  = b_valid_q;
 
   // A clear (flush_i) and fragments never overlap: the clear rewrites the buffer under them.
-  assert property (@(posedge clk_i) disable iff (!rst_ni) !(flush_i && (b_valid_q || take_in)))
-    else $error("rs_depth: a clear overlaps a fragment in the depth test");
+  always_ff @(posedge clk_i) begin
+    assert (!(flush_i && (b_valid_q || take_in)))
+      else $error("rs_depth: a clear overlaps a fragment in the depth test");
+  end
 
   // The token's fields that are other units', and what the test does not read of a fragment.
   // A lint sink, not traced: with neither reader nor trace the simulator drops it.

@@ -169,7 +169,9 @@ module rs_divider #(
 
   // Restoring division keeps the partial remainder below the divisor at every step (when the
   // quotient fits: an overflowing one is flagged, its bits meaningless).
-  assert property (@(posedge clk_i) disable iff (!rst_ni) state_q != Busy || ovf_q || rem_q < den_q)
-    else $error("rs_divider: partial remainder %0d is not below the divisor %0d", rem_q, den_q);
+  always_ff @(posedge clk_i) begin
+    assert (state_q != Busy || ovf_q || rem_q < den_q)
+      else $error("rs_divider: partial remainder %0d is not below the divisor %0d", rem_q, den_q);
+  end
 
 endmodule

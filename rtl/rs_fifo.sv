@@ -67,10 +67,11 @@ module rs_fifo #(
   // The count and the pointers agree: at most DEPTH beats, the write pointer the count ahead of
   // the read pointer. A push when full (or a pop when empty) would leave them apart: the beat
   // overwritten (or the stale one read) is found here, in the clock after.
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-                   count_q <= DEPTH[PtrW:0] && wr_ptr_q - rd_ptr_q == count_q[PtrW-1:0])
-    else $error("rs_fifo: %0d beats counted between read pointer %0d and write pointer %0d",
-                count_q, rd_ptr_q, wr_ptr_q);
+  always_ff @(posedge clk_i) begin
+    assert (count_q <= DEPTH[PtrW:0] && wr_ptr_q - rd_ptr_q == count_q[PtrW-1:0])
+      else $error("rs_fifo: %0d beats counted between read pointer %0d and write pointer %0d",
+                  count_q, rd_ptr_q, wr_ptr_q);
+  end
 
   // Cover points: full (the producer held back), and emptied by a pop.
   c_full:    cover property (@(posedge clk_i) disable iff (!rst_ni) valid_i && !ready_o);

@@ -206,9 +206,11 @@ module rs_interp
   assign busy_o  = busy_q;
 
   // The X counter never runs past the span's end: the span's last fragment loads the next beat.
-  assert property (@(posedge clk_i) disable iff (!rst_ni) !busy_q || tok_q || x_q <= x_end_q)
-    else $error("rs_interp: triangle %0d row %0d: the X counter %0d is past the span's end %0d",
-                tri_q, y_q, x_q, x_end_q);
+  always_ff @(posedge clk_i) begin
+    assert (!busy_q || tok_q || x_q <= x_end_q)
+      else $error("rs_interp: triangle %0d row %0d: the X counter %0d is past the span's end %0d",
+                  tri_q, y_q, x_q, x_end_q);
+  end
 
   // Cover points: spans of one pixel and of the widest viewport's row.
   span_t in_span;

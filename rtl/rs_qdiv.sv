@@ -250,11 +250,12 @@ module rs_qdiv
 
     // The estimate is within one of the quotient (module header): rem0 in [-den, 2 den), so one
     // correction step lands on the floor. A reciprocal off by more is found here.
-    assert property (@(posedge clk_i) disable iff (!rst_ni)
-                     !load[2] || r_ovf_q
-                     || r_rem_q >= -$signed(RW'(r_den_q)) && r_rem_q < $signed(RW'(r_den_q) << 1))
-      else $error("rs_qdiv: dividend %0d: the estimate's remainder %0d is not in [-%0d, 2 x %0d)",
-                  n, r_rem_q, r_den_q, r_den_q);
+    always_ff @(posedge clk_i) begin
+      assert (!load[2] || r_ovf_q
+              || r_rem_q >= -$signed(RW'(r_den_q)) && r_rem_q < $signed(RW'(r_den_q) << 1))
+        else $error("rs_qdiv: dividend %0d: the estimate's remainder %0d is not in [-%0d, 2 x %0d)",
+                    n, r_rem_q, r_den_q, r_den_q);
+    end
 
     assign quo_o[n] = o_quo_q;
     assign rem_o[n] = o_rem_q;

@@ -216,11 +216,12 @@ module rs_rop
 
   // The blend never reads a pixel whose write is pending: checked against the fragments in D and
   // offered at the output, apart from the table that keeps it so.
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-                   !(take && (d_valid_q && addr_t'({d_frag_q.y, d_frag_q.x}) == in_addr
-                              || bl_valid && addr_t'({bl_frag.y, bl_frag.x}) == in_addr)))
-    else $error("rs_rop: pixel (%0d, %0d) read while a write of it is pending", in_frag.x,
-                in_frag.y);
+  always_ff @(posedge clk_i) begin
+    assert (!(take && (d_valid_q && addr_t'({d_frag_q.y, d_frag_q.x}) == in_addr
+                       || bl_valid && addr_t'({bl_frag.y, bl_frag.x}) == in_addr)))
+      else $error("rs_rop: pixel (%0d, %0d) read while a write of it is pending", in_frag.x,
+                  in_frag.y);
+  end
 
   // The table's live slots are one run, from the oldest (head_q) to the slot before the next
   // free one (tail_q): a slot freed or filled out of turn would hide a pending write.
@@ -232,14 +233,17 @@ module rs_rop
       table_run &= live_q[slot_t'(head_q + slot_t'(i))] == (i < n);
     end
   end
-  assert property (@(posedge clk_i) disable iff (!rst_ni) table_run)
-    else $error("rs_rop: live slots %b of the in-flight table are not one run from %0d to %0d",
-                live_q, head_q, tail_q);
+  always_ff @(posedge clk_i) begin
+    assert (table_run)
+      else $error("rs_rop: live slots %b of the in-flight table are not one run from %0d to %0d",
+                  live_q, head_q, tail_q);
+  end
 
   // The table never overflows: at most 3 fragments between a read and a write.
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-                   !(push && live_q[tail_q] && !(pop && head_q == tail_q)))
-    else $error("rs_rop: the in-flight table overflows");
+  always_ff @(posedge clk_i) begin
+    assert (!(push && live_q[tail_q] && !(pop && head_q == tail_q)))
+      else $error("rs_rop: the in-flight table overflows");
+  end
 
   // Cover point: the interlock holds a fragment on its pixel's pending write.
   c_interlock: cover property (@(posedge clk_i) disable iff (!rst_ni) valid_i && to_pipe && hazard);

@@ -141,15 +141,16 @@ module rs_shading
 
   // A draw that shades per pixel enables the rows the unit reads (rs_interp delivers them
   // only then).
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-                   !(valid_i && to_pipe)
-                   || (state_q.attr_en[SHADE_ROW_NX] && state_q.attr_en[SHADE_ROW_NY]
-                       && state_q.attr_en[SHADE_ROW_NZ] && state_q.attr_en[SHADE_ROW_LX]
-                       && state_q.attr_en[SHADE_ROW_LY] && state_q.attr_en[SHADE_ROW_LZ]
-                       && state_q.attr_en[SHADE_ROW_VX] && state_q.attr_en[SHADE_ROW_VY]
-                       && state_q.attr_en[SHADE_ROW_VZ]))
-    else $error("rs_shading: draw %0d shades per pixel without the rows NX .. VZ enabled",
-                state_q.draw_id);
+  always_ff @(posedge clk_i) begin
+    assert (!(valid_i && to_pipe)
+            || (state_q.attr_en[SHADE_ROW_NX] && state_q.attr_en[SHADE_ROW_NY]
+                && state_q.attr_en[SHADE_ROW_NZ] && state_q.attr_en[SHADE_ROW_LX]
+                && state_q.attr_en[SHADE_ROW_LY] && state_q.attr_en[SHADE_ROW_LZ]
+                && state_q.attr_en[SHADE_ROW_VX] && state_q.attr_en[SHADE_ROW_VY]
+                && state_q.attr_en[SHADE_ROW_VZ]))
+      else $error("rs_shading: draw %0d shades per pixel without the rows NX .. VZ enabled",
+                  state_q.draw_id);
+  end
 
   // Cover points: a fragment of each shading mode.
   c_gouraud: cover property (@(posedge clk_i) disable iff (!rst_ni)

@@ -76,7 +76,7 @@ module rs_tex_addr
     if (desc_wr_en_i) begin
       assert (32'(desc_wr_i.log2_w) <= TEX_LOG2_MAX && 32'(desc_wr_i.log2_h) <= TEX_LOG2_MAX
               && desc_wr_i.levels <= TEX_LEVEL_BITS'(desc_wr_i.log2_w > desc_wr_i.log2_h
-                                                     ? desc_wr_i.log2_w : desc_wr_i.log2_h) + 1'b1)
+              ? desc_wr_i.log2_w : desc_wr_i.log2_h) + 1'b1)
         else $error("rs_tex_addr: descriptor %0d: log2 sides %0d x %0d, %0d levels",
                     desc_wr_idx_i, desc_wr_i.log2_w, desc_wr_i.log2_h, desc_wr_i.levels);
     end
@@ -256,7 +256,7 @@ module rs_tex_addr
     if (a_valid_q) begin  // reset low
       for (int unsigned b = 0; b < Banks; b++) begin
         assert (!en_o[b] || word_o[b] >= a_lo_q[a_phase_q]
-                            && (WordW+1)'(word_o[b]) < a_hi_q[a_phase_q])
+                && (WordW+1)'(word_o[b]) < a_hi_q[a_phase_q])
           else $error("rs_tex_addr: bank %0d reads word %0d, outside its level's [%0d, %0d)", b,
                       word_o[b], a_lo_q[a_phase_q], a_hi_q[a_phase_q]);
       end

@@ -201,12 +201,13 @@ module rs_texture
                           state_q.depth_write, state_q.color_write, state_q.blend, state_q.shade};
 
   // A draw that textures enables the rows the unit reads (rs_interp delivers them only then).
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-                   !(valid_i && to_pipe)
-                   || (state_q.attr_en[TEX_ROW_U] && state_q.attr_en[TEX_ROW_V]
-                       && state_q.attr_en[TEX_ROW_Q]))
-    else $error("rs_texture: draw %0d textures without the rows TEX_ROW_U, _V, _Q enabled",
-                state_q.draw_id);
+  always_ff @(posedge clk_i) begin
+    assert (!(valid_i && to_pipe)
+            || (state_q.attr_en[TEX_ROW_U] && state_q.attr_en[TEX_ROW_V]
+                && state_q.attr_en[TEX_ROW_Q]))
+      else $error("rs_texture: draw %0d textures without the rows TEX_ROW_U, _V, _Q enabled",
+                  state_q.draw_id);
+  end
 
   // Cover points: the sampler's result waiting (the texture stall), each combine.
   c_result_waits: cover property (@(posedge clk_i) disable iff (!rst_ni) ts_valid && !ts_ready);

@@ -1183,8 +1183,10 @@ void write_sv_taps(const Defs& d, const std::string& src, std::ostream& o) {
       << "\n    .clk_i, .rst_ni, .valid_i(" << l.name << "_valid), .ready_i(" << l.name << "_ready), .data_i(" << l.name
       << "_beat),\n    .src_en_i(" << (l.src_en.empty() ? "1'b1" : l.src_en) << ")\n  );\n";
   o << "\n  // rs_core's idle_o is low while any tap_unit is busy (rs_core_busy's term).\n"
-       "  assert property (@(posedge clk_i) disable iff (!rst_ni) !(idle_o && busy != '0))\n"
-       "    else $error(\"rs_core: idle_o while a tap_unit is busy (busy %b)\", busy);\n";
+       "  always_ff @(posedge clk_i) begin\n"
+       "    assert (!(idle_o && busy != '0))\n"
+       "      else $error(\"rs_core: idle_o while a tap_unit is busy (busy %b)\", busy);\n"
+       "  end\n";
   o << "\n  always_ff @(posedge clk_i or negedge rst_ni) begin\n    if (!rst_ni) begin\n";
   for (size_t i = 0; i < nt; ++i) o << "      " << ctr("moved", i) << " <= '0;\n      " << ctr("waited", i) << " <= '0;\n";
   for (size_t i = 0; i < d.tap_units.size(); ++i)
