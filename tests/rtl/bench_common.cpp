@@ -30,42 +30,9 @@ Units::Units() {
   Vrs_units& t = *top_;
   t.clk_i = 0;
   t.rst_ni = 0;
-  t.div_edge_valid_i = 0;
-  t.div_edge_ready_i = 0;
-  t.div_attr_valid_i = 0;
-  t.div_attr_ready_i = 0;
-  t.div_vp_valid_i = 0;
-  t.div_vp_ready_i = 0;
-  t.clip_valid_i = 0;
-  t.clip_ready_i = 0;
-  t.vp_valid_i = 0;
-  t.vp_ready_i = 0;
-  t.cull_valid_i = 0;
-  t.cull_ready_i = 0;
-  t.setup_valid_i = 0;
-  t.setup_ready_i = 0;
-  t.span_valid_i = 0;
-  t.span_ready_i = 0;
-  t.interp_valid_i = 0;
-  t.interp_ready_i = 0;
-  t.depth_valid_i = 0;
-  t.depth_ready_i = 0;
-  t.depth_flush_i = 0;
-  t.depth_mem_wr_en_i = 0;
-  t.depth_clear_valid_i = 0;
-  t.depth_rb_en_i = 0;
-  t.fifo_valid_i = 0;
-  t.fifo_ready_i = 0;
-  t.sreg_valid_i = 0;
-  t.sreg_ready_i = 0;
-  t.rcp_area_valid_i = 0;
-  t.rcp_area_ready_i = 0;
-  t.qd_edge_valid_i = 0;
-  t.qd_edge_ready_i = 0;
-  t.qd_vp_valid_i = 0;
-  t.qd_vp_ready_i = 0;
-  t.qd_wide_valid_i = 0;
-  t.qd_wide_ready_i = 0;
+  // Every unit's valid_i and ready_i and the inputs its file marks with RS_IN_LOW, generated
+  // from tests/rtl/units/*.svh (units_idle.cmake).
+#include "units_idle.inc"
   const fmt::cfg_t cfg = make_cfg(64, 64);
   put(t.vp_cfg_i, cfg);
   put(t.setup_cfg_i, cfg);
