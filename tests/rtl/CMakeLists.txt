@@ -7,7 +7,8 @@
 # by glob: rs_units_list.svh, written here in the build folder, includes them
 # (sorted, so the model does not change with the order the folder lists them),
 # and units_idle.inc, made from the same files at build time, holds their
-# handshake inputs low in Units() (bench_common.cpp).
+# handshake inputs low in Units() (bench_common.cpp). A new unit's bench adds
+# files and edits none.
 file(GLOB rs_bench_units CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/units/*.svh)
 list(SORT rs_bench_units)
 set(rs_bench_gen ${CMAKE_CURRENT_BINARY_DIR}/units)
@@ -47,21 +48,24 @@ verilate(rs_vunits
     -I${CMAKE_CURRENT_SOURCE_DIR}/units -I${rs_bench_gen}
     +define+RS_BENCH_UNITS_SHA1=${rs_bench_units_sha1})
 
-rs_add_gtest(rtl_divider_test  ATTRS SOURCES divider_test.cpp  LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_clipper_test  ATTRS SOURCES clipper_test.cpp  LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_viewport_test ATTRS SOURCES viewport_test.cpp LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_cull_test     ATTRS SOURCES cull_test.cpp     LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_setup_test    ATTRS SOURCES setup_test.cpp    LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_span_test     ATTRS SOURCES span_test.cpp     LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_interp_test   ATTRS SOURCES interp_test.cpp   LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_depth_test    ATTRS SOURCES depth_test.cpp    LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_stream_test   ATTRS SOURCES stream_test.cpp   LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_write_test    ATTRS SOURCES write_test.cpp    LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_recip_test    SOURCES recip_test.cpp    LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_tex_coord_test ATTRS SOURCES tex_coord_test.cpp LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_tex_sample_test SOURCES tex_sample_test.cpp LIBS rs_vunits rs_model rs_host)
-rs_add_gtest(rtl_blend_test    SOURCES blend_test.cpp    LIBS rs_vunits rs_model)
-rs_add_gtest(rtl_shade_test    SOURCES shade_test.cpp    LIBS rs_vunits rs_model)
+# Every tests/rtl/NAME_test.cpp is a bench of that model, rtl_NAME_test (but
+# assert_test.cpp, below, which has a model of its own). A bench is ATTRS (run
+# again in the wide attribute build) unless listed here: these drive units whose
+# ports and formats do not follow the attribute set (rtl/attrs/), so the wide
+# build would run them again unchanged.
+set(rs_bench_not_attrs recip tex_sample blend shade)
+file(GLOB rs_benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(SORT rs_benches)
+list(REMOVE_ITEM rs_benches ${CMAKE_CURRENT_SOURCE_DIR}/assert_test.cpp)
+foreach(f ${rs_benches})
+  get_filename_component(name ${f} NAME_WE)
+  string(REGEX REPLACE "_test$" "" unit ${name})
+  set(attrs ATTRS)
+  if(unit IN_LIST rs_bench_not_attrs)
+    set(attrs "")
+  endif()
+  rs_add_gtest(rtl_${name} ${attrs} SOURCES ${name}.cpp LIBS rs_vunits rs_model rs_host)
+endforeach()
 
 # rtl_assert_test: rs_stream_check fires on each kind of broken handshake and
 # passes legal traffic. Its own small model (the checker alone, rs_assert_top.sv).

@@ -11,7 +11,8 @@
 // folder (rs_units_list.svh, one `include a file). The list is included twice: in the port list
 // with RS_BENCH_PORTS defined, where a file gives its ports, each line starting with a comma;
 // then in the body without it, where the file gives its instances, clock gates and stream
-// checks. A new unit's part of the model is then a file of its own, units/PREFIX.svh.
+// checks. A new unit's bench is then its own files only: units/PREFIX.svh and its
+// tests/rtl/NAME_test.cpp, both found by glob.
 //
 // Units() (bench_common.cpp) holds every unit's handshake inputs low, and the inputs a file
 // declares with `RS_IN_LOW: the lines that set them are generated from the same files (the
