@@ -48,18 +48,21 @@ verilate(rs_vunits
     -I${CMAKE_CURRENT_SOURCE_DIR}/units -I${rs_bench_gen}
     +define+RS_BENCH_UNITS_SHA1=${rs_bench_units_sha1})
 
-# Every tests/rtl/NAME_test.cpp is a bench of that model, rtl_NAME_test (but
-# assert_test.cpp, below, which has a model of its own). A bench is ATTRS (run
-# again in the wide attribute build) unless listed here: these drive units whose
-# ports and formats do not follow the attribute set (rtl/attrs/), so the wide
-# build would run them again unchanged.
+# Every tests/rtl/NAME_test.cpp is a bench of that model, rtl_NAME_test, but one
+# with a model of its own, whose top rs_NAME_top.sv is beside it (assert_test.cpp,
+# below): that one is registered with its model. A bench is ATTRS (run again in
+# the wide attribute build) unless listed here: these drive units whose ports and
+# formats do not follow the attribute set (rtl/attrs/), so the wide build would
+# run them again unchanged.
 set(rs_bench_not_attrs recip tex_sample blend shade)
 file(GLOB rs_benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(SORT rs_benches)
-list(REMOVE_ITEM rs_benches ${CMAKE_CURRENT_SOURCE_DIR}/assert_test.cpp)
 foreach(f ${rs_benches})
   get_filename_component(name ${f} NAME_WE)
   string(REGEX REPLACE "_test$" "" unit ${name})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rs_${unit}_top.sv)
+    continue()
+  endif()
   set(attrs ATTRS)
   if(unit IN_LIST rs_bench_not_attrs)
     set(attrs "")
