@@ -13,6 +13,8 @@
 // REASONS.txt: one entry a line, `#` comments;
 //   point MODULE.LABEL  reason...     a named cover point
 //   lines FILE:A-B      reason...     lines A to B of FILE (its name, as rs_clipper.sv)
+//   exclude FILE        reason...     FILE (a bench top, a generated package) left out of the
+//                                     totals, its figures listed apart with the reason
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -77,6 +79,7 @@ std::vector<int> lines_of(const Point& p) {
 struct Reasons {
   std::map<std::string, std::string> point;                        // MODULE.LABEL -> reason
   std::map<std::string, std::vector<std::pair<std::pair<int, int>, std::string>>> lines;  // file -> runs
+  std::map<std::string, std::string> exclude;                      // file -> reason
 
   std::string for_point(const std::string& name) const {
     auto it = point.find(name);
@@ -107,6 +110,8 @@ bool read_reasons(const std::string& path, Reasons& r) {
     why.erase(0, why.find_first_not_of(" \t"));
     if (kind == "point" && !what.empty() && !why.empty()) {
       r.point[what] = why;
+    } else if (kind == "exclude" && !what.empty() && !why.empty()) {
+      r.exclude[what] = why;
     } else if (kind == "lines" && what.find(':') != std::string::npos && !why.empty()) {
       const std::string file = what.substr(0, what.find(':'));
       const std::string range = what.substr(what.find(':') + 1);
@@ -116,7 +121,7 @@ bool read_reasons(const std::string& path, Reasons& r) {
       r.lines[file].push_back({{a, b}, why});
     } else {
       std::cerr << "rs_coverage_summary: " << path << ":" << n
-                << ": expected `point MODULE.LABEL reason` or `lines FILE:A-B reason`\n";
+                << ": expected `point MODULE.LABEL reason`, `lines FILE:A-B reason` or `exclude FILE reason`\n";
       return false;
     }
   }
@@ -214,7 +219,12 @@ int main(int argc, char** argv) {
   std::set<std::string> files;
   for (const auto& [f, _] : line_hits) files.insert(f);
   for (const auto& [f, _] : toggles) files.insert(f);
+  std::vector<std::string> left_out;
   for (const auto& f : files) {
+    if (reasons.exclude.count(f)) {
+      left_out.push_back(f);
+      continue;
+    }
     size_t c = 0, t = 0;
     if (line_hits.count(f)) {
       for (const auto& [l, n] : line_hits[f]) {
@@ -230,6 +240,22 @@ int main(int argc, char** argv) {
     tt += tg.second;
   }
   out << "| **all** | " << fmt_pct(lc, lt) << " | " << fmt_pct(tc, tt) << " |\n\n";
+  if (!left_out.empty()) {
+    out << "Left out of the totals:\n\n";
+    for (const auto& f : left_out) {
+      size_t c = 0, t = 0;
+      if (line_hits.count(f)) {
+        for (const auto& [l, n] : line_hits[f]) {
+          ++t;
+          if (n > 0) ++c;
+        }
+      }
+      const auto tg = toggles.count(f) ? toggles[f] : std::pair<size_t, size_t>{0, 0};
+      out << "- " << f << " (lines " << fmt_pct(c, t) << ", toggles " << fmt_pct(tg.first, tg.second)
+          << "): " << reasons.exclude.at(f) << "\n";
+    }
+    out << "\n";
+  }
 
   size_t pc = 0;
   out << "## Named cover points\n\n| point | count | instances hit |\n|---|---|---|\n";
@@ -251,6 +277,7 @@ int main(int argc, char** argv) {
     out << "- point `" << name << "` (" << c.file << ":" << c.line << "): " << why << "\n";
   }
   for (const auto& [f, ls] : line_hits) {
+    if (reasons.exclude.count(f)) continue;
     // Runs of uncovered lines, each with its reason (a run splits where the reason changes).
     int a = -1, b = -1;
     std::string run_why;

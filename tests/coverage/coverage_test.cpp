@@ -4,7 +4,8 @@
 // file holds the points counted, and the first process's <model>-all.dat every point. The
 // summary, on a coverage file of known points: the lines (a line or branch point over a line),
 // the toggles and the named cover points covered, each uncovered one listed with its reason
-// or "no reason recorded", and the exit code when a share is below the one required.
+// or "no reason recorded", a file left out (a bench top) apart from the totals, and the exit
+// code when a share is below the one required.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -56,9 +57,12 @@ TEST(Coverage, SummaryCountsAndExplainsWhatIsNotCovered) {
           point("rtl/rs_x.sv", 2, "", "v_toggle/rs_x", "a[1]", "TOP.x", 0) +
           point("rtl/rs_x.sv", 9, "9", "v_user/rs_x", "c_hit", "TOP.x.c_hit", 3) +
           point("rtl/rs_x.sv", 9, "9", "v_user/rs_x", "c_hit", "TOP.y.c_hit", 0) +
-          point("rtl/rs_x.sv", 10, "10", "v_user/rs_x", "c_never", "TOP.x.c_never", 0));
+          point("rtl/rs_x.sv", 10, "10", "v_user/rs_x", "c_never", "TOP.x.c_never", 0) +
+          point("tests/rtl/units/x.svh", 4, "4-5", "v_line/rs_units_top", "block", "TOP", 0));
   const std::string reasons =
-      write_file(dir.file("reasons.txt"), "# comment\npoint rs_x.c_never  impossible by design\nlines rs_x.sv:8-8 a test-only path\n");
+      write_file(dir.file("reasons.txt"),
+                 "# comment\npoint rs_x.c_never  impossible by design\nlines rs_x.sv:8-8 a test-only path\n"
+                 "exclude x.svh  a bench top\n");
   const std::string md = dir.file("summary.md");
   const Cmd r = run_program(RS_COVERAGE_SUMMARY, q(dat) + " " + q(reasons) + " " + q(md));
   ASSERT_EQ(r.code, 0) << r.out;
@@ -71,6 +75,8 @@ TEST(Coverage, SummaryCountsAndExplainsWhatIsNotCovered) {
   EXPECT_NE(s.find("- point `rs_x.c_never` (rs_x.sv:10): impossible by design"), std::string::npos) << s;
   EXPECT_NE(s.find("- lines `rs_x.sv:7`: no reason recorded"), std::string::npos) << s;
   EXPECT_NE(s.find("- lines `rs_x.sv:8`: a test-only path"), std::string::npos) << s;
+  EXPECT_NE(s.find("- x.svh (lines 0 / 2 (0.0 %), toggles 0 / 0 (100.0 %)): a bench top"), std::string::npos) << s;
+  EXPECT_EQ(s.find("x.svh:4"), std::string::npos) << "a file left out lists no uncovered lines\n" << s;
 
   const Cmd low = run_program(RS_COVERAGE_SUMMARY, q(dat) + " " + q(reasons) + " " + q(md) + " --min-points 60");
   EXPECT_EQ(low.code, 3) << low.out;
