@@ -20,6 +20,11 @@
 #                   $BUILD-cov/coverage/: index.html (genhtml), summary.md (lines, toggles,
 #                   named cover points, and what is not covered with the reason from
 #                   tests/coverage/uncovered.txt), annotated/ (verilator_coverage --annotate)
+#   ./run.sh mutate [PATTERN ...]
+#                   install what is missing, then the mutation check (tools/mutate.sh): each
+#                   mutant of tests/mutants/mutants.txt (or those whose name matches a PATTERN)
+#                   applied alone to a copy of the committed tree in $BUILD-mutate, its tests and
+#                   fuzz seeds run; the kill ratio printed, the table in $BUILD-mutate/report.md
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -171,8 +176,13 @@ case "${1:-}" in
     install_missing
     coverage
     ;;
+  mutate)
+    install_missing
+    shift
+    BUILD=$BUILD JOBS=$JOBS tools/mutate.sh "$@"
+    ;;
   *)
-    echo "usage: ./run.sh demo | test | fuzz [SECONDS] | bench | coverage" >&2
+    echo "usage: ./run.sh demo | test | fuzz [SECONDS] | bench | coverage | mutate [PATTERN ...]" >&2
     exit 2
     ;;
 esac
