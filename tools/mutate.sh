@@ -250,7 +250,8 @@ cmake -S "$src" -B "$bdir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRASTERSIM_WERRO
 ninja -C "$bdir" -j "$JOBS" $union > "$work/build.log" 2>&1 || { tail -40 "$work/build.log" >&2; exit 1; }
 for i in "${selected[@]}"; do
   [[ -z ${M_TEST[i]} ]] && continue
-  if ! ctest --test-dir "$bdir" -N -R "${M_TEST[i]}" | grep -q "^ *Test *#"; then
+  # grep -c reads to the end: grep -q would stop ctest with SIGPIPE, a failure under pipefail.
+  if [[ $(ctest --test-dir "$bdir" -N -R "${M_TEST[i]}" | grep -c "^ *Test *#" || true) == 0 ]]; then
     echo "$tool: mutant ${M_NAME[i]}: no test matches '${M_TEST[i]}' (are its targets in 'build'?)" >&2
     exit 2
   fi
