@@ -218,7 +218,7 @@ run_checks() {
       cat "$out" >> "$log"
       local by
       # The summary's "NNN - Name (Failed)" lines: the first is the killer.
-      by=$(sed -n '/The following tests FAILED/,$p' "$out" | sed -n 's/^[[:space:]]*[0-9]* - \(.*\) (\(.*\))$/\1 (\2)/p' | head -1)
+      by=$(sed -n '/The following tests FAILED/,$p' "$out" | sed -n 's/^[[:space:]]*[0-9]* - \([^ ]*\).* (\([^()]*\))$/\1 (\2)/p' | head -1)
       echo "killed ${by:-ctest failed}"
       return
     fi
