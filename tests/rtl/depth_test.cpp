@@ -576,6 +576,46 @@ TEST_P(DepthBench, BackToBackAtOnePixelRightAfterAClear) {
                "right after the clear");
 }
 
+// Every depth function at a fragment one LSB nearer than, equal to and one LSB
+// farther than the stored depth, against the table written here (not against
+// the model alone: a bug in both would agree with itself); then the RTL beside
+// the model on the same fragments. The random batches need not draw a
+// function with the test on at an equal depth (GEQUAL as GREATER in the model
+// went through them and the fuzzer's streams).
+TEST_P(DepthBench, EveryFunctionNearerEqualFartherFixedExpectations) {
+  using enum fmt::depth_func_e;
+  struct Row {
+    fmt::depth_func_e f;
+    bool nearer, equal, farther;
+  };
+  const Row rows[] = {{DepthNever, false, false, false},  {DepthLess, true, false, false},
+                      {DepthEqual, false, true, false},   {DepthLequal, true, true, false},
+                      {DepthGreater, false, false, true}, {DepthNotequal, true, false, true},
+                      {DepthGequal, false, true, true},   {DepthAlways, true, true, true}};
+  const fmt::cfg_t cfg = make_cfg(4096, 4096);
+  auto fb = std::make_unique<FrameBuffer>();
+  Units u;
+  const uint32_t d = 5000;
+  for (const Row& r : rows) {
+    const std::string what = fmt::to_string(r.f);
+    fmt::draw_state_t st = draw_state_reset();
+    st.depth_test = true;
+    st.depth_func = r.f;
+    st.depth_write = false;  // every fragment against the stored value, the buffer unchanged
+    std::vector<fmt::frag_t> in;
+    std::vector<std::pair<uint32_t, uint32_t>> init;
+    for (uint64_t k = 0; k < 3; ++k) {  // pixel k: z = d - 1, d, d + 1
+      init.push_back({addr(70 + k, 40), d});
+      in.push_back(fixed_frag(k, 70 + k, 40, d - 1 + k));
+    }
+    mem_write(u, *fb, init);
+    const bool want[] = {r.nearer, r.equal, r.farther};
+    for (size_t k = 0; k < 3; ++k)
+      EXPECT_EQ(rs::rs_depth(st, in[k], *fb), want[k]) << "model: " << what << ", z " << in[k].attr[fmt::ATTR_Z];
+    batch(u, *fb, cfg, in, what, st);
+  }
+}
+
 // At random: batches over a viewport that is not a multiple of the tile,
 // each followed by a clear of another viewport (smaller or larger) with
 // another clear depth, or by none; every pixel of the largest viewport read
