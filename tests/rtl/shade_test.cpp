@@ -308,6 +308,65 @@ TEST(ShadeState, EveryFieldIsHonoured) {
   EXPECT_GT(differ, 10u) << "toon's kd_from_base changed no output";
 }
 
+// Toon fragments whose Q1.16 N.L is exactly SHADE_TOON_LIT or one step either
+// side, and whose |N.V| is exactly SHADE_TOON_EDGE or one step either side
+// (found by the model's trace among vectors aimed at the thresholds): the RTL
+// against the model, and the model's colour against the rule (lit only above
+// the threshold, outline only below its own). The random streams come near the
+// thresholds but need not land on them (the lit test taking N.L = 1/2 went
+// through every stream).
+TEST(ShadeToon, ExactlyAtAndBesideBothThresholds) {
+  Units u;
+  Rng rng(0x5B30);
+  const uint32_t lit = uint32_t(fmt::SHADE_TOON_LIT), edge = uint32_t(fmt::SHADE_TOON_EDGE);
+  const shade_state_t st = shade_state(shade_mode_e::ShadeToon, false, 7, 0, 0x4080FF, 0, 0);
+  // found[t][k]: fragments with N.L (t = 0) or |N.V| (t = 1) at the threshold + k - 1.
+  std::vector<ShadeIn> found[2][3];
+  for (int it = 0; it < 400000; ++it) {
+    const bool at_lit = it % 2 == 0;
+    const auto nn = unit3(gauss3(rng, 1.0));
+    auto t = gauss3(rng, 1.0);
+    const double dt = dot3(t, nn);
+    for (int k = 0; k < 3; ++k) t[size_t(k)] -= dt * nn[size_t(k)];
+    t = unit3(t);
+    const double c = (at_lit ? 0.5 : rng() % 2 ? 0.2 : -0.2) + std::ldexp(double(rng() % 2000) / 1000.0 - 1.0, -10);
+    const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
+    const std::array<double, 3> w = {c * nn[0] + s * t[0], c * nn[1] + s * t[1], c * nn[2] + s * t[2]};
+    ShadeIn x;
+    x.base = uint32_t(rng());
+    x.tag = uint32_t(it);
+    x.n = encode(nn, 1.0);
+    x.l = at_lit ? encode(w, 1.0) : encode(nn, 1.0);  // |N.V| tests with N.L = 1: lit
+    x.v = at_lit ? encode(nn, 1.0) : encode(w, 1.0);  // N.L tests with N.V = 1: no outline
+    ShadeTrace tr;
+    rs_shade(st, x.n, x.l, x.v, x.base, &tr);
+    const uint32_t got = at_lit ? tr.nl : tr.nv, thr = at_lit ? lit : edge;
+    if (got + 1 < thr || got > thr + 1) continue;
+    if (at_lit ? tr.nv < edge : tr.nl <= lit) continue;  // the other threshold stays out of the way
+    std::vector<ShadeIn>& bin = found[at_lit ? 0 : 1][got + 1 - thr];
+    if (bin.size() < 8) bin.push_back(x);
+  }
+  std::vector<ShadeIn> in;
+  for (int t = 0; t < 2; ++t)
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_FALSE(found[t][k].empty()) << (t == 0 ? "N.L" : "|N.V|") << " at the threshold " << (k - 1)
+                                        << ": no vectors found";
+      for (const ShadeIn& x : found[t][k]) {
+        // The rule: kd at N.L > lit, half of kd (rounded up) at or below it; 0 at |N.V| < edge.
+        const uint32_t kd[3] = {0xFF, 0x80, 0x40};
+        uint32_t want = x.base & 0xFF000000u;
+        for (int ch = 0; ch < 3; ++ch) {
+          const bool outline = t == 1 && k == 0, lit_band = !(t == 0 && k < 2);
+          want |= (outline ? 0 : lit_band ? kd[ch] : (kd[ch] + 1) >> 1) << (8 * ch);
+        }
+        EXPECT_EQ(rs_shade(st, x.n, x.l, x.v, x.base), want)
+            << "model: " << (t == 0 ? "N.L" : "|N.V|") << " at the threshold " << (k - 1);
+        in.push_back(x);
+      }
+    }
+  run_state(u, st, in, stall_plans().front());
+}
+
 // A long stream without stalls: N + latency clocks for N beats, the pipeline full.
 TEST(ShadeRate, OneFragmentAClock) {
   Units u;
