@@ -179,7 +179,15 @@ restore() {
   applied=""
 }
 trap 'restore' EXIT
-trap 'restore; echo "$tool: interrupted; the sources are restored" >&2; exit 130' INT TERM
+# An interrupt reaches ctest, ninja and rastersim as well; they end on it with a failure of
+# their own, and bash then leaves its trap alone (the child took the signal), so their results
+# are read for it too (interrupted below): an interrupt is never counted as a kill.
+interrupted() {
+  restore
+  echo "$tool: interrupted; the sources are restored" >&2
+  exit 130
+}
+trap interrupted INT TERM
 
 apply_mutant() {  # INDEX
   local i=$1 f k
@@ -208,7 +216,7 @@ targets_of() {  # INDEX: its build targets, rastersim added when it fuzzes
   echo $t
 }
 
-# run_checks INDEX LOG: prints "killed BY" or "survived"
+# run_checks INDEX LOG: prints "killed BY", "survived" or "interrupted"
 run_checks() {
   local i=$1 log=$2
   if [[ -n ${M_TEST[i]} ]]; then
@@ -216,6 +224,7 @@ run_checks() {
     if ! ctest --test-dir "$bdir" -R "${M_TEST[i]}" -j "$JOBS" --timeout 600 --stop-on-failure \
          --output-on-failure > "$out" 2>&1; then
       cat "$out" >> "$log"
+      if grep -q "(INTERRUPT)" "$out"; then echo interrupted; return; fi
       local by
       # The summary's "NNN - Name (Failed)" lines: the first is the killer.
       by=$(sed -n '/The following tests FAILED/,$p' "$out" | sed -n 's/^[[:space:]]*[0-9]* - \([^ ]*\).* (\([^()]*\))$/\1 (\2)/p' | head -1)
@@ -228,6 +237,8 @@ run_checks() {
     local rc=0
     "$bdir/sim/rastersim" fuzz --seed 1 --streams "${M_FUZZ[i]}" --no-shrink \
       --out "$work/fuzz_out" --overwrite >> "$log" 2>&1 || rc=$?
+    # Stopped by SIGHUP, SIGINT or SIGTERM (rastersim dies by the signal it took); a crash is a kill.
+    if [[ $rc == 129 || $rc == 130 || $rc == 143 ]]; then echo interrupted; return; fi
     if [[ $rc != 0 ]]; then echo "killed fuzz --seed 1 --streams ${M_FUZZ[i]} (exit $rc)"; return; fi
   fi
   echo "survived"
@@ -262,6 +273,7 @@ if [[ $do_baseline == 1 ]]; then
     log=$work/logs/baseline-${M_NAME[i]}.log
     : > "$log"
     r=$(run_checks "$i" "$log")
+    [[ $r != interrupted ]] || interrupted
     if [[ $r != survived ]]; then
       echo "$tool: the unmutated tree fails ${M_NAME[i]}'s checks: ${r#killed } (see $log)" >&2
       exit 1
@@ -280,10 +292,12 @@ for i in "${selected[@]}"; do
   for f in ${M_FILES[i]}; do diff -u "$work/orig/$f" "$src/$f" >> "$log" || true; done
   # shellcheck disable=SC2046
   if ! ninja -C "$bdir" -j "$JOBS" $(targets_of "$i") >> "$log" 2>&1; then
+    ! grep -q "interrupted by user" "$log" || interrupted
     result=stillborn by="the build failed"
     stillborn=$((stillborn + 1)); stillborns+=("$name")
   else
     r=$(run_checks "$i" "$log")
+    [[ $r != interrupted ]] || interrupted
     if [[ $r == survived ]]; then
       result=survived by=""
       survived=$((survived + 1)); survivors+=("$i")
