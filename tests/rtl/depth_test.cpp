@@ -13,6 +13,8 @@
 // And LESS itself against fixed expectations (equal fails, one LSB nearer
 // passes, one farther fails; from the memory and from the forwarded write),
 // which the model must meet as well: RTL == model alone cannot see a bug in both.
+// Every depth function the same way, a fragment one LSB nearer, equal and one
+// LSB farther than the stored depth against a table.
 // The fast clear, against fixed expectations too: a pixel not written since
 // the clear holds the clear depth whatever its memory word has (equal fails,
 // one LSB nearer passes), bit by bit within a tile; back-to-back fragments

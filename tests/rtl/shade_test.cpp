@@ -5,6 +5,8 @@
 //   vectors, highlights (N.H near 1), toon fragments at the thresholds and the
 //   extremes (the shortest vectors, axes, cube corners, N along and against L,
 //   L = -V exactly), under every stall plan.
+// * Toon fragments exactly at both thresholds and one step either side, the model
+//   against the toon rule as well (RTL == model alone cannot see a bug in both).
 // * Without stalls: one fragment a clock, each at the stated latency (18 clocks),
 //   N beats through in N + 18 clocks.
 // * Every field of the state is honoured: changing it alone changes some output
