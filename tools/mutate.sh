@@ -32,11 +32,12 @@
 # exit kills), and its files restored. A restored file gets a new time stamp,
 # as the mutant did: ninja then rebuilds from the original, where keeping the
 # old stamp would leave the mutant's objects in place. On exit or an
-# interrupt a trap restores whatever is applied.
+# interrupt the applied files are restored; an interrupt stops the run and is
+# never counted as a kill.
 set -euo pipefail
 
 tool=mutate.sh
-usage() { sed -n '8p' "$0" | sed 's/^#  *//' >&2; exit 2; }
+usage() { sed -n '7p' "$0" | sed 's/^#  *//' >&2; exit 2; }
 
 top=$(git -C "$(dirname "$0")" rev-parse --show-toplevel)
 list_file=$top/tests/mutants/mutants.txt
@@ -169,7 +170,7 @@ check_edits() {
       bad=1
     fi
   done
-  [[ $bad == 0 ]] || { echo "$tool: fix tests/mutants/mutants.txt (a 'from' must occur exactly once)" >&2; exit 2; }
+  [[ $bad == 0 ]] || { echo "$tool: fix ${list_file#$top/} (a 'from' must occur exactly once)" >&2; exit 2; }
 }
 
 applied=""  # the files of the mutant applied now, restored by restore()
