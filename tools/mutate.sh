@@ -247,7 +247,8 @@ run_checks() {
 
 export CCACHE_BASEDIR=$src
 mkdir -p "$work/logs"
-echo "$tool: exporting $(git -C "$top" rev-parse --short HEAD) to $src"
+commit=$(git -C "$top" rev-parse --short HEAD)  # the report names what was exported, not a later HEAD
+echo "$tool: exporting $commit to $src"
 export_tree
 check_edits
 
@@ -322,7 +323,7 @@ fi
 {
   echo "# Mutation check"
   echo
-  echo "Commit $(git -C "$top" rev-parse --short HEAD), $(date -u '+%Y-%m-%d %H:%M UTC'), ${#selected[@]} mutants" \
+  echo "Commit $commit, $(date -u '+%Y-%m-%d %H:%M UTC'), ${#selected[@]} mutants" \
        "in $(( (SECONDS - total_start) / 60 )) min."
   echo
   echo "Killed $killed, survived $survived, stillborn $stillborn (left out of the ratio)."
