@@ -425,21 +425,36 @@ TEST_F(FramesCli, TexturedSceneStats) {
 // few buffered triangles and spans carry work across windows), and the
 // attributes table with every row against depth alone, like with like: the
 // same fragments and cycles. The 256-triangle sphere is one window (its two
-// bounds agree); the 64 x 32 sphere has eight.
+// bounds agree); the 64 x 32 sphere has eight. And the fuzzer's rate, on one
+// stream of each profile.
 TEST_F(FramesCli, BenchFigures) {
   const fs::path j = work / "bench.json";
-  const Cmd r = rastersim("bench --scenes sphere sphere:64x32 --memory-size 256 --json " + q(j.string()));
+  const Cmd r =
+      rastersim("bench --scenes sphere sphere:64x32 --memory-size 256 --fuzz-streams 1 --json " + q(j.string()));
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("win bound"), std::string::npos) << r.out;
   const json b = read_json(j);
   std::map<std::string, json> scenes;
   std::map<std::pair<std::string, std::string>, json> attrs;  // (scene, "all" or "depth only")
   std::map<std::string, json> memory;                         // per engine
+  std::map<std::string, json> fuzz;                           // per profile
   for (const json& e : b) {
     if (e.contains("structural_bound_cycles")) scenes[e.at("scene")] = e;
     if (e.contains("attributes_stream")) attrs[{e.at("attributes_scene"), e.at("attributes_stream")}] = e;
     if (e.contains("memory_engine")) memory[e.at("memory_engine")] = e;
+    if (e.contains("fuzz_profile")) fuzz[e.at("fuzz_profile")] = e;
   }
+  // The fuzzer's figures: one stream of each profile, checked and by the model alone.
+  ASSERT_EQ(fuzz.size(), 2u) << b.dump(1);
+  for (const auto& [profile, e] : fuzz) {
+    SCOPED_TRACE(profile);
+    EXPECT_EQ(e.at("streams"), 1);
+    EXPECT_GT(e.at("triangles").get<uint64_t>(), 0u);
+    EXPECT_GT(e.at("check_triangles_per_second").get<double>(), 0.0);
+    EXPECT_GT(e.at("model_triangles_per_second").get<double>(), e.at("check_triangles_per_second").get<double>())
+        << "the model alone is faster than the RTL with the model beside it";
+  }
+  EXPECT_NE(r.out.find("fuzzer (campaign seed 1"), std::string::npos) << r.out;
   // The memory figures: each engine's render of one triangle over 256 x 256,
   // in a process of its own; the checker's run bit exact, its queues a span's
   // beats and the triangle's rows, not its fragments'.
