@@ -128,7 +128,14 @@ coverage() {
   rm -rf "$out"
   mkdir -p "$out/dat"
   local status=0
-  RASTERSIM_COVERAGE_DIR="$PWD/$out/dat" ctest --test-dir "$dir" -j "$JOBS" --output-on-failure || status=$?
+  # The coverage build simulates at a fraction of the normal speed: the CI's front-end fuzz
+  # campaign runs whole, outside its tests' time limit, and the 4096 x 4096 memory test (its
+  # RTL is every frame test's) is left out.
+  local slow='^(FuzzCampaign\.FrontEnd|CliMemory\.FullScreen4096)'
+  RASTERSIM_COVERAGE_DIR="$PWD/$out/dat" ctest --test-dir "$dir" -j "$JOBS" --output-on-failure -E "$slow" ||
+    status=$?
+  RASTERSIM_COVERAGE_DIR="$PWD/$out/dat" "$dir/sim/rastersim" fuzz --seed 1 --streams 60 --profile front-end \
+    --triangles 10000 --out "$out/fuzz-front-end" || status=$?
   verilator_coverage --write "$out/merged.dat" "$out"/dat/*.dat
   verilator_coverage --write-info "$out/merged.info" "$out/merged.dat"
   verilator_coverage --annotate "$out/annotated" "$out/merged.dat" > /dev/null

@@ -188,7 +188,9 @@ int main(int argc, char** argv) {
     const std::string file = base_name(p.field["f"]);
     const std::string page = p.field["page"];
     const std::string kind = page.substr(0, page.find('/'));
-    const std::string module = page.find('/') == std::string::npos ? "" : page.substr(page.find('/') + 1);
+    std::string module = page.find('/') == std::string::npos ? "" : page.substr(page.find('/') + 1);
+    // A parameterized module's copies are named MODULE__T..., MODULE__P...: one module here.
+    if (module.find("__") != std::string::npos) module.erase(module.find("__"));
     if (kind == "v_line" || kind == "v_branch") {
       for (int l : lines_of(p)) {
         auto& c = line_hits[file][l];
