@@ -9,6 +9,7 @@ add_library(rs_coverage STATIC ${CMAKE_CURRENT_SOURCE_DIR}/coverage/coverage.cpp
 target_include_directories(rs_coverage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The summary of a merged coverage file, with the reasons for what is not covered.
 add_executable(rs_coverage_summary ${CMAKE_CURRENT_SOURCE_DIR}/coverage/coverage_summary.cpp)
+target_link_libraries(rs_coverage_summary PRIVATE rs_coverage rs_output rs_host)
 
 # The verilated raster core and its harness. FST tracing is compiled in once
 # and switched on at run time for the requested window.

@@ -30,7 +30,8 @@ Totals& totals() {
   return *t;
 }
 
-// A point line: C '<key>' <count>
+}  // namespace
+
 bool parse_point(const std::string& line, std::string& key, unsigned long long& count) {
   if (line.size() < 6 || line.compare(0, 3, "C '") != 0) return false;
   const size_t end = line.rfind("' ");
@@ -40,6 +41,8 @@ bool parse_point(const std::string& line, std::string& key, unsigned long long& 
   count = std::strtoull(line.c_str() + end + 2, &stop, 10);
   return stop && *stop == '\0';
 }
+
+namespace {
 
 // Each model's totals, written whole to a scratch name and renamed: a reader never sees half.
 // The points counted go to <model>-<pid>.dat; the first process to write a model's points also

@@ -27,6 +27,9 @@ std::string scratch_file(const std::string& model);
 // stderr once and skipped: coverage never ends a run.
 void absorb(const std::string& model, const std::string& file);
 
+// One point of a coverage file, `C '<key>' <count>`: its key and count; false for another line.
+bool parse_point(const std::string& line, std::string& key, unsigned long long& count);
+
 // Writes the files now and empties the totals (what the exit handler does; for the tests).
 void write_now();
 

@@ -21,10 +21,17 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
+#include <stdexcept>
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
+
+#include "coverage/coverage.hpp"
+#include "host/input_file.hpp"
+#include "output/output_dir.hpp"
 
 namespace {
 
@@ -33,12 +40,10 @@ struct Point {
   unsigned long long count = 0;
 };
 
-// A point line: C '<key>' <count>, the key's fields each \001 name \002 value.
+// A point line (rs::coverage::parse_point), the key's fields each \001 name \002 value.
 bool parse(const std::string& line, Point& p) {
-  if (line.compare(0, 3, "C '") != 0) return false;
-  const size_t end = line.rfind("' ");
-  if (end == std::string::npos || end < 3) return false;
-  const std::string key = line.substr(3, end - 3);
+  std::string key;
+  if (!rs::coverage::parse_point(line, key, p.count)) return false;
   p.field.clear();
   size_t i = 0;
   while (i < key.size()) {
@@ -50,9 +55,7 @@ bool parse(const std::string& line, Point& p) {
         key.substr(v + 1, (next == std::string::npos ? key.size() : next) - v - 1);
     i = next == std::string::npos ? key.size() : next;
   }
-  char* stop = nullptr;
-  p.count = std::strtoull(line.c_str() + end + 2, &stop, 10);
-  return stop && *stop == '\0';
+  return true;
 }
 
 std::string base_name(const std::string& path) {
@@ -145,16 +148,42 @@ int main(int argc, char** argv) {
   }
   const std::string merged = argv[1], reasons_path = argv[2], out_path = argv[3];
   double min_lines = -1, min_points = -1;
-  for (int i = 4; i + 1 < argc; i += 2) {
+  for (int i = 4; i < argc; i += 2) {
     const std::string opt = argv[i];
+    if (i + 1 == argc) {
+      std::cerr << "rs_coverage_summary: " << opt << " needs a value\n";
+      return 2;
+    }
+    // A share is a percentage, 0 to 100, written whole: not NaN, not 1e400, not "95%".
+    char* stop = nullptr;
+    const double v = std::strtod(argv[i + 1], &stop);
+    const bool share = stop != argv[i + 1] && *stop == '\0' && v >= 0 && v <= 100;
+    if ((opt == "--min-lines" || opt == "--min-points") && !share) {
+      std::cerr << "rs_coverage_summary: " << opt << " " << argv[i + 1] << ": not a percentage from 0 to 100\n";
+      return 2;
+    }
     if (opt == "--min-lines") {
-      min_lines = std::atof(argv[i + 1]);
+      min_lines = v;
     } else if (opt == "--min-points") {
-      min_points = std::atof(argv[i + 1]);
+      min_points = v;
     } else {
       std::cerr << "rs_coverage_summary: unknown option " << opt << "\n";
       return 2;
     }
+  }
+  // The inputs regular files (a FIFO or a device refused before it is opened); the summary
+  // staged and published whole, never over an input, a device or a folder.
+  std::optional<rs::OutputFile> out_file;
+  try {
+    rs::check_input_file(merged, {"coverage file", 4096 * rs::kMiB});
+    rs::check_input_file(reasons_path, {"reasons file", 16 * rs::kMiB});
+    rs::InputFiles inputs;
+    inputs.add(merged, "the coverage file this run reads");
+    inputs.add(reasons_path, "the reasons file this run reads");
+    out_file.emplace(out_path, inputs);
+  } catch (const std::exception& e) {
+    std::cerr << "rs_coverage_summary: " << e.what() << "\n";
+    return 2;
   }
   Reasons reasons;
   if (!read_reasons(reasons_path, reasons)) {
@@ -211,12 +240,27 @@ int main(int argc, char** argv) {
   }
   if (bad) std::cerr << "rs_coverage_summary: " << bad << " lines of " << merged << " are not coverage points\n";
 
-  std::ofstream out(out_path + ".part");
+  std::ofstream out(out_file->path(), std::ios::binary | std::ios::trunc);
   out << "# RTL coverage\n\n";
   out << "Lines: a line of an RTL file is covered when a line or branch point over it counted. "
          "Toggles: each bit of each signal, both ways. Named cover points: the RTL's `cover property` "
          "labels, by module, over every instance in every model.\n\n";
   out << "| file | lines | toggles |\n|---|---|---|\n";
+  // A file's lines covered and in all, and its toggles covered and in all.
+  struct Counts {
+    size_t lc = 0, lt = 0, tc = 0, tt = 0;
+  };
+  auto counts_of = [&](const std::string& f) {
+    Counts k;
+    if (line_hits.count(f)) {
+      for (const auto& [l, n] : line_hits[f]) {
+        ++k.lt;
+        if (n > 0) ++k.lc;
+      }
+    }
+    if (toggles.count(f)) std::tie(k.tc, k.tt) = toggles[f];
+    return k;
+  };
   size_t lc = 0, lt = 0, tc = 0, tt = 0;
   std::set<std::string> files;
   for (const auto& [f, _] : line_hits) files.insert(f);
@@ -227,33 +271,19 @@ int main(int argc, char** argv) {
       left_out.push_back(f);
       continue;
     }
-    size_t c = 0, t = 0;
-    if (line_hits.count(f)) {
-      for (const auto& [l, n] : line_hits[f]) {
-        ++t;
-        if (n > 0) ++c;
-      }
-    }
-    const auto tg = toggles.count(f) ? toggles[f] : std::pair<size_t, size_t>{0, 0};
-    out << "| " << f << " | " << fmt_pct(c, t) << " | " << fmt_pct(tg.first, tg.second) << " |\n";
-    lc += c;
-    lt += t;
-    tc += tg.first;
-    tt += tg.second;
+    const Counts k = counts_of(f);
+    out << "| " << f << " | " << fmt_pct(k.lc, k.lt) << " | " << fmt_pct(k.tc, k.tt) << " |\n";
+    lc += k.lc;
+    lt += k.lt;
+    tc += k.tc;
+    tt += k.tt;
   }
   out << "| **all** | " << fmt_pct(lc, lt) << " | " << fmt_pct(tc, tt) << " |\n\n";
   if (!left_out.empty()) {
     out << "Left out of the totals:\n\n";
     for (const auto& f : left_out) {
-      size_t c = 0, t = 0;
-      if (line_hits.count(f)) {
-        for (const auto& [l, n] : line_hits[f]) {
-          ++t;
-          if (n > 0) ++c;
-        }
-      }
-      const auto tg = toggles.count(f) ? toggles[f] : std::pair<size_t, size_t>{0, 0};
-      out << "- " << f << " (lines " << fmt_pct(c, t) << ", toggles " << fmt_pct(tg.first, tg.second)
+      const Counts k = counts_of(f);
+      out << "- " << f << " (lines " << fmt_pct(k.lc, k.lt) << ", toggles " << fmt_pct(k.tc, k.tt)
           << "): " << reasons.exclude.at(f) << "\n";
     }
     out << "\n";
@@ -315,8 +345,11 @@ int main(int argc, char** argv) {
     flush();
   }
   out.close();
-  if (!out || std::rename((out_path + ".part").c_str(), out_path.c_str()) != 0) {
-    std::cerr << "rs_coverage_summary: cannot write " << out_path << "\n";
+  try {
+    if (!out) throw std::runtime_error("cannot write the summary");
+    out_file->commit();
+  } catch (const std::exception& e) {
+    std::cerr << "rs_coverage_summary: " << out_path << ": " << e.what() << "\n";
     return 1;
   }
 

@@ -8,7 +8,10 @@
 // code when a share is below the one required.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "cli_run.hpp"
@@ -84,6 +87,33 @@ TEST(Coverage, SummaryCountsAndExplainsWhatIsNotCovered) {
                                                        " " + q(md));
   EXPECT_EQ(bad.code, 2) << bad.out;
   EXPECT_NE(bad.out.find("bad.txt:1: expected"), std::string::npos) << bad.out;
+}
+
+// Hostile paths: a FIFO as the coverage file is refused without blocking, the summary never
+// replaces an input, a device stays a device, and a share must be a percentage.
+TEST(Coverage, SummaryRefusesHostilePaths) {
+  TempDir dir;
+  const std::string dat = write_file(dir.file("merged.dat"), "# SystemC::Coverage-3\n" +
+                                         point("rtl/rs_x.sv", 3, "3", "v_line/rs_x", "block", "TOP.x", 1));
+  const std::string reasons = write_file(dir.file("reasons.txt"), "# none\n");
+  const std::string fifo = dir.file("fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  auto run = [&](const std::string& args) { return run_limited(RS_COVERAGE_SUMMARY, args, 30); };
+  Cmd r = run(q(fifo) + " " + q(reasons) + " " + q(dir.file("s.md")));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("is a FIFO, not a regular file"), std::string::npos) << r.out;
+  r = run(q(dat) + " " + q(reasons) + " " + q(dat));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(read_file(dat).substr(0, 22), "# SystemC::Coverage-3\n") << "the input is left as it was";
+  r = run(q(dat) + " " + q(reasons) + " /dev/null");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
+  for (const char* v : {"nan", "1e400", "95%", "-1"}) {
+    r = run(q(dat) + " " + q(reasons) + " " + q(dir.file("s.md")) + " --min-lines " + v);
+    EXPECT_EQ(r.code, 2) << v << ": " << r.out;
+    EXPECT_NE(r.out.find("not a percentage from 0 to 100"), std::string::npos) << r.out;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.file("s.md"))) << "a refused run writes nothing";
 }
 
 }  // namespace
